@@ -1,0 +1,2 @@
+// (replaced as the host's commands land)
+namespace facet::app {}

@@ -1,0 +1,81 @@
+#pragma once
+// The scene on the GPU: one vertex/index buffer for all meshes, textures with mips (sRGB where
+// the data is colour), per-material uniform data, and the draw list sorted opaque → mask → blend.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/gl/objects.h"
+#include "core/scene/scene.h"
+
+namespace facet {
+
+// std140 layout of a material as the shaders see it (shaders/common/material.glsl).
+struct GpuMaterial {
+    glm::vec4 base_color_factor;
+    glm::vec4 emissive;  // rgb = factor * strength
+    // x metallic, y roughness, z normal scale, w occlusion strength
+    glm::vec4 params;
+    // x alpha mode (0 opaque, 1 mask, 2 blend), y cutoff, z double sided, w unused
+    glm::vec4 alpha;
+    // texture presence flags: base, mr, metallic, roughness, normal, occlusion, emissive, -
+    glm::ivec4 has0, has1;
+    // channels: x metallic, y roughness
+    glm::ivec4 channels;
+    glm::vec4 uv_sets0, uv_sets1;  // uv set per slot, same order as has0/has1
+};
+
+// Vertex attribute locations (every scene vertex shader agrees):
+//   0 position, 1 normal, 2 uv0, 3 uv1, 4 tangent (xyz + handedness w).
+struct DrawItem {
+    int mesh = 0;
+    int material = 0;
+    glm::mat4 model{1.0f};
+    glm::mat3 normal_matrix{1.0f};
+    GLsizei index_count = 0;
+    GLsizeiptr index_offset_bytes = 0;
+    GLint base_vertex = 0;
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    bool double_sided = false;
+};
+
+// Texture units used by material bindings (shaders/common/material.glsl agrees).
+enum MaterialTextureUnit : GLuint {
+    kUnitBaseColor = 0,
+    kUnitMetallicRoughness = 1,
+    kUnitMetallic = 2,
+    kUnitRoughness = 3,
+    kUnitNormal = 4,
+    kUnitOcclusion = 5,
+    kUnitEmissive = 6,
+    kFirstFreeUnit = 8,  // passes bind their own inputs from here
+};
+
+class GpuScene {
+public:
+    GpuScene() = default;
+    // Uploads everything (needs a current GL 4.5 context). Cheap to move, not to copy.
+    explicit GpuScene(const Scene& scene);
+
+    const std::vector<DrawItem>& draws() const { return draws_; }
+    GLuint vertex_array() const { return vao_.id(); }
+    // Binds material textures (fallbacks: white, flat normal) to kUnit* and returns its uniform
+    // data; also binds the material UBO to binding point 1.
+    void bind_material(int material) const;
+    const GpuMaterial& material(int index) const { return materials_[std::size_t(index)]; }
+    std::size_t material_count() const { return materials_.size(); }
+    // Draws one item (glDrawElementsBaseVertex), assuming vertex_array() is bound.
+    void draw(const DrawItem& item) const;
+
+private:
+    gl::VertexArray vao_;
+    gl::Buffer vertices_, indices_, material_ubo_;
+    std::vector<gl::Texture> textures_;
+    gl::Texture white_, flat_normal_;
+    std::vector<GpuMaterial> materials_;
+    std::vector<std::vector<int>> material_textures_;  // per material: texture index per unit
+    std::vector<DrawItem> draws_;
+    GLint ubo_align_ = 256;
+};
+
+}  // namespace facet

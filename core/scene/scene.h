@@ -1,0 +1,144 @@
+#pragma once
+// The scene that passes draw: plain CPU data (no GL). core/scene/gpu_scene.h uploads it.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/image/image.h"
+
+namespace facet {
+
+struct Bounds {
+    glm::vec3 min{std::numeric_limits<float>::max()};
+    glm::vec3 max{-std::numeric_limits<float>::max()};
+    bool valid() const { return min.x <= max.x && min.y <= max.y && min.z <= max.z; }
+    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
+    void extend(const Bounds& b) { if (b.valid()) { extend(b.min); extend(b.max); } }
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    glm::vec3 extent() const { return max - min; }
+    float radius() const { return glm::length(max - min) * 0.5f; }  // bounding sphere about center()
+};
+
+struct Vertex {
+    glm::vec3 position{0};
+    glm::vec3 normal{0, 1, 0};
+    glm::vec2 uv0{0};
+    glm::vec2 uv1{0};
+    glm::vec4 tangent{1, 0, 0, 1};  // xyz tangent, w = handedness (+1/-1): B = w * cross(N, T)
+};
+
+// One draw: geometry in world space is position * transform (kept per draw, not baked, so
+// instancing a mesh costs no memory).
+struct MeshData {
+    std::string name;
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;  // triangles
+    int material = 0;
+    Bounds local_bounds;
+};
+
+struct MeshInstance {
+    int mesh = 0;
+    glm::mat4 transform{1.0f};
+    std::string node_name;
+};
+
+// A texture image shared by materials (loaded once). `srgb` is how it is uploaded.
+struct TextureData {
+    std::string source;  // file path or "<embedded N>", for messages and logs
+    Image image;
+    bool srgb = false;
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// A reference to a texture with the channel to read (for packed or separate maps) and uv set.
+struct TextureSlot {
+    int texture = -1;  // index into Scene::textures, -1 = none
+    int uv_set = 0;
+    // KHR_texture_transform (offset, rotation, scale) as a 3x3 uv matrix.
+    glm::mat3 uv_transform{1.0f};
+    bool valid() const { return texture >= 0; }
+};
+
+// glTF 2.0 metallic-roughness. For OBJ/FBX, separate metallic / roughness maps may be used
+// instead of a packed metallic_roughness map (channel selects which component holds it).
+struct Material {
+    std::string name;
+    glm::vec4 base_color_factor{1.0f};
+    float metallic_factor = 1.0f;
+    float roughness_factor = 1.0f;
+    glm::vec3 emissive_factor{0.0f};
+    float emissive_strength = 1.0f;  // KHR_materials_emissive_strength
+    float normal_scale = 1.0f;
+    float occlusion_strength = 1.0f;
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float alpha_cutoff = 0.5f;
+    bool double_sided = false;
+
+    TextureSlot base_color;          // sRGB, rgba
+    TextureSlot metallic_roughness;  // linear, G = roughness, B = metallic (glTF packing)
+    TextureSlot metallic;            // linear, separate map (channel metallic_channel)
+    TextureSlot roughness;           // linear, separate map (channel roughness_channel)
+    int metallic_channel = 0, roughness_channel = 0;
+    TextureSlot normal;     // linear, tangent space
+    TextureSlot occlusion;  // linear, R
+    TextureSlot emissive;   // sRGB
+};
+
+// KHR_lights_punctual directional light. `direction` is where the light travels (from the light
+// towards the scene), world space, normalized. Intensity in lux.
+struct DirectionalLight {
+    std::string name;
+    glm::vec3 direction{0, -1, 0};
+    glm::vec3 color{1.0f};
+    float intensity = 3.0f;
+    bool casts_shadow = true;
+};
+
+struct Camera {
+    std::string name;
+    glm::vec3 position{0, 0, 5};
+    glm::vec3 target{0, 0, 0};
+    glm::vec3 up{0, 1, 0};
+    float yfov = glm::radians(45.0f);  // radians
+    float znear = 0.1f, zfar = 100.0f;
+    std::optional<float> aspect;  // from the file; otherwise the viewport's
+    glm::mat4 view() const;
+    glm::mat4 projection(float viewport_aspect) const;
+};
+
+struct Scene {
+    std::string source;  // file it came from, or "<built-in>"
+    std::vector<MeshData> meshes;
+    std::vector<MeshInstance> instances;
+    std::vector<Material> materials;
+    std::vector<TextureData> textures;
+    std::vector<DirectionalLight> lights;
+    std::vector<Camera> cameras;
+    Bounds bounds;  // world space, over all instances
+
+    void update_bounds();
+    std::size_t triangle_count() const;
+    int shadow_light_count() const;
+    // Scene lights that cast shadows, in order: the i-th shadow pass instance renders light
+    // shadow_light_indices()[i].
+    std::vector<int> shadow_light_indices() const;
+};
+
+// Lights and camera that frame a scene with none of its own (the seed's key + fill set-up).
+std::vector<DirectionalLight> default_lights();
+// Orbit camera around bounds: yaw/pitch in degrees (yaw 0 looks along -Z from +Z), distance in
+// bounding-sphere radii; near/far fitted to the bounds.
+Camera orbit_camera(const Bounds& bounds, float yaw_deg, float pitch_deg, float distance_radii,
+                    float yfov_rad = glm::radians(45.0f));
+// A light from azimuth (degrees about +Y, 0 = arriving from +Z, 90 = from +X) and elevation
+// (degrees above the horizon), as `facet render --light` describes it.
+DirectionalLight light_from_angles(float azimuth_deg, float elevation_deg, float lux,
+                                   glm::vec3 color = glm::vec3(1.0f));
+
+}  // namespace facet

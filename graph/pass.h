@@ -1,0 +1,89 @@
+#pragma once
+// The runtime side of a pass type: an object the executor creates once per pass instance
+// (via PassType::create), prepares once (shaders, static buffers) and executes every frame.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/gl/gl.h"
+#include "core/scene/scene.h"
+#include "graph/plan.h"
+
+namespace facet {
+class GpuScene;
+}
+
+namespace facet::graph {
+
+// A realized resource as a pass sees it.
+struct TextureView {
+    GLuint texture = 0;
+    GLenum target = 0;  // GL_TEXTURE_2D, GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP
+    ResolvedDesc desc;
+    int resource = -1;  // index into CompiledGraph::resources
+};
+
+// What a shadow pass leaves for the passes after it, per scene light.
+struct ShadowView {
+    bool valid = false;
+    glm::mat4 light_view_proj{1.0f};  // world → light clip space ([-1,1]^3)
+    glm::vec3 light_dir{0, -1, 0};    // direction the light travels
+    float texel_world = 0.0f;         // world-space size of one shadow texel
+    float depth_range = 1.0f;         // far - near of the light frustum (world units)
+    float bias_constant = 0.0f, bias_slope = 0.0f, bias_normal = 0.0f;
+    TextureView map;
+};
+
+// Per-frame data every pass can read (and shadow passes write into `shadows`).
+struct FrameData {
+    const Scene* scene = nullptr;
+    const GpuScene* gpu = nullptr;
+    Camera camera;
+    glm::mat4 view{1.0f}, projection{1.0f};
+    Extent screen;
+    std::uint64_t frame_index = 0;
+    std::vector<ShadowView> shadows;  // indexed by scene light index (size = scene lights)
+};
+
+class PassContext {
+public:
+    virtual ~PassContext() = default;
+    virtual const CompiledPass& pass() const = 0;
+    const ParamSet& params() const { return pass().params; }
+    // The single texture bound to an input slot; nullptr when the slot's fallback applies.
+    virtual const TextureView* input(std::string_view slot) const = 0;
+    // All textures of an array input (e.g. shadow_maps), in instance order. Empty = fallback.
+    virtual std::vector<TextureView> input_array(std::string_view slot) const = 0;
+    virtual const TextureView* output(std::string_view slot) const = 0;
+    // The framebuffer holding this pass's attachment outputs, bound as GL_DRAW_FRAMEBUFFER with
+    // load actions applied and the viewport set to the attachments' size. 0 if no attachments.
+    virtual GLuint framebuffer() const = 0;
+    virtual FrameData& frame() = 0;
+    // A texture unit a pass may use for its inputs without clashing with material units.
+    static constexpr GLuint kFirstInputUnit = 8;
+};
+
+// Compile-time context for prepare(): the pass's params and plan entry, nothing per-frame.
+struct PrepareContext {
+    const CompiledPass& pass;
+    const CompiledGraph& graph;
+    const Scene* scene = nullptr;
+};
+
+class Pass {
+public:
+    virtual ~Pass() = default;
+    // Once after creation and again when the plan changes (recompile, resize). Loads shaders
+    // and creates static GL objects; throws gl::ShaderError / std::runtime_error on failure.
+    virtual void prepare(const PrepareContext&) {}
+    virtual void execute(PassContext& ctx) = 0;
+    // Passes that only fill persistent resources return false once their data is current.
+    virtual bool needs_execute(const PassContext&) const { return true; }
+    // Files whose change should trigger a reload (shaders).
+    virtual std::vector<std::filesystem::path> watched_files() const { return {}; }
+};
+
+}  // namespace facet::graph

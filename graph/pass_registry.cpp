@@ -1,0 +1,40 @@
+#include "graph/pass_registry.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace facet::graph {
+
+const SlotDecl* PassType::find_slot(std::string_view slot_name, SlotDir dir) const {
+    for (const auto& s : slots)
+        if (s.name == slot_name && s.dir == dir) return &s;
+    return nullptr;
+}
+const SlotDecl* PassType::find_slot(std::string_view slot_name) const {
+    for (const auto& s : slots)
+        if (s.name == slot_name) return &s;
+    return nullptr;
+}
+const ParamDecl* PassType::find_param(std::string_view param_name) const {
+    for (const auto& p : params)
+        if (p.name == param_name) return &p;
+    return nullptr;
+}
+
+void PassRegistry::add(PassType type) {
+    if (find(type.name)) throw std::logic_error("pass type registered twice: " + type.name);
+    types_.push_back(std::move(type));
+}
+const PassType* PassRegistry::find(std::string_view name) const {
+    for (const auto& t : types_)
+        if (t.name == name) return &t;
+    return nullptr;
+}
+std::vector<std::string> PassRegistry::names() const {
+    std::vector<std::string> n;
+    for (const auto& t : types_) n.push_back(t.name);
+    std::sort(n.begin(), n.end());
+    return n;
+}
+
+}  // namespace facet::graph

@@ -1,0 +1,75 @@
+#pragma once
+// The pass-type registry: each pass type declares itself once — slots, parameters, how its
+// outputs are described, and a factory. The compiler, `--set`, the GUI and the generated docs
+// all read these declarations. Plain C++, no GL (the factory's product is opaque here).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graph/params.h"
+#include "graph/resource.h"
+
+namespace facet::graph {
+
+class Pass;  // graph/pass.h (runtime)
+
+enum class SlotDir { Input, Output };
+enum class SlotKind { Color, Depth };
+// Input: Sampled (read as a texture). Output: Attachment (render target).
+enum class SlotAccess { Sampled, Attachment };
+enum class SampleReq { Any, Single, Multi };
+// How an output attachment starts: Clear (clear value from the pass's `clear_color` param, or
+// depth 1), Preserve (keeps what an earlier writer left — drawing onto it; cleared if none),
+// Overwrite (every pixel is written: nothing to load).
+enum class OutputInit { Clear, Preserve, Overwrite };
+
+struct SlotDecl {
+    std::string name;
+    SlotDir dir = SlotDir::Input;
+    SlotKind kind = SlotKind::Color;
+    SlotAccess access = SlotAccess::Sampled;
+    SampleReq samples = SampleReq::Any;
+    bool required = true;
+    // Takes `name[]`: all instances of a repeated producer (inputs), or writes `name[]`, one
+    // element per instance (outputs of a repeated pass).
+    bool array = false;
+    // What an optional input gets when nothing produces it (documentation + behaviour the pass
+    // implements when PassContext::input() is null): e.g. "no shadow", "black".
+    std::string fallback;
+    OutputInit init = OutputInit::Clear;
+    // Outputs: the description of a resource the file does not describe (may follow params:
+    // ShadowDepth's size is its `resolution`). Null = must be described in `resources`.
+    std::function<ResourceDesc(const ParamSet&)> default_desc;
+    // Outputs written to persistent resources (precomputed data): never aliased, kept across frames.
+    bool persistent = false;
+    std::string help;
+};
+
+struct PassType {
+    std::string name;  // "PBRForward"
+    std::string help;  // one line for docs and `facet graph --params`
+    std::vector<SlotDecl> slots;
+    std::vector<ParamDecl> params;
+    // Never culled even when its outputs do not reach the pipeline's output (dumps, readbacks).
+    bool side_effect = false;
+    std::function<std::unique_ptr<Pass>()> create;  // null in GL-free tests
+
+    const SlotDecl* find_slot(std::string_view slot_name, SlotDir dir) const;
+    const SlotDecl* find_slot(std::string_view slot_name) const;
+    const ParamDecl* find_param(std::string_view param_name) const;
+};
+
+class PassRegistry {
+public:
+    // Throws std::logic_error on a duplicate name (a programming error, not user input).
+    void add(PassType type);
+    const PassType* find(std::string_view name) const;
+    std::vector<std::string> names() const;  // sorted
+    const std::vector<PassType>& types() const { return types_; }
+
+private:
+    std::vector<PassType> types_;
+};
+
+}  // namespace facet::graph

@@ -1,0 +1,78 @@
+#pragma once
+// A pipeline file as data: JSON → PipelineDesc. Every node keeps its JSON pointer (and
+// line:column) so later errors can name the place. No validation against pass types here:
+// that is the compiler's job; this layer checks only JSON shape.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "graph/diagnostics.h"
+#include "graph/resource.h"
+
+namespace facet::graph {
+
+struct SourceLoc {
+    std::string pointer;  // "/passes/2/inputs/hdr"
+    int line = 0, column = 0;
+};
+
+struct ResourceDecl {
+    std::string name;
+    // Each field is optional in the file; what is missing comes from the producing slot.
+    std::optional<Format> format;
+    std::optional<SizeSpec> size;
+    std::optional<int> samples;
+    std::optional<int> layers;
+    bool persistent = false;  // kept across frames, never aliased
+    bool imported = false;    // provided by the host (e.g. "backbuffer"), never allocated
+    SourceLoc loc;
+};
+
+struct SlotRef {
+    std::string resource;  // "hdr" or "shadow_map[]" (array)
+    bool array = false;    // written with a trailing []
+    SourceLoc loc;
+};
+
+struct ParamEntry {
+    nlohmann::json value;
+    SourceLoc loc;
+};
+
+struct PassDesc {
+    std::string name;
+    std::string type;
+    bool enabled = true;
+    bool side_effect = false;
+    std::string repeat;  // "" or "shadow_lights"
+    std::map<std::string, SlotRef> inputs, outputs;  // slot → resource
+    std::map<std::string, ParamEntry> params;
+    SourceLoc loc, type_loc, name_loc;
+};
+
+struct PipelineDesc {
+    std::string file;  // for messages
+    std::string name;
+    std::vector<ResourceDecl> resources;
+    std::vector<PassDesc> passes;
+    std::string output;
+    SourceLoc output_loc;
+};
+
+// Limits that bad input cannot exceed.
+inline constexpr std::size_t kMaxPasses = 10000;
+inline constexpr std::size_t kMaxPipelineBytes = 16u << 20;
+
+// Parses JSON text; on failure returns nullopt and appends diagnostics (malformed JSON with
+// line:column, wrong field types). `file` is only used in messages.
+std::optional<PipelineDesc> parse_pipeline(const std::string& text, const std::string& file,
+                                           std::vector<Diagnostic>& diagnostics);
+// Reads and parses a file (unreadable file → diagnostic).
+std::optional<PipelineDesc> load_pipeline(const std::string& path, std::vector<Diagnostic>& diagnostics);
+// Back to JSON (the viewer's Save button); parse(to_json(d)) == d.
+nlohmann::json to_json(const PipelineDesc& desc);
+
+}  // namespace facet::graph

@@ -1,0 +1,98 @@
+#pragma once
+// The compiled graph: ordered pass instances, resources with lifetimes, the memory plan, and
+// exports (text, Graphviz dot, plan.json). Deterministic: the same input gives the same bytes.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "graph/params.h"
+#include "graph/pass_registry.h"
+#include "graph/resource.h"
+
+namespace facet::graph {
+
+enum class LoadOp { DontCare, Clear, Load };
+enum class StoreOp { Store, DontCare };
+
+struct SlotBinding {
+    std::string slot;
+    // Indices into CompiledGraph::resources. Arrays may hold 0..N; a single slot holds 1, or 0
+    // when the input is missing and the slot's fallback applies.
+    std::vector<int> resources;
+    bool fallback = false;  // optional input with nothing producing it
+    // Outputs only: attachment actions (one per resource).
+    LoadOp load = LoadOp::DontCare;
+    StoreOp store = StoreOp::Store;
+    glm::vec4 clear_color{0.0f};
+    float clear_depth = 1.0f;
+};
+
+struct CompiledPass {
+    std::string name;       // instance name: "shadow[1]" or "forward"
+    std::string base_name;  // "shadow"
+    std::string type_name;  // "ShadowDepth"
+    const PassType* type = nullptr;
+    int instance = -1;     // index within a repeat, -1 if not repeated
+    int light_index = -1;  // scene light for "repeat": "shadow_lights" (shadow_light_indices()[instance])
+    int file_index = 0;    // position of its pass in the file
+    ParamSet params;
+    bool side_effect = false;
+    std::vector<SlotBinding> inputs, outputs;
+    std::string pointer;  // "/passes/3"
+
+    const SlotBinding* input(std::string_view slot) const;
+    const SlotBinding* output(std::string_view slot) const;
+};
+
+struct CompiledResource {
+    std::string name;  // "hdr", "shadow_map[0]"
+    ResolvedDesc desc;
+    bool persistent = false;
+    bool imported = false;
+    int first = -1, last = -1;  // first and last use (index into CompiledGraph::passes)
+    int physical = -1;          // index into CompiledGraph::physical; -1 for imported
+    std::vector<int> writers, readers;  // pass indices, in order
+};
+
+struct PhysicalTexture {
+    ResolvedDesc desc;
+    std::vector<int> resources;  // resources sharing it, disjoint lifetimes
+    bool persistent = false;
+};
+
+struct CulledPass {
+    std::string name;
+    std::string reason;  // "disabled", "output 'x' not read by anything reaching 'ldr'", ...
+};
+
+struct CompileOptions {
+    Extent screen{1280, 720};
+    int shadow_lights = 2;  // from the scene: lights that cast shadows
+    bool cull = true;       // debug switch: false keeps every enabled pass
+    bool alias = true;      // debug switch: false gives every transient its own texture
+    bool poison_transients = false;  // executor fills transients with NaN/magenta on acquire
+};
+
+struct CompiledGraph {
+    std::string pipeline_name, file;
+    CompileOptions options;
+    std::vector<CompiledPass> passes;  // execution order
+    std::vector<CulledPass> culled;
+    std::vector<CompiledResource> resources;
+    std::vector<PhysicalTexture> physical;
+    int output = -1;  // resource index of the pipeline's output
+    std::uint64_t bytes_aliased = 0;    // transient bytes with the memory plan
+    std::uint64_t bytes_unaliased = 0;  // transient bytes if each resource had its own texture
+    std::uint64_t bytes_persistent = 0;
+
+    int find_resource(std::string_view name) const;  // -1 if none
+    int find_pass(std::string_view name) const;
+};
+
+std::string plan_to_text(const CompiledGraph& g);
+std::string plan_to_dot(const CompiledGraph& g);
+std::string plan_to_json(const CompiledGraph& g);  // pretty, stable key order
+
+}  // namespace facet::graph

@@ -1,0 +1,69 @@
+#include "graph/resource.h"
+
+#include <array>
+
+namespace facet::graph {
+namespace {
+struct FormatInfo {
+    Format format;
+    std::string_view name;
+    int bytes;
+    bool depth, floating;
+};
+constexpr std::array kFormats = {
+    FormatInfo{Format::RGBA8, "rgba8", 4, false, false},
+    FormatInfo{Format::SRGBA8, "srgba8", 4, false, false},
+    FormatInfo{Format::RGBA16F, "rgba16f", 8, false, true},
+    FormatInfo{Format::RGBA32F, "rgba32f", 16, false, true},
+    FormatInfo{Format::RG16F, "rg16f", 4, false, true},
+    FormatInfo{Format::R32F, "r32f", 4, false, true},
+    FormatInfo{Format::R8, "r8", 1, false, false},
+    FormatInfo{Format::Depth32F, "depth32f", 4, true, true},
+    FormatInfo{Format::Depth24, "depth24", 4, true, false},
+};
+const FormatInfo& info(Format f) {
+    for (const auto& i : kFormats)
+        if (i.format == f) return i;
+    return kFormats[0];
+}
+}  // namespace
+
+std::string_view format_name(Format f) { return info(f).name; }
+std::optional<Format> parse_format(std::string_view name) {
+    for (const auto& i : kFormats)
+        if (i.name == name) return i.format;
+    return std::nullopt;
+}
+bool is_depth(Format f) { return info(f).depth; }
+bool is_float(Format f) { return info(f).floating; }
+int bytes_per_pixel(Format f) { return info(f).bytes; }
+
+std::uint64_t ResolvedDesc::bytes() const {
+    return std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples) *
+           std::uint64_t(layers) * std::uint64_t(bytes_per_pixel(format));
+}
+
+ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
+    ResolvedDesc r{desc.format, 0, 0, desc.samples, desc.layers};
+    switch (desc.size.kind) {
+    case SizeSpec::Kind::Screen: r.width = screen.width; r.height = screen.height; break;
+    case SizeSpec::Kind::Fixed: r.width = desc.size.width; r.height = desc.size.height; break;
+    case SizeSpec::Kind::Scale: {
+        auto scaled = [&](int v) { int s = int(double(v) * desc.size.scale + 0.5); return s < 1 ? 1 : s; };
+        r.width = scaled(screen.width);
+        r.height = scaled(screen.height);
+        break;
+    }
+    }
+    return r;
+}
+
+std::string describe(const ResolvedDesc& d) {
+    std::string s = std::to_string(d.width) + "x" + std::to_string(d.height) + " " +
+                    std::string(format_name(d.format));
+    if (d.samples > 1) s += " x" + std::to_string(d.samples);
+    if (d.layers > 1) s += " [" + std::to_string(d.layers) + " layers]";
+    return s;
+}
+
+}  // namespace facet::graph

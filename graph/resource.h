@@ -1,0 +1,53 @@
+#pragma once
+// Resource descriptions: what a transient texture is (format, size, samples, layers), before
+// and after the screen size is known. Plain C++, no GL.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace facet::graph {
+
+enum class Format { RGBA8, SRGBA8, RGBA16F, RGBA32F, RG16F, R32F, R8, Depth32F, Depth24 };
+
+std::string_view format_name(Format f);                   // "rgba16f"
+std::optional<Format> parse_format(std::string_view name);  // inverse of format_name
+bool is_depth(Format f);
+bool is_float(Format f);
+int bytes_per_pixel(Format f);
+
+// "screen", [w, h] or {"scale": s}.
+struct SizeSpec {
+    enum class Kind { Screen, Fixed, Scale } kind = Kind::Screen;
+    int width = 0, height = 0;  // Fixed
+    double scale = 1.0;         // Scale (of the screen)
+    bool operator==(const SizeSpec&) const = default;
+};
+
+struct ResourceDesc {
+    Format format = Format::RGBA8;
+    SizeSpec size;
+    int samples = 1;
+    int layers = 1;
+    bool operator==(const ResourceDesc&) const = default;
+};
+
+struct Extent {
+    int width = 0, height = 0;
+    bool operator==(const Extent&) const = default;
+};
+
+// A description with the screen size applied: what the GL texture will be.
+struct ResolvedDesc {
+    Format format = Format::RGBA8;
+    int width = 0, height = 0;
+    int samples = 1;
+    int layers = 1;
+    bool operator==(const ResolvedDesc&) const = default;
+    std::uint64_t bytes() const;
+};
+
+ResolvedDesc resolve(const ResourceDesc& desc, Extent screen);
+std::string describe(const ResolvedDesc& d);  // "1280x720 rgba16f x4"
+
+}  // namespace facet::graph

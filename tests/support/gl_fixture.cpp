@@ -1,0 +1,63 @@
+#include "tests/support/gl_fixture.h"
+
+#include <cstdlib>
+#include <memory>
+
+#include <doctest/doctest.h>
+
+#include "core/gl/debug.h"
+
+namespace facet::test {
+
+gl::Context& gl_context() {
+    static std::unique_ptr<gl::Context> context;
+    if (!context) {
+        try {
+            context = gl::create_headless_context();
+        } catch (const std::exception& e) {
+            FAIL("cannot create a headless GL context: " << e.what());
+        }
+    }
+    context->make_current();
+    return *context;
+}
+
+GlErrorGuard::GlErrorGuard() {
+    gl_context();
+    start_ = gl::error_count();
+}
+
+GlErrorGuard::~GlErrorGuard() {
+    const auto now = gl::error_count();
+    if (now != start_) {
+        std::string text;
+        for (const auto& m : gl::recent_errors())
+            text += "\n  [" + m.scope + "] " + m.text;
+        CHECK_MESSAGE(now == start_, "GL errors during the test:" << text);
+    }
+}
+
+std::filesystem::path assets_dir() {
+    if (const char* env = std::getenv("FACET_ASSETS")) return env;
+    std::filesystem::path p = FACET_ASSETS_DIR;
+    if (std::filesystem::exists(p / "INDEX.txt")) return std::filesystem::weakly_canonical(p);
+    return {};
+}
+
+std::filesystem::path asset_or_skip(const std::string& relative) {
+    const auto dir = assets_dir();
+    if (dir.empty() || !std::filesystem::exists(dir / relative)) {
+        MESSAGE("SKIPPED: shared asset '" << relative << "' not found (set FACET_ASSETS or place ../shared/assets)");
+        return {};
+    }
+    return dir / relative;
+}
+
+std::filesystem::path temp_dir(const std::string& name) {
+    auto p = std::filesystem::temp_directory_path() / ("facet-test-" + name);
+    std::filesystem::remove_all(p);
+    std::filesystem::create_directories(p);
+    return p;
+}
+
+}  // namespace facet::test
