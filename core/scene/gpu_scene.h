@@ -23,7 +23,15 @@ struct GpuMaterial {
     // channels: x metallic, y roughness
     glm::ivec4 channels;
     glm::vec4 uv_sets0, uv_sets1;  // uv set per slot, same order as has0/has1
+    // Per slot (same order), KHR_texture_transform as two rows of a 2x3 affine matrix:
+    // uv' = vec2(dot(uv_xform[2s].xyz, vec3(uv, 1)), dot(uv_xform[2s+1].xyz, vec3(uv, 1))).
+    glm::vec4 uv_xform[14];
 };
+static_assert(sizeof(GpuMaterial) == 23 * 16, "GpuMaterial must match std140 FacetMaterial");
+
+// Binding point of the FacetMaterial uniform block (bind_material() binds one material's range).
+inline constexpr GLuint kMaterialUboBinding = 1;
+GpuMaterial make_gpu_material(const Material& material);
 
 // Vertex attribute locations (every scene vertex shader agrees):
 //   0 position, 1 normal, 2 uv0, 3 uv1, 4 tangent (xyz + handedness w).
@@ -37,6 +45,10 @@ struct DrawItem {
     GLint base_vertex = 0;
     AlphaMode alpha_mode = AlphaMode::Opaque;
     bool double_sided = false;
+    // The transform mirrors (negative determinant): triangles wind clockwise on screen, so a
+    // pass that culls back faces should flip glFrontFace for this item.
+    bool mirrored = false;
+    Bounds world_bounds;  // for culling and shadow fitting
 };
 
 // Texture units used by material bindings (shaders/common/material.glsl agrees).
@@ -57,10 +69,16 @@ public:
     // Uploads everything (needs a current GL 4.5 context). Cheap to move, not to copy.
     explicit GpuScene(const Scene& scene);
 
+    // Every instance, sorted opaque → mask → blend (by material within each group).
     const std::vector<DrawItem>& draws() const { return draws_; }
+    std::size_t texture_count() const { return textures_.size(); }
+    GLuint texture(std::size_t index) const { return textures_[index].id(); }
+    GLuint material_ubo() const { return material_ubo_.id(); }
+    GLint material_stride() const { return ubo_align_; }  // bytes between materials in the UBO
+    float max_anisotropy() const { return anisotropy_; }
     GLuint vertex_array() const { return vao_.id(); }
-    // Binds material textures (fallbacks: white, flat normal) to kUnit* and returns its uniform
-    // data; also binds the material UBO to binding point 1.
+    // Binds the material's textures to the kUnit* units (fallbacks: white, flat normal) and its
+    // range of the material UBO to kMaterialUboBinding.
     void bind_material(int material) const;
     const GpuMaterial& material(int index) const { return materials_[std::size_t(index)]; }
     std::size_t material_count() const { return materials_.size(); }
@@ -76,6 +94,7 @@ private:
     std::vector<std::vector<int>> material_textures_;  // per material: texture index per unit
     std::vector<DrawItem> draws_;
     GLint ubo_align_ = 256;
+    float anisotropy_ = 1.0f;
 };
 
 }  // namespace facet

@@ -23,12 +23,17 @@ struct Bounds {
     float radius() const { return glm::length(max - min) * 0.5f; }  // bounding sphere about center()
 };
 
+// Texture coordinates follow glTF: (0,0) is the first (top) row of the image, v grows downwards.
+// Images are kept top row first and uploaded as they are, so shaders sample texture(t, uv)
+// without any flip. (Assimp's bottom-left convention is undone on import.)
 struct Vertex {
     glm::vec3 position{0};
     glm::vec3 normal{0, 1, 0};
     glm::vec2 uv0{0};
     glm::vec2 uv1{0};
-    glm::vec4 tangent{1, 0, 0, 1};  // xyz tangent, w = handedness (+1/-1): B = w * cross(N, T)
+    // xyz tangent (along +u), w = handedness (+1/-1): B = w * cross(N, T) points along the
+    // image's "up" (-v), which is what glTF / MikkTSpace normal maps expect (green = up).
+    glm::vec4 tangent{1, 0, 0, 1};
 };
 
 // One draw: geometry in world space is position * transform (kept per draw, not baked, so
@@ -107,9 +112,12 @@ struct Camera {
     glm::vec3 up{0, 1, 0};
     float yfov = glm::radians(45.0f);  // radians
     float znear = 0.1f, zfar = 100.0f;
-    std::optional<float> aspect;  // from the file; otherwise the viewport's
+    // The file's aspectRatio, a hint for the output size. projection() always uses the
+    // viewport's aspect with yfov vertical, so an image is never stretched.
+    std::optional<float> aspect;
     glm::mat4 view() const;
     glm::mat4 projection(float viewport_aspect) const;
+    glm::vec3 forward() const;  // normalized target - position
 };
 
 struct Scene {
@@ -121,6 +129,9 @@ struct Scene {
     std::vector<DirectionalLight> lights;
     std::vector<Camera> cameras;
     Bounds bounds;  // world space, over all instances
+    // Non-fatal problems met while importing (missing textures, ignored lights...), each also
+    // logged once as a warning.
+    std::vector<std::string> warnings;
 
     void update_bounds();
     std::size_t triangle_count() const;
@@ -128,7 +139,14 @@ struct Scene {
     // Scene lights that cast shadows, in order: the i-th shadow pass instance renders light
     // shadow_light_indices()[i].
     std::vector<int> shadow_light_indices() const;
+    // World-space bounds of one instance (its mesh's local bounds under its transform).
+    Bounds instance_bounds(const MeshInstance& instance) const;
 };
+
+// Local bounds of a mesh from its vertices.
+Bounds compute_bounds(const std::vector<Vertex>& vertices);
+// Bounds b under an affine transform (the box around the 8 transformed corners).
+Bounds transform_bounds(const Bounds& b, const glm::mat4& m);
 
 // Lights and camera that frame a scene with none of its own (the seed's key + fill set-up).
 std::vector<DirectionalLight> default_lights();

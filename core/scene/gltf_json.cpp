@@ -1,0 +1,573 @@
+// glTF JSON side-reader: validation plus the extensions and exact values Assimp 5.2.5 loses.
+#include "core/scene/gltf_json.h"
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/log.h"
+#include "core/scene/import.h"
+
+namespace facet {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;
+constexpr std::uint32_t kChunkBin = 0x004E4942;
+constexpr int kMaxNodeDepth = 1000;  // Assimp recurses per level
+constexpr std::uint64_t kMaxUnbackedCount = 1u << 24;
+
+std::uint32_t read_u32(const std::uint8_t* p) {
+    std::uint32_t v;
+    std::memcpy(&v, p, 4);
+    return v;  // glb is little-endian, as is every platform Facet runs on
+}
+
+class Reader {
+public:
+    Reader(std::string name) : name_(std::move(name)) {}
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw SceneError(name_ + ": " + what);
+    }
+
+    const json& array(const json& obj, const char* key) const {
+        static const json empty = json::array();
+        auto it = obj.find(key);
+        if (it == obj.end()) return empty;
+        if (!it->is_array()) fail(log::format("'{}' must be an array", key));
+        return *it;
+    }
+    const json& object_at(const json& arr, std::size_t i, const char* what) const {
+        if (!arr[i].is_object()) fail(log::format("{} {} must be an object", what, i));
+        return arr[i];
+    }
+    // Optional non-negative integer property; -1 if absent.
+    std::int64_t index(const json& obj, const char* key, const std::string& where) const {
+        auto it = obj.find(key);
+        if (it == obj.end()) return -1;
+        if (!it->is_number_integer() && !it->is_number_unsigned())
+            fail(log::format("{}: '{}' must be an integer", where, key));
+        const auto v = it->get<std::int64_t>();
+        if (v < 0) fail(log::format("{}: '{}' is negative ({})", where, key, v));
+        return v;
+    }
+    std::int64_t ref(const json& obj, const char* key, std::size_t count, const std::string& where,
+                     const char* target) const {
+        const auto v = index(obj, key, where);
+        if (v >= 0 && std::size_t(v) >= count)
+            fail(log::format("{}: '{}' refers to {} {}, but the file has {}", where, key, target, v, count));
+        return v;
+    }
+    double number(const json& obj, const char* key, double def, const std::string& where) const {
+        auto it = obj.find(key);
+        if (it == obj.end()) return def;
+        if (!it->is_number()) fail(log::format("{}: '{}' must be a number", where, key));
+        const double v = it->get<double>();
+        if (!std::isfinite(v)) fail(log::format("{}: '{}' is not finite", where, key));
+        return v;
+    }
+    template <int N>
+    glm::vec<N, float> vec(const json& obj, const char* key, glm::vec<N, float> def,
+                           const std::string& where) const {
+        auto it = obj.find(key);
+        if (it == obj.end()) return def;
+        if (!it->is_array() || it->size() != std::size_t(N))
+            fail(log::format("{}: '{}' must be an array of {} numbers", where, key, N));
+        glm::vec<N, float> out(0.0f);
+        for (int i = 0; i < N; ++i) {
+            if (!(*it)[std::size_t(i)].is_number()) fail(log::format("{}: '{}' must hold numbers", where, key));
+            out[i] = (*it)[std::size_t(i)].get<float>();
+            if (!std::isfinite(out[i])) fail(log::format("{}: '{}' is not finite", where, key));
+        }
+        return out;
+    }
+    const std::string& name() const { return name_; }
+
+private:
+    std::string name_;
+};
+
+std::size_t base64_decoded_size(std::string_view data, bool& ok) {
+    std::size_t n = 0, pad = 0;
+    ok = true;
+    for (char c : data) {
+        if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' ||
+            c == '/' || c == '-' || c == '_') {
+            if (pad) ok = false;
+            ++n;
+        } else if (c == '=') {
+            ++pad;
+        } else if (c == '\n' || c == '\r' || c == ' ') {
+        } else {
+            ok = false;
+        }
+    }
+    return n * 3 / 4;
+}
+
+std::size_t component_size(std::int64_t type) {
+    switch (type) {
+    case 5120: case 5121: return 1;
+    case 5122: case 5123: return 2;
+    case 5125: case 5126: return 4;
+    default: return 0;
+    }
+}
+std::size_t component_count(const std::string& type) {
+    if (type == "SCALAR") return 1;
+    if (type == "VEC2") return 2;
+    if (type == "VEC3") return 3;
+    if (type == "VEC4" || type == "MAT2") return 4;
+    if (type == "MAT3") return 9;
+    if (type == "MAT4") return 16;
+    return 0;
+}
+
+glm::mat4 node_local_matrix(const Reader& r, const json& node, const std::string& where) {
+    auto it = node.find("matrix");
+    if (it != node.end()) {
+        if (!it->is_array() || it->size() != 16) r.fail(where + ": 'matrix' must have 16 numbers");
+        float m[16];
+        for (std::size_t i = 0; i < 16; ++i) {
+            if (!(*it)[i].is_number()) r.fail(where + ": 'matrix' must hold numbers");
+            m[i] = (*it)[i].get<float>();
+        }
+        return glm::make_mat4(m);  // column-major in glTF and glm alike
+    }
+    const glm::vec3 t = r.vec<3>(node, "translation", glm::vec3(0.0f), where);
+    const glm::vec4 q = r.vec<4>(node, "rotation", glm::vec4(0, 0, 0, 1), where);
+    const glm::vec3 s = r.vec<3>(node, "scale", glm::vec3(1.0f), where);
+    glm::quat rot(q.w, q.x, q.y, q.z);
+    const float len = glm::length(glm::vec4(q));
+    rot = len > 0.0f ? rot / len : glm::quat(1, 0, 0, 0);
+    glm::mat4 m(1.0f);
+    m = glm::translate(m, t);
+    m *= glm::mat4_cast(rot);
+    m = glm::scale(m, s);
+    return m;
+}
+
+}  // namespace
+
+glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 scale) {
+    // KHR_texture_transform: uv' = T * R * S * uv, where R rotates the uvs counter-clockwise as
+    // seen with v pointing down: u' = c u + s v, v' = -s u + c v.
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    const glm::mat3 t(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+    const glm::mat3 r(c, -s, 0, s, c, 0, 0, 0, 1);
+    const glm::mat3 sc(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+    return t * r * sc;
+}
+
+GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
+                        const std::filesystem::path& base_dir, const std::string& name) {
+    Reader r(name);
+    std::string_view json_text;
+    std::size_t bin_size = 0;
+    bool has_bin = false;
+    if (is_glb) {
+        if (bytes.size() < 12) r.fail(log::format("truncated .glb: {} bytes, a header needs 12", bytes.size()));
+        if (read_u32(bytes.data()) != kGlbMagic) r.fail("not a binary glTF file (no 'glTF' magic)");
+        const std::uint32_t version = read_u32(bytes.data() + 4);
+        if (version != 2) r.fail(log::format("binary glTF version {} (only 2 is supported)", version));
+        const std::uint32_t length = read_u32(bytes.data() + 8);
+        if (length > bytes.size())
+            r.fail(log::format("truncated .glb: the header says {} bytes, the file has {}", length, bytes.size()));
+        std::size_t pos = 12;
+        bool first = true;
+        while (pos + 8 <= length) {
+            const std::uint32_t clen = read_u32(bytes.data() + pos);
+            const std::uint32_t ctype = read_u32(bytes.data() + pos + 4);
+            if (std::uint64_t(pos) + 8 + clen > length)
+                r.fail(log::format("truncated .glb: chunk at byte {} needs {} bytes, {} remain", pos, clen,
+                                   length - pos - 8));
+            if (first) {
+                if (ctype != kChunkJson) r.fail("malformed .glb: the first chunk is not JSON");
+                json_text = std::string_view(reinterpret_cast<const char*>(bytes.data() + pos + 8), clen);
+            } else if (ctype == kChunkBin && !has_bin) {
+                has_bin = true;
+                bin_size = clen;
+            }
+            first = false;
+            pos += 8 + std::size_t(clen);
+        }
+        if (first) r.fail("malformed .glb: no JSON chunk");
+    } else {
+        json_text = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    }
+
+    json doc;
+    try {
+        doc = json::parse(json_text.begin(), json_text.end());
+    } catch (const json::exception& e) {
+        std::string what = e.what();
+        if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+        r.fail("malformed glTF JSON: " + what);
+    }
+    if (!doc.is_object()) r.fail("malformed glTF JSON: the top level is not an object");
+    {
+        auto asset = doc.find("asset");
+        if (asset == doc.end() || !asset->is_object()) r.fail("not a glTF 2.0 file: no 'asset' object");
+        auto ver = asset->find("version");
+        if (ver == asset->end() || !ver->is_string() || ver->get<std::string>().rfind("2", 0) != 0)
+            r.fail("not a glTF 2.0 file: asset.version must be \"2.x\"");
+    }
+
+    GltfInfo info;
+
+    // Buffers: every byte a view may reach must exist.
+    const json& buffers = r.array(doc, "buffers");
+    std::vector<std::uint64_t> buffer_len(buffers.size(), 0);
+    for (std::size_t i = 0; i < buffers.size(); ++i) {
+        const json& b = r.object_at(buffers, i, "buffer");
+        const std::string where = log::format("buffer {}", i);
+        const auto declared = r.index(b, "byteLength", where);
+        if (declared < 0) r.fail(where + ": no byteLength");
+        buffer_len[i] = std::uint64_t(declared);
+        auto uri = b.find("uri");
+        if (uri == b.end()) {
+            if (!is_glb || i != 0) r.fail(where + ": no uri (only a .glb's first buffer may omit it)");
+            if (!has_bin) r.fail(where + ": the .glb has no BIN chunk");
+            if (bin_size < buffer_len[i])
+                r.fail(log::format("truncated .glb: buffer 0 needs {} bytes, the BIN chunk has {}",
+                                   buffer_len[i], bin_size));
+            continue;
+        }
+        if (!uri->is_string()) r.fail(where + ": 'uri' must be a string");
+        const std::string u = uri->get<std::string>();
+        if (u.rfind("data:", 0) == 0) {
+            const auto comma = u.find(',');
+            if (comma == std::string::npos || u.find(";base64") == std::string::npos || u.find(";base64") > comma)
+                r.fail(where + ": data uri is not base64");
+            bool ok = true;
+            const std::size_t n = base64_decoded_size(std::string_view(u).substr(comma + 1), ok);
+            if (!ok) r.fail(where + ": data uri holds invalid base64");
+            if (n < buffer_len[i])
+                r.fail(log::format("{}: data uri holds {} bytes, byteLength is {}", where, n, buffer_len[i]));
+            continue;
+        }
+        if (base_dir.empty()) r.fail(log::format("{}: external buffer '{}' cannot be resolved from memory", where, u));
+        const std::filesystem::path p = base_dir / std::filesystem::u8path(u);
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(p, ec))
+            r.fail(log::format("{}: buffer file '{}' is missing", where, u));
+        const auto size = std::filesystem::file_size(p, ec);
+        if (ec) r.fail(log::format("{}: cannot read buffer file '{}'", where, u));
+        if (size < buffer_len[i])
+            r.fail(log::format("{}: buffer file '{}' is truncated: {} bytes, byteLength is {}", where, u,
+                               size, buffer_len[i]));
+    }
+
+    const json& views = r.array(doc, "bufferViews");
+    std::vector<std::uint64_t> view_len(views.size(), 0);
+    std::vector<std::int64_t> view_stride(views.size(), 0);
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        const json& v = r.object_at(views, i, "bufferView");
+        const std::string where = log::format("bufferView {}", i);
+        const auto buf = r.ref(v, "buffer", buffers.size(), where, "buffer");
+        if (buf < 0) r.fail(where + ": no buffer");
+        const auto off = std::max<std::int64_t>(0, r.index(v, "byteOffset", where));
+        const auto len = r.index(v, "byteLength", where);
+        if (len < 0) r.fail(where + ": no byteLength");
+        if (std::uint64_t(off) + std::uint64_t(len) > buffer_len[std::size_t(buf)])
+            r.fail(log::format("{}: bytes {}..{} lie outside buffer {} ({} bytes)", where, off, off + len, buf,
+                               buffer_len[std::size_t(buf)]));
+        view_len[i] = std::uint64_t(len);
+        view_stride[i] = std::max<std::int64_t>(0, r.index(v, "byteStride", where));
+    }
+
+    const json& accessors = r.array(doc, "accessors");
+    std::vector<std::string> accessor_type(accessors.size());
+    std::vector<std::int64_t> accessor_ctype(accessors.size());
+    for (std::size_t i = 0; i < accessors.size(); ++i) {
+        const json& a = r.object_at(accessors, i, "accessor");
+        const std::string where = log::format("accessor {}", i);
+        const auto ctype = r.index(a, "componentType", where);
+        const std::size_t csize = component_size(ctype);
+        if (!csize) r.fail(log::format("{}: invalid componentType {}", where, ctype));
+        auto t = a.find("type");
+        if (t == a.end() || !t->is_string()) r.fail(where + ": no type");
+        const std::size_t ncomp = component_count(t->get<std::string>());
+        if (!ncomp) r.fail(log::format("{}: invalid type '{}'", where, t->get<std::string>()));
+        accessor_type[i] = t->get<std::string>();
+        accessor_ctype[i] = ctype;
+        const auto count = r.index(a, "count", where);
+        if (count < 0) r.fail(where + ": no count");
+        const auto view = r.ref(a, "bufferView", views.size(), where, "bufferView");
+        const auto off = std::max<std::int64_t>(0, r.index(a, "byteOffset", where));
+        const std::uint64_t elem = csize * ncomp;
+        if (view < 0) {
+            if (std::uint64_t(count) > kMaxUnbackedCount)
+                r.fail(log::format("{}: count {} without a bufferView", where, count));
+            continue;
+        }
+        if (count == 0) continue;
+        const std::uint64_t stride = view_stride[std::size_t(view)] ? std::uint64_t(view_stride[std::size_t(view)]) : elem;
+        const std::uint64_t need = std::uint64_t(off) + stride * std::uint64_t(count - 1) + elem;
+        if (need > view_len[std::size_t(view)])
+            r.fail(log::format("{}: {} elements need {} bytes, bufferView {} has {}", where, count, need, view,
+                               view_len[std::size_t(view)]));
+    }
+
+    const json& images = r.array(doc, "images");
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        const json& im = r.object_at(images, i, "image");
+        r.ref(im, "bufferView", views.size(), log::format("image {}", i), "bufferView");
+    }
+    const json& samplers = r.array(doc, "samplers");
+    const json& textures = r.array(doc, "textures");
+    for (std::size_t i = 0; i < textures.size(); ++i) {
+        const json& t = r.object_at(textures, i, "texture");
+        const std::string where = log::format("texture {}", i);
+        r.ref(t, "source", images.size(), where, "image");
+        r.ref(t, "sampler", samplers.size(), where, "sampler");
+    }
+
+    const json& materials = r.array(doc, "materials");
+    info.materials.resize(materials.size());
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+        const json& m = r.object_at(materials, i, "material");
+        const std::string where = log::format("material {}", i);
+        GltfMaterialInfo& out = info.materials[i];
+        auto tex = [&](const json& owner, const char* key, GltfTextureRef& ref) {
+            auto it = owner.find(key);
+            if (it == owner.end()) return;
+            if (!it->is_object()) r.fail(log::format("{}: '{}' must be an object", where, key));
+            const auto idx = r.ref(*it, "index", textures.size(), where + "." + key, "texture");
+            if (idx < 0) r.fail(log::format("{}: '{}' has no index", where, key));
+            ref.present = true;
+            ref.tex_coord = int(std::max<std::int64_t>(0, r.index(*it, "texCoord", where + "." + key)));
+            auto ext = it->find("extensions");
+            if (ext != it->end() && ext->is_object()) {
+                auto tt = ext->find("KHR_texture_transform");
+                if (tt != ext->end() && tt->is_object()) {
+                    const std::string w = where + "." + key + ".KHR_texture_transform";
+                    ref.uv_transform = texture_transform_matrix(
+                        r.vec<2>(*tt, "offset", glm::vec2(0.0f), w), float(r.number(*tt, "rotation", 0.0, w)),
+                        r.vec<2>(*tt, "scale", glm::vec2(1.0f), w));
+                    const auto tc = r.index(*tt, "texCoord", w);
+                    if (tc >= 0) ref.tex_coord = int(tc);
+                }
+            }
+            if (ref.tex_coord > 1) {
+                info.warnings.push_back(log::format("{}: {} uses texCoord {}; Facet reads uv sets 0 and 1, using 0",
+                                                    where, key, ref.tex_coord));
+                ref.tex_coord = 0;
+            }
+        };
+        auto pbr = m.find("pbrMetallicRoughness");
+        if (pbr != m.end()) {
+            if (!pbr->is_object()) r.fail(where + ": 'pbrMetallicRoughness' must be an object");
+            tex(*pbr, "baseColorTexture", out.base_color);
+            tex(*pbr, "metallicRoughnessTexture", out.metallic_roughness);
+        }
+        tex(m, "normalTexture", out.normal);
+        tex(m, "occlusionTexture", out.occlusion);
+        tex(m, "emissiveTexture", out.emissive);
+        auto ext = m.find("extensions");
+        if (ext != m.end() && ext->is_object()) {
+            auto es = ext->find("KHR_materials_emissive_strength");
+            if (es != ext->end() && es->is_object())
+                out.emissive_strength = std::max(0.0f, float(r.number(*es, "emissiveStrength", 1.0, where)));
+        }
+    }
+
+    const json& meshes = r.array(doc, "meshes");
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        const json& m = r.object_at(meshes, i, "mesh");
+        const json& prims = r.array(m, "primitives");
+        for (std::size_t p = 0; p < prims.size(); ++p) {
+            const json& prim = r.object_at(prims, p, "primitive");
+            const std::string where = log::format("mesh {} primitive {}", i, p);
+            auto attrs = prim.find("attributes");
+            if (attrs == prim.end() || !attrs->is_object()) r.fail(where + ": no attributes");
+            for (auto it = attrs->begin(); it != attrs->end(); ++it) {
+                if (!it.value().is_number_integer() || it.value().get<std::int64_t>() < 0 ||
+                    std::size_t(it.value().get<std::int64_t>()) >= accessors.size())
+                    r.fail(log::format("{}: attribute {} refers to a missing accessor", where, it.key()));
+            }
+            if (attrs->find("POSITION") == attrs->end()) r.fail(where + ": no POSITION attribute");
+            const auto pos = attrs->at("POSITION").get<std::int64_t>();
+            if (accessor_type[std::size_t(pos)] != "VEC3" || accessor_ctype[std::size_t(pos)] != 5126)
+                r.fail(where + ": POSITION must be a float VEC3 accessor");
+            const auto ind = r.ref(prim, "indices", accessors.size(), where, "accessor");
+            if (ind >= 0) {
+                const auto ct = accessor_ctype[std::size_t(ind)];
+                if (accessor_type[std::size_t(ind)] != "SCALAR" || (ct != 5121 && ct != 5123 && ct != 5125))
+                    r.fail(where + ": indices must be an unsigned integer SCALAR accessor");
+            }
+            r.ref(prim, "material", materials.size(), where, "material");
+        }
+    }
+
+    const json& cameras = r.array(doc, "cameras");
+    const json* lights = nullptr;
+    {
+        auto ext = doc.find("extensions");
+        if (ext != doc.end() && ext->is_object()) {
+            auto lp = ext->find("KHR_lights_punctual");
+            if (lp != ext->end() && lp->is_object()) {
+                auto l = lp->find("lights");
+                if (l != lp->end() && l->is_array()) lights = &*l;
+            }
+        }
+    }
+    const std::size_t light_count = lights ? lights->size() : 0;
+
+    // Nodes: references in range, a strict tree (one parent, no cycles), bounded depth.
+    const json& nodes = r.array(doc, "nodes");
+    std::vector<int> parent(nodes.size(), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const json& n = r.object_at(nodes, i, "node");
+        const std::string where = log::format("node {}", i);
+        r.ref(n, "mesh", meshes.size(), where, "mesh");
+        r.ref(n, "camera", cameras.size(), where, "camera");
+        r.ref(n, "skin", r.array(doc, "skins").size(), where, "skin");
+        const json& children = r.array(n, "children");
+        for (const auto& c : children) {
+            if (!c.is_number_integer() || c.get<std::int64_t>() < 0 || std::size_t(c.get<std::int64_t>()) >= nodes.size())
+                r.fail(where + ": a child refers to a missing node");
+            const auto ci = std::size_t(c.get<std::int64_t>());
+            if (ci == i) r.fail(where + ": is its own child");
+            if (parent[ci] >= 0) r.fail(log::format("node {} has two parents ({} and {})", ci, parent[ci], i));
+            parent[ci] = int(i);
+        }
+        auto ext = n.find("extensions");
+        if (ext != n.end() && ext->is_object()) {
+            auto lp = ext->find("KHR_lights_punctual");
+            if (lp != ext->end() && lp->is_object()) r.ref(*lp, "light", light_count, where, "light");
+        }
+    }
+
+    const json& scenes = r.array(doc, "scenes");
+    std::int64_t scene_index = r.ref(doc, "scene", scenes.size(), "glTF", "scene");
+    if (scenes.empty()) r.fail("the file has no scene to display");
+    if (scene_index < 0) scene_index = 0;
+    const json& scene = r.object_at(scenes, std::size_t(scene_index), "scene");
+    const json& roots = r.array(scene, "nodes");
+
+    // Walk the tree from the roots (iteratively: the depth is checked, not trusted).
+    struct Item {
+        std::size_t node;
+        glm::mat4 parent_world;
+        int depth;
+    };
+    std::vector<Item> stack;
+    std::vector<char> seen(nodes.size(), 0);
+    for (const auto& root : roots) {
+        if (!root.is_number_integer() || root.get<std::int64_t>() < 0 || std::size_t(root.get<std::int64_t>()) >= nodes.size())
+            r.fail(log::format("scene {}: refers to a missing node", scene_index));
+        stack.push_back({std::size_t(root.get<std::int64_t>()), glm::mat4(1.0f), 0});
+    }
+    while (!stack.empty()) {
+        const Item item = stack.back();
+        stack.pop_back();
+        if (seen[item.node]) r.fail(log::format("node {} is reached twice (a cycle, or a root that is also a child)", item.node));
+        seen[item.node] = 1;
+        if (item.depth > kMaxNodeDepth) r.fail(log::format("the node tree is deeper than {}", kMaxNodeDepth));
+        const json& n = nodes[item.node];
+        const std::string where = log::format("node {}", item.node);
+        const glm::mat4 world = item.parent_world * node_local_matrix(r, n, where);
+        const std::string node_name = n.contains("name") && n["name"].is_string() ? n["name"].get<std::string>() : where;
+
+        if (const auto cam = r.index(n, "camera", where); cam >= 0) {
+            const json& c = r.object_at(cameras, std::size_t(cam), "camera");
+            const std::string cw = log::format("camera {}", cam);
+            auto type = c.find("type");
+            const bool ortho = type != c.end() && type->is_string() && type->get<std::string>() == "orthographic";
+            if (ortho) {
+                info.warnings.push_back(log::format("{}: orthographic camera '{}' ignored (Facet's cameras are perspective)", name, node_name));
+            } else {
+                auto pit = c.find("perspective");
+                if (pit == c.end() || !pit->is_object()) r.fail(cw + ": no 'perspective' object");
+                GltfCameraInfo ci;
+                Camera& out = ci.camera;
+                out.name = c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : node_name;
+                out.position = glm::vec3(world * glm::vec4(0, 0, 0, 1));
+                glm::vec3 fwd = glm::vec3(world * glm::vec4(0, 0, -1, 0));
+                glm::vec3 up = glm::vec3(world * glm::vec4(0, 1, 0, 0));
+                fwd = glm::length(fwd) > 0.0f ? glm::normalize(fwd) : glm::vec3(0, 0, -1);
+                up = glm::length(up) > 0.0f ? glm::normalize(up) : glm::vec3(0, 1, 0);
+                out.target = out.position + fwd;
+                out.up = up;
+                out.yfov = float(r.number(*pit, "yfov", 0.8, cw));
+                if (!(out.yfov > 0.0f) || out.yfov >= 3.14159f) r.fail(cw + ": yfov must be in (0, pi)");
+                out.znear = float(r.number(*pit, "znear", 0.01, cw));
+                if (!(out.znear > 0.0f)) r.fail(cw + ": znear must be > 0");
+                if (pit->contains("aspectRatio")) {
+                    const float a = float(r.number(*pit, "aspectRatio", 1.0, cw));
+                    if (a > 0.0f) out.aspect = a;
+                }
+                if (pit->contains("zfar")) {
+                    const float f = float(r.number(*pit, "zfar", 0.0, cw));
+                    if (f > out.znear) ci.zfar = f;
+                }
+                info.cameras.push_back(ci);
+            }
+        }
+        auto ext = n.find("extensions");
+        if (ext != n.end() && ext->is_object()) {
+            auto lp = ext->find("KHR_lights_punctual");
+            if (lp != ext->end() && lp->is_object()) {
+                const auto li = r.index(*lp, "light", where);
+                if (li >= 0) {
+                    const json& l = r.object_at(*lights, std::size_t(li), "light");
+                    const std::string lw = log::format("light {}", li);
+                    auto type = l.find("type");
+                    const std::string t = type != l.end() && type->is_string() ? type->get<std::string>() : "";
+                    const std::string lname = l.contains("name") && l["name"].is_string() ? l["name"].get<std::string>() : node_name;
+                    if (t == "directional") {
+                        DirectionalLight out;
+                        out.name = lname;
+                        glm::vec3 d = glm::vec3(world * glm::vec4(0, 0, -1, 0));
+                        out.direction = glm::length(d) > 0.0f ? glm::normalize(d) : glm::vec3(0, -1, 0);
+                        out.color = r.vec<3>(l, "color", glm::vec3(1.0f), lw);
+                        out.intensity = float(r.number(l, "intensity", 1.0, lw));
+                        out.casts_shadow = true;
+                        info.lights.push_back(out);
+                    } else {
+                        info.warnings.push_back(log::format("{}: {} light '{}' ignored (Facet draws directional lights)",
+                                                            name, t.empty() ? "untyped" : t, lname));
+                    }
+                }
+            }
+        }
+        for (const auto& c : r.array(n, "children"))
+            stack.push_back({std::size_t(c.get<std::int64_t>()), world, item.depth + 1});
+    }
+
+    // Replay Assimp's loading order (the tree is known to be valid and shallow by now).
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+        const json& m = materials[i];
+        info.material_names.push_back(m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : "");
+    }
+    std::vector<char> mesh_seen(meshes.size(), 0), mat_seen(materials.size(), 0), node_seen(nodes.size(), 0);
+    std::function<void(std::size_t)> visit = [&](std::size_t ni) {
+        if (node_seen[ni]) return;
+        node_seen[ni] = 1;
+        const json& n = nodes[ni];
+        for (const auto& c : r.array(n, "children")) visit(std::size_t(c.get<std::int64_t>()));
+        const auto mi = r.index(n, "mesh", "node");
+        if (mi < 0 || mesh_seen[std::size_t(mi)]) return;
+        mesh_seen[std::size_t(mi)] = 1;
+        for (const auto& prim : r.array(meshes[std::size_t(mi)], "primitives")) {
+            const auto mat = r.index(prim, "material", "primitive");
+            if (mat >= 0 && !mat_seen[std::size_t(mat)]) {
+                mat_seen[std::size_t(mat)] = 1;
+                info.assimp_material_order.push_back(int(mat));
+            }
+        }
+    };
+    for (const auto& root : roots) visit(std::size_t(root.get<std::int64_t>()));
+    return info;
+}
+
+}  // namespace facet

@@ -1,0 +1,56 @@
+#pragma once
+// What Assimp 5.2.5 does not give us about a glTF file, read from its JSON: validation that makes
+// malformed files a SceneError before Assimp sees them (ranges of buffers, views, accessors and
+// indices, the node tree), KHR_materials_emissive_strength, KHR_texture_transform and texCoord
+// per texture slot, KHR_lights_punctual lights and cameras with exact values (Assimp premultiplies
+// light colour by intensity and mangles camera fov and position).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/scene/scene.h"
+
+namespace facet {
+
+struct GltfTextureRef {
+    bool present = false;
+    int tex_coord = 0;
+    glm::mat3 uv_transform{1.0f};  // KHR_texture_transform, in glTF uv space
+};
+
+struct GltfMaterialInfo {
+    float emissive_strength = 1.0f;
+    GltfTextureRef base_color, metallic_roughness, normal, occlusion, emissive;
+};
+
+struct GltfCameraInfo {
+    Camera camera;                // position, target (1 unit ahead), up, yfov, znear
+    std::optional<float> zfar;    // absent: infinite in glTF; the importer fits it to the bounds
+};
+
+struct GltfInfo {
+    std::vector<GltfMaterialInfo> materials;  // index = glTF material index
+    std::vector<DirectionalLight> lights;     // world space, one per node that uses a light
+    std::vector<GltfCameraInfo> cameras;      // one per node that uses a camera
+    std::vector<std::string> warnings;
+    // Assimp numbers glTF materials in the order its lazy loader first meets them (depth first
+    // from the scene, a node's children before its own mesh), not by their JSON index:
+    // assimp_material_order[k] is the JSON index of Assimp's material k.
+    std::vector<int> assimp_material_order;
+    std::vector<std::string> material_names;  // JSON names ("" if none), by JSON index
+};
+
+// `bytes` is the whole .gltf or .glb file; `base_dir` resolves external buffers (empty: none can
+// be resolved). Throws SceneError("<name>: ...") for anything Assimp would choke on.
+GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
+                        const std::filesystem::path& base_dir, const std::string& name);
+
+// The KHR_texture_transform matrix (offset, rotation in radians, scale) in glTF uv space.
+glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 scale);
+
+}  // namespace facet

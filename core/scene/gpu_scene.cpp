@@ -1,0 +1,266 @@
+// Scene upload: one interleaved vertex buffer and one 32-bit index buffer for all meshes,
+// immutable mipmapped textures (sRGB formats for colour), and all materials in one UBO.
+#include "core/scene/gpu_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+
+#include "core/gl/debug.h"
+#include "core/log.h"
+
+namespace facet {
+namespace {
+
+constexpr GLenum kMaxAnisotropy = 0x84FE;      // GL_TEXTURE_MAX_ANISOTROPY(_EXT)
+constexpr GLenum kMaxMaxAnisotropy = 0x84FF;   // GL_MAX_TEXTURE_MAX_ANISOTROPY(_EXT)
+
+bool has_extension(const char* name) {
+    GLint n = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i) {
+        const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+        if (e && std::strcmp(e, name) == 0) return true;
+    }
+    return false;
+}
+
+int mip_levels(int w, int h) {
+    int levels = 1;
+    for (int m = std::max(w, h); m > 1; m >>= 1) ++levels;
+    return levels;
+}
+
+void set_uv_xform(GpuMaterial& g, int slot, const TextureSlot& ts) {
+    const glm::mat3& m = ts.uv_transform;  // column-major: m[col][row]
+    g.uv_xform[2 * slot] = glm::vec4(m[0][0], m[1][0], m[2][0], 0.0f);
+    g.uv_xform[2 * slot + 1] = glm::vec4(m[0][1], m[1][1], m[2][1], 0.0f);
+}
+
+gl::Texture upload_texture(const TextureData& td, std::size_t index, float anisotropy) {
+    const Image& img = td.image;
+    std::string label = log::format("Scene/texture{} {}", index, td.source);
+    if (label.size() > 200) label = label.substr(0, 200);
+    gl::Texture tex(GL_TEXTURE_2D, label);
+    if (img.empty() || img.channels < 1 || img.channels > 4) return tex;
+
+    GLenum internal = GL_RGBA8, format = GL_RGBA, type = GL_UNSIGNED_BYTE;
+    const void* pixels = nullptr;
+    std::vector<std::uint8_t> expanded;
+    bool gray = false;
+    if (img.is_float) {
+        static const GLenum kFloat[] = {GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F};
+        static const GLenum kFmt[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+        internal = kFloat[img.channels - 1];
+        format = kFmt[img.channels - 1];
+        type = GL_FLOAT;
+        pixels = img.f32.data();
+        gray = img.channels <= 2;
+    } else if (td.srgb && img.channels <= 2) {
+        // There is no core 1- or 2-channel sRGB format: expand grey (+alpha) to RGB(A).
+        const int out_c = img.channels == 1 ? 3 : 4;
+        expanded.resize(img.pixel_count() * std::size_t(out_c));
+        for (std::size_t i = 0; i < img.pixel_count(); ++i) {
+            const std::uint8_t g = img.u8[i * std::size_t(img.channels)];
+            expanded[i * std::size_t(out_c)] = expanded[i * std::size_t(out_c) + 1] = expanded[i * std::size_t(out_c) + 2] = g;
+            if (out_c == 4) expanded[i * 4 + 3] = img.u8[i * 2 + 1];
+        }
+        internal = out_c == 3 ? GL_SRGB8 : GL_SRGB8_ALPHA8;
+        format = out_c == 3 ? GL_RGB : GL_RGBA;
+        pixels = expanded.data();
+    } else {
+        static const GLenum kLin[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
+        static const GLenum kSrgb[] = {GL_R8, GL_RG8, GL_SRGB8, GL_SRGB8_ALPHA8};
+        static const GLenum kFmt[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+        internal = td.srgb ? kSrgb[img.channels - 1] : kLin[img.channels - 1];
+        format = kFmt[img.channels - 1];
+        pixels = img.u8.data();
+        gray = img.channels <= 2;
+    }
+    glTextureStorage2D(tex.id(), mip_levels(img.width, img.height), internal, img.width, img.height);
+    GLint old_align = 4;
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &old_align);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(tex.id(), 0, 0, 0, img.width, img.height, format, type, pixels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, old_align);
+    glGenerateTextureMipmap(tex.id());
+    if (gray) {
+        // Grey maps read the same value from any channel (a grey image used as a packed map,
+        // or sampled .rgb), alpha from the second channel if present.
+        const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, img.channels == 2 ? GL_GREEN : GL_ONE};
+        glTextureParameteriv(tex.id(), GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    }
+    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (anisotropy > 1.0f) glTextureParameterf(tex.id(), kMaxAnisotropy, anisotropy);
+    return tex;
+}
+
+gl::Texture solid_texture(const char* label, const std::uint8_t rgba[4]) {
+    gl::Texture tex(GL_TEXTURE_2D, label);
+    glTextureStorage2D(tex.id(), 1, GL_RGBA8, 1, 1);
+    glTextureSubImage2D(tex.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return tex;
+}
+
+int alpha_rank(AlphaMode m) { return m == AlphaMode::Opaque ? 0 : m == AlphaMode::Mask ? 1 : 2; }
+
+}  // namespace
+
+GpuMaterial make_gpu_material(const Material& m) {
+    GpuMaterial g{};
+    g.base_color_factor = m.base_color_factor;
+    g.emissive = glm::vec4(m.emissive_factor * m.emissive_strength, m.emissive_strength);
+    g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.normal_scale, m.occlusion_strength);
+    g.alpha = glm::vec4(float(alpha_rank(m.alpha_mode)), m.alpha_cutoff, m.double_sided ? 1.0f : 0.0f, 0.0f);
+    const TextureSlot* slots[7] = {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness,
+                                   &m.normal, &m.occlusion, &m.emissive};
+    for (int i = 0; i < 7; ++i) {
+        const int has = slots[i]->valid() ? 1 : 0;
+        const float uv = float(std::clamp(slots[i]->uv_set, 0, 1));
+        if (i < 4) {
+            g.has0[i] = has;
+            g.uv_sets0[i] = uv;
+        } else {
+            g.has1[i - 4] = has;
+            g.uv_sets1[i - 4] = uv;
+        }
+        set_uv_xform(g, i, *slots[i]);
+    }
+    g.channels = glm::ivec4(std::clamp(m.metallic_channel, 0, 3), std::clamp(m.roughness_channel, 0, 3), 0, 0);
+    return g;
+}
+
+GpuScene::GpuScene(const Scene& scene) {
+    gl::DebugGroup group("GpuScene upload");
+    // Geometry: meshes back to back; indices stay mesh-local, base_vertex offsets them.
+    std::vector<GLint> base_vertex(scene.meshes.size());
+    std::vector<GLsizeiptr> index_offset(scene.meshes.size());
+    std::size_t nv = 0, ni = 0;
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+        base_vertex[i] = GLint(nv);
+        index_offset[i] = GLsizeiptr(ni * sizeof(std::uint32_t));
+        nv += scene.meshes[i].vertices.size();
+        ni += scene.meshes[i].indices.size();
+    }
+    vertices_ = gl::Buffer("Scene/vertices", GLsizeiptr(std::max<std::size_t>(nv, 1) * sizeof(Vertex)), nullptr,
+                           GL_DYNAMIC_STORAGE_BIT);
+    indices_ = gl::Buffer("Scene/indices", GLsizeiptr(std::max<std::size_t>(ni, 1) * sizeof(std::uint32_t)),
+                          nullptr, GL_DYNAMIC_STORAGE_BIT);
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+        const MeshData& m = scene.meshes[i];
+        if (!m.vertices.empty())
+            glNamedBufferSubData(vertices_.id(), GLintptr(base_vertex[i]) * GLintptr(sizeof(Vertex)),
+                                 GLsizeiptr(m.vertices.size() * sizeof(Vertex)), m.vertices.data());
+        if (!m.indices.empty())
+            glNamedBufferSubData(indices_.id(), index_offset[i], GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
+                                 m.indices.data());
+    }
+    vao_ = gl::VertexArray("Scene/vao");
+    const GLuint vao = vao_.id();
+    glVertexArrayVertexBuffer(vao, 0, vertices_.id(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(vao, indices_.id());
+    struct Attr {
+        GLuint location;
+        GLint size;
+        std::size_t offset;
+    };
+    const Attr attrs[] = {{0, 3, offsetof(Vertex, position)}, {1, 3, offsetof(Vertex, normal)},
+                          {2, 2, offsetof(Vertex, uv0)},      {3, 2, offsetof(Vertex, uv1)},
+                          {4, 4, offsetof(Vertex, tangent)}};
+    for (const auto& a : attrs) {
+        glEnableVertexArrayAttrib(vao, a.location);
+        glVertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE, GLuint(a.offset));
+        glVertexArrayAttribBinding(vao, a.location, 0);
+    }
+
+    // Textures.
+    if (has_extension("GL_ARB_texture_filter_anisotropic") || has_extension("GL_EXT_texture_filter_anisotropic")) {
+        GLfloat max_aniso = 1.0f;
+        glGetFloatv(kMaxMaxAnisotropy, &max_aniso);
+        anisotropy_ = std::clamp(max_aniso, 1.0f, 16.0f);
+    }
+    textures_.reserve(scene.textures.size());
+    for (std::size_t i = 0; i < scene.textures.size(); ++i)
+        textures_.push_back(upload_texture(scene.textures[i], i, anisotropy_));
+    const std::uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
+    white_ = solid_texture("Scene/fallback white", white);
+    flat_normal_ = solid_texture("Scene/fallback flat normal", flat);
+
+    // Materials: one UBO, each at a multiple of the offset alignment.
+    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &ubo_align_);
+    ubo_align_ = std::max<GLint>(ubo_align_, 16);
+    const GLint stride = GLint((sizeof(GpuMaterial) + std::size_t(ubo_align_) - 1) / std::size_t(ubo_align_)) * ubo_align_;
+    ubo_align_ = stride;
+    std::vector<Material> mats = scene.materials;
+    if (mats.empty()) mats.push_back(Material{"default"});
+    std::vector<std::uint8_t> ubo(mats.size() * std::size_t(stride), 0);
+    for (std::size_t i = 0; i < mats.size(); ++i) {
+        Material m = mats[i];
+        // A slot pointing at a texture that failed to upload reads as absent.
+        for (TextureSlot* ts : {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness, &m.normal,
+                                &m.occlusion, &m.emissive})
+            if (ts->texture >= int(textures_.size())) ts->texture = -1;
+        const GpuMaterial g = make_gpu_material(m);
+        materials_.push_back(g);
+        std::memcpy(ubo.data() + i * std::size_t(stride), &g, sizeof(g));
+        material_textures_.push_back({m.base_color.texture, m.metallic_roughness.texture, m.metallic.texture,
+                                      m.roughness.texture, m.normal.texture, m.occlusion.texture,
+                                      m.emissive.texture});
+    }
+    material_ubo_ = gl::Buffer("Scene/materials", GLsizeiptr(ubo.size()), ubo.data(), 0);
+
+    // Draw list.
+    for (const auto& inst : scene.instances) {
+        if (inst.mesh < 0 || std::size_t(inst.mesh) >= scene.meshes.size()) continue;
+        const MeshData& mesh = scene.meshes[std::size_t(inst.mesh)];
+        if (mesh.indices.empty()) continue;
+        DrawItem d;
+        d.mesh = inst.mesh;
+        d.material = std::clamp(mesh.material, 0, int(mats.size()) - 1);
+        d.model = inst.transform;
+        const glm::mat3 m3(inst.transform);
+        const float det = glm::determinant(m3);
+        d.normal_matrix = std::abs(det) > 0.0f && std::isfinite(det) ? glm::transpose(glm::inverse(m3)) : glm::mat3(1.0f);
+        d.mirrored = det < 0.0f;
+        d.index_count = GLsizei(mesh.indices.size());
+        d.index_offset_bytes = index_offset[std::size_t(inst.mesh)];
+        d.base_vertex = base_vertex[std::size_t(inst.mesh)];
+        const Material& mat = mats[std::size_t(d.material)];
+        d.alpha_mode = mat.alpha_mode;
+        d.double_sided = mat.double_sided;
+        d.world_bounds = scene.instance_bounds(inst);
+        draws_.push_back(d);
+    }
+    std::stable_sort(draws_.begin(), draws_.end(), [](const DrawItem& a, const DrawItem& b) {
+        const int ra = alpha_rank(a.alpha_mode), rb = alpha_rank(b.alpha_mode);
+        if (ra != rb) return ra < rb;
+        return ra < 2 && a.material < b.material;  // blended items keep scene order
+    });
+}
+
+void GpuScene::bind_material(int material) const {
+    if (materials_.empty()) return;
+    const std::size_t i = std::size_t(std::clamp(material, 0, int(materials_.size()) - 1));
+    glBindBufferRange(GL_UNIFORM_BUFFER, kMaterialUboBinding, material_ubo_.id(), GLintptr(i) * ubo_align_,
+                      sizeof(GpuMaterial));
+    const auto& tex = material_textures_[i];
+    for (GLuint unit = 0; unit < tex.size(); ++unit) {
+        const int t = tex[unit];
+        GLuint id = unit == kUnitNormal ? flat_normal_.id() : white_.id();
+        if (t >= 0 && std::size_t(t) < textures_.size() && textures_[std::size_t(t)]) id = textures_[std::size_t(t)].id();
+        glBindTextureUnit(unit, id);
+    }
+}
+
+void GpuScene::draw(const DrawItem& item) const {
+    glDrawElementsBaseVertex(GL_TRIANGLES, item.index_count, GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(item.index_offset_bytes), item.base_vertex);
+}
+
+}  // namespace facet

@@ -1,0 +1,69 @@
+// Map-slot names and the `--map SLOT=PATH` / colour-space option parsing.
+#include <algorithm>
+#include <cctype>
+
+#include "core/log.h"
+#include "core/scene/import.h"
+
+namespace facet {
+namespace {
+std::string lower(std::string_view s) {
+    std::string out(s);
+    for (auto& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+std::pair<std::string, std::string> split_spec(std::string_view spec, const char* what) {
+    const auto eq = spec.find('=');
+    if (eq == std::string_view::npos || eq == 0 || eq + 1 == spec.size())
+        throw SceneError(log::format("{} '{}': expected SLOT=VALUE (slots: albedo, normal, metallic, "
+                                     "roughness, ao, emissive, metallic_roughness)", what, spec));
+    return {std::string(spec.substr(0, eq)), std::string(spec.substr(eq + 1))};
+}
+}  // namespace
+
+std::optional<MapSlot> parse_map_slot(std::string_view name) {
+    const std::string n = lower(name);
+    if (n == "albedo" || n == "basecolor" || n == "base_color" || n == "diffuse") return MapSlot::Albedo;
+    if (n == "normal") return MapSlot::Normal;
+    if (n == "metallic" || n == "metalness") return MapSlot::Metallic;
+    if (n == "roughness") return MapSlot::Roughness;
+    if (n == "ao" || n == "occlusion") return MapSlot::Ao;
+    if (n == "emissive" || n == "emission") return MapSlot::Emissive;
+    if (n == "metallic_roughness" || n == "metallicroughness" || n == "mr") return MapSlot::MetallicRoughness;
+    return std::nullopt;
+}
+
+const char* map_slot_name(MapSlot slot) {
+    switch (slot) {
+    case MapSlot::Albedo: return "albedo";
+    case MapSlot::Normal: return "normal";
+    case MapSlot::Metallic: return "metallic";
+    case MapSlot::Roughness: return "roughness";
+    case MapSlot::Ao: return "ao";
+    case MapSlot::Emissive: return "emissive";
+    case MapSlot::MetallicRoughness: return "metallic_roughness";
+    }
+    return "?";
+}
+
+bool map_slot_is_color(MapSlot slot) { return slot == MapSlot::Albedo || slot == MapSlot::Emissive; }
+
+void add_map_override(ImportOptions& options, std::string_view spec) {
+    const auto [slot, path] = split_spec(spec, "--map");
+    const auto s = parse_map_slot(slot);
+    if (!s) throw SceneError(log::format("--map '{}': unknown map slot '{}'", spec, slot));
+    options.map_overrides[*s] = std::filesystem::u8path(path);
+}
+
+void add_color_space(ImportOptions& options, std::string_view spec) {
+    const auto [slot, value] = split_spec(spec, "colour space");
+    const auto s = parse_map_slot(slot);
+    if (!s) throw SceneError(log::format("colour space '{}': unknown map slot '{}'", spec, slot));
+    const std::string v = lower(value);
+    if (v == "srgb") options.color_spaces[*s] = ColorSpace::Srgb;
+    else if (v == "linear") options.color_spaces[*s] = ColorSpace::Linear;
+    else if (v == "auto") options.color_spaces[*s] = ColorSpace::Auto;
+    else throw SceneError(log::format("colour space '{}': expected srgb, linear or auto", spec));
+}
+
+}  // namespace facet

@@ -1,0 +1,151 @@
+// How scene shaders read a Facet material (core/scene/gpu_scene.h is the C++ side).
+//
+// Vertex attributes (GpuScene::vertex_array()):
+//   layout(location = FACET_ATTR_POSITION) in vec3 a_position;   // object space
+//   layout(location = FACET_ATTR_NORMAL)   in vec3 a_normal;
+//   layout(location = FACET_ATTR_UV0)      in vec2 a_uv0;        // glTF convention: (0,0) = image top-left
+//   layout(location = FACET_ATTR_UV1)      in vec2 a_uv1;
+//   layout(location = FACET_ATTR_TANGENT)  in vec4 a_tangent;    // xyz along +u, w = handedness
+// In the vertex shader: world normal = DrawItem::normal_matrix * a_normal, world tangent =
+// vec4(mat3(model) * a_tangent.xyz, a_tangent.w). A vertex shader that only wants the locations
+// may `#define FACET_MATERIAL_ATTRIBUTES_ONLY` before including this file.
+//
+// Material data: uniform block FacetMaterial at binding 1 (GpuScene::bind_material binds one
+// material's range), textures on units 0-6 (units 8+ are free for passes):
+//   0 base colour (sRGB, rgba)   1 metallic-roughness (G rough, B metal)   2 metallic   3 roughness
+//   4 normal (tangent space)     5 occlusion (R)                            6 emissive (sRGB)
+// sRGB textures use sRGB internal formats, so every sample here is linear already.
+//
+// Use (fragment shader):
+//   MaterialSample m = sample_material(v_uv0, v_uv1, v_normal, v_tangent, gl_FrontFacing);
+//   if (material_discard(m)) discard;          // alpha MASK
+//   // m.base_color, m.alpha, m.metallic, m.roughness, m.normal (world, unit), m.occlusion, m.emissive
+// Shadow / depth passes that only need coverage: material_alpha(uv0, uv1).
+#ifndef FACET_MATERIAL_GLSL
+#define FACET_MATERIAL_GLSL
+
+#define FACET_ATTR_POSITION 0
+#define FACET_ATTR_NORMAL 1
+#define FACET_ATTR_UV0 2
+#define FACET_ATTR_UV1 3
+#define FACET_ATTR_TANGENT 4
+
+#define FACET_MATERIAL_BINDING 1
+#define FACET_UNIT_BASE_COLOR 0
+#define FACET_UNIT_METALLIC_ROUGHNESS 1
+#define FACET_UNIT_METALLIC 2
+#define FACET_UNIT_ROUGHNESS 3
+#define FACET_UNIT_NORMAL 4
+#define FACET_UNIT_OCCLUSION 5
+#define FACET_UNIT_EMISSIVE 6
+
+#define FACET_ALPHA_OPAQUE 0
+#define FACET_ALPHA_MASK 1
+#define FACET_ALPHA_BLEND 2
+
+#ifndef FACET_MATERIAL_ATTRIBUTES_ONLY
+
+layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
+    vec4 base_color_factor;  // linear rgba
+    vec4 emissive;           // rgb = emissive factor * strength (linear), w = strength
+    vec4 params;             // x metallic, y roughness, z normal scale, w occlusion strength
+    vec4 alpha;              // x mode (FACET_ALPHA_*), y cutoff, z double sided (0/1)
+    ivec4 has0;              // texture present: x base colour, y metallic-roughness, z metallic, w roughness
+    ivec4 has1;              // x normal, y occlusion, z emissive
+    ivec4 channels;          // x channel of the metallic map, y channel of the roughness map
+    vec4 uv_sets0;           // uv set (0/1) per slot, order as has0
+    vec4 uv_sets1;           // order as has1
+    vec4 uv_xform[14];       // KHR_texture_transform per slot: rows 2s and 2s+1 of a 2x3 matrix
+} u_material;
+
+layout(binding = FACET_UNIT_BASE_COLOR) uniform sampler2D u_base_color_map;
+layout(binding = FACET_UNIT_METALLIC_ROUGHNESS) uniform sampler2D u_metallic_roughness_map;
+layout(binding = FACET_UNIT_METALLIC) uniform sampler2D u_metallic_map;
+layout(binding = FACET_UNIT_ROUGHNESS) uniform sampler2D u_roughness_map;
+layout(binding = FACET_UNIT_NORMAL) uniform sampler2D u_normal_map;
+layout(binding = FACET_UNIT_OCCLUSION) uniform sampler2D u_occlusion_map;
+layout(binding = FACET_UNIT_EMISSIVE) uniform sampler2D u_emissive_map;
+
+struct MaterialSample {
+    vec3 base_color;  // linear
+    float alpha;
+    float metallic;
+    float roughness;  // perceptual, as authored (0 is possible: clamp in the BRDF)
+    vec3 normal;      // world space, unit, facing the viewer's side for double-sided back faces
+    float occlusion;  // 1 = unoccluded
+    vec3 emissive;    // linear radiance scale (factor * strength * texture)
+};
+
+// uv of slot s (0 base, 1 mr, 2 metallic, 3 roughness, 4 normal, 5 occlusion, 6 emissive).
+vec2 material_uv(int s, vec2 uv0, vec2 uv1) {
+    float set = s < 4 ? u_material.uv_sets0[s] : u_material.uv_sets1[s - 4];
+    vec3 uv = vec3(set > 0.5 ? uv1 : uv0, 1.0);
+    return vec2(dot(u_material.uv_xform[2 * s].xyz, uv), dot(u_material.uv_xform[2 * s + 1].xyz, uv));
+}
+
+float material_alpha(vec2 uv0, vec2 uv1) {
+    float a = u_material.base_color_factor.a;
+    if (u_material.has0.x != 0) a *= texture(u_base_color_map, material_uv(0, uv0, uv1)).a;
+    return a;
+}
+
+bool material_discard(MaterialSample m) {
+    return int(u_material.alpha.x) == FACET_ALPHA_MASK && m.alpha < u_material.alpha.y;
+}
+
+// world_normal / world_tangent: interpolated, need not be normalized. front_facing: gl_FrontFacing.
+MaterialSample sample_material(vec2 uv0, vec2 uv1, vec3 world_normal, vec4 world_tangent,
+                               bool front_facing) {
+    MaterialSample m;
+    vec4 base = u_material.base_color_factor;
+    if (u_material.has0.x != 0) base *= texture(u_base_color_map, material_uv(0, uv0, uv1));
+    m.base_color = base.rgb;
+    m.alpha = base.a;
+
+    // Separate maps (OBJ / FBX downloads) take precedence over the packed glTF map.
+    float metallic = 1.0, roughness = 1.0;
+    if (u_material.has0.y != 0) {
+        vec4 mr = texture(u_metallic_roughness_map, material_uv(1, uv0, uv1));
+        roughness = mr.g;
+        metallic = mr.b;
+    }
+    if (u_material.has0.z != 0)
+        metallic = texture(u_metallic_map, material_uv(2, uv0, uv1))[u_material.channels.x];
+    if (u_material.has0.w != 0)
+        roughness = texture(u_roughness_map, material_uv(3, uv0, uv1))[u_material.channels.y];
+    m.metallic = clamp(metallic * u_material.params.x, 0.0, 1.0);
+    m.roughness = clamp(roughness * u_material.params.y, 0.0, 1.0);
+
+    vec3 n = normalize(world_normal);
+    vec3 t = world_tangent.xyz - n * dot(n, world_tangent.xyz);
+    float tl = length(t);
+    // Degenerate interpolated tangent: any perpendicular keeps the frame finite.
+    t = tl > 1e-6 ? t / tl : normalize(cross(abs(n.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0), n));
+    vec3 b = (world_tangent.w < 0.0 ? -1.0 : 1.0) * cross(n, t);
+    if (u_material.alpha.z > 0.5 && !front_facing) {
+        // Back face of a double-sided surface: the whole frame turns around.
+        n = -n;
+        t = -t;
+        b = -b;
+    }
+    if (u_material.has1.x != 0) {
+        vec3 tn = texture(u_normal_map, material_uv(4, uv0, uv1)).xyz * 2.0 - 1.0;
+        tn.xy *= u_material.params.z;
+        vec3 mapped = mat3(t, b, n) * tn;
+        float ml = length(mapped);
+        m.normal = ml > 1e-6 ? mapped / ml : n;
+    } else {
+        m.normal = n;
+    }
+
+    m.occlusion = 1.0;
+    if (u_material.has1.y != 0)
+        m.occlusion = 1.0 + u_material.params.w * (texture(u_occlusion_map, material_uv(5, uv0, uv1)).r - 1.0);
+
+    m.emissive = u_material.emissive.rgb;
+    if (u_material.has1.z != 0) m.emissive *= texture(u_emissive_map, material_uv(6, uv0, uv1)).rgb;
+    return m;
+}
+
+#endif  // FACET_MATERIAL_ATTRIBUTES_ONLY
+#endif  // FACET_MATERIAL_GLSL
