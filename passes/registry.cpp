@@ -1,12 +1,15 @@
 // The list of built-in pass types. Adding a pass type: its source file (which defines
-// `graph::PassType declare_<Name>()`), its shaders, and one line below.
+// `graph::PassType declare_<Name>()` and `std::vector<gl::ProgramDesc> programs_<Name>()`),
+// its shaders, and one entry below.
 #include "passes/registry.h"
 
 namespace facet::passes {
 
-#define FACET_PASS_LIST(X) /* X(ShadowDepth) X(PBRForward) ... added as passes land */
+#define FACET_PASS_LIST(X) X(ShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView)
 
-#define FACET_DECLARE(Name) graph::PassType declare_##Name();
+#define FACET_DECLARE(Name)         \
+    graph::PassType declare_##Name(); \
+    std::vector<gl::ProgramDesc> programs_##Name();
 FACET_PASS_LIST(FACET_DECLARE)
 #undef FACET_DECLARE
 
@@ -19,6 +22,15 @@ const graph::PassRegistry& builtin_registry() {
         return r;
     }();
     return registry;
+}
+
+std::vector<PassProgram> builtin_programs() {
+    std::vector<PassProgram> all;
+#define FACET_PROGRAMS(Name)                                              \
+    for (auto& desc : programs_##Name()) all.push_back({#Name, std::move(desc)});
+    FACET_PASS_LIST(FACET_PROGRAMS)
+#undef FACET_PROGRAMS
+    return all;
 }
 
 }  // namespace facet::passes

@@ -1,0 +1,222 @@
+// DebugView: replaces (or, with opacity < 1, overlays) the LDR output with one diagnostic view:
+// material channels, normals, depth, wireframe, a shadow map, a light's shadow mask, lighting
+// only, or where the HDR image holds NaN/Inf. Scene views draw the scene again with the same
+// surface / BRDF / shadow code as PBRForward; texture views are fullscreen.
+#include "passes/light_block.h"
+#include "passes/pass_common.h"
+#include "passes/scene_draw.h"
+
+namespace facet::passes {
+namespace {
+
+enum View {
+    Albedo, Metallic, Roughness, Normal, Ao, Emissive, Depth, Wireframe, ShadowMap, ShadowMask,
+    Lighting, Nonfinite
+};
+const std::vector<std::string> kViewNames = {"albedo", "metallic", "roughness", "normal", "ao", "emissive",
+                                             "depth", "wireframe", "shadow_map", "shadow_mask", "lighting",
+                                             "nonfinite"};
+
+gl::ProgramDesc scene_program() {
+    return {"DebugView/scene",
+            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
+            {}};
+}
+gl::ProgramDesc fullscreen_program() {
+    return {"DebugView/fullscreen",
+            {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "debug_view/fullscreen.frag"}},
+            {}};
+}
+
+// Uniform locations (shaders/debug_view/*.frag).
+constexpr GLint kLocCameraPos = 10, kLocView = 11, kLocLight = 12, kLocNearFar = 13, kLocViewMatrix = 14,
+                kLocOpacity = 15, kLocWireColor = 16, kLocHasSource = 17;
+
+class DebugViewPass final : public graph::Pass {
+public:
+    void prepare(const graph::PrepareContext& ctx) override {
+        watched_.clear();
+        scene_ = build_pass_program(ctx, scene_program(), watched_);
+        fullscreen_ = build_pass_program(ctx, fullscreen_program(), watched_);
+        lights_.create("DebugView/lights");
+        if (!vao_) vao_ = make_empty_vao("DebugView/vao");
+        if (!raw_sampler_) {
+            raw_sampler_ = gl::Sampler("DebugView/raw");
+            glSamplerParameteri(raw_sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glSamplerParameteri(raw_sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glSamplerParameteri(raw_sampler_.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
+            glSamplerParameteri(raw_sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glSamplerParameteri(raw_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
+        // Without a `depth` output bound in the pipeline, scene views use a depth buffer of
+        // their own, sized like the ldr output (allocated here, not per frame).
+        own_depth_ = {};
+        own_fbo_ = {};
+        const graph::SlotBinding* ldr = ctx.pass.output("ldr");
+        const graph::SlotBinding* depth = ctx.pass.output("depth");
+        const bool has_depth = depth && !depth->resources.empty();
+        if (ldr && !ldr->resources.empty() && !has_depth) {
+            const auto& desc = ctx.graph.resources[std::size_t(ldr->resources[0])].desc;
+            own_depth_ = gl::Texture(GL_TEXTURE_2D, ctx.pass.name + "/depth");
+            glTextureStorage2D(own_depth_.id(), 1, GL_DEPTH_COMPONENT32F, std::max(desc.width, 1),
+                               std::max(desc.height, 1));
+            own_fbo_ = gl::Framebuffer(ctx.pass.name + "/fbo");
+            glNamedFramebufferTexture(own_fbo_.id(), GL_DEPTH_ATTACHMENT, own_depth_.id(), 0);
+        }
+    }
+
+    void execute(graph::PassContext& ctx) override {
+        graph::FrameData& frame = ctx.frame();
+        const auto& params = ctx.params();
+        const int view = enum_index(*ctx.pass().type, params, "view");
+        const int light = params.get_int("light");
+        const float opacity = params.get_float("opacity");
+        const graph::TextureView* ldr = ctx.output("ldr");
+        if (!ldr) return;
+
+        reset_gl_state();
+        GLuint fbo = ctx.framebuffer();
+        const bool scene_view = view != ShadowMap && view != Nonfinite;
+        if (scene_view && own_fbo_) {
+            glNamedFramebufferTexture(own_fbo_.id(), GL_COLOR_ATTACHMENT0, ldr->texture, 0);
+            glNamedFramebufferDrawBuffer(own_fbo_.id(), GL_COLOR_ATTACHMENT0);
+            fbo = own_fbo_.id();
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+            glViewport(0, 0, ldr->desc.width, ldr->desc.height);
+        }
+        // Replace: start from the background colour (sRGB-encoded like the ldr image).
+        if (opacity >= 1.0f) {
+            const glm::vec3 bg = params.get_vec3("clear_color");
+            const float c[4] = {bg.r, bg.g, bg.b, 1.0f};
+            glClearNamedFramebufferfv(fbo, GL_COLOR, 0, c);
+        } else {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        }
+
+        if (scene_view) draw_scene(ctx, frame, fbo, view, light, opacity);
+        else draw_texture(ctx, frame, view, light, opacity);
+
+        if (own_fbo_) glNamedFramebufferTexture(own_fbo_.id(), GL_COLOR_ATTACHMENT0, 0, 0);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
+        reset_gl_state();
+    }
+
+    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+
+private:
+    void draw_scene(graph::PassContext& ctx, graph::FrameData& frame, GLuint fbo, int view, int light,
+                    float opacity) {
+        if (!frame.scene || !frame.gpu) return;
+        const float one = 1.0f;
+        glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
+        ShadowSettings shadows;  // the default filter: the mask shows what PBRForward sees by default
+        lights_.update(frame, ctx.input_array("shadow_maps"), shadows, view == Lighting ? 0.03f : 0.0f);
+        const GLuint p = scene_.id();
+        const glm::mat4 view_proj = frame.projection * frame.view;
+        const glm::vec3 eye = camera_position(frame.view);
+        glProgramUniformMatrix4fv(p, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
+        glProgramUniform3fv(p, kLocCameraPos, 1, &eye[0]);
+        glProgramUniform1i(p, kLocView, view);
+        glProgramUniform1i(p, kLocLight, light);
+        glProgramUniform2f(p, kLocNearFar, frame.camera.znear, frame.camera.zfar);
+        glProgramUniformMatrix4fv(p, kLocViewMatrix, 1, GL_FALSE, &frame.view[0][0]);
+        glProgramUniform1f(p, kLocOpacity, opacity);
+        const glm::vec3 wire(0.9f, 0.9f, 0.9f);
+        glProgramUniform3fv(p, kLocWireColor, 1, &wire[0]);
+
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(view == Wireframe ? GL_LEQUAL : GL_LESS);
+        if (view == Wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glUseProgram(p);
+        lights_.bind();
+        glBindVertexArray(frame.gpu->vertex_array());
+        drawer_.sort(*frame.scene, *frame.gpu, eye);
+        const auto& draws = frame.gpu->draws();
+        for (int index : drawer_.order())
+            SceneDrawer::draw(*frame.gpu, draws[std::size_t(index)], p, view != Wireframe);
+        glBindVertexArray(0);
+        lights_.unbind();
+        glUseProgram(0);
+    }
+
+    void draw_texture(graph::PassContext& ctx, graph::FrameData& frame, int view, int light, float opacity) {
+        GLuint texture = 0;
+        if (view == Nonfinite) {
+            if (const graph::TextureView* hdr = ctx.input("hdr")) texture = hdr->texture;
+        } else if (light >= 0 && std::size_t(light) < frame.shadows.size()) {
+            // The map of scene light `light`, if this frame's ShadowDepth passes made one.
+            const graph::ShadowView& sv = frame.shadows[std::size_t(light)];
+            for (const auto& m : ctx.input_array("shadow_maps"))
+                if (sv.valid && m.texture == sv.map.texture) texture = m.texture;
+        }
+        const GLuint p = fullscreen_.id();
+        glProgramUniform1i(p, kLocView, view);
+        glProgramUniform1f(p, kLocOpacity, opacity);
+        glProgramUniform1i(p, kLocHasSource, texture ? 1 : 0);
+        glUseProgram(p);
+        glBindTextureUnit(graph::PassContext::kFirstInputUnit, texture);
+        glBindSampler(graph::PassContext::kFirstInputUnit, raw_sampler_.id());
+        glBindVertexArray(vao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glBindSampler(graph::PassContext::kFirstInputUnit, 0);
+        glBindTextureUnit(graph::PassContext::kFirstInputUnit, 0);
+        glUseProgram(0);
+    }
+
+    gl::Program scene_, fullscreen_;
+    LightBlock lights_;
+    SceneDrawer drawer_;
+    gl::VertexArray vao_;
+    gl::Sampler raw_sampler_;
+    gl::Texture own_depth_;
+    gl::Framebuffer own_fbo_;
+    std::vector<std::filesystem::path> watched_;
+};
+
+}  // namespace
+
+graph::PassType declare_DebugView() {
+    using namespace graph;
+    PassType t;
+    t.name = "DebugView";
+    t.help = "Replaces (opacity 1) or overlays the LDR output with a diagnostic view: material "
+             "channels, normals, depth, wireframe, shadow maps and masks, lighting only, NaN/Inf";
+    t.slots.push_back(sampled_input("hdr", SlotKind::Color, SampleReq::Single, false,
+                                    "the NaN/Inf view shows black", "linear HDR colour (for the nonfinite view)"));
+    SlotDecl maps = sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                                  "the ShadowDepth maps (shadow_map and shadow_mask views)");
+    maps.array = true;
+    t.slots.push_back(std::move(maps));
+    SlotDecl ldr = color_output("ldr", OutputInit::Preserve, "the display image to replace or draw over (RGBA8)");
+    ldr.samples = SampleReq::Single;
+    ldr.default_desc = [](const ParamSet&) {
+        ResourceDesc d;
+        d.format = Format::RGBA8;
+        return d;
+    };
+    t.slots.push_back(std::move(ldr));
+    SlotDecl depth = depth_output("depth", OutputInit::Clear,
+                                  "depth for the scene views (optional: the pass keeps its own without it)");
+    depth.samples = SampleReq::Single;
+    depth.default_desc = [](const ParamSet&) {
+        ResourceDesc d;
+        d.format = Format::Depth32F;
+        return d;
+    };
+    t.slots.push_back(std::move(depth));
+    t.params.push_back(param_enum("view", "normal", kViewNames,
+                                  "albedo, metallic, roughness, normal (world, 0-1), ao, emissive, depth "
+                                  "(linear near..far), wireframe, shadow_map, shadow_mask, lighting (white "
+                                  "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan)"));
+    t.params.push_back(param_int("light", 0, 0, kMaxLights - 1, "scene light for shadow_map and shadow_mask"));
+    t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0, "1 replaces the image; less blends the view over it"));
+    t.params.push_back(param_color("clear_color", glm::vec3(0.0f), "background of the replaced image (display values)"));
+    t.create = [] { return std::make_unique<DebugViewPass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_DebugView() { return {scene_program(), fullscreen_program()}; }
+
+}  // namespace facet::passes

@@ -1,0 +1,50 @@
+#pragma once
+// Small pieces every built-in pass shares: program building that names the pass in errors,
+// reading enum params as indices, param declaration helpers, and the GL state a pass leaves.
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/gl/shader.h"
+#include "graph/pass.h"
+#include "graph/pass_registry.h"
+
+namespace facet::passes {
+
+// build_program, with a ShaderError rethrown as "<pass> (<Type>): <file:line: message>".
+gl::Program build_pass_program(const graph::PrepareContext& ctx, const gl::ProgramDesc& desc,
+                               std::vector<std::filesystem::path>& watched);
+
+// Index of an enum param's value within its declared choices (0 if unknown).
+int enum_index(const graph::PassType& type, const graph::ParamSet& params, const std::string& name);
+int enum_index(const graph::ParamDecl& decl, const std::string& value);
+
+// Declaration helpers (types, ranges and defaults live in one place: the pass's declare_*()).
+graph::ParamDecl param_float(std::string name, float def, double min, double max, std::string help);
+graph::ParamDecl param_int(std::string name, int def, double min, double max, std::string help);
+graph::ParamDecl param_bool(std::string name, bool def, std::string help);
+graph::ParamDecl param_enum(std::string name, std::string def, std::vector<std::string> choices,
+                            std::string help);
+graph::ParamDecl param_color(std::string name, glm::vec3 def, std::string help);
+
+// Convenience for slot declarations.
+graph::SlotDecl color_output(std::string name, graph::OutputInit init, std::string help);
+graph::SlotDecl depth_output(std::string name, graph::OutputInit init, std::string help);
+graph::SlotDecl sampled_input(std::string name, graph::SlotKind kind, graph::SampleReq samples,
+                              bool required, std::string fallback, std::string help);
+
+// The state every pass may assume on entry and restores on exit: depth test off, depth writes
+// on, no blending, no culling, filled polygons, no polygon offset, colour writes on.
+void reset_gl_state();
+
+// The sample count of a texture view (1 for single-sample targets).
+inline int samples_of(const graph::TextureView& v) { return v.desc.samples < 1 ? 1 : v.desc.samples; }
+
+// An empty VAO for attribute-less draws (fullscreen triangle: glDrawArrays(GL_TRIANGLES, 0, 3)).
+gl::VertexArray make_empty_vao(std::string_view label);
+
+// Camera position in world space from a view matrix.
+glm::vec3 camera_position(const glm::mat4& view);
+
+}  // namespace facet::passes

@@ -1,0 +1,41 @@
+#include "passes/scene_draw.h"
+
+#include <algorithm>
+
+namespace facet::passes {
+
+void SceneDrawer::sort(const Scene& scene, const GpuScene& gpu, const glm::vec3& eye) {
+    const auto& draws = gpu.draws();
+    order_.clear();
+    blend_.clear();
+    order_.reserve(draws.size());
+    for (int i = 0; i < int(draws.size()); ++i) {
+        const DrawItem& d = draws[std::size_t(i)];
+        if (d.alpha_mode != AlphaMode::Blend) {
+            order_.push_back(i);
+            continue;
+        }
+        glm::vec3 c(d.model[3]);
+        if (d.mesh >= 0 && std::size_t(d.mesh) < scene.meshes.size()) {
+            const Bounds& b = scene.meshes[std::size_t(d.mesh)].local_bounds;
+            if (b.valid()) c = glm::vec3(d.model * glm::vec4(b.center(), 1.0f));
+        }
+        const glm::vec3 e = c - eye;
+        blend_.emplace_back(glm::dot(e, e), i);
+    }
+    // Farthest first; ties keep the draw-list order (stable, so frames do not flicker).
+    std::stable_sort(blend_.begin(), blend_.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [dist, i] : blend_) order_.push_back(i);
+}
+
+void SceneDrawer::draw(const GpuScene& gpu, const DrawItem& item, GLuint program, bool cull_backfaces) {
+    glProgramUniformMatrix4fv(program, kLocModel, 1, GL_FALSE, &item.model[0][0]);
+    glProgramUniformMatrix3fv(program, kLocNormalMatrix, 1, GL_FALSE, &item.normal_matrix[0][0]);
+    gpu.bind_material(item.material);
+    if (cull_backfaces && !item.double_sided) glEnable(GL_CULL_FACE);
+    else glDisable(GL_CULL_FACE);
+    gpu.draw(item);
+}
+
+}  // namespace facet::passes

@@ -1,0 +1,33 @@
+#pragma once
+// Drawing the scene's draw list with materials: the per-draw uniforms of shaders/common/
+// scene.vert, culling for single- and double-sided materials, and the order opaque → mask →
+// blend with blended draws sorted back to front from the camera (no allocation per frame).
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/scene/gpu_scene.h"
+#include "graph/pass.h"
+
+namespace facet::passes {
+
+// scene.vert uniform locations.
+inline constexpr GLint kLocViewProj = 0, kLocModel = 1, kLocNormalMatrix = 2;
+
+class SceneDrawer {
+public:
+    // Order for this frame: opaque and mask draws as GpuScene lists them, then blended ones
+    // back to front (by the distance of their world bounds' centre from `eye`).
+    void sort(const Scene& scene, const GpuScene& gpu, const glm::vec3& eye);
+    const std::vector<int>& order() const { return order_; }
+
+    // Per-draw: model and normal matrices, material binding, face culling. `cull_backfaces`
+    // false disables culling for everything (wireframe views).
+    static void draw(const GpuScene& gpu, const DrawItem& item, GLuint program, bool cull_backfaces = true);
+
+private:
+    std::vector<int> order_;
+    std::vector<std::pair<float, int>> blend_;
+};
+
+}  // namespace facet::passes

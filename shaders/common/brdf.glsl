@@ -1,0 +1,84 @@
+// The glTF 2.0 metallic-roughness BRDF (specification, Appendix B), for one directional light.
+// passes/brdf_reference.h is the same code in C++ (the tests compare the two); change both.
+//
+//   α = roughness²,  F0 = mix(0.04, baseColor, metallic),  c_diff = mix(baseColor, 0, metallic)
+//   F = F0 + (1 − F0)(1 − V·H)^5                         (Schlick)
+//   D = α² / (π ((N·H)²(α² − 1) + 1)²)                   (GGX / Trowbridge-Reitz)
+//   V = 0.5 / (N·L √((N·V)²(1 − α²) + α²) + N·V √((N·L)²(1 − α²) + α²))
+//                                                       (Smith height-correlated, = G / 4 N·L N·V)
+//   f = (1 − F) c_diff / π + F D V
+// Guards keep every term finite: roughness is clamped to BRDF_MIN_ROUGHNESS (a perfect mirror is
+// a delta the rasterizer cannot sample), N·V uses |N·V| (as the specification writes it) floored at
+// BRDF_MIN_NDOTV, and a degenerate half vector (L = −V) falls back to N.
+#ifndef FACET_BRDF_GLSL
+#define FACET_BRDF_GLSL
+
+const float BRDF_PI = 3.14159265358979323846;
+// Smallest perceptual roughness used (Filament's choice for fp32 shading): D's peak stays below
+// 1 / (π α²) ≈ 7.8e4, so a lit mirror fits a half-float target.
+const float BRDF_MIN_ROUGHNESS = 0.045;
+const float BRDF_MIN_NDOTV = 1e-4;
+
+float brdf_D_GGX(float NdotH, float alpha) {
+    float a2 = alpha * alpha;
+    float f = (NdotH * NdotH) * (a2 - 1.0) + 1.0;  // ≥ a2 > 0 for NdotH in [0, 1]
+    return a2 / (BRDF_PI * f * f);
+}
+
+float brdf_V_SmithGGXCorrelated(float NdotL, float NdotV, float alpha) {
+    float a2 = alpha * alpha;
+    float ggxv = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
+    float ggxl = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
+    float ggx = ggxv + ggxl;
+    return ggx > 0.0 ? 0.5 / ggx : 0.0;
+}
+
+vec3 brdf_F_Schlick(vec3 f0, float VdotH) {
+    float x = clamp(1.0 - VdotH, 0.0, 1.0);
+    float x2 = x * x;
+    return f0 + (vec3(1.0) - f0) * (x2 * x2 * x);
+}
+
+struct BrdfInput {
+    vec3 base_color;  // linear
+    float metallic;
+    float roughness;  // perceptual (glTF `roughnessFactor` × texture G)
+};
+
+float brdf_alpha(float roughness) {
+    float r = clamp(roughness, BRDF_MIN_ROUGHNESS, 1.0);
+    return r * r;
+}
+
+// The half vector, or N when L and V are opposite (then N·L > 0 means N·V < 0: grazing anyway).
+vec3 brdf_half_vector(vec3 N, vec3 V, vec3 L) {
+    vec3 h = V + L;
+    float len2 = dot(h, h);
+    return len2 > 1e-12 ? h * inversesqrt(len2) : N;
+}
+
+// f(V, L) · (N·L): what one unit of irradiance-normal light from L reflects towards V.
+// N, V, L normalized; L points towards the light.
+vec3 brdf_eval_cos(BrdfInput m, vec3 N, vec3 V, vec3 L) {
+    float NdotL = clamp(dot(N, L), 0.0, 1.0);
+    if (NdotL <= 0.0) return vec3(0.0);
+    float NdotV = max(abs(dot(N, V)), BRDF_MIN_NDOTV);
+    vec3 H = brdf_half_vector(N, V, L);
+    float NdotH = clamp(dot(N, H), 0.0, 1.0);
+    float VdotH = clamp(dot(V, H), 0.0, 1.0);
+
+    float alpha = brdf_alpha(m.roughness);
+    float metallic = clamp(m.metallic, 0.0, 1.0);
+    vec3 f0 = mix(vec3(0.04), m.base_color, metallic);
+    vec3 c_diff = mix(m.base_color, vec3(0.0), metallic);
+
+    vec3 F = brdf_F_Schlick(f0, VdotH);
+    float D = brdf_D_GGX(NdotH, alpha);
+    float Vis = brdf_V_SmithGGXCorrelated(NdotL, NdotV, alpha);
+
+    vec3 f_diffuse = (vec3(1.0) - F) * c_diff * (1.0 / BRDF_PI);
+    vec3 f_specular = F * (D * Vis);
+    return (f_diffuse + f_specular) * NdotL;
+}
+
+#endif

@@ -1,0 +1,18 @@
+// DebugView's view ids (passes/debug_view.cpp's `view` choices, in this order).
+#ifndef FACET_DEBUG_COMMON_GLSL
+#define FACET_DEBUG_COMMON_GLSL
+
+const int DEBUG_ALBEDO = 0;       // base colour (linear, re-encoded to sRGB: a texture reads back as stored)
+const int DEBUG_METALLIC = 1;     // linear value as grey
+const int DEBUG_ROUGHNESS = 2;    // linear value as grey
+const int DEBUG_NORMAL = 3;       // shading normal, world space, mapped to 0..1
+const int DEBUG_AO = 4;           // occlusion as grey
+const int DEBUG_EMISSIVE = 5;     // emission (clamped, sRGB-encoded)
+const int DEBUG_DEPTH = 6;        // view depth, linear between the camera's near and far
+const int DEBUG_WIREFRAME = 7;    // triangle edges
+const int DEBUG_SHADOW_MAP = 8;   // shadow map of light `light`, depth as grey
+const int DEBUG_SHADOW_MASK = 9;  // visibility of light `light` (1 lit, 0 shadowed)
+const int DEBUG_LIGHTING = 10;    // full lighting with a white base colour (clamped, sRGB)
+const int DEBUG_NONFINITE = 11;   // NaN (magenta) / +Inf (yellow) / -Inf (cyan) over dim HDR luminance
+
+#endif

@@ -1,0 +1,43 @@
+#version 450 core
+// DebugView views over a texture: a shadow map's depth, and the NaN/Inf finder over the HDR
+// input (exact per pixel: texelFetch at the target's pixel).
+#include "debug_view/debug_common.glsl"
+#include "common/tonemap.glsl"
+
+layout(location = 0) in vec2 v_uv;
+layout(location = 0) out vec4 o_color;
+
+layout(binding = 8) uniform sampler2D u_source;  // shadow map (no comparison) or HDR colour
+layout(location = 11) uniform int u_view;
+layout(location = 15) uniform float u_opacity;
+layout(location = 17) uniform int u_has_source;
+
+void main() {
+    vec3 c = vec3(0.0);
+    if (u_has_source != 0) {
+        ivec2 size = textureSize(u_source, 0);
+        ivec2 p = clamp(ivec2(v_uv * vec2(size)), ivec2(0), size - 1);
+        vec4 t = texelFetch(u_source, p, 0);
+        if (u_view == DEBUG_SHADOW_MAP) {
+            // Orthographic: stored depth is already linear between the light's near and far.
+            c = vec3(t.r);
+        } else if (u_view == DEBUG_NONFINITE) {
+            bvec3 nan_ = bvec3(false), pinf = bvec3(false), ninf = bvec3(false);
+            for (int k = 0; k < 3; ++k) {
+                uint bits = floatBitsToUint(t[k]);
+                bool special = (bits & 0x7f800000u) == 0x7f800000u;
+                nan_[k] = special && (bits & 0x007fffffu) != 0u;
+                pinf[k] = special && !nan_[k] && (bits & 0x80000000u) == 0u;
+                ninf[k] = special && !nan_[k] && (bits & 0x80000000u) != 0u;
+            }
+            if (any(nan_)) c = vec3(1.0, 0.0, 1.0);
+            else if (any(pinf)) c = vec3(1.0, 1.0, 0.0);
+            else if (any(ninf)) c = vec3(0.0, 1.0, 1.0);
+            else {
+                float y = max(dot(max(t.rgb, 0.0), vec3(0.2126, 0.7152, 0.0722)), 0.0);
+                c = vec3(0.25 * encode_srgb(y / (1.0 + y)));
+            }
+        }
+    }
+    o_color = vec4(c, u_opacity);
+}

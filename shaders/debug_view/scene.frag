@@ -1,0 +1,58 @@
+#version 450 core
+// DebugView views that draw the scene again: material channels, depth, wireframe, shadow mask
+// and lighting only. Shares the surface, BRDF and shadow code with PBRForward.
+#include "debug_view/debug_common.glsl"
+#include "common/surface.glsl"
+#include "common/brdf.glsl"
+#include "common/shadow.glsl"
+#include "common/tonemap.glsl"
+
+layout(location = 0) in vec3 v_world_pos;
+layout(location = 1) in vec3 v_normal;
+layout(location = 2) in vec4 v_tangent;
+layout(location = 3) in vec2 v_uv0;
+layout(location = 4) in vec2 v_uv1;
+
+layout(location = 0) out vec4 o_color;
+
+layout(location = 10) uniform vec3 u_camera_pos;
+layout(location = 11) uniform int u_view;
+layout(location = 12) uniform int u_light;
+layout(location = 13) uniform vec2 u_near_far;  // camera znear, zfar
+layout(location = 14) uniform mat4 u_view_matrix;
+layout(location = 15) uniform float u_opacity;
+layout(location = 16) uniform vec3 u_wire_color;
+
+void main() {
+    Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing);
+    if (s.alpha_mode == SURFACE_ALPHA_MASK && s.alpha < s.alpha_cutoff) discard;
+
+    vec3 c = vec3(0.0);
+    if (u_view == DEBUG_ALBEDO) c = encode_srgb(clamp(s.base_color, 0.0, 1.0));
+    else if (u_view == DEBUG_METALLIC) c = vec3(s.metallic);
+    else if (u_view == DEBUG_ROUGHNESS) c = vec3(s.roughness);
+    else if (u_view == DEBUG_NORMAL) c = s.normal * 0.5 + 0.5;
+    else if (u_view == DEBUG_AO) c = vec3(s.occlusion);
+    else if (u_view == DEBUG_EMISSIVE) c = encode_srgb(clamp(s.emissive, 0.0, 1.0));
+    else if (u_view == DEBUG_DEPTH) {
+        float z = -(u_view_matrix * vec4(v_world_pos, 1.0)).z;
+        c = vec3(clamp((z - u_near_far.x) / (u_near_far.y - u_near_far.x), 0.0, 1.0));
+    } else if (u_view == DEBUG_WIREFRAME) c = u_wire_color;
+    else if (u_view == DEBUG_SHADOW_MASK) {
+        int i = clamp(u_light, 0, FACET_MAX_LIGHTS - 1);
+        float vis = i < u_light_config.x ? shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy) : 1.0;
+        c = vec3(vis);
+    } else if (u_view == DEBUG_LIGHTING) {
+        vec3 V = normalize(u_camera_pos - v_world_pos);
+        BrdfInput m = BrdfInput(vec3(1.0), s.metallic, s.roughness);
+        vec3 l = u_ambient.x * s.occlusion * vec3(1.0);
+        int count = min(u_light_config.x, FACET_MAX_LIGHTS);
+        for (int i = 0; i < count; ++i) {
+            vec3 lit = brdf_eval_cos(m, s.normal, V, -u_lights[i].direction.xyz);
+            if (all(equal(lit, vec3(0.0)))) continue;
+            l += lit * u_lights[i].radiance.rgb * shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy);
+        }
+        c = encode_srgb(clamp(l, 0.0, 1.0));
+    }
+    o_color = vec4(c, u_opacity);
+}

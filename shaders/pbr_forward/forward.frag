@@ -1,0 +1,41 @@
+#version 450 core
+// PBRForward: every directional light of the scene (glTF convention: BRDF × intensity × colour
+// × N·L) with its shadow map when it has one, a constant ambient term (× albedo × AO) and
+// emission. Alpha MASK discards below the cutoff, BLEND writes coverage into alpha (the pass
+// enables blending for those draws, after the opaque ones, back to front).
+#include "common/surface.glsl"
+#include "common/brdf.glsl"
+#include "common/shadow.glsl"
+
+layout(location = 0) in vec3 v_world_pos;
+layout(location = 1) in vec3 v_normal;
+layout(location = 2) in vec4 v_tangent;
+layout(location = 3) in vec2 v_uv0;
+layout(location = 4) in vec2 v_uv1;
+
+layout(location = 0) out vec4 o_color;
+
+layout(location = 10) uniform vec3 u_camera_pos;
+
+// Below the half-float maximum (65504): a lit mirror stays finite in an rgba16f target.
+const float MAX_RADIANCE = 60000.0;
+
+void main() {
+    Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing);
+    if (s.alpha_mode == SURFACE_ALPHA_MASK && s.alpha < s.alpha_cutoff) discard;
+    float alpha = s.alpha_mode == SURFACE_ALPHA_BLEND ? s.alpha : 1.0;
+
+    vec3 V = normalize(u_camera_pos - v_world_pos);
+    BrdfInput m = BrdfInput(s.base_color, s.metallic, s.roughness);
+
+    vec3 color = s.emissive + u_ambient.x * s.base_color * s.occlusion;
+    int count = min(u_light_config.x, FACET_MAX_LIGHTS);
+    for (int i = 0; i < count; ++i) {
+        vec3 L = -u_lights[i].direction.xyz;
+        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
+        if (all(equal(lit, vec3(0.0)))) continue;
+        float visibility = shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy);
+        color += lit * u_lights[i].radiance.rgb * visibility;
+    }
+    o_color = vec4(min(color, vec3(MAX_RADIANCE)), alpha);
+}

@@ -1,0 +1,137 @@
+// The CPU BRDF (passes/brdf_reference.h, the twin of shaders/common/brdf.glsl): known values,
+// finiteness over a roughness × angle sweep, and a white-furnace energy check.
+#include <cmath>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "passes/brdf_reference.h"
+
+using namespace facet;
+namespace ref = facet::passes::reference;
+
+namespace {
+
+glm::vec3 dir_from_angles(float theta, float phi) {
+    return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+}
+
+float radical_inverse(unsigned i) {
+    float f = 0.5f, r = 0.0f;
+    while (i) {
+        if (i & 1u) r += f;
+        i >>= 1u;
+        f *= 0.5f;
+    }
+    return r;
+}
+
+// ∫ f(V, L) (N·L) dL over the hemisphere for a white material (all channels equal; returns R),
+// by multiple importance sampling of cosine and GGX-NDF directions (balance heuristic).
+double furnace(float metallic, float roughness, float view_theta, int n = 8192) {
+    const glm::vec3 N(0, 0, 1);
+    const glm::vec3 V = dir_from_angles(view_theta, 0.0f);
+    const float a = ref::alpha_from_roughness(roughness);
+    const ref::BrdfInput m{glm::vec3(1.0f), metallic, roughness};
+    double total = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const float u1 = (float(i) + 0.5f) / float(n), u2 = radical_inverse(unsigned(i));
+        for (int technique = 0; technique < 2; ++technique) {
+            glm::vec3 L;
+            if (technique == 0) {
+                const float r = std::sqrt(u1), phi = 2.0f * ref::kPi * u2;
+                L = {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - u1))};
+            } else {
+                const float ct = std::sqrt((1.0f - u1) / (1.0f + (a * a - 1.0f) * u1));
+                const glm::vec3 H = dir_from_angles(std::acos(std::min(ct, 1.0f)), 2.0f * ref::kPi * u2);
+                L = 2.0f * glm::dot(V, H) * H - V;
+                if (L.z <= 0.0f) continue;
+                L = glm::normalize(L);
+            }
+            const double pdf_cos = L.z / ref::kPi;
+            const glm::vec3 H = ref::half_vector(N, V, L);
+            const double vh = std::max(glm::dot(V, H), 1e-8f);
+            const double pdf_ggx = ref::D_GGX(H.z, a) * H.z / (4.0 * vh);
+            total += ref::brdf_eval_cos(m, N, V, L).r / (pdf_cos + pdf_ggx);
+        }
+    }
+    return total / n;
+}
+
+}  // namespace
+
+TEST_CASE("BRDF reference: hand-computed values") {
+    // At V = L = N: H = N, V·H = 1 → F = F0 = 0.04, D = 1/(π α²), Vis = 1/4.
+    const float r = 0.5f, a = r * r;
+    const glm::vec3 N(0, 0, 1);
+    const ref::BrdfInput m{glm::vec3(0.8f, 0.5f, 0.2f), 0.0f, r};
+    const glm::vec3 got = ref::brdf_eval_cos(m, N, N, N);
+    const float D = 1.0f / (ref::kPi * a * a);
+    const float Vis = 0.25f;  // N·L = N·V = 1: 0.5 / (1 + 1)
+    for (int c = 0; c < 3; ++c) {
+        const float expect = (1.0f - 0.04f) * m.base_color[c] / ref::kPi + 0.04f * D * Vis;
+        CHECK(got[c] == doctest::Approx(expect).epsilon(1e-5));
+    }
+    // A metal reflects with F0 = base colour and has no diffuse term.
+    const ref::BrdfInput metal{glm::vec3(0.9f, 0.6f, 0.3f), 1.0f, r};
+    const glm::vec3 gm = ref::brdf_eval_cos(metal, N, N, N);
+    for (int c = 0; c < 3; ++c) CHECK(gm[c] == doctest::Approx(metal.base_color[c] * D * Vis).epsilon(1e-5));
+    // Light below the horizon contributes nothing.
+    CHECK(ref::brdf_eval_cos(m, N, N, glm::vec3(0, 0.6f, -0.8f)) == glm::vec3(0.0f));
+    // Roughness below the floor is the floor.
+    CHECK(ref::alpha_from_roughness(0.0f) == doctest::Approx(ref::kMinRoughness * ref::kMinRoughness));
+}
+
+TEST_CASE("BRDF reference: finite and non-negative over roughness × angles, incl. 0 and grazing") {
+    const std::vector<float> roughness = {0.0f, 1e-6f, 1e-3f, 0.02f, 0.045f, 0.1f, 0.3f, 0.6f, 1.0f};
+    const std::vector<float> thetas = {0.0f, 0.3f, 1.0f, 1.4f, 1.5607f, 1.5707f, 1.5707963f, 1.58f, 2.0f, 3.1415926f};
+    const glm::vec3 N(0, 0, 1);
+    int evaluated = 0;
+    for (float metallic : {0.0f, 0.5f, 1.0f})
+        for (float r : roughness)
+            for (float tv : thetas)
+                for (float tl : thetas)
+                    for (float phi : {0.0f, 1.0f, 3.1415926f}) {
+                        const glm::vec3 V = dir_from_angles(tv, 0.0f);
+                        const glm::vec3 L = dir_from_angles(tl, phi);
+                        const glm::vec3 f = ref::brdf_eval_cos({glm::vec3(1.0f), metallic, r}, N, V, L);
+                        for (int c = 0; c < 3; ++c) {
+                            REQUIRE(std::isfinite(f[c]));
+                            REQUIRE(f[c] >= 0.0f);
+                        }
+                        ++evaluated;
+                    }
+    // V exactly opposite L (degenerate half vector) and V = L at grazing.
+    const glm::vec3 L = glm::normalize(glm::vec3(0.3f, 0.0f, 1.0f));
+    CHECK(std::isfinite(ref::brdf_eval_cos({glm::vec3(1.0f), 0.0f, 0.0f}, N, -L, L).r));
+    CHECK(std::isfinite(ref::brdf_eval_cos({glm::vec3(1.0f), 1.0f, 0.0f}, N, glm::vec3(1, 0, 0), glm::vec3(1, 0, 0)).r));
+    CHECK(evaluated > 5000);
+}
+
+TEST_CASE("BRDF reference: white furnace — each lobe reflects no more than it receives") {
+    // A white metal is the specular lobe alone with F = 1: single-scattering GGX can only lose
+    // energy (more so when rough), at every view angle.
+    for (float r : {0.0f, 0.1f, 0.3f, 0.5f, 0.8f, 1.0f})
+        for (float deg : {0.0f, 30.0f, 60.0f, 80.0f, 89.0f}) {
+            const double e = furnace(1.0f, r, deg * ref::kPi / 180.0f);
+            CAPTURE(r);
+            CAPTURE(deg);
+            CHECK(e <= 1.0 + 2e-3);
+            CHECK(e > 0.25);  // and it does reflect
+        }
+    // A white dielectric: (1 − F) Lambert + F·spec. Up to 45° from the normal the spec's
+    // mix stays within the incoming energy; a smooth surface loses almost nothing.
+    for (float r : {0.0f, 0.3f, 0.5f, 1.0f})
+        for (float deg : {0.0f, 20.0f, 45.0f}) {
+            const double e = furnace(0.0f, r, deg * ref::kPi / 180.0f);
+            CAPTURE(r);
+            CAPTURE(deg);
+            CHECK(e <= 1.0 + 2e-3);
+            CHECK(e > 0.95);
+        }
+    // Known property of glTF Appendix B (not a bug of ours): fresnel_mix weights the diffuse
+    // base by 1 − F(V·H) per light direction, so at grazing view a smooth dielectric's lobes
+    // add up to more than 1 (the Khronos sample viewer does the same). Kept visible here.
+    MESSAGE("white dielectric, roughness 0.3, view 80°: reflects "
+            << furnace(0.0f, 0.3f, 80.0f * ref::kPi / 180.0f) << " of the incoming energy");
+}

@@ -1,0 +1,149 @@
+#include "tests/passes/pass_harness.h"
+
+#include <stdexcept>
+
+#include "graph/runtime/gl_format.h"
+#include "passes/registry.h"
+
+namespace facet::test {
+
+TestTexture make_texture(const graph::ResolvedDesc& desc, const std::string& label) {
+    TestTexture t;
+    t.texture = graph::create_texture(desc, label);
+    t.view.texture = t.texture.id();
+    t.view.target = graph::texture_target(desc);
+    t.view.desc = desc;
+    return t;
+}
+
+TestTexture make_float_texture(int width, int height, const std::vector<float>& rgba, graph::Format format) {
+    graph::ResolvedDesc d{format, width, height, 1, 1};
+    TestTexture t = make_texture(d, "test/input");
+    glTextureSubImage2D(t.texture.id(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
+    return t;
+}
+
+std::vector<float> read_rgba(const graph::TextureView& v) {
+    std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height) * 4);
+    glGetTextureImage(v.texture, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+    return px;
+}
+
+std::vector<float> read_depth(const graph::TextureView& v) {
+    std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height));
+    glGetTextureImage(v.texture, 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+    return px;
+}
+
+PassHarness::PassHarness(const std::string& type_name, const std::string& instance_name) {
+    type_ = passes::builtin_registry().find(type_name);
+    if (!type_) throw std::runtime_error("no pass type " + type_name);
+    pass_.name = instance_name.empty() ? type_name : instance_name;
+    pass_.base_name = pass_.name;
+    pass_.type_name = type_name;
+    pass_.type = type_;
+    for (const auto& p : type_->params) pass_.params.set(p.name, p.default_value);
+    fbo_ = gl::Framebuffer("test/" + pass_.name);
+}
+
+PassHarness::~PassHarness() = default;
+
+void PassHarness::set(const std::string& param, graph::ParamValue value) {
+    if (!type_->find_param(param)) throw std::runtime_error("no param " + param);
+    pass_.params.set(param, std::move(value));
+}
+
+void PassHarness::input(const std::string& slot, const graph::TextureView& view) { inputs_[slot] = view; }
+
+void PassHarness::input_array(const std::string& slot, std::vector<graph::TextureView> views) {
+    arrays_[slot] = std::move(views);
+}
+
+const graph::TextureView& PassHarness::output(const std::string& slot, const graph::ResolvedDesc& desc) {
+    const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
+    if (!decl) throw std::runtime_error("no output slot " + slot);
+    TestTexture t = make_texture(desc, "test/" + pass_.name + "/" + slot);
+    const GLenum attachment = graph::is_depth(desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+    glNamedFramebufferTexture(fbo_.id(), attachment, t.texture.id(), 0);
+    auto& stored = outputs_[slot] = std::move(t);
+    prepared_ = false;
+    return stored.view;
+}
+
+void PassHarness::rebuild_plan() {
+    graph_ = {};
+    pass_.outputs.clear();
+    for (auto& [slot, tex] : outputs_) {
+        graph::CompiledResource r;
+        r.name = pass_.name + "." + slot;
+        r.desc = tex.view.desc;
+        tex.view.resource = int(graph_.resources.size());
+        graph_.resources.push_back(r);
+        graph::SlotBinding b;
+        b.slot = slot;
+        b.resources = {tex.view.resource};
+        pass_.outputs.push_back(b);
+    }
+    graph_.passes = {pass_};
+}
+
+void PassHarness::run(graph::FrameData& frame) {
+    frame_ = &frame;
+    if (frame.scene && frame.shadows.size() < frame.scene->lights.size())
+        frame.shadows.resize(frame.scene->lights.size());
+    if (!pass_obj_) pass_obj_ = type_->create();
+    rebuild_plan();
+    if (!prepared_) {
+        graph::PrepareContext pc{pass_, graph_, frame.scene};
+        pass_obj_->prepare(pc);
+        prepared_ = true;
+    }
+    // What the executor does before execute(): bind the framebuffer, set the viewport, apply
+    // the outputs' load actions.
+    bool has_color = false;
+    int w = 0, h = 0;
+    for (auto& [slot, tex] : outputs_) {
+        w = tex.view.desc.width;
+        h = tex.view.desc.height;
+        if (!graph::is_depth(tex.view.desc.format)) has_color = true;
+    }
+    glNamedFramebufferDrawBuffer(fbo_.id(), has_color ? GL_COLOR_ATTACHMENT0 : GL_NONE);
+    if (!outputs_.empty()) {
+        const GLenum status = glCheckNamedFramebufferStatus(fbo_.id(), GL_DRAW_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("test framebuffer incomplete");
+    }
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, outputs_.empty() ? 0 : fbo_.id());
+    glViewport(0, 0, w, h);
+    for (auto& [slot, tex] : outputs_) {
+        const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
+        if (decl->init == graph::OutputInit::Overwrite) continue;
+        if (graph::is_depth(tex.view.desc.format)) {
+            const float one = 1.0f;
+            glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
+        } else {
+            glm::vec4 c = clear_color_;
+            if (pass_.params.has("clear_color") && decl->init == graph::OutputInit::Clear)
+                c = glm::vec4(pass_.params.get_vec3("clear_color"), 1.0f);
+            glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 0, &c[0]);
+        }
+    }
+    pass_obj_->execute(*this);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+}
+
+const graph::TextureView* PassHarness::input(std::string_view slot) const {
+    const auto it = inputs_.find(slot);
+    return it == inputs_.end() ? nullptr : &it->second;
+}
+
+std::vector<graph::TextureView> PassHarness::input_array(std::string_view slot) const {
+    const auto it = arrays_.find(slot);
+    return it == arrays_.end() ? std::vector<graph::TextureView>{} : it->second;
+}
+
+const graph::TextureView* PassHarness::output(std::string_view slot) const {
+    const auto it = outputs_.find(slot);
+    return it == outputs_.end() ? nullptr : &it->second.view;
+}
+
+}  // namespace facet::test

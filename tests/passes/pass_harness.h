@@ -1,0 +1,76 @@
+#pragma once
+// Runs one built-in pass outside the executor: a hand-made CompiledPass (declared defaults +
+// overrides), textures for its slots, a framebuffer with the outputs, and a PassContext. Lets
+// the pass tests check a pass's pixels without the compiler or the executor in the loop.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/gl/objects.h"
+#include "core/image/image.h"
+#include "graph/pass.h"
+#include "graph/plan.h"
+
+namespace facet::test {
+
+// A texture the test owns.
+struct TestTexture {
+    gl::Texture texture;
+    graph::TextureView view;
+};
+TestTexture make_texture(const graph::ResolvedDesc& desc, const std::string& label);
+// A single-sample float texture filled with `rgba` (width*height*4 floats, rows bottom-up as GL).
+TestTexture make_float_texture(int width, int height, const std::vector<float>& rgba,
+                               graph::Format format = graph::Format::RGBA32F);
+// Reads a single-sample colour texture as float RGBA (rows bottom-up, as GL stores them).
+std::vector<float> read_rgba(const graph::TextureView& v);
+// Reads a single-sample depth texture.
+std::vector<float> read_depth(const graph::TextureView& v);
+
+class PassHarness final : public graph::PassContext {
+public:
+    // `type_name` from passes::builtin_registry(). Params start at their declared defaults.
+    PassHarness(const std::string& type_name, const std::string& instance_name = "");
+    ~PassHarness() override;
+
+    void set(const std::string& param, graph::ParamValue value);
+    void input(const std::string& slot, const graph::TextureView& view);
+    void input_array(const std::string& slot, std::vector<graph::TextureView> views);
+    // Creates (and owns) the output texture. Returns its view.
+    const graph::TextureView& output(const std::string& slot, const graph::ResolvedDesc& desc);
+    void set_light(int light) { light_ = light; pass_.light_index = light; pass_.instance = 0; }
+    // Clear colour for Clear outputs (what the executor takes from `clear_color`).
+    void set_clear_color(glm::vec4 c) { clear_color_ = c; }
+
+    // prepare() (first run or after set()) then execute() once.
+    void run(graph::FrameData& frame);
+    graph::Pass& pass_object() { return *pass_obj_; }
+
+    // PassContext
+    const graph::CompiledPass& pass() const override { return pass_; }
+    const graph::TextureView* input(std::string_view slot) const override;
+    std::vector<graph::TextureView> input_array(std::string_view slot) const override;
+    const graph::TextureView* output(std::string_view slot) const override;
+    GLuint framebuffer() const override { return fbo_.id(); }
+    graph::FrameData& frame() override { return *frame_; }
+    int light() const override { return light_; }
+
+private:
+    void rebuild_plan();
+
+    graph::CompiledPass pass_;
+    graph::CompiledGraph graph_;
+    const graph::PassType* type_ = nullptr;
+    std::unique_ptr<graph::Pass> pass_obj_;
+    bool prepared_ = false;
+    std::map<std::string, graph::TextureView, std::less<>> inputs_;
+    std::map<std::string, std::vector<graph::TextureView>, std::less<>> arrays_;
+    std::map<std::string, TestTexture, std::less<>> outputs_;
+    gl::Framebuffer fbo_;
+    graph::FrameData* frame_ = nullptr;
+    int light_ = -1;
+    glm::vec4 clear_color_{0.0f};
+};
+
+}  // namespace facet::test
