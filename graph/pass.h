@@ -64,6 +64,19 @@ public:
     virtual FrameData& frame() = 0;
     // A texture unit a pass may use for its inputs without clashing with material units.
     static constexpr GLuint kFirstInputUnit = 8;
+
+    // --- Added by the executor (defaults keep hand-written test contexts compiling) ---
+    // The scene light this instance renders: for a pass repeated over "shadow_lights",
+    // Scene::shadow_light_indices()[pass().light_index] (an index into Scene::lights and
+    // FrameData::shadows); -1 for passes that are not repeated per light.
+    virtual int light() const { return -1; }
+    // The texture unit the executor bound an input slot to before execute(): input slots take
+    // units from kFirstInputUnit in the pass type's declaration order, an array slot one unit
+    // per element (at least one). -1 for an unknown slot. A fallback slot keeps its unit, with
+    // no texture bound to it.
+    virtual int input_unit(std::string_view /*slot*/) const { return -1; }
+    // Size of the attachments (the viewport the executor set); {0,0} without attachments.
+    virtual Extent viewport() const { return {}; }
 };
 
 // Compile-time context for prepare(): the pass's params and plan entry, nothing per-frame.

@@ -57,6 +57,7 @@ public:
     void set_vsync(bool on);
     bool should_close() const;
     void swap_buffers();
+    void poll_events();  // glfwPollEvents (input callbacks run from here)
     void framebuffer_size(int& w, int& h) const;
 
 private:

@@ -11,8 +11,8 @@ namespace facet::gl {
 
 struct DebugMessage {
     unsigned type = 0, severity = 0, id = 0;
-    bool is_error = false;  // GL_DEBUG_TYPE_ERROR (or a GL error found by glGetError)
-    std::string scope;      // the innermost debug group (a pass instance name) when it arrived
+    bool is_error = false; // GL_DEBUG_TYPE_ERROR (or a GL error found by glGetError)
+    std::string scope;     // the innermost debug group (a pass instance name) when it arrived
     std::string text;
 };
 
@@ -24,6 +24,13 @@ std::uint64_t error_count();
 void reset_error_count();
 // The most recent error messages (bounded), for test failure output.
 std::vector<DebugMessage> recent_errors();
+// Drains glGetError(). Errors that the debug callback has not already reported (no KHR_debug,
+// or a context made without debug output) are counted, logged and recorded with `scope`.
+// Returns the number of error flags drained.
+int drain_errors(std::string_view scope);
+// True once install_debug_callback() enabled KHR_debug output on the current context.
+bool debug_output_active();
+
 // Optional extra sink (the viewer's panel); messages still go to the log.
 void set_debug_sink(std::function<void(const DebugMessage&)> sink);
 
@@ -42,4 +49,4 @@ const std::string& current_scope();
 // Object labels (glObjectLabel), no-ops when KHR_debug is missing.
 void label(unsigned identifier, unsigned name, std::string_view text);
 
-}  // namespace facet::gl
+} // namespace facet::gl

@@ -32,7 +32,9 @@ struct ProgramDesc {
 // The preprocessed source (includes expanded) and every file it read (for hot reload).
 struct PreprocessedSource {
     std::string text;
-    std::vector<std::filesystem::path> files;  // files[i] has #line source number i
+    // files[i] has #line source number i, and its line n is numbered i * 100000 + n (drivers
+    // misreport source numbers; ShaderError messages decode this back to "file:n").
+    std::vector<std::filesystem::path> files;
 };
 PreprocessedSource preprocess_shader(const std::filesystem::path& path,
                                      const std::vector<std::string>& defines);

@@ -1,0 +1,650 @@
+// The executor: realizes a CompiledGraph (textures via ResourcePool, one framebuffer per pass,
+// timer queries) when a plan arrives, and runs it every frame without allocating GL objects.
+#include "graph/runtime/executor.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "core/gl/debug.h"
+#include "core/gl/objects.h"
+#include "core/log.h"
+#include "graph/runtime/dump.h"
+#include "graph/runtime/gl_format.h"
+#include "graph/runtime/readback.h"
+#include "graph/runtime/resource_pool.h"
+#include "graph/runtime/timing.h"
+
+namespace facet::graph {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+struct SlotViews {
+    const SlotBinding* binding = nullptr;
+    std::vector<TextureView> views;
+    int first_unit = -1, units = 0;
+};
+
+struct Attachment {
+    GLenum point = 0;    // GL_COLOR_ATTACHMENTi / GL_DEPTH_ATTACHMENT; GL_COLOR / GL_DEPTH on FBO 0
+    int draw_buffer = 0; // colour: the index glClearNamedFramebufferfv takes
+    bool depth = false;
+    const SlotBinding* binding = nullptr;
+};
+
+// Each pass starts from the same state, whatever the pass before it left behind.
+void reset_pass_state(GLuint vao) {
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_RASTERIZER_DISCARD);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glUseProgram(0);
+    glBindVertexArray(vao);
+}
+
+void poison_texture(GLuint texture, Format f) {
+    if (is_depth(f)) {
+        const float zero = 0.0f;
+        glClearTexImage(texture, 0, GL_DEPTH_COMPONENT, GL_FLOAT, &zero);
+    } else if (is_float(f)) {
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        const float value[4] = {nan, nan, nan, nan};
+        glClearTexImage(texture, 0, GL_RGBA, GL_FLOAT, value);
+    } else {
+        const float magenta[4] = {1.0f, 0.0f, 1.0f, 1.0f};
+        glClearTexImage(texture, 0, GL_RGBA, GL_FLOAT, magenta);
+    }
+}
+
+// One pass instance at run time: its Pass object, what the executor bound for it, and its
+// timing history. Also the PassContext it sees.
+class PassRuntime final : public PassContext {
+public:
+    const CompiledGraph* plan = nullptr;
+    FrameData* const* current_frame = nullptr; // the executor's frame pointer (null between frames)
+    int index = -1;
+    std::string name, type; // identity across plans
+    std::unique_ptr<Pass> object;
+
+    std::vector<SlotViews> inputs, outputs;
+    std::vector<Attachment> attachments;
+    std::vector<DumpAttachment> dump_list;
+    std::vector<GLenum> attached_points; // currently attached to `fbo` (to detach on rebind)
+    std::vector<GLenum> load_invalidate, store_invalidate;
+    std::vector<std::pair<GLuint, Format>> poison;
+    gl::Framebuffer fbo;
+    GLuint fbo_id = 0;
+    bool has_attachments = false, default_fb = false;
+    std::string broken; // why this pass cannot run ("" = fine)
+    bool warned_broken = false;
+    Extent size;
+    int light_index = -1;
+
+    QueryRing timer;
+    SampleWindow cpu, gpu;
+
+    const CompiledPass& pass() const override;
+    const TextureView* input(std::string_view slot) const override {
+        const SlotViews* s = find(inputs, slot);
+        return s && !s->views.empty() && s->views[0].texture ? &s->views[0] : nullptr;
+    }
+    std::vector<TextureView> input_array(std::string_view slot) const override {
+        const SlotViews* s = find(inputs, slot);
+        return s ? s->views : std::vector<TextureView>{};
+    }
+    const TextureView* output(std::string_view slot) const override {
+        const SlotViews* s = find(outputs, slot);
+        return s && !s->views.empty() ? &s->views[0] : nullptr;
+    }
+    GLuint framebuffer() const override { return fbo_id; }
+    FrameData& frame() override;
+    int light() const override { return light_index; }
+    int input_unit(std::string_view slot) const override {
+        const SlotViews* s = find(inputs, slot);
+        return s ? s->first_unit : -1;
+    }
+    Extent viewport() const override { return size; }
+
+private:
+    static const SlotViews* find(const std::vector<SlotViews>& list, std::string_view slot) {
+        for (const auto& s : list)
+            if (s.binding->slot == slot) return &s;
+        return nullptr;
+    }
+};
+
+const CompiledPass& PassRuntime::pass() const {
+    return plan->passes[std::size_t(index)];
+}
+FrameData& PassRuntime::frame() {
+    if (!*current_frame) throw std::logic_error("PassContext::frame() outside Executor::execute()");
+    return **current_frame;
+}
+
+} // namespace
+
+struct Executor::Impl {
+    bool has_plan = false;
+    CompiledGraph plan;
+    const Scene* scene = nullptr;
+    std::vector<std::unique_ptr<PassRuntime>> passes; // stable addresses: each is a PassContext
+    ResourcePool pool;
+    std::map<std::string, std::pair<GLuint, GLenum>, std::less<>> imports;
+    bool bindings_dirty = false;
+    RealizeStats stats;
+    gl::VertexArray empty_vao;
+    FrameData* frame = nullptr;
+    const Scene* light_scene = nullptr;
+    std::vector<int> light_map;
+    bool poison = false;
+    DumpWriter* dump = nullptr;
+
+    bool timing = true;
+    int window = 60;
+    std::uint64_t frames = 0;
+    SampleWindow frame_cpu, overhead;
+
+    Impl() {
+        frame_cpu.reset(window);
+        overhead.reset(window);
+    }
+
+    TextureView view(int r) const {
+        if (r < 0 || std::size_t(r) >= plan.resources.size())
+            throw std::out_of_range("executor: no resource " + std::to_string(r));
+        const CompiledResource& res = plan.resources[std::size_t(r)];
+        TextureView v;
+        v.desc = res.desc;
+        v.resource = r;
+        if (res.imported || res.physical < 0) {
+            if (auto it = imports.find(res.name); it != imports.end()) {
+                v.texture = it->second.first;
+                v.target = it->second.second;
+            } else {
+                v.target = GL_TEXTURE_2D; // texture 0: the default framebuffer
+            }
+        } else {
+            v.texture = pool.texture(res.physical);
+            v.target = pool.target(res.physical);
+        }
+        return v;
+    }
+
+    void update_lights(const Scene* s) {
+        light_scene = s;
+        light_map = s ? s->shadow_light_indices() : std::vector<int>{};
+        for (auto& rt : passes) {
+            const int i = plan.passes[std::size_t(rt->index)].light_index;
+            rt->light_index =
+                i >= 0 && std::size_t(i) < light_map.size() ? light_map[std::size_t(i)] : -1;
+            if (s && i >= 0 && rt->light_index < 0)
+                log::warn(
+                    "pass '{}': shadow light instance {} has no scene light ({} shadow lights)",
+                    rt->name, i, light_map.size());
+        }
+    }
+
+    void bind_pass(PassRuntime& rt);
+    void bind_all() {
+        for (auto& rt : passes)
+            bind_pass(*rt);
+        bindings_dirty = false;
+    }
+    void run(FrameData& frame);
+};
+
+void Executor::Impl::bind_pass(PassRuntime& rt) {
+    const CompiledPass& cp = plan.passes[std::size_t(rt.index)];
+    rt.inputs.clear();
+    rt.outputs.clear();
+    rt.attachments.clear();
+    rt.dump_list.clear();
+    rt.load_invalidate.clear();
+    rt.store_invalidate.clear();
+    rt.poison.clear();
+    rt.broken.clear();
+    rt.warned_broken = false;
+
+    // Inputs take texture units in the pass type's declaration order.
+    std::vector<const SlotBinding*> order;
+    if (cp.type)
+        for (const auto& decl : cp.type->slots)
+            if (decl.dir == SlotDir::Input)
+                for (const auto& b : cp.inputs)
+                    if (b.slot == decl.name) order.push_back(&b);
+    for (const auto& b : cp.inputs)
+        if (std::find(order.begin(), order.end(), &b) == order.end()) order.push_back(&b);
+    int unit = int(PassContext::kFirstInputUnit);
+    for (const SlotBinding* b : order) {
+        SlotViews s;
+        s.binding = b;
+        for (int r : b->resources)
+            s.views.push_back(view(r));
+        s.first_unit = unit;
+        s.units = std::max<int>(1, int(s.views.size()));
+        unit += s.units;
+        rt.inputs.push_back(std::move(s));
+    }
+
+    // Outputs: every output is an attachment; colour ones in binding order.
+    int color = 0;
+    bool has_depth = false, has_textures = false;
+    rt.default_fb = false;
+    for (const auto& b : cp.outputs) {
+        SlotViews s;
+        s.binding = &b;
+        for (std::size_t k = 0; k < b.resources.size(); ++k) {
+            const TextureView v = view(b.resources[k]);
+            s.views.push_back(v);
+            rt.dump_list.push_back({&b, int(k), v});
+            Attachment a;
+            a.binding = &b;
+            a.depth = is_depth(v.desc.format);
+            if (v.texture == 0) {
+                rt.default_fb = true;
+                a.point = a.depth ? GL_DEPTH : GL_COLOR;
+                a.draw_buffer = 0;
+            } else {
+                has_textures = true;
+                if (a.depth) {
+                    if (has_depth) rt.broken = "more than one depth output";
+                    has_depth = true;
+                    a.point = GL_DEPTH_ATTACHMENT;
+                } else {
+                    a.draw_buffer = color;
+                    a.point = GLenum(GL_COLOR_ATTACHMENT0 + color++);
+                }
+            }
+            rt.attachments.push_back(a);
+            if (b.load == LoadOp::DontCare) rt.load_invalidate.push_back(a.point);
+            if (b.store == StoreOp::DontCare) rt.store_invalidate.push_back(a.point);
+        }
+        rt.outputs.push_back(std::move(s));
+    }
+    rt.size = {};
+    for (const auto& s : rt.outputs)
+        for (const auto& v : s.views) {
+            rt.size.width =
+                rt.size.width == 0 ? v.desc.width : std::min(rt.size.width, v.desc.width);
+            rt.size.height =
+                rt.size.height == 0 ? v.desc.height : std::min(rt.size.height, v.desc.height);
+        }
+    rt.has_attachments = !rt.attachments.empty();
+    if (rt.default_fb && has_textures)
+        rt.broken = "writes the default framebuffer and textures at once";
+
+    if (has_textures && rt.broken.empty()) {
+        if (!rt.fbo) {
+            rt.fbo = gl::Framebuffer(cp.name);
+            ++stats.framebuffers_created;
+        } else {
+            ++stats.framebuffers_reused;
+        }
+        for (GLenum p : rt.attached_points)
+            glNamedFramebufferTexture(rt.fbo.id(), p, 0, 0);
+        rt.attached_points.clear();
+        std::vector<GLenum> draw;
+        for (std::size_t k = 0; k < rt.attachments.size(); ++k) {
+            const Attachment& a = rt.attachments[k];
+            glNamedFramebufferTexture(rt.fbo.id(), a.point, rt.dump_list[k].view.texture, 0);
+            rt.attached_points.push_back(a.point);
+            if (!a.depth) draw.push_back(a.point);
+        }
+        if (draw.empty()) {
+            glNamedFramebufferDrawBuffer(rt.fbo.id(), GL_NONE);
+            glNamedFramebufferReadBuffer(rt.fbo.id(), GL_NONE);
+        } else {
+            glNamedFramebufferDrawBuffers(rt.fbo.id(), GLsizei(draw.size()), draw.data());
+            glNamedFramebufferReadBuffer(rt.fbo.id(), draw[0]);
+        }
+        const GLenum status = glCheckNamedFramebufferStatus(rt.fbo.id(), GL_DRAW_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+            rt.broken = log::format("framebuffer incomplete (status 0x{})", [status] {
+                char buf[16];
+                std::snprintf(buf, sizeof buf, "%04X", unsigned(status));
+                return std::string(buf);
+            }());
+        rt.fbo_id = rt.fbo.id();
+    } else {
+        rt.fbo_id = 0;
+    }
+    if (!rt.broken.empty())
+        log::error("pass '{}' ({}): {}; it will not run", cp.name, cp.type_name, rt.broken);
+
+    // Transients first acquired by this pass (first use) get the debug poison.
+    auto add_poison = [&](int r) {
+        const CompiledResource& res = plan.resources[std::size_t(r)];
+        if (res.first != rt.index || res.imported || res.physical < 0 || res.persistent ||
+            plan.physical[std::size_t(res.physical)].persistent)
+            return;
+        const GLuint tex = pool.texture(res.physical);
+        for (const auto& p : rt.poison)
+            if (p.first == tex) return;
+        rt.poison.emplace_back(tex, res.desc.format);
+    };
+    for (const auto& b : cp.inputs)
+        for (int r : b.resources)
+            add_poison(r);
+    for (const auto& b : cp.outputs)
+        for (int r : b.resources)
+            add_poison(r);
+}
+
+void Executor::Impl::run(FrameData& f) {
+    const auto t0 = Clock::now();
+    if (bindings_dirty) bind_all();
+    const Scene* s = f.scene ? f.scene : scene;
+    if (s != light_scene) update_lights(s);
+    const std::size_t lights = s ? s->lights.size() : 0;
+    if (f.shadows.size() != lights) f.shadows.resize(lights);
+    for (auto& sv : f.shadows)
+        sv = ShadowView{};
+
+    frame = &f;
+    struct FrameScope {
+        Impl* impl;
+        ~FrameScope() {
+            impl->frame = nullptr;
+            glDisable(GL_FRAMEBUFFER_SRGB);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glBindVertexArray(0);
+            glUseProgram(0);
+        }
+    } scope{this};
+
+    const std::uint64_t frame_no = frames++;
+    const bool record = timing && !dump; // a dump frame's timings are not representative
+    if (timing)
+        for (auto& rt : passes)
+            rt->timer.collect(rt->gpu, false);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+
+    double pass_cpu = 0.0;
+    for (auto& rtp : passes) {
+        PassRuntime& rt = *rtp;
+        const CompiledPass& cp = plan.passes[std::size_t(rt.index)];
+        if (!rt.broken.empty()) {
+            if (!rt.warned_broken) log::warn("skipping pass '{}': {}", cp.name, rt.broken);
+            rt.warned_broken = true;
+            continue;
+        }
+        if (!rt.object->needs_execute(rt)) continue;
+        gl::DebugGroup group(cp.name);
+        const auto tp = Clock::now();
+        reset_pass_state(empty_vao.id());
+        if (poison)
+            for (const auto& [tex, format] : rt.poison)
+                poison_texture(tex, format);
+
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, rt.fbo_id);
+        if (rt.has_attachments) glViewport(0, 0, rt.size.width, rt.size.height);
+        // The default framebuffer keeps display-encoded values the pass writes itself.
+        if (rt.fbo_id != 0)
+            glEnable(GL_FRAMEBUFFER_SRGB);
+        else
+            glDisable(GL_FRAMEBUFFER_SRGB);
+        for (const Attachment& a : rt.attachments) {
+            if (a.binding->load != LoadOp::Clear) continue;
+            if (a.depth)
+                glClearNamedFramebufferfv(rt.fbo_id, GL_DEPTH, 0, &a.binding->clear_depth);
+            else
+                glClearNamedFramebufferfv(rt.fbo_id, GL_COLOR, a.draw_buffer,
+                                          &a.binding->clear_color[0]);
+        }
+        // Poisoned frames keep the poison visible instead of letting the driver drop it.
+        if (!poison && !rt.load_invalidate.empty())
+            glInvalidateNamedFramebufferData(rt.fbo_id, GLsizei(rt.load_invalidate.size()),
+                                             rt.load_invalidate.data());
+
+        for (const SlotViews& in : rt.inputs) {
+            for (int k = 0; k < in.units; ++k) {
+                const GLuint unit = GLuint(in.first_unit + k);
+                glBindTextureUnit(
+                    unit, std::size_t(k) < in.views.size() ? in.views[std::size_t(k)].texture : 0);
+                glBindSampler(unit, 0);
+            }
+        }
+
+        if (record) rt.timer.begin(frame_no);
+        try {
+            rt.object->execute(rt);
+        } catch (const std::exception& e) {
+            if (record) rt.timer.end();
+            log::error("pass '{}' ({}) failed: {}", cp.name, cp.type_name, e.what());
+            throw;
+        }
+        if (record) rt.timer.end();
+        if (!gl::debug_output_active()) gl::drain_errors(cp.name);
+        const double cpu = ms_since(tp);
+        pass_cpu += cpu;
+        if (record) rt.cpu.push(frame_no, cpu);
+
+        if (dump && dump->wants(cp)) dump->write_pass(rt.index, cp, rt.dump_list, f);
+        if (!poison && !rt.store_invalidate.empty())
+            glInvalidateNamedFramebufferData(rt.fbo_id, GLsizei(rt.store_invalidate.size()),
+                                             rt.store_invalidate.data());
+    }
+    if (record) {
+        const double total = ms_since(t0);
+        frame_cpu.push(frame_no, total);
+        overhead.push(frame_no, std::max(0.0, total - pass_cpu));
+    }
+}
+
+Executor::Executor() : impl_(std::make_unique<Impl>()) {}
+Executor::~Executor() = default;
+
+void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
+    Impl& m = *impl_;
+    CompiledGraph next = graph;
+
+    // 1. Pass objects: keep those whose (name, type) survive, create the rest.
+    std::vector<int> reuse(next.passes.size(), -1);
+    std::vector<bool> claimed(m.passes.size(), false);
+    std::vector<std::unique_ptr<Pass>> created(next.passes.size());
+    for (std::size_t i = 0; i < next.passes.size(); ++i) {
+        const CompiledPass& cp = next.passes[i];
+        for (std::size_t j = 0; j < m.passes.size(); ++j) {
+            if (!claimed[j] && m.passes[j]->name == cp.name && m.passes[j]->type == cp.type_name) {
+                claimed[j] = true;
+                reuse[i] = int(j);
+                break;
+            }
+        }
+        if (reuse[i] >= 0) continue;
+        if (!cp.type || !cp.type->create)
+            throw std::runtime_error("pass '" + cp.name + "': type '" + cp.type_name +
+                                     "' has no runtime (factory)");
+        created[i] = cp.type->create();
+        if (!created[i])
+            throw std::runtime_error("pass '" + cp.name + "': " + cp.type_name +
+                                     " factory returned null");
+    }
+
+    // 2. prepare() everything before touching the current state, so a failure leaves the last
+    // good pipeline running. Kept passes already re-prepared are prepared back for the old plan.
+    for (std::size_t i = 0; i < next.passes.size(); ++i) {
+        Pass* p = reuse[i] >= 0 ? m.passes[std::size_t(reuse[i])]->object.get() : created[i].get();
+        try {
+            p->prepare(PrepareContext{next.passes[i], next, scene});
+        } catch (const std::exception& e) {
+            log::error("pass '{}' ({}): prepare failed: {}", next.passes[i].name,
+                       next.passes[i].type_name, e.what());
+            if (m.has_plan) {
+                for (std::size_t k = 0; k <= i; ++k) {
+                    if (reuse[k] < 0) continue;
+                    PassRuntime& old = *m.passes[std::size_t(reuse[k])];
+                    try {
+                        old.object->prepare(
+                            PrepareContext{m.plan.passes[std::size_t(old.index)], m.plan, m.scene});
+                    } catch (const std::exception& again) {
+                        log::warn("pass '{}': could not return to the previous plan: {}", old.name,
+                                  again.what());
+                    }
+                }
+            }
+            throw;
+        }
+    }
+
+    // 3. Commit.
+    RealizeStats stats;
+    std::vector<std::unique_ptr<PassRuntime>> runtimes(next.passes.size());
+    for (std::size_t i = 0; i < next.passes.size(); ++i) {
+        if (reuse[i] >= 0) {
+            runtimes[i] = std::move(m.passes[std::size_t(reuse[i])]);
+            ++stats.passes_kept;
+        } else {
+            auto rt = std::make_unique<PassRuntime>();
+            rt->name = next.passes[i].name;
+            rt->type = next.passes[i].type_name;
+            rt->object = std::move(created[i]);
+            rt->cpu.reset(m.window);
+            rt->gpu.reset(m.window);
+            runtimes[i] = std::move(rt);
+            ++stats.passes_created;
+        }
+        runtimes[i]->plan = &m.plan;
+        runtimes[i]->current_frame = &m.frame;
+        runtimes[i]->index = int(i);
+    }
+    m.passes = std::move(runtimes); // passes that did not survive are destroyed here
+    m.plan = std::move(next);
+    m.scene = scene;
+    m.has_plan = true;
+    m.poison = m.plan.options.poison_transients;
+
+    if (!m.empty_vao) m.empty_vao = gl::VertexArray("executor/empty vao");
+    const auto pool_stats = m.pool.realize(m.plan);
+    stats.textures_created = pool_stats.created;
+    stats.textures_reused = pool_stats.reused;
+    m.stats = stats;
+    for (auto& rt : m.passes)
+        if (m.timing && !rt->timer.created()) rt->timer.create(rt->name);
+    m.bind_all(); // counts framebuffers into m.stats
+    m.update_lights(scene);
+    log::debug("executor: plan '{}': {} passes ({} kept), textures {} new / {} kept",
+               m.plan.pipeline_name, m.passes.size(), stats.passes_kept, stats.textures_created,
+               stats.textures_reused);
+}
+
+const CompiledGraph& Executor::plan() const {
+    if (!impl_->has_plan) throw std::logic_error("Executor::plan() before set_plan()");
+    return impl_->plan;
+}
+bool Executor::has_plan() const {
+    return impl_->has_plan;
+}
+RealizeStats Executor::realize_stats() const {
+    return impl_->stats;
+}
+
+void Executor::import_texture(const std::string& resource, GLuint texture, GLenum target) {
+    if (texture == 0)
+        impl_->imports.erase(resource);
+    else
+        impl_->imports[resource] = {texture, target};
+    impl_->bindings_dirty = impl_->has_plan;
+}
+
+void Executor::execute(FrameData& frame) {
+    if (!impl_->has_plan) throw std::logic_error("Executor::execute() before set_plan()");
+    impl_->run(frame);
+}
+
+std::vector<std::filesystem::path> Executor::execute_with_dump(FrameData& frame,
+                                                               const DumpOptions& options) {
+    if (!impl_->has_plan) throw std::logic_error("Executor::execute_with_dump() before set_plan()");
+    DumpWriter writer(options, impl_->plan);
+    impl_->dump = &writer;
+    try {
+        impl_->run(frame);
+    } catch (...) {
+        impl_->dump = nullptr;
+        throw;
+    }
+    impl_->dump = nullptr;
+    return writer.finish(frame);
+}
+
+TextureView Executor::view(int resource) const {
+    return impl_->view(resource);
+}
+
+Image Executor::read_back(int resource, int layer) const {
+    return to_float_rgba(read_texture_raw(impl_->view(resource), layer));
+}
+
+FrameReport Executor::report() const {
+    const Impl& m = *impl_;
+    FrameReport r;
+    const std::uint64_t window = std::uint64_t(m.window);
+    const std::uint64_t min_frame = m.frames > window ? m.frames - window : 0;
+    r.frame_cpu_ms = m.frame_cpu.median(min_frame, &r.frames);
+    r.executor_overhead_ms = m.overhead.median(min_frame);
+    for (const auto& rt : m.passes) {
+        PassTiming t;
+        t.pass = rt->name;
+        t.type = rt->type;
+        t.cpu_ms = rt->cpu.median(min_frame, &t.cpu_samples);
+        if (t.cpu_samples == 0) continue;
+        t.gpu_ms = rt->gpu.median(min_frame, &t.gpu_samples);
+        r.frame_gpu_ms += t.gpu_ms;
+        r.passes.push_back(std::move(t));
+    }
+    return r;
+}
+
+void Executor::set_timing_window(int frames) {
+    Impl& m = *impl_;
+    m.window = std::max(1, frames);
+    m.frame_cpu.reset(m.window);
+    m.overhead.reset(m.window);
+    for (auto& rt : m.passes) {
+        rt->cpu.reset(m.window);
+        rt->gpu.reset(m.window);
+    }
+}
+
+void Executor::set_timing_enabled(bool on) {
+    impl_->timing = on;
+    if (on)
+        for (auto& rt : impl_->passes)
+            if (!rt->timer.created()) rt->timer.create(rt->name);
+}
+
+void Executor::flush_timings() {
+    if (!impl_->timing) return;
+    glFinish();
+    for (auto& rt : impl_->passes)
+        rt->timer.collect(rt->gpu, true);
+}
+
+void Executor::set_poison_transients(bool on) {
+    impl_->poison = on;
+}
+
+std::vector<std::filesystem::path> Executor::watched_files() const {
+    std::vector<std::filesystem::path> files;
+    for (const auto& rt : impl_->passes)
+        for (auto& f : rt->object->watched_files())
+            if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+    return files;
+}
+
+} // namespace facet::graph
