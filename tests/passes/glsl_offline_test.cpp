@@ -65,7 +65,9 @@ std::string map_glslang_log(const std::string& log, const std::vector<fs::path>&
         out += m.prefix().str();
         const auto idx = std::size_t(std::stoul(m[2].str()));
         const std::string name = idx < files.size() ? files[idx].string() : "<source " + m[2].str() + ">";
-        out += m[1].str() + ": " + name + ":" + m[3].str() + ":";
+        // The loader numbers file i's line n as i * 100000 + n (core/gl/shader.h).
+        const long line = std::stol(m[3].str()) % 100000;
+        out += m[1].str() + ": " + name + ":" + std::to_string(line) + ":";
         rest = m.suffix().str();
     }
     return out + rest;
