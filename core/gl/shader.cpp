@@ -23,9 +23,9 @@ fs::path shader_root() {
 
 namespace {
 
-// Line numbers carry the file too (file i's line n is i * kLineStride + n): some drivers get the
-// #line source-string number wrong (Mesa reports identifiers of an included file as source 0),
-// the line number they all keep.
+// For the GL compiler, line numbers carry the file too (file i's line n is i * kLineStride + n):
+// Mesa reports many errors with source-string number 0 whatever #line said, but keeps the line.
+// preprocess_shader() itself emits plain "#line n i" (glslang and other tools read those).
 constexpr int kLineStride = 100000;
 
 // How a path is shown in messages: relative to the project root when under it
@@ -87,6 +87,7 @@ std::string define_line(const std::string& def) {
 class Preprocessor {
 public:
     PreprocessedSource out;
+    int stride = 0; // 0: plain #line numbers; kLineStride: the file index folded into the line
 
     void run(const fs::path& top, const std::vector<std::string>& defines) {
         bool ok = false;
@@ -129,9 +130,8 @@ private:
     std::vector<fs::path> stack_;
     std::vector<fs::path> once_;
 
-    static std::string line_directive(int line, int file) {
-        return "#line " + std::to_string(file * kLineStride + line) + " " + std::to_string(file) +
-               "\n";
+    std::string line_directive(int line, int file) const {
+        return "#line " + std::to_string(file * stride + line) + " " + std::to_string(file) + "\n";
     }
 
     int add_file(const fs::path& p) {
@@ -265,13 +265,19 @@ std::string info_log(GLuint object, bool program) {
     return log;
 }
 
+PreprocessedSource preprocess(const fs::path& path, const std::vector<std::string>& defines,
+                              int stride) {
+    Preprocessor p;
+    p.stride = stride;
+    p.run(fs::weakly_canonical(resolve_top(path)), defines);
+    return std::move(p.out);
+}
+
 } // namespace
 
 PreprocessedSource preprocess_shader(const fs::path& path,
                                      const std::vector<std::string>& defines) {
-    Preprocessor p;
-    p.run(fs::weakly_canonical(resolve_top(path)), defines);
-    return std::move(p.out);
+    return preprocess(path, defines, 0);
 }
 
 Program build_program(const ProgramDesc& desc, std::vector<fs::path>* files_read) {
@@ -284,7 +290,7 @@ Program build_program(const ProgramDesc& desc, std::vector<fs::path>* files_read
     std::vector<fs::path> all_files;
     try {
         for (const auto& stage : desc.stages) {
-            PreprocessedSource src = preprocess_shader(stage.path, desc.defines);
+            PreprocessedSource src = preprocess(stage.path, desc.defines, kLineStride);
             for (const auto& f : src.files)
                 if (std::find(all_files.begin(), all_files.end(), f) == all_files.end())
                     all_files.push_back(f);

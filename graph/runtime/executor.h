@@ -2,6 +2,30 @@
 // Realizes a CompiledGraph as GL textures and framebuffers (once; again only for what a
 // resize or recompile changes) and runs it: per pass a debug group, a timer query, the
 // framebuffer bound with its load actions, execute(), discards. Optional dumps and timing.
+//
+// What a pass's execute() can rely on (the contract for pass authors):
+//  - ctx.framebuffer() is bound as GL_DRAW_FRAMEBUFFER with the viewport set to the
+//    attachments' size (ctx.viewport()); Clear outputs are already cleared to clear_color /
+//    clear_depth, Load outputs hold what the previous writer left. Colour outputs are
+//    GL_COLOR_ATTACHMENT0.. in the order of CompiledPass::outputs, depth is the depth
+//    attachment; draw buffers are set. An output on an imported resource without a host
+//    texture is the default framebuffer (framebuffer() == 0).
+//  - State at entry: blend, depth test, cull, scissor, stencil, polygon offset, depth clamp
+//    off; depth func LESS; depth and colour writes on; program 0; an empty VAO bound (a
+//    fullscreen triangle from gl_VertexID needs nothing else). GL_FRAMEBUFFER_SRGB is on for
+//    executor-owned attachments (srgba8 targets store the encoding of the linear values a
+//    shader writes) and off for the default framebuffer. A pass may change any state.
+//  - Inputs are bound: slot k of the pass type's declared inputs sits on ctx.input_unit(slot)
+//    (from PassContext::kFirstInputUnit), sampler 0. ctx.input(slot) is null for a fallback
+//    (SlotBinding::fallback, nothing bound on its unit): implement the declared fallback.
+//    Textures have one level, linear filtering and clamp-to-edge; use a sampler object for
+//    anything else (never change an input's texture parameters: aliasing shares them).
+//  - Per-light instances: ctx.light() is the scene light (index into Scene::lights and
+//    FrameData::shadows); CompiledPass::light_index is the instance index. FrameData::shadows
+//    has one entry per scene light, reset to invalid at the start of every frame.
+//  - Do not use GL_TIME_ELAPSED queries (the executor's timer is active around execute()),
+//    allocate no GL objects in execute(), and build programs in prepare() so that a failure
+//    leaves the pass as it was (prepare() must not half-replace its programs).
 #include <filesystem>
 #include <memory>
 #include <optional>

@@ -63,8 +63,8 @@ TEST_CASE("preprocess: includes are expanded once per #pragma once, defines foll
     const std::string& t = src.text;
     CHECK(t.find("// leading comment\n#version 450 core\n#define FOO 1.5\n#define BAR 2\n#define "
                  "BAZ\n#line 3 0\n") == 0);
-    CHECK(t.find("#line 100001 1\n#line 200001 2\n\nfloat twice") != std::string::npos);
-    CHECK(t.find("#line 100002 1\nfloat local_value") != std::string::npos);
+    CHECK(t.find("#line 1 1\n#line 1 2\n\nfloat twice") != std::string::npos);
+    CHECK(t.find("#line 2 1\nfloat local_value") != std::string::npos);
     // math.glsl is included once only, although main.frag includes it again.
     CHECK(t.find("float twice") == t.rfind("float twice"));
     CHECK(t.find("#line 4 0\n") != std::string::npos);
