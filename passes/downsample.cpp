@@ -1,0 +1,74 @@
+// Downsample: box reconstruction of a supersampled image, the mean of each factor × factor
+// block (the reference render: 4 × 4 = 16 samples per pixel). The output is sized by the file
+// (usually "screen"); the source should be factor times larger in each direction.
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+gl::ProgramDesc box_program() {
+    return {"Downsample/box",
+            {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "downsample/box.frag"}},
+            {}};
+}
+
+constexpr GLint kLocFactor = 10;
+constexpr GLuint kSrcUnit = graph::PassContext::kFirstInputUnit;
+
+class DownsamplePass final : public graph::Pass {
+public:
+    void prepare(const graph::PrepareContext& ctx) override {
+        watched_.clear();
+        program_ = build_pass_program(ctx, box_program(), watched_);
+        if (!vao_) vao_ = make_empty_vao("Downsample/vao");
+    }
+
+    void execute(graph::PassContext& ctx) override {
+        const graph::TextureView* src = ctx.input("src");
+        if (!src || !ctx.output("dst")) return;
+        reset_gl_state();
+        glProgramUniform1i(program_.id(), kLocFactor, ctx.params().get_int("factor"));
+        glUseProgram(program_.id());
+        glBindTextureUnit(kSrcUnit, src->texture);
+        glBindVertexArray(vao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glBindTextureUnit(kSrcUnit, 0);
+        glUseProgram(0);
+    }
+
+    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+
+private:
+    gl::Program program_;
+    gl::VertexArray vao_;
+    std::vector<std::filesystem::path> watched_;
+};
+
+}  // namespace
+
+graph::PassType declare_Downsample() {
+    using namespace graph;
+    PassType t;
+    t.name = "Downsample";
+    t.help = "Box filter: each output pixel is the mean of a factor × factor block of the source "
+             "(supersampling reconstruction)";
+    t.slots.push_back(sampled_input("src", SlotKind::Color, SampleReq::Single, true, "",
+                                    "the supersampled image (factor × the output size)"));
+    SlotDecl dst = color_output("dst", OutputInit::Overwrite, "the mean of each block (RGBA16F)");
+    dst.samples = SampleReq::Single;
+    dst.desc_overridable = true;  // the file sizes it (e.g. {"scale": 4} for supersampling)
+    dst.default_desc = [](const ParamSet&) {
+        ResourceDesc d;
+        d.format = Format::RGBA16F;
+        return d;
+    };
+    t.slots.push_back(std::move(dst));
+    t.params.push_back(param_int("factor", 4, 1, 16, "block edge in source pixels (4: 16 samples per pixel)"));
+    t.create = [] { return std::make_unique<DownsamplePass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_Downsample() { return {box_program()}; }
+
+}  // namespace facet::passes

@@ -1,0 +1,113 @@
+// ShadowMask: the real-time shadow term of every light as an image (the same lookup code and
+// filter params as PBRForward), so the benchmark and the stability suite can compare it with
+// ReferenceShadow's exact visibility sample by sample: "shadow-mask mismatch". Same output layout
+// as ReferenceShadow (RGBA8 × 2 layers, light i in channel i % 4 of layer i / 4; background 1).
+#include "passes/light_block.h"
+#include "passes/pass_common.h"
+#include "passes/reference_draw.h"
+
+namespace facet::passes {
+namespace {
+
+gl::ProgramDesc mask_program() {
+    return {"ShadowMask/mask",
+            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "shadow_mask/mask.frag"}},
+            {}};
+}
+
+class ShadowMaskPass final : public graph::Pass {
+public:
+    void prepare(const graph::PrepareContext& ctx) override {
+        watched_.clear();
+        program_ = build_pass_program(ctx, mask_program(), watched_);
+        lights_.create("ShadowMask/lights");
+        int w = 1, h = 1;
+        if (const graph::SlotBinding* out = ctx.pass.output("mask"); out && !out->resources.empty()) {
+            const auto& d = ctx.graph.resources[std::size_t(out->resources[0])].desc;
+            w = std::max(d.width, 1);
+            h = std::max(d.height, 1);
+        }
+        depth_ = gl::Texture(GL_TEXTURE_2D, ctx.pass.name + "/depth");
+        glTextureStorage2D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, w, h);
+        fbo_ = gl::Framebuffer(ctx.pass.name + "/fbo");
+        glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
+        attached_ = 0;
+    }
+
+    void execute(graph::PassContext& ctx) override {
+        graph::FrameData& frame = ctx.frame();
+        const graph::TextureView* out = ctx.output("mask");
+        if (!out || !frame.scene || !frame.gpu) return;
+        if (attached_ != out->texture) {  // aliasing may hand us another texture after a recompile
+            for (int layer = 0; layer < kVisibilityLayers; ++layer)
+                glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0 + GLenum(layer), out->texture, 0,
+                                               layer);
+            const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+            glNamedFramebufferDrawBuffers(fbo_.id(), 2, bufs);
+            attached_ = out->texture;
+        }
+        const graph::PassType& type = *ctx.pass().type;
+        const auto& params = ctx.params();
+        ShadowSettings shadows;
+        shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
+        shadows.radius = params.get_int("pcf_radius");
+        shadows.poisson_samples = params.get_int("poisson_samples");
+        lights_.update(frame, ctx.input_array("shadow_maps"), shadows, 0.0f);
+
+        reset_gl_state();
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.id());
+        glViewport(0, 0, out->desc.width, out->desc.height);
+        const float lit[4] = {1, 1, 1, 1}, one = 1.0f;
+        glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 0, lit);
+        glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 1, lit);
+        glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
+        const glm::mat4 view_proj = frame.projection * frame.view;
+        glProgramUniformMatrix4fv(program_.id(), kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
+        lights_.bind();
+        draw_opaque_scene(frame, program_.id());
+        lights_.unbind();
+        reset_gl_state();
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
+    }
+
+    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+
+private:
+    gl::Program program_;
+    LightBlock lights_;
+    gl::Texture depth_;
+    gl::Framebuffer fbo_;
+    GLuint attached_ = 0;
+    std::vector<std::filesystem::path> watched_;
+};
+
+}  // namespace
+
+graph::PassType declare_ShadowMask() {
+    using namespace graph;
+    PassType t;
+    t.name = "ShadowMask";
+    t.help = "The shadow-map visibility PBRForward applies, per light, as an image (for measuring "
+             "it against ReferenceShadow); same filter params as PBRForward";
+    SlotDecl maps = sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                                  "the ShadowDepth maps (one per shadow-casting light)");
+    maps.array = true;
+    t.slots.push_back(std::move(maps));
+    SlotDecl mask = color_output("mask", OutputInit::Overwrite,
+                                 "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "
+                                 "or facing away, fractions where filtered; background 1)");
+    mask.samples = SampleReq::Single;
+    mask.desc_overridable = true;  // the file sizes it (e.g. {"scale": 4} for supersampling)
+    mask.default_desc = [](const ParamSet&) { return visibility_desc(); };
+    t.slots.push_back(std::move(mask));
+    t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
+                                  "as PBRForward's shadow_filter"));
+    t.params.push_back(param_int("pcf_radius", 1, 0, 8, "as PBRForward's pcf_radius"));
+    t.params.push_back(param_int("poisson_samples", 16, 1, 64, "as PBRForward's poisson_samples"));
+    t.create = [] { return std::make_unique<ShadowMaskPass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_ShadowMask() { return {mask_program()}; }
+
+}  // namespace facet::passes

@@ -1,0 +1,31 @@
+#version 450 core
+// ShadowMask: the real-time shadow term of every light (1 lit, 0 shadowed, fractions where a
+// filter blends), with PBRForward's exact lookup code (common/shadow.glsl), into two RGBA8
+// layers: light i in channel i % 4 of layer i / 4. Surfaces facing away from a light (geometric
+// N·L ≤ 0) get 0, as in ReferenceShadow, so both masks classify the same way.
+#include "common/surface.glsl"
+#include "common/shadow.glsl"
+
+layout(location = 0) in vec3 v_world_pos;
+layout(location = 1) in vec3 v_normal;
+layout(location = 2) in vec4 v_tangent;
+layout(location = 3) in vec2 v_uv0;
+layout(location = 4) in vec2 v_uv1;
+
+layout(location = 0) out vec4 o_layer0;
+layout(location = 1) out vec4 o_layer1;
+
+void main() {
+    Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing);
+    if (s.alpha_mode == SURFACE_ALPHA_MASK && s.alpha < s.alpha_cutoff) discard;
+    float v[8] = float[8](1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0);
+    int count = min(u_light_config.x, FACET_MAX_LIGHTS);
+    for (int i = 0; i < count; ++i) {
+        vec3 L = -u_lights[i].direction.xyz;
+        v[i] = dot(s.geom_normal, L) > 0.0
+                   ? shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy)
+                   : 0.0;
+    }
+    o_layer0 = vec4(v[0], v[1], v[2], v[3]);
+    o_layer1 = vec4(v[4], v[5], v[6], v[7]);
+}
