@@ -1,19 +1,14 @@
-// facet — the Facet host: `facet render`, `facet view`, `facet graph`, `facet bench`.
-#include <cstdio>
+// facet — the Facet host. The commands live in facet_app (app/cli.h) so tests run them
+// in-process; this file only forwards argv.
+#include <iostream>
 #include <string>
+#include <vector>
 
-#include "core/gl/context.h"
+#include "app/cli.h"
 
 int main(int argc, char** argv) {
-    (void)argc;
-    (void)argv;
-    try {
-        auto ctx = facet::gl::create_headless_context();
-        std::printf("%s | %s | %s\n", ctx->info().platform.c_str(), ctx->info().renderer.c_str(),
-                    ctx->info().version.c_str());
-    } catch (const facet::gl::ContextError& e) {
-        std::fprintf(stderr, "facet: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    const int code = facet::app::run_cli(args, std::cout, std::cerr);
+    std::cout.flush();
+    return code;
 }

@@ -4,9 +4,35 @@ function(facet_target_defaults target)
   if(FACET_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  if(FACET_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's -Wmaybe-uninitialized misfires on instrumented code (libstdc++'s <regex> and
+    # std::function); the normal build keeps the warning, and ASan/UBSan check for real.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
+# Sanitizers apply to everything built here (glad, libraries, tests, the app); Debian's libraries
+# (Mesa, Assimp, GLFW, Embree) are not instrumented. scripts/test-sanitize.sh builds build-asan
+# this way and runs the suite with the options and suppressions of scripts/sanitizers/.
+# -fno-sanitize-recover: a UBSan report aborts the test instead of scrolling by.
+set(_facet_sanitize_flags -fsanitize=address,undefined -fno-omit-frame-pointer
+                          -fno-sanitize-recover=undefined)
+
+if(FACET_SANITIZE AND FACET_FUZZ)
+  message(FATAL_ERROR "FACET_FUZZ already builds with ASan + UBSan: leave FACET_SANITIZE off")
+endif()
+
 if(FACET_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${_facet_sanitize_flags})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer (clang only): every target gets coverage instrumentation (fuzzer-no-link) plus ASan
+# and UBSan; fuzz/ links the fuzzer executables with -fsanitize=fuzzer (libFuzzer's main).
+if(FACET_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FACET_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link ${_facet_sanitize_flags} -g)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -29,6 +29,7 @@ enum class ErrorCode {
     BadResource,          // E026 bad-resource (format, size, samples)
     UnknownResource,      // E027 unknown-resource
     LimitExceeded,        // E028 limit (too many passes, too large...)
+    ArrayMismatch,        // E029 array-mismatch (name[] where one resource is expected, or the reverse)
     BadOverride,          // E030 bad-override (--set / --disable)
     UnknownPass,          // E031 unknown-pass (--set / --disable naming no pass)
 };

@@ -1,9 +1,11 @@
 #pragma once
 // Declared pass parameters and their values. A pass type declares each parameter once (type,
 // range, default, enum choices, help); the compiler, `--set`, the GUI and the docs read it.
+#include <atomic>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -29,10 +31,25 @@ struct ParamDecl {
 std::string format_value(const ParamValue& v);  // "1.5", "true", "pcf", "0,0,0"
 
 // The resolved parameters of one pass instance: every declared param has a value.
+//
+// Stored as a vector sorted by name (one allocation: the compiler builds one per pass on every
+// edit); values() offers the same contents as a std::map, built on first use and kept in step
+// by set(). values() may be called from several threads at once. References from get() stay
+// valid while set() only changes existing names (the compiler declares every param).
 class ParamSet {
 public:
-    void set(const std::string& name, ParamValue value) { values_[name] = std::move(value); }
-    bool has(const std::string& name) const { return values_.count(name) != 0; }
+    using Map = std::map<std::string, ParamValue>;
+    ParamSet() = default;
+    ParamSet(const ParamSet& o) : entries_(o.entries_) {}
+    ParamSet(ParamSet&& o) noexcept : entries_(std::move(o.entries_)), map_(o.map_.exchange(nullptr)) {}
+    ParamSet& operator=(const ParamSet& o);
+    ParamSet& operator=(ParamSet&& o) noexcept;
+    ~ParamSet();
+
+    // From (name, value) pairs sorted by name without repeats (the compiler's fast path).
+    static ParamSet from_sorted(std::vector<std::pair<std::string, ParamValue>> entries);
+    void set(const std::string& name, ParamValue value);
+    bool has(const std::string& name) const { return find(name) != nullptr; }
     const ParamValue& get(const std::string& name) const;  // throws std::out_of_range
     bool get_bool(const std::string& name) const { return std::get<bool>(get(name)); }
     int get_int(const std::string& name) const { return std::get<int>(get(name)); }
@@ -40,11 +57,14 @@ public:
     const std::string& get_enum(const std::string& name) const { return std::get<std::string>(get(name)); }
     const std::string& get_string(const std::string& name) const { return get_enum(name); }
     glm::vec3 get_vec3(const std::string& name) const { return std::get<glm::vec3>(get(name)); }
-    const std::map<std::string, ParamValue>& values() const { return values_; }
-    bool operator==(const ParamSet&) const = default;
+    const Map& values() const;
+    std::size_t size() const { return entries_.size(); }
+    bool operator==(const ParamSet& o) const { return entries_ == o.entries_; }
 
 private:
-    std::map<std::string, ParamValue> values_;
+    const ParamValue* find(std::string_view name) const;
+    std::vector<std::pair<std::string, ParamValue>> entries_;  // sorted by name
+    mutable std::atomic<Map*> map_{nullptr};
 };
 
 }  // namespace facet::graph

@@ -41,6 +41,11 @@ struct SlotDecl {
     // Outputs: the description of a resource the file does not describe (may follow params:
     // ShadowDepth's size is its `resolution`). Null = must be described in `resources`.
     std::function<ResourceDesc(const ParamSet&)> default_desc;
+    // How the file's "resources" entry may differ from default_desc. By default its format, size
+    // and layers are what the slot produces (a different explicit value is E021 desc-conflict),
+    // while samples are the file's choice within `samples` (SampleReq; E020 when violated).
+    // True: default_desc only fills in what the file leaves out.
+    bool desc_overridable = false;
     // Outputs written to persistent resources (precomputed data): never aliased, kept across frames.
     bool persistent = false;
     std::string help;

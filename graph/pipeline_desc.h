@@ -32,7 +32,8 @@ struct ResourceDecl {
 };
 
 struct SlotRef {
-    std::string resource;  // "hdr" or "shadow_map[]" (array)
+    // The name without brackets: the file's "shadow_map[]" is resource "shadow_map", array true.
+    std::string resource;
     bool array = false;    // written with a trailing []
     SourceLoc loc;
 };
@@ -50,12 +51,13 @@ struct PassDesc {
     std::string repeat;  // "" or "shadow_lights"
     std::map<std::string, SlotRef> inputs, outputs;  // slot → resource
     std::map<std::string, ParamEntry> params;
-    SourceLoc loc, type_loc, name_loc;
+    SourceLoc loc, type_loc, name_loc, repeat_loc;
 };
 
 struct PipelineDesc {
     std::string file;  // for messages
     std::string name;
+    std::string description;  // free text ("description" in the file)
     std::vector<ResourceDecl> resources;
     std::vector<PassDesc> passes;
     std::string output;
@@ -65,6 +67,7 @@ struct PipelineDesc {
 // Limits that bad input cannot exceed.
 inline constexpr std::size_t kMaxPasses = 10000;
 inline constexpr std::size_t kMaxPipelineBytes = 16u << 20;
+inline constexpr std::size_t kMaxResources = 40000;  // described under "resources"
 
 // Parses JSON text; on failure returns nullopt and appends diagnostics (malformed JSON with
 // line:column, wrong field types). `file` is only used in messages.
@@ -74,5 +77,8 @@ std::optional<PipelineDesc> parse_pipeline(const std::string& text, const std::s
 std::optional<PipelineDesc> load_pipeline(const std::string& path, std::vector<Diagnostic>& diagnostics);
 // Back to JSON (the viewer's Save button); parse(to_json(d)) == d.
 nlohmann::json to_json(const PipelineDesc& desc);
+// The same as pretty text in the file's key order (pipeline, description, resources, passes,
+// output).
+std::string to_json_text(const PipelineDesc& desc);
 
 }  // namespace facet::graph

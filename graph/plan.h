@@ -64,7 +64,12 @@ struct PhysicalTexture {
 
 struct CulledPass {
     std::string name;
-    std::string reason;  // "disabled", "output 'x' not read by anything reaching 'ldr'", ...
+    std::string reason;  // "disabled", "nothing it writes (x) reaches the output 'ldr'", ...
+    std::string type_name;
+    int file_index = -1;  // position of its pass in the file
+    // What it would have read and written (resource names as bound: "hdr", "shadow_map[]",
+    // "shadow_map[1]"), for the exports. Culled resources appear only here.
+    std::vector<std::string> reads, writes;
 };
 
 struct CompileOptions {

@@ -34,6 +34,14 @@ std::optional<Format> parse_format(std::string_view name) {
         if (i.name == name) return i.format;
     return std::nullopt;
 }
+const std::vector<Format>& all_formats() {
+    static const std::vector<Format> formats = [] {
+        std::vector<Format> v;
+        for (const auto& i : kFormats) v.push_back(i.format);
+        return v;
+    }();
+    return formats;
+}
 bool is_depth(Format f) { return info(f).depth; }
 bool is_float(Format f) { return info(f).floating; }
 int bytes_per_pixel(Format f) { return info(f).bytes; }
@@ -49,7 +57,13 @@ ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
     case SizeSpec::Kind::Screen: r.width = screen.width; r.height = screen.height; break;
     case SizeSpec::Kind::Fixed: r.width = desc.size.width; r.height = desc.size.height; break;
     case SizeSpec::Kind::Scale: {
-        auto scaled = [&](int v) { int s = int(double(v) * desc.size.scale + 0.5); return s < 1 ? 1 : s; };
+        // Clamped before the conversion: a hostile scale must not overflow an int (the
+        // compiler then reports the size as out of range).
+        auto scaled = [&](int v) {
+            const double s = double(v) * desc.size.scale + 0.5;
+            if (!(s >= 1.0)) return 1;  // also NaN
+            return s > 1e9 ? 1000000000 : int(s);
+        };
         r.width = scaled(screen.width);
         r.height = scaled(screen.height);
         break;

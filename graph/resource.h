@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace facet::graph {
 
@@ -12,6 +13,7 @@ enum class Format { RGBA8, SRGBA8, RGBA16F, RGBA32F, RG16F, R32F, R8, Depth32F, 
 
 std::string_view format_name(Format f);                   // "rgba16f"
 std::optional<Format> parse_format(std::string_view name);  // inverse of format_name
+const std::vector<Format>& all_formats();                 // every format, in declaration order
 bool is_depth(Format f);
 bool is_float(Format f);
 int bytes_per_pixel(Format f);

@@ -1,5 +1,8 @@
 // PBRForward: the scene with the glTF metallic-roughness BRDF under every directional light,
 // shadowed by the maps of the ShadowDepth instances, into whatever sample count its target has.
+#include <cmath>
+
+#include "passes/ibl_common.h"
 #include "passes/light_block.h"
 #include "passes/pass_common.h"
 #include "passes/scene_draw.h"
@@ -7,20 +10,49 @@
 namespace facet::passes {
 namespace {
 
-gl::ProgramDesc forward_program() {
-    return {"PBRForward/forward",
-            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "pbr_forward/forward.frag"}},
-            {}};
+// `visibility`: the variant that reads exact per-pixel visibility instead of shadow maps.
+gl::ProgramDesc forward_program(bool visibility) {
+    gl::ProgramDesc d{visibility ? "PBRForward/forward_visibility" : "PBRForward/forward",
+                      {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "pbr_forward/forward.frag"}},
+                      {}};
+    if (visibility) d.defines.push_back("USE_VISIBILITY");
+    return d;
+}
+// IBL variant (FACET_IBL): the environment's ambient term replaces the constant one; built only
+// when the irradiance, prefiltered and brdf_lut inputs are all bound, so the plain path is the
+// unchanged program.
+gl::ProgramDesc forward_ibl_program() {
+    gl::ProgramDesc d = forward_program(false);
+    d.label = "PBRForward/forward_ibl";
+    d.defines.push_back("FACET_IBL");
+    return d;
+}
+bool binds_ibl(const graph::CompiledPass& pass) {
+    int bound = 0;
+    for (const auto& b : pass.inputs)
+        if ((b.slot == "irradiance" || b.slot == "prefiltered" || b.slot == "brdf_lut") &&
+            !b.resources.empty())
+            ++bound;
+    return bound == 3;
 }
 
 constexpr GLint kLocCameraPos = 10;
+// The `visibility` input's unit: 7 is free between the material units (0-6) and the shadow
+// maps (8-15), so it is reachable whatever the number of maps.
+constexpr GLuint kVisibilityUnit = 7;
 
 class PbrForwardPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, forward_program(), watched_);
+        const graph::SlotBinding* vis = ctx.pass.input("visibility");
+        use_visibility_ = vis && !vis->fallback && !vis->resources.empty();
+        program_ = build_pass_program(ctx, forward_program(use_visibility_), watched_);
         lights_.create("PBRForward/lights");
+        irradiance_view_.reset();
+        prefiltered_view_.reset();
+        program_ibl_ = {};
+        if (binds_ibl(ctx.pass)) program_ibl_ = build_pass_program(ctx, forward_ibl_program(), watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -33,12 +65,33 @@ public:
         shadows.radius = params.get_int("pcf_radius");
         shadows.poisson_samples = params.get_int("poisson_samples");
         lights_.update(frame, ctx.input_array("shadow_maps"), shadows, params.get_float("ambient"));
+        const graph::TextureView* visibility = ctx.input("visibility");
 
-        const GLuint p = program_.id();
+        // Image-based lighting when all three IBL inputs are there (else the constant ambient).
+        const graph::TextureView* irradiance_in = ctx.input("irradiance");
+        const graph::TextureView* prefiltered_in = ctx.input("prefiltered");
+        const graph::TextureView* lut_in = ctx.input("brdf_lut");
+        const GLuint irradiance = irradiance_in ? irradiance_view_.get(*irradiance_in) : 0;
+        const GLuint prefiltered = prefiltered_in ? prefiltered_view_.get(*prefiltered_in) : 0;
+        const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
+        if (ibl && !program_ibl_) program_ibl_ = gl::build_program(forward_ibl_program(), &watched_);
+
+        const GLuint p = ibl ? program_ibl_.id() : program_.id();
+        if (ibl) {
+            const float angle = glm::radians(params.get_float("ibl_rotation"));
+            glProgramUniform1f(p, 20, params.get_float("ibl_intensity"));
+            glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
+            glProgramUniform1f(p, 22, float(prefiltered_in->desc.layers / 6));
+            glBindTextureUnit(kIblIrradianceUnit, irradiance);
+            glBindTextureUnit(kIblPrefilteredUnit, prefiltered);
+            glBindTextureUnit(kIblBrdfLutUnit, lut_in->texture);
+            for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindSampler(u, 0);
+        }
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
         glProgramUniformMatrix4fv(p, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
         glProgramUniform3fv(p, kLocCameraPos, 1, &eye[0]);
+        if (use_visibility_) glBindTextureUnit(kVisibilityUnit, visibility ? visibility->texture : 0);
 
         reset_gl_state();
         glEnable(GL_DEPTH_TEST);
@@ -62,6 +115,9 @@ public:
         }
         glBindVertexArray(0);
         lights_.unbind();
+        if (use_visibility_) glBindTextureUnit(kVisibilityUnit, 0);
+        if (ibl)
+            for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindTextureUnit(u, 0);
         glUseProgram(0);
         reset_gl_state();
     }
@@ -72,6 +128,9 @@ private:
     gl::Program program_;
     LightBlock lights_;
     SceneDrawer drawer_;
+    bool use_visibility_ = false;
+    gl::Program program_ibl_;
+    CubeView irradiance_view_, prefiltered_view_;
     std::vector<std::filesystem::path> watched_;
 };
 
@@ -87,12 +146,17 @@ graph::PassType declare_PBRForward() {
                                   "the ShadowDepth maps (one per shadow-casting light)");
     maps.array = true;
     t.slots.push_back(std::move(maps));
+    // Exact visibility (ReferenceShadow, pipelines/reference.json) replaces the shadow maps.
+    t.slots.push_back(sampled_input("visibility", SlotKind::Color, SampleReq::Single, false, "the shadow maps",
+                                    "per-sample light visibility, the size of color (RGBA8 x 2 layers: light i in "
+                                    "channel i % 4 of layer i / 4); replaces shadow_maps"));
     SlotDecl color = color_output("color", OutputInit::Clear, "linear HDR radiance (any sample count)");
     color.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::RGBA16F;
         return d;
     };
+    color.desc_overridable = true;  // the file may size it (the reference renders at {"scale": 4})
     t.slots.push_back(std::move(color));
     SlotDecl depth = depth_output("depth", OutputInit::Clear, "depth (same sample count as color)");
     depth.default_desc = [](const ParamSet&) {
@@ -100,7 +164,15 @@ graph::PassType declare_PBRForward() {
         d.format = Format::Depth32F;
         return d;
     };
+    depth.desc_overridable = true;
     t.slots.push_back(std::move(depth));
+    // Image-based lighting (all three, or the constant `ambient` applies).
+    t.slots.push_back(sampled_input("irradiance", SlotKind::Color, SampleReq::Single, false,
+                                    "constant ambient", "DiffuseIrradiance cube (6 layers)"));
+    t.slots.push_back(sampled_input("prefiltered", SlotKind::Color, SampleReq::Single, false,
+                                    "constant ambient", "SpecularPrefilter levels (6 layers a level)"));
+    t.slots.push_back(sampled_input("brdf_lut", SlotKind::Color, SampleReq::Single, false,
+                                    "constant ambient", "BRDFLut split-sum table"));
     t.params.push_back(param_float("ambient", 0.03f, 0.0, 10.0,
                                    "constant ambient: ambient × albedo × AO (0 turns it off)"));
     t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
@@ -108,10 +180,16 @@ graph::PassType declare_PBRForward() {
     t.params.push_back(param_int("pcf_radius", 1, 0, 8, "PCF kernel radius r in texels (also the Poisson disk radius, at least 1)"));
     t.params.push_back(param_int("poisson_samples", 16, 1, 64, "Poisson disk taps"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.03f), "background (linear HDR)"));
+    t.params.push_back(param_float("ibl_intensity", 1.0f, 0.0, 1000.0,
+                                   "image-based lighting multiplier (with the IBL inputs)"));
+    t.params.push_back(param_float("ibl_rotation", 0.0f, -360.0, 360.0,
+                                   "environment rotation about +Y in degrees (match Skybox's rotation)"));
     t.create = [] { return std::make_unique<PbrForwardPass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_PBRForward() { return {forward_program()}; }
+std::vector<gl::ProgramDesc> programs_PBRForward() {
+    return {forward_program(false), forward_program(true), forward_ibl_program()};
+}
 
 }  // namespace facet::passes

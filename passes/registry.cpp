@@ -5,7 +5,8 @@
 
 namespace facet::passes {
 
-#define FACET_PASS_LIST(X) X(ShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView)
+#define FACET_PASS_LIST(X) X(ShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
+    X(ReferenceShadow) X(ShadowMask) X(Downsample)
 
 #define FACET_DECLARE(Name)         \
     graph::PassType declare_##Name(); \

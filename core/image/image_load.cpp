@@ -1,6 +1,7 @@
-// Image decoding with stb_image (Debian's libstb provides the implementation). Sizes are checked
-// from the header before decoding, so a hostile or huge file is refused without allocating.
-#include <stb_image.h>
+// Image decoding with stb_image (the patched copy in third_party/stb, built into facet_core by
+// stb_image_impl.cpp). Sizes are checked from the header before decoding, so a hostile or huge
+// file is refused without allocating.
+#include "third_party/stb/stb_image.h"  // patched copy, see core/image/stb_image_impl.cpp
 
 #include <cstring>
 #include <limits>

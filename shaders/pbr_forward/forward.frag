@@ -6,6 +6,9 @@
 #include "common/surface.glsl"
 #include "common/brdf.glsl"
 #include "common/shadow.glsl"
+#ifdef FACET_IBL
+#include "ibl/ibl_sample.glsl"
+#endif
 
 layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec3 v_normal;
@@ -16,6 +19,13 @@ layout(location = 4) in vec2 v_uv1;
 layout(location = 0) out vec4 o_color;
 
 layout(location = 10) uniform vec3 u_camera_pos;
+#ifdef USE_VISIBILITY
+// Exact visibility (ReferenceShadow) instead of the shadow maps: light i in channel i % 4 of
+// layer i / 4, one texel per pixel of this target. A separate program variant: Mesa's
+// llvmpipe (LLVM 15) aborts compiling any draw of a shader that fetches from a sampler2DArray
+// here, so the default program must not contain one.
+layout(binding = 7) uniform sampler2DArray u_visibility;
+#endif
 
 // Below the half-float maximum (65504): a lit mirror stays finite in an rgba16f target.
 const float MAX_RADIANCE = 60000.0;
@@ -28,13 +38,22 @@ void main() {
     vec3 V = normalize(u_camera_pos - v_world_pos);
     BrdfInput m = BrdfInput(s.base_color, s.metallic, s.roughness);
 
+#ifdef FACET_IBL
+    // Image-based lighting (PBRForward's IBL variant) replaces the constant ambient.
+    vec3 color = s.emissive + ibl_ambient(m, s.normal, V, s.occlusion);
+#else
     vec3 color = s.emissive + u_ambient.x * s.base_color * s.occlusion;
+#endif
     int count = min(u_light_config.x, FACET_MAX_LIGHTS);
     for (int i = 0; i < count; ++i) {
         vec3 L = -u_lights[i].direction.xyz;
         vec3 lit = brdf_eval_cos(m, s.normal, V, L);
         if (all(equal(lit, vec3(0.0)))) continue;
+#ifdef USE_VISIBILITY
+        float visibility = texelFetch(u_visibility, ivec3(ivec2(gl_FragCoord.xy), i / 4), 0)[i % 4];
+#else
         float visibility = shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy);
+#endif
         color += lit * u_lights[i].radiance.rgb * visibility;
     }
     o_color = vec4(min(color, vec3(MAX_RADIANCE)), alpha);

@@ -1,0 +1,337 @@
+// run_bench: the sweep, the scaling series, the graph's own cost and the stability chart data,
+// as CSV files and a summary, then the charts (scripts/plot_bench.py).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "app/bench.h"
+#include "app/bench_measure.h"
+#include "app/bench_progress.h"
+#include "app/bench_stability.h"
+#include "app/paths.h"
+#include "core/log.h"
+#include "passes/reference_passes.h"
+
+namespace facet::app::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string num(double v, int precision = 4) {
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    if (std::isnan(v)) return "nan";
+    std::ostringstream s;
+    s << std::setprecision(precision) << std::fixed << v;
+    return s.str();
+}
+
+class Csv {
+public:
+    Csv(const std::filesystem::path& path, const std::string& header) : path_(path), out_(path) {
+        if (!out_) throw std::runtime_error("cannot write " + path.string());
+        out_ << header << "\n";
+    }
+    template <typename... T>
+    void row(const T&... cells) {
+        std::size_t i = 0;
+        ((out_ << (i++ ? "," : "") << cells), ...);
+        out_ << "\n";
+        out_.flush();
+    }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+    std::ofstream out_;
+};
+
+struct SceneSweep {
+    std::string scene;
+    Reference ref;
+    std::vector<PointResult> points;
+    std::vector<bool> front_rmse, front_mismatch;
+};
+
+graph::Extent megapixel_size(double mp) {
+    const double h = std::sqrt(mp * 1e6 * 9.0 / 16.0);
+    return {int(std::lround(h * 16.0 / 9.0)), int(std::lround(h))};
+}
+
+// The point the summary recommends instead of a default off the front: the front point with
+// the lowest RMSE that is no slower than the default, else the fastest front point.
+int recommend(const SceneSweep& s, int def) {
+    int best = -1;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+        if (!s.front_rmse[i]) continue;
+        if (s.points[i].timing.median_ms > s.points[std::size_t(def)].timing.median_ms) continue;
+        if (best < 0 || s.points[i].rmse.rmse < s.points[std::size_t(best)].rmse.rmse) best = int(i);
+    }
+    return best;
+}
+
+void run_sweeps(const BenchOptions& o, std::vector<BenchScene>& scenes, Progress& progress, std::ostream& out,
+                std::vector<SceneSweep>& results) {
+    const auto points = o.quick ? quick_sweep() : full_sweep();
+    Csv csv(o.out_dir / "sweep.csv",
+            "scene,shadow_res,filter,msaa,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,gpu_ms,cpu_ms,"
+            "executor_overhead_ms,rmse,max_abs,psnr_db,mismatch_pct,pareto_rmse,pareto_mismatch");
+    Csv passes_csv(o.out_dir / "sweep_passes.csv", "scene,shadow_res,filter,msaa,pass,type,gpu_ms,cpu_ms");
+    Csv ref_csv(o.out_dir / "reference.csv", "scene,width,height,samples_per_pixel,seconds,triangles,lights");
+    for (auto& bs : scenes) {
+        Renderer r(bs.scene, bs.camera);
+        SceneSweep s;
+        s.scene = bs.name;
+        out << "bench: " << bs.name << ": reference (" << o.size.width << "x" << o.size.height
+            << ", 16 spp, exact visibility)...\n" << std::flush;
+        s.ref = render_reference(r, o.size);
+        out << "bench: " << bs.name << ": reference took " << num(s.ref.seconds, 2) << " s\n";
+        ref_csv.row(bs.name, o.size.width, o.size.height, 16, num(s.ref.seconds, 3), bs.scene.triangle_count(),
+                    bs.scene.lights.size());
+        progress.begin("sweep " + bs.name, int(points.size()));
+        for (const auto& p : points) {
+            progress.step(point_label(p));
+            PointResult pr = measure_point(r, p, o.size, s.ref, o.warmup, o.frames);
+            progress.done(num(pr.timing.median_ms, 1) + " ms, RMSE " + num(pr.rmse.rmse, 4) + ", PSNR " +
+                          num(pr.psnr_db, 1) + " dB, mismatch " + num(pr.mismatch.percent, 2) + "%");
+            for (const auto& pt : pr.timing.report.passes)
+                passes_csv.row(bs.name, p.shadow_res, p.filter, p.msaa, pt.pass, pt.type, num(pt.gpu_ms), num(pt.cpu_ms));
+            s.points.push_back(std::move(pr));
+        }
+        progress.end();
+        std::vector<double> t, e, m;
+        for (const auto& pr : s.points) {
+            t.push_back(pr.timing.median_ms);
+            e.push_back(pr.rmse.rmse);
+            m.push_back(pr.mismatch.percent);
+        }
+        s.front_rmse = pareto_front(t, e);
+        s.front_mismatch = pareto_front(t, m);
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
+            const auto& pr = s.points[i];
+            const auto& rep = pr.timing.report;
+            csv.row(bs.name, pr.point.shadow_res, pr.point.filter, pr.point.msaa, pr.point == default_point() ? 1 : 0,
+                    num(pr.timing.median_ms), num(pr.timing.min_ms), num(pr.timing.max_ms), pr.timing.frames,
+                    num(rep.frame_gpu_ms), num(rep.frame_cpu_ms), num(rep.executor_overhead_ms), num(pr.rmse.rmse, 6),
+                    num(pr.rmse.max_abs, 4), num(pr.psnr_db, 3), num(pr.mismatch.percent, 4), s.front_rmse[i] ? 1 : 0,
+                    s.front_mismatch[i] ? 1 : 0);
+        }
+        results.push_back(std::move(s));
+    }
+}
+
+void run_scaling(const BenchOptions& o, Progress& progress) {
+    const int warm = std::max(2, o.warmup / 2), frames = o.frames;
+    {
+        Csv csv(o.out_dir / "scaling_resolution.csv", "megapixels,width,height,frame_ms,gpu_ms,cpu_ms");
+        const double mps[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0};
+        BenchScene bs = builtin_scene();
+        Renderer r(bs.scene, bs.camera);
+        const auto desc = point_desc(default_point());
+        progress.begin("scaling resolution", 6);
+        for (double mp : mps) {
+            const auto size = megapixel_size(mp);
+            progress.step(std::to_string(size.width) + "x" + std::to_string(size.height));
+            r.use(desc, size);
+            const auto t = r.time_frames(warm, frames);
+            csv.row(num(mp, 2), size.width, size.height, num(t.median_ms), num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms));
+            progress.done(num(t.median_ms, 1) + " ms");
+        }
+        progress.end();
+    }
+    {
+        Csv csv(o.out_dir / "scaling_lights.csv", "lights,frame_ms,gpu_ms,cpu_ms,shadow_gpu_ms");
+        BenchScene bs = builtin_scene();
+        Renderer r(bs.scene, bs.camera);
+        const auto desc = point_desc(default_point());
+        progress.begin("scaling lights", 9);
+        for (int n = 0; n <= 8; ++n) {
+            progress.step(std::to_string(n) + " lights");
+            r.set_scene(lights_scene(n));
+            r.use(desc, o.size);
+            const auto t = r.time_frames(warm, frames);
+            double shadow = 0.0;
+            for (const auto& p : t.report.passes)
+                if (p.type == "ShadowDepth") shadow += p.gpu_ms;
+            csv.row(n, num(t.median_ms), num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms), num(shadow));
+            progress.done(num(t.median_ms, 1) + " ms");
+        }
+        progress.end();
+    }
+    {
+        Csv csv(o.out_dir / "scaling_triangles.csv", "target_triangles,triangles,instances,frame_ms,gpu_ms,cpu_ms");
+        const std::size_t targets[] = {10000, 30000, 100000, 300000, 1000000, 2000000};
+        Scene first = triangles_scene(targets[0]);
+        Camera cam = first.cameras.front();
+        Renderer r(first, cam);
+        const auto desc = point_desc(default_point());
+        progress.begin("scaling triangles", 6);
+        for (std::size_t target : targets) {
+            progress.step(std::to_string(target) + " triangles");
+            Scene s = triangles_scene(target);
+            const std::size_t tris = s.triangle_count(), inst = s.instances.size();
+            r.camera() = s.cameras.front();
+            r.set_scene(std::move(s));
+            r.use(desc, o.size);
+            const auto t = r.time_frames(warm, frames);
+            csv.row(target, tris, inst, num(t.median_ms), num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms));
+            progress.done(num(t.median_ms, 1) + " ms");
+        }
+        progress.end();
+    }
+}
+
+void run_graph_cost(const BenchOptions& o, std::ostream& out) {
+    Csv csv(o.out_dir / "graph_cost.csv",
+            "pipeline,passes,resources,physical_textures,compile_us_median,compile_us_min,executor_overhead_ms,"
+            "frame_cpu_ms,bytes_aliased,bytes_unaliased,aliasing_saving_pct");
+    BenchScene bs = builtin_scene();
+    Renderer r(bs.scene, bs.camera);
+    for (const char* file : {"forward.json", "forward_nomsaa.json", "debug.json", "reference.json"}) {
+        const auto desc = load_desc(pipeline_path(file));
+        graph::CompileOptions co;
+        co.screen = o.size;
+        co.shadow_lights = bs.scene.shadow_light_count();
+        std::vector<double> us;
+        const int reps = o.quick ? 50 : 300;
+        std::optional<graph::CompiledGraph> g;
+        for (int i = 0; i < reps; ++i) {
+            const auto t0 = Clock::now();
+            auto res = graph::compile(desc, passes::reference_registry(), co);
+            us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+            if (!res.ok()) throw std::runtime_error(std::string(file) + " does not compile");
+            if (!g) g = std::move(*res.graph);
+        }
+        // The executor's own per-frame CPU time, from frames of the real pipeline (the reference
+        // is seconds a frame: one frame is enough to show its overhead is not the graph's).
+        const bool is_ref = std::string(file) == "reference.json";
+        r.use(desc, o.size);
+        const auto t = r.time_frames(is_ref ? 0 : 3, is_ref ? 1 : o.frames);
+        const double saving = g->bytes_unaliased ? 100.0 * (1.0 - double(g->bytes_aliased) / double(g->bytes_unaliased)) : 0.0;
+        csv.row(file, g->passes.size(), g->resources.size(), g->physical.size(), num(median(us), 1),
+                num(*std::min_element(us.begin(), us.end()), 1), num(t.report.executor_overhead_ms, 4),
+                num(t.report.frame_cpu_ms, 4), g->bytes_aliased, g->bytes_unaliased, num(saving, 1));
+        out << "bench: graph cost " << file << ": compile " << num(median(us), 0) << " us, executor overhead "
+            << num(t.report.executor_overhead_ms, 3) << " ms/frame, transients " << g->bytes_aliased / (1 << 20)
+            << " MiB aliased vs " << g->bytes_unaliased / (1 << 20) << " MiB\n";
+    }
+}
+
+void run_stability(const BenchOptions& o, Progress& progress) {
+    const std::vector<float> elevations = o.quick ? std::vector<float>{2, 5, 30, 89}
+                                                  : std::vector<float>{2, 3, 5, 8, 10, 15, 20, 30, 45, 60, 75, 89};
+    const auto biases = o.quick ? std::vector<BiasSetting>{default_bias()} : bias_settings();
+    {
+        Csv csv(o.out_dir / "stability_bias.csv",
+                "bias,bias_constant,bias_slope,bias_normal,elevation_deg,acne_fraction,leak_texels,texel_world");
+        progress.begin("stability bias", int(elevations.size() * biases.size()));
+        for (const auto& b : biases)
+            for (float e : elevations) {
+                progress.step(b.name + " " + num(e, 0) + " deg");
+                const AcneLeak a = measure_acne_leak(e, b);
+                csv.row(b.name, num(b.constant, 2), num(b.slope, 2), num(b.normal, 2), num(e, 1), num(a.acne_fraction, 5),
+                        num(a.leak_texels, 3), num(a.texel_world, 5));
+                progress.done("acne " + num(100.0 * a.acne_fraction, 2) + "%, leak " + num(a.leak_texels, 2) + " texels");
+            }
+        progress.end();
+    }
+    {
+        // Error against shadow resolution, 64² … 8192² (PCF 3×3, no MSAA: the mask only).
+        Csv csv(o.out_dir / "stability_resolution.csv", "shadow_res,mismatch_pct");
+        BenchScene bs = builtin_scene();
+        Renderer r(bs.scene, bs.camera);
+        const graph::Extent size = o.quick ? graph::Extent{320, 180} : graph::Extent{640, 360};
+        const auto ref = reference_visibility(r, size);
+        const std::vector<int> res = o.quick ? std::vector<int>{64, 8192} : std::vector<int>{64, 128, 256, 512, 1024, 2048, 4096, 8192};
+        progress.begin("stability resolution", int(res.size()));
+        for (int s : res) {
+            progress.step(std::to_string(s) + "^2");
+            const auto m = mask_mismatch(r, {s, "pcf3", 1}, size, ref);
+            csv.row(s, num(m.percent, 4));
+            progress.done(num(m.percent, 2) + "% mismatch");
+        }
+        progress.end();
+    }
+}
+
+void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps, std::ostream& out) {
+    std::ofstream md(o.out_dir / "summary.md");
+    md << "# Speed against accuracy: summary\n\n";
+    md << "Command: `" << o.command_line << "`\n\n";
+    md << "Size " << o.size.width << "x" << o.size.height << ", " << o.frames << " timed frames after " << o.warmup
+       << " warm-up frames per point. Frame time: wall clock of one frame including glFinish (median).\n"
+       << "Error against the reference (16 spp, exact Embree visibility): RMSE in linear radiance, PSNR of the "
+          "display image, shadow-mask mismatch (% of pixels).\n\n";
+    for (const auto& s : sweeps) {
+        md << "## " << s.scene << "\n\nReference: " << num(s.ref.seconds, 2) << " s a frame.\n\n"
+           << "| point | frame ms | RMSE | PSNR dB | mismatch % | Pareto (RMSE) | Pareto (mismatch) |\n"
+           << "|---|---|---|---|---|---|---|\n";
+        int def = -1;
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
+            const auto& p = s.points[i];
+            const bool is_def = p.point == default_point();
+            if (is_def) def = int(i);
+            if (!s.front_rmse[i] && !s.front_mismatch[i] && !is_def) continue;
+            md << "| " << point_label(p.point) << (is_def ? " **(default)**" : "") << " | " << num(p.timing.median_ms, 2)
+               << " | " << num(p.rmse.rmse, 5) << " | " << num(p.psnr_db, 2) << " | " << num(p.mismatch.percent, 3)
+               << " | " << (s.front_rmse[i] ? "yes" : "") << " | " << (s.front_mismatch[i] ? "yes" : "") << " |\n";
+        }
+        md << "\n(Only Pareto points and the default are listed; sweep.csv has all.)\n\n";
+        if (def >= 0) {
+            const bool on = s.front_rmse[std::size_t(def)];
+            std::string line = s.scene + ": the default (" + point_label(default_point()) + ") is " +
+                               (on ? "on" : "NOT on") + " the Pareto front (frame time vs RMSE)";
+            if (!on) {
+                const int rec = recommend(s, def);
+                if (rec >= 0) line += "; better: " + point_label(s.points[std::size_t(rec)].point);
+            }
+            line += std::string(s.front_mismatch[std::size_t(def)] ? "; on" : "; not on") +
+                    " the front of frame time vs shadow mismatch";
+            md << line << ".\n\n";
+            out << "bench: " << line << "\n";
+        }
+    }
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
+    BenchOptions o = opts;
+    if (o.quick) {
+        o.size = {640, 360};
+        o.scaling = false;
+        o.assets = false;
+        o.warmup = std::min(o.warmup, 3);
+    }
+    std::filesystem::create_directories(o.out_dir);
+    Progress progress(out, o.tty);
+    const auto t0 = Clock::now();
+    std::vector<SceneSweep> sweeps;
+    if (o.sweep) {
+        std::vector<BenchScene> scenes;
+        scenes.push_back(builtin_scene());
+        if (o.assets)
+            for (auto& s : asset_scenes(default_assets_dir())) scenes.push_back(std::move(s));
+        run_sweeps(o, scenes, progress, out, sweeps);
+        write_summary(o, sweeps, out);
+    }
+    if (o.graph_cost) run_graph_cost(o, out);
+    if (o.scaling) run_scaling(o, progress);
+    if (o.stability) run_stability(o, progress);
+    out << "bench: done in " << Progress::format_duration(std::chrono::duration<double>(Clock::now() - t0).count())
+        << "; CSV in " << o.out_dir.string() << "\n";
+    if (o.plot) {
+        const auto script = facet_root() / "scripts" / "plot_bench.py";
+        const char* py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+        const std::string cmd = std::string(py) + " \"" + script.string() + "\" \"" + o.out_dir.string() + "\"";
+        if (std::system(cmd.c_str()) != 0)
+            err << "bench: the charts were not drawn (" << cmd << " failed; needs python3-matplotlib)\n";
+    }
+    return 0;
+}
+
+}  // namespace facet::app::bench

@@ -1,0 +1,273 @@
+#include "app/host.h"
+
+#include <regex>
+
+#include <cmath>
+#include <fstream>
+
+#include "app/command_util.h"
+#include "app/errors.h"
+#include "app/paths.h"
+#include "app/pipeline_load.h"
+#include "app/scene_loader.h"
+#include "core/log.h"
+#include "core/scene/gpu_scene.h"
+#include "passes/registry.h"
+
+namespace facet::app {
+
+std::vector<HostError> to_host_errors(const std::vector<graph::Diagnostic>& diagnostics) {
+    std::vector<HostError> out;
+    for (const auto& d : diagnostics) out.push_back({d.file, d.line, d.format()});
+    return out;
+}
+
+std::vector<std::string> error_lines(const std::vector<HostError>& errors) {
+    std::vector<std::string> lines;
+    for (const auto& e : errors) lines.push_back(e.message);
+    return lines;
+}
+
+Image to_rgb8(const Image& rgba) {
+    Image out;
+    out.width = rgba.width;
+    out.height = rgba.height;
+    out.channels = 3;
+    out.u8.resize(rgba.pixel_count() * 3);
+    const int in_channels = rgba.channels;
+    for (std::size_t i = 0; i < rgba.pixel_count(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            const int src = std::min(c, in_channels - 1);
+            float v = rgba.is_float ? rgba.f32[i * std::size_t(in_channels) + std::size_t(src)]
+                                    : rgba.u8[i * std::size_t(in_channels) + std::size_t(src)] / 255.0f;
+            if (!(v >= 0.0f)) v = 0.0f;  // NaN → black
+            if (v > 1.0f) v = 1.0f;
+            out.u8[i * 3 + std::size_t(c)] = std::uint8_t(std::lround(v * 255.0f));
+        }
+    }
+    return out;
+}
+
+namespace {
+
+// "file:line: message" from a shader log or exception text, which may carry a prefix such as
+// "pass 'tonemap' (Tonemap): shaders/tonemap/tonemap.frag:29:1: error: ...": the panel shows
+// the first "path:line" it finds.
+HostError error_from_text(const std::string& text) {
+    HostError e{"", 0, text};
+    static const std::regex kFileLine(R"(([^\s:'"()]+\.[A-Za-z]+):(\d{1,9})[:)])");
+    std::smatch m;
+    if (std::regex_search(text, m, kFileLine)) {
+        e.file = m[1].str();
+        e.line = std::stoi(m[2].str());
+    }
+    return e;
+}
+
+}  // namespace
+
+Host::Host(HostConfig config) : config_(std::move(config)) {
+    if (config_.screen.width < 1 || config_.screen.height < 1 ||
+        config_.screen.width > kMaxRenderEdge || config_.screen.height > kMaxRenderEdge)
+        throw input_error("render size " + std::to_string(config_.screen.width) + "x" +
+                          std::to_string(config_.screen.height) + " is outside 1..16384");
+    pipeline_path_ = config_.pipeline.path;
+    scene_ = app::load_scene(config_.scene);
+    camera_ = initial_camera();
+
+    graph::PipelineDesc desc;
+    std::vector<graph::Diagnostic> diags;
+    if (!load_edited_pipeline(config_.pipeline.path, config_.pipeline.sets,
+                              config_.pipeline.disables, desc, diags))
+        throw pipeline_load_error(config_.pipeline.path, diags);
+    auto result = graph::compile(desc, passes::builtin_registry(), compile_options());
+    if (!result.ok()) throw pipeline_compile_error(config_.pipeline.path, result.diagnostics);
+    desc_ = std::move(desc);
+    plan_ = std::move(*result.graph);
+    executor_ = std::make_unique<graph::Executor>();
+    rewatch();
+}
+
+Host::~Host() = default;
+
+graph::CompileOptions Host::compile_options() const {
+    graph::CompileOptions o;
+    o.screen = config_.screen;
+    o.shadow_lights = scene_.shadow_light_count();
+    o.cull = config_.pipeline.cull;
+    o.alias = config_.pipeline.alias;
+    o.poison_transients = config_.pipeline.poison;
+    return o;
+}
+
+Camera Host::initial_camera() const {
+    return choose_camera(scene_, config_.scene);
+}
+
+bool Host::load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) const {
+    std::vector<graph::Diagnostic> diags;
+    if (!load_edited_pipeline(pipeline_path_.string(), config_.pipeline.sets,
+                              config_.pipeline.disables, out, diags)) {
+        errors = to_host_errors(diags);
+        return false;
+    }
+    return true;
+}
+
+bool Host::compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostError>& errors) {
+    auto result = graph::compile(desc, passes::builtin_registry(), compile_options());
+    if (!result.ok()) {
+        errors = to_host_errors(result.diagnostics);
+        return false;
+    }
+    if (gpu_) {
+        try {
+            executor_->set_plan(*result.graph, &scene_);
+        } catch (const std::exception& e) {
+            // The executor keeps the previous plan: so do we.
+            errors = {error_from_text(e.what())};
+            return false;
+        }
+    }
+    plan_ = std::move(*result.graph);
+    return true;
+}
+
+void Host::start_gpu() {
+    try {
+        gpu_ = std::make_unique<GpuScene>(scene_);
+        executor_->set_plan(*plan_, &scene_);
+    } catch (const CliError&) {
+        throw;
+    } catch (const std::exception& e) {
+        gpu_.reset();
+        throw runtime_error(std::string("cannot start the renderer: ") + e.what());
+    }
+    rewatch();
+}
+
+void Host::rewatch() {
+    std::vector<std::filesystem::path> files{pipeline_path_};
+    if (gpu_)
+        for (auto& f : executor_->watched_files()) files.push_back(f);
+    watcher_.watch(std::move(files));
+}
+
+bool Host::reload_if_changed() {
+    const auto changed = watcher_.poll();
+    if (changed.empty()) return false;
+    for (const auto& f : changed) log::info("reload: {} changed", display_path(f));
+    reload();
+    return true;
+}
+
+bool Host::reload() {
+    std::vector<HostError> errors;
+    graph::PipelineDesc desc;
+    const bool ok = load_desc(desc, errors) && compile_and_apply(desc, errors);
+    if (ok) {
+        desc_ = std::move(desc);
+        errors_.clear();
+        ++reloads_;
+        log::info("reload: {} applied ({} passes)", display_path(pipeline_path_), plan_->passes.size());
+    } else {
+        errors_ = std::move(errors);
+        for (const auto& e : errors_) log::error("reload failed: {}", e.message);
+    }
+    // Shaders may have come or gone with the new plan; a failed reload keeps watching what
+    // the last good plan uses (plus the pipeline file, which the user is fixing).
+    rewatch();
+    return ok;
+}
+
+bool Host::recompile() {
+    std::vector<HostError> errors;
+    if (!compile_and_apply(desc_, errors)) {
+        errors_ = std::move(errors);
+        return false;
+    }
+    errors_.clear();
+    rewatch();
+    return true;
+}
+
+void Host::save_pipeline(const std::filesystem::path& path) const {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) throw runtime_error("cannot write '" + path.string() + "'");
+    out << graph::to_json(desc_).dump(2) << "\n";
+    if (!out) throw runtime_error("cannot write '" + path.string() + "'");
+}
+
+void Host::resize(graph::Extent screen) {
+    if (screen == config_.screen || screen.width < 1 || screen.height < 1) return;
+    const auto old = config_.screen;
+    config_.screen = screen;
+    std::vector<HostError> errors;
+    if (!compile_and_apply(desc_, errors)) {
+        config_.screen = old;
+        errors_ = std::move(errors);
+    }
+}
+
+void Host::lights_changed() {
+    if (scene_.shadow_light_count() != plan_->options.shadow_lights) recompile();
+}
+
+void Host::load_scene(const SceneSetup& setup, bool keep_view) {
+    Scene next = app::load_scene(setup);  // throws CliError(2), current scene untouched
+    if (keep_view) next.lights = scene_.lights;
+    std::unique_ptr<GpuScene> next_gpu;
+    if (gpu_) {
+        try {
+            next_gpu = std::make_unique<GpuScene>(next);
+        } catch (const std::exception& e) {
+            throw input_error(std::string("cannot upload the scene: ") + e.what());
+        }
+    }
+    Scene previous = std::move(scene_);
+    scene_ = std::move(next);
+    std::vector<HostError> errors;
+    if (!compile_and_apply(desc_, errors)) {
+        scene_ = std::move(previous);
+        if (gpu_) executor_->set_plan(*plan_, &scene_);
+        throw input_error("the pipeline does not compile for this scene", error_lines(errors));
+    }
+    if (gpu_) {
+        gpu_ = std::move(next_gpu);
+        // Passes may hold per-scene data from prepare(): give them the new scene.
+        executor_->set_plan(*plan_, &scene_);
+    }
+    config_.scene = setup;
+    if (!keep_view) camera_ = initial_camera();
+    ++scene_generation_;
+    rewatch();
+}
+
+void Host::prepare_frame() {
+    frame_.scene = &scene_;
+    frame_.gpu = gpu_.get();
+    frame_.camera = camera_;
+    frame_.screen = config_.screen;
+    frame_.view = camera_.view();
+    frame_.projection =
+        camera_.projection(float(config_.screen.width) / float(config_.screen.height));
+}
+
+void Host::render_frame() {
+    prepare_frame();
+    executor_->execute(frame_);
+    ++frame_.frame_index;
+}
+
+std::vector<std::filesystem::path> Host::render_frame_with_dump(const graph::DumpOptions& dump) {
+    prepare_frame();
+    auto files = executor_->execute_with_dump(frame_, dump);
+    ++frame_.frame_index;
+    return files;
+}
+
+Image Host::output_image() const { return to_rgb8(executor_->read_back(plan_->output)); }
+
+graph::TextureView Host::output_view() const { return executor_->view(plan_->output); }
+
+}  // namespace facet::app

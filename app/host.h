@@ -1,0 +1,132 @@
+#pragma once
+// The host's state, independent of how frames are shown: the scene (CPU and GPU), the pipeline
+// file with the command line's edits, the last good compiled plan and the executor that runs
+// it. `render` drives it headless, `view` drives it from a window, tests drive it directly.
+//
+// Life cycle: construct (CPU only: loads the scene and compiles the pipeline; bad input throws
+// CliError(2)) → start_gpu() with a current GL context (uploads, realizes; throws CliError(1))
+// → render_frame() in a loop, with reload_if_changed() between frames. A reload that fails
+// (bad JSON, compile errors, a shader that does not build) keeps the last good plan running
+// and leaves the reasons in errors().
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/file_watch.h"
+#include "app/setup.h"
+#include "core/image/image.h"
+#include "core/scene/scene.h"
+#include "graph/compiler.h"
+#include "graph/runtime/executor.h"
+
+namespace facet {
+class GpuScene;
+}
+
+namespace facet::app {
+
+struct HostConfig {
+    SceneSetup scene;
+    PipelineSetup pipeline;
+    graph::Extent screen{1280, 720};
+};
+
+// One problem of a failed reload, for the panel: file and line where known.
+struct HostError {
+    std::string file;
+    int line = 0;
+    std::string message;  // the full formatted line (Diagnostic::format() or the shader log)
+};
+
+class Host {
+public:
+    explicit Host(HostConfig config);
+    ~Host();
+    Host(const Host&) = delete;
+    Host& operator=(const Host&) = delete;
+
+    // ---- GPU (needs the GL context current) ----
+    void start_gpu();
+    bool gpu_started() const { return gpu_ != nullptr; }
+    void render_frame();
+    // Renders one frame dumping attachments (see graph::DumpOptions); returns the files written.
+    std::vector<std::filesystem::path> render_frame_with_dump(const graph::DumpOptions& dump);
+    // The pipeline's output as 8-bit RGB, rows top to bottom.
+    Image output_image() const;
+    graph::TextureView output_view() const;
+    std::uint64_t frames_rendered() const { return frame_.frame_index; }
+
+    // ---- hot reload ----
+    // Polls the pipeline file and every file the passes read (shaders). On a change, reloads
+    // (see reload()) and returns true; false when nothing changed.
+    bool reload_if_changed();
+    // Re-reads the pipeline file, re-applies --set/--disable, compiles and (with the GPU
+    // started) re-prepares the passes. On failure keeps the last good plan; returns false.
+    bool reload();
+    const std::vector<HostError>& errors() const { return errors_; }
+    std::uint64_t reload_count() const { return reloads_; }  // successful reloads
+
+    // ---- edits (the viewer's panel) ----
+    // The pipeline as currently applied (file + --set/--disable + panel edits). Edit it, then
+    // recompile(); false (and errors()) when the edit does not compile.
+    graph::PipelineDesc& desc() { return desc_; }
+    const graph::PipelineDesc& desc() const { return desc_; }
+    bool recompile();
+    // Writes desc() back to the pipeline file (the Save button). Throws CliError(1).
+    void save_pipeline(const std::filesystem::path& path) const;
+    void resize(graph::Extent screen);
+    graph::Extent screen() const { return config_.screen; }
+
+    Scene& scene() { return scene_; }
+    const Scene& scene() const { return scene_; }
+    // After editing scene().lights: recompiles when the number of shadow casters changed.
+    void lights_changed();
+    // Replaces the scene (a model dropped on the window, a map override): re-imports with the
+    // given setup; on failure keeps the current scene and throws CliError(2). keep_view keeps
+    // the current lights and camera (re-importing the same model with other maps).
+    void load_scene(const SceneSetup& setup, bool keep_view = false);
+    // Changes whenever load_scene() replaces the scene.
+    std::uint64_t scene_generation() const { return scene_generation_; }
+    const SceneSetup& scene_setup() const { return config_.scene; }
+
+    Camera& camera() { return camera_; }
+    // The camera the options ask for (--camera / --orbit / the framing default).
+    Camera initial_camera() const;
+
+    const graph::CompiledGraph& plan() const { return *plan_; }
+    graph::Executor& executor() { return *executor_; }
+    const HostConfig& config() const { return config_; }
+    const std::filesystem::path& pipeline_path() const { return pipeline_path_; }
+
+private:
+    bool load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) const;
+    bool compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostError>& errors);
+    graph::CompileOptions compile_options() const;
+    void rewatch();
+    void prepare_frame();
+
+    HostConfig config_;
+    std::filesystem::path pipeline_path_;
+    Scene scene_;
+    Camera camera_;
+    graph::PipelineDesc desc_;
+    std::optional<graph::CompiledGraph> plan_;
+    std::unique_ptr<GpuScene> gpu_;
+    std::unique_ptr<graph::Executor> executor_;
+    graph::FrameData frame_;
+    FileWatcher watcher_;
+    std::vector<HostError> errors_;
+    std::uint64_t reloads_ = 0;
+    std::uint64_t scene_generation_ = 0;
+};
+
+// Diagnostics as HostErrors (file, line and the formatted line).
+std::vector<HostError> to_host_errors(const std::vector<graph::Diagnostic>& diagnostics);
+std::vector<std::string> error_lines(const std::vector<HostError>& errors);
+
+// Float RGBA (as read back) → 8-bit RGB with rounding; rows unchanged.
+Image to_rgb8(const Image& rgba);
+
+}  // namespace facet::app

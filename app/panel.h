@@ -1,0 +1,64 @@
+#pragma once
+// The viewer's Dear ImGui panel. Pass settings are drawn generically from the registry's
+// declarations (every pass: an enable toggle and one widget per ParamDecl: checkbox, slider,
+// combo, colour), never per pass by hand. Also: lights, tone mapping, the debug view, the
+// model editor (model / map files, flip V, colour spaces), camera, timing, memory, Save, and
+// the last reload's errors.
+#include <string>
+#include <vector>
+
+#include "app/camera_control.h"
+#include "app/host.h"
+#include "app/scene_loader.h"
+
+namespace facet::app {
+
+struct ViewerStats {
+    double frame_ms = 0.0;  // smoothed wall time per frame
+    double fps = 0.0;
+};
+
+class Panel {
+public:
+    Panel(Host& host, CameraController& camera);
+    // Between ImGui::NewFrame() and ImGui::Render().
+    void draw(const ViewerStats& stats);
+
+    // True when panel edits wait to be compiled and it is time (throttled while dragging).
+    bool take_recompile(double now_seconds);
+    // A file dropped on the window or typed in: images become the selected map, the rest a
+    // model. Errors end up in the panel's status line.
+    void open_file(const std::string& path);
+    void set_status(const std::string& text, bool error = false);
+
+private:
+    void draw_pipeline();
+    void draw_display();
+    void draw_passes();
+    void draw_lights();
+    void draw_model();
+    void draw_camera();
+    void draw_timing(const ViewerStats& stats);
+    void draw_memory();
+    bool draw_param(const graph::ParamDecl& decl, std::size_t pass_index);
+    void reimport(const SceneSetup& setup, bool keep_view);
+    void sync_lights();
+
+    Host& host_;
+    CameraController& camera_;
+    bool dirty_ = false;
+    double last_recompile_ = -1.0;
+    std::string status_;
+    bool status_error_ = false;
+    std::string model_path_, map_path_, save_path_;
+    int map_slot_ = 0;
+    std::vector<LightAngles> light_angles_;
+    std::uint64_t light_generation_ = ~0ull;
+    graph::FrameReport report_;
+    double last_report_ = -1.0;
+};
+
+// Whether a path names an image (a map) rather than a model, by extension.
+bool is_image_path(const std::string& path);
+
+}  // namespace facet::app

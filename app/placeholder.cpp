@@ -1,2 +1,0 @@
-// (replaced as the host's commands land)
-namespace facet::app {}

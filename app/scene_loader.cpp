@@ -1,0 +1,77 @@
+#include "app/scene_loader.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/errors.h"
+#include "core/log.h"
+#include "core/scene/default_scene.h"
+#include "core/scene/import.h"
+
+namespace facet::app {
+
+Scene load_scene(const SceneSetup& setup) {
+    Scene scene;
+    if (setup.path.empty()) {
+        scene = make_default_scene();
+        if (!setup.maps.empty() || setup.flip_v || !setup.color_spaces.empty())
+            log::warn("--map, --flip-v and --color-space apply to imported models (--scene); the "
+                      "built-in scene has no texture maps");
+    } else {
+        ImportOptions options;
+        options.flip_v = setup.flip_v;
+        try {
+            for (const auto& m : setup.maps) add_map_override(options, m.slot + "=" + m.path);
+            for (const auto& c : setup.color_spaces) add_color_space(options, c);
+            scene = import_scene(setup.path, options);
+        } catch (const SceneError& e) {
+            throw input_error(std::string("cannot load scene: ") + e.what());
+        }
+    }
+    if (!setup.lights.empty()) {
+        scene.lights.clear();
+        for (std::size_t i = 0; i < setup.lights.size(); ++i) {
+            const auto& l = setup.lights[i];
+            auto light = light_from_angles(l.azimuth_deg, l.elevation_deg, l.lux, l.color);
+            light.name = "light " + std::to_string(i);
+            scene.lights.push_back(light);
+        }
+    }
+    if (!setup.env.empty())
+        log::warn("--env {}: image-based lighting is not available yet; the environment is "
+                  "ignored", setup.env);
+    return scene;
+}
+
+Camera choose_camera(const Scene& scene, const SceneSetup& setup) {
+    if (setup.camera) {
+        const int n = *setup.camera;
+        if (n < 0 || std::size_t(n) >= scene.cameras.size())
+            throw input_error("--camera " + std::to_string(n) + ": " +
+                              (scene.cameras.empty()
+                                   ? std::string("the scene has no cameras (use --orbit)")
+                                   : "the scene has " + std::to_string(scene.cameras.size()) +
+                                         " camera(s): 0.." +
+                                         std::to_string(scene.cameras.size() - 1)));
+        return scene.cameras[std::size_t(n)];
+    }
+    if (setup.orbit)
+        return orbit_camera(scene.bounds, setup.orbit->yaw_deg, setup.orbit->pitch_deg,
+                            setup.orbit->distance_radii.value_or(kDefaultOrbitDistance));
+    if (!scene.cameras.empty()) return scene.cameras.front();
+    return orbit_camera(scene.bounds, kDefaultOrbitYaw, kDefaultOrbitPitch, kDefaultOrbitDistance);
+}
+
+LightAngles angles_of(const DirectionalLight& light) {
+    // light_from_angles: direction = -(sin az cos el, sin el, cos az cos el).
+    glm::vec3 to_light = -light.direction;
+    const float len = glm::length(to_light);
+    if (!(len > 0.0f)) return {0.0f, 90.0f};
+    to_light /= len;
+    LightAngles a;
+    a.elevation_deg = glm::degrees(std::asin(std::clamp(to_light.y, -1.0f, 1.0f)));
+    a.azimuth_deg = glm::degrees(std::atan2(to_light.x, to_light.z));
+    return a;
+}
+
+}  // namespace facet::app

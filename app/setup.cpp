@@ -1,0 +1,104 @@
+#include "app/setup.h"
+
+#include <algorithm>
+
+#include "app/errors.h"
+#include "app/paths.h"
+#include "core/log.h"
+#include "core/scene/import.h"
+
+namespace facet::app {
+
+const std::vector<std::string>& map_slots() {
+    static const std::vector<std::string> slots = {"albedo", "normal",   "metallic",
+                                                   "roughness", "ao", "emissive",
+                                                   "metallic_roughness"};
+    return slots;
+}
+
+void add_scene_options(std::vector<OptionSpec>& o) {
+    o.push_back({"--scene", "PATH", "model to render (glTF, GLB, OBJ, FBX, ...); default: the built-in scene"});
+    o.push_back({"--camera", "N", "use the file's camera N (0 = first) instead of the orbit camera"});
+    o.push_back({"--orbit", "YAW,PITCH[,DIST]",
+                 "orbit camera: yaw and pitch in degrees, distance in bounding-sphere radii"});
+    o.push_back({"--light", "AZ,EL,LUX[,R,G,B]",
+                 "replace the scene's lights: azimuth about +Y (0 = from +Z, 90 = from +X), "
+                 "elevation above the horizon (degrees), intensity in lux, linear colour",
+                 true});
+    o.push_back({"--map", "SLOT=PATH",
+                 "override a material map on every material; SLOT: albedo, normal, metallic, "
+                 "roughness, ao, emissive, metallic_roughness",
+                 true});
+    o.push_back({"--color-space", "SLOT=auto|linear|srgb",
+                 "force how a map slot's textures are decoded (auto: sRGB for albedo/emissive)", true});
+    o.push_back({"--flip-v", "", "flip texture V coordinates (models whose maps look upside down)"});
+    o.push_back({"--env", "FILE.hdr", "environment map for image-based lighting (not available yet: warns)"});
+}
+
+void add_pipeline_options(std::vector<OptionSpec>& o, bool pipeline_flag) {
+    if (pipeline_flag)
+        o.push_back({"--pipeline", "PATH", "pipeline JSON; default: pipelines/forward.json of the Facet root"});
+    o.push_back({"--set", "PASS.PARAM=VALUE",
+                 "set a pass parameter without editing the file (numbers, true/false, enum names, "
+                 "vectors as 0,0,0)",
+                 true});
+    o.push_back({"--disable", "PASS", "disable a pass (readers get its slots' fallbacks)", true});
+}
+
+void add_debug_options(std::vector<OptionSpec>& o) {
+    o.push_back({"--no-cull", "", "debug: keep passes that do not reach the output"});
+    o.push_back({"--no-alias", "", "debug: give every transient resource its own texture"});
+    o.push_back({"--poison", "", "debug: fill transients with NaN/magenta when acquired"});
+}
+
+namespace {
+void check_map_slot(const std::string& slot, const std::string& context) {
+    if (parse_map_slot(slot)) return;
+    std::string msg = context + ": unknown map slot '" + slot + "'";
+    if (auto c = closest(slot, map_slots()); !c.empty()) msg += " (did you mean '" + c + "'?)";
+    msg += "; slots:";
+    for (const auto& s : map_slots()) msg += " " + s;
+    throw input_error(msg);
+}
+}  // namespace
+
+SceneSetup scene_setup_from(const ParsedArgs& args) {
+    SceneSetup s;
+    s.path = args.get_or("--scene", "");
+    if (args.has("--scene") && s.path.empty()) throw input_error("--scene: empty path");
+    if (auto c = args.get("--camera")) s.camera = parse_int(*c, "--camera", 0, 1 << 20);
+    if (auto o = args.get("--orbit")) s.orbit = parse_orbit(*o, "--orbit");
+    if (s.camera && s.orbit)
+        throw input_error("--camera and --orbit both choose the camera: give one of them");
+    for (const auto& l : args.all("--light")) s.lights.push_back(parse_light(l, "--light"));
+    for (const auto& m : args.all("--map")) {
+        auto [slot, path] = parse_key_value(m, "--map", "SLOT=PATH (e.g. --map albedo=wood.png)");
+        check_map_slot(slot, "--map " + m);
+        s.maps.push_back({slot, path});
+    }
+    for (const auto& c : args.all("--color-space")) {
+        auto [slot, space] = parse_key_value(c, "--color-space", "SLOT=auto|linear|srgb");
+        check_map_slot(slot, "--color-space " + c);
+        if (space != "auto" && space != "linear" && space != "srgb")
+            throw input_error("--color-space " + c + ": expected auto, linear or srgb, got '" +
+                              space + "'");
+        s.color_spaces.push_back(c);
+    }
+    s.flip_v = args.has("--flip-v");
+    s.env = args.get_or("--env", "");
+    return s;
+}
+
+PipelineSetup pipeline_setup_from(const ParsedArgs& args) {
+    PipelineSetup p;
+    p.path = args.get_or("--pipeline", default_pipeline_path().string());
+    if (p.path.empty()) throw input_error("--pipeline: empty path");
+    p.sets = args.all("--set");
+    p.disables = args.all("--disable");
+    p.cull = !args.has("--no-cull");
+    p.alias = !args.has("--no-alias");
+    p.poison = args.has("--poison");
+    return p;
+}
+
+}  // namespace facet::app

@@ -1,0 +1,424 @@
+// Compiler phase 1: limits, per-pass checks (name, type, repeat, slots, params) and expansion
+// into instances (repeat, disabled passes removed) with their resource bindings.
+#include <algorithm>
+#include <cstdint>
+
+#include "graph/compile_state.h"
+#include "graph/param_value.h"
+
+namespace facet::graph::detail {
+
+int CompileState::logical(std::string_view name, std::string_view display) {
+    const int id = int(logicals.size());
+    const auto [it, inserted] = logical_index.try_emplace(key(name), id);  // one hash
+    if (!inserted) return it->second;
+    Logical l;
+    l.name = name;
+    l.display = display;
+    const auto d = decls.find(display);
+    l.decl = d == decls.end() ? nullptr : d->second;
+    if (l.decl) {
+        l.persistent = l.decl->persistent;
+        l.imported = l.decl->imported;
+    }
+    logicals.push_back(std::move(l));
+    return id;
+}
+
+const std::vector<std::string>& CompileState::known_resource_names() {
+    if (!known_names_built_) {
+        for (const auto& [k, v] : enabled_writers) known_names_.emplace_back(k);
+        for (const auto& [k, d] : decls)
+            if (d->imported) known_names_.emplace_back(k);
+        std::sort(known_names_.begin(), known_names_.end());
+        known_names_built_ = true;
+    }
+    return known_names_;
+}
+
+std::string CompileState::label(int desc_index) const {
+    const PassDesc& p = desc.passes[std::size_t(desc_index)];
+    return cat("'", p.name, "' (", p.type, ")");
+}
+
+std::string slot_ref_text(const SlotRef& r) { return r.array ? cat(r.resource, "[]") : r.resource; }
+
+namespace {
+
+constexpr const char* kRepeatShadowLights = "shadow_lights";
+constexpr int kMaxShadowLights = 1024;
+
+std::vector<std::string> slot_names(const PassType& t, SlotDir dir) {
+    std::vector<std::string> n;
+    for (const auto& s : t.slots)
+        if (s.dir == dir) n.push_back(s.name);
+    return n;
+}
+
+// Checks the file's bindings of one direction against the type's slots; accepted ones are
+// recorded per slot in info.refs.
+void check_slots(CompileState& s, int desc_index, DescPassInfo& info, SlotDir dir, bool writes) {
+    const PassDesc& p = s.desc.passes[std::size_t(desc_index)];
+    const PassType& t = *info.type;
+    const auto& refs = dir == SlotDir::Input ? p.inputs : p.outputs;
+    const char* dir_name = dir == SlotDir::Input ? "input" : "output";
+    const SlotDir other = dir == SlotDir::Input ? SlotDir::Output : SlotDir::Input;
+    std::uint64_t bound = 0;  // slots the file binds (valid or not), by index
+    for (const auto& [slot_name, ref] : refs) {
+        const SlotDecl* slot = t.find_slot(slot_name, dir);
+        bool ok = slot != nullptr;
+        if (!slot) {
+            std::string hint;
+            if (t.find_slot(slot_name, other))
+                hint = cat("'", slot_name, "' is an ", dir == SlotDir::Input ? "output" : "input",
+                           " slot of ", t.name, ": move it to \"",
+                           dir == SlotDir::Input ? "outputs" : "inputs", "\"");
+            else
+                hint = did_you_mean(slot_name, slot_names(t, dir));
+            s.sink.add(Msg::UnknownSlot, ref.loc,
+                       {s.label(desc_index), dir_name, slot_name, join_names(slot_names(t, dir))}, hint);
+        } else if (dir == SlotDir::Input && slot->array != ref.array) {
+            s.sink.add(slot->array ? Msg::ArrayInputNeedsArray : Msg::ArrayInputNotArray, ref.loc,
+                       {slot_name, s.label(desc_index), ref.resource});
+            ok = false;
+        } else if (dir == SlotDir::Output && ref.array && p.repeat.empty()) {
+            s.sink.add(Msg::ArrayOutputNoRepeat, ref.loc, {s.label(desc_index), ref.resource},
+                       "an array gets one element per instance of a repeated pass");
+            ok = false;
+        } else if (dir == SlotDir::Output && slot->array && !p.repeat.empty() && !ref.array) {
+            s.sink.add(Msg::ArrayOutputNeedsArray, ref.loc, {slot_name, s.label(desc_index), ref.resource});
+            ok = false;
+        }
+        std::pmr::string key(ref.resource, s.arena);
+        if (ref.array) key += "[]";
+        if (dir == SlotDir::Output) {
+            if (!ok) {
+                if (p.enabled) s.broken_keys.insert(key);
+            } else if (writes) {
+                (p.enabled ? s.enabled_writers : s.disabled_writers).try_emplace(key, desc_index);
+            }
+        }
+        if (slot) {
+            const std::size_t k = std::size_t(slot - t.slots.data());
+            if (k < 64) bound |= 1ull << k;
+            if (ok) {
+                info.refs[k] = &ref;
+                info.keys[k] = std::move(key);
+            }
+        }
+    }
+    // Unbound outputs are allowed (a pass keeps its own target or skips the output), whatever
+    // their `required` flag says; only inputs must be bound.
+    if (dir != SlotDir::Input) return;
+    for (std::size_t k = 0; k < t.slots.size(); ++k) {
+        const SlotDecl& slot = t.slots[k];
+        if (slot.dir != dir || !slot.required) continue;
+        if (k < 64 ? (bound >> k) & 1 : refs.count(slot.name)) continue;
+        s.sink.add(Msg::MissingInput, p.loc, {s.label(desc_index), slot.name});
+    }
+}
+
+// A type's declared params sorted by name, once per type and compile.
+const std::vector<const ParamDecl*>& sorted_params(CompileState& s, const PassType& t) {
+    for (const auto& [type, decls] : s.sorted_params)
+        if (type == &t) return decls;
+    std::vector<const ParamDecl*> d;
+    for (const auto& p : t.params) d.push_back(&p);
+    std::stable_sort(d.begin(), d.end(), [](const ParamDecl* a, const ParamDecl* b) { return a->name < b->name; });
+    s.sorted_params.emplace_back(&t, std::move(d));
+    return s.sorted_params.back().second;
+}
+
+// Checks the file's params and gives every declared one a value (the file's when valid, else
+// the default), walking the file's params and the declarations side by side, both by name.
+void check_params(CompileState& s, int desc_index, DescPassInfo& info) {
+    const PassDesc& p = s.desc.passes[std::size_t(desc_index)];
+    const PassType& t = *info.type;
+    const auto& decls = sorted_params(s, t);
+    std::vector<std::pair<std::string, ParamValue>> values;
+    values.reserve(decls.size());
+    auto unknown = [&](const std::string& name, const ParamEntry& entry) {
+        std::vector<std::string> names;
+        for (const auto& d : t.params) names.push_back(d.name);
+        s.sink.add(Msg::UnknownParam, entry.loc, {s.label(desc_index), name, join_names(names)},
+                   did_you_mean(name, names));
+    };
+    auto file = p.params.begin();
+    for (const ParamDecl* decl : decls) {
+        for (; file != p.params.end() && file->first < decl->name; ++file) unknown(file->first, file->second);
+        if (file == p.params.end() || file->first != decl->name) {
+            values.emplace_back(decl->name, decl->default_value);
+            continue;
+        }
+        const ParamEntry& entry = file->second;
+        ParamCheck c = check_param_json(*decl, entry.value);
+        if (c.issue == ParamCheck::Issue::Type) {
+            s.sink.add(Msg::ParamType, entry.loc, {decl->name, s.label(desc_index), c.expected, c.got});
+        } else if (c.issue == ParamCheck::Issue::Range) {
+            std::string hint;
+            if (decl->type == ParamType::Enum && entry.value.is_string())
+                hint = did_you_mean(entry.value.get<std::string>(), decl->choices);
+            s.sink.add(Msg::ParamRange, entry.loc, {decl->name, s.label(desc_index), c.got, c.expected}, hint);
+        }
+        values.emplace_back(decl->name, c.value ? std::move(*c.value) : decl->default_value);
+        ++file;
+    }
+    for (; file != p.params.end(); ++file) unknown(file->first, file->second);
+    info.params = ParamSet::from_sorted(std::move(values));
+}
+
+}  // namespace
+
+bool check_limits(CompileState& s) {
+    const auto& o = s.options;
+    if (s.desc.passes.size() > kMaxPasses) {
+        s.sink.add(Msg::TooManyPasses, "/passes", 0, 0,
+                   {std::to_string(s.desc.passes.size()), std::to_string(kMaxPasses)});
+        return false;
+    }
+    if (s.desc.resources.size() > kMaxResources) {
+        s.sink.add(Msg::TooManyResources, "/resources", 0, 0,
+                   {std::to_string(s.desc.resources.size()), std::to_string(kMaxResources)});
+        return false;
+    }
+    if (o.screen.width < 1 || o.screen.height < 1 || o.screen.width > 16384 ||
+        o.screen.height > 16384) {
+        s.sink.add(Msg::BadScreen, "", 0, 0,
+                   {cat(std::to_string(o.screen.width), "x", std::to_string(o.screen.height))});
+        return false;
+    }
+    if (o.shadow_lights > kMaxShadowLights) {
+        s.sink.add(Msg::TooManyLights, "", 0, 0,
+                   {std::to_string(o.shadow_lights), std::to_string(kMaxShadowLights)});
+        return false;
+    }
+    s.lights = std::max(0, o.shadow_lights);
+    return true;
+}
+
+void check_passes(CompileState& s) {
+    for (const auto& r : s.desc.resources)
+        if (!s.decls.count(r.name)) s.decls.emplace(s.key(r.name), &r);
+    const std::size_t n = s.desc.passes.size();
+    s.passes.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) s.passes.emplace_back(s.arena);
+    s.enabled_writers.reserve(n);
+    // Names point into the desc, which outlives the compile.
+    std::pmr::unordered_map<std::string_view, int> names(s.arena);
+    names.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const PassDesc& p = s.desc.passes[i];
+        DescPassInfo& info = s.passes[i];
+        if (const auto [it, inserted] = names.try_emplace(p.name, int(i)); !inserted)
+            s.sink.add(Msg::DuplicatePassName, p.name_loc,
+                       {p.name, s.desc.passes[std::size_t(it->second)].loc.pointer});
+        info.type = s.registry.find(p.type);
+        if (!info.type) {
+            const auto known = s.registry.names();
+            std::string hint = did_you_mean(p.type, known);
+            if (hint.empty()) hint = cat("known types: ", join_names(known));
+            s.sink.add(Msg::UnknownPassType, p.type_loc, {p.type}, hint);
+            if (p.enabled)
+                for (const auto& [slot, ref] : p.outputs) s.broken_keys.insert(s.key(slot_ref_text(ref)));
+            continue;
+        }
+        bool repeat_ok = true;
+        if (!p.repeat.empty() && p.repeat != kRepeatShadowLights) {
+            s.sink.add(Msg::BadRepeat, p.repeat_loc, {p.repeat},
+                       did_you_mean(p.repeat, {kRepeatShadowLights}));
+            repeat_ok = false;
+        }
+        info.refs.assign(info.type->slots.size(), nullptr);
+        info.keys.resize(info.type->slots.size());
+        check_slots(s, int(i), info, SlotDir::Input, true);
+        check_slots(s, int(i), info, SlotDir::Output, repeat_ok);
+        if (!repeat_ok && p.enabled)
+            for (const auto& [slot, ref] : p.outputs) s.broken_keys.insert(s.key(slot_ref_text(ref)));
+        check_params(s, int(i), info);
+        info.side_effect = p.side_effect || info.type->side_effect;
+        info.expand = p.enabled && repeat_ok;
+    }
+}
+
+namespace {
+
+// Resolves one input binding of an instance to logical resources (or a fallback / an error).
+void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_view) {
+    const std::string key(key_view);
+    const SlotRef& ref = *b.ref;
+    b.first = int(s.elem_logical.size());
+    auto never_written = [&](std::string hint) {
+        if (hint.empty()) hint = did_you_mean(key, s.known_resource_names());
+        // The file's pass name: every instance of a repeat reports the same line once.
+        s.sink.add(Msg::NeverWritten, ref.loc, {key, s.desc.passes[std::size_t(inst.desc)].name}, hint);
+        b.fallback = true;
+    };
+    auto disabled = [&](int by) {
+        if (b.slot->required) {
+            const std::string& other = s.desc.passes[std::size_t(by)].name;
+            s.sink.add(Msg::DisabledProducer, ref.loc, {s.label(inst.desc), key, b.slot->name, other},
+                       cat("enable '", other, "' or bind '", b.slot->name, "' to another resource"));
+        }
+        b.fallback = true;
+    };
+    if (ref.array) {
+        if (s.enabled_writers.count(key)) {
+            std::string element = cat(ref.resource, "[");
+            const std::size_t stem = element.size();
+            for (int e = 0; e < s.lights; ++e) {
+                element.resize(stem);
+                element += std::to_string(e);
+                element += ']';
+                const auto it = s.logical_index.find(element);
+                if (it != s.logical_index.end()) s.elem_logical.push_back(it->second);
+            }
+            b.count = int(s.elem_logical.size()) - b.first;
+            b.fallback = b.count == 0;
+        } else if (const auto d = s.disabled_writers.find(key); d != s.disabled_writers.end()) {
+            disabled(d->second);
+        } else if (s.broken_keys.count(key)) {
+            b.fallback = true;
+        } else {
+            never_written({});
+        }
+        return;
+    }
+    if (const auto it = s.logical_index.find(key); it != s.logical_index.end()) {
+        s.elem_logical.push_back(it->second);
+        b.count = 1;
+        return;
+    }
+    if (const auto decl = s.decls.find(key); decl != s.decls.end() && decl->second->imported) {
+        s.elem_logical.push_back(s.logical(key, key));
+        b.count = 1;
+    } else if (s.enabled_writers.count(key)) {
+        // Written only by a repeated pass that has no instances (no shadow lights).
+        if (b.slot->required)
+            never_written(cat("its writers repeat over ", std::to_string(s.lights), " shadow lights"));
+        b.fallback = true;
+    } else if (const auto d = s.disabled_writers.find(key); d != s.disabled_writers.end()) {
+        disabled(d->second);
+    } else if (s.broken_keys.count(key)) {
+        b.fallback = true;
+    } else {
+        never_written({});
+    }
+}
+
+}  // namespace
+
+bool expand(CompileState& s) {
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < s.desc.passes.size(); ++i) {
+        if (!s.passes[i].expand) continue;
+        total += s.desc.passes[i].repeat.empty() ? 1 : std::size_t(s.lights);
+    }
+    if (total > kMaxPasses) {
+        s.sink.add(Msg::TooManyInstances, "", 0, 0, {std::to_string(total), std::to_string(kMaxPasses)});
+        return false;
+    }
+    s.instances.reserve(total);
+    s.logicals.reserve(total + s.desc.resources.size());
+    s.logical_index.reserve(total + s.desc.resources.size());
+    s.elem_logical.reserve(total * 3);
+    for (std::size_t i = 0; i < s.desc.passes.size(); ++i) {
+        const PassDesc& p = s.desc.passes[i];
+        DescPassInfo& info = s.passes[i];
+        auto culled = [&](std::string reason) {
+            CulledPass c;
+            c.name = p.name;
+            c.reason = std::move(reason);
+            c.type_name = p.type;
+            c.file_index = int(i);
+            for (const auto& [slot, ref] : p.inputs) c.reads.push_back(slot_ref_text(ref));
+            for (const auto& [slot, ref] : p.outputs) c.writes.push_back(slot_ref_text(ref));
+            s.culled.push_back(std::move(c));
+        };
+        if (!p.enabled) {
+            culled("disabled");
+            continue;
+        }
+        if (!info.expand) continue;
+        const bool repeated = !p.repeat.empty();
+        const int n = repeated ? s.lights : 1;
+        if (repeated && n == 0) culled("repeat \"shadow_lights\": the scene has no shadow-casting lights");
+        const auto& slots = info.type->slots;
+        std::size_t n_in = 0;
+        for (const auto& slot : slots) n_in += slot.dir == SlotDir::Input;
+        for (int k = 0; k < n; ++k) {
+            Instance inst(s.arena);
+            inst.desc = int(i);
+            inst.instance = repeated ? k : -1;
+            inst.name = repeated ? cat(p.name, "[", std::to_string(k), "]") : p.name;
+            inst.type = info.type;
+            inst.side_effect = info.side_effect;
+            inst.inputs.reserve(n_in);
+            inst.outputs.reserve(slots.size() - n_in);
+            for (std::size_t si = 0; si < slots.size(); ++si) {
+                const SlotDecl& slot = slots[si];
+                Bind b;
+                b.slot = &slot;
+                b.ref = info.refs[si];
+                if (slot.dir == SlotDir::Input) {
+                    inst.inputs.push_back(b);
+                    continue;
+                }
+                b.first = int(s.elem_logical.size());
+                if (b.ref) {
+                    const SlotRef& ref = *b.ref;
+                    const int l = ref.array ? s.logical(cat(ref.resource, "[", std::to_string(k), "]"), info.keys[si])
+                                            : s.logical(ref.resource, ref.resource);
+                    for (const auto& other : inst.outputs)
+                        if (other.count == 1 && s.elem_logical[std::size_t(other.first)] == l)
+                            s.sink.add(Msg::WrittenTwice, p.loc,
+                                       {s.label(int(i)), std::string(info.keys[si]), other.slot->name, slot.name});
+                    s.elem_logical.push_back(l);
+                    b.count = 1;
+                }
+                inst.outputs.push_back(b);
+            }
+            s.instances.push_back(std::move(inst));
+        }
+    }
+    // Inputs after every output is known: a reader may precede its writer in the file.
+    for (auto& inst : s.instances) {
+        const DescPassInfo& info = s.passes[std::size_t(inst.desc)];
+        std::size_t si = 0;
+        for (auto& b : inst.inputs) {
+            while (&info.type->slots[si] != b.slot) ++si;
+            if (!b.ref) {
+                b.fallback = true;
+                b.first = int(s.elem_logical.size());
+                continue;
+            }
+            bind_input(s, inst, b, info.keys[si]);
+        }
+    }
+    s.elem_version.assign(s.elem_logical.size(), -1);
+    // Accesses grouped by logical (a counting sort keeps each group in instance order, an
+    // instance's reads before its writes).
+    Vec<int> count(s.logicals.size() + 1, 0, s.arena);
+    for (int l : s.elem_logical) ++count[std::size_t(l) + 1];
+    for (std::size_t l = 0; l < s.logicals.size(); ++l) {
+        s.logicals[l].access_first = count[l];
+        s.logicals[l].access_count = count[l + 1];
+        count[l + 1] += count[l];
+    }
+    s.accesses.resize(s.elem_logical.size());
+    Vec<int> fill(s.logicals.size(), 0, s.arena);
+    for (int i = 0; i < int(s.instances.size()); ++i) {
+        const auto& inst = s.instances[std::size_t(i)];
+        for (int pass_dir = 0; pass_dir < 2; ++pass_dir) {
+            const auto& binds = pass_dir == 0 ? inst.inputs : inst.outputs;
+            for (int j = 0; j < int(binds.size()); ++j)
+                for (int e = binds[std::size_t(j)].first; e < binds[std::size_t(j)].first + binds[std::size_t(j)].count; ++e) {
+                    const int l = s.elem_logical[std::size_t(e)];
+                    Logical& lg = s.logicals[std::size_t(l)];
+                    s.accesses[std::size_t(lg.access_first + fill[std::size_t(l)]++)] = {i, j, e, pass_dir == 1};
+                }
+        }
+    }
+    return true;
+}
+
+}  // namespace facet::graph::detail

@@ -1,0 +1,228 @@
+// Compiler phase 5: the CompiledGraph. Bindings in execution order, lifetimes [first, last],
+// load/store actions, and the memory plan: greedy interval allocation per description (sorted
+// by first use, each resource takes the texture that became free earliest), which needs as
+// many textures per description as resources of it are ever alive at once.
+#include <algorithm>
+#include <map>
+#include <queue>
+#include <tuple>
+
+#include "graph/compile_state.h"
+
+namespace facet::graph::detail {
+namespace {
+
+glm::vec4 clear_color_of(const CompiledPass& p) {
+    if (!p.type) return glm::vec4(0.0f);
+    const ParamDecl* d = p.type->find_param("clear_color");
+    if (!d || (d->type != ParamType::Vec3 && d->type != ParamType::Color) || !p.params.has("clear_color"))
+        return glm::vec4(0.0f);
+    const auto* c = std::get_if<glm::vec3>(&p.params.get("clear_color"));
+    return c ? glm::vec4(*c, 1.0f) : glm::vec4(0.0f);
+}
+
+OutputInit init_of(const CompiledPass& p, int resource) {
+    for (const auto& b : p.outputs)
+        for (const int r : b.resources)
+            if (r == resource) return p.type->find_slot(b.slot, SlotDir::Output)->init;
+    return OutputInit::Clear;
+}
+
+void assign_load_store(CompiledGraph& g) {
+    for (int k = 0; k < int(g.passes.size()); ++k) {
+        CompiledPass& p = g.passes[std::size_t(k)];
+        // Outputs are bound in the type's declaration order.
+        auto slot_it = p.type->slots.begin();
+        for (auto& b : p.outputs) {
+            while (slot_it->dir != SlotDir::Output || slot_it->name != b.slot) ++slot_it;
+            const SlotDecl* slot = &*slot_it;
+            if (b.resources.empty()) continue;
+            const int r = b.resources.front();
+            const CompiledResource& res = g.resources[std::size_t(r)];
+            const bool earlier_writer = !res.writers.empty() && res.writers.front() < k;
+            const bool kept_contents = res.persistent || res.imported;
+            switch (slot->init) {
+            case OutputInit::Clear: b.load = LoadOp::Clear; break;
+            case OutputInit::Preserve:
+                b.load = (earlier_writer || kept_contents) ? LoadOp::Load : LoadOp::Clear;
+                break;
+            case OutputInit::Overwrite: b.load = LoadOp::DontCare; break;
+            }
+            if (b.load == LoadOp::Clear) {
+                b.clear_color = clear_color_of(p);
+                b.clear_depth = 1.0f;
+            }
+            // Store unless the next access overwrites without loading, or nothing follows.
+            const auto next_reader = std::upper_bound(res.readers.begin(), res.readers.end(), k);
+            const auto next_writer = std::upper_bound(res.writers.begin(), res.writers.end(), k);
+            bool store;
+            if (next_reader != res.readers.end() && (next_writer == res.writers.end() || *next_reader < *next_writer))
+                store = true;
+            else if (next_writer != res.writers.end())
+                store = init_of(g.passes[std::size_t(*next_writer)], r) == OutputInit::Preserve;
+            else
+                store = r == g.output || kept_contents;
+            b.store = store ? StoreOp::Store : StoreOp::DontCare;
+        }
+    }
+}
+
+void allocate(CompiledGraph& g, bool alias) {
+    std::vector<int> transient;
+    for (int r = 0; r < int(g.resources.size()); ++r) {
+        const auto& res = g.resources[std::size_t(r)];
+        if (!res.persistent && !res.imported && res.first >= 0) transient.push_back(r);
+    }
+    std::stable_sort(transient.begin(), transient.end(), [&](int a, int b) {
+        return g.resources[std::size_t(a)].first < g.resources[std::size_t(b)].first;
+    });
+    using Key = std::tuple<int, int, int, int, int>;
+    using Free = std::pair<int, int>;  // (last use of its current occupant, physical index)
+    std::map<Key, std::priority_queue<Free, std::vector<Free>, std::greater<Free>>> pools;
+    for (const int r : transient) {
+        CompiledResource& res = g.resources[std::size_t(r)];
+        g.bytes_unaliased += res.desc.bytes();
+        const Key key{int(res.desc.format), res.desc.width, res.desc.height, res.desc.samples, res.desc.layers};
+        auto& pool = pools[key];
+        int phys = -1;
+        if (alias && !pool.empty() && pool.top().first < res.first) {
+            phys = pool.top().second;
+            pool.pop();
+        } else {
+            phys = int(g.physical.size());
+            PhysicalTexture t;
+            t.desc = res.desc;
+            g.physical.push_back(std::move(t));
+            g.bytes_aliased += res.desc.bytes();
+        }
+        g.physical[std::size_t(phys)].resources.push_back(r);
+        res.physical = phys;
+        pool.push({res.last, phys});
+    }
+    for (int r = 0; r < int(g.resources.size()); ++r) {
+        CompiledResource& res = g.resources[std::size_t(r)];
+        if (!res.persistent || res.imported) continue;
+        PhysicalTexture t;
+        t.desc = res.desc;
+        t.persistent = true;
+        t.resources.push_back(r);
+        res.physical = int(g.physical.size());
+        g.physical.push_back(std::move(t));
+        g.bytes_persistent += res.desc.bytes();
+    }
+}
+
+}  // namespace
+
+CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
+    CompiledGraph g;
+    g.pipeline_name = s.desc.name;
+    g.file = s.desc.file;
+    g.options = s.options;
+    g.culled = std::move(s.culled);
+    Vec<int> res_of(s.versions.size(), -1, s.arena);
+    // Exact reader/writer counts per version, so those vectors allocate once.
+    Vec<int> readers_of(s.versions.size(), 0, s.arena), writers_of(s.versions.size(), 0, s.arena);
+    for (const int u : order) {
+        const Instance& inst = s.instances[std::size_t(u)];
+        for (const Bind& b : inst.inputs)
+            for (const int v : s.versions_of(b))
+                if (v >= 0) ++readers_of[std::size_t(v)];
+        for (const Bind& b : inst.outputs)
+            for (const int v : s.versions_of(b))
+                if (v >= 0) ++writers_of[std::size_t(v)];
+    }
+    auto resource = [&](int v) {
+        int& id = res_of[std::size_t(v)];
+        if (id < 0) {
+            id = int(g.resources.size());
+            const Version& ver = s.versions[std::size_t(v)];
+            const Logical& l = s.logicals[std::size_t(ver.logical)];
+            CompiledResource r;
+            r.name = ver.name;
+            r.readers.reserve(std::size_t(readers_of[std::size_t(v)]));
+            r.writers.reserve(std::size_t(writers_of[std::size_t(v)]));
+            r.desc = resolve(l.desc, s.options.screen);
+            r.persistent = l.persistent;
+            r.imported = l.imported;
+            g.resources.push_back(std::move(r));
+        }
+        return id;
+    };
+    g.passes.reserve(order.size());
+    g.resources.reserve(s.versions.size());
+    // How many kept instances share each pass's params: the last one takes them by move.
+    Vec<int> params_users(s.passes.size(), 0, s.arena);
+    for (const int u : order) ++params_users[std::size_t(s.instances[std::size_t(u)].desc)];
+    for (int k = 0; k < int(order.size()); ++k) {
+        Instance& inst = s.instances[std::size_t(order[std::size_t(k)])];
+        const PassDesc& pd = s.desc.passes[std::size_t(inst.desc)];
+        CompiledPass p;
+        p.name = std::move(inst.name);
+        p.base_name = pd.name;
+        p.type_name = inst.type->name;
+        p.type = inst.type;
+        p.instance = inst.instance;
+        p.light_index = inst.instance;
+        p.file_index = inst.desc;
+        if (--params_users[std::size_t(inst.desc)] == 0)
+            p.params = std::move(s.passes[std::size_t(inst.desc)].params);
+        else
+            p.params = s.passes[std::size_t(inst.desc)].params;
+        p.side_effect = inst.side_effect;
+        p.pointer = pd.loc.pointer;
+        p.inputs.reserve(inst.inputs.size());
+        for (const Bind& b : inst.inputs) {
+            SlotBinding sb;
+            sb.slot = b.slot->name;
+            sb.resources.reserve(std::size_t(b.count));
+            for (const int v : s.versions_of(b)) {
+                if (v < 0) continue;
+                const int r = resource(v);
+                sb.resources.push_back(r);
+                auto& readers = g.resources[std::size_t(r)].readers;
+                if (readers.empty() || readers.back() != k) readers.push_back(k);
+            }
+            sb.fallback = sb.resources.empty();
+            p.inputs.push_back(std::move(sb));
+        }
+        p.outputs.reserve(inst.outputs.size());
+        for (const Bind& b : inst.outputs) {
+            SlotBinding sb;
+            sb.slot = b.slot->name;
+            sb.resources.reserve(std::size_t(b.count));
+            for (const int v : s.versions_of(b)) {
+                if (v < 0) continue;
+                const int r = resource(v);
+                sb.resources.push_back(r);
+                auto& writers = g.resources[std::size_t(r)].writers;
+                if (writers.empty() || writers.back() != k) writers.push_back(k);
+            }
+            p.outputs.push_back(std::move(sb));
+        }
+        g.passes.push_back(std::move(p));
+    }
+    if (s.output_version >= 0) g.output = resource(s.output_version);
+    const int last_pass = int(g.passes.size()) - 1;
+    for (int r = 0; r < int(g.resources.size()); ++r) {
+        CompiledResource& res = g.resources[std::size_t(r)];
+        int first = -1, last = -1;
+        if (!res.writers.empty()) {
+            first = res.writers.front();
+            last = res.writers.back();
+        }
+        if (!res.readers.empty()) {
+            first = first < 0 ? res.readers.front() : std::min(first, res.readers.front());
+            last = std::max(last, res.readers.back());
+        }
+        // The output is presented after the last pass: nothing may reuse its memory before.
+        if (r == g.output && first >= 0) last = last_pass;
+        res.first = first;
+        res.last = last;
+    }
+    assign_load_store(g);
+    allocate(g, s.options.alias);
+    return g;
+}
+
+}  // namespace facet::graph::detail

@@ -1,0 +1,90 @@
+#include "graph/registry_docs.h"
+
+#include <algorithm>
+
+#include "graph/errors.h"
+#include "graph/param_value.h"
+
+namespace facet::graph {
+namespace {
+
+// Table cells: a '|' would end the cell, a newline the row.
+std::string cell(std::string_view s) {
+    std::string out;
+    for (const char c : s) {
+        if (c == '|') out += "\\|";
+        else if (c == '\n') out += ' ';
+        else out += c;
+    }
+    return out.empty() ? std::string("") : out;
+}
+
+const char* init_name(OutputInit i) {
+    switch (i) {
+    case OutputInit::Clear: return "clear";
+    case OutputInit::Preserve: return "preserve";
+    case OutputInit::Overwrite: return "overwrite";
+    }
+    return "?";
+}
+
+const char* samples_name(SampleReq s) {
+    switch (s) {
+    case SampleReq::Any: return "any";
+    case SampleReq::Single: return "single";
+    case SampleReq::Multi: return "multi";
+    }
+    return "?";
+}
+
+std::string code(std::string_view s) { return s.empty() ? std::string() : cat("`", cell(s), "`"); }
+
+}  // namespace
+
+std::string registry_to_markdown(const PassRegistry& registry) {
+    std::vector<const PassType*> types;
+    for (const auto& t : registry.types()) types.push_back(&t);
+    std::sort(types.begin(), types.end(), [](const PassType* a, const PassType* b) { return a->name < b->name; });
+    std::string s;
+    for (const PassType* t : types) {
+        s += cat("### ", t->name, "\n\n");
+        if (!t->help.empty()) s += cat(t->help, "\n\n");
+        if (t->side_effect) s += "Side effect: never culled.\n\n";
+        if (!t->slots.empty()) {
+            s += "| slot | direction | kind | access | samples | required | array | init / fallback | help |\n";
+            s += "|---|---|---|---|---|---|---|---|---|\n";
+            for (const auto& sl : t->slots) {
+                const bool in = sl.dir == SlotDir::Input;
+                std::string extra;
+                if (in) extra = sl.required ? std::string("-") : cat("fallback: ", sl.fallback.empty() ? "none" : sl.fallback);
+                else extra = cat(init_name(sl.init), sl.persistent ? ", persistent" : "");
+                s += cat("| ", code(sl.name), " | ", in ? "input" : "output", " | ",
+                         sl.kind == SlotKind::Depth ? "depth" : "colour", " | ",
+                         sl.access == SlotAccess::Sampled ? "sampled" : "attachment", " | ",
+                         samples_name(sl.samples), " | ", sl.required ? "yes" : "no", " | ",
+                         sl.array ? "yes" : "no", " | ", cell(extra), " | ", cell(sl.help), " |\n");
+            }
+            s += "\n";
+        }
+        if (!t->params.empty()) {
+            s += "| param | type | default | range | help |\n";
+            s += "|---|---|---|---|---|\n";
+            for (const auto& p : t->params) {
+                const std::string range = range_text(p);
+                s += cat("| ", code(p.name), " | ", param_type_name(p.type), " | ", code(format_value(p.default_value)),
+                         " | ", range.empty() ? std::string("-") : cell(range), " | ", cell(p.help), " |\n");
+            }
+            s += "\n";
+        }
+    }
+    return s;
+}
+
+std::string errors_to_markdown() {
+    std::string s = "| code | name | meaning |\n|---|---|---|\n";
+    for (const ErrorCode c : all_codes())
+        s += cat("| ", code_id(c), " | `", code_name(c), "` | ", cell(code_summary(c)), " |\n");
+    return s;
+}
+
+}  // namespace facet::graph

@@ -1,0 +1,180 @@
+#include "passes/ibl_common.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "core/gl/debug.h"
+#include "core/log.h"
+#include "graph/runtime/gl_format.h"
+#include "passes/ibl_cache.h"
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+std::map<GLuint, std::string>& keys() {
+    static std::map<GLuint, std::string> m;
+    return m;
+}
+
+std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t h = 1469598103934665603ull) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) {
+        h ^= p[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+std::string hex(std::uint64_t h) {
+    static const char* digits = "0123456789abcdef";
+    std::string s(16, '0');
+    for (int i = 15; i >= 0; --i, h >>= 4) s[std::size_t(i)] = digits[h & 15];
+    return s;
+}
+
+}  // namespace
+
+void set_content_key(GLuint texture, std::string key) { keys()[texture] = std::move(key); }
+std::string content_key(GLuint texture) {
+    const auto it = keys().find(texture);
+    return it == keys().end() ? std::string() : it->second;
+}
+
+std::string hash_hex(const void* data, std::size_t bytes) { return hex(fnv1a(data, bytes)); }
+std::string hash_hex(const std::string& s) { return hash_hex(s.data(), s.size()); }
+
+std::string file_hash_hex(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path.string() + ": cannot read the environment file");
+    std::uint64_t h = 1469598103934665603ull;
+    std::vector<char> buf(1 << 16);
+    while (in) {
+        in.read(buf.data(), std::streamsize(buf.size()));
+        h = fnv1a(buf.data(), std::size_t(in.gcount()), h);
+    }
+    return hex(h);
+}
+
+GLuint CubeView::get(const graph::TextureView& v) {
+    if (v.texture == 0 || v.target != GL_TEXTURE_2D_ARRAY || v.desc.width != v.desc.height ||
+        v.desc.layers < 6 || v.desc.layers % 6 != 0)
+        return 0;
+    if (v.texture == source_ && view_) return view_;
+    reset();
+    glGenTextures(1, &view_);  // a view needs a name that was never bound
+    const GLenum target = v.desc.layers == 6 ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_CUBE_MAP_ARRAY;
+    glTextureView(view_, target, v.texture, graph::gl_format(v.desc.format).internal_format, 0, 1,
+                  0, GLuint(v.desc.layers));
+    glTextureParameteri(view_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(view_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(view_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(view_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    source_ = v.texture;
+    return view_;
+}
+
+void CubeView::reset() {
+    if (view_) glDeleteTextures(1, &view_);
+    view_ = 0;
+    source_ = 0;
+}
+
+int mip_levels(int size) {
+    int n = 1;
+    while ((size >> n) > 0) ++n;
+    return n;
+}
+
+gl::Texture make_mipped_cube(const graph::TextureView& env, std::string_view label) {
+    const int size = env.desc.width;
+    gl::Texture cube(GL_TEXTURE_CUBE_MAP, label);
+    glTextureStorage2D(cube.id(), mip_levels(size), graph::gl_format(env.desc.format).internal_format,
+                       size, size);
+    glCopyImageSubData(env.texture, GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, cube.id(), GL_TEXTURE_CUBE_MAP,
+                       0, 0, 0, 0, size, size, 6);
+    glGenerateTextureMipmap(cube.id());
+    glTextureParameteri(cube.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(cube.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return cube;
+}
+
+std::vector<IblBakeRecord>& ibl_bake_log() {
+    static std::vector<IblBakeRecord> log;
+    return log;
+}
+
+graph::ParamDecl param_no_cache() {
+    return param_bool("no_cache", false,
+                      "recompute even when the disk cache has this result (env FACET_NO_CACHE=1 too); "
+                      "the fresh result replaces the cache entry");
+}
+
+void IblBakePass::prepare(const graph::PrepareContext& ctx) {
+    watched_.clear();
+    prepare_programs(ctx);
+    done_ = false;  // the pool may have reallocated the output: bake (or load) again
+    baked_texture_ = 0;
+}
+
+std::string IblBakePass::upstream_keys(const graph::PassContext& ctx, bool* known) const {
+    std::string s;
+    for (const auto& slot : input_slots_) {
+        const graph::TextureView* in = ctx.input(slot);
+        std::string k = in ? content_key(in->texture) : std::string("none");
+        if (k.empty()) {
+            // Not from an IBL producer: unknown contents, never cached.
+            if (known) *known = false;
+            k = "texture#" + std::to_string(in->texture);
+        }
+        s += "|" + slot + "=[" + k + "]";
+    }
+    return s;
+}
+
+bool IblBakePass::needs_execute(const graph::PassContext& ctx) const {
+    if (!done_) return true;
+    const graph::TextureView* out = ctx.output(output_slot_);
+    if (!out || out->texture != baked_texture_) return true;
+    return upstream_keys(ctx, nullptr) != baked_upstream_;
+}
+
+void IblBakePass::execute(graph::PassContext& ctx) {
+    const graph::TextureView* out = ctx.output(output_slot_);
+    if (!out || out->texture == 0) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    bool known = true;
+    const std::string upstream = upstream_keys(ctx, &known);
+    std::string key = "facet-ibl-v1|" + ctx.pass().type_name + "|" + graph::describe(out->desc) +
+                      "|" + source_key(ctx);
+    for (const auto& [name, value] : ctx.params().values())
+        if (name != "no_cache") key += "|" + name + "=" + graph::format_value(value);
+    key += upstream;
+
+    const bool no_cache = !known || ctx.params().get_bool("no_cache") || ibl_cache_disabled_by_env();
+    bool hit = false;
+    if (!no_cache) hit = ibl_cache_load(key, *out);
+    if (!hit) {
+        reset_gl_state();
+        bake(ctx, *out);
+        reset_gl_state();
+        glMemoryBarrier(GL_ALL_BARRIER_BITS);
+        if (known) ibl_cache_store(key, *out);
+    }
+    glFinish();  // a one-time cost: measure it whole
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    log::info("IBL {} '{}': {} in {} ms", ctx.pass().type_name, ctx.pass().name,
+              hit ? "loaded from cache" : "baked", std::round(ms * 10.0) / 10.0);
+    ibl_bake_log().push_back({ctx.pass().name, ctx.pass().type_name, key, hit, ms});
+    set_content_key(out->texture, key);
+    done_ = true;
+    baked_texture_ = out->texture;
+    baked_upstream_ = upstream;
+}
+
+}  // namespace facet::passes

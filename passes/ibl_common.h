@@ -1,0 +1,101 @@
+#pragma once
+// What the image-based-lighting passes share.
+//
+// Design: each IBL product (environment cube, irradiance cube, prefiltered cube levels, BRDF LUT)
+// is a *persistent graph resource* that the executor allocates like any other (an immutable 2D
+// array: 6 layers per cube, 6 × levels for the prefiltered map; the compiler never aliases it
+// and `facet graph` lists it as persistent). The producers write it with compute shaders and
+// return false from needs_execute() once it is current; the consumers sample it through a cube
+// (array) texture view of that storage. The roughness levels of the prefiltered map are cube
+// array layers rather than mips because the executor's textures have one level; the mip chain
+// that filtered importance sampling needs is built inside the passes that read the
+// environment (a scratch copy, made once per bake).
+//
+// Every product carries a *content key* (a recipe string: the HDR file's content hash or the
+// procedural sky, the params, the keys of its inputs). It names the on-disk cache entry and lets
+// a consumer notice that its input changed.
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "core/gl/objects.h"
+#include "graph/pass.h"
+
+namespace facet::passes {
+
+// Texture units the IBL consumers bind their views to: after the shadow maps (units 8..15).
+inline constexpr GLuint kIblIrradianceUnit = 16;
+inline constexpr GLuint kIblPrefilteredUnit = 17;
+inline constexpr GLuint kIblBrdfLutUnit = 18;
+inline constexpr GLuint kIblEnvironmentUnit = 19;
+
+// Content keys of textures written by the IBL producers (keyed by GL texture name).
+void set_content_key(GLuint texture, std::string key);
+std::string content_key(GLuint texture);  // "" when unknown (not produced by an IBL pass)
+
+// 64-bit FNV-1a, as 16 hex digits.
+std::string hash_hex(const void* data, std::size_t bytes);
+std::string hash_hex(const std::string& s);
+// FNV-1a of a file's bytes (throws std::runtime_error naming the file when unreadable).
+std::string file_hash_hex(const std::filesystem::path& path);
+
+// A cube map (6 layers) or cube map array (6n layers) view of a 2D-array resource, recreated when
+// the resource's texture changes. Views keep the storage alive, so drop them (reset()) whenever
+// the plan changes: the pool may have reallocated the texture under the same name.
+class CubeView {
+public:
+    CubeView() = default;
+    CubeView(const CubeView&) = delete;
+    CubeView& operator=(const CubeView&) = delete;
+    ~CubeView() { reset(); }
+    // The view of `v` (0 when `v` is not a square 2D array with a multiple of 6 layers).
+    GLuint get(const graph::TextureView& v);
+    void reset();
+
+private:
+    GLuint source_ = 0, view_ = 0;
+};
+
+// A mipmapped cube map copy of a 6-layer environment resource (for filtered sampling).
+gl::Texture make_mipped_cube(const graph::TextureView& env, std::string_view label);
+int mip_levels(int size);
+
+// One record per bake (or cache load) of an IBL product, for tests, `facet bench` and logs.
+struct IblBakeRecord {
+    std::string pass, type, key;
+    bool cache_hit = false;
+    double ms = 0.0;  // CPU wall time including glFinish: the one-time cost
+};
+std::vector<IblBakeRecord>& ibl_bake_log();
+
+// The common skeleton of the four producers: once per plan (or when an input's content key
+// changes) either load the output from the disk cache or bake it, then publish its key.
+class IblBakePass : public graph::Pass {
+public:
+    void prepare(const graph::PrepareContext& ctx) override;
+    bool needs_execute(const graph::PassContext& ctx) const override;
+    void execute(graph::PassContext& ctx) override;
+    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+
+protected:
+    IblBakePass(std::string output_slot, std::vector<std::string> input_slots)
+        : output_slot_(std::move(output_slot)), input_slots_(std::move(input_slots)) {}
+    virtual void prepare_programs(const graph::PrepareContext& ctx) = 0;
+    // Extra recipe text (e.g. the HDR file's content hash); "" for none. Called at execute.
+    virtual std::string source_key(const graph::PassContext&) const { return ""; }
+    virtual void bake(graph::PassContext& ctx, const graph::TextureView& out) = 0;
+    std::vector<std::filesystem::path> watched_;
+
+private:
+    std::string upstream_keys(const graph::PassContext& ctx, bool* known) const;
+    std::string output_slot_;
+    std::vector<std::string> input_slots_;
+    bool done_ = false;
+    GLuint baked_texture_ = 0;
+    std::string baked_upstream_;
+};
+
+// Declares the `no_cache` param every producer has.
+graph::ParamDecl param_no_cache();
+
+}  // namespace facet::passes

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer):
+#   scripts/test-sanitize.sh [ctest args...]     e.g. scripts/test-sanitize.sh -L core
+# Configures build-asan (-DFACET_SANITIZE=ON, RelWithDebInfo, warnings as errors), builds it and
+# runs ctest with the options below. Any report fails its test: ASan and LSan abort, UBSan is
+# built with -fno-sanitize-recover. The only suppressions are Mesa's / the GL stack's own leaks
+# (scripts/sanitizers/lsan.supp, documented in scripts/sanitizers/README.md).
+#
+# Environment: FACET_ASAN_BUILD (default build-asan), FACET_ASAN_JOBS (default nproc),
+# CC / CXX (default: the system gcc; clang works too).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+build=${FACET_ASAN_BUILD:-build-asan}
+jobs=${FACET_ASAN_JOBS:-$(nproc)}
+
+# Set before building too: doctest_discover_tests runs each test binary at build time.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:${ASAN_OPTIONS_EXTRA:-}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0"
+
+start=$(date +%s)
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACET_SANITIZE=ON \
+    -DFACET_WERROR=ON
+fi
+cmake --build "$build" --parallel "$jobs"
+built=$(date +%s)
+ctest --test-dir "$build" --output-on-failure --parallel "$jobs" --timeout 900 "$@"
+done_at=$(date +%s)
+echo "test-sanitize: build $((built - start))s, tests $((done_at - built))s"

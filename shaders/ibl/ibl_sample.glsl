@@ -1,0 +1,50 @@
+// Sampling the IBL products (views bound by the consumer passes at fixed units 16..19):
+// rotation of the environment about +Y, the prefiltered cube array at a roughness (two levels
+// mixed), and PBRForward's ambient term.
+#ifndef FACET_IBL_SAMPLE_GLSL
+#define FACET_IBL_SAMPLE_GLSL
+
+layout(binding = 16) uniform samplerCube u_ibl_irradiance;
+layout(binding = 17) uniform samplerCubeArray u_ibl_prefiltered;
+layout(binding = 18) uniform sampler2D u_ibl_brdf_lut;
+layout(binding = 19) uniform samplerCube u_ibl_environment;
+
+layout(location = 20) uniform float u_ibl_intensity;
+layout(location = 21) uniform vec2 u_ibl_rotation;  // cos, sin of the rotation about +Y
+layout(location = 22) uniform float u_ibl_levels;   // prefiltered levels
+
+// World direction → environment direction: the environment is turned by +angle about +Y, so a
+// lookup turns the direction by −angle.
+vec3 ibl_rotate(vec3 d) {
+    float c = u_ibl_rotation.x, s = u_ibl_rotation.y;
+    return vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z);
+}
+
+vec3 ibl_prefiltered(vec3 dir, float roughness) {
+    float lod = clamp(roughness, 0.0, 1.0) * (u_ibl_levels - 1.0);
+    float l0 = floor(lod);
+    float l1 = min(l0 + 1.0, u_ibl_levels - 1.0);
+    vec3 a = textureLod(u_ibl_prefiltered, vec4(dir, l0), 0.0).rgb;
+    vec3 b = textureLod(u_ibl_prefiltered, vec4(dir, l1), 0.0).rgb;
+    return mix(a, b, lod - l0);
+}
+
+#ifdef FACET_BRDF_GLSL
+// Split-sum image-based lighting: c_diff × E/π × AO + prefiltered(r, roughness) × (F0·A + B) ×
+// specular occlusion (Lagarde & de Rousiers 2014, from AO and n·v), × intensity.
+vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
+    float ndotv = clamp(abs(dot(N, V)), BRDF_MIN_NDOTV, 1.0);
+    float roughness = clamp(m.roughness, 0.0, 1.0);
+    float metallic = clamp(m.metallic, 0.0, 1.0);
+    vec3 f0 = mix(vec3(0.04), m.base_color, metallic);
+    vec3 c_diff = mix(m.base_color, vec3(0.0), metallic);
+    vec3 R = reflect(-V, N);
+    vec3 irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
+    vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
+    vec2 ab = textureLod(u_ibl_brdf_lut, vec2(ndotv, roughness), 0.0).rg;
+    float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
+    return u_ibl_intensity * (irradiance * c_diff * ao + prefiltered * (f0 * ab.x + ab.y) * spec_ao);
+}
+#endif
+
+#endif

@@ -1,0 +1,82 @@
+// core/metrics and the bench's Pareto front on hand-made inputs with known answers.
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "app/bench.h"
+#include "core/metrics/image_metrics.h"
+
+using namespace facet;
+
+namespace {
+Image flat(int w, int h, int channels, float v) {
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.channels = channels;
+    img.is_float = true;
+    img.f32.assign(std::size_t(w * h * channels), v);
+    return img;
+}
+}  // namespace
+
+TEST_CASE("metrics: RMSE, PSNR and the non-finite pixels left out") {
+    Image a = flat(4, 2, 4, 0.5f), b = flat(4, 2, 4, 0.5f);
+    CHECK(metrics::rmse_rgb(a, b).rmse == 0.0);
+    CHECK(std::isinf(metrics::psnr_display(a, b)));
+    // One pixel off by 0.3 in R only: mean square = 0.09 / (8 pixels × 3 channels).
+    b.f32[0] = 0.8f;
+    const auto r = metrics::rmse_rgb(a, b);
+    CHECK(r.rmse == doctest::Approx(std::sqrt(0.09 / 24.0)).epsilon(1e-5));
+    CHECK(r.max_abs == doctest::Approx(0.3).epsilon(1e-5));
+    CHECK(metrics::psnr_db(0.1) == doctest::Approx(20.0));
+    CHECK(metrics::psnr_db(0.01, 10.0) == doctest::Approx(60.0));
+    // Alpha is not compared; a NaN pixel is counted and left out.
+    b.f32[3] = 123.0f;
+    b.f32[4] = std::nanf("");
+    const auto r2 = metrics::rmse_rgb(a, b);
+    CHECK(r2.nonfinite == 1);
+    CHECK(r2.pixels == 7);
+    CHECK(r2.rmse == doctest::Approx(std::sqrt(0.09 / 21.0)).epsilon(1e-5));
+    CHECK_THROWS_AS(metrics::rmse_rgb(a, flat(2, 2, 4, 0.0f)), std::invalid_argument);
+}
+
+TEST_CASE("metrics: shadow-mask mismatch counts pixels whose class differs for any light") {
+    std::vector<Image> a = {flat(10, 10, 1, 1.0f), flat(10, 10, 1, 0.0f)};
+    std::vector<Image> b = a;
+    CHECK(metrics::shadow_mismatch(a, b).differing == 0);
+    b[0].f32[3] = 0.49f;  // lit → shadowed for light 0
+    b[1].f32[3] = 0.51f;  // and for light 1 at the same pixel: still one pixel
+    b[1].f32[7] = 0.5f;   // 0.5 counts as lit
+    b[0].f32[9] = 0.6f;   // still lit: no change of class
+    const auto m = metrics::shadow_mismatch(a, b);
+    CHECK(m.differing == 2);
+    CHECK(m.pixels == 100);
+    CHECK(m.percent == doctest::Approx(2.0));
+}
+
+TEST_CASE("bench: the Pareto front keeps exactly the non-dominated points") {
+    //            0    1    2    3    4    5
+    std::vector<double> t = {1.0, 2.0, 3.0, 2.5, 1.0, 4.0};
+    std::vector<double> e = {5.0, 3.0, 1.0, 3.5, 6.0, 1.0};
+    const auto f = app::bench::pareto_front(t, e);
+    // 4 is dominated by 0 (same time, more error); 3 by 1; 5 by 2 (slower, same error).
+    CHECK(f == std::vector<bool>{true, true, true, false, false, false});
+}
+
+TEST_CASE("bench: sweep points and their edits") {
+    using namespace app::bench;
+    CHECK(full_sweep().size() == 48);
+    CHECK(quick_sweep().size() == 4);
+    CHECK(quick_sweep()[0] == default_point());
+    CHECK(point_sets({1024, "pcf5", 2}) ==
+          std::vector<std::string>{"shadow.resolution=1024", "forward.shadow_filter=pcf", "forward.pcf_radius=2"});
+    CHECK(point_sets({512, "poisson16", 1}).back() == "forward.poisson_samples=16");
+    // The triangle series hits its targets within 10%.
+    for (std::size_t target : {10000u, 100000u, 2000000u}) {
+        const auto tris = double(triangles_scene(target).triangle_count());
+        CHECK(tris == doctest::Approx(double(target)).epsilon(0.1));
+    }
+    CHECK(lights_scene(8).shadow_light_count() == 8);
+    CHECK(lights_scene(0).lights.empty());
+}
