@@ -32,7 +32,10 @@ def read(path):
 
 
 def sweep_charts(d):
-    rows = read(os.path.join(d, "sweep.csv"))
+    rows = []
+    for f in sorted(os.listdir(d)):
+        if f.startswith("sweep_") and f.endswith(".csv") and not f.startswith("sweep_passes_"):
+            rows += read(os.path.join(d, f))
     scenes = sorted({r["scene"] for r in rows}, key=lambda s: (s != "builtin", s))
     for scene in scenes:
         pts = [r for r in rows if r["scene"] == scene]
