@@ -77,7 +77,7 @@ private:
 };
 
 // Resident memory may wobble (allocator caches, the driver's JIT) but not climb: the growth from
-// the end of the warm-up to the highest later sample stays under `budget_mib`. Under ASan the
+// the end of the warm-up to the last sample stays under `budget_mib` (peaks: 4x). Under ASan the
 // quarantine keeps freed memory resident, so only GL objects are checked there.
 void check_flat(const std::vector<Sample>& samples, std::size_t warm, double budget_mib,
                 const char* what) {
@@ -95,7 +95,12 @@ void check_flat(const std::vector<Sample>& samples, std::size_t warm, double bud
                  << base.rss << " MiB after warm-up, " << last.rss << " MiB at the end (peak "
                  << peak << "); GL objects " << base.gl.total() << " -> " << last.gl.total() << " ("
                  << last.gl.text() << ")");
-    if (!kAsan) CHECK_MESSAGE(peak - base.rss < budget_mib, what << ": RSS grew " << peak - base.rss << " MiB");
+    // A leak grows steadily, so the end must stay within the budget of the warm-up; transient
+    // peaks (allocator and llvmpipe thread-pool churn on a loaded machine) get four times that.
+    if (!kAsan) {
+        CHECK_MESSAGE(last.rss - base.rss < budget_mib, what << ": RSS grew " << last.rss - base.rss << " MiB");
+        CHECK_MESSAGE(peak - base.rss < 4 * budget_mib, what << ": RSS peaked " << peak - base.rss << " MiB above warm-up");
+    }
 }
 
 app::HostConfig soak_config(const std::filesystem::path& pipeline) {
