@@ -14,8 +14,9 @@
 
 namespace {
 // Skip inputs whose header claims more than this many pixels: a 40-byte header may legally ask
-// for 16384², and decoding that costs seconds and gigabytes without exercising different code.
-constexpr long long kMaxFuzzPixels = 1 << 22;
+// for 16384², and the decoders (TGA, PNM, HDR) then fill the missing data with zeros, which costs
+// seconds and gigabytes under the sanitizers without exercising different code.
+constexpr long long kMaxFuzzPixels = 1 << 20;
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
