@@ -25,6 +25,7 @@ struct BenchOptions {
     std::filesystem::path out_dir = "docs/bench";
     bool sweep = true, scaling = true, graph_cost = true, stability = true;
     bool assets = true;  // DamagedHelmet and the sci-fi case when ../shared/assets has them
+    std::vector<std::string> scenes;  // only these (builtin, damaged_helmet, sci_fi_case); empty = all
     bool plot = true;    // run scripts/plot_bench.py on the CSVs
     bool tty = false;    // progress line rewritten in place
     std::string command_line;  // recorded in the summary

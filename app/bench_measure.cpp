@@ -76,7 +76,7 @@ PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size, 
     res.timing = r.time_frames(warmup, frames);
     r.use(with_mask(point_desc(p), p), size);
     r.render();
-    res.rmse = metrics::rmse_rgb(r.read("hdr"), ref.hdr);
+    res.rmse = metrics::rmse_rgb(r.read("hdr"), ref.hdr, kRmseClamp);
     res.psnr_db = metrics::psnr_display(r.read("ldr"), ref.ldr);
     res.mismatch = metrics::shadow_mismatch(r.read_visibility("bench_mask", compared_lights(r.scene())), ref.vis);
     return res;

@@ -15,6 +15,9 @@ struct Reference {
     double seconds = 0.0;    // one reference frame, wall clock
 };
 
+// Radiance above this is clamped before the RMSE (see metrics::rmse_rgb).
+inline constexpr float kRmseClamp = 16.0f;
+
 struct PointResult {
     SweepPoint point;
     FrameTiming timing;

@@ -1,5 +1,6 @@
 // run_bench: the sweep, the scaling series, the graph's own cost and the stability chart data,
 // as CSV files and a summary, then the charts (scripts/plot_bench.py).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -77,12 +78,15 @@ int recommend(const SceneSweep& s, int def) {
 void run_sweeps(const BenchOptions& o, std::vector<BenchScene>& scenes, Progress& progress, std::ostream& out,
                 std::vector<SceneSweep>& results) {
     const auto points = o.quick ? quick_sweep() : full_sweep();
-    Csv csv(o.out_dir / "sweep.csv",
-            "scene,shadow_res,filter,msaa,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,gpu_ms,cpu_ms,"
-            "executor_overhead_ms,rmse,max_abs,psnr_db,mismatch_pct,pareto_rmse,pareto_mismatch");
-    Csv passes_csv(o.out_dir / "sweep_passes.csv", "scene,shadow_res,filter,msaa,pass,type,gpu_ms,cpu_ms");
-    Csv ref_csv(o.out_dir / "reference.csv", "scene,width,height,samples_per_pixel,seconds,triangles,lights");
     for (auto& bs : scenes) {
+        // One set of files per scene, so scenes can be run (and re-run) separately.
+        Csv csv(o.out_dir / ("sweep_" + bs.name + ".csv"),
+                "scene,shadow_res,filter,msaa,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,gpu_ms,cpu_ms,"
+                "executor_overhead_ms,rmse,max_abs,psnr_db,mismatch_pct,pareto_rmse,pareto_mismatch");
+        Csv passes_csv(o.out_dir / ("sweep_passes_" + bs.name + ".csv"),
+                       "scene,shadow_res,filter,msaa,pass,type,gpu_ms,cpu_ms");
+        Csv ref_csv(o.out_dir / ("reference_" + bs.name + ".csv"),
+                    "scene,width,height,samples_per_pixel,seconds,triangles,lights");
         Renderer r(bs.scene, bs.camera);
         SceneSweep s;
         s.scene = bs.name;
@@ -259,14 +263,12 @@ void run_stability(const BenchOptions& o, Progress& progress) {
 }
 
 void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps, std::ostream& out) {
-    std::ofstream md(o.out_dir / "summary.md");
-    md << "# Speed against accuracy: summary\n\n";
-    md << "Command: `" << o.command_line << "`\n\n";
-    md << "Size " << o.size.width << "x" << o.size.height << ", " << o.frames << " timed frames after " << o.warmup
-       << " warm-up frames per point. Frame time: wall clock of one frame including glFinish (median).\n"
-       << "Error against the reference (16 spp, exact Embree visibility): RMSE in linear radiance, PSNR of the "
-          "display image, shadow-mask mismatch (% of pixels).\n\n";
     for (const auto& s : sweeps) {
+        std::ofstream md(o.out_dir / ("summary_" + s.scene + ".md"));
+        md << "Command: `" << o.command_line << "`\n\n";
+        md << "Size " << o.size.width << "x" << o.size.height << ", " << o.frames << " timed frames after "
+           << o.warmup << " warm-up frames per point. Frame time: wall clock of one frame including glFinish "
+           << "(median).\n\n";
         md << "## " << s.scene << "\n\nReference: " << num(s.ref.seconds, 2) << " s a frame.\n\n"
            << "| point | frame ms | RMSE | PSNR dB | mismatch % | Pareto (RMSE) | Pareto (mismatch) |\n"
            << "|---|---|---|---|---|---|---|\n";
@@ -280,7 +282,7 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
                << " | " << num(p.rmse.rmse, 5) << " | " << num(p.psnr_db, 2) << " | " << num(p.mismatch.percent, 3)
                << " | " << (s.front_rmse[i] ? "yes" : "") << " | " << (s.front_mismatch[i] ? "yes" : "") << " |\n";
         }
-        md << "\n(Only Pareto points and the default are listed; sweep.csv has all.)\n\n";
+        md << "\n(Only Pareto points and the default are listed; sweep_" << s.scene << ".csv has all.)\n\n";
         if (def >= 0) {
             const bool on = s.front_rmse[std::size_t(def)];
             std::string line = s.scene + ": the default (" + point_label(default_point()) + ") is " +
@@ -313,9 +315,13 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
     std::vector<SceneSweep> sweeps;
     if (o.sweep) {
         std::vector<BenchScene> scenes;
-        scenes.push_back(builtin_scene());
+        auto wanted = [&](const std::string& name) {
+            return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
+        };
+        if (wanted("builtin")) scenes.push_back(builtin_scene());
         if (o.assets)
-            for (auto& s : asset_scenes(default_assets_dir())) scenes.push_back(std::move(s));
+            for (auto& s : asset_scenes(default_assets_dir()))
+                if (wanted(s.name)) scenes.push_back(std::move(s));
         run_sweeps(o, scenes, progress, out, sweeps);
         write_summary(o, sweeps, out);
     }

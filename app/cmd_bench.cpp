@@ -18,7 +18,8 @@ const CommandSpec& bench_spec() {
         s.name = "bench";
         s.summary = "Speed against accuracy: sweep shadow settings × MSAA, error against an exact reference, charts.";
         s.synopsis = {"bench [--quick] [--out DIR] [--size WxH] [--frames N] [--warmup N]",
-                      "            [--no-sweep] [--no-scaling] [--no-graph-cost] [--no-stability] [--no-assets] [--no-plot]"};
+                      "            [--scene NAME]... [--no-sweep] [--no-scaling] [--no-graph-cost] [--no-stability] [--no-assets]",
+                      "            [--no-plot]"};
         s.options = {
             {"--quick", "", "4 sweep points on the built-in scene at 640x360, no scaling series (under a minute)"},
             {"--out", "DIR", "where the CSV files, summary.md and charts go (default docs/bench)"},
@@ -30,6 +31,7 @@ const CommandSpec& bench_spec() {
             {"--no-graph-cost", "", "skip compile time, executor overhead and transient memory"},
             {"--no-stability", "", "skip acne/leak against elevation and error against shadow resolution"},
             {"--no-assets", "", "only the built-in scene (not DamagedHelmet and the sci-fi case)"},
+            {"--scene", "NAME", "sweep only this scene: builtin, damaged_helmet, sci_fi_case (repeatable)", true},
             {"--no-plot", "", "write the CSV files only (no scripts/plot_bench.py)"},
         };
         s.notes =
@@ -62,6 +64,7 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
     o.graph_cost = !a.has("--no-graph-cost");
     o.stability = !a.has("--no-stability");
     o.assets = !a.has("--no-assets");
+    o.scenes = a.all("--scene");
     o.plot = !a.has("--no-plot");
     o.tty = &out == &std::cout && isatty(fileno(stdout));
     o.command_line = "facet bench";

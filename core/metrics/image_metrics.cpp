@@ -22,7 +22,7 @@ void check_same(const Image& a, const Image& b, int min_channels, const char* wh
 }
 }  // namespace
 
-Rmse rmse_rgb(const Image& a, const Image& b) {
+Rmse rmse_rgb(const Image& a, const Image& b, float clamp_max) {
     check_same(a, b, 3, "rmse_rgb");
     Rmse r;
     double sum = 0.0;
@@ -32,9 +32,9 @@ Rmse rmse_rgb(const Image& a, const Image& b) {
         for (int c = 0; c < 3; ++c) {
             const float x = value(a, p, c), y = value(b, p, c);
             if (!std::isfinite(x) || !std::isfinite(y)) finite = false;
-            const double d = double(x) - double(y);
+            const double d = double(std::min(x, clamp_max)) - double(std::min(y, clamp_max));
             d2 += d * d;
-            m = std::max(m, std::abs(d));
+            m = std::max(m, std::abs(double(x) - double(y)));
         }
         if (!finite) {
             ++r.nonfinite;

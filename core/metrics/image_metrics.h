@@ -7,6 +7,7 @@
 //  - Shadow-mask mismatch: the share of pixels whose shadowed/lit class differs for at least
 //    one light. A sample is lit when its visibility is ≥ 0.5 (PCF gives fractions).
 #include <cstddef>
+#include <limits>
 #include <span>
 
 #include "core/image/image.h"
@@ -21,7 +22,10 @@ struct Rmse {
 };
 
 // Same size, ≥ 3 channels (float or 8-bit; 8-bit reads as k/255). Throws std::invalid_argument.
-Rmse rmse_rgb(const Image& a, const Image& b);
+// Values are clamped to [.., clamp_max] before differencing (max_abs is measured unclamped): the
+// benchmark uses 16, where the tone curve has saturated, so that one mirror highlight of radiance
+// 200 (sharp in the 1-sample shading, spread by 16 samples) does not outweigh every shadow.
+Rmse rmse_rgb(const Image& a, const Image& b, float clamp_max = std::numeric_limits<float>::infinity());
 double psnr_db(double rmse, double peak = 1.0);
 // rmse_rgb then psnr_db with peak 1.
 double psnr_display(const Image& a, const Image& b);

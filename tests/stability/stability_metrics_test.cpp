@@ -39,6 +39,12 @@ TEST_CASE("metrics: RMSE, PSNR and the non-finite pixels left out") {
     CHECK(r2.pixels == 7);
     CHECK(r2.rmse == doctest::Approx(std::sqrt(0.09 / 21.0)).epsilon(1e-5));
     CHECK_THROWS_AS(metrics::rmse_rgb(a, flat(2, 2, 4, 0.0f)), std::invalid_argument);
+    // Clamping: a highlight of 200 against 20 counts as 16 against 16 (max_abs stays raw).
+    Image hi = flat(1, 1, 4, 20.0f), lo = flat(1, 1, 4, 200.0f);
+    const auto c = metrics::rmse_rgb(hi, lo, 16.0f);
+    CHECK(c.rmse == 0.0);
+    CHECK(c.max_abs == doctest::Approx(180.0));
+    CHECK(metrics::rmse_rgb(hi, lo).rmse == doctest::Approx(180.0));
 }
 
 TEST_CASE("metrics: shadow-mask mismatch counts pixels whose class differs for any light") {
