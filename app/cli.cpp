@@ -4,6 +4,7 @@
 #include <exception>
 #include <sstream>
 
+#include "app/bench.h"
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/options.h"
@@ -23,6 +24,7 @@ constexpr Command kCommands[] = {
     {"view", "interactive window: orbit/fly camera, live panel, hot reload", cmd_view},
     {"graph", "compile a pipeline and print the plan; Graphviz dot, plan.json", cmd_graph},
     {"compare", "compare two PNGs (e.g. a windowed screenshot with a headless render)", cmd_compare},
+    {"bench", "speed against accuracy: shadow settings x MSAA against an exact reference", cmd_bench},
 };
 
 void print_main_help(std::ostream& out) {

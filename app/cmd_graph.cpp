@@ -10,6 +10,7 @@
 #include "app/scene_loader.h"
 #include "graph/compiler.h"
 #include "graph/registry_docs.h"
+#include "graph/registry_docs.h"
 #include "passes/registry.h"
 
 namespace facet::app {
@@ -23,7 +24,7 @@ const CommandSpec& graph_spec() {
             "each resource's lifetime and physical texture, bytes with and without aliasing.";
         s.synopsis = {"graph PIPELINE [--scene PATH | --lights N] [--size WxH] [--dot FILE] "
                       "[--json FILE]",
-                      "graph [PIPELINE] --params"};
+                      "graph [PIPELINE] --params [--markdown]"};
         s.positionals = {"PIPELINE"};
         s.optional_positionals = 1;  // --params alone needs no pipeline (checked below)
         s.options = {
@@ -33,6 +34,7 @@ const CommandSpec& graph_spec() {
             {"--dot", "FILE", "write the plan as Graphviz dot ('-' = stdout instead of the text)"},
             {"--json", "FILE", "write the plan as plan.json ('-' = stdout instead of the text)"},
             {"--params", "", "list every pass type's slots and declared parameters"},
+            {"--markdown", "", "with --params: as Markdown tables (docs/passes.md)"},
             {"--markdown", "", "with --params: print the reference as Markdown (docs/passes.md)"},
         };
         add_pipeline_options(s.options, /*pipeline_flag=*/false);  // PIPELINE is positional

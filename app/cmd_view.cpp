@@ -37,12 +37,13 @@ const CommandSpec& view_spec() {
             "view [--scene PATH] [--pipeline PATH] [--size WxH] [--set PASS.PARAM=VALUE]...",
             "           [--disable PASS]... [--camera N] [--orbit YAW,PITCH[,DIST]]",
             "           [--light AZIMUTH,ELEVATION,LUX[,R,G,B]]... [--map SLOT=PATH]... [--flip-v]",
-            "           [--frames N --screenshot FILE.png]"};
+            "           [--frames N --screenshot FILE.png] [--screenshot-ui FILE.png]"};
         add_scene_options(s.options);
         add_pipeline_options(s.options);
         s.options.push_back({"--size", "WxH", "window size in pixels (default 1280x720)"});
         s.options.push_back({"--frames", "N", "render N frames, then exit (automated runs)"});
         s.options.push_back({"--screenshot", "FILE.png", "with --frames: save the last frame (without the panel)"});
+        s.options.push_back({"--screenshot-ui", "FILE.png", "with --frames: save the last frame with the panel"});
         s.options.push_back({"--no-vsync", "", "do not wait for the display's refresh"});
         s.options.push_back({"--no-panel", "", "start with the panel hidden (H toggles it)"});
         add_debug_options(s.options);
@@ -114,9 +115,12 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
     if (auto s = a.get("--size")) config.screen = parse_size(*s, "--size");
     const int frames = a.has("--frames") ? parse_int(*a.get("--frames"), "--frames", 1, 1000000) : 0;
     const std::string screenshot = a.get_or("--screenshot", "");
-    if (!screenshot.empty() && frames == 0)
-        throw input_error("--screenshot needs --frames N (which frame to save)");
-    if (a.has("--screenshot") && screenshot.empty()) throw input_error("--screenshot: empty path");
+    const std::string screenshot_ui = a.get_or("--screenshot-ui", "");
+    for (const char* flag : {"--screenshot", "--screenshot-ui"}) {
+        if (a.has(flag) && frames == 0)
+            throw input_error(std::string(flag) + " needs --frames N (which frame to save)");
+        if (a.has(flag) && a.get(flag)->empty()) throw input_error(std::string(flag) + ": empty path");
+    }
 
     gl::WindowOptions wo;
     wo.width = config.screen.width;
@@ -241,10 +245,9 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         host.render_frame();
         presenter->blit_to_window(host.output_view(), fb_w, fb_h);
         ++frame;
-        if (frames > 0 && frame >= frames) {
-            if (!screenshot.empty()) write_png(screenshot, presenter->read_window(fb_w, fb_h), out);
-            break;
-        }
+        const bool last = frames > 0 && frame >= frames;
+        if (last && !screenshot.empty())  // the frame alone: comparable with `facet render`
+            write_png(screenshot, presenter->read_window(fb_w, fb_h), out);
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -252,6 +255,10 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         if (show_panel) panel.draw({smoothed_ms, smoothed_ms > 0.0 ? 1000.0 / smoothed_ms : 0.0});
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (last) {
+            if (!screenshot_ui.empty()) write_png(screenshot_ui, presenter->read_window(fb_w, fb_h), out);
+            break;
+        }
         window->swap_buffers();
     }
     return kExitOk;

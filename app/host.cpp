@@ -2,6 +2,7 @@
 
 #include <regex>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 
@@ -50,16 +51,20 @@ Image to_rgb8(const Image& rgba) {
 
 namespace {
 
-// "file:line: message" from a shader log or exception text, which may carry a prefix such as
-// "pass 'tonemap' (Tonemap): shaders/tonemap/tonemap.frag:29:1: error: ...": the panel shows
-// the first "path:line" it finds.
+// The first "path:line:" in a shader log or exception text ("pass 'tonemap' (Tonemap):
+// shaders/tonemap/tonemap.frag:29:1: error: ..."), so the panel can show file and line.
 HostError error_from_text(const std::string& text) {
     HostError e{"", 0, text};
-    static const std::regex kFileLine(R"(([^\s:'"()]+\.[A-Za-z]+):(\d{1,9})[:)])");
-    std::smatch m;
-    if (std::regex_search(text, m, kFileLine)) {
-        e.file = m[1].str();
-        e.line = std::stoi(m[2].str());
+    for (std::size_t i = text.find(':'); i != std::string::npos; i = text.find(':', i + 1)) {
+        std::size_t j = i + 1;
+        while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+        if (j == i + 1 || j >= text.size() || text[j] != ':') continue;
+        std::size_t b = text.find_last_of(" \t\n'\"(", i);
+        b = b == std::string::npos ? 0 : b + 1;
+        if (b >= i) continue;
+        e.file = text.substr(b, i - b);
+        e.line = std::stoi(text.substr(i + 1, j - i - 1));
+        break;
     }
     return e;
 }

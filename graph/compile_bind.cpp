@@ -27,7 +27,8 @@ int CompileState::logical(std::string_view name, std::string_view display) {
 
 const std::vector<std::string>& CompileState::known_resource_names() {
     if (!known_names_built_) {
-        for (const auto& [k, v] : enabled_writers) known_names_.emplace_back(k);
+        for (const auto& [k, v] : enabled_writers)
+            known_names_.emplace_back(k);
         for (const auto& [k, d] : decls)
             if (d->imported) known_names_.emplace_back(k);
         std::sort(known_names_.begin(), known_names_.end());
@@ -41,7 +42,9 @@ std::string CompileState::label(int desc_index) const {
     return cat("'", p.name, "' (", p.type, ")");
 }
 
-std::string slot_ref_text(const SlotRef& r) { return r.array ? cat(r.resource, "[]") : r.resource; }
+std::string slot_ref_text(const SlotRef& r) {
+    return r.array ? cat(r.resource, "[]") : r.resource;
+}
 
 namespace {
 
@@ -76,7 +79,8 @@ void check_slots(CompileState& s, int desc_index, DescPassInfo& info, SlotDir di
             else
                 hint = did_you_mean(slot_name, slot_names(t, dir));
             s.sink.add(Msg::UnknownSlot, ref.loc,
-                       {s.label(desc_index), dir_name, slot_name, join_names(slot_names(t, dir))}, hint);
+                       {s.label(desc_index), dir_name, slot_name, join_names(slot_names(t, dir))},
+                       hint);
         } else if (dir == SlotDir::Input && slot->array != ref.array) {
             s.sink.add(slot->array ? Msg::ArrayInputNeedsArray : Msg::ArrayInputNotArray, ref.loc,
                        {slot_name, s.label(desc_index), ref.resource});
@@ -86,7 +90,8 @@ void check_slots(CompileState& s, int desc_index, DescPassInfo& info, SlotDir di
                        "an array gets one element per instance of a repeated pass");
             ok = false;
         } else if (dir == SlotDir::Output && slot->array && !p.repeat.empty() && !ref.array) {
-            s.sink.add(Msg::ArrayOutputNeedsArray, ref.loc, {slot_name, s.label(desc_index), ref.resource});
+            s.sink.add(Msg::ArrayOutputNeedsArray, ref.loc,
+                       {slot_name, s.label(desc_index), ref.resource});
             ok = false;
         }
         std::pmr::string key(ref.resource, s.arena);
@@ -123,8 +128,10 @@ const std::vector<const ParamDecl*>& sorted_params(CompileState& s, const PassTy
     for (const auto& [type, decls] : s.sorted_params)
         if (type == &t) return decls;
     std::vector<const ParamDecl*> d;
-    for (const auto& p : t.params) d.push_back(&p);
-    std::stable_sort(d.begin(), d.end(), [](const ParamDecl* a, const ParamDecl* b) { return a->name < b->name; });
+    for (const auto& p : t.params)
+        d.push_back(&p);
+    std::stable_sort(d.begin(), d.end(),
+                     [](const ParamDecl* a, const ParamDecl* b) { return a->name < b->name; });
     s.sorted_params.emplace_back(&t, std::move(d));
     return s.sorted_params.back().second;
 }
@@ -139,13 +146,15 @@ void check_params(CompileState& s, int desc_index, DescPassInfo& info) {
     values.reserve(decls.size());
     auto unknown = [&](const std::string& name, const ParamEntry& entry) {
         std::vector<std::string> names;
-        for (const auto& d : t.params) names.push_back(d.name);
+        for (const auto& d : t.params)
+            names.push_back(d.name);
         s.sink.add(Msg::UnknownParam, entry.loc, {s.label(desc_index), name, join_names(names)},
                    did_you_mean(name, names));
     };
     auto file = p.params.begin();
     for (const ParamDecl* decl : decls) {
-        for (; file != p.params.end() && file->first < decl->name; ++file) unknown(file->first, file->second);
+        for (; file != p.params.end() && file->first < decl->name; ++file)
+            unknown(file->first, file->second);
         if (file == p.params.end() || file->first != decl->name) {
             values.emplace_back(decl->name, decl->default_value);
             continue;
@@ -153,17 +162,20 @@ void check_params(CompileState& s, int desc_index, DescPassInfo& info) {
         const ParamEntry& entry = file->second;
         ParamCheck c = check_param_json(*decl, entry.value);
         if (c.issue == ParamCheck::Issue::Type) {
-            s.sink.add(Msg::ParamType, entry.loc, {decl->name, s.label(desc_index), c.expected, c.got});
+            s.sink.add(Msg::ParamType, entry.loc,
+                       {decl->name, s.label(desc_index), c.expected, c.got});
         } else if (c.issue == ParamCheck::Issue::Range) {
             std::string hint;
             if (decl->type == ParamType::Enum && entry.value.is_string())
                 hint = did_you_mean(entry.value.get<std::string>(), decl->choices);
-            s.sink.add(Msg::ParamRange, entry.loc, {decl->name, s.label(desc_index), c.got, c.expected}, hint);
+            s.sink.add(Msg::ParamRange, entry.loc,
+                       {decl->name, s.label(desc_index), c.got, c.expected}, hint);
         }
         values.emplace_back(decl->name, c.value ? std::move(*c.value) : decl->default_value);
         ++file;
     }
-    for (; file != p.params.end(); ++file) unknown(file->first, file->second);
+    for (; file != p.params.end(); ++file)
+        unknown(file->first, file->second);
     info.params = ParamSet::from_sorted(std::move(values));
 }
 
@@ -201,7 +213,8 @@ void check_passes(CompileState& s) {
         if (!s.decls.count(r.name)) s.decls.emplace(s.key(r.name), &r);
     const std::size_t n = s.desc.passes.size();
     s.passes.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) s.passes.emplace_back(s.arena);
+    for (std::size_t i = 0; i < n; ++i)
+        s.passes.emplace_back(s.arena);
     s.enabled_writers.reserve(n);
     // Names point into the desc, which outlives the compile.
     std::pmr::unordered_map<std::string_view, int> names(s.arena);
@@ -219,7 +232,8 @@ void check_passes(CompileState& s) {
             if (hint.empty()) hint = cat("known types: ", join_names(known));
             s.sink.add(Msg::UnknownPassType, p.type_loc, {p.type}, hint);
             if (p.enabled)
-                for (const auto& [slot, ref] : p.outputs) s.broken_keys.insert(s.key(slot_ref_text(ref)));
+                for (const auto& [slot, ref] : p.outputs)
+                    s.broken_keys.insert(s.key(slot_ref_text(ref)));
             continue;
         }
         bool repeat_ok = true;
@@ -233,7 +247,8 @@ void check_passes(CompileState& s) {
         check_slots(s, int(i), info, SlotDir::Input, true);
         check_slots(s, int(i), info, SlotDir::Output, repeat_ok);
         if (!repeat_ok && p.enabled)
-            for (const auto& [slot, ref] : p.outputs) s.broken_keys.insert(s.key(slot_ref_text(ref)));
+            for (const auto& [slot, ref] : p.outputs)
+                s.broken_keys.insert(s.key(slot_ref_text(ref)));
         check_params(s, int(i), info);
         info.side_effect = p.side_effect || info.type->side_effect;
         info.expand = p.enabled && repeat_ok;
@@ -250,14 +265,16 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
     auto never_written = [&](std::string hint) {
         if (hint.empty()) hint = did_you_mean(key, s.known_resource_names());
         // The file's pass name: every instance of a repeat reports the same line once.
-        s.sink.add(Msg::NeverWritten, ref.loc, {key, s.desc.passes[std::size_t(inst.desc)].name}, hint);
+        s.sink.add(Msg::NeverWritten, ref.loc, {key, s.desc.passes[std::size_t(inst.desc)].name},
+                   hint);
         b.fallback = true;
     };
     auto disabled = [&](int by) {
         if (b.slot->required) {
             const std::string& other = s.desc.passes[std::size_t(by)].name;
-            s.sink.add(Msg::DisabledProducer, ref.loc, {s.label(inst.desc), key, b.slot->name, other},
-                       cat("enable '", other, "' or bind '", b.slot->name, "' to another resource"));
+            s.sink.add(
+                Msg::DisabledProducer, ref.loc, {s.label(inst.desc), key, b.slot->name, other},
+                cat("enable '", other, "' or bind '", b.slot->name, "' to another resource"));
         }
         b.fallback = true;
     };
@@ -294,7 +311,8 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
     } else if (s.enabled_writers.count(key)) {
         // Written only by a repeated pass that has no instances (no shadow lights).
         if (b.slot->required)
-            never_written(cat("its writers repeat over ", std::to_string(s.lights), " shadow lights"));
+            never_written(
+                cat("its writers repeat over ", std::to_string(s.lights), " shadow lights"));
         b.fallback = true;
     } else if (const auto d = s.disabled_writers.find(key); d != s.disabled_writers.end()) {
         disabled(d->second);
@@ -314,7 +332,8 @@ bool expand(CompileState& s) {
         total += s.desc.passes[i].repeat.empty() ? 1 : std::size_t(s.lights);
     }
     if (total > kMaxPasses) {
-        s.sink.add(Msg::TooManyInstances, "", 0, 0, {std::to_string(total), std::to_string(kMaxPasses)});
+        s.sink.add(Msg::TooManyInstances, "", 0, 0,
+                   {std::to_string(total), std::to_string(kMaxPasses)});
         return false;
     }
     s.instances.reserve(total);
@@ -330,8 +349,10 @@ bool expand(CompileState& s) {
             c.reason = std::move(reason);
             c.type_name = p.type;
             c.file_index = int(i);
-            for (const auto& [slot, ref] : p.inputs) c.reads.push_back(slot_ref_text(ref));
-            for (const auto& [slot, ref] : p.outputs) c.writes.push_back(slot_ref_text(ref));
+            for (const auto& [slot, ref] : p.inputs)
+                c.reads.push_back(slot_ref_text(ref));
+            for (const auto& [slot, ref] : p.outputs)
+                c.writes.push_back(slot_ref_text(ref));
             s.culled.push_back(std::move(c));
         };
         if (!p.enabled) {
@@ -341,10 +362,12 @@ bool expand(CompileState& s) {
         if (!info.expand) continue;
         const bool repeated = !p.repeat.empty();
         const int n = repeated ? s.lights : 1;
-        if (repeated && n == 0) culled("repeat \"shadow_lights\": the scene has no shadow-casting lights");
+        if (repeated && n == 0)
+            culled("repeat \"shadow_lights\": the scene has no shadow-casting lights");
         const auto& slots = info.type->slots;
         std::size_t n_in = 0;
-        for (const auto& slot : slots) n_in += slot.dir == SlotDir::Input;
+        for (const auto& slot : slots)
+            n_in += slot.dir == SlotDir::Input;
         for (int k = 0; k < n; ++k) {
             Instance inst(s.arena);
             inst.desc = int(i);
@@ -366,12 +389,15 @@ bool expand(CompileState& s) {
                 b.first = int(s.elem_logical.size());
                 if (b.ref) {
                     const SlotRef& ref = *b.ref;
-                    const int l = ref.array ? s.logical(cat(ref.resource, "[", std::to_string(k), "]"), info.keys[si])
-                                            : s.logical(ref.resource, ref.resource);
+                    const int l = ref.array
+                                      ? s.logical(cat(ref.resource, "[", std::to_string(k), "]"),
+                                                  info.keys[si])
+                                      : s.logical(ref.resource, ref.resource);
                     for (const auto& other : inst.outputs)
                         if (other.count == 1 && s.elem_logical[std::size_t(other.first)] == l)
                             s.sink.add(Msg::WrittenTwice, p.loc,
-                                       {s.label(int(i)), std::string(info.keys[si]), other.slot->name, slot.name});
+                                       {s.label(int(i)), std::string(info.keys[si]),
+                                        other.slot->name, slot.name});
                     s.elem_logical.push_back(l);
                     b.count = 1;
                 }
@@ -385,7 +411,8 @@ bool expand(CompileState& s) {
         const DescPassInfo& info = s.passes[std::size_t(inst.desc)];
         std::size_t si = 0;
         for (auto& b : inst.inputs) {
-            while (&info.type->slots[si] != b.slot) ++si;
+            while (&info.type->slots[si] != b.slot)
+                ++si;
             if (!b.ref) {
                 b.fallback = true;
                 b.first = int(s.elem_logical.size());
@@ -398,7 +425,8 @@ bool expand(CompileState& s) {
     // Accesses grouped by logical (a counting sort keeps each group in instance order, an
     // instance's reads before its writes).
     Vec<int> count(s.logicals.size() + 1, 0, s.arena);
-    for (int l : s.elem_logical) ++count[std::size_t(l) + 1];
+    for (int l : s.elem_logical)
+        ++count[std::size_t(l) + 1];
     for (std::size_t l = 0; l < s.logicals.size(); ++l) {
         s.logicals[l].access_first = count[l];
         s.logicals[l].access_count = count[l + 1];
@@ -411,10 +439,12 @@ bool expand(CompileState& s) {
         for (int pass_dir = 0; pass_dir < 2; ++pass_dir) {
             const auto& binds = pass_dir == 0 ? inst.inputs : inst.outputs;
             for (int j = 0; j < int(binds.size()); ++j)
-                for (int e = binds[std::size_t(j)].first; e < binds[std::size_t(j)].first + binds[std::size_t(j)].count; ++e) {
+                for (int e = binds[std::size_t(j)].first;
+                     e < binds[std::size_t(j)].first + binds[std::size_t(j)].count; ++e) {
                     const int l = s.elem_logical[std::size_t(e)];
                     Logical& lg = s.logicals[std::size_t(l)];
-                    s.accesses[std::size_t(lg.access_first + fill[std::size_t(l)]++)] = {i, j, e, pass_dir == 1};
+                    s.accesses[std::size_t(lg.access_first + fill[std::size_t(l)]++)] = {
+                        i, j, e, pass_dir == 1};
                 }
         }
     }

@@ -32,7 +32,8 @@ struct Fields {
 };
 
 // The fields (of those in `which`) in which two descriptions differ.
-std::vector<Field> differences(const ResourceDesc& a, const ResourceDesc& b, Extent screen, Fields which) {
+std::vector<Field> differences(const ResourceDesc& a, const ResourceDesc& b, Extent screen,
+                               Fields which) {
     std::vector<Field> out;
     auto add = [&](bool check, const char* name, std::string x, std::string y) {
         if (check && x != y) out.push_back({name, std::move(x), std::move(y)});
@@ -98,7 +99,8 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
                            {l.display, f.name, f.a, p.slot->name, s.label_of(p.inst), f.b});
         }
         if (&p == base || !base->strict) continue;
-        const Fields rest{!explicit_fields.format, !explicit_fields.size, false, !explicit_fields.layers};
+        const Fields rest{!explicit_fields.format, !explicit_fields.size, false,
+                          !explicit_fields.layers};
         const SlotRef* ref = nullptr;
         for (const auto& o : s.instances[std::size_t(p.inst)].outputs)
             if (o.slot == p.slot) ref = o.ref;
@@ -116,7 +118,8 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
         const Access* a = first_write ? first_write : first_access;
         if (a) {
             const Instance& inst = s.instances[std::size_t(a->inst)];
-            const Bind& b = a->write ? inst.outputs[std::size_t(a->bind)] : inst.inputs[std::size_t(a->bind)];
+            const Bind& b =
+                a->write ? inst.outputs[std::size_t(a->bind)] : inst.inputs[std::size_t(a->bind)];
             s.sink.add(Msg::NoDescription, decl ? decl->loc : b.ref->loc,
                        {l.display, b.slot->name, s.label_of(a->inst)});
         } else if (decl) {
@@ -131,10 +134,11 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
         if (decl->layers) d.layers = *decl->layers;
     }
     // Descriptions from a pass's code are checked like the file's.
-    const SourceLoc loc = decl ? decl->loc
-                          : first_write
-                              ? s.instances[std::size_t(first_write->inst)].outputs[std::size_t(first_write->bind)].ref->loc
-                              : SourceLoc{};
+    const SourceLoc loc = decl          ? decl->loc
+                          : first_write ? s.instances[std::size_t(first_write->inst)]
+                                              .outputs[std::size_t(first_write->bind)]
+                                              .ref->loc
+                                        : SourceLoc{};
     bool ok = true;
     if (d.samples != 1 && d.samples != 2 && d.samples != 4 && d.samples != 8) {
         s.sink.add(Msg::BadSamples, loc, {std::to_string(d.samples)});
@@ -144,17 +148,18 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
         s.sink.add(Msg::BadLayers, loc, {std::to_string(d.layers)});
         ok = false;
     }
-    const bool fixed_ok = d.size.kind != SizeSpec::Kind::Fixed ||
-                          (d.size.width >= 1 && d.size.width <= kMaxExtent && d.size.height >= 1 &&
-                           d.size.height <= kMaxExtent);
-    const bool scale_ok = d.size.kind != SizeSpec::Kind::Scale ||
-                          (d.size.scale > 0 && d.size.scale <= 16);
+    const bool fixed_ok =
+        d.size.kind != SizeSpec::Kind::Fixed || (d.size.width >= 1 && d.size.width <= kMaxExtent &&
+                                                 d.size.height >= 1 && d.size.height <= kMaxExtent);
+    const bool scale_ok =
+        d.size.kind != SizeSpec::Kind::Scale || (d.size.scale > 0 && d.size.scale <= 16);
     const ResolvedDesc r = resolve(d, screen);
     if (!fixed_ok || !scale_ok || r.width < 1 || r.height < 1 || r.width > kMaxExtent ||
         r.height > kMaxExtent) {
-        const std::string shown = d.size.kind == SizeSpec::Kind::Fixed
-                                      ? cat(std::to_string(d.size.width), "x", std::to_string(d.size.height))
-                                      : cat(std::to_string(r.width), "x", std::to_string(r.height));
+        const std::string shown =
+            d.size.kind == SizeSpec::Kind::Fixed
+                ? cat(std::to_string(d.size.width), "x", std::to_string(d.size.height))
+                : cat(std::to_string(r.width), "x", std::to_string(r.height));
         s.sink.add(Msg::ResolvedSizeRange, loc, {l.display, shown});
         ok = false;
     }
@@ -170,16 +175,18 @@ void check_binding(CompileState& s, int inst_index, const Bind& b) {
         const bool want_depth = b.slot->kind == SlotKind::Depth;
         if (is_depth(l.desc.format) != want_depth) {
             s.sink.add(Msg::WrongKind, b.ref->loc,
-                       {b.slot->name, s.label_of(inst_index), want_depth ? "depth" : "colour", l.display,
-                        kind_text(l.desc.format)});
+                       {b.slot->name, s.label_of(inst_index), want_depth ? "depth" : "colour",
+                        l.display, kind_text(l.desc.format)});
             continue;
         }
         if (b.slot->samples == SampleReq::Single && l.desc.samples > 1)
-            s.sink.add(Msg::NeedsSingleSample, b.ref->loc,
-                       {b.slot->name, s.label_of(inst_index), l.display, std::to_string(l.desc.samples)},
-                       "insert an MSAAResolve pass");
+            s.sink.add(
+                Msg::NeedsSingleSample, b.ref->loc,
+                {b.slot->name, s.label_of(inst_index), l.display, std::to_string(l.desc.samples)},
+                "insert an MSAAResolve pass");
         else if (b.slot->samples == SampleReq::Multi && l.desc.samples == 1)
-            s.sink.add(Msg::NeedsMultiSample, b.ref->loc, {b.slot->name, s.label_of(inst_index), l.display});
+            s.sink.add(Msg::NeedsMultiSample, b.ref->loc,
+                       {b.slot->name, s.label_of(inst_index), l.display});
     }
 }
 
@@ -211,8 +218,12 @@ void check_attachments(CompileState& s, int inst_index) {
         samples_list += cat(b.slot->name, " x", std::to_string(r.samples));
         size_list += cat(b.slot->name, " ", std::to_string(r.width), "x", std::to_string(r.height));
     });
-    if (samples_differ) s.sink.add(Msg::AttachmentSamples, s.pass_loc(inst_index), {s.label_of(inst_index), samples_list});
-    if (size_differs) s.sink.add(Msg::AttachmentSize, s.pass_loc(inst_index), {s.label_of(inst_index), size_list});
+    if (samples_differ)
+        s.sink.add(Msg::AttachmentSamples, s.pass_loc(inst_index),
+                   {s.label_of(inst_index), samples_list});
+    if (size_differs)
+        s.sink.add(Msg::AttachmentSize, s.pass_loc(inst_index),
+                   {s.label_of(inst_index), size_list});
 }
 
 }  // namespace
@@ -221,13 +232,16 @@ void describe_resources(CompileState& s) {
     Vec<Produced> produced(s.arena);
     for (int li = 0; li < int(s.logicals.size()); ++li) {
         Logical& l = s.logicals[std::size_t(li)];
-        const bool is_output = s.output_version >= 0 && s.versions[std::size_t(s.output_version)].logical == li;
+        const bool is_output =
+            s.output_version >= 0 && s.versions[std::size_t(s.output_version)].logical == li;
         if (l.access_count == 0 && !is_output) continue;
         describe(s, l, produced);
     }
     for (int i = 0; i < int(s.instances.size()); ++i) {
-        for (const Bind& b : s.instances[std::size_t(i)].inputs) check_binding(s, i, b);
-        for (const Bind& b : s.instances[std::size_t(i)].outputs) check_binding(s, i, b);
+        for (const Bind& b : s.instances[std::size_t(i)].inputs)
+            check_binding(s, i, b);
+        for (const Bind& b : s.instances[std::size_t(i)].outputs)
+            check_binding(s, i, b);
         check_attachments(s, i);
     }
 }
@@ -248,7 +262,8 @@ void check_output(CompileState& s) {
         return l.first_version + l.version_count - 1;
     };
     if (const auto it = s.logical_index.find(out); it != s.logical_index.end()) {
-        if (s.logicals[std::size_t(it->second)].version_count == 0) new_version_for_output(s, it->second);
+        if (s.logicals[std::size_t(it->second)].version_count == 0)
+            new_version_for_output(s, it->second);
         s.output_version = last_version(it->second);
         return;
     }
@@ -265,7 +280,8 @@ void check_output(CompileState& s) {
         s.sink.add(Msg::DisabledOutput, s.desc.output_loc,
                    {out, s.desc.passes[std::size_t(d->second)].name});
     } else if (!s.broken_keys.count(out)) {
-        s.sink.add(Msg::UnknownOutput, s.desc.output_loc, {out}, did_you_mean(out, s.known_resource_names()));
+        s.sink.add(Msg::UnknownOutput, s.desc.output_loc, {out},
+                   did_you_mean(out, s.known_resource_names()));
     }
 }
 
@@ -273,19 +289,23 @@ void check_unused(CompileState& s) {
     if (s.desc.resources.empty()) return;
     // Mark the described names that a pass or the output names (no strings built).
     StrMap<char> used(s.arena);
-    for (const auto& r : s.desc.resources) used.emplace(s.key(r.name), 0);
+    for (const auto& r : s.desc.resources)
+        used.emplace(s.key(r.name), 0);
     auto mark = [&](const SlotRef& ref) {
         if (!ref.array) {
-            if (const auto it = used.find(std::string_view(ref.resource)); it != used.end()) it->second = 1;
+            if (const auto it = used.find(std::string_view(ref.resource)); it != used.end())
+                it->second = 1;
             return;
         }
         std::string key = slot_ref_text(ref);
         if (const auto it = used.find(std::string_view(key)); it != used.end()) it->second = 1;
     };
-    if (const auto it = used.find(std::string_view(s.desc.output)); it != used.end()) it->second = 1;
+    if (const auto it = used.find(std::string_view(s.desc.output)); it != used.end())
+        it->second = 1;
     for (const auto& p : s.desc.passes)
         for (const auto* refs : {&p.inputs, &p.outputs})
-            for (const auto& [slot, ref] : *refs) mark(ref);
+            for (const auto& [slot, ref] : *refs)
+                mark(ref);
     std::vector<std::string> names;  // for "did you mean", only when needed
     for (const auto& r : s.desc.resources) {
         if (r.imported || used.find(std::string_view(r.name))->second) continue;
@@ -293,7 +313,8 @@ void check_unused(CompileState& s) {
             std::set<std::string> all;
             for (const auto& p : s.desc.passes)
                 for (const auto* refs : {&p.inputs, &p.outputs})
-                    for (const auto& [slot, ref] : *refs) all.insert(slot_ref_text(ref));
+                    for (const auto& [slot, ref] : *refs)
+                        all.insert(slot_ref_text(ref));
             names.assign(all.begin(), all.end());
         }
         s.sink.add(Msg::UnusedResource, r.loc, {r.name}, did_you_mean(r.name, names));

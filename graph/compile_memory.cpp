@@ -15,7 +15,8 @@ namespace {
 glm::vec4 clear_color_of(const CompiledPass& p) {
     if (!p.type) return glm::vec4(0.0f);
     const ParamDecl* d = p.type->find_param("clear_color");
-    if (!d || (d->type != ParamType::Vec3 && d->type != ParamType::Color) || !p.params.has("clear_color"))
+    if (!d || (d->type != ParamType::Vec3 && d->type != ParamType::Color) ||
+        !p.params.has("clear_color"))
         return glm::vec4(0.0f);
     const auto* c = std::get_if<glm::vec3>(&p.params.get("clear_color"));
     return c ? glm::vec4(*c, 1.0f) : glm::vec4(0.0f);
@@ -34,7 +35,8 @@ void assign_load_store(CompiledGraph& g) {
         // Outputs are bound in the type's declaration order.
         auto slot_it = p.type->slots.begin();
         for (auto& b : p.outputs) {
-            while (slot_it->dir != SlotDir::Output || slot_it->name != b.slot) ++slot_it;
+            while (slot_it->dir != SlotDir::Output || slot_it->name != b.slot)
+                ++slot_it;
             const SlotDecl* slot = &*slot_it;
             if (b.resources.empty()) continue;
             const int r = b.resources.front();
@@ -42,11 +44,15 @@ void assign_load_store(CompiledGraph& g) {
             const bool earlier_writer = !res.writers.empty() && res.writers.front() < k;
             const bool kept_contents = res.persistent || res.imported;
             switch (slot->init) {
-            case OutputInit::Clear: b.load = LoadOp::Clear; break;
+            case OutputInit::Clear:
+                b.load = LoadOp::Clear;
+                break;
             case OutputInit::Preserve:
                 b.load = (earlier_writer || kept_contents) ? LoadOp::Load : LoadOp::Clear;
                 break;
-            case OutputInit::Overwrite: b.load = LoadOp::DontCare; break;
+            case OutputInit::Overwrite:
+                b.load = LoadOp::DontCare;
+                break;
             }
             if (b.load == LoadOp::Clear) {
                 b.clear_color = clear_color_of(p);
@@ -56,7 +62,8 @@ void assign_load_store(CompiledGraph& g) {
             const auto next_reader = std::upper_bound(res.readers.begin(), res.readers.end(), k);
             const auto next_writer = std::upper_bound(res.writers.begin(), res.writers.end(), k);
             bool store;
-            if (next_reader != res.readers.end() && (next_writer == res.writers.end() || *next_reader < *next_writer))
+            if (next_reader != res.readers.end() &&
+                (next_writer == res.writers.end() || *next_reader < *next_writer))
                 store = true;
             else if (next_writer != res.writers.end())
                 store = init_of(g.passes[std::size_t(*next_writer)], r) == OutputInit::Preserve;
@@ -82,7 +89,8 @@ void allocate(CompiledGraph& g, bool alias) {
     for (const int r : transient) {
         CompiledResource& res = g.resources[std::size_t(r)];
         g.bytes_unaliased += res.desc.bytes();
-        const Key key{int(res.desc.format), res.desc.width, res.desc.height, res.desc.samples, res.desc.layers};
+        const Key key{int(res.desc.format), res.desc.width, res.desc.height, res.desc.samples,
+                      res.desc.layers};
         auto& pool = pools[key];
         int phys = -1;
         if (alias && !pool.empty() && pool.top().first < res.first) {
@@ -153,7 +161,8 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
     g.resources.reserve(s.versions.size());
     // How many kept instances share each pass's params: the last one takes them by move.
     Vec<int> params_users(s.passes.size(), 0, s.arena);
-    for (const int u : order) ++params_users[std::size_t(s.instances[std::size_t(u)].desc)];
+    for (const int u : order)
+        ++params_users[std::size_t(s.instances[std::size_t(u)].desc)];
     for (int k = 0; k < int(order.size()); ++k) {
         Instance& inst = s.instances[std::size_t(order[std::size_t(k)])];
         const PassDesc& pd = s.desc.passes[std::size_t(inst.desc)];

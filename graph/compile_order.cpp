@@ -19,7 +19,8 @@ void report_cycles(CompileState& s, const std::vector<char>& left) {
         for (const Edge& e : s.succ_of(u))
             if (left[std::size_t(e.to)]) pred[std::size_t(e.to)].push_back(u);
     }
-    for (auto& p : pred) std::sort(p.begin(), p.end());
+    for (auto& p : pred)
+        std::sort(p.begin(), p.end());
     std::vector<char> done(std::size_t(n), 0);
     std::vector<int> on_walk(std::size_t(n), -1);
     std::vector<int> walk;
@@ -38,7 +39,8 @@ void report_cycles(CompileState& s, const std::vector<char>& left) {
             std::reverse(cycle.begin(), cycle.end());
             std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
             std::string text;
-            for (const int c : cycle) text += cat(s.instances[std::size_t(c)].name, " -> ");
+            for (const int c : cycle)
+                text += cat(s.instances[std::size_t(c)].name, " -> ");
             text += s.instances[std::size_t(cycle.front())].name;
             s.sink.add(Msg::Cycle, s.pass_loc(cycle.front()), {text},
                        "each pass in it needs something the next one writes");
@@ -63,7 +65,8 @@ Vec<int> order_instances(CompileState& s, const Vec<char>* keep, bool report) {
         for (const Edge& e : s.succ_of(u))
             if (in(e.to)) ++indeg[std::size_t(e.to)];
     }
-    std::priority_queue<int, Vec<int>, std::greater<int>> ready{std::greater<int>(), Vec<int>(s.arena)};
+    std::priority_queue<int, Vec<int>, std::greater<int>> ready{std::greater<int>(),
+                                                                Vec<int>(s.arena)};
     for (int u = 0; u < n; ++u)
         if (in(u) && indeg[std::size_t(u)] == 0) ready.push(u);
     Vec<int> order(s.arena);
@@ -77,7 +80,8 @@ Vec<int> order_instances(CompileState& s, const Vec<char>* keep, bool report) {
     }
     if (report && int(order.size()) < count) {
         std::vector<char> left(std::size_t(n), 0);
-        for (int u = 0; u < n; ++u) left[std::size_t(u)] = in(u) && indeg[std::size_t(u)] > 0;
+        for (int u = 0; u < n; ++u)
+            left[std::size_t(u)] = in(u) && indeg[std::size_t(u)] > 0;
         report_cycles(s, left);
     }
     return order;
@@ -91,7 +95,8 @@ Vec<char> cull(CompileState& s) {
         Vec<int> begin(std::size_t(n) + 1, 0, s.arena);
         for (const auto& e : s.edge_list)
             if (e.data) ++begin[std::size_t(e.to) + 1];
-        for (int u = 0; u < n; ++u) begin[std::size_t(u) + 1] += begin[std::size_t(u)];
+        for (int u = 0; u < n; ++u)
+            begin[std::size_t(u) + 1] += begin[std::size_t(u)];
         Vec<int> needs(std::size_t(begin.back()), s.arena);
         Vec<int> fill(begin.begin(), begin.end() - 1, s.arena);
         for (const auto& e : s.edge_list)
@@ -112,7 +117,8 @@ Vec<char> cull(CompileState& s) {
         while (!stack.empty()) {
             const int u = stack.back();
             stack.pop_back();
-            for (int k = begin[std::size_t(u)]; k < begin[std::size_t(u) + 1]; ++k) mark(needs[std::size_t(k)]);
+            for (int k = begin[std::size_t(u)]; k < begin[std::size_t(u) + 1]; ++k)
+                mark(needs[std::size_t(k)]);
         }
     }
     // The culled list in file order: disabled passes (listed by expand) and culled instances
@@ -121,7 +127,8 @@ Vec<char> cull(CompileState& s) {
     culled.reserve(s.culled.size() + std::size_t(n));
     std::size_t next_listed = 0;
     auto flush_listed = [&](int up_to_file_index) {
-        while (next_listed < s.culled.size() && s.culled[next_listed].file_index <= up_to_file_index)
+        while (next_listed < s.culled.size() &&
+               s.culled[next_listed].file_index <= up_to_file_index)
             culled.push_back(std::move(s.culled[next_listed++]));
     };
     for (int u = 0; u < n; ++u) {
@@ -140,10 +147,9 @@ Vec<char> cull(CompileState& s) {
         c.name = inst.name;
         c.type_name = inst.type->name;
         c.file_index = inst.desc;
-        c.reason = written.empty()
-                       ? std::string("writes nothing and is not a side effect")
-                       : cat("nothing it writes (", join_names(written), ") reaches the output '",
-                             s.desc.output, "'");
+        c.reason = written.empty() ? std::string("writes nothing and is not a side effect")
+                                   : cat("nothing it writes (", join_names(written),
+                                         ") reaches the output '", s.desc.output, "'");
         culled.push_back(std::move(c));
     }
     flush_listed(int(s.desc.passes.size()));

@@ -25,8 +25,7 @@
 namespace facet::graph::detail {
 
 using Arena = std::pmr::memory_resource;
-template <typename T>
-using Vec = std::pmr::vector<T>;
+template <typename T> using Vec = std::pmr::vector<T>;
 struct StrHash {
     using is_transparent = void;
     std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
@@ -36,8 +35,7 @@ struct StrEq {
     bool operator()(std::string_view a, std::string_view b) const { return a == b; }
 };
 // Keyed by name; find() takes any string type (no temporary strings).
-template <typename V>
-using StrMap = std::pmr::unordered_map<std::pmr::string, V, StrHash, StrEq>;
+template <typename V> using StrMap = std::pmr::unordered_map<std::pmr::string, V, StrHash, StrEq>;
 using StrSet = std::pmr::unordered_set<std::pmr::string, StrHash, StrEq>;
 
 struct Bind {
@@ -62,7 +60,7 @@ struct DescPassInfo {
     const PassType* type = nullptr;  // null: unknown type (reported)
     ParamSet params;                 // checked, defaults filled in
     bool side_effect = false;
-    bool expand = false;             // enabled, known type, valid repeat
+    bool expand = false;  // enabled, known type, valid repeat
     // Per slot of the type: the file's binding (null when unbound or rejected) and its key
     // ("x" or "x[]").
     Vec<const SlotRef*> refs;
@@ -102,9 +100,10 @@ struct Edge {
 struct CompileState {
     CompileState(const PipelineDesc& d, const PassRegistry& r, const CompileOptions& o,
                  DiagnosticSink& s, Arena* a)
-        : desc(d), registry(r), options(o), sink(s), arena(a), passes(a), instances(a), elem_logical(a),
-          elem_version(a), logicals(a), logical_index(a), accesses(a), versions(a), edge_list(a),
-          succ_begin(a), succ(a), decls(a), enabled_writers(a), disabled_writers(a), broken_keys(a) {}
+        : desc(d), registry(r), options(o), sink(s), arena(a), passes(a), instances(a),
+          elem_logical(a), elem_version(a), logicals(a), logical_index(a), accesses(a), versions(a),
+          edge_list(a), succ_begin(a), succ(a), decls(a), enabled_writers(a), disabled_writers(a),
+          broken_keys(a) {}
 
     const PipelineDesc& desc;
     const PassRegistry& registry;
@@ -137,7 +136,8 @@ struct CompileState {
     StrSet broken_keys;
     int output_version = -1;
     std::vector<CulledPass> culled;
-    std::vector<std::pair<const PassType*, std::vector<const ParamDecl*>>> sorted_params;  // per type
+    std::vector<std::pair<const PassType*, std::vector<const ParamDecl*>>>
+        sorted_params;  // per type
 
     int logical(std::string_view name, std::string_view display);  // get or create
     std::pmr::string key(std::string_view k) const { return std::pmr::string(k, arena); }

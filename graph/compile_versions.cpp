@@ -32,22 +32,27 @@ void add_edge(CompileState& s, int from, int to, bool data) {
 void index_edges(CompileState& s) {
     const std::size_t n = s.instances.size();
     s.succ_begin.assign(n + 1, 0);
-    for (const auto& e : s.edge_list) ++s.succ_begin[std::size_t(e.from) + 1];
-    for (std::size_t i = 0; i < n; ++i) s.succ_begin[i + 1] += s.succ_begin[i];
+    for (const auto& e : s.edge_list)
+        ++s.succ_begin[std::size_t(e.from) + 1];
+    for (std::size_t i = 0; i < n; ++i)
+        s.succ_begin[i + 1] += s.succ_begin[i];
     s.succ.resize(s.edge_list.size());
     Vec<int> fill(s.succ_begin.begin(), s.succ_begin.end() - 1, s.arena);
-    for (const auto& e : s.edge_list) s.succ[std::size_t(fill[std::size_t(e.from)]++)] = {e.to, e.data};
+    for (const auto& e : s.edge_list)
+        s.succ[std::size_t(fill[std::size_t(e.from)]++)] = {e.to, e.data};
 }
 
 }  // namespace
 
-void new_version_for_output(CompileState& s, int logical) { new_version(s, logical); }
+void new_version_for_output(CompileState& s, int logical) {
+    new_version(s, logical);
+}
 
 void build_versions(CompileState& s) {
     s.versions.reserve(s.logicals.size() + 8);
     s.edge_list.reserve(s.accesses.size() * 2);
-    Vec<int> pending(s.arena);             // readers of the current version since its last write
-    Vec<const Access*> early(s.arena);     // reads before any write in file order
+    Vec<int> pending(s.arena);          // readers of the current version since its last write
+    Vec<const Access*> early(s.arena);  // reads before any write in file order
     for (int li = 0; li < int(s.logicals.size()); ++li) {
         const auto accesses = s.accesses_of(s.logicals[std::size_t(li)]);
         int cur = -1, last_writer = -1;
@@ -67,13 +72,15 @@ void build_versions(CompileState& s) {
                 continue;
             }
             const Bind& b = s.bind_of(a);
-            const bool self_read = idx > 0 && accesses[idx - 1].inst == a.inst && !accesses[idx - 1].write;
+            const bool self_read =
+                idx > 0 && accesses[idx - 1].inst == a.inst && !accesses[idx - 1].write;
             if (self_read) {
                 if (cur < 0) {
                     const Access& read = accesses[idx - 1];
-                    s.sink.add(Msg::SelfReadFirst, s.bind_of(read).ref->loc,
-                               {s.logicals[std::size_t(li)].display,
-                                s.desc.passes[std::size_t(s.instances[std::size_t(a.inst)].desc)].name});
+                    s.sink.add(
+                        Msg::SelfReadFirst, s.bind_of(read).ref->loc,
+                        {s.logicals[std::size_t(li)].display,
+                         s.desc.passes[std::size_t(s.instances[std::size_t(a.inst)].desc)].name});
                     std::erase_if(early, [&](const Access* e) { return e->inst == a.inst; });
                 }
                 cur = new_version(s, li);
@@ -81,8 +88,10 @@ void build_versions(CompileState& s) {
             } else if (cur < 0) {
                 cur = new_version(s, li);
             } else {
-                if (last_writer >= 0) add_edge(s, last_writer, a.inst, b.slot->init == OutputInit::Preserve);
-                for (const int r : pending) add_edge(s, r, a.inst, false);
+                if (last_writer >= 0)
+                    add_edge(s, last_writer, a.inst, b.slot->init == OutputInit::Preserve);
+                for (const int r : pending)
+                    add_edge(s, r, a.inst, false);
                 pending.clear();
             }
             s.versions[std::size_t(cur)].last_writer = a.inst;

@@ -19,9 +19,18 @@ CompileResult compile(const PipelineDesc& desc, const PassRegistry& registry,
     // per thread and grown to the largest compile seen, so steady recompiles touch warm memory
     // and call malloc only for the result.
     static thread_local std::vector<std::byte> buffer;
+    static thread_local bool buffer_in_use = false;  // a compile from inside a compile gets its own
     const std::size_t want = 64 * 1024 + desc.passes.size() * 3072;
-    if (buffer.size() < want) buffer.resize(want);
-    std::pmr::monotonic_buffer_resource arena(buffer.data(), buffer.size());
+    std::vector<std::byte> own;
+    std::vector<std::byte>& block = buffer_in_use ? own : buffer;
+    if (block.size() < want) block.resize(want);
+    struct InUse {
+        bool& flag;
+        bool was;
+        ~InUse() { flag = was; }
+    } in_use{buffer_in_use, buffer_in_use};
+    buffer_in_use = true;
+    std::pmr::monotonic_buffer_resource arena(block.data(), block.size());
     detail::CompileState s(desc, registry, options, sink, &arena);
     if (!detail::check_limits(s)) return result;
     detail::check_passes(s);

@@ -26,8 +26,7 @@ constexpr std::array kCodes = {
             "a field has the wrong JSON type, is missing, unknown or repeated"},
     CodeRow{ErrorCode::UnknownPassType, "E010", "unknown-pass-type",
             "a pass names a type that is not registered"},
-    CodeRow{ErrorCode::DuplicatePassName, "E011", "duplicate-pass-name",
-            "two passes share a name"},
+    CodeRow{ErrorCode::DuplicatePassName, "E011", "duplicate-pass-name", "two passes share a name"},
     CodeRow{ErrorCode::UnknownSlot, "E012", "unknown-slot",
             "a pass binds a slot its type does not declare"},
     CodeRow{ErrorCode::UnknownParam, "E013", "unknown-param",
@@ -113,8 +112,7 @@ constexpr std::array kMessages = {
            "resource '{0}' gets {1} {2} from slot '{3}' of pass {4}, but {5} from slot '{6}' of "
            "pass {7}"},
     MsgRow{Msg::MissingOutput, ErrorCode::MissingOutput, "the pipeline has no \"output\""},
-    MsgRow{Msg::UnknownOutput, ErrorCode::UnknownOutput,
-           "output '{0}' is not written by any pass"},
+    MsgRow{Msg::UnknownOutput, ErrorCode::UnknownOutput, "output '{0}' is not written by any pass"},
     MsgRow{Msg::OutputArray, ErrorCode::UnknownOutput,
            "output '{0}' names an array; the output is one resource"},
     MsgRow{Msg::DisabledProducer, ErrorCode::DisabledProducer,
@@ -122,7 +120,8 @@ constexpr std::array kMessages = {
            "'{3}', is disabled"},
     MsgRow{Msg::DisabledOutput, ErrorCode::DisabledProducer,
            "output '{0}' is only written by the disabled pass '{1}'"},
-    MsgRow{Msg::BadRepeat, ErrorCode::BadRepeat, "unknown repeat '{0}'; expected \"shadow_lights\""},
+    MsgRow{Msg::BadRepeat, ErrorCode::BadRepeat,
+           "unknown repeat '{0}'; expected \"shadow_lights\""},
     MsgRow{Msg::UnknownFormat, ErrorCode::BadResource, "unknown format '{0}'; expected one of {1}"},
     MsgRow{Msg::BadSize, ErrorCode::BadResource,
            "size must be \"screen\", [width, height] or {\"scale\": s}, not {0}"},
@@ -184,7 +183,8 @@ std::size_t bounded_distance(std::string_view a, std::string_view b, std::size_t
     const std::size_t n = a.size(), m = b.size();
     if ((n > m ? n - m : m - n) > limit) return limit + 1;
     std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
-    for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
+    for (std::size_t j = 0; j <= m; ++j)
+        prev[j] = j;
     std::size_t prev_min = 0;
     for (std::size_t i = 1; i <= n; ++i) {
         cur[0] = i;
@@ -205,29 +205,43 @@ std::size_t bounded_distance(std::string_view a, std::string_view b, std::size_t
     return prev[m];
 }
 
-char lower(char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; }
+char lower(char c) {
+    return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c;
+}
 std::string lowered(std::string_view s) {
     std::string r(s);
-    for (auto& c : r) c = lower(c);
+    for (auto& c : r)
+        c = lower(c);
     return r;
 }
 
 }  // namespace
 
-const char* code_id(ErrorCode c) { return code_row(c).id; }
-const char* code_name(ErrorCode c) { return code_row(c).name; }
-const char* code_summary(ErrorCode c) { return code_row(c).summary; }
+const char* code_id(ErrorCode c) {
+    return code_row(c).id;
+}
+const char* code_name(ErrorCode c) {
+    return code_row(c).name;
+}
+const char* code_summary(ErrorCode c) {
+    return code_row(c).summary;
+}
 const std::vector<ErrorCode>& all_codes() {
     static const std::vector<ErrorCode> codes = [] {
         std::vector<ErrorCode> v;
-        for (const auto& r : kCodes) v.push_back(r.code);
+        for (const auto& r : kCodes)
+            v.push_back(r.code);
         return v;
     }();
     return codes;
 }
 
-ErrorCode msg_code(Msg m) { return msg_row(m).code; }
-const char* msg_template(Msg m) { return msg_row(m).text; }
+ErrorCode msg_code(Msg m) {
+    return msg_row(m).code;
+}
+const char* msg_template(Msg m) {
+    return msg_row(m).text;
+}
 
 std::string render(Msg m, const std::vector<std::string>& args) {
     const std::string_view t = msg_template(m);
@@ -371,7 +385,8 @@ void DiagnosticSink::dedupe() {
         if (!seen) kept.push_back(d);
     }
     out_.resize(start_);
-    for (auto& d : kept) out_.push_back(std::move(d));
+    for (auto& d : kept)
+        out_.push_back(std::move(d));
 }
 
 }  // namespace facet::graph

@@ -116,8 +116,7 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 std::string join_names(const std::vector<std::string>& names, std::size_t max = 12);
 // Concatenation without `"literal" + std::string&&`, which GCC 12 at -O3 misreports as an
 // overlapping memcpy (-Wrestrict, a known false positive).
-template <typename... Parts>
-std::string cat(const Parts&... parts) {
+template <typename... Parts> std::string cat(const Parts&... parts) {
     std::string s;
     (s.append(std::string_view(parts)), ...);
     return s;

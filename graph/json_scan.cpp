@@ -11,11 +11,14 @@ int json_depth(std::string_view text, int limit, std::size_t& where) {
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (in_string) {
-            if (c == '\\') ++i;
-            else if (c == '"') in_string = false;
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
             continue;
         }
-        if (c == '"') in_string = true;
+        if (c == '"')
+            in_string = true;
         else if (c == '[' || c == '{') {
             if (++depth > max_depth) max_depth = depth;
             if (depth > limit) {
@@ -34,9 +37,12 @@ std::string pointer_append(const std::string& base, std::string_view key) {
     p.reserve(base.size() + key.size() + 1);
     p += '/';
     for (const char c : key) {
-        if (c == '~') p += "~0";
-        else if (c == '/') p += "~1";
-        else p += c;
+        if (c == '~')
+            p += "~0";
+        else if (c == '/')
+            p += "~1";
+        else
+            p += c;
     }
     return p;
 }
@@ -97,7 +103,8 @@ struct Scanner {
 
     bool at_end() const { return p >= t.size(); }
     void ws() {
-        while (p < t.size() && (t[p] == ' ' || t[p] == '\t' || t[p] == '\n' || t[p] == '\r')) ++p;
+        while (p < t.size() && (t[p] == ' ' || t[p] == '\t' || t[p] == '\n' || t[p] == '\r'))
+            ++p;
     }
     std::uint32_t hex4() {
         std::uint32_t v = 0;
@@ -124,11 +131,21 @@ struct Scanner {
                 continue;
             }
             switch (e) {
-            case 'b': *out += '\b'; break;
-            case 'f': *out += '\f'; break;
-            case 'n': *out += '\n'; break;
-            case 'r': *out += '\r'; break;
-            case 't': *out += '\t'; break;
+            case 'b':
+                *out += '\b';
+                break;
+            case 'f':
+                *out += '\f';
+                break;
+            case 'n':
+                *out += '\n';
+                break;
+            case 'r':
+                *out += '\r';
+                break;
+            case 't':
+                *out += '\t';
+                break;
             case 'u': {
                 std::uint32_t cp = hex4();
                 if (cp >= 0xD800 && cp < 0xDC00 && p + 1 < t.size() && t[p] == '\\' &&
@@ -140,7 +157,9 @@ struct Scanner {
                 append_utf8(*out, cp);
                 break;
             }
-            default: *out += e; break;
+            default:
+                *out += e;
+                break;
             }
         }
         return false;
@@ -148,8 +167,7 @@ struct Scanner {
     void scalar() {
         while (p < t.size()) {
             const char c = t[p];
-            if (c == ',' || c == ']' || c == '}' || c == ' ' || c == '\t' || c == '\n' ||
-                c == '\r')
+            if (c == ',' || c == ']' || c == '}' || c == ' ' || c == '\t' || c == '\n' || c == '\r')
                 break;
             ++p;
         }

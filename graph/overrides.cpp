@@ -11,7 +11,8 @@ namespace {
 
 std::vector<std::string> pass_names(const PipelineDesc& desc) {
     std::vector<std::string> n;
-    for (const auto& p : desc.passes) n.push_back(p.name);
+    for (const auto& p : desc.passes)
+        n.push_back(p.name);
     return n;
 }
 
@@ -39,18 +40,21 @@ std::vector<Diagnostic> apply_set(PipelineDesc& desc, const PassRegistry& regist
     const std::string value = assignment.substr(eq + 1);
     PassDesc* pass = find_pass(desc, pass_name);
     if (!pass) {
-        sink.add(Msg::UnknownPass, "", 0, 0, {pass_name}, did_you_mean(pass_name, pass_names(desc)));
+        sink.add(Msg::UnknownPass, "", 0, 0, {pass_name},
+                 did_you_mean(pass_name, pass_names(desc)));
         return out;
     }
     const PassType* type = registry.find(pass->type);
     if (!type) {
-        sink.add(Msg::BadOverride, pass->type_loc, {assignment, cat("unknown pass type '", pass->type, "'")});
+        sink.add(Msg::BadOverride, pass->type_loc,
+                 {assignment, cat("unknown pass type '", pass->type, "'")});
         return out;
     }
     const ParamDecl* decl = type->find_param(param);
     if (!decl) {
         std::vector<std::string> names;
-        for (const auto& d : type->params) names.push_back(d.name);
+        for (const auto& d : type->params)
+            names.push_back(d.name);
         sink.add(Msg::BadOverride, "", 0, 0,
                  {assignment, cat("pass '", pass_name, "' (", type->name, ") has no param '", param,
                                   "'; its params: ", join_names(names))},

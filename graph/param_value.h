@@ -19,7 +19,7 @@ struct ParamCheck {
 
 ParamCheck check_param_json(const ParamDecl& decl, const nlohmann::json& value);
 // Range and choices of an already typed value (defaults, --set).
-ParamCheck check_param_value(const ParamDecl& decl, const ParamValue& value);
+ParamCheck check_param_value(const ParamDecl& decl, ParamValue value);
 
 nlohmann::json param_to_json(const ParamValue& v);
 // "a float", "an int", "true or false", "one of aces, reinhard", "three numbers [x, y, z]"

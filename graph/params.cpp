@@ -1,9 +1,9 @@
 // Param values: formatting, JSON and command-line conversion, type and range checks.
 #include <algorithm>
 #include <charconv>
-#include <memory>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "graph/compiler.h"
@@ -14,13 +14,20 @@ namespace facet::graph {
 
 std::string_view param_type_name(ParamType t) {
     switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Float: return "float";
-    case ParamType::Enum: return "enum";
-    case ParamType::Vec3: return "vec3";
-    case ParamType::Color: return "color";
-    case ParamType::String: return "string";
+    case ParamType::Bool:
+        return "bool";
+    case ParamType::Int:
+        return "int";
+    case ParamType::Float:
+        return "float";
+    case ParamType::Enum:
+        return "enum";
+    case ParamType::Vec3:
+        return "vec3";
+    case ParamType::Color:
+        return "color";
+    case ParamType::String:
+        return "string";
     }
     return "?";
 }
@@ -76,18 +83,22 @@ ParamSet ParamSet::from_sorted(std::vector<std::pair<std::string, ParamValue>> e
 }
 
 void ParamSet::set(const std::string& name, ParamValue value) {
-    const auto it = std::lower_bound(entries_.begin(), entries_.end(), name,
-                                     [](const auto& e, const std::string& n) { return e.first < n; });
+    const auto it =
+        std::lower_bound(entries_.begin(), entries_.end(), name,
+                         [](const auto& e, const std::string& n) { return e.first < n; });
     if (Map* m = map_.load(std::memory_order_acquire)) (*m)[name] = value;
-    if (it != entries_.end() && it->first == name) it->second = std::move(value);
-    else entries_.emplace(it, name, std::move(value));
+    if (it != entries_.end() && it->first == name)
+        it->second = std::move(value);
+    else
+        entries_.emplace(it, name, std::move(value));
 }
 
 const ParamSet::Map& ParamSet::values() const {
     if (Map* m = map_.load(std::memory_order_acquire)) return *m;
     auto built = std::make_unique<Map>(entries_.begin(), entries_.end());
     Map* expected = nullptr;
-    if (map_.compare_exchange_strong(expected, built.get(), std::memory_order_acq_rel)) return *built.release();
+    if (map_.compare_exchange_strong(expected, built.get(), std::memory_order_acq_rel))
+        return *built.release();
     return *expected;  // another thread built it first
 }
 
@@ -95,7 +106,8 @@ const ParamSet::Map& ParamSet::values() const {
 ParamSet& ParamSet::operator=(const ParamSet& o) {
     if (this != &o) {
         entries_ = o.entries_;
-        if (Map* m = map_.load(std::memory_order_acquire)) *m = Map(entries_.begin(), entries_.end());
+        if (Map* m = map_.load(std::memory_order_acquire))
+            *m = Map(entries_.begin(), entries_.end());
     }
     return *this;
 }
@@ -118,7 +130,9 @@ ParamSet& ParamSet::operator=(ParamSet&& o) noexcept {
     return *this;
 }
 
-ParamSet::~ParamSet() { delete map_.load(); }
+ParamSet::~ParamSet() {
+    delete map_.load();
+}
 
 namespace {
 // The double nearest the float's shortest text: 0.1f is written as 0.1, not 0.100000001490116.
@@ -138,7 +152,8 @@ nlohmann::json param_to_json(const ParamValue& v) {
         nlohmann::json operator()(float f) const { return float_as_double(f); }
         nlohmann::json operator()(const std::string& s) const { return s; }
         nlohmann::json operator()(const glm::vec3& c) const {
-            return nlohmann::json::array({float_as_double(c.x), float_as_double(c.y), float_as_double(c.z)});
+            return nlohmann::json::array(
+                {float_as_double(c.x), float_as_double(c.y), float_as_double(c.z)});
         }
     };
     return std::visit(Visitor{}, v);
@@ -146,13 +161,20 @@ nlohmann::json param_to_json(const ParamValue& v) {
 
 std::string expected_type(const ParamDecl& decl) {
     switch (decl.type) {
-    case ParamType::Bool: return "true or false";
-    case ParamType::Int: return "an int";
-    case ParamType::Float: return "a number";
-    case ParamType::Enum: return "one of " + join_names(decl.choices, 64);
-    case ParamType::Vec3: return "three numbers [x, y, z]";
-    case ParamType::Color: return "three numbers [r, g, b]";
-    case ParamType::String: return "a string";
+    case ParamType::Bool:
+        return "true or false";
+    case ParamType::Int:
+        return "an int";
+    case ParamType::Float:
+        return "a number";
+    case ParamType::Enum:
+        return "one of " + join_names(decl.choices, 64);
+    case ParamType::Vec3:
+        return "three numbers [x, y, z]";
+    case ParamType::Color:
+        return "three numbers [r, g, b]";
+    case ParamType::String:
+        return "a string";
     }
     return "?";
 }
@@ -169,12 +191,18 @@ std::string describe_json(const nlohmann::json& value) {
     std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     if (text.size() > 40) text = text.substr(0, 37) + "...";
     switch (value.type()) {
-    case nlohmann::json::value_t::string: return "a string " + text;
-    case nlohmann::json::value_t::boolean: return text;
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::array: return "an array " + text;
-    case nlohmann::json::value_t::object: return "an object " + text;
-    default: return text;  // numbers
+    case nlohmann::json::value_t::string:
+        return "a string " + text;
+    case nlohmann::json::value_t::boolean:
+        return text;
+    case nlohmann::json::value_t::null:
+        return "null";
+    case nlohmann::json::value_t::array:
+        return "an array " + text;
+    case nlohmann::json::value_t::object:
+        return "an object " + text;
+    default:
+        return text;  // numbers
     }
 }
 
@@ -217,37 +245,60 @@ double number_of(const nlohmann::json& v) {
 
 }  // namespace
 
-ParamCheck check_param_value(const ParamDecl& decl, const ParamValue& value) {
-    ParamCheck ok;
+namespace {
+// Whether a typed value lies within its declared range or choices.
+bool value_in_range(const ParamDecl& decl, const ParamValue& value) {
     switch (decl.type) {
     case ParamType::Int:
-        if (const int* i = std::get_if<int>(&value); i && !in_range(decl, double(*i)))
-            return range_issue(std::to_string(*i), range_or_finite(decl));
-        break;
+        if (const int* i = std::get_if<int>(&value)) return in_range(decl, double(*i));
+        return true;
     case ParamType::Float:
-        if (const float* f = std::get_if<float>(&value); f && !in_range(decl, double(*f)))
-            return range_issue(format_float(*f), range_or_finite(decl));
+        if (const float* f = std::get_if<float>(&value)) return in_range(decl, double(*f));
+        return true;
+    case ParamType::Vec3:
+    case ParamType::Color:
+        if (const glm::vec3* c = std::get_if<glm::vec3>(&value))
+            return in_range(decl, double(c->x)) && in_range(decl, double(c->y)) &&
+                   in_range(decl, double(c->z));
+        return true;
+    case ParamType::Enum:
+        if (const std::string* s = std::get_if<std::string>(&value)) {
+            for (const auto& c : decl.choices)
+                if (c == *s) return true;
+            return false;
+        }
+        return true;
+    case ParamType::Bool:
+    case ParamType::String:
+        return true;
+    }
+    return true;
+}
+}  // namespace
+
+ParamCheck check_param_value(const ParamDecl& decl, ParamValue value) {
+    ParamCheck c;
+    if (value_in_range(decl, value)) {
+        c.value.emplace(std::move(value));
+        return c;
+    }
+    c.issue = ParamCheck::Issue::Range;
+    switch (decl.type) {
+    case ParamType::Enum:
+        c.got = cat("'", std::get<std::string>(value), "'");
+        c.expected = range_text(decl);
         break;
     case ParamType::Vec3:
     case ParamType::Color:
-        if (const glm::vec3* c = std::get_if<glm::vec3>(&value)) {
-            for (int k = 0; k < 3; ++k)
-                if (!in_range(decl, double((*c)[k])))
-                    return range_issue(format_value(value), range_or_finite(decl) + " per component");
-        }
+        c.got = format_value(value);
+        c.expected = range_or_finite(decl) + " per component";
         break;
-    case ParamType::Enum:
-        if (const std::string* s = std::get_if<std::string>(&value)) {
-            bool found = false;
-            for (const auto& c : decl.choices) found = found || c == *s;
-            if (!found) return range_issue("'" + *s + "'", range_text(decl));
-        }
+    default:
+        c.got = format_value(value);
+        c.expected = range_or_finite(decl);
         break;
-    case ParamType::Bool:
-    case ParamType::String: break;
     }
-    ok.value = value;
-    return ok;
+    return c;
 }
 
 ParamCheck check_param_json(const ParamDecl& decl, const nlohmann::json& v) {
@@ -299,8 +350,10 @@ namespace {
 
 std::string trim(std::string_view s) {
     std::size_t b = 0, e = s.size();
-    while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
-    while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t')) --e;
+    while (b < e && (s[b] == ' ' || s[b] == '\t'))
+        ++b;
+    while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t'))
+        --e;
     return std::string(s.substr(b, e - b));
 }
 
@@ -321,9 +374,12 @@ std::optional<ParamValue> parse_param_value(const ParamDecl& decl, const std::st
     nlohmann::json j;
     switch (decl.type) {
     case ParamType::Bool:
-        if (text == "true" || text == "1" || text == "on") j = true;
-        else if (text == "false" || text == "0" || text == "off") j = false;
-        else j = text;
+        if (text == "true" || text == "1" || text == "on")
+            j = true;
+        else if (text == "false" || text == "0" || text == "off")
+            j = false;
+        else
+            j = text;
         break;
     case ParamType::Int:
     case ParamType::Float:
@@ -338,7 +394,9 @@ std::optional<ParamValue> parse_param_value(const ParamDecl& decl, const std::st
         }
         break;
     case ParamType::Enum:
-    case ParamType::String: j = text; break;
+    case ParamType::String:
+        j = text;
+        break;
     case ParamType::Vec3:
     case ParamType::Color: {
         j = nlohmann::json::array();
@@ -348,8 +406,10 @@ std::optional<ParamValue> parse_param_value(const ParamDecl& decl, const std::st
             const std::size_t comma = text.find(',', start);
             const std::string part = trim(std::string_view(text).substr(
                 start, comma == std::string::npos ? std::string::npos : comma - start));
-            if (const auto d = parse_double(part)) j.push_back(*d);
-            else bad = true;
+            if (const auto d = parse_double(part))
+                j.push_back(*d);
+            else
+                bad = true;
             if (comma == std::string::npos) break;
             start = comma + 1;
         }

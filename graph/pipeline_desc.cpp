@@ -44,10 +44,12 @@ public:
     bool end_object() { return dom_.end_object(); }
     bool start_array(std::size_t n) { return dom_.start_array(n); }
     bool end_array() { return dom_.end_array(); }
-    bool parse_error(std::size_t position, const std::string& token, const nlohmann::json::exception& e) {
+    bool parse_error(std::size_t position, const std::string& token,
+                     const nlohmann::json::exception& e) {
         failed = true;
         // A number overflow is found after the whole token is read: point at its start.
-        error_position = e.id == 406 && position >= token.size() ? position - token.size() + 1 : position;
+        error_position =
+            e.id == 406 && position >= token.size() ? position - token.size() + 1 : position;
         error_text = e.what();
         return false;
     }
@@ -75,22 +77,30 @@ std::string strip_nlohmann_prefix(std::string what) {
 
 std::string json_type_name(const ojson& v) {
     switch (v.type()) {
-    case ojson::value_t::null: return "null";
-    case ojson::value_t::boolean: return "a boolean";
-    case ojson::value_t::string: return "a string";
-    case ojson::value_t::array: return "an array";
-    case ojson::value_t::object: return "an object";
-    case ojson::value_t::binary: return "binary data";
-    case ojson::value_t::discarded: return "nothing";
-    default: return "a number";
+    case ojson::value_t::null:
+        return "null";
+    case ojson::value_t::boolean:
+        return "a boolean";
+    case ojson::value_t::string:
+        return "a string";
+    case ojson::value_t::array:
+        return "an array";
+    case ojson::value_t::object:
+        return "an object";
+    case ojson::value_t::binary:
+        return "binary data";
+    case ojson::value_t::discarded:
+        return "nothing";
+    default:
+        return "a number";
     }
 }
 
 bool valid_name(std::string_view s) {
     if (s.empty()) return false;
     for (const char c : s) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                        c == '_' || c == '-';
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '_' || c == '-';
         if (!ok) return false;
     }
     return true;
@@ -123,8 +133,8 @@ public:
         return {pointer, p.line, p.column};
     }
 
-    void wrong_type(const std::string& pointer, const std::string& what, const std::string& expected,
-                    const ojson& got) {
+    void wrong_type(const std::string& pointer, const std::string& what,
+                    const std::string& expected, const ojson& got) {
         sink_.add(Msg::WrongType, loc(pointer), {what, expected, json_type_name(got)});
     }
 
@@ -135,14 +145,16 @@ public:
             (void)value;
             if (!key.empty() && key[0] == '_') continue;
             bool found = false;
-            for (const auto& k : known) found = found || k == key;
+            for (const auto& k : known)
+                found = found || k == key;
             if (found) continue;
             sink_.add(Msg::UnknownField, loc(pointer_append(pointer, key)),
                       {key, what, join_names(known)}, did_you_mean(key, known));
         }
     }
 
-    bool get_string(const ojson& obj, const char* key, const std::string& pointer, std::string& out) {
+    bool get_string(const ojson& obj, const char* key, const std::string& pointer,
+                    std::string& out) {
         const auto it = obj.find(key);
         if (it == obj.end()) return false;
         if (!it->is_string()) {
@@ -157,7 +169,8 @@ public:
         const auto it = obj.find(key);
         if (it == obj.end()) return;
         if (!it->is_boolean()) {
-            wrong_type(pointer_append(pointer, key), std::string("'") + key + "'", "true or false", *it);
+            wrong_type(pointer_append(pointer, key), std::string("'") + key + "'", "true or false",
+                       *it);
             return;
         }
         out = it->get<bool>();
@@ -187,7 +200,8 @@ public:
         SizeSpec s;
         if (v.is_string()) {
             if (v.get<std::string>() == "screen") return s;
-            sink_.add(Msg::BadSize, loc(pointer), {number_text(v)}, did_you_mean(v.get<std::string>(), {"screen"}));
+            sink_.add(Msg::BadSize, loc(pointer), {number_text(v)},
+                      did_you_mean(v.get<std::string>(), {"screen"}));
             return std::nullopt;
         }
         if (v.is_array() && v.size() == 2) {
@@ -250,12 +264,14 @@ public:
                 r.format = *f;
             } else {
                 std::vector<std::string> names;
-                for (const Format x : all_formats()) names.emplace_back(format_name(x));
+                for (const Format x : all_formats())
+                    names.emplace_back(format_name(x));
                 sink_.add(Msg::UnknownFormat, loc(pointer_append(pointer, "format")),
                           {format, join_names(names)}, did_you_mean(format, names));
             }
         }
-        if (const auto it = v.find("size"); it != v.end()) r.size = size(*it, pointer_append(pointer, "size"));
+        if (const auto it = v.find("size"); it != v.end())
+            r.size = size(*it, pointer_append(pointer, "size"));
         r.samples = get_count(v, "samples", pointer, Msg::BadSamples, 1, 8, true);
         r.layers = get_count(v, "layers", pointer, Msg::BadLayers, 1, 2048, false);
         get_bool(v, "persistent", pointer, r.persistent);
@@ -269,7 +285,8 @@ public:
         if (it == pass.end()) return;
         const std::string p = pointer_append(pointer, key);
         if (!it->is_object()) {
-            wrong_type(p, std::string("'") + key + "'", "an object mapping slot names to resources", *it);
+            wrong_type(p, std::string("'") + key + "'", "an object mapping slot names to resources",
+                       *it);
             return;
         }
         for (const auto& [slot, value] : it->items()) {
@@ -298,8 +315,9 @@ public:
             wrong_type(pointer, "a pass", "an object", v);
             return;
         }
-        check_keys(v, pointer, "pass",
-                   {"name", "type", "enabled", "side_effect", "repeat", "inputs", "outputs", "params"});
+        check_keys(
+            v, pointer, "pass",
+            {"name", "type", "enabled", "side_effect", "repeat", "inputs", "outputs", "params"});
         PassDesc p;
         p.loc = loc(pointer);
         p.name_loc = loc(pointer_append(pointer, "name"));
@@ -335,7 +353,8 @@ public:
             wrong_type("", "the pipeline", "an object", root);
             return;
         }
-        check_keys(root, "", "the pipeline", {"pipeline", "description", "resources", "passes", "output"});
+        check_keys(root, "", "the pipeline",
+                   {"pipeline", "description", "resources", "passes", "output"});
         get_string(root, "pipeline", "", out.name);
         get_string(root, "description", "", out.description);
         if (const auto it = root.find("resources"); it != root.end()) {
@@ -345,7 +364,8 @@ public:
                 sink_.add(Msg::TooManyResources, loc("/resources"),
                           {std::to_string(it->size()), std::to_string(kMaxResources)});
             } else {
-                for (const auto& [name, value] : it->items()) resource(name, value, out);
+                for (const auto& [name, value] : it->items())
+                    resource(name, value, out);
             }
         }
         const auto passes = root.find("passes");
@@ -358,7 +378,8 @@ public:
                       {std::to_string(passes->size()), std::to_string(kMaxPasses)});
         } else {
             out.passes.reserve(passes->size());
-            for (std::size_t i = 0; i < passes->size(); ++i) pass(i, (*passes)[i], out);
+            for (std::size_t i = 0; i < passes->size(); ++i)
+                pass(i, (*passes)[i], out);
         }
         out.output_loc = loc("/output");
         if (!get_string(root, "output", "", out.output)) out.output_loc = loc("");
@@ -445,14 +466,19 @@ namespace {
 
 ojson size_json(const SizeSpec& s) {
     switch (s.kind) {
-    case SizeSpec::Kind::Screen: return "screen";
-    case SizeSpec::Kind::Fixed: return ojson::array({s.width, s.height});
-    case SizeSpec::Kind::Scale: return ojson{{"scale", s.scale}};
+    case SizeSpec::Kind::Screen:
+        return "screen";
+    case SizeSpec::Kind::Fixed:
+        return ojson::array({s.width, s.height});
+    case SizeSpec::Kind::Scale:
+        return ojson{{"scale", s.scale}};
     }
     return "screen";
 }
 
-std::string ref_text(const SlotRef& r) { return r.array ? r.resource + "[]" : r.resource; }
+std::string ref_text(const SlotRef& r) {
+    return r.array ? r.resource + "[]" : r.resource;
+}
 
 ojson ordered(const PipelineDesc& desc) {
     ojson j = ojson::object();
@@ -482,17 +508,20 @@ ojson ordered(const PipelineDesc& desc) {
         if (!p.repeat.empty()) o["repeat"] = p.repeat;
         if (!p.inputs.empty()) {
             ojson in = ojson::object();
-            for (const auto& [slot, ref] : p.inputs) in[slot] = ref_text(ref);
+            for (const auto& [slot, ref] : p.inputs)
+                in[slot] = ref_text(ref);
             o["inputs"] = std::move(in);
         }
         if (!p.outputs.empty()) {
             ojson out = ojson::object();
-            for (const auto& [slot, ref] : p.outputs) out[slot] = ref_text(ref);
+            for (const auto& [slot, ref] : p.outputs)
+                out[slot] = ref_text(ref);
             o["outputs"] = std::move(out);
         }
         if (!p.params.empty()) {
             ojson params = ojson::object();
-            for (const auto& [name, entry] : p.params) params[name] = ojson(entry.value);
+            for (const auto& [name, entry] : p.params)
+                params[name] = ojson(entry.value);
             o["params"] = std::move(params);
         }
         passes.push_back(std::move(o));
@@ -504,7 +533,9 @@ ojson ordered(const PipelineDesc& desc) {
 
 }  // namespace
 
-nlohmann::json to_json(const PipelineDesc& desc) { return nlohmann::json(ordered(desc)); }
+nlohmann::json to_json(const PipelineDesc& desc) {
+    return nlohmann::json(ordered(desc));
+}
 
 std::string to_json_text(const PipelineDesc& desc) {
     return ordered(desc).dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";

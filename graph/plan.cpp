@@ -39,13 +39,18 @@ namespace {
 
 const char* load_name(LoadOp op) {
     switch (op) {
-    case LoadOp::Clear: return "clear";
-    case LoadOp::Load: return "load";
-    case LoadOp::DontCare: return "dont_care";
+    case LoadOp::Clear:
+        return "clear";
+    case LoadOp::Load:
+        return "load";
+    case LoadOp::DontCare:
+        return "dont_care";
     }
     return "?";
 }
-const char* store_name(StoreOp op) { return op == StoreOp::Store ? "store" : "dont_care"; }
+const char* store_name(StoreOp op) {
+    return op == StoreOp::Store ? "store" : "dont_care";
+}
 
 std::string mib(std::uint64_t bytes) {
     char buf[64];
@@ -69,7 +74,8 @@ std::string names_of(const CompiledGraph& g, const std::vector<int>& ids) {
 }
 
 std::string vec4_text(const glm::vec4& c) {
-    return cat(format_float(c.x), ",", format_float(c.y), ",", format_float(c.z), ",", format_float(c.w));
+    return cat(format_float(c.x), ",", format_float(c.y), ",", format_float(c.z), ",",
+               format_float(c.w));
 }
 
 bool is_depth_slot(const CompiledPass& p, const std::string& slot) {
@@ -80,7 +86,7 @@ bool is_depth_slot(const CompiledPass& p, const std::string& slot) {
 std::string load_text(const CompiledPass& p, const SlotBinding& b) {
     if (b.load != LoadOp::Clear) return load_name(b.load);
     return is_depth_slot(p, b.slot) ? cat("clear(", format_float(b.clear_depth), ")")
-                                     : cat("clear(", vec4_text(b.clear_color), ")");
+                                    : cat("clear(", vec4_text(b.clear_color), ")");
 }
 
 std::string lifetime_text(const CompiledResource& r) {
@@ -98,10 +104,12 @@ std::string physical_text(const CompiledResource& r) {
 
 std::string plan_to_text(const CompiledGraph& g) {
     std::string s;
-    s += cat("pipeline '", g.pipeline_name, "'", g.file.empty() ? "" : cat(" (", g.file, ")"), "\n");
-    s += cat("screen ", std::to_string(g.options.screen.width), "x", std::to_string(g.options.screen.height),
-             ", ", std::to_string(g.options.shadow_lights), " shadow lights; cull ",
-             g.options.cull ? "on" : "off", ", alias ", g.options.alias ? "on" : "off", ", poison ",
+    s +=
+        cat("pipeline '", g.pipeline_name, "'", g.file.empty() ? "" : cat(" (", g.file, ")"), "\n");
+    s += cat("screen ", std::to_string(g.options.screen.width), "x",
+             std::to_string(g.options.screen.height), ", ", std::to_string(g.options.shadow_lights),
+             " shadow lights; cull ", g.options.cull ? "on" : "off", ", alias ",
+             g.options.alias ? "on" : "off", ", poison ",
              g.options.poison_transients ? "on" : "off", "\n\n");
 
     s += cat("order (", std::to_string(g.passes.size()), " passes):\n");
@@ -112,10 +120,12 @@ std::string plan_to_text(const CompiledGraph& g) {
     }
     for (std::size_t k = 0; k < g.passes.size(); ++k) {
         const auto& p = g.passes[k];
-        std::string line = cat("  ", pad(std::to_string(k), 4), pad(p.name, name_w + 2), pad(p.type_name, type_w));
+        std::string line =
+            cat("  ", pad(std::to_string(k), 4), pad(p.name, name_w + 2), pad(p.type_name, type_w));
         if (p.light_index >= 0) line += cat("  light ", std::to_string(p.light_index));
         if (p.side_effect) line += "  side effect";
-        while (!line.empty() && line.back() == ' ') line.pop_back();
+        while (!line.empty() && line.back() == ' ')
+            line.pop_back();
         s += line + "\n";
         for (const auto& b : p.inputs) {
             s += cat("        in  ", b.slot, ": ");
@@ -129,15 +139,20 @@ std::string plan_to_text(const CompiledGraph& g) {
         }
         for (const auto& b : p.outputs) {
             s += cat("        out ", b.slot, ": ");
-            if (b.resources.empty()) s += "(unbound)\n";
-            else s += cat(names_of(g, b.resources), "  load=", load_text(p, b), " store=", store_name(b.store), "\n");
+            if (b.resources.empty())
+                s += "(unbound)\n";
+            else
+                s += cat(names_of(g, b.resources), "  load=", load_text(p, b),
+                         " store=", store_name(b.store), "\n");
         }
     }
 
     s += cat("\nculled (", std::to_string(g.culled.size()), "):\n");
     std::size_t culled_w = 0;
-    for (const auto& c : g.culled) culled_w = std::max(culled_w, c.name.size());
-    for (const auto& c : g.culled) s += cat("  ", pad(c.name, culled_w + 2), c.reason, "\n");
+    for (const auto& c : g.culled)
+        culled_w = std::max(culled_w, c.name.size());
+    for (const auto& c : g.culled)
+        s += cat("  ", pad(c.name, culled_w + 2), c.reason, "\n");
 
     s += cat("\nresources (", std::to_string(g.resources.size()), "):\n");
     std::size_t rn = 4, rl = 8, rp = 8, rd = 4;
@@ -151,9 +166,9 @@ std::string plan_to_text(const CompiledGraph& g) {
              pad("desc", rd + 2), "bytes\n");
     for (std::size_t i = 0; i < g.resources.size(); ++i) {
         const auto& r = g.resources[i];
-        s += cat("  ", pad(r.name, rn + 2), pad(lifetime_text(r), rl + 2), pad(physical_text(r), rp + 2),
-                 pad(describe(r.desc), rd + 2), std::to_string(r.desc.bytes()),
-                 int(i) == g.output ? "  (output)" : "", "\n");
+        s += cat("  ", pad(r.name, rn + 2), pad(lifetime_text(r), rl + 2),
+                 pad(physical_text(r), rp + 2), pad(describe(r.desc), rd + 2),
+                 std::to_string(r.desc.bytes()), int(i) == g.output ? "  (output)" : "", "\n");
     }
 
     std::size_t transient_textures = 0, transient_resources = 0;
@@ -164,10 +179,11 @@ std::string plan_to_text(const CompiledGraph& g) {
         }
     s += cat("\noutput: ", g.output >= 0 ? g.resources[std::size_t(g.output)].name : "-", "\n");
     s += cat("memory: ", std::to_string(g.bytes_aliased), " bytes (", mib(g.bytes_aliased),
-             ") with aliasing, ", std::to_string(g.bytes_unaliased), " bytes (", mib(g.bytes_unaliased),
-             ") without; ", std::to_string(transient_textures), " textures for ",
-             std::to_string(transient_resources), " transient resources; persistent ",
-             std::to_string(g.bytes_persistent), " bytes (", mib(g.bytes_persistent), ")\n");
+             ") with aliasing, ", std::to_string(g.bytes_unaliased), " bytes (",
+             mib(g.bytes_unaliased), ") without; ", std::to_string(transient_textures),
+             " textures for ", std::to_string(transient_resources),
+             " transient resources; persistent ", std::to_string(g.bytes_persistent), " bytes (",
+             mib(g.bytes_persistent), ")\n");
     return s;
 }
 
@@ -186,8 +202,12 @@ std::string dot_escape(std::string_view s) {
     return out;
 }
 
-std::string pass_id(std::string_view name) { return cat("\"p:", dot_escape(name), "\""); }
-std::string res_id(std::string_view name) { return cat("\"r:", dot_escape(name), "\""); }
+std::string pass_id(std::string_view name) {
+    return cat("\"p:", dot_escape(name), "\"");
+}
+std::string res_id(std::string_view name) {
+    return cat("\"r:", dot_escape(name), "\"");
+}
 
 }  // namespace
 
@@ -214,19 +234,24 @@ std::string plan_to_dot(const CompiledGraph& g) {
     }
     // Culled passes and the resources only they touch, in grey.
     std::set<std::string> known;
-    for (const auto& r : g.resources) known.insert(r.name);
+    for (const auto& r : g.resources)
+        known.insert(r.name);
     std::set<std::string> ghost;
     for (const auto& c : g.culled) {
-        s += cat("  ", pass_id(c.name), " [shape=box, style=\"rounded,filled,dashed\", fillcolor=\"#e0e0e0\", "
-                 "fontcolor=\"#808080\", color=\"#a0a0a0\", label=\"", dot_escape(c.name), "\\n",
-                 dot_escape(c.type_name), "\\n(", dot_escape(c.reason), ")\"];\n");
+        s += cat("  ", pass_id(c.name),
+                 " [shape=box, style=\"rounded,filled,dashed\", fillcolor=\"#e0e0e0\", "
+                 "fontcolor=\"#808080\", color=\"#a0a0a0\", label=\"",
+                 dot_escape(c.name), "\\n", dot_escape(c.type_name), "\\n(", dot_escape(c.reason),
+                 ")\"];\n");
         for (const auto* list : {&c.reads, &c.writes})
             for (const auto& r : *list)
                 if (!known.count(r)) ghost.insert(r);
     }
     for (const auto& r : ghost)
-        s += cat("  ", res_id(r), " [shape=ellipse, style=dashed, color=\"#a0a0a0\", fontcolor=\"#808080\", label=\"",
-                 dot_escape(r), "\"];\n");
+        s +=
+            cat("  ", res_id(r),
+                " [shape=ellipse, style=dashed, color=\"#a0a0a0\", fontcolor=\"#808080\", label=\"",
+                dot_escape(r), "\"];\n");
     for (const auto& p : g.passes) {
         for (const auto& b : p.inputs)
             for (const int r : b.resources)
@@ -239,9 +264,13 @@ std::string plan_to_dot(const CompiledGraph& g) {
     }
     for (const auto& c : g.culled) {
         for (const auto& r : c.reads)
-            s += cat("  ", res_id(r), " -> ", pass_id(c.name), " [label=\"read\", color=\"#a0a0a0\", fontcolor=\"#808080\", style=dashed];\n");
+            s +=
+                cat("  ", res_id(r), " -> ", pass_id(c.name),
+                    " [label=\"read\", color=\"#a0a0a0\", fontcolor=\"#808080\", style=dashed];\n");
         for (const auto& r : c.writes)
-            s += cat("  ", pass_id(c.name), " -> ", res_id(r), " [label=\"write\", color=\"#a0a0a0\", fontcolor=\"#808080\", style=dashed];\n");
+            s += cat(
+                "  ", pass_id(c.name), " -> ", res_id(r),
+                " [label=\"write\", color=\"#a0a0a0\", fontcolor=\"#808080\", style=dashed];\n");
     }
     s += "}\n";
     return s;
@@ -251,7 +280,8 @@ std::string plan_to_json(const CompiledGraph& g) {
     using ojson = nlohmann::ordered_json;
     auto names = [&](const std::vector<int>& ids) {
         ojson a = ojson::array();
-        for (const int r : ids) a.push_back(g.resources[std::size_t(r)].name);
+        for (const int r : ids)
+            a.push_back(g.resources[std::size_t(r)].name);
         return a;
     };
     auto desc_json = [](ojson& o, const ResolvedDesc& d) {
@@ -265,11 +295,12 @@ std::string plan_to_json(const CompiledGraph& g) {
     ojson j = ojson::object();
     j["pipeline"] = g.pipeline_name;
     j["file"] = g.file;
-    j["options"] = ojson{{"screen", ojson::array({g.options.screen.width, g.options.screen.height})},
-                         {"shadow_lights", g.options.shadow_lights},
-                         {"cull", g.options.cull},
-                         {"alias", g.options.alias},
-                         {"poison_transients", g.options.poison_transients}};
+    j["options"] =
+        ojson{{"screen", ojson::array({g.options.screen.width, g.options.screen.height})},
+              {"shadow_lights", g.options.shadow_lights},
+              {"cull", g.options.cull},
+              {"alias", g.options.alias},
+              {"poison_transients", g.options.poison_transients}};
     ojson passes = ojson::array();
     for (const auto& p : g.passes) {
         ojson o = ojson::object();
@@ -282,15 +313,19 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["pointer"] = p.pointer;
         o["side_effect"] = p.side_effect;
         ojson params = ojson::object();
-        for (const auto& [k, v] : p.params.values()) params[k] = ojson(param_to_json(v));
+        for (const auto& [k, v] : p.params.values())
+            params[k] = ojson(param_to_json(v));
         o["params"] = std::move(params);
         ojson in = ojson::array();
         for (const auto& b : p.inputs)
-            in.push_back(ojson{{"slot", b.slot}, {"resources", names(b.resources)}, {"fallback", b.fallback}});
+            in.push_back(ojson{
+                {"slot", b.slot}, {"resources", names(b.resources)}, {"fallback", b.fallback}});
         o["inputs"] = std::move(in);
         ojson out = ojson::array();
         for (const auto& b : p.outputs) {
-            ojson ob{{"slot", b.slot}, {"resources", names(b.resources)}, {"load", load_name(b.load)},
+            ojson ob{{"slot", b.slot},
+                     {"resources", names(b.resources)},
+                     {"load", load_name(b.load)},
                      {"store", store_name(b.store)}};
             if (b.load == LoadOp::Clear) {
                 ob["clear_color"] = ojson(param_to_json(glm::vec3(b.clear_color)));
@@ -305,8 +340,12 @@ std::string plan_to_json(const CompiledGraph& g) {
     j["passes"] = std::move(passes);
     ojson culled = ojson::array();
     for (const auto& c : g.culled)
-        culled.push_back(ojson{{"name", c.name}, {"type", c.type_name}, {"file_index", c.file_index},
-                               {"reason", c.reason}, {"reads", c.reads}, {"writes", c.writes}});
+        culled.push_back(ojson{{"name", c.name},
+                               {"type", c.type_name},
+                               {"file_index", c.file_index},
+                               {"reason", c.reason},
+                               {"reads", c.reads},
+                               {"writes", c.writes}});
     j["culled"] = std::move(culled);
     ojson resources = ojson::array();
     for (const auto& r : g.resources) {
@@ -319,8 +358,10 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["last"] = r.last;
         o["physical"] = r.physical;
         ojson w = ojson::array(), rd = ojson::array();
-        for (const int k : r.writers) w.push_back(g.passes[std::size_t(k)].name);
-        for (const int k : r.readers) rd.push_back(g.passes[std::size_t(k)].name);
+        for (const int k : r.writers)
+            w.push_back(g.passes[std::size_t(k)].name);
+        for (const int k : r.readers)
+            rd.push_back(g.passes[std::size_t(k)].name);
         o["writers"] = std::move(w);
         o["readers"] = std::move(rd);
         resources.push_back(std::move(o));

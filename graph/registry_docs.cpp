@@ -12,52 +12,70 @@ namespace {
 std::string cell(std::string_view s) {
     std::string out;
     for (const char c : s) {
-        if (c == '|') out += "\\|";
-        else if (c == '\n') out += ' ';
-        else out += c;
+        if (c == '|')
+            out += "\\|";
+        else if (c == '\n')
+            out += ' ';
+        else
+            out += c;
     }
     return out.empty() ? std::string("") : out;
 }
 
 const char* init_name(OutputInit i) {
     switch (i) {
-    case OutputInit::Clear: return "clear";
-    case OutputInit::Preserve: return "preserve";
-    case OutputInit::Overwrite: return "overwrite";
+    case OutputInit::Clear:
+        return "clear";
+    case OutputInit::Preserve:
+        return "preserve";
+    case OutputInit::Overwrite:
+        return "overwrite";
     }
     return "?";
 }
 
 const char* samples_name(SampleReq s) {
     switch (s) {
-    case SampleReq::Any: return "any";
-    case SampleReq::Single: return "single";
-    case SampleReq::Multi: return "multi";
+    case SampleReq::Any:
+        return "any";
+    case SampleReq::Single:
+        return "single";
+    case SampleReq::Multi:
+        return "multi";
     }
     return "?";
 }
 
-std::string code(std::string_view s) { return s.empty() ? std::string() : cat("`", cell(s), "`"); }
+std::string code(std::string_view s) {
+    return s.empty() ? std::string() : cat("`", cell(s), "`");
+}
 
 }  // namespace
 
 std::string registry_to_markdown(const PassRegistry& registry) {
     std::vector<const PassType*> types;
-    for (const auto& t : registry.types()) types.push_back(&t);
-    std::sort(types.begin(), types.end(), [](const PassType* a, const PassType* b) { return a->name < b->name; });
+    for (const auto& t : registry.types())
+        types.push_back(&t);
+    std::sort(types.begin(), types.end(),
+              [](const PassType* a, const PassType* b) { return a->name < b->name; });
     std::string s;
     for (const PassType* t : types) {
         s += cat("### ", t->name, "\n\n");
         if (!t->help.empty()) s += cat(t->help, "\n\n");
         if (t->side_effect) s += "Side effect: never culled.\n\n";
         if (!t->slots.empty()) {
-            s += "| slot | direction | kind | access | samples | required | array | init / fallback | help |\n";
+            s += "| slot | direction | kind | access | samples | required | array | init / "
+                 "fallback | help |\n";
             s += "|---|---|---|---|---|---|---|---|---|\n";
             for (const auto& sl : t->slots) {
                 const bool in = sl.dir == SlotDir::Input;
                 std::string extra;
-                if (in) extra = sl.required ? std::string("-") : cat("fallback: ", sl.fallback.empty() ? "none" : sl.fallback);
-                else extra = cat(init_name(sl.init), sl.persistent ? ", persistent" : "");
+                if (in)
+                    extra = sl.required
+                                ? std::string("-")
+                                : cat("fallback: ", sl.fallback.empty() ? "none" : sl.fallback);
+                else
+                    extra = cat(init_name(sl.init), sl.persistent ? ", persistent" : "");
                 s += cat("| ", code(sl.name), " | ", in ? "input" : "output", " | ",
                          sl.kind == SlotKind::Depth ? "depth" : "colour", " | ",
                          sl.access == SlotAccess::Sampled ? "sampled" : "attachment", " | ",
@@ -71,8 +89,10 @@ std::string registry_to_markdown(const PassRegistry& registry) {
             s += "|---|---|---|---|---|\n";
             for (const auto& p : t->params) {
                 const std::string range = range_text(p);
-                s += cat("| ", code(p.name), " | ", param_type_name(p.type), " | ", code(format_value(p.default_value)),
-                         " | ", range.empty() ? std::string("-") : cell(range), " | ", cell(p.help), " |\n");
+                s += cat("| ", code(p.name), " | ", param_type_name(p.type), " | ",
+                         code(format_value(p.default_value)), " | ",
+                         range.empty() ? std::string("-") : cell(range), " | ", cell(p.help),
+                         " |\n");
             }
             s += "\n";
         }

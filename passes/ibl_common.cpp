@@ -149,8 +149,12 @@ void IblBakePass::execute(graph::PassContext& ctx) {
     const auto t0 = std::chrono::steady_clock::now();
     bool known = true;
     const std::string upstream = upstream_keys(ctx, &known);
-    std::string key = "facet-ibl-v1|" + ctx.pass().type_name + "|" + graph::describe(out->desc) +
-                      "|" + source_key(ctx);
+    // The recipe: pass type, output shape, source, params, upstream keys, and the text of every
+    // shader file the bake reads (so an edited shader never meets a stale cache entry).
+    std::string shaders;
+    for (const auto& file : watched_) shaders += file_hash_hex(file);
+    std::string key = "facet-ibl-v2|" + ctx.pass().type_name + "|" + graph::describe(out->desc) +
+                      "|" + source_key(ctx) + "|shaders:" + hash_hex(shaders);
     for (const auto& [name, value] : ctx.params().values())
         if (name != "no_cache") key += "|" + name + "=" + graph::format_value(value);
     key += upstream;

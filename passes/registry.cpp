@@ -6,7 +6,8 @@
 namespace facet::passes {
 
 #define FACET_PASS_LIST(X) X(ShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
-    X(ReferenceShadow) X(ShadowMask) X(Downsample)
+    X(ReferenceShadow) X(ShadowMask) X(Downsample) \
+    X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(BRDFLut) X(Skybox)
 
 #define FACET_DECLARE(Name)         \
     graph::PassType declare_##Name(); \

@@ -28,7 +28,8 @@ double ms_since(Clock::time_point t) {
 }
 
 struct SlotViews {
-    const SlotBinding* binding = nullptr;
+    std::string_view slot;                // into the plan or the pass type (both outlive this)
+    const SlotBinding* binding = nullptr; // null: a declared input the plan does not bind
     std::vector<TextureView> views;
     int first_unit = -1, units = 0;
 };
@@ -123,7 +124,7 @@ public:
 private:
     static const SlotViews* find(const std::vector<SlotViews>& list, std::string_view slot) {
         for (const auto& s : list)
-            if (s.binding->slot == slot) return &s;
+            if (s.slot == slot) return &s;
         return nullptr;
     }
 };
@@ -220,21 +221,33 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
     rt.broken.clear();
     rt.warned_broken = false;
 
-    // Inputs take texture units in the pass type's declaration order.
-    std::vector<const SlotBinding*> order;
+    // Inputs take texture units in the pass type's declaration order (a declared slot the plan
+    // does not bind still reserves its unit, so units do not shift); undeclared ones follow.
+    struct InputSlot {
+        std::string_view name;
+        const SlotBinding* binding;
+    };
+    std::vector<InputSlot> order;
+    auto bound = [&](std::string_view name) -> const SlotBinding* {
+        for (const auto& b : cp.inputs)
+            if (b.slot == name) return &b;
+        return nullptr;
+    };
     if (cp.type)
         for (const auto& decl : cp.type->slots)
-            if (decl.dir == SlotDir::Input)
-                for (const auto& b : cp.inputs)
-                    if (b.slot == decl.name) order.push_back(&b);
+            if (decl.dir == SlotDir::Input) order.push_back({decl.name, bound(decl.name)});
     for (const auto& b : cp.inputs)
-        if (std::find(order.begin(), order.end(), &b) == order.end()) order.push_back(&b);
+        if (std::none_of(order.begin(), order.end(),
+                         [&](const InputSlot& i) { return i.binding == &b; }))
+            order.push_back({b.slot, &b});
     int unit = int(PassContext::kFirstInputUnit);
-    for (const SlotBinding* b : order) {
+    for (const InputSlot& in : order) {
         SlotViews s;
-        s.binding = b;
-        for (int r : b->resources)
-            s.views.push_back(view(r));
+        s.slot = in.name;
+        s.binding = in.binding;
+        if (in.binding)
+            for (int r : in.binding->resources)
+                s.views.push_back(view(r));
         s.first_unit = unit;
         s.units = std::max<int>(1, int(s.views.size()));
         unit += s.units;
@@ -247,6 +260,7 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
     rt.default_fb = false;
     for (const auto& b : cp.outputs) {
         SlotViews s;
+        s.slot = b.slot;
         s.binding = &b;
         for (std::size_t k = 0; k < b.resources.size(); ++k) {
             const TextureView v = view(b.resources[k]);

@@ -86,6 +86,14 @@ float shadow_kernel_reach() {
     return 1.0;
 }
 
+float shadow_filter(sampler2DShadow map, vec3 uvz, vec2 pixel) {
+    int filt = u_light_config.y;
+    if (filt == SHADOW_FILTER_PCF) return shadow_pcf(map, uvz, u_light_config.z);
+    if (filt == SHADOW_FILTER_POISSON)
+        return shadow_poisson(map, uvz, max(float(u_light_config.z), 1.0), u_light_config.w, pixel);
+    return shadow_hard(map, uvz);
+}
+
 // Visibility of light i (1 lit, 0 shadowed) at a world position with its geometric normal.
 // `pixel` is gl_FragCoord.xy (for the Poisson rotation).
 float shadow_visibility(int i, vec3 world_pos, vec3 geom_normal, vec2 pixel) {
@@ -104,12 +112,19 @@ float shadow_visibility(int i, vec3 world_pos, vec3 geom_normal, vec2 pixel) {
     if (any(lessThan(uvz, vec3(0.0))) || any(greaterThan(uvz, vec3(1.0)))) return 1.0;
     uvz.z -= light.shadow_params.z * texel_world * light.shadow_params.y;
 
-    int filt = u_light_config.y;
-    if (filt == SHADOW_FILTER_PCF) return shadow_pcf(u_shadow_maps[i], uvz, u_light_config.z);
-    if (filt == SHADOW_FILTER_POISSON)
-        return shadow_poisson(u_shadow_maps[i], uvz, max(float(u_light_config.z), 1.0),
-                              u_light_config.w, pixel);
-    return shadow_hard(u_shadow_maps[i], uvz);
+    // Constant indices only: with a dynamically indexed sampler array in the same shader as a
+    // cube-map lookup (PBRForward's IBL variant), Mesa's llvmpipe (LLVM 15) crashes in
+    // EarlyCSE when it compiles the draw. The switch costs nothing on real GPUs.
+    switch (i) {
+    case 0: return shadow_filter(u_shadow_maps[0], uvz, pixel);
+    case 1: return shadow_filter(u_shadow_maps[1], uvz, pixel);
+    case 2: return shadow_filter(u_shadow_maps[2], uvz, pixel);
+    case 3: return shadow_filter(u_shadow_maps[3], uvz, pixel);
+    case 4: return shadow_filter(u_shadow_maps[4], uvz, pixel);
+    case 5: return shadow_filter(u_shadow_maps[5], uvz, pixel);
+    case 6: return shadow_filter(u_shadow_maps[6], uvz, pixel);
+    default: return shadow_filter(u_shadow_maps[7], uvz, pixel);
+    }
 }
 
 #endif

@@ -29,6 +29,13 @@ vec3 ibl_prefiltered(vec3 dir, float roughness) {
     return mix(a, b, lod - l0);
 }
 
+// The split-sum table at (n·v, roughness): its texels sit on a grid that includes both ends.
+vec2 ibl_brdf_lut(float ndotv, float roughness) {
+    vec2 n = vec2(textureSize(u_ibl_brdf_lut, 0));
+    vec2 uv = (vec2(ndotv, roughness) * (n - 1.0) + 0.5) / n;
+    return textureLod(u_ibl_brdf_lut, uv, 0.0).rg;
+}
+
 #ifdef FACET_BRDF_GLSL
 // Split-sum image-based lighting: c_diff × E/π × AO + prefiltered(r, roughness) × (F0·A + B) ×
 // specular occlusion (Lagarde & de Rousiers 2014, from AO and n·v), × intensity.
@@ -41,7 +48,7 @@ vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
     vec3 R = reflect(-V, N);
     vec3 irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
     vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
-    vec2 ab = textureLod(u_ibl_brdf_lut, vec2(ndotv, roughness), 0.0).rg;
+    vec2 ab = ibl_brdf_lut(ndotv, roughness);
     float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
     return u_ibl_intensity * (irradiance * c_diff * ao + prefiltered * (f0 * ab.x + ab.y) * spec_ao);
 }

@@ -10,7 +10,7 @@ TEST_CASE("facet --help and every command's --help exit 0 and document their opt
     auto top = run_facet({"--help"});
     CHECK(top.code == 0);
     CHECK(top.err.empty());
-    for (const char* c : {"render", "view", "graph", "compare"})
+    for (const char* c : {"render", "view", "graph", "compare", "bench"})
         CHECK_MESSAGE(top.out.find(std::string("  ") + c) != std::string::npos, c);
 
     const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
@@ -21,7 +21,8 @@ TEST_CASE("facet --help and every command's --help exit 0 and document their opt
         {"view", {"--scene PATH", "--pipeline PATH", "--size WxH", "--set PASS.PARAM=VALUE",
                   "--disable PASS", "--camera N", "--orbit", "--light", "--map SLOT=PATH",
                   "--flip-v", "--frames N", "--screenshot FILE.png"}},
-        {"graph", {"--scene PATH", "--lights N", "--size WxH", "--dot FILE", "--json FILE", "--params"}},
+        {"graph", {"--scene PATH", "--lights N", "--size WxH", "--dot FILE", "--json FILE", "--params",
+                   "--markdown"}},
         {"compare", {"--tolerance T", "--diff FILE.png"}},
     };
     for (const auto& [command, options] : expected) {
@@ -67,6 +68,7 @@ TEST_CASE("bad values are refused before anything is loaded") {
         {{"render", "--orbit", "a,b"}, "--orbit: expected YAW,PITCH[,DISTANCE] (degrees, degrees, radii), got 'a,b' ('a' is not a number)"},
         {{"render", "--camera", "0", "--orbit", "0,0"}, "--camera and --orbit both choose the camera: give one of them"},
         {{"view", "--screenshot", "x.png"}, "--screenshot needs --frames N (which frame to save)"},
+        {{"view", "--screenshot-ui", "x.png"}, "--screenshot-ui needs --frames N (which frame to save)"},
         {{"graph"}, "missing PIPELINE; usage: facet graph PIPELINE [--scene PATH | --lights N] [--size WxH] [--dot FILE] [--json FILE]"},
         {{"graph", "p.json", "--lights", "-1"}, "--lights -1: must be between 0 and 64"},
     };

@@ -198,6 +198,7 @@ TEST_CASE("hot reload of shaders: a shader edit is used, a broken shader keeps t
     REQUIRE_FALSE(host.errors().empty());
     CHECK(host.errors().front().message.find("tonemap.frag") != std::string::npos);
     CHECK_MESSAGE(host.errors().front().line > 0, host.errors().front().message);
+    CHECK(host.errors().front().file.find("tonemap.frag") != std::string::npos);
     host.render_frame();
     CHECK(host.output_image().u8 == negative.u8);
 

@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include "graph/registry_docs.h"
+#include "passes/registry.h"
 #include "tests/app/app_test_support.h"
 
 using namespace facet;
@@ -185,6 +187,11 @@ TEST_CASE("graph prints the plan and writes dot and plan.json; --params lists de
 
     auto dot = run_facet({"graph", pipeline, "--dot", "-"});
     CHECK(dot.out.find("digraph") == 0);  // only the dot on stdout
+
+    auto md = run_facet({"graph", "--params", "--markdown"});
+    CHECK(md.code == 0);
+    CHECK(md.out == graph::registry_to_markdown(passes::builtin_registry()));
+    CHECK(run_facet({"graph", pipeline, "--markdown"}).code == 2);
 
     auto params = run_facet({"graph", "--params"});
     CHECK(params.code == 0);

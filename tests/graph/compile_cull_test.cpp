@@ -44,10 +44,11 @@ TEST_CASE("disable: a required input whose only producer is disabled fails, nami
     const CompileResult r = compile(desc, test_registry(), options_with(2));
     REQUIRE_FALSE(r.ok());
     REQUIRE(r.diagnostics.size() == 1);
-    CHECK(r.diagnostics[0].format() ==
-          "test.json:15:55: /passes/3/inputs/hdr: error E024 disabled-producer: pass 'tonemap' (Tonemap) reads "
-          "'hdr' through its required slot 'hdr', but the only pass writing it, 'resolve', is disabled "
-          "(enable 'resolve' or bind 'hdr' to another resource)");
+    CHECK(r.diagnostics[0].format() == "test.json:15:55: /passes/3/inputs/hdr: error E024 "
+                                       "disabled-producer: pass 'tonemap' (Tonemap) reads "
+                                       "'hdr' through its required slot 'hdr', but the only pass "
+                                       "writing it, 'resolve', is disabled "
+                                       "(enable 'resolve' or bind 'hdr' to another resource)");
 }
 
 TEST_CASE("disable: another writer of the same resource still provides it") {
@@ -121,7 +122,8 @@ TEST_CASE("cull off keeps every enabled pass; the poison switch is passed throug
     {"name": "off", "type": "Blend", "enabled": false, "outputs": {"out": "junk3"}}
   ],
   "output": "out"
-})", o);
+})",
+                                       o);
     CHECK(pass_order(g) == std::vector<std::string>{"unused", "final"});
     REQUIRE(g.culled.size() == 1);
     CHECK(g.culled[0].reason == "disabled");
@@ -154,7 +156,11 @@ TEST_CASE("lifetimes: a side-effect pass extends the lifetime of what it reads")
 
     // Control: without the readback t1 ends at b and t3 reuses its texture.
     std::string without = json;
-    without.erase(without.find(",\n    {\"name\": \"dump\""), std::string(",\n    {\"name\": \"dump\", \"type\": \"Readback\", \"inputs\": {\"src\": \"t1\"}}").size());
+    without.erase(
+        without.find(",\n    {\"name\": \"dump\""),
+        std::string(
+            ",\n    {\"name\": \"dump\", \"type\": \"Readback\", \"inputs\": {\"src\": \"t1\"}}")
+            .size());
     const CompiledGraph h = compile_ok(without);
     CHECK(res(h, "t1").last == 1);
     CHECK(res(h, "t1").physical == res(h, "t3").physical);

@@ -8,7 +8,8 @@ using namespace facet::graph::test;
 
 TEST_CASE("the issue's example compiles: order, instances, params with defaults") {
     const CompiledGraph g = compile_ok(kExamplePipeline);
-    CHECK(pass_order(g) == std::vector<std::string>{"shadow[0]", "shadow[1]", "forward", "resolve", "tonemap"});
+    CHECK(pass_order(g) ==
+          std::vector<std::string>{"shadow[0]", "shadow[1]", "forward", "resolve", "tonemap"});
     REQUIRE(g.culled.size() == 1);
     CHECK(g.culled[0].name == "debug");
     CHECK(g.culled[0].reason == "disabled");
@@ -48,8 +49,10 @@ TEST_CASE("repeat: one instance per shadow light, for 0, 1 and 3 lights") {
         CAPTURE(lights);
         const CompiledGraph g = compile_ok(kExamplePipeline, options_with(lights));
         std::vector<std::string> expected;
-        for (int i = 0; i < lights; ++i) expected.push_back("shadow[" + std::to_string(i) + "]");
-        for (const char* n : {"forward", "resolve", "tonemap"}) expected.push_back(n);
+        for (int i = 0; i < lights; ++i)
+            expected.push_back("shadow[" + std::to_string(i) + "]");
+        for (const char* n : {"forward", "resolve", "tonemap"})
+            expected.push_back(n);
         CHECK(pass_order(g) == expected);
         for (int i = 0; i < lights; ++i) {
             const auto& p = g.passes[std::size_t(i)];
@@ -57,18 +60,21 @@ TEST_CASE("repeat: one instance per shadow light, for 0, 1 and 3 lights") {
             CHECK(p.light_index == i);
             REQUIRE(p.outputs.size() == 1);
             REQUIRE(p.outputs[0].resources.size() == 1);
-            CHECK(g.resources[std::size_t(p.outputs[0].resources[0])].name == "shadow_map[" + std::to_string(i) + "]");
+            CHECK(g.resources[std::size_t(p.outputs[0].resources[0])].name ==
+                  "shadow_map[" + std::to_string(i) + "]");
         }
         const SlotBinding* maps = pass(g, "forward").input("shadow_maps");
         REQUIRE(maps);
         CHECK(int(maps->resources.size()) == lights);
         CHECK(maps->fallback == (lights == 0));
         for (int i = 0; i < lights; ++i)
-            CHECK(g.resources[std::size_t(maps->resources[std::size_t(i)])].name == "shadow_map[" + std::to_string(i) + "]");
+            CHECK(g.resources[std::size_t(maps->resources[std::size_t(i)])].name ==
+                  "shadow_map[" + std::to_string(i) + "]");
         if (lights == 0) {
             REQUIRE(g.culled.size() == 2);
             CHECK(g.culled[0].name == "shadow");
-            CHECK(g.culled[0].reason == "repeat \"shadow_lights\": the scene has no shadow-casting lights");
+            CHECK(g.culled[0].reason ==
+                  "repeat \"shadow_lights\": the scene has no shadow-casting lights");
             CHECK(g.find_resource("shadow_map[0]") == -1);
         }
     }
@@ -104,11 +110,14 @@ TEST_CASE("order: independent passes keep file order, so reordering the file reo
     {"name": "final", "type": "Blend", "inputs": {"a": "z", "b": "w"}, "outputs": {"out": "out"}}
   ], "output": "out"})";
     };
-    CHECK(pass_order(compile_ok(pipeline(false))) == std::vector<std::string>{"x", "y", "z", "w", "final"});
-    CHECK(pass_order(compile_ok(pipeline(true))) == std::vector<std::string>{"y", "x", "z", "w", "final"});
+    CHECK(pass_order(compile_ok(pipeline(false))) ==
+          std::vector<std::string>{"x", "y", "z", "w", "final"});
+    CHECK(pass_order(compile_ok(pipeline(true))) ==
+          std::vector<std::string>{"y", "x", "z", "w", "final"});
 }
 
-TEST_CASE("versions: several writers run in file order; each reader sees the last write before it") {
+TEST_CASE(
+    "versions: several writers run in file order; each reader sees the last write before it") {
     // forward renders hdr_ms, a readback looks at it, an overlay draws onto it, resolve reads
     // the result. The readback must run between the two writes, whatever the file's order of
     // independent things.
@@ -123,7 +132,8 @@ TEST_CASE("versions: several writers run in file order; each reader sees the las
   ],
   "output": "ldr"
 })");
-    CHECK(pass_order(g) == std::vector<std::string>{"forward", "peek", "sky", "resolve", "tonemap"});
+    CHECK(pass_order(g) ==
+          std::vector<std::string>{"forward", "peek", "sky", "resolve", "tonemap"});
     const auto& hdr = res(g, "hdr_ms");
     CHECK(hdr.writers == std::vector<int>{0, 2});
     CHECK(hdr.readers == std::vector<int>{1, 3});
@@ -192,7 +202,8 @@ TEST_CASE("the debug pipeline: DebugView draws onto tonemap's output") {
     std::string json = kExamplePipeline;
     json.replace(json.find("\"enabled\": false,"), 17, "");
     const CompiledGraph g = compile_ok(json);
-    CHECK(pass_order(g) == std::vector<std::string>{"shadow[0]", "shadow[1]", "forward", "resolve", "tonemap", "debug"});
+    CHECK(pass_order(g) == std::vector<std::string>{"shadow[0]", "shadow[1]", "forward", "resolve",
+                                                    "tonemap", "debug"});
     CHECK(g.culled.empty());
     const auto& ldr = res(g, "ldr");
     CHECK(ldr.writers == std::vector<int>{4, 5});

@@ -51,8 +51,8 @@ TEST_CASE("alias: disjoint lifetimes with identical descriptions share a texture
 }
 
 TEST_CASE("alias: different descriptions never share") {
-    const CompiledGraph g =
-        compile_ok(chain({"", "\"format\": \"rgba16f\"", "\"half\": true", "\"format\": \"rgba16f\"", "\"half\": true"}));
+    const CompiledGraph g = compile_ok(chain({"", "\"format\": \"rgba16f\"", "\"half\": true",
+                                              "\"format\": \"rgba16f\"", "\"half\": true"}));
     // t0 rgba8 full, t1/t3 rgba16f full, t2/t4 rgba8 half.
     CHECK(res(g, "t1").physical == res(g, "t3").physical);
     CHECK(res(g, "t2").physical == res(g, "t4").physical);
@@ -88,7 +88,8 @@ TEST_CASE("alias: multisampled and single-sampled textures never share") {
     // x [2,3] and out [5,5]: both single-sample rgba16f full size, disjoint.
     CHECK(res(g, "x").physical == res(g, "out").physical);
     for (const auto& t : g.physical)
-        for (const int r : t.resources) CHECK(g.resources[std::size_t(r)].desc == t.desc);
+        for (const int r : t.resources)
+            CHECK(g.resources[std::size_t(r)].desc == t.desc);
 }
 
 TEST_CASE("alias: persistent and imported resources are never aliased") {
@@ -108,7 +109,8 @@ TEST_CASE("alias: persistent and imported resources are never aliased") {
     const auto& keep = res(g, "keep");
     CHECK(keep.persistent);  // the file says so
     CHECK(g.physical[std::size_t(env.physical)].persistent);
-    CHECK(g.physical[std::size_t(keep.physical)].resources == std::vector<int>{g.find_resource("keep")});
+    CHECK(g.physical[std::size_t(keep.physical)].resources ==
+          std::vector<int>{g.find_resource("keep")});
     CHECK(g.physical[std::size_t(env.physical)].resources.size() == 1);
     // t [2,3] and u [3,4]... keep died at 2 but is persistent: u does not take its texture.
     CHECK(res(g, "u").physical != keep.physical);
@@ -136,13 +138,15 @@ TEST_CASE("alias off gives every transient its own texture") {
 TEST_CASE("alias: the issue's example, bytes with and without aliasing") {
     const CompiledGraph g = compile_ok(kExamplePipeline);
     // Nothing in the example can share: every texture has its own description or overlaps.
-    const std::uint64_t expected = 2 * 2048ull * 2048 * 4 + 1280ull * 720 * 8 * 4 + 1280ull * 720 * 4 * 4 +
-                                   1280ull * 720 * 8 + 1280ull * 720 * 4;
+    const std::uint64_t expected = 2 * 2048ull * 2048 * 4 + 1280ull * 720 * 8 * 4 +
+                                   1280ull * 720 * 4 * 4 + 1280ull * 720 * 8 + 1280ull * 720 * 4;
     CHECK(g.bytes_unaliased == expected);
     CHECK(g.bytes_aliased == expected);
     // Two screen-sized resolves in a row do alias.
     CompileOptions o = options_with(0);
-    const CompiledGraph h = compile_ok(chain({"\"format\": \"rgba16f\"", "\"format\": \"rgba16f\"", "\"format\": \"rgba16f\""}), o);
+    const CompiledGraph h = compile_ok(
+        chain({"\"format\": \"rgba16f\"", "\"format\": \"rgba16f\"", "\"format\": \"rgba16f\""}),
+        o);
     CHECK(h.bytes_aliased == 2 * 1280ull * 720 * 8);
     CHECK(h.bytes_unaliased == 3 * 1280ull * 720 * 8);
 }
@@ -152,7 +156,7 @@ TEST_CASE("load/store: clear colours, depth clears and discards") {
     const auto& color = *pass(g, "forward").output("color");
     CHECK(color.load == LoadOp::Clear);
     CHECK(color.clear_color == glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));  // clear_color param, alpha 1
-    CHECK(color.store == StoreOp::Store);                               // resolve reads it
+    CHECK(color.store == StoreOp::Store);                             // resolve reads it
     const auto& depth = *pass(g, "forward").output("depth");
     CHECK(depth.load == LoadOp::Clear);
     CHECK(depth.clear_depth == 1.0f);
@@ -168,8 +172,10 @@ TEST_CASE("load/store: clear colours, depth clears and discards") {
 
     // A set clear colour; a Blend without... Blend has no clear_color param: black, alpha 0.
     std::string json = kExamplePipeline;
-    json.replace(json.find("\"pcf_radius\": 1"), 15, "\"pcf_radius\": 1, \"clear_color\": [1, 0, 0.5]");
-    CHECK(pass(compile_ok(json), "forward").output("color")->clear_color == glm::vec4(1.0f, 0.0f, 0.5f, 1.0f));
+    json.replace(json.find("\"pcf_radius\": 1"), 15,
+                 "\"pcf_radius\": 1, \"clear_color\": [1, 0, 0.5]");
+    CHECK(pass(compile_ok(json), "forward").output("color")->clear_color ==
+          glm::vec4(1.0f, 0.0f, 0.5f, 1.0f));
     const CompiledGraph b = compile_ok(chain({""}));
     CHECK(pass(b, "p0").output("out")->clear_color == glm::vec4(0.0f));
 }

@@ -48,21 +48,28 @@ TEST_CASE("--set changes a param by its declared type; every instance of a repea
 TEST_CASE("--set errors: E030 for syntax, params and values, E031 for passes") {
     PipelineDesc desc = example();
     CHECK(one(apply_set(desc, test_registry(), "tonemap.exposure")) ==
-          "forward.json: error E030 bad-override: --set expects PASS.PARAM=VALUE, not 'tonemap.exposure'");
-    CHECK(one(apply_set(desc, test_registry(), "exposure=1")) ==
-          "forward.json: error E030 bad-override: --set expects PASS.PARAM=VALUE, not 'exposure=1'");
+          "forward.json: error E030 bad-override: --set expects PASS.PARAM=VALUE, not "
+          "'tonemap.exposure'");
+    CHECK(
+        one(apply_set(desc, test_registry(), "exposure=1")) ==
+        "forward.json: error E030 bad-override: --set expects PASS.PARAM=VALUE, not 'exposure=1'");
     CHECK(one(apply_set(desc, test_registry(), "tonemapp.exposure=1")) ==
-          "forward.json: error E031 unknown-pass: no pass named 'tonemapp' (did you mean 'tonemap'?)");
+          "forward.json: error E031 unknown-pass: no pass named 'tonemapp' (did you mean "
+          "'tonemap'?)");
     CHECK(one(apply_set(desc, test_registry(), "tonemap.exposur=1")) ==
-          "forward.json: error E030 bad-override: --set tonemap.exposur=1: pass 'tonemap' (Tonemap) has no param "
+          "forward.json: error E030 bad-override: --set tonemap.exposur=1: pass 'tonemap' "
+          "(Tonemap) has no param "
           "'exposur'; its params: operator, exposure (did you mean 'exposure'?)");
     CHECK(one(apply_set(desc, test_registry(), "tonemap.exposure=abc")) ==
-          "forward.json: error E030 bad-override: --set tonemap.exposure=abc: param 'exposure': 'abc' is not a number");
+          "forward.json: error E030 bad-override: --set tonemap.exposure=abc: param 'exposure': "
+          "'abc' is not a number");
     CHECK(one(apply_set(desc, test_registry(), "tonemap.exposure=99")) ==
-          "forward.json: error E030 bad-override: --set tonemap.exposure=99: param 'exposure': '99' is out of range, "
+          "forward.json: error E030 bad-override: --set tonemap.exposure=99: param 'exposure': "
+          "'99' is out of range, "
           "expected 0..16");
     CHECK(one(apply_set(desc, test_registry(), "tonemap.operator=reinhart")) ==
-          "forward.json: error E030 bad-override: --set tonemap.operator=reinhart: param 'operator': 'reinhart' is "
+          "forward.json: error E030 bad-override: --set tonemap.operator=reinhart: param "
+          "'operator': 'reinhart' is "
           "not one of aces, reinhard, khronos_neutral (did you mean 'reinhard'?)");
     // Nothing changed by the failures.
     CHECK(desc.passes[3].params.at("exposure").value == 1.0);
@@ -74,8 +81,9 @@ TEST_CASE("--disable: a pass by name, E031 for an unknown one") {
     PipelineDesc desc = example();
     CHECK(apply_disable(desc, "forward").empty());
     CHECK_FALSE(desc.passes[1].enabled);
-    CHECK(one(apply_disable(desc, "shadows")) ==
-          "forward.json: error E031 unknown-pass: no pass named 'shadows' (did you mean 'shadow'?)");
+    CHECK(
+        one(apply_disable(desc, "shadows")) ==
+        "forward.json: error E031 unknown-pass: no pass named 'shadows' (did you mean 'shadow'?)");
 }
 
 TEST_CASE("parse_param_value: every declared type") {
@@ -124,4 +132,32 @@ TEST_CASE("format_value and param_type_name") {
     p.set("x", 1);
     CHECK(p.get_int("x") == 1);
     CHECK_THROWS_AS(p.get("y"), std::out_of_range);
+}
+
+TEST_CASE("ParamSet: sorted storage with a map view that follows changes") {
+    ParamSet p;
+    p.set("b", 2);
+    p.set("a", 1);
+    const auto& m = p.values();
+    REQUIRE(m.size() == 2);
+    CHECK(m.begin()->first == "a");
+    p.set("c", 3);
+    p.set("a", 5);
+    CHECK(&p.values() == &m);
+    CHECK(m.size() == 3);
+    CHECK(m.at("a") == ParamValue{5});
+    CHECK(p.get_int("a") == 5);
+    ParamSet q = p;
+    CHECK(q == p);
+    CHECK(q.values() == m);
+    q.set("a", 6);
+    CHECK_FALSE(q == p);
+    p = q;
+    CHECK(m.at("a") == ParamValue{6});  // a map handed out stays valid and follows assignment
+    ParamSet moved = std::move(q);
+    CHECK(moved.get_int("a") == 6);
+    const ParamSet r = ParamSet::from_sorted({{"z", 1}, {"y", 2}});
+    CHECK(r.values().begin()->first == "y");
+    CHECK(r.get_int("z") == 1);
+    CHECK(r.size() == 2);
 }

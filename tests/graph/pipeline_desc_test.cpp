@@ -75,14 +75,17 @@ TEST_CASE("parse: fields of the issue's example, with pointers and line:column")
 
 TEST_CASE("parse: malformed JSON reports line:column") {
     CHECK(only_error("{\n  \"passes\": [\n    {\"name\": \"a\",, }\n  ]\n}") ==
-          "p.json:3:18: error E001 malformed-json: malformed JSON: syntax error while parsing object key - "
+          "p.json:3:18: error E001 malformed-json: malformed JSON: syntax error while parsing "
+          "object key - "
           "unexpected ','; expected string literal");
-    CHECK(only_error("[1, 2") ==
-          "p.json:1:6: error E001 malformed-json: malformed JSON: syntax error while parsing array - "
-          "unexpected end of input; expected ']'");
-    CHECK(only_error("") ==
-          "p.json:1:1: error E001 malformed-json: malformed JSON: syntax error while parsing value - "
-          "unexpected end of input; expected '[', '{', or a literal");
+    CHECK(
+        only_error("[1, 2") ==
+        "p.json:1:6: error E001 malformed-json: malformed JSON: syntax error while parsing array - "
+        "unexpected end of input; expected ']'");
+    CHECK(
+        only_error("") ==
+        "p.json:1:1: error E001 malformed-json: malformed JSON: syntax error while parsing value - "
+        "unexpected end of input; expected '[', '{', or a literal");
     // A number too large for a double has a place too.
     CHECK(only_error("{\"passes\": [],\n \"x\": 1e999}") ==
           "p.json:2:7: error E001 malformed-json: malformed JSON: number overflow parsing '1e999'");
@@ -91,30 +94,41 @@ TEST_CASE("parse: malformed JSON reports line:column") {
 }
 
 TEST_CASE("parse: wrong JSON types are E002 with their pointer") {
-    CHECK(only_error(R"({"passes": [{"name": "a", "type": "Tonemap", "enabled": "yes"}], "output": "x"})") ==
-          "p.json:1:46: /passes/0/enabled: error E002 bad-field: 'enabled' must be true or false, not a string");
+    CHECK(
+        only_error(
+            R"({"passes": [{"name": "a", "type": "Tonemap", "enabled": "yes"}], "output": "x"})") ==
+        "p.json:1:46: /passes/0/enabled: error E002 bad-field: 'enabled' must be true or false, "
+        "not a string");
     CHECK(only_error(R"({"passes": {}})") ==
           "p.json:1:2: /passes: error E002 bad-field: 'passes' must be an array, not an object");
-    CHECK(only_error(R"([])") == "p.json:1:1: error E002 bad-field: the pipeline must be an object, not an array");
+    CHECK(only_error(R"([])") ==
+          "p.json:1:1: error E002 bad-field: the pipeline must be an object, not an array");
     CHECK(only_error(R"({"passes": [{"name": "a", "type": "T", "inputs": {"x": 3}}]})") ==
-          "p.json:1:51: /passes/0/inputs/x: error E002 bad-field: slot 'x' must be a resource name, not a number");
-    CHECK(only_error(R"({"passes": [{"name": "a"}]})") ==
-          "p.json:1:13: /passes/0: error E002 bad-field: missing required field 'type' in pass 'a'");
+          "p.json:1:51: /passes/0/inputs/x: error E002 bad-field: slot 'x' must be a resource "
+          "name, not a number");
+    CHECK(
+        only_error(R"({"passes": [{"name": "a"}]})") ==
+        "p.json:1:13: /passes/0: error E002 bad-field: missing required field 'type' in pass 'a'");
     CHECK(only_error(R"({"output": "x"})") ==
           "p.json:1:1: error E002 bad-field: missing required field 'passes' in the pipeline");
     CHECK(only_error(R"({"passes": [{"name": "a", "type": "T", "ouputs": {}}]})") ==
-          "p.json:1:40: /passes/0/ouputs: error E002 bad-field: unknown field 'ouputs' in pass; expected one of "
-          "name, type, enabled, side_effect, repeat, inputs, outputs, params (did you mean 'outputs'?)");
+          "p.json:1:40: /passes/0/ouputs: error E002 bad-field: unknown field 'ouputs' in pass; "
+          "expected one of "
+          "name, type, enabled, side_effect, repeat, inputs, outputs, params (did you mean "
+          "'outputs'?)");
     CHECK(only_error(R"({"passes": [{"name": "my pass", "type": "T"}]})") ==
-          "p.json:1:14: /passes/0/name: error E002 bad-field: invalid pass name 'my pass': use letters, "
+          "p.json:1:14: /passes/0/name: error E002 bad-field: invalid pass name 'my pass': use "
+          "letters, "
           "digits, '_' and '-'");
     CHECK(only_error(R"({"passes": [{"name": "a", "type": "T", "outputs": {"x": "a.b"}}]})") ==
-          "p.json:1:52: /passes/0/outputs/x: error E002 bad-field: invalid resource name 'a.b': use letters, "
+          "p.json:1:52: /passes/0/outputs/x: error E002 bad-field: invalid resource name 'a.b': "
+          "use letters, "
           "digits, '_' and '-'");
     // Keys starting with '_' are comments; "description" is free text.
     std::vector<Diagnostic> d;
     const auto desc = parse_pipeline(
-        R"({"_note": 1, "description": "hi", "passes": [{"_c": "x", "name": "a", "type": "T"}]})", "p.json", d);
+        R"({"_note": 1, "description": "hi", "passes": [{"_c": "x", "name": "a", "type": "T"}]})",
+        "p.json", d);
     REQUIRE(desc.has_value());
     CHECK(desc->description == "hi");
 }
@@ -130,38 +144,59 @@ TEST_CASE("parse: all shape errors of a file are collected") {
   "passes": [{"type": 5}, {"name": "x", "type": "T", "enabled": 1}]
 })");
     REQUIRE(d.size() == 7);
-    CHECK(d[0].format() == "p.json:2:23: /resources/a/format: error E026 bad-resource: unknown format 'rgba16'; "
-                           "expected one of rgba8, srgba8, rgba16f, rgba32f, rg16f, r32f, r8, depth32f, depth24 "
-                           "(did you mean 'rgba16f'?)");
-    CHECK(d[1].format() == "p.json:2:43: /resources/a/samples: error E026 bad-resource: samples must be 1, 2, 4 or 8, not 3");
-    CHECK(d[2].format() == "p.json:2:73: /resources/b/size/0: error E026 bad-resource: width is 0, expected 1..16384");
-    CHECK(d[3].format() == "p.json:2:96: /resources/c/size/scale: error E026 bad-resource: scale must be a number in "
-                           "(0, 16], not -1");
-    CHECK(d[4].format() == "p.json:3:14: /passes/0: error E002 bad-field: missing required field 'name' in pass");
-    CHECK(d[5].format() == "p.json:3:15: /passes/0/type: error E002 bad-field: 'type' must be a string, not a number");
-    CHECK(d[6].format() == "p.json:3:54: /passes/1/enabled: error E002 bad-field: 'enabled' must be true or false, not a number");
+    CHECK(d[0].format() ==
+          "p.json:2:23: /resources/a/format: error E026 bad-resource: unknown format 'rgba16'; "
+          "expected one of rgba8, srgba8, rgba16f, rgba32f, rg16f, r32f, r8, depth32f, depth24 "
+          "(did you mean 'rgba16f'?)");
+    CHECK(d[1].format() == "p.json:2:43: /resources/a/samples: error E026 bad-resource: samples "
+                           "must be 1, 2, 4 or 8, not 3");
+    CHECK(
+        d[2].format() ==
+        "p.json:2:73: /resources/b/size/0: error E026 bad-resource: width is 0, expected 1..16384");
+    CHECK(
+        d[3].format() ==
+        "p.json:2:96: /resources/c/size/scale: error E026 bad-resource: scale must be a number in "
+        "(0, 16], not -1");
+    CHECK(d[4].format() ==
+          "p.json:3:14: /passes/0: error E002 bad-field: missing required field 'name' in pass");
+    CHECK(
+        d[5].format() ==
+        "p.json:3:15: /passes/0/type: error E002 bad-field: 'type' must be a string, not a number");
+    CHECK(d[6].format() == "p.json:3:54: /passes/1/enabled: error E002 bad-field: 'enabled' must "
+                           "be true or false, not a number");
 }
 
 TEST_CASE("parse: hostile input neither crashes nor hangs") {
     // Deep nesting is refused before anything recursive sees it.
-    const std::string deep = "{\"passes\": [], \"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    const std::string deep =
+        "{\"passes\": [], \"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
     CHECK(only_error(deep) == "p.json:1:84: error E028 limit: JSON nested deeper than 64 levels");
     // Nesting inside params within the limit is kept as data.
     std::vector<Diagnostic> d;
     const auto desc = parse_pipeline(
-        R"({"passes": [{"name": "a", "type": "T", "params": {"p": [[[[[[[[1]]]]]]]]}}]})", "p.json", d);
+        R"({"passes": [{"name": "a", "type": "T", "params": {"p": [[[[[[[[1]]]]]]]]}}]})", "p.json",
+        d);
     CHECK(desc.has_value());
     // Huge, negative and fractional numbers where counts are expected.
-    CHECK(only_error(R"({"resources": {"a": {"format": "rgba8", "size": [99999999999999999999, 1]}}, "passes": []})") ==
-          "p.json:1:50: /resources/a/size/0: error E026 bad-resource: width is 1e+20, expected 1..16384");
-    CHECK(only_error(R"({"resources": {"a": {"format": "rgba8", "size": [-5, 1]}}, "passes": []})") ==
-          "p.json:1:50: /resources/a/size/0: error E026 bad-resource: width is -5, expected 1..16384");
-    CHECK(only_error(R"({"resources": {"a": {"format": "rgba8", "size": [1.5, 1]}}, "passes": []})") ==
-          "p.json:1:50: /resources/a/size/0: error E002 bad-field: width must be a whole number, not a number");
+    CHECK(
+        only_error(
+            R"({"resources": {"a": {"format": "rgba8", "size": [99999999999999999999, 1]}}, "passes": []})") ==
+        "p.json:1:50: /resources/a/size/0: error E026 bad-resource: width is 1e+20, expected "
+        "1..16384");
+    CHECK(
+        only_error(R"({"resources": {"a": {"format": "rgba8", "size": [-5, 1]}}, "passes": []})") ==
+        "p.json:1:50: /resources/a/size/0: error E026 bad-resource: width is -5, expected "
+        "1..16384");
+    CHECK(only_error(
+              R"({"resources": {"a": {"format": "rgba8", "size": [1.5, 1]}}, "passes": []})") ==
+          "p.json:1:50: /resources/a/size/0: error E002 bad-field: width must be a whole number, "
+          "not a number");
     CHECK(only_error(R"({"resources": {"a": {"layers": 1e300}}, "passes": []})") ==
-          "p.json:1:22: /resources/a/layers: error E026 bad-resource: layers must be 1..2048, not 1e+300");
+          "p.json:1:22: /resources/a/layers: error E026 bad-resource: layers must be 1..2048, not "
+          "1e+300");
     CHECK(only_error(R"({"resources": {"a": {"size": "scren"}}, "passes": []})") ==
-          "p.json:1:22: /resources/a/size: error E026 bad-resource: size must be \"screen\", [width, height] or "
+          "p.json:1:22: /resources/a/size: error E026 bad-resource: size must be \"screen\", "
+          "[width, height] or "
           "{\"scale\": s}, not \"scren\" (did you mean 'screen'?)");
     // Too large a file.
     CHECK(only_error(std::string(kMaxPipelineBytes + 1, ' ')) ==
@@ -178,9 +213,11 @@ TEST_CASE("parse: hostile input neither crashes nor hangs") {
 
 TEST_CASE("parse: too many passes is a limit, checked before conversion") {
     std::string json = "{\"passes\": [";
-    for (std::size_t i = 0; i <= kMaxPasses; ++i) json += i ? ",{}" : "{}";
+    for (std::size_t i = 0; i <= kMaxPasses; ++i)
+        json += i ? ",{}" : "{}";
     json += "]}";
-    CHECK(only_error(json) == "p.json:1:2: /passes: error E028 limit: 10001 passes exceed the limit of 10000");
+    CHECK(only_error(json) ==
+          "p.json:1:2: /passes: error E028 limit: 10001 passes exceed the limit of 10000");
 }
 
 TEST_CASE("parse: to_json round trip") {
@@ -231,7 +268,9 @@ TEST_CASE("load_pipeline: unreadable file and a real one") {
     CHECK_FALSE(load_pipeline("/nonexistent/dir/x.json", d));
     REQUIRE(d.size() == 1);
     CHECK(d[0].code == ErrorCode::MalformedJson);
-    CHECK(d[0].format().rfind("/nonexistent/dir/x.json: error E001 malformed-json: cannot read the file: ", 0) == 0);
+    CHECK(d[0].format().rfind(
+              "/nonexistent/dir/x.json: error E001 malformed-json: cannot read the file: ", 0) ==
+          0);
     const auto path = std::filesystem::temp_directory_path() / "facet_graph_load_test.json";
     {
         std::ofstream out(path);

@@ -31,7 +31,9 @@ std::string to_json_text(const std::vector<GenPass>& passes, const std::string& 
         for (std::size_t k = 0; k < p.inputs.size(); ++k)
             j += (k ? ", \"" : "\"") + p.inputs[k].first + "\": \"" + p.inputs[k].second + "\"";
         j += "}";
-        if (!p.output.empty()) j += R"(, "outputs": {")" + std::string(p.type == "Overlay" ? "dst" : "out") + R"(": ")" + p.output + "\"}";
+        if (!p.output.empty())
+            j += R"(, "outputs": {")" + std::string(p.type == "Overlay" ? "dst" : "out") +
+                 R"(": ")" + p.output + "\"}";
         if (!p.params.empty()) j += ", \"params\": {" + p.params + "}";
         j += "}";
     }
@@ -64,10 +66,11 @@ TEST_CASE("property: random DAGs order every dependency and never share overlapp
             } else {
                 p.type = "Blend";
                 for (const char* slot : {"a", "b", "c"})
-                    if (!written.empty() && rng() % 2) p.inputs.push_back({slot, written[rng() % written.size()]});
+                    if (!written.empty() && rng() % 2)
+                        p.inputs.push_back({slot, written[rng() % written.size()]});
                 p.output = std::string("r").append(std::to_string(i));
-                p.params = std::string("\"format\": \"") + (rng() % 2 ? "rgba16f" : "rgba8") + "\", \"half\": " +
-                           (rng() % 3 == 0 ? "true" : "false");
+                p.params = std::string("\"format\": \"") + (rng() % 2 ? "rgba16f" : "rgba8") +
+                           "\", \"half\": " + (rng() % 3 == 0 ? "true" : "false");
                 written.push_back(p.output);
             }
             passes.push_back(std::move(p));
@@ -92,16 +95,18 @@ TEST_CASE("property: random DAGs order every dependency and never share overlapp
         // a reader sees the last write before it in file order (or the last one if none).
         std::map<std::string, std::vector<int>> writers;  // resource -> file indices
         for (int i = 0; i < int(passes.size()); ++i)
-            if (!passes[std::size_t(i)].output.empty()) writers[passes[std::size_t(i)].output].push_back(i);
+            if (!passes[std::size_t(i)].output.empty())
+                writers[passes[std::size_t(i)].output].push_back(i);
         std::vector<int> pos(passes.size(), -1);
-        for (int k = 0; k < int(g.passes.size()); ++k) pos[std::size_t(g.passes[std::size_t(k)].file_index)] = k;
+        for (int k = 0; k < int(g.passes.size()); ++k)
+            pos[std::size_t(g.passes[std::size_t(k)].file_index)] = k;
         for (int i = 0; i < int(passes.size()); ++i) {
             if (pos[std::size_t(i)] < 0) continue;
             for (const auto& [slot, r] : passes[std::size_t(i)].inputs) {
                 const auto& w = writers.at(r);
                 auto before = std::lower_bound(w.begin(), w.end(), i);
                 const int seen = before == w.begin() ? w.back() : *(before - 1);
-                CHECK(pos[std::size_t(seen)] >= 0);             // what it reads was kept
+                CHECK(pos[std::size_t(seen)] >= 0);                   // what it reads was kept
                 CHECK(pos[std::size_t(seen)] < pos[std::size_t(i)]);  // ... and runs first
                 if (before != w.begin() && before != w.end() && pos[std::size_t(*before)] >= 0)
                     CHECK(pos[std::size_t(i)] < pos[std::size_t(*before)]);  // the next write waits
@@ -110,12 +115,16 @@ TEST_CASE("property: random DAGs order every dependency and never share overlapp
         // Writers of a resource run in file order.
         for (const auto& r : g.resources)
             for (std::size_t k = 1; k < r.writers.size(); ++k)
-                CHECK(g.passes[std::size_t(r.writers[k - 1])].file_index < g.passes[std::size_t(r.writers[k])].file_index);
-        // Lifetimes cover every use; shared textures have disjoint lifetimes and equal descriptions.
+                CHECK(g.passes[std::size_t(r.writers[k - 1])].file_index <
+                      g.passes[std::size_t(r.writers[k])].file_index);
+        // Lifetimes cover every use; shared textures have disjoint lifetimes and equal
+        // descriptions.
         for (int r = 0; r < int(g.resources.size()); ++r) {
             const auto& res = g.resources[std::size_t(r)];
-            for (const int k : res.writers) CHECK((res.first <= k && k <= res.last));
-            for (const int k : res.readers) CHECK((res.first <= k && k <= res.last));
+            for (const int k : res.writers)
+                CHECK((res.first <= k && k <= res.last));
+            for (const int k : res.readers)
+                CHECK((res.first <= k && k <= res.last));
             if (r == g.output) CHECK(res.last == int(g.passes.size()) - 1);
             REQUIRE(res.physical >= 0);
         }
@@ -144,8 +153,10 @@ TEST_CASE("property: random DAGs order every dependency and never share overlapp
                 for (const int r : b.resources) {
                     const auto& res = g.resources[std::size_t(r)];
                     needed = needed || r == g.output ||
-                             std::any_of(res.readers.begin(), res.readers.end(), [&](int q) { return q > k; }) ||
-                             std::any_of(res.writers.begin(), res.writers.end(), [&](int q) { return q > k; });
+                             std::any_of(res.readers.begin(), res.readers.end(),
+                                         [&](int q) { return q > k; }) ||
+                             std::any_of(res.writers.begin(), res.writers.end(),
+                                         [&](int q) { return q > k; });
                 }
             CHECK(needed);
         }
@@ -174,7 +185,8 @@ TEST_CASE("a 1000-pass pipeline compiles") {
     CHECK(g.bytes_aliased < g.bytes_unaliased / 4);
     for (const auto& t : g.physical)
         for (std::size_t a = 1; a < t.resources.size(); ++a)
-            CHECK(g.resources[std::size_t(t.resources[a - 1])].last < g.resources[std::size_t(t.resources[a])].first);
+            CHECK(g.resources[std::size_t(t.resources[a - 1])].last <
+                  g.resources[std::size_t(t.resources[a])].first);
 }
 
 TEST_CASE("hostile input: mutations of a valid file never crash or hang") {
@@ -188,10 +200,18 @@ TEST_CASE("hostile input: mutations of a valid file never crash or hang") {
         for (int e = 0; e < edits; ++e) {
             const std::size_t at = rng() % s.size();
             switch (rng() % 4) {
-            case 0: s[at] = alphabet[rng() % alphabet.size()]; break;
-            case 1: s.erase(at, 1 + rng() % 8); break;
-            case 2: s.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-            case 3: s.insert(at, s.substr(rng() % s.size(), rng() % 40)); break;
+            case 0:
+                s[at] = alphabet[rng() % alphabet.size()];
+                break;
+            case 1:
+                s.erase(at, 1 + rng() % 8);
+                break;
+            case 2:
+                s.insert(at, 1, alphabet[rng() % alphabet.size()]);
+                break;
+            case 3:
+                s.insert(at, s.substr(rng() % s.size(), rng() % 40));
+                break;
             }
             if (s.empty()) s.push_back('{');
         }
@@ -202,7 +222,8 @@ TEST_CASE("hostile input: mutations of a valid file never crash or hang") {
             CHECK_FALSE(plan_to_dot(*out.graph).empty());
         } else {
             CHECK_FALSE(out.diagnostics.empty());
-            for (const auto& d : out.diagnostics) CHECK_FALSE(d.message.empty());
+            for (const auto& d : out.diagnostics)
+                CHECK_FALSE(d.message.empty());
         }
     }
     CHECK(ok > 0);

@@ -19,19 +19,25 @@ inline std::string synthetic_pipeline(int passes, unsigned seed = 1) {
          R"("hdr_ms": {"format": "rgba16f", "size": "screen", "samples": 4},)"
          R"("depth_ms": {"format": "depth32f", "size": "screen", "samples": 4}},)"
          "\n\"passes\": [\n";
-    j += R"({"name": "shadow", "type": "ShadowDepth", "repeat": "shadow_lights", "outputs": {"depth": "shadow_map[]"}, "params": {"resolution": 1024}},)"
-         "\n";
-    j += R"({"name": "forward", "type": "PBRForward", "inputs": {"shadow_maps": "shadow_map[]"}, "outputs": {"color": "hdr_ms", "depth": "depth_ms"}},)"
-         "\n";
-    j += R"({"name": "resolve", "type": "MSAAResolve", "inputs": {"src": "hdr_ms"}, "outputs": {"dst": "r2"}})";
+    j +=
+        R"({"name": "shadow", "type": "ShadowDepth", "repeat": "shadow_lights", "outputs": {"depth": "shadow_map[]"}, "params": {"resolution": 1024}},)"
+        "\n";
+    j +=
+        R"({"name": "forward", "type": "PBRForward", "inputs": {"shadow_maps": "shadow_map[]"}, "outputs": {"color": "hdr_ms", "depth": "depth_ms"}},)"
+        "\n";
+    j +=
+        R"({"name": "resolve", "type": "MSAAResolve", "inputs": {"src": "hdr_ms"}, "outputs": {"dst": "r2"}})";
     std::vector<std::string> recent = {"r2"};
     const int body = passes - 4;  // shadow, forward, resolve ... tonemap
     for (int i = 3; i < 3 + body; ++i) {
         const std::string name = std::string("p").append(std::to_string(i));
         j += ",\n";
-        const auto pick = [&]() { return recent[recent.size() - 1 - rng() % std::min<std::size_t>(recent.size(), 6)]; };
+        const auto pick = [&]() {
+            return recent[recent.size() - 1 - rng() % std::min<std::size_t>(recent.size(), 6)];
+        };
         if (i % 25 == 0) {
-            j += R"({"name": ")" + name + R"(", "type": "Readback", "inputs": {"src": ")" + pick() + R"("}})";
+            j += R"({"name": ")" + name + R"(", "type": "Readback", "inputs": {"src": ")" + pick() +
+                 R"("}})";
             continue;
         }
         if (i % 10 == 0) {
@@ -46,12 +52,14 @@ inline std::string synthetic_pipeline(int passes, unsigned seed = 1) {
         if (chance(60)) j += R"(, "b": ")" + pick() + "\"";
         if (chance(30)) j += R"(, "c": ")" + pick() + "\"";
         j += R"(}, "outputs": {"out": ")" + out + R"("}, "params": {"format": ")" +
-             (chance(50) ? "rgba16f" : "rgba8") + R"(", "half": )" + (chance(25) ? "true" : "false") +
-             R"(, "weight": 0.5}})";
+             (chance(50) ? "rgba16f" : "rgba8") + R"(", "half": )" +
+             (chance(25) ? "true" : "false") + R"(, "weight": 0.5}})";
         // Some results are never read again: dead branches the compiler culls.
         if (i % 50 != 7 && !chance(8)) recent.push_back(out);
     }
-    j += ",\n" R"({"name": "tonemap", "type": "Tonemap", "inputs": {"hdr": ")" + recent.back() +
+    j += ",\n"
+         R"({"name": "tonemap", "type": "Tonemap", "inputs": {"hdr": ")" +
+         recent.back() +
          R"("}, "outputs": {"ldr": "ldr"}, "params": {"operator": "reinhard"}}],)"
          "\n\"output\": \"ldr\"}\n";
     return j;

@@ -38,8 +38,9 @@ inline SlotDecl out_slot(std::string name, SlotKind kind, OutputInit init,
     return s;
 }
 
-inline ParamDecl param(std::string name, ParamType type, ParamValue def, std::optional<double> lo = {},
-                       std::optional<double> hi = {}, std::vector<std::string> choices = {}) {
+inline ParamDecl param(std::string name, ParamType type, ParamValue def,
+                       std::optional<double> lo = {}, std::optional<double> hi = {},
+                       std::vector<std::string> choices = {}) {
     ParamDecl p;
     p.name = std::move(name);
     p.type = type;
@@ -65,14 +66,15 @@ inline PassRegistry make_test_registry() {
         PassType t;
         t.name = "ShadowDepth";
         t.help = "depth map of one light";
-        t.slots.push_back(out_slot("depth", SlotKind::Depth, OutputInit::Clear,
-                                   [](const ParamSet& p) {
-                                       SizeSpec s;
-                                       s.kind = SizeSpec::Kind::Fixed;
-                                       s.width = s.height = p.get_int("resolution");
-                                       return desc_of(Format::Depth32F, s);
-                                   },
-                                   SampleReq::Single));
+        t.slots.push_back(out_slot(
+            "depth", SlotKind::Depth, OutputInit::Clear,
+            [](const ParamSet& p) {
+                SizeSpec s;
+                s.kind = SizeSpec::Kind::Fixed;
+                s.width = s.height = p.get_int("resolution");
+                return desc_of(Format::Depth32F, s);
+            },
+            SampleReq::Single));
         t.params.push_back(param("resolution", ParamType::Int, 2048, 16, 16384));
         t.params.push_back(param("bias", ParamType::Float, 0.5f, 0.0, 100.0));
         r.add(std::move(t));
@@ -81,18 +83,22 @@ inline PassRegistry make_test_registry() {
         PassType t;
         t.name = "PBRForward";
         t.help = "forward shading";
-        t.slots.push_back(in_slot("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow", true));
-        t.slots.push_back(in_slot("environment", SlotKind::Color, SampleReq::Single, false, "black"));
+        t.slots.push_back(
+            in_slot("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow", true));
+        t.slots.push_back(
+            in_slot("environment", SlotKind::Color, SampleReq::Single, false, "black"));
         // Its descriptions are only defaults: the file may render at any size or format.
         t.slots.push_back(out_slot("color", SlotKind::Color, OutputInit::Clear,
                                    [](const ParamSet&) { return desc_of(Format::RGBA16F); }));
         t.slots.push_back(out_slot("depth", SlotKind::Depth, OutputInit::Clear,
                                    [](const ParamSet&) { return desc_of(Format::Depth32F); }));
-        for (auto& s : t.slots) s.desc_overridable = s.dir == SlotDir::Output;
+        for (auto& s : t.slots)
+            s.desc_overridable = s.dir == SlotDir::Output;
         t.params.push_back(param("pcf_radius", ParamType::Int, 1, 0, 8));
         t.params.push_back(param("shadow_filter", ParamType::Enum, std::string("pcf"), {}, {},
                                  {"hard", "pcf", "poisson"}));
-        t.params.push_back(param("clear_color", ParamType::Color, glm::vec3(0.25f, 0.5f, 0.75f), 0.0, 1000.0));
+        t.params.push_back(
+            param("clear_color", ParamType::Color, glm::vec3(0.25f, 0.5f, 0.75f), 0.0, 1000.0));
         r.add(std::move(t));
     }
     {
@@ -100,8 +106,9 @@ inline PassRegistry make_test_registry() {
         t.name = "MSAAResolve";
         t.help = "resolves samples";
         t.slots.push_back(in_slot("src", SlotKind::Color, SampleReq::Multi, true));
-        t.slots.push_back(out_slot("dst", SlotKind::Color, OutputInit::Overwrite,
-                                   [](const ParamSet&) { return desc_of(Format::RGBA16F); }, SampleReq::Single));
+        t.slots.push_back(out_slot(
+            "dst", SlotKind::Color, OutputInit::Overwrite,
+            [](const ParamSet&) { return desc_of(Format::RGBA16F); }, SampleReq::Single));
         r.add(std::move(t));
     }
     {
@@ -109,8 +116,9 @@ inline PassRegistry make_test_registry() {
         t.name = "Tonemap";
         t.help = "HDR to display";
         t.slots.push_back(in_slot("hdr", SlotKind::Color, SampleReq::Single, true));
-        t.slots.push_back(out_slot("ldr", SlotKind::Color, OutputInit::Overwrite,
-                                   [](const ParamSet&) { return desc_of(Format::RGBA8); }, SampleReq::Single));
+        t.slots.push_back(out_slot(
+            "ldr", SlotKind::Color, OutputInit::Overwrite,
+            [](const ParamSet&) { return desc_of(Format::RGBA8); }, SampleReq::Single));
         t.params.push_back(param("operator", ParamType::Enum, std::string("aces"), {}, {},
                                  {"aces", "reinhard", "khronos_neutral"}));
         t.params.push_back(param("exposure", ParamType::Float, 1.0f, 0.0, 16.0));
@@ -121,9 +129,11 @@ inline PassRegistry make_test_registry() {
         t.name = "DebugView";
         t.help = "diagnostic views";
         t.slots.push_back(in_slot("hdr", SlotKind::Color, SampleReq::Single, false, "black"));
-        t.slots.push_back(in_slot("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow", true));
-        t.slots.push_back(out_slot("ldr", SlotKind::Color, OutputInit::Preserve,
-                                   [](const ParamSet&) { return desc_of(Format::RGBA8); }, SampleReq::Single));
+        t.slots.push_back(
+            in_slot("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow", true));
+        t.slots.push_back(out_slot(
+            "ldr", SlotKind::Color, OutputInit::Preserve,
+            [](const ParamSet&) { return desc_of(Format::RGBA8); }, SampleReq::Single));
         t.params.push_back(param("view", ParamType::Enum, std::string("normal"), {}, {},
                                  {"normal", "depth", "shadow_map"}));
         t.params.push_back(param("clear_color", ParamType::Color, glm::vec3(0.0f), 0.0, 1.0));
@@ -143,16 +153,20 @@ inline PassRegistry make_test_registry() {
         PassType t;
         t.name = "Blend";
         t.help = "mixes up to three inputs";
-        for (const char* n : {"a", "b", "c"}) t.slots.push_back(in_slot(n, SlotKind::Color, SampleReq::Any, false, "black"));
-        t.slots.push_back(out_slot("out", SlotKind::Color, OutputInit::Clear, [](const ParamSet& p) {
-            SizeSpec s;
-            if (p.get_bool("half")) {
-                s.kind = SizeSpec::Kind::Scale;
-                s.scale = 0.5;
-            }
-            return desc_of(p.get_enum("format") == "rgba16f" ? Format::RGBA16F : Format::RGBA8, s);
-        }));
-        t.params.push_back(param("format", ParamType::Enum, std::string("rgba8"), {}, {}, {"rgba8", "rgba16f"}));
+        for (const char* n : {"a", "b", "c"})
+            t.slots.push_back(in_slot(n, SlotKind::Color, SampleReq::Any, false, "black"));
+        t.slots.push_back(
+            out_slot("out", SlotKind::Color, OutputInit::Clear, [](const ParamSet& p) {
+                SizeSpec s;
+                if (p.get_bool("half")) {
+                    s.kind = SizeSpec::Kind::Scale;
+                    s.scale = 0.5;
+                }
+                return desc_of(p.get_enum("format") == "rgba16f" ? Format::RGBA16F : Format::RGBA8,
+                               s);
+            }));
+        t.params.push_back(
+            param("format", ParamType::Enum, std::string("rgba8"), {}, {}, {"rgba8", "rgba16f"}));
         t.params.push_back(param("half", ParamType::Bool, false));
         t.params.push_back(param("weight", ParamType::Float, 1.0f, 0.0, 1.0));
         t.params.push_back(param("label", ParamType::String, std::string("")));

@@ -31,12 +31,14 @@ inline Outcome compile_text(const std::string& json, const CompileOptions& o = o
     if (!desc) return out;
     auto r = compile(*desc, test_registry(), o);
     out.graph = std::move(r.graph);
-    for (auto& d : r.diagnostics) out.diagnostics.push_back(std::move(d));
+    for (auto& d : r.diagnostics)
+        out.diagnostics.push_back(std::move(d));
     return out;
 }
 
 // Compiles and REQUIREs success.
-inline CompiledGraph compile_ok(const std::string& json, const CompileOptions& o = options_with(2)) {
+inline CompiledGraph compile_ok(const std::string& json,
+                                const CompileOptions& o = options_with(2)) {
     Outcome out = compile_text(json, o);
     INFO(out.errors());
     REQUIRE(out.graph.has_value());
@@ -45,7 +47,8 @@ inline CompiledGraph compile_ok(const std::string& json, const CompileOptions& o
 
 inline std::vector<std::string> pass_order(const CompiledGraph& g) {
     std::vector<std::string> n;
-    for (const auto& p : g.passes) n.push_back(p.name);
+    for (const auto& p : g.passes)
+        n.push_back(p.name);
     return n;
 }
 

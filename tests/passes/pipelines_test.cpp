@@ -62,6 +62,8 @@ TEST_CASE("every pipeline compiles against 0, 1 and 2 lights and renders without
         for (int lights : {0, 1, 2}) {
             CAPTURE(file.filename().string());
             CAPTURE(lights);
+            // To stderr at once, so that a driver crash still names the pipeline.
+            std::fprintf(stderr, "pipeline %s, %d lights\n", file.filename().c_str(), lights);
             auto g = compile_file(file, lights, size);
             if (!g) continue;
             Scene scene = scene_with_lights(lights);

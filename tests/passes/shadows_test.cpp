@@ -165,7 +165,7 @@ AcneCount count_acne(float azimuth, float elevation, const test::ForwardOptions&
 
 TEST_CASE("shadows: no acne and no peter-panning on the lit plane, light elevation 10°..89°") {
     test::GlErrorGuard guard;
-    for (float elevation : {10.0f, 20.0f, 35.0f, 50.0f, 65.0f, 80.0f, 89.0f}) {
+    for (float elevation : {10.0f, 20.0f, 35.0f, 50.0f, 65.0f, 80.0f, 89.0f, 90.0f}) {
         int dark_total = 0;
         for (float azimuth : {30.0f, 120.0f, 200.0f}) {
             CAPTURE(elevation);

@@ -139,12 +139,22 @@ TEST_CASE(
     b.input(add2, "a", {x});
     b.fallback(add2, "b");
     b.output(add2, "out", {s2});
+    const int add3 = b.pass("add_unbound", add_type()); // "b" not in the plan at all
+    b.input(add3, "a", {y});
+    const int s3 = b.resource("only_y", Format::RGBA32F);
+    b.output(add3, "out", {s3});
     b.set_output(s1);
 
     Executor ex;
     ex.set_plan(b.build(false), nullptr);
     FrameData frame;
+    counters().add_units.clear();
     ex.execute(frame);
+    // "b" is declared first: unit 8; "a" unit 9, whether "b" is bound, a fallback or absent.
+    const int first = int(PassContext::kFirstInputUnit);
+    CHECK(counters().add_units == std::vector<std::pair<int, int>>{
+                                      {first + 1, first}, {first + 1, first}, {first + 1, first}});
+    CHECK(px(ex.read_back(s3), 0, 0)[0] == 0.5f);
     const Image sum = ex.read_back(s1);
     CHECK(px(sum, 1, 1)[0] == 1.5f);
     CHECK(px(sum, 1, 1)[1] == 2.25f);

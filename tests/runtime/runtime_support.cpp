@@ -286,6 +286,7 @@ public:
     }
     void execute(PassContext& ctx) override {
         ++counters().executes;
+        counters().add_units.emplace_back(ctx.input_unit("a"), ctx.input_unit("b"));
         glUseProgram(program_.id());
         // The executor has bound the inputs to their units; fallbacks keep a unit, unbound.
         glUniform1i(glGetUniformLocation(program_.id(), "u_a"), ctx.input_unit("a"));

@@ -75,6 +75,7 @@ struct Counters {
     int prepares = 0, executes = 0, creates = 0;
     std::vector<int> lights_seen;
     std::vector<std::size_t> shadow_sizes;
+    std::vector<std::pair<int, int>> add_units; // Add passes: (input_unit("a"), input_unit("b"))
 };
 Counters& counters();
 

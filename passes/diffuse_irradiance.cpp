@@ -1,0 +1,57 @@
+// DiffuseIrradiance: the environment's cosine-weighted irradiance (÷ π) as a small persistent
+// cube, once per environment (or from the disk cache). PBRForward: diffuse = c_diff × this × AO.
+#include "passes/ibl_bake.h"
+#include "passes/ibl_common.h"
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+class DiffuseIrradiancePass final : public IblBakePass {
+public:
+    DiffuseIrradiancePass() : IblBakePass("irradiance", {"environment"}) {}
+
+private:
+    void prepare_programs(const graph::PrepareContext& ctx) override {
+        program_ = build_pass_program(ctx, irradiance_program_desc(), watched_);
+    }
+    void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
+        const graph::TextureView* env = ctx.input("environment");
+        if (!env || env->desc.layers != 6) return;
+        bake_irradiance(program_.id(), *env, out);
+    }
+    gl::Program program_;
+};
+
+}  // namespace
+
+graph::PassType declare_DiffuseIrradiance() {
+    using namespace graph;
+    PassType t;
+    t.name = "DiffuseIrradiance";
+    t.help = "cosine-convolved environment (irradiance / π) as a small persistent cube map, "
+             "computed once and cached on disk";
+    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, true, "",
+                                    "the EnvironmentCubemap cube (6 layers)"));
+    SlotDecl out = color_output("irradiance", OutputInit::Overwrite,
+                                "irradiance / π cube: rgba16f, size × size × 6 layers");
+    out.persistent = true;
+    out.samples = SampleReq::Single;
+    out.default_desc = [](const ParamSet& p) {
+        ResourceDesc d;
+        d.format = Format::RGBA16F;
+        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
+        d.layers = 6;
+        return d;
+    };
+    t.slots.push_back(std::move(out));
+    t.params.push_back(param_int("size", 32, 4, 256,
+                                 "cube face edge (irradiance is smooth: 32 is plenty)"));
+    t.params.push_back(param_no_cache());
+    t.create = [] { return std::make_unique<DiffuseIrradiancePass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_DiffuseIrradiance() { return {irradiance_program_desc()}; }
+
+}  // namespace facet::passes

@@ -1,0 +1,118 @@
+// EnvironmentCubemap: an equirectangular Radiance .hdr (or, with `file` = "", a procedural sky)
+// → a persistent 6-layer cube resource, once (or loaded from the disk cache).
+#include <cmath>
+#include <stdexcept>
+
+#include "core/image/image.h"
+#include "passes/ibl_common.h"
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+gl::ProgramDesc environment_program() {
+    return {"EnvironmentCubemap/environment", {{GL_COMPUTE_SHADER, "ibl/environment.comp"}}, {}};
+}
+
+class EnvironmentCubemapPass final : public IblBakePass {
+public:
+    EnvironmentCubemapPass() : IblBakePass("environment", {}) {}
+
+private:
+    void prepare_programs(const graph::PrepareContext& ctx) override {
+        program_ = build_pass_program(ctx, environment_program(), watched_);
+        // Hash the file here: a missing file fails the plan (last good pipeline stays), and a
+        // cache hit never decodes the image.
+        file_ = ctx.pass.params.get_string("file");
+        file_hash_ = file_.empty() ? std::string() : file_hash_hex(file_);
+    }
+
+    std::string source_key(const graph::PassContext& ctx) const override {
+        return file_.empty() ? "procedural:" + ctx.params().get_enum("procedural")
+                             : "hdr:" + file_hash_;
+    }
+
+    void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
+        const auto& params = ctx.params();
+        const GLuint p = program_.id();
+        const int size = out.desc.width;
+        gl::Texture equirect;
+        int mode = enum_index(*ctx.pass().type, params, "procedural") == 0 ? 1 : 2;
+        float lod = 0.0f;
+        if (!file_.empty()) {
+            const Image img = load_image(file_, 4);
+            if (!img.is_float)
+                throw std::runtime_error(file_ + ": not a float (Radiance .hdr) image");
+            equirect = gl::Texture(GL_TEXTURE_2D, "EnvironmentCubemap/equirect");
+            const int levels = mip_levels(std::max(img.width, img.height));
+            glTextureStorage2D(equirect.id(), levels, GL_RGBA32F, img.width, img.height);
+            glTextureSubImage2D(equirect.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT,
+                                img.f32.data());
+            glGenerateTextureMipmap(equirect.id());
+            glTextureParameteri(equirect.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+            glTextureParameteri(equirect.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTextureParameteri(equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+            glTextureParameteri(equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            // Four faces span the equirect's width: pick the mip with about one texel per texel.
+            lod = std::max(0.0f, std::log2(float(img.width) / (4.0f * float(size))));
+            mode = 0;
+        }
+        glUseProgram(p);
+        glProgramUniform1i(p, 0, size);
+        glProgramUniform1i(p, 1, mode);
+        glProgramUniform1f(p, 2, params.get_float("intensity"));
+        glProgramUniform1f(p, 3, lod);
+        glBindTextureUnit(0, equirect.id());
+        glBindSampler(0, 0);
+        glBindImageTexture(0, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glDispatchCompute(GLuint((size + 7) / 8), GLuint((size + 7) / 8), 6);
+        glMemoryBarrier(GL_ALL_BARRIER_BITS);
+        glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindTextureUnit(0, 0);
+        glUseProgram(0);
+    }
+
+    gl::Program program_;
+    std::string file_, file_hash_;
+};
+
+}  // namespace
+
+graph::PassType declare_EnvironmentCubemap() {
+    using namespace graph;
+    PassType t;
+    t.name = "EnvironmentCubemap";
+    t.help = "an equirectangular .hdr (or a procedural sky) as a persistent cube map (6 layers), "
+             "computed once and cached on disk";
+    SlotDecl out = color_output("environment", OutputInit::Overwrite,
+                                "radiance cube: rgba16f, size × size × 6 layers (+X −X +Y −Y +Z −Z)");
+    out.persistent = true;
+    out.samples = SampleReq::Single;
+    out.default_desc = [](const ParamSet& p) {
+        ResourceDesc d;
+        d.format = Format::RGBA16F;
+        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
+        d.layers = 6;
+        return d;
+    };
+    t.slots.push_back(std::move(out));
+    ParamDecl file;
+    file.name = "file";
+    file.type = ParamType::String;
+    file.default_value = std::string();
+    file.help = "equirectangular Radiance .hdr; \"\" = the procedural environment";
+    t.params.push_back(std::move(file));
+    t.params.push_back(param_enum("procedural", "sky", {"sky", "uniform"},
+                                  "without a file: sky = a sky gradient with a soft sun; uniform = "
+                                  "constant white (the furnace test)"));
+    t.params.push_back(param_int("size", 256, 8, 2048,
+                                 "cube face edge in texels (256 matches a 1k equirect)"));
+    t.params.push_back(param_float("intensity", 1.0f, 0.0, 1000.0, "radiance multiplier"));
+    t.params.push_back(param_no_cache());
+    t.create = [] { return std::make_unique<EnvironmentCubemapPass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_EnvironmentCubemap() { return {environment_program()}; }
+
+}  // namespace facet::passes

@@ -1,0 +1,133 @@
+// Skybox: the background behind the forward pass's geometry (where depth is still the far
+// plane): the environment sharp, blurred (the prefiltered map at `blur` roughness) or a solid
+// colour. Draws onto PBRForward's colour and depth targets (Preserve), any sample count.
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "passes/ibl_common.h"
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+gl::ProgramDesc skybox_program() {
+    return {"Skybox/skybox",
+            {{GL_VERTEX_SHADER, "ibl/skybox.vert"}, {GL_FRAGMENT_SHADER, "ibl/skybox.frag"}},
+            {}};
+}
+
+class SkyboxPass final : public graph::Pass {
+public:
+    void prepare(const graph::PrepareContext& ctx) override {
+        watched_.clear();
+        program_ = build_pass_program(ctx, skybox_program(), watched_);
+        if (!vao_) vao_ = make_empty_vao("Skybox/vao");
+        env_view_.reset();
+        prefiltered_view_.reset();
+        if (!dummy_cube_) {
+            // Bound when an input is missing: llvmpipe misbehaves on draws whose sampler units
+            // hold no complete texture of the sampler's type (see PBRForward's visibility).
+            dummy_cube_ = gl::Texture(GL_TEXTURE_CUBE_MAP, "Skybox/no_environment");
+            glTextureStorage2D(dummy_cube_.id(), 1, GL_RGBA16F, 1, 1);
+            dummy_array_ = gl::Texture(GL_TEXTURE_CUBE_MAP_ARRAY, "Skybox/no_prefiltered");
+            glTextureStorage3D(dummy_array_.id(), 1, GL_RGBA16F, 1, 1, 6);
+            const float zero[4 * 6] = {};
+            glTextureSubImage3D(dummy_cube_.id(), 0, 0, 0, 0, 1, 1, 6, GL_RGBA, GL_FLOAT, zero);
+            glTextureSubImage3D(dummy_array_.id(), 0, 0, 0, 0, 1, 1, 6, GL_RGBA, GL_FLOAT, zero);
+        }
+    }
+
+    void execute(graph::PassContext& ctx) override {
+        const auto& params = ctx.params();
+        const graph::PassType& type = *ctx.pass().type;
+        const int background = enum_index(type, params, "background");  // environment, color, none
+        if (background == 2) return;
+        const GLuint env = ctx.input("environment") ? env_view_.get(*ctx.input("environment")) : 0;
+        const graph::TextureView* pre_in = ctx.input("prefiltered");
+        const GLuint pre = pre_in ? prefiltered_view_.get(*pre_in) : 0;
+        const float blur = params.get_float("blur");
+        int mode = 2;
+        if (background == 0) {
+            if (blur > 0.0f && pre) mode = 1;
+            else if (env) mode = 0;
+            else if (pre) mode = 1;  // only the prefiltered map: its sharpest level at blur 0
+        }
+        graph::FrameData& frame = ctx.frame();
+        const glm::mat4 inv_proj = glm::inverse(frame.projection);
+        const glm::mat3 inv_view_rot = glm::transpose(glm::mat3(frame.view));
+        const float angle = glm::radians(params.get_float("rotation"));
+        const GLuint p = program_.id();
+        glProgramUniformMatrix4fv(p, 0, 1, GL_FALSE, &inv_proj[0][0]);
+        glProgramUniformMatrix3fv(p, 1, 1, GL_FALSE, &inv_view_rot[0][0]);
+        glProgramUniform1i(p, 2, mode);
+        const glm::vec3 color = params.get_vec3("color");
+        glProgramUniform3fv(p, 3, 1, &color[0]);
+        glProgramUniform1f(p, 4, blur);
+        glProgramUniform1f(p, 20, params.get_float("intensity"));
+        glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
+        glProgramUniform1f(p, 22, pre_in ? float(pre_in->desc.layers / 6) : 1.0f);
+
+        reset_gl_state();
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glBindTextureUnit(kIblEnvironmentUnit, env ? env : dummy_cube_.id());
+        glBindTextureUnit(kIblPrefilteredUnit, pre ? pre : dummy_array_.id());
+        glBindSampler(kIblEnvironmentUnit, 0);
+        glBindSampler(kIblPrefilteredUnit, 0);
+        glUseProgram(p);
+        glBindVertexArray(vao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glUseProgram(0);
+        glBindTextureUnit(kIblEnvironmentUnit, 0);
+        glBindTextureUnit(kIblPrefilteredUnit, 0);
+        reset_gl_state();
+    }
+
+    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+
+private:
+    gl::Program program_;
+    gl::VertexArray vao_;
+    CubeView env_view_, prefiltered_view_;
+    gl::Texture dummy_cube_, dummy_array_;
+    std::vector<std::filesystem::path> watched_;
+};
+
+}  // namespace
+
+graph::PassType declare_Skybox() {
+    using namespace graph;
+    PassType t;
+    t.name = "Skybox";
+    t.help = "background where the forward pass left the far plane: the environment (sharp or "
+             "blurred) or a solid colour";
+    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, false,
+                                    "solid colour", "the EnvironmentCubemap cube"));
+    t.slots.push_back(sampled_input("prefiltered", SlotKind::Color, SampleReq::Single, false,
+                                    "sharp environment (no blur)",
+                                    "the SpecularPrefilter levels (for blur > 0)"));
+    t.slots.push_back(color_output("color", OutputInit::Preserve,
+                                   "the forward pass's HDR colour (drawn onto)"));
+    t.slots.push_back(depth_output("depth", OutputInit::Preserve,
+                                   "the forward pass's depth (tested, not written)"));
+    t.params.push_back(param_enum("background", "environment", {"environment", "color", "none"},
+                                  "environment = the sky (see blur); color = `color`; none = "
+                                  "leave the forward pass's clear colour"));
+    t.params.push_back(param_float("blur", 0.0f, 0.0, 1.0,
+                                   "0 = sharp; > 0 = the prefiltered environment at this roughness"));
+    t.params.push_back(param_color("color", glm::vec3(0.03f), "solid background (linear HDR)"));
+    t.params.push_back(param_float("intensity", 1.0f, 0.0, 1000.0,
+                                   "radiance multiplier (match PBRForward's ibl_intensity)"));
+    t.params.push_back(param_float("rotation", 0.0f, -360.0, 360.0,
+                                   "environment rotation about +Y in degrees (match PBRForward's "
+                                   "ibl_rotation)"));
+    t.create = [] { return std::make_unique<SkyboxPass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_Skybox() { return {skybox_program()}; }
+
+}  // namespace facet::passes

@@ -1,0 +1,66 @@
+// SpecularPrefilter: the environment convolved with the GGX lobe at `levels` roughnesses
+// (0, 1/(levels−1), …, 1) as a persistent cube array (6 layers a level), once per environment
+// (or from the disk cache). PBRForward reads it at the surface's roughness, mixing two levels.
+#include "passes/ibl_bake.h"
+#include "passes/ibl_common.h"
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+class SpecularPrefilterPass final : public IblBakePass {
+public:
+    SpecularPrefilterPass() : IblBakePass("prefiltered", {"environment"}) {}
+
+private:
+    void prepare_programs(const graph::PrepareContext& ctx) override {
+        program_ = build_pass_program(ctx, prefilter_program_desc(), watched_);
+    }
+    void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
+        const graph::TextureView* env = ctx.input("environment");
+        if (!env || env->desc.layers != 6) return;
+        bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
+    }
+    gl::Program program_;
+};
+
+}  // namespace
+
+// Chosen from the convergence series (tests/passes/ibl_prefilter_test.cpp prints it): the
+// smallest N whose worst-level relative RMS error against 4096 samples is below 1 % (512 on
+// the procedural sky with its sun: 0.83 %; 256 gives 1.5 %).
+inline constexpr int kDefaultPrefilterSamples = 512;
+
+graph::PassType declare_SpecularPrefilter() {
+    using namespace graph;
+    PassType t;
+    t.name = "SpecularPrefilter";
+    t.help = "GGX-prefiltered environment, one roughness per level (cube array, 6 layers a "
+             "level), importance-sampled once and cached on disk";
+    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, true, "",
+                                    "the EnvironmentCubemap cube (6 layers)"));
+    SlotDecl out = color_output("prefiltered", OutputInit::Overwrite,
+                                "prefiltered radiance: rgba16f, size × size × 6·levels layers; "
+                                "level l at roughness l/(levels−1)");
+    out.persistent = true;
+    out.samples = SampleReq::Single;
+    out.default_desc = [](const ParamSet& p) {
+        ResourceDesc d;
+        d.format = Format::RGBA16F;
+        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
+        d.layers = 6 * p.get_int("levels");
+        return d;
+    };
+    t.slots.push_back(std::move(out));
+    t.params.push_back(param_int("size", 128, 4, 1024, "cube face edge of every level"));
+    t.params.push_back(param_int("levels", 6, 2, 16, "roughness levels (0 … 1, evenly spaced)"));
+    t.params.push_back(param_int("samples", kDefaultPrefilterSamples, 1, 65536,
+                                 "GGX importance samples per texel (filtered importance sampling)"));
+    t.params.push_back(param_no_cache());
+    t.create = [] { return std::make_unique<SpecularPrefilterPass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_SpecularPrefilter() { return {prefilter_program_desc()}; }
+
+}  // namespace facet::passes

@@ -1,0 +1,39 @@
+#version 450 core
+// EnvironmentCubemap: each texel of the 6-layer target gets the environment's radiance in its
+// direction: from an equirectangular map (u = longitude, v = 0 at +Y), a procedural sky
+// gradient, or a uniform white (the furnace test), times u_intensity.
+#include "ibl/cube.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0) uniform sampler2D u_equirect;
+layout(binding = 0, rgba16f) uniform writeonly image2DArray u_out;
+layout(location = 0) uniform int u_size;
+layout(location = 1) uniform int u_mode;  // 0 equirect, 1 sky, 2 uniform
+layout(location = 2) uniform float u_intensity;
+layout(location = 3) uniform float u_lod;  // equirect mip matching the face resolution
+
+vec3 sky(vec3 d) {
+    const vec3 zenith = vec3(0.20, 0.40, 0.85), horizon = vec3(0.95, 0.92, 0.88);
+    const vec3 ground = vec3(0.30, 0.27, 0.24);
+    const vec3 sun_dir = normalize(vec3(0.5, 0.6, 0.4));
+    vec3 c = d.y >= 0.0 ? mix(horizon, zenith, pow(d.y, 0.6)) : mix(horizon, ground, pow(-d.y, 0.4));
+    // A soft sun glow: something for rough and smooth metals to reflect.
+    c += vec3(8.0, 7.0, 5.5) * pow(max(dot(d, sun_dir), 0.0), 256.0);
+    return c;
+}
+
+void main() {
+    ivec3 id = ivec3(gl_GlobalInvocationID);
+    if (id.x >= u_size || id.y >= u_size) return;
+    vec3 d = ibl_cube_dir(id.z, vec2(id.xy), u_size);
+    vec3 c;
+    if (u_mode == 0) {
+        vec2 uv = vec2(atan(d.x, -d.z) / (2.0 * IBL_PI) + 0.5, acos(clamp(d.y, -1.0, 1.0)) / IBL_PI);
+        c = textureLod(u_equirect, uv, u_lod).rgb;
+    } else if (u_mode == 1) {
+        c = sky(d);
+    } else {
+        c = vec3(1.0);
+    }
+    imageStore(u_out, id, vec4(c * u_intensity, 1.0));
+}
