@@ -1,5 +1,7 @@
 #include "core/gl/objects.h"
 
+#include <algorithm>
+
 #include "core/gl/debug.h"
 
 namespace facet::gl {
@@ -89,6 +91,20 @@ GLuint create_query(GLenum target) {
 
 Texture::Texture(GLenum target, std::string_view text) : Object(create_texture(target)), target_(target) {
     label(GL_TEXTURE, id_, text);
+}
+Texture Texture::view_of(const Texture& source, std::string_view text) {
+    GLint internal = 0, levels = 0;
+    glGetTextureLevelParameteriv(source.id(), 0, GL_TEXTURE_INTERNAL_FORMAT, &internal);
+    glGetTextureParameteriv(source.id(), GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
+    GLint swizzle[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
+    glGetTextureParameteriv(source.id(), GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    GLuint id = 0;
+    glGenTextures(1, &id);  // a view needs a name that was never bound
+    glTextureView(id, GL_TEXTURE_2D, source.id(), GLenum(internal), 0, GLuint(std::max(levels, 1)), 0, 1);
+    glTextureParameteriv(id, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    Texture view(id, GL_TEXTURE_2D);
+    label(GL_TEXTURE, id, text);
+    return view;
 }
 Framebuffer::Framebuffer(std::string_view text) : Object(create_framebuffer()) {
     label(GL_FRAMEBUFFER, id_, text);

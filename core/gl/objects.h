@@ -58,8 +58,12 @@ public:
     // glCreateTextures(target) + label. Storage is up to the caller (glTextureStorage*).
     Texture(GLenum target, std::string_view label);
     GLenum target() const { return target_; }
+    // A view of all levels of an immutable 2D texture, sharing its storage and swizzle but with
+    // its own sampling state (glTextureView): one image sampled two ways costs no second copy.
+    static Texture view_of(const Texture& source, std::string_view label);
 
 private:
+    Texture(GLuint id, GLenum target) : Object(id), target_(target) {}
     GLenum target_ = 0;
 };
 

@@ -157,6 +157,47 @@ glm::mat4 node_local_matrix(const Reader& r, const json& node, const std::string
 
 }  // namespace
 
+namespace {
+
+// A glTF sampler: wrapS / wrapT / magFilter / minFilter as GL enum values. A value the spec does
+// not allow is a warning (the default is used), not an error: the file still renders.
+TextureSampler read_sampler(const Reader& r, const json& s, const std::string& where,
+                            std::vector<std::string>& warnings) {
+    TextureSampler out;
+    auto wrap = [&](const char* key, TextureWrap& w) {
+        const auto v = r.index(s, key, where);
+        if (v < 0 || v == 10497) w = TextureWrap::Repeat;
+        else if (v == 33071) w = TextureWrap::ClampToEdge;
+        else if (v == 33648) w = TextureWrap::MirroredRepeat;
+        else warnings.push_back(log::format("{}: {} {} is not a glTF wrap mode; using REPEAT", where, key, v));
+    };
+    auto filter = [&](const char* key, TextureFilter& f, bool min) {
+        const auto v = r.index(s, key, where);
+        if (v < 0) return;
+        static constexpr std::pair<std::int64_t, TextureFilter> kFilters[] = {
+            {9728, TextureFilter::Nearest},
+            {9729, TextureFilter::Linear},
+            {9984, TextureFilter::NearestMipmapNearest},
+            {9985, TextureFilter::LinearMipmapNearest},
+            {9986, TextureFilter::NearestMipmapLinear},
+            {9987, TextureFilter::LinearMipmapLinear}};
+        for (const auto& [code, value] : kFilters)
+            if (code == v && (min || code <= 9729)) {
+                f = value;
+                return;
+            }
+        warnings.push_back(log::format("{}: {} {} is not a glTF {} filter; using the default", where, key, v,
+                                       min ? "minification" : "magnification"));
+    };
+    wrap("wrapS", out.wrap_s);
+    wrap("wrapT", out.wrap_t);
+    filter("magFilter", out.mag_filter, false);
+    filter("minFilter", out.min_filter, true);
+    return out;
+}
+
+}  // namespace
+
 glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 scale) {
     // KHR_texture_transform: uv' = T * R * S * uv, where R rotates the uvs counter-clockwise as
     // seen with v pointing down: u' = c u + s v, v' = -s u + c v.
@@ -323,12 +364,18 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         r.ref(im, "bufferView", views.size(), log::format("image {}", i), "bufferView");
     }
     const json& samplers = r.array(doc, "samplers");
+    std::vector<TextureSampler> sampler_states(samplers.size());
+    for (std::size_t i = 0; i < samplers.size(); ++i)
+        sampler_states[i] = read_sampler(r, r.object_at(samplers, i, "sampler"), log::format("sampler {}", i),
+                                         info.warnings);
     const json& textures = r.array(doc, "textures");
+    std::vector<TextureSampler> texture_samplers(textures.size());
     for (std::size_t i = 0; i < textures.size(); ++i) {
         const json& t = r.object_at(textures, i, "texture");
         const std::string where = log::format("texture {}", i);
         r.ref(t, "source", images.size(), where, "image");
-        r.ref(t, "sampler", samplers.size(), where, "sampler");
+        const auto sampler = r.ref(t, "sampler", samplers.size(), where, "sampler");
+        if (sampler >= 0) texture_samplers[i] = sampler_states[std::size_t(sampler)];
     }
 
     const json& materials = r.array(doc, "materials");
@@ -344,6 +391,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             const auto idx = r.ref(*it, "index", textures.size(), where + "." + key, "texture");
             if (idx < 0) r.fail(log::format("{}: '{}' has no index", where, key));
             ref.present = true;
+            ref.sampler = texture_samplers[std::size_t(idx)];
             ref.tex_coord = int(std::max<std::int64_t>(0, r.index(*it, "texCoord", where + "." + key)));
             auto ext = it->find("extensions");
             if (ext != it->end() && ext->is_object()) {

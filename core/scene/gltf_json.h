@@ -21,6 +21,7 @@ struct GltfTextureRef {
     bool present = false;
     int tex_coord = 0;
     glm::mat3 uv_transform{1.0f};  // KHR_texture_transform, in glTF uv space
+    TextureSampler sampler;        // the texture's sampler (wrap modes, filters)
 };
 
 struct GltfMaterialInfo {

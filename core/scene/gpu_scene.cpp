@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <map>
+#include <string>
+#include <tuple>
 
 #include "core/gl/debug.h"
 #include "core/log.h"
@@ -108,6 +111,60 @@ gl::Texture solid_texture(const char* label, const std::uint8_t rgba[4]) {
     return tex;
 }
 
+struct SamplerKeyLess {
+    static auto tie(const std::pair<int, TextureSampler>& k) {
+        return std::tuple{k.first, k.second.wrap_s, k.second.wrap_t, k.second.mag_filter, k.second.min_filter};
+    }
+    bool operator()(const std::pair<int, TextureSampler>& a, const std::pair<int, TextureSampler>& b) const {
+        return tie(a) < tie(b);
+    }
+};
+
+GLenum gl_wrap(TextureWrap w) {
+    switch (w) {
+    case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    case TextureWrap::Repeat: break;
+    }
+    return GL_REPEAT;
+}
+
+GLenum gl_filter(TextureFilter f, GLenum fallback) {
+    switch (f) {
+    case TextureFilter::Nearest: return GL_NEAREST;
+    case TextureFilter::Linear: return GL_LINEAR;
+    case TextureFilter::NearestMipmapNearest: return GL_NEAREST_MIPMAP_NEAREST;
+    case TextureFilter::LinearMipmapNearest: return GL_LINEAR_MIPMAP_NEAREST;
+    case TextureFilter::NearestMipmapLinear: return GL_NEAREST_MIPMAP_LINEAR;
+    case TextureFilter::LinearMipmapLinear: return GL_LINEAR_MIPMAP_LINEAR;
+    case TextureFilter::Default: break;
+    }
+    return fallback;
+}
+
+const char* wrap_name(TextureWrap w) {
+    return w == TextureWrap::ClampToEdge ? "clamp" : w == TextureWrap::MirroredRepeat ? "mirror" : "repeat";
+}
+
+std::string describe_sampler(const TextureSampler& s) {
+    std::string out = log::format("{} {}", wrap_name(s.wrap_s), wrap_name(s.wrap_t));
+    if (s.mag_filter == TextureFilter::Nearest) out += " nearest";
+    return out;
+}
+
+// Wrap modes and filters of a slot's sampler; anisotropy only where the filter is trilinear-ish
+// (a file asking for NEAREST wants texels, not a smoothed footprint).
+void apply_sampler(GLuint tex, const TextureSampler& s, float anisotropy) {
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GLint(gl_wrap(s.wrap_s)));
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GLint(gl_wrap(s.wrap_t)));
+    const GLenum mag = gl_filter(s.mag_filter, GL_LINEAR);
+    const GLenum min = gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GLint(mag));
+    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GLint(min));
+    const bool smooth = mag == GL_LINEAR && (min == GL_LINEAR_MIPMAP_LINEAR || min == GL_LINEAR_MIPMAP_NEAREST);
+    if (anisotropy > 1.0f) glTextureParameterf(tex, kMaxAnisotropy, smooth ? anisotropy : 1.0f);
+}
+
 int alpha_rank(AlphaMode m) { return m == AlphaMode::Opaque ? 0 : m == AlphaMode::Mask ? 1 : 2; }
 
 }  // namespace
@@ -197,6 +254,24 @@ GpuScene::GpuScene(const Scene& scene) {
     ubo_align_ = std::max<GLint>(ubo_align_, 16);
     const GLint stride = GLint((sizeof(GpuMaterial) + std::size_t(ubo_align_) - 1) / std::size_t(ubo_align_)) * ubo_align_;
     ubo_align_ = stride;
+    // A slot with its own sampler reads through a view of the texture with that state.
+    std::map<std::pair<int, TextureSampler>, std::size_t, SamplerKeyLess> view_index;
+    auto slot_texture = [&](const TextureSlot& ts, auto& index) -> GLuint {
+        if (ts.texture < 0 || std::size_t(ts.texture) >= textures_.size() || !textures_[std::size_t(ts.texture)])
+            return 0;
+        const gl::Texture& base = textures_[std::size_t(ts.texture)];
+        if (ts.sampler.is_default()) return base.id();
+        const auto key = std::pair{ts.texture, ts.sampler};
+        auto it = index.find(key);
+        if (it == index.end()) {
+            gl::Texture view = gl::Texture::view_of(
+                base, log::format("Scene/texture {} ({})", ts.texture, describe_sampler(ts.sampler)));
+            apply_sampler(view.id(), ts.sampler, anisotropy_);
+            it = index.emplace(key, sampler_views_.size()).first;
+            sampler_views_.push_back(std::move(view));
+        }
+        return sampler_views_[it->second].id();
+    };
     std::vector<Material> mats = scene.materials;
     if (mats.empty()) mats.push_back(Material{"default"});
     std::vector<std::uint8_t> ubo(mats.size() * std::size_t(stride), 0);
@@ -209,9 +284,10 @@ GpuScene::GpuScene(const Scene& scene) {
         const GpuMaterial g = make_gpu_material(m);
         materials_.push_back(g);
         std::memcpy(ubo.data() + i * std::size_t(stride), &g, sizeof(g));
-        material_textures_.push_back({m.base_color.texture, m.metallic_roughness.texture, m.metallic.texture,
-                                      m.roughness.texture, m.normal.texture, m.occlusion.texture,
-                                      m.emissive.texture});
+        std::vector<GLuint>& units = material_textures_.emplace_back();
+        for (const TextureSlot* ts : {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness,
+                                      &m.normal, &m.occlusion, &m.emissive})
+            units.push_back(slot_texture(*ts, view_index));
     }
     material_ubo_ = gl::Buffer("Scene/materials", GLsizeiptr(ubo.size()), ubo.data(), 0);
 
@@ -251,9 +327,7 @@ void GpuScene::bind_material(int material) const {
                       sizeof(GpuMaterial));
     const auto& tex = material_textures_[i];
     for (GLuint unit = 0; unit < tex.size(); ++unit) {
-        const int t = tex[unit];
-        GLuint id = unit == kUnitNormal ? flat_normal_.id() : white_.id();
-        if (t >= 0 && std::size_t(t) < textures_.size() && textures_[std::size_t(t)]) id = textures_[std::size_t(t)].id();
+        const GLuint id = tex[unit] ? tex[unit] : unit == kUnitNormal ? flat_normal_.id() : white_.id();
         glBindTextureUnit(unit, id);
     }
 }

@@ -89,9 +89,12 @@ private:
     gl::VertexArray vao_;
     gl::Buffer vertices_, indices_, material_ubo_;
     std::vector<gl::Texture> textures_;
+    // Views of textures_ with a slot's non-default sampler (glTF wrap modes, filters), shared by
+    // every slot with the same (texture, sampler) pair.
+    std::vector<gl::Texture> sampler_views_;
     gl::Texture white_, flat_normal_;
     std::vector<GpuMaterial> materials_;
-    std::vector<std::vector<int>> material_textures_;  // per material: texture index per unit
+    std::vector<std::vector<GLuint>> material_textures_;  // per material: GL texture per unit (0: fallback)
     std::vector<DrawItem> draws_;
     GLint ubo_align_ = 256;
     float anisotropy_ = 1.0f;

@@ -197,7 +197,10 @@ void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
         if (!get_texture(am, type, path, uv)) return;
         if (ref && ref->present) uv = ref->tex_coord;
         bind(cx, index, s, texture_source(cx, path), uv, "glTF");
-        if (ref && ref->present) (m.*slot_member(s)).uv_transform = ref->uv_transform;
+        if (ref && ref->present) {
+            (m.*slot_member(s)).uv_transform = ref->uv_transform;
+            (m.*slot_member(s)).sampler = ref->sampler;
+        }
     };
     slot(aiTextureType_BASE_COLOR, MapSlot::Albedo, gi ? &gi->base_color : nullptr);
     if (!m.base_color.valid() && am->GetTextureCount(aiTextureType_BASE_COLOR) == 0)

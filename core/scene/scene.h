@@ -61,10 +61,32 @@ struct TextureData {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
+// How a slot samples its texture (glTF samplers). The default is what Facet uses when a file says
+// nothing: repeat, trilinear with mips and anisotropy.
+enum class TextureWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+enum class TextureFilter : std::uint8_t {
+    Default,
+    Nearest,
+    Linear,
+    NearestMipmapNearest,
+    LinearMipmapNearest,
+    NearestMipmapLinear,
+    LinearMipmapLinear
+};
+struct TextureSampler {
+    TextureWrap wrap_s = TextureWrap::Repeat, wrap_t = TextureWrap::Repeat;
+    TextureFilter mag_filter = TextureFilter::Default, min_filter = TextureFilter::Default;
+    bool operator==(const TextureSampler&) const = default;
+    bool is_default() const { return *this == TextureSampler{}; }
+};
+
 // A reference to a texture with the channel to read (for packed or separate maps) and uv set.
 struct TextureSlot {
     int texture = -1;  // index into Scene::textures, -1 = none
     int uv_set = 0;
+    // The same image may be sampled differently by different slots (glTF textures pair an image
+    // with a sampler), so the sampler belongs to the slot, not to the image.
+    TextureSampler sampler;
     // KHR_texture_transform (offset, rotation, scale) as a 3x3 uv matrix.
     glm::mat3 uv_transform{1.0f};
     bool valid() const { return texture >= 0; }

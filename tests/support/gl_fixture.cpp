@@ -1,5 +1,7 @@
 #include "tests/support/gl_fixture.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <memory>
 
@@ -54,7 +56,9 @@ std::filesystem::path asset_or_skip(const std::string& relative) {
 }
 
 std::filesystem::path temp_dir(const std::string& name) {
-    auto p = std::filesystem::temp_directory_path() / ("facet-test-" + name);
+    // Per process: two test runs at once (two build trees, ctest -j) must not share a folder.
+    auto p = std::filesystem::temp_directory_path() /
+             ("facet-test-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(p);
     std::filesystem::create_directories(p);
     return p;
