@@ -34,7 +34,6 @@ const CommandSpec& graph_spec() {
             {"--dot", "FILE", "write the plan as Graphviz dot ('-' = stdout instead of the text)"},
             {"--json", "FILE", "write the plan as plan.json ('-' = stdout instead of the text)"},
             {"--params", "", "list every pass type's slots and declared parameters"},
-            {"--markdown", "", "with --params: as Markdown tables (docs/passes.md)"},
             {"--markdown", "", "with --params: print the reference as Markdown (docs/passes.md)"},
         };
         add_pipeline_options(s.options, /*pipeline_flag=*/false);  // PIPELINE is positional
@@ -54,6 +53,8 @@ int cmd_graph(const std::vector<std::string>& args, std::ostream& out, std::ostr
         out << format_help(spec);
         return kExitOk;
     }
+    if (a.has("--markdown") && !a.has("--params"))
+        throw input_error("--markdown goes with --params (the pass reference as Markdown)");
     if (a.has("--params")) {
         if (a.has("--markdown"))
             out << graph::registry_to_markdown(passes::builtin_registry());

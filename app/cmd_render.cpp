@@ -5,8 +5,11 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/command_util.h"
+#include "app/environment_setup.h"
 #include "app/errors.h"
 #include "app/host.h"
+#include "core/log.h"
+#include "passes/ibl_common.h"
 
 namespace facet::app {
 
@@ -45,7 +48,7 @@ const CommandSpec& render_spec() {
             "             [--dump DIR] [--dump-pass NAME] [--stats FILE.json]",
             "             [--set PASS.PARAM=VALUE]... [--disable PASS]...",
             "             [--camera N] [--orbit YAW,PITCH[,DIST]] [--light AZIMUTH,ELEVATION,LUX[,R,G,B]]...",
-            "             [--map SLOT=PATH]... [--flip-v] [--env FILE.hdr]"};
+            "             [--map SLOT=PATH]... [--flip-v] [--env FILE.hdr|sky] [--no-cache]"};
         add_scene_options(s.options);
         add_pipeline_options(s.options);
         s.options.push_back({"--out", "FILE.png", "where to write the frame (default out/frame.png)"});
@@ -61,7 +64,17 @@ const CommandSpec& render_spec() {
             "Examples:\n"
             "  facet render\n"
             "  facet render --scene helmet.glb --orbit 30,15 --size 1920x1080 --out helmet.png\n"
-            "  facet render --set tonemap.operator=aces --set tonemap.exposure=1.5 --disable shadow\n";
+            "  facet render --set tonemap.operator=aces --set tonemap.exposure=1.5 --disable shadow\n"
+            "  facet render --scene helmet.glb --env venice_sunset_1k.hdr --out helmet_ibl.png\n"
+            "  facet render --env sky --set skybox.blur=0.3\n"
+            "Image-based lighting: --env FILE.hdr (equirectangular Radiance) or --env sky (a\n"
+            "procedural sky gradient with a soft sun; --env uniform is a constant white, the furnace\n"
+            "test) renders with pipelines/forward_ibl.json unless --pipeline names another one with\n"
+            "an EnvironmentCubemap pass. The environment cube, irradiance, prefiltered specular and\n"
+            "BRDF LUT are computed once and cached in $XDG_CACHE_HOME/facet/ibl (~/.cache/facet/ibl),\n"
+            "keyed by the file's content and the params: a second render loads them (the log says\n"
+            "so); --no-cache (or FACET_NO_CACHE=1) recomputes them. Intensity and rotation:\n"
+            "--set forward.ibl_intensity=0.8 --set forward.ibl_rotation=90 (and skybox.rotation).\n";
         return s;
     }();
     return spec;
@@ -101,6 +114,7 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
     } catch (const gl::ContextError& e) {
         throw runtime_error(e.what());
     }
+    const std::size_t ibl_records = passes::ibl_bake_log().size();
     host.start_gpu();
     host.executor().set_timing_window(std::min(frames, 1000));
 
@@ -119,6 +133,7 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
     } else {
         host.render_frame();
     }
+    if (auto line = ibl_summary(ibl_records); !line.empty()) log::info("{}", line);
     write_png(out_path, host.output_image(), out);
     if (auto stats = a.get("--stats")) {
         host.executor().flush_timings();  // GPU results arrive late; collect them all

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "app/command_util.h"
+#include "app/environment_setup.h"
 #include "app/errors.h"
 #include "app/paths.h"
 #include "app/pipeline_load.h"
@@ -77,12 +78,14 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
         throw input_error("render size " + std::to_string(config_.screen.width) + "x" +
                           std::to_string(config_.screen.height) + " is outside 1..16384");
     pipeline_path_ = config_.pipeline.path;
+    if (config_.pipeline.env) check_env(*config_.pipeline.env);  // exit 2 before any work
     scene_ = app::load_scene(config_.scene);
     camera_ = initial_camera();
 
     graph::PipelineDesc desc;
     std::vector<graph::Diagnostic> diags;
-    if (!load_edited_pipeline(config_.pipeline.path, config_.pipeline.sets,
+    if (!load_edited_pipeline(config_.pipeline.path, config_.pipeline.env,
+                              config_.pipeline.no_cache, config_.pipeline.sets,
                               config_.pipeline.disables, desc, diags))
         throw pipeline_load_error(config_.pipeline.path, diags);
     auto result = graph::compile(desc, passes::builtin_registry(), compile_options());
@@ -111,7 +114,8 @@ Camera Host::initial_camera() const {
 
 bool Host::load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) const {
     std::vector<graph::Diagnostic> diags;
-    if (!load_edited_pipeline(pipeline_path_.string(), config_.pipeline.sets,
+    if (!load_edited_pipeline(pipeline_path_.string(), config_.pipeline.env,
+                              config_.pipeline.no_cache, config_.pipeline.sets,
                               config_.pipeline.disables, out, diags)) {
         errors = to_host_errors(diags);
         return false;

@@ -8,6 +8,7 @@
 #include <imgui_stdlib.h>
 
 #include "app/desc_edit.h"
+#include "app/environment_edit.h"
 #include "app/errors.h"
 #include "app/paths.h"
 #include "app/scene_loader.h"
@@ -163,6 +164,10 @@ void Panel::reimport(const SceneSetup& setup, bool keep_view) {
 
 void Panel::open_file(const std::string& path) {
     SceneSetup setup = host_.scene_setup();
+    if (is_environment_path(path) && find_pass_of_type(host_.desc(), "EnvironmentCubemap") >= 0) {
+        open_environment(path);
+        return;
+    }
     if (is_image_path(path)) {
         if (setup.path.empty()) {
             set_status("maps apply to an imported model: load a model first (the built-in scene has no maps)", true);
@@ -196,6 +201,7 @@ void Panel::draw(const ViewerStats& stats) {
     }
     draw_pipeline();
     draw_display();
+    draw_environment();
     draw_lights();
     draw_passes();
     draw_model();

@@ -1,7 +1,8 @@
 #pragma once
 // The viewer's Dear ImGui panel. Pass settings are drawn generically from the registry's
 // declarations (every pass: an enable toggle and one widget per ParamDecl: checkbox, slider,
-// combo, colour), never per pass by hand. Also: lights, tone mapping, the debug view, the
+// combo, colour), never per pass by hand. Also: the environment (file, intensity, rotation,
+// background), lights, tone mapping, the debug view, the
 // model editor (model / map files, flip V, colour spaces), camera, timing, memory, Save, and
 // the last reload's errors.
 #include <string>
@@ -34,6 +35,10 @@ public:
 private:
     void draw_pipeline();
     void draw_display();
+    void draw_environment();  // app/panel_environment.cpp
+    // A typed or dropped environment (FILE.hdr or "sky"): applied and recompiled, or the reason
+    // in the status line.
+    void open_environment(const std::string& env);
     void draw_passes();
     void draw_lights();
     void draw_model();
@@ -50,7 +55,8 @@ private:
     double last_recompile_ = -1.0;
     std::string status_;
     bool status_error_ = false;
-    std::string model_path_, map_path_, save_path_;
+    std::string model_path_, map_path_, save_path_, env_path_;
+    bool env_path_set_ = false;  // env_path_ holds the pipeline's value (or the user's typing)
     int map_slot_ = 0;
     std::vector<LightAngles> light_angles_;
     std::uint64_t light_generation_ = ~0ull;

@@ -37,9 +37,6 @@ Scene load_scene(const SceneSetup& setup) {
             scene.lights.push_back(light);
         }
     }
-    if (!setup.env.empty())
-        log::warn("--env {}: image-based lighting is not available yet; the environment is "
-                  "ignored", setup.env);
     return scene;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/environment_setup.h"
 #include "app/errors.h"
 #include "app/paths.h"
 #include "core/log.h"
@@ -32,7 +33,12 @@ void add_scene_options(std::vector<OptionSpec>& o) {
     o.push_back({"--color-space", "SLOT=auto|linear|srgb",
                  "force how a map slot's textures are decoded (auto: sRGB for albedo/emissive)", true});
     o.push_back({"--flip-v", "", "flip texture V coordinates (models whose maps look upside down)"});
-    o.push_back({"--env", "FILE.hdr", "environment map for image-based lighting (not available yet: warns)"});
+    o.push_back({"--env", "FILE.hdr|sky",
+                 "image-based lighting from an equirectangular Radiance .hdr, or 'sky' for the "
+                 "procedural sky (no file); without --pipeline it uses pipelines/forward_ibl.json"});
+    o.push_back({"--no-cache", "",
+                 "recompute the environment's irradiance, prefiltered specular and BRDF LUT "
+                 "instead of loading them from the disk cache ($XDG_CACHE_HOME/facet/ibl)"});
 }
 
 void add_pipeline_options(std::vector<OptionSpec>& o, bool pipeline_flag) {
@@ -91,7 +97,14 @@ SceneSetup scene_setup_from(const ParsedArgs& args) {
 
 PipelineSetup pipeline_setup_from(const ParsedArgs& args) {
     PipelineSetup p;
-    p.path = args.get_or("--pipeline", default_pipeline_path().string());
+    if (auto env = args.get("--env")) {
+        if (env->empty())
+            throw input_error("--env: empty value; give FILE.hdr, or 'sky' for the procedural sky");
+        p.env = *env;
+    }
+    p.no_cache = args.has("--no-cache");
+    p.path = args.get_or("--pipeline", (p.env ? default_ibl_pipeline_path()
+                                              : default_pipeline_path()).string());
     if (p.path.empty()) throw input_error("--pipeline: empty path");
     p.sets = args.all("--set");
     p.disables = args.all("--disable");

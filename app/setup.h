@@ -24,7 +24,7 @@ struct SceneSetup {
     std::vector<MapArg> maps;         // overrides of material maps (every material)
     std::vector<std::string> color_spaces;  // "SLOT=auto|linear|srgb"
     bool flip_v = false;
-    std::string env;                  // environment map for image-based lighting (not yet used)
+    std::string env;                  // --env as given (the pipeline applies it: PipelineSetup)
 };
 
 struct PipelineSetup {
@@ -32,6 +32,10 @@ struct PipelineSetup {
     std::vector<std::string> sets;      // "pass.param=value", applied in order
     std::vector<std::string> disables;  // pass names
     bool cull = true, alias = true, poison = false;  // compiler debug switches
+    // --env: FILE.hdr, or "sky"/"uniform" (procedural); applied to every EnvironmentCubemap
+    // pass before the --set edits. Without --pipeline it selects pipelines/forward_ibl.json.
+    std::optional<std::string> env;
+    bool no_cache = false;  // --no-cache: every IBL product is recomputed (and re-cached)
 };
 
 // The map slots that --map accepts, in display order (aliases such as basecolor also work).

@@ -25,6 +25,8 @@ private:
         // cache hit never decodes the image.
         file_ = ctx.pass.params.get_string("file");
         file_hash_ = file_.empty() ? std::string() : file_hash_hex(file_);
+        // Watched like a shader: saving a new version of the .hdr re-bakes (the viewer).
+        if (!file_.empty()) watched_.push_back(file_);
     }
 
     std::string source_key(const graph::PassContext& ctx) const override {

@@ -156,7 +156,10 @@ void IblBakePass::execute(graph::PassContext& ctx) {
     std::string key = "facet-ibl-v2|" + ctx.pass().type_name + "|" + graph::describe(out->desc) +
                       "|" + source_key(ctx) + "|shaders:" + hash_hex(shaders);
     for (const auto& [name, value] : ctx.params().values())
-        if (name != "no_cache") key += "|" + name + "=" + graph::format_value(value);
+        // The file's path is not part of the recipe: its content hash (source_key) is, so a
+        // moved or copied .hdr still hits the cache.
+        if (name != "no_cache" && name != "file")
+            key += "|" + name + "=" + graph::format_value(value);
     key += upstream;
 
     const bool no_cache = !known || ctx.params().get_bool("no_cache") || ibl_cache_disabled_by_env();

@@ -94,6 +94,13 @@ public:
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, visibility ? visibility->texture : 0);
 
         reset_gl_state();
+        if (const float a = params.get_float("clear_alpha"); a < 1.0f) {
+            // The executor clears with alpha 1; a following Skybox that draws "under" needs the
+            // background's alpha to be 0, so blended surfaces keep their coverage in alpha.
+            const glm::vec3 c = params.get_vec3("clear_color");
+            const float value[4] = {c.r, c.g, c.b, a};
+            glClearBufferfv(GL_COLOR, 0, value);
+        }
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glUseProgram(p);
@@ -180,6 +187,9 @@ graph::PassType declare_PBRForward() {
     t.params.push_back(param_int("pcf_radius", 1, 0, 8, "PCF kernel radius r in texels (also the Poisson disk radius, at least 1)"));
     t.params.push_back(param_int("poisson_samples", 16, 1, 64, "Poisson disk taps"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.03f), "background (linear HDR)"));
+    t.params.push_back(param_float("clear_alpha", 1.0f, 0.0, 1.0,
+                                   "alpha of the background; 0 (with clear_color 0) lets a Skybox "
+                                   "with under = true draw behind alpha-blended surfaces"));
     t.params.push_back(param_float("ibl_intensity", 1.0f, 0.0, 1000.0,
                                    "image-based lighting multiplier (with the IBL inputs)"));
     t.params.push_back(param_float("ibl_rotation", 0.0f, -360.0, 360.0,

@@ -72,6 +72,13 @@ public:
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
         glDepthMask(GL_FALSE);
+        if (params.get_bool("under")) {
+            // Alpha-blended surfaces write no depth: draw the sky behind them, weighted by what
+            // their coverage (in alpha) leaves uncovered. Needs a forward pass that cleared to
+            // (0, 0, 0, 0) so its colour is premultiplied.
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+        }
         glBindTextureUnit(kIblEnvironmentUnit, env ? env : dummy_cube_.id());
         glBindTextureUnit(kIblPrefilteredUnit, pre ? pre : dummy_array_.id());
         glBindSampler(kIblEnvironmentUnit, 0);
@@ -124,6 +131,10 @@ graph::PassType declare_Skybox() {
     t.params.push_back(param_float("rotation", 0.0f, -360.0, 360.0,
                                    "environment rotation about +Y in degrees (match PBRForward's "
                                    "ibl_rotation)"));
+    t.params.push_back(param_bool("under", false,
+                                  "composite under the forward pass's colour by its alpha, so "
+                                  "alpha-blended surfaces (which write no depth) stay in front; "
+                                  "needs PBRForward's clear_color = 0 and clear_alpha = 0"));
     t.create = [] { return std::make_unique<SkyboxPass>(); };
     return t;
 }
