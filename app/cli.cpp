@@ -56,7 +56,7 @@ std::string cli_markdown() {
         std::string summary = spec->summary;
         std::replace(summary.begin(), summary.end(), '\n', ' ');
         md << summary << "\n\n```\n";
-        for (const auto& line : spec->synopsis) md << "facet " << line << "\n";
+        for (const auto& line : spec->synopsis) md << (line.starts_with(' ') ? "" : "facet ") << line << "\n";
         md << "```\n\n| option | meaning |\n|---|---|\n";
         for (const auto& o : spec->options) {
             std::string help = o.help;

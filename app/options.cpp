@@ -129,7 +129,10 @@ ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& a
 std::string format_help(const CommandSpec& spec) {
     std::ostringstream out;
     for (std::size_t i = 0; i < spec.synopsis.size(); ++i)
-        out << (i == 0 ? "usage: facet " : "       facet ") << spec.synopsis[i] << "\n";
+        // A synopsis line that starts with a space continues the one above (aligned by its
+        // author); any other line is another form of the command.
+        out << (i == 0 ? "usage: facet " : spec.synopsis[i].starts_with(' ') ? "       " : "       facet ")
+            << spec.synopsis[i] << "\n";
     out << "\n" << spec.summary << "\n";
     if (!spec.options.empty()) {
         out << "\noptions:\n";

@@ -32,6 +32,8 @@ TEST_CASE("facet --help and every command's --help exit 0 and document their opt
         CHECK(r.out.find("usage: facet " + command) == 0);
         for (const auto& o : options) CHECK_MESSAGE(r.out.find(o) != std::string::npos, command << " " << o);
         CHECK(run_facet({"help", command}).out == r.out);
+        // Continuation lines of the usage are indented under the first, not prefixed again.
+        CHECK_MESSAGE(r.out.find("facet      ") == std::string::npos, r.out);
     }
 }
 
