@@ -26,12 +26,15 @@ struct BenchOptions {
     bool sweep = true, scaling = true, graph_cost = true, stability = true;
     bool assets = true;  // DamagedHelmet and the sci-fi case when ../shared/assets has them
     std::vector<std::string> scenes;  // only these (builtin, damaged_helmet, sci_fi_case); empty = all
+    bool ibl = true;     // the IBL precompute and prefilter convergence (app/bench_ibl.cpp)
     bool plot = true;    // run scripts/plot_bench.py on the CSVs
     bool tty = false;    // progress line rewritten in place
     std::string command_line;  // recorded in the summary
 };
 
 int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
+// IBL: precompute ms per 1k HDR (cold, cache hit), prefilter convergence (app/bench_ibl.cpp).
+void run_ibl(const BenchOptions& options, std::ostream& out);
 
 // ---- pieces, also used by the stability tests ----
 struct BenchScene {

@@ -19,6 +19,7 @@ const CommandSpec& bench_spec() {
         s.summary = "Speed against accuracy: sweep shadow settings × MSAA, error against an exact reference, charts.";
         s.synopsis = {"bench [--quick] [--out DIR] [--size WxH] [--frames N] [--warmup N]",
                       "            [--scene NAME]... [--no-sweep] [--no-scaling] [--no-graph-cost] [--no-stability] [--no-assets]",
+                      "            [--no-ibl]",
                       "            [--no-plot]"};
         s.options = {
             {"--quick", "", "4 sweep points on the built-in scene at 640x360, no scaling series (under a minute)"},
@@ -32,6 +33,7 @@ const CommandSpec& bench_spec() {
             {"--no-stability", "", "skip acne/leak against elevation and error against shadow resolution"},
             {"--no-assets", "", "only the built-in scene (not DamagedHelmet and the sci-fi case)"},
             {"--scene", "NAME", "sweep only this scene: builtin, damaged_helmet, sci_fi_case (repeatable)", true},
+            {"--no-ibl", "", "skip the IBL precompute timing (each 1k HDR, cold and cached) and the prefilter convergence"},
             {"--no-plot", "", "write the CSV files only (no scripts/plot_bench.py)"},
         };
         s.notes =
@@ -65,6 +67,7 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
     o.stability = !a.has("--no-stability");
     o.assets = !a.has("--no-assets");
     o.scenes = a.all("--scene");
+    o.ibl = !a.has("--no-ibl");
     o.plot = !a.has("--no-plot");
     o.tty = &out == &std::cout && isatty(fileno(stdout));
     o.command_line = "facet bench";
@@ -77,7 +80,9 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
         throw runtime_error(e.what());
     }
     try {
-        return bench::run_bench(o, out, err);
+        const int rc = bench::run_bench(o, out, err);
+        if (rc == kExitOk && o.ibl) bench::run_ibl(o, out);  // app/bench_ibl.cpp
+        return rc;
     } catch (const CliError&) {
         throw;
     } catch (const std::exception& e) {
