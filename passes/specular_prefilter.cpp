@@ -26,9 +26,11 @@ private:
 
 }  // namespace
 
-// Chosen from the convergence series (tests/passes/ibl_prefilter_test.cpp prints it): the
-// smallest N whose worst-level relative RMS error against 4096 samples is below 1 % (512 on
-// the procedural sky with its sun: 0.83 %; 256 gives 1.5 %).
+// Chosen from the convergence series (`facet bench` → docs/bench/ibl_prefilter.csv, charted in
+// ibl_prefilter.png; tests/passes/ibl_prefilter_test.cpp checks it): the smallest N whose
+// worst-level relative RMS error against 4096 samples is below 1 % on both an HDR and the
+// procedural sky, whose small sun is the harder case (at 128² × 6 levels: 512 → 0.29 % / 0.64 %,
+// 256 → 0.74 % / 1.39 %).
 inline constexpr int kDefaultPrefilterSamples = 512;
 
 graph::PassType declare_SpecularPrefilter() {
