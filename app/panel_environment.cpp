@@ -39,6 +39,7 @@ void Panel::draw_environment() {
                            "--env FILE.hdr (or --env sky), or open pipelines/forward_ibl.json.");
         return;
     }
+    ImGui::PushID("environment");  // "intensity", "file", ... are labels elsewhere too
     if (!env_path_set_) {
         env_path_ = s.env;
         env_path_set_ = true;
@@ -70,6 +71,7 @@ void Panel::draw_environment() {
             ImGui::PopID();
         }
     }
+    ImGui::PopID();
 }
 
 }  // namespace facet::app
