@@ -14,6 +14,7 @@
 #include "app/scene_loader.h"
 #include "core/log.h"
 #include "core/scene/gpu_scene.h"
+#include "graph/runtime/gl_limits.h"
 #include "passes/registry.h"
 
 namespace facet::app {
@@ -148,6 +149,9 @@ void Host::start_gpu() {
         executor_->set_plan(*plan_, &scene_);
     } catch (const CliError&) {
         throw;
+    } catch (const graph::GlLimitError& e) {
+        gpu_.reset();  // the pipeline asks for more than this GL allows: bad input
+        throw input_error(std::string("cannot start the renderer: ") + e.what());
     } catch (const std::exception& e) {
         gpu_.reset();
         throw runtime_error(std::string("cannot start the renderer: ") + e.what());

@@ -8,7 +8,8 @@
 # repository is never written, and local runs keep what they learned), with the target's
 # dictionary. Exits non-zero when the fuzzer finds a crash, a leak, a hang (> FACET_FUZZ_TIMEOUT
 # seconds on one input) or runs out of memory; the input is left in build-fuzz/artifacts/<target>/
-# and its path printed. Each run is appended to build-fuzz/fuzz-runs.log (seconds, result).
+# and its path printed. Each run is appended to build-fuzz/fuzz-runs.log (seconds, result,
+# executions) and its output kept in build-fuzz/logs/.
 #
 # Environment: FACET_FUZZ_NICE (default 10), FACET_FUZZ_TIMEOUT (per input, default 10 s),
 # FACET_FUZZ_BUILD (build dir, default build-fuzz), FACET_FUZZ_ARGS (extra libFuzzer flags).
@@ -60,18 +61,22 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0}
 
-echo "fuzz.sh: $target for ${seconds}s (corpus $corpus, artifacts $artifacts)"
+mkdir -p "$build/logs"
+log="$build/logs/$target-$(date -u +%Y%m%dT%H%M%SZ).log"
+echo "fuzz.sh: $target for ${seconds}s (corpus $corpus, artifacts $artifacts, log $log)"
 start=$(date +%s)
 set +e
 # shellcheck disable=SC2086
 nice -n "$nice_level" "$bin" "$corpus" "${dict_args[@]}" -max_total_time="$seconds" \
   -timeout="$timeout_s" -rss_limit_mb=2560 -max_len="$max_len" -print_final_stats=1 \
-  -artifact_prefix="$artifacts/" ${FACET_FUZZ_ARGS:-}
-rc=$?
+  -artifact_prefix="$artifacts/" ${FACET_FUZZ_ARGS:-} 2>&1 | tee "$log"
+rc=${PIPESTATUS[0]}
 set -e
 elapsed=$(( $(date +%s) - start ))
 result=ok; [ $rc -eq 0 ] || result="FAILED rc=$rc"
-echo "$(date -u +%FT%TZ) $target ${elapsed}s $result" >> "$build/fuzz-runs.log"
+# libFuzzer's final stats: how many inputs were run (the README's fuzz table sums these).
+execs=$(awk '/stat::number_of_executed_units:/ {print $2}' "$log" | tail -1)
+echo "$(date -u +%FT%TZ) $target ${elapsed}s $result execs=${execs:-?}" >> "$build/fuzz-runs.log"
 if [ $rc -ne 0 ]; then
   echo "fuzz.sh: $target FAILED after ${elapsed}s; inputs left in $artifacts/:" >&2
   ls -t "$artifacts" | head -5 | sed "s|^|  $artifacts/|" >&2

@@ -16,6 +16,10 @@ frames=${1:-5000}
 build=${FACET_SOAK_BUILD:-build}
 budget=${FACET_SOAK_BUDGET_MIB:-8}
 size=${FACET_SOAK_SIZE:-256x256}
+# Extra flags for facet render / view. Two 2048² shadow maps per frame are most of a frame's cost
+# on llvmpipe and hold no state that could leak differently, so the soak uses 256² (as the
+# in-process soak test does). FACET_SOAK_ARGS= (empty) soaks the pipeline as shipped.
+read -r -a extra <<< "${FACET_SOAK_ARGS---set shadow.resolution=256}"
 out=out/soak
 mkdir -p "$out"
 facet="$build/bin/facet"
@@ -24,16 +28,17 @@ status=0
 
 # sample PID CSV: VmRSS (MiB), threads, open fds, every 0.5 s while PID lives.
 sample() {
-  local pid=$1 csv=$2 t=0
+  local pid=$1 csv=$2 t=0 t0
+  t0=$(date +%s.%N)
   echo "t_s,rss_mib,threads,fds" > "$csv"
   while kill -0 "$pid" 2>/dev/null; do
+    t=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}')  # real time
     local rss thr fds
     rss=$(awk '/^VmRSS:/ {printf "%.1f", $2 / 1024}' "/proc/$pid/status" 2>/dev/null) || break
     thr=$(awk '/^Threads:/ {print $2}' "/proc/$pid/status" 2>/dev/null) || break
     fds=$(ls "/proc/$pid/fd" 2>/dev/null | wc -l)
     [ -n "$rss" ] && echo "$t,$rss,$thr,$fds" >> "$csv"
     sleep 0.5
-    t=$(awk "BEGIN {print $t + 0.5}")
   done
 }
 
@@ -60,8 +65,8 @@ sys.exit(1 if bad else 0)
 PY
 }
 
-echo "soak: 1/3 facet render --frames $frames --size $size"
-"$facet" render --frames "$frames" --size "$size" --out "$out/render.png" --stats "$out/render-stats.json" \
+echo "soak: 1/3 facet render --frames $frames --size $size ${extra[*]}"
+"$facet" render --frames "$frames" --size "$size" "${extra[@]}" --out "$out/render.png" --stats "$out/render-stats.json" \
   > "$out/render.log" 2>&1 &
 pid=$!
 sample "$pid" "$out/render.csv"
@@ -71,7 +76,7 @@ verdict render "$out/render.csv" || status=1
 if command -v xvfb-run >/dev/null; then
   wframes=$(( frames / 10 > 50 ? frames / 10 : 50 ))
   echo "soak: 2/3 facet view --frames $wframes under Xvfb"
-  xvfb-run -a -s "-screen 0 1024x768x24" "$facet" view --frames "$wframes" --size "$size" --no-vsync \
+  xvfb-run -a -s "-screen 0 1024x768x24" "$facet" view --frames "$wframes" --size "$size" "${extra[@]}" --no-vsync \
     > "$out/view.log" 2>&1 &
   pid=$!
   sleep 1

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer):
 #   scripts/test-sanitize.sh [ctest args...]     e.g. scripts/test-sanitize.sh -L core
-# Configures build-asan (-DFACET_SANITIZE=ON, RelWithDebInfo, warnings as errors), builds it and
+# Configures build-asan (-DFACET_SANITIZE=ON, -O1 -g1, no bench/, warnings as errors), builds it and
 # runs ctest with the options below. Any report fails its test: ASan and LSan abort, UBSan is
 # built with -fno-sanitize-recover. The only suppressions are Mesa's / the GL stack's own leaks
 # (scripts/sanitizers/lsan.supp, documented in scripts/sanitizers/README.md).
@@ -20,10 +20,14 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0"
 
 start=$(date +%s)
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACET_SANITIZE=ON \
-    -DFACET_WERROR=ON
-fi
+# -O1 -g1: instrumented code at -O2 -g takes GCC several times longer to build, and the tests'
+# time goes mostly to Mesa (not instrumented); -O1 keeps ASan's reports exact and -g1 gives file
+# and line in every stack. bench/ is left out: those executables are never tests. Configured on
+# every run (cheap) so a build dir made with other flags is brought to these.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACET_SANITIZE=ON \
+  -DFACET_WERROR=ON -DFACET_BUILD_BENCH=OFF \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build "$build" --parallel "$jobs"
 built=$(date +%s)
 ctest --test-dir "$build" --output-on-failure --parallel "$jobs" --timeout 900 "$@"

@@ -12,6 +12,7 @@
 #include <assimp/Importer.hpp>
 
 #include "core/log.h"
+#include "core/scene/assimp_safe_io.h"
 #include "core/scene/gltf_json.h"
 #include "core/scene/import.h"
 #include "core/scene/legacy_maps.h"
@@ -570,6 +571,7 @@ Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
 }
 
 void configure(Assimp::Importer& importer) {
+    importer.SetIOHandler(assimp_safe::new_io_system());  // .mtl files Assimp would crash on
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
 }
@@ -625,6 +627,13 @@ Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_
     }
     Assimp::Importer importer;
     configure(importer);
+    if (ext == "obj") {
+        // No `mtllib` from memory: see assimp_safe_io.h (Assimp would read the .obj as an .mtl).
+        std::vector<std::uint8_t> obj(bytes.begin(), bytes.end());
+        assimp_safe::comment_out_mtllib(obj);
+        const aiScene* ai = importer.ReadFileFromMemory(obj.data(), obj.size(), kAssimpFlags, "obj");
+        return convert(cx, importer, ai);
+    }
     const aiScene* ai = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kAssimpFlags, ext.c_str());
     return convert(cx, importer, ai);
 }

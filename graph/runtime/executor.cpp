@@ -15,6 +15,7 @@
 #include "core/log.h"
 #include "graph/runtime/dump.h"
 #include "graph/runtime/gl_format.h"
+#include "graph/runtime/gl_limits.h"
 #include "graph/runtime/readback.h"
 #include "graph/runtime/resource_pool.h"
 #include "graph/runtime/timing.h"
@@ -465,6 +466,12 @@ Executor::~Executor() = default;
 
 void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
     Impl& m = *impl_;
+    // 0. Textures this GL cannot create are refused before anything changes (last good plan).
+    for (std::size_t i = 0; i < graph.physical.size(); ++i) {
+        const std::string why =
+            check_gl_limits(graph.physical[i].desc, physical_label(graph, int(i)), gl_limits());
+        if (!why.empty()) throw GlLimitError(why);
+    }
     CompiledGraph next = graph;
 
     // 1. Pass objects: keep those whose (name, type) survive, create the rest.

@@ -8,11 +8,13 @@
 // (ASan) and returns wrong pixels (checked here in every build), patch 4 returns uninitialized
 // memory as pixels (checked: the file is refused), patch 5 dereferences null (SEGV), patch 6
 // allocates what a chunk claims before reading it (checked by the refusal reason), patches 7 and
-// 8 are undefined behaviour (UBSan), patch 9 gives wrong pixels (checked in every build).
+// 8 are undefined behaviour (UBSan), patch 9 gives wrong pixels (checked in every build), patch
+// 10 is undefined behaviour (UBSan).
 #include <doctest/doctest.h>
 
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <span>
 #include <string>
 #include <vector>
@@ -232,4 +234,37 @@ TEST_CASE("fuzz regression (patch 8): JPEG entropy data that runs the bit reader
     for (int channels : {0, 3})
         CHECK_THROWS_WITH_AS(decode_image(file_part(found), "t.jpg", channels),
                              "t.jpg: corrupt image (bad DQT type)", ImageError);
+}
+
+TEST_CASE("fuzz regression (patch 10): a PNG's zero-length first IDAT reads nothing") {
+    // Found: the RGBA seed with its first IDAT's length set to 0 (and the chunk after it
+    // garbled). Unpatched, stbi__getn memcpy'd 0 bytes into the not yet allocated (null) IDAT
+    // buffer: undefined behaviour that UBSan reports (scripts/test-sanitize.sh).
+    const auto found = FACET_BYTES(
+        "\x04\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x05\x00"
+        "\x00\x00\x05\x08\x06\x00\x00\x00\x11\x00\x00\x00\x00\x00\x00\x00\x49\x44\x41\x54\x78\xda"
+        "\x4d\xca\xab\x11\x80\x30\x14\x05\xd1\x7d\xc0\x4c\x14\xe8\x24\x0e\x15\x14\x22\x93\x42\x22"
+        "\xbf\x0e\x50\xe5\x28\xf0\x2b\x8a\x0b\x0a\x71\xcc\xce\x02\xec\x13\x1c\x0b\x9c\x2b\x5c\x1b"
+        "\xdc\xe6\xf2\x1b\x7b\xfb\x6b\x14\x71\xb9\x97\x28\x49\x0a\xed\x50\xa9\xbe\x44\xf3\x61\x94"
+        "\x24\xb3\x75\xdf\x89\x4e\x74\xa2\x93\xc2\x03\x34\xdd\x26\x0a\x10\x96\x65\xda\x00\x00\x00"
+        "\x00\x49\x45\x4e\x44\xae\x42\x7a\x82");
+    try {
+        (void)decode_image(file_part(found), "t.png", 4);
+        FAIL("the garbled PNG was decoded");
+    } catch (const ImageError& e) {
+        const std::string what = e.what();
+        CHECK(what.rfind("t.png: ", 0) == 0);
+        CHECK_MESSAGE(what.find("PNG chunk not known") != std::string::npos, what);
+    }
+    // Minimal: a valid 1x1 gray PNG with an empty IDAT before the real one still decodes.
+    auto png = test::png_gray(1, 1, 200);
+    const std::size_t idat = 8 + 25;  // signature, IHDR chunk
+    REQUIRE(std::memcmp(png.data() + idat + 4, "IDAT", 4) == 0);
+    const std::uint8_t empty_idat[12] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x35, 0xaf, 0x06, 0x1e};
+    png.insert(png.begin() + std::ptrdiff_t(idat), std::begin(empty_idat), std::end(empty_idat));
+    const Image img = decode_image(png, "e.png");
+    CHECK(img.width == 1);
+    CHECK(img.height == 1);
+    REQUIRE(img.u8.size() == std::size_t(img.channels));
+    CHECK(int(img.u8[0]) == 200);
 }

@@ -1,9 +1,13 @@
 // Issue 9's limits: inputs beyond sane bounds are refused with a clear message instead of
 // being tried. One case per limit that exists (texture edge, pipeline passes and instances,
-// screen / --size); each checks the boundary value is still accepted.
+// screen / --size, the GL's own texture limits); each checks the boundary value is still
+// accepted.
 #include <doctest/doctest.h>
 
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -14,6 +18,7 @@
 #include "core/scene/import.h"
 #include "graph/compiler.h"
 #include "graph/pipeline_desc.h"
+#include "graph/runtime/gl_limits.h"
 #include "passes/registry.h"
 #include "tests/app/app_test_support.h"
 #include "tests/stability/stability_support.h"
@@ -174,4 +179,70 @@ TEST_CASE("limits: the host refuses a screen outside 1..16384 set in code") {
         config.screen = bad;
         CHECK_THROWS_AS(app::Host{config}, app::CliError);
     }
+}
+
+TEST_CASE("limits: a texture over the GL's limits is refused by name, before any GL call") {
+    // The compiler's bounds are fixed; the driver's may be lower. Checked with made-up limits so
+    // every branch runs on any machine.
+    const graph::GlLimits small{8192, 256, 4, 2};
+    const auto desc = [](int w, int h, int samples, int layers, graph::Format f) {
+        graph::ResolvedDesc d;
+        d.format = f;
+        d.width = w;
+        d.height = h;
+        d.samples = samples;
+        d.layers = layers;
+        return d;
+    };
+    using F = graph::Format;
+    CHECK(graph::check_gl_limits(desc(8192, 8192, 4, 1, F::RGBA16F), "hdr", small).empty());
+    CHECK(graph::check_gl_limits(desc(8193, 720, 1, 1, F::RGBA8), "hdr", small) ==
+          "resource 'hdr' is 8193x720, larger than this GL's GL_MAX_TEXTURE_SIZE (8192)");
+    CHECK(graph::check_gl_limits(desc(64, 8193, 1, 1, F::RGBA8), "a / b", small) ==
+          "resource 'a / b' is 64x8193, larger than this GL's GL_MAX_TEXTURE_SIZE (8192)");
+    CHECK(graph::check_gl_limits(desc(64, 64, 1, 257, F::Depth32F), "shadow_map", small) ==
+          "resource 'shadow_map' has 257 layers, more than this GL's GL_MAX_ARRAY_TEXTURE_LAYERS "
+          "(256)");
+    CHECK(graph::check_gl_limits(desc(64, 64, 8, 1, F::RGBA16F), "hdr_ms", small) ==
+          "resource 'hdr_ms' has 8 samples, more than this GL's GL_MAX_COLOR_TEXTURE_SAMPLES (4)");
+    CHECK(graph::check_gl_limits(desc(64, 64, 4, 1, F::Depth32F), "depth_ms", small) ==
+          "resource 'depth_ms' has 4 samples, more than this GL's GL_MAX_DEPTH_TEXTURE_SAMPLES (2)");
+
+    // The real limits: what the compiler allows (16384, 2048 layers) must be checked against.
+    test::GlErrorGuard guard;
+    const graph::GlLimits& gl = graph::gl_limits();
+    CHECK(gl.max_texture_size >= 1024);  // GL 4.5 minimums
+    CHECK(gl.max_array_layers >= 256);
+    CHECK(gl.max_color_samples >= 1);
+    MESSAGE("this GL: GL_MAX_TEXTURE_SIZE " << gl.max_texture_size << ", layers "
+            << gl.max_array_layers << ", colour samples " << gl.max_color_samples
+            << ", depth samples " << gl.max_depth_samples);
+}
+
+TEST_CASE("limits: a pipeline asking for more MSAA samples than the GL has exits 2 with the name") {
+    test::GlErrorGuard guard;  // refused before glTextureStorage: no GL error either
+    test::use_test_context();
+    const graph::GlLimits& gl = graph::gl_limits();
+    if (gl.max_color_samples >= 8) {
+        MESSAGE("skipped: this GL allows " << gl.max_color_samples << " samples (the compiler's max)");
+        return;
+    }
+    // forward.json with its MSAA targets at 8 samples (the compiler accepts 1, 2, 4 or 8).
+    std::ifstream in(test::source_root() / "pipelines/forward.json");
+    std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    REQUIRE(json.find("\"samples\": 4") != std::string::npos);
+    for (std::size_t at; (at = json.find("\"samples\": 4")) != std::string::npos;)
+        json.replace(at, 12, "\"samples\": 8");
+    const auto dir = test::temp_dir("limits-samples");
+    const auto pipeline = dir / "forward8.json";
+    std::ofstream(pipeline) << json;
+    const auto out = dir / "frame.png";
+    const auto r = test::run_facet({"render", "--size", "64x64", "--pipeline", pipeline.string(),
+                                    "--out", out.string()});
+    CHECK(r.code == 2);
+    CHECK_MESSAGE(r.err.find("resource 'hdr_ms' has 8 samples, more than this GL's "
+                             "GL_MAX_COLOR_TEXTURE_SAMPLES (" +
+                             std::to_string(gl.max_color_samples) + ")") != std::string::npos,
+                  r.err);
+    CHECK_FALSE(std::filesystem::exists(out));
 }

@@ -1,0 +1,84 @@
+#include "core/scene/assimp_safe_io.h"
+
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/IOStream.hpp>
+#include <assimp/MemoryIOWrapper.h>
+
+#include <cctype>
+#include <cstring>
+#include <memory>
+#include <string_view>
+
+namespace facet::assimp_safe {
+
+namespace {
+
+bool is_blank(std::uint8_t c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// Calls f(first, end) for each line: first = index of its first non-blank byte, end = index of
+// its '\n' (or the size).
+template <class F>
+void for_each_line(std::vector<std::uint8_t>& text, F&& f) {
+    std::size_t i = 0;
+    while (i < text.size()) {
+        std::size_t end = i;
+        while (end < text.size() && text[end] != '\n') ++end;
+        std::size_t first = i;
+        while (first < end && is_blank(text[first])) ++first;
+        if (!f(first, end)) return;
+        i = end + 1;
+    }
+}
+
+// The line's first token is `word` (followed by a blank or the end of the line).
+bool starts_with_word(const std::vector<std::uint8_t>& text, std::size_t first, std::size_t end,
+                      std::string_view word) {
+    if (end - first < word.size()) return false;
+    if (std::memcmp(&text[first], word.data(), word.size()) != 0) return false;
+    return first + word.size() == end || is_blank(text[first + word.size()]);
+}
+
+bool ends_with_mtl(const char* name) {
+    const std::size_t n = std::strlen(name);
+    if (n < 4) return false;
+    std::string ext(name + n - 4);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".mtl";
+}
+
+class SafeIOSystem : public Assimp::DefaultIOSystem {
+public:
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (!file || !ends_with_mtl(file)) return DefaultIOSystem::Open(file, mode);
+        std::unique_ptr<Assimp::IOStream> in(DefaultIOSystem::Open(file, mode));
+        if (!in) return nullptr;
+        std::vector<std::uint8_t> text(in->FileSize());
+        if (!text.empty() && in->Read(text.data(), 1, text.size()) != text.size()) return nullptr;
+        comment_out_orphan_mtl_statements(text);
+        auto* copy = new std::uint8_t[text.size() ? text.size() : 1];
+        if (!text.empty()) std::memcpy(copy, text.data(), text.size());
+        return new Assimp::MemoryIOStream(copy, text.size(), /*own=*/true);
+    }
+};
+
+}  // namespace
+
+void comment_out_orphan_mtl_statements(std::vector<std::uint8_t>& mtl) {
+    for_each_line(mtl, [&](std::size_t first, std::size_t end) {
+        if (first == end || mtl[first] == '#') return true;
+        if (starts_with_word(mtl, first, end, "newmtl")) return false;  // the rest is safe
+        mtl[first] = '#';
+        return true;
+    });
+}
+
+void comment_out_mtllib(std::vector<std::uint8_t>& obj) {
+    for_each_line(obj, [&](std::size_t first, std::size_t end) {
+        if (starts_with_word(obj, first, end, "mtllib")) obj[first] = '#';
+        return true;
+    });
+}
+
+Assimp::IOSystem* new_io_system() { return new SafeIOSystem; }
+
+}  // namespace facet::assimp_safe

@@ -1,0 +1,30 @@
+#pragma once
+// Inputs that crash Debian's Assimp 5.2.5, made harmless before Assimp sees them (found by
+// fuzz/fuzz_scene; regression tests in tests/stability/fuzz_regression_scene_test.cpp).
+//
+// The bug: Assimp's MTL reader writes through a null "current material" when a statement such
+// as `map_Ps x` comes before the first `newmtl` (SEGV). It is reached from an .obj's `mtllib`,
+// and from memory even without a .mtl: when the named library cannot be opened, Assimp falls
+// back to "<the obj's name>.mtl", which for an in-memory import is the in-memory .obj itself.
+#include <cstdint>
+#include <vector>
+
+namespace Assimp {
+class IOSystem;
+}
+
+namespace facet::assimp_safe {
+
+// In place: every statement line of an .mtl before its first `newmtl` becomes a comment (such
+// statements belong to no material, so dropping them loses nothing). Line count is kept.
+void comment_out_orphan_mtl_statements(std::vector<std::uint8_t>& mtl);
+
+// In place: every `mtllib` line of an .obj becomes a comment. For an in-memory import only:
+// there is no folder to find a library in, and the fallback would parse the .obj as an .mtl.
+void comment_out_mtllib(std::vector<std::uint8_t>& obj);
+
+// A file system for Assimp (the importer owns it): like the default one, but every .mtl is
+// read whole and passed through comment_out_orphan_mtl_statements().
+Assimp::IOSystem* new_io_system();
+
+}  // namespace facet::assimp_safe

@@ -1,0 +1,88 @@
+// Inputs that fuzz_scene found, each a crash in Debian's Assimp 5.2.5 made harmless on Facet's
+// side (core/scene/assimp_safe_io.h): Assimp is a system library, so it is not patched itself.
+// Without the fix each of these is a SEGV of the whole process (a test-binary crash here).
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/scene/assimp_safe_io.h"
+#include "core/scene/import.h"
+#include "tests/support/gl_fixture.h"
+
+using namespace facet;
+
+namespace {
+
+std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
+
+void write(const std::filesystem::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+// fuzz_scene's crash-5cf20454053f761c57cd813f12d68e8272d8dd57 (281 bytes), as found: an .obj
+// naming a library that cannot be found from memory, so Assimp parses the .obj itself as an
+// .mtl, where `map_Ps` comes before any `newmtl`.
+const std::string kCrash5cf2 =
+    "# facet fuzz seed:' a cube with normals, Kvs, groups and a material refe2ence\n"
+    "mtllib cube.mtl\n"
+    "o cube\n"
+    "v -1 -1 -1\n"
+    "v 1 -1 -1\n"
+    "v 1 1 -1\n"
+    "v -1 1 -1\n"
+    "v -0 -1 1\n"
+    "v 1nce\n"
+    "mtllib cube.mtl\n"
+    "o cub e\n"
+    "v -1-1 -1\n"
+    "v 1 -1 -1\n"
+    "v 1 1 -1\n"
+    "v -1 1 -1\n"
+    "v -1 -1 1\n"
+    "v 1nce\n"
+    "map_Ps 8//5 4//5\n"
+    "f -\xff""\xff""\xff""\xff"" -6//6 -2//6 -3//6\n";
+
+}  // namespace
+
+TEST_CASE("fuzz regression (scene): an in-memory .obj with mtllib is not read as its own .mtl") {
+    REQUIRE(kCrash5cf2.size() == 281);
+    // As found: refused (its faces are garbage), not a SEGV.
+    CHECK_THROWS_AS(import_scene_from_memory(bytes(kCrash5cf2), "obj"), SceneError);
+    // Minimal: nothing to draw at all, which is what Assimp's validation then says.
+    CHECK_THROWS_WITH_AS(import_scene_from_memory(bytes("mtllib cube.mtl\nmap_Ps 8//5 4//5"), "obj"),
+                         "<memory>.obj: cannot import: Validation failed: aiScene::mNumMeshes is "
+                         "0. At least one mesh must be there",
+                         SceneError);
+    // A real triangle next to the same lines still imports, with the default material.
+    const Scene s = import_scene_from_memory(
+        bytes("mtllib x.mtl\nmap_Kd a.png\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "obj");
+    CHECK(s.triangle_count() == 1);
+}
+
+TEST_CASE("fuzz regression (scene): an .mtl file with a map before newmtl imports") {
+    // The same Assimp bug through a real file: a downloaded model whose .mtl starts badly.
+    const auto dir = test::temp_dir("fuzz-regression-mtl");
+    write(dir / "x.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+    write(dir / "m.mtl", "# exported\n  map_Ps 8//5 4//5\nKd 0 1 0\nnewmtl red\nKd 1 0 0\n");
+    const Scene s = import_scene(dir / "x.obj");
+    CHECK(s.triangle_count() == 1);
+    REQUIRE(s.meshes.size() == 1);
+    const Material& m = s.materials.at(std::size_t(s.meshes[0].material));
+    CHECK(m.base_color_factor.r == doctest::Approx(1.0));  // newmtl red's Kd still applies
+    CHECK(m.base_color_factor.g == doctest::Approx(0.0));
+}
+
+TEST_CASE("fuzz regression (scene): what the Assimp guards change, exactly") {
+    auto mtl = bytes("# c\n\nmap_Kd a.png\n\tKd 1 1 1\nnewmtl a\nmap_Kd b.png\n");
+    assimp_safe::comment_out_orphan_mtl_statements(mtl);
+    CHECK(std::string(mtl.begin(), mtl.end()) ==
+          "# c\n\n#ap_Kd a.png\n\t#d 1 1 1\nnewmtl a\nmap_Kd b.png\n");
+    auto obj = bytes("mtllib a.mtl\n  mtllib\nv 0 0 0\nmtllibx\n# mtllib\n");
+    assimp_safe::comment_out_mtllib(obj);
+    CHECK(std::string(obj.begin(), obj.end()) == "#tllib a.mtl\n  #tllib\nv 0 0 0\nmtllibx\n# mtllib\n");
+}
