@@ -1,8 +1,9 @@
 #pragma once
 // `facet bench` (and bench/bench_speed_accuracy): speed against accuracy.
 //  - the sweep: shadow resolution × filter × MSAA for each scene, frame time and per-pass times
-//    over ≥ 20 frames after warm-up, error against the exact reference (RMSE in linear radiance,
-//    PSNR of the display image, shadow-mask mismatch), the Pareto front and where the default is;
+//    over ≥ 20 frames after warm-up, error against the exact reference (RMSE in linear radiance
+//    clamped to [0, 1], also clamped at 16 and raw, relative RMSE, PSNR of the display image,
+//    shadow-mask mismatch), the Pareto front and where the default is;
 //  - scaling series: frame time against resolution, shadow-casting lights and triangles;
 //  - the render graph's own cost: compile time, executor overhead, transient memory;
 //  - stability: acne and leak against light elevation for bias settings, error against shadow
@@ -22,12 +23,16 @@ struct BenchOptions {
     graph::Extent size{1280, 720};
     bool quick = false;  // 4 sweep points, built-in scene, smaller image, no scaling series
     int warmup = 5, frames = 20;
+    int scaling_frames = 20;  // timed frames per scaling point (8 MP frames are slow in software GL)
+    bool asset_quick = false;  // the 4 quick points (not all 48) on DamagedHelmet and the sci-fi case
     std::filesystem::path out_dir = "docs/bench";
     bool sweep = true, scaling = true, graph_cost = true, stability = true;
     bool assets = true;  // DamagedHelmet and the sci-fi case when ../shared/assets has them
     std::vector<std::string> scenes;  // only these (builtin, damaged_helmet, sci_fi_case); empty = all
     bool ibl = true;     // the IBL precompute and prefilter convergence (app/bench_ibl.cpp)
     bool plot = true;    // run scripts/plot_bench.py on the CSVs
+    bool resummarize = false;  // rebuild the Pareto columns and summaries from the sweep CSVs only
+    int retime_rounds = 0;     // > 0: time every point of the sweep CSVs again, interleaved, in this many rounds
     bool tty = false;    // progress line rewritten in place
     std::string command_line;  // recorded in the summary
 };
@@ -66,7 +71,14 @@ Scene lights_scene(int lights);  // the built-in scene with N shadow-casting lig
 Scene triangles_scene(std::size_t triangles, int grid = 8);  // grid² spheres of ~triangles total
 
 // Pareto front on (x, y), both smaller-is-better: true for points no other point dominates.
-std::vector<bool> pareto_front(const std::vector<double>& x, const std::vector<double>& y);
+// With `same` (one id per point), points of equal id are one configuration measured twice (on
+// llvmpipe MSAA 2x gets 4 samples: the 2x and 4x rows are the same frame) and do not dominate
+// each other: otherwise timing noise alone would push one of the twins off the front.
+std::vector<bool> pareto_front(const std::vector<double>& x, const std::vector<double>& y,
+                               const std::vector<int>& same = {});
+// The sample count the driver gives for `requested` (the smallest supported count ≥ it, for
+// RGBA16F multisample textures). Needs a current GL context.
+int actual_samples(int requested);
 
 }  // namespace facet::app::bench
 

@@ -1,6 +1,12 @@
 #include "app/bench_measure.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/log.h"
 
 #include "app/paths.h"
 
@@ -76,10 +82,67 @@ PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size, 
     res.timing = r.time_frames(warmup, frames);
     r.use(with_mask(point_desc(p), p), size);
     r.render();
-    res.rmse = metrics::rmse_rgb(r.read("hdr"), ref.hdr, kRmseClamp);
+    const Image hdr = r.read("hdr");
+    res.rmse = metrics::rmse_rgb(hdr, ref.hdr, kRmseClamp);
+    res.rmse_raw = metrics::rmse_rgb(hdr, ref.hdr).rmse;
+    res.rmse_unit = metrics::rmse_rgb(hdr, ref.hdr, 1.0f).rmse;
+    res.rel_rmse = metrics::rel_rmse_rgb(hdr, ref.hdr);
+    dump_error(point_label(p), hdr, ref.hdr);
     res.psnr_db = metrics::psnr_display(r.read("ldr"), ref.ldr);
     res.mismatch = metrics::shadow_mismatch(r.read_visibility("bench_mask", compared_lights(r.scene())), ref.vis);
     return res;
+}
+
+void dump_error(const std::string& tag, const Image& a, const Image& b) {
+    const char* dir = std::getenv("FACET_BENCH_DUMP");
+    if (!dir || !*dir || a.width != b.width || a.height != b.height) return;
+    std::filesystem::create_directories(dir);
+    std::string name = tag;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    const std::filesystem::path base = std::filesystem::path(dir) / name;
+    save_exr(base.string() + "_hdr.exr", a);
+    save_exr(base.string() + "_ref.exr", b);
+    Image err;
+    err.width = a.width;
+    err.height = a.height;
+    err.channels = 1;
+    err.is_float = true;
+    err.f32.resize(a.pixel_count());
+    std::vector<double> sq(a.pixel_count());
+    double mean_d[3] = {0, 0, 0}, mean_ref = 0.0, total = 0.0;
+    std::size_t bright = 0;
+    for (std::size_t p = 0; p < a.pixel_count(); ++p) {
+        double e = 0.0, s = 0.0, lum = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            const double x = a.f32[p * std::size_t(a.channels) + std::size_t(c)];
+            const double y = b.f32[p * std::size_t(b.channels) + std::size_t(c)];
+            e += std::abs(x - y);
+            s += (x - y) * (x - y);
+            mean_d[c] += x - y;
+            lum = std::max(lum, y);
+        }
+        mean_ref += lum;
+        bright += lum > 16.0 ? 1 : 0;
+        err.f32[p] = float(std::min(1.0, 4.0 * e));
+        sq[p] = std::isfinite(s) ? s : 0.0;
+        total += sq[p];
+    }
+    save_png(base.string() + "_err.png", err);
+    std::vector<double> sorted = sq;
+    std::sort(sorted.begin(), sorted.end(), std::greater<>());
+    auto share = [&](double fraction) {
+        const std::size_t n = std::max<std::size_t>(1, std::size_t(fraction * double(sorted.size())));
+        double s = 0.0;
+        for (std::size_t i = 0; i < n && i < sorted.size(); ++i) s += sorted[i];
+        return total > 0.0 ? 100.0 * s / total : 0.0;
+    };
+    const double n = double(a.pixel_count());
+    double top10 = 0.0;
+    for (std::size_t i = 0; i < 10 && i < sorted.size(); ++i) top10 += sorted[i];
+    log::info("bench dump {}: raw RMSE {}; top 10 px carry {}% of the squared error, top 0.1% {}%, top 1% {}%; "
+              "{} px with reference > 16; mean signed diff (hdr - ref) R {} G {} B {}; mean reference max-channel {}",
+              tag, std::sqrt(total / (3.0 * n)), total > 0 ? 100.0 * top10 / total : 0.0, share(0.001), share(0.01),
+              bright, mean_d[0] / n, mean_d[1] / n, mean_d[2] / n, mean_ref / n);
 }
 
 }  // namespace facet::app::bench

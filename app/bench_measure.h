@@ -20,8 +20,13 @@ inline constexpr float kRmseClamp = 16.0f;
 
 struct PointResult {
     SweepPoint point;
+    int msaa_actual = 0;       // the samples the driver gave (llvmpipe: 2 → 4)
     FrameTiming timing;
-    metrics::Rmse rmse;
+    double sweep_ms = 0.0;     // the frame time the sweep measured (= timing.median_ms unless re-timed)
+    metrics::Rmse rmse;        // linear radiance clamped at kRmseClamp (16)
+    double rmse_raw = 0.0;     // linear radiance, unclamped
+    double rmse_unit = 0.0;    // linear radiance clamped to [0, 1]
+    double rel_rmse = 0.0;     // metrics::rel_rmse_rgb (eps 0.01)
     double psnr_db = 0.0;
     metrics::Mismatch mismatch;
 };
@@ -48,5 +53,10 @@ PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size, 
 metrics::Mismatch mask_mismatch(Renderer& r, const SweepPoint& p, graph::Extent size,
                                 const std::vector<Image>& reference_vis);
 std::vector<Image> reference_visibility(Renderer& r, graph::Extent size);
+
+// With FACET_BENCH_DUMP=DIR: writes DIR/<tag>_{hdr,ref}.exr and <tag>_err.png (|a - b| summed
+// over R,G,B, ×4, grey) and logs where the squared radiance error comes from (share of the
+// brightest-error pixels, mean signed difference: a systematic offset shows there).
+void dump_error(const std::string& tag, const Image& hdr, const Image& ref_hdr);
 
 }  // namespace facet::app::bench

@@ -42,7 +42,9 @@ void Progress::done(const std::string& result) {
         out_ << "\r\033[K" << phase_ << " [" << finished_ << "/" << total_ << "] " << what_ << ": " << result
              << "  " << eta() << std::flush;
     } else {
-        out_ << phase_ << " [" << finished_ << "/" << total_ << "] " << what_ << ": " << result << "\n" << std::flush;
+        out_ << phase_ << " [" << finished_ << "/" << total_ << "] " << what_ << ": " << result;
+        if (finished_ < total_) out_ << "  (" << eta() << ")";
+        out_ << "\n" << std::flush;
     }
 }
 

@@ -111,6 +111,7 @@ FrameTiming Renderer::time_frames(int warmup, int frames) {
     t.min_ms = ms.empty() ? 0.0 : *std::min_element(ms.begin(), ms.end());
     t.max_ms = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
     t.report = executor_->report();
+    t.samples = std::move(ms);
     return t;
 }
 

@@ -30,6 +30,7 @@ struct FrameTiming {
     double median_ms = 0.0;  // wall clock of execute() + glFinish, median over the frames
     double min_ms = 0.0, max_ms = 0.0;
     int frames = 0;
+    std::vector<double> samples;  // every timed frame, ms
     graph::FrameReport report;  // per-pass GPU/CPU medians over the same frames
 };
 

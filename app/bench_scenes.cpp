@@ -8,6 +8,7 @@
 #include "app/paths.h"
 #include "app/scene_loader.h"
 #include "core/log.h"
+#include "core/gl/gl.h"
 #include "core/scene/default_scene.h"
 
 namespace facet::app::bench {
@@ -46,6 +47,18 @@ std::vector<BenchScene> asset_scenes(const std::filesystem::path& dir) {
         out.push_back(std::move(s));
     }
     return out;
+}
+
+int actual_samples(int requested) {
+    if (requested <= 1) return 1;
+    GLint count = 0;
+    glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_NUM_SAMPLE_COUNTS, 1, &count);
+    std::vector<GLint> counts(std::size_t(std::max(count, 0)));
+    if (count > 0) glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_SAMPLES, count, counts.data());
+    int best = 0;
+    for (GLint c : counts)  // listed in descending order; take the smallest ≥ requested
+        if (c >= requested && (best == 0 || c < best)) best = c;
+    return best ? best : requested;
 }
 
 SweepPoint default_point() { return {2048, "pcf3", 4}; }
@@ -138,12 +151,14 @@ Scene triangles_scene(std::size_t triangles, int grid) {
     return s;
 }
 
-std::vector<bool> pareto_front(const std::vector<double>& x, const std::vector<double>& y) {
+std::vector<bool> pareto_front(const std::vector<double>& x, const std::vector<double>& y,
+                               const std::vector<int>& same) {
     const std::size_t n = std::min(x.size(), y.size());
     std::vector<bool> front(n, true);
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < n && front[i]; ++j) {
             if (i == j) continue;
+            if (i < same.size() && j < same.size() && same[i] == same[j]) continue;
             const bool no_worse = x[j] <= x[i] && y[j] <= y[i];
             const bool better = x[j] < x[i] || y[j] < y[i];
             if (no_worse && better) front[i] = false;

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <map>
+#include <tuple>
 #include <sstream>
 
 #include "app/bench.h"
@@ -70,19 +72,53 @@ int recommend(const SceneSweep& s, int def) {
     for (std::size_t i = 0; i < s.points.size(); ++i) {
         if (!s.front_rmse[i]) continue;
         if (s.points[i].timing.median_ms > s.points[std::size_t(def)].timing.median_ms) continue;
-        if (best < 0 || s.points[i].rmse.rmse < s.points[std::size_t(best)].rmse.rmse) best = int(i);
+        if (best < 0 || s.points[i].rmse_unit < s.points[std::size_t(best)].rmse_unit) best = int(i);
     }
     return best;
 }
 
+const char* const kSweepHeader =
+    "scene,shadow_res,filter,msaa,msaa_actual,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,frame_ms_sweep,"
+    "gpu_ms,cpu_ms,"
+    "executor_overhead_ms,rmse,rmse_clamp16,rmse_raw,rel_rmse,max_abs,psnr_db,mismatch_pct,pareto_rmse,"
+    "pareto_mismatch";
+
+// The fronts (twins: the same shadow settings and the same actual sample count) and the CSV.
+void finish_sweep(const BenchOptions& o, SceneSweep& s) {
+    std::vector<double> t, e, m;
+    std::vector<int> same;
+    std::vector<std::tuple<int, std::string, int>> configs;
+    for (const auto& pr : s.points) {
+        t.push_back(pr.timing.median_ms);
+        e.push_back(pr.rmse_unit);
+        m.push_back(pr.mismatch.percent);
+        const auto key = std::tuple{pr.point.shadow_res, pr.point.filter, pr.msaa_actual};
+        auto it = std::find(configs.begin(), configs.end(), key);
+        if (it == configs.end()) it = configs.insert(configs.end(), key);
+        same.push_back(int(it - configs.begin()));
+    }
+    s.front_rmse = pareto_front(t, e, same);
+    s.front_mismatch = pareto_front(t, m, same);
+    Csv csv(o.out_dir / ("sweep_" + s.scene + ".csv"), kSweepHeader);
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+        const auto& pr = s.points[i];
+        const auto& rep = pr.timing.report;
+        csv.row(s.scene, pr.point.shadow_res, pr.point.filter, pr.point.msaa, pr.msaa_actual,
+                pr.point == default_point() ? 1 : 0, num(pr.timing.median_ms), num(pr.timing.min_ms),
+                num(pr.timing.max_ms), pr.timing.frames, num(pr.sweep_ms > 0 ? pr.sweep_ms : pr.timing.median_ms),
+                num(rep.frame_gpu_ms), num(rep.frame_cpu_ms),
+                num(rep.executor_overhead_ms), num(pr.rmse_unit, 6), num(pr.rmse.rmse, 6), num(pr.rmse_raw, 6),
+                num(pr.rel_rmse, 6), num(pr.rmse.max_abs, 4), num(pr.psnr_db, 3), num(pr.mismatch.percent, 4),
+                s.front_rmse[i] ? 1 : 0, s.front_mismatch[i] ? 1 : 0);
+    }
+}
+
 void run_sweeps(const BenchOptions& o, std::vector<BenchScene>& scenes, Progress& progress, std::ostream& out,
                 std::vector<SceneSweep>& results) {
-    const auto points = o.quick ? quick_sweep() : full_sweep();
     for (auto& bs : scenes) {
+        const bool few = o.quick || (o.asset_quick && bs.name != "builtin");
+        const auto points = few ? quick_sweep() : full_sweep();
         // One set of files per scene, so scenes can be run (and re-run) separately.
-        Csv csv(o.out_dir / ("sweep_" + bs.name + ".csv"),
-                "scene,shadow_res,filter,msaa,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,gpu_ms,cpu_ms,"
-                "executor_overhead_ms,rmse,max_abs,psnr_db,mismatch_pct,pareto_rmse,pareto_mismatch");
         Csv passes_csv(o.out_dir / ("sweep_passes_" + bs.name + ".csv"),
                        "scene,shadow_res,filter,msaa,pass,type,gpu_ms,cpu_ms");
         Csv ref_csv(o.out_dir / ("reference_" + bs.name + ".csv"),
@@ -100,36 +136,86 @@ void run_sweeps(const BenchOptions& o, std::vector<BenchScene>& scenes, Progress
         for (const auto& p : points) {
             progress.step(point_label(p));
             PointResult pr = measure_point(r, p, o.size, s.ref, o.warmup, o.frames);
-            progress.done(num(pr.timing.median_ms, 1) + " ms, RMSE " + num(pr.rmse.rmse, 4) + ", PSNR " +
-                          num(pr.psnr_db, 1) + " dB, mismatch " + num(pr.mismatch.percent, 2) + "%");
+            pr.msaa_actual = actual_samples(p.msaa);
+            progress.done(num(pr.timing.median_ms, 1) + " ms, RMSE " + num(pr.rmse_unit, 4) + " (<=16 " +
+                          num(pr.rmse.rmse, 4) + ", raw " + num(pr.rmse_raw, 4) + ", rel " + num(pr.rel_rmse, 4) +
+                          "), PSNR " + num(pr.psnr_db, 1) + " dB, mismatch " + num(pr.mismatch.percent, 2) + "%");
             for (const auto& pt : pr.timing.report.passes)
                 passes_csv.row(bs.name, p.shadow_res, p.filter, p.msaa, pt.pass, pt.type, num(pt.gpu_ms), num(pt.cpu_ms));
             s.points.push_back(std::move(pr));
         }
         progress.end();
-        std::vector<double> t, e, m;
-        for (const auto& pr : s.points) {
-            t.push_back(pr.timing.median_ms);
-            e.push_back(pr.rmse.rmse);
-            m.push_back(pr.mismatch.percent);
-        }
-        s.front_rmse = pareto_front(t, e);
-        s.front_mismatch = pareto_front(t, m);
-        for (std::size_t i = 0; i < s.points.size(); ++i) {
-            const auto& pr = s.points[i];
-            const auto& rep = pr.timing.report;
-            csv.row(bs.name, pr.point.shadow_res, pr.point.filter, pr.point.msaa, pr.point == default_point() ? 1 : 0,
-                    num(pr.timing.median_ms), num(pr.timing.min_ms), num(pr.timing.max_ms), pr.timing.frames,
-                    num(rep.frame_gpu_ms), num(rep.frame_cpu_ms), num(rep.executor_overhead_ms), num(pr.rmse.rmse, 6),
-                    num(pr.rmse.max_abs, 4), num(pr.psnr_db, 3), num(pr.mismatch.percent, 4), s.front_rmse[i] ? 1 : 0,
-                    s.front_mismatch[i] ? 1 : 0);
-        }
+        finish_sweep(o, s);
         results.push_back(std::move(s));
     }
 }
 
+// --resummarize: the sweeps as their CSV files have them (a run's measurements), fronts again.
+std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::vector<std::map<std::string, std::string>> rows;
+    std::string line;
+    std::vector<std::string> header;
+    auto split = [](const std::string& l) {
+        std::vector<std::string> cells;
+        std::stringstream ss(l);
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        return cells;
+    };
+    if (!std::getline(in, line)) return rows;
+    header = split(line);
+    while (std::getline(in, line)) {
+        const auto cells = split(line);
+        std::map<std::string, std::string> row;
+        for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+std::vector<SceneSweep> read_sweeps(const BenchOptions& o) {
+    std::vector<SceneSweep> out;
+    for (const char* scene : {"builtin", "damaged_helmet", "sci_fi_case"}) {
+        if (!o.scenes.empty() && std::find(o.scenes.begin(), o.scenes.end(), scene) == o.scenes.end()) continue;
+        const auto rows = read_csv(o.out_dir / (std::string("sweep_") + scene + ".csv"));
+        if (rows.empty()) continue;
+        SceneSweep s;
+        s.scene = scene;
+        for (const auto& ref : read_csv(o.out_dir / (std::string("reference_") + scene + ".csv")))
+            s.ref.seconds = std::stod(ref.at("seconds"));
+        auto get = [](const std::map<std::string, std::string>& r, const char* k, const char* fallback = "0") {
+            const auto it = r.find(k);
+            return it == r.end() ? std::string(fallback) : it->second;
+        };
+        for (const auto& r : rows) {
+            PointResult p;
+            p.point = {std::stoi(get(r, "shadow_res")), get(r, "filter"), std::stoi(get(r, "msaa"))};
+            p.msaa_actual = r.count("msaa_actual") ? std::stoi(get(r, "msaa_actual")) : actual_samples(p.point.msaa);
+            p.timing.median_ms = std::stod(get(r, "frame_ms"));
+            p.timing.min_ms = std::stod(get(r, "frame_min_ms"));
+            p.timing.max_ms = std::stod(get(r, "frame_max_ms"));
+            p.timing.frames = std::stoi(get(r, "frames"));
+            p.sweep_ms = std::stod(get(r, "frame_ms_sweep", get(r, "frame_ms").c_str()));
+            p.timing.report.frame_gpu_ms = std::stod(get(r, "gpu_ms"));
+            p.timing.report.frame_cpu_ms = std::stod(get(r, "cpu_ms"));
+            p.timing.report.executor_overhead_ms = std::stod(get(r, "executor_overhead_ms"));
+            p.rmse_unit = std::stod(get(r, "rmse"));
+            p.rmse.rmse = std::stod(get(r, "rmse_clamp16"));
+            p.rmse_raw = std::stod(get(r, "rmse_raw"));
+            p.rel_rmse = std::stod(get(r, "rel_rmse"));
+            p.rmse.max_abs = std::stod(get(r, "max_abs"));
+            p.psnr_db = std::stod(get(r, "psnr_db"));
+            p.mismatch.percent = std::stod(get(r, "mismatch_pct"));
+            s.points.push_back(std::move(p));
+        }
+        finish_sweep(o, s);
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
 void run_scaling(const BenchOptions& o, Progress& progress) {
-    const int warm = std::max(2, o.warmup / 2), frames = o.frames;
+    const int warm = std::max(1, std::min(2, o.warmup)), frames = o.scaling_frames;
     {
         Csv csv(o.out_dir / "scaling_resolution.csv", "megapixels,width,height,frame_ms,gpu_ms,cpu_ms");
         const double mps[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0};
@@ -195,8 +281,27 @@ void run_graph_cost(const BenchOptions& o, std::ostream& out) {
             "frame_cpu_ms,bytes_aliased,bytes_unaliased,aliasing_saving_pct");
     BenchScene bs = builtin_scene();
     Renderer r(bs.scene, bs.camera);
-    for (const char* file : {"forward.json", "forward_nomsaa.json", "debug.json", "reference.json"}) {
-        const auto desc = load_desc(pipeline_path(file));
+    // The shipped pipelines, and one where the memory plan has something to share: aliasing only
+    // reuses a texture of the same format, size, samples and layers, and in forward.json no two
+    // transients match (shadow maps depth32f 2048² arrays, hdr_ms, depth_ms, hdr, ldr), so it
+    // saves nothing there. A post-processing chain of full-screen HDR steps (Downsample with
+    // factor 1, a copy, stands in for bloom/exposure/colour passes) ping-pongs between two.
+    std::vector<std::pair<std::string, graph::PipelineDesc>> pipelines;
+    for (const char* file : {"forward.json", "forward_nomsaa.json", "debug.json", "reference.json"})
+        pipelines.emplace_back(file, load_desc(pipeline_path(file)));
+    pipelines.emplace_back("post_chain", parse_desc(R"({"pipeline": "post_chain",
+        "passes": [
+          {"name": "shadow", "type": "ShadowDepth", "repeat": "shadow_lights", "outputs": {"depth": "shadow_map[]"}},
+          {"name": "forward", "type": "PBRForward", "inputs": {"shadow_maps": "shadow_map[]"},
+           "outputs": {"color": "hdr0", "depth": "depth"}},
+          {"name": "post1", "type": "Downsample", "inputs": {"src": "hdr0"}, "outputs": {"dst": "hdr1"}, "params": {"factor": 1}},
+          {"name": "post2", "type": "Downsample", "inputs": {"src": "hdr1"}, "outputs": {"dst": "hdr2"}, "params": {"factor": 1}},
+          {"name": "post3", "type": "Downsample", "inputs": {"src": "hdr2"}, "outputs": {"dst": "hdr3"}, "params": {"factor": 1}},
+          {"name": "tonemap", "type": "Tonemap", "inputs": {"hdr": "hdr3"}, "outputs": {"ldr": "ldr"}}],
+        "output": "ldr"})",
+                                                              "<post_chain>"));
+    for (const auto& [name, desc] : pipelines) {
+        const std::string file = name;
         graph::CompileOptions co;
         co.screen = o.size;
         co.shadow_lights = bs.scene.shadow_light_count();
@@ -207,14 +312,14 @@ void run_graph_cost(const BenchOptions& o, std::ostream& out) {
             const auto t0 = Clock::now();
             auto res = graph::compile(desc, passes::reference_registry(), co);
             us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-            if (!res.ok()) throw std::runtime_error(std::string(file) + " does not compile");
+            if (!res.ok()) throw std::runtime_error(file + " does not compile");
             if (!g) g = std::move(*res.graph);
         }
         // The executor's own per-frame CPU time, from frames of the real pipeline (the reference
         // is seconds a frame: one frame is enough to show its overhead is not the graph's).
-        const bool is_ref = std::string(file) == "reference.json";
+        const bool is_ref = file == "reference.json";
         r.use(desc, o.size);
-        const auto t = r.time_frames(is_ref ? 0 : 3, is_ref ? 1 : o.frames);
+        const auto t = r.time_frames(is_ref ? 0 : 2, is_ref ? 1 : std::min(o.frames, 10));
         const double saving = g->bytes_unaliased ? 100.0 * (1.0 - double(g->bytes_aliased) / double(g->bytes_unaliased)) : 0.0;
         csv.row(file, g->passes.size(), g->resources.size(), g->physical.size(), num(median(us), 1),
                 num(*std::min_element(us.begin(), us.end()), 1), num(t.report.executor_overhead_ms, 4),
@@ -264,14 +369,34 @@ void run_stability(const BenchOptions& o, Progress& progress) {
 
 void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps, std::ostream& out) {
     for (const auto& s : sweeps) {
-        std::ofstream md(o.out_dir / ("summary_" + s.scene + ".md"));
-        md << "Command: `" << o.command_line << "`\n\n";
-        md << "Size " << o.size.width << "x" << o.size.height << ", " << o.frames << " timed frames after "
-           << o.warmup << " warm-up frames per point. Frame time: wall clock of one frame including glFinish "
-           << "(median).\n\n";
+        const auto md_path = o.out_dir / ("summary_" + s.scene + ".md");
+        std::string command = "Command: `" + o.command_line + "`";
+        std::ostringstream size_line;
+        size_line << "Size " << o.size.width << "x" << o.size.height << ", " << o.frames << " timed frames after "
+                  << o.warmup << " warm-up frames per point. Frame time: wall clock of one frame including glFinish "
+                  << "(median).";
+        std::string size_text = size_line.str();
+        if (o.resummarize || o.retime_rounds > 0) {  // the run's own command line and settings, and how it was rebuilt
+            std::ifstream old(md_path);
+            for (std::string line; std::getline(old, line);) {
+                if (line.rfind("Command: ", 0) == 0) command = line;
+                if (line.rfind("Size ", 0) == 0) size_text = line;
+            }
+            if (command.find(o.command_line) == std::string::npos)
+                command += " (then rebuilt from the CSV by `" + o.command_line + "`)";
+        }
+        std::ofstream md(md_path);
+        md << command << "\n\n";
+        md << size_text << "\n\n";
+        if (!s.points.empty() && s.points.front().sweep_ms > 0.0 &&
+            s.points.front().sweep_ms != s.points.front().timing.median_ms)
+            md << "Frame times re-measured after the sweep (`--retime`): every point again in interleaved rounds, "
+                  "alternating order, median of " << s.points.front().timing.frames << " frames; `frame_ms_sweep` "
+                  "in the CSV has the sweep's own (drifting with the shared machine's load).\n\n";
         md << "## " << s.scene << "\n\nReference: " << num(s.ref.seconds, 2) << " s a frame.\n\n"
-           << "| point | frame ms | RMSE | PSNR dB | mismatch % | Pareto (RMSE) | Pareto (mismatch) |\n"
-           << "|---|---|---|---|---|---|---|\n";
+           << "| point | frame ms | RMSE [0,1] | RMSE ≤16 | RMSE raw | rel. RMSE | PSNR dB | mismatch % | "
+              "Pareto (RMSE) | Pareto (mismatch) |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|\n";
         int def = -1;
         for (std::size_t i = 0; i < s.points.size(); ++i) {
             const auto& p = s.points[i];
@@ -279,14 +404,23 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
             if (is_def) def = int(i);
             if (!s.front_rmse[i] && !s.front_mismatch[i] && !is_def) continue;
             md << "| " << point_label(p.point) << (is_def ? " **(default)**" : "") << " | " << num(p.timing.median_ms, 2)
-               << " | " << num(p.rmse.rmse, 5) << " | " << num(p.psnr_db, 2) << " | " << num(p.mismatch.percent, 3)
+               << " | " << num(p.rmse_unit, 5) << " | " << num(p.rmse.rmse, 5) << " | " << num(p.rmse_raw, 5)
+               << " | " << num(p.rel_rmse, 4) << " | " << num(p.psnr_db, 2) << " | " << num(p.mismatch.percent, 3)
                << " | " << (s.front_rmse[i] ? "yes" : "") << " | " << (s.front_mismatch[i] ? "yes" : "") << " |\n";
         }
         md << "\n(Only Pareto points and the default are listed; sweep_" << s.scene << ".csv has all.)\n\n";
+        for (int req : {2, 4})
+            for (const auto& p : s.points)
+                if (p.point.msaa == req && p.msaa_actual != req) {
+                    md << "The driver gives " << p.msaa_actual << " samples for MSAA " << req << "x: those rows render "
+                       << "the same frame as the " << p.msaa_actual << "x rows (equal error, timing noise apart) and "
+                       << "are not counted as dominating them.\n\n";
+                    break;
+                }
         if (def >= 0) {
             const bool on = s.front_rmse[std::size_t(def)];
             std::string line = s.scene + ": the default (" + point_label(default_point()) + ") is " +
-                               (on ? "on" : "NOT on") + " the Pareto front (frame time vs RMSE)";
+                               (on ? "on" : "NOT on") + " the Pareto front (frame time vs RMSE [0,1])";
             if (!on) {
                 const int rec = recommend(s, def);
                 if (rec >= 0) line += "; better: " + point_label(s.points[std::size_t(rec)].point);
@@ -301,19 +435,73 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
 
 }  // namespace
 
+// --retime R: the sweep's points in one order drift with the machine's load (a shared machine:
+// other builds start and stop). Every point of the CSV is timed again in R rounds of
+// ceil(frames / R) frames, round-robin, every other round in reverse order, and its frame time is
+// the median of all of them; the errors are the sweep's (they do not depend on timing).
+void retime_sweeps(const BenchOptions& o, std::vector<SceneSweep>& sweeps, Progress& progress) {
+    std::vector<BenchScene> scenes;
+    scenes.push_back(builtin_scene());
+    for (auto& s : asset_scenes(default_assets_dir())) scenes.push_back(std::move(s));
+    const int rounds = o.retime_rounds, per = std::max(1, (o.frames + rounds - 1) / rounds);
+    for (auto& s : sweeps) {
+        const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const BenchScene& b) { return b.name == s.scene; });
+        if (it == scenes.end()) continue;
+        graph::Extent size = o.size;
+        for (const auto& ref : read_csv(o.out_dir / ("reference_" + s.scene + ".csv")))
+            size = {std::stoi(ref.at("width")), std::stoi(ref.at("height"))};
+        Renderer r(it->scene, it->camera);
+        const std::size_t n = s.points.size();
+        std::vector<std::vector<double>> samples(n), gpu(n), cpu(n), overhead(n);
+        progress.begin("retime " + s.scene, int(n) * rounds);
+        for (int round = 0; round < rounds; ++round)
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::size_t i = round % 2 ? n - 1 - k : k;
+                const auto& p = s.points[i].point;
+                progress.step(point_label(p) + " (round " + std::to_string(round + 1) + ")");
+                r.use(point_desc(p), size);
+                const auto t = r.time_frames(1, per);
+                samples[i].insert(samples[i].end(), t.samples.begin(), t.samples.end());
+                gpu[i].push_back(t.report.frame_gpu_ms);
+                cpu[i].push_back(t.report.frame_cpu_ms);
+                overhead[i].push_back(t.report.executor_overhead_ms);
+                progress.done(num(t.median_ms, 1) + " ms");
+            }
+        progress.end();
+        for (std::size_t i = 0; i < n; ++i) {
+            auto& pr = s.points[i];
+            if (pr.sweep_ms <= 0.0) pr.sweep_ms = pr.timing.median_ms;
+            pr.timing.median_ms = median(samples[i]);
+            pr.timing.min_ms = *std::min_element(samples[i].begin(), samples[i].end());
+            pr.timing.max_ms = *std::max_element(samples[i].begin(), samples[i].end());
+            pr.timing.frames = int(samples[i].size());
+            pr.timing.report.frame_gpu_ms = median(gpu[i]);
+            pr.timing.report.frame_cpu_ms = median(cpu[i]);
+            pr.timing.report.executor_overhead_ms = median(overhead[i]);
+        }
+        finish_sweep(o, s);
+    }
+}
+
 int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
     BenchOptions o = opts;
     if (o.quick) {
-        o.size = {640, 360};
+        o.size = {480, 270};
         o.scaling = false;
         o.assets = false;
-        o.warmup = std::min(o.warmup, 3);
+        o.warmup = std::min(o.warmup, 2);
     }
     std::filesystem::create_directories(o.out_dir);
     Progress progress(out, o.tty);
     const auto t0 = Clock::now();
     std::vector<SceneSweep> sweeps;
-    if (o.sweep) {
+    if (o.resummarize || o.retime_rounds > 0) {  // only the fronts, summaries and charts again
+        sweeps = read_sweeps(o);
+        if (sweeps.empty()) throw std::runtime_error("no sweep_<scene>.csv in " + o.out_dir.string());
+        if (o.retime_rounds > 0) retime_sweeps(o, sweeps, progress);
+        write_summary(o, sweeps, out);
+        o.graph_cost = o.scaling = o.stability = false;
+    } else if (o.sweep) {
         std::vector<BenchScene> scenes;
         auto wanted = [&](const std::string& name) {
             return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();

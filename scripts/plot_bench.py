@@ -2,7 +2,8 @@
 """Charts for `facet bench` (Debian's python3-matplotlib): reads the CSV files in DIR and writes
 PNGs beside them.
 
-  sweep_<scene>.png      frame time (x) against error (y): RMSE in linear radiance and shadow-mask
+  sweep_<scene>.png      frame time (x) against error (y): RMSE in linear radiance (clamped to
+                         [0, 1]; the CSV also has it at 16, raw and relative) and shadow-mask
                          mismatch, Pareto front as a line, the default settings as a star
   scaling_*.png          frame time against resolution, shadow-casting lights, triangles
   stability_bias.png     acne and contact-edge leak against light elevation, per bias setting
@@ -41,13 +42,18 @@ def sweep_charts(d):
         pts = [r for r in rows if r["scene"] == scene]
         fig, axes = plt.subplots(1, 2, figsize=(13, 5.2))
         for ax, key, front_key, label in (
-            (axes[0], "rmse", "pareto_rmse", "RMSE vs reference (linear radiance)"),
+            (axes[0], "rmse", "pareto_rmse", "RMSE vs reference (linear radiance clamped to [0, 1])"),
             (axes[1], "mismatch_pct", "pareto_mismatch", "shadow-mask mismatch (% of pixels)"),
         ):
             for r in pts:
+                # A row whose driver gave more samples than asked (llvmpipe: 2x -> 4) is hollow: it
+                # is the same frame as the row it became.
+                twin = r.get("msaa_actual", r["msaa"]) != r["msaa"]
+                colour = MSAA_COLOURS.get(r["msaa"], "grey")
                 ax.scatter(float(r["frame_ms"]), float(r[key]), marker=FILTER_MARKERS.get(r["filter"], "o"),
-                           color=MSAA_COLOURS.get(r["msaa"], "grey"), s=16 + int(r["shadow_res"]) / 90,
-                           alpha=0.75, edgecolors="none")
+                           s=16 + int(r["shadow_res"]) / 90, alpha=0.75,
+                           **({"facecolors": "none", "edgecolors": colour} if twin else
+                              {"color": colour, "edgecolors": "none"}))
             front = sorted((float(r["frame_ms"]), float(r[key])) for r in pts if r[front_key] == "1")
             if front:
                 ax.plot([p[0] for p in front], [p[1] for p in front], "k-", lw=1.2, label="Pareto front", zorder=3)
@@ -55,15 +61,20 @@ def sweep_charts(d):
                 if r["is_default"] == "1":
                     ax.scatter(float(r["frame_ms"]), float(r[key]), marker="*", s=320, facecolors="none",
                                edgecolors="black", linewidths=1.5, zorder=4,
-                               label="default (2048, PCF 3x3, 4x MSAA)")
+                               label=f"default ({r['shadow_res']}, {r['filter']}, {r['msaa']}x MSAA)")
             ax.set_xlabel("median frame time (ms)")
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
         # Legend entries for the encodings.
         for f, m in FILTER_MARKERS.items():
             axes[0].scatter([], [], marker=m, color="grey", label=f)
+        twins = {r["msaa"]: r["msaa_actual"] for r in pts if r.get("msaa_actual", r["msaa"]) != r["msaa"]}
         for k, c in MSAA_COLOURS.items():
-            axes[0].scatter([], [], marker="o", color=c, label=f"MSAA {k}x")
+            if k in twins:
+                axes[0].scatter([], [], marker="o", facecolors="none", edgecolors=c,
+                                label=f"MSAA {k}x (driver gives {twins[k]}: same frame)")
+            else:
+                axes[0].scatter([], [], marker="o", color=c, label=f"MSAA {k}x")
         axes[0].legend(fontsize=8, loc="upper right")
         fig.suptitle(f"{scene}: speed against accuracy (marker size = shadow resolution 512..4096)")
         fig.tight_layout()
@@ -154,7 +165,7 @@ def main():
     sweep_charts(d)
     line_chart(d, "scaling_resolution", "megapixels", [("frame_ms", "frame"), ("gpu_ms", "GPU (passes)")],
                "megapixels", "frame time against resolution (default pipeline)", logx=True, xscale_base=2)
-    line_chart(d, "scaling_lights", "lights", [("frame_ms", "frame"), ("shadow_gpu_ms", "ShadowDepth GPU")],
+    line_chart(d, "scaling_lights", "lights", [("frame_ms", "frame"), ("shadow_gpu_ms", "ShadowDepth GPU timer (llvmpipe defers it into PBRForward)")],
                "shadow-casting lights", "frame time against shadow-casting lights")
     line_chart(d, "scaling_triangles", "triangles", [("frame_ms", "frame"), ("gpu_ms", "GPU (passes)")],
                "triangles (64 instanced spheres + ground)", "frame time against triangle count", logx=True,

@@ -48,6 +48,25 @@ Rmse rmse_rgb(const Image& a, const Image& b, float clamp_max) {
     return r;
 }
 
+double rel_rmse_rgb(const Image& a, const Image& b, double eps) {
+    check_same(a, b, 3, "rel_rmse_rgb");
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t p = 0; p < a.pixel_count(); ++p) {
+        double s = 0.0;
+        bool finite = true;
+        for (int c = 0; c < 3; ++c) {
+            const double x = value(a, p, c), y = value(b, p, c);
+            if (!std::isfinite(x) || !std::isfinite(y)) finite = false;
+            s += (x - y) * (x - y) / (y * y + eps);
+        }
+        if (!finite) continue;
+        sum += s;
+        ++n;
+    }
+    return n ? std::sqrt(sum / double(3 * n)) : 0.0;
+}
+
 double psnr_db(double rmse, double peak) {
     if (!(rmse > 0.0)) return std::numeric_limits<double>::infinity();
     return 20.0 * std::log10(peak / rmse);

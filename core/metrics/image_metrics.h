@@ -26,6 +26,10 @@ struct Rmse {
 // benchmark uses 16, where the tone curve has saturated, so that one mirror highlight of radiance
 // 200 (sharp in the 1-sample shading, spread by 16 samples) does not outweigh every shadow.
 Rmse rmse_rgb(const Image& a, const Image& b, float clamp_max = std::numeric_limits<float>::infinity());
+// Relative RMSE: sqrt(mean over pixels and R,G,B of (a - b)² / (b² + eps)), b the reference —
+// the "relMSE" of the rendering literature, so a 10 % error weighs the same in a dark shadow
+// as on a lit wall, and no single bright pixel dominates. Non-finite pixels are left out.
+double rel_rmse_rgb(const Image& a, const Image& reference, double eps = 0.01);
 double psnr_db(double rmse, double peak = 1.0);
 // rmse_rgb then psnr_db with peak 1.
 double psnr_display(const Image& a, const Image& b);

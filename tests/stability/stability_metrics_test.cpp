@@ -1,5 +1,6 @@
 // core/metrics and the bench's Pareto front on hand-made inputs with known answers.
 #include <cmath>
+#include <sstream>
 
 #include <doctest/doctest.h>
 
@@ -45,6 +46,25 @@ TEST_CASE("metrics: RMSE, PSNR and the non-finite pixels left out") {
     CHECK(c.rmse == 0.0);
     CHECK(c.max_abs == doctest::Approx(180.0));
     CHECK(metrics::rmse_rgb(hi, lo).rmse == doctest::Approx(180.0));
+    // Clamped to [0, 1] (the bench's main RMSE): both saturate, a 0.5 against 0.2 counts fully.
+    CHECK(metrics::rmse_rgb(hi, lo, 1.0f).rmse == 0.0);
+    CHECK(metrics::rmse_rgb(flat(1, 1, 3, 0.5f), flat(1, 1, 3, 0.2f), 1.0f).rmse == doctest::Approx(0.3));
+}
+
+TEST_CASE("metrics: relative RMSE weighs an error by the reference's radiance") {
+    // (a - b)² / (b² + 0.01): 10 % off a bright pixel and 10 % off a dark one weigh nearly alike,
+    // where the plain RMSE sees only the bright one.
+    const Image ref_bright = flat(1, 1, 3, 10.0f), ref_dark = flat(1, 1, 3, 0.1f);
+    const double bright = metrics::rel_rmse_rgb(flat(1, 1, 3, 11.0f), ref_bright);
+    const double dark = metrics::rel_rmse_rgb(flat(1, 1, 3, 0.11f), ref_dark);
+    CHECK(bright == doctest::Approx(1.0 / std::sqrt(100.01)).epsilon(1e-5));
+    CHECK(dark == doctest::Approx(0.01 / std::sqrt(0.02)).epsilon(1e-5));
+    CHECK(metrics::rel_rmse_rgb(ref_dark, ref_dark) == 0.0);
+    // A non-finite pixel is left out, not propagated.
+    Image a = flat(2, 1, 3, 1.0f), b = flat(2, 1, 3, 1.0f);
+    a.f32[0] = std::nanf("");
+    CHECK(metrics::rel_rmse_rgb(a, b) == 0.0);
+    CHECK_THROWS_AS(metrics::rel_rmse_rgb(a, flat(1, 1, 3, 0.0f)), std::invalid_argument);
 }
 
 TEST_CASE("metrics: shadow-mask mismatch counts pixels whose class differs for any light") {
@@ -68,6 +88,11 @@ TEST_CASE("bench: the Pareto front keeps exactly the non-dominated points") {
     const auto f = app::bench::pareto_front(t, e);
     // 4 is dominated by 0 (same time, more error); 3 by 1; 5 by 2 (slower, same error).
     CHECK(f == std::vector<bool>{true, true, true, false, false, false});
+    // Twins (one configuration measured twice, e.g. MSAA 2x that the driver runs as 4x): 2 and
+    // 5 are the same frame, so 5 — slower only by noise — is not pushed off by its twin; 3 and 4
+    // are still dominated by other configurations.
+    const auto g = app::bench::pareto_front(t, e, {0, 1, 2, 3, 4, 2});
+    CHECK(g == std::vector<bool>{true, true, true, false, false, true});
 }
 
 TEST_CASE("bench: sweep points and their edits") {
@@ -85,4 +110,16 @@ TEST_CASE("bench: sweep points and their edits") {
     }
     CHECK(lights_scene(8).shadow_light_count() == 8);
     CHECK(lights_scene(0).lights.empty());
+}
+
+TEST_CASE("facet bench --help describes every option; --frames below 20 is refused") {
+    std::ostringstream out, err;
+    CHECK(app::cmd_bench({"--help"}, out, err) == 0);
+    const std::string help = out.str();
+    CHECK(help.find("usage: facet bench") == 0);
+    for (const char* o : {"--quick", "--out DIR", "--size WxH", "--frames N", "--warmup N", "--scaling-frames N",
+                          "--scene NAME", "--asset-quick", "--no-sweep", "--no-scaling", "--no-graph-cost",
+                          "--no-stability", "--no-assets", "--no-plot", "FACET_BENCH_DUMP"})
+        CHECK_MESSAGE(help.find(o) != std::string::npos, o);
+    CHECK_THROWS(app::cmd_bench({"--frames", "5"}, out, err));
 }
