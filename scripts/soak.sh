@@ -36,7 +36,8 @@ sample() {
     local rss thr fds
     rss=$(awk '/^VmRSS:/ {printf "%.1f", $2 / 1024}' "/proc/$pid/status" 2>/dev/null) || break
     thr=$(awk '/^Threads:/ {print $2}' "/proc/$pid/status" 2>/dev/null) || break
-    fds=$(ls "/proc/$pid/fd" 2>/dev/null | wc -l)
+    # (|| true: the process may end between the checks; with pipefail that ls would end the script)
+    fds=$( (ls "/proc/$pid/fd" 2>/dev/null || true) | wc -l)
     [ -n "$rss" ] && echo "$t,$rss,$thr,$fds" >> "$csv"
     sleep 0.5
   done
