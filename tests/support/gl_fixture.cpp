@@ -1,5 +1,6 @@
 #include "tests/support/gl_fixture.h"
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -11,9 +12,23 @@
 
 namespace facet::test {
 
+#ifdef __SANITIZE_ADDRESS__
+// Under LeakSanitizer: keep Mesa's driver mapped until the process ends. EGL unloads it when the
+// context goes at exit, and LSan's report then runs before it can name the module of a leak
+// the driver made ("<unknown module>"), which no suppression can match. Kept, the driver's own
+// leaks carry its name and scripts/sanitizers/lsan.supp suppresses them (and nothing of ours).
+static void pin_gl_driver() {
+    for (const char* lib : {"/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", "libEGL_mesa.so.0"})
+        dlopen(lib, RTLD_NOW | RTLD_NODELETE);
+}
+#else
+static void pin_gl_driver() {}
+#endif
+
 gl::Context& gl_context() {
     static std::unique_ptr<gl::Context> context;
     if (!context) {
+        pin_gl_driver();
         try {
             context = gl::create_headless_context();
         } catch (const std::exception& e) {
