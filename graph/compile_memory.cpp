@@ -180,8 +180,8 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
             p.params = s.passes[std::size_t(inst.desc)].params;
         p.side_effect = inst.side_effect;
         p.pointer = pd.loc.pointer;
-        p.inputs.reserve(inst.inputs.size());
-        for (const Bind& b : inst.inputs) {
+        // A slot's resources, and this pass recorded once among their readers or writers.
+        auto bind_slot = [&](const Bind& b, auto users) {
             SlotBinding sb;
             sb.slot = b.slot->name;
             sb.resources.reserve(std::size_t(b.count));
@@ -189,26 +189,20 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
                 if (v < 0) continue;
                 const int r = resource(v);
                 sb.resources.push_back(r);
-                auto& readers = g.resources[std::size_t(r)].readers;
-                if (readers.empty() || readers.back() != k) readers.push_back(k);
+                auto& list = g.resources[std::size_t(r)].*users;
+                if (list.empty() || list.back() != k) list.push_back(k);
             }
+            return sb;
+        };
+        p.inputs.reserve(inst.inputs.size());
+        for (const Bind& b : inst.inputs) {
+            SlotBinding sb = bind_slot(b, &decltype(g.resources)::value_type::readers);
             sb.fallback = sb.resources.empty();
             p.inputs.push_back(std::move(sb));
         }
         p.outputs.reserve(inst.outputs.size());
-        for (const Bind& b : inst.outputs) {
-            SlotBinding sb;
-            sb.slot = b.slot->name;
-            sb.resources.reserve(std::size_t(b.count));
-            for (const int v : s.versions_of(b)) {
-                if (v < 0) continue;
-                const int r = resource(v);
-                sb.resources.push_back(r);
-                auto& writers = g.resources[std::size_t(r)].writers;
-                if (writers.empty() || writers.back() != k) writers.push_back(k);
-            }
-            p.outputs.push_back(std::move(sb));
-        }
+        for (const Bind& b : inst.outputs)
+            p.outputs.push_back(bind_slot(b, &decltype(g.resources)::value_type::writers));
         g.passes.push_back(std::move(p));
     }
     if (s.output_version >= 0) g.output = resource(s.output_version);
