@@ -130,8 +130,11 @@ TEST_CASE("soak: frames keep GL objects and resident memory flat") {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     MESSAGE("soak: " << frames << " frames in " << seconds << " s");
     CHECK(host.frames_rendered() == std::uint64_t(frames));
-    // Warm-up: the first fifth (timer query pools, the driver's shader cache).
-    check_flat(log.samples, log.samples.size() / 5, 4.0, "frames");
+    // Warm-up: the first half (timer query pools, the driver's shader cache, allocator arenas of
+    // llvmpipe's threads: a clean-clone CI run saw RSS still settling at frame 60, +7 MiB by 300,
+    // while 5000-frame runs level off by ~1000, docs/hardening.md). A leak still shows in the
+    // second half.
+    check_flat(log.samples, log.samples.size() / 2, 4.0, "frames");
 }
 
 TEST_CASE("soak: hot reload, half into a broken pipeline, keeps rendering and stays flat") {
