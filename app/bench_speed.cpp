@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/bench.h"
+#include "app/bench_front.h"
 #include "app/bench_measure.h"
 #include "app/bench_progress.h"
 #include "app/bench_stability.h"
@@ -433,6 +434,30 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
     }
 }
 
+// The scene set's front (bench_front.h) from every sweep CSV in --out of the same image size
+// (the ones just written and those of earlier runs), when there are two or more.
+void write_all_scenes_front(const BenchOptions& o, std::ostream& out) {
+    BenchOptions all = o;
+    all.scenes.clear();
+    std::vector<std::vector<ScenePoint>> scenes;
+    std::vector<std::string> names;
+    std::string size;
+    for (const auto& s : read_sweeps(all)) {
+        std::string this_size;
+        for (const auto& ref : read_csv(o.out_dir / ("reference_" + s.scene + ".csv")))
+            this_size = ref.at("width") + "x" + ref.at("height");
+        if (size.empty()) size = this_size;
+        if (this_size != size) continue;
+        std::vector<ScenePoint> pts;
+        for (const auto& p : s.points)
+            pts.push_back({p.point, p.msaa_actual, p.timing.median_ms, p.rmse_unit, p.mismatch.percent});
+        scenes.push_back(std::move(pts));
+        names.push_back(s.scene);
+    }
+    const std::string verdict = write_all_scenes(o.out_dir, names, all_scenes_front(scenes));
+    if (!verdict.empty()) out << "bench: " << verdict << "\n";
+}
+
 }  // namespace
 
 // --retime R: the sweep's points in one order drift with the machine's load (a shared machine:
@@ -500,6 +525,7 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
         if (sweeps.empty()) throw std::runtime_error("no sweep_<scene>.csv in " + o.out_dir.string());
         if (o.retime_rounds > 0) retime_sweeps(o, sweeps, progress);
         write_summary(o, sweeps, out);
+        write_all_scenes_front(o, out);
         o.graph_cost = o.scaling = o.stability = false;
     } else if (o.sweep) {
         std::vector<BenchScene> scenes;
@@ -512,6 +538,7 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
                 if (wanted(s.name)) scenes.push_back(std::move(s));
         run_sweeps(o, scenes, progress, out, sweeps);
         write_summary(o, sweeps, out);
+        write_all_scenes_front(o, out);
     }
     if (o.graph_cost) run_graph_cost(o, out);
     if (o.scaling) run_scaling(o, progress);

@@ -5,6 +5,8 @@ PNGs beside them.
   sweep_<scene>.png      frame time (x) against error (y): RMSE in linear radiance (clamped to
                          [0, 1]; the CSV also has it at 16, raw and relative) and shadow-mask
                          mismatch, Pareto front as a line, the default settings as a star
+  front_all_scenes.png   the same over the scene set: geometric means of frame time and error
+                         relative to each scene's default (front_all_scenes.csv)
   scaling_*.png          frame time against resolution, shadow-casting lights, triangles
   stability_bias.png     acne and contact-edge leak against light elevation, per bias setting
   stability_resolution.png  shadow-mask mismatch against shadow-map resolution
@@ -80,6 +82,49 @@ def sweep_charts(d):
         fig.tight_layout()
         fig.savefig(os.path.join(d, f"sweep_{scene}.png"), dpi=110)
         plt.close(fig)
+
+
+def all_scenes_chart(d):
+    pts = read(os.path.join(d, "front_all_scenes.csv"))
+    if not pts:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.2))
+    for ax, key, front_key, label in (
+        (axes[0], "rel_rmse", "pareto_rmse", "RMSE [0, 1] relative to the default (geometric mean)"),
+        (axes[1], "rel_mismatch", "pareto_mismatch", "shadow mismatch relative to the default (geometric mean)"),
+    ):
+        for r in pts:
+            twin = r["msaa_actual"] != r["msaa"]
+            colour = MSAA_COLOURS.get(r["msaa"], "grey")
+            ax.scatter(float(r["rel_frame_ms"]), float(r[key]), marker=FILTER_MARKERS.get(r["filter"], "o"),
+                       s=16 + int(r["shadow_res"]) / 90, alpha=0.75,
+                       **({"facecolors": "none", "edgecolors": colour} if twin else
+                          {"color": colour, "edgecolors": "none"}))
+        front = sorted((float(r["rel_frame_ms"]), float(r[key])) for r in pts if r[front_key] == "1")
+        ax.plot([p[0] for p in front], [p[1] for p in front], "k-", lw=1.2, label="Pareto front", zorder=3)
+        for r in pts:
+            if r["is_default"] == "1":
+                ax.scatter(1.0, 1.0, marker="*", s=320, facecolors="none", edgecolors="black", linewidths=1.5,
+                           zorder=4, label=f"default ({r['shadow_res']}, {r['filter']}, {r['msaa']}x MSAA)")
+        ax.set_xlabel("frame time relative to the default (geometric mean over the scenes)")
+        ax.set_ylabel(label)
+        ax.set_yscale("log")
+        ax.grid(alpha=0.3, which="both")
+    for f, m in FILTER_MARKERS.items():
+        axes[0].scatter([], [], marker=m, color="grey", label=f)
+    twins = {r["msaa"]: r["msaa_actual"] for r in pts if r["msaa_actual"] != r["msaa"]}
+    for k, c in MSAA_COLOURS.items():
+        if k in twins:
+            axes[0].scatter([], [], marker="o", facecolors="none", edgecolors=c,
+                            label=f"MSAA {k}x (driver gives {twins[k]}: same frame)")
+        else:
+            axes[0].scatter([], [], marker="o", color=c, label=f"MSAA {k}x")
+    axes[0].legend(fontsize=8, loc="upper right")
+    fig.suptitle(f"all {pts[0]['scenes']} scenes: speed against accuracy relative to the default "
+                 "(marker size = shadow resolution)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "front_all_scenes.png"), dpi=110)
+    plt.close(fig)
 
 
 def line_chart(d, name, x, ys, xlabel, title, logx=False, logy=False, xscale_base=10):
@@ -163,6 +208,7 @@ def main():
         return 2
     d = sys.argv[1]
     sweep_charts(d)
+    all_scenes_chart(d)
     line_chart(d, "scaling_resolution", "megapixels", [("frame_ms", "frame"), ("gpu_ms", "GPU (passes)")],
                "megapixels", "frame time against resolution (default pipeline)", logx=True, xscale_base=2)
     line_chart(d, "scaling_lights", "lights", [("frame_ms", "frame"), ("shadow_gpu_ms", "ShadowDepth GPU timer (llvmpipe defers it into PBRForward)")],

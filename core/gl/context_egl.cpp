@@ -3,6 +3,8 @@
 // run time, so a machine without libEGL gets a ContextError instead of a loader failure.
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <string>
 
 #include <glad/egl.h>
@@ -13,6 +15,26 @@
 
 namespace facet::gl {
 namespace {
+
+// EGL displays are process-wide and not reference-counted: eglGetPlatformDisplay gives every
+// caller the same handle, and one eglTerminate invalidates every context on it. Two Contexts
+// alive at once (a test's shared context and a Host's own) would break each other, so each
+// Context holds a use of its display and the last one to go terminates it.
+std::mutex display_uses_mutex;
+std::map<EGLDisplay, int> display_uses;
+
+void acquire_display(EGLDisplay d) {
+    std::lock_guard lock(display_uses_mutex);
+    ++display_uses[d];
+}
+
+void release_display(EGLDisplay d) {
+    std::lock_guard lock(display_uses_mutex);
+    auto it = display_uses.find(d);
+    if (it == display_uses.end() || --it->second > 0) return;
+    display_uses.erase(it);
+    eglTerminate(d);
+}
 
 bool has_extension(const char* list, const char* name) {
     if (!list) return false;
@@ -31,7 +53,7 @@ public:
     ~EglContext() override {
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        release_display(display_);
     }
     void make_current() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_); }
     void query_strings() { fill_gl_strings(info_); }
@@ -86,11 +108,12 @@ std::unique_ptr<Context> create_headless_context(const HeadlessOptions& options)
             last_error += " [" + platform + ": eglInitialize failed]";
             continue;
         }
+        acquire_display(display);
         // Reload with the display so display extensions resolve.
         gladLoaderLoadEGL(display);
         if (!eglBindAPI(EGL_OPENGL_API)) {
             last_error += " [" + platform + ": no desktop OpenGL API]";
-            eglTerminate(display);
+            release_display(display);
             continue;
         }
         const EGLint attribs[] = {
@@ -100,13 +123,13 @@ std::unique_ptr<Context> create_headless_context(const HeadlessOptions& options)
         EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
         if (context == EGL_NO_CONTEXT) {
             last_error += " [" + platform + ": no OpenGL 4.5 core context]";
-            eglTerminate(display);
+            release_display(display);
             continue;
         }
         if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
             last_error += " [" + platform + ": eglMakeCurrent failed]";
             eglDestroyContext(display, context);
-            eglTerminate(display);
+            release_display(display);
             continue;
         }
         auto ctx = std::make_unique<EglContext>(display, context, "egl-" + platform);

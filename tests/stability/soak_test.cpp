@@ -80,7 +80,7 @@ private:
 // the end of the warm-up to the last sample stays under `budget_mib` (peaks: 4x). Under ASan the
 // quarantine keeps freed memory resident, so only GL objects are checked there.
 void check_flat(const std::vector<Sample>& samples, std::size_t warm, double budget_mib,
-                const char* what) {
+                const std::string& what) {  // a string: doctest prints a const char* as a pointer
     REQUIRE(samples.size() > warm);
     const Sample& base = samples[warm];
     double peak = base.rss;

@@ -5,6 +5,8 @@
 #include <doctest/doctest.h>
 
 #include "app/bench.h"
+#include "app/bench_front.h"
+#include "tests/app/app_test_support.h"
 #include "core/metrics/image_metrics.h"
 
 using namespace facet;
@@ -93,6 +95,50 @@ TEST_CASE("bench: the Pareto front keeps exactly the non-dominated points") {
     // are still dominated by other configurations.
     const auto g = app::bench::pareto_front(t, e, {0, 1, 2, 3, 4, 2});
     CHECK(g == std::vector<bool>{true, true, true, false, false, true});
+}
+
+TEST_CASE("bench: the scene set's front judges one default on every scene at once") {
+    using namespace app::bench;
+    const SweepPoint def = default_point(), fast{1024, "hard", 1}, fine{4096, "hard", 4},
+                     twin{def.shadow_res, def.filter, 2}, only_a{512, "pcf5", 1};
+    // Scene A: the default is on its front. Scene B: `fine` is faster and more accurate than
+    // the default. Every mismatch is equal, so on that front only the fastest point survives.
+    const std::vector<ScenePoint> a = {{def, 4, 100, 1.0, 1}, {fast, 1, 50, 2.0, 1}, {fine, 4, 150, 0.5, 1},
+                                       {twin, 4, 99, 1.0, 1}, {only_a, 1, 10, 9.0, 1}};
+    const std::vector<ScenePoint> b = {{def, 4, 10, 0.1, 1}, {fast, 1, 5, 0.2, 1}, {fine, 4, 9, 0.09, 1},
+                                       {twin, 4, 10.5, 0.1, 1}};
+    const auto all = all_scenes_front({a, b});
+    REQUIRE(all.size() == 4);  // only_a was not measured in B
+    auto get = [&](const SweepPoint& p) {
+        for (const auto& x : all)
+            if (x.point == p) return x;
+        FAIL("missing point " << point_label(p));
+        return AllScenesPoint{};
+    };
+    CHECK(get(def).rel_frame_ms == doctest::Approx(1.0));
+    CHECK(get(fine).rel_frame_ms == doctest::Approx(std::sqrt(1.5 * 0.9)));
+    CHECK(get(fine).rel_rmse == doctest::Approx(std::sqrt(0.5 * 0.9)));
+    CHECK(get(fast).rel_rmse == doctest::Approx(2.0));
+    // `fine` beats the default in B only; over both it is slower, so the default stays on.
+    CHECK(get(def).front_rmse);
+    CHECK(get(fine).front_rmse);
+    CHECK(get(fast).front_rmse);
+    CHECK(get(twin).front_rmse);  // its own twin (2x run as 4x) does not push it off
+    CHECK(get(fast).front_mismatch);
+    CHECK_FALSE(get(def).front_mismatch);
+    // Nothing to judge with one scene, or with a scene that lacks the default.
+    CHECK(all_scenes_front({a}).empty());
+    CHECK(all_scenes_front({a, {{fast, 1, 5, 0.2, 1}}}).empty());
+
+    const auto dir = test::temp_dir("bench-front");
+    const std::string verdict = write_all_scenes(dir, {"a", "b"}, all);
+    CHECK(verdict.find("all 2 scenes (a, b, ") == 0);
+    CHECK(verdict.find("is on the Pareto front (frame time vs RMSE [0,1]); not on the front of frame time vs "
+                       "shadow mismatch") != std::string::npos);
+    const std::string csv = test::read_text(dir / "front_all_scenes.csv");
+    CHECK(csv.find("4096,hard,4,4,0,1.1619,0.6708,1.0000,1,0,2\n") != std::string::npos);
+    CHECK(test::read_text(dir / "summary_all_scenes.md").find("| 2048 pcf3 4x **(default)** | 1.000× | 1.0000× |") !=
+          std::string::npos);
 }
 
 TEST_CASE("bench: sweep points and their edits") {

@@ -25,8 +25,17 @@ static void pin_gl_driver() {
 static void pin_gl_driver() {}
 #endif
 
-gl::Context& gl_context() {
+namespace {
+std::unique_ptr<gl::Context>& shared_context() {
     static std::unique_ptr<gl::Context> context;
+    return context;
+}
+}  // namespace
+
+void release_gl_context() { shared_context().reset(); }
+
+gl::Context& gl_context() {
+    auto& context = shared_context();
     if (!context) {
         pin_gl_driver();
         try {

@@ -11,6 +11,9 @@ namespace facet::test {
 // The process-wide headless context (created on first use, made current). Fails the test
 // (doctest REQUIRE) if no context can be made.
 gl::Context& gl_context();
+// Destroys that context now (test_main.cpp calls it when the tests are done), so the GL driver
+// shuts down and joins its threads before exit rather than during it.
+void release_gl_context();
 
 // Construct at the top of a GL test: makes the context current, and at scope exit CHECKs that
 // no GL error was reported since construction (printing the messages if any).
