@@ -5,6 +5,7 @@
 #include <assimp/MemoryIOWrapper.h>
 
 #include <cctype>
+#include <charconv>
 #include <cstring>
 #include <memory>
 #include <string_view>
@@ -17,8 +18,8 @@ bool is_blank(std::uint8_t c) { return c == ' ' || c == '\t' || c == '\r' || c =
 
 // Calls f(first, end) for each line: first = index of its first non-blank byte, end = index of
 // its '\n' (or the size).
-template <class F>
-void for_each_line(std::vector<std::uint8_t>& text, F&& f) {
+template <class Text, class F>
+void for_each_line(Text& text, F&& f) {
     std::size_t i = 0;
     while (i < text.size()) {
         std::size_t end = i;
@@ -31,8 +32,8 @@ void for_each_line(std::vector<std::uint8_t>& text, F&& f) {
 }
 
 // The line's first token is `word` (followed by a blank or the end of the line).
-bool starts_with_word(const std::vector<std::uint8_t>& text, std::size_t first, std::size_t end,
-                      std::string_view word) {
+template <class Text>
+bool starts_with_word(const Text& text, std::size_t first, std::size_t end, std::string_view word) {
     if (end - first < word.size()) return false;
     if (std::memcmp(&text[first], word.data(), word.size()) != 0) return false;
     return first + word.size() == end || is_blank(text[first + word.size()]);
@@ -70,6 +71,49 @@ void comment_out_orphan_mtl_statements(std::vector<std::uint8_t>& mtl) {
         mtl[first] = '#';
         return true;
     });
+}
+
+std::string obj_face_index_error(std::span<const std::uint8_t> obj) {
+    // Pass 1: how many vertices the file defines (Assimp checks against the final count).
+    long long total = 0;
+    for_each_line(obj, [&](std::size_t first, std::size_t end) {
+        total += starts_with_word(obj, first, end, "v") ? 1 : 0;
+        return true;
+    });
+    // Pass 2: each face corner's vertex index (the number before its first '/').
+    std::string error;
+    long long so_far = 0, line = 0;
+    for_each_line(obj, [&](std::size_t first, std::size_t end) {
+        ++line;
+        if (starts_with_word(obj, first, end, "v")) {
+            ++so_far;
+            return true;
+        }
+        if (!starts_with_word(obj, first, end, "f")) return true;
+        std::size_t i = first + 1;
+        while (i < end) {
+            while (i < end && is_blank(obj[i])) ++i;
+            if (i == end || obj[i] == '#') break;
+            std::size_t token_end = i;
+            while (token_end < end && !is_blank(obj[token_end])) ++token_end;
+            long long index = 0;
+            const char* b = reinterpret_cast<const char*>(&obj[i]);
+            const char* e = reinterpret_cast<const char*>(obj.data()) + token_end;
+            const auto [ptr, ec] = std::from_chars(b, e, index);
+            if (ec == std::errc() && (ptr == e || *ptr == '/') && index != 0) {
+                const long long resolved = index > 0 ? index - 1 : so_far + index;
+                if (resolved < 0 || resolved >= total) {
+                    error = "line " + std::to_string(line) + ": a face uses vertex " + std::to_string(index) +
+                            ", but the file defines " + std::to_string(total) + " vertices" +
+                            (index < 0 ? " (" + std::to_string(so_far) + " before this line)" : "");
+                    return false;
+                }
+            }
+            i = token_end;
+        }
+        return true;
+    });
+    return error;
 }
 
 void comment_out_mtllib(std::vector<std::uint8_t>& obj) {

@@ -582,6 +582,13 @@ std::vector<std::uint8_t> read_all(const std::filesystem::path& path, const std:
     return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
 }
 
+// Faces naming vertices that do not exist: refused here with the line, before Assimp (which
+// leaks on them, assimp_safe_io.h).
+void check_obj_faces(std::span<const std::uint8_t> obj, const std::string& name) {
+    const std::string error = assimp_safe::obj_face_index_error(obj);
+    if (!error.empty()) throw SceneError(name + ": " + error);
+}
+
 }  // namespace
 
 Scene import_scene(const std::filesystem::path& path, const ImportOptions& options) {
@@ -605,6 +612,7 @@ Scene import_scene(const std::filesystem::path& path, const ImportOptions& optio
         info = read_gltf_info(bytes, ext == "glb", cx.dir, name);
         cx.gltf_info = &info;
     }
+    if (ext == "obj") check_obj_faces(read_all(path, name), name);
     Assimp::Importer importer;
     configure(importer);
     const aiScene* ai = importer.ReadFile(path.string(), kAssimpFlags);
@@ -628,6 +636,7 @@ Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_
     Assimp::Importer importer;
     configure(importer);
     if (ext == "obj") {
+        check_obj_faces(bytes, cx.name);
         // No `mtllib` from memory: see assimp_safe_io.h (Assimp would read the .obj as an .mtl).
         std::vector<std::uint8_t> obj(bytes.begin(), bytes.end());
         assimp_safe::comment_out_mtllib(obj);

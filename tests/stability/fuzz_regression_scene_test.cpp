@@ -86,3 +86,34 @@ TEST_CASE("fuzz regression (scene): what the Assimp guards change, exactly") {
     assimp_safe::comment_out_mtllib(obj);
     CHECK(std::string(obj.begin(), obj.end()) == "#tllib a.mtl\n  #tllib\nv 0 0 0\nmtllibx\n# mtllib\n");
 }
+
+// fuzz_scene's leak-f3aafc3b362acab5e01767915aeaeff3b7557d5a (740 bytes): a cube whose face
+// names vertex 38 of 8. Assimp allocated the output mesh, then threw "OBJ: vertex index out of
+// range" from inside it, leaking the mesh (1504 bytes; LeakSanitizer fails the sanitizer suite
+// on this test without the check). Now refused before Assimp, with the line.
+TEST_CASE("fuzz regression (scene): an .obj face naming a vertex that does not exist is refused by line") {
+    const std::string cube = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+    CHECK_THROWS_WITH_AS(import_scene_from_memory(bytes(cube + "f 1 2 3\nf 4/1/4 8/2/4 7/3/4 38/4/2\n"), "obj"),
+                         "<memory>.obj: line 10: a face uses vertex 38, but the file defines 8 vertices",
+                         SceneError);
+    // Relative indices count the vertices defined before the face.
+    CHECK_THROWS_WITH_AS(import_scene_from_memory(bytes("v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n"), "obj"),
+                         "<memory>.obj: line 3: a face uses vertex -3, but the file defines 3 vertices "
+                         "(2 before this line)",
+                         SceneError);
+    // The same from a file, named in the message.
+    const auto dir = test::temp_dir("fuzz-regression-obj-index");
+    write(dir / "bad.obj", cube + "f 1 2 9\n");
+    CHECK_THROWS_WITH_AS(import_scene(dir / "bad.obj"),
+                         ((dir / "bad.obj").string() + ": line 9: a face uses vertex 9, but the file defines 8 vertices")
+                             .c_str(),
+                         SceneError);
+    // What is in range still imports: the last vertex, relative indices, v/vt/vn corners, a
+    // forward reference to a vertex defined later (Assimp checks the final count).
+    const Scene s = import_scene_from_memory(
+        bytes(cube + "vt 0 0\nvn 0 0 1\nf 8 7 6\nf -1 -2 -3\nf 1/1/1 2/1/1 3/1/1\nf 1//1 2//1 9//1\nv 2 2 2\n"),
+        "obj");
+    CHECK(s.triangle_count() == 4);
+    CHECK(assimp_safe::obj_face_index_error(bytes("f 1 2 3\n")) == "line 1: a face uses vertex 1, but the file defines 0 vertices");
+    CHECK(assimp_safe::obj_face_index_error(bytes("v 1 1 1\nf 1 1 1\nfoo 9\nf\n")).empty());
+}
