@@ -43,6 +43,11 @@ jobs=${FACET_FUZZ_BUILD_JOBS:-$(nproc)}
 nice -n "$nice_level" cmake --build "$build" --target "$target" --parallel "$jobs"
 bin="$build/bin/$target"
 
+# Sanitizer options for both modes. LSan: our code leaks nothing; see scripts/sanitizers/README.md for what is suppressed and why.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0}
+
 # Reproduce mode: run the given inputs once each (exit non-zero if one crashes).
 if [ ! -z "${1:-}" ] && ! [[ "$1" =~ ^[0-9]+$ ]]; then
   exec "$bin" -rss_limit_mb=4096 -timeout="$timeout_s" "$@"
@@ -56,10 +61,6 @@ cp -n fuzz/corpus/"$target"/* "$corpus"/ 2>/dev/null || true
 dict_args=()
 [ -f "$dict" ] && dict_args=(-dict="$dict")
 
-# LSan: our code leaks nothing; see scripts/sanitizers/README.md for what is suppressed and why.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0}
 
 mkdir -p "$build/logs"
 log="$build/logs/$target-$(date -u +%Y%m%dT%H%M%SZ).log"

@@ -9,7 +9,7 @@
 // memory as pixels (checked: the file is refused), patch 5 dereferences null (SEGV), patch 6
 // allocates what a chunk claims before reading it (checked by the refusal reason), patches 7 and
 // 8 are undefined behaviour (UBSan), patch 9 gives wrong pixels (checked in every build), patch
-// 10 is undefined behaviour (UBSan).
+// 10 and 11 are undefined behaviour (UBSan).
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -267,4 +267,32 @@ TEST_CASE("fuzz regression (patch 10): a PNG's zero-length first IDAT reads noth
     CHECK(img.height == 1);
     REQUIRE(img.u8.size() == std::size_t(img.channels));
     CHECK(int(img.u8[0]) == 200);
+}
+
+TEST_CASE("fuzz regression (patch 11): a PSD's white-matte removal stays in range") {
+    // Found: a 3x2 RGBA PSD (after the mode byte) whose colours are darker than their alpha
+    // allows. Unpatched, un-matting gave -715.5, converted to unsigned char: undefined behaviour
+    // that UBSan reports (scripts/test-sanitize.sh).
+    const auto found = FACET_BYTES(
+        "\x04\x38\x42\x50\x53\x00\x01\x00\x00\x00\x00\x00\x03\x00\x08\x00\x00\x00\x02\x00\x00\x00"
+        "\x03\x00\x08\x00\x03\x00\x00\x00\x00\x00\x00\x00\x23\x3f\x52\x41\x44\x49\x41\x4e\x43\x45"
+        "\x0a\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\xf9"
+        "\xff\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+        "\x00\x00\x00\x00\x00\x00\x00\x00\x43\x67\x42\x49\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+        "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+        "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
+        "\x00\x00\x4b\x00\x04\x02\xb4\x18");
+    const Image found_img = decode_image(file_part(found), "t.psd", 4);
+    CHECK(found_img.width == 3);
+    CHECK(found_img.height == 2);
+    // Minimal: a 1x1 RGBA PSD (raw, planar) with R = 0, G = 255, B = 200, A = 128. Un-matting is
+    // c / a + 255 (1 - 1 / a), a = 128/255: R gives -253 (clamped to 0), B 145.4 (145).
+    const auto psd = FACET_BYTES(
+        "8BPS\x00\x01\x00\x00\x00\x00\x00\x00\x00\x04\x00\x00\x00\x01\x00\x00\x00\x01\x00\x08"
+        "\x00\x03\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\xff\xc8\x80");
+    const Image img = decode_image(psd, "m.psd", 4);
+    REQUIRE(img.u8.size() == 4);
+    CHECK(int(img.u8[0]) == 0);
+    CHECK(int(img.u8[2]) == 145);
+    CHECK(int(img.u8[3]) == 128);
 }

@@ -117,3 +117,50 @@ TEST_CASE("fuzz regression (scene): an .obj face naming a vertex that does not e
     CHECK(assimp_safe::obj_face_index_error(bytes("f 1 2 3\n")) == "line 1: a face uses vertex 1, but the file defines 0 vertices");
     CHECK(assimp_safe::obj_face_index_error(bytes("v 1 1 1\nf 1 1 1\nfoo 9\nf\n")).empty());
 }
+
+// fuzz_scene's leak-74d4ae8cdfc8c5a1200cea2e2efc7c6f5dd74645 (464 bytes, found by CI's own
+// 60 s run): the same Assimp leak through faces only Assimp's tokenizer reads as such (a line
+// that merely starts with `f`, NUL bytes). The pre-check cannot see it; Assimp refuses the file
+// and leaks its half-built mesh, which scripts/sanitizers/lsan.supp names (the one Assimp rule).
+// What this asserts: a clean SceneError with Assimp's reason, no crash.
+static const char kLeak74d4[] =
+    "v 0 0 0\n"
+    "v 1 0 0\n"
+    "v 1 1 0# facet fuzz seed: a cube with normals, uvs, groups and a material reference\n"
+    "mtllib cube.mtl\n"
+    "o cube\n"
+    "v -1 -1 -1\n"
+    "v 1 -1 -1\n"
+    "v 1 1 -1\n"
+    "v 1 0\n"
+    "vt 1 1\n"
+    "vt 0 1\n"
+    "vn 0 0 -1\n"
+    "vn 0 0 1\n"
+    "vn 0 -1 0\n"
+    "vn 0 1 0\n"
+    "vn -1 0 0\n"
+    "vn 1 0 0\n"
+    "g front\n"
+    "usemtl red\n"
+    "f 1/1/1 4/4/1 3/3/1 2/2/1\n"
+    "f\"mat\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""erials\"2 7/3/2 3/4/2\n"
+    "g sides\n"
+    "usemtl blue\n"
+    "s 1\n"
+    "f 1/1/3 2/2/3 6/3/3 5/4/3\n"
+    "f 4/1/\n"
+    "v 0 1 1\n"
+    "\"mate4 8/2/4 7/3/4 3/4/4\n"
+    "f 1//5 5//5 8\x00""\x00""//5 4//5\n"
+    "\x00""\xf6""s\"f -7//6 -6//\n"
+    "f 1 6 -2 3 4\n"
+    "2//6 -3//6\n";
+
+TEST_CASE("fuzz regression (scene): faces only Assimp reads as faces give a clean error") {
+    const std::string text(kLeak74d4, sizeof(kLeak74d4) - 1);  // it holds NUL bytes
+    REQUIRE(text.size() == 464);
+    CHECK(assimp_safe::obj_face_index_error(bytes(text)).empty());  // beyond the pre-check
+    CHECK_THROWS_WITH_AS(import_scene_from_memory(bytes(text), "obj"),
+                         "<memory>.obj: cannot import: OBJ: vertex index out of range", SceneError);
+}
