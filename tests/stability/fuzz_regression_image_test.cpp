@@ -9,7 +9,7 @@
 // memory as pixels (checked: the file is refused), patch 5 dereferences null (SEGV), patch 6
 // allocates what a chunk claims before reading it (checked by the refusal reason), patches 7 and
 // 8 are undefined behaviour (UBSan), patch 9 gives wrong pixels (checked in every build), patch
-// 10 and 11 are undefined behaviour (UBSan).
+// 10, 11 and 12 are undefined behaviour (UBSan).
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -295,4 +295,27 @@ TEST_CASE("fuzz regression (patch 11): a PSD's white-matte removal stays in rang
     CHECK(int(img.u8[0]) == 0);
     CHECK(int(img.u8[2]) == 145);
     CHECK(int(img.u8[3]) == 128);
+}
+
+TEST_CASE("fuzz regression (patch 12): a JPEG code from a Huffman table the stream never defined") {
+    // Found: a progressive JPEG (after the mode byte) whose AC scan uses a table no DHT defined.
+    // The decoder's tables are not zeroed, so the code size read there was 32, and the 32-bit
+    // code buffer was shifted by it: undefined behaviour that UBSan reports
+    // (scripts/test-sanitize.sh; x86 shifts by 0 instead and decodes on with garbage). Now the
+    // code is refused.
+    const auto found = FACET_BYTES(
+        "\x00\xff\xd8\xff\xdb\x00\x43\x00\x10\x0b\x0c\xc6\xc7\xc9\x3e\x35\x00\x00\x00\x0a\x3f\x52"
+        "\x41\x44\x49\x41\x4e\x43\x45\x00\xcf\x4f\x52\x4d\x41\x54\x3d\x33\x32\x2d\x62\x69\x74\x5f"
+        "\x72\x6c\x65\x5f\x72\x67\x62\x65\x0a\x45\x58\x50\x4f\x53\x55\x52\x45\x3d\x30\x2e\x30\x0a"
+        "\x0a\x2d\x59\x20\x32\x20\x2b\x58\x20\x32\x35\x35\x0a\x20\x81\x81\x00\x00\x00\x00\x00\x00"
+        "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x61\x01\x2d\x2c\x2b\x2a\x29\x28\xd8\xd9"
+        "\xda\xe1\xe2\xe3\x64\x6b\x6a\x69\x68\x26\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02"
+        "\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x02\x2b"
+        "\x58\x20\x02\x02\x02\x02\x41\x64\x6f\x62\x65\x02\x66\x65\xa2\xa3\x21\xf9\x04\xa4\xa5\xa6"
+        "\xa7\xa8\xa9\xaa\xff\xc2\x00\x0b\x08\x08\x10\x00\x10\x01\x01\x11\x00\xff\xda\x00\x08\x01"
+        "\x01\x00\x16\x20\x21\xf9\x04\x35\x35");
+    // The refused code ends the scan early; the decoder then finds data where the next marker
+    // should be.
+    CHECK_THROWS_WITH_AS(decode_image(file_part(found), "t.jpg", int(found[0]) % 5),
+                         "t.jpg: corrupt image (expected marker)", ImageError);
 }
