@@ -34,6 +34,21 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def encoding_legend(ax, pts):
+    """Legend entries for the markers (filter) and colours (MSAA; hollow where the driver gave
+    more samples than asked, so the row is the same frame as another)."""
+    for f, m in FILTER_MARKERS.items():
+        ax.scatter([], [], marker=m, color="grey", label=f)
+    twins = {r["msaa"]: r["msaa_actual"] for r in pts if r.get("msaa_actual", r["msaa"]) != r["msaa"]}
+    for k, c in MSAA_COLOURS.items():
+        if k in twins:
+            ax.scatter([], [], marker="o", facecolors="none", edgecolors=c,
+                       label=f"MSAA {k}x (driver gives {twins[k]}: same frame)")
+        else:
+            ax.scatter([], [], marker="o", color=c, label=f"MSAA {k}x")
+    ax.legend(fontsize=8, loc="upper right")
+
+
 def sweep_charts(d):
     rows = []
     for f in sorted(os.listdir(d)):
@@ -67,17 +82,7 @@ def sweep_charts(d):
             ax.set_xlabel("median frame time (ms)")
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
-        # Legend entries for the encodings.
-        for f, m in FILTER_MARKERS.items():
-            axes[0].scatter([], [], marker=m, color="grey", label=f)
-        twins = {r["msaa"]: r["msaa_actual"] for r in pts if r.get("msaa_actual", r["msaa"]) != r["msaa"]}
-        for k, c in MSAA_COLOURS.items():
-            if k in twins:
-                axes[0].scatter([], [], marker="o", facecolors="none", edgecolors=c,
-                                label=f"MSAA {k}x (driver gives {twins[k]}: same frame)")
-            else:
-                axes[0].scatter([], [], marker="o", color=c, label=f"MSAA {k}x")
-        axes[0].legend(fontsize=8, loc="upper right")
+        encoding_legend(axes[0], pts)
         fig.suptitle(f"{scene}: speed against accuracy (marker size = shadow resolution 512..4096)")
         fig.tight_layout()
         fig.savefig(os.path.join(d, f"sweep_{scene}.png"), dpi=110)
@@ -110,16 +115,7 @@ def all_scenes_chart(d):
         ax.set_ylabel(label)
         ax.set_yscale("log")
         ax.grid(alpha=0.3, which="both")
-    for f, m in FILTER_MARKERS.items():
-        axes[0].scatter([], [], marker=m, color="grey", label=f)
-    twins = {r["msaa"]: r["msaa_actual"] for r in pts if r["msaa_actual"] != r["msaa"]}
-    for k, c in MSAA_COLOURS.items():
-        if k in twins:
-            axes[0].scatter([], [], marker="o", facecolors="none", edgecolors=c,
-                            label=f"MSAA {k}x (driver gives {twins[k]}: same frame)")
-        else:
-            axes[0].scatter([], [], marker="o", color=c, label=f"MSAA {k}x")
-    axes[0].legend(fontsize=8, loc="upper right")
+    encoding_legend(axes[0], pts)
     fig.suptitle(f"all {pts[0]['scenes']} scenes: speed against accuracy relative to the default "
                  "(marker size = shadow resolution)")
     fig.tight_layout()
