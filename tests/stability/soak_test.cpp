@@ -134,7 +134,11 @@ TEST_CASE("soak: frames keep GL objects and resident memory flat") {
     // llvmpipe's threads: a clean-clone CI run saw RSS still settling at frame 60, +7 MiB by 300,
     // while 5000-frame runs level off by ~1000, docs/hardening.md). A leak still shows in the
     // second half.
-    check_flat(log.samples, log.samples.size() / 2, 4.0, "frames");
+    // Budget: 4 MiB for the long runs (scripts/soak.sh, 5000 frames: flat within it after
+    // ~1000). A short CI run is still settling in its second half — clean-clone runs saw +4.3 MiB
+    // between frames 150 and 300 with the GL census flat — so it gets 8 MiB; GL objects must
+    // not change at all in either.
+    check_flat(log.samples, log.samples.size() / 2, frames >= 1000 ? 4.0 : 8.0, "frames");
 }
 
 TEST_CASE("soak: hot reload, half into a broken pipeline, keeps rendering and stays flat") {
