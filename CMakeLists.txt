@@ -19,6 +19,13 @@ option(FACET_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(FACET_BUILD_TESTS "Build the doctest suites" ON)
 option(FACET_BUILD_BENCH "Build the bench/ executables (the sanitizer build leaves them out)" ON)
 
+# ccache (when installed) makes rebuilds in a second tree or after a clean nearly free.
+find_program(FACET_CCACHE_PROGRAM ccache)
+if(FACET_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${FACET_CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${FACET_CCACHE_PROGRAM})
+endif()
+
 include(cmake/FacetWarnings.cmake)
 include(cmake/FacetGlad.cmake)
 

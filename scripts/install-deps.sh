@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   clang libclang-rt-14-dev                 # fuzzers + sanitizers
   libglm-dev libglfw3-dev libassimp-dev nlohmann-json3-dev libstb-dev doctest-dev
   libegl-dev libegl1-mesa-dev libgl-dev libgl1-mesa-dri libglx-mesa0 mesa-utils

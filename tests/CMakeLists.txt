@@ -19,7 +19,7 @@ function(facet_add_test_folder folder)
   facet_target_defaults(test_${folder})
   target_link_libraries(test_${folder} PRIVATE facet_test_support ${ARGN})
   doctest_discover_tests(test_${folder} TEST_PREFIX "${folder}/"
-                         PROPERTIES TIMEOUT 300 LABELS ${folder})
+                         PROPERTIES TIMEOUT 300 LABELS ${folder} SKIP_RETURN_CODE 77)
 endfunction()
 
 facet_add_test_folder(graph facet_graph_compiler)

@@ -70,10 +70,35 @@ std::filesystem::path assets_dir() {
     return {};
 }
 
+namespace {
+std::vector<std::string>& skipped_list() {
+    static std::vector<std::string> list;
+    return list;
+}
+}  // namespace
+
+const std::vector<std::string>& skipped_cases() { return skipped_list(); }
+
+void skip(const std::string& why) {
+    const std::string name = doctest::getContextOptions()->currentTest
+                                 ? doctest::getContextOptions()->currentTest->m_name
+                                 : "?";
+    MESSAGE("SKIPPED: " << why);
+    auto& list = skipped_list();
+    if (list.empty() || list.back() != name) list.push_back(name);
+}
+
 std::filesystem::path asset_or_skip(const std::string& relative) {
     const auto dir = assets_dir();
     if (dir.empty() || !std::filesystem::exists(dir / relative)) {
-        MESSAGE("SKIPPED: shared asset '" << relative << "' not found (set FACET_ASSETS or place ../shared/assets)");
+        const std::string where = dir.empty() ? std::string("no assets folder (../shared/assets or $FACET_ASSETS)")
+                                              : "not in " + dir.string();
+        const char* required = std::getenv("FACET_REQUIRE_ASSETS");
+        if (required && std::string(required) == "1") {
+            FAIL_CHECK("shared asset '" << relative << "' is required (FACET_REQUIRE_ASSETS=1) but " << where);
+        } else {
+            skip("shared asset '" + relative + "' not found: " + where);
+        }
         return {};
     }
     return dir / relative;

@@ -3,6 +3,7 @@
 // test on any GL error, and the shared assets folder (tests skip with a message without it).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/gl/context.h"
 
@@ -26,9 +27,18 @@ private:
     unsigned long long start_;
 };
 
+// Marks the running test case as skipped, with the reason; the caller then returns. A skip is
+// never a pass: test_main.cpp lists the skipped cases and exits 77, which ctest (the suite's
+// SKIP_RETURN_CODE) counts as "skipped" — each ctest entry runs one case.
+void skip(const std::string& why);
+// How many test cases of this process called skip(), and their names.
+const std::vector<std::string>& skipped_cases();
+
 // ../shared/assets relative to the source tree, or $FACET_ASSETS. Empty path if absent.
 std::filesystem::path assets_dir();
-// Path of a file under the assets dir, or empty (and a MESSAGE saying the test skips) if absent.
+// Path of a file under the assets dir. If it is absent: with FACET_REQUIRE_ASSETS=1 (CI sets it)
+// the test fails naming the file; otherwise the test case is skipped (skip()). Either way the
+// path returned is empty and the caller returns.
 std::filesystem::path asset_or_skip(const std::string& relative);
 
 // A fresh temporary directory for the test's outputs.
