@@ -35,7 +35,8 @@ struct CompiledPass {
     std::string type_name;  // "ShadowDepth"
     const PassType* type = nullptr;
     int instance = -1;     // index within a repeat, -1 if not repeated
-    int light_index = -1;  // scene light for "repeat": "shadow_lights" (shadow_light_indices()[instance])
+    int light_index = -1;  // "repeat": "shadow_lights": the instance's index in that set (= instance);
+                           // the scene light it stands for is PassContext::light()
     int file_index = 0;    // position of its pass in the file
     ParamSet params;
     bool side_effect = false;

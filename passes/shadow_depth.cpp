@@ -29,7 +29,9 @@ public:
         graph::FrameData& frame = ctx.frame();
         const graph::CompiledPass& pass = ctx.pass();
         const graph::TextureView* out = ctx.output("depth");
-        const int light = pass.light_index;
+        // The scene light this instance stands for, not the instance number: with lights
+        // [A casting no shadow, B casting] instance 0 renders B.
+        const int light = ctx.light();
         if (!out || !frame.scene || light < 0 || light >= int(frame.scene->lights.size())) return;
         if (int(frame.shadows.size()) < int(frame.scene->lights.size()))
             frame.shadows.resize(frame.scene->lights.size());

@@ -43,7 +43,7 @@ void check_common(const Scene& s) {
 TEST_CASE("import DamagedHelmet (.gltf and .glb): full glTF PBR set") {
     for (const char* rel : {"damaged_helmet/glTF/DamagedHelmet.gltf", "damaged_helmet/glTF-Binary/DamagedHelmet.glb"}) {
         const auto path = test::asset_or_skip(rel);
-        if (path.empty()) return;
+        if (path.empty()) continue;  // the other form may still be there
         const Scene s = import_scene(path);
         check_common(s);
         CHECK(s.meshes.size() == 1);

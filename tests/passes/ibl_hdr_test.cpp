@@ -115,14 +115,11 @@ TEST_CASE("IBL: forward_ibl.json compiles, keeps the products persistent, precom
     CHECK(top / 64.0 > 0.5);
 }
 
-// The one-time precompute cost at the declared default sizes for a 1k HDR, printed per pass
-// (set FACET_IBL_TIMING=1: it is seconds on a software rasterizer, so not part of every run).
+// The one-time precompute cost at the declared default sizes for a 1k HDR, printed per pass:
+// the first run bakes every product, the second loads each from the disk cache and is far cheaper
+// (seconds against milliseconds on llvmpipe; the check allows the cached run a quarter of the
+// cold one, a margin of about 100x over what it needs).
 TEST_CASE("IBL: precompute cost of a 1k HDR at the default sizes") {
-    const char* on = std::getenv("FACET_IBL_TIMING");
-    if (!on || std::string(on) != "1") {
-        MESSAGE("set FACET_IBL_TIMING=1 to measure");
-        return;
-    }
     test::GlErrorGuard guard;
     const auto hdr = test::asset_or_skip("hdri/royal_esplanade_1k.hdr");
     if (hdr.empty()) return;
@@ -139,6 +136,7 @@ TEST_CASE("IBL: precompute cost of a 1k HDR at the default sizes") {
     s.samples = def("SpecularPrefilter", "samples");
     s.lut = def("BRDFLut", "size");
     s.lut_samples = def("BRDFLut", "samples");
+    double bake_ms[2] = {0.0, 0.0};
     for (const bool cached : {false, true}) {
         const std::size_t mark = passes::ibl_bake_log().size();
         const auto t0 = std::chrono::steady_clock::now();
@@ -150,11 +148,14 @@ TEST_CASE("IBL: precompute cost of a 1k HDR at the default sizes") {
         std::printf("IBL precompute, %s (%s):\n", cached ? "second run, from the disk cache" : "first run, baked",
                     hdr.filename().string().c_str());
         const auto& log = passes::ibl_bake_log();
+        CHECK(log.size() - mark == 4);  // EnvironmentCubemap, DiffuseIrradiance, SpecularPrefilter, BRDFLut
         for (std::size_t i = mark; i < log.size(); ++i) {
             std::printf("  %-20s %9.1f ms%s\n", log[i].type.c_str(), log[i].ms,
                         log[i].cache_hit ? " (cache hit)" : "");
             CHECK(log[i].cache_hit == cached);
+            bake_ms[cached] += log[i].ms;
         }
         std::printf("  %-20s %9.1f ms (including shader builds)\n", "total", total);
     }
+    CHECK(bake_ms[1] < 0.25 * bake_ms[0]);
 }

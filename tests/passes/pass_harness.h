@@ -39,7 +39,14 @@ public:
     void input_array(const std::string& slot, std::vector<graph::TextureView> views);
     // Creates (and owns) the output texture. Returns its view.
     const graph::TextureView& output(const std::string& slot, const graph::ResolvedDesc& desc);
-    void set_light(int light) { light_ = light; pass_.light_index = light; pass_.instance = 0; }
+    // A pass instance repeated over the shadow-casting lights: `instance` is its number in the
+    // repeat (CompiledPass::light_index), `scene_light` the scene light it stands for
+    // (ctx.light()). They differ as soon as a light before it casts no shadow.
+    void set_light(int scene_light, int instance) {
+        light_ = scene_light;
+        pass_.light_index = instance;
+        pass_.instance = instance;
+    }
     // Clear colour for Clear outputs (what the executor takes from `clear_color`).
     void set_clear_color(glm::vec4 c) { clear_color_ = c; }
 

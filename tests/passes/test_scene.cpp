@@ -141,7 +141,7 @@ ForwardRun::ForwardRun(TestFrame& tf, const ForwardOptions& o) {
         for (std::size_t i = 0; i < lights.size(); ++i) {
             auto h = std::make_unique<PassHarness>("ShadowDepth", "shadow[" + std::to_string(i) + "]");
             for (const auto& [k, v] : o.shadow_params) h->set(k, v);
-            h->set_light(lights[i]);
+            h->set_light(lights[i], int(i));
             const int res = h->pass().params.get_int("resolution");
             maps.push_back(h->output("depth", {graph::Format::Depth32F, res, res, 1, 1}));
             h->run(frame);

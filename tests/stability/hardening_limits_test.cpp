@@ -224,7 +224,8 @@ TEST_CASE("limits: a pipeline asking for more MSAA samples than the GL has exits
     test::use_test_context();
     const graph::GlLimits& gl = graph::gl_limits();
     if (gl.max_color_samples >= 8) {
-        MESSAGE("skipped: this GL allows " << gl.max_color_samples << " samples (the compiler's max)");
+        test::skip("this GL allows " + std::to_string(gl.max_color_samples) +
+                   " samples, the compiler's maximum: nothing to refuse");
         return;
     }
     // forward.json with its MSAA targets at 8 samples (the compiler accepts 1, 2, 4 or 8).
