@@ -6,6 +6,7 @@
 // shadow passes follow what each file declares, and the default pipeline's structure is as
 // documented.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -164,6 +165,14 @@ struct ImageDiff {
     bool within_tolerance() const { return off <= kMaxOffPixels && mean <= kMaxMeanDiff; }
 };
 
+// One pixel of the diff image for a largest channel difference of `px` steps. Equal pixels keep a
+// dim grey copy of the image (`dim`), so the differences have a context.
+std::array<std::uint8_t, 3> heat_pixel(int px, std::uint8_t dim) {
+    if (px == 0) return {dim, dim, dim};
+    if (px <= kPixelSlack) return {0, 0, 160};
+    return {std::uint8_t(std::min(255, 128 + 8 * px)), 0, 0};
+}
+
 ImageDiff compare(const Image& expected, const Image& actual) {
     ImageDiff d;
     d.heat = actual;
@@ -183,17 +192,10 @@ ImageDiff compare(const Image& expected, const Image& actual) {
                 d.worst_y = y;
             }
             d.off += px > kPixelSlack;
-            // Equal pixels keep a dim grey copy of the image, so the differences have a context.
             const auto dim =
                 std::uint8_t((int(actual.u8[i]) + actual.u8[i + 1] + actual.u8[i + 2]) / 12);
-            const std::uint8_t heat[3] = {std::uint8_t(px > kPixelSlack ? std::min(255, 96 + 4 * px)
-                                                       : px > 0         ? 0
-                                                                        : dim),
-                                          std::uint8_t(px > 0 ? 0 : dim),
-                                          std::uint8_t(px > kPixelSlack ? 0
-                                                       : px > 0         ? 160
-                                                                        : dim)};
-            std::copy(heat, heat + 3, d.heat.u8.begin() + std::ptrdiff_t(i));
+            const auto heat = heat_pixel(px, dim);
+            std::copy(heat.begin(), heat.end(), d.heat.u8.begin() + std::ptrdiff_t(i));
         }
     d.mean = double(sum) / double(actual.u8.size());
     return d;
