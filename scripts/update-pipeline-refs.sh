@@ -14,4 +14,4 @@ FACET_UPDATE_REFS=1 "$build/bin/test_passes" \
   -tc="every pipeline renders the default scene*reference image"
 echo
 echo "Changed references (look at each before committing):"
-git status --short -- tests/data/pipelines
+git status --short -- tests/data/pipelines || true  # (not a git checkout: nothing to list)
