@@ -1,0 +1,66 @@
+#pragma once
+// Tolerance checks that mean what they say, instead of doctest::Approx. Approx(x).epsilon(e)
+// passes when |a − x| < e · (1 + max(|a|, |x|)): for values below 1 that is an absolute
+// tolerance of about e (±97 % of a value of 0.02 at e = 0.02), above 1 a relative one.
+//
+//   CHECK_ABS(actual, expected, tol)  passes when |actual − expected| <= tol.
+//                                     Use it where the quantity has a natural absolute scale
+//                                     (an 8-bit quantum 1/255, a value near 0, an angle).
+//   CHECK_REL(actual, expected, tol)  passes when |actual − expected| <= tol · |expected|.
+//                                     Use it where the error scales with the value (float
+//                                     rounding: a few 1e-7; a measured ratio: "within 2 %").
+//                                     With expected == 0 only an exact 0 passes.
+//   REQUIRE_ABS / REQUIRE_REL         the same, stopping the test case on failure.
+//
+// A NaN on either side fails. All arguments are converted to double before comparing, so
+// float results are compared against the exact literal. On failure doctest reports the file
+// and line, both values, the difference and the tolerance. within_abs / within_rel are the
+// plain predicates for use inside larger conditions.
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <doctest/doctest.h>
+
+namespace facet::test {
+
+inline bool within_abs(double actual, double expected, double tol) {
+    return std::abs(actual - expected) <= tol;  // false for NaN
+}
+inline bool within_rel(double actual, double expected, double tol) {
+    return std::abs(actual - expected) <= tol * std::abs(expected);
+}
+
+inline std::string tolerance_message(const char* expr, double actual, double expected, double tol,
+                                     bool relative) {
+    std::ostringstream s;
+    s.precision(9);
+    s << expr << " = " << actual << ", expected " << expected << ", |diff| "
+      << std::abs(actual - expected) << ", allowed ";
+    if (relative)
+        s << tol * std::abs(expected) << " (" << tol << " relative)";
+    else
+        s << tol << " (absolute)";
+    return s.str();
+}
+
+}  // namespace facet::test
+
+#define FACET_TOLERANCE_CHECK_(MACRO, actual, expected, tol, relative, pred)                      \
+    do {                                                                                          \
+        const double facet_tol_a_ = double(actual);                                               \
+        const double facet_tol_e_ = double(expected);                                             \
+        const double facet_tol_t_ = double(tol);                                                  \
+        MACRO(::facet::test::pred(facet_tol_a_, facet_tol_e_, facet_tol_t_),                      \
+              ::facet::test::tolerance_message(#actual, facet_tol_a_, facet_tol_e_, facet_tol_t_, \
+                                               relative));                                        \
+    } while (false)
+
+#define CHECK_ABS(actual, expected, tol)                                                           \
+    FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, false, within_abs)
+#define CHECK_REL(actual, expected, tol)                                                           \
+    FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, true, within_rel)
+#define REQUIRE_ABS(actual, expected, tol)                                                         \
+    FACET_TOLERANCE_CHECK_(REQUIRE_MESSAGE, actual, expected, tol, false, within_abs)
+#define REQUIRE_REL(actual, expected, tol)                                                         \
+    FACET_TOLERANCE_CHECK_(REQUIRE_MESSAGE, actual, expected, tol, true, within_rel)
