@@ -1,4 +1,5 @@
-// Tonemap: every operator × encoding against passes/tonemap_reference.h within 1/255, NaN/Inf
+// Tonemap: every operator × encoding against passes/tonemap_reference.h within 1/255, both the
+// CPU formulas and the GPU pass against values computed from the operators' publications, NaN/Inf
 // handling and counting, the sRGB curve itself.
 #include <cmath>
 #include <limits>
@@ -11,6 +12,7 @@
 #include "passes/tonemap_reference.h"
 #include "tests/passes/pass_harness.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 namespace ref = facet::passes::reference;
@@ -82,23 +84,171 @@ TEST_CASE("Tonemap: every operator and encoding matches the formula within 1/255
     }
 }
 
-TEST_CASE("Tonemap: known values of the formulas") {
-    // Hand-checked anchors, so the reference itself cannot drift unnoticed.
-    CHECK(ref::tonemap_reinhard(glm::vec3(1.0f)).x == doctest::Approx(0.5f));
-    CHECK(ref::tonemap_exposure(glm::vec3(1.0f)).x == doctest::Approx(1.0f - std::exp(-1.0f)));
-    CHECK(ref::tonemap_aces_narkowicz(glm::vec3(0.0f)).x == doctest::Approx(0.0f));
-    CHECK(ref::tonemap_aces_narkowicz(glm::vec3(1.0f)).x == doctest::Approx(2.54f / 3.16f));
-    // Khronos PBR Neutral leaves low values nearly linear (offset only) and maps 1.0 below 1.
-    CHECK(ref::tonemap_khronos_neutral(glm::vec3(0.5f)).x == doctest::Approx(0.46f));
-    CHECK(ref::tonemap_khronos_neutral(glm::vec3(1.0f)).x < 1.0f);
-    CHECK(ref::tonemap_aces_hill(glm::vec3(0.18f)).x == doctest::Approx(0.18f).epsilon(0.35));
+// Published values, computed in double precision (python3) from each operator's own
+// publication, not from Facet's code:
+//  - Reinhard et al. 2002, "Photographic Tone Reproduction for Digital Images", eq. 3: x/(1+x).
+//  - exposure: 1 − e^(−x).
+//  - Narkowicz 2016, "ACES Filmic Tone Mapping Curve" (knarkowicz.wordpress.com/2016/01/06):
+//    saturate(x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14)); 1.0 → 2.54/3.16 ("1 maps to ~0.8").
+//  - Hill's ACESFitted, TheRealMJP/BakingLab BakingLab/ACES.hlsl: mul(ACESOutputMat,
+//    RRTAndODTFit(mul(ACESInputMat, x))), saturated. Mid-grey 0.18 → 0.10559.
+//  - Khronos PBR Neutral, KhronosGroup/ToneMapping PBR_Neutral/README.md "PBR Neutral
+//    Specification" (F90 = 0.04, Ks = 0.8 − F90, Kd = 0.15), evaluated from the spec's
+//    formulas: f = x − x²/(4 F90) or F90, p_n = 1 − (1 − Ks)²/(p + 1 − 2 Ks),
+//    g = 1/(Kd (p − p_n) + 1), c_out = (c − f) (p_n/p) g + p_n (1 − g).
+namespace {
+
+struct Published {
+    ref::ToneOperator op;
+    glm::vec3 in, out;
+};
+const Published kPublished[] = {
+    {ref::ToneOperator::Reinhard, glm::vec3(0.18f), glm::vec3(0.152542373f)},
+    {ref::ToneOperator::Reinhard, glm::vec3(1.0f), glm::vec3(0.5f)},
+    {ref::ToneOperator::Reinhard, glm::vec3(4.0f), glm::vec3(0.8f)},
+    {ref::ToneOperator::Exposure, glm::vec3(0.18f), glm::vec3(0.164729789f)},
+    {ref::ToneOperator::Exposure, glm::vec3(1.0f), glm::vec3(0.632120559f)},
+    {ref::ToneOperator::Exposure, glm::vec3(4.0f), glm::vec3(0.981684361f)},
+    {ref::ToneOperator::AcesNarkowicz, glm::vec3(0.18f), glm::vec3(0.266898920f)},
+    {ref::ToneOperator::AcesNarkowicz, glm::vec3(0.5f), glm::vec3(0.616306954f)},
+    {ref::ToneOperator::AcesNarkowicz, glm::vec3(1.0f), glm::vec3(0.803797468f)},
+    {ref::ToneOperator::AcesNarkowicz, glm::vec3(2.0f), glm::vec3(0.914855072f)},
+    {ref::ToneOperator::AcesNarkowicz, glm::vec3(4.0f), glm::vec3(0.973417110f)},
+    {ref::ToneOperator::Aces, glm::vec3(0.18f), {0.105591247f, 0.105591247f, 0.105590191f}},
+    {ref::ToneOperator::Aces, glm::vec3(1.0f), {0.619115427f, 0.619115427f, 0.619109236f}},
+    {ref::ToneOperator::Aces, glm::vec3(4.0f), {0.909013768f, 0.909013768f, 0.909004678f}},
+    {ref::ToneOperator::Aces, {1.0f, 0.2f, 0.05f}, {0.674068103f, 0.145507893f, 0.029203032f}},
+    {ref::ToneOperator::Aces, {0.02f, 0.5f, 3.0f}, {0.127468147f, 0.386919848f, 0.886779007f}},
+    {ref::ToneOperator::KhronosNeutral, glm::vec3(0.05f), glm::vec3(0.015625f)},
+    {ref::ToneOperator::KhronosNeutral, glm::vec3(0.18f), glm::vec3(0.14f)},
+    {ref::ToneOperator::KhronosNeutral, glm::vec3(0.5f), glm::vec3(0.46f)},
+    {ref::ToneOperator::KhronosNeutral, glm::vec3(1.0f), glm::vec3(0.869090909f)},
+    {ref::ToneOperator::KhronosNeutral, glm::vec3(4.0f), glm::vec3(0.983255814f)},
+    {ref::ToneOperator::KhronosNeutral, {1.0f, 0.2f, 0.05f}, {0.870743338f, 0.159473765f, 0.026110720f}},
+    {ref::ToneOperator::KhronosNeutral, {0.02f, 0.5f, 3.0f}, {0.226510897f, 0.347332090f, 0.976609137f}},
+};
+
+// sRGB encoding, IEC 61966-2-1:1999 (12.92 x below 0.0031308, else 1.055 x^(1/2.4) − 0.055),
+// and the gamma 2.2 option, evaluated in double.
+struct EncodePoint {
+    ref::Encoding enc;
+    float in, out;
+};
+const EncodePoint kEncodePoints[] = {
+    {ref::Encoding::Srgb, 0.001f, 0.01292f},         // linear segment
+    {ref::Encoding::Srgb, 0.0031308f, 0.040449936f}, // the breakpoint (both segments agree)
+    {ref::Encoding::Srgb, 0.18f, 0.461356130f},
+    {ref::Encoding::Srgb, 0.214041140f, 0.5f},       // decode(0.5)
+    {ref::Encoding::Srgb, 0.5f, 0.735356983f},
+    {ref::Encoding::Srgb, 1.0f, 1.0f},
+    {ref::Encoding::Gamma, 0.18f, 0.458656447f},
+    {ref::Encoding::Gamma, 0.5f, 0.729740053f},
+};
+
+}  // namespace
+
+TEST_CASE("Tonemap: the CPU formulas give the published values") {
+    // Float arithmetic over a few dozen operations against double-precision literals: 2e-6
+    // relative is ~30 float ulps, while a 2 % change of any published constant moves these
+    // values by 1e-3 or more. (This replaces Approx checks such as Hill's mid-grey
+    // Approx(0.18).epsilon(0.35), which allowed 0.106 ± 0.41 and could not fail.)
+    for (const auto& p : kPublished)
+        for (int c = 0; c < 3; ++c) {
+            CAPTURE(ref::kToneOperatorNames[int(p.op)]);
+            CAPTURE(p.in[c]);
+            CHECK_REL(ref::tonemap_apply(p.op, p.in)[c], p.out[c], 2e-6);
+        }
+    // Exactly 0 in gives exactly 0 out (Hill's fit is slightly negative at 0, clamped).
+    for (auto op : {ref::ToneOperator::Reinhard, ref::ToneOperator::Exposure,
+                    ref::ToneOperator::AcesNarkowicz, ref::ToneOperator::Aces})
+        CHECK(ref::tonemap_apply(op, glm::vec3(0.0f)) == glm::vec3(0.0f));
+    // Khronos Neutral's offset is x − 6.25x² below 0.08, so 0 stays 0.
+    CHECK(ref::tonemap_apply(ref::ToneOperator::KhronosNeutral, glm::vec3(0.0f)) == glm::vec3(0.0f));
+    // Exposure multiplies first: 0.4 × 2.5 = 1 → Reinhard 0.5.
+    CHECK_REL(ref::tonemap_pixel(ref::ToneOperator::Reinhard, ref::Encoding::Linear, 2.5f,
+                                 glm::vec3(0.4f)).x,
+              0.5, 2e-6);
+    for (const auto& e : kEncodePoints) {
+        CAPTURE(e.in);
+        CHECK_REL(ref::encode(e.enc, glm::vec3(e.in)).x, e.out, 2e-6);
+    }
     CHECK(ref::encode_srgb(0.0f) == 0.0f);
-    CHECK(ref::encode_srgb(1.0f) == doctest::Approx(1.0f));
-    CHECK(ref::encode_srgb(0.0031308f) == doctest::Approx(0.04045f).epsilon(1e-3));
-    CHECK(ref::encode_srgb(0.18f) == doctest::Approx(0.46135f).epsilon(1e-4));
+    CHECK_REL(ref::decode_srgb(0.5f), 0.214041140, 2e-6);
+    // Round trip through the 256 8-bit codes: two float pows, a few ulps of 1.
     for (int i = 0; i <= 255; ++i) {
         const float v = float(i) / 255.0f;
-        CHECK(ref::encode_srgb(ref::decode_srgb(v)) == doctest::Approx(v).epsilon(1e-5));
+        CHECK_ABS(ref::encode_srgb(ref::decode_srgb(v)), v, 1e-6);
+    }
+}
+
+TEST_CASE("Tonemap: the GPU pass gives the published values") {
+    // The pass writes into a float target here (linear encoding, then each encoding on its
+    // own), so its output is compared with the published values unquantized. 1e-5 absolute
+    // allows llvmpipe's exp/pow approximations (a few ulps); a 2 % change of a constant moves
+    // these values by > 1e-3.
+    test::GlErrorGuard guard;
+    const int w = int(std::size(kPublished));
+    std::vector<float> rgba;
+    for (const auto& p : kPublished) rgba.insert(rgba.end(), {p.in.r, p.in.g, p.in.b, 1.0f});
+    auto hdr = test::make_float_texture(w, 1, rgba);
+    test::PassHarness h("Tonemap");
+    h.input("hdr", hdr.view);
+    const auto& out = h.output("ldr", {graph::Format::RGBA32F, w, 1, 1, 1});
+    graph::FrameData frame;
+    h.set("encoding", std::string("linear"));
+    for (int o = 0; o < int(std::size(ref::kToneOperatorNames)); ++o) {
+        h.set("operator", std::string(ref::kToneOperatorNames[o]));
+        h.run(frame);
+        const auto px = test::read_rgba(out);
+        for (int i = 0; i < w; ++i) {
+            if (int(kPublished[i].op) != o) continue;
+            for (int c = 0; c < 3; ++c) {
+                CAPTURE(ref::kToneOperatorNames[o]);
+                CAPTURE(kPublished[i].in[c]);
+                CHECK_ABS(px[std::size_t(i) * 4 + std::size_t(c)], kPublished[i].out[c], 1e-5);
+            }
+        }
+    }
+
+    const int we = int(std::size(kEncodePoints));
+    std::vector<float> lin;
+    for (const auto& e : kEncodePoints) lin.insert(lin.end(), {e.in, e.in, e.in, 1.0f});
+    auto hdr_e = test::make_float_texture(we, 1, lin);
+    test::PassHarness he("Tonemap");
+    he.input("hdr", hdr_e.view);
+    const auto& out_e = he.output("ldr", {graph::Format::RGBA32F, we, 1, 1, 1});
+    he.set("operator", std::string("none"));
+    for (int e = 0; e < int(std::size(ref::kEncodingNames)); ++e) {
+        he.set("encoding", std::string(ref::kEncodingNames[e]));
+        he.run(frame);
+        const auto px = test::read_rgba(out_e);
+        for (int i = 0; i < we; ++i) {
+            if (int(kEncodePoints[i].enc) != e) continue;
+            CAPTURE(ref::kEncodingNames[e]);
+            CAPTURE(kEncodePoints[i].in);
+            CHECK_ABS(px[std::size_t(i) * 4], kEncodePoints[i].out, 1e-5);
+        }
+    }
+
+    // The shipped RGBA8 target: each published value lands on its nearest 8-bit code (half a
+    // code, plus 1e-5 for the GPU's own error at a code boundary).
+    test::PassHarness h8("Tonemap");
+    h8.input("hdr", hdr.view);
+    const auto& ldr = h8.output("ldr", {graph::Format::RGBA8, w, 1, 1, 1});
+    h8.set("encoding", std::string("linear"));
+    for (int o = 0; o < int(std::size(ref::kToneOperatorNames)); ++o) {
+        h8.set("operator", std::string(ref::kToneOperatorNames[o]));
+        h8.run(frame);
+        const auto px = test::read_rgba(ldr);
+        for (int i = 0; i < w; ++i) {
+            if (int(kPublished[i].op) != o) continue;
+            for (int c = 0; c < 3; ++c) {
+                CAPTURE(ref::kToneOperatorNames[o]);
+                CAPTURE(kPublished[i].in[c]);
+                CHECK_ABS(px[std::size_t(i) * 4 + std::size_t(c)], kPublished[i].out[c],
+                          0.5 / 255.0 + 1e-5);
+            }
+        }
     }
 }
 
