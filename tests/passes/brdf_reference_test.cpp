@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include "passes/brdf_reference.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 namespace ref = facet::passes::reference;
@@ -61,25 +62,74 @@ double furnace(float metallic, float roughness, float view_theta, int n = 8192) 
 }  // namespace
 
 TEST_CASE("BRDF reference: hand-computed values") {
-    // At V = L = N: H = N, V·H = 1 → F = F0 = 0.04, D = 1/(π α²), Vis = 1/4.
+    // At V = L = N: H = N, V·H = 1 → F = F0 = 0.04, D = 1/(π α²), Vis = 1/4. Float rounding
+    // over ~20 operations: 2e-6 relative (was Approx epsilon(1e-5), i.e. ~1e-5 absolute on
+    // values of 0.1..2, up to 1e-4 relative on the small ones).
     const float r = 0.5f, a = r * r;
     const glm::vec3 N(0, 0, 1);
     const ref::BrdfInput m{glm::vec3(0.8f, 0.5f, 0.2f), 0.0f, r};
     const glm::vec3 got = ref::brdf_eval_cos(m, N, N, N);
-    const float D = 1.0f / (ref::kPi * a * a);
-    const float Vis = 0.25f;  // N·L = N·V = 1: 0.5 / (1 + 1)
+    const double D = 1.0 / (3.14159265358979323846 * a * a);
+    const double Vis = 0.25;  // N·L = N·V = 1: 0.5 / (1 + 1)
     for (int c = 0; c < 3; ++c) {
-        const float expect = (1.0f - 0.04f) * m.base_color[c] / ref::kPi + 0.04f * D * Vis;
-        CHECK(got[c] == doctest::Approx(expect).epsilon(1e-5));
+        const double expect = (1.0 - 0.04) * m.base_color[c] / 3.14159265358979323846 + 0.04 * D * Vis;
+        CHECK_REL(got[c], expect, 2e-6);
     }
     // A metal reflects with F0 = base colour and has no diffuse term.
     const ref::BrdfInput metal{glm::vec3(0.9f, 0.6f, 0.3f), 1.0f, r};
     const glm::vec3 gm = ref::brdf_eval_cos(metal, N, N, N);
-    for (int c = 0; c < 3; ++c) CHECK(gm[c] == doctest::Approx(metal.base_color[c] * D * Vis).epsilon(1e-5));
+    for (int c = 0; c < 3; ++c) CHECK_REL(gm[c], metal.base_color[c] * D * Vis, 2e-6);
     // Light below the horizon contributes nothing.
     CHECK(ref::brdf_eval_cos(m, N, N, glm::vec3(0, 0.6f, -0.8f)) == glm::vec3(0.0f));
-    // Roughness below the floor is the floor.
-    CHECK(ref::alpha_from_roughness(0.0f) == doctest::Approx(ref::kMinRoughness * ref::kMinRoughness));
+    // Roughness below the floor is the floor (the same float product: exact).
+    CHECK(ref::alpha_from_roughness(0.0f) == ref::kMinRoughness * ref::kMinRoughness);
+}
+
+TEST_CASE("BRDF reference: the terms at their published limits") {
+    // Schlick 1994: F(V·H = 1) = F0, F(V·H = 0) = 1.
+    const glm::vec3 f0(0.04f, 0.5f, 0.9f);
+    for (int c = 0; c < 3; ++c) {
+        CHECK(ref::F_Schlick(f0, 1.0f)[c] == f0[c]);
+        CHECK_REL(ref::F_Schlick(f0, 0.0f)[c], 1.0, 1e-7);
+    }
+    // GGX (Walter et al. 2007): D(N·H = 1) = 1/(π α²); at θh = 20°, α = 0.25 the tan form
+    // α² / (π cos⁴θ (α² + tan²θ)²) = 0.67116917 (python3, double).
+    CHECK_REL(ref::D_GGX(1.0f, 0.25f), 5.09295818, 2e-6);
+    CHECK_REL(ref::D_GGX(std::cos(20.0f * ref::kPi / 180.0f), 0.25f), 0.67116917, 1e-5);
+    // Height-correlated Smith (Heitz 2014, G2 = 1/(1 + Λ(v) + Λ(l)), Λ = (−1 + √(1 + α² tan²θ))/2)
+    // over 4 N·L N·V: 1/4 at N·L = N·V = 1 for any α; 0.580870467 at N·L = 0.5, N·V = 0.8,
+    // α = 0.3 (python3, double; Facet folds the same function into another algebraic form).
+    for (float alpha : {0.002f, 0.3f, 1.0f}) CHECK_REL(ref::V_SmithGGXCorrelated(1.0f, 1.0f, alpha), 0.25, 1e-6);
+    CHECK_REL(ref::V_SmithGGXCorrelated(0.5f, 0.8f, 0.3f), 0.580870467, 2e-6);
+}
+
+TEST_CASE("BRDF reference: glTF 2.0 Appendix B at published-formula sample points") {
+    // f·(N·L) for the glTF metallic-roughness model, f = (1 − F) c_diff/π + F D G2 / (4 N·L N·V),
+    // c_diff = lerp(base, 0, metallic), F0 = lerp(0.04, base, metallic), α = roughness², with
+    // D, G2 and F from the papers' own forms as in the test above (not Facet's algebra),
+    // evaluated in double by python3 for these directions (θ, φ in degrees, N = +z). 1e-5
+    // relative: float directions built from the angles, and float rounding.
+    struct Point {
+        glm::vec3 base;
+        float metallic, roughness, view_theta, light_theta, light_phi;
+        glm::vec3 expect;
+    };
+    const Point points[] = {
+        {{0.8f, 0.5f, 0.2f}, 0.0f, 0.5f, 30.0f, 45.0f, 180.0f, {0.209679293f, 0.144880945f, 0.0800825973f}},
+        {{0.9f, 0.6f, 0.3f}, 1.0f, 0.3f, 60.0f, 20.0f, 57.2957795f, {0.00845382108f, 0.00563590797f, 0.00281799486f}},
+        {{0.6f, 0.6f, 0.6f}, 0.5f, 0.8f, 75.0f, 70.0f, 180.0f, glm::vec3(0.158897586f)},
+        {{0.2f, 0.5f, 0.9f}, 0.0f, 1.0f, 10.0f, 80.0f, 90.0f, {0.0115756379f, 0.0274831654f, 0.0486932022f}},
+    };
+    const glm::vec3 N(0, 0, 1);
+    const float deg = ref::kPi / 180.0f;
+    for (const Point& p : points) {
+        CAPTURE(p.metallic);
+        CAPTURE(p.roughness);
+        const glm::vec3 V = dir_from_angles(p.view_theta * deg, 0.0f);
+        const glm::vec3 L = dir_from_angles(p.light_theta * deg, p.light_phi * deg);
+        const glm::vec3 got = ref::brdf_eval_cos({p.base, p.metallic, p.roughness}, N, V, L);
+        for (int c = 0; c < 3; ++c) CHECK_REL(got[c], p.expect[c], 1e-5);
+    }
 }
 
 TEST_CASE("BRDF reference: finite and non-negative over roughness × angles, incl. 0 and grazing") {
