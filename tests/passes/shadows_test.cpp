@@ -8,6 +8,7 @@
 #include "passes/brdf_reference.h"
 #include "tests/passes/test_scene.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 namespace ref = facet::passes::reference;
@@ -92,19 +93,31 @@ TEST_CASE("shadows: the box's shadow is the ambient term alone, and disabling Sh
     // The expected ratio: ambient / (ambient + direct light).
     const float ratio = shadowed.g / lit.g;
     const float expect_ratio = expect_dark.g / expect_lit.g;
-    MESSAGE("shadow/lit ratio " << ratio << " (expected " << expect_ratio << ")");
-    CHECK(ratio == doctest::Approx(expect_ratio).epsilon(0.02));
-    CHECK(lit.g == doctest::Approx(expect_lit.g).epsilon(0.01));
-    CHECK(shadowed.g == doctest::Approx(expect_dark.g).epsilon(0.02));
+    MESSAGE("shadow/lit ratio " << ratio << " (expected " << expect_ratio << "), lit " << lit.g
+                                << " (expected " << expect_lit.g << "), shadowed " << shadowed.g
+                                << " (expected " << expect_dark.g << ")");
+    // The target is RGBA32F and the ground flat under a directional light, so the renderer and
+    // the CPU BRDF differ only by float rounding and by the pixel centre seeing the ground a
+    // fraction of a texel away from the probe point (the view direction changes by < 0.01°).
+    // Was Approx(...).epsilon(0.02/0.01/0.02): for values below 1 that is absolute, i.e.
+    // ±48 % of the ratio (~0.043) and ±97 % of the shadowed value (0.021), so a shadow that
+    // let through 4 % of the direct light (+0.019) passed.
+    CHECK_REL(ratio, expect_ratio, 1e-3);
+    CHECK_REL(lit.g, expect_lit.g, 1e-3);
+    // Fully inside the shadow (by a 0.1 margin): exactly the ambient term, any leak of the
+    // direct light (~0.47 here) shows: 1e-3 relative is 2e-5, a 0.005 % leak.
+    CHECK_REL(shadowed.g, expect_dark.g, 1e-3);
 
     test::ForwardOptions off;
     off.shadows = false;
     test::ForwardRun without(*tf, off);
     const glm::vec3 unshadowed = rgb(without.pixel(ps->x, ps->y));
-    CHECK(unshadowed.g == doctest::Approx(expect_unshadowed.g).epsilon(0.01));
+    // Was epsilon(0.01) (±0.015 absolute around ~0.5, 3 %); the same reasoning as above.
+    CHECK_REL(unshadowed.g, expect_unshadowed.g, 1e-3);
     CHECK(unshadowed.g > 5.0f * shadowed.g);
-    // Elsewhere nothing changes.
-    CHECK(rgb(without.pixel(pl->x, pl->y)).g == doctest::Approx(lit.g).epsilon(1e-4));
+    // Elsewhere nothing changes: the lit pixel is the same computation with or without the
+    // shadow pass (visibility 1.0 either way), so it is bit-identical. Was epsilon(1e-4).
+    CHECK(rgb(without.pixel(pl->x, pl->y)).g == lit.g);
 }
 
 TEST_CASE("shadows: two lights give two distinct shadows, each lit by the other light") {
@@ -125,8 +138,13 @@ TEST_CASE("shadows: two lights give two distinct shadows, each lit by the other 
     const glm::vec3 got_a = rgb(run.pixel(sa->x, sa->y)), got_b = rgb(run.pixel(sb->x, sb->y));
     const glm::vec3 expect_a = ground_radiance(tf->scene, pa, kCam.position, {false, true});
     const glm::vec3 expect_b = ground_radiance(tf->scene, pb, kCam.position, {true, false});
-    CHECK(got_a.g == doctest::Approx(expect_a.g).epsilon(0.02));
-    CHECK(got_b.g == doctest::Approx(expect_b.g).epsilon(0.02));
+    MESSAGE("a " << got_a.g << " (expected " << expect_a.g << "), b " << got_b.g << " (expected "
+                 << expect_b.g << ")");
+    // Each point is lit by the other light alone plus ambient. Was epsilon(0.02), about ±0.021
+    // absolute (±7 % of ~0.3): now 1e-3 relative, as above, so a 5 % leak of the blocked light
+    // (+0.02) fails.
+    CHECK_REL(got_a.g, expect_a.g, 1e-3);
+    CHECK_REL(got_b.g, expect_b.g, 1e-3);
     CHECK(std::abs(got_a.g - got_b.g) > 0.05f);  // different lights blocked, different values
 }
 
