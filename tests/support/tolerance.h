@@ -46,21 +46,23 @@ inline std::string tolerance_message(const char* expr, double actual, double exp
 
 }  // namespace facet::test
 
-#define FACET_TOLERANCE_CHECK_(MACRO, actual, expected, tol, relative, pred)                      \
+// The failure line reads "CHECK( facet_diff <= facet_allowed )" with both numbers, then the
+// message with the expression, its value, the expected value and the tolerance.
+#define FACET_TOLERANCE_CHECK_(MACRO, actual, expected, tol, relative)                            \
     do {                                                                                          \
-        const double facet_tol_a_ = double(actual);                                               \
-        const double facet_tol_e_ = double(expected);                                             \
-        const double facet_tol_t_ = double(tol);                                                  \
-        MACRO(::facet::test::pred(facet_tol_a_, facet_tol_e_, facet_tol_t_),                      \
-              ::facet::test::tolerance_message(#actual, facet_tol_a_, facet_tol_e_, facet_tol_t_, \
+        const double facet_actual = double(actual);                                               \
+        const double facet_expected = double(expected);                                           \
+        const double facet_tol = double(tol);                                                     \
+        const double facet_diff = std::abs(facet_actual - facet_expected);                        \
+        const double facet_allowed = (relative) ? facet_tol * std::abs(facet_expected) : facet_tol; \
+        MACRO(facet_diff <= facet_allowed,                                                        \
+              ::facet::test::tolerance_message(#actual, facet_actual, facet_expected, facet_tol,   \
                                                relative));                                        \
     } while (false)
 
-#define CHECK_ABS(actual, expected, tol)                                                           \
-    FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, false, within_abs)
-#define CHECK_REL(actual, expected, tol)                                                           \
-    FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, true, within_rel)
+#define CHECK_ABS(actual, expected, tol) FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, false)
+#define CHECK_REL(actual, expected, tol) FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, true)
 #define REQUIRE_ABS(actual, expected, tol)                                                         \
-    FACET_TOLERANCE_CHECK_(REQUIRE_MESSAGE, actual, expected, tol, false, within_abs)
+    FACET_TOLERANCE_CHECK_(REQUIRE_MESSAGE, actual, expected, tol, false)
 #define REQUIRE_REL(actual, expected, tol)                                                         \
-    FACET_TOLERANCE_CHECK_(REQUIRE_MESSAGE, actual, expected, tol, true, within_rel)
+    FACET_TOLERANCE_CHECK_(REQUIRE_MESSAGE, actual, expected, tol, true)
