@@ -7,6 +7,7 @@
 
 #include "tests/passes/test_scene.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -32,7 +33,10 @@ test::ForwardOptions unlit() {
 void check_rgb(glm::vec4 got, glm::vec3 expect) {
     for (int c = 0; c < 3; ++c) {
         CAPTURE(c);
-        CHECK(got[c] == doctest::Approx(expect[c]).epsilon(1e-3));
+        // Unlit emissive values and 50 % blends of them (0.5, 0.25, 0.125) are exact on the
+        // RGBA32F target: 1e-6 absolute for the shader's rounding (was epsilon(1e-3): ±1.5e-3).
+        CHECK_ABS(got[c], expect[c], 1e-6);
+
     }
 }
 

@@ -6,6 +6,7 @@
 #include "core/gl/debug.h"
 #include "tests/passes/pass_harness.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -88,14 +89,18 @@ TEST_CASE("MSAAResolve averages the samples (blit and shader paths) and resolves
         graph::FrameData frame;
         hr.run(frame);
         const auto px = test::read_rgba(dst);
+        // The mean of two samples of 1 and two of 0 (or of four 0.5) is 0.5, exact in half and
+        // float: 1e-6 absolute for the average's rounding (was epsilon(1e-3): ±1.5e-3).
         for (int i = 0; i < w * h; ++i) {
-            CHECK(px[std::size_t(i) * 4 + 0] == doctest::Approx(0.5f).epsilon(1e-3));
-            CHECK(px[std::size_t(i) * 4 + 1] == doctest::Approx(0.5f).epsilon(1e-3));
-            CHECK(px[std::size_t(i) * 4 + 2] == doctest::Approx(0.5f).epsilon(1e-3));
+            CHECK_ABS(px[std::size_t(i) * 4 + 0], 0.5, 1e-6);
+            CHECK_ABS(px[std::size_t(i) * 4 + 1], 0.5, 1e-6);
+            CHECK_ABS(px[std::size_t(i) * 4 + 2], 0.5, 1e-6);
         }
-        // Depth: a blit keeps one of the samples; either is a real sample, never a blend.
+        // Depth: a blit keeps one of the samples; either is a real sample, never a blend. The
+        // samples were written as 0.25 and 0.75 into Depth32F: 1e-6 absolute (was epsilon(1e-4),
+        // ~1.5e-4, a blend of 0.25 ± 0.0001 would have passed).
         for (float d : test::read_depth(depth))
-            CHECK((d == doctest::Approx(0.25f).epsilon(1e-4) || d == doctest::Approx(0.75f).epsilon(1e-4)));
+            CHECK((test::within_abs(d, 0.25, 1e-6) || test::within_abs(d, 0.75, 1e-6)));
     }
 }
 
@@ -111,5 +116,7 @@ TEST_CASE("MSAAResolve copies a single-sample source") {
     graph::FrameData frame;
     hr.run(frame);
     const auto px = test::read_rgba(dst);
-    for (std::size_t i = 0; i < rgba.size(); ++i) CHECK(px[i] == doctest::Approx(rgba[i]));
+    // i/8, 0.5, 2 and 1 are exact in half float: the copy is bit-exact (was default Approx).
+    for (std::size_t i = 0; i < rgba.size(); ++i) CHECK(px[i] == rgba[i]);
+
 }

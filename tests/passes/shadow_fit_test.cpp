@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include "passes/shadow_fit.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -57,7 +58,7 @@ TEST_CASE("shadow fit: every bounds corner inside the light box, and the box is 
         const glm::vec4 p0 = fit.view_proj * glm::vec4(c, 1.0f);
         const glm::vec4 p1 = fit.view_proj * glm::vec4(c + glm::normalize(d) * 0.1f, 1.0f);
         CHECK(p1.z > p0.z);
-        CHECK(fit.texel_world == doctest::Approx(std::max(fit.extent.x, fit.extent.y) / float(res)));
+        CHECK_REL(fit.texel_world, std::max(fit.extent.x, fit.extent.y) / float(res), 1e-6);
         CHECK(fit.depth_range > 0.0f);
     }
 }
@@ -67,14 +68,20 @@ TEST_CASE("shadow fit: the depth range comes from the bounds, not a fixed far pl
     b.min = {-1, 0, -1};
     b.max = {1, 1, 1};
     const auto straight_down = passes::fit_directional_shadow(b, {0, -1, 0}, 512);
-    CHECK(straight_down.depth_range == doctest::Approx(1.0f).epsilon(0.05));
-    CHECK(straight_down.extent.x == doctest::Approx(2.0f).epsilon(0.01));
-    CHECK(straight_down.extent.y == doctest::Approx(2.0f).epsilon(0.01));
+    // The bounds' own extents plus the documented padding (shadow_fit.cpp): depth + 2 (1 % of
+    // it + 1e-4 · radius), and one texel of margin per side in x/y, 2 · 512/510. Float
+    // rounding only: 1e-5 relative. (Was epsilon(0.05) on depth, ±0.1 on 1, and epsilon(0.01),
+    // ±0.03 on 2, wide enough to hide a 5 % fixed far-plane error.)
+    const double r = 1.5;  // half the diagonal of [-1, 1] × [0, 1] × [-1, 1]
+    CHECK_REL(straight_down.depth_range, 1.0 + 2.0 * (0.01 * 1.0 + 1e-4 * r), 1e-5);
+    CHECK_REL(straight_down.extent.x, 2.0 * 512.0 / 510.0, 1e-5);
+    CHECK_REL(straight_down.extent.y, 2.0 * 512.0 / 510.0, 1e-5);
     Bounds big = b;
     big.min *= 100.0f;
     big.max *= 100.0f;
-    CHECK(passes::fit_directional_shadow(big, {0, -1, 0}, 512).depth_range ==
-          doctest::Approx(100.0f).epsilon(0.05));
+    CHECK_REL(passes::fit_directional_shadow(big, {0, -1, 0}, 512).depth_range,
+              100.0 + 2.0 * (0.01 * 100.0 + 1e-4 * 100.0 * r), 1e-5);
+
 }
 
 TEST_CASE("shadow fit: up vector is never parallel to the light") {
