@@ -6,6 +6,7 @@
 #include "core/scene/default_scene.h"
 #include "core/scene/tangents.h"
 #include "tests/core/scene_test_util.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -29,22 +30,24 @@ TEST_CASE("default scene: counts, materials and bounds") {
         for (int i = 0; i < kDefaultSceneSpheresPerRow; ++i) {
             const Material& m = s.materials[std::size_t(row * kDefaultSceneSpheresPerRow + i)];
             CHECK(m.metallic_factor == (row == 0 ? 0.0f : 1.0f));
-            CHECK(m.roughness_factor == doctest::Approx(float(i) / 5.0f));
+            CHECK_REL(m.roughness_factor, float(i) / 5.0f, 1e-6);
             CHECK(s.meshes[std::size_t(row * 6 + i)].material == row * 6 + i);
         }
     CHECK(s.materials.back().name == "ground");
     CHECK(s.meshes.back().material == 12);
 
-    // Ground 10 x 7 at y = 0; spheres of radius 0.4 resting on it.
-    CHECK(s.bounds.min.x == doctest::Approx(-5.0f));
-    CHECK(s.bounds.max.x == doctest::Approx(5.0f));
-    CHECK(s.bounds.min.z == doctest::Approx(-3.5f));
-    CHECK(s.bounds.max.z == doctest::Approx(3.5f));
-    CHECK(s.bounds.min.y == doctest::Approx(0.0f).epsilon(1e-5));
-    CHECK(s.bounds.max.y == doctest::Approx(0.8f));
+    // Ground 10 x 7 at y = 0; spheres of radius 0.4 resting on it. Float rounding of the
+    // sphere's sin/cos and the instance transforms: 1e-6 relative, 1e-6 absolute at y = 0
+    // (was the default Approx, and epsilon(1e-5) at 0).
+    CHECK_REL(s.bounds.min.x, -5.0, 1e-6);
+    CHECK_REL(s.bounds.max.x, 5.0, 1e-6);
+    CHECK_REL(s.bounds.min.z, -3.5, 1e-6);
+    CHECK_REL(s.bounds.max.z, 3.5, 1e-6);
+    CHECK_ABS(s.bounds.min.y, 0.0, 1e-6);
+    CHECK_REL(s.bounds.max.y, 0.8, 1e-6);
     const Bounds b0 = s.instance_bounds(s.instances[0]);
-    CHECK(b0.min.y == doctest::Approx(0.0f).epsilon(1e-5));
-    CHECK(b0.extent().x == doctest::Approx(0.8f));
+    CHECK_ABS(b0.min.y, 0.0, 1e-6);
+    CHECK_REL(b0.extent().x, 0.8, 1e-6);
     CHECK(test::bad_frames(s) == 0);
 }
 
@@ -54,7 +57,7 @@ TEST_CASE("default scene: both lights cast their sphere shadows onto the ground,
     std::vector<glm::vec2> hits;
     for (const auto& l : s.lights) {
         CHECK(l.direction.y < -0.3f);  // high enough for short shadows
-        CHECK(glm::length(l.direction) == doctest::Approx(1.0f));
+        CHECK_REL(glm::length(l.direction), 1.0, 1e-6);
         for (std::size_t i = 0; i < 12; ++i) {
             const glm::vec3 c = glm::vec3(s.instances[i].transform[3]);
             // Where the shadow of the sphere's centre falls on y = 0.
@@ -68,8 +71,8 @@ TEST_CASE("default scene: both lights cast their sphere shadows onto the ground,
     }
     // The two shadows of one sphere do not coincide (they fall to different sides).
     CHECK(glm::length(hits[0] - hits[1]) > 0.3f);
-    CHECK(s.lights[0].intensity == doctest::Approx(3.0f));
-    CHECK(s.lights[1].intensity == doctest::Approx(1.0f));
+    CHECK(s.lights[0].intensity == 3.0f);  // set, not computed
+    CHECK(s.lights[1].intensity == 1.0f);
     CHECK(s.lights[0].name == "key");
     CHECK(s.lights[1].name == "fill");
 }
@@ -81,7 +84,7 @@ TEST_CASE("light_from_angles: azimuth about +Y from +Z, elevation above the hori
     CHECK(near(light_from_angles(180, 0, 1).direction, {0, 0, 1}));
     CHECK(near(light_from_angles(0, 90, 1).direction, {0, -1, 0}));  // straight down
     const auto l = light_from_angles(30, 45, 2.5f, {1, 0.5f, 0.25f});
-    CHECK(l.direction.y == doctest::Approx(-std::sqrt(0.5f)));
+    CHECK_REL(l.direction.y, -std::sqrt(0.5), 1e-6);
     CHECK(l.intensity == 2.5f);
     CHECK(l.color == glm::vec3(1, 0.5f, 0.25f));
     CHECK(l.casts_shadow);
@@ -94,14 +97,14 @@ TEST_CASE("orbit_camera frames the bounds and fits near/far to them") {
     const float r = b.radius();
     const Camera c = orbit_camera(b, 0, 0, 3);
     CHECK(c.target == b.center());
-    CHECK(c.position.z == doctest::Approx(b.center().z + 3 * r));
-    CHECK(c.forward().z == doctest::Approx(-1.0f));
+    CHECK_REL(c.position.z, b.center().z + 3 * r, 1e-6);
+    CHECK_REL(c.forward().z, -1.0, 1e-6);
     CHECK(c.znear > 0.0f);
     CHECK(c.znear <= 2 * r);
     CHECK(c.zfar >= 4 * r);
     CHECK(c.zfar < 5 * r);
     const Camera side = orbit_camera(b, 90, 0, 3);
-    CHECK(side.position.x == doctest::Approx(b.center().x + 3 * r));
+    CHECK_REL(side.position.x, b.center().x + 3 * r, 1e-6);
     const Camera top = orbit_camera(b, 0, 60, 2);
     CHECK(top.position.y > b.center().y + r);
     // Inside the bounding sphere: near stays positive, far still covers the far side.
@@ -111,8 +114,10 @@ TEST_CASE("orbit_camera frames the bounds and fits near/far to them") {
 
     // view/projection put the target at the centre of the screen, inside the depth range.
     const glm::vec4 clip = c.projection(16.0f / 9.0f) * c.view() * glm::vec4(c.target, 1);
-    CHECK(clip.x / clip.w == doctest::Approx(0.0f).epsilon(1e-5));
-    CHECK(clip.y / clip.w == doctest::Approx(0.0f).epsilon(1e-5));
+    // NDC of the target: 0 up to float rounding of view × projection (a 1e-6 NDC offset is
+    // 1/1000 of a pixel at 2000 px; was epsilon(1e-5)).
+    CHECK_ABS(clip.x / clip.w, 0.0, 1e-6);
+    CHECK_ABS(clip.y / clip.w, 0.0, 1e-6);
     CHECK(std::abs(clip.z / clip.w) < 1.0f);
     // Degenerate up (looking straight down) still gives a finite view.
     Camera down;
@@ -169,16 +174,16 @@ TEST_CASE("tangents: mirrored uvs get opposite handedness, shared vertices are s
     // Left half: T = +X, B = +Y (v grows downwards, so "up" is +Y), w = +1.
     const auto& left = m.vertices[m.indices[0]];
     CHECK(left.tangent.w == 1.0f);
-    CHECK(left.tangent.x == doctest::Approx(1.0f));
+    CHECK_REL(left.tangent.x, 1.0, 1e-6);
     // Right half: u decreases with x, so T = -X and w = -1 (B still +Y).
     const auto& right = m.vertices[m.indices[7]];
     CHECK(right.tangent.w == -1.0f);
-    CHECK(right.tangent.x == doctest::Approx(-1.0f));
+    CHECK_REL(right.tangent.x, -1.0, 1e-6);
     for (std::size_t f = 0; f < 4; ++f) {
         const float w = m.vertices[m.indices[3 * f]].tangent.w;
         for (int c = 1; c < 3; ++c) CHECK(m.vertices[m.indices[3 * f + std::size_t(c)]].tangent.w == w);
         const glm::vec3 b = w * glm::cross(m.vertices[m.indices[3 * f]].normal, glm::vec3(m.vertices[m.indices[3 * f]].tangent));
-        CHECK(b.y == doctest::Approx(1.0f));
+        CHECK_REL(b.y, 1.0, 1e-6);
     }
 }
 
@@ -196,7 +201,8 @@ TEST_CASE("tangents: degenerate uvs and zero normals stay finite") {
     m.vertices = {a, b, c};
     m.indices = {0, 1, 2};
     CHECK(repair_normals(m) == 3);
-    for (const auto& v : m.vertices) CHECK(v.normal.z == doctest::Approx(1.0f));
+    for (const auto& v : m.vertices) CHECK_REL(v.normal.z, 1.0, 1e-6);
+
     CHECK(generate_tangents(m) == 3);
     Scene s;
     s.meshes.push_back(m);

@@ -8,6 +8,7 @@
 #include "core/scene/import.h"
 #include "tests/core/scene_test_util.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 namespace fs = std::filesystem;
@@ -168,27 +169,30 @@ TEST_CASE("a glTF camera and directional light import with their node transforms
     REQUIRE(s.lights.size() == 1);  // the point light is reported, not drawn
     const DirectionalLight& l = s.lights[0];
     CHECK(l.name == "sun");
-    CHECK(l.intensity == doctest::Approx(5.0f));  // lux, not premultiplied into the colour
+    // Values from the file, through Assimp's float transforms: 1e-6 relative (float rounding;
+    // the default Approx allowed 1.2e-5 · (1 + |x|)); components that are 0: 1e-6 absolute.
+    CHECK_REL(l.intensity, 5.0, 1e-6);  // lux, not premultiplied into the colour
     CHECK(l.color == glm::vec3(1, 0.5f, 0.25f));
-    CHECK(l.direction.x == doctest::Approx(0.0f).epsilon(1e-5));
-    CHECK(l.direction.y == doctest::Approx(-1.0f));
-    CHECK(l.direction.z == doctest::Approx(0.0f).epsilon(1e-5));
+    CHECK_ABS(l.direction.x, 0.0, 1e-6);
+    CHECK_REL(l.direction.y, -1.0, 1e-6);
+    CHECK_ABS(l.direction.z, 0.0, 1e-6);
     CHECK(l.casts_shadow);
     REQUIRE(s.warnings.size() == 1);
     CHECK(s.warnings[0].find("point light 'bulb' ignored") != std::string::npos);
 
     REQUIRE(s.cameras.size() == 1);
     const Camera& c = s.cameras[0];
-    CHECK(c.position.x == doctest::Approx(1.0f));  // not doubled by Assimp's camera position
-    CHECK(c.position.y == doctest::Approx(2.0f));
-    CHECK(c.position.z == doctest::Approx(10.0f));
-    CHECK(c.forward().x == doctest::Approx(-1.0f));
-    CHECK(c.up.y == doctest::Approx(1.0f));
-    CHECK(c.yfov == doctest::Approx(0.7f));
+    CHECK_REL(c.position.x, 1.0, 1e-6);  // not doubled by Assimp's camera position
+    CHECK_REL(c.position.y, 2.0, 1e-6);
+    CHECK_REL(c.position.z, 10.0, 1e-6);
+    CHECK_REL(c.forward().x, -1.0, 1e-6);
+    CHECK_REL(c.up.y, 1.0, 1e-6);
+    CHECK_REL(c.yfov, 0.7, 1e-6);
     REQUIRE(c.aspect.has_value());
-    CHECK(*c.aspect == doctest::Approx(1.5f));
-    CHECK(c.znear == doctest::Approx(0.05f));
-    CHECK(c.zfar == doctest::Approx(50.0f));
+    CHECK_REL(*c.aspect, 1.5, 1e-6);
+    CHECK_REL(c.znear, 0.05, 1e-6);
+    CHECK_REL(c.zfar, 50.0, 1e-6);
+
 
     // The same file from memory cannot resolve tri.bin: a clear message.
     const std::vector<std::uint8_t> bytes(gltf.begin(), gltf.end());

@@ -14,6 +14,7 @@
 #include "core/scene/import.h"
 #include "tests/core/scene_test_util.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 namespace fs = std::filesystem;
@@ -38,9 +39,11 @@ TEST_CASE("import FBX: helmet_obj written as ASCII FBX keeps its geometry and al
     const Scene from_obj = import_scene(obj);
     const Scene s = import_scene(fbx);
     CHECK(s.triangle_count() == from_obj.triangle_count());
+    // Coordinates of about ±1 through Assimp's FBX writer and reader: float rounding, 1e-5
+    // absolute (was epsilon(1e-3), 1e-3..2e-3 absolute).
     for (int a = 0; a < 3; ++a) {
-        CHECK(s.bounds.min[a] == doctest::Approx(from_obj.bounds.min[a]).epsilon(1e-3));
-        CHECK(s.bounds.max[a] == doctest::Approx(from_obj.bounds.max[a]).epsilon(1e-3));
+        CHECK_ABS(s.bounds.min[a], from_obj.bounds.min[a], 1e-5);
+        CHECK_ABS(s.bounds.max[a], from_obj.bounds.max[a], 1e-5);
     }
     CHECK(test::bad_frames(s) == 0);
     REQUIRE(s.materials.size() == 1);
@@ -61,6 +64,9 @@ TEST_CASE("import FBX: helmet_obj written as ASCII FBX keeps its geometry and al
     double uv_sum_fbx = 0.0, uv_sum_obj = 0.0;
     for (const auto& v : s.meshes[0].vertices) uv_sum_fbx += double(v.uv0.x) + v.uv0.y;
     for (const auto& v : from_obj.meshes[0].vertices) uv_sum_obj += double(v.uv0.x) + v.uv0.y;
-    CHECK(uv_sum_fbx / double(s.meshes[0].vertices.size()) ==
-          doctest::Approx(uv_sum_obj / double(from_obj.meshes[0].vertices.size())).epsilon(1e-2));
+    // The mean of u + v over the vertices (~1): the same uvs give the same mean up to float
+    // rounding. 1e-5 absolute (was epsilon(1e-2), ±0.02: a shift of 1 % of the texture).
+    CHECK_ABS(uv_sum_fbx / double(s.meshes[0].vertices.size()),
+              uv_sum_obj / double(from_obj.meshes[0].vertices.size()), 1e-5);
+
 }

@@ -11,6 +11,7 @@
 #include "core/scene/gpu_scene.h"
 #include "core/scene/import.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -132,7 +133,7 @@ TEST_CASE("GpuScene: the default scene uploads, sorts and shades with material.g
     }
     CHECK(gpu.material(6).params.x == 1.0f);  // metal row
     CHECK(gpu.material(0).params.x == 0.0f);
-    CHECK(gpu.material(5).params.y == doctest::Approx(1.0f));
+    CHECK_REL(gpu.material(5).params.y, 1.0, 1e-6);
     CHECK(gpu.material(0).uv_xform[0] == glm::vec4(1, 0, 0, 0));
     CHECK(gpu.material(0).uv_xform[1] == glm::vec4(0, 1, 0, 0));
 
@@ -159,7 +160,9 @@ TEST_CASE("GpuScene: the default scene uploads, sorts and shades with material.g
     for (int i = 0; i < size * size; ++i) {
         if (mr[std::size_t(4 * i)] < -0.5f) continue;
         CHECK(mr[std::size_t(4 * i + 2)] == 1.0f);  // no occlusion map
-        CHECK(nrm[std::size_t(4 * i + 3)] == doctest::Approx(1.0f).epsilon(1e-3));
+        // length(normalize(n)) on the GPU: a few float ulps; 1e-5 absolute (was epsilon(1e-3),
+        // ±2e-3, which an unnormalized normal 0.2 % long would have passed).
+        CHECK_ABS(nrm[std::size_t(4 * i + 3)], 1.0, 1e-5);
     }
 }
 
@@ -189,7 +192,8 @@ TEST_CASE("GpuScene: DamagedHelmet gets sRGB colour maps, mip chains and unit no
     for (int i = 0; i < size * size; ++i) {
         if (nrm[std::size_t(4 * i + 3)] < 0) continue;
         ++covered;
-        CHECK(nrm[std::size_t(4 * i + 3)] == doctest::Approx(1.0f).epsilon(1e-3));
+        CHECK_ABS(nrm[std::size_t(4 * i + 3)], 1.0, 1e-5);  // as above (was epsilon(1e-3))
+
         for (int c = 0; c < 3; ++c) CHECK(std::isfinite(base[std::size_t(4 * i + c)]));
     }
     CHECK(covered > size * size / 10);  // the orbit camera frames the helmet (its bounding sphere)

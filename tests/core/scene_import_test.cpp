@@ -9,6 +9,7 @@
 #include "core/scene/legacy_maps.h"
 #include "tests/core/scene_test_util.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 using test::texture_name;
@@ -110,9 +111,12 @@ TEST_CASE("import helmet_obj: all six maps in the right slots and colour spaces"
     const auto gltf = test::asset_or_skip("damaged_helmet/glTF/DamagedHelmet.gltf");
     if (gltf.empty()) return;
     const Scene g = import_scene(gltf);
+    // The OBJ prints its coordinates (about ±1) to 9 significant digits, so the two differ by
+    // the float rounding of the glTF node's rotation, ~1e-7: 1e-5 absolute (was
+    // epsilon(1e-3), 1e-3..2e-3 absolute, a visible shift at the helmet's size).
     for (int a = 0; a < 3; ++a) {
-        CHECK(s.bounds.min[a] == doctest::Approx(g.bounds.min[a]).epsilon(1e-3));
-        CHECK(s.bounds.max[a] == doctest::Approx(g.bounds.max[a]).epsilon(1e-3));
+        CHECK_ABS(s.bounds.min[a], g.bounds.min[a], 1e-5);
+        CHECK_ABS(s.bounds.max[a], g.bounds.max[a], 1e-5);
     }
     // Same default camera, so both render from the same view.
     CHECK(glm::length(s.cameras[0].position - g.cameras[0].position) < 1e-2f);
@@ -280,13 +284,13 @@ TEST_CASE("glTF extras: emissive strength, texture transforms, alpha modes, texC
         CHECK(glm::vec2(xf["Offset U"] * uv) == glm::vec2(0.75f, 0.25f));
         CHECK(glm::vec2(xf["Offset V"] * uv) == glm::vec2(0.25f, 0.75f));
         const glm::vec2 scaled(xf["Scale"] * uv);
-        CHECK(scaled.x == doctest::Approx(0.375f));
-        CHECK(scaled.y == doctest::Approx(0.375f));
+        CHECK_REL(scaled.x, 0.375, 1e-6);
+        CHECK_REL(scaled.y, 0.375, 1e-6);
         CHECK(xf["Correct"] == glm::mat3(1.0f));
         // Rotation: counter-clockwise with v down: (1, 0) → (cos, -sin).
         const glm::vec3 r = xf["Rotation"] * glm::vec3(1, 0, 1);
-        CHECK(r.x == doctest::Approx(std::cos(0.3926991f)));
-        CHECK(r.y == doctest::Approx(-std::sin(0.3926991f)));
+        CHECK_REL(r.x, std::cos(0.3926991), 1e-6);
+        CHECK_REL(r.y, -std::sin(0.3926991), 1e-6);
     }
     if (auto p = test::asset_or_skip("gltf_tests/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb"); !p.empty()) {
         const Scene s = import_scene(p);
@@ -296,9 +300,11 @@ TEST_CASE("glTF extras: emissive strength, texture transforms, alpha modes, texC
         CHECK(by["MatBlend"]->alpha_mode == AlphaMode::Blend);
         CHECK(by["MatOpaque"]->alpha_mode == AlphaMode::Opaque);
         CHECK(by["MatCutoff75"]->alpha_mode == AlphaMode::Mask);
-        CHECK(by["MatCutoff75"]->alpha_cutoff == doctest::Approx(0.75f));
-        CHECK(by["MatCutoff25"]->alpha_cutoff == doctest::Approx(0.25f));
-        CHECK(by["MatCutoffDefault"]->alpha_cutoff == doctest::Approx(0.5f));
+        // Read from the file (or the spec's default 0.5): exact.
+        CHECK(by["MatCutoff75"]->alpha_cutoff == 0.75f);
+        CHECK(by["MatCutoff25"]->alpha_cutoff == 0.25f);
+        CHECK(by["MatCutoffDefault"]->alpha_cutoff == 0.5f);
+
         CHECK(by["MatOpaque"]->double_sided);
         // The same embedded image used by five materials loads once.
         std::set<int> base;
