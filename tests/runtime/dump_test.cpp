@@ -11,6 +11,7 @@
 #include "graph/runtime/executor.h"
 #include "tests/runtime/runtime_support.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 using namespace facet::graph;
@@ -135,7 +136,10 @@ TEST_CASE("dump round trip: every attachment's file equals a direct readback of 
             REQUIRE(v[i] == rb.f32[i]);
         CHECK(*std::max_element(v.begin(), v.end()) > 3.0f);
         // Top row of the file is the top row of the image (GL's highest y).
-        CHECK(v[1] == doctest::Approx(3.5f).epsilon(1e-3));
+        // 3.5 is exact in half float; one half ulp at 3.5 (2^-9) allows the shader's rounding
+        // (was epsilon(1e-3): ±4.5e-3).
+        CHECK_ABS(v[1], 3.5, 1.0 / 512.0);
+
     }
     SUBCASE("multisampled → a resolved copy, flagged in the manifest") {
         int w, h;

@@ -8,6 +8,7 @@
 #include "graph/runtime/executor.h"
 #include "tests/runtime/runtime_support.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 using namespace facet::graph;
@@ -116,9 +117,11 @@ TEST_CASE("read_back rows run top to bottom") {
     ex.execute(frame);
     const Image img = ex.read_back(g);
     // GL's y = 1 (upper row, v = 0.75) is the image's first row.
-    CHECK(px(img, 0, 0)[1] == doctest::Approx(0.75f).epsilon(1e-6));
-    CHECK(px(img, 0, 1)[1] == doctest::Approx(0.25f).epsilon(1e-6));
-    CHECK(px(img, 3, 0)[0] == doctest::Approx(0.875f).epsilon(1e-6));
+    // RGBA32F: the shader's float rounding, a few ulps (as before: epsilon(1e-6) was ~1.8e-6).
+    CHECK_ABS(px(img, 0, 0)[1], 0.75, 1e-6);
+    CHECK_ABS(px(img, 0, 1)[1], 0.25, 1e-6);
+    CHECK_ABS(px(img, 3, 0)[0], 0.875, 1e-6);
+
 }
 
 TEST_CASE(

@@ -6,6 +6,7 @@
 #include "graph/runtime/executor.h"
 #include "tests/runtime/runtime_support.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 using namespace facet::graph;
@@ -87,9 +88,12 @@ TEST_CASE(
     CHECK(bit_identical(with, without));
     // And the frame is right: out = 2 * (gradient*3*2 + k + d).
     const float x0 = 0.5f / 16.0f * 3.0f;
-    CHECK(with.f32[(11 * 16 + 0) * 4 + 0] ==
-          doctest::Approx(2.0f * (2 * x0 + 0.5f - 1.0f)).epsilon(2e-3));
-    CHECK(with.f32[3] == doctest::Approx(2.0f * (2.0f + 1.0f + 0.5f)).epsilon(1e-6));
+    // The chain is RGBA16F and every value in it (3/32, 0.5, −1, ...) is exact in half float:
+    // one half ulp at 0.625 (2^-11) allows the gradient's own float rounding. Was epsilon(2e-3),
+    // ±3.3e-3 (6 half ulps).
+    CHECK_ABS(with.f32[(11 * 16 + 0) * 4 + 0], 2.0f * (2 * x0 + 0.5f - 1.0f), 1.0 / 2048.0);
+    CHECK_REL(with.f32[3], 2.0f * (2.0f + 1.0f + 0.5f), 1e-6);
+
 }
 
 TEST_CASE("a steady-state frame allocates no GL object (100 frames)") {

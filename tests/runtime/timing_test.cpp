@@ -7,6 +7,7 @@
 #include "graph/runtime/timing.h"
 #include "tests/runtime/runtime_support.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 using namespace facet::graph;
@@ -53,7 +54,9 @@ TEST_CASE("the timing report has one entry per executed pass and none for culled
         CHECK(p.cpu_ms > 0.0);
     }
     CHECK(r.frame_cpu_ms > 0.0);
-    CHECK(r.frame_gpu_ms == doctest::Approx(r.passes[0].gpu_ms + r.passes[1].gpu_ms));
+    // The frame's GPU time is the sum of its passes' (double rounding only).
+    CHECK_REL(r.frame_gpu_ms, r.passes[0].gpu_ms + r.passes[1].gpu_ms, 1e-12);
+
 
     const auto j = nlohmann::json::parse(r.to_json());
     CHECK(j["frames"] == 8);
