@@ -9,6 +9,7 @@
 #include "app/errors.h"
 #include "app/host.h"
 #include "tests/app/app_test_support.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -188,7 +189,10 @@ TEST_CASE("hot reload of shaders: a shader edit is used, a broken shader keeps t
     const Image negative = host.output_image();
     REQUIRE(negative.u8.size() == original.u8.size());
     CHECK(negative.u8[0] == 255 - original.u8[0]);
-    CHECK(test::mean_luminance(negative) == doctest::Approx(255.0 - test::mean_luminance(original)).epsilon(0.02));
+    // The inversion is the last operation before the 8-bit store, so each channel is 255 − c
+    // or one code off at a rounding tie: the means differ by at most 1 code (was epsilon(0.02),
+    // about ±5 codes at these values).
+    CHECK_ABS(test::mean_luminance(negative), 255.0 - test::mean_luminance(original), 1.0);
 
     // A broken shader: the error names the file and line; the inverted pipeline keeps running.
     std::string broken = inverted;

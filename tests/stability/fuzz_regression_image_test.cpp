@@ -102,9 +102,10 @@ TEST_CASE("fuzz regression (patch 2): a truncated RLE .hdr is refused instead of
     const Image img = decode_image(complete, "ok.hdr");
     REQUIRE(img.is_float);
     REQUIRE(img.width == 8);
-    CHECK(img.f32[0] == doctest::Approx(1.0f));   // 128 * 2^(129-136)
-    CHECK(img.f32[1] == doctest::Approx(0.5f));
-    CHECK(img.f32[2] == doctest::Approx(0.25f));
+    // RGBE of powers of two decodes exactly (was the default Approx).
+    CHECK(img.f32[0] == 1.0f); // 128 * 2^(129-136)
+    CHECK(img.f32[1] == 0.5f);
+    CHECK(img.f32[2] == 0.25f);
 }
 
 TEST_CASE("fuzz regression (patches 3, 4, 9): 16-bit PNM channel conversion and byte order, truncated PNM") {

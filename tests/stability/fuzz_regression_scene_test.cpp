@@ -73,8 +73,8 @@ TEST_CASE("fuzz regression (scene): an .mtl file with a map before newmtl import
     CHECK(s.triangle_count() == 1);
     REQUIRE(s.meshes.size() == 1);
     const Material& m = s.materials.at(std::size_t(s.meshes[0].material));
-    CHECK(m.base_color_factor.r == doctest::Approx(1.0));  // newmtl red's Kd still applies
-    CHECK(m.base_color_factor.g == doctest::Approx(0.0));
+    CHECK(m.base_color_factor.r == 1.0f); // newmtl red's Kd still applies (parsed: exact)
+    CHECK(m.base_color_factor.g == 0.0f);
 }
 
 TEST_CASE("fuzz regression (scene): what the Assimp guards change, exactly") {

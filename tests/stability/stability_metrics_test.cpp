@@ -6,8 +6,9 @@
 
 #include "app/bench.h"
 #include "app/bench_front.h"
-#include "tests/app/app_test_support.h"
 #include "core/metrics/image_metrics.h"
+#include "tests/app/app_test_support.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -30,27 +31,29 @@ TEST_CASE("metrics: RMSE, PSNR and the non-finite pixels left out") {
     // One pixel off by 0.3 in R only: mean square = 0.09 / (8 pixels × 3 channels).
     b.f32[0] = 0.8f;
     const auto r = metrics::rmse_rgb(a, b);
-    CHECK(r.rmse == doctest::Approx(std::sqrt(0.09 / 24.0)).epsilon(1e-5));
-    CHECK(r.max_abs == doctest::Approx(0.3).epsilon(1e-5));
-    CHECK(metrics::psnr_db(0.1) == doctest::Approx(20.0));
-    CHECK(metrics::psnr_db(0.01, 10.0) == doctest::Approx(60.0));
+    // The metrics run in double on float pixels: 0.8f − 0.5f is 0.3 to 4e-8, so 1e-6 relative
+    // (was epsilon(1e-5), ~1e-5 absolute on 0.06: 1.6e-4 relative). Pure double math: 1e-12.
+    CHECK_REL(r.rmse, std::sqrt(0.09 / 24.0), 1e-6);
+    CHECK_REL(r.max_abs, 0.3, 1e-6);
+    CHECK_REL(metrics::psnr_db(0.1), 20.0, 1e-12);
+    CHECK_REL(metrics::psnr_db(0.01, 10.0), 60.0, 1e-12);
     // Alpha is not compared; a NaN pixel is counted and left out.
     b.f32[3] = 123.0f;
     b.f32[4] = std::nanf("");
     const auto r2 = metrics::rmse_rgb(a, b);
     CHECK(r2.nonfinite == 1);
     CHECK(r2.pixels == 7);
-    CHECK(r2.rmse == doctest::Approx(std::sqrt(0.09 / 21.0)).epsilon(1e-5));
+    CHECK_REL(r2.rmse, std::sqrt(0.09 / 21.0), 1e-6);
     CHECK_THROWS_AS(metrics::rmse_rgb(a, flat(2, 2, 4, 0.0f)), std::invalid_argument);
     // Clamping: a highlight of 200 against 20 counts as 16 against 16 (max_abs stays raw).
     Image hi = flat(1, 1, 4, 20.0f), lo = flat(1, 1, 4, 200.0f);
     const auto c = metrics::rmse_rgb(hi, lo, 16.0f);
     CHECK(c.rmse == 0.0);
-    CHECK(c.max_abs == doctest::Approx(180.0));
-    CHECK(metrics::rmse_rgb(hi, lo).rmse == doctest::Approx(180.0));
+    CHECK_REL(c.max_abs, 180.0, 1e-12);
+    CHECK_REL(metrics::rmse_rgb(hi, lo).rmse, 180.0, 1e-12);
     // Clamped to [0, 1] (the bench's main RMSE): both saturate, a 0.5 against 0.2 counts fully.
     CHECK(metrics::rmse_rgb(hi, lo, 1.0f).rmse == 0.0);
-    CHECK(metrics::rmse_rgb(flat(1, 1, 3, 0.5f), flat(1, 1, 3, 0.2f), 1.0f).rmse == doctest::Approx(0.3));
+    CHECK_REL(metrics::rmse_rgb(flat(1, 1, 3, 0.5f), flat(1, 1, 3, 0.2f), 1.0f).rmse, 0.3, 1e-6);
 }
 
 TEST_CASE("metrics: relative RMSE weighs an error by the reference's radiance") {
@@ -59,8 +62,10 @@ TEST_CASE("metrics: relative RMSE weighs an error by the reference's radiance") 
     const Image ref_bright = flat(1, 1, 3, 10.0f), ref_dark = flat(1, 1, 3, 0.1f);
     const double bright = metrics::rel_rmse_rgb(flat(1, 1, 3, 11.0f), ref_bright);
     const double dark = metrics::rel_rmse_rgb(flat(1, 1, 3, 0.11f), ref_dark);
-    CHECK(bright == doctest::Approx(1.0 / std::sqrt(100.01)).epsilon(1e-5));
-    CHECK(dark == doctest::Approx(0.01 / std::sqrt(0.02)).epsilon(1e-5));
+    // 11, 10 are exact floats: double rounding only. 0.11f − 0.1f is 0.01 to 2e-7 relative.
+    // (Both were epsilon(1e-5): ~1e-5 absolute on values of 0.1, i.e. 1e-4 relative.)
+    CHECK_REL(bright, 1.0 / std::sqrt(100.01), 1e-12);
+    CHECK_REL(dark, 0.01 / std::sqrt(0.02), 1e-6);
     CHECK(metrics::rel_rmse_rgb(ref_dark, ref_dark) == 0.0);
     // A non-finite pixel is left out, not propagated.
     Image a = flat(2, 1, 3, 1.0f), b = flat(2, 1, 3, 1.0f);
@@ -80,7 +85,7 @@ TEST_CASE("metrics: shadow-mask mismatch counts pixels whose class differs for a
     const auto m = metrics::shadow_mismatch(a, b);
     CHECK(m.differing == 2);
     CHECK(m.pixels == 100);
-    CHECK(m.percent == doctest::Approx(2.0));
+    CHECK_REL(m.percent, 2.0, 1e-12);
 }
 
 TEST_CASE("bench: the Pareto front keeps exactly the non-dominated points") {
@@ -115,10 +120,11 @@ TEST_CASE("bench: the scene set's front judges one default on every scene at onc
         FAIL("missing point " << point_label(p));
         return AllScenesPoint{};
     };
-    CHECK(get(def).rel_frame_ms == doctest::Approx(1.0));
-    CHECK(get(fine).rel_frame_ms == doctest::Approx(std::sqrt(1.5 * 0.9)));
-    CHECK(get(fine).rel_rmse == doctest::Approx(std::sqrt(0.5 * 0.9)));
-    CHECK(get(fast).rel_rmse == doctest::Approx(2.0));
+    // Geometric means of ratios of exact inputs: double rounding only.
+    CHECK_REL(get(def).rel_frame_ms, 1.0, 1e-12);
+    CHECK_REL(get(fine).rel_frame_ms, std::sqrt(1.5 * 0.9), 1e-12);
+    CHECK_REL(get(fine).rel_rmse, std::sqrt(0.5 * 0.9), 1e-12);
+    CHECK_REL(get(fast).rel_rmse, 2.0, 1e-12);
     // `fine` beats the default in B only; over both it is slower, so the default stays on.
     CHECK(get(def).front_rmse);
     CHECK(get(fine).front_rmse);
@@ -152,7 +158,7 @@ TEST_CASE("bench: sweep points and their edits") {
     // The triangle series hits its targets within 10%.
     for (std::size_t target : {10000u, 100000u, 2000000u}) {
         const auto tris = double(triangles_scene(target).triangle_count());
-        CHECK(tris == doctest::Approx(double(target)).epsilon(0.1));
+        CHECK_REL(tris, double(target), 0.1); // as the claim: 10 % relative (unchanged)
     }
     CHECK(lights_scene(8).shadow_light_count() == 8);
     CHECK(lights_scene(0).lights.empty());

@@ -10,6 +10,7 @@
 #include "core/raytrace/ray_scene.h"
 #include "core/raytrace/visibility.h"
 #include "core/scene/default_scene.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 
@@ -58,13 +59,15 @@ TEST_CASE("raytrace: vertical rays hit the spheres' poles and the ground at exac
             auto hit = rs.intersect(r);
             REQUIRE(hit);
             CHECK(hit->instance == row * kDefaultSceneSpheresPerRow + i);
-            CHECK(hit->t == doctest::Approx(5.0f - 0.8f).epsilon(1e-6));  // pole at y = 2r
+            // Pole at y = 2r. Float ray/triangle rounding: 1e-6 relative, two ulps at 4.2
+            // (was epsilon(1e-6), 5.2e-6 absolute = 1.24e-6 relative).
+            CHECK_REL(hit->t, 5.0f - 0.8f, 1e-6);
             CHECK(hit->geom_normal.y > 0.99f);
         }
     auto ground = rs.intersect({{0.0f, 5.0f, 0.0f}, {0, -1, 0}});
     REQUIRE(ground);
     CHECK(ground->instance == kGround);
-    CHECK(ground->t == doctest::Approx(5.0f).epsilon(1e-7));
+    CHECK_REL(ground->t, 5.0, 1e-7); // one ulp at 5 (was epsilon(1e-7): 6e-7 absolute)
     // Off the 10 x 7 plane: nothing.
     CHECK_FALSE(rs.intersect({{0.0f, 5.0f, 3.6f}, {0, -1, 0}}));
     CHECK_FALSE(rs.intersect({{0.0f, -1.0f, 0.0f}, {0, -1, 0}}));
@@ -76,7 +79,7 @@ TEST_CASE("raytrace: a horizontal ray meets sphere 0 at its equator vertex") {
     auto hit = rs.intersect({{-10.0f, 0.4f, kRowZ[0]}, {1, 0, 0}});
     REQUIRE(hit);
     CHECK(hit->instance == 0);
-    CHECK(hit->t == doctest::Approx(10.0f + sphere_x(0) - 0.4f).epsilon(1e-6));
+    CHECK_REL(hit->t, 10.0f + sphere_x(0) - 0.4f, 1e-6); // was epsilon(1e-6): ~1.1e-6 relative
 }
 
 TEST_CASE("raytrace: batched occlusion equals single rays and the analytic footprint") {
@@ -161,7 +164,8 @@ TEST_CASE("raytrace: the shadow-ray offset grows with scene size and distance fr
     Bounds tiny{{-1e-3f, -1e-3f, -1e-3f}, {1e-3f, 1e-3f, 1e-3f}};
     const float o_unit = rt::shadow_ray_offset(unit), o_far = rt::shadow_ray_offset(far_away),
                 o_tiny = rt::shadow_ray_offset(tiny);
-    CHECK(o_unit == doctest::Approx(1e-4f * std::sqrt(3.0f)));
+    CHECK_REL(o_unit, 1e-4f * std::sqrt(3.0f), 1e-6);
+
     // At 1e4 the float spacing is ~1e-3: the offset must be well above it.
     CHECK(o_far > 8.0f * (std::nextafter(1e4f, 2e4f) - 1e4f));
     CHECK(o_far >= 0.015f);

@@ -5,6 +5,7 @@
 
 #include "tests/stability/stability_util.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 using namespace facet::app::bench;
@@ -33,9 +34,12 @@ TEST_CASE("Downsample: each output pixel is the mean of its 4x4 block") {
     const Image out = r.read("dst");
     REQUIRE(out.width == 2);
     // Block x 0: texels i = y*8 + x, x 0..3, y 0..3: mean of x = 1.5, of y*8 = 12 → 13.5.
-    CHECK(out.f32[0] == doctest::Approx(13.5f));
-    CHECK(out.f32[1] == doctest::Approx(113.5f));
-    CHECK(out.f32[4] == doctest::Approx(17.5f));
+    // Means of 16 small integers: exact in float whatever the summation order; 1e-7 relative
+    // (about one ulp) for a GPU that divides inexactly (was the default Approx, 1.2e-5 (1+|x|)).
+    CHECK_REL(out.f32[0], 13.5, 1e-7);
+    CHECK_REL(out.f32[1], 113.5, 1e-7);
+    CHECK_REL(out.f32[4], 17.5, 1e-7);
+
     r.executor().import_texture("src", 0);
     glDeleteTextures(1, &tex);
 }

@@ -8,6 +8,7 @@
 
 #include "tests/stability/stability_util.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 using namespace facet::app::bench;
@@ -45,7 +46,10 @@ TEST_CASE("Tonemap: 0, 1e6, +Inf, -Inf, NaN and -1 give finite, documented outpu
             REQUIRE(stability::all_finite(ldr));
             for (int i = 0; i < 6; ++i) {
                 CAPTURE(in[i]);
-                for (int c = 0; c < 3; ++c) CHECK(ldr.f32[std::size_t(i * 4 + c)] == doctest::Approx(expect[i]).epsilon(0.004));
+                // Exactly black or white in the 8-bit target: within half a code of 0 or 1 is
+                // the right code (was epsilon(0.004): ±0.008 at 1, two codes).
+                for (int c = 0; c < 3; ++c)
+                    CHECK_ABS(ldr.f32[std::size_t(i * 4 + c)], expect[i], 0.5 / 255.0);
             }
         }
     r.executor().import_texture("hdr", 0);
