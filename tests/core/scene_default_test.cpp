@@ -71,7 +71,7 @@ TEST_CASE("default scene: both lights cast their sphere shadows onto the ground,
     }
     // The two shadows of one sphere do not coincide (they fall to different sides).
     CHECK(glm::length(hits[0] - hits[1]) > 0.3f);
-    CHECK(s.lights[0].intensity == 3.0f);  // set, not computed
+    CHECK(s.lights[0].intensity == 3.0f); // set, not computed
     CHECK(s.lights[1].intensity == 1.0f);
     CHECK(s.lights[0].name == "key");
     CHECK(s.lights[1].name == "fill");
@@ -201,7 +201,8 @@ TEST_CASE("tangents: degenerate uvs and zero normals stay finite") {
     m.vertices = {a, b, c};
     m.indices = {0, 1, 2};
     CHECK(repair_normals(m) == 3);
-    for (const auto& v : m.vertices) CHECK_REL(v.normal.z, 1.0, 1e-6);
+    for (const auto& v : m.vertices)
+        CHECK_REL(v.normal.z, 1.0, 1e-6);
 
     CHECK(generate_tangents(m) == 3);
     Scene s;

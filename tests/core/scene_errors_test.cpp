@@ -171,7 +171,7 @@ TEST_CASE("a glTF camera and directional light import with their node transforms
     CHECK(l.name == "sun");
     // Values from the file, through Assimp's float transforms: 1e-6 relative (float rounding;
     // the default Approx allowed 1.2e-5 · (1 + |x|)); components that are 0: 1e-6 absolute.
-    CHECK_REL(l.intensity, 5.0, 1e-6);  // lux, not premultiplied into the colour
+    CHECK_REL(l.intensity, 5.0, 1e-6); // lux, not premultiplied into the colour
     CHECK(l.color == glm::vec3(1, 0.5f, 0.25f));
     CHECK_ABS(l.direction.x, 0.0, 1e-6);
     CHECK_REL(l.direction.y, -1.0, 1e-6);
@@ -182,7 +182,7 @@ TEST_CASE("a glTF camera and directional light import with their node transforms
 
     REQUIRE(s.cameras.size() == 1);
     const Camera& c = s.cameras[0];
-    CHECK_REL(c.position.x, 1.0, 1e-6);  // not doubled by Assimp's camera position
+    CHECK_REL(c.position.x, 1.0, 1e-6); // not doubled by Assimp's camera position
     CHECK_REL(c.position.y, 2.0, 1e-6);
     CHECK_REL(c.position.z, 10.0, 1e-6);
     CHECK_REL(c.forward().x, -1.0, 1e-6);
@@ -192,7 +192,6 @@ TEST_CASE("a glTF camera and directional light import with their node transforms
     CHECK_REL(*c.aspect, 1.5, 1e-6);
     CHECK_REL(c.znear, 0.05, 1e-6);
     CHECK_REL(c.zfar, 50.0, 1e-6);
-
 
     // The same file from memory cannot resolve tri.bin: a clear message.
     const std::vector<std::uint8_t> bytes(gltf.begin(), gltf.end());

@@ -68,5 +68,4 @@ TEST_CASE("import FBX: helmet_obj written as ASCII FBX keeps its geometry and al
     // rounding. 1e-5 absolute (was epsilon(1e-2), ±0.02: a shift of 1 % of the texture).
     CHECK_ABS(uv_sum_fbx / double(s.meshes[0].vertices.size()),
               uv_sum_obj / double(from_obj.meshes[0].vertices.size()), 1e-5);
-
 }

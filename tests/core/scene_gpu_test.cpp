@@ -192,7 +192,7 @@ TEST_CASE("GpuScene: DamagedHelmet gets sRGB colour maps, mip chains and unit no
     for (int i = 0; i < size * size; ++i) {
         if (nrm[std::size_t(4 * i + 3)] < 0) continue;
         ++covered;
-        CHECK_ABS(nrm[std::size_t(4 * i + 3)], 1.0, 1e-5);  // as above (was epsilon(1e-3))
+        CHECK_ABS(nrm[std::size_t(4 * i + 3)], 1.0, 1e-5); // as above (was epsilon(1e-3))
 
         for (int c = 0; c < 3; ++c) CHECK(std::isfinite(base[std::size_t(4 * i + c)]));
     }

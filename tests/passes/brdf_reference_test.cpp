@@ -70,15 +70,17 @@ TEST_CASE("BRDF reference: hand-computed values") {
     const ref::BrdfInput m{glm::vec3(0.8f, 0.5f, 0.2f), 0.0f, r};
     const glm::vec3 got = ref::brdf_eval_cos(m, N, N, N);
     const double D = 1.0 / (3.14159265358979323846 * a * a);
-    const double Vis = 0.25;  // N·L = N·V = 1: 0.5 / (1 + 1)
+    const double Vis = 0.25; // N·L = N·V = 1: 0.5 / (1 + 1)
     for (int c = 0; c < 3; ++c) {
-        const double expect = (1.0 - 0.04) * m.base_color[c] / 3.14159265358979323846 + 0.04 * D * Vis;
+        const double expect =
+            (1.0 - 0.04) * m.base_color[c] / 3.14159265358979323846 + 0.04 * D * Vis;
         CHECK_REL(got[c], expect, 2e-6);
     }
     // A metal reflects with F0 = base colour and has no diffuse term.
     const ref::BrdfInput metal{glm::vec3(0.9f, 0.6f, 0.3f), 1.0f, r};
     const glm::vec3 gm = ref::brdf_eval_cos(metal, N, N, N);
-    for (int c = 0; c < 3; ++c) CHECK_REL(gm[c], metal.base_color[c] * D * Vis, 2e-6);
+    for (int c = 0; c < 3; ++c)
+        CHECK_REL(gm[c], metal.base_color[c] * D * Vis, 2e-6);
     // Light below the horizon contributes nothing.
     CHECK(ref::brdf_eval_cos(m, N, N, glm::vec3(0, 0.6f, -0.8f)) == glm::vec3(0.0f));
     // Roughness below the floor is the floor (the same float product: exact).
@@ -99,7 +101,8 @@ TEST_CASE("BRDF reference: the terms at their published limits") {
     // Height-correlated Smith (Heitz 2014, G2 = 1/(1 + Λ(v) + Λ(l)), Λ = (−1 + √(1 + α² tan²θ))/2)
     // over 4 N·L N·V: 1/4 at N·L = N·V = 1 for any α; 0.580870467 at N·L = 0.5, N·V = 0.8,
     // α = 0.3 (python3, double; Facet folds the same function into another algebraic form).
-    for (float alpha : {0.002f, 0.3f, 1.0f}) CHECK_REL(ref::V_SmithGGXCorrelated(1.0f, 1.0f, alpha), 0.25, 1e-6);
+    for (float alpha : {0.002f, 0.3f, 1.0f})
+        CHECK_REL(ref::V_SmithGGXCorrelated(1.0f, 1.0f, alpha), 0.25, 1e-6);
     CHECK_REL(ref::V_SmithGGXCorrelated(0.5f, 0.8f, 0.3f), 0.580870467, 2e-6);
 }
 
@@ -114,12 +117,14 @@ TEST_CASE("BRDF reference: glTF 2.0 Appendix B at published-formula sample point
         float metallic, roughness, view_theta, light_theta, light_phi;
         glm::vec3 expect;
     };
+    // clang-format off
     const Point points[] = {
         {{0.8f, 0.5f, 0.2f}, 0.0f, 0.5f, 30.0f, 45.0f, 180.0f, {0.209679293f, 0.144880945f, 0.0800825973f}},
         {{0.9f, 0.6f, 0.3f}, 1.0f, 0.3f, 60.0f, 20.0f, 57.2957795f, {0.00845382108f, 0.00563590797f, 0.00281799486f}},
         {{0.6f, 0.6f, 0.6f}, 0.5f, 0.8f, 75.0f, 70.0f, 180.0f, glm::vec3(0.158897586f)},
         {{0.2f, 0.5f, 0.9f}, 0.0f, 1.0f, 10.0f, 80.0f, 90.0f, {0.0115756379f, 0.0274831654f, 0.0486932022f}},
     };
+    // clang-format on
     const glm::vec3 N(0, 0, 1);
     const float deg = ref::kPi / 180.0f;
     for (const Point& p : points) {
@@ -128,7 +133,8 @@ TEST_CASE("BRDF reference: glTF 2.0 Appendix B at published-formula sample point
         const glm::vec3 V = dir_from_angles(p.view_theta * deg, 0.0f);
         const glm::vec3 L = dir_from_angles(p.light_theta * deg, p.light_phi * deg);
         const glm::vec3 got = ref::brdf_eval_cos({p.base, p.metallic, p.roughness}, N, V, L);
-        for (int c = 0; c < 3; ++c) CHECK_REL(got[c], p.expect[c], 1e-5);
+        for (int c = 0; c < 3; ++c)
+            CHECK_REL(got[c], p.expect[c], 1e-5);
     }
 }
 

@@ -36,7 +36,6 @@ void check_rgb(glm::vec4 got, glm::vec3 expect) {
         // Unlit emissive values and 50 % blends of them (0.5, 0.25, 0.125) are exact on the
         // RGBA32F target: 1e-6 absolute for the shader's rounding (was epsilon(1e-3): ±1.5e-3).
         CHECK_ABS(got[c], expect[c], 1e-6);
-
     }
 }
 

@@ -117,6 +117,6 @@ TEST_CASE("MSAAResolve copies a single-sample source") {
     hr.run(frame);
     const auto px = test::read_rgba(dst);
     // i/8, 0.5, 2 and 1 are exact in half float: the copy is bit-exact (was default Approx).
-    for (std::size_t i = 0; i < rgba.size(); ++i) CHECK(px[i] == rgba[i]);
-
+    for (std::size_t i = 0; i < rgba.size(); ++i)
+        CHECK(px[i] == rgba[i]);
 }

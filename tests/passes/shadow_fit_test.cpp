@@ -72,7 +72,7 @@ TEST_CASE("shadow fit: the depth range comes from the bounds, not a fixed far pl
     // it + 1e-4 · radius), and one texel of margin per side in x/y, 2 · 512/510. Float
     // rounding only: 1e-5 relative. (Was epsilon(0.05) on depth, ±0.1 on 1, and epsilon(0.01),
     // ±0.03 on 2, wide enough to hide a 5 % fixed far-plane error.)
-    const double r = 1.5;  // half the diagonal of [-1, 1] × [0, 1] × [-1, 1]
+    const double r = 1.5; // half the diagonal of [-1, 1] × [0, 1] × [-1, 1]
     CHECK_REL(straight_down.depth_range, 1.0 + 2.0 * (0.01 * 1.0 + 1e-4 * r), 1e-5);
     CHECK_REL(straight_down.extent.x, 2.0 * 512.0 / 510.0, 1e-5);
     CHECK_REL(straight_down.extent.y, 2.0 * 512.0 / 510.0, 1e-5);
@@ -81,7 +81,6 @@ TEST_CASE("shadow fit: the depth range comes from the bounds, not a fixed far pl
     big.max *= 100.0f;
     CHECK_REL(passes::fit_directional_shadow(big, {0, -1, 0}, 512).depth_range,
               100.0 + 2.0 * (0.01 * 100.0 + 1e-4 * 100.0 * r), 1e-5);
-
 }
 
 TEST_CASE("shadow fit: up vector is never parallel to the light") {

@@ -102,6 +102,7 @@ struct Published {
     ref::ToneOperator op;
     glm::vec3 in, out;
 };
+// clang-format off
 const Published kPublished[] = {
     {ref::ToneOperator::Reinhard, glm::vec3(0.18f), glm::vec3(0.152542373f)},
     {ref::ToneOperator::Reinhard, glm::vec3(1.0f), glm::vec3(0.5f)},
@@ -127,6 +128,7 @@ const Published kPublished[] = {
     {ref::ToneOperator::KhronosNeutral, {1.0f, 0.2f, 0.05f}, {0.870743338f, 0.159473765f, 0.026110720f}},
     {ref::ToneOperator::KhronosNeutral, {0.02f, 0.5f, 3.0f}, {0.226510897f, 0.347332090f, 0.976609137f}},
 };
+// clang-format on
 
 // sRGB encoding, IEC 61966-2-1:1999 (12.92 x below 0.0031308, else 1.055 x^(1/2.4) − 0.055),
 // and the gamma 2.2 option, evaluated in double.
@@ -138,14 +140,14 @@ const EncodePoint kEncodePoints[] = {
     {ref::Encoding::Srgb, 0.001f, 0.01292f},         // linear segment
     {ref::Encoding::Srgb, 0.0031308f, 0.040449936f}, // the breakpoint (both segments agree)
     {ref::Encoding::Srgb, 0.18f, 0.461356130f},
-    {ref::Encoding::Srgb, 0.214041140f, 0.5f},       // decode(0.5)
+    {ref::Encoding::Srgb, 0.214041140f, 0.5f}, // decode(0.5)
     {ref::Encoding::Srgb, 0.5f, 0.735356983f},
     {ref::Encoding::Srgb, 1.0f, 1.0f},
     {ref::Encoding::Gamma, 0.18f, 0.458656447f},
     {ref::Encoding::Gamma, 0.5f, 0.729740053f},
 };
 
-}  // namespace
+} // namespace
 
 TEST_CASE("Tonemap: the CPU formulas give the published values") {
     // Float arithmetic over a few dozen operations against double-precision literals: 2e-6
@@ -163,11 +165,12 @@ TEST_CASE("Tonemap: the CPU formulas give the published values") {
                     ref::ToneOperator::AcesNarkowicz, ref::ToneOperator::Aces})
         CHECK(ref::tonemap_apply(op, glm::vec3(0.0f)) == glm::vec3(0.0f));
     // Khronos Neutral's offset is x − 6.25x² below 0.08, so 0 stays 0.
-    CHECK(ref::tonemap_apply(ref::ToneOperator::KhronosNeutral, glm::vec3(0.0f)) == glm::vec3(0.0f));
+    CHECK(ref::tonemap_apply(ref::ToneOperator::KhronosNeutral, glm::vec3(0.0f)) ==
+          glm::vec3(0.0f));
     // Exposure multiplies first: 0.4 × 2.5 = 1 → Reinhard 0.5.
-    CHECK_REL(ref::tonemap_pixel(ref::ToneOperator::Reinhard, ref::Encoding::Linear, 2.5f,
-                                 glm::vec3(0.4f)).x,
-              0.5, 2e-6);
+    const glm::vec3 exposed = ref::tonemap_pixel(ref::ToneOperator::Reinhard, ref::Encoding::Linear,
+                                                 2.5f, glm::vec3(0.4f));
+    CHECK_REL(exposed.x, 0.5, 2e-6);
     for (const auto& e : kEncodePoints) {
         CAPTURE(e.in);
         CHECK_REL(ref::encode(e.enc, glm::vec3(e.in)).x, e.out, 2e-6);
@@ -189,7 +192,8 @@ TEST_CASE("Tonemap: the GPU pass gives the published values") {
     test::GlErrorGuard guard;
     const int w = int(std::size(kPublished));
     std::vector<float> rgba;
-    for (const auto& p : kPublished) rgba.insert(rgba.end(), {p.in.r, p.in.g, p.in.b, 1.0f});
+    for (const auto& p : kPublished)
+        rgba.insert(rgba.end(), {p.in.r, p.in.g, p.in.b, 1.0f});
     auto hdr = test::make_float_texture(w, 1, rgba);
     test::PassHarness h("Tonemap");
     h.input("hdr", hdr.view);
@@ -212,7 +216,8 @@ TEST_CASE("Tonemap: the GPU pass gives the published values") {
 
     const int we = int(std::size(kEncodePoints));
     std::vector<float> lin;
-    for (const auto& e : kEncodePoints) lin.insert(lin.end(), {e.in, e.in, e.in, 1.0f});
+    for (const auto& e : kEncodePoints)
+        lin.insert(lin.end(), {e.in, e.in, e.in, 1.0f});
     auto hdr_e = test::make_float_texture(we, 1, lin);
     test::PassHarness he("Tonemap");
     he.input("hdr", hdr_e.view);

@@ -139,7 +139,6 @@ TEST_CASE("dump round trip: every attachment's file equals a direct readback of 
         // 3.5 is exact in half float; one half ulp at 3.5 (2^-9) allows the shader's rounding
         // (was epsilon(1e-3): ±4.5e-3).
         CHECK_ABS(v[1], 3.5, 1.0 / 512.0);
-
     }
     SUBCASE("multisampled → a resolved copy, flagged in the manifest") {
         int w, h;

@@ -121,7 +121,6 @@ TEST_CASE("read_back rows run top to bottom") {
     CHECK_ABS(px(img, 0, 0)[1], 0.75, 1e-6);
     CHECK_ABS(px(img, 0, 1)[1], 0.25, 1e-6);
     CHECK_ABS(px(img, 3, 0)[0], 0.875, 1e-6);
-
 }
 
 TEST_CASE(

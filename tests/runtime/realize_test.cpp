@@ -93,7 +93,6 @@ TEST_CASE(
     // ±3.3e-3 (6 half ulps).
     CHECK_ABS(with.f32[(11 * 16 + 0) * 4 + 0], 2.0f * (2 * x0 + 0.5f - 1.0f), 1.0 / 2048.0);
     CHECK_REL(with.f32[3], 2.0f * (2.0f + 1.0f + 0.5f), 1e-6);
-
 }
 
 TEST_CASE("a steady-state frame allocates no GL object (100 frames)") {

@@ -57,7 +57,6 @@ TEST_CASE("the timing report has one entry per executed pass and none for culled
     // The frame's GPU time is the sum of its passes' (double rounding only).
     CHECK_REL(r.frame_gpu_ms, r.passes[0].gpu_ms + r.passes[1].gpu_ms, 1e-12);
 
-
     const auto j = nlohmann::json::parse(r.to_json());
     CHECK(j["frames"] == 8);
     REQUIRE(j["passes"].size() == 2);

@@ -25,7 +25,7 @@
 namespace facet::test {
 
 inline bool within_abs(double actual, double expected, double tol) {
-    return std::abs(actual - expected) <= tol;  // false for NaN
+    return std::abs(actual - expected) <= tol; // false for NaN
 }
 inline bool within_rel(double actual, double expected, double tol) {
     return std::abs(actual - expected) <= tol * std::abs(expected);
@@ -44,24 +44,27 @@ inline std::string tolerance_message(const char* expr, double actual, double exp
     return s.str();
 }
 
-}  // namespace facet::test
+} // namespace facet::test
 
 // The failure line reads "CHECK( facet_diff <= facet_allowed )" with both numbers, then the
 // message with the expression, its value, the expected value and the tolerance.
-#define FACET_TOLERANCE_CHECK_(MACRO, actual, expected, tol, relative)                            \
-    do {                                                                                          \
-        const double facet_actual = double(actual);                                               \
-        const double facet_expected = double(expected);                                           \
-        const double facet_tol = double(tol);                                                     \
-        const double facet_diff = std::abs(facet_actual - facet_expected);                        \
-        const double facet_allowed = (relative) ? facet_tol * std::abs(facet_expected) : facet_tol; \
-        MACRO(facet_diff <= facet_allowed,                                                        \
+#define FACET_TOLERANCE_CHECK_(MACRO, actual, expected, tol, relative)                             \
+    do {                                                                                           \
+        const double facet_actual = double(actual);                                                \
+        const double facet_expected = double(expected);                                            \
+        const double facet_tol = double(tol);                                                      \
+        const double facet_diff = std::abs(facet_actual - facet_expected);                         \
+        const double facet_allowed =                                                               \
+            (relative) ? facet_tol * std::abs(facet_expected) : facet_tol;                         \
+        MACRO(facet_diff <= facet_allowed,                                                         \
               ::facet::test::tolerance_message(#actual, facet_actual, facet_expected, facet_tol,   \
-                                               relative));                                        \
+                                               relative));                                         \
     } while (false)
 
-#define CHECK_ABS(actual, expected, tol) FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, false)
-#define CHECK_REL(actual, expected, tol) FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, true)
+#define CHECK_ABS(actual, expected, tol)                                                           \
+    FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, false)
+#define CHECK_REL(actual, expected, tol)                                                           \
+    FACET_TOLERANCE_CHECK_(CHECK_MESSAGE, actual, expected, tol, true)
 #define REQUIRE_ABS(actual, expected, tol)                                                         \
     FACET_TOLERANCE_CHECK_(REQUIRE_MESSAGE, actual, expected, tol, false)
 #define REQUIRE_REL(actual, expected, tol)                                                         \
