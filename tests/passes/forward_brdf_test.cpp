@@ -1,5 +1,6 @@
 // PBRForward against the CPU BRDF: a flat-lit sphere's pixels match passes/brdf_reference.h
-// within 1/255 (relative above 1), no NaN/Inf over a roughness × metallic × light sweep.
+// (itself pinned to published values in brdf_reference_test.cpp) within 1e-4 (relative above
+// 1), no NaN/Inf over a roughness × metallic × light sweep.
 #include <cmath>
 
 #include <doctest/doctest.h>
@@ -60,7 +61,7 @@ Scene sphere_scene(const Material& m, const std::vector<DirectionalLight>& light
 
 }  // namespace
 
-TEST_CASE("PBRForward: a flat-lit sphere matches the CPU BRDF within 1/255") {
+TEST_CASE("PBRForward: a flat-lit sphere matches the CPU BRDF within 1e-4") {
     test::GlErrorGuard guard;
     struct Case {
         glm::vec3 base;
@@ -102,7 +103,10 @@ TEST_CASE("PBRForward: a flat-lit sphere matches the CPU BRDF within 1/255") {
                 for (const auto& l : tf->scene.lights)
                     expect += ref::directional_radiance(m, hit->normal, V, l.direction, l.color, l.intensity);
                 for (int k = 0; k < 3; ++k) {
-                    const float tol = (1.0f / 255.0f) * std::max(1.0f, expect[k]);
+                    // RGBA32F target: the GPU and the CPU differ by float rounding and the
+                    // interpolated normal, 1.4e-5 at worst on llvmpipe. Was 1/255 (an 8-bit
+                    // code, 0.4 %), which a 2 % error in a dark lobe could hide in.
+                    const float tol = 1e-4f * std::max(1.0f, expect[k]);
                     const float err = std::abs(got[k] - expect[k]);
                     worst = std::max(worst, err / tol);
                     CAPTURE(x);
