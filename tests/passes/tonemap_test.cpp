@@ -85,7 +85,7 @@ TEST_CASE("Tonemap: every operator and encoding matches the formula within 1/255
 }
 
 // Published values, computed in double precision (python3) from each operator's own
-// publication, not from Facet's code:
+// publication, not from Facet's code ("none" is the clamp to [0, 1]):
 //  - Reinhard et al. 2002, "Photographic Tone Reproduction for Digital Images", eq. 3: x/(1+x).
 //  - exposure: 1 − e^(−x).
 //  - Narkowicz 2016, "ACES Filmic Tone Mapping Curve" (knarkowicz.wordpress.com/2016/01/06):
@@ -104,6 +104,8 @@ struct Published {
 };
 // clang-format off
 const Published kPublished[] = {
+    {ref::ToneOperator::None, glm::vec3(0.5f), glm::vec3(0.5f)},  // clamp(x, 0, 1)
+    {ref::ToneOperator::None, {2.0f, 0.3f, 0.0f}, {1.0f, 0.3f, 0.0f}},
     {ref::ToneOperator::Reinhard, glm::vec3(0.18f), glm::vec3(0.152542373f)},
     {ref::ToneOperator::Reinhard, glm::vec3(1.0f), glm::vec3(0.5f)},
     {ref::ToneOperator::Reinhard, glm::vec3(4.0f), glm::vec3(0.8f)},
