@@ -237,8 +237,9 @@ TEST_CASE("Tonemap: the GPU pass gives the published values") {
         }
     }
 
-    // The shipped RGBA8 target: each published value lands on its nearest 8-bit code (half a
-    // code, plus 1e-5 for the GPU's own error at a code boundary).
+    // The shipped RGBA8 target: each published value lands on one of its two nearest 8-bit
+    // codes (GL 4.5 §2.3.5.2 lets the float → UNORM conversion pick either; llvmpipe rounds
+    // to nearest), i.e. within one code.
     test::PassHarness h8("Tonemap");
     h8.input("hdr", hdr.view);
     const auto& ldr = h8.output("ldr", {graph::Format::RGBA8, w, 1, 1, 1});
@@ -253,7 +254,7 @@ TEST_CASE("Tonemap: the GPU pass gives the published values") {
                 CAPTURE(ref::kToneOperatorNames[o]);
                 CAPTURE(kPublished[i].in[c]);
                 CHECK_ABS(px[std::size_t(i) * 4 + std::size_t(c)], kPublished[i].out[c],
-                          0.5 / 255.0 + 1e-5);
+                          1.0 / 255.0);
             }
         }
     }
