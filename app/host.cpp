@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "app/command_util.h"
+#include "app/culled_warnings.h"
 #include "app/environment_setup.h"
 #include "app/errors.h"
 #include "app/paths.h"
@@ -93,8 +94,21 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
     if (!result.ok()) throw pipeline_compile_error(config_.pipeline.path, result.diagnostics);
     desc_ = std::move(desc);
     plan_ = std::move(*result.graph);
+    warn_culled_passes();
     executor_ = std::make_unique<graph::Executor>();
     rewatch();
+}
+
+void Host::warn_culled_passes() {
+    // Once per change: a recompile for a new light count or a reload of the same file does not
+    // repeat what the user has already been told.
+    std::string text;
+    for (const auto& line : culled_pass_warnings(*plan_, display_path(pipeline_path_)))
+        text += line + "\n";
+    if (text == culled_warned_) return;
+    culled_warned_ = text;
+    for (const auto& line : culled_pass_warnings(*plan_, display_path(pipeline_path_)))
+        log::warn("{}", line);
 }
 
 Host::~Host() = default;
@@ -140,6 +154,7 @@ bool Host::compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostEr
         }
     }
     plan_ = std::move(*result.graph);
+    warn_culled_passes();
     return true;
 }
 

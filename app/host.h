@@ -106,6 +106,7 @@ private:
     graph::CompileOptions compile_options() const;
     void rewatch();
     void prepare_frame();
+    void warn_culled_passes();
 
     HostConfig config_;
     std::filesystem::path pipeline_path_;
@@ -120,6 +121,7 @@ private:
     std::vector<HostError> errors_;
     std::uint64_t reloads_ = 0;
     std::uint64_t scene_generation_ = 0;
+    std::string culled_warned_;  // the culled-pass warnings last logged
 };
 
 // Diagnostics as HostErrors (file, line and the formatted line).
