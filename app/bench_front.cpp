@@ -32,6 +32,43 @@ double ratio(double value, double of_default) {
 
 }  // namespace
 
+TwinNoise twin_noise(const std::vector<ScenePoint>& points) {
+    TwinNoise n;
+    std::vector<double> diffs;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        for (std::size_t j = i + 1; j < points.size(); ++j) {
+            const auto& a = points[i];
+            const auto& b = points[j];
+            if (a.point.shadow_res != b.point.shadow_res || a.point.filter != b.point.filter ||
+                a.msaa_actual != b.msaa_actual || a.point.msaa == b.point.msaa)
+                continue;
+            const double lo = std::min(a.frame_ms, b.frame_ms);
+            if (lo <= 0.0) continue;
+            const double d = 100.0 * std::abs(a.frame_ms - b.frame_ms) / lo;
+            if (diffs.empty() || d > n.max_pct) {
+                n.max_pct = d;
+                const auto& first = a.point.msaa < b.point.msaa ? a : b;
+                const auto& second = a.point.msaa < b.point.msaa ? b : a;
+                n.max_pair = point_label(first.point) + " / " + std::to_string(second.point.msaa) + "x";
+            }
+            diffs.push_back(d);
+        }
+    n.pairs = int(diffs.size());
+    if (!diffs.empty()) {
+        std::sort(diffs.begin(), diffs.end());
+        const std::size_t k = diffs.size();
+        n.median_pct = k % 2 ? diffs[k / 2] : 0.5 * (diffs[k / 2 - 1] + diffs[k / 2]);
+    }
+    return n;
+}
+
+std::string twin_noise_text(const TwinNoise& n, const std::string& what) {
+    if (n.pairs == 0) return {};
+    return "the " + std::to_string(n.pairs) + " pairs of rows that render the same frame (" + what +
+           ") differ by a median " + fixed(n.median_pct, 1) + " % and at most " +
+           fixed(n.max_pct, 1) + " % (" + n.max_pair + ") in frame time";
+}
+
 std::vector<AllScenesPoint> all_scenes_front(const std::vector<std::vector<ScenePoint>>& scenes) {
     std::vector<AllScenesPoint> out;
     if (scenes.size() < 2) return out;
@@ -136,6 +173,31 @@ std::string write_all_scenes(const std::filesystem::path& dir,
            << fixed(a.rel_frame_ms, 3) << "× | " << fixed(a.rel_rmse, 4) << "× | "
            << fixed(a.rel_mismatch, 4) << "× | " << (a.front_rmse ? "yes" : "") << " | "
            << (a.front_mismatch ? "yes" : "") << " |\n";
+    }
+    std::vector<ScenePoint> rel;
+    for (const auto& a : points)
+        rel.push_back({a.point, a.msaa_actual, a.rel_frame_ms, a.rel_rmse, a.rel_mismatch});
+    const TwinNoise noise = twin_noise(rel);
+    if (noise.pairs > 0) {
+        md << "\nTiming noise: "
+           << twin_noise_text(noise, "the same shadow settings and sample count, e.g. MSAA 2x "
+                                     "and 4x where the driver gives 4 samples for both")
+           << " (geometric mean of the ratios). A frame-time ratio within " << fixed(noise.max_pct, 1)
+           << " % of another is inside the noise.\n";
+        const AllScenesPoint* best = nullptr;  // the closest front point faster than the default
+        for (const auto& a : points)
+            if (def && a.front_rmse && !(a.point == default_point()) && a.rel_frame_ms < 1.0 &&
+                a.point.msaa == a.msaa_actual &&
+                (!best || a.rel_frame_ms > best->rel_frame_ms))
+                best = &a;
+        if (best)
+            md << "\nThe front point next to the default on the faster side, "
+               << point_label(best->point) << ", is " << fixed(100.0 * (1.0 - best->rel_frame_ms), 1)
+               << " % faster at " << fixed(100.0 * (best->rel_rmse - 1.0), 1) << " % more RMSE: "
+               << ((1.0 / best->rel_frame_ms - 1.0) * 100.0 > noise.max_pct
+                       ? "a time margin outside the noise"
+                       : "a time margin inside the noise")
+               << ".\n";
     }
     md << "\n" << verdict << ".\n";
     return verdict;
