@@ -49,7 +49,8 @@ TwinNoise twin_noise(const std::vector<ScenePoint>& points) {
                 n.max_pct = d;
                 const auto& first = a.point.msaa < b.point.msaa ? a : b;
                 const auto& second = a.point.msaa < b.point.msaa ? b : a;
-                n.max_pair = point_label(first.point) + " / " + std::to_string(second.point.msaa) + "x";
+                n.max_pair =
+                    point_label(first.point) + " / " + std::to_string(second.point.msaa) + "x";
             }
             diffs.push_back(d);
         }
@@ -182,18 +183,18 @@ std::string write_all_scenes(const std::filesystem::path& dir,
         md << "\nTiming noise: "
            << twin_noise_text(noise, "the same shadow settings and sample count, e.g. MSAA 2x "
                                      "and 4x where the driver gives 4 samples for both")
-           << " (geometric mean of the ratios). A frame-time ratio within " << fixed(noise.max_pct, 1)
-           << " % of another is inside the noise.\n";
+           << " (geometric mean of the ratios). A frame-time ratio within "
+           << fixed(noise.max_pct, 1) << " % of another is inside the noise.\n";
         const AllScenesPoint* best = nullptr;  // the closest front point faster than the default
         for (const auto& a : points)
             if (def && a.front_rmse && !(a.point == default_point()) && a.rel_frame_ms < 1.0 &&
-                a.point.msaa == a.msaa_actual &&
-                (!best || a.rel_frame_ms > best->rel_frame_ms))
+                a.point.msaa == a.msaa_actual && (!best || a.rel_frame_ms > best->rel_frame_ms))
                 best = &a;
         if (best)
             md << "\nThe front point next to the default on the faster side, "
-               << point_label(best->point) << ", is " << fixed(100.0 * (1.0 - best->rel_frame_ms), 1)
-               << " % faster at " << fixed(100.0 * (best->rel_rmse - 1.0), 1) << " % more RMSE: "
+               << point_label(best->point) << ", is "
+               << fixed(100.0 * (1.0 - best->rel_frame_ms), 1) << " % faster at "
+               << fixed(100.0 * (best->rel_rmse - 1.0), 1) << " % more RMSE: "
                << ((1.0 / best->rel_frame_ms - 1.0) * 100.0 > noise.max_pct
                        ? "a time margin outside the noise"
                        : "a time margin inside the noise")

@@ -26,6 +26,19 @@ struct AllScenesPoint {
     bool front_rmse = false, front_mismatch = false;
 };
 
+// Timing noise from the twins: pairs of rows with the same shadow settings that the driver
+// renders with the same sample count (MSAA 2x and 4x on llvmpipe), i.e. the same frame timed
+// twice in the same run. The relative difference of their frame times, |a - b| / min(a, b), in %.
+struct TwinNoise {
+    int pairs = 0;
+    double median_pct = 0.0, max_pct = 0.0;
+    std::string max_pair;  // the pair with the largest difference ("512 pcf3 2x / 4x")
+};
+TwinNoise twin_noise(const std::vector<ScenePoint>& points);
+// "the 16 pairs of rows that render the same frame (...) differ by a median 3.6 % and at most
+// 12.0 % (512 pcf3 2x / 4x) in frame time"; empty without pairs.
+std::string twin_noise_text(const TwinNoise& n, const std::string& what);
+
 // Empty when fewer than two scenes are given or a scene lacks the default point. Ratios of a
 // zero error (a point exactly equal to the reference) are floored at 1e-9 of the default's.
 std::vector<AllScenesPoint> all_scenes_front(const std::vector<std::vector<ScenePoint>>& scenes);

@@ -55,6 +55,14 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const double pos = std::clamp(q, 0.0, 1.0) * double(v.size() - 1);
+    const std::size_t lo = std::size_t(pos), hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
+}
+
 Renderer::Renderer(Scene scene, Camera camera)
     : scene_(std::move(scene)), camera_(std::move(camera)),
       gpu_(std::make_unique<GpuScene>(scene_)), executor_(std::make_unique<graph::Executor>()) {}
@@ -110,6 +118,8 @@ FrameTiming Renderer::time_frames(int warmup, int frames) {
     t.median_ms = median(ms);
     t.min_ms = ms.empty() ? 0.0 : *std::min_element(ms.begin(), ms.end());
     t.max_ms = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
+    t.q1_ms = quantile(ms, 0.25);
+    t.q3_ms = quantile(ms, 0.75);
     t.report = executor_->report();
     t.samples = std::move(ms);
     return t;

@@ -29,6 +29,9 @@ void set_samples(graph::PipelineDesc& desc, const std::string& resource, int sam
 struct FrameTiming {
     double median_ms = 0.0;  // wall clock of execute() + glFinish, median over the frames
     double min_ms = 0.0, max_ms = 0.0;
+    double q1_ms = 0.0, q3_ms = 0.0;  // quartiles of the frames (0: not recorded, older CSVs)
+    // --retime: the lowest and highest median of one round (0: not re-timed or not recorded).
+    double round_min_ms = 0.0, round_max_ms = 0.0;
     int frames = 0;
     std::vector<double> samples;  // every timed frame, ms
     graph::FrameReport report;  // per-pass GPU/CPU medians over the same frames
@@ -70,5 +73,7 @@ private:
 
 // Median of a sample (copied; empty → 0).
 double median(std::vector<double> v);
+// Quantile q in [0, 1] of a sample, interpolated between order statistics (empty → 0).
+double quantile(std::vector<double> v, double q);
 
 }  // namespace facet::app::bench

@@ -82,7 +82,10 @@ const char* const kSweepHeader =
     "scene,shadow_res,filter,msaa,msaa_actual,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,frame_ms_sweep,"
     "gpu_ms,cpu_ms,"
     "executor_overhead_ms,rmse,rmse_clamp16,rmse_raw,rel_rmse,max_abs,psnr_db,mismatch_pct,pareto_rmse,"
-    "pareto_mismatch";
+    "pareto_mismatch,frame_q1_ms,frame_q3_ms,round_min_ms,round_max_ms";
+
+// A spread column: empty where it was not recorded (CSVs from before these columns).
+std::string opt_num(double v) { return v > 0.0 ? num(v) : std::string(); }
 
 // The fronts (twins: the same shadow settings and the same actual sample count) and the CSV.
 void finish_sweep(const BenchOptions& o, SceneSweep& s) {
@@ -110,7 +113,8 @@ void finish_sweep(const BenchOptions& o, SceneSweep& s) {
                 num(rep.frame_gpu_ms), num(rep.frame_cpu_ms),
                 num(rep.executor_overhead_ms), num(pr.rmse_unit, 6), num(pr.rmse.rmse, 6), num(pr.rmse_raw, 6),
                 num(pr.rel_rmse, 6), num(pr.rmse.max_abs, 4), num(pr.psnr_db, 3), num(pr.mismatch.percent, 4),
-                s.front_rmse[i] ? 1 : 0, s.front_mismatch[i] ? 1 : 0);
+                s.front_rmse[i] ? 1 : 0, s.front_mismatch[i] ? 1 : 0, opt_num(pr.timing.q1_ms),
+                opt_num(pr.timing.q3_ms), opt_num(pr.timing.round_min_ms), opt_num(pr.timing.round_max_ms));
     }
 }
 
@@ -196,6 +200,14 @@ std::vector<SceneSweep> read_sweeps(const BenchOptions& o) {
             p.timing.min_ms = std::stod(get(r, "frame_min_ms"));
             p.timing.max_ms = std::stod(get(r, "frame_max_ms"));
             p.timing.frames = std::stoi(get(r, "frames"));
+            const auto opt = [&](const char* k) {
+                const std::string v = get(r, k);
+                return v.empty() ? 0.0 : std::stod(v);
+            };
+            p.timing.q1_ms = opt("frame_q1_ms");
+            p.timing.q3_ms = opt("frame_q3_ms");
+            p.timing.round_min_ms = opt("round_min_ms");
+            p.timing.round_max_ms = opt("round_max_ms");
             p.sweep_ms = std::stod(get(r, "frame_ms_sweep", get(r, "frame_ms").c_str()));
             p.timing.report.frame_gpu_ms = std::stod(get(r, "gpu_ms"));
             p.timing.report.frame_cpu_ms = std::stod(get(r, "cpu_ms"));
@@ -283,8 +295,9 @@ void run_graph_cost(const BenchOptions& o, std::ostream& out) {
     BenchScene bs = builtin_scene();
     Renderer r(bs.scene, bs.camera);
     // The shipped pipelines, and one where the memory plan has something to share: aliasing only
-    // reuses a texture of the same format, size, samples and layers, and in forward.json no two
-    // transients match (shadow maps depth32f 2048² arrays, hdr_ms, depth_ms, hdr, ldr), so it
+    // reuses a texture of the same format, size, samples and layers whose lifetime does not
+    // overlap, and in forward.json nothing qualifies (the shadow maps: one depth32f 2048² texture
+    // per light, alike but all read by PBRForward; hdr_ms, depth_ms, hdr, ldr all differ), so it
     // saves nothing there. A post-processing chain of full-screen HDR steps (Downsample with
     // factor 1, a copy, stands in for bloom/exposure/colour passes) ping-pongs between two.
     std::vector<std::pair<std::string, graph::PipelineDesc>> pipelines;
@@ -368,6 +381,14 @@ void run_stability(const BenchOptions& o, Progress& progress) {
     }
 }
 
+// "IQR 850–1010, rounds 960–1040, frames 820–1750" (the parts recorded).
+std::string spread_text(const FrameTiming& t) {
+    std::string s;
+    if (t.q1_ms > 0.0) s += "IQR " + num(t.q1_ms, 0) + "–" + num(t.q3_ms, 0) + ", ";
+    if (t.round_min_ms > 0.0) s += "rounds " + num(t.round_min_ms, 0) + "–" + num(t.round_max_ms, 0) + ", ";
+    return s + "frames " + num(t.min_ms, 0) + "–" + num(t.max_ms, 0);
+}
+
 void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps, std::ostream& out) {
     for (const auto& s : sweeps) {
         const auto md_path = o.out_dir / ("summary_" + s.scene + ".md");
@@ -395,9 +416,9 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
                   "alternating order, median of " << s.points.front().timing.frames << " frames; `frame_ms_sweep` "
                   "in the CSV has the sweep's own (drifting with the shared machine's load).\n\n";
         md << "## " << s.scene << "\n\nReference: " << num(s.ref.seconds, 2) << " s a frame.\n\n"
-           << "| point | frame ms | RMSE [0,1] | RMSE ≤16 | RMSE raw | rel. RMSE | PSNR dB | mismatch % | "
-              "Pareto (RMSE) | Pareto (mismatch) |\n"
-           << "|---|---|---|---|---|---|---|---|---|---|\n";
+           << "| point | frame ms | spread ms | RMSE [0,1] | RMSE ≤16 | RMSE raw | rel. RMSE | PSNR dB | "
+              "mismatch % | Pareto (RMSE) | Pareto (mismatch) |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         int def = -1;
         for (std::size_t i = 0; i < s.points.size(); ++i) {
             const auto& p = s.points[i];
@@ -405,7 +426,7 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
             if (is_def) def = int(i);
             if (!s.front_rmse[i] && !s.front_mismatch[i] && !is_def) continue;
             md << "| " << point_label(p.point) << (is_def ? " **(default)**" : "") << " | " << num(p.timing.median_ms, 2)
-               << " | " << num(p.rmse_unit, 5) << " | " << num(p.rmse.rmse, 5) << " | " << num(p.rmse_raw, 5)
+               << " | " << spread_text(p.timing) << " | " << num(p.rmse_unit, 5) << " | " << num(p.rmse.rmse, 5) << " | " << num(p.rmse_raw, 5)
                << " | " << num(p.rel_rmse, 4) << " | " << num(p.psnr_db, 2) << " | " << num(p.mismatch.percent, 3)
                << " | " << (s.front_rmse[i] ? "yes" : "") << " | " << (s.front_mismatch[i] ? "yes" : "") << " |\n";
         }
@@ -418,13 +439,35 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
                        << "are not counted as dominating them.\n\n";
                     break;
                 }
+        std::vector<ScenePoint> pts;
+        for (const auto& p : s.points)
+            pts.push_back({p.point, p.msaa_actual, p.timing.median_ms, p.rmse_unit, p.mismatch.percent});
+        const TwinNoise noise = twin_noise(pts);
+        if (def >= 0 && noise.pairs > 0) {
+            const auto& d = s.points[std::size_t(def)];
+            md << "Timing noise: " << twin_noise_text(noise, "MSAA 2x and 4x where the driver gives the same samples")
+               << "; single frames of the default took " << num(d.timing.min_ms, 0) << "–" << num(d.timing.max_ms, 0)
+               << " ms around its median of " << num(d.timing.median_ms, 0) << " ms";
+            if (d.sweep_ms > 0.0 && d.sweep_ms != d.timing.median_ms)
+                md << " (the sweep's own median: " << num(d.sweep_ms, 0) << " ms)";
+            md << ". A frame-time margin under " << num(noise.max_pct, 1) << " % is inside the noise.\n\n";
+        }
         if (def >= 0) {
             const bool on = s.front_rmse[std::size_t(def)];
             std::string line = s.scene + ": the default (" + point_label(default_point()) + ") is " +
                                (on ? "on" : "NOT on") + " the Pareto front (frame time vs RMSE [0,1])";
             if (!on) {
                 const int rec = recommend(s, def);
-                if (rec >= 0) line += "; better: " + point_label(s.points[std::size_t(rec)].point);
+                if (rec >= 0) {
+                    const auto& r = s.points[std::size_t(rec)];
+                    line += "; better: " + point_label(r.point);
+                    const double t0 = s.points[std::size_t(def)].timing.median_ms, t1 = r.timing.median_ms;
+                    if (noise.pairs > 0 && t1 > 0.0) {
+                        const double margin = 100.0 * (t0 - t1) / t1;
+                        line += " (" + num(margin, 1) + " % faster: " +
+                                (margin > noise.max_pct ? "outside" : "inside") + " the timing noise)";
+                    }
+                }
             }
             line += std::string(s.front_mismatch[std::size_t(def)] ? "; on" : "; not on") +
                     " the front of frame time vs shadow mismatch";
@@ -477,7 +520,7 @@ void retime_sweeps(const BenchOptions& o, std::vector<SceneSweep>& sweeps, Progr
             size = {std::stoi(ref.at("width")), std::stoi(ref.at("height"))};
         Renderer r(it->scene, it->camera);
         const std::size_t n = s.points.size();
-        std::vector<std::vector<double>> samples(n), gpu(n), cpu(n), overhead(n);
+        std::vector<std::vector<double>> samples(n), gpu(n), cpu(n), overhead(n), round_ms(n);
         progress.begin("retime " + s.scene, int(n) * rounds);
         for (int round = 0; round < rounds; ++round)
             for (std::size_t k = 0; k < n; ++k) {
@@ -487,6 +530,7 @@ void retime_sweeps(const BenchOptions& o, std::vector<SceneSweep>& sweeps, Progr
                 r.use(point_desc(p), size);
                 const auto t = r.time_frames(1, per);
                 samples[i].insert(samples[i].end(), t.samples.begin(), t.samples.end());
+                round_ms[i].push_back(t.median_ms);
                 gpu[i].push_back(t.report.frame_gpu_ms);
                 cpu[i].push_back(t.report.frame_cpu_ms);
                 overhead[i].push_back(t.report.executor_overhead_ms);
@@ -500,6 +544,10 @@ void retime_sweeps(const BenchOptions& o, std::vector<SceneSweep>& sweeps, Progr
             pr.timing.min_ms = *std::min_element(samples[i].begin(), samples[i].end());
             pr.timing.max_ms = *std::max_element(samples[i].begin(), samples[i].end());
             pr.timing.frames = int(samples[i].size());
+            pr.timing.q1_ms = quantile(samples[i], 0.25);
+            pr.timing.q3_ms = quantile(samples[i], 0.75);
+            pr.timing.round_min_ms = *std::min_element(round_ms[i].begin(), round_ms[i].end());
+            pr.timing.round_max_ms = *std::max_element(round_ms[i].begin(), round_ms[i].end());
             pr.timing.report.frame_gpu_ms = median(gpu[i]);
             pr.timing.report.frame_cpu_ms = median(cpu[i]);
             pr.timing.report.executor_overhead_ms = median(overhead[i]);
