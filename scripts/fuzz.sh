@@ -8,11 +8,15 @@
 # repository is never written, and local runs keep what they learned), with the target's
 # dictionary. Exits non-zero when the fuzzer finds a crash, a leak, a hang (> FACET_FUZZ_TIMEOUT
 # seconds on one input) or runs out of memory; the input is left in build-fuzz/artifacts/<target>/
-# and its path printed. Each run is appended to build-fuzz/fuzz-runs.log (seconds, result,
-# executions) and its output kept in build-fuzz/logs/.
+# and its path printed. Each run appends a row to the committed docs/fuzz-runs.csv (date, target,
+# seconds, executions, crashes found, kind, commit: the README's and docs/hardening.md's fuzz
+# tables are generated from it by scripts/fuzz_table.py) and a line to build-fuzz/fuzz-runs.log,
+# and its output is kept in build-fuzz/logs/.
 #
 # Environment: FACET_FUZZ_NICE (default 10), FACET_FUZZ_TIMEOUT (per input, default 10 s),
-# FACET_FUZZ_BUILD (build dir, default build-fuzz), FACET_FUZZ_ARGS (extra libFuzzer flags).
+# FACET_FUZZ_BUILD (build dir, default build-fuzz), FACET_FUZZ_ARGS (extra libFuzzer flags),
+# FACET_FUZZ_KIND (the CSV's kind: local, the default, or ci: scripts/test-hardening.sh's 60 s
+# runs, which the tables do not count in the seconds), FACET_FUZZ_RECORD=0 (no CSV row).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -66,6 +70,7 @@ mkdir -p "$build/logs"
 log="$build/logs/$target-$(date -u +%Y%m%dT%H%M%SZ).log"
 echo "fuzz.sh: $target for ${seconds}s (corpus $corpus, artifacts $artifacts, log $log)"
 start=$(date +%s)
+started=$(date -u +%FT%H:%MZ)
 set +e
 # shellcheck disable=SC2086
 nice -n "$nice_level" "$bin" "$corpus" "${dict_args[@]}" -max_total_time="$seconds" \
@@ -78,6 +83,18 @@ result=ok; [ $rc -eq 0 ] || result="FAILED rc=$rc"
 # libFuzzer's final stats: how many inputs were run (the README's fuzz table sums these).
 execs=$(awk '/stat::number_of_executed_units:/ {print $2}' "$log" | tail -1)
 echo "$(date -u +%FT%TZ) $target ${elapsed}s $result execs=${execs:-?}" >> "$build/fuzz-runs.log"
+# The committed summary: one row a run. libFuzzer stops at its first finding, so a failed run
+# found one (crash, leak, hang or OOM); crashes_fixed is set by hand when the fix lands.
+if [ "${FACET_FUZZ_RECORD:-1}" != 0 ]; then
+  found=0; [ $rc -eq 0 ] || found=1
+  unlogged=0; [ -n "$execs" ] || unlogged=$elapsed
+  commit=$(git rev-parse --short HEAD 2>/dev/null || true)
+  [ -z "$commit" ] || git diff --quiet HEAD -- . ':!docs/fuzz-runs.csv' 2>/dev/null || commit="$commit+dirty"
+  note="$result"
+  [ $rc -eq 0 ] || note="$result; input: $(ls -t "$artifacts" | head -1)"
+  echo "$started,$target,$elapsed,$execs,$unlogged,$found,0,${FACET_FUZZ_KIND:-local},$commit,fuzz.sh,\"$note\"" \
+    >> docs/fuzz-runs.csv
+fi
 if [ $rc -ne 0 ]; then
   echo "fuzz.sh: $target FAILED after ${elapsed}s; inputs left in $artifacts/:" >&2
   ls -t "$artifacts" | head -5 | sed "s|^|  $artifacts/|" >&2

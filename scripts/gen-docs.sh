@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the references that come from the code: docs/passes.md (the pass registry's
 # declarations) and docs/cli.md (every command's options). tests/app/docs_fresh_test.cpp fails
-# when the committed files differ from what the binary prints.
+# when the committed files differ from what the binary prints. Also the fuzz tables of README.md
+# and docs/hardening.md from docs/fuzz-runs.csv (scripts/fuzz_table.py; ctest docs/fuzz_table_fresh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 facet=${FACET:-build/bin/facet}
@@ -19,4 +20,5 @@ facet=${FACET:-build/bin/facet}
   echo
   "$facet" help --markdown
 } > docs/cli.md
+python3 scripts/fuzz_table.py
 echo "wrote docs/passes.md docs/cli.md"

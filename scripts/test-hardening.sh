@@ -11,6 +11,9 @@ cd "$(dirname "$0")/.."
 seconds=${FACET_CI_FUZZ_SECONDS:-60}
 # Per-input limit: a real hang never finishes; 30 s keeps a busy machine from faking one.
 export FACET_FUZZ_TIMEOUT=${FACET_FUZZ_TIMEOUT:-30}
+# Their rows in docs/fuzz-runs.csv say "ci": the fuzz tables do not count these 60 s runs in the
+# seconds (a crash one finds is counted). FACET_FUZZ_RECORD=0 writes no row.
+export FACET_FUZZ_KIND=${FACET_FUZZ_KIND:-ci}
 t0=$(date +%s)
 bash scripts/test-sanitize.sh
 t1=$(date +%s)

@@ -28,3 +28,11 @@ facet_add_test_folder(runtime facet_graph facet_passes)
 facet_add_test_folder(passes facet_passes)
 facet_add_test_folder(app facet_app)
 facet_add_test_folder(stability facet_app)
+
+# The fuzz tables of README.md and docs/hardening.md are generated from docs/fuzz-runs.csv.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs/fuzz_table_fresh
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/fuzz_table.py --check)
+  set_tests_properties(docs/fuzz_table_fresh PROPERTIES LABELS app TIMEOUT 60)
+endif()
