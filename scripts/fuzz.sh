@@ -91,7 +91,7 @@ if [ "${FACET_FUZZ_RECORD:-1}" != 0 ]; then
   commit=$(git rev-parse --short HEAD 2>/dev/null || true)
   [ -z "$commit" ] || git diff --quiet HEAD -- . ':!docs/fuzz-runs.csv' 2>/dev/null || commit="$commit+dirty"
   note="$result"
-  [ $rc -eq 0 ] || note="$result; input: $(ls -t "$artifacts" | head -1)"
+  [ $rc -eq 0 ] || note="$result; input: $(ls -t "$artifacts" 2>/dev/null | head -1 || true)"
   echo "$started,$target,$elapsed,$execs,$unlogged,$found,0,${FACET_FUZZ_KIND:-local},$commit,fuzz.sh,\"$note\"" \
     >> docs/fuzz-runs.csv
 fi
