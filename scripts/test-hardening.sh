@@ -11,8 +11,10 @@ cd "$(dirname "$0")/.."
 seconds=${FACET_CI_FUZZ_SECONDS:-60}
 # Per-input limit: a real hang never finishes; 30 s keeps a busy machine from faking one.
 export FACET_FUZZ_TIMEOUT=${FACET_FUZZ_TIMEOUT:-30}
-# Their rows in docs/fuzz-runs.csv say "ci": the fuzz tables do not count these 60 s runs in the
-# seconds (a crash one finds is counted). FACET_FUZZ_RECORD=0 writes no row.
+# These 60 s runs write no row to docs/fuzz-runs.csv by default: the test command must leave the
+# tree as it found it (CI's clone is thrown away anyway). FACET_FUZZ_RECORD=1 records them, as
+# kind "ci": the fuzz tables do not count such runs in the seconds (a crash one finds is counted).
+export FACET_FUZZ_RECORD=${FACET_FUZZ_RECORD:-0}
 export FACET_FUZZ_KIND=${FACET_FUZZ_KIND:-ci}
 t0=$(date +%s)
 bash scripts/test-sanitize.sh
