@@ -333,6 +333,11 @@ void GpuScene::bind_material(int material) const {
 }
 
 void GpuScene::draw(const DrawItem& item) const {
+    // A mirroring transform (negative determinant, e.g. a node scaled by -1 on one axis) turns
+    // counter-clockwise triangles clockwise on screen: without this their front faces would be
+    // culled as back faces (NegativeScaleTest), and gl_FrontFacing would lie to double-sided
+    // materials. Every pass draws through here, so none of them can forget it.
+    glFrontFace(item.mirrored ? GL_CW : GL_CCW);
     glDrawElementsBaseVertex(GL_TRIANGLES, item.index_count, GL_UNSIGNED_INT,
                              reinterpret_cast<const void*>(item.index_offset_bytes), item.base_vertex);
 }

@@ -45,8 +45,8 @@ struct DrawItem {
     GLint base_vertex = 0;
     AlphaMode alpha_mode = AlphaMode::Opaque;
     bool double_sided = false;
-    // The transform mirrors (negative determinant): triangles wind clockwise on screen, so a
-    // pass that culls back faces should flip glFrontFace for this item.
+    // The transform mirrors (negative determinant): triangles wind clockwise on screen.
+    // GpuScene::draw sets glFrontFace from it (and so leaves GL_CW after a mirrored item).
     bool mirrored = false;
     Bounds world_bounds;  // for culling and shadow fitting
 };

@@ -55,6 +55,8 @@ void reset_pass_state(GLuint vao) {
     glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthFunc(GL_LESS);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);  // GpuScene::draw sets it per item (mirrored transforms wind clockwise)
     glUseProgram(0);
     glBindVertexArray(vao);
 }

@@ -3,7 +3,7 @@
 // 4; the test allows 8 (timing noise on a shared machine) where a quadratic step would give 16.
 #include <doctest/doctest.h>
 
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 
@@ -45,10 +45,19 @@ fs::path write_grid(const fs::path& dir, int n, int texture_size) {
     return dir / "grid.obj";
 }
 
+// CPU seconds of this process, not wall time: ctest runs other tests beside this one on a
+// 2-core machine, and wall time then measured their load (a ratio of 9.1 once, against the 4 of
+// linear scaling).
+double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 double import_seconds(const fs::path& path, std::size_t expect_triangles) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = process_cpu_seconds();
     const Scene s = import_scene(path);
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double sec = process_cpu_seconds() - t0;
     CHECK(s.triangle_count() == expect_triangles);
     REQUIRE(s.materials.size() == 1);
     CHECK(s.materials[0].base_color.valid());
@@ -64,8 +73,8 @@ TEST_CASE("large inputs: a 1M-triangle mesh and a 4k texture import in linear ti
     const fs::path large = write_grid(dir / "large", 708, 4096);  // 1 002 528 triangles
     const double t_small = import_seconds(small, 2u * 354u * 354u);
     const double t_large = import_seconds(large, 2u * 708u * 708u);
-    MESSAGE("import 250k triangles + 2k² texture: " << t_small << " s; 1M triangles + 4k² texture: " << t_large
-                                                      << " s (ratio " << t_large / t_small << ")");
+    MESSAGE("import 250k triangles + 2k² texture: " << t_small << " s CPU; 1M triangles + 4k² texture: "
+                                                      << t_large << " s CPU (ratio " << t_large / t_small << ")");
     CHECK(t_large < 8.0 * t_small);
     CHECK(t_large < 120.0);
     fs::remove_all(dir);
