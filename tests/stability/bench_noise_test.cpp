@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "app/bench_front.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet::app::bench;
 
@@ -15,8 +16,8 @@ TEST_CASE("bench: twin noise is the relative difference of rows that render the 
     };
     const TwinNoise n = twin_noise(pts);
     CHECK(n.pairs == 2);
-    CHECK(n.max_pct == doctest::Approx(10.0));
-    CHECK(n.median_pct == doctest::Approx(0.5 * (10.0 + 1.0)));
+    CHECK_REL(n.max_pct, 10.0, 1e-12);  // |110 - 100| / 100, in double
+    CHECK_REL(n.median_pct, 0.5 * (10.0 + 1.0), 1e-12);
     CHECK(n.max_pair == "512 pcf3 2x / 4x");
     CHECK(twin_noise_text(n, "x").find("the 2 pairs of rows that render the same frame (x) "
                                        "differ by a median 5.5 % and at most 10.0 %") == 0);
