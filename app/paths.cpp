@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "core/build_paths.h"
+
 namespace facet::app {
 
 std::filesystem::path facet_root() {

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "core/build_paths.h"
 #include "graph/compiler.h"
 #include "passes/reference_passes.h"
 #include "passes/registry.h"

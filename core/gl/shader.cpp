@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 
+#include "core/build_paths.h"
 #include "core/gl/debug.h"
 #include "core/log.h"
 

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "app/culled_warnings.h"
+#include "core/build_paths.h"
 #include "graph/compiler.h"
 #include "graph/pipeline_desc.h"
 #include "passes/registry.h"

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/cli.h"
+#include "core/build_paths.h"
 #include "graph/registry_docs.h"
 #include "passes/registry.h"
 

@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include "core/build_paths.h"
 #include "core/scene/default_scene.h"
 #include "graph/compiler.h"
 #include "graph/runtime/executor.h"

@@ -65,7 +65,7 @@ GlErrorGuard::~GlErrorGuard() {
 
 std::filesystem::path assets_dir() {
     if (const char* env = std::getenv("FACET_ASSETS")) return env;
-    std::filesystem::path p = FACET_ASSETS_DIR;
+    std::filesystem::path p = build_assets_dir();
     if (std::filesystem::exists(p / "INDEX.txt")) return std::filesystem::weakly_canonical(p);
     return {};
 }

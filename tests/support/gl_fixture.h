@@ -5,9 +5,16 @@
 #include <string>
 #include <vector>
 
+#include "core/build_paths.h"
 #include "core/gl/context.h"
 
 namespace facet::test {
+
+// Compiled in from the build (generated test_paths.cpp): ../shared/assets beside the source tree,
+// and the folder of the test executables.
+const char* build_assets_dir();
+const char* build_test_bin_dir();
+#define FACET_TEST_BIN_DIR (::facet::test::build_test_bin_dir())
 
 // The process-wide headless context (created on first use, made current). Fails the test
 // (doctest REQUIRE) if no context can be made.
