@@ -4,8 +4,8 @@
 
 namespace facet::passes {
 
-gl::Program build_pass_program(const graph::PrepareContext& ctx, const gl::ProgramDesc& desc,
-                               std::vector<std::filesystem::path>& watched) {
+gl::Program build_named_program(const std::string& where, const gl::ProgramDesc& desc,
+                                std::vector<std::filesystem::path>& watched) {
     std::vector<std::filesystem::path> files;
     try {
         gl::Program p = gl::build_program(desc, &files);
@@ -16,8 +16,17 @@ gl::Program build_pass_program(const graph::PrepareContext& ctx, const gl::Progr
         // Keep watching what was read so that fixing the file reloads it.
         for (auto& f : files)
             if (std::find(watched.begin(), watched.end(), f) == watched.end()) watched.push_back(f);
-        throw gl::ShaderError("pass '" + ctx.pass.name + "' (" + ctx.pass.type_name + "): " + e.what());
+        throw gl::ShaderError(where + ": " + e.what());
     }
+}
+
+std::string pass_label(const graph::CompiledPass& pass) {
+    return "pass '" + pass.name + "' (" + pass.type_name + ")";
+}
+
+gl::Program build_pass_program(const graph::PrepareContext& ctx, const gl::ProgramDesc& desc,
+                               std::vector<std::filesystem::path>& watched) {
+    return build_named_program(pass_label(ctx.pass), desc, watched);
 }
 
 int enum_index(const graph::ParamDecl& decl, const std::string& value) {

@@ -15,6 +15,11 @@ namespace facet::passes {
 // build_program, with a ShaderError rethrown as "<pass> (<Type>): <file:line: message>".
 gl::Program build_pass_program(const graph::PrepareContext& ctx, const gl::ProgramDesc& desc,
                                std::vector<std::filesystem::path>& watched);
+// The same with the prefix given ("pass 'forward' (PBRForward)", pass_label), for programs a
+// pass builds at execute time.
+gl::Program build_named_program(const std::string& where, const gl::ProgramDesc& desc,
+                                std::vector<std::filesystem::path>& watched);
+std::string pass_label(const graph::CompiledPass& pass);
 
 // Index of an enum param's value within its declared choices (0 if unknown).
 int enum_index(const graph::PassType& type, const graph::ParamSet& params, const std::string& name);

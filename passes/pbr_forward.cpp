@@ -1,7 +1,9 @@
 // PBRForward: the scene with the glTF metallic-roughness BRDF under every directional light,
 // shadowed by the maps of the ShadowDepth instances, into whatever sample count its target has.
+#include <algorithm>
 #include <cmath>
 
+#include "passes/forward_variant.h"
 #include "passes/ibl_common.h"
 #include "passes/light_block.h"
 #include "passes/pass_common.h"
@@ -10,22 +12,12 @@
 namespace facet::passes {
 namespace {
 
-// `visibility`: the variant that reads exact per-pixel visibility instead of shadow maps.
-gl::ProgramDesc forward_program(bool visibility) {
-    gl::ProgramDesc d{visibility ? "PBRForward/forward_visibility" : "PBRForward/forward",
-                      {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "pbr_forward/forward.frag"}},
-                      {}};
-    if (visibility) d.defines.push_back("USE_VISIBILITY");
-    return d;
-}
-// IBL variant (FACET_IBL): the environment's ambient term replaces the constant one; built only
-// when the irradiance, prefiltered and brdf_lut inputs are all bound, so the plain path is the
-// unchanged program.
-gl::ProgramDesc forward_ibl_program() {
-    gl::ProgramDesc d = forward_program(false);
-    d.label = "PBRForward/forward_ibl";
-    d.defines.push_back("FACET_IBL");
-    return d;
+ShadowSettings shadow_settings(const graph::PassType& type, const graph::ParamSet& params) {
+    ShadowSettings shadows;
+    shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
+    shadows.radius = params.get_int("pcf_radius");
+    shadows.poisson_samples = params.get_int("poisson_samples");
+    return shadows;
 }
 bool binds_ibl(const graph::CompiledPass& pass) {
     int bound = 0;
@@ -45,14 +37,26 @@ class PbrForwardPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
+        programs_.clear();  // a reload: the shaders may have changed
+        where_ = pass_label(ctx.pass);
         const graph::SlotBinding* vis = ctx.pass.input("visibility");
         use_visibility_ = vis && !vis->fallback && !vis->resources.empty();
-        program_ = build_pass_program(ctx, forward_program(use_visibility_), watched_);
         lights_.create("PBRForward/lights");
         irradiance_view_.reset();
         prefiltered_view_.reset();
-        program_ibl_ = {};
-        if (binds_ibl(ctx.pass)) program_ibl_ = build_pass_program(ctx, forward_ibl_program(), watched_);
+        // Build the variant the first frame most likely needs now, so that a shader error shows
+        // at prepare and the first frame finds it: every light has a map while there are maps.
+        ForwardVariant guess;
+        guess.ibl = binds_ibl(ctx.pass);
+        guess.visibility = use_visibility_;
+        guess.light_count =
+            ctx.scene ? int(std::min<std::size_t>(ctx.scene->lights.size(), kMaxLights)) : 0;
+        const graph::SlotBinding* maps = ctx.pass.input("shadow_maps");
+        const int map_count = maps ? int(maps->resources.size()) : 0;
+        for (int i = 0; i < std::min(guess.light_count, map_count); ++i)
+            guess.shadow_mask |= 1u << i;
+        guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
+        programs_.get(guess, where_, watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -60,11 +64,8 @@ public:
         if (!frame.scene || !frame.gpu) return;
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
-        ShadowSettings shadows;
-        shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
-        shadows.radius = params.get_int("pcf_radius");
-        shadows.poisson_samples = params.get_int("poisson_samples");
-        lights_.update(frame, ctx.input_array("shadow_maps"), shadows, params.get_float("ambient"));
+        lights_.update(frame, ctx.input_array("shadow_maps"), shadow_settings(type, params),
+                       params.get_float("ambient"));
         const graph::TextureView* visibility = ctx.input("visibility");
 
         // Image-based lighting when all three IBL inputs are there (else the constant ambient).
@@ -74,9 +75,9 @@ public:
         const GLuint irradiance = irradiance_in ? irradiance_view_.get(*irradiance_in) : 0;
         const GLuint prefiltered = prefiltered_in ? prefiltered_view_.get(*prefiltered_in) : 0;
         const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
-        if (ibl && !program_ibl_) program_ibl_ = gl::build_program(forward_ibl_program(), &watched_);
 
-        const GLuint p = ibl ? program_ibl_.id() : program_.id();
+        const ForwardVariant variant = forward_variant(lights_.data(), ibl, use_visibility_);
+        const GLuint p = programs_.get(variant, where_, watched_).id();
         if (ibl) {
             const float angle = glm::radians(params.get_float("ibl_rotation"));
             glProgramUniform1f(p, 20, params.get_float("ibl_intensity"));
@@ -132,11 +133,11 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    ForwardProgramCache programs_;
+    std::string where_;
     LightBlock lights_;
     SceneDrawer drawer_;
     bool use_visibility_ = false;
-    gl::Program program_ibl_;
     CubeView irradiance_view_, prefiltered_view_;
     std::vector<std::filesystem::path> watched_;
 };
@@ -198,8 +199,29 @@ graph::PassType declare_PBRForward() {
     return t;
 }
 
+// The variants the default pipelines use (two shadowed lights of the built-in scene, each
+// filter), the IBL and visibility ones, and the extremes of the light count.
 std::vector<gl::ProgramDesc> programs_PBRForward() {
-    return {forward_program(false), forward_program(true), forward_ibl_program()};
+    std::vector<gl::ProgramDesc> all;
+    for (ShadowFilter f : {ShadowFilter::Hard, ShadowFilter::Pcf, ShadowFilter::Poisson}) {
+        ForwardVariant v;
+        v.light_count = 2;
+        v.shadow_mask = 3;
+        v.shadows = {f, 1, 16};
+        all.push_back(forward_program_desc(v));
+    }
+    for (int count : {0, 1, 8}) {
+        ForwardVariant v;
+        v.ibl = true;
+        v.light_count = count;
+        v.shadow_mask = (1u << count) - 1u;
+        all.push_back(forward_program_desc(v));
+    }
+    ForwardVariant vis;
+    vis.visibility = true;
+    vis.light_count = 8;
+    all.push_back(forward_program_desc(vis));
+    return all;
 }
 
 }  // namespace facet::passes

@@ -78,27 +78,43 @@ float shadow_poisson(sampler2DShadow map, vec3 uvz, float radius_texels, int sam
     return sum / float(n);
 }
 
+// The filter and its kernel: compile-time constants in a variant that defines
+// FACET_SHADOW_FILTER (and FACET_SHADOW_RADIUS, FACET_SHADOW_SAMPLES), else the block's config.
+// llvmpipe runs every arm of a branch under a mask, whether or not the condition is uniform, so
+// selecting the filter by uniform makes each pixel pay for hard + PCF + Poisson.
+#ifdef FACET_SHADOW_FILTER
+int shadow_filter_kind() { return FACET_SHADOW_FILTER; }
+int shadow_radius() { return FACET_SHADOW_RADIUS; }
+int shadow_samples() { return FACET_SHADOW_SAMPLES; }
+#else
+int shadow_filter_kind() { return u_light_config.y; }
+int shadow_radius() { return u_light_config.z; }
+int shadow_samples() { return u_light_config.w; }
+#endif
+
 // How far (texels) the current filter reaches from the lookup point.
 float shadow_kernel_reach() {
-    int filt = u_light_config.y;
-    if (filt == SHADOW_FILTER_PCF) return float(clamp(u_light_config.z, 0, SHADOW_MAX_PCF_RADIUS)) + 1.0;
-    if (filt == SHADOW_FILTER_POISSON) return max(float(u_light_config.z), 1.0) + 1.0;
+    int filt = shadow_filter_kind();
+    if (filt == SHADOW_FILTER_PCF)
+        return float(clamp(shadow_radius(), 0, SHADOW_MAX_PCF_RADIUS)) + 1.0;
+    if (filt == SHADOW_FILTER_POISSON) return max(float(shadow_radius()), 1.0) + 1.0;
     return 1.0;
 }
 
 float shadow_filter(sampler2DShadow map, vec3 uvz, vec2 pixel) {
-    int filt = u_light_config.y;
-    if (filt == SHADOW_FILTER_PCF) return shadow_pcf(map, uvz, u_light_config.z);
+    int filt = shadow_filter_kind();
+    if (filt == SHADOW_FILTER_PCF) return shadow_pcf(map, uvz, shadow_radius());
     if (filt == SHADOW_FILTER_POISSON)
-        return shadow_poisson(map, uvz, max(float(u_light_config.z), 1.0), u_light_config.w, pixel);
+        return shadow_poisson(map, uvz, max(float(shadow_radius()), 1.0), shadow_samples(), pixel);
     return shadow_hard(map, uvz);
 }
 
-// Visibility of light i (1 lit, 0 shadowed) at a world position with its geometric normal.
-// `pixel` is gl_FragCoord.xy (for the Poisson rotation).
-float shadow_visibility(int i, vec3 world_pos, vec3 geom_normal, vec2 pixel) {
+// Where light i's map is read (uv, biased receiver depth); false when the light has no map or
+// the point lies outside it (lit).
+bool shadow_coords(int i, vec3 world_pos, vec3 geom_normal, out vec3 uvz) {
+    uvz = vec3(0.0);
     LightData light = u_lights[i];
-    if (light.radiance.a < 0.5) return 1.0;
+    if (light.radiance.a < 0.5) return false;
     vec3 L = -light.direction.xyz;
     float cos_theta = clamp(dot(geom_normal, L), -1.0, 1.0);
     float sin_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0));
@@ -108,13 +124,30 @@ float shadow_visibility(int i, vec3 world_pos, vec3 geom_normal, vec2 pixel) {
     // the surface's depth change across the kernel (reach · texel · tanθ): s = reach · texel · sinθ.
     vec3 p = world_pos + geom_normal * (light.shadow_params.w * texel_world * sin_theta * reach);
     vec4 s = light.shadow_matrix * vec4(p, 1.0);
-    vec3 uvz = s.xyz / s.w;
-    if (any(lessThan(uvz, vec3(0.0))) || any(greaterThan(uvz, vec3(1.0)))) return 1.0;
+    uvz = s.xyz / s.w;
+    if (any(lessThan(uvz, vec3(0.0))) || any(greaterThan(uvz, vec3(1.0)))) return false;
     uvz.z -= light.shadow_params.z * texel_world * light.shadow_params.y;
+    return true;
+}
 
+// Visibility of light i read from `map`, which must be u_shadow_maps[i] with i a constant (a
+// variant's unrolled light code): no switch over the samplers.
+float shadow_visibility_map(int i, sampler2DShadow map, vec3 world_pos, vec3 geom_normal,
+                            vec2 pixel) {
+    vec3 uvz;
+    if (!shadow_coords(i, world_pos, geom_normal, uvz)) return 1.0;
+    return shadow_filter(map, uvz, pixel);
+}
+
+// Visibility of light i (1 lit, 0 shadowed) at a world position with its geometric normal.
+// `pixel` is gl_FragCoord.xy (for the Poisson rotation). For a dynamic i: prefer
+// shadow_visibility_map with a constant index where the light loop can be unrolled.
+float shadow_visibility(int i, vec3 world_pos, vec3 geom_normal, vec2 pixel) {
+    vec3 uvz;
+    if (!shadow_coords(i, world_pos, geom_normal, uvz)) return 1.0;
     // Constant indices only: with a dynamically indexed sampler array in the same shader as a
     // cube-map lookup (PBRForward's IBL variant), Mesa's llvmpipe (LLVM 15) crashes in
-    // EarlyCSE when it compiles the draw. The switch costs nothing on real GPUs.
+    // EarlyCSE when it compiles the draw. On llvmpipe every case runs for every pixel.
     switch (i) {
     case 0: return shadow_filter(u_shadow_maps[0], uvz, pixel);
     case 1: return shadow_filter(u_shadow_maps[1], uvz, pixel);
@@ -126,5 +159,14 @@ float shadow_visibility(int i, vec3 world_pos, vec3 geom_normal, vec2 pixel) {
     default: return shadow_filter(u_shadow_maps[7], uvz, pixel);
     }
 }
+
+// A variant's per-light visibility (FACET_SHADOW_MASK: bit i set when light i has a map this
+// frame): a constant condition, so a light without a map compiles to 1.0.
+#ifdef FACET_SHADOW_MASK
+#define SHADOW_VISIBILITY_CONST(I, world_pos, geom_normal, pixel)                          \
+    (((FACET_SHADOW_MASK >> (I)) & 1) != 0                                                 \
+         ? shadow_visibility_map(I, u_shadow_maps[I], world_pos, geom_normal, pixel)      \
+         : 1.0)
+#endif
 
 #endif

@@ -27,6 +27,10 @@ layout(location = 10) uniform vec3 u_camera_pos;
 layout(binding = 7) uniform sampler2DArray u_visibility;
 #endif
 
+#ifndef FACET_LIGHT_COUNT
+#error "PBRForward variants define FACET_LIGHT_COUNT (and FACET_SHADOW_* unless USE_VISIBILITY)"
+#endif
+
 // Below the half-float maximum (65504): a lit mirror stays finite in an rgba16f target.
 const float MAX_RADIANCE = 60000.0;
 
@@ -44,17 +48,44 @@ void main() {
 #else
     vec3 color = s.emissive + u_ambient.x * s.base_color * s.occlusion;
 #endif
-    int count = min(u_light_config.x, FACET_MAX_LIGHTS);
-    for (int i = 0; i < count; ++i) {
-        vec3 L = -u_lights[i].direction.xyz;
-        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
-        if (all(equal(lit, vec3(0.0)))) continue;
+    // The light loop unrolled by the preprocessor (FACET_LIGHT_COUNT, from the variant key in
+    // passes/forward_variant.h): every shadow sampler is named by a constant, and a light without
+    // a map does no lookup.
 #ifdef USE_VISIBILITY
-        float visibility = texelFetch(u_visibility, ivec3(ivec2(gl_FragCoord.xy), i / 4), 0)[i % 4];
+#define FACET_VISIBILITY(I) \
+    texelFetch(u_visibility, ivec3(ivec2(gl_FragCoord.xy), (I) / 4), 0)[(I) % 4]
 #else
-        float visibility = shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy);
+#define FACET_VISIBILITY(I) SHADOW_VISIBILITY_CONST(I, v_world_pos, s.geom_normal, gl_FragCoord.xy)
 #endif
-        color += lit * u_lights[i].radiance.rgb * visibility;
+#define FACET_ADD_LIGHT(I)                                                                         \
+    {                                                                                              \
+        vec3 lit = brdf_eval_cos(m, s.normal, V, -u_lights[I].direction.xyz);                      \
+        if (!all(equal(lit, vec3(0.0))))                                                           \
+            color += lit * u_lights[I].radiance.rgb * FACET_VISIBILITY(I);                         \
     }
+#if FACET_LIGHT_COUNT > 0
+    FACET_ADD_LIGHT(0)
+#endif
+#if FACET_LIGHT_COUNT > 1
+    FACET_ADD_LIGHT(1)
+#endif
+#if FACET_LIGHT_COUNT > 2
+    FACET_ADD_LIGHT(2)
+#endif
+#if FACET_LIGHT_COUNT > 3
+    FACET_ADD_LIGHT(3)
+#endif
+#if FACET_LIGHT_COUNT > 4
+    FACET_ADD_LIGHT(4)
+#endif
+#if FACET_LIGHT_COUNT > 5
+    FACET_ADD_LIGHT(5)
+#endif
+#if FACET_LIGHT_COUNT > 6
+    FACET_ADD_LIGHT(6)
+#endif
+#if FACET_LIGHT_COUNT > 7
+    FACET_ADD_LIGHT(7)
+#endif
     o_color = vec4(min(color, vec3(MAX_RADIANCE)), alpha);
 }

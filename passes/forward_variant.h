@@ -1,0 +1,48 @@
+#pragma once
+// PBRForward's program variants. Mesa's llvmpipe runs every arm of a branch under a mask even
+// when its condition is uniform, so a shader that picks the shadow filter by uniform, or a
+// sampler through an 8-way switch, makes every pixel pay for all of them (measured: 315 ms vs
+// 8 ms without shadows on DamagedHelmet at 720p). What the frame uses is therefore compiled in
+// as #defines, and the linked programs are kept by key so each one compiles once.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/gl/shader.h"
+#include "passes/light_block.h"
+
+namespace facet::passes {
+
+struct ForwardVariant {
+    bool ibl = false;         // FACET_IBL: the environment's ambient term
+    bool visibility = false;  // USE_VISIBILITY: exact visibility instead of shadow maps
+    int light_count = 0;      // FACET_LIGHT_COUNT: lights shaded (≤ kMaxLights)
+    unsigned shadow_mask = 0; // FACET_SHADOW_MASK: bit i when light i reads its map
+    ShadowSettings shadows;   // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
+
+    // A key that ignores what the variant does not read (the kernel of an unused filter, the
+    // filter when no light has a map), so changing those does not compile another program.
+    std::string key() const;
+};
+
+// The variant of a frame whose light block is `lights`.
+ForwardVariant forward_variant(const LightBlockStd140& lights, bool ibl, bool visibility);
+
+gl::ProgramDesc forward_program_desc(const ForwardVariant& v);
+
+// Linked programs by variant key. Cleared by the pass's prepare() (a shader reload); a GL
+// program belongs to the context, so the cache lives in the pass, not in a static.
+class ForwardProgramCache {
+public:
+    // `where` names the pass in a ShaderError ("pass 'forward' (PBRForward)").
+    const gl::Program& get(const ForwardVariant& v, const std::string& where,
+                           std::vector<std::filesystem::path>& watched);
+    void clear() { programs_.clear(); }
+    std::size_t size() const { return programs_.size(); }
+
+private:
+    std::map<std::string, gl::Program> programs_;
+};
+
+}  // namespace facet::passes
