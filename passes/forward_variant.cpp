@@ -57,20 +57,27 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
                       {}};
     if (v.visibility) d.defines.push_back("USE_VISIBILITY");
     if (v.ibl) d.defines.push_back("FACET_IBL");
+    add_shadow_defines(v, d);
+    return d;
+}
+
+void add_shadow_defines(const ForwardVariant& variant, gl::ProgramDesc& d) {
+    const ForwardVariant v = normalized(variant);
     d.defines.push_back("FACET_LIGHT_COUNT " + std::to_string(v.light_count));
     d.defines.push_back("FACET_SHADOW_MASK " + std::to_string(v.shadow_mask));
     d.defines.push_back("FACET_SHADOW_FILTER " + std::to_string(int(v.shadows.filter)));
     d.defines.push_back("FACET_SHADOW_RADIUS " + std::to_string(v.shadows.radius));
     d.defines.push_back("FACET_SHADOW_SAMPLES " + std::to_string(v.shadows.poisson_samples));
-    return d;
 }
 
-const gl::Program& ForwardProgramCache::get(const ForwardVariant& v, const std::string& where,
-                                            std::vector<std::filesystem::path>& watched) {
-    const std::string key = v.key();
+const gl::Program& ProgramCache::get(const gl::ProgramDesc& desc, const std::string& where,
+                                     std::vector<std::filesystem::path>& watched) {
+    std::string key = desc.label;
+    for (const auto& stage : desc.stages) key.append("\n").append(stage.path.string());
+    for (const auto& d : desc.defines) key.append("\n").append(d);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
-    gl::Program p = build_named_program(where, forward_program_desc(v), watched);
-    return programs_.emplace(key, std::move(p)).first->second;
+    gl::Program p = build_named_program(where, desc, watched);
+    return programs_.emplace(std::move(key), std::move(p)).first->second;
 }
 
 }  // namespace facet::passes

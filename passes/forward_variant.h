@@ -3,7 +3,8 @@
 // when its condition is uniform, so a shader that picks the shadow filter by uniform, or a
 // sampler through an 8-way switch, makes every pixel pay for all of them (measured: 315 ms vs
 // 8 ms without shadows on DamagedHelmet at 720p). What the frame uses is therefore compiled in
-// as #defines, and the linked programs are kept by key so each one compiles once.
+// as #defines, and the linked programs are kept by key so each one compiles once. ShadowMask uses
+// the same shadow defines (it must see exactly PBRForward's lookup).
 #include <filesystem>
 #include <map>
 #include <string>
@@ -31,12 +32,16 @@ ForwardVariant forward_variant(const LightBlockStd140& lights, bool ibl, bool vi
 
 gl::ProgramDesc forward_program_desc(const ForwardVariant& v);
 
-// Linked programs by variant key. Cleared by the pass's prepare() (a shader reload); a GL
-// program belongs to the context, so the cache lives in the pass, not in a static.
-class ForwardProgramCache {
+// The FACET_LIGHT_COUNT / FACET_SHADOW_* defines of `v` (normalized), for any program whose
+// fragment shader unrolls its lights with SHADOW_VISIBILITY_CONST (PBRForward, ShadowMask).
+void add_shadow_defines(const ForwardVariant& v, gl::ProgramDesc& desc);
+
+// Linked programs by their desc (label and defines). Cleared by the pass's prepare() (a shader
+// reload); a GL program belongs to the context, so the cache lives in the pass, not in a static.
+class ProgramCache {
 public:
     // `where` names the pass in a ShaderError ("pass 'forward' (PBRForward)").
-    const gl::Program& get(const ForwardVariant& v, const std::string& where,
+    const gl::Program& get(const gl::ProgramDesc& desc, const std::string& where,
                            std::vector<std::filesystem::path>& watched);
     void clear() { programs_.clear(); }
     std::size_t size() const { return programs_.size(); }

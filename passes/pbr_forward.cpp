@@ -56,7 +56,7 @@ public:
         for (int i = 0; i < std::min(guess.light_count, map_count); ++i)
             guess.shadow_mask |= 1u << i;
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
-        programs_.get(guess, where_, watched_);
+        programs_.get(forward_program_desc(guess), where_, watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -77,7 +77,7 @@ public:
         const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
 
         const ForwardVariant variant = forward_variant(lights_.data(), ibl, use_visibility_);
-        const GLuint p = programs_.get(variant, where_, watched_).id();
+        const GLuint p = programs_.get(forward_program_desc(variant), where_, watched_).id();
         if (ibl) {
             const float angle = glm::radians(params.get_float("ibl_rotation"));
             glProgramUniform1f(p, 20, params.get_float("ibl_intensity"));
@@ -133,7 +133,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    ForwardProgramCache programs_;
+    ProgramCache programs_;
     std::string where_;
     LightBlock lights_;
     SceneDrawer drawer_;

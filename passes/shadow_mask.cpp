@@ -2,6 +2,9 @@
 // filter params as PBRForward), so the benchmark and the stability suite can compare it with
 // ReferenceShadow's exact visibility sample by sample: "shadow-mask mismatch". Same output layout
 // as ReferenceShadow (RGBA8 × 2 layers, light i in channel i % 4 of layer i / 4; background 1).
+#include <algorithm>
+
+#include "passes/forward_variant.h"
 #include "passes/light_block.h"
 #include "passes/pass_common.h"
 #include "passes/reference_draw.h"
@@ -9,17 +12,42 @@
 namespace facet::passes {
 namespace {
 
-gl::ProgramDesc mask_program() {
-    return {"ShadowMask/mask",
-            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "shadow_mask/mask.frag"}},
-            {}};
+// The lights and the filter are compiled in (see passes/forward_variant.h: llvmpipe would
+// otherwise run every filter for every sampler at every pixel).
+gl::ProgramDesc mask_program(const ForwardVariant& v) {
+    gl::ProgramDesc d{"ShadowMask/mask[" + v.key() + "]",
+                      {{GL_VERTEX_SHADER, "common/scene.vert"},
+                       {GL_FRAGMENT_SHADER, "shadow_mask/mask.frag"}},
+                      {}};
+    add_shadow_defines(v, d);
+    return d;
+}
+
+ShadowSettings mask_shadow_settings(const graph::PassType& type, const graph::ParamSet& params) {
+    ShadowSettings shadows;
+    shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
+    shadows.radius = params.get_int("pcf_radius");
+    shadows.poisson_samples = params.get_int("poisson_samples");
+    return shadows;
 }
 
 class ShadowMaskPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, mask_program(), watched_);
+        programs_.clear();  // a reload: the shaders may have changed
+        where_ = pass_label(ctx.pass);
+        // The variant the first frame most likely needs (every light has a map while there are
+        // maps), so that a shader error shows at prepare.
+        ForwardVariant guess;
+        guess.light_count =
+            ctx.scene ? int(std::min<std::size_t>(ctx.scene->lights.size(), kMaxLights)) : 0;
+        const graph::SlotBinding* maps = ctx.pass.input("shadow_maps");
+        const int map_count = maps ? int(maps->resources.size()) : 0;
+        for (int i = 0; i < std::min(guess.light_count, map_count); ++i)
+            guess.shadow_mask |= 1u << i;
+        guess.shadows = mask_shadow_settings(*ctx.pass.type, ctx.pass.params);
+        programs_.get(mask_program(guess), where_, watched_);
         lights_.create("ShadowMask/lights");
         int w = 1, h = 1;
         if (const graph::SlotBinding* out = ctx.pass.output("mask"); out && !out->resources.empty()) {
@@ -48,11 +76,10 @@ public:
         }
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
-        ShadowSettings shadows;
-        shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
-        shadows.radius = params.get_int("pcf_radius");
-        shadows.poisson_samples = params.get_int("poisson_samples");
-        lights_.update(frame, ctx.input_array("shadow_maps"), shadows, 0.0f);
+        lights_.update(frame, ctx.input_array("shadow_maps"), mask_shadow_settings(type, params),
+                       0.0f);
+        const ForwardVariant variant = forward_variant(lights_.data(), false, false);
+        const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
 
         reset_gl_state();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.id());
@@ -62,9 +89,9 @@ public:
         glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 1, lit);
         glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
         const glm::mat4 view_proj = frame.projection * frame.view;
-        glProgramUniformMatrix4fv(program_.id(), kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
+        glProgramUniformMatrix4fv(program, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
         lights_.bind();
-        draw_opaque_scene(frame, program_.id());
+        draw_opaque_scene(frame, program);
         lights_.unbind();
         reset_gl_state();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
@@ -73,7 +100,8 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    ProgramCache programs_;
+    std::string where_;
     LightBlock lights_;
     gl::Texture depth_;
     gl::Framebuffer fbo_;
@@ -108,6 +136,15 @@ graph::PassType declare_ShadowMask() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_ShadowMask() { return {mask_program()}; }
+// The default filter with the built-in scene's two shadowed lights, and eight lights.
+std::vector<gl::ProgramDesc> programs_ShadowMask() {
+    ForwardVariant two, eight;
+    two.light_count = 2;
+    two.shadow_mask = 3;
+    eight.light_count = 8;
+    eight.shadow_mask = 0xff;
+    eight.shadows = {ShadowFilter::Poisson, 2, 16};
+    return {mask_program(two), mask_program(eight)};
+}
 
 }  // namespace facet::passes

@@ -12,6 +12,10 @@ layout(location = 2) in vec4 v_tangent;
 layout(location = 3) in vec2 v_uv0;
 layout(location = 4) in vec2 v_uv1;
 
+#ifndef FACET_LIGHT_COUNT
+#error "ShadowMask variants define FACET_LIGHT_COUNT and FACET_SHADOW_*"
+#endif
+
 layout(location = 0) out vec4 o_layer0;
 layout(location = 1) out vec4 o_layer1;
 
@@ -19,13 +23,36 @@ void main() {
     Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing);
     if (s.alpha_mode == SURFACE_ALPHA_MASK && s.alpha < s.alpha_cutoff) discard;
     float v[8] = float[8](1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0);
-    int count = min(u_light_config.x, FACET_MAX_LIGHTS);
-    for (int i = 0; i < count; ++i) {
-        vec3 L = -u_lights[i].direction.xyz;
-        v[i] = dot(s.geom_normal, L) > 0.0
-                   ? shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy)
-                   : 0.0;
-    }
+    // The light loop unrolled with the pass's variant defines (passes/forward_variant.h, as in
+    // PBRForward): each shadow sampler named by a constant, the filter a compile-time constant.
+#define FACET_MASK_LIGHT(I)                                                                        \
+    v[I] = dot(s.geom_normal, -u_lights[I].direction.xyz) > 0.0                                    \
+               ? SHADOW_VISIBILITY_CONST(I, v_world_pos, s.geom_normal, gl_FragCoord.xy)           \
+               : 0.0;
+#if FACET_LIGHT_COUNT > 0
+    FACET_MASK_LIGHT(0)
+#endif
+#if FACET_LIGHT_COUNT > 1
+    FACET_MASK_LIGHT(1)
+#endif
+#if FACET_LIGHT_COUNT > 2
+    FACET_MASK_LIGHT(2)
+#endif
+#if FACET_LIGHT_COUNT > 3
+    FACET_MASK_LIGHT(3)
+#endif
+#if FACET_LIGHT_COUNT > 4
+    FACET_MASK_LIGHT(4)
+#endif
+#if FACET_LIGHT_COUNT > 5
+    FACET_MASK_LIGHT(5)
+#endif
+#if FACET_LIGHT_COUNT > 6
+    FACET_MASK_LIGHT(6)
+#endif
+#if FACET_LIGHT_COUNT > 7
+    FACET_MASK_LIGHT(7)
+#endif
     o_layer0 = vec4(v[0], v[1], v[2], v[3]);
     o_layer1 = vec4(v[4], v[5], v[6], v[7]);
 }
