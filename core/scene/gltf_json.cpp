@@ -607,6 +607,10 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         if (mi < 0 || mesh_seen[std::size_t(mi)]) return;
         mesh_seen[std::size_t(mi)] = 1;
         for (const auto& prim : r.array(meshes[std::size_t(mi)], "primitives")) {
+            const json& attrs = prim["attributes"];
+            const auto color = attrs.find("COLOR_0");
+            info.assimp_mesh_color_vec3.push_back(
+                color != attrs.end() && accessor_type[std::size_t(color->get<std::int64_t>())] == "VEC3");
             const auto mat = r.index(prim, "material", "primitive");
             if (mat >= 0 && !mat_seen[std::size_t(mat)]) {
                 mat_seen[std::size_t(mat)] = 1;

@@ -44,6 +44,9 @@ struct GltfInfo {
     // assimp_material_order[k] is the JSON index of Assimp's material k.
     std::vector<int> assimp_material_order;
     std::vector<std::string> material_names;  // JSON names ("" if none), by JSON index
+    // Per primitive in Assimp's mesh order (same replay as assimp_material_order, one aiMesh per
+    // primitive): 1 where COLOR_0 is a VEC3 accessor. Assimp 5.2.5 leaves alpha 0 for those.
+    std::vector<char> assimp_mesh_color_vec3;
 };
 
 // `bytes` is the whole .gltf or .glb file; `base_dir` resolves external buffers (empty: none can

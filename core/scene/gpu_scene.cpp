@@ -1,4 +1,5 @@
-// Scene upload: one interleaved vertex buffer and one 32-bit index buffer for all meshes,
+// Scene upload: one interleaved vertex buffer (plus one of vertex colours for the meshes that
+// have them) and one 32-bit index buffer for all meshes,
 // immutable mipmapped textures (sRGB formats for colour), and all materials in one UBO.
 #include "core/scene/gpu_scene.h"
 
@@ -196,17 +197,32 @@ GpuMaterial make_gpu_material(const Material& m) {
 GpuScene::GpuScene(const Scene& scene) {
     gl::DebugGroup group("GpuScene upload");
     // Geometry: meshes back to back; indices stay mesh-local, base_vertex offsets them.
+    // Meshes with vertex colours come first, so their vertices are 0..colored_vertices-1 and a
+    // colour buffer of just those vertices lines up with base_vertex (one binding for all).
+    auto has_colors = [&](std::size_t i) {
+        const MeshData& m = scene.meshes[i];
+        return !m.colors.empty() && m.colors.size() == m.vertices.size();
+    };
     std::vector<GLint> base_vertex(scene.meshes.size());
     std::vector<GLsizeiptr> index_offset(scene.meshes.size());
-    std::size_t nv = 0, ni = 0;
+    std::size_t nv = 0, ni = 0, colored_vertices = 0;
+    for (const bool colored : {true, false}) {
+        for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+            if (has_colors(i) != colored) continue;
+            base_vertex[i] = GLint(nv);
+            nv += scene.meshes[i].vertices.size();
+        }
+        if (colored) colored_vertices = nv;
+    }
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
-        base_vertex[i] = GLint(nv);
         index_offset[i] = GLsizeiptr(ni * sizeof(std::uint32_t));
-        nv += scene.meshes[i].vertices.size();
         ni += scene.meshes[i].indices.size();
     }
     vertices_ = gl::Buffer("Scene/vertices", GLsizeiptr(std::max<std::size_t>(nv, 1) * sizeof(Vertex)), nullptr,
                            GL_DYNAMIC_STORAGE_BIT);
+    colors_ = gl::Buffer("Scene/vertex colors",
+                         GLsizeiptr(std::max<std::size_t>(colored_vertices, 1) * sizeof(glm::vec4)), nullptr,
+                         GL_DYNAMIC_STORAGE_BIT);
     indices_ = gl::Buffer("Scene/indices", GLsizeiptr(std::max<std::size_t>(ni, 1) * sizeof(std::uint32_t)),
                           nullptr, GL_DYNAMIC_STORAGE_BIT);
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
@@ -214,6 +230,9 @@ GpuScene::GpuScene(const Scene& scene) {
         if (!m.vertices.empty())
             glNamedBufferSubData(vertices_.id(), GLintptr(base_vertex[i]) * GLintptr(sizeof(Vertex)),
                                  GLsizeiptr(m.vertices.size() * sizeof(Vertex)), m.vertices.data());
+        if (has_colors(i))
+            glNamedBufferSubData(colors_.id(), GLintptr(base_vertex[i]) * GLintptr(sizeof(glm::vec4)),
+                                 GLsizeiptr(m.colors.size() * sizeof(glm::vec4)), m.colors.data());
         if (!m.indices.empty())
             glNamedBufferSubData(indices_.id(), index_offset[i], GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
                                  m.indices.data());
@@ -235,6 +254,11 @@ GpuScene::GpuScene(const Scene& scene) {
         glVertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE, GLuint(a.offset));
         glVertexArrayAttribBinding(vao, a.location, 0);
     }
+    // Enabled per draw (GpuScene::draw) for meshes that have colours.
+    glVertexArrayVertexBuffer(vao, 1, colors_.id(), 0, sizeof(glm::vec4));
+    glVertexArrayAttribFormat(vao, kColorAttribLocation, 4, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, kColorAttribLocation, 1);
+    glDisableVertexArrayAttrib(vao, kColorAttribLocation);
 
     // Textures.
     if (has_extension("GL_ARB_texture_filter_anisotropic") || has_extension("GL_EXT_texture_filter_anisotropic")) {
@@ -304,6 +328,7 @@ GpuScene::GpuScene(const Scene& scene) {
         const float det = glm::determinant(m3);
         d.normal_matrix = std::abs(det) > 0.0f && std::isfinite(det) ? glm::transpose(glm::inverse(m3)) : glm::mat3(1.0f);
         d.mirrored = det < 0.0f;
+        d.vertex_colors = has_colors(std::size_t(inst.mesh));
         d.index_count = GLsizei(mesh.indices.size());
         d.index_offset_bytes = index_offset[std::size_t(inst.mesh)];
         d.base_vertex = base_vertex[std::size_t(inst.mesh)];
@@ -338,6 +363,14 @@ void GpuScene::draw(const DrawItem& item) const {
     // culled as back faces (NegativeScaleTest), and gl_FrontFacing would lie to double-sided
     // materials. Every pass draws through here, so none of them can forget it.
     glFrontFace(item.mirrored ? GL_CW : GL_CCW);
+    // Without an array the attribute reads the current generic value, which is context state
+    // (anyone may have changed it since): set white each time, so colourless meshes multiply by 1.
+    if (item.vertex_colors) {
+        glEnableVertexArrayAttrib(vao_.id(), kColorAttribLocation);
+    } else {
+        glDisableVertexArrayAttrib(vao_.id(), kColorAttribLocation);
+        glVertexAttrib4f(kColorAttribLocation, 1.0f, 1.0f, 1.0f, 1.0f);
+    }
     glDrawElementsBaseVertex(GL_TRIANGLES, item.index_count, GL_UNSIGNED_INT,
                              reinterpret_cast<const void*>(item.index_offset_bytes), item.base_vertex);
 }

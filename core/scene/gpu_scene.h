@@ -34,7 +34,10 @@ inline constexpr GLuint kMaterialUboBinding = 1;
 GpuMaterial make_gpu_material(const Material& material);
 
 // Vertex attribute locations (every scene vertex shader agrees):
-//   0 position, 1 normal, 2 uv0, 3 uv1, 4 tangent (xyz + handedness w).
+//   0 position, 1 normal, 2 uv0, 3 uv1, 4 tangent (xyz + handedness w), 5 colour (linear rgba).
+// Colour comes from a second buffer (binding 1) holding only the meshes that have colours; for
+// the others GpuScene::draw disables the array and the shaders read the constant (1, 1, 1, 1).
+inline constexpr GLuint kColorAttribLocation = 5;
 struct DrawItem {
     int mesh = 0;
     int material = 0;
@@ -48,6 +51,7 @@ struct DrawItem {
     // The transform mirrors (negative determinant): triangles wind clockwise on screen.
     // GpuScene::draw sets glFrontFace from it (and so leaves GL_CW after a mirrored item).
     bool mirrored = false;
+    bool vertex_colors = false;  // the mesh has MeshData::colors (attribute 5 reads them)
     Bounds world_bounds;  // for culling and shadow fitting
 };
 
@@ -87,7 +91,7 @@ public:
 
 private:
     gl::VertexArray vao_;
-    gl::Buffer vertices_, indices_, material_ubo_;
+    gl::Buffer vertices_, colors_, indices_, material_ubo_;
     std::vector<gl::Texture> textures_;
     // Views of textures_ with a slot's non-default sampler (glTF wrap modes, filters), shared by
     // every slot with the same (texture, sampler) pair.

@@ -329,7 +329,19 @@ void apply_overrides(Context& cx) {
 
 // ---- geometry ------------------------------------------------------------------------------
 
-MeshData convert_mesh(Context& cx, const aiMesh* am) {
+// Whether Assimp's mesh `ai_index` came from a glTF COLOR_0 VEC3 accessor, whose alpha Assimp
+// 5.2.5 leaves 0 (its ExtractData copies 3 components into a zeroed aiColor4D) instead of 1.
+bool gltf_color_is_vec3(const Context& cx, unsigned ai_index) {
+    const GltfInfo* gi = cx.gltf_info;
+    if (!gi) return false;
+    const auto& v = gi->assimp_mesh_color_vec3;
+    // A replay that does not match Assimp's mesh count cannot be trusted per mesh: leave alpha
+    // as Assimp gives it rather than guess.
+    if (v.size() == cx.ai->mNumMeshes) return ai_index < v.size() && v[ai_index];
+    return false;
+}
+
+MeshData convert_mesh(Context& cx, const aiMesh* am, unsigned ai_index) {
     MeshData mesh;
     mesh.name = am->mName.C_Str();
     const bool normals = am->HasNormals();
@@ -362,6 +374,18 @@ MeshData convert_mesh(Context& cx, const aiMesh* am) {
             v.tangent = glm::vec4(t, w);
         }
     }
+    if (am->HasVertexColors(0)) {
+        // glTF COLOR_0 (Assimp normalizes integer types to float), OBJ/FBX vertex colours.
+        const bool opaque = gltf_color_is_vec3(cx, ai_index);
+        mesh.colors.resize(am->mNumVertices);
+        for (unsigned i = 0; i < am->mNumVertices; ++i) {
+            const aiColor4D& c = am->mColors[0][i];
+            glm::vec4 v(c.r, c.g, c.b, c.a);
+            for (int k = 0; k < 4; ++k) v[k] = std::isfinite(v[k]) ? std::max(v[k], 0.0f) : 1.0f;
+            if (opaque) v.a = 1.0f;
+            mesh.colors[i] = v;
+        }
+    }
     mesh.indices.reserve(std::size_t(am->mNumFaces) * 3);
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
         const aiFace& face = am->mFaces[f];
@@ -390,7 +414,7 @@ void convert_geometry(Context& cx) {
     for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
         const aiMesh* am = ai->mMeshes[i];
         if (!am || !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || am->mNumVertices == 0) continue;
-        MeshData mesh = convert_mesh(cx, am);
+        MeshData mesh = convert_mesh(cx, am, i);
         if (mesh.indices.empty()) continue;
         const unsigned mi = am->mMaterialIndex < ai->mNumMaterials ? am->mMaterialIndex : 0;
         if (ai->mNumMaterials == 0) {

@@ -42,6 +42,10 @@ struct MeshData {
     std::string name;
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // triangles
+    // Linear RGBA per vertex (glTF COLOR_0, OBJ/FBX vertex colours) multiplying the base colour,
+    // alpha included. Empty when the mesh has none, else one per vertex. Beside the vertices, not
+    // in Vertex, so a mesh without colours costs nothing (GpuScene uploads only these).
+    std::vector<glm::vec4> colors;
     int material = 0;
     Bounds local_bounds;
 };

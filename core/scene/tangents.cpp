@@ -121,6 +121,7 @@ std::size_t generate_tangents(MeshData& mesh, int uv_set) {
         if (acc[2 * i].weight > 0.0f && acc[2 * i + 1].weight > 0.0f) {
             split[i] = std::int64_t(mesh.vertices.size());
             mesh.vertices.push_back(mesh.vertices[i]);
+            if (!mesh.colors.empty()) mesh.colors.push_back(mesh.colors[i]);
         }
     }
     // Which side keeps the original: the heavier one.

@@ -6,6 +6,7 @@
 //   layout(location = FACET_ATTR_UV0)      in vec2 a_uv0;        // glTF convention: (0,0) = image top-left
 //   layout(location = FACET_ATTR_UV1)      in vec2 a_uv1;
 //   layout(location = FACET_ATTR_TANGENT)  in vec4 a_tangent;    // xyz along +u, w = handedness
+//   layout(location = FACET_ATTR_COLOR)    in vec4 a_color;      // linear rgba, (1,1,1,1) if none
 // In the vertex shader: world normal = DrawItem::normal_matrix * a_normal, world tangent =
 // vec4(mat3(model) * a_tangent.xyz, a_tangent.w). A vertex shader that only wants the locations
 // may `#define FACET_MATERIAL_ATTRIBUTES_ONLY` before including this file.
@@ -17,10 +18,12 @@
 // sRGB textures use sRGB internal formats, so every sample here is linear already.
 //
 // Use (fragment shader):
-//   MaterialSample m = sample_material(v_uv0, v_uv1, v_normal, v_tangent, gl_FrontFacing);
+//   MaterialSample m = sample_material(v_uv0, v_uv1, v_normal, v_tangent, gl_FrontFacing, v_color);
+//   (the vertex colour multiplies base colour and alpha, as glTF's COLOR_0; the overload without
+//   it reads as white)
 //   if (material_discard(m)) discard;          // alpha MASK
 //   // m.base_color, m.alpha, m.metallic, m.roughness, m.normal (world, unit), m.occlusion, m.emissive
-// Shadow / depth passes that only need coverage: material_alpha(uv0, uv1).
+// Shadow / depth passes that only need coverage: material_alpha(uv0, uv1) * vertex colour alpha.
 #ifndef FACET_MATERIAL_GLSL
 #define FACET_MATERIAL_GLSL
 
@@ -29,6 +32,7 @@
 #define FACET_ATTR_UV0 2
 #define FACET_ATTR_UV1 3
 #define FACET_ATTR_TANGENT 4
+#define FACET_ATTR_COLOR 5
 
 #define FACET_MATERIAL_BINDING 1
 #define FACET_UNIT_BASE_COLOR 0
@@ -95,9 +99,9 @@ bool material_discard(MaterialSample m) {
 
 // world_normal / world_tangent: interpolated, need not be normalized. front_facing: gl_FrontFacing.
 MaterialSample sample_material(vec2 uv0, vec2 uv1, vec3 world_normal, vec4 world_tangent,
-                               bool front_facing) {
+                               bool front_facing, vec4 vertex_color) {
     MaterialSample m;
-    vec4 base = u_material.base_color_factor;
+    vec4 base = u_material.base_color_factor * vertex_color;
     if (u_material.has0.x != 0) base *= texture(u_base_color_map, material_uv(0, uv0, uv1));
     m.base_color = base.rgb;
     m.alpha = base.a;
@@ -145,6 +149,11 @@ MaterialSample sample_material(vec2 uv0, vec2 uv1, vec3 world_normal, vec4 world
     m.emissive = u_material.emissive.rgb;
     if (u_material.has1.z != 0) m.emissive *= texture(u_emissive_map, material_uv(6, uv0, uv1)).rgb;
     return m;
+}
+
+MaterialSample sample_material(vec2 uv0, vec2 uv1, vec3 world_normal, vec4 world_tangent,
+                               bool front_facing) {
+    return sample_material(uv0, uv1, world_normal, world_tangent, front_facing, vec4(1.0));
 }
 
 #endif  // FACET_MATERIAL_ATTRIBUTES_ONLY

@@ -24,9 +24,10 @@ struct Surface {
     float alpha_cutoff;
 };
 
+// vertex_color: scene.vert's v_color (multiplies base colour and alpha).
 Surface surface_evaluate(vec3 world_pos, vec3 world_normal, vec4 world_tangent, vec2 uv0, vec2 uv1,
-                         bool front_facing) {
-    MaterialSample m = sample_material(uv0, uv1, world_normal, world_tangent, front_facing);
+                         bool front_facing, vec4 vertex_color) {
+    MaterialSample m = sample_material(uv0, uv1, world_normal, world_tangent, front_facing, vertex_color);
     Surface s;
     s.base_color = m.base_color;
     s.alpha = m.alpha;
@@ -41,6 +42,11 @@ Surface surface_evaluate(vec3 world_pos, vec3 world_normal, vec4 world_tangent, 
     s.alpha_mode = int(u_material.alpha.x);
     s.alpha_cutoff = u_material.alpha.y;
     return s;
+}
+
+Surface surface_evaluate(vec3 world_pos, vec3 world_normal, vec4 world_tangent, vec2 uv0, vec2 uv1,
+                         bool front_facing) {
+    return surface_evaluate(world_pos, world_normal, world_tangent, uv0, uv1, front_facing, vec4(1.0));
 }
 
 #endif

@@ -15,6 +15,7 @@ layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec4 v_tangent;
 layout(location = 3) in vec2 v_uv0;
 layout(location = 4) in vec2 v_uv1;
+layout(location = 5) in vec4 v_color;  // vertex colour (white without)
 
 layout(location = 0) out vec4 o_color;
 
@@ -31,7 +32,7 @@ layout(binding = 7) uniform sampler2DArray u_visibility;
 const float MAX_RADIANCE = 60000.0;
 
 void main() {
-    Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing);
+    Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing, v_color);
     if (s.alpha_mode == SURFACE_ALPHA_MASK && s.alpha < s.alpha_cutoff) discard;
     float alpha = s.alpha_mode == SURFACE_ALPHA_BLEND ? s.alpha : 1.0;
 

@@ -6,8 +6,9 @@
 
 layout(location = 0) in vec2 v_uv0;
 layout(location = 1) in vec2 v_uv1;
+layout(location = 2) in float v_alpha;  // vertex colour alpha (1 without colours)
 
 void main() {
-    if (int(u_material.alpha.x) == FACET_ALPHA_MASK && material_alpha(v_uv0, v_uv1) < u_material.alpha.y)
+    if (int(u_material.alpha.x) == FACET_ALPHA_MASK && material_alpha(v_uv0, v_uv1) * v_alpha < u_material.alpha.y)
         discard;
 }

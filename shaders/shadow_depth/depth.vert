@@ -3,15 +3,18 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 2) in vec2 a_uv0;
 layout(location = 3) in vec2 a_uv1;
+layout(location = 5) in vec4 a_color;  // vertex colour: its alpha multiplies the MASK coverage
 
 layout(location = 0) uniform mat4 u_light_view_proj;
 layout(location = 1) uniform mat4 u_model;
 
 layout(location = 0) out vec2 v_uv0;
 layout(location = 1) out vec2 v_uv1;
+layout(location = 2) out float v_alpha;
 
 void main() {
     v_uv0 = a_uv0;
     v_uv1 = a_uv1;
+    v_alpha = a_color.a;
     gl_Position = u_light_view_proj * (u_model * vec4(a_position, 1.0));
 }
