@@ -33,10 +33,11 @@ std::optional<glm::vec4> color_at(const MeshData& m, glm::vec3 p) {
 void check_color(const MeshData& m, glm::vec3 p, glm::vec4 expected) {
     const auto c = color_at(m, p);
     REQUIRE(c.has_value());
-    for (int k = 0; k < 4; ++k) CHECK_ABS((*c)[k], expected[k], 1e-6);
+    for (int k = 0; k < 4; ++k)
+        CHECK_ABS((*c)[k], expected[k], 1e-6);
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("BoxVertexColors: float VEC3 COLOR_0 is imported per vertex with alpha 1") {
     const auto path = test::asset_or_skip("gltf_khronos_more/BoxVertexColors/BoxVertexColors.gltf");
@@ -48,7 +49,8 @@ TEST_CASE("BoxVertexColors: float VEC3 COLOR_0 is imported per vertex with alpha
     // The file colours each corner of the unit cube by its position: (1, 0, 1) is magenta.
     for (std::size_t i = 0; i < m.vertices.size(); ++i) {
         const glm::vec3 p = m.vertices[i].position;
-        for (int k = 0; k < 3; ++k) CHECK_ABS(m.colors[i][k], p[k], 1e-6);
+        for (int k = 0; k < 3; ++k)
+            CHECK_ABS(m.colors[i][k], p[k], 1e-6);
         CHECK(m.colors[i].a == 1.0f);
     }
     check_color(m, {1, 0, 1}, {1, 0, 1, 1});
@@ -66,33 +68,38 @@ TEST_CASE("VertexColorTest: the checks mesh has its COLOR_0, the labels mesh has
     CHECK(labels->colors.empty());
     REQUIRE(checks->colors.size() == checks->vertices.size());
     // Accessor 10 (float VEC4), vertices 24, 28, 32, 40 and 4.
-    check_color(*checks, {0.2312217354774475f, 0.5717264413833618f, 0.48742246627807617f}, {0, 1, 0, 1});
-    check_color(*checks, {0.8234037756919861f, 0.5717264413833618f, 0.48742246627807617f}, {0, 0, 1, 1});
-    check_color(*checks, {-0.3165467381477356f, 0.5717264413833618f, 0.48742246627807617f}, {1, 0, 0, 1});
+    check_color(*checks, {0.2312217354774475f, 0.5717264413833618f, 0.48742246627807617f},
+                {0, 1, 0, 1});
+    check_color(*checks, {0.8234037756919861f, 0.5717264413833618f, 0.48742246627807617f},
+                {0, 0, 1, 1});
+    check_color(*checks, {-0.3165467381477356f, 0.5717264413833618f, 0.48742246627807617f},
+                {1, 0, 0, 1});
     check_color(*checks, {0.8234037756919861f, -0.2968601584434509f, 0.48742246627807617f},
                 {0.9960784316062927f, 0.9960784316062927f, 1, 1});
 }
 
 namespace {
 
-template <typename T>
-void append(std::vector<std::uint8_t>& out, const T& v) {
+template <typename T> void append(std::vector<std::uint8_t>& out, const T& v) {
     const auto* b = reinterpret_cast<const std::uint8_t*>(&v);
     out.insert(out.end(), b, b + sizeof(T));
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("normalized UNSIGNED_BYTE VEC3 and UNSIGNED_SHORT VEC4 colours are scaled to 0..1") {
     const auto dir = test::temp_dir("vertex-colors");
     // Buffer: positions of two triangles (72 bytes), ubyte rgb at stride 4 (12), ushort rgba (24).
     std::vector<std::uint8_t> bin;
     const float pos[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 0, 0, 3, 0, 0, 2, 1, 0};
-    for (float f : pos) append(bin, f);
+    for (float f : pos)
+        append(bin, f);
     const std::uint8_t ub[12] = {255, 0, 0, 0, 0, 128, 0, 0, 0, 0, 51, 0};
-    for (auto b : ub) append(bin, b);
+    for (auto b : ub)
+        append(bin, b);
     const std::uint16_t us[12] = {65535, 0, 0, 65535, 0, 32768, 0, 16384, 0, 0, 65535, 0};
-    for (auto u : us) append(bin, u);
+    for (auto u : us)
+        append(bin, u);
     REQUIRE(bin.size() == 108);
     test::write_text(dir / "colors.bin", std::string(bin.begin(), bin.end()));
     test::write_text(dir / "colors.gltf", R"({
