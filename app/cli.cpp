@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     {"render", "render one view headless (EGL) to a PNG; dumps and timing", cmd_render},
     {"view", "interactive window: orbit/fly camera, live panel, hot reload", cmd_view},
     {"graph", "compile a pipeline and print the plan; Graphviz dot, plan.json", cmd_graph},
+    {"info", "what a model file uses and what Facet does with each (no GPU needed)", cmd_info},
     {"compare", "compare two PNGs (e.g. a windowed screenshot with a headless render)", cmd_compare},
     {"bench", "speed against accuracy: shadow settings x MSAA against an exact reference", cmd_bench},
 };
@@ -51,7 +52,7 @@ std::string cli_markdown() {
           "build). `FACET_ROOT` says where `pipelines/` and `shaders/` are (default: the source\n"
           "tree the binary was built from); `FACET_LOG=debug|info|warn|error|quiet`;\n"
           "`FACET_EGL_PLATFORM=device` renders headless on a GPU through EGL devices.\n";
-    for (const CommandSpec* spec : {&render_spec(), &view_spec(), &graph_spec(), &compare_spec()}) {
+    for (const CommandSpec* spec : {&render_spec(), &view_spec(), &graph_spec(), &info_spec(), &compare_spec()}) {
         md << "\n### `facet " << spec->name << "`\n\n";
         std::string summary = spec->summary;
         std::replace(summary.begin(), summary.end(), '\n', ' ');

@@ -22,6 +22,7 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
 int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_graph(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_compare(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 // `facet render` makes a headless context per run. Tests inject a shared one instead (an EGL
 // display is terminated when its context goes, which would take other contexts with it).

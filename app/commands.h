@@ -11,6 +11,7 @@ const CommandSpec& render_spec();
 const CommandSpec& view_spec();
 const CommandSpec& graph_spec();
 const CommandSpec& compare_spec();
+const CommandSpec& info_spec();
 
 // The CLI reference as Markdown, for the README.
 std::string cli_markdown();

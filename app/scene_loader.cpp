@@ -20,6 +20,7 @@ Scene load_scene(const SceneSetup& setup) {
     } else {
         ImportOptions options;
         options.flip_v = setup.flip_v;
+        options.allow_unsupported = setup.allow_unsupported;
         try {
             for (const auto& m : setup.maps) add_map_override(options, m.slot + "=" + m.path);
             for (const auto& c : setup.color_spaces) add_color_space(options, c);

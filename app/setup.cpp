@@ -33,6 +33,9 @@ void add_scene_options(std::vector<OptionSpec>& o) {
     o.push_back({"--color-space", "SLOT=auto|linear|srgb",
                  "force how a map slot's textures are decoded (auto: sRGB for albedo/emissive)", true});
     o.push_back({"--flip-v", "", "flip texture V coordinates (models whose maps look upside down)"});
+    o.push_back({"--allow-unsupported", "",
+                 "load a glTF whose extensionsRequired names an extension Facet does not support "
+                 "(exit 2 otherwise); it renders without it, with a warning"});
     o.push_back({"--env", "FILE.hdr|sky",
                  "image-based lighting from an equirectangular Radiance .hdr, or 'sky' for the "
                  "procedural sky (no file); without --pipeline it uses pipelines/forward_ibl.json"});
@@ -91,6 +94,7 @@ SceneSetup scene_setup_from(const ParsedArgs& args) {
         s.color_spaces.push_back(c);
     }
     s.flip_v = args.has("--flip-v");
+    s.allow_unsupported = args.has("--allow-unsupported");
     s.env = args.get_or("--env", "");
     return s;
 }

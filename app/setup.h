@@ -24,6 +24,7 @@ struct SceneSetup {
     std::vector<MapArg> maps;         // overrides of material maps (every material)
     std::vector<std::string> color_spaces;  // "SLOT=auto|linear|srgb"
     bool flip_v = false;
+    bool allow_unsupported = false;   // --allow-unsupported: load files requiring unsupported extensions
     std::string env;                  // --env as given (the pipeline applies it: PipelineSetup)
 };
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/log.h"
+#include "core/scene/gltf_features.h"
 #include "core/scene/import.h"
 
 namespace facet {
@@ -263,6 +264,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     }
 
     GltfInfo info;
+    info.features = scan_gltf_features(doc, name);
 
     // Buffers: every byte a view may reach must exist.
     const json& buffers = r.array(doc, "buffers");
@@ -531,9 +533,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             const std::string cw = log::format("camera {}", cam);
             auto type = c.find("type");
             const bool ortho = type != c.end() && type->is_string() && type->get<std::string>() == "orthographic";
-            if (ortho) {
-                info.warnings.push_back(log::format("{}: orthographic camera '{}' ignored (Facet's cameras are perspective)", name, node_name));
-            } else {
+            if (!ortho) {  // orthographic ones are in the feature report
                 auto pit = c.find("perspective");
                 if (pit == c.end() || !pit->is_object()) r.fail(cw + ": no 'perspective' object");
                 GltfCameraInfo ci;
@@ -581,10 +581,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                         out.intensity = float(r.number(l, "intensity", 1.0, lw));
                         out.casts_shadow = true;
                         info.lights.push_back(out);
-                    } else {
-                        info.warnings.push_back(log::format("{}: {} light '{}' ignored (Facet draws directional lights)",
-                                                            name, t.empty() ? "untyped" : t, lname));
-                    }
+                    }  // other kinds are counted in the feature report
                 }
             }
         }

@@ -44,6 +44,7 @@ struct GltfInfo {
     // assimp_material_order[k] is the JSON index of Assimp's material k.
     std::vector<int> assimp_material_order;
     std::vector<std::string> material_names;  // JSON names ("" if none), by JSON index
+    std::vector<FileFeature> features;        // scan_gltf_features (core/scene/gltf_features.h)
 };
 
 // `bytes` is the whole .gltf or .glb file; `base_dir` resolves external buffers (empty: none can

@@ -40,6 +40,9 @@ struct ImportOptions {
     bool generate_tangents = false;  // regenerate even when the file has tangents
     bool sibling_maps = true;        // OBJ / FBX: pick up unreferenced maps by file name
     bool strict_textures = false;    // a missing / corrupt model texture throws instead of warning
+    // glTF: load a file whose extensionsRequired names an extension Facet does not support
+    // (a SceneError otherwise); its features are still reported as ignored.
+    bool allow_unsupported = false;
 };
 
 // "albedo=path/to/file.png" → options.map_overrides; throws SceneError on an unknown slot.

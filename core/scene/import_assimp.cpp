@@ -13,6 +13,7 @@
 
 #include "core/log.h"
 #include "core/scene/assimp_safe_io.h"
+#include "core/scene/gltf_features.h"
 #include "core/scene/gltf_json.h"
 #include "core/scene/import.h"
 #include "core/scene/legacy_maps.h"
@@ -466,13 +467,7 @@ void convert_lights_cameras(Context& cx) {
     } else {
         for (unsigned i = 0; i < cx.ai->mNumLights; ++i) {
             const aiLight* l = cx.ai->mLights[i];
-            if (l->mType != aiLightSource_DIRECTIONAL) {
-                const std::string msg = log::format("{}: light '{}' ignored (Facet draws directional lights)",
-                                                    cx.name, l->mName.C_Str());
-                log::warn("{}", msg);
-                s.warnings.push_back(msg);
-                continue;
-            }
+            if (l->mType != aiLightSource_DIRECTIONAL) continue;  // in the feature report
             const glm::mat4 w = node_world(cx.ai, l->mName);
             glm::vec3 d = glm::mat3(w) * glm::vec3(l->mDirection.x, l->mDirection.y, l->mDirection.z);
             if (!(glm::length(d) > 0.0f) || !std::isfinite(glm::length(d))) d = glm::vec3(0, -1, 0);
@@ -530,6 +525,18 @@ void convert_lights_cameras(Context& cx) {
 
 bool is_gltf_ext(const std::string& ext) { return ext == "gltf" || ext == "glb"; }
 
+// Nothing dropped in silence: each ignored or partly supported feature warned about once.
+void report_features(Context& cx) {
+    Scene& s = cx.scene;
+    s.features = cx.gltf_info ? cx.gltf_info->features : scan_assimp_features(cx.ai);
+    for (const auto& f : s.features) {
+        if (f.support == Support::Supported || f.quiet) continue;
+        std::string msg = warning_text(cx.name, f);
+        log::warn("{}", msg);
+        s.warnings.push_back(std::move(msg));
+    }
+}
+
 Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
     if (!ai) {
         std::string why = importer.GetErrorString();
@@ -564,9 +571,11 @@ Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
     cx.scene.update_bounds();
     if (!cx.scene.bounds.valid()) throw SceneError(cx.name + ": the geometry has no finite extent");
     convert_lights_cameras(cx);
-    log::info("{}: {} meshes, {} instances, {} triangles, {} materials, {} textures, {} lights, {} cameras",
+    report_features(cx);
+    log::info("{}: {} meshes, {} instances, {} triangles, {} materials, {} textures, {} lights, {} cameras{}",
               cx.name, cx.scene.meshes.size(), cx.scene.instances.size(), cx.scene.triangle_count(),
-              cx.scene.materials.size(), cx.scene.textures.size(), cx.scene.lights.size(), cx.scene.cameras.size());
+              cx.scene.materials.size(), cx.scene.textures.size(), cx.scene.lights.size(), cx.scene.cameras.size(),
+              ignored_suffix(cx.scene.features));
     return std::move(cx.scene);
 }
 
@@ -610,6 +619,7 @@ Scene import_scene(const std::filesystem::path& path, const ImportOptions& optio
         cx.gltf = true;
         const auto bytes = read_all(path, name);
         info = read_gltf_info(bytes, ext == "glb", cx.dir, name);
+        check_required_extensions(info.features, name, options.allow_unsupported);
         cx.gltf_info = &info;
     }
     if (ext == "obj") check_obj_faces(read_all(path, name), name);
@@ -631,6 +641,7 @@ Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_
     if (is_gltf_ext(ext)) {
         cx.gltf = true;
         info = read_gltf_info(bytes, ext == "glb", {}, cx.name);
+        check_required_extensions(info.features, cx.name, options.allow_unsupported);
         cx.gltf_info = &info;
     }
     Assimp::Importer importer;

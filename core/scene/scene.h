@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "core/image/image.h"
+#include "core/scene/ignored_features.h"
 
 namespace facet {
 
@@ -154,6 +155,9 @@ struct Scene {
     // Non-fatal problems met while importing (missing textures, ignored lights...), each also
     // logged once as a warning.
     std::vector<std::string> warnings;
+    // What the file uses, one entry per name (core/scene/ignored_features.h): the ignored and
+    // partly supported ones are each warned about once and named in the summary line.
+    std::vector<FileFeature> features;
 
     void update_bounds();
     std::size_t triangle_count() const;

@@ -178,7 +178,9 @@ TEST_CASE("a glTF camera and directional light import with their node transforms
     CHECK_ABS(l.direction.z, 0.0, 1e-6);
     CHECK(l.casts_shadow);
     REQUIRE(s.warnings.size() == 1);
-    CHECK(s.warnings[0].find("point light 'bulb' ignored") != std::string::npos);
+    // Reported once per kind (issue 16), with the count, not once per light.
+    CHECK(s.warnings[0] == (dir / "lit.gltf").string() +
+                               ": 1 point light is not supported: skipped (Facet draws directional lights)");
 
     REQUIRE(s.cameras.size() == 1);
     const Camera& c = s.cameras[0];

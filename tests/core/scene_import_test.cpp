@@ -242,7 +242,11 @@ TEST_CASE("import every shared glTF test model: counts, slots, colour spaces, no
         MESSAGE(c.rel << ": " << s.meshes.size() << " meshes, " << s.instances.size() << " instances, "
                       << s.materials.size() << " materials, " << s.textures.size() << " textures, "
                       << s.triangle_count() << " triangles, " << s.warnings.size() << " warnings");
-        CHECK(s.warnings.empty());
+        // No warning beyond the feature report (issue 16: TextureTransformMultiTest also uses
+        // KHR_materials_unlit and KHR_materials_clearcoat, which Facet ignores).
+        std::size_t reported = 0;
+        for (const auto& f : s.features) reported += f.support != Support::Supported && !f.quiet;
+        CHECK(s.warnings.size() == reported);
         if (c.materials) CHECK(s.materials.size() == c.materials);
         const Material* m = nullptr;
         for (const auto& mm : s.materials)

@@ -1,0 +1,129 @@
+// `facet info FILE`: what a model file uses and what Facet does with each (issue 16: nothing
+// dropped in silence). Imports on the CPU only (no GL context), so it runs anywhere.
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/errors.h"
+#include "app/options.h"
+#include "core/scene/import.h"
+
+namespace facet::app {
+
+const CommandSpec& info_spec() {
+    static const CommandSpec spec = [] {
+        CommandSpec s;
+        s.name = "info";
+        s.summary =
+            "Load a model without a GPU and list what it holds and what Facet does with each part:\n"
+            "counts, extensions used and required, vertex attributes, skins, morph targets,\n"
+            "animations, light kinds; each marked supported, partly or ignored.";
+        s.synopsis = {"info FILE [--json]"};
+        s.positionals = {"FILE"};
+        s.options = {{"--json", "", "print the same as one JSON object"}};
+        s.notes = "A file whose extensionsRequired names an unsupported extension is listed (marked "
+                  "required), not refused.\nExit codes: 0 listed, 2 unreadable or malformed file.\n";
+        return s;
+    }();
+    return spec;
+}
+
+namespace {
+
+// The import gives Facet's own lights / camera when the file has none (scene.cpp names them).
+bool default_lights(const Scene& s) {
+    return s.lights.size() == 2 && s.lights[0].name == "key" && s.lights[1].name == "fill";
+}
+bool default_camera(const Scene& s) { return s.cameras.size() == 1 && s.cameras[0].name == "orbit"; }
+
+std::string section_of(const FileFeature& f) {
+    if (f.kind == "extension") return "extensions";
+    if (f.kind == "attribute") return "attributes";
+    return "other";
+}
+
+std::string text_report(const Scene& s) {
+    std::ostringstream o;
+    o << s.source << "\n";
+    o << "  meshes " << s.meshes.size() << ", instances " << s.instances.size() << ", triangles "
+      << s.triangle_count() << ", materials " << s.materials.size() << ", textures " << s.textures.size()
+      << "\n";
+    o << "  lights: " << s.lights.size() << " directional"
+      << (default_lights(s) ? " (Facet's default key + fill: the file has none it can draw)" : "");
+    for (const auto& f : s.features)
+        if (f.kind == "light") o << ", " << f.count << " " << f.name << " (skipped)";
+    o << "\n  cameras: " << s.cameras.size()
+      << (default_camera(s) ? " (Facet's framing orbit: the file has none)" : "") << "\n";
+    for (const char* section : {"extensions", "attributes", "other"}) {
+        bool any = false;
+        for (const auto& f : s.features) {
+            if (section_of(f) != section) continue;
+            if (!any) o << "  " << section << ":\n";
+            any = true;
+            std::string label = describe(f);
+            if (f.required_index >= 0) label += " [required]";
+            o << "    " << label << ": " << support_name(f.support);
+            if (!f.effect.empty()) o << ": " << f.effect;
+            o << "\n";
+        }
+        if (!any && std::string(section) == "extensions") o << "  extensions: none\n";
+    }
+    const std::string ignored = ignored_suffix(s.features);
+    o << "  ignored: " << (ignored.empty() ? "nothing" : ignored.substr(std::string("; ignored: ").size()))
+      << "\n";
+    return o.str();
+}
+
+std::string json_report(const Scene& s) {
+    using json = nlohmann::ordered_json;
+    json j;
+    j["file"] = s.source;
+    j["meshes"] = s.meshes.size();
+    j["instances"] = s.instances.size();
+    j["triangles"] = s.triangle_count();
+    j["materials"] = s.materials.size();
+    j["textures"] = s.textures.size();
+    j["directional_lights"] = s.lights.size();
+    j["default_lights"] = default_lights(s);
+    j["cameras"] = s.cameras.size();
+    j["default_camera"] = default_camera(s);
+    j["features"] = json::array();
+    for (const auto& f : s.features) {
+        json e;
+        e["kind"] = f.kind;
+        e["name"] = f.name;
+        e["count"] = f.count;
+        e["unit"] = f.unit;
+        e["support"] = support_name(f.support);
+        e["effect"] = f.effect;
+        e["required"] = f.required_index >= 0;
+        j["features"].push_back(e);
+    }
+    return j.dump(2) + "\n";
+}
+
+}  // namespace
+
+int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostream&) {
+    const CommandSpec& spec = info_spec();
+    const ParsedArgs a = parse_args(spec, args);
+    if (a.help) {
+        out << format_help(spec);
+        return kExitOk;
+    }
+    ImportOptions options;
+    options.allow_unsupported = true;  // listing a file is never refused for what it requires
+    Scene scene;
+    try {
+        scene = import_scene(a.positionals.front(), options);
+    } catch (const SceneError& e) {
+        throw input_error(std::string("cannot load scene: ") + e.what());
+    }
+    out << (a.has("--json") ? json_report(scene) : text_report(scene));
+    return kExitOk;
+}
+
+}  // namespace facet::app

@@ -1,0 +1,132 @@
+// Wording of the feature report, and how Facet treats each glTF extension it may meet.
+#include "core/scene/ignored_features.h"
+
+#include <map>
+
+#include "core/log.h"
+
+namespace facet {
+
+namespace {
+
+// Kinds described by a count ("2 point lights") rather than by a name ("extension X (3 materials)").
+bool counted_kind(const FileFeature& f) {
+    return f.kind == "light" || f.kind == "skin" || f.kind == "animation" || f.kind == "camera";
+}
+
+std::string counted_label(const FileFeature& f) {
+    const bool plural = f.count != 1;
+    if (f.kind == "light") return log::format("{} {} light{}", f.count, f.name, plural ? "s" : "");
+    if (f.kind == "camera") return log::format("{} {} camera{}", f.count, f.name, plural ? "s" : "");
+    return log::format("{} {}{}", f.count, f.kind, plural ? "s" : "");
+}
+
+// "1 material", "2 meshes".
+std::string amount(int n, const std::string& unit) {
+    std::string u = unit;
+    if (n == 1 && u.ends_with("es") && (u.ends_with("shes") || u.ends_with("xes"))) u.resize(u.size() - 2);
+    else if (n == 1 && u.ends_with('s')) u.pop_back();
+    return log::format("{} {}", n, u);
+}
+
+struct ExtensionRule {
+    Support support;
+    const char* effect;
+};
+
+// Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
+// KHR_materials_emissive_strength and KHR_lights_punctual (directional only; other kinds are
+// reported as lights). Assimp 5.2.5 decodes the others listed here into aiMaterial keys that
+// Facet's glTF material path (import_assimp.cpp gltf_material) does not read, except the
+// specular-glossiness diffuse texture, which the base-colour fallback to aiTextureType_DIFFUSE
+// picks up.
+const std::map<std::string, ExtensionRule>& extension_rules() {
+    static const std::map<std::string, ExtensionRule> rules = {
+        {"KHR_texture_transform", {Support::Supported, "offset, rotation, scale and texCoord per texture"}},
+        {"KHR_materials_emissive_strength", {Support::Supported, "emissive strength"}},
+        {"KHR_lights_punctual", {Support::Supported, "directional lights (point and spot lights are listed apart)"}},
+        {"KHR_draco_mesh_compression",
+         {Support::Partial, "decoded by Assimp's Draco support; not tested with Facet"}},
+        {"KHR_materials_pbrSpecularGlossiness",
+         {Support::Partial, "the diffuse texture is used as base colour; diffuse factor, specular and "
+                            "glossiness are ignored (metallic 1, roughness 1)"}},
+        {"KHR_materials_unlit", {Support::Ignored, "shaded as lit"}},
+        {"KHR_materials_sheen", {Support::Ignored, "rendered without sheen"}},
+        {"KHR_materials_clearcoat", {Support::Ignored, "rendered without clearcoat"}},
+        {"KHR_materials_transmission", {Support::Ignored, "rendered opaque (no transmission)"}},
+        {"KHR_materials_volume", {Support::Ignored, "rendered without volume (thickness, attenuation)"}},
+        {"KHR_materials_ior", {Support::Ignored, "index of refraction 1.5 is used"}},
+        {"KHR_materials_specular", {Support::Ignored, "rendered with the default specular (F0 0.04, white)"}},
+        {"KHR_materials_iridescence", {Support::Ignored, "rendered without iridescence"}},
+        {"KHR_materials_anisotropy", {Support::Ignored, "rendered isotropic"}},
+        {"KHR_materials_dispersion", {Support::Ignored, "rendered without dispersion"}},
+        {"KHR_materials_variants", {Support::Ignored, "the default materials are shown"}},
+        {"KHR_texture_basisu", {Support::Ignored, "KTX2 / Basis images are not decoded"}},
+        {"EXT_texture_webp", {Support::Ignored, "WebP images are not decoded"}},
+        {"KHR_mesh_quantization", {Support::Ignored, "quantized attributes are not dequantized"}},
+        {"EXT_meshopt_compression", {Support::Ignored, "compressed buffers are not decoded"}},
+        {"EXT_mesh_gpu_instancing", {Support::Ignored, "only the node itself is drawn, not its instances"}},
+        {"KHR_animation_pointer", {Support::Ignored, "animations are not played"}},
+        {"KHR_xmp_json_ld", {Support::Ignored, "metadata is not read"}},
+    };
+    return rules;
+}
+
+}  // namespace
+
+FileFeature gltf_extension_support(const std::string& name) {
+    FileFeature f;
+    f.kind = "extension";
+    f.name = name;
+    const auto& rules = extension_rules();
+    if (auto it = rules.find(name); it != rules.end()) {
+        f.support = it->second.support;
+        f.effect = it->second.effect;
+    } else {
+        f.support = Support::Ignored;
+        f.effect = "not known to Facet; ignored";
+    }
+    return f;
+}
+
+const char* support_name(Support s) {
+    switch (s) {
+    case Support::Supported: return "supported";
+    case Support::Partial: return "partly";
+    case Support::Ignored: return "ignored";
+    }
+    return "?";
+}
+
+std::string describe(const FileFeature& f) {
+    if (counted_kind(f)) return counted_label(f);
+    std::string out = f.name.empty() ? f.kind : f.kind + " " + f.name;
+    if (f.count > 0) out += " (" + amount(f.count, f.unit) + ")";
+    return out;
+}
+
+std::string short_label(const FileFeature& f) {
+    if (counted_kind(f)) return counted_label(f);
+    return f.name.empty() ? f.kind : f.name;
+}
+
+std::string warning_text(const std::string& file, const FileFeature& f) {
+    const bool plural = counted_kind(f) && f.count != 1;
+    const char* verb = plural ? "are" : "is";
+    const char* how = f.support == Support::Partial ? "only partly supported" : "not supported";
+    std::string text = log::format("{}: {} {} {}: {}", file, describe(f), verb, how, f.effect);
+    if (f.required_index >= 0) text += " (the file lists it in extensionsRequired)";
+    return text;
+}
+
+std::string ignored_suffix(const std::vector<FileFeature>& features) {
+    std::string out;
+    for (const auto& f : features) {
+        if (f.support == Support::Supported || f.quiet) continue;
+        out += out.empty() ? "; ignored: " : ", ";
+        out += short_label(f);
+    }
+    return out;
+}
+
+}  // namespace facet

@@ -1,0 +1,74 @@
+// `facet info` and `--allow-unsupported` (issue 16: nothing dropped in silence).
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/app/app_test_support.h"
+
+using namespace facet;
+namespace fs = std::filesystem;
+
+TEST_CASE("facet info lists what SheenChair uses and what Facet ignores") {
+    const auto p = test::asset_or_skip("gltf_khronos_more/SheenChair/SheenChair.gltf");
+    if (p.empty()) return;
+    const auto r = test::run_facet({"info", p.string()});
+    INFO(r.out << r.err);
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("KHR_materials_sheen (") != std::string::npos);
+    CHECK(r.out.find("materials): ignored: rendered without sheen\n") != std::string::npos);
+    CHECK(r.out.find("KHR_texture_transform") != std::string::npos);
+    CHECK(r.out.find("POSITION (") != std::string::npos);
+    CHECK(r.out.find("  ignored: KHR_materials_sheen, KHR_materials_variants") != std::string::npos);
+
+    const auto j = test::run_facet({"info", p.string(), "--json"});
+    REQUIRE(j.code == 0);
+    const auto doc = nlohmann::json::parse(j.out);
+    CHECK(doc["meshes"].get<int>() > 0);
+    int sheen = 0;
+    for (const auto& f : doc["features"])
+        if (f["name"] == "KHR_materials_sheen") {
+            ++sheen;
+            CHECK(f["support"] == "ignored");
+        }
+    CHECK(sheen == 1);
+}
+
+TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsupported") {
+    const auto p = test::asset_or_skip("gltf_khronos_more/SpecGlossVsMetalRough/SpecGlossVsMetalRough.gltf");
+    if (p.empty()) return;
+    test::use_test_context();
+    const fs::path dir = test::temp_dir("allow_unsupported");
+    const std::vector<std::string> base = {"render", "--scene", p.string(), "--size", "64x64", "--out",
+                                           (dir / "out.png").string()};
+    const auto refused = test::run_facet(base);
+    CHECK(refused.code == 2);
+    CHECK(refused.err.find(p.string() + ": /extensionsRequired/0: the file requires "
+                                        "KHR_materials_pbrSpecularGlossiness") != std::string::npos);
+    CHECK(refused.err.find("--allow-unsupported") != std::string::npos);
+    CHECK(!fs::exists(dir / "out.png"));
+
+    auto allowed_args = base;
+    allowed_args.push_back("--allow-unsupported");
+    const auto allowed = test::run_facet(allowed_args);
+    INFO(allowed.err);
+    CHECK(allowed.code == 0);
+    CHECK(fs::exists(dir / "out.png"));
+
+    // info lists it as required instead of refusing it.
+    const auto info = test::run_facet({"info", p.string()});
+    CHECK(info.code == 0);
+    CHECK(info.out.find("KHR_materials_pbrSpecularGlossiness (") != std::string::npos);
+    CHECK(info.out.find("[required]: partly: ") != std::string::npos);
+}
+
+TEST_CASE("facet info: bad input exits 2 with the JSON pointer") {
+    const fs::path dir = test::temp_dir("info_bad");
+    const fs::path p = dir / "bad.gltf";
+    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsRequired":[3],"scenes":[{"nodes":[]}]})";
+    const auto r = test::run_facet({"info", p.string()});
+    CHECK(r.code == 2);
+    CHECK(r.err.find(p.string() + ": /extensionsRequired/0: must be a string") != std::string::npos);
+    const auto missing = test::run_facet({"info", (dir / "none.gltf").string()});
+    CHECK(missing.code == 2);
+    CHECK(missing.err.find("file not found") != std::string::npos);
+}
