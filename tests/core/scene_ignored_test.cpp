@@ -180,3 +180,18 @@ TEST_CASE("ignored features: synthetic extensionsRequired / extensionsUsed") {
                                         "(the file lists it in extensionsRequired)");
     CHECK(ignored_suffix(s.features) == "; ignored: EXT_made_up");
 }
+
+TEST_CASE("ignored features: an OBJ's vertex colours are reported through Assimp's scene") {
+    const fs::path dir = test::temp_dir("ignored_features_obj");
+    test::write_text(dir / "tri.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n");
+    const Scene s = load(dir / "tri.obj");
+    const FileFeature* f = find(s, "attribute", "vertex colours");
+    REQUIRE(f);
+    CHECK(f->count == 1);
+    REQUIRE(s.warnings.size() == 1);
+    CHECK(s.warnings[0] == (dir / "tri.obj").string() +
+                               ": attribute vertex colours (1 mesh) is not supported: vertex colours are not drawn");
+    // Without colours: nothing to report.
+    test::write_text(dir / "plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    CHECK(load(dir / "plain.obj").features.empty());
+}
