@@ -18,14 +18,16 @@ const CommandSpec& info_spec() {
         CommandSpec s;
         s.name = "info";
         s.summary =
-            "Load a model without a GPU and list what it holds and what Facet does with each part:\n"
+            "Load a model without a GPU and list what it holds and what Facet does with each "
+            "part:\n"
             "counts, extensions used and required, vertex attributes, skins, morph targets,\n"
             "animations, light kinds; each marked supported, partly or ignored.";
         s.synopsis = {"info FILE [--json]"};
         s.positionals = {"FILE"};
         s.options = {{"--json", "", "print the same as one JSON object"}};
-        s.notes = "A file whose extensionsRequired names an unsupported extension is listed (marked "
-                  "required), not refused.\nExit codes: 0 listed, 2 unreadable or malformed file.\n";
+        s.notes =
+            "A file whose extensionsRequired names an unsupported extension is listed (marked "
+            "required), not refused.\nExit codes: 0 listed, 2 unreadable or malformed file.\n";
         return s;
     }();
     return spec;
@@ -37,7 +39,9 @@ namespace {
 bool default_lights(const Scene& s) {
     return s.lights.size() == 2 && s.lights[0].name == "key" && s.lights[1].name == "fill";
 }
-bool default_camera(const Scene& s) { return s.cameras.size() == 1 && s.cameras[0].name == "orbit"; }
+bool default_camera(const Scene& s) {
+    return s.cameras.size() == 1 && s.cameras[0].name == "orbit";
+}
 
 std::string section_of(const FileFeature& f) {
     if (f.kind == "extension") return "extensions";
@@ -49,8 +53,8 @@ std::string text_report(const Scene& s) {
     std::ostringstream o;
     o << s.source << "\n";
     o << "  meshes " << s.meshes.size() << ", instances " << s.instances.size() << ", triangles "
-      << s.triangle_count() << ", materials " << s.materials.size() << ", textures " << s.textures.size()
-      << "\n";
+      << s.triangle_count() << ", materials " << s.materials.size() << ", textures "
+      << s.textures.size() << "\n";
     o << "  lights: " << s.lights.size() << " directional"
       << (default_lights(s) ? " (Facet's default key + fill: the file has none it can draw)" : "");
     for (const auto& f : s.features)
@@ -72,8 +76,8 @@ std::string text_report(const Scene& s) {
         if (!any && std::string(section) == "extensions") o << "  extensions: none\n";
     }
     const std::string ignored = ignored_suffix(s.features);
-    o << "  ignored: " << (ignored.empty() ? "nothing" : ignored.substr(std::string("; ignored: ").size()))
-      << "\n";
+    o << "  ignored: "
+      << (ignored.empty() ? "nothing" : ignored.substr(std::string("; ignored: ").size())) << "\n";
     return o.str();
 }
 
@@ -105,7 +109,7 @@ std::string json_report(const Scene& s) {
     return j.dump(2) + "\n";
 }
 
-}  // namespace
+} // namespace
 
 int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostream&) {
     const CommandSpec& spec = info_spec();
@@ -115,7 +119,7 @@ int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostre
         return kExitOk;
     }
     ImportOptions options;
-    options.allow_unsupported = true;  // listing a file is never refused for what it requires
+    options.allow_unsupported = true; // listing a file is never refused for what it requires
     Scene scene;
     try {
         scene = import_scene(a.positionals.front(), options);
@@ -126,4 +130,4 @@ int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return kExitOk;
 }
 
-}  // namespace facet::app
+} // namespace facet::app

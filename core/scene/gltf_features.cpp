@@ -21,10 +21,12 @@ std::vector<std::string> name_list(const json& doc, const char* key, const std::
     std::vector<std::string> out;
     auto it = doc.find(key);
     if (it == doc.end()) return out;
-    if (!it->is_array()) throw SceneError(log::format("{}: /{}: must be an array of extension names", name, key));
+    if (!it->is_array())
+        throw SceneError(log::format("{}: /{}: must be an array of extension names", name, key));
     for (std::size_t i = 0; i < it->size(); ++i) {
         if (!(*it)[i].is_string())
-            throw SceneError(log::format("{}: /{}/{}: must be a string (an extension name)", name, key, i));
+            throw SceneError(
+                log::format("{}: /{}/{}: must be a string (an extension name)", name, key, i));
         out.push_back((*it)[i].get<std::string>());
     }
     return out;
@@ -33,7 +35,8 @@ std::vector<std::string> name_list(const json& doc, const char* key, const std::
 // Which objects of which top-level array carry each extension: owners[ext][collection] = indices.
 using Owners = std::map<std::string, std::map<std::string, std::set<std::size_t>>>;
 
-void collect_extensions(const json& j, const std::string& collection, std::size_t index, Owners& owners) {
+void collect_extensions(const json& j, const std::string& collection, std::size_t index,
+                        Owners& owners) {
     if (j.is_object()) {
         for (auto it = j.begin(); it != j.end(); ++it) {
             if (it.key() == "extensions" && it.value().is_object()) {
@@ -45,7 +48,8 @@ void collect_extensions(const json& j, const std::string& collection, std::size_
             if (it.key() != "extras") collect_extensions(it.value(), collection, index, owners);
         }
     } else if (j.is_array()) {
-        for (const auto& v : j) collect_extensions(v, collection, index, owners);
+        for (const auto& v : j)
+            collect_extensions(v, collection, index, owners);
     }
 }
 
@@ -53,10 +57,13 @@ Owners extension_owners(const json& doc) {
     Owners owners;
     for (auto it = doc.begin(); it != doc.end(); ++it) {
         if (it.value().is_array()) {
-            for (std::size_t i = 0; i < it.value().size(); ++i) collect_extensions(it.value()[i], it.key(), i, owners);
+            for (std::size_t i = 0; i < it.value().size(); ++i)
+                collect_extensions(it.value()[i], it.key(), i, owners);
         } else if (it.key() == "extensions" && it.value().is_object()) {
-            for (auto e = it.value().begin(); e != it.value().end(); ++e) owners[e.key()];
-            for (auto e = it.value().begin(); e != it.value().end(); ++e) collect_extensions(e.value(), "", 0, owners);
+            for (auto e = it.value().begin(); e != it.value().end(); ++e)
+                owners[e.key()];
+            for (auto e = it.value().begin(); e != it.value().end(); ++e)
+                collect_extensions(e.value(), "", 0, owners);
         }
     }
     return owners;
@@ -70,8 +77,10 @@ void add_extensions(const json& doc, const std::string& name, std::vector<FileFe
     auto add_name = [&](const std::string& n) {
         if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
     };
-    for (const auto& n : required) add_name(n);
-    for (const auto& [n, by] : owners) add_name(n);
+    for (const auto& n : required)
+        add_name(n);
+    for (const auto& [n, by] : owners)
+        add_name(n);
     for (const auto& n : names) {
         FileFeature f = gltf_extension_support(n);
         if (auto it = std::find(required.begin(), required.end(), n); it != required.end())
@@ -103,7 +112,7 @@ FileFeature attribute_feature(const std::string& attr) {
     } else if (attr.rfind("COLOR_", 0) == 0) {
         f.effect = "vertex colours are not drawn";
     } else if (attr.rfind("JOINTS_", 0) == 0 || attr.rfind("WEIGHTS_", 0) == 0) {
-        f.quiet = true;  // the skin entry warns for them
+        f.quiet = true; // the skin entry warns for them
         f.effect = "skinning is not applied (see skins)";
     } else {
         f.effect = "not read";
@@ -120,7 +129,7 @@ FileFeature counted(const char* kind, const std::string& name, int count, const 
     return f;
 }
 
-}  // namespace
+} // namespace
 
 std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& name) {
     std::vector<FileFeature> out;
@@ -136,8 +145,10 @@ std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& 
             bool morph = false;
             for (const auto& p : *prims) {
                 if (auto a = p.find("attributes"); a != p.end() && a->is_object())
-                    for (auto it = a->begin(); it != a->end(); ++it) ++attributes[it.key()];
-                if (auto t = p.find("targets"); t != p.end() && t->is_array() && !t->empty()) morph = true;
+                    for (auto it = a->begin(); it != a->end(); ++it)
+                        ++attributes[it.key()];
+                if (auto t = p.find("targets"); t != p.end() && t->is_array() && !t->empty())
+                    morph = true;
             }
             morph_meshes += morph;
         }
@@ -156,15 +167,18 @@ std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& 
         auto it = doc.find(key);
         return it != doc.end() && it->is_array() ? int(it->size()) : 0;
     };
-    if (int n = size_of("skins")) out.push_back(counted("skin", "", n, "meshes are drawn undeformed (bind pose)"));
-    if (int n = size_of("animations")) out.push_back(counted("animation", "", n, "the static pose is drawn"));
+    if (int n = size_of("skins"))
+        out.push_back(counted("skin", "", n, "meshes are drawn undeformed (bind pose)"));
+    if (int n = size_of("animations"))
+        out.push_back(counted("animation", "", n, "the static pose is drawn"));
 
     // Light kinds and orthographic cameras, counted per node that uses them (as they are drawn).
     const json* lights = nullptr;
     if (auto ext = doc.find("extensions"); ext != doc.end() && ext->is_object())
         if (auto lp = ext->find("KHR_lights_punctual"); lp != ext->end() && lp->is_object())
             if (auto l = lp->find("lights"); l != lp->end() && l->is_array()) lights = &*l;
-    const json* cameras = doc.contains("cameras") && doc["cameras"].is_array() ? &doc["cameras"] : nullptr;
+    const json* cameras =
+        doc.contains("cameras") && doc["cameras"].is_array() ? &doc["cameras"] : nullptr;
     std::map<std::string, int> light_kinds;
     int ortho = 0;
     if (auto nodes = doc.find("nodes"); nodes != doc.end() && nodes->is_array()) {
@@ -180,27 +194,36 @@ std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& 
             auto lp = ext->find("KHR_lights_punctual");
             if (lp == ext->end() || !lp->is_object()) continue;
             auto li = lp->find("light");
-            if (li == lp->end() || !li->is_number_unsigned() || li->get<std::size_t>() >= lights->size()) continue;
+            if (li == lp->end() || !li->is_number_unsigned() ||
+                li->get<std::size_t>() >= lights->size())
+                continue;
             const json& l = (*lights)[li->get<std::size_t>()];
-            std::string type = l.is_object() && l.contains("type") && l["type"].is_string() ? l["type"].get<std::string>() : "";
+            std::string type = l.is_object() && l.contains("type") && l["type"].is_string()
+                                   ? l["type"].get<std::string>()
+                                   : "";
             if (type != "directional") ++light_kinds[type.empty() ? "untyped" : type];
         }
     }
     for (const auto& [kind, n] : light_kinds)
         out.push_back(counted("light", kind, n, "skipped (Facet draws directional lights)"));
-    if (ortho) out.push_back(counted("camera", "orthographic", ortho, "skipped (Facet's cameras are perspective)"));
+    if (ortho)
+        out.push_back(
+            counted("camera", "orthographic", ortho, "skipped (Facet's cameras are perspective)"));
     return out;
 }
 
-void check_required_extensions(const std::vector<FileFeature>& features, const std::string& name, bool allow) {
+void check_required_extensions(const std::vector<FileFeature>& features, const std::string& name,
+                               bool allow) {
     if (allow) return;
     for (const auto& f : features) {
-        if (f.kind != "extension" || f.required_index < 0 || f.support == Support::Supported) continue;
-        throw SceneError(log::format(
-            "{}: /extensionsRequired/{}: the file requires {}, which Facet does not support ({}: {}); "
-            "--allow-unsupported renders it anyway",
-            name, f.required_index, f.name, support_name(f.support), f.effect));
+        if (f.kind != "extension" || f.required_index < 0 || f.support == Support::Supported)
+            continue;
+        throw SceneError(log::format("{}: /extensionsRequired/{}: the file requires {}, which "
+                                     "Facet does not support ({}: {}); "
+                                     "--allow-unsupported renders it anyway",
+                                     name, f.required_index, f.name, support_name(f.support),
+                                     f.effect));
     }
 }
 
-}  // namespace facet
+} // namespace facet

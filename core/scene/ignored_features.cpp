@@ -9,7 +9,8 @@ namespace facet {
 
 namespace {
 
-// Kinds described by a count ("2 point lights") rather than by a name ("extension X (3 materials)").
+// Kinds described by a count ("2 point lights") rather than by a name ("extension X (3
+// materials)").
 bool counted_kind(const FileFeature& f) {
     return f.kind == "light" || f.kind == "skin" || f.kind == "animation" || f.kind == "camera";
 }
@@ -17,15 +18,18 @@ bool counted_kind(const FileFeature& f) {
 std::string counted_label(const FileFeature& f) {
     const bool plural = f.count != 1;
     if (f.kind == "light") return log::format("{} {} light{}", f.count, f.name, plural ? "s" : "");
-    if (f.kind == "camera") return log::format("{} {} camera{}", f.count, f.name, plural ? "s" : "");
+    if (f.kind == "camera")
+        return log::format("{} {} camera{}", f.count, f.name, plural ? "s" : "");
     return log::format("{} {}{}", f.count, f.kind, plural ? "s" : "");
 }
 
 // "1 material", "2 meshes".
 std::string amount(int n, const std::string& unit) {
     std::string u = unit;
-    if (n == 1 && u.ends_with("es") && (u.ends_with("shes") || u.ends_with("xes"))) u.resize(u.size() - 2);
-    else if (n == 1 && u.ends_with('s')) u.pop_back();
+    if (n == 1 && u.ends_with("es") && (u.ends_with("shes") || u.ends_with("xes")))
+        u.resize(u.size() - 2);
+    else if (n == 1 && u.ends_with('s'))
+        u.pop_back();
     return log::format("{} {}", n, u);
 }
 
@@ -42,21 +46,26 @@ struct ExtensionRule {
 // picks up.
 const std::map<std::string, ExtensionRule>& extension_rules() {
     static const std::map<std::string, ExtensionRule> rules = {
-        {"KHR_texture_transform", {Support::Supported, "offset, rotation, scale and texCoord per texture"}},
+        {"KHR_texture_transform",
+         {Support::Supported, "offset, rotation, scale and texCoord per texture"}},
         {"KHR_materials_emissive_strength", {Support::Supported, "emissive strength"}},
-        {"KHR_lights_punctual", {Support::Supported, "directional lights (point and spot lights are listed apart)"}},
+        {"KHR_lights_punctual",
+         {Support::Supported, "directional lights (point and spot lights are listed apart)"}},
         {"KHR_draco_mesh_compression",
          {Support::Partial, "decoded by Assimp's Draco support; not tested with Facet"}},
         {"KHR_materials_pbrSpecularGlossiness",
-         {Support::Partial, "the diffuse texture is used as base colour; diffuse factor, specular and "
-                            "glossiness are ignored (metallic 1, roughness 1)"}},
+         {Support::Partial,
+          "the diffuse texture is used as base colour; diffuse factor, specular and "
+          "glossiness are ignored (metallic 1, roughness 1)"}},
         {"KHR_materials_unlit", {Support::Ignored, "shaded as lit"}},
         {"KHR_materials_sheen", {Support::Ignored, "rendered without sheen"}},
         {"KHR_materials_clearcoat", {Support::Ignored, "rendered without clearcoat"}},
         {"KHR_materials_transmission", {Support::Ignored, "rendered opaque (no transmission)"}},
-        {"KHR_materials_volume", {Support::Ignored, "rendered without volume (thickness, attenuation)"}},
+        {"KHR_materials_volume",
+         {Support::Ignored, "rendered without volume (thickness, attenuation)"}},
         {"KHR_materials_ior", {Support::Ignored, "index of refraction 1.5 is used"}},
-        {"KHR_materials_specular", {Support::Ignored, "rendered with the default specular (F0 0.04, white)"}},
+        {"KHR_materials_specular",
+         {Support::Ignored, "rendered with the default specular (F0 0.04, white)"}},
         {"KHR_materials_iridescence", {Support::Ignored, "rendered without iridescence"}},
         {"KHR_materials_anisotropy", {Support::Ignored, "rendered isotropic"}},
         {"KHR_materials_dispersion", {Support::Ignored, "rendered without dispersion"}},
@@ -65,14 +74,15 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"EXT_texture_webp", {Support::Ignored, "WebP images are not decoded"}},
         {"KHR_mesh_quantization", {Support::Ignored, "quantized attributes are not dequantized"}},
         {"EXT_meshopt_compression", {Support::Ignored, "compressed buffers are not decoded"}},
-        {"EXT_mesh_gpu_instancing", {Support::Ignored, "only the node itself is drawn, not its instances"}},
+        {"EXT_mesh_gpu_instancing",
+         {Support::Ignored, "only the node itself is drawn, not its instances"}},
         {"KHR_animation_pointer", {Support::Ignored, "animations are not played"}},
         {"KHR_xmp_json_ld", {Support::Ignored, "metadata is not read"}},
     };
     return rules;
 }
 
-}  // namespace
+} // namespace
 
 FileFeature gltf_extension_support(const std::string& name) {
     FileFeature f;
@@ -91,9 +101,12 @@ FileFeature gltf_extension_support(const std::string& name) {
 
 const char* support_name(Support s) {
     switch (s) {
-    case Support::Supported: return "supported";
-    case Support::Partial: return "partly";
-    case Support::Ignored: return "ignored";
+    case Support::Supported:
+        return "supported";
+    case Support::Partial:
+        return "partly";
+    case Support::Ignored:
+        return "ignored";
     }
     return "?";
 }
@@ -129,4 +142,4 @@ std::string ignored_suffix(const std::vector<FileFeature>& features) {
     return out;
 }
 
-}  // namespace facet
+} // namespace facet

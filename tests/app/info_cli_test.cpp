@@ -18,7 +18,8 @@ TEST_CASE("facet info lists what SheenChair uses and what Facet ignores") {
     CHECK(r.out.find("materials): ignored: rendered without sheen\n") != std::string::npos);
     CHECK(r.out.find("KHR_texture_transform") != std::string::npos);
     CHECK(r.out.find("POSITION (") != std::string::npos);
-    CHECK(r.out.find("  ignored: KHR_materials_sheen, KHR_materials_variants") != std::string::npos);
+    CHECK(r.out.find("  ignored: KHR_materials_sheen, KHR_materials_variants") !=
+          std::string::npos);
 
     const auto j = test::run_facet({"info", p.string(), "--json"});
     REQUIRE(j.code == 0);
@@ -34,16 +35,18 @@ TEST_CASE("facet info lists what SheenChair uses and what Facet ignores") {
 }
 
 TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsupported") {
-    const auto p = test::asset_or_skip("gltf_khronos_more/SpecGlossVsMetalRough/SpecGlossVsMetalRough.gltf");
+    const auto p =
+        test::asset_or_skip("gltf_khronos_more/SpecGlossVsMetalRough/SpecGlossVsMetalRough.gltf");
     if (p.empty()) return;
     test::use_test_context();
     const fs::path dir = test::temp_dir("allow_unsupported");
-    const std::vector<std::string> base = {"render", "--scene", p.string(), "--size", "64x64", "--out",
-                                           (dir / "out.png").string()};
+    const std::vector<std::string> base = {
+        "render", "--scene", p.string(), "--size", "64x64", "--out", (dir / "out.png").string()};
     const auto refused = test::run_facet(base);
     CHECK(refused.code == 2);
     CHECK(refused.err.find(p.string() + ": /extensionsRequired/0: the file requires "
-                                        "KHR_materials_pbrSpecularGlossiness") != std::string::npos);
+                                        "KHR_materials_pbrSpecularGlossiness") !=
+          std::string::npos);
     CHECK(refused.err.find("--allow-unsupported") != std::string::npos);
     CHECK(!fs::exists(dir / "out.png"));
 
@@ -64,10 +67,12 @@ TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsu
 TEST_CASE("facet info: bad input exits 2 with the JSON pointer") {
     const fs::path dir = test::temp_dir("info_bad");
     const fs::path p = dir / "bad.gltf";
-    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsRequired":[3],"scenes":[{"nodes":[]}]})";
+    std::ofstream(p)
+        << R"({"asset":{"version":"2.0"},"extensionsRequired":[3],"scenes":[{"nodes":[]}]})";
     const auto r = test::run_facet({"info", p.string()});
     CHECK(r.code == 2);
-    CHECK(r.err.find(p.string() + ": /extensionsRequired/0: must be a string") != std::string::npos);
+    CHECK(r.err.find(p.string() + ": /extensionsRequired/0: must be a string") !=
+          std::string::npos);
     const auto missing = test::run_facet({"info", (dir / "none.gltf").string()});
     CHECK(missing.code == 2);
     CHECK(missing.err.find("file not found") != std::string::npos);

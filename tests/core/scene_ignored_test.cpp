@@ -21,14 +21,16 @@ const FileFeature* find(const Scene& s, const std::string& kind, const std::stri
 }
 
 int entries(const Scene& s, const std::string& kind, const std::string& name) {
-    return int(std::count_if(s.features.begin(), s.features.end(),
-                             [&](const FileFeature& f) { return f.kind == kind && f.name == name; }));
+    return int(std::count_if(s.features.begin(), s.features.end(), [&](const FileFeature& f) {
+        return f.kind == kind && f.name == name;
+    }));
 }
 
 // The warnings naming `text` (each feature is warned about once per file).
 int warned(const Scene& s, const std::string& text) {
-    return int(std::count_if(s.warnings.begin(), s.warnings.end(),
-                             [&](const std::string& w) { return w.find(text) != std::string::npos; }));
+    return int(std::count_if(s.warnings.begin(), s.warnings.end(), [&](const std::string& w) {
+        return w.find(text) != std::string::npos;
+    }));
 }
 
 Scene load(const fs::path& p, bool allow = false) {
@@ -46,9 +48,10 @@ std::string triangle_gltf(const std::string& extra) {
 "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and KHR_materials_variants once each") {
+TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and KHR_materials_variants "
+          "once each") {
     const auto p = test::asset_or_skip(kMore + "SheenChair/SheenChair.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
@@ -148,15 +151,18 @@ TEST_CASE("ignored features: synthetic extensionsRequired / extensionsUsed") {
     const fs::path dir = test::temp_dir("ignored_features");
     struct Case {
         const char* extra;
-        const char* error;  // "" = loads
+        const char* error; // "" = loads
     };
     const Case cases[] = {
-        {R"("extensionsRequired":"KHR_materials_unlit",)", ": /extensionsRequired: must be an array"},
-        {R"("extensionsRequired":["KHR_texture_transform",7],)", ": /extensionsRequired/1: must be a string"},
+        {R"("extensionsRequired":"KHR_materials_unlit",)",
+         ": /extensionsRequired: must be an array"},
+        {R"("extensionsRequired":["KHR_texture_transform",7],)",
+         ": /extensionsRequired/1: must be a string"},
         {R"("extensionsUsed":[{"name":"x"}],)", ": /extensionsUsed/0: must be a string"},
         {R"("extensionsUsed":["KHR_texture_transform","EXT_made_up"],"extensionsRequired":["KHR_texture_transform","EXT_made_up"],)",
          ": /extensionsRequired/1: the file requires EXT_made_up, which Facet does not support"},
-        {R"("extensionsUsed":["KHR_texture_transform"],"extensionsRequired":["KHR_texture_transform"],)", ""},
+        {R"("extensionsUsed":["KHR_texture_transform"],"extensionsRequired":["KHR_texture_transform"],)",
+         ""},
     };
     for (const auto& c : cases) {
         CAPTURE(c.extra);
@@ -168,16 +174,21 @@ TEST_CASE("ignored features: synthetic extensionsRequired / extensionsUsed") {
         } catch (const SceneError& e) {
             what = e.what();
         }
-        if (*c.error) CHECK(what.find(p.string() + c.error) == 0);
-        else CHECK(what.empty());
+        if (*c.error)
+            CHECK(what.find(p.string() + c.error) == 0);
+        else
+            CHECK(what.empty());
     }
     // The override loads the unknown required extension and warns once.
     const fs::path p = dir / "made_up.gltf";
-    test::write_text(p, triangle_gltf(R"("extensionsUsed":["EXT_made_up"],"extensionsRequired":["EXT_made_up"],)"));
+    test::write_text(
+        p,
+        triangle_gltf(R"("extensionsUsed":["EXT_made_up"],"extensionsRequired":["EXT_made_up"],)"));
     const Scene s = load(p, true);
     REQUIRE(s.warnings.size() == 1);
-    CHECK(s.warnings[0] == p.string() + ": extension EXT_made_up is not supported: not known to Facet; ignored "
-                                        "(the file lists it in extensionsRequired)");
+    CHECK(s.warnings[0] ==
+          p.string() + ": extension EXT_made_up is not supported: not known to Facet; ignored "
+                       "(the file lists it in extensionsRequired)");
     CHECK(ignored_suffix(s.features) == "; ignored: EXT_made_up");
 }
 
@@ -189,8 +200,9 @@ TEST_CASE("ignored features: an OBJ's vertex colours are reported through Assimp
     REQUIRE(f);
     CHECK(f->count == 1);
     REQUIRE(s.warnings.size() == 1);
-    CHECK(s.warnings[0] == (dir / "tri.obj").string() +
-                               ": attribute vertex colours (1 mesh) is not supported: vertex colours are not drawn");
+    CHECK(s.warnings[0] ==
+          (dir / "tri.obj").string() +
+              ": attribute vertex colours (1 mesh) is not supported: vertex colours are not drawn");
     // Without colours: nothing to report.
     test::write_text(dir / "plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     CHECK(load(dir / "plain.obj").features.empty());
