@@ -47,6 +47,7 @@ struct GltfInfo {
     // Per primitive in Assimp's mesh order (same replay as assimp_material_order, one aiMesh per
     // primitive): 1 where COLOR_0 is a VEC3 accessor. Assimp 5.2.5 leaves alpha 0 for those.
     std::vector<char> assimp_mesh_color_vec3;
+    std::vector<FileFeature> features;        // scan_gltf_features (core/scene/gltf_features.h)
 };
 
 // `bytes` is the whole .gltf or .glb file; `base_dir` resolves external buffers (empty: none can
