@@ -2,7 +2,19 @@
 # Installs every Debian package Facet needs to build, test, benchmark and fuzz.
 # Idempotent: packages already present are left alone; apt-get update runs only
 # when something is missing.
+#   --conformance  also the conformance harness's parts (scripts/conformance.sh): Debian's
+#                  chromium, python3-numpy, python3-pil, node + npm, and `npm ci` in
+#                  scripts/conformance/ (@khronosgroup/gltf-viewer, playwright-core; no browser
+#                  download: the harness launches /usr/bin/chromium).
 set -euo pipefail
+
+conformance=0
+for a in "$@"; do
+  case "$a" in
+    --conformance) conformance=1 ;;
+    *) echo "install-deps: unknown option $a (known: --conformance)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake ninja-build pkg-config git ccache
@@ -17,6 +29,16 @@ packages=(
   xvfb xauth                               # windowed smoke test
   python3-matplotlib                       # benchmark charts
 )
+if [ "$conformance" = 1 ]; then
+  packages+=(chromium python3-numpy python3-pil)
+  command -v npm >/dev/null || packages+=(nodejs npm)
+fi
+
+npm_install() {
+  [ "$conformance" = 1 ] || return 0
+  echo "install-deps: npm ci in scripts/conformance"
+  (cd "$(dirname "$0")/conformance" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -25,6 +47,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  npm_install
   exit 0
 fi
 
@@ -34,4 +57,5 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_install
 echo "install-deps: done"

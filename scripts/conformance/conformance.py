@@ -1,0 +1,338 @@
+#!/usr/bin/python3
+"""Facet conformance harness: every shared glTF model rendered by Facet and by the Khronos glTF
+Sample Renderer (headless Chromium) with the same camera and lights, compared per model.
+
+Run it through scripts/conformance.sh (it checks the parts first). Writes
+docs/conformance/results_<mode>.csv, docs/conformance/<mode>/<Model>.jpg (Facet | Khronos |
+|diff| x4) and regenerates docs/conformance/README.md from every results_*.csv present.
+"""
+import argparse
+import csv
+import datetime
+import fnmatch
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import compare  # noqa: E402
+import prepare  # noqa: E402
+
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+# Extensions Facet reads (core/scene/gltf_json.cpp); variants: both renderers draw the default.
+FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform",
+                    "KHR_materials_variants"}
+CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
+CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
+
+MODES = {
+    # Punctual: the file's (or the harness's) lights only, no ambient, no IBL, tone map none,
+    # x^(1/2.2) output encoding (what the Khronos renderer's linearTosRGB does), no MSAA, no shadows.
+    "punctual": {
+        # IBL off, but the renderer binds an environment anyway: prefilter a token one.
+        "viewerPatch": {"this.textureSize = 256;": "this.textureSize = 16;",
+                        "this.ggxSampleCount = 1024;": "this.ggxSampleCount = 4;",
+                        "this.lambertianSampleCount = 2048;": "this.lambertianSampleCount = 4;",
+                        "this.sheenSamplCount = 64;": "this.sheenSamplCount = 4;",
+                        "this.lutResolution = 1024;": "this.lutResolution = 16;",
+                        "this.lowestMipLevel = 4;": "this.lowestMipLevel = 1;"},
+        "pipeline": os.path.join(REPO, "pipelines", "forward_noshadow.json"),
+        "facet_args": ["--set", "forward.ambient=0",
+                       "--set", f"forward.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
+                       "--set", "tonemap.operator=none", "--set", "tonemap.encoding=gamma",
+                       "--set", "tonemap.exposure=1"],
+        "toneMap": "NONE",
+    },
+    # IBL: the same lights plus image-based lighting from a shared HDR (no background drawn),
+    # Khronos PBR Neutral tone mapping as the Khronos renderer does it (then x^(1/2.2)).
+    "ibl": {
+        # The Khronos renderer prefilters the environment in WebGL on every page load: at its
+        # defaults (256 px cube, 1024 GGX / 2048 Lambertian samples, 1024 px LUTs) that takes
+        # minutes on SwiftShader, so the LUTs are computed at 256 px (smooth tables).
+        "viewerPatch": {"this.lutResolution = 1024;": "this.lutResolution = 256;"},
+        "pipeline": os.path.join(HERE, "forward_ibl_nomsaa.json"),
+        "facet_args": ["--set", f"forward.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
+                       "--set", "tonemap.operator=khronos_neutral", "--set", "tonemap.encoding=gamma",
+                       "--set", "tonemap.exposure=1"],
+        "toneMap": "KHR_PBR_NEUTRAL",
+    },
+}
+
+
+def discover(assets):
+    """(name, path) of every model: one file per model folder, .gltf preferred over .glb."""
+    found = {}
+    for root, dirs, files in os.walk(assets):
+        dirs.sort()
+        for f in sorted(files):
+            if not f.lower().endswith((".gltf", ".glb")):
+                continue
+            path = os.path.join(root, f)
+            rel = os.path.relpath(path, assets).split(os.sep)
+            name = os.path.splitext(f)[0]
+            if rel[0].startswith("sketchfab_"):
+                name = rel[0]
+            prev = found.get(name)
+            if prev is None or (prev.lower().endswith(".glb") and f.lower().endswith(".gltf")):
+                found[name] = path
+    return sorted(found.items(), key=lambda kv: kv[0].lower())
+
+
+def collection(path, assets):
+    return os.path.relpath(path, assets).split(os.sep)[0]
+
+
+def run_facet(facet, mode, gltf, out, size, timeout, env):
+    cmd = [facet, "render", "--scene", gltf, "--camera", "0", "--size", size,
+           "--pipeline", MODES[mode]["pipeline"], "--out", out] + MODES[mode]["facet_args"]
+    if env:
+        cmd += ["--env", env, "--set", "forward.ibl_rotation=0"]
+    t0 = time.time()
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                           env={**os.environ, "FACET_LOG": "warn"})
+    except subprocess.TimeoutExpired:
+        return {"ok": False, "error": f"timed out after {timeout} s", "seconds": timeout, "warnings": []}
+    warnings = [l.strip() for l in (p.stderr or "").splitlines() if l.strip()]
+    ok = p.returncode == 0 and os.path.exists(out)
+    return {"ok": ok, "error": "" if ok else f"exit {p.returncode}: " + " | ".join(warnings[-2:])[:300],
+            "seconds": time.time() - t0, "warnings": warnings[:20]}
+
+
+def note_for(info, facet_res, khr_res):
+    notes = []
+    missing = [e for e in info["extensions"] if e not in FACET_EXTENSIONS]
+    if missing:
+        notes.append("not in Facet: " + ", ".join(e.replace("KHR_materials_", "") for e in missing))
+    notes += [f for f in info["features"]]
+    if "point" in info["lights"] or "spot" in info["lights"]:
+        notes.append("point/spot lights: Facet draws directional only")
+    if info["camera"] == "file":
+        notes.append("file camera")
+    if not facet_res["ok"]:
+        notes.append("Facet failed: " + facet_res["error"])
+    if not khr_res.get("ok"):
+        notes.append("Khronos failed: " + khr_res.get("error", "no result"))
+    return "; ".join(notes)
+
+
+def fmt_db(v):
+    return "inf" if v == math.inf else f"{v:.2f}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--mode", choices=sorted(MODES), default="punctual")
+    ap.add_argument("--models", default="*", help="fnmatch pattern on model names (case-insensitive)")
+    ap.add_argument("--size", default="320x240")
+    ap.add_argument("--assets", default=os.path.abspath(os.path.join(REPO, "..", "shared", "assets")))
+    ap.add_argument("--facet", default=os.path.join(REPO, "build", "bin", "facet"))
+    ap.add_argument("--env", default=None, help="HDR for --mode ibl (default: hdri/royal_esplanade_1k.hdr)")
+    ap.add_argument("--work", default=os.path.join(REPO, "out", "conformance"))
+    ap.add_argument("--docs", default=os.path.join(REPO, "docs", "conformance"))
+    ap.add_argument("--timeout", type=int, default=120, help="seconds per model and renderer")
+    ap.add_argument("--reuse-khronos", action="store_true",
+                    help="keep the Khronos images of the last run of this mode (only Facet renders again)")
+    args = ap.parse_args()
+
+    w, h = (int(v) for v in args.size.lower().split("x"))
+    mode = args.mode
+    # The Khronos renderer needs an environment even without IBL (punctual mode loads it at
+    # intensity 0); Facet gets it in ibl mode only.
+    env = args.env or os.path.join(args.assets, "hdri", "royal_esplanade_1k.hdr")
+    models = [(n, p) for n, p in discover(args.assets) if fnmatch.fnmatch(n.lower(), args.models.lower())]
+    if not models:
+        sys.exit(f"conformance: no model matches {args.models!r} under {args.assets}")
+
+    work = os.path.join(args.work, mode)
+    models_dir = os.path.join(work, "models")
+    old_khr = {}
+    res_path = os.path.join(work, "khronos_results.json")
+    if args.reuse_khronos and os.path.exists(res_path):
+        old_khr = json.load(open(res_path))
+    else:
+        shutil.rmtree(work, ignore_errors=True)
+    shutil.rmtree(models_dir, ignore_errors=True)
+    os.makedirs(models_dir)
+    infos, facet_results = {}, {}
+    for name, path in models:
+        try:
+            infos[name] = prepare.prepare(path, os.path.join(models_dir, name))
+        except Exception as e:  # a file the harness cannot read is a failed row, not a crash
+            infos[name] = {"source": path, "error": f"prepare: {e}", "extensions": [], "features": [],
+                           "lights": "", "camera": ""}
+
+    # Khronos first (one browser for all models), then Facet.
+    jobs = [{"name": n, "url": f"/models/{n}/model.gltf", "camera": 0,
+             "out": os.path.join(work, f"{n}.khronos.png"), "env": "/hdr/" + os.path.basename(env) if env else None}
+            for n, _ in models if "error" not in infos[n] 
+            and not old_khr.get("results", {}).get(n, {}).get("ok")]
+    spec = {"width": w, "height": h, "mode": mode, "toneMap": MODES[mode]["toneMap"],
+            "clear": [CLEAR_8BIT] * 3, "timeout_s": args.timeout, "frames": 2,
+            "viewerPatch": MODES[mode]["viewerPatch"],
+            "roots": {"models": models_dir, "hdr": os.path.dirname(env)}, "jobs": jobs}
+    with open(os.path.join(work, "jobs.json"), "w") as f:
+        json.dump(spec, f, indent=1)
+    print(f"conformance: {len(jobs)} models, Khronos glTF Sample Renderer in Chromium ...", flush=True)
+    try:
+        if jobs:
+            subprocess.run(["node", os.path.join(HERE, "khronos_render.mjs"), "--jobs", os.path.join(work, "jobs.json"),
+                        "--results", res_path], timeout=args.timeout * (len(jobs) + 2), check=False)
+    except subprocess.TimeoutExpired:
+        print("conformance: the Khronos run timed out as a whole", flush=True)
+    khr = json.load(open(res_path)) if jobs and os.path.exists(res_path) else {"results": {}, "blocked": [], "webgl": None}
+    if old_khr:
+        khr["results"] = {**old_khr.get("results", {}), **khr["results"]}
+        khr["blocked"] = old_khr.get("blocked", []) + khr.get("blocked", [])
+        khr["webgl"] = khr.get("webgl") or old_khr.get("webgl")
+        with open(res_path, "w") as f:
+            json.dump(khr, f, indent=1)
+
+    print(f"conformance: Facet ({args.facet}) ...", flush=True)
+    for name, _ in models:
+        if "error" in infos[name]:
+            facet_results[name] = {"ok": False, "error": infos[name]["error"], "seconds": 0, "warnings": []}
+            continue
+        facet_results[name] = run_facet(args.facet, mode, os.path.join(models_dir, name, "model.gltf"),
+                                        os.path.join(work, f"{name}.facet.png"), args.size, args.timeout,
+                                        env if mode == "ibl" else None)
+        r = facet_results[name]
+        print(f"facet: {name}: {'ok' if r['ok'] else 'FAILED ' + r['error']} ({r['seconds']:.1f} s)", flush=True)
+
+    sheets = os.path.join(args.docs, mode)
+    shutil.rmtree(sheets, ignore_errors=True)
+    os.makedirs(sheets)
+    rows = []
+    for name, path in models:
+        info, fr = infos[name], facet_results[name]
+        kr = khr["results"].get(name, {"ok": False, "error": infos[name].get("error", "no result")})
+        fpng, kpng = os.path.join(work, f"{name}.facet.png"), os.path.join(work, f"{name}.khronos.png")
+        fa = compare.load_rgb(fpng) if fr["ok"] else compare.placeholder(w, h, "Facet failed")
+        kb = compare.load_rgb(kpng) if kr.get("ok") else compare.placeholder(w, h, "Khronos failed")
+        m = compare.metrics(fa, kb, [CLEAR_8BIT] * 3) if fr["ok"] and kr.get("ok") else None
+        title = f"{name}: " + (f"PSNR {fmt_db(m['psnr'])} dB, mismatch {100 * m['mismatch']:.1f}%" if m else "failed")
+        compare.sheet(fa, kb, title, os.path.join(sheets, f"{name}.jpg"))
+        rows.append({
+            "model": name, "collection": collection(path, args.assets),
+            "status": "ok" if m else "failed",
+            "psnr_db": fmt_db(m["psnr"]) if m else "",
+            "psnr_model_db": fmt_db(m["psnr_model"]) if m else "",
+            "mismatch_pct": f"{100 * m['mismatch']:.2f}" if m else "",
+            "mismatch_model_pct": f"{100 * m['mismatch_model']:.2f}" if m else "",
+            "coverage_pct": f"{100 * m['coverage']:.1f}" if m else "",
+            "camera": info["camera"], "lights": info["lights"],
+            "facet_s": f"{fr['seconds']:.1f}", "khronos_s": f"{kr.get('seconds', 0):.1f}",
+            "note": note_for(info, fr, kr),
+        })
+    with open(os.path.join(args.docs, f"results_{mode}.csv"), "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        wr.writeheader()
+        wr.writerows(rows)
+    meta = {"date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "size": args.size, "mode": mode, "env": os.path.basename(env) if mode == "ibl" else None,
+            "webgl": khr.get("webgl"), "blocked_requests": khr.get("blocked", []),
+            "khronos_console_errors": {n: r.get("console_errors", []) for n, r in khr["results"].items()
+                                       if r.get("console_errors")},
+            "facet_warnings": {n: r["warnings"] for n, r in facet_results.items() if r["warnings"]}}
+    # Sanity: a Facet image against itself (must be inf / 0 %) and against a second Facet render
+    # of the same copy (determinism: what the harness's noise floor is on Facet's side).
+    ok_names = [r["model"] for r in rows if facet_results[r["model"]]["ok"]]
+    if ok_names:
+        n = "DamagedHelmet" if "DamagedHelmet" in ok_names else ok_names[0]
+        a = compare.load_rgb(os.path.join(work, f"{n}.facet.png"))
+        again = os.path.join(work, f"{n}.facet.again.png")
+        r2 = run_facet(args.facet, mode, os.path.join(models_dir, n, "model.gltf"), again, args.size, args.timeout,
+                       env if mode == "ibl" else None)
+        same = compare.metrics(a, a, [CLEAR_8BIT] * 3)
+        meta["sanity"] = {"model": n, "facet_vs_itself_psnr": fmt_db(same["psnr"]),
+                          "facet_vs_itself_mismatch_pct": 100 * same["mismatch"]}
+        if r2["ok"]:
+            m2 = compare.metrics(a, compare.load_rgb(again), [CLEAR_8BIT] * 3)
+            meta["sanity"].update({"facet_vs_rerender_psnr": fmt_db(m2["psnr"]),
+                                   "facet_vs_rerender_mismatch_pct": 100 * m2["mismatch"]})
+    with open(os.path.join(args.docs, f"run_{mode}.json"), "w") as f:
+        json.dump(meta, f, indent=1)
+    write_readme(args.docs)
+    ok = [r for r in rows if r["status"] == "ok"]
+    vals = [float(r["psnr_db"]) for r in ok if r["psnr_db"] != "inf"]
+    print(f"conformance: {mode}: {len(ok)}/{len(rows)} compared, median PSNR "
+          f"{statistics.median(vals) if vals else float('nan'):.2f} dB; blocked requests: {len(khr.get('blocked', []))}")
+
+
+README_HEAD = """# Conformance: Facet vs the Khronos glTF Sample Renderer
+
+Generated by `scripts/conformance.sh` (scripts/conformance/conformance.py); do not edit by hand.
+Rerun: `scripts/install-deps.sh --conformance` once, then `scripts/conformance.sh` (punctual) and
+`scripts/conformance.sh --mode ibl`.
+
+Each shared glTF model (`../shared/assets`) is rendered by Facet (`facet render`, EGL) and by the
+[Khronos glTF Sample Renderer](https://github.com/KhronosGroup/glTF-Sample-Renderer)
+(`@khronosgroup/gltf-viewer` 1.1.0 from npm) in Debian's headless Chromium (WebGL2 on
+SwiftShader, driven by playwright-core; the page comes from a loopback HTTP server and every
+request to another host is aborted and logged in `run_<mode>.json`). Both read the same modified
+copy of the file:
+
+- **camera**: the file's first camera (its `aspectRatio` dropped, so both use the image's
+  aspect), else one the harness adds that frames the bounds (POSITION min/max under the node
+  transforms; yaw -25°, pitch 15°, yfov 45°);
+- **lights**: the file's KHR_lights_punctual lights, else a key + fill pair of directional lights
+  (Facet's own default pair: 3 lux from azimuth -40° / elevation 50°, 1 lux from 65° / 30°);
+- **punctual mode**: no IBL, no ambient (`forward.ambient=0`), no shadows
+  (`pipelines/forward_noshadow.json`), no MSAA, tone map none, exposure 1, output encoded
+  x^(1/2.2) as the Khronos renderer does (`tonemap.encoding=gamma`), flat background
+  linear 0.2 (8-bit 123) in both;
+- **ibl mode**: the same plus image-based lighting from a shared HDR (no background drawn), Khronos PBR
+  Neutral tone mapping, then x^(1/2.2).
+
+Metrics, 8-bit RGB: **PSNR** over all pixels (and over the model's pixels only: those that are not
+the background in either image), and the pixelmatch-style **mismatch**: share of pixels whose YIQ
+colour difference exceeds pixelmatch's default threshold 0.1 (the metric of model-viewer's
+render fidelity tools; without anti-aliasing detection), over all pixels and over the model's.
+Sheets: Facet | Khronos | |difference| × 4. Notes name the glTF features Facet is known to lack,
+which are expected to score low.
+"""
+
+
+def write_readme(docs):
+    parts = [README_HEAD]
+    for mode in ("punctual", "ibl"):
+        path = os.path.join(docs, f"results_{mode}.csv")
+        if not os.path.exists(path):
+            continue
+        rows = list(csv.DictReader(open(path)))
+        meta = json.load(open(os.path.join(docs, f"run_{mode}.json")))
+        ok = [r for r in rows if r["status"] == "ok"]
+        vals = [float(r["psnr_db"]) for r in ok if r["psnr_db"] != "inf"]
+        mm = [float(r["mismatch_model_pct"]) for r in ok]
+        parts.append(f"\n## Mode `{mode}`\n\n"
+                     f"Run {meta['date']}, {meta['size']}"
+                     + (f", environment {meta['env']}" if meta.get("env") else "")
+                     + f"; WebGL: {(meta.get('webgl') or {}).get('renderer', '?')}. "
+                     f"{len(ok)} of {len(rows)} models compared; median PSNR "
+                     f"{statistics.median(vals) if vals else float('nan'):.2f} dB, median mismatch on the "
+                     f"model's pixels {statistics.median(mm) if mm else float('nan'):.1f} %; "
+                     f"non-loopback requests blocked: {len(meta.get('blocked_requests', []))}. "
+                     + (f"Sanity ({meta['sanity']['model']}): Facet vs the same image PSNR "
+                        f"{meta['sanity']['facet_vs_itself_psnr']} dB; vs a second Facet render "
+                        f"{meta['sanity'].get('facet_vs_rerender_psnr', '?')} dB. " if meta.get("sanity") else "")
+                     + 
+                     f"Data: [results_{mode}.csv](results_{mode}.csv), [run_{mode}.json](run_{mode}.json).\n\n"
+                     "| model | PSNR dB | PSNR model dB | mismatch % | mismatch model % | camera | lights | note |\n"
+                     "|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            parts.append(f"| [{r['model']}]({mode}/{r['model']}.jpg) | {r['psnr_db'] or '-'} | "
+                         f"{r['psnr_model_db'] or '-'} | {r['mismatch_pct'] or '-'} | "
+                         f"{r['mismatch_model_pct'] or '-'} | {r['camera']} | {r['lights']} | "
+                         f"{r['note'].replace('|', '/')} |\n")
+    with open(os.path.join(docs, "README.md"), "w") as f:
+        f.write("".join(parts))
+
+
+if __name__ == "__main__":
+    main()
