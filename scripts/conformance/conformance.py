@@ -105,7 +105,10 @@ def run_facet(facet, mode, gltf, out, size, timeout, env):
             "seconds": time.time() - t0, "warnings": warnings[:20]}
 
 
-def note_for(info, facet_res, khr_res):
+OBSERVATIONS = json.load(open(os.path.join(HERE, "observations.json")))
+
+
+def note_for(name, info, facet_res, khr_res):
     notes = []
     missing = [e for e in info["extensions"] if e not in FACET_EXTENSIONS]
     if missing:
@@ -119,6 +122,8 @@ def note_for(info, facet_res, khr_res):
         notes.append("Facet failed: " + facet_res["error"])
     if not khr_res.get("ok"):
         notes.append("Khronos failed: " + khr_res.get("error", "no result"))
+    if name in OBSERVATIONS:
+        notes.append("seen: " + OBSERVATIONS[name])
     return "; ".join(notes)
 
 
@@ -228,7 +233,7 @@ def main():
             "coverage_pct": f"{100 * m['coverage']:.1f}" if m else "",
             "camera": info["camera"], "lights": info["lights"],
             "facet_s": f"{fr['seconds']:.1f}", "khronos_s": f"{kr.get('seconds', 0):.1f}",
-            "note": note_for(info, fr, kr),
+            "note": note_for(name, info, fr, kr),
         })
     with open(os.path.join(args.docs, f"results_{mode}.csv"), "w", newline="") as f:
         wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
