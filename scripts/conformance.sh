@@ -32,4 +32,8 @@ if [ ! -x "$facet" ]; then
   cmake --build build --target facet -j"$(nproc)"
 fi
 
+# WebGL2 must work in headless Chromium, and the network guard must abort a request elsewhere.
+timeout 120 node scripts/conformance/khronos_render.mjs --probe \
+  || die "probe failed: no WebGL2 in headless Chromium, or a non-loopback request got through"
+
 exec /usr/bin/python3 scripts/conformance/conformance.py --facet "$facet" "$@"

@@ -57,7 +57,12 @@ MODES = {
         # minutes on SwiftShader, so the LUTs are computed at 256 px (smooth tables).
         "viewerPatch": {"this.lutResolution = 1024;": "this.lutResolution = 256;"},
         "pipeline": os.path.join(HERE, "forward_ibl_nomsaa.json"),
-        "facet_args": ["--set", f"forward.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
+        # Facet tone-maps its background, the Khronos renderer clears to the final value: linear
+        # 0.24 is 0.2 after PBR Neutral (x - 0.04 below its knee), so both backgrounds are 123.
+        # Environment: Facet's ibl_rotation 180 is the Khronos renderer's default rotation of 90
+        # ("+Z is the front"): their equirectangular u differ by half a turn (measured on
+        # DamagedHelmet: 31.7 dB at 180 against 20-21 dB at 0, 90, 270).
+        "facet_args": ["--set", "forward.clear_color=0.24,0.24,0.24", "--set", "forward.ibl_rotation=180",
                        "--set", "tonemap.operator=khronos_neutral", "--set", "tonemap.encoding=gamma",
                        "--set", "tonemap.exposure=1"],
         "toneMap": "KHR_PBR_NEUTRAL",
@@ -92,7 +97,7 @@ def run_facet(facet, mode, gltf, out, size, timeout, env):
     cmd = [facet, "render", "--scene", gltf, "--camera", "0", "--size", size,
            "--pipeline", MODES[mode]["pipeline"], "--out", out] + MODES[mode]["facet_args"]
     if env:
-        cmd += ["--env", env, "--set", "forward.ibl_rotation=0"]
+        cmd += ["--env", env]
     t0 = time.time()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
@@ -134,24 +139,30 @@ def fmt_db(v):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mode", choices=sorted(MODES), default="punctual")
-    ap.add_argument("--models", default="*", help="fnmatch pattern on model names (case-insensitive)")
+    ap.add_argument("--models", default="*",
+                    help="fnmatch patterns on model names, comma-separated (case-insensitive)")
     ap.add_argument("--size", default="320x240")
     ap.add_argument("--assets", default=os.path.abspath(os.path.join(REPO, "..", "shared", "assets")))
     ap.add_argument("--facet", default=os.path.join(REPO, "build", "bin", "facet"))
     ap.add_argument("--env", default=None, help="HDR for --mode ibl (default: hdri/royal_esplanade_1k.hdr)")
     ap.add_argument("--work", default=os.path.join(REPO, "out", "conformance"))
     ap.add_argument("--docs", default=os.path.join(REPO, "docs", "conformance"))
-    ap.add_argument("--timeout", type=int, default=120, help="seconds per model and renderer")
+    ap.add_argument("--timeout", type=int, default=None,
+                    help="seconds per model and renderer (default 120; ibl 400: the Khronos renderer "
+                         "prefilters the environment on SwiftShader for every model, ~2 min)")
     ap.add_argument("--reuse-khronos", action="store_true",
                     help="keep the Khronos images of the last run of this mode (only Facet renders again)")
     args = ap.parse_args()
 
     w, h = (int(v) for v in args.size.lower().split("x"))
     mode = args.mode
+    if args.timeout is None:
+        args.timeout = 400 if mode == "ibl" else 120
     # The Khronos renderer needs an environment even without IBL (punctual mode loads it at
     # intensity 0); Facet gets it in ibl mode only.
     env = args.env or os.path.join(args.assets, "hdri", "royal_esplanade_1k.hdr")
-    models = [(n, p) for n, p in discover(args.assets) if fnmatch.fnmatch(n.lower(), args.models.lower())]
+    pats = [p.strip().lower() for p in args.models.split(",") if p.strip()]
+    models = [(n, p) for n, p in discover(args.assets) if any(fnmatch.fnmatch(n.lower(), q) for q in pats)]
     if not models:
         sys.exit(f"conformance: no model matches {args.models!r} under {args.assets}")
 
@@ -300,7 +311,32 @@ the background in either image), and the pixelmatch-style **mismatch**: share of
 colour difference exceeds pixelmatch's default threshold 0.1 (the metric of model-viewer's
 render fidelity tools; without anti-aliasing detection), over all pixels and over the model's.
 Sheets: Facet | Khronos | |difference| × 4. Notes name the glTF features Facet is known to lack,
-which are expected to score low.
+which are expected to score low, and what a person saw on the sheets
+(`scripts/conformance/observations.json`).
+
+Conventions the harness had to match (found while building it):
+
+- The Khronos renderer's output encoding is `pow(x, 1/2.2)`, not the piecewise sRGB curve
+  (its textures are decoded exactly, as SRGB8_ALPHA8): Facet runs with `tonemap.encoding=gamma`.
+- Light units agree without any scale: directional intensity in lux, Lambert = albedo / π in both.
+  Facet draws directional lights only; a file with point / spot lights only (LightsPunctualLamp)
+  gets Facet's default key + fill instead.
+- A file camera's `aspectRatio` makes the Khronos renderer letterbox, while Facet always uses the
+  image's aspect: the copy drops it. The Khronos renderer's user camera is never used.
+- `renderingParameters.clearColor` is documented as ints 0..255 but handed to `gl.clearColor`
+  as is (floats 0..1). It is written untone-mapped; Facet tone-maps its clear colour (in ibl
+  mode the harness gives Facet linear 0.24, which PBR Neutral maps to 0.2).
+- The renderer binds an environment's textures even with `useIBL = false` (it fails without
+  one), so punctual mode loads a token environment (prefiltered at 16 px, intensity 0). Version
+  1.1.0 adds no lights of its own (`useDirectionalLightsWithDisabledIBL` is false).
+- Environment rotation: Facet's `forward.ibl_rotation=180` is the Khronos renderer's default
+  `environmentRotation` 90 (their equirectangular longitudes differ by half a turn; measured).
+- The npm package does not ship `lut_sheen_E.png` (the viewer app does): its request gets a
+  loopback 404 (the "Failed to load resource" console error in `run_<mode>.json`); sheen's
+  albedo scaling then reads an empty texture.
+- Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
+  with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
+  ibl mode's committed run covers a few models only.
 """
 
 

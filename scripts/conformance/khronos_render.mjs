@@ -4,7 +4,8 @@
 // page makes to any other host is aborted and logged.
 //
 //   node khronos_render.mjs --jobs JOBS.json --results OUT.json
-//   node khronos_render.mjs --probe            (prints whether WebGL2 works, then exits)
+//   node khronos_render.mjs --probe   (checks that WebGL2 works and that a request to another
+//                                      host is aborted and logged; exit 1 if not)
 //
 // JOBS.json: {"width": W, "height": H, "mode": "punctual"|"ibl", "toneMap": "NONE", "clear": [r,g,b],
 //             "timeout_s": 60, "roots": {"models": DIR, "hdr": DIR},
@@ -127,11 +128,16 @@ async function main() {
             await page.goto(`${base}/`);
             await page.waitForFunction(() => window.viewerReady === true, null, { timeout: 30000 });
             out.webgl = await page.evaluate(() => window.probeWebGL2());
+            if (probe) {
+                // The network guard: a request to another host must fail and be logged.
+                out.external_fetch = await page.evaluate(() => fetch('http://example.com/probe')
+                    .then(() => 'loaded', () => 'failed'));
+            }
             await page.close();
         }
         if (probe) {
-            console.log(JSON.stringify(out.webgl));
-            if (!out.webgl.ok) process.exitCode = 1;
+            console.log(JSON.stringify({ webgl: out.webgl, external_fetch: out.external_fetch, blocked }));
+            if (!out.webgl.ok || out.external_fetch !== 'failed' || blocked.length === 0) process.exitCode = 1;
             return;
         }
         for (const job of spec.jobs) {
