@@ -159,8 +159,9 @@ def prepare(src, outdir):
         yaw, pitch = math.radians(CAMERA_YAW), math.radians(CAMERA_PITCH)
         to_eye = np.array([math.sin(yaw) * math.cos(pitch), math.sin(pitch),
                            math.cos(yaw) * math.cos(pitch)])
-        # The bounding sphere of the box is loose: 0.8 of its framing distance still holds
-        # the model in every shared file, and gives the comparison more pixels.
+        # The bounding sphere of the box is loose: 0.8 of its framing distance gives the
+        # comparison more pixels; tall models (WaterBottle) are then cropped at the top and
+        # bottom, the same in both renderers.
         dist = radius / math.sin(CAMERA_YFOV / 2) * 0.8
         eye = center + to_eye * dist
         doc["cameras"] = [{"type": "perspective", "name": "harness_camera",
