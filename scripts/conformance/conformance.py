@@ -94,7 +94,9 @@ def collection(path, assets):
 
 
 def run_facet(facet, mode, gltf, out, size, timeout, env):
-    cmd = [facet, "render", "--scene", gltf, "--camera", "0", "--size", size,
+    # --allow-unsupported: a file that requires an extension Facet lacks (UnlitTest, SpecGloss)
+    # is still compared; the table's note names what is missing.
+    cmd = [facet, "render", "--scene", gltf, "--camera", "0", "--size", size, "--allow-unsupported",
            "--pipeline", MODES[mode]["pipeline"], "--out", out] + MODES[mode]["facet_args"]
     if env:
         cmd += ["--env", env]

@@ -206,8 +206,8 @@ def features(doc):
     out = set()
     for m in doc.get("meshes", []):
         for p in m.get("primitives", []):
-            if "COLOR_0" in p.get("attributes", {}):
-                out.add("vertex colours")
+            if any(a.startswith("COLOR_") and a != "COLOR_0" for a in p.get("attributes", {})):
+                out.add("vertex colour sets past COLOR_0")
             if p.get("targets"):
                 out.add("morph targets")
             if p.get("mode", 4) != 4:
