@@ -18,6 +18,12 @@ jobs=${FACET_ASAN_JOBS:-$(nproc)}
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:${ASAN_OPTIONS_EXTRA:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0"
+# Mesa's on-disk shader cache writes from a thread of its own; when that thread is still busy
+# as the process exits, LeakSanitizer's tracer crashes while it stops the world ("Tracer caught
+# signal 11", no report, the test had passed): deterministic for a test whose shader variant was
+# not yet cached (tests/passes/negative_scale_test.cpp run from build-asan/tests). The cache is a
+# driver speed-up, not our code; the Release suite keeps it on.
+export MESA_SHADER_CACHE_DISABLE=true
 
 start=$(date +%s)
 # -O1 -g1: instrumented code at -O2 -g takes GCC several times longer to build, and the tests'
@@ -30,6 +36,24 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACET_SANITI
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build "$build" --parallel "$jobs"
 built=$(date +%s)
-ctest --test-dir "$build" --output-on-failure --parallel "$jobs" --timeout 900 "$@"
+junit="$root/$build/sanitizer-tests.xml"
+rm -f "$junit"
+set +e
+ctest --test-dir "$build" --output-on-failure --parallel "$jobs" --timeout 900 --output-junit "$junit" "$@"
+rc=$?
+set -e
+if [ $rc -ne 0 ]; then
+  # One retry, only for failures that are LeakSanitizer's own tracer crashing at exit after the
+  # test passed with no report (scripts/sanitizers/tracer_crashes.py says why and how it is told
+  # apart); any other failure fails the run at once, and so does a second failure of a retried test.
+  if crashed=$(python3 scripts/sanitizers/tracer_crashes.py "$junit"); then
+    echo "test-sanitize: LeakSanitizer's tracer crashed at exit (no report; the test had passed) in:" >&2
+    echo "$crashed" | sed 's/^/  /' >&2
+    echo "test-sanitize: running those once more" >&2
+    ctest --test-dir "$build" --rerun-failed --output-on-failure --timeout 900
+  else
+    exit $rc
+  fi
+fi
 done_at=$(date +%s)
 echo "test-sanitize: build $((built - start))s, tests $((done_at - built))s"
