@@ -102,13 +102,12 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
 void Host::warn_culled_passes() {
     // Once per change: a recompile for a new light count or a reload of the same file does not
     // repeat what the user has already been told.
+    const auto lines = culled_pass_warnings(*plan_, display_path(pipeline_path_));
     std::string text;
-    for (const auto& line : culled_pass_warnings(*plan_, display_path(pipeline_path_)))
-        text += line + "\n";
+    for (const auto& line : lines) text += line + "\n";
     if (text == culled_warned_) return;
     culled_warned_ = text;
-    for (const auto& line : culled_pass_warnings(*plan_, display_path(pipeline_path_)))
-        log::warn("{}", line);
+    for (const auto& line : lines) log::warn("{}", line);
 }
 
 Host::~Host() = default;

@@ -49,6 +49,15 @@ ForwardVariant forward_variant(const LightBlockStd140& lights, bool ibl, bool vi
     return normalized(v);
 }
 
+ForwardVariant likely_variant(const graph::PrepareContext& ctx) {
+    ForwardVariant v;
+    v.light_count = ctx.scene ? int(std::min<std::size_t>(ctx.scene->lights.size(), kMaxLights)) : 0;
+    const graph::SlotBinding* maps = ctx.pass.input("shadow_maps");
+    const int map_count = maps ? int(maps->resources.size()) : 0;
+    for (int i = 0; i < std::min(v.light_count, map_count); ++i) v.shadow_mask |= 1u << i;
+    return v;
+}
+
 gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     const ForwardVariant v = normalized(variant);
     gl::ProgramDesc d{"PBRForward/forward[" + v.key() + "]",

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/gl/shader.h"
+#include "graph/pass.h"
 #include "passes/light_block.h"
 
 namespace facet::passes {
@@ -29,6 +30,10 @@ struct ForwardVariant {
 
 // The variant of a frame whose light block is `lights`.
 ForwardVariant forward_variant(const LightBlockStd140& lights, bool ibl, bool visibility);
+
+// The lights and shadow maps of the variant the first frame most likely needs (every light has a
+// map while there are maps), built at prepare() so that a shader error shows there.
+ForwardVariant likely_variant(const graph::PrepareContext& ctx);
 
 gl::ProgramDesc forward_program_desc(const ForwardVariant& v);
 

@@ -46,15 +46,9 @@ public:
         prefiltered_view_.reset();
         // Build the variant the first frame most likely needs now, so that a shader error shows
         // at prepare and the first frame finds it: every light has a map while there are maps.
-        ForwardVariant guess;
+        ForwardVariant guess = likely_variant(ctx);
         guess.ibl = binds_ibl(ctx.pass);
         guess.visibility = use_visibility_;
-        guess.light_count =
-            ctx.scene ? int(std::min<std::size_t>(ctx.scene->lights.size(), kMaxLights)) : 0;
-        const graph::SlotBinding* maps = ctx.pass.input("shadow_maps");
-        const int map_count = maps ? int(maps->resources.size()) : 0;
-        for (int i = 0; i < std::min(guess.light_count, map_count); ++i)
-            guess.shadow_mask |= 1u << i;
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(forward_program_desc(guess), where_, watched_);
     }

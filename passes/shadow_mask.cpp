@@ -39,13 +39,7 @@ public:
         where_ = pass_label(ctx.pass);
         // The variant the first frame most likely needs (every light has a map while there are
         // maps), so that a shader error shows at prepare.
-        ForwardVariant guess;
-        guess.light_count =
-            ctx.scene ? int(std::min<std::size_t>(ctx.scene->lights.size(), kMaxLights)) : 0;
-        const graph::SlotBinding* maps = ctx.pass.input("shadow_maps");
-        const int map_count = maps ? int(maps->resources.size()) : 0;
-        for (int i = 0; i < std::min(guess.light_count, map_count); ++i)
-            guess.shadow_mask |= 1u << i;
+        ForwardVariant guess = likely_variant(ctx);
         guess.shadows = mask_shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(mask_program(guess), where_, watched_);
         lights_.create("ShadowMask/lights");
