@@ -47,6 +47,15 @@ std::size_t Scene::triangle_count() const {
     return n;
 }
 
+const char* light_type_name(LightType type) {
+    switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Point: return "point";
+    case LightType::Spot: return "spot";
+    }
+    return "?";
+}
+
 int Scene::shadow_light_count() const {
     return int(std::count_if(lights.begin(), lights.end(),
                              [](const DirectionalLight& l) { return l.casts_shadow; }));

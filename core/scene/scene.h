@@ -122,15 +122,30 @@ struct Material {
     TextureSlot emissive;   // sRGB
 };
 
-// KHR_lights_punctual directional light. `direction` is where the light travels (from the light
-// towards the scene), world space, normalized. Intensity in lux.
-struct DirectionalLight {
+// A KHR_lights_punctual light. Units as the extension defines them: directional intensity in lux
+// (lm/m²), point and spot intensity in candela (lm/sr). `direction` is where the light travels
+// (from the light towards the scene), world space, normalized; unused by point lights.
+// `position` (world space) is unused by directional lights.
+enum class LightType : std::uint8_t { Directional, Point, Spot };
+const char* light_type_name(LightType type);  // "directional", "point", "spot"
+
+struct Light {
     std::string name;
+    LightType type = LightType::Directional;
+    glm::vec3 position{0.0f};
     glm::vec3 direction{0, -1, 0};
     glm::vec3 color{1.0f};
     float intensity = 3.0f;
+    // Point and spot: distance where the light reaches zero (the extension's smooth window
+    // (1 - (d/range)^4)² over inverse-square falloff); 0 = unlimited (inverse square only).
+    float range = 0.0f;
+    // Spot: cone angles from the axis in radians, 0 <= inner < outer <= pi/2 (glTF defaults).
+    float inner_cone_angle = 0.0f;
+    float outer_cone_angle = 0.7853981634f;
     bool casts_shadow = true;
 };
+// The old name, from when Facet had only directional lights.
+using DirectionalLight = Light;
 
 struct Camera {
     std::string name;
@@ -153,7 +168,7 @@ struct Scene {
     std::vector<MeshInstance> instances;
     std::vector<Material> materials;
     std::vector<TextureData> textures;
-    std::vector<DirectionalLight> lights;
+    std::vector<Light> lights;
     std::vector<Camera> cameras;
     Bounds bounds;  // world space, over all instances
     // Non-fatal problems met while importing (missing textures, ignored lights...), each also
@@ -179,14 +194,14 @@ Bounds compute_bounds(const std::vector<Vertex>& vertices);
 Bounds transform_bounds(const Bounds& b, const glm::mat4& m);
 
 // Lights and camera that frame a scene with none of its own (the seed's key + fill set-up).
-std::vector<DirectionalLight> default_lights();
+std::vector<Light> default_lights();
 // Orbit camera around bounds: yaw/pitch in degrees (yaw 0 looks along -Z from +Z), distance in
 // bounding-sphere radii; near/far fitted to the bounds.
 Camera orbit_camera(const Bounds& bounds, float yaw_deg, float pitch_deg, float distance_radii,
                     float yfov_rad = glm::radians(45.0f));
 // A light from azimuth (degrees about +Y, 0 = arriving from +Z, 90 = from +X) and elevation
 // (degrees above the horizon), as `facet render --light` describes it.
-DirectionalLight light_from_angles(float azimuth_deg, float elevation_deg, float lux,
+Light light_from_angles(float azimuth_deg, float elevation_deg, float lux,
                                    glm::vec3 color = glm::vec3(1.0f));
 
 }  // namespace facet
