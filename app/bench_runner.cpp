@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/scene/gpu_scene.h"
-#include "passes/reference_passes.h"
+#include "passes/registry.h"
 
 namespace facet::app::bench {
 
@@ -32,7 +32,7 @@ graph::PipelineDesc parse_desc(const std::string& text, const std::string& name)
 }
 
 void set(graph::PipelineDesc& desc, const std::string& assignment) {
-    const auto diags = graph::apply_set(desc, passes::reference_registry(), assignment);
+    const auto diags = graph::apply_set(desc, passes::builtin_registry(), assignment);
     if (!diags.empty()) throw std::runtime_error("--set " + assignment + ": " + join(diags));
 }
 
@@ -79,9 +79,9 @@ void Renderer::set_scene(Scene scene) {
 const graph::CompiledGraph& Renderer::use(const graph::PipelineDesc& desc, graph::Extent size, bool alias) {
     graph::CompileOptions o;
     o.screen = size;
-    o.shadow_lights = scene_.shadow_light_count();
+    o.repeat_sets = passes::builtin_registry().set_sizes(&scene_);
     o.alias = alias;
-    auto result = graph::compile(desc, passes::reference_registry(), o);
+    auto result = graph::compile(desc, passes::builtin_registry(), o);
     if (!result.ok()) throw std::runtime_error("pipeline '" + desc.name + "' does not compile:\n" + join(result.diagnostics));
     executor_->set_plan(*result.graph, &scene_);
     plan_ = std::move(*result.graph);

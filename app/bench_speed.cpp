@@ -18,7 +18,7 @@
 #include "app/bench_stability.h"
 #include "app/paths.h"
 #include "core/log.h"
-#include "passes/reference_passes.h"
+#include "passes/registry.h"
 
 namespace facet::app::bench {
 
@@ -318,13 +318,13 @@ void run_graph_cost(const BenchOptions& o, std::ostream& out) {
         const std::string file = name;
         graph::CompileOptions co;
         co.screen = o.size;
-        co.shadow_lights = bs.scene.shadow_light_count();
+        co.repeat_sets = passes::builtin_registry().set_sizes(&bs.scene);
         std::vector<double> us;
         const int reps = o.quick ? 50 : 300;
         std::optional<graph::CompiledGraph> g;
         for (int i = 0; i < reps; ++i) {
             const auto t0 = Clock::now();
-            auto res = graph::compile(desc, passes::reference_registry(), co);
+            auto res = graph::compile(desc, passes::builtin_registry(), co);
             us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
             if (!res.ok()) throw std::runtime_error(file + " does not compile");
             if (!g) g = std::move(*res.graph);

@@ -12,6 +12,7 @@
 #include "graph/registry_docs.h"
 #include "graph/registry_docs.h"
 #include "passes/registry.h"
+#include "passes/shadow_sets.h"
 
 namespace facet::app {
 
@@ -70,11 +71,14 @@ int cmd_graph(const std::vector<std::string>& args, std::ostream& out, std::ostr
     graph::CompileOptions options;
     if (auto s = a.get("--size")) options.screen = parse_size(*s, "--size");
     if (auto n = a.get("--lights")) {
-        options.shadow_lights = parse_int(*n, "--lights", 0, 64);
+        // N directional shadow casters (no point lights).
+        options.repeat_sets = passes::builtin_registry().set_sizes(nullptr);
+        options.repeat_sets[passes::kShadowLightsSet] = parse_int(*n, "--lights", 0, 64);
     } else {
         SceneSetup setup;
         setup.path = a.get_or("--scene", "");
-        options.shadow_lights = load_scene(setup).shadow_light_count();
+        const Scene scene = load_scene(setup);
+        options.repeat_sets = passes::builtin_registry().set_sizes(&scene);
     }
     options.cull = !a.has("--no-cull");
     options.alias = !a.has("--no-alias");

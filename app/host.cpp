@@ -115,7 +115,7 @@ Host::~Host() = default;
 graph::CompileOptions Host::compile_options() const {
     graph::CompileOptions o;
     o.screen = config_.screen;
-    o.shadow_lights = scene_.shadow_light_count();
+    o.repeat_sets = passes::builtin_registry().set_sizes(&scene_);
     o.cull = config_.pipeline.cull;
     o.alias = config_.pipeline.alias;
     o.poison_transients = config_.pipeline.poison;
@@ -237,7 +237,8 @@ void Host::resize(graph::Extent screen) {
 }
 
 void Host::lights_changed() {
-    if (scene_.shadow_light_count() != plan_->options.shadow_lights) recompile();
+    // The shadow pass instances follow the casters of each kind.
+    if (passes::builtin_registry().set_sizes(&scene_) != plan_->options.repeat_sets) recompile();
 }
 
 void Host::load_scene(const SceneSetup& setup, bool keep_view) {

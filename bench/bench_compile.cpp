@@ -10,7 +10,7 @@
 //   - the same sizes against the compiler tests' fake registry (tests/graph/synthetic.h; the
 //     figure this bench printed before, kept for comparison);
 //   - every shipped pipeline in pipelines/ (real registry; reference.json needs the reference
-//     pass types, passes::reference_registry()).
+//     pass types, passes::builtin_registry()).
 // Columns: wall-clock median, min, quartiles and max of compile alone and of parse + compile
 // (parse_pipeline: JSON text in memory -> PipelineDesc; reading the file is not included), the
 // lowest and highest round median, and this thread's CPU time for both (median; what a busy
@@ -34,7 +34,7 @@
 
 #include "core/build_paths.h"
 #include "graph/compiler.h"
-#include "passes/reference_passes.h"
+#include "passes/registry.h"
 #include "passes/registry.h"
 #include "tests/graph/synthetic.h"
 #include "tests/graph/test_registry.h"
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
     const PassRegistry& real = facet::passes::builtin_registry();
     CompileOptions options;
     options.screen = {1920, 1080};
-    options.shadow_lights = 4;
+    options.with_set("shadow_lights", 4);
 
     std::vector<Case> cases;
     const auto add = [&](std::string name, std::string reg_name, std::string json,
@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
                 return 1;
             }
             add(file, ref ? "reference" : "builtin", std::move(json),
-                ref ? facet::passes::reference_registry() : real);
+                ref ? facet::passes::builtin_registry() : real);
         }
     }
     for (Case& c : cases) {

@@ -42,14 +42,20 @@ std::string CompileState::label(int desc_index) const {
     return cat("'", p.name, "' (", p.type, ")");
 }
 
+std::string CompileState::empty_repeat_hint(std::string_view key) const {
+    const auto it = enabled_writers.find(key);
+    const std::string set =
+        it != enabled_writers.end() ? desc.passes[std::size_t(it->second)].repeat : std::string();
+    return cat("its writers repeat over the empty set \"", set, "\"");
+}
+
 std::string slot_ref_text(const SlotRef& r) {
     return r.array ? cat(r.resource, "[]") : r.resource;
 }
 
 namespace {
 
-constexpr const char* kRepeatShadowLights = "shadow_lights";
-constexpr int kMaxShadowLights = 1024;
+constexpr int kMaxSetElements = 1024;
 
 std::vector<std::string> slot_names(const PassType& t, SlotDir dir) {
     std::vector<std::string> n;
@@ -199,12 +205,14 @@ bool check_limits(CompileState& s) {
                    {cat(std::to_string(o.screen.width), "x", std::to_string(o.screen.height))});
         return false;
     }
-    if (o.shadow_lights > kMaxShadowLights) {
-        s.sink.add(Msg::TooManyLights, "", 0, 0,
-                   {std::to_string(o.shadow_lights), std::to_string(kMaxShadowLights)});
-        return false;
+    for (const auto& [name, count] : o.repeat_sets) {
+        if (count > kMaxSetElements) {
+            s.sink.add(Msg::TooManyLights, "", 0, 0,
+                       {cat("\"", name, "\""), std::to_string(count), std::to_string(kMaxSetElements)});
+            return false;
+        }
+        s.sets[name] = std::max(0, count);
     }
-    s.lights = std::max(0, o.shadow_lights);
     return true;
 }
 
@@ -237,9 +245,14 @@ void check_passes(CompileState& s) {
             continue;
         }
         bool repeat_ok = true;
-        if (!p.repeat.empty() && p.repeat != kRepeatShadowLights) {
-            s.sink.add(Msg::BadRepeat, p.repeat_loc, {p.repeat},
-                       did_you_mean(p.repeat, {kRepeatShadowLights}));
+        if (!p.repeat.empty() && !s.sets.count(p.repeat)) {
+            std::vector<std::string> names;
+            for (const auto& [name, count] : s.sets)
+                names.push_back(name);
+            std::string known = names.empty() ? std::string("none") : cat("\"", names.front(), "\"");
+            for (std::size_t k = 1; k < names.size(); ++k)
+                known = cat(known, ", \"", names[k], "\"");
+            s.sink.add(Msg::BadRepeat, p.repeat_loc, {p.repeat, known}, did_you_mean(p.repeat, names));
             repeat_ok = false;
         }
         info.refs.assign(info.type->slots.size(), nullptr);
@@ -282,7 +295,9 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
         if (s.enabled_writers.count(key)) {
             std::string element = cat(ref.resource, "[");
             const std::size_t stem = element.size();
-            for (int e = 0; e < s.lights; ++e) {
+            const int writer = s.enabled_writers.find(key)->second;
+            const int elements = s.set_size(s.desc.passes[std::size_t(writer)].repeat);
+            for (int e = 0; e < elements; ++e) {
                 element.resize(stem);
                 element += std::to_string(e);
                 element += ']';
@@ -309,10 +324,8 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
         s.elem_logical.push_back(s.logical(key, key));
         b.count = 1;
     } else if (s.enabled_writers.count(key)) {
-        // Written only by a repeated pass that has no instances (no shadow lights).
-        if (b.slot->required)
-            never_written(
-                cat("its writers repeat over ", std::to_string(s.lights), " shadow lights"));
+        // Written only by a repeated pass that has no instances (an empty set this frame).
+        if (b.slot->required) never_written(s.empty_repeat_hint(key));
         b.fallback = true;
     } else if (const auto d = s.disabled_writers.find(key); d != s.disabled_writers.end()) {
         disabled(d->second);
@@ -329,7 +342,8 @@ bool expand(CompileState& s) {
     std::size_t total = 0;
     for (std::size_t i = 0; i < s.desc.passes.size(); ++i) {
         if (!s.passes[i].expand) continue;
-        total += s.desc.passes[i].repeat.empty() ? 1 : std::size_t(s.lights);
+        const std::string& set = s.desc.passes[i].repeat;
+        total += set.empty() ? 1 : std::size_t(s.set_size(set));
     }
     if (total > kMaxPasses) {
         s.sink.add(Msg::TooManyInstances, "", 0, 0,
@@ -361,9 +375,8 @@ bool expand(CompileState& s) {
         }
         if (!info.expand) continue;
         const bool repeated = !p.repeat.empty();
-        const int n = repeated ? s.lights : 1;
-        if (repeated && n == 0)
-            culled("repeat \"shadow_lights\": the scene has no shadow-casting lights");
+        const int n = repeated ? s.set_size(p.repeat) : 1;
+        if (repeated && n == 0) culled(cat("repeat \"", p.repeat, "\": the set is empty"));
         const auto& slots = info.type->slots;
         std::size_t n_in = 0;
         for (const auto& slot : slots)

@@ -74,23 +74,64 @@ void assign_load_store(CompiledGraph& g) {
     }
 }
 
+// The transient elements of each array that a repeated pass writes (`x[]` → x[0], x[1], ...),
+// in instance order. They share one layered texture (element k = layer k, or layers 6k..6k+5 of
+// a cube array), so a pass reading the array samples every element through one sampler and the
+// number of samplers does not grow with the set.
+std::vector<std::vector<int>> array_groups(const CompiledGraph& g) {
+    std::map<std::string, std::vector<std::pair<int, int>>, std::less<>> by_array;
+    for (const auto& p : g.passes) {
+        if (p.repeat.empty() || !p.type) continue;
+        for (const auto& b : p.outputs)
+            for (const int r : b.resources) {
+                // A repeated pass's `x[]` output: its element is named "x[k]".
+                const CompiledResource& res = g.resources[std::size_t(r)];
+                const std::size_t bracket = res.name.find('[');
+                if (res.persistent || res.imported || res.first < 0 || bracket == std::string::npos)
+                    continue;
+                by_array[res.name.substr(0, bracket)].push_back({p.instance, r});
+            }
+    }
+    std::vector<std::vector<int>> groups;
+    for (auto& [name, elems] : by_array) {
+        std::sort(elems.begin(), elems.end());
+        elems.erase(std::unique(elems.begin(), elems.end()), elems.end());
+        std::vector<int> group;
+        bool same = true;
+        for (const auto& [instance, r] : elems) {
+            if (!group.empty() && !(g.resources[std::size_t(r)].desc ==
+                                    g.resources[std::size_t(group.front())].desc))
+                same = false;
+            if (std::find(group.begin(), group.end(), r) == group.end()) group.push_back(r);
+        }
+        if (same && !group.empty()) groups.push_back(std::move(group));
+    }
+    return groups;
+}
+
 void allocate(CompiledGraph& g, bool alias) {
+    const std::vector<std::vector<int>> groups = array_groups(g);
+    std::vector<char> grouped(g.resources.size(), 0);
+    for (const auto& group : groups)
+        for (const int r : group)
+            grouped[std::size_t(r)] = 1;
     std::vector<int> transient;
     for (int r = 0; r < int(g.resources.size()); ++r) {
         const auto& res = g.resources[std::size_t(r)];
-        if (!res.persistent && !res.imported && res.first >= 0) transient.push_back(r);
+        if (!res.persistent && !res.imported && res.first >= 0 && !grouped[std::size_t(r)])
+            transient.push_back(r);
     }
     std::stable_sort(transient.begin(), transient.end(), [&](int a, int b) {
         return g.resources[std::size_t(a)].first < g.resources[std::size_t(b)].first;
     });
-    using Key = std::tuple<int, int, int, int, int>;
+    using Key = std::tuple<int, int, int, int, int, bool>;
     using Free = std::pair<int, int>;  // (last use of its current occupant, physical index)
     std::map<Key, std::priority_queue<Free, std::vector<Free>, std::greater<Free>>> pools;
     for (const int r : transient) {
         CompiledResource& res = g.resources[std::size_t(r)];
         g.bytes_unaliased += res.desc.bytes();
         const Key key{int(res.desc.format), res.desc.width, res.desc.height, res.desc.samples,
-                      res.desc.layers};
+                      res.desc.layers, res.desc.cube};
         auto& pool = pools[key];
         int phys = -1;
         if (alias && !pool.empty() && pool.top().first < res.first) {
@@ -106,6 +147,24 @@ void allocate(CompiledGraph& g, bool alias) {
         g.physical[std::size_t(phys)].resources.push_back(r);
         res.physical = phys;
         pool.push({res.last, phys});
+    }
+    // One layered texture per array (never aliased: its elements live as long as the array).
+    for (const auto& group : groups) {
+        PhysicalTexture t;
+        t.desc = g.resources[std::size_t(group.front())].desc;
+        const int per_element = t.desc.layers;
+        t.desc.layers = per_element * int(group.size());
+        t.desc.array = true;
+        t.resources = group;
+        const int phys = int(g.physical.size());
+        for (std::size_t k = 0; k < group.size(); ++k) {
+            CompiledResource& res = g.resources[std::size_t(group[k])];
+            res.physical = phys;
+            res.layer = int(k) * per_element;
+        }
+        g.bytes_unaliased += t.desc.bytes();
+        g.bytes_aliased += t.desc.bytes();
+        g.physical.push_back(std::move(t));
     }
     for (int r = 0; r < int(g.resources.size()); ++r) {
         CompiledResource& res = g.resources[std::size_t(r)];
@@ -172,7 +231,8 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
         p.type_name = inst.type->name;
         p.type = inst.type;
         p.instance = inst.instance;
-        p.light_index = inst.instance;
+        p.repeat = s.desc.passes[std::size_t(inst.desc)].repeat;
+        if (!p.repeat.empty()) p.repeat_set = s.registry.find_set(p.repeat);
         p.file_index = inst.desc;
         if (--params_users[std::size_t(inst.desc)] == 0)
             p.params = std::move(s.passes[std::size_t(inst.desc)].params);

@@ -110,7 +110,15 @@ struct CompileState {
     const CompileOptions& options;
     DiagnosticSink& sink;
     Arena* arena;
-    int lights = 0;
+    // Element count of each repeat set (CompileOptions::repeat_sets, checked).
+    std::map<std::string, int, std::less<>> sets;
+    int set_size(std::string_view name) const {
+        const auto it = sets.find(name);
+        return it == sets.end() ? 0 : it->second;
+    }
+    // Why `key` has no writer although an enabled pass writes it: that pass repeats over an
+    // empty set ("its writers repeat over the empty set \"x\"").
+    std::string empty_repeat_hint(std::string_view key) const;
 
     Vec<DescPassInfo> passes;
     Vec<Instance> instances;

@@ -22,19 +22,30 @@ namespace facet::graph {
 struct TextureView {
     GLuint texture = 0;
     GLenum target = 0;  // GL_TEXTURE_2D, GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP
-    ResolvedDesc desc;
+    ResolvedDesc desc;  // the resource's own description (one element of an array)
     int resource = -1;  // index into CompiledGraph::resources
+    // An array element: its first layer in `texture` (GL_TEXTURE_2D_ARRAY or
+    // GL_TEXTURE_CUBE_MAP_ARRAY holding every element; a cube takes 6). -1: the whole texture.
+    int layer = -1;
 };
 
 // What a shadow pass leaves for the passes after it, per scene light.
 struct ShadowView {
     bool valid = false;
-    glm::mat4 light_view_proj{1.0f};  // world → light clip space ([-1,1]^3)
+    // World → light clip space ([-1,1]^3): orthographic (directional), perspective (spot); unused
+    // for a point light's cube.
+    glm::mat4 light_view_proj{1.0f};
     glm::vec3 light_dir{0, -1, 0};    // direction the light travels
-    float texel_world = 0.0f;         // world-space size of one shadow texel
-    float depth_range = 1.0f;         // far - near of the light frustum (world units)
+    // World size of one texel; for spot and point maps (`perspective`) at unit distance from
+    // the light (the receiver scales it by its distance).
+    float texel_world = 0.0f;
+    float depth_range = 1.0f;  // far - near of the light frustum (world units)
+    // Spot and point maps store linear depth: along the axis from `near` (spot), or the
+    // distance to the light (point, near 0), over depth_range.
+    bool perspective = false;
+    float near = 0.0f;
     float bias_constant = 0.0f, bias_slope = 0.0f, bias_normal = 0.0f;
-    TextureView map;
+    TextureView map;  // a layer of the 2D shadow array, or a cube of the cube array
 };
 
 // Per-frame data every pass can read (and shadow passes write into `shadows`).
@@ -66,10 +77,11 @@ public:
     static constexpr GLuint kFirstInputUnit = 8;
 
     // --- Added by the executor (defaults keep hand-written test contexts compiling) ---
-    // The scene light this instance renders: for a pass repeated over "shadow_lights",
-    // Scene::shadow_light_indices()[pass().light_index] (an index into Scene::lights and
-    // FrameData::shadows); -1 for passes that are not repeated per light.
-    virtual int light() const { return -1; }
+    // A repeated instance's element of its set (RepeatSet::elements for the frame's scene, at
+    // pass().instance): e.g. for "shadow_lights" the scene light it renders (an index into
+    // Scene::lights and FrameData::shadows). -1 for passes that are not repeated, or when the
+    // set has fewer elements than the plan has instances (a warning is logged).
+    virtual int element() const { return -1; }
     // The texture unit the executor bound an input slot to before execute(): input slots take
     // units from kFirstInputUnit in the pass type's declaration order, an array slot one unit
     // per element (at least one). -1 for an unknown slot. A fallback slot keeps its unit, with

@@ -30,6 +30,22 @@ const PassType* PassRegistry::find(std::string_view name) const {
         if (t.name == name) return &t;
     return nullptr;
 }
+void PassRegistry::add_set(RepeatSet set) {
+    if (find_set(set.name)) throw std::logic_error("repeat set registered twice: " + set.name);
+    sets_.push_back(std::move(set));
+}
+const RepeatSet* PassRegistry::find_set(std::string_view name) const {
+    for (const auto& s : sets_)
+        if (s.name == name) return &s;
+    return nullptr;
+}
+std::map<std::string, int, std::less<>> PassRegistry::set_sizes(const Scene* scene) const {
+    std::map<std::string, int, std::less<>> sizes;
+    for (const auto& s : sets_)
+        sizes[s.name] = s.elements ? int(s.elements(scene).size()) : 0;
+    return sizes;
+}
+
 std::vector<std::string> PassRegistry::names() const {
     std::vector<std::string> n;
     for (const auto& t : types_) n.push_back(t.name);

@@ -3,6 +3,7 @@
 // outputs are described, and a factory. The compiler, `--set`, the GUI and the generated docs
 // all read these declarations. Plain C++, no GL (the factory's product is opaque here).
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,9 +11,23 @@
 #include "graph/params.h"
 #include "graph/resource.h"
 
+namespace facet {
+struct Scene;
+}
+
 namespace facet::graph {
 
 class Pass;  // graph/pass.h (runtime)
+
+// A set that a pass may `"repeat"` over, registered by the host (passes/registry.cpp): the graph
+// knows its name and, per scene, its elements; what an element means (a scene light, a cascade)
+// is the host's. Instance k of a repeated pass reads its element with PassContext::element().
+struct RepeatSet {
+    std::string name;  // "shadow_lights"
+    std::string help;  // one line for docs and `facet graph --params`
+    // The elements for a scene (nullptr: no scene), in instance order.
+    std::function<std::vector<int>(const Scene*)> elements;
+};
 
 enum class SlotDir { Input, Output };
 enum class SlotKind { Color, Depth };
@@ -73,8 +88,16 @@ public:
     std::vector<std::string> names() const;  // sorted
     const std::vector<PassType>& types() const { return types_; }
 
+    // Throws std::logic_error on a duplicate name.
+    void add_set(RepeatSet set);
+    const RepeatSet* find_set(std::string_view name) const;
+    const std::vector<RepeatSet>& sets() const { return sets_; }
+    // Every set's element count for a scene (CompileOptions::repeat_sets).
+    std::map<std::string, int, std::less<>> set_sizes(const Scene* scene) const;
+
 private:
     std::vector<PassType> types_;
+    std::vector<RepeatSet> sets_;
 };
 
 }  // namespace facet::graph

@@ -102,13 +102,21 @@ std::string physical_text(const CompiledResource& r) {
 
 }  // namespace
 
+// "shadow_lights 2, point_shadow_lights 0" (or "none").
+std::string sets_text(const CompileOptions& o) {
+    std::string s;
+    for (const auto& [name, count] : o.repeat_sets)
+        s += cat(s.empty() ? "" : ", ", name, " ", std::to_string(count));
+    return s.empty() ? "none" : s;
+}
+
 std::string plan_to_text(const CompiledGraph& g) {
     std::string s;
     s +=
         cat("pipeline '", g.pipeline_name, "'", g.file.empty() ? "" : cat(" (", g.file, ")"), "\n");
     s += cat("screen ", std::to_string(g.options.screen.width), "x",
-             std::to_string(g.options.screen.height), ", ", std::to_string(g.options.shadow_lights),
-             " shadow lights; cull ", g.options.cull ? "on" : "off", ", alias ",
+             std::to_string(g.options.screen.height), ", sets ", sets_text(g.options),
+             "; cull ", g.options.cull ? "on" : "off", ", alias ",
              g.options.alias ? "on" : "off", ", poison ",
              g.options.poison_transients ? "on" : "off", "\n\n");
 
@@ -122,7 +130,7 @@ std::string plan_to_text(const CompiledGraph& g) {
         const auto& p = g.passes[k];
         std::string line =
             cat("  ", pad(std::to_string(k), 4), pad(p.name, name_w + 2), pad(p.type_name, type_w));
-        if (p.light_index >= 0) line += cat("  light ", std::to_string(p.light_index));
+        if (!p.repeat.empty()) line += cat("  ", p.repeat, " #", std::to_string(p.instance));
         if (p.side_effect) line += "  side effect";
         while (!line.empty() && line.back() == ' ')
             line.pop_back();
@@ -276,6 +284,15 @@ std::string plan_to_dot(const CompiledGraph& g) {
     return s;
 }
 
+namespace {
+nlohmann::ordered_json sets_json(const CompileOptions& o) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::object();
+    for (const auto& [name, count] : o.repeat_sets)
+        j[name] = count;
+    return j;
+}
+}  // namespace
+
 std::string plan_to_json(const CompiledGraph& g) {
     using ojson = nlohmann::ordered_json;
     auto names = [&](const std::vector<int>& ids) {
@@ -297,7 +314,7 @@ std::string plan_to_json(const CompiledGraph& g) {
     j["file"] = g.file;
     j["options"] =
         ojson{{"screen", ojson::array({g.options.screen.width, g.options.screen.height})},
-              {"shadow_lights", g.options.shadow_lights},
+              {"repeat_sets", sets_json(g.options)},
               {"cull", g.options.cull},
               {"alias", g.options.alias},
               {"poison_transients", g.options.poison_transients}};
@@ -308,7 +325,7 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["base_name"] = p.base_name;
         o["type"] = p.type_name;
         o["instance"] = p.instance;
-        o["light_index"] = p.light_index;
+        o["repeat"] = p.repeat;
         o["file_index"] = p.file_index;
         o["pointer"] = p.pointer;
         o["side_effect"] = p.side_effect;

@@ -2,6 +2,7 @@
 // The compiled graph: ordered pass instances, resources with lifetimes, the memory plan, and
 // exports (text, Graphviz dot, plan.json). Deterministic: the same input gives the same bytes.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,9 @@ struct CompiledPass {
     std::string type_name;  // "ShadowDepth"
     const PassType* type = nullptr;
     int instance = -1;     // index within a repeat, -1 if not repeated
-    int light_index = -1;  // "repeat": "shadow_lights": the instance's index in that set (= instance);
-                           // the scene light it stands for is PassContext::light()
+    std::string repeat;    // the set a repeated pass runs over ("" if not repeated); the host's
+                           // element for this instance is PassContext::element()
+    const RepeatSet* repeat_set = nullptr;  // its registration, when the registry has one
     int file_index = 0;    // position of its pass in the file
     ParamSet params;
     bool side_effect = false;
@@ -54,6 +56,9 @@ struct CompiledResource {
     bool imported = false;
     int first = -1, last = -1;  // first and last use (index into CompiledGraph::passes)
     int physical = -1;          // index into CompiledGraph::physical; -1 for imported
+    // An element of an array written by a repeated pass (`x[]`): its first layer in the
+    // physical texture that holds every element (k × its own layers); -1 otherwise.
+    int layer = -1;
     std::vector<int> writers, readers;  // pass indices, in order
 };
 
@@ -75,7 +80,14 @@ struct CulledPass {
 
 struct CompileOptions {
     Extent screen{1280, 720};
-    int shadow_lights = 2;  // from the scene: lights that cast shadows
+    // The sets a pass may `"repeat"` over, by name, with their element counts: the host
+    // registers them (e.g. the scene's shadow-casting lights of a kind); the graph knows only
+    // names and counts.
+    std::map<std::string, int, std::less<>> repeat_sets;
+    CompileOptions& with_set(std::string name, int count) {
+        repeat_sets[std::move(name)] = count;
+        return *this;
+    }
     bool cull = true;       // debug switch: false keeps every enabled pass
     bool alias = true;      // debug switch: false gives every transient its own texture
     bool poison_transients = false;  // executor fills transients with NaN/magenta on acquire

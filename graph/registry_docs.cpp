@@ -59,6 +59,13 @@ std::string registry_to_markdown(const PassRegistry& registry) {
     std::sort(types.begin(), types.end(),
               [](const PassType* a, const PassType* b) { return a->name < b->name; });
     std::string s;
+    if (!registry.sets().empty()) {
+        // The sets a pass may "repeat" over: the host's, not the graph's.
+        s += "### Repeat sets\n\nA pass with `\"repeat\": \"SET\"` runs once per element of the set (its "
+             "`name[]` outputs become the layers of one array texture).\n\n| set | elements |\n|---|---|\n";
+        for (const auto& set : registry.sets()) s += cat("| ", code(set.name), " | ", cell(set.help), " |\n");
+        s += "\n";
+    }
     for (const PassType* t : types) {
         s += cat("### ", t->name, "\n\n");
         if (!t->help.empty()) s += cat(t->help, "\n\n");

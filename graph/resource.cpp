@@ -52,7 +52,7 @@ std::uint64_t ResolvedDesc::bytes() const {
 }
 
 ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
-    ResolvedDesc r{desc.format, 0, 0, desc.samples, desc.layers};
+    ResolvedDesc r{desc.format, 0, 0, desc.samples, desc.layers, desc.cube, false};
     switch (desc.size.kind) {
     case SizeSpec::Kind::Screen: r.width = screen.width; r.height = screen.height; break;
     case SizeSpec::Kind::Fixed: r.width = desc.size.width; r.height = desc.size.height; break;
@@ -76,7 +76,8 @@ std::string describe(const ResolvedDesc& d) {
     std::string s = std::to_string(d.width) + "x" + std::to_string(d.height) + " " +
                     std::string(format_name(d.format));
     if (d.samples > 1) s += " x" + std::to_string(d.samples);
-    if (d.layers > 1) s += " [" + std::to_string(d.layers) + " layers]";
+    if (d.cube) s += d.layers > 6 ? " [" + std::to_string(d.layers / 6) + " cubes]" : " cube";
+    else if (d.layers > 1 || d.array) s += " [" + std::to_string(d.layers) + " layers]";
     return s;
 }
 

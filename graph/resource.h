@@ -31,6 +31,9 @@ struct ResourceDesc {
     SizeSpec size;
     int samples = 1;
     int layers = 1;
+    // A cube map: `layers` counts faces (6 per cube). Only pass types declare it (a point
+    // light's shadow map); the file cannot.
+    bool cube = false;
     bool operator==(const ResourceDesc&) const = default;
 };
 
@@ -45,6 +48,10 @@ struct ResolvedDesc {
     int width = 0, height = 0;
     int samples = 1;
     int layers = 1;
+    bool cube = false;   // faces in `layers`, 6 per cube
+    // A layered target even with one layer (or one cube): the texture holding every element of
+    // an array written by a repeated pass, so a shader's sampler type does not follow the count.
+    bool array = false;
     bool operator==(const ResolvedDesc&) const = default;
     std::uint64_t bytes() const;
 };

@@ -30,7 +30,7 @@ gl::ProgramDesc fullscreen_program() {
 
 // Uniform locations (shaders/debug_view/*.frag).
 constexpr GLint kLocCameraPos = 10, kLocView = 11, kLocLight = 12, kLocNearFar = 13, kLocViewMatrix = 14,
-                kLocOpacity = 15, kLocWireColor = 16, kLocHasSource = 17;
+                kLocOpacity = 15, kLocWireColor = 16, kLocHasSource = 17, kLocLayer = 18;
 
 class DebugViewPass final : public graph::Pass {
 public:
@@ -38,7 +38,7 @@ public:
         watched_.clear();
         scene_ = build_pass_program(ctx, scene_program(), watched_);
         fullscreen_ = build_pass_program(ctx, fullscreen_program(), watched_);
-        lights_.create("DebugView/lights");
+        lights_.create("DebugView/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         if (!vao_) vao_ = make_empty_vao("DebugView/vao");
         if (!raw_sampler_) {
             raw_sampler_ = gl::Sampler("DebugView/raw");
@@ -111,7 +111,8 @@ private:
         const float one = 1.0f;
         glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
         ShadowSettings shadows;  // the default filter: the mask shows what PBRForward sees by default
-        lights_.update(frame, ctx.input_array("shadow_maps"), shadows, view == Lighting ? 0.03f : 0.0f);
+        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"), shadows,
+                       view == Lighting ? 0.03f : 0.0f);
         const GLuint p = scene_.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
@@ -141,27 +142,37 @@ private:
     }
 
     void draw_texture(graph::PassContext& ctx, graph::FrameData& frame, int view, int light, float opacity) {
-        GLuint texture = 0;
+        GLuint texture = 0, shadow_array = 0;
+        int layer = 0;
         if (view == Nonfinite) {
             if (const graph::TextureView* hdr = ctx.input("hdr")) texture = hdr->texture;
         } else if (light >= 0 && std::size_t(light) < frame.shadows.size()) {
-            // The map of scene light `light`, if this frame's ShadowDepth passes made one.
+            // The 2D map of scene light `light`, if this frame's ShadowDepth passes made one (a
+            // point light's cube is not shown).
             const graph::ShadowView& sv = frame.shadows[std::size_t(light)];
             for (const auto& m : ctx.input_array("shadow_maps"))
-                if (sv.valid && m.texture == sv.map.texture) texture = m.texture;
+                if (sv.valid && m.texture == sv.map.texture && !sv.map.desc.cube) {
+                    shadow_array = m.texture;
+                    layer = std::max(sv.map.layer, 0);
+                }
         }
         const GLuint p = fullscreen_.id();
         glProgramUniform1i(p, kLocView, view);
         glProgramUniform1f(p, kLocOpacity, opacity);
-        glProgramUniform1i(p, kLocHasSource, texture ? 1 : 0);
+        glProgramUniform1i(p, kLocHasSource, texture || shadow_array ? 1 : 0);
+        glProgramUniform1i(p, kLocLayer, layer);
         glUseProgram(p);
-        glBindTextureUnit(graph::PassContext::kFirstInputUnit, texture);
-        glBindSampler(graph::PassContext::kFirstInputUnit, raw_sampler_.id());
+        const GLuint unit = graph::PassContext::kFirstInputUnit;
+        glBindTextureUnit(unit, texture);
+        glBindTextureUnit(unit + 1, shadow_array);
+        for (GLuint u : {unit, unit + 1}) glBindSampler(u, raw_sampler_.id());
         glBindVertexArray(vao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glBindVertexArray(0);
-        glBindSampler(graph::PassContext::kFirstInputUnit, 0);
-        glBindTextureUnit(graph::PassContext::kFirstInputUnit, 0);
+        for (GLuint u : {unit, unit + 1}) {
+            glBindSampler(u, 0);
+            glBindTextureUnit(u, 0);
+        }
         glUseProgram(0);
     }
 
@@ -189,6 +200,10 @@ graph::PassType declare_DebugView() {
                                   "the ShadowDepth maps (shadow_map and shadow_mask views)");
     maps.array = true;
     t.slots.push_back(std::move(maps));
+    SlotDecl cubes = sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                                   "the PointShadowDepth cubes (shadow_mask and lighting views)");
+    cubes.array = true;
+    t.slots.push_back(std::move(cubes));
     SlotDecl ldr = color_output("ldr", OutputInit::Preserve, "the display image to replace or draw over (RGBA8)");
     ldr.samples = SampleReq::Single;
     ldr.default_desc = [](const ParamSet&) {
@@ -210,7 +225,7 @@ graph::PassType declare_DebugView() {
                                   "albedo, metallic, roughness, normal (world, 0-1), ao, emissive, depth "
                                   "(linear near..far), wireframe, shadow_map, shadow_mask, lighting (white "
                                   "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan)"));
-    t.params.push_back(param_int("light", 0, 0, kMaxLights - 1, "scene light for shadow_map and shadow_mask"));
+    t.params.push_back(param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
     t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0, "1 replaces the image; less blends the view over it"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.0f), "background of the replaced image (display values)"));
     t.create = [] { return std::make_unique<DebugViewPass>(); };

@@ -9,10 +9,12 @@ namespace {
 
 // The variant with the unread parts set to fixed values (see ForwardVariant::key).
 ForwardVariant normalized(ForwardVariant v) {
-    v.light_count = std::clamp(v.light_count, 0, kMaxLights);
-    v.shadow_mask &= (1u << v.light_count) - 1u;
-    if (v.visibility) v.shadow_mask = 0;
-    if (v.shadow_mask == 0) v.shadows = {ShadowFilter::Hard, 0, 1};
+    if (v.visibility) {
+        // One loop over every light with exact visibility.
+        v.plain_lights = v.plain_lights || v.map_lights || v.cube_lights;
+        v.map_lights = v.cube_lights = false;
+    }
+    if (!v.map_lights && !v.cube_lights) v.shadows = {ShadowFilter::Hard, 0, 1};
     if (v.shadows.filter == ShadowFilter::Hard) v.shadows.radius = 0;
     if (v.shadows.filter != ShadowFilter::Poisson) v.shadows.poisson_samples = 1;
     return v;
@@ -33,28 +35,40 @@ std::string ForwardVariant::key() const {
     const ForwardVariant v = normalized(*this);
     std::string k = v.visibility ? "visibility" : filter_name(v.shadows.filter);
     k += " r" + std::to_string(v.shadows.radius) + " n" + std::to_string(v.shadows.poisson_samples);
-    k += " lights " + std::to_string(v.light_count) + " mask " + std::to_string(v.shadow_mask);
+    k += " lights";
+    if (v.map_lights) k += " map";
+    if (v.cube_lights) k += " cube";
+    if (v.plain_lights) k += " plain";
     if (v.ibl) k += " ibl";
     return k;
 }
 
-ForwardVariant forward_variant(const LightBlockStd140& lights, bool ibl, bool visibility) {
+ForwardVariant forward_variant(const LightBlock& lights, const ShadowSettings& shadows, bool ibl,
+                               bool visibility) {
     ForwardVariant v;
     v.ibl = ibl;
     v.visibility = visibility;
-    v.light_count = std::clamp(lights.config.x, 0, kMaxLights);
-    v.shadows = {ShadowFilter(std::clamp(lights.config.y, 0, 2)), lights.config.z, lights.config.w};
-    for (int i = 0; i < v.light_count; ++i)
-        if (lights.lights[i].radiance.a >= 0.5f) v.shadow_mask |= 1u << i;
+    v.map_lights = lights.map_lights() > 0;
+    v.cube_lights = lights.cube_lights() > 0;
+    v.plain_lights = lights.plain_lights() > 0;
+    v.shadows = shadows;
     return normalized(v);
 }
 
 ForwardVariant likely_variant(const graph::PrepareContext& ctx) {
     ForwardVariant v;
-    v.light_count = ctx.scene ? int(std::min<std::size_t>(ctx.scene->lights.size(), kMaxLights)) : 0;
-    const graph::SlotBinding* maps = ctx.pass.input("shadow_maps");
-    const int map_count = maps ? int(maps->resources.size()) : 0;
-    for (int i = 0; i < std::min(v.light_count, map_count); ++i) v.shadow_mask |= 1u << i;
+    if (!ctx.scene) return v;
+    auto bound = [&](const char* slot) {
+        const graph::SlotBinding* b = ctx.pass.input(slot);
+        return b && !b->resources.empty();
+    };
+    const bool maps = bound("shadow_maps"), cubes = bound("shadow_cubes");
+    for (const Light& l : ctx.scene->lights) {
+        const bool point = l.type == LightType::Point;
+        if (l.casts_shadow && point && cubes) v.cube_lights = true;
+        else if (l.casts_shadow && !point && maps) v.map_lights = true;
+        else v.plain_lights = true;
+    }
     return v;
 }
 
@@ -72,8 +86,9 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
 
 void add_shadow_defines(const ForwardVariant& variant, gl::ProgramDesc& d) {
     const ForwardVariant v = normalized(variant);
-    d.defines.push_back("FACET_LIGHT_COUNT " + std::to_string(v.light_count));
-    d.defines.push_back("FACET_SHADOW_MASK " + std::to_string(v.shadow_mask));
+    if (v.map_lights) d.defines.push_back("FACET_MAP_LIGHTS");
+    if (v.cube_lights) d.defines.push_back("FACET_CUBE_LIGHTS");
+    if (v.plain_lights) d.defines.push_back("FACET_PLAIN_LIGHTS");
     d.defines.push_back("FACET_SHADOW_FILTER " + std::to_string(int(v.shadows.filter)));
     d.defines.push_back("FACET_SHADOW_RADIUS " + std::to_string(v.shadows.radius));
     d.defines.push_back("FACET_SHADOW_SAMPLES " + std::to_string(v.shadows.poisson_samples));

@@ -17,28 +17,30 @@
 namespace facet::passes {
 
 struct ForwardVariant {
-    bool ibl = false;         // FACET_IBL: the environment's ambient term
-    bool visibility = false;  // USE_VISIBILITY: exact visibility instead of shadow maps
-    int light_count = 0;      // FACET_LIGHT_COUNT: lights shaded (≤ kMaxLights)
-    unsigned shadow_mask = 0; // FACET_SHADOW_MASK: bit i when light i reads its map
-    ShadowSettings shadows;   // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
+    bool ibl = false;          // FACET_IBL: the environment's ambient term
+    bool visibility = false;   // USE_VISIBILITY: exact visibility instead of shadow maps
+    bool map_lights = false;   // FACET_MAP_LIGHTS: some lights read a 2D shadow map
+    bool cube_lights = false;  // FACET_CUBE_LIGHTS: some lights read a cube shadow map
+    bool plain_lights = false; // FACET_PLAIN_LIGHTS: some lights have no shadow
+    ShadowSettings shadows;    // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
 
     // A key that ignores what the variant does not read (the kernel of an unused filter, the
     // filter when no light has a map), so changing those does not compile another program.
     std::string key() const;
 };
 
-// The variant of a frame whose light block is `lights`.
-ForwardVariant forward_variant(const LightBlockStd140& lights, bool ibl, bool visibility);
+// The variant of a frame whose lights are `lights` (after LightBlock::update).
+ForwardVariant forward_variant(const LightBlock& lights, const ShadowSettings& shadows, bool ibl,
+                               bool visibility);
 
-// The lights and shadow maps of the variant the first frame most likely needs (every light has a
-// map while there are maps), built at prepare() so that a shader error shows there.
+// The light groups of the variant the first frame most likely needs (every caster has its map
+// when the pass reads that kind of map), built at prepare() so that a shader error shows there.
 ForwardVariant likely_variant(const graph::PrepareContext& ctx);
 
 gl::ProgramDesc forward_program_desc(const ForwardVariant& v);
 
-// The FACET_LIGHT_COUNT / FACET_SHADOW_* defines of `v` (normalized), for any program whose
-// fragment shader unrolls its lights with SHADOW_VISIBILITY_CONST (PBRForward, ShadowMask).
+// The light-group and FACET_SHADOW_* defines of `v` (normalized), for any program that loops
+// over the light groups of common/lights.glsl (PBRForward, ShadowMask).
 void add_shadow_defines(const ForwardVariant& v, gl::ProgramDesc& desc);
 
 // Linked programs by their desc (label and defines). Cleared by the pass's prepare() (a shader

@@ -1,14 +1,54 @@
 #include "passes/light_block.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/log.h"
 
 namespace facet::passes {
+namespace {
 
-void LightBlock::create(std::string_view label) {
-    if (!buffer_)
-        buffer_ = gl::Buffer(label, sizeof(LightBlockStd140), nullptr, GL_DYNAMIC_STORAGE_BIT);
+// [0,1] texture space from clip space.
+const glm::mat4 kClipToTexture(0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1.0f);
+
+bool uses_texture(const std::vector<graph::TextureView>& views, GLuint texture) {
+    return texture != 0 && std::any_of(views.begin(), views.end(), [&](const graph::TextureView& v) {
+               return v.texture == texture;
+           });
+}
+
+}  // namespace
+
+LightDataStd430 light_record(const Light& l, int scene_index) {
+    LightDataStd430 d{};
+    const glm::vec3 dir = glm::dot(l.direction, l.direction) > 0.0f ? glm::normalize(l.direction)
+                                                                     : glm::vec3(0, -1, 0);
+    const float kind = l.type == LightType::Directional ? 0.0f : l.type == LightType::Point ? 1.0f : 2.0f;
+    d.position_range = glm::vec4(l.position, std::max(l.range, 0.0f));
+    d.direction_type = glm::vec4(dir, kind);
+    d.radiance = glm::vec4(l.color * std::max(l.intensity, 0.0f), float(scene_index));
+    if (l.type == LightType::Spot) {
+        // KHR_lights_punctual: saturate(cos · scale + offset)² with scale = 1 / (cos inner - cos
+        // outer) (at least 1e-3 apart) and offset = -cos outer · scale.
+        const float cos_outer = std::cos(l.outer_cone_angle);
+        const float cos_inner = std::cos(l.inner_cone_angle);
+        const float scale = 1.0f / std::max(cos_inner - cos_outer, 1e-3f);
+        d.cone = glm::vec4(scale, -cos_outer * scale, 0.0f, 0.0f);
+    }
+    return d;
+}
+
+void LightBlock::create(std::string_view label, std::size_t lights) {
+    label_ = std::string(label);
+    if (!block_buffer_)
+        block_buffer_ = gl::Buffer(label_ + "/block", sizeof(LightBlockStd140), nullptr,
+                                   GL_DYNAMIC_STORAGE_BIT);
+    const std::size_t want = std::max<std::size_t>(lights, 8);
+    if (!light_buffer_ || capacity_ < want) {
+        capacity_ = want;
+        light_buffer_ = gl::Buffer(label_ + "/lights", capacity_ * sizeof(LightDataStd430), nullptr,
+                                   GL_DYNAMIC_STORAGE_BIT);
+    }
     if (!compare_sampler_) {
         compare_sampler_ = gl::Sampler("shadow/compare");
         const GLuint s = compare_sampler_.id();
@@ -16,6 +56,7 @@ void LightBlock::create(std::string_view label) {
         glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
         glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        glSamplerParameteri(s, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
         const float white[4] = {1, 1, 1, 1};  // outside the map: far, so lit
         glSamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, white);
         glSamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
@@ -24,56 +65,66 @@ void LightBlock::create(std::string_view label) {
 }
 
 void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::TextureView>& maps,
-                        const ShadowSettings& shadows, float ambient, bool shadows_enabled) {
-    data_ = {};
-    textures_.fill(0);
-    const std::size_t scene_lights = frame.scene ? frame.scene->lights.size() : 0;
-    const int count = int(std::min<std::size_t>(scene_lights, kMaxLights));
-    if (scene_lights > std::size_t(kMaxLights)) {
-        static bool warned = false;
-        if (!warned) log::warn("scene has {} lights; only the first {} are shaded", scene_lights, kMaxLights);
-        warned = true;
+                        const std::vector<graph::TextureView>& cubes, const ShadowSettings& shadows,
+                        float ambient, bool shadows_enabled) {
+    lights_.clear();
+    map_texture_ = maps.empty() ? 0 : maps.front().texture;
+    cube_texture_ = cubes.empty() ? 0 : cubes.front().texture;
+    std::vector<LightDataStd430> with_map, with_cube, plain;
+    const std::size_t count = frame.scene ? frame.scene->lights.size() : 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const Light& l = frame.scene->lights[i];
+        LightDataStd430 d = light_record(l, int(i));
+        const graph::ShadowView* sv =
+            shadows_enabled && i < frame.shadows.size() && frame.shadows[i].valid ? &frame.shadows[i]
+                                                                                 : nullptr;
+        const bool cube = l.type == LightType::Point;
+        if (sv && sv->map.texture && sv->map.layer >= 0 &&
+            uses_texture(cube ? cubes : maps, sv->map.texture) && sv->map.desc.cube == cube) {
+            d.cone.z = float(cube ? sv->map.layer / 6 : sv->map.layer);
+            d.cone.w = sv->near;
+            d.shadow_matrix = kClipToTexture * sv->light_view_proj;
+            d.shadow_params = glm::vec4(sv->texel_world,
+                                        sv->depth_range > 0.0f ? 1.0f / sv->depth_range : 0.0f,
+                                        sv->bias_constant, sv->bias_normal);
+            (cube ? with_cube : with_map).push_back(d);
+        } else {
+            plain.push_back(d);
+        }
     }
-    data_.config = glm::ivec4(count, int(shadows.filter), shadows.radius, shadows.poisson_samples);
-    data_.ambient = glm::vec4(ambient, 0, 0, 0);
-    // [0,1] texture space from clip space.
-    const glm::mat4 bias(0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1.0f);
-    for (int i = 0; i < count; ++i) {
-        const DirectionalLight& l = frame.scene->lights[std::size_t(i)];
-        LightDataStd140& d = data_.lights[i];
-        const glm::vec3 dir = glm::dot(l.direction, l.direction) > 0.0f ? glm::normalize(l.direction)
-                                                                         : glm::vec3(0, -1, 0);
-        d.direction = glm::vec4(dir, 0.0f);
-        d.radiance = glm::vec4(l.color * l.intensity, 0.0f);
-        if (!shadows_enabled || std::size_t(i) >= frame.shadows.size()) continue;
-        const graph::ShadowView& sv = frame.shadows[std::size_t(i)];
-        if (!sv.valid || !sv.map.texture) continue;
-        const bool bound = std::any_of(maps.begin(), maps.end(), [&](const graph::TextureView& m) {
-            return m.texture == sv.map.texture;
-        });
-        if (!bound) continue;
-        d.radiance.a = 1.0f;
-        d.shadow_matrix = bias * sv.light_view_proj;
-        d.shadow_params = glm::vec4(sv.texel_world, sv.depth_range > 0.0f ? 1.0f / sv.depth_range : 0.0f,
-                                    sv.bias_constant, sv.bias_normal);
-        textures_[std::size_t(i)] = sv.map.texture;
+    lights_.reserve(count);
+    for (const auto* group : {&with_map, &with_cube, &plain})
+        lights_.insert(lights_.end(), group->begin(), group->end());
+    block_.config = glm::ivec4(int(with_map.size()), int(with_cube.size()), int(plain.size()),
+                               int(lights_.size()));
+    block_.shadow_config = glm::ivec4(int(shadows.filter), shadows.radius, shadows.poisson_samples, 0);
+    block_.ambient = glm::vec4(ambient, 0, 0, 0);
+    glNamedBufferSubData(block_buffer_.id(), 0, sizeof block_, &block_);
+    if (lights_.size() > capacity_) {
+        // More lights than at prepare (an edit in the panel): grow the buffer, once per growth.
+        log::debug("{}: light buffer grows to {} lights", label_, lights_.size());
+        create(label_, lights_.size() * 2);
     }
-    glNamedBufferSubData(buffer_.id(), 0, sizeof data_, &data_);
+    if (!lights_.empty())
+        glNamedBufferSubData(light_buffer_.id(), 0, GLsizeiptr(lights_.size() * sizeof(LightDataStd430)),
+                             lights_.data());
 }
 
 void LightBlock::bind() const {
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, buffer_.id());
-    for (int i = 0; i < kMaxLights; ++i) {
-        glBindTextureUnit(kShadowMapUnit + GLuint(i), textures_[std::size_t(i)]);
-        glBindSampler(kShadowMapUnit + GLuint(i), compare_sampler_.id());
-    }
+    glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, block_buffer_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBufferBinding, light_buffer_.id());
+    glBindTextureUnit(kShadowMapUnit, map_texture_);
+    glBindTextureUnit(kShadowCubeUnit, cube_texture_);
+    glBindSampler(kShadowMapUnit, compare_sampler_.id());
+    glBindSampler(kShadowCubeUnit, compare_sampler_.id());
 }
 
 void LightBlock::unbind() const {
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, 0);
-    for (int i = 0; i < kMaxLights; ++i) {
-        glBindTextureUnit(kShadowMapUnit + GLuint(i), 0);
-        glBindSampler(kShadowMapUnit + GLuint(i), 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBufferBinding, 0);
+    for (GLuint unit : {kShadowMapUnit, kShadowCubeUnit}) {
+        glBindTextureUnit(unit, 0);
+        glBindSampler(unit, 0);
     }
 }
 

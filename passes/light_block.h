@@ -1,8 +1,10 @@
 #pragma once
-// The directional lights of a frame as shaders/common/lights.glsl declares them (std140,
-// binding 3), plus the shadow maps bound to units 8.. with a comparison sampler. Shared by
-// PBRForward and DebugView. Built once per frame into a buffer created at prepare time.
-#include <array>
+// The lights of a frame as shaders/common/lights.glsl declares them: a small std140 block
+// (binding 3: group counts, shadow filter, ambient) and a std430 storage buffer (binding 4) with
+// every scene light, grouped by shadow kind, plus the two shadow textures (the 2D array of the
+// directional and spot maps on unit 8, the cube array of the point maps on unit 9) with a
+// comparison sampler. Shared by PBRForward, ShadowMask and DebugView; built once per frame.
+// No limit on the number of lights: the buffer grows with the scene.
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,25 +14,28 @@
 
 namespace facet::passes {
 
-inline constexpr int kMaxLights = 8;        // FACET_MAX_LIGHTS
 inline constexpr GLuint kLightBlockBinding = 3;
-inline constexpr GLuint kShadowMapUnit = graph::PassContext::kFirstInputUnit;  // u_shadow_maps[0]
+inline constexpr GLuint kLightBufferBinding = 4;
+inline constexpr GLuint kShadowMapUnit = graph::PassContext::kFirstInputUnit;  // u_shadow_maps
+inline constexpr GLuint kShadowCubeUnit = kShadowMapUnit + 1;                  // u_shadow_cubes
 
 enum class ShadowFilter { Hard = 0, Pcf = 1, Poisson = 2 };
 
-struct LightDataStd140 {
-    glm::vec4 direction;
+struct LightDataStd430 {
+    glm::vec4 position_range;
+    glm::vec4 direction_type;
     glm::vec4 radiance;
+    glm::vec4 cone;
     glm::mat4 shadow_matrix;
     glm::vec4 shadow_params;
 };
 struct LightBlockStd140 {
-    glm::ivec4 config;  // count, filter, radius, poisson samples
+    glm::ivec4 config;         // lights with a 2D map, with a cube map, without, total
+    glm::ivec4 shadow_config;  // filter, radius, Poisson samples
     glm::vec4 ambient;
-    LightDataStd140 lights[kMaxLights];
 };
-static_assert(sizeof(LightDataStd140) == 112);
-static_assert(sizeof(LightBlockStd140) == 32 + 112 * kMaxLights);
+static_assert(sizeof(LightDataStd430) == 144);
+static_assert(sizeof(LightBlockStd140) == 48);
 
 struct ShadowSettings {
     ShadowFilter filter = ShadowFilter::Pcf;
@@ -38,27 +43,39 @@ struct ShadowSettings {
     int poisson_samples = 16;
 };
 
+// The light record of one scene light (no shadow: shadow fields zero).
+LightDataStd430 light_record(const Light& light, int scene_index);
+
 class LightBlock {
 public:
-    // GL objects (buffer, comparison sampler). Call from prepare().
-    void create(std::string_view label);
-    // Fills the block from the scene's lights and the frame's shadow views. A light uses its
-    // shadow map only when the map is one of `maps` (the pass's `shadow_maps` input): a disabled
-    // or culled ShadowDepth leaves stale ShadowViews behind that must not be used.
+    // GL objects (block, buffer for `lights` lights, comparison sampler). Call from prepare().
+    void create(std::string_view label, std::size_t lights);
+    // Fills both from the scene's lights and the frame's shadow views. A light uses its shadow
+    // map only when the map's texture is the pass's `shadow_maps` (2D) or `shadow_cubes` input:
+    // a disabled or culled shadow pass leaves stale ShadowViews behind that must not be used.
     void update(const graph::FrameData& frame, const std::vector<graph::TextureView>& maps,
-                const ShadowSettings& shadows, float ambient, bool shadows_enabled = true);
-    // Binds the block and the shadow maps (with the comparison sampler) for drawing.
+                const std::vector<graph::TextureView>& cubes, const ShadowSettings& shadows,
+                float ambient, bool shadows_enabled = true);
+    // Binds the block, the buffer and the shadow textures (with the comparison sampler).
     void bind() const;
     void unbind() const;
-    const LightBlockStd140& data() const { return data_; }
-    // Texture of the shadow map used for light i (0 if none).
-    GLuint shadow_texture(int i) const { return textures_[std::size_t(i)]; }
+    const LightBlockStd140& block() const { return block_; }
+    const std::vector<LightDataStd430>& lights() const { return lights_; }
+    int map_lights() const { return block_.config.x; }
+    int cube_lights() const { return block_.config.y; }
+    int plain_lights() const { return block_.config.z; }
+    // The shadow textures bound (0 if none).
+    GLuint map_texture() const { return map_texture_; }
+    GLuint cube_texture() const { return cube_texture_; }
 
 private:
-    gl::Buffer buffer_;
+    std::string label_;
+    gl::Buffer block_buffer_, light_buffer_;
+    std::size_t capacity_ = 0;
     gl::Sampler compare_sampler_;
-    LightBlockStd140 data_{};
-    std::array<GLuint, kMaxLights> textures_{};
+    LightBlockStd140 block_{};
+    std::vector<LightDataStd430> lights_;
+    GLuint map_texture_ = 0, cube_texture_ = 0;
 };
 
 }  // namespace facet::passes

@@ -1,5 +1,6 @@
-// PBRForward: the scene with the glTF metallic-roughness BRDF under every directional light,
-// shadowed by the maps of the ShadowDepth instances, into whatever sample count its target has.
+// PBRForward: the scene with the glTF metallic-roughness BRDF under every light (directional,
+// point, spot; any number), shadowed by the maps of the ShadowDepth and PointShadowDepth
+// instances, into whatever sample count its target has.
 #include <algorithm>
 #include <cmath>
 
@@ -30,7 +31,7 @@ bool binds_ibl(const graph::CompiledPass& pass) {
 
 constexpr GLint kLocCameraPos = 10;
 // The `visibility` input's unit: 7 is free between the material units (0-6) and the shadow
-// maps (8-15), so it is reachable whatever the number of maps.
+// maps (8, 9).
 constexpr GLuint kVisibilityUnit = 7;
 
 class PbrForwardPass final : public graph::Pass {
@@ -41,7 +42,7 @@ public:
         where_ = pass_label(ctx.pass);
         const graph::SlotBinding* vis = ctx.pass.input("visibility");
         use_visibility_ = vis && !vis->fallback && !vis->resources.empty();
-        lights_.create("PBRForward/lights");
+        lights_.create("PBRForward/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         irradiance_view_.reset();
         prefiltered_view_.reset();
         // Build the variant the first frame most likely needs now, so that a shader error shows
@@ -58,7 +59,8 @@ public:
         if (!frame.scene || !frame.gpu) return;
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
-        lights_.update(frame, ctx.input_array("shadow_maps"), shadow_settings(type, params),
+        const ShadowSettings shadows = shadow_settings(type, params);
+        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"), shadows,
                        params.get_float("ambient"));
         const graph::TextureView* visibility = ctx.input("visibility");
 
@@ -70,7 +72,7 @@ public:
         const GLuint prefiltered = prefiltered_in ? prefiltered_view_.get(*prefiltered_in) : 0;
         const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
 
-        const ForwardVariant variant = forward_variant(lights_.data(), ibl, use_visibility_);
+        const ForwardVariant variant = forward_variant(lights_, shadows, ibl, use_visibility_);
         const GLuint p = programs_.get(forward_program_desc(variant), where_, watched_).id();
         if (ibl) {
             const float angle = glm::radians(params.get_float("ibl_rotation"));
@@ -142,12 +144,16 @@ graph::PassType declare_PBRForward() {
     using namespace graph;
     PassType t;
     t.name = "PBRForward";
-    t.help = "glTF 2.0 metallic-roughness shading of the scene under every directional light, "
-             "with shadow maps, alpha mask/blend and double-sided materials";
+    t.help = "glTF 2.0 metallic-roughness shading of the scene under every light (directional, "
+             "point, spot), with shadow maps, alpha mask/blend and double-sided materials";
     SlotDecl maps = sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                  "the ShadowDepth maps (one per shadow-casting light)");
+                                  "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
     maps.array = true;
     t.slots.push_back(std::move(maps));
+    SlotDecl cubes = sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                                   "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
+    cubes.array = true;
+    t.slots.push_back(std::move(cubes));
     // Exact visibility (ReferenceShadow, pipelines/reference.json) replaces the shadow maps.
     t.slots.push_back(sampled_input("visibility", SlotKind::Color, SampleReq::Single, false, "the shadow maps",
                                     "per-sample light visibility, the size of color (RGBA8 x 2 layers: light i in "
@@ -193,27 +199,28 @@ graph::PassType declare_PBRForward() {
     return t;
 }
 
-// The variants the default pipelines use (two shadowed lights of the built-in scene, each
-// filter), the IBL and visibility ones, and the extremes of the light count.
+// The variants the default pipelines use (shadowed directional lights, each filter), every
+// light group with and without IBL, and the visibility one.
 std::vector<gl::ProgramDesc> programs_PBRForward() {
     std::vector<gl::ProgramDesc> all;
     for (ShadowFilter f : {ShadowFilter::Hard, ShadowFilter::Pcf, ShadowFilter::Poisson}) {
         ForwardVariant v;
-        v.light_count = 2;
-        v.shadow_mask = 3;
+        v.map_lights = v.cube_lights = true;
         v.shadows = {f, 1, 16};
         all.push_back(forward_program_desc(v));
     }
-    for (int count : {0, 1, 8}) {
+    for (bool ibl : {false, true}) {
         ForwardVariant v;
-        v.ibl = true;
-        v.light_count = count;
-        v.shadow_mask = (1u << count) - 1u;
+        v.ibl = ibl;
+        v.map_lights = v.cube_lights = v.plain_lights = true;
         all.push_back(forward_program_desc(v));
+        ForwardVariant none;
+        none.ibl = ibl;
+        all.push_back(forward_program_desc(none));
     }
     ForwardVariant vis;
     vis.visibility = true;
-    vis.light_count = 8;
+    vis.plain_lights = true;
     all.push_back(forward_program_desc(vis));
     return all;
 }

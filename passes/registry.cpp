@@ -3,9 +3,11 @@
 // its shaders, and one entry below.
 #include "passes/registry.h"
 
+#include "passes/shadow_sets.h"
+
 namespace facet::passes {
 
-#define FACET_PASS_LIST(X) X(ShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
+#define FACET_PASS_LIST(X) X(ShadowDepth) X(PointShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
     X(ReferenceShadow) X(ShadowMask) X(Downsample) \
     X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(BRDFLut) X(Skybox)
 
@@ -21,6 +23,8 @@ const graph::PassRegistry& builtin_registry() {
 #define FACET_ADD(Name) r.add(declare_##Name());
         FACET_PASS_LIST(FACET_ADD)
 #undef FACET_ADD
+        for (auto& set : shadow_repeat_sets())
+            r.add_set(std::move(set));
         return r;
     }();
     return registry;

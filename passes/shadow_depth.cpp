@@ -1,93 +1,83 @@
-// ShadowDepth: one instance per shadow-casting directional light (`"repeat": "shadow_lights"`).
-// Renders the scene's depth from the light into a depth32f map whose orthographic frustum is
-// fitted to the scene bounds, and records in FrameData::shadows[light] what a receiver needs.
+// ShadowDepth: one instance per shadow-casting directional or spot light (`"repeat":
+// "shadow_lights"`). Renders the scene's depth from the light into its layer of the
+// `shadow_map[]` array: an orthographic frustum fitted to the scene bounds for a directional
+// light, the cone's perspective frustum for a spot light (linear depth along its axis). Records
+// in FrameData::shadows[light] what a receiver needs.
 #include <algorithm>
 
-#include "core/scene/gpu_scene.h"
 #include "passes/pass_common.h"
+#include "passes/shadow_draw.h"
 #include "passes/shadow_fit.h"
+#include "passes/shadow_local_fit.h"
 
 namespace facet::passes {
 namespace {
-
-gl::ProgramDesc depth_program() {
-    return {"ShadowDepth/depth",
-            {{GL_VERTEX_SHADER, "shadow_depth/depth.vert"}, {GL_FRAGMENT_SHADER, "shadow_depth/depth.frag"}},
-            {}};
-}
-
-enum Cull { CullBack = 0, CullFront = 1, CullNone = 2 };
 
 class ShadowDepthPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, depth_program(), watched_);
+        ortho_ = build_pass_program(ctx, shadow_depth_program(false), watched_);
+        linear_ = build_pass_program(ctx, shadow_depth_program(true), watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
         graph::FrameData& frame = ctx.frame();
-        const graph::CompiledPass& pass = ctx.pass();
         const graph::TextureView* out = ctx.output("depth");
         // The scene light this instance stands for, not the instance number: with lights
         // [A casting no shadow, B casting] instance 0 renders B.
-        const int light = ctx.light();
+        const int light = ctx.element();
         if (!out || !frame.scene || light < 0 || light >= int(frame.scene->lights.size())) return;
         if (int(frame.shadows.size()) < int(frame.scene->lights.size()))
             frame.shadows.resize(frame.scene->lights.size());
 
         const auto& params = ctx.params();
-        const DirectionalLight& l = frame.scene->lights[std::size_t(light)];
+        const Light& l = frame.scene->lights[std::size_t(light)];
         const int res = std::max(out->desc.width, out->desc.height);
-        const ShadowFit fit = fit_directional_shadow(frame.scene->bounds, l.direction, res);
+        const bool spot = l.type == LightType::Spot;
 
         graph::ShadowView& sv = frame.shadows[std::size_t(light)];
+        sv = graph::ShadowView{};
         sv.valid = true;
-        sv.light_view_proj = fit.view_proj;
-        sv.light_dir = glm::normalize(l.direction);
-        sv.texel_world = std::max(fit.extent.x / float(std::max(out->desc.width, 1)),
-                                  fit.extent.y / float(std::max(out->desc.height, 1)));
-        sv.depth_range = fit.depth_range;
+        sv.light_dir = glm::normalize(glm::dot(l.direction, l.direction) > 0.0f ? l.direction
+                                                                               : glm::vec3(0, -1, 0));
         sv.bias_constant = params.get_float("bias_constant");
         sv.bias_slope = params.get_float("bias_slope");
         sv.bias_normal = params.get_float("bias_normal");
         sv.map = *out;
-
+        if (spot) {
+            const LocalShadowFit fit = fit_spot_shadow(frame.scene->bounds, l, res);
+            sv.light_view_proj = fit.view_proj;
+            sv.perspective = true;
+            sv.near = fit.near;
+            sv.depth_range = fit.far - fit.near;
+            sv.texel_world = fit.texel_per_distance;
+        } else {
+            const ShadowFit fit = fit_directional_shadow(frame.scene->bounds, l.direction, res);
+            sv.light_view_proj = fit.view_proj;
+            sv.texel_world = std::max(fit.extent.x / float(std::max(out->desc.width, 1)),
+                                      fit.extent.y / float(std::max(out->desc.height, 1)));
+            sv.depth_range = fit.depth_range;
+        }
         if (!frame.gpu) return;
-        reset_gl_state();
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        if (sv.bias_slope > 0.0f) {
-            glEnable(GL_POLYGON_OFFSET_FILL);
-            glPolygonOffset(sv.bias_slope, 0.0f);
-        }
-        const int cull = enum_index(*pass.type, params, "cull");
-        glCullFace(cull == CullFront ? GL_FRONT : GL_BACK);
 
-        glUseProgram(program_.id());
-        glProgramUniformMatrix4fv(program_.id(), 0, 1, GL_FALSE, &fit.view_proj[0][0]);
-        glBindVertexArray(frame.gpu->vertex_array());
-        for (const DrawItem& item : frame.gpu->draws()) {
-            // Blended surfaces (glass, decals) do not cast: a full shadow would be wrong and a
-            // partial one needs a translucency map.
-            if (item.alpha_mode == AlphaMode::Blend) continue;
-            if (cull == CullNone || item.double_sided) glDisable(GL_CULL_FACE);
-            else glEnable(GL_CULL_FACE);
-            glProgramUniformMatrix4fv(program_.id(), 1, 1, GL_FALSE, &item.model[0][0]);
-            frame.gpu->bind_material(item.material);  // the shader reads the alpha mode
-            frame.gpu->draw(item);
+        const GLuint program = spot ? linear_.id() : ortho_.id();
+        // Spot maps write linear depth from the shader: their slope bias is added there.
+        begin_shadow_depth(spot ? 0.0f : sv.bias_slope);
+        glProgramUniformMatrix4fv(program, 0, 1, GL_FALSE, &sv.light_view_proj[0][0]);
+        if (spot) {
+            glProgramUniform4f(program, 2, 1.0f, sv.near, 1.0f / sv.depth_range, sv.bias_slope);
+            glProgramUniform3fv(program, 3, 1, &l.position[0]);
+            glProgramUniform3fv(program, 4, 1, &sv.light_dir[0]);
         }
-        glBindVertexArray(0);
-        glUseProgram(0);
+        draw_shadow_casters(frame, program, ShadowCull(enum_index(*ctx.pass().type, params, "cull")));
         reset_gl_state();
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    gl::Program ortho_, linear_;
     std::vector<std::filesystem::path> watched_;
 };
 
@@ -97,8 +87,9 @@ graph::PassType declare_ShadowDepth() {
     using namespace graph;
     PassType t;
     t.name = "ShadowDepth";
-    t.help = "Depth map of one directional light, orthographic frustum fitted to the scene bounds "
-             "(use with \"repeat\": \"shadow_lights\")";
+    t.help = "Depth map of one directional light (orthographic, fitted to the scene bounds) or "
+             "spot light (its cone's perspective) (use with \"repeat\": \"shadow_lights\"; the maps "
+             "are the layers of one array)";
     SlotDecl depth = depth_output("depth", OutputInit::Clear, "the light's depth map (depth32f, resolution²)");
     depth.samples = SampleReq::Single;
     depth.default_desc = [](const ParamSet& p) {
@@ -115,7 +106,7 @@ graph::PassType declare_ShadowDepth() {
     t.params.push_back(param_float("bias_constant", 0.5f, 0.0, 100.0,
                                    "constant depth bias along the light, in shadow texels (applied by the receiver)"));
     t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,
-                                   "slope-scaled depth bias (glPolygonOffset factor) while rendering the map"));
+                                   "slope-scaled depth bias (glPolygonOffset factor; spot maps add it in the shader)"));
     t.params.push_back(param_float("bias_normal", 1.0f, 0.0, 100.0,
                                    "normal-offset bias in shadow texels (× sinθ × filter reach; applied by the receiver)"));
     t.params.push_back(param_enum("cull", "back", {"back", "front", "none"},
@@ -124,6 +115,8 @@ graph::PassType declare_ShadowDepth() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_ShadowDepth() { return {depth_program()}; }
+std::vector<gl::ProgramDesc> programs_ShadowDepth() {
+    return {shadow_depth_program(false), shadow_depth_program(true)};
+}
 
 }  // namespace facet::passes

@@ -42,7 +42,7 @@ public:
         ForwardVariant guess = likely_variant(ctx);
         guess.shadows = mask_shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(mask_program(guess), where_, watched_);
-        lights_.create("ShadowMask/lights");
+        lights_.create("ShadowMask/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         int w = 1, h = 1;
         if (const graph::SlotBinding* out = ctx.pass.output("mask"); out && !out->resources.empty()) {
             const auto& d = ctx.graph.resources[std::size_t(out->resources[0])].desc;
@@ -70,9 +70,10 @@ public:
         }
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
-        lights_.update(frame, ctx.input_array("shadow_maps"), mask_shadow_settings(type, params),
+        const ShadowSettings shadows = mask_shadow_settings(type, params);
+        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"), shadows,
                        0.0f);
-        const ForwardVariant variant = forward_variant(lights_.data(), false, false);
+        const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
 
         reset_gl_state();
@@ -112,9 +113,13 @@ graph::PassType declare_ShadowMask() {
     t.help = "The shadow-map visibility PBRForward applies, per light, as an image (for measuring "
              "it against ReferenceShadow); same filter params as PBRForward";
     SlotDecl maps = sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                  "the ShadowDepth maps (one per shadow-casting light)");
+                                  "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
     maps.array = true;
     t.slots.push_back(std::move(maps));
+    SlotDecl cubes = sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                                   "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
+    cubes.array = true;
+    t.slots.push_back(std::move(cubes));
     SlotDecl mask = color_output("mask", OutputInit::Overwrite,
                                  "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "
                                  "or facing away, fractions where filtered; background 1)");
@@ -130,15 +135,13 @@ graph::PassType declare_ShadowMask() {
     return t;
 }
 
-// The default filter with the built-in scene's two shadowed lights, and eight lights.
+// The default filter with 2D maps, and every group with a Poisson filter.
 std::vector<gl::ProgramDesc> programs_ShadowMask() {
-    ForwardVariant two, eight;
-    two.light_count = 2;
-    two.shadow_mask = 3;
-    eight.light_count = 8;
-    eight.shadow_mask = 0xff;
-    eight.shadows = {ShadowFilter::Poisson, 2, 16};
-    return {mask_program(two), mask_program(eight)};
+    ForwardVariant maps, all;
+    maps.map_lights = true;
+    all.map_lights = all.cube_lights = all.plain_lights = true;
+    all.shadows = {ShadowFilter::Poisson, 2, 16};
+    return {mask_program(maps), mask_program(all)};
 }
 
 }  // namespace facet::passes

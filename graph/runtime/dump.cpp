@@ -148,7 +148,7 @@ void DumpWriter::write_pass(int index, const CompiledPass& pass,
                 // ones.
                 const float cleared = b.load == LoadOp::Clear ? b.clear_depth : 1.0f;
                 const float n = frame.camera.znear, f = frame.camera.zfar;
-                const bool linearize = pass.light_index < 0 && n > 0.0f && f > n;
+                const bool linearize = pass.repeat.empty() && n > 0.0f && f > n;
                 std::vector<float> v(raw.f32.size());
                 float lo = std::numeric_limits<float>::max(), hi = -lo;
                 for (std::size_t i = 0; i < v.size(); ++i) {

@@ -97,7 +97,7 @@ public:
     std::string broken; // why this pass cannot run ("" = fine)
     bool warned_broken = false;
     Extent size;
-    int light_index = -1;
+    int element_value = -1;
 
     QueryRing timer;
     SampleWindow cpu, gpu;
@@ -117,7 +117,7 @@ public:
     }
     GLuint framebuffer() const override { return fbo_id; }
     FrameData& frame() override;
-    int light() const override { return light_index; }
+    int element() const override { return element_value; }
     int input_unit(std::string_view slot) const override {
         const SlotViews* s = find(inputs, slot);
         return s ? s->first_unit : -1;
@@ -153,8 +153,7 @@ struct Executor::Impl {
     RealizeStats stats;
     gl::VertexArray empty_vao;
     FrameData* frame = nullptr;
-    const Scene* light_scene = nullptr;
-    std::vector<int> light_map;
+    const Scene* element_scene = nullptr;
     bool poison = false;
     DumpWriter* dump = nullptr;
 
@@ -185,21 +184,30 @@ struct Executor::Impl {
         } else {
             v.texture = pool.texture(res.physical);
             v.target = pool.target(res.physical);
+            v.layer = res.layer;
         }
         return v;
     }
 
-    void update_lights(const Scene* s) {
-        light_scene = s;
-        light_map = s ? s->shadow_light_indices() : std::vector<int>{};
+    // Each repeated instance's element for scene `s` (the registered set's elements).
+    void update_elements(const Scene* s) {
+        element_scene = s;
+        std::map<const RepeatSet*, std::vector<int>> cache;
         for (auto& rt : passes) {
-            const int i = plan.passes[std::size_t(rt->index)].light_index;
-            rt->light_index =
-                i >= 0 && std::size_t(i) < light_map.size() ? light_map[std::size_t(i)] : -1;
-            if (s && i >= 0 && rt->light_index < 0)
-                log::warn(
-                    "pass '{}': shadow light instance {} has no scene light ({} shadow lights)",
-                    rt->name, i, light_map.size());
+            const CompiledPass& cp = plan.passes[std::size_t(rt->index)];
+            rt->element_value = -1;
+            if (cp.repeat.empty() || cp.instance < 0) continue;
+            if (!cp.repeat_set || !cp.repeat_set->elements) {
+                rt->element_value = cp.instance;  // a set the registry does not describe: its index
+                continue;
+            }
+            auto it = cache.find(cp.repeat_set);
+            if (it == cache.end()) it = cache.emplace(cp.repeat_set, cp.repeat_set->elements(s)).first;
+            const std::vector<int>& e = it->second;
+            if (std::size_t(cp.instance) < e.size()) rt->element_value = e[std::size_t(cp.instance)];
+            else if (s)
+                log::warn("pass '{}': instance {} of repeat \"{}\" has no element (the set has {})",
+                          rt->name, cp.instance, cp.repeat, e.size());
         }
     }
 
@@ -252,7 +260,12 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             for (int r : in.binding->resources)
                 s.views.push_back(view(r));
         s.first_unit = unit;
-        s.units = std::max<int>(1, int(s.views.size()));
+        // The elements of a layered array share one texture: one unit for all of them.
+        const bool one_texture =
+            !s.views.empty() && std::all_of(s.views.begin(), s.views.end(), [&](const TextureView& v) {
+                return v.layer >= 0 && v.texture == s.views.front().texture;
+            });
+        s.units = one_texture ? 1 : std::max<int>(1, int(s.views.size()));
         unit += s.units;
         rt.inputs.push_back(std::move(s));
     }
@@ -318,7 +331,13 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         std::vector<GLenum> draw;
         for (std::size_t k = 0; k < rt.attachments.size(); ++k) {
             const Attachment& a = rt.attachments[k];
-            glNamedFramebufferTexture(rt.fbo.id(), a.point, rt.dump_list[k].view.texture, 0);
+            const TextureView& v = rt.dump_list[k].view;
+            // An array element is one layer of the array's texture (a cube's first face: a
+            // pass that writes cubes attaches each face itself).
+            if (v.layer >= 0)
+                glNamedFramebufferTextureLayer(rt.fbo.id(), a.point, v.texture, 0, v.layer);
+            else
+                glNamedFramebufferTexture(rt.fbo.id(), a.point, v.texture, 0);
             rt.attached_points.push_back(a.point);
             if (!a.depth) draw.push_back(a.point);
         }
@@ -366,7 +385,7 @@ void Executor::Impl::run(FrameData& f) {
     const auto t0 = Clock::now();
     if (bindings_dirty) bind_all();
     const Scene* s = f.scene ? f.scene : scene;
-    if (s != light_scene) update_lights(s);
+    if (s != element_scene) update_elements(s);
     const std::size_t lights = s ? s->lights.size() : 0;
     if (f.shadows.size() != lights) f.shadows.resize(lights);
     for (auto& sv : f.shadows)
@@ -560,7 +579,7 @@ void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
     for (auto& rt : m.passes)
         if (m.timing && !rt->timer.created()) rt->timer.create(rt->name);
     m.bind_all(); // counts framebuffers into m.stats
-    m.update_lights(scene);
+    m.update_elements(scene);
     log::debug("executor: plan '{}': {} passes ({} kept), textures {} new / {} kept",
                m.plan.pipeline_name, m.passes.size(), stats.passes_kept, stats.textures_created,
                stats.textures_reused);

@@ -20,9 +20,10 @@
 //    (SlotBinding::fallback, nothing bound on its unit): implement the declared fallback.
 //    Textures have one level, linear filtering and clamp-to-edge; use a sampler object for
 //    anything else (never change an input's texture parameters: aliasing shares them).
-//  - Per-light instances: ctx.light() is the scene light (index into Scene::lights and
-//    FrameData::shadows); CompiledPass::light_index is the instance index. FrameData::shadows
-//    has one entry per scene light, reset to invalid at the start of every frame.
+//  - Repeated instances: ctx.element() is the instance's element of its set (the registry's
+//    RepeatSet::elements for the frame's scene; for "shadow_lights" a scene light index);
+//    CompiledPass::instance is the instance index. FrameData::shadows has one entry per scene
+//    light, reset to invalid at the start of every frame.
 //  - Do not use GL_TIME_ELAPSED queries (the executor's timer is active around execute()),
 //    allocate no GL objects in execute(), and build programs in prepare() so that a failure
 //    leaves the pass as it was (prepare() must not half-replace its programs).

@@ -29,7 +29,8 @@ GlFormat gl_format(Format f) {
 GLenum texture_target(const ResolvedDesc& d) {
     if (d.samples > 1)
         return d.layers > 1 ? GL_TEXTURE_2D_MULTISAMPLE_ARRAY : GL_TEXTURE_2D_MULTISAMPLE;
-    return d.layers > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
+    if (d.cube) return d.array || d.layers > 6 ? GL_TEXTURE_CUBE_MAP_ARRAY : GL_TEXTURE_CUBE_MAP;
+    return d.layers > 1 || d.array ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
 }
 
 gl::Texture create_texture(const ResolvedDesc& d, std::string_view label) {
@@ -40,7 +41,11 @@ gl::Texture create_texture(const ResolvedDesc& d, std::string_view label) {
     case GL_TEXTURE_2D:
         glTextureStorage2D(tex.id(), 1, internal, d.width, d.height);
         break;
+    case GL_TEXTURE_CUBE_MAP:
+        glTextureStorage2D(tex.id(), 1, internal, d.width, d.height);
+        break;
     case GL_TEXTURE_2D_ARRAY:
+    case GL_TEXTURE_CUBE_MAP_ARRAY:
         glTextureStorage3D(tex.id(), 1, internal, d.width, d.height, d.layers);
         break;
     case GL_TEXTURE_2D_MULTISAMPLE:
@@ -56,6 +61,7 @@ gl::Texture create_texture(const ResolvedDesc& d, std::string_view label) {
         glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        if (d.cube) glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     }
     return tex;
 }

@@ -1,5 +1,6 @@
 #include "graph/runtime/readback.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/gl/objects.h"
@@ -87,7 +88,7 @@ Image read_texture_raw(const TextureView& view, int layer) {
     }
 
     GLuint tex = view.texture;
-    int z = layer;
+    int z = layer + std::max(view.layer, 0);  // an array element's layers start at view.layer
     gl::Texture resolved;
     if (d.samples > 1) {
         resolved = resolve(view, layer);

@@ -1,7 +1,10 @@
-// Shadow-map lookups for directional lights: hard, PCF over a (2r+1)² grid of bilinear
-// comparisons, and a per-pixel rotated Poisson disk. The receiver applies the biases that
-// ShadowDepth recorded (constant along the light, normal offset scaled by the kernel's reach);
-// ShadowDepth applies the slope-scaled part with glPolygonOffset when it renders the map.
+// Shadow-map lookups for every light kind: directional (orthographic) and spot (perspective)
+// maps are layers of one 2D array (u_shadow_maps), point lights' cube maps are cubes of one cube
+// array (u_shadow_cubes), so the sampler count never follows the light count. Filters: hard,
+// PCF over a (2r+1)² grid of bilinear comparisons, and a per-pixel rotated Poisson disk. The
+// receiver applies the biases that ShadowDepth recorded (constant along the light, normal offset
+// scaled by the kernel's reach, both in texels of the map where the receiver is); ShadowDepth
+// applies the slope-scaled part with glPolygonOffset when it renders the map.
 #ifndef FACET_SHADOW_GLSL
 #define FACET_SHADOW_GLSL
 
@@ -40,42 +43,9 @@ const vec2 SHADOW_POISSON_DISK[64] = vec2[](
     vec2(-0.803211, -0.006506), vec2(0.643788, -0.520833), vec2(0.957879, -0.068344),
     vec2(-0.893030, -0.446193));
 
-// One comparison at the centre of the texel holding uvz.xy (no bilinear blend).
-float shadow_hard(sampler2DShadow map, vec3 uvz) {
-    vec2 size = vec2(textureSize(map, 0));
-    vec2 uv = (floor(uvz.xy * size) + 0.5) / size;
-    return texture(map, vec3(uv, uvz.z));
-}
-
-// Average of (2r+1)² bilinear comparisons one texel apart; r = 0 is a single bilinear tap.
-float shadow_pcf(sampler2DShadow map, vec3 uvz, int radius) {
-    vec2 texel = 1.0 / vec2(textureSize(map, 0));
-    int r = clamp(radius, 0, SHADOW_MAX_PCF_RADIUS);
-    float sum = 0.0;
-    for (int y = -r; y <= r; ++y)
-        for (int x = -r; x <= r; ++x)
-            sum += texture(map, vec3(uvz.xy + vec2(x, y) * texel, uvz.z));
-    float n = float(2 * r + 1);
-    return sum / (n * n);
-}
-
 // Interleaved gradient noise (Jimenez 2014): a per-pixel value in [0, 1).
 float shadow_ign(vec2 pixel) {
     return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
-}
-
-float shadow_poisson(sampler2DShadow map, vec3 uvz, float radius_texels, int samples, vec2 pixel) {
-    vec2 texel = 1.0 / vec2(textureSize(map, 0));
-    int n = clamp(samples, 1, SHADOW_MAX_POISSON);
-    float angle = 6.28318530718 * shadow_ign(pixel);
-    float c = cos(angle), s = sin(angle);
-    mat2 rot = mat2(c, s, -s, c);
-    float sum = 0.0;
-    for (int i = 0; i < n; ++i) {
-        vec2 offset = rot * SHADOW_POISSON_DISK[i] * radius_texels;
-        sum += texture(map, vec3(uvz.xy + offset * texel, uvz.z));
-    }
-    return sum / float(n);
 }
 
 // The filter and its kernel: compile-time constants in a variant that defines
@@ -87,9 +57,9 @@ int shadow_filter_kind() { return FACET_SHADOW_FILTER; }
 int shadow_radius() { return FACET_SHADOW_RADIUS; }
 int shadow_samples() { return FACET_SHADOW_SAMPLES; }
 #else
-int shadow_filter_kind() { return u_light_config.y; }
-int shadow_radius() { return u_light_config.z; }
-int shadow_samples() { return u_light_config.w; }
+int shadow_filter_kind() { return u_shadow_config.x; }
+int shadow_radius() { return u_shadow_config.y; }
+int shadow_samples() { return u_shadow_config.z; }
 #endif
 
 // How far (texels) the current filter reaches from the lookup point.
@@ -101,72 +71,122 @@ float shadow_kernel_reach() {
     return 1.0;
 }
 
-float shadow_filter(sampler2DShadow map, vec3 uvz, vec2 pixel) {
-    int filt = shadow_filter_kind();
-    if (filt == SHADOW_FILTER_PCF) return shadow_pcf(map, uvz, shadow_radius());
-    if (filt == SHADOW_FILTER_POISSON)
-        return shadow_poisson(map, uvz, max(float(shadow_radius()), 1.0), shadow_samples(), pixel);
-    return shadow_hard(map, uvz);
+// --- 2D maps (layer `layer` of u_shadow_maps) ---
+
+float shadow_hard_2d(vec2 uv, float layer, float z) {
+    vec2 size = vec2(textureSize(u_shadow_maps, 0).xy);
+    return texture(u_shadow_maps, vec4((floor(uv * size) + 0.5) / size, layer, z));
 }
 
-// Where light i's map is read (uv, biased receiver depth); false when the light has no map or
-// the point lies outside it (lit).
-bool shadow_coords(int i, vec3 world_pos, vec3 geom_normal, out vec3 uvz) {
-    uvz = vec3(0.0);
-    LightData light = u_lights[i];
-    if (light.radiance.a < 0.5) return false;
-    vec3 L = -light.direction.xyz;
+float shadow_pcf_2d(vec2 uv, float layer, float z, int radius) {
+    vec2 texel = 1.0 / vec2(textureSize(u_shadow_maps, 0).xy);
+    int r = clamp(radius, 0, SHADOW_MAX_PCF_RADIUS);
+    float sum = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x)
+            sum += texture(u_shadow_maps, vec4(uv + vec2(x, y) * texel, layer, z));
+    float n = float(2 * r + 1);
+    return sum / (n * n);
+}
+
+mat2 shadow_poisson_rotation(vec2 pixel) {
+    float angle = 6.28318530718 * shadow_ign(pixel);
+    float c = cos(angle), s = sin(angle);
+    return mat2(c, s, -s, c);
+}
+
+float shadow_poisson_2d(vec2 uv, float layer, float z, float radius_texels, int samples, vec2 pixel) {
+    vec2 texel = 1.0 / vec2(textureSize(u_shadow_maps, 0).xy);
+    int n = clamp(samples, 1, SHADOW_MAX_POISSON);
+    mat2 rot = shadow_poisson_rotation(pixel);
+    float sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        vec2 offset = rot * SHADOW_POISSON_DISK[i] * radius_texels;
+        sum += texture(u_shadow_maps, vec4(uv + offset * texel, layer, z));
+    }
+    return sum / float(n);
+}
+
+float shadow_filter_2d(vec2 uv, float layer, float z, vec2 pixel) {
+    int filt = shadow_filter_kind();
+    if (filt == SHADOW_FILTER_PCF) return shadow_pcf_2d(uv, layer, z, shadow_radius());
+    if (filt == SHADOW_FILTER_POISSON)
+        return shadow_poisson_2d(uv, layer, z, max(float(shadow_radius()), 1.0), shadow_samples(), pixel);
+    return shadow_hard_2d(uv, layer, z);
+}
+
+// The normal offset: moving off the surface by s gives a depth margin s / cosθ, which must
+// cover the surface's depth change across the kernel (reach · texel · tanθ):
+// s = bias · reach · texel · sinθ.
+vec3 shadow_offset_position(vec3 p, vec3 geom_normal, vec3 L, float texel, float bias_texels) {
     float cos_theta = clamp(dot(geom_normal, L), -1.0, 1.0);
     float sin_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0));
-    float texel_world = light.shadow_params.x;
-    float reach = shadow_kernel_reach();
-    // Normal offset: moving off the surface by s gives a depth margin s / cosθ, which must cover
-    // the surface's depth change across the kernel (reach · texel · tanθ): s = reach · texel · sinθ.
-    vec3 p = world_pos + geom_normal * (light.shadow_params.w * texel_world * sin_theta * reach);
-    vec4 s = light.shadow_matrix * vec4(p, 1.0);
-    uvz = s.xyz / s.w;
-    if (any(lessThan(uvz, vec3(0.0))) || any(greaterThan(uvz, vec3(1.0)))) return false;
-    uvz.z -= light.shadow_params.z * texel_world * light.shadow_params.y;
-    return true;
+    return p + geom_normal * (bias_texels * texel * sin_theta * shadow_kernel_reach());
 }
 
-// Visibility of light i read from `map`, which must be u_shadow_maps[i] with i a constant (a
-// variant's unrolled light code): no switch over the samplers.
-float shadow_visibility_map(int i, sampler2DShadow map, vec3 world_pos, vec3 geom_normal,
-                            vec2 pixel) {
-    vec3 uvz;
-    if (!shadow_coords(i, world_pos, geom_normal, uvz)) return 1.0;
-    return shadow_filter(map, uvz, pixel);
+// Visibility (1 lit, 0 shadowed) of a directional or spot light `l` that has a 2D map, at world
+// position p with geometric normal N; L points to the light. Outside the map: lit.
+float shadow_map_visibility(LightData l, vec3 p, vec3 geom_normal, vec3 L, vec2 pixel) {
+    bool perspective = int(l.direction_type.w) == LIGHT_SPOT;
+    vec3 axis = l.direction_type.xyz;
+    // A spot map's texels grow with the distance along its axis.
+    float texel = l.shadow_params.x *
+                  (perspective ? max(dot(p - l.position_range.xyz, axis), 0.0) : 1.0);
+    vec3 q = shadow_offset_position(p, geom_normal, L, texel, l.shadow_params.w);
+    vec4 s = l.shadow_matrix * vec4(q, 1.0);
+    if (s.w <= 0.0) return 1.0;
+    vec2 uv = s.xy / s.w;
+    // Spot maps store linear depth along the axis from the near plane (ShadowDepth writes it).
+    float z = perspective ? (dot(q - l.position_range.xyz, axis) - l.cone.w) * l.shadow_params.y
+                          : s.z / s.w;
+    if (any(lessThan(vec3(uv, z), vec3(0.0))) || any(greaterThan(vec3(uv, z), vec3(1.0)))) return 1.0;
+    z -= l.shadow_params.z * texel * l.shadow_params.y;
+    return shadow_filter_2d(uv, l.cone.z, z, pixel);
 }
 
-// Visibility of light i (1 lit, 0 shadowed) at a world position with its geometric normal.
-// `pixel` is gl_FragCoord.xy (for the Poisson rotation). For a dynamic i: prefer
-// shadow_visibility_map with a constant index where the light loop can be unrolled.
-float shadow_visibility(int i, vec3 world_pos, vec3 geom_normal, vec2 pixel) {
-    vec3 uvz;
-    if (!shadow_coords(i, world_pos, geom_normal, uvz)) return 1.0;
-    // Constant indices only: with a dynamically indexed sampler array in the same shader as a
-    // cube-map lookup (PBRForward's IBL variant), Mesa's llvmpipe (LLVM 15) crashes in
-    // EarlyCSE when it compiles the draw. On llvmpipe every case runs for every pixel.
-    switch (i) {
-    case 0: return shadow_filter(u_shadow_maps[0], uvz, pixel);
-    case 1: return shadow_filter(u_shadow_maps[1], uvz, pixel);
-    case 2: return shadow_filter(u_shadow_maps[2], uvz, pixel);
-    case 3: return shadow_filter(u_shadow_maps[3], uvz, pixel);
-    case 4: return shadow_filter(u_shadow_maps[4], uvz, pixel);
-    case 5: return shadow_filter(u_shadow_maps[5], uvz, pixel);
-    case 6: return shadow_filter(u_shadow_maps[6], uvz, pixel);
-    default: return shadow_filter(u_shadow_maps[7], uvz, pixel);
+// --- cube maps (cube `layer` of u_shadow_cubes; depth = distance to the light / far) ---
+
+float shadow_cube_tap(vec3 dir, float layer, float z) {
+    return texture(u_shadow_cubes, vec4(dir, layer), z);
+}
+
+// Visibility of point light `l` (which has a cube map) at p. The kernel is laid out in the
+// plane perpendicular to the lookup direction, in texels at the receiver's distance, and cube
+// lookups filter across face edges (GL_TEXTURE_CUBE_MAP_SEAMLESS): no seams.
+float shadow_cube_visibility(LightData l, vec3 p, vec3 geom_normal, vec3 L, vec2 pixel) {
+    float texel = l.shadow_params.x * length(p - l.position_range.xyz);
+    vec3 q = shadow_offset_position(p, geom_normal, L, texel, l.shadow_params.w);
+    vec3 v = q - l.position_range.xyz;
+    float z = length(v) * l.shadow_params.y;
+    if (z >= 1.0) return 1.0;
+    z -= l.shadow_params.z * texel * l.shadow_params.y;
+    float layer = l.cone.z;
+    vec3 n = normalize(v);
+    vec3 t = normalize(cross(abs(n.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0), n));
+    vec3 b = cross(n, t);
+    // Offsets are texels at the receiver: one texel there is `texel` world units.
+    int filt = shadow_filter_kind();
+    if (filt == SHADOW_FILTER_PCF) {
+        int r = clamp(shadow_radius(), 0, SHADOW_MAX_PCF_RADIUS);
+        float sum = 0.0;
+        for (int y = -r; y <= r; ++y)
+            for (int x = -r; x <= r; ++x)
+                sum += shadow_cube_tap(v + (t * float(x) + b * float(y)) * texel, layer, z);
+        float count = float(2 * r + 1);
+        return sum / (count * count);
     }
+    if (filt == SHADOW_FILTER_POISSON) {
+        int count = clamp(shadow_samples(), 1, SHADOW_MAX_POISSON);
+        float radius = max(float(shadow_radius()), 1.0);
+        mat2 rot = shadow_poisson_rotation(pixel);
+        float sum = 0.0;
+        for (int i = 0; i < count; ++i) {
+            vec2 o = rot * SHADOW_POISSON_DISK[i] * radius;
+            sum += shadow_cube_tap(v + (t * o.x + b * o.y) * texel, layer, z);
+        }
+        return sum / float(count);
+    }
+    return shadow_cube_tap(v, layer, z);
 }
-
-// A variant's per-light visibility (FACET_SHADOW_MASK: bit i set when light i has a map this
-// frame): a constant condition, so a light without a map compiles to 1.0.
-#ifdef FACET_SHADOW_MASK
-#define SHADOW_VISIBILITY_CONST(I, world_pos, geom_normal, pixel)                          \
-    (((FACET_SHADOW_MASK >> (I)) & 1) != 0                                                 \
-         ? shadow_visibility_map(I, u_shadow_maps[I], world_pos, geom_normal, pixel)      \
-         : 1.0)
-#endif
 
 #endif

@@ -7,21 +7,26 @@
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 8) uniform sampler2D u_source;  // shadow map (no comparison) or HDR colour
+layout(binding = 8) uniform sampler2D u_source;            // HDR colour
+layout(binding = 9) uniform sampler2DArray u_shadow_source;  // the 2D shadow maps (no comparison)
 layout(location = 11) uniform int u_view;
 layout(location = 15) uniform float u_opacity;
 layout(location = 17) uniform int u_has_source;
+layout(location = 18) uniform int u_layer;  // the light's layer in u_shadow_source
 
 void main() {
     vec3 c = vec3(0.0);
-    if (u_has_source != 0) {
+    if (u_has_source != 0 && u_view == DEBUG_SHADOW_MAP) {
+        // Directional maps hold orthographic (linear) depth, spot maps linear depth along the
+        // axis: both read as distance from the light's near plane over its range.
+        ivec3 size = textureSize(u_shadow_source, 0);
+        ivec2 p = clamp(ivec2(v_uv * vec2(size.xy)), ivec2(0), size.xy - 1);
+        c = vec3(texelFetch(u_shadow_source, ivec3(p, u_layer), 0).r);
+    } else if (u_has_source != 0) {
         ivec2 size = textureSize(u_source, 0);
         ivec2 p = clamp(ivec2(v_uv * vec2(size)), ivec2(0), size - 1);
         vec4 t = texelFetch(u_source, p, 0);
-        if (u_view == DEBUG_SHADOW_MAP) {
-            // Orthographic: stored depth is already linear between the light's near and far.
-            c = vec3(t.r);
-        } else if (u_view == DEBUG_NONFINITE) {
+        if (u_view == DEBUG_NONFINITE) {
             bvec3 nan_ = bvec3(false), pinf = bvec3(false), ninf = bvec3(false);
             for (int k = 0; k < 3; ++k) {
                 uint bits = floatBitsToUint(t[k]);

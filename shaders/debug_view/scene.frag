@@ -39,21 +39,24 @@ void main() {
         float z = -(u_view_matrix * vec4(v_world_pos, 1.0)).z;
         c = vec3(clamp((z - u_near_far.x) / (u_near_far.y - u_near_far.x), 0.0, 1.0));
     } else if (u_view == DEBUG_WIREFRAME) c = u_wire_color;
-    else if (u_view == DEBUG_SHADOW_MASK) {
-        int i = clamp(u_light, 0, FACET_MAX_LIGHTS - 1);
-        float vis = i < u_light_config.x ? shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy) : 1.0;
-        c = vec3(vis);
-    } else if (u_view == DEBUG_LIGHTING) {
+    else if (u_view == DEBUG_SHADOW_MASK || u_view == DEBUG_LIGHTING) {
+        // Every light by its group (common/lights.glsl); the mask shows scene light u_light.
         vec3 V = normalize(u_camera_pos - v_world_pos);
         BrdfInput m = BrdfInput(vec3(1.0), s.metallic, s.roughness);
         vec3 l = u_ambient.x * s.occlusion * vec3(1.0);
-        int count = min(u_light_config.x, FACET_MAX_LIGHTS);
-        for (int i = 0; i < count; ++i) {
-            vec3 lit = brdf_eval_cos(m, s.normal, V, -u_lights[i].direction.xyz);
-            if (all(equal(lit, vec3(0.0)))) continue;
-            l += lit * u_lights[i].radiance.rgb * shadow_visibility(i, v_world_pos, s.geom_normal, gl_FragCoord.xy);
+        float mask = 1.0;
+        int n_map = u_light_config.x, n_cube = u_light_config.y;
+        for (int i = 0; i < u_light_config.w; ++i) {
+            vec3 L;
+            vec3 E = light_incident(u_lights[i], v_world_pos, L);
+            float vis = i < n_map ? shadow_map_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
+                      : i < n_map + n_cube
+                          ? shadow_cube_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
+                          : 1.0;
+            if (int(u_lights[i].radiance.a) == u_light) mask = vis;
+            l += brdf_eval_cos(m, s.normal, V, L) * E * vis;
         }
-        c = encode_srgb(clamp(l, 0.0, 1.0));
+        c = u_view == DEBUG_SHADOW_MASK ? vec3(mask) : encode_srgb(clamp(l, 0.0, 1.0));
     }
     o_color = vec4(c, u_opacity);
 }

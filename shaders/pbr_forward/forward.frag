@@ -1,6 +1,6 @@
 #version 450 core
-// PBRForward: every directional light of the scene (glTF convention: BRDF × intensity × colour
-// × N·L) with its shadow map when it has one, a constant ambient term (× albedo × AO) and
+// PBRForward: every light of the scene, any kind (glTF convention: BRDF × intensity × colour
+// × falloff × N·L) with its shadow map when it has one, a constant ambient term (× albedo × AO) and
 // emission. Alpha MASK discards below the cutoff, BLEND writes coverage into alpha (the pass
 // enables blending for those draws, after the opaque ones, back to front).
 #include "common/surface.glsl"
@@ -28,8 +28,9 @@ layout(location = 10) uniform vec3 u_camera_pos;
 layout(binding = 7) uniform sampler2DArray u_visibility;
 #endif
 
-#ifndef FACET_LIGHT_COUNT
-#error "PBRForward variants define FACET_LIGHT_COUNT (and FACET_SHADOW_* unless USE_VISIBILITY)"
+#ifdef USE_VISIBILITY
+#define FACET_VISIBILITY(I) \
+    texelFetch(u_visibility, ivec3(ivec2(gl_FragCoord.xy), (I) / 4), 0)[(I) % 4]
 #endif
 
 // Below the half-float maximum (65504): a lit mirror stays finite in an rgba16f target.
@@ -49,44 +50,48 @@ void main() {
 #else
     vec3 color = s.emissive + u_ambient.x * s.base_color * s.occlusion;
 #endif
-    // The light loop unrolled by the preprocessor (FACET_LIGHT_COUNT, from the variant key in
-    // passes/forward_variant.h): every shadow sampler is named by a constant, and a light without
-    // a map does no lookup.
+    // The lights, one loop per shadow group (common/lights.glsl): the variant compiles only the
+    // groups the frame has (FACET_MAP_LIGHTS, FACET_CUBE_LIGHTS, FACET_PLAIN_LIGHTS from
+    // passes/forward_variant.h), and no loop branches on a light's shadow kind.
+    int n_map = u_light_config.x, n_cube = u_light_config.y, n_all = u_light_config.w;
 #ifdef USE_VISIBILITY
-#define FACET_VISIBILITY(I) \
-    texelFetch(u_visibility, ivec3(ivec2(gl_FragCoord.xy), (I) / 4), 0)[(I) % 4]
-#else
-#define FACET_VISIBILITY(I) SHADOW_VISIBILITY_CONST(I, v_world_pos, s.geom_normal, gl_FragCoord.xy)
-#endif
-#define FACET_ADD_LIGHT(I)                                                                         \
-    {                                                                                              \
-        vec3 lit = brdf_eval_cos(m, s.normal, V, -u_lights[I].direction.xyz);                      \
-        if (!all(equal(lit, vec3(0.0))))                                                           \
-            color += lit * u_lights[I].radiance.rgb * FACET_VISIBILITY(I);                         \
+    // Exact visibility per scene light (the first 8 lights; the rest are unshadowed).
+    for (int i = 0; i < n_all; ++i) {
+        vec3 L;
+        vec3 E = light_incident(u_lights[i], v_world_pos, L);
+        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
+        int scene_index = int(u_lights[i].radiance.a);
+        float vis = scene_index < 8 ? FACET_VISIBILITY(scene_index) : 1.0;
+        color += lit * E * vis;
     }
-#if FACET_LIGHT_COUNT > 0
-    FACET_ADD_LIGHT(0)
+#else
+#ifdef FACET_MAP_LIGHTS
+    for (int i = 0; i < n_map; ++i) {
+        vec3 L;
+        vec3 E = light_incident(u_lights[i], v_world_pos, L);
+        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
+        if (!all(equal(lit * E, vec3(0.0))))
+            color += lit * E *
+                     shadow_map_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy);
+    }
 #endif
-#if FACET_LIGHT_COUNT > 1
-    FACET_ADD_LIGHT(1)
+#ifdef FACET_CUBE_LIGHTS
+    for (int i = n_map; i < n_map + n_cube; ++i) {
+        vec3 L;
+        vec3 E = light_incident(u_lights[i], v_world_pos, L);
+        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
+        if (!all(equal(lit * E, vec3(0.0))))
+            color += lit * E *
+                     shadow_cube_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy);
+    }
 #endif
-#if FACET_LIGHT_COUNT > 2
-    FACET_ADD_LIGHT(2)
+#ifdef FACET_PLAIN_LIGHTS
+    for (int i = n_map + n_cube; i < n_all; ++i) {
+        vec3 L;
+        vec3 E = light_incident(u_lights[i], v_world_pos, L);
+        color += brdf_eval_cos(m, s.normal, V, L) * E;
+    }
 #endif
-#if FACET_LIGHT_COUNT > 3
-    FACET_ADD_LIGHT(3)
-#endif
-#if FACET_LIGHT_COUNT > 4
-    FACET_ADD_LIGHT(4)
-#endif
-#if FACET_LIGHT_COUNT > 5
-    FACET_ADD_LIGHT(5)
-#endif
-#if FACET_LIGHT_COUNT > 6
-    FACET_ADD_LIGHT(6)
-#endif
-#if FACET_LIGHT_COUNT > 7
-    FACET_ADD_LIGHT(7)
 #endif
     o_color = vec4(min(color, vec3(MAX_RADIANCE)), alpha);
 }

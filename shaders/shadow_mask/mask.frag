@@ -13,10 +13,6 @@ layout(location = 3) in vec2 v_uv0;
 layout(location = 4) in vec2 v_uv1;
 layout(location = 5) in vec4 v_color;  // vertex colour (white without)
 
-#ifndef FACET_LIGHT_COUNT
-#error "ShadowMask variants define FACET_LIGHT_COUNT and FACET_SHADOW_*"
-#endif
-
 layout(location = 0) out vec4 o_layer0;
 layout(location = 1) out vec4 o_layer1;
 
@@ -24,35 +20,38 @@ void main() {
     Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing, v_color);
     if (s.alpha_mode == SURFACE_ALPHA_MASK && s.alpha < s.alpha_cutoff) discard;
     float v[8] = float[8](1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0);
-    // The light loop unrolled with the pass's variant defines (passes/forward_variant.h, as in
-    // PBRForward): each shadow sampler named by a constant, the filter a compile-time constant.
-#define FACET_MASK_LIGHT(I)                                                                        \
-    v[I] = dot(s.geom_normal, -u_lights[I].direction.xyz) > 0.0                                    \
-               ? SHADOW_VISIBILITY_CONST(I, v_world_pos, s.geom_normal, gl_FragCoord.xy)           \
-               : 0.0;
-#if FACET_LIGHT_COUNT > 0
-    FACET_MASK_LIGHT(0)
+    // The light groups of the pass's variant (passes/forward_variant.h, as in PBRForward): the
+    // filter a compile-time constant. Scene lights 0..7 have a channel.
+    int n_map = u_light_config.x, n_cube = u_light_config.y, n_all = u_light_config.w;
+#ifdef FACET_MAP_LIGHTS
+    for (int i = 0; i < n_map; ++i) {
+        int k = int(u_lights[i].radiance.a);
+        vec3 L;
+        light_incident(u_lights[i], v_world_pos, L);
+        float vis = dot(s.geom_normal, L) > 0.0
+                        ? shadow_map_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
+                        : 0.0;
+        if (k < 8) v[k] = vis;
+    }
 #endif
-#if FACET_LIGHT_COUNT > 1
-    FACET_MASK_LIGHT(1)
+#ifdef FACET_CUBE_LIGHTS
+    for (int i = n_map; i < n_map + n_cube; ++i) {
+        int k = int(u_lights[i].radiance.a);
+        vec3 L;
+        light_incident(u_lights[i], v_world_pos, L);
+        float vis = dot(s.geom_normal, L) > 0.0
+                        ? shadow_cube_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
+                        : 0.0;
+        if (k < 8) v[k] = vis;
+    }
 #endif
-#if FACET_LIGHT_COUNT > 2
-    FACET_MASK_LIGHT(2)
-#endif
-#if FACET_LIGHT_COUNT > 3
-    FACET_MASK_LIGHT(3)
-#endif
-#if FACET_LIGHT_COUNT > 4
-    FACET_MASK_LIGHT(4)
-#endif
-#if FACET_LIGHT_COUNT > 5
-    FACET_MASK_LIGHT(5)
-#endif
-#if FACET_LIGHT_COUNT > 6
-    FACET_MASK_LIGHT(6)
-#endif
-#if FACET_LIGHT_COUNT > 7
-    FACET_MASK_LIGHT(7)
+#ifdef FACET_PLAIN_LIGHTS
+    for (int i = n_map + n_cube; i < n_all; ++i) {
+        int k = int(u_lights[i].radiance.a);
+        vec3 L;
+        light_incident(u_lights[i], v_world_pos, L);
+        if (k < 8) v[k] = dot(s.geom_normal, L) > 0.0 ? 1.0 : 0.0;
+    }
 #endif
     o_layer0 = vec4(v[0], v[1], v[2], v[3]);
     o_layer1 = vec4(v[4], v[5], v[6], v[7]);

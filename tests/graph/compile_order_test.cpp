@@ -16,13 +16,13 @@ TEST_CASE("the issue's example compiles: order, instances, params with defaults"
     const auto& s1 = pass(g, "shadow[1]");
     CHECK(s1.base_name == "shadow");
     CHECK(s1.instance == 1);
-    CHECK(s1.light_index == 1);
+    CHECK(s1.repeat == "shadow_lights");
     CHECK(s1.file_index == 0);
     CHECK(s1.pointer == "/passes/0");
     CHECK(s1.params.get_int("resolution") == 2048);
     CHECK(s1.params.get_float("bias") == 0.5f);  // default filled in
     const auto& fwd = pass(g, "forward");
-    CHECK(fwd.light_index == -1);
+    CHECK(fwd.repeat.empty());
     CHECK(fwd.instance == -1);
     CHECK(fwd.params.get_int("pcf_radius") == 1);
     CHECK(fwd.params.get_enum("shadow_filter") == "pcf");
@@ -57,7 +57,7 @@ TEST_CASE("repeat: one instance per shadow light, for 0, 1 and 3 lights") {
         for (int i = 0; i < lights; ++i) {
             const auto& p = g.passes[std::size_t(i)];
             CHECK(p.instance == i);
-            CHECK(p.light_index == i);
+            CHECK(p.repeat == "shadow_lights");
             REQUIRE(p.outputs.size() == 1);
             REQUIRE(p.outputs[0].resources.size() == 1);
             CHECK(g.resources[std::size_t(p.outputs[0].resources[0])].name ==
@@ -74,7 +74,7 @@ TEST_CASE("repeat: one instance per shadow light, for 0, 1 and 3 lights") {
             REQUIRE(g.culled.size() == 2);
             CHECK(g.culled[0].name == "shadow");
             CHECK(g.culled[0].reason ==
-                  "repeat \"shadow_lights\": the scene has no shadow-casting lights");
+                  "repeat \"shadow_lights\": the set is empty");
             CHECK(g.find_resource("shadow_map[0]") == -1);
         }
     }

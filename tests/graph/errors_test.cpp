@@ -271,7 +271,7 @@ TEST_CASE("E025 bad repeat") {
     {"name": "s", "type": "ShadowDepth", "repeat": "shadow_light", "outputs": {"depth": "d[]"}},
     {"name": "h", "type": "Blend", "outputs": {"out": "hdr"}})" +
                    kTail) == "test.json:2:42: /passes/0/repeat: error E025 bad-repeat: unknown "
-                             "repeat 'shadow_light'; expected "
+                             "repeat 'shadow_light'; the host's sets are "
                              "\"shadow_lights\" (did you mean 'shadow_lights'?)");
 }
 
@@ -335,7 +335,8 @@ TEST_CASE("E028 limits: passes, instances, screen, errors") {
         error_of(
             R"({"passes": [{"name": "h", "type": "Blend", "outputs": {"out": "hdr"}}], "output": "hdr"})",
             options_with(5000)) ==
-        "test.json: error E028 limit: 5000 shadow lights exceed the limit of 1024");
+        "test.json: error E028 limit: repeat set \"shadow_lights\" has 5000 elements, more than "
+        "the limit of 1024");
     std::string many = R"({"passes": [)";
     for (int i = 0; i < 11; ++i) {
         if (i) many += ",";

@@ -189,3 +189,49 @@ TEST_CASE("load/store: a preserving writer without an earlier write clears") {
     CHECK(pass(g, "o").output("dst")->load == LoadOp::Clear);
     CHECK(pass(g, "o").output("dst")->store == StoreOp::Store);
 }
+
+TEST_CASE("arrays: a repeated pass's x[] elements are the layers of one texture, in instance order") {
+    const CompiledGraph g = compile_ok(kExamplePipeline, options_with(3));
+    const CompiledResource& m0 = res(g, "shadow_map[0]");
+    const CompiledResource& m2 = res(g, "shadow_map[2]");
+    REQUIRE(m0.physical >= 0);
+    CHECK(m0.physical == res(g, "shadow_map[1]").physical);
+    CHECK(m0.physical == m2.physical);
+    CHECK(m0.layer == 0);
+    CHECK(res(g, "shadow_map[1]").layer == 1);
+    CHECK(m2.layer == 2);
+    const PhysicalTexture& t = g.physical[std::size_t(m0.physical)];
+    CHECK(t.desc.layers == 3);
+    CHECK(t.desc.array);
+    CHECK(t.desc.width == 2048);
+    CHECK(t.resources == std::vector<int>{g.find_resource("shadow_map[0]"), g.find_resource("shadow_map[1]"),
+                                          g.find_resource("shadow_map[2]")});
+    CHECK(describe(t.desc) == "2048x2048 depth32f [3 layers]");
+    // One light still gets an array texture (the shader's sampler type does not follow the count).
+    const CompiledGraph one = compile_ok(kExamplePipeline, options_with(1));
+    const PhysicalTexture& t1 = one.physical[std::size_t(res(one, "shadow_map[0]").physical)];
+    CHECK(t1.desc.layers == 1);
+    CHECK(t1.desc.array);
+    // The bytes count the array once.
+    const std::uint64_t maps = 3 * 2048ull * 2048 * 4;
+    const CompiledGraph none = compile_ok(kExamplePipeline, options_with(0));
+    CHECK(g.bytes_aliased - none.bytes_aliased == maps);
+}
+
+TEST_CASE("repeat sets: names and counts come from the host; an unknown one lists them") {
+    CompileOptions o = options_with(2);
+    o.with_set("cascades", 4);
+    const std::string json = R"({"passes": [
+    {"name": "s", "type": "ShadowDepth", "repeat": "cascades", "outputs": {"depth": "m[]"}},
+    {"name": "h", "type": "Blend", "outputs": {"out": "hdr"}}], "output": "hdr"})";
+    const Outcome out = compile_text(json, o);
+    REQUIRE_MESSAGE(out.graph.has_value(), out.errors());
+    // Culled (nothing reads m), but expanded over the set's 4 elements first.
+    CHECK(out.graph->culled.size() == 4);
+    const Outcome bad = compile_text(R"({"passes": [
+    {"name": "s", "type": "ShadowDepth", "repeat": "cascade", "outputs": {"depth": "m[]"}},
+    {"name": "h", "type": "Blend", "outputs": {"out": "hdr"}}], "output": "hdr"})", o);
+    REQUIRE_FALSE(bad.graph.has_value());
+    CHECK(bad.errors().find("unknown repeat 'cascade'; the host's sets are \"cascades\", \"shadow_lights\" "
+                        "(did you mean 'cascades'?)") != std::string::npos);
+}

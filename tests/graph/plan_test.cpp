@@ -22,9 +22,9 @@ TEST_CASE("plan: the same input gives byte-identical text, dot and json") {
 TEST_CASE("plan_to_text: order, culled passes, lifetimes, physical slots, bytes") {
     const std::string t = plan_to_text(compile_ok(kExamplePipeline));
     CHECK(t.find("pipeline 'forward' (test.json)\n") == 0);
-    CHECK(t.find("screen 1280x720, 2 shadow lights; cull on, alias on, poison off\n") !=
+    CHECK(t.find("screen 1280x720, sets shadow_lights 2; cull on, alias on, poison off\n") !=
           std::string::npos);
-    CHECK(t.find("order (5 passes):\n  0   shadow[0]  ShadowDepth  light 0\n") !=
+    CHECK(t.find("order (5 passes):\n  0   shadow[0]  ShadowDepth  shadow_lights #0\n") !=
           std::string::npos);
     CHECK(t.find("        out depth: shadow_map[0]  load=clear(1) store=store\n") !=
           std::string::npos);
@@ -72,10 +72,10 @@ TEST_CASE("plan_to_json: a complete, parseable plan") {
     const auto j = nlohmann::json::parse(plan_to_json(g));
     CHECK(j["pipeline"] == "forward");
     CHECK(j["options"]["screen"] == nlohmann::json::array({1280, 720}));
-    CHECK(j["options"]["shadow_lights"] == 2);
+    CHECK(j["options"]["repeat_sets"]["shadow_lights"] == 2);
     REQUIRE(j["passes"].size() == 5);
     CHECK(j["passes"][1]["name"] == "shadow[1]");
-    CHECK(j["passes"][1]["light_index"] == 1);
+    CHECK(j["passes"][1]["repeat"] == "shadow_lights");
     CHECK(j["passes"][1]["params"]["resolution"] == 2048);
     CHECK(j["passes"][2]["inputs"][0]["resources"] ==
           nlohmann::json::array({"shadow_map[0]", "shadow_map[1]"}));

@@ -12,7 +12,7 @@ namespace facet::graph::test {
 
 inline CompileOptions options_with(int lights, Extent screen = {1280, 720}) {
     CompileOptions o;
-    o.shadow_lights = lights;
+    o.with_set("shadow_lights", lights);
     o.screen = screen;
     return o;
 }

@@ -38,7 +38,7 @@ Image render_ibl(int lights, const std::string& filter) {
     Scene scene = test::plane_and_box_scene(ls);
     graph::CompileOptions options;
     options.screen = {48, 32};
-    options.shadow_lights = int(scene.shadow_light_indices().size());
+    options.repeat_sets = passes::builtin_registry().set_sizes(&scene);
     const auto result = graph::compile(*desc, registry, options);
     for (const auto& d : result.diagnostics) MESSAGE(d.message);
     REQUIRE(result.ok());
@@ -67,25 +67,30 @@ TEST_CASE("forward variants: the IBL variant with 1, 2 and 8 shadowed lights ren
         }
 }
 
-TEST_CASE("forward variants: the key ignores an unused filter's kernel and unshadowed lights") {
+TEST_CASE("forward variants: the key ignores an unused filter's kernel; groups name their loops") {
     passes::ForwardVariant a;
-    a.light_count = 2;
-    a.shadow_mask = 3;
+    a.map_lights = true;
     a.shadows = {passes::ShadowFilter::Pcf, 1, 16};
     passes::ForwardVariant b = a;
     b.shadows.poisson_samples = 32;  // not read by PCF
     CHECK(a.key() == b.key());
     b.shadows.radius = 2;
     CHECK(a.key() != b.key());
-    passes::ForwardVariant none = a;
-    none.shadow_mask = 0;  // no map: the filter is not read
+    passes::ForwardVariant none;
+    none.plain_lights = true;  // no map: the filter is not read
+    none.shadows = a.shadows;
     passes::ForwardVariant none_hard = none;
     none_hard.shadows = {passes::ShadowFilter::Hard, 0, 1};
     CHECK(none.key() == none_hard.key());
-    passes::ForwardVariant stale = a;
-    stale.shadow_mask = 0xff;  // bits past the light count are not read
-    CHECK(stale.key() == a.key());
-    const gl::ProgramDesc d = passes::forward_program_desc(a);
-    CHECK(std::find(d.defines.begin(), d.defines.end(), "FACET_SHADOW_MASK 3") != d.defines.end());
-    CHECK(std::find(d.defines.begin(), d.defines.end(), "FACET_LIGHT_COUNT 2") != d.defines.end());
+    passes::ForwardVariant cube = a;
+    cube.cube_lights = true;
+    CHECK(cube.key() != a.key());
+    const gl::ProgramDesc d = passes::forward_program_desc(cube);
+    auto has = [&](const char* define) {
+        return std::find(d.defines.begin(), d.defines.end(), define) != d.defines.end();
+    };
+    CHECK(has("FACET_MAP_LIGHTS"));
+    CHECK(has("FACET_CUBE_LIGHTS"));
+    CHECK_FALSE(has("FACET_PLAIN_LIGHTS"));
+    CHECK(has("FACET_SHADOW_FILTER 1"));
 }

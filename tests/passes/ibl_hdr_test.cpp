@@ -80,7 +80,7 @@ TEST_CASE("IBL: forward_ibl.json compiles, keeps the products persistent, precom
     Scene scene = make_default_scene();
     graph::CompileOptions options;
     options.screen = {64, 48};
-    options.shadow_lights = int(scene.shadow_light_indices().size());
+    options.repeat_sets = passes::builtin_registry().set_sizes(&scene);
     const auto result = graph::compile(*desc, registry, options);
     for (const auto& d : result.diagnostics) MESSAGE(d.message);
     REQUIRE(result.ok());

@@ -1,5 +1,7 @@
 #include "tests/passes/pass_harness.h"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 #include "graph/runtime/gl_format.h"
@@ -31,7 +33,9 @@ std::vector<float> read_rgba(const graph::TextureView& v) {
 
 std::vector<float> read_depth(const graph::TextureView& v) {
     std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height));
-    glGetTextureImage(v.texture, 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+    // An array element (v.layer >= 0): its first layer only.
+    glGetTextureSubImage(v.texture, 0, 0, 0, std::max(v.layer, 0), v.desc.width, v.desc.height, 1,
+                         GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
     return px;
 }
 
@@ -65,6 +69,17 @@ const graph::TextureView& PassHarness::output(const std::string& slot, const gra
     TestTexture t = make_texture(desc, "test/" + pass_.name + "/" + slot);
     const GLenum attachment = graph::is_depth(desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
     glNamedFramebufferTexture(fbo_.id(), attachment, t.texture.id(), 0);
+    auto& stored = outputs_[slot] = std::move(t);
+    prepared_ = false;
+    return stored.view;
+}
+
+const graph::TextureView& PassHarness::output_layer(const std::string& slot, const graph::TextureView& view) {
+    if (!type_->find_slot(slot, graph::SlotDir::Output)) throw std::runtime_error("no output slot " + slot);
+    const GLenum attachment = graph::is_depth(view.desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+    glNamedFramebufferTextureLayer(fbo_.id(), attachment, view.texture, 0, std::max(view.layer, 0));
+    TestTexture t;
+    t.view = view;
     auto& stored = outputs_[slot] = std::move(t);
     prepared_ = false;
     return stored.view;

@@ -39,12 +39,15 @@ public:
     void input_array(const std::string& slot, std::vector<graph::TextureView> views);
     // Creates (and owns) the output texture. Returns its view.
     const graph::TextureView& output(const std::string& slot, const graph::ResolvedDesc& desc);
+    // Binds an output to layer `view.layer` of a texture the caller owns, as the executor binds
+    // an element of a layered array (`shadow_map[]`): the harness attaches that layer.
+    const graph::TextureView& output_layer(const std::string& slot, const graph::TextureView& view);
     // A pass instance repeated over the shadow-casting lights: `instance` is its number in the
-    // repeat (CompiledPass::light_index), `scene_light` the scene light it stands for
-    // (ctx.light()). They differ as soon as a light before it casts no shadow.
+    // repeat (CompiledPass::instance), `scene_light` the scene light it stands for
+    // (ctx.element()). They differ as soon as a light before it casts no shadow.
     void set_light(int scene_light, int instance) {
         light_ = scene_light;
-        pass_.light_index = instance;
+        pass_.repeat = "shadow_lights";
         pass_.instance = instance;
     }
     // Clear colour for Clear outputs (what the executor takes from `clear_color`).
@@ -61,7 +64,7 @@ public:
     const graph::TextureView* output(std::string_view slot) const override;
     GLuint framebuffer() const override { return fbo_.id(); }
     graph::FrameData& frame() override { return *frame_; }
-    int light() const override { return light_; }
+    int element() const override { return light_; }
 
 private:
     void rebuild_plan();

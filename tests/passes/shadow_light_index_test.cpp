@@ -1,4 +1,4 @@
-// ShadowDepth renders the scene light its instance stands for (ctx.light()), not the light with
+// ShadowDepth renders the scene light its instance stands for (ctx.element()), not the light with
 // the instance's number: with lights [A casting no shadow, B casting] the one instance must
 // render B's map, and the receiver must find B's shadow where the box blocks B.
 #include <doctest/doctest.h>

@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/scene/default_scene.h"
+#include "passes/shadow_sets.h"
 
 namespace facet::test {
 
@@ -135,22 +136,41 @@ std::optional<glm::ivec2> project(const TestFrame& f, glm::vec3 world) {
 ForwardRun::ForwardRun(TestFrame& tf, const ForwardOptions& o) {
     graph::FrameData& frame = tf.frame;
     frame.shadows.assign(tf.scene.lights.size(), graph::ShadowView{});
-    std::vector<graph::TextureView> maps;
+    std::vector<graph::TextureView> maps, cubes;
     if (o.shadows) {
-        const auto lights = tf.scene.shadow_light_indices();
-        for (std::size_t i = 0; i < lights.size(); ++i) {
-            auto h = std::make_unique<PassHarness>("ShadowDepth", "shadow[" + std::to_string(i) + "]");
-            for (const auto& [k, v] : o.shadow_params) h->set(k, v);
-            h->set_light(lights[i], int(i));
-            const int res = h->pass().params.get_int("resolution");
-            maps.push_back(h->output("depth", {graph::Format::Depth32F, res, res, 1, 1}));
-            h->run(frame);
-            shadow_.push_back(std::move(h));
-        }
+        // As the executor realizes `shadow_map[]` and `shadow_cube[]`: one layered texture each,
+        // an instance per layer (a cube per point light).
+        const auto run_set = [&](const std::vector<int>& lights, const char* type, bool cube,
+                                 std::vector<graph::TextureView>& views) {
+            if (lights.empty()) return;
+            std::vector<std::unique_ptr<PassHarness>> hs;
+            for (std::size_t i = 0; i < lights.size(); ++i) {
+                auto h = std::make_unique<PassHarness>(type, std::string(type) + "[" + std::to_string(i) + "]");
+                for (const auto& [k, v] : (cube ? o.point_shadow_params : o.shadow_params)) h->set(k, v);
+                h->set_light(lights[i], int(i));
+                hs.push_back(std::move(h));
+            }
+            const int res = hs.front()->pass().params.get_int("resolution");
+            const int per = cube ? 6 : 1;
+            graph::ResolvedDesc d{graph::Format::Depth32F, res, res, 1, per * int(lights.size()), cube, true};
+            arrays_.push_back(make_texture(d, std::string("test/") + type));
+            for (std::size_t i = 0; i < lights.size(); ++i) {
+                graph::TextureView v = arrays_.back().view;
+                v.desc.layers = per;
+                v.desc.array = false;
+                v.layer = int(i) * per;
+                views.push_back(hs[i]->output_layer("depth", v));
+                hs[i]->run(frame);
+                shadow_.push_back(std::move(hs[i]));
+            }
+        };
+        run_set(passes::map_shadow_lights(&tf.scene), "ShadowDepth", false, maps);
+        run_set(passes::cube_shadow_lights(&tf.scene), "PointShadowDepth", true, cubes);
     }
     auto fw = std::make_unique<PassHarness>("PBRForward", "forward");
     for (const auto& [k, v] : o.forward_params) fw->set(k, v);
     fw->input_array("shadow_maps", maps);
+    fw->input_array("shadow_cubes", cubes);
     const int w = tf.size.width, h = tf.size.height;
     const auto& color = fw->output("color", {o.format, w, h, o.samples, 1});
     const auto& depth = fw->output("depth", {graph::Format::Depth32F, w, h, o.samples, 1});

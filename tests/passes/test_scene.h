@@ -51,7 +51,8 @@ struct ForwardOptions {
     bool shadows = true;  // false: ShadowDepth not run (as if disabled)
     int samples = 1;
     graph::Format format = graph::Format::RGBA32F;
-    std::vector<std::pair<std::string, graph::ParamValue>> shadow_params, forward_params;
+    std::vector<std::pair<std::string, graph::ParamValue>> shadow_params, forward_params,
+        point_shadow_params;
 };
 class ForwardRun {
 public:
@@ -63,6 +64,7 @@ public:
     std::vector<graph::TextureView> shadow_maps() const;
 
 private:
+    std::vector<TestTexture> arrays_;  // the layered shadow textures (2D array, cube array)
     std::vector<std::unique_ptr<PassHarness>> shadow_, forward_, resolve_;
     std::vector<float> pixels_;
     int width_ = 0;

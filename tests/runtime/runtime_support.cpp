@@ -57,7 +57,12 @@ int PlanBuilder::instance(const std::string& base, int i, const PassType& type, 
     const int p = pass(base + "[" + std::to_string(i) + "]", type, std::move(params));
     g_.passes[std::size_t(p)].base_name = base;
     g_.passes[std::size_t(p)].instance = i;
-    g_.passes[std::size_t(p)].light_index = i;
+    // Repeated over the scene's shadow-casting lights, as the host's "shadow_lights" set does.
+    static const RepeatSet shadow_casters{
+        "shadow_lights", "test: every shadow-casting light",
+        [](const Scene* s) { return s ? s->shadow_light_indices() : std::vector<int>{}; }};
+    g_.passes[std::size_t(p)].repeat = shadow_casters.name;
+    g_.passes[std::size_t(p)].repeat_set = &shadow_casters;
     return p;
 }
 
@@ -345,10 +350,10 @@ class ShadowishPass final : public Counted {
 public:
     void execute(PassContext& ctx) override {
         ++counters().executes;
-        counters().lights_seen.push_back(ctx.light());
+        counters().lights_seen.push_back(ctx.element());
         counters().shadow_sizes.push_back(ctx.frame().shadows.size());
-        if (ctx.light() >= 0) {
-            auto& sv = ctx.frame().shadows[std::size_t(ctx.light())];
+        if (ctx.element() >= 0) {
+            auto& sv = ctx.frame().shadows[std::size_t(ctx.element())];
             sv.valid = true;
             if (const TextureView* out = ctx.output("depth")) sv.map = *out;
         }

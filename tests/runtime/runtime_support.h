@@ -29,7 +29,7 @@ public:
 
     // A pass of `type` (its `create` must be set). Returns the pass index.
     int pass(const std::string& name, const graph::PassType& type, graph::ParamSet params = {});
-    // Repeated-pass instance: name "base[i]", light_index i.
+    // Repeated-pass instance: name "base[i]", repeated over the scene's shadow-casting lights.
     int instance(const std::string& base, int i, const graph::PassType& type,
                  graph::ParamSet params = {});
 
@@ -64,7 +64,7 @@ const graph::PassType& nothing_type();
 const graph::PassType& bad_gl_type();
 // "FailPrepare": prepare() throws std::runtime_error("FailPrepare: refused").
 const graph::PassType& fail_prepare_type();
-// "Shadowish": repeated per light; records ctx.light() and marks frame().shadows[light].
+// "Shadowish": repeated per light; records ctx.element() and marks frame().shadows[light].
 const graph::PassType& shadowish_type();
 // "Once": needs_execute() is true only until it has executed once.
 const graph::PassType& once_type();
