@@ -1,11 +1,12 @@
-// ReferenceShadow: exact visibility of every directional light, one shadow ray per sample on
+// ReferenceShadow: exact visibility of every light, one shadow ray per sample on
 // the CPU (Intel Embree, core/raytrace), for the reference render (pipelines/reference.json).
 //
 // Per frame: the scene is drawn into a G-buffer of the visibility image's size (world position
 // and geometric normal, from PBRForward's own vertex shader and surface code, so the points are
 // exactly those PBRForward shades), read back, a ray traced from p + ε·N towards each shadow-
-// casting light, and the result uploaded as a two-layer RGBA8 image (light i in channel i % 4 of
-// layer i / 4) that PBRForward's `visibility` input uses instead of its shadow maps.
+// casting light (along its direction, or to a point or spot light's position), and the result
+// uploaded as a two-layer RGBA8 image (light i in channel i % 4 of layer i / 4) that
+// PBRForward's `visibility` input uses instead of its shadow maps.
 //
 // Why a G-buffer of positions rather than reconstructing them from the scene depth: float
 // positions carry no reconstruction error (which grows with distance and with a scene far from
@@ -109,8 +110,12 @@ public:
         for (int i = 0; i < lights; ++i) {
             const DirectionalLight& l = frame.scene->lights[std::size_t(i)];
             if (!l.casts_shadow) continue;
-            traced += rt::directional_visibility(*rays_, positions_, normals_, l.direction, offset_,
-                                                 light_vis_, scratch_, ctx.params().get_int("threads"));
+            const int threads = ctx.params().get_int("threads");
+            traced += l.type == LightType::Directional
+                          ? rt::directional_visibility(*rays_, positions_, normals_, l.direction, offset_,
+                                                       light_vis_, scratch_, threads)
+                          : rt::position_visibility(*rays_, positions_, normals_, l.position, offset_,
+                                                    light_vis_, scratch_, threads);
             const std::size_t layer = std::size_t(i / 4), channel = std::size_t(i % 4);
             std::uint8_t* dst = packed_.data() + layer * n * 4 + channel;
             for (std::size_t k = 0; k < n; ++k) dst[k * 4] = light_vis_[k];

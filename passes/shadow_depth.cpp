@@ -1,6 +1,8 @@
 // ShadowDepth: one instance per shadow-casting directional light (`"repeat": "shadow_lights"`).
 // Renders the scene's depth from the light into a depth32f map whose orthographic frustum is
-// fitted to the scene bounds, and records in FrameData::shadows[light] what a receiver needs.
+// fitted to what the camera sees ("fit": "view", passes/shadow_fit.h: the receivers in the view
+// up to `shadow_distance`, every caster towards the light, texel-snapped) or to the whole scene's
+// bounds ("scene"), and records in FrameData::shadows[light] what a receiver needs.
 #include <algorithm>
 
 #include "core/scene/gpu_scene.h"
@@ -17,6 +19,15 @@ gl::ProgramDesc depth_program() {
 }
 
 enum Cull { CullBack = 0, CullFront = 1, CullNone = 2 };
+
+ShadowFit fit_for(const graph::FrameData& frame, const graph::ParamSet& params, const glm::vec3& dir, int res) {
+    if (params.get_enum("fit") == "scene") return fit_directional_shadow(frame.scene->bounds, dir, res);
+    const float aspect = frame.screen.height > 0 ? float(frame.screen.width) / float(frame.screen.height) : 1.0f;
+    const ViewVolume view = view_volume(frame.camera, aspect);
+    // One map: the first (and only) cascade of [znear, shadow_distance].
+    const float distance = params.get_float("shadow_distance");
+    return fit_directional_shadow_to_view(frame.scene->bounds, dir, view, view.znear, distance, res);
+}
 
 class ShadowDepthPass final : public graph::Pass {
 public:
@@ -39,7 +50,7 @@ public:
         const auto& params = ctx.params();
         const DirectionalLight& l = frame.scene->lights[std::size_t(light)];
         const int res = std::max(out->desc.width, out->desc.height);
-        const ShadowFit fit = fit_directional_shadow(frame.scene->bounds, l.direction, res);
+        const ShadowFit fit = fit_for(frame, params, l.direction, res);
 
         graph::ShadowView& sv = frame.shadows[std::size_t(light)];
         sv.valid = true;
@@ -97,7 +108,7 @@ graph::PassType declare_ShadowDepth() {
     using namespace graph;
     PassType t;
     t.name = "ShadowDepth";
-    t.help = "Depth map of one directional light, orthographic frustum fitted to the scene bounds "
+    t.help = "Depth map of one directional light, orthographic frustum fitted to the view or the scene bounds "
              "(use with \"repeat\": \"shadow_lights\")";
     SlotDecl depth = depth_output("depth", OutputInit::Clear, "the light's depth map (depth32f, resolution²)");
     depth.samples = SampleReq::Single;
@@ -112,6 +123,13 @@ graph::PassType declare_ShadowDepth() {
     };
     t.slots.push_back(std::move(depth));
     t.params.push_back(param_int("resolution", 2048, 16, 16384, "shadow map width and height (texels)"));
+    t.params.push_back(param_enum("fit", "view", {"view", "scene"},
+                                  "light frustum: view = the receivers the camera sees up to shadow_distance "
+                                  "(and every caster towards the light), texel-snapped; scene = the whole "
+                                  "scene's bounds. A scene the view sees whole gets the same map either way"));
+    t.params.push_back(param_float("shadow_distance", 0.0f, 0.0, 1e9,
+                                   "fit view: receivers up to this view depth are shadowed, none beyond "
+                                   "(world units; 0 = the camera's far plane)"));
     t.params.push_back(param_float("bias_constant", 0.5f, 0.0, 100.0,
                                    "constant depth bias along the light, in shadow texels (applied by the receiver)"));
     t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,

@@ -1,6 +1,7 @@
 #pragma once
-// Exact visibility of directional lights for a set of surface samples (a G-buffer): one shadow
-// ray per sample towards the light, traced in batches with RayScene. No GL.
+// Exact visibility of lights for a set of surface samples (a G-buffer): one shadow ray per
+// sample towards the light (along a direction for directional lights, to a position for point
+// and spot lights), traced in batches with RayScene. No GL.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -30,5 +31,15 @@ std::size_t directional_visibility(const RayScene& scene, std::span<const glm::v
                                    std::span<const glm::vec4> normals, glm::vec3 light_dir,
                                    float offset, std::span<std::uint8_t> out,
                                    VisibilityScratch& scratch, int threads = 0);
+
+// The same for a light at a position (point and spot lights): the ray runs from p + offset·N to
+// `light_pos` and stops short of it (tfar = 1 − 1e-4 in units of the segment, so geometry at
+// the light itself, e.g. a lamp's bulb mesh around it, does not hide it only by touching it).
+// N·L uses the direction to the light from each sample. A sample at the light's position is
+// lit. The spot cone and range attenuate radiance; they are shading, not visibility, and are
+// not applied here.
+std::size_t position_visibility(const RayScene& scene, std::span<const glm::vec4> positions,
+                                std::span<const glm::vec4> normals, glm::vec3 light_pos, float offset,
+                                std::span<std::uint8_t> out, VisibilityScratch& scratch, int threads = 0);
 
 }  // namespace facet::rt
