@@ -4,7 +4,12 @@
 // visibility back to within 2× of the built-in scene's (issue 15's done-when).
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <cstdint>
+
+#include "app/bench_measure.h"
 #include "app/bench_shadow_fit.h"
+#include "passes/shadow_fit.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet;
@@ -27,4 +32,85 @@ TEST_CASE("shadow fit, model on a large ground: the view fit is within 2x of the
     CHECK(small.mismatch_pct < 0.3);
     CHECK(large_scene.mismatch_pct > 10.0 * small.mismatch_pct);
     CHECK(large_view.mismatch_pct <= 2.0 * small.mismatch_pct);
+}
+
+TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is the last one moved by whole texels") {
+    // End to end through ShadowDepth: the camera orbits the spheres by 0.5° a frame. The map
+    // moves (the view fit follows the camera) but, being texel-snapped, frame k's depth map is
+    // frame k-1's shifted by a whole number of texels, value for value: shadow edges stay put.
+    test::GlErrorGuard guard;
+    Scene scene = model_on_ground_scene(50.0f);
+    const Camera cam0 = scene.cameras.front();
+    Renderer r(std::move(scene), cam0);
+    const int res = 512;
+    graph::PipelineDesc desc = point_desc({res, "pcf3", 1});
+    set(desc, "shadow.fit=view");
+    set(desc, "shadow.shadow_distance=10");
+    r.use(desc, {160, 90});
+    auto orbit = [&](float deg) {
+        Camera c = cam0;
+        const glm::vec3 off = c.position - c.target;
+        const float a = glm::radians(deg), ca = std::cos(a), sa = std::sin(a);
+        c.position = c.target + glm::vec3(ca * off.x + sa * off.z, off.y, -sa * off.x + ca * off.z);
+        return c;
+    };
+    // Where the world origin falls in the map (texels), by the fit ShadowDepth computes.
+    const Scene& sc = r.scene();
+    const glm::vec3 dir = sc.lights[std::size_t(sc.shadow_light_indices().front())].direction;
+    auto origin_texel = [&](const Camera& c) {
+        const passes::ViewVolume v = passes::view_volume(c, 160.0f / 90.0f);
+        const passes::ShadowFit fit = passes::fit_directional_shadow_to_view(sc.bounds, dir, v, v.znear, 10.0f, res);
+        const glm::vec4 p = fit.view_proj * glm::vec4(0, 0, 0, 1);
+        return (glm::vec2(p) * 0.5f + 0.5f) * float(res);
+    };
+    r.render();
+    Image prev = r.read("shadow_map[0]");
+    REQUIRE(prev.width == res);
+    const std::size_t ch = std::size_t(prev.channels);  // depth in channel 0
+    glm::vec2 prev_t = origin_texel(cam0);
+    int moved = 0;
+    for (int frame = 1; frame <= 8; ++frame) {
+        CAPTURE(frame);
+        r.camera() = orbit(0.5f * float(frame));
+        r.render();
+        const Image cur = r.read("shadow_map[0]");
+        const glm::vec2 t = origin_texel(r.camera());
+        const glm::vec2 shift = t - prev_t;  // whole texels (shadow_fit_test.cpp)
+        const int sx = int(std::lround(shift.x)), sy = int(std::lround(shift.y));
+        // cur(x, y) shows the world point prev showed at (x − sx, y − sy); the read-back rows run
+        // top to bottom, so the y shift is negated in row terms.
+        // Depth values agree to float rounding (the ground is two 500-unit triangles: its depth
+        // at a texel centre is interpolated from far-away vertices). A sub-texel move would
+        // change the ground's depth at every texel by up to its slope × one texel: ~1e-4 here.
+        const float tol = 2e-6f;
+        std::size_t diff = 0, n = 0;
+        float worst = 0.0f;
+        const int m = std::max(std::abs(sx), std::abs(sy)) + 1;
+        for (int y = m; y < res - m; ++y)
+            for (int x = m; x < res - m; ++x) {
+                ++n;
+                const float d = std::abs(cur.f32[(std::size_t(y) * res + std::size_t(x)) * ch] -
+                                         prev.f32[(std::size_t(y + sy) * res + std::size_t(x - sx)) * ch]);
+                worst = std::max(worst, d);
+                diff += d > tol;
+            }
+        MESSAGE("frame " << frame << ": map moved (" << sx << ", " << sy << ") texels; against the last map moved so, "
+                         << diff << " of " << n << " texels differ by more than " << tol << " (largest " << worst << ")");
+        // Rasterizing the same triangles a whole texel over may cover a few edge texels
+        // differently (a sphere's silhouette): at most 0.1 %.
+        CHECK(double(diff) <= 1e-3 * double(n));
+        if (sx != 0 || sy != 0) {
+            ++moved;
+            // The tolerance tells maps apart: compared in place, the moved map differs at the
+            // spheres and wherever the ground's light depth changes across a texel (measured:
+            // ~6.6k texels for a 1-texel move along x), aligned at none.
+            std::size_t in_place = 0;
+            for (std::size_t i = 0; i < cur.pixel_count(); ++i) in_place += std::abs(cur.f32[i * ch] - prev.f32[i * ch]) > tol;
+            CHECK(in_place > 1000);
+            CHECK(in_place > 50 * diff);
+        }
+        prev = cur;
+        prev_t = t;
+    }
+    CHECK(moved >= 3);
 }
