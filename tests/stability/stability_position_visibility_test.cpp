@@ -9,6 +9,8 @@
 #include "core/raytrace/ray_scene.h"
 #include "core/raytrace/visibility.h"
 #include "core/scene/default_scene.h"
+#include "app/bench_measure.h"
+#include "tests/support/gl_fixture.h"
 
 using namespace facet;
 
@@ -88,4 +90,53 @@ TEST_CASE("position visibility: facing away, background and a sample at the ligh
     std::vector<std::uint8_t> short_out(1);
     CHECK_THROWS_AS(rt::position_visibility(rs, pos, nrm, {0, 2, 0}, 1e-4f, short_out, scratch, 1),
                     std::invalid_argument);
+}
+
+TEST_CASE("ReferenceShadow: a point light's exact shadow is the occluder projected from the light's position") {
+    // A 1 × 1 quad at y = 1 over an 8 × 8 ground, a point light at (0, 2, 0): its exact shadow on
+    // the ground is the quad scaled 2× about the light's foot, |x|, |z| < 1 (a directional light
+    // straight down would give |x|, |z| < 0.5). A camera straight above sees the ground at
+    // x = 0.75 (the quad covers |x| < 0.5 there, seen from y = 10) and beyond the shadow at 1.25.
+    test::GlErrorGuard guard;
+    Scene scene = occluder_scene({{0.0f, 1.0f, 0.0f}});
+    MeshData ground = make_ground_plane(8.0f, 8.0f, 1.0f);
+    ground.material = 0;
+    scene.meshes.push_back(ground);
+    MeshInstance gi;
+    gi.mesh = 1;
+    scene.instances.push_back(gi);
+    Light point;
+    point.type = LightType::Point;
+    point.position = {0.0f, 2.0f, 0.0f};
+    point.intensity = 10.0f;
+    scene.lights.push_back(point);
+    scene.update_bounds();
+    Camera cam;
+    cam.position = {0.0f, 10.0f, 0.0f};
+    cam.target = {0.0f, 0.0f, 0.0f};
+    cam.up = {0.0f, 0.0f, -1.0f};
+    cam.yfov = glm::radians(30.0f);
+    cam.znear = 1.0f;
+    cam.zfar = 20.0f;
+    const int size = 128;
+    app::bench::Renderer r(scene, cam);
+    const std::vector<Image> vis = app::bench::reference_visibility(r, {size, size});
+    REQUIRE(vis.size() == 1);
+    const glm::mat4 vp = cam.projection(1.0f) * cam.view();
+    auto at = [&](glm::vec3 p) {  // visibility at the pixel showing world point p
+        const glm::vec4 c = vp * glm::vec4(p, 1.0f);
+        const int x = int((c.x / c.w * 0.5f + 0.5f) * float(size));
+        const int y = int((0.5f - c.y / c.w * 0.5f) * float(size));  // rows top to bottom
+        return vis[0].f32[std::size_t(y) * std::size_t(size) + std::size_t(x)];
+    };
+    for (const glm::vec3 p : {glm::vec3(0.75f, 0, 0), glm::vec3(-0.75f, 0, 0), glm::vec3(0, 0, 0.8f), glm::vec3(0.7f, 0, -0.7f)}) {
+        CAPTURE(p.x);
+        CAPTURE(p.z);
+        CHECK(at(p) == 0.0f);
+    }
+    for (const glm::vec3 p : {glm::vec3(1.25f, 0, 0), glm::vec3(0, 0, -1.3f), glm::vec3(2.5f, 0, 2.5f)}) {
+        CAPTURE(p.x);
+        CAPTURE(p.z);
+        CHECK(at(p) == 1.0f);
+    }
 }
