@@ -114,3 +114,26 @@ TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is th
     }
     CHECK(moved >= 3);
 }
+
+TEST_CASE("shadow fit: the bench scenes seen from their own cameras keep exactly the whole-scene map") {
+    // ShadowDepth's new default (fit view, shadow_distance 0) changes nothing where the view holds
+    // the whole scene: the built-in scene, DamagedHelmet and the sci-fi case from the cameras
+    // `facet render` and `facet bench` use, at 16:9 and 1:1. So their figures stand as recorded.
+    const auto helmet = test::asset_or_skip("damaged_helmet/glTF-Binary/DamagedHelmet.glb");
+    if (helmet.empty()) return;
+    std::vector<BenchScene> scenes = asset_scenes(helmet.parent_path().parent_path().parent_path());
+    REQUIRE(scenes.size() == 2);
+    scenes.push_back(builtin_scene());
+    for (const BenchScene& s : scenes) {
+        CAPTURE(s.name);
+        for (int light : s.scene.shadow_light_indices()) {
+            const glm::vec3 dir = s.scene.lights[std::size_t(light)].direction;
+            const passes::ShadowFit whole = passes::fit_directional_shadow(s.scene.bounds, dir, 2048);
+            for (float aspect : {16.0f / 9.0f, 1.0f}) {
+                const passes::ViewVolume v = passes::view_volume(s.camera, aspect);
+                const passes::ShadowFit view = passes::fit_directional_shadow_to_view(s.scene.bounds, dir, v, v.znear, 0.0f, 2048);
+                CHECK(view.view_proj == whole.view_proj);
+            }
+        }
+    }
+}
