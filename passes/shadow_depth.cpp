@@ -129,7 +129,7 @@ graph::PassType declare_ShadowDepth() {
                                   "scene's bounds. A scene the view sees whole gets the same map either way"));
     t.params.push_back(param_float("shadow_distance", 0.0f, 0.0, 1e9,
                                    "fit view: receivers up to this view depth are shadowed, none beyond "
-                                   "(world units; 0 = the camera's far plane)"));
+                                   "(world units; 0, or anything not beyond the near plane, = the camera's far plane)"));
     t.params.push_back(param_float("bias_constant", 0.5f, 0.0, 100.0,
                                    "constant depth bias along the light, in shadow texels (applied by the receiver)"));
     t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,

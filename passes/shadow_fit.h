@@ -55,7 +55,7 @@ struct SliceSphere {
 };
 SliceSphere slice_bounding_sphere(const ViewVolume& v, float near, float far);
 
-// The view fit of one slice [near, far] of the view (far ≤ 0 or beyond zfar: zfar).
+// The view fit of one slice [near, far] of the view (far not beyond near, or beyond zfar: zfar).
 //
 // In light space (a rotation only: a fixed world point has fixed light-space coordinates), the
 // receivers are the slice's bounding sphere ∩ the scene's box. When the scene's box lies inside
