@@ -128,8 +128,9 @@ graph::PassType declare_ShadowDepth() {
                                   "(and every caster towards the light), texel-snapped; scene = the whole "
                                   "scene's bounds. A scene the view sees whole gets the same map either way"));
     t.params.push_back(param_float("shadow_distance", 0.0f, 0.0, 1e9,
-                                   "fit view: receivers up to this view depth are shadowed, none beyond "
-                                   "(world units; 0, or anything not beyond the near plane, = the camera's far plane)"));
+                                   "fit view: receivers up to this view depth are in the map; beyond it they may fall "
+                                   "outside (lit). World units; 0, or anything not beyond the near plane, = the "
+                                   "camera's far plane"));
     t.params.push_back(param_float("bias_constant", 0.5f, 0.0, 100.0,
                                    "constant depth bias along the light, in shadow texels (applied by the receiver)"));
     t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,
