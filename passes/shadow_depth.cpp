@@ -1,8 +1,10 @@
 // ShadowDepth: one instance per shadow-casting directional or spot light (`"repeat":
 // "shadow_lights"`). Renders the scene's depth from the light into its layer of the
 // `shadow_map[]` array: an orthographic frustum fitted to the scene bounds for a directional
-// light, the cone's perspective frustum for a spot light (linear depth along its axis). Records
-// in FrameData::shadows[light] what a receiver needs.
+// light (fitted to what the camera sees, "fit": "view", passes/shadow_fit.h: the receivers in
+// the view up to `shadow_distance`, every caster towards the light, texel-snapped; or to the
+// whole scene's bounds, "scene"), the cone's perspective frustum for a spot light (linear depth
+// along its axis). Records in FrameData::shadows[light] what a receiver needs.
 #include <algorithm>
 
 #include "passes/pass_common.h"
@@ -12,6 +14,15 @@
 
 namespace facet::passes {
 namespace {
+
+ShadowFit fit_for(const graph::FrameData& frame, const graph::ParamSet& params, const glm::vec3& dir, int res) {
+    if (params.get_enum("fit") == "scene") return fit_directional_shadow(frame.scene->bounds, dir, res);
+    const float aspect = frame.screen.height > 0 ? float(frame.screen.width) / float(frame.screen.height) : 1.0f;
+    const ViewVolume view = view_volume(frame.camera, aspect);
+    // One map: the first (and only) cascade of [znear, shadow_distance].
+    const float distance = params.get_float("shadow_distance");
+    return fit_directional_shadow_to_view(frame.scene->bounds, dir, view, view.znear, distance, res);
+}
 
 class ShadowDepthPass final : public graph::Pass {
 public:
@@ -53,7 +64,7 @@ public:
             sv.depth_range = fit.far - fit.near;
             sv.texel_world = fit.texel_per_distance;
         } else {
-            const ShadowFit fit = fit_directional_shadow(frame.scene->bounds, l.direction, res);
+            const ShadowFit fit = fit_for(frame, params, l.direction, res);
             sv.light_view_proj = fit.view_proj;
             sv.texel_world = std::max(fit.extent.x / float(std::max(out->desc.width, 1)),
                                       fit.extent.y / float(std::max(out->desc.height, 1)));
@@ -87,7 +98,7 @@ graph::PassType declare_ShadowDepth() {
     using namespace graph;
     PassType t;
     t.name = "ShadowDepth";
-    t.help = "Depth map of one directional light (orthographic, fitted to the scene bounds) or "
+    t.help = "Depth map of one directional light (orthographic, fitted to the view or the scene bounds) or "
              "spot light (its cone's perspective) (use with \"repeat\": \"shadow_lights\"; the maps "
              "are the layers of one array)";
     SlotDecl depth = depth_output("depth", OutputInit::Clear, "the light's depth map (depth32f, resolution²)");
@@ -103,6 +114,14 @@ graph::PassType declare_ShadowDepth() {
     };
     t.slots.push_back(std::move(depth));
     t.params.push_back(param_int("resolution", 2048, 16, 16384, "shadow map width and height (texels)"));
+    t.params.push_back(param_enum("fit", "view", {"view", "scene"},
+                                  "directional light frustum: view = the receivers the camera sees up to "
+                                  "shadow_distance (and every caster towards the light), texel-snapped; scene = "
+                                  "the whole scene's bounds. A scene the view sees whole gets the same map either way"));
+    t.params.push_back(param_float("shadow_distance", 0.0f, 0.0, 1e9,
+                                   "fit view: receivers up to this view depth are in the map; beyond it they may fall "
+                                   "outside (lit). World units; 0, or anything not beyond the near plane, = the "
+                                   "camera's far plane"));
     t.params.push_back(param_float("bias_constant", 0.5f, 0.0, 100.0,
                                    "constant depth bias along the light, in shadow texels (applied by the receiver)"));
     t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,
