@@ -36,6 +36,20 @@ const char* light_kind(aiLightSourceType t) {
     }
 }
 
+const char* light_effect(aiLightSourceType t) {
+    switch (t) {
+    case aiLightSource_POINT:
+        return "drawn with unlimited range (Assimp gives attenuation coefficients, not a "
+               "distance); colour x intensity read as candela";
+    case aiLightSource_SPOT:
+        return "drawn with unlimited range (Assimp gives attenuation coefficients, not a "
+               "distance); colour x intensity read as candela; cone angles read as whole "
+               "cone widths and halved";
+    default:
+        return "skipped (Facet draws directional, point and spot lights)";
+    }
+}
+
 } // namespace
 
 std::vector<FileFeature> scan_assimp_features(const aiScene* ai) {
@@ -64,12 +78,16 @@ std::vector<FileFeature> scan_assimp_features(const aiScene* ai) {
     if (ai->mNumAnimations)
         out.push_back(
             feature("animation", "", int(ai->mNumAnimations), "", "the static pose is drawn"));
-    std::map<std::string, int> lights;
+    std::map<aiLightSourceType, int> lights;
     for (unsigned i = 0; i < ai->mNumLights; ++i)
-        if (ai->mLights[i]->mType != aiLightSource_DIRECTIONAL)
-            ++lights[light_kind(ai->mLights[i]->mType)];
-    for (const auto& [kind, n] : lights)
-        out.push_back(feature("light", kind, n, "", "skipped (Facet draws directional lights)"));
+        if (ai->mLights[i]->mType != aiLightSource_DIRECTIONAL) ++lights[ai->mLights[i]->mType];
+    for (const auto& [type, n] : lights) {
+        FileFeature f = feature("light", light_kind(type), n, "", light_effect(type));
+        // Point and spot lights are drawn, with what Assimp cannot say approximated
+        // (core/scene/assimp_lights.h); the other kinds are skipped.
+        if (type == aiLightSource_POINT || type == aiLightSource_SPOT) f.support = Support::Partial;
+        out.push_back(f);
+    }
     return out;
 }
 

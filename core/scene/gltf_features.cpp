@@ -132,6 +132,13 @@ FileFeature counted(const char* kind, const std::string& name, int count, const 
     return f;
 }
 
+// What Facet does with each KHR_lights_punctual kind (units as the extension defines them).
+const char* light_effect(const std::string& kind) {
+    if (kind == "directional") return "drawn: intensity in lux, shadow-casting";
+    if (kind == "point") return "drawn: intensity in candela, range, shadow-casting";
+    return "drawn: intensity in candela, range, inner and outer cone, shadow-casting";
+}
+
 } // namespace
 
 std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& name) {
@@ -204,11 +211,15 @@ std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& 
             std::string type = l.is_object() && l.contains("type") && l["type"].is_string()
                                    ? l["type"].get<std::string>()
                                    : "";
-            if (type != "directional") ++light_kinds[type.empty() ? "untyped" : type];
+            // A missing or unknown type is an error of read_gltf_info (core/scene/gltf_lights.h).
+            if (type == "directional" || type == "point" || type == "spot") ++light_kinds[type];
         }
     }
-    for (const auto& [kind, n] : light_kinds)
-        out.push_back(counted("light", kind, n, "skipped (Facet draws directional lights)"));
+    for (const auto& [kind, n] : light_kinds) {
+        FileFeature f = counted("light", kind, n, light_effect(kind));
+        f.support = Support::Supported;
+        out.push_back(f);
+    }
     if (ortho)
         out.push_back(
             counted("camera", "orthographic", ortho, "skipped (Facet's cameras are perspective)"));

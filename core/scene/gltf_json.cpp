@@ -1,6 +1,7 @@
 // glTF JSON side-reader: validation plus the extensions and exact values Assimp 5.2.5 loses.
 #include "core/scene/gltf_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -12,6 +13,7 @@
 
 #include "core/log.h"
 #include "core/scene/gltf_features.h"
+#include "core/scene/gltf_lights.h"
 #include "core/scene/import.h"
 
 namespace facet {
@@ -459,18 +461,10 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     }
 
     const json& cameras = r.array(doc, "cameras");
-    const json* lights = nullptr;
-    {
-        auto ext = doc.find("extensions");
-        if (ext != doc.end() && ext->is_object()) {
-            auto lp = ext->find("KHR_lights_punctual");
-            if (lp != ext->end() && lp->is_object()) {
-                auto l = lp->find("lights");
-                if (l != lp->end() && l->is_array()) lights = &*l;
-            }
-        }
-    }
-    const std::size_t light_count = lights ? lights->size() : 0;
+    // KHR_lights_punctual: every definition validated (core/scene/gltf_lights.h), placed below by
+    // the nodes that use them.
+    const std::vector<Light> light_defs = read_gltf_light_definitions(doc, name, info.warnings);
+    const std::size_t light_count = light_defs.size();
 
     // Nodes: references in range, a strict tree (one parent, no cycles), bounded depth.
     const json& nodes = r.array(doc, "nodes");
@@ -512,6 +506,9 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     };
     std::vector<Item> stack;
     std::vector<char> seen(nodes.size(), 0);
+    // Lights in node order, whatever order the walk meets them in: the i-th light is the i-th
+    // shadow map and the i-th row of the panel, so it should read like the file.
+    std::vector<std::pair<std::size_t, Light>> placed_lights;
     for (const auto& root : roots) {
         if (!root.is_number_integer() || root.get<std::int64_t>() < 0 || std::size_t(root.get<std::int64_t>()) >= nodes.size())
             r.fail(log::format("scene {}: refers to a missing node", scene_index));
@@ -566,28 +563,17 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             auto lp = ext->find("KHR_lights_punctual");
             if (lp != ext->end() && lp->is_object()) {
                 const auto li = r.index(*lp, "light", where);
-                if (li >= 0) {
-                    const json& l = r.object_at(*lights, std::size_t(li), "light");
-                    const std::string lw = log::format("light {}", li);
-                    auto type = l.find("type");
-                    const std::string t = type != l.end() && type->is_string() ? type->get<std::string>() : "";
-                    const std::string lname = l.contains("name") && l["name"].is_string() ? l["name"].get<std::string>() : node_name;
-                    if (t == "directional") {
-                        DirectionalLight out;
-                        out.name = lname;
-                        glm::vec3 d = glm::vec3(world * glm::vec4(0, 0, -1, 0));
-                        out.direction = glm::length(d) > 0.0f ? glm::normalize(d) : glm::vec3(0, -1, 0);
-                        out.color = r.vec<3>(l, "color", glm::vec3(1.0f), lw);
-                        out.intensity = float(r.number(l, "intensity", 1.0, lw));
-                        out.casts_shadow = true;
-                        info.lights.push_back(out);
-                    }  // other kinds are counted in the feature report
-                }
+                if (li >= 0)
+                    placed_lights.push_back({item.node, place_gltf_light(light_defs[std::size_t(li)], world, node_name)});
             }
         }
         for (const auto& c : r.array(n, "children"))
             stack.push_back({std::size_t(c.get<std::int64_t>()), world, item.depth + 1});
     }
+
+    std::stable_sort(placed_lights.begin(), placed_lights.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [node, light] : placed_lights) info.lights.push_back(std::move(light));
 
     // Replay Assimp's loading order (the tree is known to be valid and shallow by now).
     for (std::size_t i = 0; i < materials.size(); ++i) {

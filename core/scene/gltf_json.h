@@ -36,7 +36,7 @@ struct GltfCameraInfo {
 
 struct GltfInfo {
     std::vector<GltfMaterialInfo> materials;  // index = glTF material index
-    std::vector<DirectionalLight> lights;     // world space, one per node that uses a light
+    std::vector<Light> lights;                // world space, one per node that uses a light, node order
     std::vector<GltfCameraInfo> cameras;      // one per node that uses a camera
     std::vector<std::string> warnings;
     // Assimp numbers glTF materials in the order its lazy loader first meets them (depth first

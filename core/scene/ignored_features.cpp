@@ -39,8 +39,8 @@ struct ExtensionRule {
 };
 
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
-// KHR_materials_emissive_strength and KHR_lights_punctual (directional only; other kinds are
-// reported as lights). Assimp 5.2.5 decodes the others listed here into aiMaterial keys that
+// KHR_materials_emissive_strength and KHR_lights_punctual (every kind: core/scene/gltf_lights.h).
+// Assimp 5.2.5 decodes the others listed here into aiMaterial keys that
 // Facet's glTF material path (import_assimp.cpp gltf_material) does not read, except the
 // specular-glossiness diffuse texture, which the base-colour fallback to aiTextureType_DIFFUSE
 // picks up.
@@ -50,7 +50,7 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
          {Support::Supported, "offset, rotation, scale and texCoord per texture"}},
         {"KHR_materials_emissive_strength", {Support::Supported, "emissive strength"}},
         {"KHR_lights_punctual",
-         {Support::Supported, "directional lights (point and spot lights are listed apart)"}},
+         {Support::Supported, "directional, point and spot lights (each kind is listed apart)"}},
         {"KHR_draco_mesh_compression",
          {Support::Partial, "decoded by Assimp's Draco support; not tested with Facet"}},
         {"KHR_materials_pbrSpecularGlossiness",

@@ -12,6 +12,7 @@
 #include <assimp/Importer.hpp>
 
 #include "core/log.h"
+#include "core/scene/assimp_lights.h"
 #include "core/scene/assimp_safe_io.h"
 #include "core/scene/gltf_features.h"
 #include "core/scene/gltf_json.h"
@@ -489,22 +490,11 @@ void convert_lights_cameras(Context& cx) {
             s.warnings.push_back(w);
         }
     } else {
+        // Directional, point and spot lights (core/scene/assimp_lights.h: what is approximated);
+        // the other kinds are in the feature report.
         for (unsigned i = 0; i < cx.ai->mNumLights; ++i) {
             const aiLight* l = cx.ai->mLights[i];
-            if (l->mType != aiLightSource_DIRECTIONAL) continue;  // in the feature report
-            const glm::mat4 w = node_world(cx.ai, l->mName);
-            glm::vec3 d = glm::mat3(w) * glm::vec3(l->mDirection.x, l->mDirection.y, l->mDirection.z);
-            if (!(glm::length(d) > 0.0f) || !std::isfinite(glm::length(d))) d = glm::vec3(0, -1, 0);
-            // Assimp gives colour × intensity; split it so colour peaks at 1.
-            const glm::vec3 c(l->mColorDiffuse.r, l->mColorDiffuse.g, l->mColorDiffuse.b);
-            const float peak = std::max({c.r, c.g, c.b});
-            if (!(peak > 0.0f) || !std::isfinite(peak)) continue;
-            DirectionalLight out;
-            out.name = l->mName.C_Str();
-            out.direction = glm::normalize(d);
-            out.color = c / peak;
-            out.intensity = peak;
-            s.lights.push_back(out);
+            if (auto out = light_from_assimp(*l, node_world(cx.ai, l->mName))) s.lights.push_back(*out);
         }
         for (unsigned i = 0; i < cx.ai->mNumCameras; ++i) {
             const aiCamera* c = cx.ai->mCameras[i];

@@ -166,8 +166,9 @@ TEST_CASE("a glTF camera and directional light import with their node transforms
     test::write_text(dir / "lit.gltf", gltf);
     write_tri_bin(dir / "tri.bin");
     const Scene s = import_scene(dir / "lit.gltf");
-    REQUIRE(s.lights.size() == 1);  // the point light is reported, not drawn
-    const DirectionalLight& l = s.lights[0];
+    REQUIRE(s.lights.size() == 2);  // the point light too (tests/core/scene_lights_test.cpp)
+    const Light& l = s.lights[0];
+    CHECK(l.type == LightType::Directional);
     CHECK(l.name == "sun");
     // Values from the file, through Assimp's float transforms: 1e-6 relative (float rounding;
     // the default Approx allowed 1.2e-5 · (1 + |x|)); components that are 0: 1e-6 absolute.
@@ -177,10 +178,9 @@ TEST_CASE("a glTF camera and directional light import with their node transforms
     CHECK_REL(l.direction.y, -1.0, 1e-6);
     CHECK_ABS(l.direction.z, 0.0, 1e-6);
     CHECK(l.casts_shadow);
-    REQUIRE(s.warnings.size() == 1);
-    // Reported once per kind (issue 16), with the count, not once per light.
-    CHECK(s.warnings[0] == (dir / "lit.gltf").string() +
-                               ": 1 point light is not supported: skipped (Facet draws directional lights)");
+    CHECK(s.lights[1].type == LightType::Point);
+    CHECK(s.lights[1].name == "bulb");
+    CHECK(s.warnings.empty());  // every light kind is drawn: nothing to report
 
     REQUIRE(s.cameras.size() == 1);
     const Camera& c = s.cameras[0];

@@ -71,24 +71,18 @@ TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and KHR_mate
     CHECK(suffix.find("KHR_materials_variants") != std::string::npos);
 }
 
-TEST_CASE("ignored features: LightsPunctualLamp reports its point and spot lights by count") {
+TEST_CASE("ignored features: LightsPunctualLamp's point lights are supported, not ignored") {
     const auto p = test::asset_or_skip(kMore + "LightsPunctualLamp/LightsPunctualLamp.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
     const FileFeature* point = find(s, "light", "point");
-    const FileFeature* spot = find(s, "light", "spot");
-    REQUIRE((point || spot));
-    int skipped = 0;
-    for (const FileFeature* f : {point, spot}) {
-        if (!f) continue;
-        CHECK(f->count > 0);
-        skipped += f->count;
-        CHECK(warned(s, describe(*f)) == 1);
-    }
+    REQUIRE(point);
+    CHECK(point->count == 5);  // five nodes use a point light (the file has no other kind)
+    CHECK(point->support == Support::Supported);
+    CHECK(warned(s, "point light") == 0);
     MESSAGE("LightsPunctualLamp: " << ignored_suffix(s.features));
     CHECK(find(s, "extension", "KHR_lights_punctual")->support == Support::Supported);
-    CHECK(ignored_suffix(s.features).find(" point light") != std::string::npos);
-    CHECK(skipped > 0);
+    CHECK(ignored_suffix(s.features) == "; ignored: KHR_materials_transmission");
 }
 
 TEST_CASE("ignored features: SpecGlossVsMetalRough requires an unsupported extension") {
