@@ -48,6 +48,8 @@ const CommandSpec& render_spec() {
             "             [--dump DIR] [--dump-pass NAME] [--stats FILE.json]",
             "             [--set PASS.PARAM=VALUE]... [--disable PASS]...",
             "             [--camera N] [--orbit YAW,PITCH[,DIST]] [--light AZIMUTH,ELEVATION,LUX[,R,G,B]]...",
+            "             [--point-light X,Y,Z[,CD[,RANGE]][:R,G,B]]...",
+            "             [--spot-light X,Y,Z,TX,TY,TZ[,CD[,RANGE[,IN,OUT]]][:R,G,B]]...",
             "             [--map SLOT=PATH]... [--flip-v] [--env FILE.hdr|sky] [--no-cache]"};
         add_scene_options(s.options);
         add_pipeline_options(s.options);
@@ -67,6 +69,10 @@ const CommandSpec& render_spec() {
             "  facet render --set tonemap.operator=aces --set tonemap.exposure=1.5 --disable shadow\n"
             "  facet render --scene helmet.glb --env venice_sunset_1k.hdr --out helmet_ibl.png\n"
             "  facet render --env sky --set skybox.blur=0.3\n"
+            "  facet render --point-light 0,2,1,20:1,0.8,0.6 --spot-light 2,3,2,0,0,0,80,inf,15,25\n"
+            "Lights: --light (directional, lux), --point-light and --spot-light (candela) together\n"
+            "replace the scene's lights, in that order; each casts a shadow. RANGE is where the\n"
+            "light fades to zero (metres; inf = unlimited, the default).\n"
             "Image-based lighting: --env FILE.hdr (equirectangular Radiance) or --env sky (a\n"
             "procedural sky gradient with a soft sun; --env uniform is a constant white, the furnace\n"
             "test) renders with pipelines/forward_ibl.json unless --pipeline names another one with\n"

@@ -37,6 +37,8 @@ const CommandSpec& view_spec() {
             "view [--scene PATH] [--pipeline PATH] [--size WxH] [--set PASS.PARAM=VALUE]...",
             "           [--disable PASS]... [--camera N] [--orbit YAW,PITCH[,DIST]]",
             "           [--light AZIMUTH,ELEVATION,LUX[,R,G,B]]... [--map SLOT=PATH]... [--flip-v]",
+            "           [--point-light X,Y,Z[,CD[,RANGE]][:R,G,B]]...",
+            "           [--spot-light X,Y,Z,TX,TY,TZ[,CD[,RANGE[,IN,OUT]]][:R,G,B]]...",
             "           [--frames N --screenshot FILE.png] [--screenshot-ui FILE.png]"};
         add_scene_options(s.options);
         add_pipeline_options(s.options);

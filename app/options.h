@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/scene/scene.h"
 #include "graph/resource.h"
 
 namespace facet::app {
@@ -89,6 +90,16 @@ struct LightArg {
     glm::vec3 color{1.0f};
 };
 LightArg parse_light(const std::string& text, const std::string& flag);
+
+// --point-light X,Y,Z[,CANDELA[,RANGE]][:R,G,B]: position (metres), intensity (candela,
+// default kDefaultCandela), range (metres, > 0, or "inf": unlimited, the default), linear
+// colour after a colon. A shadow-casting point light.
+inline constexpr float kDefaultCandela = 10.0f;
+Light parse_point_light(const std::string& text, const std::string& flag);
+// --spot-light X,Y,Z,TX,TY,TZ[,CANDELA[,RANGE[,INNER,OUTER]]][:R,G,B]: position, the point it
+// aims at, intensity, range as for a point light, cone angles from the axis in degrees
+// (0 <= INNER < OUTER <= 90; default 0 and 45, the glTF defaults).
+Light parse_spot_light(const std::string& text, const std::string& flag);
 
 // "KEY=VALUE" with both non-empty.
 std::pair<std::string, std::string> parse_key_value(const std::string& text,

@@ -184,6 +184,7 @@ void Panel::open_file(const std::string& path) {
         setup.camera.reset();  // the new model's cameras are not the old one's
         setup.orbit.reset();
         setup.lights.clear();
+        setup.point_spot_lights.clear();
         model_path_ = path;
         reimport(setup, /*keep_view=*/false);
     }

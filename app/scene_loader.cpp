@@ -29,14 +29,12 @@ Scene load_scene(const SceneSetup& setup) {
             throw input_error(std::string("cannot load scene: ") + e.what());
         }
     }
-    if (!setup.lights.empty()) {
+    if (setup.replaces_lights()) {
         scene.lights.clear();
-        for (std::size_t i = 0; i < setup.lights.size(); ++i) {
-            const auto& l = setup.lights[i];
-            auto light = light_from_angles(l.azimuth_deg, l.elevation_deg, l.lux, l.color);
-            light.name = "light " + std::to_string(i);
-            scene.lights.push_back(light);
-        }
+        for (const auto& l : setup.lights)
+            scene.lights.push_back(light_from_angles(l.azimuth_deg, l.elevation_deg, l.lux, l.color));
+        for (const auto& l : setup.point_spot_lights) scene.lights.push_back(l);
+        for (std::size_t i = 0; i < scene.lights.size(); ++i) scene.lights[i].name = "light " + std::to_string(i);
     }
     return scene;
 }

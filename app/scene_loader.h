@@ -1,6 +1,7 @@
 #pragma once
 // The scene the options describe: the built-in scene or an imported file, with --light,
-// --map and --flip-v applied, and the camera that --camera / --orbit choose.
+// --point-light, --spot-light, --map and --flip-v applied, and the camera that --camera /
+// --orbit choose.
 #include "app/setup.h"
 #include "core/scene/scene.h"
 

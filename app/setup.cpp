@@ -26,6 +26,16 @@ void add_scene_options(std::vector<OptionSpec>& o) {
                  "replace the scene's lights: azimuth about +Y (0 = from +Z, 90 = from +X), "
                  "elevation above the horizon (degrees), intensity in lux, linear colour",
                  true});
+    o.push_back({"--point-light", "X,Y,Z[,CD[,RANGE]][:R,G,B]",
+                 "replace the scene's lights (with --light and --spot-light): a point light at "
+                 "X,Y,Z (metres), intensity in candela (default 10), range in metres or inf "
+                 "(default: unlimited), linear colour after ':'",
+                 true});
+    o.push_back({"--spot-light", "X,Y,Z,TX,TY,TZ[,CD[,RANGE[,IN,OUT]]][:R,G,B]",
+                 "replace the scene's lights (with --light and --point-light): a spot light at "
+                 "X,Y,Z aimed at TX,TY,TZ, candela and range as for --point-light, inner and "
+                 "outer cone angles from the axis in degrees (0 <= IN < OUT <= 90; default 0, 45)",
+                 true});
     o.push_back({"--map", "SLOT=PATH",
                  "override a material map on every material; SLOT: albedo, normal, metallic, "
                  "roughness, ao, emissive, metallic_roughness",
@@ -80,6 +90,10 @@ SceneSetup scene_setup_from(const ParsedArgs& args) {
     if (s.camera && s.orbit)
         throw input_error("--camera and --orbit both choose the camera: give one of them");
     for (const auto& l : args.all("--light")) s.lights.push_back(parse_light(l, "--light"));
+    for (const auto& l : args.all("--point-light"))
+        s.point_spot_lights.push_back(parse_point_light(l, "--point-light"));
+    for (const auto& l : args.all("--spot-light"))
+        s.point_spot_lights.push_back(parse_spot_light(l, "--spot-light"));
     for (const auto& m : args.all("--map")) {
         auto [slot, path] = parse_key_value(m, "--map", "SLOT=PATH (e.g. --map albedo=wood.png)");
         check_map_slot(slot, "--map " + m);

@@ -20,7 +20,10 @@ struct SceneSetup {
     std::string path;                 // "" = the built-in scene
     std::optional<int> camera;        // index into the file's cameras (0 = first)
     std::optional<OrbitArg> orbit;    // orbit camera around the bounds
-    std::vector<LightArg> lights;     // non-empty: replaces the scene's lights
+    std::vector<LightArg> lights;     // --light (directional)
+    std::vector<Light> point_spot_lights;  // --point-light, then --spot-light
+    // Any command-line light replaces all of the scene's lights (--light, then the others).
+    bool replaces_lights() const { return !lights.empty() || !point_spot_lights.empty(); }
     std::vector<MapArg> maps;         // overrides of material maps (every material)
     std::vector<std::string> color_spaces;  // "SLOT=auto|linear|srgb"
     bool flip_v = false;
