@@ -8,6 +8,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/errors.h"
+#include "app/light_edit.h"
 #include "app/options.h"
 #include "core/scene/import.h"
 
@@ -21,7 +22,8 @@ const CommandSpec& info_spec() {
             "Load a model without a GPU and list what it holds and what Facet does with each "
             "part:\n"
             "counts, extensions used and required, vertex attributes, skins, morph targets,\n"
-            "animations, light kinds; each marked supported, partly or ignored.";
+            "animations, light kinds; each marked supported, partly or ignored. Then every light\n"
+            "drawn: kind, intensity (lux or candela), range, cone, shadow.";
         s.synopsis = {"info FILE [--json]"};
         s.positionals = {"FILE"};
         s.options = {{"--json", "", "print the same as one JSON object"}};
@@ -55,11 +57,15 @@ std::string text_report(const Scene& s) {
     o << "  meshes " << s.meshes.size() << ", instances " << s.instances.size() << ", triangles "
       << s.triangle_count() << ", materials " << s.materials.size() << ", textures "
       << s.textures.size() << "\n";
-    o << "  lights: " << s.lights.size() << " directional"
+    o << "  lights: " << s.lights.size()
       << (default_lights(s) ? " (Facet's default key + fill: the file has none it can draw)" : "");
     for (const auto& f : s.features)
-        if (f.kind == "light") o << ", " << f.count << " " << f.name << " (skipped)";
-    o << "\n  cameras: " << s.cameras.size()
+        if (f.kind == "light" && f.support == Support::Ignored)
+            o << ", " << f.count << " " << f.name << " (skipped)";
+    o << "\n";
+    for (std::size_t i = 0; i < s.lights.size(); ++i)
+        o << "    " << i << " '" << s.lights[i].name << "': " << light_summary(s.lights[i]) << "\n";
+    o << "  cameras: " << s.cameras.size()
       << (default_camera(s) ? " (Facet's framing orbit: the file has none)" : "") << "\n";
     for (const char* section : {"extensions", "attributes", "other"}) {
         bool any = false;
@@ -90,8 +96,26 @@ std::string json_report(const Scene& s) {
     j["triangles"] = s.triangle_count();
     j["materials"] = s.materials.size();
     j["textures"] = s.textures.size();
-    j["directional_lights"] = s.lights.size();
     j["default_lights"] = default_lights(s);
+    j["lights"] = json::array();
+    for (const auto& l : s.lights) {
+        json e;
+        e["name"] = l.name;
+        e["type"] = light_type_name(l.type);
+        e["intensity"] = l.intensity;
+        e["unit"] = l.type == LightType::Directional ? "lux" : "candela";
+        if (l.type != LightType::Directional) {
+            e["position"] = {l.position.x, l.position.y, l.position.z};
+            e["range"] = l.range;  // 0 = unlimited
+        }
+        if (l.type != LightType::Point) e["direction"] = {l.direction.x, l.direction.y, l.direction.z};
+        if (l.type == LightType::Spot) {
+            e["inner_cone_deg"] = glm::degrees(l.inner_cone_angle);
+            e["outer_cone_deg"] = glm::degrees(l.outer_cone_angle);
+        }
+        e["casts_shadow"] = l.casts_shadow;
+        j["lights"].push_back(e);
+    }
     j["cameras"] = s.cameras.size();
     j["default_camera"] = default_camera(s);
     j["features"] = json::array();

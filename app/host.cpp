@@ -94,6 +94,7 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
     if (!result.ok()) throw pipeline_compile_error(config_.pipeline.path, result.diagnostics);
     desc_ = std::move(desc);
     plan_ = std::move(*result.graph);
+    light_layout_ = light_layout(scene_.lights);
     warn_culled_passes();
     executor_ = std::make_unique<graph::Executor>();
     rewatch();
@@ -153,6 +154,7 @@ bool Host::compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostEr
         }
     }
     plan_ = std::move(*result.graph);
+    light_layout_ = light_layout(scene_.lights);
     warn_culled_passes();
     return true;
 }
@@ -236,8 +238,9 @@ void Host::resize(graph::Extent screen) {
     }
 }
 
-void Host::lights_changed() {
-    if (scene_.shadow_light_count() != plan_->options.shadow_lights) recompile();
+bool Host::lights_changed() {
+    if (light_layout(scene_.lights) == light_layout_) return false;
+    return recompile();
 }
 
 void Host::load_scene(const SceneSetup& setup, bool keep_view) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/file_watch.h"
+#include "app/light_edit.h"
 #include "app/setup.h"
 #include "core/image/image.h"
 #include "core/scene/scene.h"
@@ -81,8 +82,11 @@ public:
 
     Scene& scene() { return scene_; }
     const Scene& scene() const { return scene_; }
-    // After editing scene().lights: recompiles when the number of shadow casters changed.
-    void lights_changed();
+    // After editing scene().lights: recompiles (true) when the light layout changed (count,
+    // kinds or which lights cast shadows: app/light_edit.h light_layout), which shadow pass
+    // instances and the passes' prepare() depend on; position, colour, intensity, range and
+    // cone edits are read every frame and need nothing.
+    bool lights_changed();
     // Replaces the scene (a model dropped on the window, a map override): re-imports with the
     // given setup; on failure keeps the current scene and throws CliError(2). keep_view keeps
     // the current lights and camera (re-importing the same model with other maps).
@@ -122,6 +126,7 @@ private:
     std::uint64_t reloads_ = 0;
     std::uint64_t scene_generation_ = 0;
     std::string culled_warned_;  // the culled-pass warnings last logged
+    std::vector<LightSlot> light_layout_;  // the lights the current plan was compiled for
 };
 
 // Diagnostics as HostErrors (file, line and the formatted line).

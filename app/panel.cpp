@@ -10,6 +10,7 @@
 #include "app/desc_edit.h"
 #include "app/environment_edit.h"
 #include "app/errors.h"
+#include "app/light_edit.h"
 #include "app/paths.h"
 #include "app/scene_loader.h"
 #include "core/scene/import.h"
@@ -338,12 +339,16 @@ void Panel::draw_passes() {
     }
 }
 
+Panel::LightRow Panel::light_row(const Light& light) const {
+    return {angles_of(light), light_target(light, host_.scene().bounds)};
+}
+
 void Panel::sync_lights() {
     const auto& lights = host_.scene().lights;
-    if (light_generation_ == host_.scene_generation() && light_angles_.size() == lights.size())
+    if (light_generation_ == host_.scene_generation() && light_rows_.size() == lights.size())
         return;
-    light_angles_.clear();
-    for (const auto& l : lights) light_angles_.push_back(angles_of(l));
+    light_rows_.clear();
+    for (const auto& l : lights) light_rows_.push_back(light_row(l));
     light_generation_ = host_.scene_generation();
 }
 
@@ -351,45 +356,79 @@ void Panel::draw_lights() {
     if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) return;
     sync_lights();
     auto& lights = host_.scene().lights;
-    bool count_changed = false;
+    const Bounds& bounds = host_.scene().bounds;
+    static const char* const kKinds[] = {"directional", "point", "spot"};
     int remove = -1;
     for (std::size_t i = 0; i < lights.size(); ++i) {
         auto& l = lights[i];
-        auto& a = light_angles_[i];
+        auto& row = light_rows_[i];
         ImGui::PushID(int(i));
         ImGui::Separator();
-        ImGui::Text("%s", l.name.empty() ? ("light " + std::to_string(i)).c_str() : l.name.c_str());
+        const std::string name = l.name.empty() ? "light " + std::to_string(i) : l.name;
+        const bool open = ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%s (%s)", name.c_str(),
+                                            light_type_name(l.type));
+        help_tooltip(light_summary(l));
         ImGui::SameLine();
         if (ImGui::SmallButton("remove")) remove = int(i);
-        bool moved = ImGui::SliderFloat("azimuth", &a.azimuth_deg, -180.0f, 180.0f, "%.1f deg");
-        help_tooltip("about +Y: 0 = light arriving from +Z, 90 = from +X");
-        moved |= ImGui::SliderFloat("elevation", &a.elevation_deg, -90.0f, 90.0f, "%.1f deg");
-        float c[3] = {l.color.r, l.color.g, l.color.b};
-        if (ImGui::ColorEdit3("colour", c, ImGuiColorEditFlags_Float)) l.color = {c[0], c[1], c[2]};
-        ImGui::DragFloat("intensity", &l.intensity, 0.05f, 0.0f, 1000.0f, "%.2f lux");
-        if (ImGui::Checkbox("casts shadow", &l.casts_shadow)) count_changed = true;
-        if (moved) {
-            const auto d = light_from_angles(a.azimuth_deg, a.elevation_deg, l.intensity, l.color);
-            l.direction = d.direction;
+        if (open) {
+            int kind = int(l.type);
+            if (ImGui::Combo("kind", &kind, kKinds, 3) && kind != int(l.type)) {
+                change_light_type(l, LightType(kind), bounds);
+                row = light_row(l);
+            }
+            if (l.type == LightType::Directional) {
+                bool moved = ImGui::SliderFloat("azimuth", &row.angles.azimuth_deg, -180.0f, 180.0f, "%.1f deg");
+                help_tooltip("about +Y: 0 = light arriving from +Z, 90 = from +X");
+                moved |= ImGui::SliderFloat("elevation", &row.angles.elevation_deg, -90.0f, 90.0f, "%.1f deg");
+                if (moved)
+                    l.direction = light_from_angles(row.angles.azimuth_deg, row.angles.elevation_deg, 1.0f).direction;
+            } else {
+                const float step = std::max(bounds.valid() ? bounds.radius() : 1.0f, 1e-3f) * 0.01f;
+                if (ImGui::DragFloat3("position", &l.position.x, step, 0.0f, 0.0f, "%.3f") &&
+                    l.type == LightType::Spot && !aim_light(l, row.target))
+                    row.target = light_target(l, bounds);  // on the target: keep the old direction
+                help_tooltip("metres, world space");
+                if (l.type == LightType::Spot) {
+                    if (ImGui::DragFloat3("target", &row.target.x, step, 0.0f, 0.0f, "%.3f"))
+                        aim_light(l, row.target);
+                    help_tooltip("the point the spot aims at (world space)");
+                    float inner = glm::degrees(l.inner_cone_angle), outer = glm::degrees(l.outer_cone_angle);
+                    bool cone = ImGui::DragFloat("inner cone", &inner, 0.1f, 0.0f, 90.0f, "%.1f deg");
+                    cone |= ImGui::DragFloat("outer cone", &outer, 0.1f, 0.0f, 90.0f, "%.1f deg");
+                    help_tooltip("angles from the axis: full intensity inside the inner, none outside the outer");
+                    if (cone) set_cone_degrees(l, inner, outer);
+                }
+                float range = l.range;
+                if (ImGui::DragFloat("range", &range, step, 0.0f, 1e6f, range > 0.0f ? "%.3f m" : "unlimited"))
+                    set_range(l, range);
+                help_tooltip("where the light fades to zero (metres); 0 = unlimited (inverse square)");
+            }
+            float c[3] = {l.color.r, l.color.g, l.color.b};
+            if (ImGui::ColorEdit3("colour", c, ImGuiColorEditFlags_Float)) l.color = {c[0], c[1], c[2]};
+            const std::string unit = std::string("%.2f ") + intensity_unit(l.type);
+            if (ImGui::DragFloat("intensity", &l.intensity, l.type == LightType::Directional ? 0.05f : 0.5f, 0.0f,
+                                 1e6f, unit.c_str()))
+                l.intensity = std::max(l.intensity, 0.0f);
+            ImGui::Checkbox("casts shadow", &l.casts_shadow);
+            ImGui::TreePop();
         }
         ImGui::PopID();
     }
     if (remove >= 0) {
         lights.erase(lights.begin() + remove);
-        light_angles_.erase(light_angles_.begin() + remove);
-        count_changed = true;
+        light_rows_.erase(light_rows_.begin() + remove);
     }
+    ImGui::SetNextItemWidth(110.0f);
+    ImGui::Combo("##new_kind", &new_light_type_, kKinds, 3);
+    ImGui::SameLine();
     if (ImGui::Button("Add light")) {
-        auto l = light_from_angles(0.0f, 45.0f, 2.0f);
-        l.name = "light " + std::to_string(lights.size());
-        lights.push_back(l);
-        light_angles_.push_back(angles_of(l));
-        count_changed = true;
+        lights.push_back(new_light(LightType(new_light_type_), bounds, lights.size()));
+        light_rows_.push_back(light_row(lights.back()));
     }
     help_tooltip("a shadow-casting light adds a ShadowDepth instance");
-    // Directions, colours and intensities are read every frame; only the number of shadow
-    // casters changes the plan.
-    if (count_changed) host_.lights_changed();
+    // Positions, directions, colours, intensities, ranges and cones are read every frame; the
+    // Host recompiles only when the count, the kinds or the shadow casters changed.
+    host_.lights_changed();
 }
 
 void Panel::draw_model() {

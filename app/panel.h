@@ -58,8 +58,16 @@ private:
     std::string model_path_, map_path_, save_path_, env_path_;
     bool env_path_set_ = false;  // env_path_ holds the pipeline's value (or the user's typing)
     int map_slot_ = 0;
-    std::vector<LightAngles> light_angles_;
+    // Per light, what the panel edits that the Light does not hold as such: a directional
+    // light's azimuth / elevation, a spot's target point.
+    struct LightRow {
+        LightAngles angles;
+        glm::vec3 target{0.0f};
+    };
+    LightRow light_row(const Light& light) const;
+    std::vector<LightRow> light_rows_;
     std::uint64_t light_generation_ = ~0ull;
+    int new_light_type_ = 1;  // the "Add" button's kind: 0 directional, 1 point, 2 spot
     graph::FrameReport report_;
     double last_report_ = -1.0;
 };
