@@ -34,6 +34,8 @@ public:
         if (!std::isfinite(v)) fail(key, "must be a finite number");
         return v;
     }
+    // The reader of a member object ("spot"): its keys' pointers go under it.
+    LightReader child(const std::string& key) const { return LightReader(file_, ptr_ + "/" + key); }
     // A non-fatal note about the same place: "<file>: <pointer>/<key>: <what>".
     std::string note(const std::string& key, const std::string& what) const {
         return log::format("{}: {}/{}: {}", file_, ptr_, key, what);
@@ -92,15 +94,14 @@ Light read_definition(const LightReader& r, const json& l, std::vector<std::stri
     if (out.type == LightType::Spot) {
         if (spot == l.end()) r.fail("", "is a spot light without a 'spot' object (its cone angles)");
         if (!spot->is_object()) r.fail("spot", "must be an object, got " + spot->dump());
-        const double inner = r.number(*spot, "innerConeAngle", 0.0);
-        const double outer = r.number(*spot, "outerConeAngle", kHalfPi / 2.0);
-        if (inner < 0.0)
-            r.fail("spot/innerConeAngle", log::format("must be >= 0 (radians), got {}", inner));
+        const LightReader sr = r.child("spot");
+        const double inner = sr.number(*spot, "innerConeAngle", 0.0);
+        const double outer = sr.number(*spot, "outerConeAngle", kHalfPi / 2.0);
+        if (inner < 0.0) sr.fail("innerConeAngle", log::format("must be >= 0 (radians), got {}", inner));
         if (!(outer > 0.0) || outer > kHalfPi + kAngleSlack)
-            r.fail("spot/outerConeAngle", log::format("must be in (0, pi/2] (radians), got {}", outer));
+            sr.fail("outerConeAngle", log::format("must be in (0, pi/2] (radians), got {}", outer));
         if (!(inner < outer))
-            r.fail("spot/innerConeAngle",
-                   log::format("must be less than outerConeAngle ({}), got {}", outer, inner));
+            sr.fail("innerConeAngle", log::format("must be less than outerConeAngle ({}), got {}", outer, inner));
         out.inner_cone_angle = float(inner);
         out.outer_cone_angle = float(std::min(outer, kHalfPi));
     } else if (spot != l.end()) {

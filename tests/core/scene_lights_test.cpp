@@ -170,6 +170,7 @@ TEST_CASE("glTF lights: every value the extension forbids is an error naming fil
         {R"({"type":"spot","spot":{"innerConeAngle":0.9}})",
          "/spot/innerConeAngle: must be less than outerConeAngle (0.785398), got 0.9"},
         {R"({"type":"spot","spot":{"outerConeAngle":1.6}})", "/spot/outerConeAngle: must be in (0, pi/2] (radians), got 1.6"},
+        {R"({"type":"spot","spot":{"outerConeAngle":"wide"}})", R"(/spot/outerConeAngle: must be a number, got "wide")"},
         {R"({"type":"spot","spot":{"outerConeAngle":0}})", "/spot/outerConeAngle: must be in (0, pi/2] (radians), got 0"},
         {R"({"type":"point","color":[1,1]})", "/color: must be an array of 3 numbers in [0, 1] (linear RGB), got [1,1]"},
         {R"({"type":"point","color":[1,2,0]})", "/color/1: must be a number in [0, 1], got 2"},
