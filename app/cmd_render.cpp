@@ -1,6 +1,9 @@
 // `facet render`: headless (EGL) rendering of one view to a PNG, with optional attachment dumps
 // and a timing report.
+#include <chrono>
+#include <cmath>
 #include <memory>
+#include <optional>
 
 #include "app/cli.h"
 #include "app/commands.h"
@@ -8,6 +11,8 @@
 #include "app/environment_setup.h"
 #include "app/errors.h"
 #include "app/host.h"
+#include "app/render_batch.h"
+#include "app/scene_loader.h"
 #include "core/log.h"
 #include "passes/ibl_common.h"
 
@@ -44,14 +49,25 @@ const CommandSpec& render_spec() {
         s.name = "render";
         s.summary = "Render one view headless (EGL, no display needed) and write it as a PNG.";
         s.synopsis = {
-            "render [--scene PATH] [--pipeline PATH] [--out FILE.png] [--size WxH] [--frames N]",
+            "render [--scene PATH]... [--scene-list FILE] [--pipeline PATH] [--out FILE.png|DIR|PATTERN]",
+            "             [--size WxH] [--frames N]",
             "             [--dump DIR] [--dump-pass NAME] [--stats FILE.json]",
             "             [--set PASS.PARAM=VALUE]... [--disable PASS]...",
             "             [--camera N] [--orbit YAW,PITCH[,DIST]] [--light AZIMUTH,ELEVATION,LUX[,R,G,B]]...",
             "             [--map SLOT=PATH]... [--flip-v] [--env FILE.hdr|sky] [--no-cache]"};
         add_scene_options(s.options);
+        // render alone takes several models (one process, one context: see the notes).
+        for (auto& o : s.options)
+            if (o.name == "--scene") {
+                o.help = "model to render (glTF, GLB, OBJ, FBX, ...); repeat it to render several "
+                         "in one process; default: the built-in scene";
+                o.repeatable = true;
+            }
+        s.options.push_back({"--scene-list", "FILE",
+                             "render every model named in FILE (one path per line, relative to the "
+                             "file's folder; '#' comments), after the --scene ones"});
         add_pipeline_options(s.options);
-        s.options.push_back({"--out", "FILE.png", "where to write the frame (default out/frame.png)"});
+        s.options.push_back({"--out", "FILE.png", "where to write the frame (default out/frame.png); with several models a folder or a pattern with {name}, {dir}, {index} (default out/{name}.png)"});
         s.options.push_back({"--size", "WxH", "image size in pixels, 1..16384 each (default 1280x720)"});
         s.options.push_back({"--frames", "N", "frames to render before writing (default 1; timing takes the median)"});
         s.options.push_back({"--dump", "DIR", "write every attachment of the last frame, right after its pass, plus manifest.json"});
@@ -67,6 +83,15 @@ const CommandSpec& render_spec() {
             "  facet render --set tonemap.operator=aces --set tonemap.exposure=1.5 --disable shadow\n"
             "  facet render --scene helmet.glb --env venice_sunset_1k.hdr --out helmet_ibl.png\n"
             "  facet render --env sky --set skybox.blur=0.3\n"
+            "  facet render --scene-list models.txt --env studio.hdr --out renders/{dir}_{name}.png\n"
+            "Several models (--scene repeated, --scene-list): one process renders them in turn with\n"
+            "one GL context, the passes and programs built once and the IBL products computed (or\n"
+            "loaded) once. Each image goes to --out with {name} (the model's file name without\n"
+            "extension), {dir} (its folder's name) and {index} (1-based) replaced; a folder means\n"
+            "FOLDER/{name}.png. Two models writing one file is an error (exit 2, before rendering);\n"
+            "so is a list entry that does not exist (naming LIST:LINE). A model that exists but\n"
+            "cannot be loaded is reported and skipped: the others are rendered, then exit 2 names it.\n"
+            "--dump DIR gets a subfolder per model; --stats needs a pattern.\n"
             "Image-based lighting: --env FILE.hdr (equirectangular Radiance) or --env sky (a\n"
             "procedural sky gradient with a soft sun; --env uniform is a constant white, the furnace\n"
             "test) renders with pipelines/forward_ibl.json unless --pipeline names another one with\n"
@@ -80,6 +105,24 @@ const CommandSpec& render_spec() {
     return spec;
 }
 
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A per-model path option (--dump DIR, --stats FILE.json) with several models: placeholders
+// expand; without one, a folder gets a per-model subfolder and a file is refused.
+std::string per_model(const std::string& value, const std::string& flag, bool folder,
+                      const std::vector<BatchEntry>& entries, std::size_t i) {
+    if (entries.size() <= 1 || has_placeholder(value)) return expand_pattern(value, entries[i], i);
+    if (folder) return (std::filesystem::path(value) / expand_pattern("{name}", entries[i], i)).string();
+    throw input_error(flag + " " + value + ": with " + std::to_string(entries.size()) +
+                      " models give a pattern with {name}, {dir} or {index}");
+}
+
+}  // namespace
+
 int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     (void)err;
     const CommandSpec& spec = render_spec();
@@ -91,54 +134,111 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
     HostConfig config;
     config.scene = scene_setup_from(a);
     config.pipeline = pipeline_setup_from(a);
+    config.release_pixels = true;  // one-shot: nothing re-uploads the maps
     if (auto s = a.get("--size")) config.screen = parse_size(*s, "--size");
     const int frames = a.has("--frames") ? parse_int(*a.get("--frames"), "--frames", 1, 100000) : 1;
-    const std::filesystem::path out_path = a.get_or("--out", "out/frame.png");
-    if (out_path.extension() != ".png" && out_path.extension() != ".PNG")
-        throw input_error("--out " + out_path.string() + ": the frame is written as PNG; name it *.png");
+    const std::vector<BatchEntry> entries = collect_batch(a.all("--scene"), a.get("--scene-list"));
+    const std::vector<std::filesystem::path> outputs = batch_outputs(entries, a.get("--out"));
+    const bool batch = entries.size() > 1;
     if (a.has("--dump-pass") && !a.has("--dump"))
         throw input_error("--dump-pass needs --dump DIR (where to write the attachments)");
     if (a.has("--dump") && a.get("--dump")->empty()) throw input_error("--dump: empty folder name");
+    if (auto stats = a.get("--stats")) (void)per_model(*stats, "--stats", false, entries, 0);
+    if (config.pipeline.env) check_env(*config.pipeline.env);  // exit 2 before any model loads
 
     // Declared before the host: GL objects must go while their context still exists.
     std::unique_ptr<gl::Context> own_context;
-    Host host(std::move(config));  // scene + pipeline: bad input fails here, before any GL
-    if (auto only = a.get("--dump-pass")) check_pass_name(host.plan(), *only, "--dump-pass");
-
-    try {
-        if (provider()) {
-            provider()().make_current();
-        } else {
-            own_context = gl::create_headless_context();
-        }
-    } catch (const gl::ContextError& e) {
-        throw runtime_error(e.what());
-    }
-    const std::size_t ibl_records = passes::ibl_bake_log().size();
-    host.start_gpu();
-    host.executor().set_timing_window(std::min(frames, 1000));
-
-    for (int i = 0; i + 1 < frames; ++i) host.render_frame();
-    if (auto dir = a.get("--dump")) {
-        graph::DumpOptions dump;
-        dump.dir = *dir;
-        dump.only_pass = a.get_or("--dump-pass", "");
-        std::vector<std::filesystem::path> files;
+    std::optional<Host> host;
+    std::vector<std::string> failed;  // "models.txt:3: cannot load scene: ..."
+    bool first = true;                // the first model that loads creates the context
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        SceneSetup setup = config.scene;
+        setup.path = entries[i].path;
+        // A model that cannot be used is reported and the batch goes on (exit 2 at the end);
+        // one model alone fails at once, as it always did.
+        Scene scene;
         try {
-            files = host.render_frame_with_dump(dump);
-        } catch (const std::exception& e) {
-            throw runtime_error(std::string("--dump ") + *dir + ": " + e.what());
+            scene = load_scene(setup);
+            (void)choose_camera(scene, setup);  // a --camera this model lacks
+        } catch (const CliError& e) {
+            if (!batch) throw;
+            failed.push_back(entries[i].origin + ": " + e.what());
+            log::error("{}", failed.back());
+            continue;
         }
-        for (const auto& f : files) out << "wrote " << f.string() << "\n";
-    } else {
-        host.render_frame();
+        const double load_ms = ms_since(t0);
+        const auto t1 = std::chrono::steady_clock::now();
+        const bool with_context = first;
+        first = false;
+        if (!host) {
+            config.scene = setup;
+            host.emplace(config, std::move(scene));  // pipeline errors: bad input, for every model
+            try {
+                if (provider()) {
+                    provider()().make_current();
+                } else {
+                    own_context = gl::create_headless_context();
+                }
+            } catch (const gl::ContextError& e) {
+                throw runtime_error(e.what());
+            }
+            host->start_gpu();
+        } else {
+            try {
+                host->set_scene(std::move(scene), setup);
+            } catch (const CliError& e) {
+                if (e.exit_code != kExitBadInput) throw;
+                failed.push_back(entries[i].origin + ": " + e.what());
+                log::error("{}", failed.back());
+                continue;
+            }
+        }
+        if (auto only = a.get("--dump-pass")) check_pass_name(host->plan(), *only, "--dump-pass");
+        const double gpu_ms = ms_since(t1);
+        const auto t2 = std::chrono::steady_clock::now();
+        const std::size_t ibl_records = passes::ibl_bake_log().size();
+        host->executor().set_timing_window(std::min(frames, 1000));
+        for (int f = 0; f + 1 < frames; ++f) host->render_frame();
+        if (auto dir = a.get("--dump")) {
+            graph::DumpOptions dump;
+            dump.dir = per_model(*dir, "--dump", true, entries, i);
+            dump.only_pass = a.get_or("--dump-pass", "");
+            std::vector<std::filesystem::path> files;
+            try {
+                files = host->render_frame_with_dump(dump);
+            } catch (const std::exception& e) {
+                throw runtime_error(std::string("--dump ") + dump.dir.string() + ": " + e.what());
+            }
+            for (const auto& f : files) out << "wrote " << f.string() << "\n";
+        } else {
+            host->render_frame();
+        }
+        if (auto line = ibl_summary(ibl_records); !line.empty()) log::info("{}", line);
+        const Image image = host->output_image();  // waits for the GPU
+        const double frame_ms = ms_since(t2);
+        const auto t3 = std::chrono::steady_clock::now();
+        write_png(outputs[i], image, out);
+        if (auto stats = a.get("--stats")) {
+            host->executor().flush_timings();  // GPU results arrive late; collect them all
+            write_output(per_model(*stats, "--stats", false, entries, i),
+                         host->executor().report().to_json(), out);
+        }
+        // The figures docs/bench/ttfi.md reports (FACET_LOG=debug for one model).
+        const std::string timing = log::format(
+            "render {}/{} {}: {} ms (load {}, {} {}, frames {}, png {})", i + 1, entries.size(),
+            entries[i].path.empty() ? entries[i].origin : entries[i].path, std::lround(ms_since(t0)),
+            std::lround(load_ms), with_context ? "context+upload+prepare" : "upload+prepare",
+            std::lround(gpu_ms), std::lround(frame_ms), std::lround(ms_since(t3)));
+        if (batch)
+            log::info("{}", timing);
+        else
+            log::debug("{}", timing);
     }
-    if (auto line = ibl_summary(ibl_records); !line.empty()) log::info("{}", line);
-    write_png(out_path, host.output_image(), out);
-    if (auto stats = a.get("--stats")) {
-        host.executor().flush_timings();  // GPU results arrive late; collect them all
-        write_output(*stats, host.executor().report().to_json(), out);
-    }
+    if (!failed.empty())
+        throw input_error(std::to_string(failed.size()) + " of " + std::to_string(entries.size()) +
+                              " models could not be rendered (the others were written)",
+                          failed);
     return kExitOk;
 }
 

@@ -72,16 +72,31 @@ HostError error_from_text(const std::string& text) {
     return e;
 }
 
+void check_screen(graph::Extent screen) {
+    if (screen.width < 1 || screen.height < 1 || screen.width > kMaxRenderEdge ||
+        screen.height > kMaxRenderEdge)
+        throw input_error("render size " + std::to_string(screen.width) + "x" +
+                          std::to_string(screen.height) + " is outside 1..16384");
+}
+
 }  // namespace
 
 Host::Host(HostConfig config) : config_(std::move(config)) {
-    if (config_.screen.width < 1 || config_.screen.height < 1 ||
-        config_.screen.width > kMaxRenderEdge || config_.screen.height > kMaxRenderEdge)
-        throw input_error("render size " + std::to_string(config_.screen.width) + "x" +
-                          std::to_string(config_.screen.height) + " is outside 1..16384");
+    check_screen(config_.screen);  // before the (slow) scene load
     pipeline_path_ = config_.pipeline.path;
     if (config_.pipeline.env) check_env(*config_.pipeline.env);  // exit 2 before any work
     scene_ = app::load_scene(config_.scene);
+    init_pipeline();
+}
+
+Host::Host(HostConfig config, Scene scene) : config_(std::move(config)), scene_(std::move(scene)) {
+    pipeline_path_ = config_.pipeline.path;
+    if (config_.pipeline.env) check_env(*config_.pipeline.env);
+    init_pipeline();
+}
+
+void Host::init_pipeline() {
+    check_screen(config_.screen);
     camera_ = initial_camera();
 
     graph::PipelineDesc desc;
@@ -157,9 +172,14 @@ bool Host::compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostEr
     return true;
 }
 
+std::unique_ptr<GpuScene> Host::upload(Scene& scene) const {
+    if (config_.release_pixels) return std::make_unique<GpuScene>(scene, GpuScene::ReleasePixels{});
+    return std::make_unique<GpuScene>(scene);
+}
+
 void Host::start_gpu() {
     try {
-        gpu_ = std::make_unique<GpuScene>(scene_);
+        gpu_ = upload(scene_);
         executor_->set_plan(*plan_, &scene_);
     } catch (const CliError&) {
         throw;
@@ -241,29 +261,47 @@ void Host::lights_changed() {
 }
 
 void Host::load_scene(const SceneSetup& setup, bool keep_view) {
-    Scene next = app::load_scene(setup);  // throws CliError(2), current scene untouched
+    set_scene(app::load_scene(setup), setup, keep_view);  // throws CliError(2), scene untouched
+}
+
+void Host::set_scene(Scene next, const SceneSetup& setup, bool keep_view) {
     if (keep_view) next.lights = scene_.lights;
-    std::unique_ptr<GpuScene> next_gpu;
-    if (gpu_) {
-        try {
-            next_gpu = std::make_unique<GpuScene>(next);
-        } catch (const std::exception& e) {
-            throw input_error(std::string("cannot upload the scene: ") + e.what());
-        }
-    }
+    // CPU first: a scene the pipeline cannot compile for changes nothing.
     Scene previous = std::move(scene_);
     scene_ = std::move(next);
-    std::vector<HostError> errors;
-    if (!compile_and_apply(desc_, errors)) {
+    auto result = graph::compile(desc_, passes::builtin_registry(), compile_options());
+    if (!result.ok()) {
         scene_ = std::move(previous);
-        if (gpu_) executor_->set_plan(*plan_, &scene_);
-        throw input_error("the pipeline does not compile for this scene", error_lines(errors));
+        throw input_error("the pipeline does not compile for this scene",
+                          error_lines(to_host_errors(result.diagnostics)));
     }
     if (gpu_) {
+        std::unique_ptr<GpuScene> next_gpu;
+        try {
+            next_gpu = upload(scene_);
+        } catch (const std::exception& e) {
+            scene_ = std::move(previous);
+            throw input_error(std::string("cannot upload the scene: ") + e.what());
+        }
+        // One set_plan: passes are prepared once for the new scene (they may hold per-scene
+        // data from prepare()); on failure the executor keeps the old plan and scene.
+        try {
+            executor_->set_plan(*result.graph, &scene_);
+        } catch (const std::exception& e) {
+            scene_ = std::move(previous);
+            // The executor rolled its passes back while scene_ still held the new scene:
+            // prepare them again for the scene they draw.
+            try {
+                executor_->set_plan(*plan_, &scene_);
+            } catch (const std::exception& again) {
+                log::warn("could not return to the previous scene: {}", again.what());
+            }
+            throw input_error(std::string("cannot prepare the passes for this scene: ") + e.what());
+        }
         gpu_ = std::move(next_gpu);
-        // Passes may hold per-scene data from prepare(): give them the new scene.
-        executor_->set_plan(*plan_, &scene_);
     }
+    plan_ = std::move(*result.graph);
+    warn_culled_passes();
     config_.scene = setup;
     if (!keep_view) camera_ = initial_camera();
     ++scene_generation_;

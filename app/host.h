@@ -31,6 +31,9 @@ struct HostConfig {
     SceneSetup scene;
     PipelineSetup pipeline;
     graph::Extent screen{1280, 720};
+    // Free each texture's decoded pixels once it is on the GPU (`render`: nothing re-uploads
+    // them). The viewer keeps them off: its reloads re-prepare passes that may read them.
+    bool release_pixels = false;
 };
 
 // One problem of a failed reload, for the panel: file and line where known.
@@ -43,6 +46,9 @@ struct HostError {
 class Host {
 public:
     explicit Host(HostConfig config);
+    // With a scene already loaded from config.scene (batch rendering loads each model itself,
+    // so that a bad model is told apart from a bad pipeline).
+    Host(HostConfig config, Scene scene);
     ~Host();
     Host(const Host&) = delete;
     Host& operator=(const Host&) = delete;
@@ -87,6 +93,9 @@ public:
     // given setup; on failure keeps the current scene and throws CliError(2). keep_view keeps
     // the current lights and camera (re-importing the same model with other maps).
     void load_scene(const SceneSetup& setup, bool keep_view = false);
+    // The same with the scene already loaded (from `setup`). Passes, their programs and the
+    // IBL products stay when the plan keeps them (set_plan() reuses passes by name and type).
+    void set_scene(Scene next, const SceneSetup& setup, bool keep_view = false);
     // Changes whenever load_scene() replaces the scene.
     std::uint64_t scene_generation() const { return scene_generation_; }
     const SceneSetup& scene_setup() const { return config_.scene; }
@@ -101,6 +110,8 @@ public:
     const std::filesystem::path& pipeline_path() const { return pipeline_path_; }
 
 private:
+    void init_pipeline();
+    std::unique_ptr<GpuScene> upload(Scene& scene) const;
     bool load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) const;
     bool compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostError>& errors);
     graph::CompileOptions compile_options() const;

@@ -48,6 +48,9 @@ gl::Texture upload_texture(const TextureData& td, std::size_t index, float aniso
     if (label.size() > 200) label = label.substr(0, 200);
     gl::Texture tex(GL_TEXTURE_2D, label);
     if (img.empty() || img.channels < 1 || img.channels > 4) return tex;
+    // Pixels released after an earlier upload (GpuScene(scene, ReleasePixels)) read as absent.
+    const std::size_t values = img.pixel_count() * std::size_t(img.channels);
+    if ((img.is_float ? img.f32.size() : img.u8.size()) < values) return tex;
 
     GLenum internal = GL_RGBA8, format = GL_RGBA, type = GL_UNSIGNED_BYTE;
     const void* pixels = nullptr;
@@ -194,7 +197,20 @@ GpuMaterial make_gpu_material(const Material& m) {
     return g;
 }
 
-GpuScene::GpuScene(const Scene& scene) {
+std::vector<bool> cpu_textures(const Scene& scene) {
+    std::vector<bool> keep(scene.textures.size(), false);
+    for (const Material& m : scene.materials)
+        if (m.alpha_mode == AlphaMode::Mask && m.base_color.texture >= 0 &&
+            std::size_t(m.base_color.texture) < keep.size())
+            keep[std::size_t(m.base_color.texture)] = true;
+    return keep;
+}
+
+GpuScene::GpuScene(const Scene& scene) { upload(scene, nullptr); }
+
+GpuScene::GpuScene(Scene& scene, ReleasePixels) { upload(scene, &scene); }
+
+void GpuScene::upload(const Scene& scene, Scene* release) {
     gl::DebugGroup group("GpuScene upload");
     // Geometry: meshes back to back; indices stay mesh-local, base_vertex offsets them.
     // Meshes with vertex colours come first, so their vertices are 0..colored_vertices-1 and a
@@ -267,8 +283,17 @@ GpuScene::GpuScene(const Scene& scene) {
         anisotropy_ = std::clamp(max_aniso, 1.0f, 16.0f);
     }
     textures_.reserve(scene.textures.size());
-    for (std::size_t i = 0; i < scene.textures.size(); ++i)
+    const std::vector<bool> keep = release ? cpu_textures(scene) : std::vector<bool>();
+    for (std::size_t i = 0; i < scene.textures.size(); ++i) {
         textures_.push_back(upload_texture(scene.textures[i], i, anisotropy_));
+        if (release && !keep[i]) {
+            // The GL copy is complete (glTextureSubImage2D copies before it returns): the decoded
+            // pixels can go now, before the next map is uploaded.
+            Image& img = release->textures[i].image;
+            std::vector<std::uint8_t>().swap(img.u8);
+            std::vector<float>().swap(img.f32);
+        }
+    }
     const std::uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
     white_ = solid_texture("Scene/fallback white", white);
     flat_normal_ = solid_texture("Scene/fallback flat normal", flat);

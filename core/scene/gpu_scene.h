@@ -55,6 +55,10 @@ struct DrawItem {
     Bounds world_bounds;  // for culling and shadow fitting
 };
 
+// Per Scene::textures entry: whether code other than the upload reads its pixels (the reference
+// pipeline's shadow rays sample the base colour alpha of MASK materials on the CPU).
+std::vector<bool> cpu_textures(const Scene& scene);
+
 // Texture units used by material bindings (shaders/common/material.glsl agrees).
 enum MaterialTextureUnit : GLuint {
     kUnitBaseColor = 0,
@@ -72,6 +76,11 @@ public:
     GpuScene() = default;
     // Uploads everything (needs a current GL 4.5 context). Cheap to move, not to copy.
     explicit GpuScene(const Scene& scene);
+    // The same, then frees each texture's decoded pixels as soon as that texture is on the GPU
+    // (width, height and channels stay), so a 2k-texture model never holds its maps twice: a
+    // one-shot render's peak memory. Textures the CPU still reads are kept (cpu_textures()).
+    struct ReleasePixels {};
+    GpuScene(Scene& scene, ReleasePixels);
 
     // Every instance, sorted opaque → mask → blend (by material within each group).
     const std::vector<DrawItem>& draws() const { return draws_; }
@@ -90,6 +99,8 @@ public:
     void draw(const DrawItem& item) const;
 
 private:
+    void upload(const Scene& scene, Scene* release);
+
     gl::VertexArray vao_;
     gl::Buffer vertices_, colors_, indices_, material_ubo_;
     std::vector<gl::Texture> textures_;
