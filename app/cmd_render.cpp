@@ -2,6 +2,7 @@
 // and a timing report.
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <memory>
 #include <optional>
 
@@ -148,6 +149,15 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
 
     // Declared before the host: GL objects must go while their context still exists.
     std::unique_ptr<gl::Context> own_context;
+    // Time to first image: EGL, the driver and its compiler start on a helper thread while this
+    // one parses the first model and decodes its maps; the context moves here before upload.
+    std::future<std::unique_ptr<gl::Context>> pending_context;
+    if (!provider())
+        pending_context = std::async(std::launch::async, [] {
+            auto c = gl::create_headless_context();
+            c->release_current();
+            return c;
+        });
     std::optional<Host> host;
     std::vector<std::string> failed;  // "models.txt:3: cannot load scene: ..."
     bool first = true;                // the first model that loads creates the context
@@ -178,7 +188,8 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
                 if (provider()) {
                     provider()().make_current();
                 } else {
-                    own_context = gl::create_headless_context();
+                    own_context = pending_context.get();
+                    own_context->make_current();
                 }
             } catch (const gl::ContextError& e) {
                 throw runtime_error(e.what());

@@ -16,6 +16,7 @@
 #include "core/log.h"
 #include "core/scene/gpu_scene.h"
 #include "graph/runtime/gl_limits.h"
+#include "graph/runtime/readback.h"
 #include "passes/registry.h"
 
 namespace facet::app {
@@ -331,7 +332,22 @@ std::vector<std::filesystem::path> Host::render_frame_with_dump(const graph::Dum
     return files;
 }
 
-Image Host::output_image() const { return to_rgb8(executor_->read_back(plan_->output)); }
+Image Host::output_image() const {
+    // 8-bit outputs (Tonemap's RGBA8) go straight to RGB: the same bytes as through float
+    // (k/255 rounds back to k) without a 16-byte-per-pixel copy at the moment memory peaks.
+    const Image raw = graph::read_texture_raw(executor_->view(plan_->output), 0);
+    if (!raw.is_float && raw.channels == 4) {
+        Image out;
+        out.width = raw.width;
+        out.height = raw.height;
+        out.channels = 3;
+        out.u8.resize(raw.pixel_count() * 3);
+        for (std::size_t i = 0; i < raw.pixel_count(); ++i)
+            for (std::size_t c = 0; c < 3; ++c) out.u8[i * 3 + c] = raw.u8[i * 4 + c];
+        return out;
+    }
+    return to_rgb8(graph::to_float_rgba(raw));
+}
 
 graph::TextureView Host::output_view() const { return executor_->view(plan_->output); }
 

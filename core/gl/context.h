@@ -22,6 +22,9 @@ class Context {
 public:
     virtual ~Context() = default;
     virtual void make_current() = 0;
+    // Unbinds it from the calling thread, so that another thread can make it current (`render`
+    // creates its context on a helper thread while the model loads).
+    virtual void release_current() {}
     const ContextInfo& info() const { return info_; }
 
 protected:

@@ -56,6 +56,9 @@ public:
         release_display(display_);
     }
     void make_current() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_); }
+    void release_current() override {
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
     void query_strings() { fill_gl_strings(info_); }
 
 private:
