@@ -1,5 +1,11 @@
 // `facet render` with several models: the --out rule, the list file, what a bad entry does, and
 // that a batch writes exactly the images separate runs write.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
 #include <doctest/doctest.h>
 
 #include "app/errors.h"
@@ -162,4 +168,36 @@ TEST_CASE("batch with a shared model: DamagedHelmet after another model renders 
                                   helmet.string(), "--size", "96x72", "--out", (dir / "b").string()});
     REQUIRE_MESSAGE(batch.code == 0, batch.err);
     CHECK(test::read_text(dir / "alone.png") == test::read_text(dir / "b" / "DamagedHelmet.png"));
+}
+
+TEST_CASE("the facet binary: its own context (created while the first model loads) renders a batch") {
+    // In-process tests share the fixture's context; this runs the real process, whose context
+    // comes from a helper thread and must be moved to the rendering thread.
+    const fs::path binary = fs::path(FACET_TEST_BIN_DIR) / "facet";
+    REQUIRE_MESSAGE(fs::exists(binary), binary.string() << " is not built");
+    const fs::path dir = test::temp_dir("batch-process");
+    write_triangle(dir / "red.gltf", "1,0,0,1");
+    write_triangle(dir / "green.gltf", "0,1,0,1");
+    // Built with a stream: GCC 12 flags "'" + std::string with a false -Wrestrict.
+    std::ostringstream cmd_text;
+    cmd_text << "'" << binary.string() << "' render --scene '" << (dir / "red.gltf").string()
+             << "' --scene '" << (dir / "green.gltf").string() << "' --size 48x32 --out '"
+             << (dir / "out").string() << "' 2>&1";
+    const std::string cmd = cmd_text.str();
+    FILE* pipe = popen(cmd.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string text;
+    char buf[4096];
+    while (std::fgets(buf, sizeof(buf), pipe)) text += buf;
+    const int status = pclose(pipe);
+    INFO(text);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    const Image red = load_image(dir / "out" / "red.png", 3), green = load_image(dir / "out" / "green.png", 3);
+    const std::size_t centre = (16 * 48 + 24) * 3;
+    CHECK(int(red.u8[centre]) > int(red.u8[centre + 1]) + 40);
+    CHECK(int(green.u8[centre + 1]) > int(green.u8[centre]) + 40);
+    // The batch reports each model's time (docs/bench/ttfi.md reads these lines).
+    CHECK(text.find("render 1/2 " + (dir / "red.gltf").string() + ": ") != std::string::npos);
+    CHECK(text.find("render 2/2 " + (dir / "green.gltf").string() + ": ") != std::string::npos);
 }
