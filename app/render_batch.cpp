@@ -26,7 +26,7 @@ void replace_all(std::string& s, const std::string& what, const std::string& wit
         s.replace(pos, what.size(), with);
 }
 
-}  // namespace
+} // namespace
 
 std::vector<BatchEntry> collect_batch(const std::vector<std::string>& scenes,
                                       const std::optional<std::string>& list) {
@@ -55,7 +55,8 @@ std::vector<BatchEntry> collect_batch(const std::vector<std::string>& scenes,
                 throw input_error(origin + ": model '" + text + "' not found (looked for " +
                                   p.string() + "; relative paths start at the list's folder)");
             if (!std::filesystem::is_regular_file(p, ec))
-                throw input_error(origin + ": '" + text + "' is not a file (expected one model path per line)");
+                throw input_error(origin + ": '" + text +
+                                  "' is not a file (expected one model path per line)");
             entries.push_back({p.string(), origin});
             ++models;
         }
@@ -67,7 +68,8 @@ std::vector<BatchEntry> collect_batch(const std::vector<std::string>& scenes,
     // the loader's own message.
     for (const auto& e : entries) {
         std::error_code ec;
-        if (entries.size() > 1 && e.origin.starts_with("--scene #") && !std::filesystem::exists(e.path, ec))
+        if (entries.size() > 1 && e.origin.starts_with("--scene #") &&
+            !std::filesystem::exists(e.path, ec))
             throw input_error(e.origin + " " + e.path + ": file not found");
     }
     if (entries.empty()) entries.push_back({"", "the built-in scene"});
@@ -75,7 +77,8 @@ std::vector<BatchEntry> collect_batch(const std::vector<std::string>& scenes,
 }
 
 bool has_placeholder(const std::string& pattern) {
-    return pattern.find("{name}") != std::string::npos || pattern.find("{dir}") != std::string::npos ||
+    return pattern.find("{name}") != std::string::npos ||
+           pattern.find("{dir}") != std::string::npos ||
            pattern.find("{index}") != std::string::npos;
 }
 
@@ -101,7 +104,7 @@ std::vector<std::filesystem::path> batch_outputs(const std::vector<BatchEntry>& 
     } else if (!out) {
         pattern = "out/{name}.png";
     } else if (!is_png_name(*out)) {
-        pattern = (std::filesystem::path(*out) / "{name}.png").string();  // a folder
+        pattern = (std::filesystem::path(*out) / "{name}.png").string(); // a folder
     } else if (!has_placeholder(*out)) {
         throw input_error("--out " + *out + ": " + std::to_string(entries.size()) +
                           " models would overwrite one file; give a folder or a pattern with "
@@ -124,4 +127,4 @@ std::vector<std::filesystem::path> batch_outputs(const std::vector<BatchEntry>& 
     return paths;
 }
 
-}  // namespace facet::app
+} // namespace facet::app

@@ -19,9 +19,11 @@ namespace {
 
 // One triangle facing +Z with the given base colour, its buffer embedded (no other files).
 void write_triangle(const fs::path& p, const char* rgba) {
-    test::write_text(p, std::string(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+    test::write_text(p,
+                     std::string(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
 "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1},"material":0}]}],
-"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[)") + rgba + R"(],"metallicFactor":0}}],
+"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[)") +
+                         rgba + R"(],"metallicFactor":0}}],
 "buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/"}],
 "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":36}],
 "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},
@@ -38,12 +40,13 @@ std::string message_of(const std::function<void()>& f) {
     return "(no error)";
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("the --out rule: one model a file, several a folder or a pattern") {
     using app::BatchEntry;
     const std::vector<BatchEntry> one = {{"a/helmet.gltf", "--scene #1"}};
-    const std::vector<BatchEntry> two = {{"m/helmet.gltf", "--scene #1"}, {"n/Box.glb", "list.txt:2"}};
+    const std::vector<BatchEntry> two = {{"m/helmet.gltf", "--scene #1"},
+                                         {"n/Box.glb", "list.txt:2"}};
     CHECK(app::batch_outputs(one, std::nullopt) == std::vector<fs::path>{"out/frame.png"});
     CHECK(app::batch_outputs(one, "x.png") == std::vector<fs::path>{"x.png"});
     CHECK(app::batch_outputs(two, std::nullopt) ==
@@ -55,21 +58,25 @@ TEST_CASE("the --out rule: one model a file, several a folder or a pattern") {
     CHECK(message_of([&] { app::batch_outputs(two, "x.png"); }) ==
           "--out x.png: 2 models would overwrite one file; give a folder or a pattern with "
           "{name}, {dir} or {index} (e.g. --out out/{name}.png)");
-    const std::vector<BatchEntry> same = {{"a/scene.gltf", "--scene #1"}, {"b/scene.gltf", "l.txt:7"}};
+    const std::vector<BatchEntry> same = {{"a/scene.gltf", "--scene #1"},
+                                          {"b/scene.gltf", "l.txt:7"}};
     CHECK(message_of([&] { app::batch_outputs(same, "out"); }) ==
           "--out out/{name}.png: --scene #1 and l.txt:7 would both write out/scene.png (use {dir} "
           "or {index} in the pattern)");
-    CHECK(app::batch_outputs(same, "out/{dir}.png") == std::vector<fs::path>{"out/a.png", "out/b.png"});
+    CHECK(app::batch_outputs(same, "out/{dir}.png") ==
+          std::vector<fs::path>{"out/a.png", "out/b.png"});
     CHECK(message_of([&] { app::batch_outputs(one, "frame.jpg"); }) ==
           "--out frame.jpg: the frame is written as PNG; name it *.png");
 }
 
-TEST_CASE("--scene-list: comments, blank lines, paths relative to the list; a missing entry names LIST:LINE") {
+TEST_CASE("--scene-list: comments, blank lines, paths relative to the list; a missing entry names "
+          "LIST:LINE") {
     const fs::path dir = test::temp_dir("batch-list");
     fs::create_directories(dir / "models");
     write_triangle(dir / "models" / "red.gltf", "1,0,0,1");
     const fs::path list = dir / "list.txt";
-    test::write_text(list, "# two models\n\n  models/red.gltf  \n" + (dir / "models" / "red.gltf").string() + "\n");
+    test::write_text(list, "# two models\n\n  models/red.gltf  \n" +
+                               (dir / "models" / "red.gltf").string() + "\n");
     const auto entries = app::collect_batch({}, list.string());
     REQUIRE(entries.size() == 2);
     CHECK(entries[0].path == (dir / "models" / "red.gltf").string());
@@ -79,10 +86,12 @@ TEST_CASE("--scene-list: comments, blank lines, paths relative to the list; a mi
     test::write_text(list, "models/red.gltf\nmodels/gren.gltf\n");
     CHECK(message_of([&] { app::collect_batch({}, list.string()); }) ==
           list.string() + ":2: model 'models/gren.gltf' not found (looked for " +
-              (dir / "models" / "gren.gltf").string() + "; relative paths start at the list's folder)");
+              (dir / "models" / "gren.gltf").string() +
+              "; relative paths start at the list's folder)");
     test::write_text(list, "# nothing\n\n");
     CHECK(message_of([&] { app::collect_batch({}, list.string()); }) ==
-          "--scene-list " + list.string() + ": no models in the file (one path per line; '#' starts a comment)");
+          "--scene-list " + list.string() +
+              ": no models in the file (one path per line; '#' starts a comment)");
     CHECK(message_of([&] { app::collect_batch({}, (dir / "none.txt").string()); }) ==
           "--scene-list " + (dir / "none.txt").string() + ": cannot read the file");
 
@@ -92,7 +101,8 @@ TEST_CASE("--scene-list: comments, blank lines, paths relative to the list; a mi
     const auto r = test::run_facet({"render", "--scene-list", list.string(), "--size", "32x24",
                                     "--out", (dir / "out").string()});
     CHECK(r.code == 2);
-    CHECK(r.err.find(list.string() + ":2: model 'models/gren.gltf' not found") != std::string::npos);
+    CHECK(r.err.find(list.string() + ":2: model 'models/gren.gltf' not found") !=
+          std::string::npos);
     CHECK(r.out.empty());
     CHECK(!fs::exists(dir / "out"));
 }
@@ -115,27 +125,30 @@ TEST_CASE("a batch writes the same images as separate renders, one line per file
         REQUIRE_MESSAGE(r.code == 0, r.err);
     }
     // red, green, red again: the third must not remember the second.
-    const auto b = render({"--scene", (dir / "red.gltf").string(), "--scene", (dir / "green.gltf").string(),
-                           "--scene", (dir / "red.gltf").string(), "--out",
-                           (dir / "batch" / "{index}_{name}.png").string()});
+    const auto b = render({"--scene", (dir / "red.gltf").string(), "--scene",
+                           (dir / "green.gltf").string(), "--scene", (dir / "red.gltf").string(),
+                           "--out", (dir / "batch" / "{index}_{name}.png").string()});
     REQUIRE_MESSAGE(b.code == 0, b.err);
     CHECK(b.out == "wrote " + (dir / "batch" / "1_red.png").string() + "\nwrote " +
                        (dir / "batch" / "2_green.png").string() + "\nwrote " +
                        (dir / "batch" / "3_red.png").string() + "\n");
-    const std::pair<const char*, const char*> same[] = {
-        {"single/red.png", "batch/1_red.png"}, {"single/green.png", "batch/2_green.png"}, {"single/red.png", "batch/3_red.png"}};
+    const std::pair<const char*, const char*> same[] = {{"single/red.png", "batch/1_red.png"},
+                                                        {"single/green.png", "batch/2_green.png"},
+                                                        {"single/red.png", "batch/3_red.png"}};
     for (const auto& [a, c] : same) {
         INFO(a << " vs " << c);
-        CHECK(test::read_text(dir / a) == test::read_text(dir / c));  // byte for byte
+        CHECK(test::read_text(dir / a) == test::read_text(dir / c)); // byte for byte
     }
     // The triangles really differ (the check above is not comparing two blank frames).
-    const Image red = load_image(dir / "batch" / "1_red.png", 3), green = load_image(dir / "batch" / "2_green.png", 3);
+    const Image red = load_image(dir / "batch" / "1_red.png", 3),
+                green = load_image(dir / "batch" / "2_green.png", 3);
     const std::size_t centre = (16 * 48 + 24) * 3;
     CHECK(int(red.u8[centre]) > int(red.u8[centre + 1]) + 40);
     CHECK(int(green.u8[centre + 1]) > int(green.u8[centre]) + 40);
 }
 
-TEST_CASE("a model that exists but does not load is skipped: the others are written, then exit 2 names it") {
+TEST_CASE("a model that exists but does not load is skipped: the others are written, then exit 2 "
+          "names it") {
     test::GlErrorGuard guard;
     test::use_test_context();
     const fs::path dir = test::temp_dir("batch-bad");
@@ -149,7 +162,8 @@ TEST_CASE("a model that exists but does not load is skipped: the others are writ
     CHECK(r.code == 2);
     CHECK(r.out == "wrote " + (dir / "out" / "red.png").string() + "\nwrote " +
                        (dir / "out" / "blue.png").string() + "\n");
-    CHECK(r.err.find("1 of 3 models could not be rendered (the others were written)") != std::string::npos);
+    CHECK(r.err.find("1 of 3 models could not be rendered (the others were written)") !=
+          std::string::npos);
     CHECK(r.err.find(list.string() + ":2: cannot load scene: ") != std::string::npos);
     CHECK(!fs::exists(dir / "out" / "broken.png"));
 }
@@ -164,13 +178,15 @@ TEST_CASE("batch with a shared model: DamagedHelmet after another model renders 
     auto alone = test::run_facet({"render", "--scene", helmet.string(), "--size", "96x72", "--out",
                                   (dir / "alone.png").string()});
     REQUIRE_MESSAGE(alone.code == 0, alone.err);
-    auto batch = test::run_facet({"render", "--scene", (dir / "red.gltf").string(), "--scene",
-                                  helmet.string(), "--size", "96x72", "--out", (dir / "b").string()});
+    auto batch =
+        test::run_facet({"render", "--scene", (dir / "red.gltf").string(), "--scene",
+                         helmet.string(), "--size", "96x72", "--out", (dir / "b").string()});
     REQUIRE_MESSAGE(batch.code == 0, batch.err);
     CHECK(test::read_text(dir / "alone.png") == test::read_text(dir / "b" / "DamagedHelmet.png"));
 }
 
-TEST_CASE("the facet binary: its own context (created while the first model loads) renders a batch") {
+TEST_CASE(
+    "the facet binary: its own context (created while the first model loads) renders a batch") {
     // In-process tests share the fixture's context; this runs the real process, whose context
     // comes from a helper thread and must be moved to the rendering thread.
     const fs::path binary = fs::path(FACET_TEST_BIN_DIR) / "facet";
@@ -188,12 +204,14 @@ TEST_CASE("the facet binary: its own context (created while the first model load
     REQUIRE(pipe != nullptr);
     std::string text;
     char buf[4096];
-    while (std::fgets(buf, sizeof(buf), pipe)) text += buf;
+    while (std::fgets(buf, sizeof(buf), pipe))
+        text += buf;
     const int status = pclose(pipe);
     INFO(text);
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 0);
-    const Image red = load_image(dir / "out" / "red.png", 3), green = load_image(dir / "out" / "green.png", 3);
+    const Image red = load_image(dir / "out" / "red.png", 3),
+                green = load_image(dir / "out" / "green.png", 3);
     const std::size_t centre = (16 * 48 + 24) * 3;
     CHECK(int(red.u8[centre]) > int(red.u8[centre + 1]) + 40);
     CHECK(int(green.u8[centre + 1]) > int(green.u8[centre]) + 40);
