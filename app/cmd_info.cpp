@@ -61,6 +61,11 @@ std::string text_report(const Scene& s) {
         if (f.kind == "light") o << ", " << f.count << " " << f.name << " (skipped)";
     o << "\n  cameras: " << s.cameras.size()
       << (default_camera(s) ? " (Facet's framing orbit: the file has none)" : "") << "\n";
+    if (!s.variants.empty()) {
+        o << "  variants (--variant NAME):";
+        for (const auto& v : s.variants) o << " " << v.name;
+        o << "\n";
+    }
     for (const char* section : {"extensions", "attributes", "other"}) {
         bool any = false;
         for (const auto& f : s.features) {
@@ -94,6 +99,8 @@ std::string json_report(const Scene& s) {
     j["default_lights"] = default_lights(s);
     j["cameras"] = s.cameras.size();
     j["default_camera"] = default_camera(s);
+    j["variants"] = json::array();
+    for (const auto& v : s.variants) j["variants"].push_back(v.name);
     j["features"] = json::array();
     for (const auto& f : s.features) {
         json e;

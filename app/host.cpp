@@ -240,6 +240,13 @@ void Host::lights_changed() {
     if (scene_.shadow_light_count() != plan_->options.shadow_lights) recompile();
 }
 
+void Host::select_variant(int variant) {
+    if (variant < -1 || variant >= int(scene_.variants.size())) return;
+    scene_.variant = variant;
+    config_.scene.variant = variant >= 0 ? scene_.variants[std::size_t(variant)].name : "";
+    if (gpu_) gpu_->select_variant(variant);
+}
+
 void Host::load_scene(const SceneSetup& setup, bool keep_view) {
     Scene next = app::load_scene(setup);  // throws CliError(2), current scene untouched
     if (keep_view) next.lights = scene_.lights;

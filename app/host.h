@@ -83,6 +83,10 @@ public:
     const Scene& scene() const { return scene_; }
     // After editing scene().lights: recompiles when the number of shadow casters changed.
     void lights_changed();
+    // KHR_materials_variants: draw variant `variant` of scene().variants (-1: the defaults).
+    // Every material is on the GPU already, so this rebinds materials (no reload); the setup
+    // remembers it for later re-imports.
+    void select_variant(int variant);
     // Replaces the scene (a model dropped on the window, a map override): re-imports with the
     // given setup; on failure keeps the current scene and throws CliError(2). keep_view keeps
     // the current lights and camera (re-importing the same model with other maps).

@@ -407,6 +407,21 @@ void Panel::draw_model() {
         reimport(setup, false);
     }
 
+    if (!scene.variants.empty()) {  // KHR_materials_variants: switching only rebinds materials
+        const std::string current =
+            scene.variant >= 0 ? scene.variants[std::size_t(scene.variant)].name : "(default materials)";
+        if (ImGui::BeginCombo("variant", current.c_str())) {
+            if (ImGui::Selectable("(default materials)", scene.variant < 0) && scene.variant >= 0)
+                host_.select_variant(-1);
+            for (std::size_t i = 0; i < scene.variants.size(); ++i)
+                if (ImGui::Selectable(scene.variants[i].name.c_str(), int(i) == scene.variant) &&
+                    int(i) != scene.variant)
+                    host_.select_variant(int(i));
+            ImGui::EndCombo();
+        }
+        help_tooltip("the file's KHR_materials_variants (render: --variant NAME)");
+    }
+
     SceneSetup setup = host_.scene_setup();
     ImGui::Separator();
     const auto& slots = map_slots();

@@ -29,6 +29,17 @@ Scene load_scene(const SceneSetup& setup) {
             throw input_error(std::string("cannot load scene: ") + e.what());
         }
     }
+    if (!setup.variant.empty()) {
+        scene.variant = scene.find_variant(setup.variant);
+        if (scene.variant < 0) {
+            std::string known;
+            for (const auto& v : scene.variants) known += (known.empty() ? "" : ", ") + v.name;
+            throw input_error("--variant " + setup.variant + ": " +
+                              (setup.path.empty() ? std::string("the built-in scene") : setup.path) +
+                              (known.empty() ? " has no material variants (KHR_materials_variants)"
+                                             : " has no variant '" + setup.variant + "'; its variants: " + known));
+        }
+    }
     if (!setup.lights.empty()) {
         scene.lights.clear();
         for (std::size_t i = 0; i < setup.lights.size(); ++i) {

@@ -36,6 +36,9 @@ void add_scene_options(std::vector<OptionSpec>& o) {
     o.push_back({"--allow-unsupported", "",
                  "load a glTF whose extensionsRequired names an extension Facet does not support "
                  "(exit 2 otherwise); it renders without it, with a warning"});
+    o.push_back({"--variant", "NAME",
+                 "draw the glTF's KHR_materials_variants variant NAME (`facet info` lists them); "
+                 "default: the file's default materials"});
     o.push_back({"--env", "FILE.hdr|sky",
                  "image-based lighting from an equirectangular Radiance .hdr, or 'sky' for the "
                  "procedural sky (no file); without --pipeline it uses pipelines/forward_ibl.json"});
@@ -95,6 +98,8 @@ SceneSetup scene_setup_from(const ParsedArgs& args) {
     }
     s.flip_v = args.has("--flip-v");
     s.allow_unsupported = args.has("--allow-unsupported");
+    s.variant = args.get_or("--variant", "");
+    if (args.has("--variant") && s.variant.empty()) throw input_error("--variant: empty name");
     s.env = args.get_or("--env", "");
     return s;
 }

@@ -38,6 +38,9 @@ struct BrdfInput {
     glm::vec3 base_color{1.0f};  // linear
     float metallic = 0.0f;
     float roughness = 1.0f;  // perceptual
+    // The dielectric layer's F0: 0.04, or a specular-glossiness specular colour (the shader's
+    // brdf_f0_dielectric).
+    glm::vec3 f0_dielectric{0.04f};
 };
 
 inline float alpha_from_roughness(float roughness) {
@@ -51,7 +54,9 @@ inline glm::vec3 half_vector(const glm::vec3& N, const glm::vec3& V, const glm::
     return len2 > 1e-12f ? h / std::sqrt(len2) : N;
 }
 
-// f(V, L) · (N·L); N, V, L normalized, L towards the light.
+// f(V, L) · (N·L); N, V, L normalized, L towards the light. The specification's layered form:
+// mix(dielectric, metal, metallic), dielectric = (1 − F(f0_dielectric)) base/π + F(f0_dielectric) D V,
+// metal = F(base) D V.
 inline glm::vec3 brdf_eval_cos(const BrdfInput& m, const glm::vec3& N, const glm::vec3& V,
                                const glm::vec3& L) {
     const float NdotL = std::clamp(glm::dot(N, L), 0.0f, 1.0f);
@@ -63,16 +68,14 @@ inline glm::vec3 brdf_eval_cos(const BrdfInput& m, const glm::vec3& N, const glm
 
     const float alpha = alpha_from_roughness(m.roughness);
     const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
-    const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), m.base_color, metallic);
-    const glm::vec3 c_diff = glm::mix(m.base_color, glm::vec3(0.0f), metallic);
+    const float spec = D_GGX(NdotH, alpha) * V_SmithGGXCorrelated(NdotL, NdotV, alpha);
 
-    const glm::vec3 F = F_Schlick(f0, VdotH);
-    const float D = D_GGX(NdotH, alpha);
-    const float Vis = V_SmithGGXCorrelated(NdotL, NdotV, alpha);
-
-    const glm::vec3 f_diffuse = (glm::vec3(1.0f) - F) * c_diff * (1.0f / kPi);
-    const glm::vec3 f_specular = F * (D * Vis);
-    return (f_diffuse + f_specular) * NdotL;
+    const glm::vec3 F_dielectric = F_Schlick(m.f0_dielectric, VdotH);
+    const glm::vec3 F_metal = F_Schlick(m.base_color, VdotH);
+    const glm::vec3 dielectric =
+        (glm::vec3(1.0f) - F_dielectric) * m.base_color * (1.0f / kPi) + F_dielectric * spec;
+    const glm::vec3 metal = F_metal * spec;
+    return glm::mix(dielectric, metal, metallic) * NdotL;
 }
 
 // Outgoing radiance of one directional light (glTF convention: BRDF × intensity × colour × N·L),

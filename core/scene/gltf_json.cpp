@@ -12,6 +12,7 @@
 
 #include "core/log.h"
 #include "core/scene/gltf_features.h"
+#include "core/scene/gltf_variants.h"
 #include "core/scene/import.h"
 
 namespace facet {
@@ -213,7 +214,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                         const std::filesystem::path& base_dir, const std::string& name) {
     Reader r(name);
     std::string_view json_text;
-    std::size_t bin_size = 0;
+    std::size_t bin_size = 0, glb_bin_offset = 0;
     bool has_bin = false;
     if (is_glb) {
         if (bytes.size() < 12) r.fail(log::format("truncated .glb: {} bytes, a header needs 12", bytes.size()));
@@ -237,6 +238,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             } else if (ctype == kChunkBin && !has_bin) {
                 has_bin = true;
                 bin_size = clen;
+                glb_bin_offset = pos + 8;
             }
             first = false;
             pos += 8 + std::size_t(clen);
@@ -264,6 +266,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     }
 
     GltfInfo info;
+    info.glb_bin_offset = glb_bin_offset;
     info.features = scan_gltf_features(doc, name);
 
     // Buffers: every byte a view may reach must exist.
@@ -276,6 +279,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         if (declared < 0) r.fail(where + ": no byteLength");
         buffer_len[i] = std::uint64_t(declared);
         auto uri = b.find("uri");
+        info.buffer_uris.push_back(uri != b.end() && uri->is_string() ? uri->get<std::string>() : "");
         if (uri == b.end()) {
             if (!is_glb || i != 0) r.fail(where + ": no uri (only a .glb's first buffer may omit it)");
             if (!has_bin) r.fail(where + ": the .glb has no BIN chunk");
@@ -312,6 +316,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     const json& views = r.array(doc, "bufferViews");
     std::vector<std::uint64_t> view_len(views.size(), 0);
     std::vector<std::int64_t> view_stride(views.size(), 0);
+    std::vector<std::pair<int, std::uint64_t>> view_start(views.size());  // buffer, offset (for images)
     for (std::size_t i = 0; i < views.size(); ++i) {
         const json& v = r.object_at(views, i, "bufferView");
         const std::string where = log::format("bufferView {}", i);
@@ -324,6 +329,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             r.fail(log::format("{}: bytes {}..{} lie outside buffer {} ({} bytes)", where, off, off + len, buf,
                                buffer_len[std::size_t(buf)]));
         view_len[i] = std::uint64_t(len);
+        view_start[i] = {int(buf), std::uint64_t(off)};
         view_stride[i] = std::max<std::int64_t>(0, r.index(v, "byteStride", where));
     }
 
@@ -363,7 +369,15 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     const json& images = r.array(doc, "images");
     for (std::size_t i = 0; i < images.size(); ++i) {
         const json& im = r.object_at(images, i, "image");
-        r.ref(im, "bufferView", views.size(), log::format("image {}", i), "bufferView");
+        const auto view = r.ref(im, "bufferView", views.size(), log::format("image {}", i), "bufferView");
+        GltfImage& out = info.images.emplace_back();
+        if (view >= 0) {
+            out.buffer = view_start[std::size_t(view)].first;
+            out.offset = view_start[std::size_t(view)].second;
+            out.length = view_len[std::size_t(view)];
+        } else if (auto uri = im.find("uri"); uri != im.end() && uri->is_string()) {
+            out.uri = uri->get<std::string>();
+        }
     }
     const json& samplers = r.array(doc, "samplers");
     std::vector<TextureSampler> sampler_states(samplers.size());
@@ -372,10 +386,11 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                                          info.warnings);
     const json& textures = r.array(doc, "textures");
     std::vector<TextureSampler> texture_samplers(textures.size());
+    std::vector<int> texture_images(textures.size(), -1);
     for (std::size_t i = 0; i < textures.size(); ++i) {
         const json& t = r.object_at(textures, i, "texture");
         const std::string where = log::format("texture {}", i);
-        r.ref(t, "source", images.size(), where, "image");
+        texture_images[i] = int(r.ref(t, "source", images.size(), where, "image"));
         const auto sampler = r.ref(t, "sampler", samplers.size(), where, "sampler");
         if (sampler >= 0) texture_samplers[i] = sampler_states[std::size_t(sampler)];
     }
@@ -393,6 +408,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             const auto idx = r.ref(*it, "index", textures.size(), where + "." + key, "texture");
             if (idx < 0) r.fail(log::format("{}: '{}' has no index", where, key));
             ref.present = true;
+            ref.image = texture_images[std::size_t(idx)];
             ref.sampler = texture_samplers[std::size_t(idx)];
             ref.tex_coord = int(std::max<std::int64_t>(0, r.index(*it, "texCoord", where + "." + key)));
             auto ext = it->find("extensions");
@@ -418,15 +434,52 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             if (!pbr->is_object()) r.fail(where + ": 'pbrMetallicRoughness' must be an object");
             tex(*pbr, "baseColorTexture", out.base_color);
             tex(*pbr, "metallicRoughnessTexture", out.metallic_roughness);
+            const std::string w = where + ".pbrMetallicRoughness";
+            out.base_color_factor = r.vec<4>(*pbr, "baseColorFactor", glm::vec4(1.0f), w);
+            out.metallic_factor = float(r.number(*pbr, "metallicFactor", 1.0, w));
+            out.roughness_factor = float(r.number(*pbr, "roughnessFactor", 1.0, w));
         }
         tex(m, "normalTexture", out.normal);
         tex(m, "occlusionTexture", out.occlusion);
         tex(m, "emissiveTexture", out.emissive);
+        out.name = m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : "";
+        out.emissive_factor = r.vec<3>(m, "emissiveFactor", glm::vec3(0.0f), where);
+        if (auto n = m.find("normalTexture"); n != m.end())
+            out.normal_scale = float(r.number(*n, "scale", 1.0, where + ".normalTexture"));
+        if (auto o = m.find("occlusionTexture"); o != m.end())
+            out.occlusion_strength = float(r.number(*o, "strength", 1.0, where + ".occlusionTexture"));
+        if (auto a = m.find("alphaMode"); a != m.end() && a->is_string())
+            out.alpha_mode = *a == "MASK" ? AlphaMode::Mask : *a == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+        out.alpha_cutoff = float(r.number(m, "alphaCutoff", 0.5, where));
+        if (auto d = m.find("doubleSided"); d != m.end() && d->is_boolean()) out.double_sided = d->get<bool>();
         auto ext = m.find("extensions");
         if (ext != m.end() && ext->is_object()) {
             auto es = ext->find("KHR_materials_emissive_strength");
             if (es != ext->end() && es->is_object())
                 out.emissive_strength = std::max(0.0f, float(r.number(*es, "emissiveStrength", 1.0, where)));
+            auto ul = ext->find("KHR_materials_unlit");
+            if (ul != ext->end()) {
+                if (!ul->is_object()) r.fail(where + ".extensions: 'KHR_materials_unlit' must be an object");
+                out.unlit = true;
+            }
+            auto sg = ext->find("KHR_materials_pbrSpecularGlossiness");
+            if (sg != ext->end()) {
+                const std::string w = where + ".KHR_materials_pbrSpecularGlossiness";
+                if (!sg->is_object()) r.fail(w + " must be an object");
+                out.specular_glossiness = true;
+                // The extension's ranges: every component in [0, 1].
+                auto unit = [&](float v, const char* key) {
+                    if (v < 0.0f || v > 1.0f) r.fail(log::format("{}: '{}' must be in [0, 1] (is {})", w, key, v));
+                    return v;
+                };
+                out.diffuse_factor = r.vec<4>(*sg, "diffuseFactor", glm::vec4(1.0f), w);
+                out.specular_factor = r.vec<3>(*sg, "specularFactor", glm::vec3(1.0f), w);
+                for (int c = 0; c < 4; ++c) unit(out.diffuse_factor[c], "diffuseFactor");
+                for (int c = 0; c < 3; ++c) unit(out.specular_factor[c], "specularFactor");
+                out.glossiness_factor = unit(float(r.number(*sg, "glossinessFactor", 1.0, w)), "glossinessFactor");
+                tex(*sg, "diffuseTexture", out.diffuse);
+                tex(*sg, "specularGlossinessTexture", out.specular_glossiness_texture);
+            }
         }
     }
 
@@ -603,7 +656,10 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         const auto mi = r.index(n, "mesh", "node");
         if (mi < 0 || mesh_seen[std::size_t(mi)]) return;
         mesh_seen[std::size_t(mi)] = 1;
-        for (const auto& prim : r.array(meshes[std::size_t(mi)], "primitives")) {
+        const json& prims = r.array(meshes[std::size_t(mi)], "primitives");
+        for (std::size_t p = 0; p < prims.size(); ++p) {
+            const json& prim = prims[p];
+            info.assimp_primitives.emplace_back(int(mi), int(p));
             const json& attrs = prim["attributes"];
             const auto color = attrs.find("COLOR_0");
             info.assimp_mesh_color_vec3.push_back(
@@ -616,6 +672,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         }
     };
     for (const auto& root : roots) visit(std::size_t(root.get<std::int64_t>()));
+    read_gltf_variants(doc, name, info);
     return info;
 }
 

@@ -19,6 +19,7 @@ namespace facet {
 
 struct GltfTextureRef {
     bool present = false;
+    int image = -1;  // the texture's source (GltfInfo::images), -1 if it has none
     int tex_coord = 0;
     glm::mat3 uv_transform{1.0f};  // KHR_texture_transform, in glTF uv space
     TextureSampler sampler;        // the texture's sampler (wrap modes, filters)
@@ -27,6 +28,32 @@ struct GltfTextureRef {
 struct GltfMaterialInfo {
     float emissive_strength = 1.0f;
     GltfTextureRef base_color, metallic_roughness, normal, occlusion, emissive;
+    bool unlit = false;  // KHR_materials_unlit
+    // KHR_materials_pbrSpecularGlossiness (Assimp 5.2.5 keeps its textures, not its meaning).
+    bool specular_glossiness = false;
+    glm::vec4 diffuse_factor{1.0f};
+    glm::vec3 specular_factor{1.0f};
+    float glossiness_factor = 1.0f;
+    GltfTextureRef diffuse, specular_glossiness_texture;
+    // The core properties as the JSON has them: Assimp loads only the materials some primitive
+    // uses by default, so one that only a KHR_materials_variants mapping names is built from
+    // these (import_assimp.cpp json_material).
+    std::string name;
+    glm::vec4 base_color_factor{1.0f};
+    float metallic_factor = 1.0f, roughness_factor = 1.0f;
+    glm::vec3 emissive_factor{0.0f};
+    float normal_scale = 1.0f, occlusion_strength = 1.0f;
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float alpha_cutoff = 0.5f;
+    bool double_sided = false;
+};
+
+// Where an image's bytes are: a uri (a file beside the model, or a data: uri), or `length`
+// bytes at `offset` in buffer `buffer` (its bufferView resolved).
+struct GltfImage {
+    std::string uri;
+    int buffer = -1;
+    std::uint64_t offset = 0, length = 0;
 };
 
 struct GltfCameraInfo {
@@ -48,6 +75,15 @@ struct GltfInfo {
     // primitive): 1 where COLOR_0 is a VEC3 accessor. Assimp 5.2.5 leaves alpha 0 for those.
     std::vector<char> assimp_mesh_color_vec3;
     std::vector<FileFeature> features;        // scan_gltf_features (core/scene/gltf_features.h)
+    std::vector<GltfImage> images;            // by JSON index
+    std::vector<std::string> buffer_uris;     // by JSON index; "" for a .glb's BIN chunk
+    std::uint64_t glb_bin_offset = 0;         // where the .glb's BIN chunk data starts in the file
+    // Per primitive in Assimp's mesh order (the replay above): its JSON mesh and primitive index.
+    std::vector<std::pair<int, int>> assimp_primitives;
+    // KHR_materials_variants (core/scene/gltf_variants.h): the variant names, and per primitive in
+    // Assimp's mesh order the JSON material for each variant (-1: unmapped, the default stays).
+    std::vector<std::string> variant_names;
+    std::vector<std::vector<int>> assimp_mesh_variants;
 };
 
 // `bytes` is the whole .gltf or .glb file; `base_dir` resolves external buffers (empty: none can

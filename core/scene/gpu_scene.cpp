@@ -168,6 +168,21 @@ void apply_sampler(GLuint tex, const TextureSampler& s, float anisotropy) {
 
 int alpha_rank(AlphaMode m) { return m == AlphaMode::Opaque ? 0 : m == AlphaMode::Mask ? 1 : 2; }
 
+// Texture unit 1 reads the packed metallic-roughness map, or the specular-glossiness map of a
+// specular-glossiness material (which has no metallic-roughness map): the units 0-6 stay as
+// they are, and unit 7 is PBRForward's (its visibility array).
+const TextureSlot& unit1_slot(const Material& m) {
+    return m.shading == ShadingModel::SpecularGlossiness ? m.specular_glossiness : m.metallic_roughness;
+}
+
+void sort_draws(std::vector<DrawItem>& draws) {
+    std::stable_sort(draws.begin(), draws.end(), [](const DrawItem& a, const DrawItem& b) {
+        const int ra = alpha_rank(a.alpha_mode), rb = alpha_rank(b.alpha_mode);
+        if (ra != rb) return ra < rb;
+        return ra < 2 && a.material < b.material;  // blended items keep scene order
+    });
+}
+
 }  // namespace
 
 GpuMaterial make_gpu_material(const Material& m) {
@@ -175,8 +190,10 @@ GpuMaterial make_gpu_material(const Material& m) {
     g.base_color_factor = m.base_color_factor;
     g.emissive = glm::vec4(m.emissive_factor * m.emissive_strength, m.emissive_strength);
     g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.normal_scale, m.occlusion_strength);
-    g.alpha = glm::vec4(float(alpha_rank(m.alpha_mode)), m.alpha_cutoff, m.double_sided ? 1.0f : 0.0f, 0.0f);
-    const TextureSlot* slots[7] = {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness,
+    g.alpha = glm::vec4(float(alpha_rank(m.alpha_mode)), m.alpha_cutoff, m.double_sided ? 1.0f : 0.0f,
+                        float(int(m.shading)));
+    g.specular_glossiness = glm::vec4(m.specular_factor, m.glossiness_factor);
+    const TextureSlot* slots[7] = {&m.base_color, &unit1_slot(m), &m.metallic, &m.roughness,
                                    &m.normal, &m.occlusion, &m.emissive};
     for (int i = 0; i < 7; ++i) {
         const int has = slots[i]->valid() ? 1 : 0;
@@ -303,17 +320,23 @@ GpuScene::GpuScene(const Scene& scene) {
         Material m = mats[i];
         // A slot pointing at a texture that failed to upload reads as absent.
         for (TextureSlot* ts : {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness, &m.normal,
-                                &m.occlusion, &m.emissive})
+                                &m.occlusion, &m.emissive, &m.specular_glossiness})
             if (ts->texture >= int(textures_.size())) ts->texture = -1;
         const GpuMaterial g = make_gpu_material(m);
         materials_.push_back(g);
         std::memcpy(ubo.data() + i * std::size_t(stride), &g, sizeof(g));
         std::vector<GLuint>& units = material_textures_.emplace_back();
-        for (const TextureSlot* ts : {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness,
-                                      &m.normal, &m.occlusion, &m.emissive})
+        const Material& cm = m;  // one element type for the list below
+        for (const TextureSlot* ts : {&cm.base_color, &unit1_slot(cm), &cm.metallic, &cm.roughness,
+                                      &cm.normal, &cm.occlusion, &cm.emissive})
             units.push_back(slot_texture(*ts, view_index));
     }
     material_ubo_ = gl::Buffer("Scene/materials", GLsizeiptr(ubo.size()), ubo.data(), 0);
+    for (const Material& m : mats) material_alpha_.emplace_back(m.alpha_mode, m.double_sided);
+    for (const MeshData& m : scene.meshes) {
+        mesh_material_.push_back(std::clamp(m.material, 0, int(mats.size()) - 1));
+        mesh_variant_materials_.push_back(m.variant_materials);
+    }
 
     // Draw list.
     for (const auto& inst : scene.instances) {
@@ -321,6 +344,7 @@ GpuScene::GpuScene(const Scene& scene) {
         const MeshData& mesh = scene.meshes[std::size_t(inst.mesh)];
         if (mesh.indices.empty()) continue;
         DrawItem d;
+        d.instance = int(&inst - scene.instances.data());
         d.mesh = inst.mesh;
         d.material = std::clamp(mesh.material, 0, int(mats.size()) - 1);
         d.model = inst.transform;
@@ -338,11 +362,26 @@ GpuScene::GpuScene(const Scene& scene) {
         d.world_bounds = scene.instance_bounds(inst);
         draws_.push_back(d);
     }
-    std::stable_sort(draws_.begin(), draws_.end(), [](const DrawItem& a, const DrawItem& b) {
-        const int ra = alpha_rank(a.alpha_mode), rb = alpha_rank(b.alpha_mode);
-        if (ra != rb) return ra < rb;
-        return ra < 2 && a.material < b.material;  // blended items keep scene order
-    });
+    sort_draws(draws_);
+    if (scene.variant >= 0) select_variant(scene.variant);
+}
+
+void GpuScene::select_variant(int variant) {
+    // Back to scene order first, so blended items keep it whatever the previous variant was.
+    std::stable_sort(draws_.begin(), draws_.end(),
+                     [](const DrawItem& a, const DrawItem& b) { return a.instance < b.instance; });
+    for (DrawItem& d : draws_) {
+        const std::vector<int>& vm = mesh_variant_materials_[std::size_t(d.mesh)];
+        int mat = mesh_material_[std::size_t(d.mesh)];
+        if (variant >= 0 && std::size_t(variant) < vm.size() && vm[std::size_t(variant)] >= 0 &&
+            std::size_t(vm[std::size_t(variant)]) < material_alpha_.size())
+            mat = vm[std::size_t(variant)];
+        d.material = mat;
+        d.alpha_mode = material_alpha_[std::size_t(mat)].first;
+        d.double_sided = material_alpha_[std::size_t(mat)].second;
+    }
+    sort_draws(draws_);
+    variant_ = variant;
 }
 
 void GpuScene::bind_material(int material) const {

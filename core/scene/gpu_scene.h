@@ -16,9 +16,11 @@ struct GpuMaterial {
     glm::vec4 emissive;  // rgb = factor * strength
     // x metallic, y roughness, z normal scale, w occlusion strength
     glm::vec4 params;
-    // x alpha mode (0 opaque, 1 mask, 2 blend), y cutoff, z double sided, w unused
+    // x alpha mode (0 opaque, 1 mask, 2 blend), y cutoff, z double sided,
+    // w shading model (0 metallic-roughness, 1 specular-glossiness, 2 unlit: ShadingModel)
     glm::vec4 alpha;
     // texture presence flags: base, mr, metallic, roughness, normal, occlusion, emissive, -
+    // (slot 1 holds the specular-glossiness map for specular-glossiness materials)
     glm::ivec4 has0, has1;
     // channels: x metallic, y roughness
     glm::ivec4 channels;
@@ -26,8 +28,10 @@ struct GpuMaterial {
     // Per slot (same order), KHR_texture_transform as two rows of a 2x3 affine matrix:
     // uv' = vec2(dot(uv_xform[2s].xyz, vec3(uv, 1)), dot(uv_xform[2s+1].xyz, vec3(uv, 1))).
     glm::vec4 uv_xform[14];
+    // Specular-glossiness: rgb specular factor, w glossiness factor.
+    glm::vec4 specular_glossiness;
 };
-static_assert(sizeof(GpuMaterial) == 23 * 16, "GpuMaterial must match std140 FacetMaterial");
+static_assert(sizeof(GpuMaterial) == 24 * 16, "GpuMaterial must match std140 FacetMaterial");
 
 // Binding point of the FacetMaterial uniform block (bind_material() binds one material's range).
 inline constexpr GLuint kMaterialUboBinding = 1;
@@ -39,6 +43,7 @@ GpuMaterial make_gpu_material(const Material& material);
 // the others GpuScene::draw disables the array and the shaders read the constant (1, 1, 1, 1).
 inline constexpr GLuint kColorAttribLocation = 5;
 struct DrawItem {
+    int instance = 0;  // index in Scene::instances (scene order)
     int mesh = 0;
     int material = 0;
     glm::mat4 model{1.0f};
@@ -88,6 +93,10 @@ public:
     std::size_t material_count() const { return materials_.size(); }
     // Draws one item (glDrawElementsBaseVertex), assuming vertex_array() is bound.
     void draw(const DrawItem& item) const;
+    // KHR_materials_variants: every draw takes its mesh's material for `variant` (-1: the
+    // defaults), draws re-sorted. Every material is uploaded already, so this costs no GL work.
+    void select_variant(int variant);
+    int variant() const { return variant_; }
 
 private:
     gl::VertexArray vao_;
@@ -100,6 +109,12 @@ private:
     std::vector<GpuMaterial> materials_;
     std::vector<std::vector<GLuint>> material_textures_;  // per material: GL texture per unit (0: fallback)
     std::vector<DrawItem> draws_;
+    // What select_variant needs: per mesh its default and per-variant materials, per material
+    // its alpha mode and sidedness (they decide the draw order and state).
+    std::vector<int> mesh_material_;
+    std::vector<std::vector<int>> mesh_variant_materials_;
+    std::vector<std::pair<AlphaMode, bool>> material_alpha_;
+    int variant_ = -1;
     GLint ubo_align_ = 256;
     float anisotropy_ = 1.0f;
 };

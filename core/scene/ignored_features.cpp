@@ -39,11 +39,10 @@ struct ExtensionRule {
 };
 
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
-// KHR_materials_emissive_strength and KHR_lights_punctual (directional only; other kinds are
-// reported as lights). Assimp 5.2.5 decodes the others listed here into aiMaterial keys that
-// Facet's glTF material path (import_assimp.cpp gltf_material) does not read, except the
-// specular-glossiness diffuse texture, which the base-colour fallback to aiTextureType_DIFFUSE
-// picks up.
+// KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
+// (import_assimp.cpp gltf_material binds its textures) and KHR_lights_punctual (directional
+// only; other kinds are reported as lights). Assimp 5.2.5 decodes the others listed here into
+// aiMaterial keys that Facet's glTF material path does not read.
 const std::map<std::string, ExtensionRule>& extension_rules() {
     static const std::map<std::string, ExtensionRule> rules = {
         {"KHR_texture_transform",
@@ -54,10 +53,11 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"KHR_draco_mesh_compression",
          {Support::Partial, "decoded by Assimp's Draco support; not tested with Facet"}},
         {"KHR_materials_pbrSpecularGlossiness",
-         {Support::Partial,
-          "the diffuse texture is used as base colour; diffuse factor, specular and "
-          "glossiness are ignored (metallic 1, roughness 1)"}},
-        {"KHR_materials_unlit", {Support::Ignored, "shaded as lit"}},
+         {Support::Supported,
+          "diffuse, specular and glossiness (factors and textures), shaded as a dielectric with "
+          "F0 = specular"}},
+        {"KHR_materials_unlit",
+         {Support::Supported, "base colour drawn as it is (no lights, shadows or ambient)"}},
         {"KHR_materials_sheen", {Support::Ignored, "rendered without sheen"}},
         {"KHR_materials_clearcoat", {Support::Ignored, "rendered without clearcoat"}},
         {"KHR_materials_transmission", {Support::Ignored, "rendered opaque (no transmission)"}},
@@ -69,7 +69,8 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"KHR_materials_iridescence", {Support::Ignored, "rendered without iridescence"}},
         {"KHR_materials_anisotropy", {Support::Ignored, "rendered isotropic"}},
         {"KHR_materials_dispersion", {Support::Ignored, "rendered without dispersion"}},
-        {"KHR_materials_variants", {Support::Ignored, "the default materials are shown"}},
+        {"KHR_materials_variants",
+         {Support::Supported, "the default materials; --variant NAME (render) or the panel picks one"}},
         {"KHR_texture_basisu", {Support::Ignored, "KTX2 / Basis images are not decoded"}},
         {"EXT_texture_webp", {Support::Ignored, "WebP images are not decoded"}},
         {"KHR_mesh_quantization", {Support::Ignored, "quantized attributes are not dequantized"}},

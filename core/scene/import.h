@@ -20,12 +20,14 @@ struct SceneError : std::runtime_error {
 };
 
 // The user-facing map slots (`--map SLOT=PATH`, the panel's model editor).
-enum class MapSlot { Albedo, Normal, Metallic, Roughness, Ao, Emissive, MetallicRoughness };
+// SpecularGlossiness (KHR_materials_pbrSpecularGlossiness) is a glTF slot only, not a --map one.
+enum class MapSlot { Albedo, Normal, Metallic, Roughness, Ao, Emissive, MetallicRoughness, SpecularGlossiness };
 // "albedo" (also basecolor, base_color, diffuse), "normal", "metallic", "roughness",
 // "ao" (also occlusion), "emissive", "metallic_roughness" (glTF packed: G rough, B metal).
 std::optional<MapSlot> parse_map_slot(std::string_view name);
 const char* map_slot_name(MapSlot slot);
-// True for the slots that hold colour (sRGB by default): albedo and emissive.
+// True for the slots that hold colour (sRGB by default): albedo, emissive and the specular
+// colour of a specular-glossiness map (its alpha, glossiness, is linear under any sRGB format).
 bool map_slot_is_color(MapSlot slot);
 
 enum class ColorSpace { Auto, Linear, Srgb };

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <span>
 #include <assimp/Importer.hpp>
 
 #include "core/log.h"
@@ -55,6 +57,8 @@ struct Context {
     Scene scene;
     TextureSet textures;
     std::vector<int> material_remap;  // Assimp material → scene material (-1 unused)
+    std::vector<int> mesh_source;     // scene mesh → Assimp mesh index
+    std::span<const std::uint8_t> file_bytes;  // the .gltf / .glb itself (a .glb's BIN chunk)
 };
 
 // ---- textures ------------------------------------------------------------------------------
@@ -104,6 +108,7 @@ TextureSlot Material::*slot_member(MapSlot slot) {
     case MapSlot::Ao: return &Material::occlusion;
     case MapSlot::Emissive: return &Material::emissive;
     case MapSlot::MetallicRoughness: return &Material::metallic_roughness;
+    case MapSlot::SpecularGlossiness: return &Material::specular_glossiness;
     }
     return &Material::base_color;
 }
@@ -204,11 +209,26 @@ void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
             (m.*slot_member(s)).sampler = ref->sampler;
         }
     };
-    slot(aiTextureType_BASE_COLOR, MapSlot::Albedo, gi ? &gi->base_color : nullptr);
-    if (!m.base_color.valid() && am->GetTextureCount(aiTextureType_BASE_COLOR) == 0)
-        slot(aiTextureType_DIFFUSE, MapSlot::Albedo, gi ? &gi->base_color : nullptr);
-    slot(aiTextureType_UNKNOWN, MapSlot::MetallicRoughness,  // glTF packed metallic-roughness
-         gi ? &gi->metallic_roughness : nullptr);
+    if (gi && gi->specular_glossiness && !gi->unlit) {
+        // KHR_materials_pbrSpecularGlossiness: Assimp 5.2.5 files diffuseTexture as DIFFUSE and
+        // specularGlossinessTexture as SPECULAR; the factors come from the JSON. The
+        // pbrMetallicRoughness fallback the file may also carry is not drawn.
+        m.shading = ShadingModel::SpecularGlossiness;
+        m.base_color_factor = gi->diffuse_factor;
+        m.specular_factor = gi->specular_factor;
+        m.glossiness_factor = gi->glossiness_factor;
+        m.metallic_factor = 0.0f;
+        if (gi->diffuse.present) slot(aiTextureType_DIFFUSE, MapSlot::Albedo, &gi->diffuse);
+        if (gi->specular_glossiness_texture.present)
+            slot(aiTextureType_SPECULAR, MapSlot::SpecularGlossiness, &gi->specular_glossiness_texture);
+    } else {
+        if (gi && gi->unlit) m.shading = ShadingModel::Unlit;  // KHR_materials_unlit
+        slot(aiTextureType_BASE_COLOR, MapSlot::Albedo, gi ? &gi->base_color : nullptr);
+        if (!m.base_color.valid() && am->GetTextureCount(aiTextureType_BASE_COLOR) == 0)
+            slot(aiTextureType_DIFFUSE, MapSlot::Albedo, gi ? &gi->base_color : nullptr);
+        slot(aiTextureType_UNKNOWN, MapSlot::MetallicRoughness,  // glTF packed metallic-roughness
+             gi ? &gi->metallic_roughness : nullptr);
+    }
     slot(aiTextureType_NORMALS, MapSlot::Normal, gi ? &gi->normal : nullptr);
     slot(aiTextureType_LIGHTMAP, MapSlot::Ao, gi ? &gi->occlusion : nullptr);
     slot(aiTextureType_EMISSIVE, MapSlot::Emissive, gi ? &gi->emissive : nullptr);
@@ -328,6 +348,147 @@ void apply_overrides(Context& cx) {
     }
 }
 
+// ---- KHR_materials_variants ------------------------------------------------------------------
+
+// Standard base64 (a data: uri's payload); empty on a character outside the alphabet.
+std::vector<std::uint8_t> base64_decode(std::string_view in) {
+    std::vector<std::uint8_t> out;
+    std::uint32_t acc = 0;
+    int bits = 0;
+    for (char c : in) {
+        int v;
+        if (c >= 'A' && c <= 'Z') v = c - 'A';
+        else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
+        else if (c >= '0' && c <= '9') v = c - '0' + 52;
+        else if (c == '+' || c == '-') v = 62;
+        else if (c == '/' || c == '_') v = 63;
+        else if (c == '=' || c == '\n' || c == '\r') continue;
+        else return {};
+        acc = (acc << 6) | std::uint32_t(v);
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            out.push_back(std::uint8_t((acc >> bits) & 0xFF));
+        }
+    }
+    return out;
+}
+
+std::vector<std::uint8_t> data_uri_bytes(const std::string& uri) {
+    const auto comma = uri.find(',');
+    if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos) return {};
+    return base64_decode(std::string_view(uri).substr(comma + 1));
+}
+
+// The texture source for a glTF image that Assimp did not load (only a variant uses it): a file
+// beside the model, a data: uri, or a slice of a buffer (a .glb's BIN chunk, a .bin file, a data:
+// uri). -1 when there is none.
+int json_image_source(Context& cx, int image) {
+    const GltfInfo& gi = *cx.gltf_info;
+    if (image < 0 || std::size_t(image) >= gi.images.size()) return -1;
+    const GltfImage& im = gi.images[std::size_t(image)];
+    const std::string key = log::format("<image {}>", image);
+    if (!im.uri.empty()) {
+        if (im.uri.rfind("data:", 0) == 0) return cx.textures.add_encoded(key, data_uri_bytes(im.uri));
+        if (cx.dir.empty()) return cx.textures.add_encoded(key + " (no folder to resolve it)", {});
+        return cx.textures.add_file(resolve_texture_path(cx.dir, im.uri));
+    }
+    if (im.buffer < 0 || std::size_t(im.buffer) >= gi.buffer_uris.size()) return -1;
+    const std::string& buri = gi.buffer_uris[std::size_t(im.buffer)];
+    std::vector<std::uint8_t> buffer;
+    std::uint64_t base = 0;
+    std::span<const std::uint8_t> bytes;
+    if (buri.empty()) {  // a .glb's BIN chunk (the validation checked its size)
+        bytes = cx.file_bytes;
+        base = gi.glb_bin_offset;
+    } else if (buri.rfind("data:", 0) == 0) {
+        buffer = data_uri_bytes(buri);
+        bytes = buffer;
+    } else if (!cx.dir.empty()) {
+        std::ifstream in(cx.dir / std::filesystem::u8path(buri), std::ios::binary);
+        buffer.assign(std::istreambuf_iterator<char>(in), {});
+        bytes = buffer;
+    }
+    if (base + im.offset + im.length > bytes.size()) return cx.textures.add_encoded(key + " (buffer too short)", {});
+    const auto* p = bytes.data() + base + im.offset;
+    return cx.textures.add_encoded(key, std::vector<std::uint8_t>(p, p + im.length));
+}
+
+// A scene material built from the JSON alone, for a glTF material only a variant names.
+int json_material(Context& cx, int json_index) {
+    const GltfMaterialInfo& gi = cx.gltf_info->materials[std::size_t(json_index)];
+    const int index = int(cx.scene.materials.size());
+    Material& m = cx.scene.materials.emplace_back();
+    m.name = gi.name.empty() ? log::format("material {}", json_index) : gi.name;
+    m.base_color_factor = gi.base_color_factor;
+    m.metallic_factor = gi.metallic_factor;
+    m.roughness_factor = gi.roughness_factor;
+    m.emissive_factor = gi.emissive_factor;
+    m.emissive_strength = gi.emissive_strength;
+    m.normal_scale = gi.normal_scale;
+    m.occlusion_strength = gi.occlusion_strength;
+    m.alpha_mode = gi.alpha_mode;
+    m.alpha_cutoff = gi.alpha_cutoff;
+    m.double_sided = gi.double_sided;
+    auto slot = [&](const GltfTextureRef& ref, MapSlot s) {
+        if (!ref.present) return;
+        bind(cx, index, s, json_image_source(cx, ref.image), ref.tex_coord, "glTF (variant)");
+        Material& mm = cx.scene.materials[std::size_t(index)];
+        (mm.*slot_member(s)).uv_transform = ref.uv_transform;
+        (mm.*slot_member(s)).sampler = ref.sampler;
+    };
+    if (gi.specular_glossiness && !gi.unlit) {
+        m.shading = ShadingModel::SpecularGlossiness;
+        m.base_color_factor = gi.diffuse_factor;
+        m.specular_factor = gi.specular_factor;
+        m.glossiness_factor = gi.glossiness_factor;
+        m.metallic_factor = 0.0f;
+        slot(gi.diffuse, MapSlot::Albedo);
+        slot(gi.specular_glossiness_texture, MapSlot::SpecularGlossiness);
+    } else {
+        if (gi.unlit) m.shading = ShadingModel::Unlit;
+        slot(gi.base_color, MapSlot::Albedo);
+        slot(gi.metallic_roughness, MapSlot::MetallicRoughness);
+    }
+    slot(gi.normal, MapSlot::Normal);
+    slot(gi.occlusion, MapSlot::Ao);
+    slot(gi.emissive, MapSlot::Emissive);
+    return index;
+}
+
+// Scene::variants and MeshData::variant_materials from the JSON's mappings; materials that no
+// primitive uses by default (so Assimp did not load them) are built from the JSON.
+void convert_variants(Context& cx) {
+    const GltfInfo* gi = cx.gltf_info;
+    if (!gi || gi->variant_names.empty()) return;
+    for (const auto& n : gi->variant_names) cx.scene.variants.push_back({n});
+    // JSON material → scene material, for those Assimp loaded.
+    std::map<int, int> scene_of;
+    for (std::size_t k = 0; k < cx.material_remap.size() && k < gi->assimp_material_order.size(); ++k)
+        if (cx.material_remap[k] >= 0) scene_of[gi->assimp_material_order[k]] = cx.material_remap[k];
+    if (gi->assimp_mesh_variants.size() != cx.ai->mNumMeshes) {
+        const std::string msg = log::format("{}: KHR_materials_variants: cannot match Assimp's {} meshes to the "
+                                            "file's {} primitives; only the default materials are shown",
+                                            cx.name, cx.ai->mNumMeshes, gi->assimp_mesh_variants.size());
+        log::warn("{}", msg);
+        cx.scene.warnings.push_back(msg);
+        return;
+    }
+    for (std::size_t i = 0; i < cx.scene.meshes.size(); ++i) {
+        const auto& mapping = gi->assimp_mesh_variants[std::size_t(cx.mesh_source[i])];
+        std::vector<int> out(mapping.size(), -1);
+        bool any = false;
+        for (std::size_t v = 0; v < mapping.size(); ++v) {
+            if (mapping[v] < 0) continue;
+            auto it = scene_of.find(mapping[v]);
+            if (it == scene_of.end()) it = scene_of.emplace(mapping[v], json_material(cx, mapping[v])).first;
+            out[v] = it->second;
+            any = true;
+        }
+        if (any) cx.scene.meshes[i].variant_materials = std::move(out);
+    }
+}
+
 // ---- geometry ------------------------------------------------------------------------------
 
 // Whether Assimp's mesh `ai_index` came from a glTF COLOR_0 VEC3 accessor, whose alpha Assimp
@@ -433,6 +594,7 @@ void convert_geometry(Context& cx) {
         }
         mesh_remap[i] = int(cx.scene.meshes.size());
         cx.scene.meshes.push_back(std::move(mesh));
+        cx.mesh_source.push_back(int(i));
     }
     // Instances: every (node, mesh) pair, the node's world transform kept per instance.
     struct Item {
@@ -589,6 +751,7 @@ Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
         else
             legacy_material(cx, cx.material_remap[i], ai->mMaterials[i], siblings ? &*siblings : nullptr);
     }
+    convert_variants(cx);
     apply_overrides(cx);
     cx.textures.load(cx.scene, cx.name);
 
@@ -639,12 +802,14 @@ Scene import_scene(const std::filesystem::path& path, const ImportOptions& optio
     std::string ext = lower(path.extension().string());
     if (!ext.empty()) ext = ext.substr(1);
     GltfInfo info;
+    std::vector<std::uint8_t> bytes;  // kept: a variant's image may lie in a .glb's BIN chunk
     if (is_gltf_ext(ext)) {
         cx.gltf = true;
-        const auto bytes = read_all(path, name);
+        bytes = read_all(path, name);
         info = read_gltf_info(bytes, ext == "glb", cx.dir, name);
         check_required_extensions(info.features, name, options.allow_unsupported);
         cx.gltf_info = &info;
+        cx.file_bytes = bytes;
     }
     if (ext == "obj") check_obj_faces(read_all(path, name), name);
     Assimp::Importer importer;
@@ -667,6 +832,7 @@ Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_
         info = read_gltf_info(bytes, ext == "glb", {}, cx.name);
         check_required_extensions(info.features, cx.name, options.allow_unsupported);
         cx.gltf_info = &info;
+        cx.file_bytes = bytes;
     }
     Assimp::Importer importer;
     configure(importer);

@@ -42,11 +42,14 @@ const char* map_slot_name(MapSlot slot) {
     case MapSlot::Ao: return "ao";
     case MapSlot::Emissive: return "emissive";
     case MapSlot::MetallicRoughness: return "metallic_roughness";
+    case MapSlot::SpecularGlossiness: return "specular_glossiness";
     }
     return "?";
 }
 
-bool map_slot_is_color(MapSlot slot) { return slot == MapSlot::Albedo || slot == MapSlot::Emissive; }
+bool map_slot_is_color(MapSlot slot) {
+    return slot == MapSlot::Albedo || slot == MapSlot::Emissive || slot == MapSlot::SpecularGlossiness;
+}
 
 void add_map_override(ImportOptions& options, std::string_view spec) {
     const auto [slot, path] = split_spec(spec, "--map");

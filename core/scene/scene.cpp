@@ -56,6 +56,29 @@ const char* light_type_name(LightType type) {
     return "?";
 }
 
+const char* shading_model_name(ShadingModel model) {
+    switch (model) {
+    case ShadingModel::MetallicRoughness: return "metallic-roughness";
+    case ShadingModel::SpecularGlossiness: return "specular-glossiness";
+    case ShadingModel::Unlit: return "unlit";
+    }
+    return "?";
+}
+
+int Scene::mesh_material(int mesh, int variant) const {
+    const MeshData& m = meshes[std::size_t(mesh)];
+    if (variant >= 0 && std::size_t(variant) < m.variant_materials.size() &&
+        m.variant_materials[std::size_t(variant)] >= 0)
+        return m.variant_materials[std::size_t(variant)];
+    return m.material;
+}
+
+int Scene::find_variant(const std::string& name) const {
+    for (std::size_t i = 0; i < variants.size(); ++i)
+        if (variants[i].name == name) return int(i);
+    return -1;
+}
+
 int Scene::shadow_light_count() const {
     return int(std::count_if(lights.begin(), lights.end(),
                              [](const DirectionalLight& l) { return l.casts_shadow; }));

@@ -48,6 +48,9 @@ struct MeshData {
     // in Vertex, so a mesh without colours costs nothing (GpuScene uploads only these).
     std::vector<glm::vec4> colors;
     int material = 0;
+    // KHR_materials_variants: the material for each variant index (Scene::variants), -1 where the
+    // primitive has no mapping for it (the default `material` is kept). Empty when none.
+    std::vector<int> variant_materials;
     Bounds local_bounds;
 };
 
@@ -65,6 +68,12 @@ struct TextureData {
 };
 
 enum class AlphaMode { Opaque, Mask, Blend };
+
+// How a material is shaded. SpecularGlossiness: KHR_materials_pbrSpecularGlossiness (a dielectric
+// whose normal-incidence reflectance is the specular colour). Unlit: KHR_materials_unlit (base
+// colour × vertex colour × texture is the output; no lights, shadows, IBL or ambient).
+enum class ShadingModel : std::uint8_t { MetallicRoughness, SpecularGlossiness, Unlit };
+const char* shading_model_name(ShadingModel model);  // "metallic-roughness", "specular-glossiness", "unlit"
 
 // How a slot samples its texture (glTF samplers). The default is what Facet uses when a file says
 // nothing: repeat, trilinear with mips and anisotropy.
@@ -120,6 +129,20 @@ struct Material {
     TextureSlot normal;     // linear, tangent space
     TextureSlot occlusion;  // linear, R
     TextureSlot emissive;   // sRGB
+
+    ShadingModel shading = ShadingModel::MetallicRoughness;
+    // Specular-glossiness (shading == SpecularGlossiness): base_color_factor and base_color hold
+    // diffuseFactor and diffuseTexture; F0 = specular_factor × texture rgb, roughness =
+    // 1 − glossiness_factor × texture alpha, metallic unused (0).
+    glm::vec3 specular_factor{1.0f};
+    float glossiness_factor = 1.0f;
+    TextureSlot specular_glossiness;  // rgb sRGB specular colour, alpha linear glossiness
+};
+
+// KHR_materials_variants: a named set of material choices. A mesh whose glTF primitive maps the
+// variant to a material lists it in MeshData::variant_materials.
+struct MaterialVariant {
+    std::string name;
 };
 
 // A KHR_lights_punctual light. Units as the extension defines them: directional intensity in lux
@@ -170,6 +193,8 @@ struct Scene {
     std::vector<TextureData> textures;
     std::vector<Light> lights;
     std::vector<Camera> cameras;
+    std::vector<MaterialVariant> variants;  // KHR_materials_variants, in file order
+    int variant = -1;  // the variant drawn (GpuScene applies it), -1 = the default materials
     Bounds bounds;  // world space, over all instances
     // Non-fatal problems met while importing (missing textures, ignored lights...), each also
     // logged once as a warning.
@@ -184,6 +209,10 @@ struct Scene {
     // Scene lights that cast shadows, in order: the i-th shadow pass instance renders light
     // shadow_light_indices()[i].
     std::vector<int> shadow_light_indices() const;
+    // The material mesh `mesh` draws with under variant `variant` (-1: the default materials).
+    int mesh_material(int mesh, int variant) const;
+    // Index of the variant named `name`, -1 if there is none.
+    int find_variant(const std::string& name) const;
     // World-space bounds of one instance (its mesh's local bounds under its transform).
     Bounds instance_bounds(const MeshInstance& instance) const;
 };

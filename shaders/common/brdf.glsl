@@ -1,12 +1,16 @@
 // The glTF 2.0 metallic-roughness BRDF (specification, Appendix B), for one directional light.
 // passes/brdf_reference.h is the same code in C++ (the tests compare the two); change both.
 //
-//   α = roughness²,  F0 = mix(0.04, baseColor, metallic),  c_diff = mix(baseColor, 0, metallic)
-//   F = F0 + (1 − F0)(1 − V·H)^5                         (Schlick)
+// The specification's layered form, not the single lerped F0 (they differ where 0 < metallic < 1:
+// the diffuse is weighted by the dielectric's Fresnel, not by one mixed from the metal's):
+//   α = roughness²,  F(F0) = F0 + (1 − F0)(1 − V·H)^5     (Schlick)
 //   D = α² / (π ((N·H)²(α² − 1) + 1)²)                   (GGX / Trowbridge-Reitz)
 //   V = 0.5 / (N·L √((N·V)²(1 − α²) + α²) + N·V √((N·L)²(1 − α²) + α²))
 //                                                       (Smith height-correlated, = G / 4 N·L N·V)
-//   f = (1 − F) c_diff / π + F D V
+//   dielectric = (1 − F(f0_dielectric)) baseColor / π + F(f0_dielectric) D V    (fresnel_mix)
+//   metal      = F(baseColor) D V                                               (conductor_fresnel)
+//   f = mix(dielectric, metal, metallic)
+// f0_dielectric is 0.04 (IOR 1.5), or a specular-glossiness material's specular colour.
 // Guards keep every term finite: roughness is clamped to BRDF_MIN_ROUGHNESS (a perfect mirror is
 // a delta the rasterizer cannot sample), N·V uses |N·V| (as the specification writes it) floored at
 // BRDF_MIN_NDOTV, and a degenerate half vector (L = −V) falls back to N.
@@ -45,6 +49,12 @@ struct BrdfInput {
     float roughness;  // perceptual (glTF `roughnessFactor` × texture G)
 };
 
+// The dielectric layer's normal-incidence reflectance for the fragment being shaded. Shader
+// state, not a BrdfInput field, so that BrdfInput(base, metallic, roughness) keeps its
+// constructor for every caller; a shader whose materials may be specular-glossiness sets it
+// from the Surface (f0_dielectric) before evaluating (forward.frag does).
+vec3 brdf_f0_dielectric = vec3(0.04);
+
 float brdf_alpha(float roughness) {
     float r = clamp(roughness, BRDF_MIN_ROUGHNESS, 1.0);
     return r * r;
@@ -69,16 +79,13 @@ vec3 brdf_eval_cos(BrdfInput m, vec3 N, vec3 V, vec3 L) {
 
     float alpha = brdf_alpha(m.roughness);
     float metallic = clamp(m.metallic, 0.0, 1.0);
-    vec3 f0 = mix(vec3(0.04), m.base_color, metallic);
-    vec3 c_diff = mix(m.base_color, vec3(0.0), metallic);
+    float spec = brdf_D_GGX(NdotH, alpha) * brdf_V_SmithGGXCorrelated(NdotL, NdotV, alpha);
 
-    vec3 F = brdf_F_Schlick(f0, VdotH);
-    float D = brdf_D_GGX(NdotH, alpha);
-    float Vis = brdf_V_SmithGGXCorrelated(NdotL, NdotV, alpha);
-
-    vec3 f_diffuse = (vec3(1.0) - F) * c_diff * (1.0 / BRDF_PI);
-    vec3 f_specular = F * (D * Vis);
-    return (f_diffuse + f_specular) * NdotL;
+    vec3 F_dielectric = brdf_F_Schlick(brdf_f0_dielectric, VdotH);
+    vec3 F_metal = brdf_F_Schlick(m.base_color, VdotH);
+    vec3 dielectric = (vec3(1.0) - F_dielectric) * m.base_color * (1.0 / BRDF_PI) + F_dielectric * spec;
+    vec3 metal = F_metal * spec;
+    return mix(dielectric, metal, metallic) * NdotL;
 }
 
 #endif

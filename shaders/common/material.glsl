@@ -14,6 +14,7 @@
 // Material data: uniform block FacetMaterial at binding 1 (GpuScene::bind_material binds one
 // material's range), textures on units 0-6 (units 8+ are free for passes):
 //   0 base colour (sRGB, rgba)   1 metallic-roughness (G rough, B metal)   2 metallic   3 roughness
+//     (a specular-glossiness material: 0 its diffuse map, 1 its specular-glossiness map)
 //   4 normal (tangent space)     5 occlusion (R)                            6 emissive (sRGB)
 // sRGB textures use sRGB internal formats, so every sample here is linear already.
 //
@@ -22,7 +23,8 @@
 //   (the vertex colour multiplies base colour and alpha, as glTF's COLOR_0; the overload without
 //   it reads as white)
 //   if (material_discard(m)) discard;          // alpha MASK
-//   // m.base_color, m.alpha, m.metallic, m.roughness, m.normal (world, unit), m.occlusion, m.emissive
+//   // m.base_color, m.alpha, m.metallic, m.roughness, m.normal (world, unit), m.occlusion, m.emissive,
+//   // m.f0_dielectric (0.04, or the specular colour), m.unlit
 // Shadow / depth passes that only need coverage: material_alpha(uv0, uv1) * vertex colour alpha.
 #ifndef FACET_MATERIAL_GLSL
 #define FACET_MATERIAL_GLSL
@@ -47,19 +49,25 @@
 #define FACET_ALPHA_MASK 1
 #define FACET_ALPHA_BLEND 2
 
+// ShadingModel (core/scene/scene.h), in FacetMaterial.alpha.w.
+#define FACET_SHADING_METALLIC_ROUGHNESS 0
+#define FACET_SHADING_SPECULAR_GLOSSINESS 1
+#define FACET_SHADING_UNLIT 2
+
 #ifndef FACET_MATERIAL_ATTRIBUTES_ONLY
 
 layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
     vec4 base_color_factor;  // linear rgba
     vec4 emissive;           // rgb = emissive factor * strength (linear), w = strength
     vec4 params;             // x metallic, y roughness, z normal scale, w occlusion strength
-    vec4 alpha;              // x mode (FACET_ALPHA_*), y cutoff, z double sided (0/1)
+    vec4 alpha;              // x mode (FACET_ALPHA_*), y cutoff, z double sided (0/1), w FACET_SHADING_*
     ivec4 has0;              // texture present: x base colour, y metallic-roughness, z metallic, w roughness
     ivec4 has1;              // x normal, y occlusion, z emissive
     ivec4 channels;          // x channel of the metallic map, y channel of the roughness map
     vec4 uv_sets0;           // uv set (0/1) per slot, order as has0
     vec4 uv_sets1;           // order as has1
     vec4 uv_xform[14];       // KHR_texture_transform per slot: rows 2s and 2s+1 of a 2x3 matrix
+    vec4 specular_glossiness;  // rgb specular factor, w glossiness factor (specular-glossiness)
 } u_material;
 
 layout(binding = FACET_UNIT_BASE_COLOR) uniform sampler2D u_base_color_map;
@@ -78,6 +86,10 @@ struct MaterialSample {
     vec3 normal;      // world space, unit, facing the viewer's side for double-sided back faces
     float occlusion;  // 1 = unoccluded
     vec3 emissive;    // linear radiance scale (factor * strength * texture)
+    // Normal-incidence reflectance of the dielectric layer: 0.04 (glTF's IOR 1.5), or the
+    // specular colour of a specular-glossiness material (whose metallic is 0).
+    vec3 f0_dielectric;
+    bool unlit;       // KHR_materials_unlit: base_color (and alpha) is the output
 };
 
 // uv of slot s (0 base, 1 mr, 2 metallic, 3 roughness, 4 normal, 5 occlusion, 6 emissive).
@@ -106,19 +118,36 @@ MaterialSample sample_material(vec2 uv0, vec2 uv1, vec3 world_normal, vec4 world
     m.base_color = base.rgb;
     m.alpha = base.a;
 
+    int shading = int(u_material.alpha.w);
+    m.unlit = shading == FACET_SHADING_UNLIT;
+    m.f0_dielectric = vec3(0.04);
     // Separate maps (OBJ / FBX downloads) take precedence over the packed glTF map.
     float metallic = 1.0, roughness = 1.0;
-    if (u_material.has0.y != 0) {
+    if (shading == FACET_SHADING_SPECULAR_GLOSSINESS) {
+        // KHR_materials_pbrSpecularGlossiness as the Khronos sample renderer shades it: a
+        // dielectric with F0 = specular, roughness = 1 − glossiness, the diffuse colour as albedo.
+        // The map's rgb is sRGB (decoded by the texture format), its alpha linear.
+        vec4 sg = u_material.specular_glossiness;
+        if (u_material.has0.y != 0) sg *= texture(u_metallic_roughness_map, material_uv(1, uv0, uv1));
+        m.f0_dielectric = clamp(sg.rgb, 0.0, 1.0);
+        metallic = 0.0;
+        roughness = 1.0 - clamp(sg.a, 0.0, 1.0);
+    } else if (u_material.has0.y != 0) {
         vec4 mr = texture(u_metallic_roughness_map, material_uv(1, uv0, uv1));
         roughness = mr.g;
         metallic = mr.b;
     }
-    if (u_material.has0.z != 0)
-        metallic = texture(u_metallic_map, material_uv(2, uv0, uv1))[u_material.channels.x];
-    if (u_material.has0.w != 0)
-        roughness = texture(u_roughness_map, material_uv(3, uv0, uv1))[u_material.channels.y];
-    m.metallic = clamp(metallic * u_material.params.x, 0.0, 1.0);
-    m.roughness = clamp(roughness * u_material.params.y, 0.0, 1.0);
+    if (shading == FACET_SHADING_SPECULAR_GLOSSINESS) {
+        m.metallic = 0.0;
+        m.roughness = roughness;
+    } else {
+        if (u_material.has0.z != 0)
+            metallic = texture(u_metallic_map, material_uv(2, uv0, uv1))[u_material.channels.x];
+        if (u_material.has0.w != 0)
+            roughness = texture(u_roughness_map, material_uv(3, uv0, uv1))[u_material.channels.y];
+        m.metallic = clamp(metallic * u_material.params.x, 0.0, 1.0);
+        m.roughness = clamp(roughness * u_material.params.y, 0.0, 1.0);
+    }
 
     vec3 n = normalize(world_normal);
     vec3 t = world_tangent.xyz - n * dot(n, world_tangent.xyz);

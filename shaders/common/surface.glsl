@@ -22,6 +22,8 @@ struct Surface {
     vec3 emissive;
     int alpha_mode;     // SURFACE_ALPHA_*
     float alpha_cutoff;
+    vec3 f0_dielectric; // 0.04, or a specular-glossiness material's specular colour
+    bool unlit;         // KHR_materials_unlit: base_color is the output, nothing is lit
 };
 
 // vertex_color: scene.vert's v_color (multiplies base colour and alpha).
@@ -41,6 +43,8 @@ Surface surface_evaluate(vec3 world_pos, vec3 world_normal, vec4 world_tangent, 
     s.emissive = m.emissive;
     s.alpha_mode = int(u_material.alpha.x);
     s.alpha_cutoff = u_material.alpha.y;
+    s.f0_dielectric = m.f0_dielectric;
+    s.unlit = m.unlit;
     return s;
 }
 

@@ -37,20 +37,27 @@ vec2 ibl_brdf_lut(float ndotv, float roughness) {
 }
 
 #ifdef FACET_BRDF_GLSL
-// Split-sum image-based lighting: c_diff × E/π × AO + prefiltered(r, roughness) × (F0·A + B) ×
-// specular occlusion (Lagarde & de Rousiers 2014, from AO and n·v), × intensity.
+// Split-sum image-based lighting in the layered form of brdf.glsl, mix(dielectric, metal,
+// metallic), with the split-sum factor (F0·A + B) as each layer's Fresnel:
+//   dielectric = c × E/π × AO + prefiltered(r, roughness) × (f0_dielectric·A + B) × spec AO
+//   metal      =                prefiltered(r, roughness) × (baseColor·A + B) × spec AO
+// (specular occlusion from AO and n·v: Lagarde & de Rousiers 2014), × intensity. The diffuse
+// is not weighted by 1 − Fresnel here (as before the layered form: for metallic 0 and 1 the
+// result is unchanged; for f0_dielectric = 0.04 it equals the lerped-F0 form at any metallic,
+// the split-sum term being linear in F0).
 vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
     float ndotv = clamp(abs(dot(N, V)), BRDF_MIN_NDOTV, 1.0);
     float roughness = clamp(m.roughness, 0.0, 1.0);
     float metallic = clamp(m.metallic, 0.0, 1.0);
-    vec3 f0 = mix(vec3(0.04), m.base_color, metallic);
-    vec3 c_diff = mix(m.base_color, vec3(0.0), metallic);
     vec3 R = reflect(-V, N);
     vec3 irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
     vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
     vec2 ab = ibl_brdf_lut(ndotv, roughness);
     float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
-    return u_ibl_intensity * (irradiance * c_diff * ao + prefiltered * (f0 * ab.x + ab.y) * spec_ao);
+    vec3 specular = prefiltered * spec_ao;
+    vec3 dielectric = irradiance * m.base_color * ao + specular * (brdf_f0_dielectric * ab.x + ab.y);
+    vec3 metal = specular * (m.base_color * ab.x + ab.y);
+    return u_ibl_intensity * mix(dielectric, metal, metallic);
 }
 #endif
 

@@ -39,9 +39,14 @@ void main() {
     Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing, v_color);
     if (s.alpha_mode == SURFACE_ALPHA_MASK && s.alpha < s.alpha_cutoff) discard;
     float alpha = s.alpha_mode == SURFACE_ALPHA_BLEND ? s.alpha : 1.0;
+    if (s.unlit) {  // KHR_materials_unlit: no lights, shadows, IBL or ambient
+        o_color = vec4(min(s.base_color, vec3(MAX_RADIANCE)), alpha);
+        return;
+    }
 
     vec3 V = normalize(u_camera_pos - v_world_pos);
     BrdfInput m = BrdfInput(s.base_color, s.metallic, s.roughness);
+    brdf_f0_dielectric = s.f0_dielectric;  // specular-glossiness materials: their specular colour
 
 #ifdef FACET_IBL
     // Image-based lighting (PBRForward's IBL variant) replaces the constant ambient.

@@ -18,8 +18,8 @@ TEST_CASE("facet info lists what SheenChair uses and what Facet ignores") {
     CHECK(r.out.find("materials): ignored: rendered without sheen\n") != std::string::npos);
     CHECK(r.out.find("KHR_texture_transform") != std::string::npos);
     CHECK(r.out.find("POSITION (") != std::string::npos);
-    CHECK(r.out.find("  ignored: KHR_materials_sheen, KHR_materials_variants") !=
-          std::string::npos);
+    CHECK(r.out.find("  ignored: KHR_materials_sheen") != std::string::npos);
+    CHECK(r.out.find("  variants (--variant NAME): ") != std::string::npos);
 
     const auto j = test::run_facet({"info", p.string(), "--json"});
     REQUIRE(j.code == 0);
@@ -35,18 +35,23 @@ TEST_CASE("facet info lists what SheenChair uses and what Facet ignores") {
 }
 
 TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsupported") {
-    const auto p =
-        test::asset_or_skip("gltf_khronos_more/SpecGlossVsMetalRough/SpecGlossVsMetalRough.gltf");
-    if (p.empty()) return;
     test::use_test_context();
     const fs::path dir = test::temp_dir("allow_unsupported");
+    // One triangle requiring KHR_materials_sheen (SpecGlossVsMetalRough, which this test used,
+    // requires an extension Facet supports now).
+    const fs::path p = dir / "requires_sheen.gltf";
+    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_sheen"],
+"extensionsRequired":["KHR_materials_sheen"],"scene":0,"scenes":[{"nodes":[0]}],
+"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
     const std::vector<std::string> base = {
         "render", "--scene", p.string(), "--size", "64x64", "--out", (dir / "out.png").string()};
     const auto refused = test::run_facet(base);
     CHECK(refused.code == 2);
     CHECK(refused.err.find(p.string() + ": /extensionsRequired/0: the file requires "
-                                        "KHR_materials_pbrSpecularGlossiness") !=
-          std::string::npos);
+                                        "KHR_materials_sheen") != std::string::npos);
     CHECK(refused.err.find("--allow-unsupported") != std::string::npos);
     CHECK(!fs::exists(dir / "out.png"));
 
@@ -60,8 +65,7 @@ TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsu
     // info lists it as required instead of refusing it.
     const auto info = test::run_facet({"info", p.string()});
     CHECK(info.code == 0);
-    CHECK(info.out.find("KHR_materials_pbrSpecularGlossiness (") != std::string::npos);
-    CHECK(info.out.find("[required]: partly: ") != std::string::npos);
+    CHECK(info.out.find("extension KHR_materials_sheen [required]: ignored: ") != std::string::npos);
 }
 
 TEST_CASE("facet info: bad input exits 2 with the JSON pointer") {

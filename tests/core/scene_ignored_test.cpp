@@ -50,8 +50,7 @@ std::string triangle_gltf(const std::string& extra) {
 
 } // namespace
 
-TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and KHR_materials_variants "
-          "once each") {
+TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen once, its variants as supported") {
     const auto p = test::asset_or_skip(kMore + "SheenChair/SheenChair.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
@@ -59,16 +58,19 @@ TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and KHR_mate
         CAPTURE(ext);
         CHECK(entries(s, "extension", ext) == 1);
         REQUIRE(find(s, "extension", ext));
-        CHECK(find(s, "extension", ext)->support == Support::Ignored);
-        CHECK(warned(s, std::string("extension ") + ext) == 1);
     }
+    CHECK(find(s, "extension", "KHR_materials_sheen")->support == Support::Ignored);
+    CHECK(warned(s, "extension KHR_materials_sheen") == 1);
+    CHECK(find(s, "extension", "KHR_materials_variants")->support == Support::Supported);
+    CHECK(warned(s, "KHR_materials_variants") == 0);
+    CHECK(!s.variants.empty());
     CHECK(find(s, "extension", "KHR_materials_sheen")->unit == "materials");
     CHECK(find(s, "extension", "KHR_materials_sheen")->count > 0);
     CHECK(find(s, "extension", "KHR_texture_transform")->support == Support::Supported);
     CHECK(warned(s, "KHR_texture_transform") == 0);
     const std::string suffix = ignored_suffix(s.features);
     CHECK(suffix.find("KHR_materials_sheen") != std::string::npos);
-    CHECK(suffix.find("KHR_materials_variants") != std::string::npos);
+    CHECK(suffix.find("KHR_materials_variants") == std::string::npos);
 }
 
 TEST_CASE("ignored features: LightsPunctualLamp reports its point and spot lights by count") {
@@ -91,24 +93,15 @@ TEST_CASE("ignored features: LightsPunctualLamp reports its point and spot light
     CHECK(skipped > 0);
 }
 
-TEST_CASE("ignored features: SpecGlossVsMetalRough requires an unsupported extension") {
+TEST_CASE("ignored features: SpecGlossVsMetalRough requires a supported extension: it loads") {
     const auto p = test::asset_or_skip(kMore + "SpecGlossVsMetalRough/SpecGlossVsMetalRough.gltf");
     if (p.empty()) return;
-    std::string what;
-    try {
-        load(p);
-    } catch (const SceneError& e) {
-        what = e.what();
-    }
-    CHECK(what.find(p.string() + ": /extensionsRequired/0: the file requires "
-                                 "KHR_materials_pbrSpecularGlossiness") == 0);
-    CHECK(what.find("--allow-unsupported") != std::string::npos);
-    const Scene s = load(p, true);
+    const Scene s = load(p);  // no --allow-unsupported needed
     const FileFeature* f = find(s, "extension", "KHR_materials_pbrSpecularGlossiness");
     REQUIRE(f);
     CHECK(f->required_index == 0);
-    CHECK(f->support == Support::Partial);
-    CHECK(warned(s, "KHR_materials_pbrSpecularGlossiness") == 1);
+    CHECK(f->support == Support::Supported);
+    CHECK(warned(s, "KHR_materials_pbrSpecularGlossiness") == 0);
 }
 
 TEST_CASE("ignored features: skins, animations and morph targets") {

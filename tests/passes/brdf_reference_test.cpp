@@ -107,8 +107,9 @@ TEST_CASE("BRDF reference: the terms at their published limits") {
 }
 
 TEST_CASE("BRDF reference: glTF 2.0 Appendix B at published-formula sample points") {
-    // f·(N·L) for the glTF metallic-roughness model, f = (1 − F) c_diff/π + F D G2 / (4 N·L N·V),
-    // c_diff = lerp(base, 0, metallic), F0 = lerp(0.04, base, metallic), α = roughness², with
+    // f·(N·L) for the glTF metallic-roughness model in the specification's layered form,
+    // f = mix(dielectric, metal, metallic), dielectric = (1 − F(0.04)) base/π + F(0.04) D G2 /
+    // (4 N·L N·V), metal = F(base) D G2 / (4 N·L N·V), α = roughness², with
     // D, G2 and F from the papers' own forms as in the test above (not Facet's algebra),
     // evaluated in double by python3 for these directions (θ, φ in degrees, N = +z). 1e-5
     // relative: float directions built from the angles, and float rounding.
@@ -121,7 +122,9 @@ TEST_CASE("BRDF reference: glTF 2.0 Appendix B at published-formula sample point
     const Point points[] = {
         {{0.8f, 0.5f, 0.2f}, 0.0f, 0.5f, 30.0f, 45.0f, 180.0f, {0.209679293f, 0.144880945f, 0.0800825973f}},
         {{0.9f, 0.6f, 0.3f}, 1.0f, 0.3f, 60.0f, 20.0f, 57.2957795f, {0.00845382108f, 0.00563590797f, 0.00281799486f}},
-        {{0.6f, 0.6f, 0.6f}, 0.5f, 0.8f, 75.0f, 70.0f, 180.0f, glm::vec3(0.158897586f)},
+        // Metallic 0.5: the lerped-F0 shortcut gave 0.158897586 (its diffuse weighted by a
+        // Fresnel with F0 = 0.32); metallic 0 and 1 are the same in both forms.
+        {{0.6f, 0.6f, 0.6f}, 0.5f, 0.8f, 75.0f, 70.0f, 180.0f, glm::vec3(0.166513273f)},
         {{0.2f, 0.5f, 0.9f}, 0.0f, 1.0f, 10.0f, 80.0f, 90.0f, {0.0115756379f, 0.0274831654f, 0.0486932022f}},
     };
     // clang-format on
@@ -190,4 +193,35 @@ TEST_CASE("BRDF reference: white furnace — each lobe reflects no more than it 
     // add up to more than 1 (the Khronos sample viewer does the same). Kept visible here.
     MESSAGE("white dielectric, roughness 0.3, view 80°: reflects "
             << furnace(0.0f, 0.3f, 80.0f * ref::kPi / 180.0f) << " of the incoming energy");
+}
+
+TEST_CASE("BRDF reference: partly metallic is the layered mix, not a lerped F0 (metallic 0.5)") {
+    // glTF 2.0 Appendix B: material = mix(dielectric_brdf, metal_brdf, metallic). At metallic
+    // 0.5 and base (0.9, 0.4, 0.1), roughness 0.4, view 40°, light 35° at φ 120° (python3, double,
+    // the papers' forms as above): the layered value, and what the lerped-F0 shortcut gives, which
+    // must be far off in red (its diffuse is weighted by 1 − F with F0 = 0.47 instead of 0.04).
+    const float deg = ref::kPi / 180.0f;
+    const glm::vec3 N(0, 0, 1), V = dir_from_angles(40.0f * deg, 0.0f), L = dir_from_angles(35.0f * deg, 120.0f * deg);
+    const glm::vec3 got = ref::brdf_eval_cos({{0.9f, 0.4f, 0.1f}, 0.5f, 0.4f}, N, V, L);
+    const glm::vec3 layered(0.166551942f, 0.0753024874f, 0.0205528147f);
+    const glm::vec3 shortcut(0.116101841f, 0.0659164221f, 0.0201617287f);
+    for (int c = 0; c < 3; ++c) CHECK_REL(got[c], layered[c], 1e-5);
+    CHECK(std::abs(got.r - shortcut.r) > 0.04f);
+    // The mix is linear in metallic: halfway between the dielectric and the metal.
+    const glm::vec3 d = ref::brdf_eval_cos({{0.9f, 0.4f, 0.1f}, 0.0f, 0.4f}, N, V, L);
+    const glm::vec3 m = ref::brdf_eval_cos({{0.9f, 0.4f, 0.1f}, 1.0f, 0.4f}, N, V, L);
+    for (int c = 0; c < 3; ++c) CHECK_REL(got[c], 0.5f * (d[c] + m[c]), 1e-6);
+}
+
+TEST_CASE("BRDF reference: specular-glossiness is a dielectric with F0 = the specular colour") {
+    // KHR_materials_pbrSpecularGlossiness as the Khronos sample renderer shades it: diffuse
+    // (0.5, 0.3, 0.2) as albedo, F0 = specular (0.9, 0.6, 0.2), roughness 1 − glossiness = 0.3;
+    // view 20°, light 40° at φ 150° (python3, double).
+    const float deg = ref::kPi / 180.0f;
+    const glm::vec3 N(0, 0, 1), V = dir_from_angles(20.0f * deg, 0.0f), L = dir_from_angles(40.0f * deg, 150.0f * deg);
+    ref::BrdfInput sg{{0.5f, 0.3f, 0.2f}, 0.0f, 0.3f};
+    sg.f0_dielectric = {0.9f, 0.6f, 0.2f};
+    const glm::vec3 got = ref::brdf_eval_cos(sg, N, V, L);
+    const glm::vec3 expect(0.20501564798f, 0.15781142330f, 0.08186808779f);
+    for (int c = 0; c < 3; ++c) CHECK_REL(got[c], expect[c], 1e-5);
 }
