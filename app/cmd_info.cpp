@@ -67,6 +67,11 @@ std::string text_report(const Scene& s) {
         o << "    " << i << " '" << s.lights[i].name << "': " << light_summary(s.lights[i]) << "\n";
     o << "  cameras: " << s.cameras.size()
       << (default_camera(s) ? " (Facet's framing orbit: the file has none)" : "") << "\n";
+    if (!s.variants.empty()) {
+        o << "  variants (--variant NAME):";
+        for (const auto& v : s.variants) o << " " << v.name;
+        o << "\n";
+    }
     for (const char* section : {"extensions", "attributes", "other"}) {
         bool any = false;
         for (const auto& f : s.features) {
@@ -118,6 +123,8 @@ std::string json_report(const Scene& s) {
     }
     j["cameras"] = s.cameras.size();
     j["default_camera"] = default_camera(s);
+    j["variants"] = json::array();
+    for (const auto& v : s.variants) j["variants"].push_back(v.name);
     j["features"] = json::array();
     for (const auto& f : s.features) {
         json e;

@@ -264,6 +264,13 @@ bool Host::lights_changed() {
     return recompile();
 }
 
+void Host::select_variant(int variant) {
+    if (variant < -1 || variant >= int(scene_.variants.size())) return;
+    scene_.variant = variant;
+    config_.scene.variant = variant >= 0 ? scene_.variants[std::size_t(variant)].name : "";
+    if (gpu_) gpu_->select_variant(variant);
+}
+
 void Host::load_scene(const SceneSetup& setup, bool keep_view) {
     set_scene(app::load_scene(setup), setup, keep_view);  // throws CliError(2), scene untouched
 }
