@@ -49,7 +49,15 @@ bool ends_with_mtl(const char* name) {
 
 class SafeIOSystem : public Assimp::DefaultIOSystem {
 public:
+    SafeIOSystem(std::string replaced, std::vector<std::uint8_t> replacement)
+        : replaced_(std::move(replaced)), replacement_(std::move(replacement)) {}
+
     Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (file && !replaced_.empty() && replaced_ == file) {
+            auto* copy = new std::uint8_t[replacement_.size() ? replacement_.size() : 1];
+            if (!replacement_.empty()) std::memcpy(copy, replacement_.data(), replacement_.size());
+            return new Assimp::MemoryIOStream(copy, replacement_.size(), /*own=*/true);
+        }
         if (!file || !ends_with_mtl(file)) return DefaultIOSystem::Open(file, mode);
         std::unique_ptr<Assimp::IOStream> in(DefaultIOSystem::Open(file, mode));
         if (!in) return nullptr;
@@ -60,6 +68,10 @@ public:
         if (!text.empty()) std::memcpy(copy, text.data(), text.size());
         return new Assimp::MemoryIOStream(copy, text.size(), /*own=*/true);
     }
+
+private:
+    std::string replaced_;
+    std::vector<std::uint8_t> replacement_;
 };
 
 }  // namespace
@@ -123,6 +135,8 @@ void comment_out_mtllib(std::vector<std::uint8_t>& obj) {
     });
 }
 
-Assimp::IOSystem* new_io_system() { return new SafeIOSystem; }
+Assimp::IOSystem* new_io_system(const std::string& replaced, std::vector<std::uint8_t> replacement) {
+    return new SafeIOSystem(replaced, std::move(replacement));
+}
 
 }  // namespace facet::assimp_safe

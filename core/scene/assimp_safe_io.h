@@ -34,7 +34,8 @@ void comment_out_mtllib(std::vector<std::uint8_t>& obj);
 std::string obj_face_index_error(std::span<const std::uint8_t> obj);
 
 // A file system for Assimp (the importer owns it): like the default one, but every .mtl is
-// read whole and passed through comment_out_orphan_mtl_statements().
-Assimp::IOSystem* new_io_system();
+// read whole and passed through comment_out_orphan_mtl_statements(), and the file named
+// `replaced` (if not empty) reads as `replacement` (the glTF copy of gltf_assimp_input.h).
+Assimp::IOSystem* new_io_system(const std::string& replaced = {}, std::vector<std::uint8_t> replacement = {});
 
 }  // namespace facet::assimp_safe

@@ -104,19 +104,19 @@ FileFeature attribute_feature(const std::string& attr) {
     if (attr == "POSITION" || attr == "NORMAL" || attr == "TANGENT" || attr == "TEXCOORD_0") {
         f.support = Support::Supported;
         f.effect = "used";
-    } else if (attr == "TEXCOORD_1") {
-        f.support = Support::Supported;
-        f.effect = "used by texture slots with texCoord 1";
     } else if (attr.rfind("TEXCOORD_", 0) == 0) {
-        f.effect = "Facet reads uv sets 0 and 1 only";
+        // gltf_geometry.cpp puts the (at most two) sets a material uses into Facet's two uv
+        // slots; a material using more is warned about by name there.
+        f.support = Support::Supported;
+        f.effect = "used by the texture slots that name it (a material's sets go into two uv slots)";
     } else if (attr == "COLOR_0") {
         f.support = Support::Supported;
         f.effect = "multiplies base colour and alpha";
     } else if (attr.rfind("COLOR_", 0) == 0) {
         f.effect = "only COLOR_0 is drawn";
     } else if (attr.rfind("JOINTS_", 0) == 0 || attr.rfind("WEIGHTS_", 0) == 0) {
-        f.quiet = true; // the skin entry warns for them
-        f.effect = "skinning is not applied (see skins)";
+        f.support = Support::Supported;
+        f.effect = "skinned into the rest pose (see skins)";
     } else {
         f.effect = "not read";
     }
@@ -162,7 +162,9 @@ std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& 
         out.push_back(f);
     }
     if (morph_meshes > 0) {
-        FileFeature f = counted("morph targets", "", morph_meshes, "the base shape is drawn");
+        FileFeature f = counted("morph targets", "", morph_meshes,
+                                "blended at the default weights (the node's, else the mesh's)");
+        f.support = Support::Supported;
         f.unit = "meshes";
         out.push_back(f);
     }
@@ -170,10 +172,13 @@ std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& 
         auto it = doc.find(key);
         return it != doc.end() && it->is_array() ? int(it->size()) : 0;
     };
-    if (int n = size_of("skins"))
-        out.push_back(counted("skin", "", n, "meshes are drawn undeformed (bind pose)"));
+    if (int n = size_of("skins")) {
+        FileFeature f = counted("skin", "", n, "applied in the rest pose the nodes define (no animation)");
+        f.support = Support::Supported;
+        out.push_back(f);
+    }
     if (int n = size_of("animations"))
-        out.push_back(counted("animation", "", n, "the static pose is drawn"));
+        out.push_back(counted("animation", "", n, "the static rest pose is drawn (skins and morph weights as the file sets them)"));
 
     // Light kinds and orthographic cameras, counted per node that uses them (as they are drawn).
     const json* lights = nullptr;

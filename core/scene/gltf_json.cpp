@@ -277,6 +277,11 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         buffer_len[i] = std::uint64_t(declared);
         auto uri = b.find("uri");
         if (uri == b.end()) {
+            // EXT_meshopt_compression's fallback buffer has no bytes; reading it is an error
+            // naming the extension (gltf_accessor.cpp).
+            if (b.contains("extensions") && b["extensions"].is_object() &&
+                b["extensions"].contains("EXT_meshopt_compression"))
+                continue;
             if (!is_glb || i != 0) r.fail(where + ": no uri (only a .glb's first buffer may omit it)");
             if (!has_bin) r.fail(where + ": the .glb has no BIN chunk");
             if (bin_size < buffer_len[i])
@@ -407,11 +412,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                     if (tc >= 0) ref.tex_coord = int(tc);
                 }
             }
-            if (ref.tex_coord > 1) {
-                info.warnings.push_back(log::format("{}: {} uses texCoord {}; Facet reads uv sets 0 and 1, using 0",
-                                                    where, key, ref.tex_coord));
-                ref.tex_coord = 0;
-            }
+            // Sets beyond 1 are remapped into Facet's two uv slots by gltf_geometry.cpp.
         };
         auto pbr = m.find("pbrMetallicRoughness");
         if (pbr != m.end()) {
@@ -430,6 +431,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         }
     }
 
+    bool quantized = false;
+    for (const auto& f : info.features) quantized |= f.kind == "extension" && f.name == "KHR_mesh_quantization";
     const json& meshes = r.array(doc, "meshes");
     for (std::size_t i = 0; i < meshes.size(); ++i) {
         const json& m = r.object_at(meshes, i, "mesh");
@@ -446,8 +449,11 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             }
             if (attrs->find("POSITION") == attrs->end()) r.fail(where + ": no POSITION attribute");
             const auto pos = attrs->at("POSITION").get<std::int64_t>();
-            if (accessor_type[std::size_t(pos)] != "VEC3" || accessor_ctype[std::size_t(pos)] != 5126)
-                r.fail(where + ": POSITION must be a float VEC3 accessor");
+            // KHR_mesh_quantization allows (normalized) 8- and 16-bit positions too.
+            const auto pct = accessor_ctype[std::size_t(pos)];
+            if (accessor_type[std::size_t(pos)] != "VEC3" || (pct != 5126 && !(quantized && pct >= 5120 && pct <= 5123)))
+                r.fail(where + (quantized ? ": POSITION must be a VEC3 accessor of floats, bytes or shorts"
+                                          : ": POSITION must be a float VEC3 accessor (other types need KHR_mesh_quantization)"));
             const auto ind = r.ref(prim, "indices", accessors.size(), where, "accessor");
             if (ind >= 0) {
                 const auto ct = accessor_ctype[std::size_t(ind)];

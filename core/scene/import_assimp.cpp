@@ -9,11 +9,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <assimp/Importer.hpp>
 
 #include "core/log.h"
 #include "core/scene/assimp_safe_io.h"
+#include "core/scene/gltf_assimp_input.h"
 #include "core/scene/gltf_features.h"
+#include "core/scene/gltf_geometry.h"
 #include "core/scene/gltf_json.h"
 #include "core/scene/import.h"
 #include "core/scene/legacy_maps.h"
@@ -52,6 +55,7 @@ struct Context {
     const ImportOptions* options = nullptr;
     const aiScene* ai = nullptr;
     const GltfInfo* gltf_info = nullptr;
+    const GltfGeometry* gltf_geometry = nullptr;  // glTF: the meshes, read by Facet (not Assimp)
     Scene scene;
     TextureSet textures;
     std::vector<int> material_remap;  // Assimp material → scene material (-1 unused)
@@ -190,7 +194,8 @@ void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
     if (am->Get(AI_MATKEY_GLTF_ALPHACUTOFF, f) == AI_SUCCESS) m.alpha_cutoff = f;
 
     const GltfMaterialInfo* gi = nullptr;
-    if (const int j = gltf_json_material(cx, am, ai_index); j >= 0) gi = &cx.gltf_info->materials[std::size_t(j)];
+    const int json_index = gltf_json_material(cx, am, ai_index);
+    if (json_index >= 0) gi = &cx.gltf_info->materials[std::size_t(json_index)];
     if (gi) m.emissive_strength = gi->emissive_strength;
 
     auto slot = [&](aiTextureType type, MapSlot s, const GltfTextureRef* ref) {
@@ -198,6 +203,8 @@ void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
         int uv = 0;
         if (!get_texture(am, type, path, uv)) return;
         if (ref && ref->present) uv = ref->tex_coord;
+        // The texCoord set → the uv slot the geometry put it in (gltf_geometry.h).
+        if (cx.gltf_geometry) uv = gltf_uv_slot(*cx.gltf_geometry, json_index, uv);
         bind(cx, index, s, texture_source(cx, path), uv, "glTF");
         if (ref && ref->present) {
             (m.*slot_member(s)).uv_transform = ref->uv_transform;
@@ -407,7 +414,70 @@ MeshData convert_mesh(Context& cx, const aiMesh* am, unsigned ai_index) {
     return mesh;
 }
 
+// A world transform the scene can use: non-finite ones become the identity, with a warning.
+glm::mat4 checked_world(Context& cx, const glm::mat4& world, const std::string& node) {
+    if (finite(world)) return world;
+    const std::string msg = log::format("{}: node '{}' has a non-finite transform; using identity", cx.name, node);
+    log::warn("{}", msg);
+    cx.scene.warnings.push_back(msg);
+    return glm::mat4(1.0f);
+}
+
+// glTF: the meshes Facet read from the file (gltf_geometry.h); Assimp gives only the materials.
+// A glTF material index maps to Assimp's by GltfInfo::assimp_material_order (Assimp's default
+// material, for primitives without one, comes after the file's).
+void convert_gltf_geometry(Context& cx) {
+    const aiScene* ai = cx.ai;
+    const GltfGeometry& g = *cx.gltf_geometry;
+    cx.material_remap.assign(ai->mNumMaterials, -1);
+    const auto& order = cx.gltf_info->assimp_material_order;
+    std::map<int, unsigned> ai_of_json;
+    for (std::size_t k = 0; k < order.size(); ++k) ai_of_json.emplace(order[k], unsigned(k));
+    int fallback = -1;
+    for (const auto& w : g.warnings) {
+        log::warn("{}", w);
+        cx.scene.warnings.push_back(w);
+    }
+    auto assimp_index = [&](int json_material) {
+        if (json_material < 0) return unsigned(order.size());
+        auto it = ai_of_json.find(json_material);
+        return it != ai_of_json.end() ? it->second : ai->mNumMaterials;
+    };
+    for (int j : g.material_order) {
+        const unsigned k = assimp_index(j);
+        if (k >= ai->mNumMaterials || cx.material_remap[k] >= 0) continue;
+        cx.material_remap[k] = int(cx.scene.materials.size());
+        Material m;
+        m.name = ai->mMaterials[k]->GetName().C_Str();
+        if (m.name.empty()) m.name = log::format("material {}", k);
+        cx.scene.materials.push_back(m);
+    }
+    for (MeshData mesh : g.meshes) {
+        const unsigned k = assimp_index(mesh.material);
+        if (k < ai->mNumMaterials && cx.material_remap[k] >= 0) {
+            mesh.material = cx.material_remap[k];
+        } else {
+            // Not among Assimp's materials (it should be): glTF's default material, said once.
+            if (fallback < 0) {
+                fallback = int(cx.scene.materials.size());
+                cx.scene.materials.push_back(Material{"default"});
+                const std::string msg = log::format("{}: material {} of mesh '{}' not found among Assimp's; drawn "
+                                                    "with glTF's default material", cx.name, mesh.material, mesh.name);
+                log::warn("{}", msg);
+                cx.scene.warnings.push_back(msg);
+            }
+            mesh.material = fallback;
+        }
+        cx.scene.meshes.push_back(std::move(mesh));
+    }
+    for (MeshInstance inst : g.instances) {
+        inst.transform = checked_world(cx, inst.transform, inst.node_name);
+        cx.scene.instances.push_back(std::move(inst));
+    }
+}
+
 void convert_geometry(Context& cx) {
+    if (cx.gltf_geometry) return convert_gltf_geometry(cx);
     const aiScene* ai = cx.ai;
     std::vector<int> mesh_remap(ai->mNumMeshes, -1);
     cx.material_remap.assign(ai->mNumMaterials, -1);
@@ -603,8 +673,10 @@ Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
     return std::move(cx.scene);
 }
 
-void configure(Assimp::Importer& importer) {
-    importer.SetIOHandler(assimp_safe::new_io_system());  // .mtl files Assimp would crash on
+// `replaced` / `replacement`: the model file as Assimp should read it (glTF: gltf_for_assimp).
+void configure(Assimp::Importer& importer, const std::string& replaced = {}, std::vector<std::uint8_t> replacement = {}) {
+    // .mtl files Assimp would crash on, and the glTF copy
+    importer.SetIOHandler(assimp_safe::new_io_system(replaced, std::move(replacement)));
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
 }
@@ -639,16 +711,21 @@ Scene import_scene(const std::filesystem::path& path, const ImportOptions& optio
     std::string ext = lower(path.extension().string());
     if (!ext.empty()) ext = ext.substr(1);
     GltfInfo info;
+    GltfGeometry geometry;
+    std::vector<std::uint8_t> for_assimp;
     if (is_gltf_ext(ext)) {
         cx.gltf = true;
         const auto bytes = read_all(path, name);
         info = read_gltf_info(bytes, ext == "glb", cx.dir, name);
         check_required_extensions(info.features, name, options.allow_unsupported);
         cx.gltf_info = &info;
+        geometry = read_gltf_geometry(bytes, ext == "glb", cx.dir, name, options);
+        cx.gltf_geometry = &geometry;
+        for_assimp = gltf_for_assimp(bytes, ext == "glb");
     }
     if (ext == "obj") check_obj_faces(read_all(path, name), name);
     Assimp::Importer importer;
-    configure(importer);
+    configure(importer, cx.gltf ? path.string() : std::string(), std::move(for_assimp));
     const aiScene* ai = importer.ReadFile(path.string(), kAssimpFlags);
     return convert(cx, importer, ai);
 }
@@ -662,11 +739,19 @@ Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_
     cx.options = &options;
     if (bytes.empty()) throw SceneError(cx.name + ": empty input, not a model");
     GltfInfo info;
+    GltfGeometry geometry;
     if (is_gltf_ext(ext)) {
         cx.gltf = true;
         info = read_gltf_info(bytes, ext == "glb", {}, cx.name);
         check_required_extensions(info.features, cx.name, options.allow_unsupported);
         cx.gltf_info = &info;
+        geometry = read_gltf_geometry(bytes, ext == "glb", {}, cx.name, options);
+        cx.gltf_geometry = &geometry;
+        const auto copy = gltf_for_assimp(bytes, ext == "glb");
+        Assimp::Importer importer;
+        configure(importer);
+        const aiScene* ai = importer.ReadFileFromMemory(copy.data(), copy.size(), kAssimpFlags, ext.c_str());
+        return convert(cx, importer, ai);
     }
     Assimp::Importer importer;
     configure(importer);

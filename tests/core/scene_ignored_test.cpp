@@ -111,16 +111,17 @@ TEST_CASE("ignored features: SpecGlossVsMetalRough requires an unsupported exten
     CHECK(warned(s, "KHR_materials_pbrSpecularGlossiness") == 1);
 }
 
-TEST_CASE("ignored features: skins, animations and morph targets") {
+TEST_CASE("features: skins and morph targets are supported (rest pose), animations ignored") {
     struct Case {
-        std::string rel, kind, name;
+        std::string rel, kind;
+        Support support;
     };
     const Case cases[] = {
-        {"CesiumMan/CesiumMan.gltf", "skin", ""},
-        {"CesiumMan/CesiumMan.gltf", "animation", ""},
-        {"RiggedSimple/RiggedSimple.gltf", "skin", ""},
-        {"RiggedSimple/RiggedSimple.gltf", "animation", ""},
-        {"MorphPrimitivesTest/MorphPrimitivesTest.gltf", "morph targets", ""},
+        {"CesiumMan/CesiumMan.gltf", "skin", Support::Supported},
+        {"CesiumMan/CesiumMan.gltf", "animation", Support::Ignored},
+        {"RiggedSimple/RiggedSimple.gltf", "skin", Support::Supported},
+        {"RiggedSimple/RiggedSimple.gltf", "animation", Support::Ignored},
+        {"MorphPrimitivesTest/MorphPrimitivesTest.gltf", "morph targets", Support::Supported},
     };
     for (const auto& c : cases) {
         CAPTURE(c.rel);
@@ -128,12 +129,22 @@ TEST_CASE("ignored features: skins, animations and morph targets") {
         const auto p = test::asset_or_skip(kMore + c.rel);
         if (p.empty()) continue;
         const Scene s = load(p);
-        REQUIRE(entries(s, c.kind, c.name) == 1);
-        const FileFeature& f = *find(s, c.kind, c.name);
-        CHECK(f.support == Support::Ignored);
+        REQUIRE(entries(s, c.kind, "") == 1);
+        const FileFeature& f = *find(s, c.kind, "");
+        CHECK(f.support == c.support);
         CHECK(f.count > 0);
-        CHECK(warned(s, describe(f)) == 1);
-        CHECK(ignored_suffix(s.features).find(short_label(f)) != std::string::npos);
+        const bool ignored = c.support != Support::Supported;
+        CHECK(warned(s, describe(f)) == (ignored ? 1 : 0));
+        CHECK((ignored_suffix(s.features).find(short_label(f)) != std::string::npos) == ignored);
+    }
+    // The joints' attributes are supported with the skin, not warned about.
+    if (const auto p = test::asset_or_skip(kMore + "CesiumMan/CesiumMan.gltf"); !p.empty()) {
+        const Scene s = load(p);
+        for (const char* a : {"JOINTS_0", "WEIGHTS_0"}) {
+            const FileFeature* f = find(s, "attribute", a);
+            REQUIRE(f);
+            CHECK(f->support == Support::Supported);
+        }
     }
 }
 
