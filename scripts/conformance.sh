@@ -5,8 +5,10 @@
 #
 #   scripts/install-deps.sh --conformance     # once: chromium, python3-numpy/pil, npm packages
 #   scripts/conformance.sh [--mode punctual|ibl] [--models PATTERN] [--size WxH] [--timeout S]
-#                          [--env FILE.hdr] [--facet PATH] [--reuse-khronos]
+#                          [--env FILE.hdr] [--facet PATH] [--reuse-khronos] [--merge]
 #
+# --merge with --models: only those models' rows and contact sheets are replaced; the other rows
+# of results_<mode>.csv stay, and run_<mode>.json lists the partial run under partial_runs.
 # PATTERN is an fnmatch pattern on model names (e.g. 'Damaged*'). Builds build/bin/facet first
 # when it is missing (Release, Ninja). Every step is bounded by --timeout seconds per model and
 # renderer; a model that fails or hangs is a failed row and the run goes on.

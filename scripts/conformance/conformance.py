@@ -27,7 +27,7 @@ import prepare  # noqa: E402
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 # Extensions Facet reads (core/scene/gltf_json.cpp); variants: both renderers draw the default.
 FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform",
-                    "KHR_materials_variants"}
+                    "KHR_materials_variants", "KHR_mesh_quantization"}
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
 
@@ -154,6 +154,9 @@ def main():
                          "prefilters the environment on SwiftShader for every model, ~2 min)")
     ap.add_argument("--reuse-khronos", action="store_true",
                     help="keep the Khronos images of the last run of this mode (only Facet renders again)")
+    ap.add_argument("--merge", action="store_true",
+                    help="replace only the rows (and contact sheets) of the models run; keep the other rows of "
+                         "results_<mode>.csv, and record the partial run in run_<mode>.json")
     args = ap.parse_args()
 
     w, h = (int(v) for v in args.size.lower().split("x"))
@@ -224,8 +227,9 @@ def main():
         print(f"facet: {name}: {'ok' if r['ok'] else 'FAILED ' + r['error']} ({r['seconds']:.1f} s)", flush=True)
 
     sheets = os.path.join(args.docs, mode)
-    shutil.rmtree(sheets, ignore_errors=True)
-    os.makedirs(sheets)
+    if not args.merge:
+        shutil.rmtree(sheets, ignore_errors=True)
+    os.makedirs(sheets, exist_ok=True)
     rows = []
     for name, path in models:
         info, fr = infos[name], facet_results[name]
@@ -248,7 +252,14 @@ def main():
             "facet_s": f"{fr['seconds']:.1f}", "khronos_s": f"{kr.get('seconds', 0):.1f}",
             "note": note_for(name, info, fr, kr),
         })
-    with open(os.path.join(args.docs, f"results_{mode}.csv"), "w", newline="") as f:
+    csv_path = os.path.join(args.docs, f"results_{mode}.csv")
+    run_rows = rows
+    if args.merge and os.path.exists(csv_path):
+        # The other models' rows as they were; the models run now replace theirs (or are added).
+        fresh = {r["model"]: r for r in rows}
+        rows = [fresh.pop(r["model"], r) for r in csv.DictReader(open(csv_path))] + list(fresh.values())
+        rows.sort(key=lambda r: r["model"].lower())
+    with open(csv_path, "w", newline="") as f:
         wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         wr.writeheader()
         wr.writerows(rows)
@@ -260,7 +271,7 @@ def main():
             "facet_warnings": {n: r["warnings"] for n, r in facet_results.items() if r["warnings"]}}
     # Sanity: a Facet image against itself (must be inf / 0 %) and against a second Facet render
     # of the same copy (determinism: what the harness's noise floor is on Facet's side).
-    ok_names = [r["model"] for r in rows if facet_results[r["model"]]["ok"]]
+    ok_names = [r["model"] for r in run_rows if facet_results[r["model"]]["ok"]]
     if ok_names:
         n = "DamagedHelmet" if "DamagedHelmet" in ok_names else ok_names[0]
         a = compare.load_rgb(os.path.join(work, f"{n}.facet.png"))
@@ -274,12 +285,23 @@ def main():
             m2 = compare.metrics(a, compare.load_rgb(again), [CLEAR_8BIT] * 3)
             meta["sanity"].update({"facet_vs_rerender_psnr": fmt_db(m2["psnr"]),
                                    "facet_vs_rerender_mismatch_pct": 100 * m2["mismatch"]})
-    with open(os.path.join(args.docs, f"run_{mode}.json"), "w") as f:
+    run_path = os.path.join(args.docs, f"run_{mode}.json")
+    if args.merge and os.path.exists(run_path):
+        # The full run's record stays; this partial run is listed beside it.
+        full = json.load(open(run_path))
+        part = {k: meta[k] for k in ("date", "size", "khronos_console_errors", "facet_warnings", "sanity") if k in meta}
+        part["models"] = [r["model"] for r in run_rows]
+        full["partial_runs"] = full.get("partial_runs", []) + [part]
+        for n in part["models"]:
+            full.get("facet_warnings", {}).pop(n, None)
+        full.setdefault("facet_warnings", {}).update(meta["facet_warnings"])
+        meta = full
+    with open(run_path, "w") as f:
         json.dump(meta, f, indent=1)
     write_readme(args.docs)
-    ok = [r for r in rows if r["status"] == "ok"]
+    ok = [r for r in run_rows if r["status"] == "ok"]
     vals = [float(r["psnr_db"]) for r in ok if r["psnr_db"] != "inf"]
-    print(f"conformance: {mode}: {len(ok)}/{len(rows)} compared, median PSNR "
+    print(f"conformance: {mode}: {len(ok)}/{len(run_rows)} compared, median PSNR "
           f"{statistics.median(vals) if vals else float('nan'):.2f} dB; blocked requests: {len(khr.get('blocked', []))}")
 
 
@@ -364,8 +386,9 @@ def write_readme(docs):
                      + (f"Sanity ({meta['sanity']['model']}): Facet vs the same image PSNR "
                         f"{meta['sanity']['facet_vs_itself_psnr']} dB; vs a second Facet render "
                         f"{meta['sanity'].get('facet_vs_rerender_psnr', '?')} dB. " if meta.get("sanity") else "")
-                     + 
-                     f"Data: [results_{mode}.csv](results_{mode}.csv), [run_{mode}.json](run_{mode}.json).\n\n"
+                     + "".join(f"Rows of {', '.join(pr['models'])} re-run {pr['date']} (`--merge`). "
+                               for pr in meta.get("partial_runs", []))
+                     + f"Data: [results_{mode}.csv](results_{mode}.csv), [run_{mode}.json](run_{mode}.json).\n\n"
                      "| model | PSNR dB | PSNR model dB | mismatch % | mismatch model % | camera | lights | note |\n"
                      "|---|---|---|---|---|---|---|---|\n")
         for r in rows:

@@ -208,12 +208,9 @@ def features(doc):
         for p in m.get("primitives", []):
             if any(a.startswith("COLOR_") and a != "COLOR_0" for a in p.get("attributes", {})):
                 out.add("vertex colour sets past COLOR_0")
-            if p.get("targets"):
-                out.add("morph targets")
-            if p.get("mode", 4) != 4:
-                out.add("non-triangle primitives")
-    if doc.get("skins"):
-        out.add("skins")
+            # Morph targets (default weights), skins (rest pose), strips and fans are drawn.
+            if p.get("mode", 4) < 4:
+                out.add("points or lines")
     if doc.get("animations"):
         out.add("animations (rest pose compared)")
     return sorted(out)
