@@ -32,6 +32,10 @@ include(cmake/FacetGlad.cmake)
 find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(assimp REQUIRED)
+# KHR_draco_mesh_compression (core/scene/gltf_draco.cpp); Debian's libassimp-dev depends on it already.
+find_package(draco REQUIRED)
+# EXT_meshopt_compression (core/scene/gltf_meshopt.cpp).
+find_package(meshoptimizer REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(tinyexr REQUIRED)
 find_package(embree 3 REQUIRED)

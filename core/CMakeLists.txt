@@ -8,5 +8,6 @@ add_library(facet_core STATIC ${FACET_CORE_SOURCES} ${FACET_BUILD_PATHS_CPP})
 facet_target_defaults(facet_core)
 target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(facet_core PUBLIC GLM_FORCE_SILENT_WARNINGS)
-target_link_libraries(facet_core PUBLIC facet_glad glm::glm glfw assimp::assimp
+target_link_libraries(facet_core PUBLIC facet_glad glm::glm glfw assimp::assimp draco::draco
+                      meshoptimizer::meshoptimizer
                       PkgConfig::STB tinyexr::tinyexr embree Threads::Threads)

@@ -19,7 +19,7 @@ done
 packages=(
   build-essential cmake ninja-build pkg-config git ccache
   clang libclang-rt-14-dev                 # fuzzers + sanitizers
-  libglm-dev libglfw3-dev libassimp-dev nlohmann-json3-dev libstb-dev doctest-dev
+  libglm-dev libglfw3-dev libassimp-dev libdraco-dev libmeshoptimizer-dev nlohmann-json3-dev libstb-dev doctest-dev
   libegl-dev libegl1-mesa-dev libgl-dev libgl1-mesa-dri libglx-mesa0 mesa-utils
   python3 python3-glad                     # glad is generated at build time
   libtinyexr-dev                           # EXR dumps

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/log.h"
+#include "core/scene/gltf_meshopt.h"
 #include "core/scene/import.h"
 
 namespace facet {
@@ -171,16 +172,27 @@ static ViewBytes view_bytes(const json& doc, const GltfBuffers& buffers, std::in
     if (!v.is_object()) a.fail(vp, "expected an object");
     const std::int64_t buf = int_or(v, "buffer", -1);
     if (buf < 0 || std::size_t(buf) >= buffers.data.size()) a.fail(vp + "/buffer", "expected a buffer index");
-    if (buffers.missing[std::size_t(buf)]) {
-        const bool meshopt = v.contains("extensions") && v["extensions"].is_object() &&
-                             v["extensions"].contains("EXT_meshopt_compression");
-        a.fail(vp, meshopt ? log::format("compressed with EXT_meshopt_compression, which Facet does not decode, and "
-                                         "buffer {} holds no uncompressed fallback", buf)
-                           : log::format("buffer {} has no data (no uri)", buf));
-    }
-    const auto& bytes = buffers.data[std::size_t(buf)];
     const std::int64_t off = std::max<std::int64_t>(0, int_or(v, "byteOffset", 0));
     const std::int64_t len = int_or(v, "byteLength", -1);
+    if (v.contains("extensions") && v["extensions"].is_object() && v["extensions"].contains("EXT_meshopt_compression")) {
+        // Decoded from the compressed buffer; the view's own buffer is only the fallback.
+        auto it = buffers.decoded_views.find(view);
+        if (it == buffers.decoded_views.end())
+            it = buffers.decoded_views
+                     .emplace(view, decode_meshopt_view(v["extensions"]["EXT_meshopt_compression"], buffers, a.name(),
+                                                        vp + "/extensions/EXT_meshopt_compression"))
+                     .first;
+        if (len < 0 || std::uint64_t(len) > it->second.size())
+            a.fail(vp, log::format("byteLength {} is more than the {} bytes EXT_meshopt_compression decodes to", len,
+                                   it->second.size()));
+        ViewBytes out;
+        out.data = it->second.data();
+        out.size = std::size_t(len);
+        out.stride = std::size_t(std::max<std::int64_t>(0, int_or(v, "byteStride", 0)));
+        return out;
+    }
+    if (buffers.missing[std::size_t(buf)]) a.fail(vp, log::format("buffer {} has no data (no uri)", buf));
+    const auto& bytes = buffers.data[std::size_t(buf)];
     if (len < 0 || std::uint64_t(off) + std::uint64_t(len) > bytes.size())
         a.fail(vp, log::format("bytes {}..{} lie outside buffer {} ({} bytes)", off, off + len, buf, bytes.size()));
     ViewBytes out;
@@ -261,6 +273,11 @@ FloatAccessor GltfAccessors::floats(std::int64_t index, const char* expect_type,
         }
     }
     return out;
+}
+
+std::span<const std::uint8_t> GltfAccessors::view(std::int64_t index, const std::string& use) const {
+    const ViewBytes vb = view_bytes(doc_, buffers_, index, *this, use);
+    return {vb.data, vb.size};
 }
 
 std::vector<std::uint32_t> GltfAccessors::indices(std::int64_t index, const std::string& use) const {

@@ -6,6 +6,7 @@
 // SceneError naming the file and the JSON pointer, never a read outside a buffer.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ namespace facet {
 struct GltfBuffers {
     std::vector<std::vector<std::uint8_t>> data;
     std::vector<char> missing;  // 1 where a buffer has no bytes to read (see above)
+    // EXT_meshopt_compression views, decoded once when first read (gltf_meshopt.h).
+    mutable std::map<std::int64_t, std::vector<std::uint8_t>> decoded_views;
 };
 
 // `bytes` is the whole file. `base_dir` empty: external buffers cannot be resolved.
@@ -42,7 +45,10 @@ public:
     FloatAccessor floats(std::int64_t index, const char* expect_type, const std::string& use) const;
     // An index accessor (unsigned integer SCALAR) as 32-bit indices.
     std::vector<std::uint32_t> indices(std::int64_t index, const std::string& use) const;
+    // The bytes of bufferView `index` (a Draco payload), checked to lie in its buffer.
+    std::span<const std::uint8_t> view(std::int64_t index, const std::string& use) const;
     [[noreturn]] void fail(const std::string& pointer, const std::string& what) const;
+    const std::string& name() const { return name_; }
 
 private:
     const nlohmann::json& doc_;

@@ -2,6 +2,7 @@
 #include "core/scene/gltf_assimp_input.h"
 
 #include <cstring>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -21,16 +22,59 @@ void drop_extension(json& doc, const char* list, const std::string& name) {
     *it = kept;
 }
 
-void strip(json& doc) {
+// Every primitive's geometry becomes one shared 3-vertex dummy: Assimp still meets each primitive
+// (its material and mode, so its material order is the one GltfInfo replays) but reads no
+// accessor of the file; only the buffers and views that images need are kept (a .glb's buffer 0,
+// its BIN chunk, keeps index 0).
+void strip(json& doc, bool is_glb) {
     doc.erase("skins");
     doc.erase("animations");
-    drop_extension(doc, "extensionsUsed", "KHR_draco_mesh_compression");
-    drop_extension(doc, "extensionsRequired", "KHR_draco_mesh_compression");
+    for (const char* ext : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization",
+                            "EXT_mesh_gpu_instancing"}) {
+        drop_extension(doc, "extensionsUsed", ext);
+        drop_extension(doc, "extensionsRequired", ext);
+    }
+    const json views = doc.contains("bufferViews") && doc["bufferViews"].is_array() ? doc["bufferViews"] : json::array();
+    const json buffers = doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"] : json::array();
+    json new_views = json::array(), new_buffers = json::array();
+    std::map<std::int64_t, std::int64_t> view_map, buffer_map;
+    if (is_glb && !buffers.empty()) {
+        new_buffers.push_back(buffers[0]);
+        buffer_map[0] = 0;
+    }
+    if (auto images = doc.find("images"); images != doc.end() && images->is_array())
+        for (auto& im : *images) {
+            if (!im.is_object() || !im.contains("bufferView") || !im["bufferView"].is_number_integer()) continue;
+            const std::int64_t v = im["bufferView"].get<std::int64_t>();
+            if (v < 0 || std::size_t(v) >= views.size()) continue;  // validated already; kept safe
+            if (!view_map.count(v)) {
+                json view = views[std::size_t(v)];
+                view.erase("extensions");
+                const std::int64_t b = view.value("buffer", std::int64_t(0));
+                if (!buffer_map.count(b) && b >= 0 && std::size_t(b) < buffers.size()) {
+                    buffer_map[b] = std::int64_t(new_buffers.size());
+                    new_buffers.push_back(buffers[std::size_t(b)]);
+                }
+                view["buffer"] = buffer_map[b];
+                view_map[v] = std::int64_t(new_views.size());
+                new_views.push_back(view);
+            }
+            im["bufferView"] = view_map[v];
+        }
+    // The dummy: 3 zero positions in a 36-byte data uri.
+    new_buffers.push_back({{"byteLength", 36}, {"uri", "data:application/octet-stream;base64,"
+                                                       "AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"}});
+    new_views.push_back({{"buffer", new_buffers.size() - 1}, {"byteLength", 36}});
+    doc["buffers"] = new_buffers;
+    doc["bufferViews"] = new_views;
+    doc["accessors"] = json::array({{{"bufferView", new_views.size() - 1}, {"componentType", 5126}, {"count", 3},
+                                     {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {0, 0, 0}}}});
     if (auto nodes = doc.find("nodes"); nodes != doc.end() && nodes->is_array())
         for (auto& n : *nodes)
             if (n.is_object()) {
                 n.erase("skin");
                 n.erase("weights");
+                if (auto e = n.find("extensions"); e != n.end() && e->is_object()) e->erase("EXT_mesh_gpu_instancing");
             }
     if (auto meshes = doc.find("meshes"); meshes != doc.end() && meshes->is_array())
         for (auto& m : *meshes) {
@@ -41,13 +85,9 @@ void strip(json& doc) {
             for (auto& p : *prims) {
                 if (!p.is_object()) continue;
                 p.erase("targets");
-                if (auto e = p.find("extensions"); e != p.end() && e->is_object()) e->erase("KHR_draco_mesh_compression");
-                auto attrs = p.find("attributes");
-                if (attrs == p.end() || !attrs->is_object()) continue;
-                json kept = json::object();
-                for (auto it = attrs->begin(); it != attrs->end(); ++it)
-                    if (it.key().rfind("JOINTS_", 0) != 0 && it.key().rfind("WEIGHTS_", 0) != 0) kept[it.key()] = it.value();
-                *attrs = kept;
+                p.erase("indices");
+                p.erase("extensions");
+                p["attributes"] = {{"POSITION", 0}};
             }
         }
 }
@@ -63,7 +103,7 @@ void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
 std::vector<std::uint8_t> gltf_for_assimp(std::span<const std::uint8_t> bytes, bool is_glb) {
     if (!is_glb) {
         json doc = json::parse(bytes.begin(), bytes.end());
-        strip(doc);
+        strip(doc, false);
         const std::string text = doc.dump();
         return std::vector<std::uint8_t>(text.begin(), text.end());
     }
@@ -72,7 +112,7 @@ std::vector<std::uint8_t> gltf_for_assimp(std::span<const std::uint8_t> bytes, b
     std::memcpy(&json_len, bytes.data() + 12, 4);
     const auto* j = bytes.data() + 20;
     json doc = json::parse(j, j + json_len);
-    strip(doc);
+    strip(doc, true);
     std::string text = doc.dump();
     while (text.size() % 4) text.push_back(' ');  // chunks are 4-byte aligned, JSON padded with spaces
     const std::size_t rest = 20 + std::size_t(json_len);  // the chunks after JSON, copied as they are

@@ -1,10 +1,11 @@
 #pragma once
 // The copy of a glTF file that Assimp reads. Facet reads glTF geometry itself
-// (gltf_geometry.h) and takes only materials, textures and the node order from Assimp, so the
-// copy drops what Assimp would only mis-read or crash on: skins (Debian's Assimp 5.2.5 crashes,
-// SIGSEGV, on a skin without inverseBindMatrices), animations, morph targets and weights,
-// JOINTS_n / WEIGHTS_n, and Draco compression (Assimp would decode the payload; Facet draws the
-// uncompressed fallback). Nodes, meshes, primitives and materials keep their indices.
+// (gltf_geometry.h) and takes only materials and textures from Assimp, so the copy has no
+// geometry Assimp could mis-read or crash on: every primitive points at one 3-vertex dummy, and
+// skins (Debian's Assimp 5.2.5 crashes, SIGSEGV, on a skin without inverseBindMatrices),
+// animations, morph targets, Draco / meshopt / quantization and the file's accessors are gone
+// (Assimp would also fail on Draco-only or meshopt-only data, which Facet decodes itself).
+// Nodes, meshes, primitives, materials and images keep their indices.
 #include <cstdint>
 #include <span>
 #include <vector>

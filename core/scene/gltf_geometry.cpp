@@ -16,6 +16,7 @@
 #include "core/log.h"
 #include "core/scene/gltf_accessor.h"
 #include "core/scene/gltf_deform.h"
+#include "core/scene/gltf_draco.h"
 #include "core/scene/tangents.h"
 
 namespace facet {
@@ -218,21 +219,39 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
     }
     const json& attrs = prim["attributes"];
     auto attr = [&](const std::string& key) { return int_or(attrs, key.c_str(), -1); };
+    // KHR_draco_mesh_compression: the attributes it names (and the indices) come from the
+    // payload; the accessors only describe them.
+    DracoPrimitive draco;
+    bool compressed = false;
     if (auto e = prim.find("extensions"); e != prim.end() && e->is_object() && e->contains("KHR_draco_mesh_compression")) {
-        const auto pos = attr("POSITION");
-        const json& a = doc_["accessors"][std::size_t(pos)];
-        if (!a.contains("bufferView") && !a.contains("sparse"))
-            acc_.fail(pp + "/extensions/KHR_draco_mesh_compression",
-                      "compressed with KHR_draco_mesh_compression, which Facet does not decode, and the primitive "
-                      "has no uncompressed fallback");
+        const json& d = (*e)["KHR_draco_mesh_compression"];
+        const std::string dp = pp + "/extensions/KHR_draco_mesh_compression";
+        if (!d.is_object()) acc_.fail(dp, "expected an object");
+        const auto view = int_or(d, "bufferView", -1);
+        if (view < 0) acc_.fail(dp + "/bufferView", "expected a bufferView index");
+        draco = decode_draco(acc_.view(view, dp + "/bufferView"), d.contains("attributes") ? d["attributes"] : json::object(),
+                             name_, dp);
+        compressed = true;
     }
+    auto fetch = [&](const std::string& key, const char* type) -> FloatAccessor {
+        if (compressed) {
+            if (auto it = draco.attributes.find(key); it != draco.attributes.end()) {
+                static const std::map<std::string, int> kComponents = {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}};
+                const auto want = kComponents.find(type);
+                if (want != kComponents.end() && it->second.components != want->second)
+                    acc_.fail(pp + "/extensions/KHR_draco_mesh_compression/attributes/" + key,
+                              log::format("{} components decoded, {} needs {}", it->second.components, type, want->second));
+                return it->second;
+            }
+        }
+        return acc_.floats(attr(key), type, pp + "/attributes/" + key);
+    };
 
-    const FloatAccessor pos = acc_.floats(attr("POSITION"), "VEC3", pp + "/attributes/POSITION");
+    const FloatAccessor pos = fetch("POSITION", "VEC3");
     const std::size_t n = pos.count;
     auto read = [&](const char* key, const char* type) -> FloatAccessor {
-        const auto a = attr(key);
-        if (a < 0) return {};
-        FloatAccessor f = acc_.floats(a, type, pp + "/attributes/" + key);
+        if (attr(key) < 0) return {};
+        FloatAccessor f = fetch(key, type);
         if (f.count != n)
             acc_.fail(pp + "/attributes/" + key, log::format("{} elements, POSITION has {}", f.count, n));
         return f;
@@ -269,7 +288,7 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         }
     }
     if (const auto c = attr("COLOR_0"); c >= 0) {
-        const FloatAccessor col = acc_.floats(c, "", pp + "/attributes/COLOR_0");
+        const FloatAccessor col = fetch("COLOR_0", "");
         if (col.count != n || (col.components != 3 && col.components != 4))
             acc_.fail(pp + "/attributes/COLOR_0", "expected a VEC3 or VEC4 accessor with one colour per vertex");
         mesh.colors.resize(n);
@@ -283,8 +302,8 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
 
     // Triangles from the indices (or the vertex order), strips and fans unrolled.
     std::vector<std::uint32_t> idx;
-    if (const auto ia = int_or(prim, "indices", -1); ia >= 0) {
-        idx = acc_.indices(ia, pp + "/indices");
+    if (const auto ia = int_or(prim, "indices", -1); ia >= 0 || compressed) {
+        idx = compressed ? std::move(draco.indices) : acc_.indices(ia, pp + "/indices");
         for (std::size_t k = 0; k < idx.size(); ++k)
             if (idx[k] >= n)
                 acc_.fail(pp + "/indices", log::format("index {} is {}, the primitive has {} vertices", k, idx[k], n));
@@ -416,11 +435,10 @@ void Builder::instances() {
     // Built once per (mesh, skin, weights): instancing shares the unskinned, unmorphed meshes.
     std::map<std::tuple<std::int64_t, std::int64_t, std::vector<float>>, std::vector<int>> built;
     std::set<std::int64_t> morphed;
-    // Depth first, the last child first: the order Assimp gave, which earlier tests and
-    // pictures were made with.
+    // Depth first, the last child (and the last root) first: the order the Assimp path drew
+    // instances in, which earlier tests and pictures were made with.
     std::vector<std::size_t> stack;
     for (const auto& r : array_of(scenes[std::size_t(si)], "nodes")) stack.push_back(std::size_t(r.get<std::int64_t>()));
-    std::reverse(stack.begin(), stack.end());
     std::vector<std::size_t> order;
     while (!stack.empty()) {
         const std::size_t ni = stack.back();

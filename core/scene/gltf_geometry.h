@@ -3,8 +3,9 @@
 // draws, in the rest pose the file defines (morph targets at their default weights, the node's
 // `weights` overriding the mesh's; skins applied with the joints' node transforms, the skinned
 // node's own transform ignored as glTF says), quantized attributes (KHR_mesh_quantization),
-// sparse accessors, triangle strips and fans, flat normals where a primitive has none, and each
-// material's texCoord sets remapped into Facet's two uv slots. Assimp still reads the materials.
+// sparse accessors, KHR_draco_mesh_compression (gltf_draco.h), triangle strips and fans, flat
+// normals where a primitive has none, and each material's texCoord sets remapped into Facet's two
+// uv slots. Assimp still reads the materials (from gltf_assimp_input.h's copy).
 #include <array>
 #include <cstdint>
 #include <filesystem>

@@ -51,11 +51,9 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"KHR_materials_emissive_strength", {Support::Supported, "emissive strength"}},
         {"KHR_lights_punctual",
          {Support::Supported, "directional lights (point and spot lights are listed apart)"}},
-        // Facet reads glTF geometry itself (gltf_geometry.cpp) and decodes neither: a file
-        // requiring one exits 2 naming it; one that only uses it draws the uncompressed fallback.
-        {"KHR_draco_mesh_compression",
-         {Support::Ignored, "not decoded: the uncompressed fallback accessors are drawn (an error where a "
-                            "primitive has none)"}},
+        // Facet reads glTF geometry itself (gltf_geometry.cpp): Draco through Debian's libdraco,
+        // meshopt through Debian's libmeshoptimizer.
+        {"KHR_draco_mesh_compression", {Support::Supported, "decoded (libdraco)"}},
         {"KHR_materials_pbrSpecularGlossiness",
          {Support::Partial,
           "the diffuse texture is used as base colour; diffuse factor, specular and "
@@ -77,9 +75,7 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"EXT_texture_webp", {Support::Ignored, "WebP images are not decoded"}},
         {"KHR_mesh_quantization",
          {Support::Supported, "quantized (normalized or integer) attributes are dequantized"}},
-        {"EXT_meshopt_compression",
-         {Support::Ignored, "not decoded: the uncompressed fallback buffers are drawn (an error where a view "
-                            "has none)"}},
+        {"EXT_meshopt_compression", {Support::Supported, "decoded (libmeshoptimizer)"}},
         {"EXT_mesh_gpu_instancing",
          {Support::Ignored, "only the node itself is drawn, not its instances"}},
         {"KHR_animation_pointer", {Support::Ignored, "animations are not played"}},
