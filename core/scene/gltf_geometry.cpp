@@ -247,6 +247,13 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         return acc_.floats(attr(key), type, pp + "/attributes/" + key);
     };
 
+    // Positions that are all zeros (no bufferView, no sparse, not compressed) draw nothing, and a
+    // count of millions would only cost memory (gltf_json.cpp bounds such counts at 2^24).
+    if (!compressed || !draco.attributes.count("POSITION")) {
+        const json& a = doc_["accessors"][std::size_t(attr("POSITION"))];
+        if (!a.contains("bufferView") && !a.contains("sparse"))
+            acc_.fail(pp + "/attributes/POSITION", "the accessor has no data (no bufferView, no sparse, no compression)");
+    }
     const FloatAccessor pos = fetch("POSITION", "VEC3");
     const std::size_t n = pos.count;
     auto read = [&](const char* key, const char* type) -> FloatAccessor {

@@ -170,4 +170,10 @@ TEST_CASE("glTF geometry errors name the file and the JSON pointer") {
     e = import_error(w2.write(dir, "joint.gltf"));
     CHECK(e.find("joint.gltf: /meshes/0/primitives/0/attributes/JOINTS_0: vertex 1 names joint 5, skin 0 has 1") !=
           std::string::npos);
+
+    // Positions with no data at all (zeros by the spec) are refused rather than drawn as nothing.
+    test::GltfWriter w3;
+    one_primitive(w3, {{"POSITION", w3.accessor(-1, 5126, "VEC3", 3)}});
+    e = import_error(w3.write(dir, "empty.gltf"));
+    CHECK(e.find("empty.gltf: /meshes/0/primitives/0/attributes/POSITION: the accessor has no data") != std::string::npos);
 }
