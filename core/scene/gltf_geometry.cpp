@@ -66,9 +66,10 @@ glm::mat4 local_matrix(const json& node) {
     const glm::vec4 t = vec("translation", 3, glm::vec4(0.0f));
     const glm::vec4 q = vec("rotation", 4, glm::vec4(0, 0, 0, 1));
     const glm::vec4 s = vec("scale", 3, glm::vec4(1.0f));
+    // Not re-normalized: a file's slightly non-unit quaternion (TextureEncodingTest's
+    // (0, 0, 0.707, 0.707)) gives the matrix Assimp and the Khronos renderer build from it.
     glm::quat rot(q.w, q.x, q.y, q.z);
-    const float len = glm::length(q);
-    rot = len > 0.0f ? rot / len : glm::quat(1, 0, 0, 0);
+    if (!(glm::length(q) > 0.0f)) rot = glm::quat(1, 0, 0, 0);
     return glm::translate(glm::mat4(1.0f), glm::vec3(t)) * glm::mat4_cast(rot) *
            glm::scale(glm::mat4(1.0f), glm::vec3(s));
 }
