@@ -50,8 +50,9 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"KHR_materials_emissive_strength", {Support::Supported, "emissive strength"}},
         {"KHR_lights_punctual",
          {Support::Supported, "directional, point and spot lights (each kind is listed apart)"}},
-        {"KHR_draco_mesh_compression",
-         {Support::Partial, "decoded by Assimp's Draco support; not tested with Facet"}},
+        // Facet reads glTF geometry itself (gltf_geometry.cpp): Draco through Debian's libdraco,
+        // meshopt through Debian's libmeshoptimizer.
+        {"KHR_draco_mesh_compression", {Support::Supported, "decoded (libdraco)"}},
         {"KHR_materials_pbrSpecularGlossiness",
          {Support::Supported,
           "diffuse, specular and glossiness (factors and textures), shaded as a dielectric with "
@@ -73,8 +74,9 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
          {Support::Supported, "the default materials; --variant NAME (render) or the panel picks one"}},
         {"KHR_texture_basisu", {Support::Ignored, "KTX2 / Basis images are not decoded"}},
         {"EXT_texture_webp", {Support::Ignored, "WebP images are not decoded"}},
-        {"KHR_mesh_quantization", {Support::Ignored, "quantized attributes are not dequantized"}},
-        {"EXT_meshopt_compression", {Support::Ignored, "compressed buffers are not decoded"}},
+        {"KHR_mesh_quantization",
+         {Support::Supported, "quantized (normalized or integer) attributes are dequantized"}},
+        {"EXT_meshopt_compression", {Support::Supported, "decoded (libmeshoptimizer)"}},
         {"EXT_mesh_gpu_instancing",
          {Support::Ignored, "only the node itself is drawn, not its instances"}},
         {"KHR_animation_pointer", {Support::Ignored, "animations are not played"}},

@@ -121,8 +121,9 @@ TEST_CASE("the Host recompiles when the light count, kinds or shadow casters cha
 
     lights.push_back(new_light(LightType::Point, host.scene().bounds, 2));
     CHECK(host.lights_changed());
-    CHECK(host.plan().options.shadow_lights == 3);
-    CHECK(host.plan().find_pass("shadow[2]") >= 0);
+    CHECK(host.plan().options.repeat_sets.at("shadow_lights") == 2);
+    CHECK(host.plan().options.repeat_sets.at("point_shadow_lights") == 1);
+    CHECK(host.plan().find_pass("point_shadow[0]") >= 0);
 
     // Values the passes read every frame: no recompile.
     lights[2].position += glm::vec3(1, 0, 0);
@@ -130,20 +131,22 @@ TEST_CASE("the Host recompiles when the light count, kinds or shadow casters cha
     set_range(lights[2], 4.0f);
     CHECK_FALSE(host.lights_changed());
 
-    // A kind change keeps the shadow count but not the layout: recompiled (prepare() again).
+    // A kind change moves the light to the other shadow set: recompiled (prepare() again).
     change_light_type(lights[2], LightType::Spot, host.scene().bounds);
     CHECK(host.lights_changed());
-    CHECK(host.plan().options.shadow_lights == 3);
+    CHECK(host.plan().options.repeat_sets.at("shadow_lights") == 3);
+    CHECK(host.plan().options.repeat_sets.at("point_shadow_lights") == 0);
+    CHECK(host.plan().find_pass("shadow[2]") >= 0);
 
     // Which lights cast shadows: 2 → the plan follows; then removing the non-caster at index 0
     // keeps the count (2) but moves the casters' indices: recompiled too.
     lights[0].casts_shadow = false;
     CHECK(host.lights_changed());
-    CHECK(host.plan().options.shadow_lights == 2);
+    CHECK(host.plan().options.repeat_sets.at("shadow_lights") == 2);
     CHECK(host.plan().find_pass("shadow[2]") < 0);
     lights.erase(lights.begin());
     CHECK(host.lights_changed());
-    CHECK(host.plan().options.shadow_lights == 2);
+    CHECK(host.plan().options.repeat_sets.at("shadow_lights") == 2);
     CHECK_FALSE(host.lights_changed());
 }
 
