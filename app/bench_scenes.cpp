@@ -17,7 +17,7 @@ BenchScene builtin_scene() {
     BenchScene s;
     s.name = "builtin";
     s.scene = make_default_scene();
-    s.camera = choose_camera(s.scene, SceneSetup{});
+    s.camera = choose_camera(s.scene, SceneSetup{}, 16.0f / 9.0f);
     return s;
 }
 
@@ -43,7 +43,12 @@ std::vector<BenchScene> asset_scenes(const std::filesystem::path& dir) {
         BenchScene s;
         s.name = name;
         s.scene = load_scene(setup);  // the same import and default lights as `facet render --scene`
-        s.camera = choose_camera(s.scene, setup);
+        // The view the recorded sweeps (docs/bench) were measured from, pinned: the old
+        // default orbit of a file without a camera (from the front, 10° up, the bounding
+        // sphere filling 1/1.1 of the height), not today's framing view.
+        s.camera = s.scene.uses_default_camera
+                       ? orbit_camera(s.scene.bounds, 0.0f, 10.0f, 1.1f / std::sin(glm::radians(22.5f)))
+                       : choose_camera(s.scene, setup, 16.0f / 9.0f);
         out.push_back(std::move(s));
     }
     return out;

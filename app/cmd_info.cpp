@@ -35,13 +35,9 @@ const CommandSpec& info_spec() {
 
 namespace {
 
-// The import gives Facet's own lights / camera when the file has none (scene.cpp names them).
-bool default_lights(const Scene& s) {
-    return s.lights.size() == 2 && s.lights[0].name == "key" && s.lights[1].name == "fill";
-}
-bool default_camera(const Scene& s) {
-    return s.cameras.size() == 1 && s.cameras[0].name == "orbit";
-}
+// The import gives Facet's own lights / camera when the file has none (and says so).
+bool default_lights(const Scene& s) { return s.uses_default_lights; }
+bool default_camera(const Scene& s) { return s.uses_default_camera; }
 
 std::string section_of(const FileFeature& f) {
     if (f.kind == "extension") return "extensions";

@@ -12,7 +12,58 @@
 
 namespace facet::app {
 
-bool is_procedural_env(const std::string& env) { return env == "sky" || env == "uniform"; }
+bool is_procedural_env(const std::string& env) {
+    return env == "sky" || env == "uniform" || env == kNeutralEnv;
+}
+
+bool choose_default_environment(PipelineSetup& pipeline, const SceneSetup& setup,
+                                const Scene& scene) {
+    if (pipeline.env || pipeline.env_off || pipeline.pipeline_given || !setup.lights.empty() ||
+        !scene.uses_default_lights)
+        return false;
+    pipeline.env = kNeutralEnv;
+    pipeline.path = default_ibl_pipeline_path().string();
+    return true;
+}
+
+namespace {
+
+// What apply_environment() sets for the neutral environment (see its comment).
+struct BakeSize {
+    const char* type;
+    const char* param;
+    int value;
+};
+constexpr BakeSize kNeutralSizes[] = {{"EnvironmentCubemap", "size", 64},
+                                      {"SpecularPrefilter", "size", 64},
+                                      {"SpecularPrefilter", "samples", 128}};
+
+bool is_neutral(const graph::PassDesc& env_pass) {
+    const auto file = env_pass.params.find("file");
+    const auto proc = env_pass.params.find("procedural");
+    const auto str = [](const graph::ParamEntry& p) {
+        return p.value.is_string() ? p.value.get<std::string>() : std::string();
+    };
+    return (file == env_pass.params.end() || str(file->second).empty()) &&
+           proc != env_pass.params.end() && str(proc->second) == kNeutralEnv;
+}
+
+// Sets (neutral) or drops (leaving it) the neutral environment's bake sizes on every pass.
+void neutral_sizes(graph::PipelineDesc& desc, bool set) {
+    for (auto& pass : desc.passes)
+        for (const auto& s : kNeutralSizes) {
+            if (pass.type != s.type) continue;
+            if (set) {
+                pass.params[s.param] = {s.value, {}};
+            } else if (auto it = pass.params.find(s.param); it != pass.params.end()) {
+                const auto& v = it->second.value;
+                if (v.is_number_integer() && v.get<int>() == s.value)
+                    pass.params.erase(it);  // back to the type's default
+            }
+        }
+}
+
+}  // namespace
 
 std::filesystem::path default_ibl_pipeline_path() {
     return facet_root() / "pipelines" / "forward_ibl.json";
@@ -42,7 +93,9 @@ void check_env(const std::string& env) {
 bool apply_environment(graph::PipelineDesc& desc, const std::optional<std::string>& env,
                        bool no_cache, std::string& message) {
     const auto& registry = passes::builtin_registry();
-    bool found = false;
+    bool found = false, was_neutral = false;
+    for (const auto& pass : desc.passes)
+        was_neutral = was_neutral || (pass.type == "EnvironmentCubemap" && is_neutral(pass));
     for (auto& pass : desc.passes) {
         const graph::PassType* type = registry.find(pass.type);
         if (!type) continue;  // the compiler reports it
@@ -62,6 +115,8 @@ bool apply_environment(graph::PipelineDesc& desc, const std::optional<std::strin
             }
         }
     }
+    if (env && found && *env == kNeutralEnv) neutral_sizes(desc, true);
+    else if (env && found && was_neutral) neutral_sizes(desc, false);
     if (env && !found) {
         message = "--env " + *env + ": pipeline '" + desc.file +
                   "' has no EnvironmentCubemap pass (leave out --pipeline to use "

@@ -6,13 +6,28 @@
 #include <optional>
 #include <string>
 
+#include "app/setup.h"
+#include "core/scene/scene.h"
 #include "graph/pipeline_desc.h"
 
 namespace facet::app {
 
-// `--env sky` / `--env uniform`: a procedural environment, no file needed (a file literally
-// named so is reached as ./sky).
+// `--env sky` / `--env uniform` / `--env neutral`: a procedural environment, no file needed (a
+// file literally named so is reached as ./sky).
 bool is_procedural_env(const std::string& env);
+
+// The environment of a model with no lights of its own: a grey studio with two soft boxes
+// (shaders/ibl/environment.comp), lit together with the key + fill lights.
+inline constexpr const char* kNeutralEnv = "neutral";
+// `--env none`: no environment, not even the neutral default (the lights and a constant ambient).
+inline constexpr const char* kNoEnv = "none";
+
+// Model-viewer lighting for a file with no lights of its own: when neither --env nor --pipeline
+// nor --light was given and the import fell back to default_lights(), the pipeline becomes
+// pipelines/forward_ibl.json with the neutral environment. Returns whether it did (the Host logs
+// it). The built-in scene keeps its designed lights (uses_default_lights is false there).
+bool choose_default_environment(PipelineSetup& pipeline, const SceneSetup& setup,
+                                const Scene& scene);
 
 // The pipeline used when --env is given without --pipeline: pipelines/forward_ibl.json.
 std::filesystem::path default_ibl_pipeline_path();
@@ -22,7 +37,10 @@ std::filesystem::path default_ibl_pipeline_path();
 void check_env(const std::string& env);
 
 // Sets the environment on every EnvironmentCubemap pass and (no_cache) `no_cache` on every pass
-// that declares it. Returns false when an environment is given but the pipeline has no
+// that declares it. The neutral environment also gets its small bake sizes (environment cube
+// 64², prefiltered 64² at 128 samples: it is smooth, so they resolve it, and its first-run
+// precompute stays a fraction of a second); switching from it to another environment drops
+// them again. Returns false when an environment is given but the pipeline has no
 // EnvironmentCubemap pass (then `message` says so).
 bool apply_environment(graph::PipelineDesc& desc, const std::optional<std::string>& env,
                        bool no_cache, std::string& message);

@@ -79,9 +79,13 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
         config_.screen.width > kMaxRenderEdge || config_.screen.height > kMaxRenderEdge)
         throw input_error("render size " + std::to_string(config_.screen.width) + "x" +
                           std::to_string(config_.screen.height) + " is outside 1..16384");
-    pipeline_path_ = config_.pipeline.path;
     if (config_.pipeline.env) check_env(*config_.pipeline.env);  // exit 2 before any work
     scene_ = app::load_scene(config_.scene);
+    if (choose_default_environment(config_.pipeline, config_.scene, scene_))
+        log::info("{}: no lights of its own: lit by the neutral studio environment and the key + "
+                  "fill lights (pipelines/forward_ibl.json; --env none for the lights alone)",
+                  display_path(config_.scene.path));
+    pipeline_path_ = config_.pipeline.path;
     camera_ = initial_camera();
 
     graph::PipelineDesc desc;
@@ -123,7 +127,8 @@ graph::CompileOptions Host::compile_options() const {
 }
 
 Camera Host::initial_camera() const {
-    return choose_camera(scene_, config_.scene);
+    return choose_camera(scene_, config_.scene,
+                         float(config_.screen.width) / float(config_.screen.height));
 }
 
 bool Host::load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) const {

@@ -6,6 +6,7 @@
 #include "app/errors.h"
 #include "core/log.h"
 #include "core/scene/default_scene.h"
+#include "core/scene/framing.h"
 #include "core/scene/import.h"
 
 namespace facet::app {
@@ -31,6 +32,7 @@ Scene load_scene(const SceneSetup& setup) {
     }
     if (!setup.lights.empty()) {
         scene.lights.clear();
+        scene.uses_default_lights = false;
         for (std::size_t i = 0; i < setup.lights.size(); ++i) {
             const auto& l = setup.lights[i];
             auto light = light_from_angles(l.azimuth_deg, l.elevation_deg, l.lux, l.color);
@@ -41,9 +43,12 @@ Scene load_scene(const SceneSetup& setup) {
     return scene;
 }
 
-Camera choose_camera(const Scene& scene, const SceneSetup& setup) {
+Camera choose_camera(const Scene& scene, const SceneSetup& setup, float aspect) {
+    FramingOptions framing;
+    framing.yaw_deg = kDefaultOrbitYaw;
     if (setup.camera) {
         const int n = *setup.camera;
+        if (n == 0 && scene.uses_default_camera) return framing_camera(scene, aspect, framing);
         if (n < 0 || std::size_t(n) >= scene.cameras.size())
             throw input_error("--camera " + std::to_string(n) + ": " +
                               (scene.cameras.empty()
@@ -53,11 +58,17 @@ Camera choose_camera(const Scene& scene, const SceneSetup& setup) {
                                          std::to_string(scene.cameras.size() - 1)));
         return scene.cameras[std::size_t(n)];
     }
-    if (setup.orbit)
-        return orbit_camera(scene.bounds, setup.orbit->yaw_deg, setup.orbit->pitch_deg,
-                            setup.orbit->distance_radii.value_or(kDefaultOrbitDistance));
-    if (!scene.cameras.empty()) return scene.cameras.front();
-    return orbit_camera(scene.bounds, kDefaultOrbitYaw, kDefaultOrbitPitch, kDefaultOrbitDistance);
+    if (setup.orbit) {
+        if (setup.orbit->distance_radii)
+            return orbit_camera(scene.bounds, setup.orbit->yaw_deg, setup.orbit->pitch_deg,
+                                *setup.orbit->distance_radii);
+        framing.yaw_deg = setup.orbit->yaw_deg;
+        framing.pitch_deg = setup.orbit->pitch_deg;
+        return framing_camera(scene, aspect, framing);
+    }
+    // The import's framing camera was fitted for 16:9: refit it for this output.
+    if (!scene.cameras.empty() && !scene.uses_default_camera) return scene.cameras.front();
+    return framing_camera(scene, aspect, framing);
 }
 
 LightAngles angles_of(const DirectionalLight& light) {

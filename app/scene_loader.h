@@ -10,14 +10,20 @@ namespace facet::app {
 // file that cannot be read.
 Scene load_scene(const SceneSetup& setup);
 
-// --camera N: the file's camera N; --orbit: an orbit camera around the bounds; neither: the
-// scene's first camera, or the framing orbit when it has none. Throws CliError(2) for a
-// --camera index the scene does not have.
-Camera choose_camera(const Scene& scene, const SceneSetup& setup);
+// --camera N: the file's camera N; --orbit YAW,PITCH,DIST: an orbit camera DIST bounding-sphere
+// radii from the centre; --orbit YAW,PITCH: the framing view (core/scene/framing.h) from that
+// direction; neither: the file's first camera, or, when the file has none, the framing view
+// from kDefaultOrbitYaw and framing_pitch(). `aspect` (width / height of the output) is what
+// the framing fits. Throws CliError(2) for a --camera index the scene does not have.
+Camera choose_camera(const Scene& scene, const SceneSetup& setup, float aspect);
 
-// The framing orbit used when a scene has no camera and for --orbit without a distance.
-inline constexpr float kDefaultOrbitYaw = 25.0f, kDefaultOrbitPitch = 20.0f;
-inline constexpr float kDefaultOrbitDistance = 2.6f;  // radii: the sphere fits a 45-degree view
+// The default view's direction: 30° to the right of the glTF front (+Z), 20° above the horizon
+// (framing_pitch() raises it for flat models). The key light comes from the left (azimuth −40°),
+// so the camera sees lit and shaded faces both.
+inline constexpr float kDefaultOrbitYaw = 30.0f, kDefaultOrbitPitch = 20.0f;
+// The viewer's orbit controls when a view has no distance of its own (bounding-sphere radii:
+// the sphere fits a 45-degree view).
+inline constexpr float kDefaultOrbitDistance = 2.6f;
 
 // A light's direction as azimuth/elevation (degrees), the inverse of light_from_angles().
 struct LightAngles {

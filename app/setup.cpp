@@ -21,7 +21,8 @@ void add_scene_options(std::vector<OptionSpec>& o) {
     o.push_back({"--scene", "PATH", "model to render (glTF, GLB, OBJ, FBX, ...); default: the built-in scene"});
     o.push_back({"--camera", "N", "use the file's camera N (0 = first) instead of the orbit camera"});
     o.push_back({"--orbit", "YAW,PITCH[,DIST]",
-                 "orbit camera: yaw and pitch in degrees, distance in bounding-sphere radii"});
+                 "orbit camera: yaw and pitch in degrees; without DIST the closest view where the "
+                 "model fits the image (a 5 % margin), DIST in bounding-sphere radii"});
     o.push_back({"--light", "AZ,EL,LUX[,R,G,B]",
                  "replace the scene's lights: azimuth about +Y (0 = from +Z, 90 = from +X), "
                  "elevation above the horizon (degrees), intensity in lux, linear colour",
@@ -36,9 +37,11 @@ void add_scene_options(std::vector<OptionSpec>& o) {
     o.push_back({"--allow-unsupported", "",
                  "load a glTF whose extensionsRequired names an extension Facet does not support "
                  "(exit 2 otherwise); it renders without it, with a warning"});
-    o.push_back({"--env", "FILE.hdr|sky",
-                 "image-based lighting from an equirectangular Radiance .hdr, or 'sky' for the "
-                 "procedural sky (no file); without --pipeline it uses pipelines/forward_ibl.json"});
+    o.push_back({"--env", "FILE.hdr|sky|neutral|none",
+                 "image-based lighting from an equirectangular Radiance .hdr, or a procedural one "
+                 "(no file): 'sky', 'neutral' (a grey studio: the default for a model without "
+                 "lights of its own); 'none' turns it off (lights and a constant ambient only); "
+                 "without --pipeline it uses pipelines/forward_ibl.json"});
     o.push_back({"--no-cache", "",
                  "recompute the environment's irradiance, prefiltered specular and BRDF LUT "
                  "instead of loading them from the disk cache ($XDG_CACHE_HOME/facet/ibl)"});
@@ -103,9 +106,11 @@ PipelineSetup pipeline_setup_from(const ParsedArgs& args) {
     PipelineSetup p;
     if (auto env = args.get("--env")) {
         if (env->empty())
-            throw input_error("--env: empty value; give FILE.hdr, or 'sky' for the procedural sky");
-        p.env = *env;
+            throw input_error("--env: empty value; give FILE.hdr, 'sky', 'neutral' or 'none'");
+        if (*env == kNoEnv) p.env_off = true;
+        else p.env = *env;
     }
+    p.pipeline_given = args.has("--pipeline");
     p.no_cache = args.has("--no-cache");
     p.path = args.get_or("--pipeline", (p.env ? default_ibl_pipeline_path()
                                               : default_pipeline_path()).string());

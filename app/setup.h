@@ -33,9 +33,13 @@ struct PipelineSetup {
     std::vector<std::string> sets;      // "pass.param=value", applied in order
     std::vector<std::string> disables;  // pass names
     bool cull = true, alias = true, poison = false;  // compiler debug switches
-    // --env: FILE.hdr, or "sky"/"uniform" (procedural); applied to every EnvironmentCubemap
-    // pass before the --set edits. Without --pipeline it selects pipelines/forward_ibl.json.
+    // --env: FILE.hdr, or "sky"/"uniform"/"neutral" (procedural); applied to every
+    // EnvironmentCubemap pass before the --set edits. Without --pipeline it selects
+    // pipelines/forward_ibl.json. A file with no lights gets "neutral" when nothing else is asked
+    // for (choose_default_environment in app/environment_setup.h).
     std::optional<std::string> env;
+    bool env_off = false;         // --env none: no environment, not even the default
+    bool pipeline_given = false;  // --pipeline was given (the default environment stays out)
     bool no_cache = false;  // --no-cache: every IBL product is recomputed (and re-cached)
 };
 

@@ -1,4 +1,4 @@
-// EnvironmentCubemap: an equirectangular Radiance .hdr (or, with `file` = "", a procedural sky)
+// EnvironmentCubemap: an equirectangular Radiance .hdr (or, with `file` = "", a procedural one)
 // → a persistent 6-layer cube resource, once (or loaded from the disk cache).
 #include <cmath>
 #include <stdexcept>
@@ -39,7 +39,9 @@ private:
         const GLuint p = program_.id();
         const int size = out.desc.width;
         gl::Texture equirect;
-        int mode = enum_index(*ctx.pass().type, params, "procedural") == 0 ? 1 : 2;
+        // The shader's modes: 0 equirect, then the procedural enum in its order (sky, uniform,
+        // neutral).
+        int mode = 1 + enum_index(*ctx.pass().type, params, "procedural");
         float lod = 0.0f;
         if (!file_.empty()) {
             const Image img = load_image(file_, 4);
@@ -104,9 +106,10 @@ graph::PassType declare_EnvironmentCubemap() {
     file.default_value = std::string();
     file.help = "equirectangular Radiance .hdr; \"\" = the procedural environment";
     t.params.push_back(std::move(file));
-    t.params.push_back(param_enum("procedural", "sky", {"sky", "uniform"},
+    t.params.push_back(param_enum("procedural", "sky", {"sky", "uniform", "neutral"},
                                   "without a file: sky = a sky gradient with a soft sun; uniform = "
-                                  "constant white (the furnace test)"));
+                                  "constant white (the furnace test); neutral = a grey studio with "
+                                  "two soft boxes (the default for models without lights)"));
     t.params.push_back(param_int("size", 256, 8, 2048,
                                  "cube face edge in texels (256 matches a 1k equirect)"));
     t.params.push_back(param_float("intensity", 1.0f, 0.0, 1000.0, "radiance multiplier"));

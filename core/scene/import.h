@@ -50,8 +50,9 @@ void add_map_override(ImportOptions& options, std::string_view spec);
 // "albedo=linear" / "normal=srgb" / "ao=auto" → options.color_spaces; throws SceneError.
 void add_color_space(ImportOptions& options, std::string_view spec);
 
-// Imports a model file. Lights: the file's directional lights, else default_lights(). Cameras:
-// the file's cameras, else one orbit camera framing the bounds. Throws SceneError.
+// Imports a model file. Lights: the file's directional lights, else default_lights()
+// (uses_default_lights). Cameras: the file's cameras, else one framing camera
+// (core/scene/framing.h, fitted for 16:9; uses_default_camera). Throws SceneError.
 Scene import_scene(const std::filesystem::path& path, const ImportOptions& options = {});
 
 // The same from bytes in memory (the fuzzer); `hint_extension` is "glb", "gltf", "obj", ...

@@ -13,6 +13,7 @@
 
 #include "core/log.h"
 #include "core/scene/assimp_safe_io.h"
+#include "core/scene/framing.h"
 #include "core/scene/gltf_features.h"
 #include "core/scene/gltf_json.h"
 #include "core/scene/import.h"
@@ -538,10 +539,14 @@ void convert_lights_cameras(Context& cx) {
             if (d > 0.0f) c.target = c.position + c.forward() * d;
         }
     }
-    if (s.lights.empty()) s.lights = default_lights();
+    if (s.lights.empty()) {
+        s.lights = default_lights();
+        s.uses_default_lights = true;
+    }
     if (s.cameras.empty()) {
-        const float yfov = glm::radians(45.0f);
-        s.cameras.push_back(orbit_camera(s.bounds, 0.0f, 10.0f, 1.1f / std::sin(yfov * 0.5f), yfov));
+        // Fitted for 16:9 here; the app refits it to the real output size.
+        s.cameras.push_back(framing_camera(s, 16.0f / 9.0f));
+        s.uses_default_camera = true;
     }
 }
 

@@ -177,6 +177,12 @@ struct Scene {
     // What the file uses, one entry per name (core/scene/ignored_features.h): the ignored and
     // partly supported ones are each warned about once and named in the summary line.
     std::vector<FileFeature> features;
+    // Facet's stand-ins for what the file lacks (core/scene/import.h): cameras[0] is the framing
+    // view (core/scene/framing.h; the app refits it to the output's aspect), lights are
+    // default_lights() (the app adds the neutral environment). False for the built-in scene, whose
+    // camera and lights are part of its design.
+    bool uses_default_camera = false;
+    bool uses_default_lights = false;
 
     void update_bounds();
     std::size_t triangle_count() const;
