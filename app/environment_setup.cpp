@@ -35,8 +35,9 @@ struct BakeSize {
     int value;
 };
 constexpr BakeSize kNeutralSizes[] = {{"EnvironmentCubemap", "size", 64},
-                                      {"SpecularPrefilter", "size", 64},
-                                      {"SpecularPrefilter", "samples", 128}};
+                                      {"DiffuseIrradiance", "size", 16},
+                                      {"SpecularPrefilter", "size", 32},
+                                      {"SpecularPrefilter", "samples", 64}};
 
 bool is_neutral(const graph::PassDesc& env_pass) {
     const auto file = env_pass.params.find("file");

@@ -38,9 +38,9 @@ void check_env(const std::string& env);
 
 // Sets the environment on every EnvironmentCubemap pass and (no_cache) `no_cache` on every pass
 // that declares it. The neutral environment also gets its small bake sizes (environment cube
-// 64², prefiltered 64² at 128 samples: it is smooth, so they resolve it, and its first-run
-// precompute stays a fraction of a second); switching from it to another environment drops
-// them again. Returns false when an environment is given but the pipeline has no
+// 64², irradiance 16², prefiltered 32² at 64 samples: it is a gradient and soft-edged boxes, so
+// they resolve it, and its first-run precompute stays small); switching from it to another
+// environment drops them again. Returns false when an environment is given but the pipeline has no
 // EnvironmentCubemap pass (then `message` says so).
 bool apply_environment(graph::PipelineDesc& desc, const std::optional<std::string>& env,
                        bool no_cache, std::string& message);

@@ -22,7 +22,7 @@ void add_scene_options(std::vector<OptionSpec>& o) {
     o.push_back({"--camera", "N", "use the file's camera N (0 = first) instead of the orbit camera"});
     o.push_back({"--orbit", "YAW,PITCH[,DIST]",
                  "orbit camera: yaw and pitch in degrees; without DIST the closest view where the "
-                 "model fits the image (a 5 % margin), DIST in bounding-sphere radii"});
+                 "model fits the image (7.5 % margins), DIST in bounding-sphere radii"});
     o.push_back({"--light", "AZ,EL,LUX[,R,G,B]",
                  "replace the scene's lights: azimuth about +Y (0 = from +Z, 90 = from +X), "
                  "elevation above the horizon (degrees), intensity in lux, linear colour",

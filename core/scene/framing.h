@@ -22,8 +22,9 @@ struct FramingOptions {
     float pitch_deg = -1000.0f;
     float yfov = glm::radians(45.0f);
     // How far from the image centre the fitted corners may reach, as a share of the half-size
-    // (NDC): 0.9 leaves a 5 % margin of the width or height on each side.
-    float fill = 0.9f;
+    // (NDC): 0.85 leaves 7.5 % of the width or height free on each side (0.9 looked cramped on
+    // box-shaped models, whose corners are the model's own).
+    float fill = 0.85f;
 };
 
 // 20° above the horizon, rising smoothly to 45° as the model gets flatter than 0.35 of its

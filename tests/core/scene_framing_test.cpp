@@ -1,5 +1,5 @@
 // The default view of a model without a camera (core/scene/framing.h): the instance boxes,
-// projected with the real aspect and fov, touch the 5 % margin on at least one axis and never
+// projected with the real aspect and fov, touch the 7.5 % margin on at least one axis and never
 // leave it, for long, flat and cubic models at 16:9 and 1:1.
 #include <doctest/doctest.h>
 
@@ -47,16 +47,18 @@ Extent projected(const Camera& cam, const std::vector<glm::vec3>& points, float 
     return e;
 }
 
-// The fit's promise: inside 0.9 of the half-size on both axes, exactly 0.9 on one.
+// The fit's promise: inside `fill` (0.85) of the half-size on both axes, exactly on one.
 void check_fit(const Scene& s, float aspect) {
+    const double fill = FramingOptions{}.fill;
+    REQUIRE_ABS(fill, 0.85, 1e-7);
     const Camera cam = framing_camera(s, aspect);
     const Extent e = projected(cam, framing_points(s), aspect);
     CAPTURE(aspect);
     CAPTURE(e.max_x);
     CAPTURE(e.max_y);
-    CHECK(e.max_x <= 0.9f + 1e-5f);
-    CHECK(e.max_y <= 0.9f + 1e-5f);
-    CHECK_ABS(std::max(e.max_x, e.max_y), 0.9, 1e-5);
+    CHECK(e.max_x <= fill + 1e-5);
+    CHECK(e.max_y <= fill + 1e-5);
+    CHECK_ABS(std::max(e.max_x, e.max_y), fill, 1e-5);
     CHECK(e.min_depth > 0.0f);
     CHECK(e.inside_depth);
 }
@@ -76,13 +78,13 @@ TEST_CASE("framing: long, flat and cubic boxes fill the image to the margin at 1
     }
     // The old default (the bounding sphere from the front) left the rod a sliver: at 16:9 it
     // spanned under half the width (0.476 of the half-width each side) and under 5 % of the
-    // height; the fit spans 90 % of the width.
+    // height; the fit spans 85 % of the width.
     const Camera old = orbit_camera(rod.bounds, 0.0f, 10.0f, 1.1f / std::sin(glm::radians(22.5f)));
     const Extent before = projected(old, framing_points(rod), 16.0f / 9.0f);
     CHECK(before.max_x < 0.5f);
     CHECK(before.max_y < 0.05f);
     CHECK_ABS(projected(framing_camera(rod, 16.0f / 9.0f), framing_points(rod), 16.0f / 9.0f).max_x,
-              0.9, 1e-5);
+              0.85, 1e-5);
 }
 
 TEST_CASE("framing: the view comes from yaw 30, pitch 20; flat models are seen from higher up") {
