@@ -52,11 +52,13 @@ std::string text_report(const Scene& s) {
       << s.triangle_count() << ", materials " << s.materials.size() << ", textures "
       << s.textures.size() << "\n";
     o << "  lights: " << s.lights.size() << " directional"
-      << (default_lights(s) ? " (Facet's default key + fill: the file has none it can draw)" : "");
+      << (default_lights(s) ? " (Facet's default key + fill, with the neutral environment: the "
+                              "file has none it can draw)"
+                            : "");
     for (const auto& f : s.features)
         if (f.kind == "light") o << ", " << f.count << " " << f.name << " (skipped)";
     o << "\n  cameras: " << s.cameras.size()
-      << (default_camera(s) ? " (Facet's framing orbit: the file has none)" : "") << "\n";
+      << (default_camera(s) ? " (Facet's framing view: the file has none)" : "") << "\n";
     for (const char* section : {"extensions", "attributes", "other"}) {
         bool any = false;
         for (const auto& f : s.features) {

@@ -48,7 +48,7 @@ const CommandSpec& render_spec() {
             "             [--dump DIR] [--dump-pass NAME] [--stats FILE.json]",
             "             [--set PASS.PARAM=VALUE]... [--disable PASS]...",
             "             [--camera N] [--orbit YAW,PITCH[,DIST]] [--light AZIMUTH,ELEVATION,LUX[,R,G,B]]...",
-            "             [--map SLOT=PATH]... [--flip-v] [--env FILE.hdr|sky] [--no-cache]"};
+            "             [--map SLOT=PATH]... [--flip-v] [--env FILE.hdr|sky|neutral|none] [--no-cache]"};
         add_scene_options(s.options);
         add_pipeline_options(s.options);
         s.options.push_back({"--out", "FILE.png", "where to write the frame (default out/frame.png)"});
@@ -74,7 +74,14 @@ const CommandSpec& render_spec() {
             "BRDF LUT are computed once and cached in $XDG_CACHE_HOME/facet/ibl (~/.cache/facet/ibl),\n"
             "keyed by the file's content and the params: a second render loads them (the log says\n"
             "so); --no-cache (or FACET_NO_CACHE=1) recomputes them. Intensity and rotation:\n"
-            "--set forward.ibl_intensity=0.8 --set forward.ibl_rotation=90 (and skybox.rotation).\n";
+            "--set forward.ibl_intensity=0.8 --set forward.ibl_rotation=90 (and skybox.rotation).\n"
+            "Defaults for a model that brings nothing: without a camera, a 3/4 view (30 degrees\n"
+            "right of the front, 20 up, more for flat models) at the closest distance where every\n"
+            "part's box fits the image at this --size, 7.5 % free at the edges (--orbit YAW,PITCH\n"
+            "picks the direction; --orbit YAW,PITCH,DIST the old bounding-sphere distance). Without\n"
+            "lights, the key + fill pair and --env neutral, a grey studio with two soft boxes whose\n"
+            "small precompute is cached like an HDR's; --env none, --env FILE, --light or\n"
+            "--pipeline each keep it out. The built-in scene keeps its own camera and lights.\n";
         return s;
     }();
     return spec;

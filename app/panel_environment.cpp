@@ -5,6 +5,7 @@
 
 #include "app/desc_edit.h"
 #include "app/environment_edit.h"
+#include "app/environment_setup.h"
 #include "app/panel.h"
 #include "passes/registry.h"
 
@@ -48,9 +49,11 @@ void Panel::draw_environment() {
         open_environment(env_path_);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("an equirectangular Radiance .hdr (Enter applies; or drop one on the "
-                          "window), or 'sky' / 'uniform' for a procedural environment");
+                          "window), or 'sky' / 'neutral' / 'uniform' for a procedural environment");
     ImGui::SameLine();
     if (ImGui::SmallButton("sky")) open_environment("sky");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("neutral")) open_environment(kNeutralEnv);
 
     float intensity = s.intensity;
     if (ImGui::SliderFloat("intensity", &intensity, 0.0f, 4.0f, "%.2f")) {

@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Renders the README's pictures into docs/images/ with `facet render` (default pipeline).
+# Renders the README's pictures into docs/images/ with `facet render` (default pipeline). The
+# views are pinned (--orbit YAW,PITCH,DIST: DIST in bounding-sphere radii) and the models' own
+# lighting is the two lights only (--env none), as when the pictures were made; the defaults a
+# model gets without options are shown by the defaults_* pictures at the end.
 # Needs ../shared/assets (or ASSETS=DIR) for the downloaded models.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,10 +12,10 @@ out=docs/images
 mkdir -p "$out"
 size=640x360
 "$facet" render --size $size --out $out/default.png
-"$facet" render --size $size --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10 --out $out/helmet.png
-"$facet" render --size $size --scene "$assets/helmet_obj/helmet.obj" --orbit 30,10 --out $out/helmet_obj.png
-"$facet" render --size $size --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20 --out $out/scifi.png
-"$facet" render --size $size --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10 --out $out/cat.png
+"$facet" render --size $size --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10,2.6 --env none --out $out/helmet.png
+"$facet" render --size $size --scene "$assets/helmet_obj/helmet.obj" --orbit 30,10,2.6 --env none --out $out/helmet_obj.png
+"$facet" render --size $size --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20,2.6 --env none --out $out/scifi.png
+"$facet" render --size $size --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6 --env none --out $out/cat.png
 
 # Image-based lighting (README "Image-based lighting"): each view twice with the same two
 # shadow-casting lights: *_noibl.png with the default pipeline (constant ambient), *_ibl.png lit
@@ -22,10 +25,22 @@ hdri="$assets/hdri"
 ibl_pair() {  # NAME ENV ARGS...
   local name=$1 env=$2
   shift 2
-  "$facet" render --size $size "$@" --out $out/${name}_noibl.png
+  "$facet" render --size $size "$@" --env none --out $out/${name}_noibl.png
   "$facet" render --size $size "$@" --env "$env" --out $out/${name}_ibl.png
 }
 ibl_pair default sky
-ibl_pair helmet "$hdri/royal_esplanade_1k.hdr" --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10
-ibl_pair scifi "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20
-ibl_pair cat "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10
+ibl_pair helmet "$hdri/royal_esplanade_1k.hdr" --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10,2.6
+ibl_pair scifi "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20,2.6
+ibl_pair cat "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6
+
+# Defaults (README "Defaults for models that bring nothing"): a model without camera or lights,
+# before (the old default, reproduced: an orbit from the front, 10 degrees up, the bounding
+# sphere filling 1/1.1 of the height = 1.1/sin(22.5 degrees) = 2.8745 radii; the two lights and
+# the constant ambient) and after (no options: the framing view and the neutral environment).
+defaults_pair() {  # NAME MODEL
+  "$facet" render --size 480x270 --scene "$2" --orbit 0,10,2.8745 --env none --out $out/defaults_${1}_before.png
+  "$facet" render --size 480x270 --scene "$2" --out $out/defaults_${1}_after.png
+}
+defaults_pair cat "$assets/sketchfab_cat/scene.gltf"
+defaults_pair scifi "$assets/sketchfab_sci_fi_case/sci_fi_case.glb"
+defaults_pair helmet_obj "$assets/helmet_obj/helmet.obj"
