@@ -160,7 +160,7 @@ TEST_CASE("bad --env values exit 2 with a message naming the flag, before any GL
 
     r = run_facet({"render", "--env="});
     CHECK(r.code == 2);
-    CHECK(r.err == "facet render: --env: empty value; give FILE.hdr, or 'sky' for the procedural sky\n");
+    CHECK(r.err == "facet render: --env: empty value; give FILE.hdr, 'sky', 'neutral' or 'none'\n");
 
     // A pipeline without an EnvironmentCubemap pass cannot take an environment.
     const auto forward = (test::source_root() / "pipelines" / "forward.json").string();
