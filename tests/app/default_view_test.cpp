@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include "app/desc_edit.h"
 #include "app/environment_setup.h"
 #include "app/scene_loader.h"
 #include "core/scene/framing.h"
@@ -211,4 +212,31 @@ TEST_CASE("default lighting: rendered, the studio shows behind the model and lig
     // The model itself (the centre pixel) gets more light with the environment than without.
     const std::size_t centre = std::size_t(18 * 64 + 32);
     CHECK(grey(studio, centre) > grey(none, centre) + 10);
+}
+
+TEST_CASE("default lighting: the neutral environment's small bake sizes come and go with it") {
+    std::vector<graph::Diagnostic> diags;
+    auto desc = graph::load_pipeline((test::source_root() / "pipelines/forward_ibl.json").string(), diags);
+    REQUIRE(desc);
+    const auto param = [&](const char* type, const char* name) -> nlohmann::json {
+        const int i = app::find_pass_of_type(*desc, type);
+        REQUIRE(i >= 0);
+        const auto& params = desc->passes[std::size_t(i)].params;
+        const auto it = params.find(name);
+        return it == params.end() ? nlohmann::json() : it->second.value;
+    };
+    std::string message;
+    REQUIRE(app::apply_environment(*desc, std::string("neutral"), false, message));
+    CHECK(param("EnvironmentCubemap", "procedural") == "neutral");
+    CHECK(param("EnvironmentCubemap", "size") == 64);
+    CHECK(param("DiffuseIrradiance", "size") == 16);
+    CHECK(param("SpecularPrefilter", "size") == 32);
+    CHECK(param("SpecularPrefilter", "samples") == 64);
+    // Another environment (the viewer's panel) gets the type defaults back, not the small sizes.
+    REQUIRE(app::apply_environment(*desc, std::string("sky"), false, message));
+    CHECK(param("EnvironmentCubemap", "procedural") == "sky");
+    CHECK(param("EnvironmentCubemap", "size").is_null());
+    CHECK(param("DiffuseIrradiance", "size").is_null());
+    CHECK(param("SpecularPrefilter", "size").is_null());
+    CHECK(param("SpecularPrefilter", "samples").is_null());
 }
