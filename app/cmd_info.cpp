@@ -37,13 +37,9 @@ const CommandSpec& info_spec() {
 
 namespace {
 
-// The import gives Facet's own lights / camera when the file has none (scene.cpp names them).
-bool default_lights(const Scene& s) {
-    return s.lights.size() == 2 && s.lights[0].name == "key" && s.lights[1].name == "fill";
-}
-bool default_camera(const Scene& s) {
-    return s.cameras.size() == 1 && s.cameras[0].name == "orbit";
-}
+// The import gives Facet's own lights / camera when the file has none (and says so).
+bool default_lights(const Scene& s) { return s.uses_default_lights; }
+bool default_camera(const Scene& s) { return s.uses_default_camera; }
 
 std::string section_of(const FileFeature& f) {
     if (f.kind == "extension") return "extensions";
@@ -58,7 +54,7 @@ std::string text_report(const Scene& s) {
       << s.triangle_count() << ", materials " << s.materials.size() << ", textures "
       << s.textures.size() << "\n";
     o << "  lights: " << s.lights.size()
-      << (default_lights(s) ? " (Facet's default key + fill: the file has none it can draw)" : "");
+      << (default_lights(s) ? " (Facet's default key + fill, with the neutral environment: the file has none it can draw)" : "");
     for (const auto& f : s.features)
         if (f.kind == "light" && f.support == Support::Ignored)
             o << ", " << f.count << " " << f.name << " (skipped)";
@@ -66,7 +62,7 @@ std::string text_report(const Scene& s) {
     for (std::size_t i = 0; i < s.lights.size(); ++i)
         o << "    " << i << " '" << s.lights[i].name << "': " << light_summary(s.lights[i]) << "\n";
     o << "  cameras: " << s.cameras.size()
-      << (default_camera(s) ? " (Facet's framing orbit: the file has none)" : "") << "\n";
+      << (default_camera(s) ? " (Facet's framing view: the file has none)" : "") << "\n";
     if (!s.variants.empty()) {
         o << "  variants (--variant NAME):";
         for (const auto& v : s.variants) o << " " << v.name;

@@ -87,6 +87,11 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
     pipeline_path_ = config_.pipeline.path;
     if (config_.pipeline.env) check_env(*config_.pipeline.env);  // exit 2 before any work
     scene_ = app::load_scene(config_.scene);
+    if (choose_default_environment(config_.pipeline, config_.scene, scene_))
+        log::info("{}: no lights of its own: lit by the neutral studio environment and the key + "
+                  "fill lights (pipelines/forward_ibl.json; --env none for the lights alone)",
+                  display_path(config_.scene.path));
+    pipeline_path_ = config_.pipeline.path;
     init_pipeline();
 }
 
@@ -140,7 +145,8 @@ graph::CompileOptions Host::compile_options() const {
 }
 
 Camera Host::initial_camera() const {
-    return choose_camera(scene_, config_.scene);
+    return choose_camera(scene_, config_.scene,
+                         float(config_.screen.width) / float(config_.screen.height));
 }
 
 bool Host::load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) const {
