@@ -183,7 +183,8 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
         Scene scene;
         try {
             scene = load_scene(setup);
-            (void)choose_camera(scene, setup);  // a --camera this model lacks
+            // A --camera this model lacks.
+            (void)choose_camera(scene, setup, float(config.screen.width) / float(config.screen.height));
         } catch (const CliError& e) {
             if (!batch) throw;
             failed.push_back(entries[i].origin + ": " + e.what());

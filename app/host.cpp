@@ -96,8 +96,13 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
 }
 
 Host::Host(HostConfig config, Scene scene) : config_(std::move(config)), scene_(std::move(scene)) {
-    pipeline_path_ = config_.pipeline.path;
     if (config_.pipeline.env) check_env(*config_.pipeline.env);
+    // A batch's pipeline follows its first model (the neutral studio when it has no lights).
+    if (choose_default_environment(config_.pipeline, config_.scene, scene_))
+        log::info("{}: no lights of its own: lit by the neutral studio environment and the key + "
+                  "fill lights (pipelines/forward_ibl.json; --env none for the lights alone)",
+                  display_path(config_.scene.path));
+    pipeline_path_ = config_.pipeline.path;
     init_pipeline();
 }
 

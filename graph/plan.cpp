@@ -97,7 +97,9 @@ std::string lifetime_text(const CompiledResource& r) {
 std::string physical_text(const CompiledResource& r) {
     if (r.imported) return "imported";
     if (r.physical < 0) return "-";
-    return cat("#", std::to_string(r.physical), r.persistent ? " (persistent)" : "");
+    // An array element: its layer of the array's texture.
+    return cat("#", std::to_string(r.physical), r.layer >= 0 ? cat(" layer ", std::to_string(r.layer)) : "",
+               r.persistent ? " (persistent)" : "");
 }
 
 }  // namespace

@@ -424,6 +424,7 @@ std::vector<int> Builder::build_mesh(std::size_t mi, const std::vector<float>& w
         if (!build_primitive(mi, p, weights, skin, node, mesh)) continue;
         out.push_back(int(out_.meshes.size()));
         out_.meshes.push_back(std::move(mesh));
+        out_.primitive.emplace_back(int(mi), int(p));
     }
     return out;
 }

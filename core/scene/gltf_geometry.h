@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/scene/import.h"
@@ -21,6 +22,8 @@ namespace facet {
 struct GltfGeometry {
     // MeshData::material holds the glTF material index (-1: none, glTF's default material).
     std::vector<MeshData> meshes;
+    // primitive[i]: the (glTF mesh, primitive) meshes[i] was read from.
+    std::vector<std::pair<int, int>> primitive;
     std::vector<MeshInstance> instances;
     // uv_slot[m][set]: the Facet uv slot (0 or 1) that holds material m's texCoord `set`
     // (identity for sets 0 and 1 when a material uses no others).

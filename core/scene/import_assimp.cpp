@@ -474,6 +474,28 @@ void convert_variants(Context& cx) {
     std::map<int, int> scene_of;
     for (std::size_t k = 0; k < cx.material_remap.size() && k < gi->assimp_material_order.size(); ++k)
         if (cx.material_remap[k] >= 0) scene_of[gi->assimp_material_order[k]] = cx.material_remap[k];
+    // glTF geometry read by Facet (gltf_geometry.h): each scene mesh knows its primitive.
+    if (cx.gltf_geometry) {
+        std::map<std::pair<int, int>, std::size_t> entry;
+        for (std::size_t k = 0; k < gi->assimp_primitives.size(); ++k) entry.emplace(gi->assimp_primitives[k], k);
+        const auto& prims = cx.gltf_geometry->primitive;
+        for (std::size_t i = 0; i < cx.scene.meshes.size() && i < prims.size(); ++i) {
+            const auto e = entry.find(prims[i]);
+            if (e == entry.end() || e->second >= gi->assimp_mesh_variants.size()) continue;
+            const auto& mapping = gi->assimp_mesh_variants[e->second];
+            std::vector<int> out(mapping.size(), -1);
+            bool any = false;
+            for (std::size_t v = 0; v < mapping.size(); ++v) {
+                if (mapping[v] < 0) continue;
+                auto it = scene_of.find(mapping[v]);
+                if (it == scene_of.end()) it = scene_of.emplace(mapping[v], json_material(cx, mapping[v])).first;
+                out[v] = it->second;
+                any = true;
+            }
+            if (any) cx.scene.meshes[i].variant_materials = std::move(out);
+        }
+        return;
+    }
     if (gi->assimp_mesh_variants.size() != cx.ai->mNumMeshes) {
         const std::string msg = log::format("{}: KHR_materials_variants: cannot match Assimp's {} meshes to the "
                                             "file's {} primitives; only the default materials are shown",

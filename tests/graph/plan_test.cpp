@@ -34,13 +34,16 @@ TEST_CASE("plan_to_text: order, culled passes, lifetimes, physical slots, bytes"
     CHECK(t.find("        out depth: depth_ms  load=clear(1) store=dont_care\n") !=
           std::string::npos);
     CHECK(t.find("culled (1):\n  debug  disabled\n") != std::string::npos);
-    CHECK(t.find("  hdr_ms         [2, 3]    #2        1280x720 rgba16f x4   29491200\n") !=
+    CHECK(t.find("  hdr_ms         [2, 3]    #0          1280x720 rgba16f x4   29491200\n") !=
           std::string::npos);
     CHECK(
-        t.find("  ldr            [4, 4]    #5        1280x720 rgba8        3686400  (output)\n") !=
+        t.find("  ldr            [4, 4]    #3          1280x720 rgba8        3686400  (output)\n") !=
         std::string::npos);
+    // The shadow maps are the two layers of one texture.
+    CHECK(t.find("  shadow_map[1]  [1, 2]    #4 layer 1  2048x2048 depth32f    16777216\n") !=
+          std::string::npos);
     CHECK(t.find("memory: 88850432 bytes (84.7 MiB) with aliasing, 88850432 bytes (84.7 MiB) "
-                 "without; 6 textures "
+                 "without; 5 textures "
                  "for 6 transient resources; persistent 0 bytes (0.0 MiB)\n") != std::string::npos);
 }
 
@@ -50,7 +53,7 @@ TEST_CASE("plan_to_dot: passes and resources as nodes, culled grey, labelled edg
     CHECK(d.find("\"p:forward\" [shape=box") != std::string::npos);
     CHECK(
         d.find(
-            "\"r:hdr_ms\" [shape=ellipse, label=\"hdr_ms\\n1280x720 rgba16f x4\\n[2, 3] #2\"];") !=
+            "\"r:hdr_ms\" [shape=ellipse, label=\"hdr_ms\\n1280x720 rgba16f x4\\n[2, 3] #0\"];") !=
         std::string::npos);
     CHECK(d.find("\"r:ldr\" [shape=ellipse, peripheries=2") != std::string::npos);
     CHECK(d.find("\"r:hdr_ms\" -> \"p:resolve\" [label=\"read src\"];") != std::string::npos);
@@ -93,7 +96,7 @@ TEST_CASE("plan_to_json: a complete, parseable plan") {
     CHECK(j["resources"][2]["first"] == 2);
     CHECK(j["resources"][2]["last"] == 3);
     CHECK(j["resources"][2]["writers"] == nlohmann::json::array({"forward"}));
-    CHECK(j["physical"].size() == 6);
+    CHECK(j["physical"].size() == 5);  // the two shadow maps share one array texture
     CHECK(j["output"] == "ldr");
     CHECK(j["memory"]["bytes_aliased"] == g.bytes_aliased);
 }

@@ -184,9 +184,13 @@ TEST_CASE("a 1000-pass pipeline compiles") {
     CHECK(g.physical.size() < g.resources.size() / 4);  // the long chains alias heavily
     CHECK(g.bytes_aliased < g.bytes_unaliased / 4);
     for (const auto& t : g.physical)
-        for (std::size_t a = 1; a < t.resources.size(); ++a)
-            CHECK(g.resources[std::size_t(t.resources[a - 1])].last <
-                  g.resources[std::size_t(t.resources[a])].first);
+        for (std::size_t a = 1; a < t.resources.size(); ++a) {
+            const CompiledResource& prev = g.resources[std::size_t(t.resources[a - 1])];
+            const CompiledResource& next = g.resources[std::size_t(t.resources[a])];
+            // An array's elements are its layers (alive together); aliases never overlap.
+            if (t.desc.array) CHECK(next.layer > prev.layer);
+            else CHECK(prev.last < next.first);
+        }
 }
 
 TEST_CASE("hostile input: mutations of a valid file never crash or hang") {
