@@ -122,8 +122,6 @@ def note_for(name, info, facet_res, khr_res):
     if missing:
         notes.append("not in Facet: " + ", ".join(e.replace("KHR_materials_", "") for e in missing))
     notes += [f for f in info["features"]]
-    if "point" in info["lights"] or "spot" in info["lights"]:
-        notes.append("point/spot lights: Facet draws directional only")
     if info["camera"] == "file":
         notes.append("file camera")
     if not facet_res["ok"]:
