@@ -82,15 +82,21 @@ void check_screen(graph::Extent screen) {
 
 }  // namespace
 
-Host::Host(HostConfig config) : config_(std::move(config)) {
-    check_screen(config_.screen);  // before the (slow) scene load
-    pipeline_path_ = config_.pipeline.path;
-    if (config_.pipeline.env) check_env(*config_.pipeline.env);  // exit 2 before any work
-    scene_ = app::load_scene(config_.scene);
-    if (choose_default_environment(config_.pipeline, config_.scene, scene_))
+namespace {
+// The neutral studio for a model without lights of its own (choose_default_environment), said once.
+void use_default_environment(HostConfig& config, const Scene& scene) {
+    if (choose_default_environment(config.pipeline, config.scene, scene))
         log::info("{}: no lights of its own: lit by the neutral studio environment and the key + "
                   "fill lights (pipelines/forward_ibl.json; --env none for the lights alone)",
-                  display_path(config_.scene.path));
+                  display_path(config.scene.path));
+}
+}  // namespace
+
+Host::Host(HostConfig config) : config_(std::move(config)) {
+    check_screen(config_.screen);  // before the (slow) scene load
+    if (config_.pipeline.env) check_env(*config_.pipeline.env);  // exit 2 before any work
+    scene_ = app::load_scene(config_.scene);
+    use_default_environment(config_, scene_);
     pipeline_path_ = config_.pipeline.path;
     init_pipeline();
 }
@@ -98,10 +104,7 @@ Host::Host(HostConfig config) : config_(std::move(config)) {
 Host::Host(HostConfig config, Scene scene) : config_(std::move(config)), scene_(std::move(scene)) {
     if (config_.pipeline.env) check_env(*config_.pipeline.env);
     // A batch's pipeline follows its first model (the neutral studio when it has no lights).
-    if (choose_default_environment(config_.pipeline, config_.scene, scene_))
-        log::info("{}: no lights of its own: lit by the neutral studio environment and the key + "
-                  "fill lights (pipelines/forward_ibl.json; --env none for the lights alone)",
-                  display_path(config_.scene.path));
+    use_default_environment(config_, scene_);
     pipeline_path_ = config_.pipeline.path;
     init_pipeline();
 }

@@ -474,6 +474,19 @@ void convert_variants(Context& cx) {
     std::map<int, int> scene_of;
     for (std::size_t k = 0; k < cx.material_remap.size() && k < gi->assimp_material_order.size(); ++k)
         if (cx.material_remap[k] >= 0) scene_of[gi->assimp_material_order[k]] = cx.material_remap[k];
+    // A mesh's JSON material per variant → scene materials (built from the JSON when needed).
+    auto set_variant_materials = [&](MeshData& mesh, const std::vector<int>& mapping) {
+        std::vector<int> out(mapping.size(), -1);
+        bool any = false;
+        for (std::size_t v = 0; v < mapping.size(); ++v) {
+            if (mapping[v] < 0) continue;
+            auto it = scene_of.find(mapping[v]);
+            if (it == scene_of.end()) it = scene_of.emplace(mapping[v], json_material(cx, mapping[v])).first;
+            out[v] = it->second;
+            any = true;
+        }
+        if (any) mesh.variant_materials = std::move(out);
+    };
     // glTF geometry read by Facet (gltf_geometry.h): each scene mesh knows its primitive.
     if (cx.gltf_geometry) {
         std::map<std::pair<int, int>, std::size_t> entry;
@@ -483,16 +496,7 @@ void convert_variants(Context& cx) {
             const auto e = entry.find(prims[i]);
             if (e == entry.end() || e->second >= gi->assimp_mesh_variants.size()) continue;
             const auto& mapping = gi->assimp_mesh_variants[e->second];
-            std::vector<int> out(mapping.size(), -1);
-            bool any = false;
-            for (std::size_t v = 0; v < mapping.size(); ++v) {
-                if (mapping[v] < 0) continue;
-                auto it = scene_of.find(mapping[v]);
-                if (it == scene_of.end()) it = scene_of.emplace(mapping[v], json_material(cx, mapping[v])).first;
-                out[v] = it->second;
-                any = true;
-            }
-            if (any) cx.scene.meshes[i].variant_materials = std::move(out);
+            set_variant_materials(cx.scene.meshes[i], mapping);
         }
         return;
     }
@@ -506,16 +510,7 @@ void convert_variants(Context& cx) {
     }
     for (std::size_t i = 0; i < cx.scene.meshes.size(); ++i) {
         const auto& mapping = gi->assimp_mesh_variants[std::size_t(cx.mesh_source[i])];
-        std::vector<int> out(mapping.size(), -1);
-        bool any = false;
-        for (std::size_t v = 0; v < mapping.size(); ++v) {
-            if (mapping[v] < 0) continue;
-            auto it = scene_of.find(mapping[v]);
-            if (it == scene_of.end()) it = scene_of.emplace(mapping[v], json_material(cx, mapping[v])).first;
-            out[v] = it->second;
-            any = true;
-        }
-        if (any) cx.scene.meshes[i].variant_materials = std::move(out);
+        set_variant_materials(cx.scene.meshes[i], mapping);
     }
 }
 
