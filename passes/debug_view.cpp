@@ -132,7 +132,7 @@ private:
         glUseProgram(p);
         lights_.bind();
         glBindVertexArray(frame.gpu->vertex_array());
-        drawer_.sort(*frame.scene, *frame.gpu, eye);
+        drawer_.sort(*frame.gpu, frame.view);
         const auto& draws = frame.gpu->draws();
         for (int index : drawer_.order())
             SceneDrawer::draw(*frame.gpu, draws[std::size_t(index)], p, view != Wireframe);

@@ -103,16 +103,17 @@ public:
         glUseProgram(p);
         lights_.bind();
         glBindVertexArray(frame.gpu->vertex_array());
-        drawer_.sort(*frame.scene, *frame.gpu, eye);
+        drawer_.sort(*frame.gpu, frame.view);
         const auto& draws = frame.gpu->draws();
         bool blending = false;
+        const bool blend_depth_write = params.get_bool("blend_depth_write");
         for (int index : drawer_.order()) {
             const DrawItem& item = draws[std::size_t(index)];
             if (item.alpha_mode == AlphaMode::Blend && !blending) {
                 // Straight alpha over what is behind; coverage accumulates in the alpha channel.
                 glEnable(GL_BLEND);
                 glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-                glDepthMask(GL_FALSE);
+                glDepthMask(blend_depth_write ? GL_TRUE : GL_FALSE);
                 blending = true;
             }
             SceneDrawer::draw(*frame.gpu, item, p);
@@ -191,6 +192,10 @@ graph::PassType declare_PBRForward() {
     t.params.push_back(param_float("clear_alpha", 1.0f, 0.0, 1.0,
                                    "alpha of the background; 0 (with clear_color 0) lets a Skybox "
                                    "with under = true draw behind alpha-blended surfaces"));
+    t.params.push_back(param_bool("blend_depth_write", true,
+                                  "alpha-blended surfaces write depth, so the nearer layer of one "
+                                  "blended mesh hides its farther one (the Khronos glTF Sample "
+                                  "Renderer and three.js do so); false blends every layer"));
     t.params.push_back(param_float("ibl_intensity", 1.0f, 0.0, 1000.0,
                                    "image-based lighting multiplier (with the IBL inputs)"));
     t.params.push_back(param_float("ibl_rotation", 0.0f, -360.0, 360.0,

@@ -4,7 +4,7 @@
 
 namespace facet::passes {
 
-void SceneDrawer::sort(const Scene& scene, const GpuScene& gpu, const glm::vec3& eye) {
+void SceneDrawer::sort(const GpuScene& gpu, const glm::mat4& view) {
     const auto& draws = gpu.draws();
     order_.clear();
     blend_.clear();
@@ -15,17 +15,13 @@ void SceneDrawer::sort(const Scene& scene, const GpuScene& gpu, const glm::vec3&
             order_.push_back(i);
             continue;
         }
-        glm::vec3 c(d.model[3]);
-        if (d.mesh >= 0 && std::size_t(d.mesh) < scene.meshes.size()) {
-            const Bounds& b = scene.meshes[std::size_t(d.mesh)].local_bounds;
-            if (b.valid()) c = glm::vec3(d.model * glm::vec4(b.center(), 1.0f));
-        }
-        const glm::vec3 e = c - eye;
-        blend_.emplace_back(glm::dot(e, e), i);
+        // View space looks down -z: the farthest centroid has the most negative z.
+        const float z = (view * glm::vec4(d.world_centroid, 1.0f)).z;
+        blend_.emplace_back(z, i);
     }
     // Farthest first; ties keep the draw-list order (stable, so frames do not flicker).
     std::stable_sort(blend_.begin(), blend_.end(),
-                     [](const auto& a, const auto& b) { return a.first > b.first; });
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [dist, i] : blend_) order_.push_back(i);
 }
 

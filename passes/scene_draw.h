@@ -1,7 +1,8 @@
 #pragma once
 // Drawing the scene's draw list with materials: the per-draw uniforms of shaders/common/
 // scene.vert, culling for single- and double-sided materials, and the order opaque → mask →
-// blend with blended draws sorted back to front from the camera (no allocation per frame).
+// blend with blended draws sorted back to front from the camera (no allocation per frame once the
+// vectors have grown to the draw count).
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -17,8 +18,10 @@ inline constexpr GLint kLocViewProj = 0, kLocModel = 1, kLocNormalMatrix = 2;
 class SceneDrawer {
 public:
     // Order for this frame: opaque and mask draws as GpuScene lists them, then blended ones
-    // back to front (by the distance of their world bounds' centre from `eye`).
-    void sort(const Scene& scene, const GpuScene& gpu, const glm::vec3& eye);
+    // back to front: by the view-space depth of their centroid (DrawItem::world_centroid), as
+    // the Khronos glTF Sample Renderer orders them, so overlapping blended primitives composite
+    // the same way.
+    void sort(const GpuScene& gpu, const glm::mat4& view);
     const std::vector<int>& order() const { return order_; }
 
     // Per-draw: model and normal matrices, material binding, face culling. `cull_backfaces`

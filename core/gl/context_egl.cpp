@@ -11,6 +11,7 @@
 
 #include "core/gl/context.h"
 #include "core/gl/debug.h"
+#include "core/gl/driver_pin.h"
 #include "core/gl/gl.h"
 
 namespace facet::gl {
@@ -90,6 +91,7 @@ EGLDisplay open_display(const std::string& platform, const char* client_ext) {
 }  // namespace
 
 std::unique_ptr<Context> create_headless_context(const HeadlessOptions& options) {
+    pin_driver_for_leak_checks();
     // First load: client extensions and eglGetPlatformDisplayEXT need no display.
     if (!gladLoaderLoadEGL(EGL_NO_DISPLAY))
         throw ContextError("no EGL: could not load libEGL (install libegl1 and Mesa: scripts/install-deps.sh)");

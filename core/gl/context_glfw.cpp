@@ -9,6 +9,7 @@
 
 #include "core/gl/context.h"
 #include "core/gl/debug.h"
+#include "core/gl/driver_pin.h"
 #include "core/log.h"
 
 namespace facet::gl {
@@ -37,6 +38,7 @@ WindowContext::WindowContext(const WindowOptions& options) {
         throw ContextError(std::string("no display: cannot open a window (DISPLAY is not set)") +
                            kHeadlessHint);
     g_last_glfw_error.clear();
+    pin_driver_for_leak_checks();
     if (!glfwInit())
         throw ContextError("cannot open a window: " + g_last_glfw_error + kHeadlessHint);
     ++g_glfw_users;

@@ -385,6 +385,7 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         d.alpha_mode = mat.alpha_mode;
         d.double_sided = mat.double_sided;
         d.world_bounds = scene.instance_bounds(inst);
+        d.world_centroid = glm::vec3(inst.transform * glm::vec4(mesh_centroid(mesh), 1.0f));
         draws_.push_back(d);
     }
     sort_draws(draws_);

@@ -58,6 +58,9 @@ struct DrawItem {
     bool mirrored = false;
     bool vertex_colors = false;  // the mesh has MeshData::colors (attribute 5 reads them)
     Bounds world_bounds;  // for culling and shadow fitting
+    // The mean of the positions the indices name (each index counted once per use), world space:
+    // the point blended draws are sorted by, as the Khronos glTF Sample Renderer sorts them.
+    glm::vec3 world_centroid{0.0f};
 };
 
 // Per Scene::textures entry: whether code other than the upload reads its pixels (the reference

@@ -14,6 +14,20 @@ Bounds compute_bounds(const std::vector<Vertex>& vertices) {
     return b;
 }
 
+glm::vec3 mesh_centroid(const MeshData& mesh) {
+    glm::dvec3 sum(0.0);  // double: a million indices of float positions would lose digits
+    for (std::uint32_t i : mesh.indices) {
+        if (i >= mesh.vertices.size()) {
+            const Bounds b = compute_bounds(mesh.vertices);
+            return b.valid() ? b.center() : glm::vec3(0.0f);
+        }
+        sum += glm::dvec3(mesh.vertices[i].position);
+    }
+    if (!mesh.indices.empty()) return glm::vec3(sum / double(mesh.indices.size()));
+    const Bounds b = compute_bounds(mesh.vertices);
+    return b.valid() ? b.center() : glm::vec3(0.0f);
+}
+
 Bounds transform_bounds(const Bounds& b, const glm::mat4& m) {
     Bounds out;
     if (!b.valid()) return out;

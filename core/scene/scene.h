@@ -159,8 +159,9 @@ struct Light {
     glm::vec3 direction{0, -1, 0};
     glm::vec3 color{1.0f};
     float intensity = 3.0f;
-    // Point and spot: distance where the light reaches zero (the extension's smooth window
-    // (1 - (d/range)^4)² over inverse-square falloff); 0 = unlimited (inverse square only).
+    // Point and spot: distance where the light reaches zero (the window the extension recommends,
+    // clamp(1 - (d/range)^4, 0, 1) over inverse-square falloff, as shaders/common/lights.glsl
+    // computes it); 0 = unlimited (inverse square only).
     float range = 0.0f;
     // Spot: cone angles from the axis in radians, 0 <= inner < outer <= pi/2 (glTF defaults).
     float inner_cone_angle = 0.0f;
@@ -225,6 +226,10 @@ struct Scene {
 
 // Local bounds of a mesh from its vertices.
 Bounds compute_bounds(const std::vector<Vertex>& vertices);
+// The mean of the positions `mesh.indices` name, an index counted each time it is used (the
+// Khronos glTF Sample Renderer's primitive centroid); the bounds' centre when there are no
+// indices or an index is out of range, the origin for an empty mesh.
+glm::vec3 mesh_centroid(const MeshData& mesh);
 // Bounds b under an affine transform (the box around the 8 transformed corners).
 Bounds transform_bounds(const Bounds& b, const glm::mat4& m);
 

@@ -105,3 +105,81 @@ TEST_CASE("PBRForward: single-sided back faces are culled, double-sided ones are
         else CHECK(px.r == 0.0f);              // culled: the background
     }
 }
+
+namespace {
+// Two quads in ONE mesh, the near one (z = 0.5, green) first in index order, the far one
+// (z = 0, red) second: only depth writes inside the blended mesh can tell them apart.
+MeshData near_then_far() {
+    MeshData near = test::make_quad(1.0f, 1.0f), far = test::make_quad(1.5f, 1.5f);
+    for (auto& v : near.vertices) v.position.z += 0.5f;
+    const auto base = std::uint32_t(near.vertices.size());
+    near.vertices.insert(near.vertices.end(), far.vertices.begin(), far.vertices.end());
+    for (std::uint32_t i : far.indices) near.indices.push_back(base + i);
+    near.local_bounds = compute_bounds(near.vertices);
+    return near;
+}
+}  // namespace
+
+TEST_CASE("PBRForward: a blended mesh writes depth (blend_depth_write), or blends every layer") {
+    test::GlErrorGuard guard;
+    for (bool depth_write : {true, false}) {
+        CAPTURE(depth_write);
+        Scene s;
+        // Vertex order decides the colour within one mesh, so both quads share one material:
+        // the near layer is told apart by coverage (the far quad is larger).
+        test::add_object(s, near_then_far(), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend), glm::mat4(1.0f));
+        test::add_object(s, test::make_quad(3.0f, 3.0f), emissive({0, 0, 0.5f}), at_z(-1.0f));
+        auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f),
+                                   {kSize, kSize});
+        auto opts = unlit();
+        opts.forward_params.emplace_back("blend_depth_write", depth_write);
+        test::ForwardRun run(*tf, opts);
+        const int c = kSize / 2;
+        // Blue background; the near layer at 50 % over it, then (without depth writes) the far
+        // layer at 50 % over that; with depth writes the far fragment fails the depth test.
+        if (depth_write) check_rgb(run.pixel(c, c), {0.0f, 0.5f, 0.25f});
+        else check_rgb(run.pixel(c, c), {0.0f, 0.75f, 0.125f});
+        // Where only the far layer covers: 50 % over blue either way.
+        const auto far_only = test::project(*tf, {0.65f, 0.0f, 0.0f});
+        REQUIRE(far_only);
+        check_rgb(run.pixel(far_only->x, far_only->y), {0.0f, 0.5f, 0.25f});
+    }
+}
+
+TEST_CASE("PBRForward: blended draws are ordered by the view depth of their centroids") {
+    // A is a long thin strip reaching from z = -2 to z = 1.6 whose triangles mostly lie far
+    // away (its centroid is at z ≈ -1.4, its bounds' centre at z = -0.2); B is a small quad at
+    // z = -0.6. By bounds centre, B would be drawn first (farther); by centroid (the Khronos
+    // renderer's order), A is drawn first and B composites over it.
+    test::GlErrorGuard guard;
+    MeshData strip;
+    const auto quad_at = [&](float z0, float z1) {
+        const auto b = std::uint32_t(strip.vertices.size());
+        for (const glm::vec3 p : {glm::vec3(-1, -1, z0), glm::vec3(1, -1, z1), glm::vec3(1, 1, z1),
+                                  glm::vec3(-1, 1, z0)}) {
+            Vertex v;
+            v.position = p;
+            v.normal = glm::vec3(0, 0, 1);
+            strip.vertices.push_back(v);
+        }
+        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) strip.indices.push_back(b + i);
+    };
+    for (int k = 0; k < 6; ++k) quad_at(-2.0f, -2.0f);  // six coincident far quads: the weight
+    quad_at(1.6f, 1.6f);                               // one near quad, off to the side below
+    for (std::size_t i = strip.vertices.size() - 4; i < strip.vertices.size(); ++i)
+        strip.vertices[i].position += glm::vec3(0.0f, -3.0f, 0.0f);
+    strip.local_bounds = compute_bounds(strip.vertices);
+    CHECK(mesh_centroid(strip).z == doctest::Approx((6 * -2.0 + 1.6) / 7));
+    CHECK(strip.local_bounds.center().z == doctest::Approx(-0.2));
+    Scene s;
+    test::add_object(s, test::make_quad(0.5f, 0.5f), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend), at_z(-0.6f));
+    test::add_object(s, std::move(strip), emissive({1, 0, 0}, 0.5f, AlphaMode::Blend), glm::mat4(1.0f));
+    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 20.0f),
+                               {kSize, kSize});
+    test::ForwardRun run(*tf, unlit());
+    const int c = kSize / 2;
+    // Black background; red (A) at 50 %, then green (B) at 50 % over it. The bounds-centre
+    // order would draw B first, and A's far quads behind it would then fail the depth test
+    // (blended draws write depth): (0, 0.5, 0).
+    check_rgb(run.pixel(c, c), {0.25f, 0.5f, 0.0f});
+}

@@ -1,6 +1,5 @@
 #include "tests/support/gl_fixture.h"
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -12,18 +11,6 @@
 
 namespace facet::test {
 
-#ifdef __SANITIZE_ADDRESS__
-// Under LeakSanitizer: keep Mesa's driver mapped until the process ends. EGL unloads it when the
-// context goes at exit, and LSan's report then runs before it can name the module of a leak
-// the driver made ("<unknown module>"), which no suppression can match. Kept, the driver's own
-// leaks carry its name and scripts/sanitizers/lsan.supp suppresses them (and nothing of ours).
-static void pin_gl_driver() {
-    for (const char* lib : {"/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", "libEGL_mesa.so.0"})
-        dlopen(lib, RTLD_NOW | RTLD_NODELETE);
-}
-#else
-static void pin_gl_driver() {}
-#endif
 
 namespace {
 std::unique_ptr<gl::Context>& shared_context() {
@@ -37,7 +24,6 @@ void release_gl_context() { shared_context().reset(); }
 gl::Context& gl_context() {
     auto& context = shared_context();
     if (!context) {
-        pin_gl_driver();
         try {
             context = gl::create_headless_context();
         } catch (const std::exception& e) {
