@@ -1,0 +1,190 @@
+// PostGrade: the display-space post filters in one fused pass — brightness, contrast,
+// saturation, lift-gamma-gain, sharpen, chromatic aberration, vignette, film grain. It reads
+// Tonemap's display-encoded output and writes the same format: grading after tone mapping is
+// what Sketchfab's viewer does (its curves and wheels act on the picture the user sees, and stay
+// put when the exposure or the operator changes). Exposure is not repeated here: it scales
+// linear radiance and belongs before the operator, which is Tonemap's `exposure` param.
+//
+// Each filter is a shader variant (POST_* defines), compiled in only when its params are away
+// from identity: a filter that is off costs nothing, all off is a plain copy (bit-exact).
+#include <string>
+#include <vector>
+
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+enum Feature : unsigned {
+    kGrade = 1u << 0,
+    kSharpen = 1u << 1,
+    kAberration = 1u << 2,
+    kVignette = 1u << 3,
+    kGrain = 1u << 4,
+};
+
+// The filters whose params are not identity.
+unsigned features_of(const graph::ParamSet& p) {
+    unsigned f = 0;
+    if (p.get_float("brightness") != 0.0f || p.get_float("contrast") != 1.0f ||
+        p.get_float("saturation") != 1.0f || p.get_vec3("lift") != glm::vec3(0.0f) ||
+        p.get_vec3("gamma") != glm::vec3(1.0f) || p.get_vec3("gain") != glm::vec3(1.0f))
+        f |= kGrade;
+    if (p.get_float("sharpen") != 0.0f) f |= kSharpen;
+    if (p.get_float("chromatic_aberration") != 0.0f) f |= kAberration;
+    if (p.get_float("vignette") != 0.0f) f |= kVignette;
+    if (p.get_float("grain") != 0.0f) f |= kGrain;
+    return f;
+}
+
+gl::ProgramDesc grade_program(unsigned features) {
+    gl::ProgramDesc d{"PostGrade/grade",
+                      {{GL_VERTEX_SHADER, "common/fullscreen.vert"},
+                       {GL_FRAGMENT_SHADER, "post_grade/grade.frag"}},
+                      {}};
+    const std::pair<unsigned, const char*> names[] = {{kGrade, "POST_GRADE"},
+                                                      {kSharpen, "POST_SHARPEN"},
+                                                      {kAberration, "POST_ABERRATION"},
+                                                      {kVignette, "POST_VIGNETTE"},
+                                                      {kGrain, "POST_GRAIN"}};
+    for (const auto& [bit, name] : names)
+        if (features & bit) {
+            d.defines.emplace_back(name);
+            d.label += std::string("+") + name;
+        }
+    return d;
+}
+
+// Uniform locations in shaders/post_grade/grade.frag.
+enum Loc : GLint {
+    kBrightness = 10, kContrast, kSaturation, kLift, kGamma, kGain, kSharpenAmount,
+    kAberrationAmount, kVignetteAmount, kVignetteRadius, kVignetteSoftness, kGrainAmount, kFrame,
+};
+
+class PostGradePass final : public graph::Pass {
+public:
+    void prepare(const graph::PrepareContext& ctx) override {
+        watched_.clear();
+        features_ = features_of(ctx.pass.params);
+        program_ = build_pass_program(ctx, grade_program(features_), watched_);
+        if (!vao_) vao_ = make_empty_vao("PostGrade/vao");
+    }
+
+    void execute(graph::PassContext& ctx) override {
+        const graph::TextureView* src = ctx.input("src");
+        if (!src || !ctx.output("dst")) return;
+        const auto& p = ctx.params();
+        const GLuint prog = program_.id();
+        reset_gl_state();
+        // Uniforms a variant compiled out are inactive: GL ignores location writes to them.
+        glProgramUniform1f(prog, kBrightness, p.get_float("brightness"));
+        glProgramUniform1f(prog, kContrast, p.get_float("contrast"));
+        glProgramUniform1f(prog, kSaturation, p.get_float("saturation"));
+        const glm::vec3 lift = p.get_vec3("lift"), gamma = p.get_vec3("gamma"), gain = p.get_vec3("gain");
+        glProgramUniform3f(prog, kLift, lift.x, lift.y, lift.z);
+        glProgramUniform3f(prog, kGamma, gamma.x, gamma.y, gamma.z);
+        glProgramUniform3f(prog, kGain, gain.x, gain.y, gain.z);
+        glProgramUniform1f(prog, kSharpenAmount, p.get_float("sharpen"));
+        glProgramUniform1f(prog, kAberrationAmount, p.get_float("chromatic_aberration"));
+        glProgramUniform1f(prog, kVignetteAmount, p.get_float("vignette"));
+        glProgramUniform1f(prog, kVignetteRadius, p.get_float("vignette_radius"));
+        glProgramUniform1f(prog, kVignetteSoftness, p.get_float("vignette_softness"));
+        glProgramUniform1f(prog, kGrainAmount, p.get_float("grain"));
+        glProgramUniform1ui(prog, kFrame, GLuint(ctx.frame().frame_index));
+        glUseProgram(prog);
+        const GLuint unit = graph::PassContext::kFirstInputUnit;
+        glBindTextureUnit(unit, src->texture);
+        // Bilinear, clamped: chromatic aberration samples between texels and past the edges.
+        glBindSampler(unit, sampler());
+        glBindVertexArray(vao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glBindSampler(unit, 0);
+        glBindTextureUnit(unit, 0);
+        glUseProgram(0);
+    }
+
+    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+
+private:
+    GLuint sampler() {
+        if (!sampler_) {
+            sampler_ = gl::Sampler("PostGrade/linear_clamp");
+            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
+        return sampler_.id();
+    }
+
+    unsigned features_ = 0;
+    gl::Program program_;
+    gl::VertexArray vao_;
+    gl::Sampler sampler_;
+    std::vector<std::filesystem::path> watched_;
+};
+
+graph::ParamDecl param_vec3(std::string name, glm::vec3 def, double min, double max, std::string help) {
+    graph::ParamDecl d;
+    d.name = std::move(name);
+    d.type = graph::ParamType::Vec3;
+    d.default_value = def;
+    d.min = min;
+    d.max = max;
+    d.help = std::move(help);
+    return d;
+}
+
+}  // namespace
+
+graph::PassType declare_PostGrade() {
+    using namespace graph;
+    PassType t;
+    t.name = "PostGrade";
+    t.help = "Display-space post filters after Tonemap, fused: brightness, contrast, saturation, "
+             "lift-gamma-gain, sharpen, chromatic aberration, vignette, grain (each compiled in "
+             "only when away from identity; all at identity = an exact copy)";
+    t.slots.push_back(sampled_input("src", SlotKind::Color, SampleReq::Single, true, "",
+                                    "display-encoded colour (Tonemap's ldr)"));
+    SlotDecl dst = color_output("dst", OutputInit::Overwrite, "the graded colour (RGBA8 UNORM)");
+    dst.samples = SampleReq::Single;
+    dst.default_desc = [](const ParamSet&) {
+        ResourceDesc d;
+        d.format = Format::RGBA8;
+        return d;
+    };
+    t.slots.push_back(std::move(dst));
+    t.params.push_back(param_float("brightness", 0.0f, -1.0, 1.0, "added to every channel (0 = off)"));
+    t.params.push_back(param_float("contrast", 1.0f, 0.0, 3.0, "scale about mid-grey 0.5 (1 = off)"));
+    t.params.push_back(param_float("saturation", 1.0f, 0.0, 3.0,
+                                   "mix from Rec.709 luma grey (0) through the image (1 = off) and beyond"));
+    t.params.push_back(param_vec3("lift", glm::vec3(0.0f), -1.0, 1.0,
+                                  "shadows: c + lift (1 - c), per channel (0 = off)"));
+    t.params.push_back(param_vec3("gamma", glm::vec3(1.0f), 0.1, 4.0,
+                                  "midtones: c^(1/gamma), per channel; > 1 brightens (1 = off)"));
+    t.params.push_back(param_vec3("gain", glm::vec3(1.0f), 0.0, 4.0,
+                                  "highlights: c × gain, per channel (1 = off)"));
+    t.params.push_back(param_float("sharpen", 0.0f, 0.0, 4.0,
+                                   "unsharp mask strength, 4-neighbour Laplacian (0 = off)"));
+    t.params.push_back(param_float("chromatic_aberration", 0.0f, 0.0, 0.1,
+                                   "red scaled out, blue in, by this fraction of the distance "
+                                   "from the centre (0 = off)"));
+    t.params.push_back(param_float("vignette", 0.0f, 0.0, 1.0,
+                                   "darkening at the corners: 1 = black (0 = off)"));
+    t.params.push_back(param_float("vignette_radius", 0.5f, 0.0, 1.5,
+                                   "where the darkening starts, as a fraction of the half-diagonal"));
+    t.params.push_back(param_float("vignette_softness", 0.5f, 0.01, 2.0,
+                                   "width of the falloff, as a fraction of the half-diagonal"));
+    t.params.push_back(param_float("grain", 0.0f, 0.0, 0.5,
+                                   "film grain: zero-mean monochrome noise of this standard "
+                                   "deviation, new every frame (0 = off)"));
+    t.create = [] { return std::make_unique<PostGradePass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_PostGrade() {
+    return {grade_program(0), grade_program(kGrade | kSharpen | kAberration | kVignette | kGrain)};
+}
+
+}  // namespace facet::passes
