@@ -40,6 +40,7 @@ std::string ForwardVariant::key() const {
     if (v.cube_lights) k += " cube";
     if (v.plain_lights) k += " plain";
     if (v.ibl) k += " ibl";
+    if (v.ao) k += " ao";
     return k;
 }
 
@@ -80,6 +81,7 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
                       {}};
     if (v.visibility) d.defines.push_back("USE_VISIBILITY");
     if (v.ibl) d.defines.push_back("FACET_IBL");
+    if (v.ao) d.defines.push_back("FACET_AO");
     add_shadow_defines(v, d);
     return d;
 }

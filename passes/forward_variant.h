@@ -22,6 +22,7 @@ struct ForwardVariant {
     bool map_lights = false;   // FACET_MAP_LIGHTS: some lights read a 2D shadow map
     bool cube_lights = false;  // FACET_CUBE_LIGHTS: some lights read a cube shadow map
     bool plain_lights = false; // FACET_PLAIN_LIGHTS: some lights have no shadow
+    bool ao = false;           // FACET_AO: screen-space AO (the `ao` input) on the ambient term
     ShadowSettings shadows;    // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
 
     // A key that ignores what the variant does not read (the kernel of an unused filter, the

@@ -33,6 +33,8 @@ constexpr GLint kLocCameraPos = 10;
 // The `visibility` input's unit: 7 is free between the material units (0-6) and the shadow
 // maps (8, 9).
 constexpr GLuint kVisibilityUnit = 7;
+// The `ao` input's unit: above the IBL units (16-19).
+constexpr GLuint kAoUnit = 20;
 
 class PbrForwardPass final : public graph::Pass {
 public:
@@ -42,6 +44,8 @@ public:
         where_ = pass_label(ctx.pass);
         const graph::SlotBinding* vis = ctx.pass.input("visibility");
         use_visibility_ = vis && !vis->fallback && !vis->resources.empty();
+        const graph::SlotBinding* ao = ctx.pass.input("ao");
+        use_ao_ = ao && !ao->fallback && !ao->resources.empty();
         lights_.create("PBRForward/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         irradiance_view_.reset();
         prefiltered_view_.reset();
@@ -50,6 +54,7 @@ public:
         ForwardVariant guess = likely_variant(ctx);
         guess.ibl = binds_ibl(ctx.pass);
         guess.visibility = use_visibility_;
+        guess.ao = use_ao_;
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(forward_program_desc(guess), where_, watched_);
     }
@@ -72,7 +77,9 @@ public:
         const GLuint prefiltered = prefiltered_in ? prefiltered_view_.get(*prefiltered_in) : 0;
         const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
 
-        const ForwardVariant variant = forward_variant(lights_, shadows, ibl, use_visibility_);
+        ForwardVariant variant = forward_variant(lights_, shadows, ibl, use_visibility_);
+        const graph::TextureView* ao = ctx.input("ao");
+        variant.ao = ao != nullptr;
         const GLuint p = programs_.get(forward_program_desc(variant), where_, watched_).id();
         if (ibl) {
             const float angle = glm::radians(params.get_float("ibl_rotation"));
@@ -89,6 +96,10 @@ public:
         glProgramUniformMatrix4fv(p, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
         glProgramUniform3fv(p, kLocCameraPos, 1, &eye[0]);
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, visibility ? visibility->texture : 0);
+        if (ao) {
+            glBindTextureUnit(kAoUnit, ao->texture);
+            glBindSampler(kAoUnit, 0);
+        }
 
         reset_gl_state();
         if (const float a = params.get_float("clear_alpha"); a < 1.0f) {
@@ -120,6 +131,7 @@ public:
         glBindVertexArray(0);
         lights_.unbind();
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, 0);
+        if (ao) glBindTextureUnit(kAoUnit, 0);
         if (ibl)
             for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindTextureUnit(u, 0);
         glUseProgram(0);
@@ -134,6 +146,7 @@ private:
     LightBlock lights_;
     SceneDrawer drawer_;
     bool use_visibility_ = false;
+    bool use_ao_ = false;
     CubeView irradiance_view_, prefiltered_view_;
     std::vector<std::filesystem::path> watched_;
 };
@@ -181,6 +194,9 @@ graph::PassType declare_PBRForward() {
                                     "constant ambient", "SpecularPrefilter levels (6 layers a level)"));
     t.slots.push_back(sampled_input("brdf_lut", SlotKind::Color, SampleReq::Single, false,
                                     "constant ambient", "BRDFLut split-sum table"));
+    // Screen-space AO (SSAO → AOBlur): multiplies the ambient / IBL term only, never direct light.
+    t.slots.push_back(sampled_input("ao", SlotKind::Color, SampleReq::Single, false, "no AO",
+                                    "ambient visibility, one texel per pixel of color (R8: AOBlur's dst)"));
     t.params.push_back(param_float("ambient", 0.03f, 0.0, 10.0,
                                    "constant ambient: ambient × albedo × AO (0 turns it off)"));
     t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
@@ -217,6 +233,8 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
         ForwardVariant none;
         none.ibl = ibl;
         all.push_back(forward_program_desc(none));
+        v.ao = true;
+        all.push_back(forward_program_desc(v));
     }
     ForwardVariant vis;
     vis.visibility = true;

@@ -9,7 +9,8 @@ namespace facet::passes {
 
 #define FACET_PASS_LIST(X) X(ShadowDepth) X(PointShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
     X(ReferenceShadow) X(ShadowMask) X(Downsample) \
-    X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(BRDFLut) X(Skybox)
+    X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(BRDFLut) X(Skybox) \
+    X(PostGrade) X(FXAA) X(DepthNormal) X(SSAO) X(AOBlur) X(ReferenceAO)
 
 #define FACET_DECLARE(Name)         \
     graph::PassType declare_##Name(); \

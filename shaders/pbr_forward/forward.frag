@@ -27,6 +27,10 @@ layout(location = 10) uniform vec3 u_camera_pos;
 // here, so the default program must not contain one.
 layout(binding = 7) uniform sampler2DArray u_visibility;
 #endif
+#ifdef FACET_AO
+// Screen-space ambient occlusion (SSAO → AOBlur), one texel per pixel of this target.
+layout(binding = 20) uniform sampler2D u_ao;
+#endif
 
 #ifdef USE_VISIBILITY
 #define FACET_VISIBILITY(I) \
@@ -49,6 +53,10 @@ void main() {
     BrdfInput m = BrdfInput(s.base_color, s.metallic, s.roughness);
     brdf_f0_dielectric = s.f0_dielectric;  // specular-glossiness materials: their specular colour
 
+#ifdef FACET_AO
+    // Joins the material's occlusion, which only the ambient / IBL term below reads.
+    s.occlusion *= texelFetch(u_ao, ivec2(gl_FragCoord.xy), 0).r;
+#endif
 #ifdef FACET_IBL
     // Image-based lighting (PBRForward's IBL variant) replaces the constant ambient.
     vec3 color = s.emissive + ibl_ambient(m, s.normal, V, s.occlusion);

@@ -1,0 +1,85 @@
+// AOBlur: depth-aware (bilateral) blur of an AO image (shaders/ssao/blur.frag). Removes SSAO's
+// per-pixel noise pattern without bleeding occlusion across depth edges.
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+gl::ProgramDesc blur_program() {
+    return {"AOBlur/blur",
+            {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "ssao/blur.frag"}},
+            {}};
+}
+
+constexpr GLint kLocInvProj = 10, kLocRadius = 14, kLocSharpness = 15;
+
+class AoBlurPass final : public graph::Pass {
+public:
+    void prepare(const graph::PrepareContext& ctx) override {
+        watched_.clear();
+        program_ = build_pass_program(ctx, blur_program(), watched_);
+        if (!vao_) vao_ = make_empty_vao("AOBlur/vao");
+    }
+
+    void execute(graph::PassContext& ctx) override {
+        const graph::TextureView* ao = ctx.input("ao");
+        const graph::TextureView* depth = ctx.input("depth");
+        if (!ao || !depth || !ctx.output("dst")) return;
+        const auto& p = ctx.params();
+        const GLuint prog = program_.id();
+        const glm::mat4 inv_proj = glm::inverse(ctx.frame().projection);
+        reset_gl_state();
+        glProgramUniformMatrix4fv(prog, kLocInvProj, 1, GL_FALSE, &inv_proj[0][0]);
+        glProgramUniform1i(prog, kLocRadius, p.get_int("radius"));
+        glProgramUniform1f(prog, kLocSharpness, p.get_float("sharpness"));
+        glUseProgram(prog);
+        const GLuint unit = graph::PassContext::kFirstInputUnit;
+        glBindTextureUnit(unit, ao->texture);
+        glBindTextureUnit(unit + 1, depth->texture);
+        glBindSampler(unit, 0);
+        glBindSampler(unit + 1, 0);
+        glBindVertexArray(vao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glBindTextureUnit(unit, 0);
+        glBindTextureUnit(unit + 1, 0);
+        glUseProgram(0);
+    }
+
+    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+
+private:
+    gl::Program program_;
+    gl::VertexArray vao_;
+    std::vector<std::filesystem::path> watched_;
+};
+
+}  // namespace
+
+graph::PassType declare_AOBlur() {
+    using namespace graph;
+    PassType t;
+    t.name = "AOBlur";
+    t.help = "Depth-aware (bilateral) blur of an AO image: smooths SSAO's noise, keeps depth edges";
+    t.slots.push_back(sampled_input("ao", SlotKind::Color, SampleReq::Single, true, "", "SSAO's output"));
+    t.slots.push_back(sampled_input("depth", SlotKind::Depth, SampleReq::Single, true, "",
+                                    "the depth SSAO read (DepthNormal's)"));
+    SlotDecl dst = color_output("dst", OutputInit::Overwrite, "the blurred AO (R8)");
+    dst.samples = SampleReq::Single;
+    dst.default_desc = [](const ParamSet&) {
+        ResourceDesc d;
+        d.format = Format::R8;
+        return d;
+    };
+    t.slots.push_back(std::move(dst));
+    t.params.push_back(param_int("radius", 2, 0, 8, "kernel radius r: (2r+1)² taps (2 covers the 4×4 noise)"));
+    t.params.push_back(param_float("sharpness", 50.0f, 0.0, 10000.0,
+                                   "depth weight exp(-sharpness × |Δz| / z): 50 → a 2 % depth step "
+                                   "weighs e^-1; 0 = a plain box blur"));
+    t.create = [] { return std::make_unique<AoBlurPass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_AOBlur() { return {blur_program()}; }
+
+}  // namespace facet::passes
