@@ -11,7 +11,7 @@ gl::ProgramDesc blur_program() {
             {}};
 }
 
-constexpr GLint kLocInvProj = 10, kLocRadius = 14, kLocSharpness = 15;
+constexpr GLint kLocDepthToDistance = 10, kLocRadius = 14, kLocSharpness = 15;
 
 class AoBlurPass final : public graph::Pass {
 public:
@@ -29,7 +29,9 @@ public:
         const GLuint prog = program_.id();
         const glm::mat4 inv_proj = glm::inverse(ctx.frame().projection);
         reset_gl_state();
-        glProgramUniformMatrix4fv(prog, kLocInvProj, 1, GL_FALSE, &inv_proj[0][0]);
+        // View distance = -(z / w) of inv_proj × (0, 0, n, 1): two affine functions of n.
+        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2], inv_proj[2][3],
+                           inv_proj[3][3]);
         glProgramUniform1i(prog, kLocRadius, p.get_int("radius"));
         glProgramUniform1f(prog, kLocSharpness, p.get_float("sharpness"));
         glUseProgram(prog);

@@ -20,7 +20,7 @@ gl::ProgramDesc gtao_program() {
 
 // Uniform locations in shaders/ssao/gtao.frag.
 constexpr GLint kLocInvProj = 10, kLocView = 14, kLocRadius = 20, kLocPxPerUnit = 21,
-                kLocDirections = 22, kLocSteps = 23, kLocIntensity = 24, kLocFalloff = 25, kLocOrtho = 26;
+                kLocDirections = 22, kLocSteps = 23, kLocIntensity = 24, kLocFalloff = 25, kLocOrtho = 26, kLocDepthToDistance = 27;
 
 class SsaoPass final : public graph::Pass {
 public:
@@ -62,6 +62,8 @@ public:
         glProgramUniform1f(prog, kLocIntensity, p.get_float("intensity"));
         glProgramUniform1f(prog, kLocFalloff, p.get_float("falloff"));
         glProgramUniform1i(prog, kLocOrtho, ortho ? 1 : 0);
+        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2], inv_proj[2][3],
+                           inv_proj[3][3]);
         glUseProgram(prog);
         const GLuint unit = graph::PassContext::kFirstInputUnit;
         glBindTextureUnit(unit, depth->texture);

@@ -7,13 +7,15 @@ layout(location = 0) out vec4 o_ao;
 
 layout(binding = 8) uniform sampler2D u_ao;
 layout(binding = 9) uniform sampler2D u_depth;
-layout(location = 10) uniform mat4 u_inv_proj;
+// View distance from window depth d: -(z / w) of inverse(projection) × (0, 0, 2d − 1, 1),
+// i.e. (x·n + y) / (z·n + w) with n = 2d − 1 (AOBlur computes the four from the projection).
+layout(location = 10) uniform vec4 u_depth_to_distance;
 layout(location = 14) uniform int u_radius;
 layout(location = 15) uniform float u_sharpness;    // 1 / relative depth difference of weight e^-1
 
 float view_depth(ivec2 p) {
-    vec4 v = u_inv_proj * vec4(0.0, 0.0, texelFetch(u_depth, p, 0).r * 2.0 - 1.0, 1.0);
-    return -v.z / v.w;
+    float n = texelFetch(u_depth, p, 0).r * 2.0 - 1.0;
+    return (u_depth_to_distance.x * n + u_depth_to_distance.y) / (u_depth_to_distance.z * n + u_depth_to_distance.w);
 }
 
 void main() {

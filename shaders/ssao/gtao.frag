@@ -19,6 +19,7 @@ layout(location = 23) uniform int u_steps;
 layout(location = 24) uniform float u_intensity;
 layout(location = 25) uniform float u_falloff;      // fraction of the radius the weight fades over
 layout(location = 26) uniform int u_ortho;          // orthographic camera: the radius on screen is constant
+layout(location = 27) uniform vec4 u_depth_to_distance;  // as in blur.frag
 
 const float PI = 3.14159265358979;
 
@@ -29,8 +30,8 @@ vec3 view_position_at(vec2 pos_px, float d, ivec2 size) {
 }
 
 float view_distance(float d) {
-    vec4 v = u_inv_proj * vec4(0.0, 0.0, d * 2.0 - 1.0, 1.0);
-    return -v.z / v.w;
+    float n = d * 2.0 - 1.0;
+    return (u_depth_to_distance.x * n + u_depth_to_distance.y) / (u_depth_to_distance.z * n + u_depth_to_distance.w);
 }
 
 // The view-space point seen at the screen position pos_px (in pixels, not snapped to a texel
