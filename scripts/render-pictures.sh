@@ -33,6 +33,18 @@ ibl_pair helmet "$hdri/royal_esplanade_1k.hdr" --scene "$assets/damaged_helmet/g
 ibl_pair scifi "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20,2.6
 ibl_pair cat "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6
 
+# Post effects (README "Post effects"): the same views through pipelines/viewer.json (SSAO on the
+# ambient term, FXAA, PostGrade), next to the *_ibl.png above (forward_ibl.json).
+viewer() {  # NAME ENV ARGS...
+  local name=$1 env=$2
+  shift 2
+  "$facet" render --size $size "$@" --env "$env" --pipeline pipelines/viewer.json --out $out/${name}_viewer.png
+}
+viewer default sky
+viewer helmet "$hdri/royal_esplanade_1k.hdr" --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10,2.6
+viewer scifi "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20,2.6
+viewer cat "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6
+
 # Defaults (README "Defaults for models that bring nothing"): a model without camera or lights,
 # before (the old default, reproduced: an orbit from the front, 10 degrees up, the bounding
 # sphere filling 1/1.1 of the height = 1.1/sin(22.5 degrees) = 2.8745 radii; the two lights and
