@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include <doctest/doctest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/scene/default_scene.h"
 #include "tests/passes/test_scene.h"
@@ -265,4 +266,75 @@ TEST_CASE("PBRForward: the ao input darkens the ambient term only") {
         }
     }
     CHECK(checked > 100);
+}
+
+TEST_CASE("ReferenceAO: a plane is open, the foot of a wall is half closed") {
+    // The reference itself against closed forms: rays from a plane never hit it (AO exactly 1);
+    // at the foot of a wall the wall closes the half of the hemisphere on its side, and the
+    // cosine-weighted visibility of the other half is 1/2.
+    test::GlErrorGuard guard;
+    {
+        auto f = test::make_frame(plane_only(), test::look_camera({0.0f, 4.0f, 4.0f}, glm::vec3(0.0f)), {64, 48});
+        test::PassHarness ref("ReferenceAO");
+        const auto& ao = ref.output("ao", {graph::Format::R8, 64, 48, 1, 1});
+        ref.set("samples", 64);
+        ref.run(f->frame);
+        for (float v : red(ao)) CHECK(v == 1.0f);
+    }
+    {
+        // The box's +Z face (1 × 1) seen from the front; the ray length (0.1 of the scene's
+        // bounding radius, ~0.7) is shorter than the face, so the wall is as good as infinite
+        // for a point at the middle of its foot.
+        auto f = test::make_frame(test::plane_and_box_scene({}, true),
+                                  test::look_camera({0.0f, 3.0f, 5.0f}, {0.0f, 0.3f, 0.5f}), {128, 96});
+        test::PassHarness ref("ReferenceAO");
+        const auto& ao = ref.output("ao", {graph::Format::R8, 128, 96, 1, 1});
+        ref.set("samples", 1024);
+        ref.run(f->frame);
+        const auto v = red(ao);
+        const auto at_foot = test::project(*f, {0.0f, 0.0f, 0.52f});
+        const auto far_out = test::project(*f, {0.0f, 0.0f, 2.5f});
+        REQUIRE(at_foot);
+        REQUIRE(far_out);
+        auto value = [&](glm::ivec2 p) { return v[std::size_t(p.y) * 128 + std::size_t(p.x)]; };
+        // 1/2, less the sliver of the wall's half the 0.02 gap and the face's ends let through
+        // (the face's ends subtend ±87° at 0.02 from a 1-wide face), within 0.04 (1024 rays:
+        // a standard error of 0.016).
+        CHECK_ABS(value(*at_foot), 0.5, 0.04);
+        CHECK(value(*far_out) == 1.0f);  // 2 units from the box: beyond the ray length
+    }
+    {
+        // Cosine weighting: a floor point at distance d from a wall much larger than the ray
+        // length L. A cosine-distributed direction is a uniform point of the unit disk lifted
+        // (Malley); it reaches the wall within L when the disk point's coordinate towards the
+        // wall exceeds a = d / L. Open share: 1 − (acos a − a √(1 − a²)) / π (0.8045 at a = 1/2;
+        // a uniform hemisphere would give 0.7500).
+        Scene scene;
+        test::add_object(scene, make_ground_plane(10.0f, 10.0f, 1.0f),
+                         test::flat_material(glm::vec3(0.5f), 0.0f, 0.5f), glm::mat4(1.0f));
+        test::add_object(scene, test::make_box(glm::vec3(3.0f, 2.0f, 0.5f)),
+                         test::flat_material(glm::vec3(0.5f), 0.0f, 0.5f),
+                         glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 2.0f, 0.0f)));
+        scene.update_bounds();
+        const float L = 0.1f * scene.bounds.radius();
+        auto f = test::make_frame(std::move(scene), test::look_camera({0.0f, 2.0f, 4.0f}, {0.0f, 0.0f, 0.5f}),
+                                  {128, 96});
+        test::PassHarness ref("ReferenceAO");
+        const auto& ao = ref.output("ao", {graph::Format::R8, 128, 96, 1, 1});
+        ref.set("samples", 1024);
+        ref.run(f->frame);
+        const auto v = red(ao);
+        const auto px = test::project(*f, {0.0f, 0.0f, 0.5f + 0.5f * L});
+        REQUIRE(px);
+        // The floor point that pixel centre sees, and its own distance to the wall.
+        const test::Ray r = test::pixel_ray(*f, px->x, px->y);
+        const glm::vec3 p = r.origin + r.dir * (-r.origin.y / r.dir.y);
+        const double a = (double(p.z) - 0.5) / double(L);
+        REQUIRE(a > 0.3);
+        REQUIRE(a < 0.7);
+        const double expect = 1.0 - (std::acos(a) - a * std::sqrt(1.0 - a * a)) / 3.14159265358979;
+        CAPTURE(a);
+        // 1024 stratified rays and the R8 code: 0.02.
+        CHECK_ABS(v[std::size_t(px->y) * 128 + std::size_t(px->x)], expect, 0.02);
+    }
 }
