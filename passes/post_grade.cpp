@@ -74,6 +74,12 @@ public:
         const graph::TextureView* src = ctx.input("src");
         if (!src || !ctx.output("dst")) return;
         const auto& p = ctx.params();
+        // Params changed without a prepare (a caller that edits the plan's params in place):
+        // the variant follows them, so a filter switched on is never silently missing.
+        if (const unsigned f = features_of(p); f != features_) {
+            features_ = f;
+            program_ = build_named_program(pass_label(ctx.pass()), grade_program(f), watched_);
+        }
         const GLuint prog = program_.id();
         reset_gl_state();
         // Uniforms a variant compiled out are inactive: GL ignores location writes to them.
