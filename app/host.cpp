@@ -278,6 +278,11 @@ bool Host::lights_changed() {
     return recompile();
 }
 
+void Host::material_changed(int index) {
+    if (gpu_ && index >= 0 && std::size_t(index) < scene_.materials.size())
+        gpu_->update_material(index, scene_.materials[std::size_t(index)]);
+}
+
 void Host::select_variant(int variant) {
     if (variant < -1 || variant >= int(scene_.variants.size())) return;
     scene_.variant = variant;

@@ -97,6 +97,9 @@ public:
     // Every material is on the GPU already, so this rebinds materials (no reload); the setup
     // remembers it for later re-imports.
     void select_variant(int variant);
+    // After editing scene().materials[index]'s factors (the panel): re-uploads them. The layered
+    // lobes a material needs are read every frame (PBRForward picks the draw's variant).
+    void material_changed(int index);
     // Replaces the scene (a model dropped on the window, a map override): re-imports with the
     // given setup; on failure keeps the current scene and throws CliError(2). keep_view keeps
     // the current lights and camera (re-importing the same model with other maps).

@@ -509,7 +509,9 @@ void Panel::draw_model() {
         SceneSetup next = setup;
         next.flip_v = flip;
         reimport(next, true);
+        return;
     }
+    draw_materials();
 }
 
 void Panel::draw_camera() {

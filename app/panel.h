@@ -42,6 +42,7 @@ private:
     void draw_passes();
     void draw_lights();
     void draw_model();
+    void draw_materials();  // app/panel_materials.cpp
     void draw_camera();
     void draw_timing(const ViewerStats& stats);
     void draw_memory();

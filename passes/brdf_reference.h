@@ -41,6 +41,9 @@ struct BrdfInput {
     // The dielectric layer's F0: 0.04, or a specular-glossiness specular colour (the shader's
     // brdf_f0_dielectric).
     glm::vec3 f0_dielectric{0.04f};
+    // KHR_materials_specular's weight of the dielectric's Fresnel (the shader's
+    // brdf_specular_weight): 1 without the extension.
+    float specular_weight = 1.0f;
 };
 
 inline float alpha_from_roughness(float roughness) {
@@ -70,7 +73,7 @@ inline glm::vec3 brdf_eval_cos(const BrdfInput& m, const glm::vec3& N, const glm
     const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
     const float spec = D_GGX(NdotH, alpha) * V_SmithGGXCorrelated(NdotL, NdotV, alpha);
 
-    const glm::vec3 F_dielectric = F_Schlick(m.f0_dielectric, VdotH);
+    const glm::vec3 F_dielectric = m.specular_weight * F_Schlick(m.f0_dielectric, VdotH);
     const glm::vec3 F_metal = F_Schlick(m.base_color, VdotH);
     const glm::vec3 dielectric =
         (glm::vec3(1.0f) - F_dielectric) * m.base_color * (1.0f / kPi) + F_dielectric * spec;

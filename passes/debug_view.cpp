@@ -11,16 +11,21 @@ namespace {
 
 enum View {
     Albedo, Metallic, Roughness, Normal, Ao, Emissive, Depth, Wireframe, ShadowMap, ShadowMask,
-    Lighting, Nonfinite
+    Lighting, Nonfinite, Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, Ior
 };
 const std::vector<std::string> kViewNames = {"albedo", "metallic", "roughness", "normal", "ao", "emissive",
                                              "depth", "wireframe", "shadow_map", "shadow_mask", "lighting",
-                                             "nonfinite"};
+                                             "nonfinite", "clearcoat", "clearcoat_roughness", "sheen_color",
+                                             "sheen_roughness", "specular", "ior"};
 
-gl::ProgramDesc scene_program() {
-    return {"DebugView/scene",
-            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
-            {}};
+// The layered materials' views (KHR_materials_clearcoat, _sheen, _specular, _ior) sample the
+// layer maps: a program of their own, so the other views run the program they always did.
+gl::ProgramDesc scene_program(bool layers = false) {
+    gl::ProgramDesc d{layers ? "DebugView/scene layers" : "DebugView/scene",
+                      {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
+                      {}};
+    if (layers) d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN"};
+    return d;
 }
 gl::ProgramDesc fullscreen_program() {
     return {"DebugView/fullscreen",
@@ -37,6 +42,7 @@ public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
         scene_ = build_pass_program(ctx, scene_program(), watched_);
+        scene_layers_ = build_pass_program(ctx, scene_program(true), watched_);
         fullscreen_ = build_pass_program(ctx, fullscreen_program(), watched_);
         lights_.create("DebugView/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         if (!vao_) vao_ = make_empty_vao("DebugView/vao");
@@ -113,7 +119,7 @@ private:
         ShadowSettings shadows;  // the default filter: the mask shows what PBRForward sees by default
         lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"), shadows,
                        view == Lighting ? 0.03f : 0.0f);
-        const GLuint p = scene_.id();
+        const GLuint p = view >= Clearcoat ? scene_layers_.id() : scene_.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
         glProgramUniformMatrix4fv(p, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
@@ -176,7 +182,7 @@ private:
         glUseProgram(0);
     }
 
-    gl::Program scene_, fullscreen_;
+    gl::Program scene_, scene_layers_, fullscreen_;
     LightBlock lights_;
     SceneDrawer drawer_;
     gl::VertexArray vao_;
@@ -224,7 +230,9 @@ graph::PassType declare_DebugView() {
     t.params.push_back(param_enum("view", "normal", kViewNames,
                                   "albedo, metallic, roughness, normal (world, 0-1), ao, emissive, depth "
                                   "(linear near..far), wireframe, shadow_map, shadow_mask, lighting (white "
-                                  "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan)"));
+                                  "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan), clearcoat, "
+                                  "clearcoat_roughness, sheen_color (sRGB), sheen_roughness, specular (the "
+                                  "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2)"));
     t.params.push_back(param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
     t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0, "1 replaces the image; less blends the view over it"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.0f), "background of the replaced image (display values)"));
@@ -232,6 +240,8 @@ graph::PassType declare_DebugView() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_DebugView() { return {scene_program(), fullscreen_program()}; }
+std::vector<gl::ProgramDesc> programs_DebugView() {
+    return {scene_program(), scene_program(true), fullscreen_program()};
+}
 
 }  // namespace facet::passes

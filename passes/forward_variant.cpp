@@ -40,6 +40,9 @@ std::string ForwardVariant::key() const {
     if (v.cube_lights) k += " cube";
     if (v.plain_lights) k += " plain";
     if (v.ibl) k += " ibl";
+    if (v.specular_ext) k += " specular";
+    if (v.clearcoat) k += " clearcoat";
+    if (v.sheen) k += " sheen";
     return k;
 }
 
@@ -80,6 +83,9 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
                       {}};
     if (v.visibility) d.defines.push_back("USE_VISIBILITY");
     if (v.ibl) d.defines.push_back("FACET_IBL");
+    if (v.specular_ext) d.defines.push_back("FACET_SPECULAR_EXT");
+    if (v.clearcoat) d.defines.push_back("FACET_CLEARCOAT");
+    if (v.sheen) d.defines.push_back("FACET_SHEEN");
     add_shadow_defines(v, d);
     return d;
 }

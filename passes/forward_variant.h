@@ -23,6 +23,11 @@ struct ForwardVariant {
     bool cube_lights = false;  // FACET_CUBE_LIGHTS: some lights read a cube shadow map
     bool plain_lights = false; // FACET_PLAIN_LIGHTS: some lights have no shadow
     ShadowSettings shadows;    // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
+    // The layered glTF lobes (common/layers.glsl), chosen per draw from its material, so that
+    // draws without them run the program they always did.
+    bool specular_ext = false; // FACET_SPECULAR_EXT: KHR_materials_ior / _specular
+    bool clearcoat = false;    // FACET_CLEARCOAT
+    bool sheen = false;        // FACET_SHEEN
 
     // A key that ignores what the variant does not read (the kernel of an unused filter, the
     // filter when no light has a map), so changing those does not compile another program.

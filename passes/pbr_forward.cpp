@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "passes/forward_layers.h"
 #include "passes/forward_variant.h"
 #include "passes/ibl_common.h"
 #include "passes/light_block.h"
@@ -52,6 +53,9 @@ public:
         guess.visibility = use_visibility_;
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(forward_program_desc(guess), where_, watched_);
+        if (ctx.scene)
+            for (const ForwardVariant& v : ForwardLayers::scene_variants(*ctx.scene, guess))
+                programs_.get(forward_program_desc(v), where_, watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -74,20 +78,27 @@ public:
 
         const ForwardVariant variant = forward_variant(lights_, shadows, ibl, use_visibility_);
         const GLuint p = programs_.get(forward_program_desc(variant), where_, watched_).id();
+        const glm::mat4 view_proj = frame.projection * frame.view;
+        const glm::vec3 eye = camera_position(frame.view);
+        // The per-program uniforms, for the frame's variant and each layered one a draw picks.
+        auto set_uniforms = [&](GLuint prog) {
+            if (ibl) {
+                const float angle = glm::radians(params.get_float("ibl_rotation"));
+                glProgramUniform1f(prog, 20, params.get_float("ibl_intensity"));
+                glProgramUniform2f(prog, 21, std::cos(angle), std::sin(angle));
+                glProgramUniform1f(prog, 22, float(prefiltered_in->desc.layers / 6));
+            }
+            glProgramUniformMatrix4fv(prog, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
+            glProgramUniform3fv(prog, kLocCameraPos, 1, &eye[0]);
+        };
+        set_uniforms(p);
+        layers_.begin_frame(*frame.scene);
         if (ibl) {
-            const float angle = glm::radians(params.get_float("ibl_rotation"));
-            glProgramUniform1f(p, 20, params.get_float("ibl_intensity"));
-            glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
-            glProgramUniform1f(p, 22, float(prefiltered_in->desc.layers / 6));
             glBindTextureUnit(kIblIrradianceUnit, irradiance);
             glBindTextureUnit(kIblPrefilteredUnit, prefiltered);
             glBindTextureUnit(kIblBrdfLutUnit, lut_in->texture);
             for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindSampler(u, 0);
         }
-        const glm::mat4 view_proj = frame.projection * frame.view;
-        const glm::vec3 eye = camera_position(frame.view);
-        glProgramUniformMatrix4fv(p, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
-        glProgramUniform3fv(p, kLocCameraPos, 1, &eye[0]);
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, visibility ? visibility->texture : 0);
 
         reset_gl_state();
@@ -115,8 +126,15 @@ public:
                 glDepthMask(GL_FALSE);
                 blending = true;
             }
-            SceneDrawer::draw(*frame.gpu, item, p);
+            // A material with layered lobes draws with its variant (ForwardLayers); others with p.
+            const GLuint prog = layers_.program(item.material, variant, p, [&](const ForwardVariant& v) {
+                const GLuint id = programs_.get(forward_program_desc(v), where_, watched_).id();
+                set_uniforms(id);
+                return id;
+            });
+            SceneDrawer::draw(*frame.gpu, item, prog);
         }
+        layers_.end_frame();
         glBindVertexArray(0);
         lights_.unbind();
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, 0);
@@ -135,6 +153,7 @@ private:
     SceneDrawer drawer_;
     bool use_visibility_ = false;
     CubeView irradiance_view_, prefiltered_view_;
+    ForwardLayers layers_;
     std::vector<std::filesystem::path> watched_;
 };
 
@@ -222,6 +241,18 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
     vis.visibility = true;
     vis.plain_lights = true;
     all.push_back(forward_program_desc(vis));
+    // The layered lobes (KHR_materials_ior / _specular, _clearcoat, _sheen), all together and
+    // each alone, with and without IBL.
+    for (bool ibl : {false, true})
+        for (int lobes : {7, 1, 2, 4}) {
+            ForwardVariant v;
+            v.ibl = ibl;
+            v.map_lights = v.cube_lights = v.plain_lights = true;
+            v.specular_ext = (lobes & 1) != 0;
+            v.clearcoat = (lobes & 2) != 0;
+            v.sheen = (lobes & 4) != 0;
+            all.push_back(forward_program_desc(v));
+        }
     return all;
 }
 

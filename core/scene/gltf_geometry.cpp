@@ -6,6 +6,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <utility>
 #include <tuple>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -94,6 +95,15 @@ std::set<int> material_sets(const json& m) {
     add(m, "normalTexture");
     add(m, "occlusionTexture");
     add(m, "emissiveTexture");
+    // The layered extensions' maps (core/scene/gltf_json.cpp reads them).
+    static const std::pair<const char*, std::vector<const char*>> kLayered[] = {
+        {"KHR_materials_specular", {"specularTexture", "specularColorTexture"}},
+        {"KHR_materials_clearcoat", {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}},
+        {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}}};
+    if (auto e = m.find("extensions"); e != m.end() && e->is_object())
+        for (const auto& [ext, keys] : kLayered)
+            if (auto x = e->find(ext); x != e->end() && x->is_object())
+                for (const char* key : keys) add(*x, key);
     return out;
 }
 

@@ -212,6 +212,71 @@ glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 s
     return t * r * sc;
 }
 
+namespace {
+
+// KHR_materials_ior, _specular, _clearcoat and _sheen of material `index`. A value outside the
+// extension's range is an error naming its JSON pointer (the schema's bounds: Facet would
+// otherwise shade something the file cannot mean, e.g. a negative coat).
+template <class Tex>
+void read_layered_extensions(const Reader& r, const json& ext, std::size_t index, Tex& tex,
+                             GltfMaterialInfo& out) {
+    const std::string base = log::format("/materials/{}/extensions/", index);
+    auto object = [&](const char* name) -> const json* {
+        auto it = ext.find(name);
+        if (it == ext.end()) return nullptr;
+        if (!it->is_object()) r.fail(base + name + ": must be an object");
+        return &*it;
+    };
+    auto in_range = [&](float v, const std::string& pointer, float lo, float hi) {
+        if (v < lo || v > hi)
+            r.fail(log::format("{}: must be in [{}, {}] (is {})", pointer, lo, hi, v));
+        return v;
+    };
+    auto unit = [&](const json& o, const char* ext_name, const char* key, float def) {
+        const std::string w = base + ext_name;
+        return in_range(float(r.number(o, key, def, w)), w + "/" + key, 0.0f, 1.0f);
+    };
+    if (const json* o = object("KHR_materials_ior")) {
+        const std::string w = base + "KHR_materials_ior";
+        out.ior = float(r.number(*o, "ior", 1.5, w));
+        // The schema allows 0 (F0 = 1) or at least 1.
+        if (out.ior != 0.0f && out.ior < 1.0f)
+            r.fail(log::format("{}/ior: must be 0 or at least 1 (is {})", w, out.ior));
+    }
+    if (const json* o = object("KHR_materials_specular")) {
+        const std::string w = base + "KHR_materials_specular";
+        out.specular_strength = unit(*o, "KHR_materials_specular", "specularFactor", 1.0f);
+        out.specular_color = r.vec<3>(*o, "specularColorFactor", glm::vec3(1.0f), w);
+        for (int c = 0; c < 3; ++c)
+            if (out.specular_color[c] < 0.0f)
+                r.fail(log::format("{}/specularColorFactor/{}: must not be negative (is {})", w, c,
+                                   out.specular_color[c]));
+        tex(*o, "specularTexture", out.specular_texture);
+        tex(*o, "specularColorTexture", out.specular_color_texture);
+    }
+    if (const json* o = object("KHR_materials_clearcoat")) {
+        const std::string w = base + "KHR_materials_clearcoat";
+        out.clearcoat_factor = unit(*o, "KHR_materials_clearcoat", "clearcoatFactor", 0.0f);
+        out.clearcoat_roughness = unit(*o, "KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0.0f);
+        tex(*o, "clearcoatTexture", out.clearcoat_texture);
+        tex(*o, "clearcoatRoughnessTexture", out.clearcoat_roughness_texture);
+        tex(*o, "clearcoatNormalTexture", out.clearcoat_normal_texture);
+        if (auto n = o->find("clearcoatNormalTexture"); n != o->end())
+            out.clearcoat_normal_scale = float(r.number(*n, "scale", 1.0, w + "/clearcoatNormalTexture"));
+    }
+    if (const json* o = object("KHR_materials_sheen")) {
+        const std::string w = base + "KHR_materials_sheen";
+        out.sheen_color = r.vec<3>(*o, "sheenColorFactor", glm::vec3(0.0f), w);
+        for (int c = 0; c < 3; ++c)
+            in_range(out.sheen_color[c], log::format("{}/sheenColorFactor/{}", w, c), 0.0f, 1.0f);
+        out.sheen_roughness = unit(*o, "KHR_materials_sheen", "sheenRoughnessFactor", 0.0f);
+        tex(*o, "sheenColorTexture", out.sheen_color_texture);
+        tex(*o, "sheenRoughnessTexture", out.sheen_roughness_texture);
+    }
+}
+
+}  // namespace
+
 GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                         const std::filesystem::path& base_dir, const std::string& name) {
     Reader r(name);
@@ -483,6 +548,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                 tex(*sg, "diffuseTexture", out.diffuse);
                 tex(*sg, "specularGlossinessTexture", out.specular_glossiness_texture);
             }
+            read_layered_extensions(r, *ext, i, tex, out);
         }
     }
 

@@ -1,7 +1,8 @@
 #pragma once
 // What Assimp 5.2.5 does not give us about a glTF file, read from its JSON: validation that makes
 // malformed files a SceneError before Assimp sees them (ranges of buffers, views, accessors and
-// indices, the node tree), KHR_materials_emissive_strength, KHR_texture_transform and texCoord
+// indices, the node tree), KHR_materials_emissive_strength, the layered materials (ior, specular,
+// clearcoat, sheen), KHR_texture_transform and texCoord
 // per texture slot, KHR_lights_punctual lights and cameras with exact values (Assimp premultiplies
 // light colour by intensity and mangles camera fov and position).
 #include <cstdint>
@@ -35,6 +36,17 @@ struct GltfMaterialInfo {
     glm::vec3 specular_factor{1.0f};
     float glossiness_factor = 1.0f;
     GltfTextureRef diffuse, specular_glossiness_texture;
+    // KHR_materials_ior, _specular, _clearcoat, _sheen (validated against the extensions' ranges;
+    // Assimp 5.2.5 reads some of them, this is what Facet uses). Defaults shade as without them.
+    float ior = 1.5f;
+    float specular_strength = 1.0f;
+    glm::vec3 specular_color{1.0f};
+    GltfTextureRef specular_texture, specular_color_texture;
+    float clearcoat_factor = 0.0f, clearcoat_roughness = 0.0f, clearcoat_normal_scale = 1.0f;
+    GltfTextureRef clearcoat_texture, clearcoat_roughness_texture, clearcoat_normal_texture;
+    glm::vec3 sheen_color{0.0f};
+    float sheen_roughness = 0.0f;
+    GltfTextureRef sheen_color_texture, sheen_roughness_texture;
     // The core properties as the JSON has them: Assimp loads only the materials some primitive
     // uses by default, so one that only a KHR_materials_variants mapping names is built from
     // these (import_assimp.cpp json_material).

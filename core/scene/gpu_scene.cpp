@@ -4,6 +4,7 @@
 #include "core/scene/gpu_scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -36,10 +37,16 @@ int mip_levels(int w, int h) {
     return levels;
 }
 
-void set_uv_xform(GpuMaterial& g, int slot, const TextureSlot& ts) {
+void set_uv_xform(glm::vec4* xform, int slot, const TextureSlot& ts) {
     const glm::mat3& m = ts.uv_transform;  // column-major: m[col][row]
-    g.uv_xform[2 * slot] = glm::vec4(m[0][0], m[1][0], m[2][0], 0.0f);
-    g.uv_xform[2 * slot + 1] = glm::vec4(m[0][1], m[1][1], m[2][1], 0.0f);
+    xform[2 * slot] = glm::vec4(m[0][0], m[1][0], m[2][0], 0.0f);
+    xform[2 * slot + 1] = glm::vec4(m[0][1], m[1][1], m[2][1], 0.0f);
+}
+
+// The layer slots in unit order (kFirstLayerUnit + i; common/layers.glsl agrees).
+std::array<const TextureSlot*, kLayerUnitCount> layer_slots(const Material& m) {
+    return {&m.specular_texture, &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
+            &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture};
 }
 
 gl::Texture upload_texture(const TextureData& td, std::size_t index, float anisotropy) {
@@ -208,9 +215,25 @@ GpuMaterial make_gpu_material(const Material& m) {
             g.has1[i - 4] = has;
             g.uv_sets1[i - 4] = uv;
         }
-        set_uv_xform(g, i, *slots[i]);
+        set_uv_xform(g.uv_xform, i, *slots[i]);
     }
     g.channels = glm::ivec4(std::clamp(m.metallic_channel, 0, 3), std::clamp(m.roughness_channel, 0, 3), 0, 0);
+    g.layer_specular = glm::vec4(m.specular_color, m.specular_strength);
+    g.layer_clearcoat = glm::vec4(m.clearcoat_factor, m.clearcoat_roughness, m.clearcoat_normal_scale, m.ior);
+    g.layer_sheen = glm::vec4(m.sheen_color, m.sheen_roughness);
+    const auto layers = layer_slots(m);
+    for (int i = 0; i < int(layers.size()); ++i) {
+        const int has = layers[std::size_t(i)]->valid() ? 1 : 0;
+        const float uv = float(std::clamp(layers[std::size_t(i)]->uv_set, 0, 1));
+        if (i < 4) {
+            g.has2[i] = has;
+            g.uv_sets2[i] = uv;
+        } else {
+            g.has3[i - 4] = has;
+            g.uv_sets3[i - 4] = uv;
+        }
+        set_uv_xform(g.layer_uv_xform, i, *layers[std::size_t(i)]);
+    }
     return g;
 }
 
@@ -345,7 +368,9 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         Material m = mats[i];
         // A slot pointing at a texture that failed to upload reads as absent.
         for (TextureSlot* ts : {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness, &m.normal,
-                                &m.occlusion, &m.emissive, &m.specular_glossiness})
+                                &m.occlusion, &m.emissive, &m.specular_glossiness, &m.specular_texture,
+                                &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
+                                &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture})
             if (ts->texture >= int(textures_.size())) ts->texture = -1;
         const GpuMaterial g = make_gpu_material(m);
         materials_.push_back(g);
@@ -355,8 +380,14 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         for (const TextureSlot* ts : {&cm.base_color, &unit1_slot(cm), &cm.metallic, &cm.roughness,
                                       &cm.normal, &cm.occlusion, &cm.emissive})
             units.push_back(slot_texture(*ts, view_index));
+        std::vector<GLuint>& layer_units = layer_textures_.emplace_back();
+        bool any_layer = false;
+        for (const TextureSlot* ts : layer_slots(cm)) any_layer = any_layer || ts->valid();
+        if (any_layer)
+            for (const TextureSlot* ts : layer_slots(cm)) layer_units.push_back(slot_texture(*ts, view_index));
     }
-    material_ubo_ = gl::Buffer("Scene/materials", GLsizeiptr(ubo.size()), ubo.data(), 0);
+    // Dynamic storage: the panel edits factors in place (update_material).
+    material_ubo_ = gl::Buffer("Scene/materials", GLsizeiptr(ubo.size()), ubo.data(), GL_DYNAMIC_STORAGE_BIT);
     for (const Material& m : mats) material_alpha_.emplace_back(m.alpha_mode, m.double_sided);
     for (const MeshData& m : scene.meshes) {
         mesh_material_.push_back(std::clamp(m.material, 0, int(mats.size()) - 1));
@@ -409,6 +440,19 @@ void GpuScene::select_variant(int variant) {
     variant_ = variant;
 }
 
+void GpuScene::update_material(int index, const Material& material) {
+    if (index < 0 || std::size_t(index) >= materials_.size()) return;
+    GpuMaterial g = make_gpu_material(material);
+    // The presence flags stay those of the upload (a slot whose texture failed reads as absent).
+    const GpuMaterial& old = materials_[std::size_t(index)];
+    g.has0 = old.has0;
+    g.has1 = old.has1;
+    g.has2 = old.has2;
+    g.has3 = old.has3;
+    materials_[std::size_t(index)] = g;
+    glNamedBufferSubData(material_ubo_.id(), GLintptr(index) * ubo_align_, sizeof(GpuMaterial), &g);
+}
+
 void GpuScene::bind_material(int material) const {
     if (materials_.empty()) return;
     const std::size_t i = std::size_t(std::clamp(material, 0, int(materials_.size()) - 1));
@@ -418,6 +462,12 @@ void GpuScene::bind_material(int material) const {
     for (GLuint unit = 0; unit < tex.size(); ++unit) {
         const GLuint id = tex[unit] ? tex[unit] : unit == kUnitNormal ? flat_normal_.id() : white_.id();
         glBindTextureUnit(unit, id);
+    }
+    // Layer maps only where the material has some: the other draws' programs read none.
+    const auto& layers = layer_textures_[i];
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+        const GLuint unit = kFirstLayerUnit + GLuint(k);
+        glBindTextureUnit(unit, layers[k] ? layers[k] : k == 4 ? flat_normal_.id() : white_.id());
     }
 }
 

@@ -30,8 +30,17 @@ struct GpuMaterial {
     glm::vec4 uv_xform[14];
     // Specular-glossiness: rgb specular factor, w glossiness factor.
     glm::vec4 specular_glossiness;
+    // The layered extensions (read only by the variants that shade them: common/layers.glsl).
+    glm::vec4 layer_specular;   // rgb specular colour factor, w specular factor
+    glm::vec4 layer_clearcoat;  // x factor, y roughness, z normal scale, w ior
+    glm::vec4 layer_sheen;      // rgb sheen colour factor, w sheen roughness factor
+    // Layer texture presence: specular, specular colour, clearcoat, clearcoat roughness |
+    // clearcoat normal, sheen colour, sheen roughness, -; uv sets and transforms in that order.
+    glm::ivec4 has2, has3;
+    glm::vec4 uv_sets2, uv_sets3;
+    glm::vec4 layer_uv_xform[14];
 };
-static_assert(sizeof(GpuMaterial) == 24 * 16, "GpuMaterial must match std140 FacetMaterial");
+static_assert(sizeof(GpuMaterial) == 45 * 16, "GpuMaterial must match std140 FacetMaterial");
 
 // Binding point of the FacetMaterial uniform block (bind_material() binds one material's range).
 inline constexpr GLuint kMaterialUboBinding = 1;
@@ -74,6 +83,11 @@ enum MaterialTextureUnit : GLuint {
     kUnitOcclusion = 5,
     kUnitEmissive = 6,
     kFirstFreeUnit = 8,  // passes bind their own inputs from here
+    // The layered extensions' maps (after the IBL units 16-19), bound only for materials with any:
+    // specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen colour,
+    // sheen roughness.
+    kFirstLayerUnit = 20,
+    kLayerUnitCount = 7,
 };
 
 class GpuScene {
@@ -106,6 +120,9 @@ public:
     // defaults), draws re-sorted. Every material is uploaded already, so this costs no GL work.
     void select_variant(int variant);
     int variant() const { return variant_; }
+    // Re-uploads material `index`'s factors after an edit (the viewer's panel); its textures,
+    // alpha mode and sidedness stay as uploaded.
+    void update_material(int index, const Material& material);
 
 private:
     void upload(const Scene& scene, Scene* release);
@@ -119,6 +136,8 @@ private:
     gl::Texture white_, flat_normal_;
     std::vector<GpuMaterial> materials_;
     std::vector<std::vector<GLuint>> material_textures_;  // per material: GL texture per unit (0: fallback)
+    // Per material: GL texture per layer unit (kFirstLayerUnit + i), empty when it has none.
+    std::vector<std::vector<GLuint>> layer_textures_;
     std::vector<DrawItem> draws_;
     // What select_variant needs: per mesh its default and per-variant materials, per material
     // its alpha mode and sidedness (they decide the draw order and state).

@@ -40,7 +40,9 @@ struct ExtensionRule {
 
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
 // KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
-// (import_assimp.cpp gltf_material binds its textures) and KHR_lights_punctual (every kind:
+// (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat
+// and _sheen (gltf_json.cpp reads them, import_assimp.cpp binds their textures from the JSON)
+// and KHR_lights_punctual (every kind:
 // core/scene/gltf_lights.h). Assimp 5.2.5 decodes the others listed here into aiMaterial keys
 // that Facet's glTF material path does not read.
 const std::map<std::string, ExtensionRule>& extension_rules() {
@@ -59,14 +61,18 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
           "F0 = specular"}},
         {"KHR_materials_unlit",
          {Support::Supported, "base colour drawn as it is (no lights, shadows or ambient)"}},
-        {"KHR_materials_sheen", {Support::Ignored, "rendered without sheen"}},
-        {"KHR_materials_clearcoat", {Support::Ignored, "rendered without clearcoat"}},
+        {"KHR_materials_sheen",
+         {Support::Supported, "sheen colour and roughness (factors and textures): a Charlie lobe, "
+                              "its albedo scaling of the base"}},
+        {"KHR_materials_clearcoat",
+         {Support::Supported, "clearcoat factor, roughness and normal (factors and textures): a "
+                              "second GGX lobe over the base"}},
         {"KHR_materials_transmission", {Support::Ignored, "rendered opaque (no transmission)"}},
         {"KHR_materials_volume",
          {Support::Ignored, "rendered without volume (thickness, attenuation)"}},
-        {"KHR_materials_ior", {Support::Ignored, "index of refraction 1.5 is used"}},
+        {"KHR_materials_ior", {Support::Supported, "the dielectric's (and clearcoat's) F0 from the ior"}},
         {"KHR_materials_specular",
-         {Support::Ignored, "rendered with the default specular (F0 0.04, white)"}},
+         {Support::Supported, "specular strength and colour (factors and textures)"}},
         {"KHR_materials_iridescence", {Support::Ignored, "rendered without iridescence"}},
         {"KHR_materials_anisotropy", {Support::Ignored, "rendered isotropic"}},
         {"KHR_materials_dispersion", {Support::Ignored, "rendered without dispersion"}},

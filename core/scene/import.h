@@ -21,7 +21,24 @@ struct SceneError : std::runtime_error {
 
 // The user-facing map slots (`--map SLOT=PATH`, the panel's model editor).
 // SpecularGlossiness (KHR_materials_pbrSpecularGlossiness) is a glTF slot only, not a --map one.
-enum class MapSlot { Albedo, Normal, Metallic, Roughness, Ao, Emissive, MetallicRoughness, SpecularGlossiness };
+enum class MapSlot {
+    Albedo,
+    Normal,
+    Metallic,
+    Roughness,
+    Ao,
+    Emissive,
+    MetallicRoughness,
+    SpecularGlossiness,
+    // The layered glTF extensions' maps (glTF only: not names --map accepts).
+    Specular,
+    SpecularColor,
+    Clearcoat,
+    ClearcoatRoughness,
+    ClearcoatNormal,
+    SheenColor,
+    SheenRoughness
+};
 // "albedo" (also basecolor, base_color, diffuse), "normal", "metallic", "roughness",
 // "ao" (also occlusion), "emissive", "metallic_roughness" (glTF packed: G rough, B metal).
 std::optional<MapSlot> parse_map_slot(std::string_view name);

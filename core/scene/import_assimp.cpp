@@ -114,6 +114,13 @@ TextureSlot Material::*slot_member(MapSlot slot) {
     case MapSlot::Emissive: return &Material::emissive;
     case MapSlot::MetallicRoughness: return &Material::metallic_roughness;
     case MapSlot::SpecularGlossiness: return &Material::specular_glossiness;
+    case MapSlot::Specular: return &Material::specular_texture;
+    case MapSlot::SpecularColor: return &Material::specular_color_texture;
+    case MapSlot::Clearcoat: return &Material::clearcoat_texture;
+    case MapSlot::ClearcoatRoughness: return &Material::clearcoat_roughness_texture;
+    case MapSlot::ClearcoatNormal: return &Material::clearcoat_normal_texture;
+    case MapSlot::SheenColor: return &Material::sheen_color_texture;
+    case MapSlot::SheenRoughness: return &Material::sheen_roughness_texture;
     }
     return &Material::base_color;
 }
@@ -179,6 +186,8 @@ int gltf_json_material(Context& cx, const aiMaterial* am, int ai_index) {
     return -1;
 }
 
+void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int json_index);
+
 void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
     Material& m = cx.scene.materials[std::size_t(index)];
     aiColor4D c4;
@@ -243,6 +252,7 @@ void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
     if (am->Get(AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), f) == AI_SUCCESS) m.normal_scale = f;
     if (am->Get(AI_MATKEY_GLTF_TEXTURE_STRENGTH(aiTextureType_LIGHTMAP, 0), f) == AI_SUCCESS)
         m.occlusion_strength = f;
+    if (gi) layered_material(cx, index, *gi, json_index);
 }
 
 void legacy_material(Context& cx, int index, const aiMaterial* am, const SiblingMaps* siblings) {
@@ -422,6 +432,37 @@ int json_image_source(Context& cx, int image) {
     return cx.textures.add_encoded(key, std::vector<std::uint8_t>(p, p + im.length));
 }
 
+// KHR_materials_ior, _specular, _clearcoat and _sheen: factors and textures from the JSON (Assimp
+// 5.2.5 reads only part of them, and files no texture transform or sampler with them).
+void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int json_index) {
+    {
+        Material& m = cx.scene.materials[std::size_t(index)];
+        m.ior = gi.ior;
+        m.specular_strength = gi.specular_strength;
+        m.specular_color = gi.specular_color;
+        m.clearcoat_factor = gi.clearcoat_factor;
+        m.clearcoat_roughness = gi.clearcoat_roughness;
+        m.clearcoat_normal_scale = gi.clearcoat_normal_scale;
+        m.sheen_color = gi.sheen_color;
+        m.sheen_roughness = gi.sheen_roughness;
+    }
+    auto slot = [&](const GltfTextureRef& ref, MapSlot s) {
+        if (!ref.present || ref.image < 0) return;
+        const int uv = cx.gltf_geometry ? gltf_uv_slot(*cx.gltf_geometry, json_index, ref.tex_coord) : ref.tex_coord;
+        bind(cx, index, s, json_image_source(cx, ref.image), uv, "glTF");
+        TextureSlot& ts = cx.scene.materials[std::size_t(index)].*slot_member(s);
+        ts.uv_transform = ref.uv_transform;
+        ts.sampler = ref.sampler;
+    };
+    slot(gi.specular_texture, MapSlot::Specular);
+    slot(gi.specular_color_texture, MapSlot::SpecularColor);
+    slot(gi.clearcoat_texture, MapSlot::Clearcoat);
+    slot(gi.clearcoat_roughness_texture, MapSlot::ClearcoatRoughness);
+    slot(gi.clearcoat_normal_texture, MapSlot::ClearcoatNormal);
+    slot(gi.sheen_color_texture, MapSlot::SheenColor);
+    slot(gi.sheen_roughness_texture, MapSlot::SheenRoughness);
+}
+
 // A scene material built from the JSON alone, for a glTF material only a variant names.
 int json_material(Context& cx, int json_index) {
     const GltfMaterialInfo& gi = cx.gltf_info->materials[std::size_t(json_index)];
@@ -461,6 +502,7 @@ int json_material(Context& cx, int json_index) {
     slot(gi.normal, MapSlot::Normal);
     slot(gi.occlusion, MapSlot::Ao);
     slot(gi.emissive, MapSlot::Emissive);
+    layered_material(cx, index, gi, json_index);
     return index;
 }
 

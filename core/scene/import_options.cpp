@@ -43,12 +43,20 @@ const char* map_slot_name(MapSlot slot) {
     case MapSlot::Emissive: return "emissive";
     case MapSlot::MetallicRoughness: return "metallic_roughness";
     case MapSlot::SpecularGlossiness: return "specular_glossiness";
+    case MapSlot::Specular: return "specular";
+    case MapSlot::SpecularColor: return "specular_color";
+    case MapSlot::Clearcoat: return "clearcoat";
+    case MapSlot::ClearcoatRoughness: return "clearcoat_roughness";
+    case MapSlot::ClearcoatNormal: return "clearcoat_normal";
+    case MapSlot::SheenColor: return "sheen_color";
+    case MapSlot::SheenRoughness: return "sheen_roughness";
     }
     return "?";
 }
 
 bool map_slot_is_color(MapSlot slot) {
-    return slot == MapSlot::Albedo || slot == MapSlot::Emissive || slot == MapSlot::SpecularGlossiness;
+    return slot == MapSlot::Albedo || slot == MapSlot::Emissive || slot == MapSlot::SpecularGlossiness ||
+           slot == MapSlot::SpecularColor || slot == MapSlot::SheenColor;
 }
 
 void add_map_override(ImportOptions& options, std::string_view spec) {

@@ -56,6 +56,20 @@ const char* light_type_name(LightType type) {
     return "?";
 }
 
+// A lobe is used when it changes the shading: the layered variants are only for those draws, and
+// only metallic-roughness materials have them (the extensions extend that model).
+bool Material::uses_specular_ext() const {
+    return shading == ShadingModel::MetallicRoughness &&
+           (ior != 1.5f || specular_strength != 1.0f || specular_color != glm::vec3(1.0f) ||
+            specular_texture.valid() || specular_color_texture.valid());
+}
+bool Material::uses_clearcoat() const {
+    return shading == ShadingModel::MetallicRoughness && clearcoat_factor > 0.0f;
+}
+bool Material::uses_sheen() const {
+    return shading == ShadingModel::MetallicRoughness && glm::any(glm::greaterThan(sheen_color, glm::vec3(0.0f)));
+}
+
 const char* shading_model_name(ShadingModel model) {
     switch (model) {
     case ShadingModel::MetallicRoughness: return "metallic-roughness";

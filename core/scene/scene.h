@@ -137,6 +137,36 @@ struct Material {
     glm::vec3 specular_factor{1.0f};
     float glossiness_factor = 1.0f;
     TextureSlot specular_glossiness;  // rgb sRGB specular colour, alpha linear glossiness
+
+    // Layered glTF extensions, with the extensions' defaults (which shade as plain
+    // metallic-roughness). The shaders compile each lobe only for the draws whose material
+    // uses it (uses_specular_ext(), uses_clearcoat(), uses_sheen()).
+    // KHR_materials_ior: F0 of the dielectric = ((ior − 1) / (ior + 1))² (0.04 at 1.5); also the
+    // clearcoat's F0.
+    float ior = 1.5f;
+    // KHR_materials_specular: specularFactor × texture A weights the dielectric's Fresnel (F0 and
+    // F90); specularColorFactor × texture rgb tints its F0 (clamped to 1).
+    float specular_strength = 1.0f;
+    glm::vec3 specular_color{1.0f};
+    TextureSlot specular_texture;        // linear, A
+    TextureSlot specular_color_texture;  // sRGB, rgb
+    // KHR_materials_clearcoat: a second GGX lobe over the base, with its own roughness and normal.
+    float clearcoat_factor = 0.0f;
+    float clearcoat_roughness = 0.0f;
+    float clearcoat_normal_scale = 1.0f;
+    TextureSlot clearcoat_texture;            // linear, R
+    TextureSlot clearcoat_roughness_texture;  // linear, G
+    TextureSlot clearcoat_normal_texture;     // linear, tangent space
+    // KHR_materials_sheen: a Charlie (velvet) lobe; sheen colour 0 turns it off.
+    glm::vec3 sheen_color{0.0f};
+    float sheen_roughness = 0.0f;
+    TextureSlot sheen_color_texture;      // sRGB, rgb
+    TextureSlot sheen_roughness_texture;  // linear, A
+
+    // Whether the lobes differ from plain metallic-roughness (so the draw needs their variant).
+    bool uses_specular_ext() const;
+    bool uses_clearcoat() const;
+    bool uses_sheen() const;
 };
 
 // KHR_materials_variants: a named set of material choices. A mesh whose glTF primitive maps the

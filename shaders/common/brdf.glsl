@@ -54,6 +54,9 @@ struct BrdfInput {
 // constructor for every caller; a shader whose materials may be specular-glossiness sets it
 // from the Surface (f0_dielectric) before evaluating (forward.frag does).
 vec3 brdf_f0_dielectric = vec3(0.04);
+// KHR_materials_specular's weight of the dielectric's Fresnel (its F0 and F90); 1 otherwise, which
+// leaves every product exact (common/layers.glsl sets it for the variants with that lobe).
+float brdf_specular_weight = 1.0;
 
 float brdf_alpha(float roughness) {
     float r = clamp(roughness, BRDF_MIN_ROUGHNESS, 1.0);
@@ -81,7 +84,7 @@ vec3 brdf_eval_cos(BrdfInput m, vec3 N, vec3 V, vec3 L) {
     float metallic = clamp(m.metallic, 0.0, 1.0);
     float spec = brdf_D_GGX(NdotH, alpha) * brdf_V_SmithGGXCorrelated(NdotL, NdotV, alpha);
 
-    vec3 F_dielectric = brdf_F_Schlick(brdf_f0_dielectric, VdotH);
+    vec3 F_dielectric = brdf_specular_weight * brdf_F_Schlick(brdf_f0_dielectric, VdotH);
     vec3 F_metal = brdf_F_Schlick(m.base_color, VdotH);
     vec3 dielectric = (vec3(1.0) - F_dielectric) * m.base_color * (1.0 / BRDF_PI) + F_dielectric * spec;
     vec3 metal = F_metal * spec;

@@ -68,6 +68,15 @@ layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
     vec4 uv_sets1;           // order as has1
     vec4 uv_xform[14];       // KHR_texture_transform per slot: rows 2s and 2s+1 of a 2x3 matrix
     vec4 specular_glossiness;  // rgb specular factor, w glossiness factor (specular-glossiness)
+    // The layered extensions (common/layers.glsl reads them, in the variants that shade them):
+    vec4 layer_specular;     // rgb specular colour factor, w specular factor (KHR_materials_specular)
+    vec4 layer_clearcoat;    // x factor, y roughness, z normal scale (KHR_materials_clearcoat), w ior
+    vec4 layer_sheen;        // rgb colour, w roughness (KHR_materials_sheen)
+    ivec4 has2;              // x specular, y specular colour, z clearcoat, w clearcoat roughness
+    ivec4 has3;              // x clearcoat normal, y sheen colour, z sheen roughness
+    vec4 uv_sets2;           // order as has2
+    vec4 uv_sets3;           // order as has3
+    vec4 layer_uv_xform[14]; // per layer slot, as uv_xform
 } u_material;
 
 layout(binding = FACET_UNIT_BASE_COLOR) uniform sampler2D u_base_color_map;

@@ -14,5 +14,12 @@ const int DEBUG_SHADOW_MAP = 8;   // shadow map of light `light`, depth as grey
 const int DEBUG_SHADOW_MASK = 9;  // visibility of light `light` (1 lit, 0 shadowed)
 const int DEBUG_LIGHTING = 10;    // full lighting with a white base colour (clamped, sRGB)
 const int DEBUG_NONFINITE = 11;   // NaN (magenta) / +Inf (yellow) / -Inf (cyan) over dim HDR luminance
+// The layered materials (the "DebugView/scene layers" program, common/layers.glsl):
+const int DEBUG_CLEARCOAT = 12;            // clearcoat factor × texture, grey
+const int DEBUG_CLEARCOAT_ROUGHNESS = 13;  // grey
+const int DEBUG_SHEEN_COLOR = 14;          // sRGB-encoded
+const int DEBUG_SHEEN_ROUGHNESS = 15;      // grey
+const int DEBUG_SPECULAR = 16;             // the dielectric's F0 × specular weight as shaded, sRGB-encoded
+const int DEBUG_IOR = 17;                  // (ior − 1) / 2 as grey: 1 → black, 1.5 → 0.25, 3 → white
 
 #endif

@@ -6,6 +6,7 @@
 #include "common/brdf.glsl"
 #include "common/shadow.glsl"
 #include "common/tonemap.glsl"
+#include "common/layers.glsl"
 
 layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec3 v_normal;
@@ -58,5 +59,16 @@ void main() {
         }
         c = u_view == DEBUG_SHADOW_MASK ? vec3(mask) : encode_srgb(clamp(l, 0.0, 1.0));
     }
+#ifdef FACET_LAYERS
+    else if (u_view >= DEBUG_CLEARCOAT) {
+        Layers ly = layers_evaluate(s, v_uv0, v_uv1, v_normal, v_tangent, gl_FrontFacing);
+        if (u_view == DEBUG_CLEARCOAT) c = vec3(ly.clearcoat);
+        else if (u_view == DEBUG_CLEARCOAT_ROUGHNESS) c = vec3(ly.clearcoat_roughness);
+        else if (u_view == DEBUG_SHEEN_COLOR) c = encode_srgb(ly.sheen_color);
+        else if (u_view == DEBUG_SHEEN_ROUGHNESS) c = vec3(ly.sheen_roughness);
+        else if (u_view == DEBUG_SPECULAR) c = encode_srgb(clamp(ly.f0_dielectric * ly.specular_weight, 0.0, 1.0));
+        else if (u_view == DEBUG_IOR) c = vec3(clamp((u_material.layer_clearcoat.w - 1.0) * 0.5, 0.0, 1.0));
+    }
+#endif
     o_color = vec4(c, u_opacity);
 }

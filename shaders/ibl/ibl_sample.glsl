@@ -55,7 +55,8 @@ vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
     vec2 ab = ibl_brdf_lut(ndotv, roughness);
     float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
     vec3 specular = prefiltered * spec_ao;
-    vec3 dielectric = irradiance * m.base_color * ao + specular * (brdf_f0_dielectric * ab.x + ab.y);
+    vec3 dielectric = irradiance * m.base_color * ao +
+                      specular * (brdf_specular_weight * (brdf_f0_dielectric * ab.x + ab.y));
     vec3 metal = specular * (m.base_color * ab.x + ab.y);
     return u_ibl_intensity * mix(dielectric, metal, metallic);
 }

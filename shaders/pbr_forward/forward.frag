@@ -9,6 +9,9 @@
 #ifdef FACET_IBL
 #include "ibl/ibl_sample.glsl"
 #endif
+// SHADE_LIGHT / SHADE_IBL: the lobes of the layered glTF materials this variant has, or the plain
+// BRDF and split-sum calls when it has none.
+#include "common/layers.glsl"
 
 layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec3 v_normal;
@@ -48,10 +51,13 @@ void main() {
     vec3 V = normalize(u_camera_pos - v_world_pos);
     BrdfInput m = BrdfInput(s.base_color, s.metallic, s.roughness);
     brdf_f0_dielectric = s.f0_dielectric;  // specular-glossiness materials: their specular colour
+#ifdef FACET_LAYERS
+    g_layers = layers_evaluate(s, v_uv0, v_uv1, v_normal, v_tangent, gl_FrontFacing);
+#endif
 
 #ifdef FACET_IBL
     // Image-based lighting (PBRForward's IBL variant) replaces the constant ambient.
-    vec3 color = s.emissive + ibl_ambient(m, s.normal, V, s.occlusion);
+    vec3 color = s.emissive + SHADE_IBL(m, s.normal, V, s.occlusion);
 #else
     vec3 color = s.emissive + u_ambient.x * s.base_color * s.occlusion;
 #endif
@@ -64,7 +70,7 @@ void main() {
     for (int i = 0; i < n_all; ++i) {
         vec3 L;
         vec3 E = light_incident(u_lights[i], v_world_pos, L);
-        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
+        vec3 lit = SHADE_LIGHT(m, s.normal, V, L);
         int scene_index = int(u_lights[i].radiance.a);
         float vis = scene_index < 8 ? FACET_VISIBILITY(scene_index) : 1.0;
         color += lit * E * vis;
@@ -74,7 +80,7 @@ void main() {
     for (int i = 0; i < n_map; ++i) {
         vec3 L;
         vec3 E = light_incident(u_lights[i], v_world_pos, L);
-        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
+        vec3 lit = SHADE_LIGHT(m, s.normal, V, L);
         if (!all(equal(lit * E, vec3(0.0))))
             color += lit * E *
                      shadow_map_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy);
@@ -84,7 +90,7 @@ void main() {
     for (int i = n_map; i < n_map + n_cube; ++i) {
         vec3 L;
         vec3 E = light_incident(u_lights[i], v_world_pos, L);
-        vec3 lit = brdf_eval_cos(m, s.normal, V, L);
+        vec3 lit = SHADE_LIGHT(m, s.normal, V, L);
         if (!all(equal(lit * E, vec3(0.0))))
             color += lit * E *
                      shadow_cube_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy);
@@ -94,7 +100,7 @@ void main() {
     for (int i = n_map + n_cube; i < n_all; ++i) {
         vec3 L;
         vec3 E = light_incident(u_lights[i], v_world_pos, L);
-        color += brdf_eval_cos(m, s.normal, V, L) * E;
+        color += SHADE_LIGHT(m, s.normal, V, L) * E;
     }
 #endif
 #endif

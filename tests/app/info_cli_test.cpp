@@ -8,40 +8,47 @@
 using namespace facet;
 namespace fs = std::filesystem;
 
-TEST_CASE("facet info lists what SheenChair uses and what Facet ignores") {
-    const auto p = test::asset_or_skip("gltf_khronos_more/SheenChair/SheenChair.gltf");
+TEST_CASE("facet info lists what ToyCar uses and what Facet ignores") {
+    const auto p = test::asset_or_skip("gltf_khronos_more/ToyCar/ToyCar.gltf");
     if (p.empty()) return;
     const auto r = test::run_facet({"info", p.string()});
     INFO(r.out << r.err);
     REQUIRE(r.code == 0);
-    CHECK(r.out.find("KHR_materials_sheen (") != std::string::npos);
-    CHECK(r.out.find("materials): ignored: rendered without sheen\n") != std::string::npos);
+    CHECK(r.out.find("KHR_materials_transmission (") != std::string::npos);
+    CHECK(r.out.find("materials): ignored: rendered opaque (no transmission)\n") != std::string::npos);
     CHECK(r.out.find("KHR_texture_transform") != std::string::npos);
     CHECK(r.out.find("POSITION (") != std::string::npos);
-    CHECK(r.out.find("  ignored: KHR_materials_sheen") != std::string::npos);
-    CHECK(r.out.find("  variants (--variant NAME): ") != std::string::npos);
+    CHECK(r.out.find("  ignored: KHR_materials_transmission") != std::string::npos);
+    // The layered extensions Facet shades are listed as supported, not ignored.
+    CHECK(r.out.find("  ignored: KHR_materials_transmission\n") != std::string::npos);
 
     const auto j = test::run_facet({"info", p.string(), "--json"});
     REQUIRE(j.code == 0);
     const auto doc = nlohmann::json::parse(j.out);
     CHECK(doc["meshes"].get<int>() > 0);
-    int sheen = 0;
-    for (const auto& f : doc["features"])
-        if (f["name"] == "KHR_materials_sheen") {
-            ++sheen;
+    int transmission = 0, layered = 0;
+    for (const auto& f : doc["features"]) {
+        if (f["name"] == "KHR_materials_transmission") {
+            ++transmission;
             CHECK(f["support"] == "ignored");
         }
-    CHECK(sheen == 1);
+        if (f["name"] == "KHR_materials_sheen" || f["name"] == "KHR_materials_clearcoat") {
+            ++layered;
+            CHECK(f["support"] == "supported");
+        }
+    }
+    CHECK(transmission == 1);
+    CHECK(layered == 2);
 }
 
 TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsupported") {
     test::use_test_context();
     const fs::path dir = test::temp_dir("allow_unsupported");
-    // One triangle requiring KHR_materials_sheen (SpecGlossVsMetalRough, which this test used,
-    // requires an extension Facet supports now).
-    const fs::path p = dir / "requires_sheen.gltf";
-    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_sheen"],
-"extensionsRequired":["KHR_materials_sheen"],"scene":0,"scenes":[{"nodes":[0]}],
+    // One triangle requiring KHR_materials_iridescence (SpecGlossVsMetalRough and then
+    // KHR_materials_sheen, which this test used, are supported now).
+    const fs::path p = dir / "requires_iridescence.gltf";
+    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_iridescence"],
+"extensionsRequired":["KHR_materials_iridescence"],"scene":0,"scenes":[{"nodes":[0]}],
 "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
 "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
 "bufferViews":[{"buffer":0,"byteLength":36}],
@@ -51,7 +58,7 @@ TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsu
     const auto refused = test::run_facet(base);
     CHECK(refused.code == 2);
     CHECK(refused.err.find(p.string() + ": /extensionsRequired/0: the file requires "
-                                        "KHR_materials_sheen") != std::string::npos);
+                                        "KHR_materials_iridescence") != std::string::npos);
     CHECK(refused.err.find("--allow-unsupported") != std::string::npos);
     CHECK(!fs::exists(dir / "out.png"));
 
@@ -65,7 +72,7 @@ TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsu
     // info lists it as required instead of refusing it.
     const auto info = test::run_facet({"info", p.string()});
     CHECK(info.code == 0);
-    CHECK(info.out.find("extension KHR_materials_sheen [required]: ignored: ") != std::string::npos);
+    CHECK(info.out.find("extension KHR_materials_iridescence [required]: ignored: ") != std::string::npos);
 }
 
 TEST_CASE("facet info: bad input exits 2 with the JSON pointer") {

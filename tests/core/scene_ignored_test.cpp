@@ -50,7 +50,7 @@ std::string triangle_gltf(const std::string& extra) {
 
 } // namespace
 
-TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen once, its variants as supported") {
+TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and its variants as supported") {
     const auto p = test::asset_or_skip(kMore + "SheenChair/SheenChair.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
@@ -58,19 +58,34 @@ TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen once, its va
         CAPTURE(ext);
         CHECK(entries(s, "extension", ext) == 1);
         REQUIRE(find(s, "extension", ext));
+        CHECK(find(s, "extension", ext)->support == Support::Supported);
+        CHECK(warned(s, ext) == 0);
     }
-    CHECK(find(s, "extension", "KHR_materials_sheen")->support == Support::Ignored);
-    CHECK(warned(s, "extension KHR_materials_sheen") == 1);
-    CHECK(find(s, "extension", "KHR_materials_variants")->support == Support::Supported);
-    CHECK(warned(s, "KHR_materials_variants") == 0);
     CHECK(!s.variants.empty());
     CHECK(find(s, "extension", "KHR_materials_sheen")->unit == "materials");
     CHECK(find(s, "extension", "KHR_materials_sheen")->count > 0);
     CHECK(find(s, "extension", "KHR_texture_transform")->support == Support::Supported);
     CHECK(warned(s, "KHR_texture_transform") == 0);
-    const std::string suffix = ignored_suffix(s.features);
-    CHECK(suffix.find("KHR_materials_sheen") != std::string::npos);
-    CHECK(suffix.find("KHR_materials_variants") == std::string::npos);
+    CHECK(ignored_suffix(s.features).empty());
+    // The velvet is read: sheen colour and roughness of the fabric.
+    bool sheen = false;
+    for (const Material& m : s.materials) sheen = sheen || m.uses_sheen();
+    CHECK(sheen);
+}
+
+TEST_CASE("ignored features: ToyCar reports KHR_materials_transmission once as ignored") {
+    const auto p = test::asset_or_skip(kMore + "ToyCar/ToyCar.gltf");
+    if (p.empty()) return;
+    const Scene s = load(p);
+    REQUIRE(find(s, "extension", "KHR_materials_transmission"));
+    CHECK(find(s, "extension", "KHR_materials_transmission")->support == Support::Ignored);
+    CHECK(warned(s, "extension KHR_materials_transmission") == 1);
+    CHECK(ignored_suffix(s.features) == "; ignored: KHR_materials_transmission");
+    for (const char* ext : {"KHR_materials_sheen", "KHR_materials_clearcoat"}) {
+        CAPTURE(ext);
+        CHECK(find(s, "extension", ext)->support == Support::Supported);
+        CHECK(warned(s, ext) == 0);
+    }
 }
 
 TEST_CASE("ignored features: LightsPunctualLamp's point lights are supported, not ignored") {

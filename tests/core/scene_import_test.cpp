@@ -243,7 +243,7 @@ TEST_CASE("import every shared glTF test model: counts, slots, colour spaces, no
                       << s.materials.size() << " materials, " << s.textures.size() << " textures, "
                       << s.triangle_count() << " triangles, " << s.warnings.size() << " warnings");
         // No warning beyond the feature report (issue 16: TextureTransformMultiTest also uses
-        // KHR_materials_unlit and KHR_materials_clearcoat, which Facet ignores).
+        // KHR_materials_unlit and KHR_materials_clearcoat, which Facet shades now).
         std::size_t reported = 0;
         for (const auto& f : s.features) reported += f.support != Support::Supported && !f.quiet;
         CHECK(s.warnings.size() == reported);

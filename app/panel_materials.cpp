@@ -1,0 +1,44 @@
+// The panel's material editor (under Model): the layered glTF extensions' factors of each material
+// (KHR_materials_ior, _specular, _clearcoat, _sheen), edited in place. A change re-uploads the
+// material (Host::material_changed); PBRForward picks the draw's lobes from the factors every
+// frame, so raising a clearcoat from 0 switches that draw to the coated variant.
+#include <string>
+
+#include <imgui.h>
+
+#include "app/panel.h"
+
+namespace facet::app {
+
+void Panel::draw_materials() {
+    Scene& scene = host_.scene();
+    if (scene.materials.empty() || !ImGui::TreeNode("Materials (layered extensions)")) return;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        Material& m = scene.materials[i];
+        if (m.shading != ShadingModel::MetallicRoughness) continue;  // the extensions extend it
+        ImGui::PushID(int(i));
+        std::string title = m.name.empty() ? "material " + std::to_string(i) : m.name;
+        if (m.uses_clearcoat()) title += " [clearcoat]";
+        if (m.uses_sheen()) title += " [sheen]";
+        if (m.uses_specular_ext()) title += " [specular]";
+        if (ImGui::TreeNode("##material", "%s", title.c_str())) {
+            bool changed = false;
+            // The extensions' ranges (core/scene/gltf_json.cpp refuses values outside them).
+            changed |= ImGui::SliderFloat("ior", &m.ior, 1.0f, 3.0f);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("KHR_materials_ior: F0 = ((ior - 1) / (ior + 1))^2");
+            changed |= ImGui::SliderFloat("specular", &m.specular_strength, 0.0f, 1.0f);
+            changed |= ImGui::ColorEdit3("specular colour", &m.specular_color[0], ImGuiColorEditFlags_Float |
+                                                                                  ImGuiColorEditFlags_HDR);
+            changed |= ImGui::SliderFloat("clearcoat", &m.clearcoat_factor, 0.0f, 1.0f);
+            changed |= ImGui::SliderFloat("clearcoat roughness", &m.clearcoat_roughness, 0.0f, 1.0f);
+            changed |= ImGui::ColorEdit3("sheen colour", &m.sheen_color[0], ImGuiColorEditFlags_Float);
+            changed |= ImGui::SliderFloat("sheen roughness", &m.sheen_roughness, 0.0f, 1.0f);
+            if (changed) host_.material_changed(int(i));
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    ImGui::TreePop();
+}
+
+}  // namespace facet::app

@@ -1,0 +1,70 @@
+#include "passes/forward_layers.h"
+
+#include <algorithm>
+
+#include "passes/sheen_lut.h"
+
+namespace facet::passes {
+
+std::uint8_t ForwardLayers::lobe_bits(const Material& m) {
+    return std::uint8_t((m.uses_specular_ext() ? kSpecular : 0) | (m.uses_clearcoat() ? kClearcoat : 0) |
+                        (m.uses_sheen() ? kSheen : 0));
+}
+
+ForwardVariant ForwardLayers::with_lobes(ForwardVariant v, std::uint8_t bits) {
+    v.specular_ext = (bits & kSpecular) != 0;
+    v.clearcoat = (bits & kClearcoat) != 0;
+    v.sheen = (bits & kSheen) != 0;
+    return v;
+}
+
+void ForwardLayers::begin_frame(const Scene& scene) {
+    lobes_.resize(scene.materials.size());
+    any_ = false;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        lobes_[i] = lobe_bits(scene.materials[i]);
+        any_ = any_ || lobes_[i] != 0;
+    }
+    ready_.clear();
+    current_ = 0;  // unknown: the first layered draw's program() makes its choice current
+}
+
+void ForwardLayers::end_frame() {
+    if (lut_bound_) glBindTextureUnit(kSheenLutUnit, 0);
+    lut_bound_ = false;
+    ready_.clear();
+    current_ = 0;
+}
+
+void ForwardLayers::bind_sheen_lut() {
+    if (lut_bound_) return;
+    if (!sheen_lut_) {
+        // Integrated once per process (sheen::albedo_table), uploaded once per pass instance.
+        const std::vector<float>& table = sheen::albedo_table();
+        sheen_lut_ = gl::Texture(GL_TEXTURE_2D, "PBRForward/sheen albedo LUT");
+        glTextureStorage2D(sheen_lut_.id(), 1, GL_R32F, sheen::kLutSize, sheen::kLutSize);
+        glTextureSubImage2D(sheen_lut_.id(), 0, 0, 0, sheen::kLutSize, sheen::kLutSize, GL_RED, GL_FLOAT,
+                            table.data());
+        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
+    glBindTextureUnit(kSheenLutUnit, sheen_lut_.id());
+    glBindSampler(kSheenLutUnit, 0);
+    lut_bound_ = true;
+}
+
+std::vector<ForwardVariant> ForwardLayers::scene_variants(const Scene& scene, const ForwardVariant& v) {
+    std::vector<std::uint8_t> seen;
+    std::vector<ForwardVariant> out;
+    for (const Material& m : scene.materials) {
+        const std::uint8_t bits = lobe_bits(m);
+        if (!bits || std::find(seen.begin(), seen.end(), bits) != seen.end()) continue;
+        seen.push_back(bits);
+        out.push_back(with_lobes(v, bits));
+    }
+    return out;
+}
+
+}  // namespace facet::passes

@@ -1,0 +1,68 @@
+#pragma once
+// PBRForward's per-draw choice of the layered glTF lobes (KHR_materials_ior / _specular,
+// _clearcoat, _sheen: passes/forward_variant.h). A frame whose materials use none of them draws
+// everything with the frame's program, exactly as before; a draw whose material uses some takes
+// the variant with those lobes, built once (ProgramCache) and set up once per frame.
+#include <cstdint>
+#include <vector>
+
+#include "core/gl/objects.h"
+#include "core/scene/scene.h"
+#include "passes/forward_variant.h"
+
+namespace facet::passes {
+
+// The sheen table's unit (common/sheen.glsl): after the layer maps (20-26).
+inline constexpr GLuint kSheenLutUnit = 27;
+
+class ForwardLayers {
+public:
+    // Which lobes each material needs (the panel may have changed a factor since last frame).
+    void begin_frame(const Scene& scene);
+    // The program for a draw of `material`: `base` (the frame's variant `v`) without lobes, else
+    // `build(v with the lobes)`, called once per frame and lobe set (it links and sets uniforms).
+    // Makes the result current (glUseProgram) when it changes.
+    template <class Build>
+    GLuint program(int material, const ForwardVariant& v, GLuint base, Build&& build) {
+        if (!any_) return base;  // the pass made it current: no state change at all
+        const std::uint8_t bits =
+            material >= 0 && std::size_t(material) < lobes_.size() ? lobes_[std::size_t(material)] : 0;
+        GLuint id = base;
+        if (bits) {
+            id = 0;
+            for (const auto& [b, prog] : ready_)
+                if (b == bits) id = prog;
+            if (!id) {
+                id = build(with_lobes(v, bits));
+                ready_.emplace_back(bits, id);
+            }
+            if (bits & kSheen) bind_sheen_lut();
+        }
+        if (id != current_) {
+            glUseProgram(id);
+            current_ = id;
+        }
+        return id;
+    }
+    // Unbinds what begin_frame / program bound.
+    void end_frame();
+
+    // Every lobe combination the scene's materials use (prepare() builds them, so that a shader
+    // error shows there).
+    static std::vector<ForwardVariant> scene_variants(const Scene& scene, const ForwardVariant& v);
+
+private:
+    static constexpr std::uint8_t kSpecular = 1, kClearcoat = 2, kSheen = 4;
+    static std::uint8_t lobe_bits(const Material& m);
+    static ForwardVariant with_lobes(ForwardVariant v, std::uint8_t bits);
+    void bind_sheen_lut();
+
+    std::vector<std::uint8_t> lobes_;  // per scene material
+    bool any_ = false;
+    bool lut_bound_ = false;
+    GLuint current_ = 0;
+    std::vector<std::pair<std::uint8_t, GLuint>> ready_;  // this frame's layered programs
+    gl::Texture sheen_lut_;
+};
+
+}  // namespace facet::passes

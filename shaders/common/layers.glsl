@@ -1,0 +1,164 @@
+// The layered glTF materials over the metallic-roughness base (common/brdf.glsl): the lobes each
+// draw's variant compiles in (passes/forward_variant.h picks them per material):
+//   FACET_SPECULAR_EXT  KHR_materials_ior + KHR_materials_specular (the dielectric's F0 and weight)
+//   FACET_CLEARCOAT     KHR_materials_clearcoat (common/clearcoat.glsl)
+//   FACET_SHEEN         KHR_materials_sheen (common/sheen.glsl)
+// Without any of them SHADE_LIGHT / SHADE_IBL are the plain BRDF and split-sum calls, so a scene
+// without layered materials compiles the program it always did.
+//
+// The composition is the Khronos glTF Sample Renderer's (pbr.frag of @khronosgroup/gltf-viewer
+// 1.1.0, the conformance reference), per light and for the environment alike:
+//   base  = mix(dielectric, metal, metallic)             (dielectric Fresnel × specular weight)
+//   base  = sheen + base × (1 − max(sheenColor) × E_sheen)          (albedo scaling)
+//   color = mix(base, coat, clearcoat × F_coat(N_coat·V))            (F0 of the coat from ior)
+#ifndef FACET_LAYERS_GLSL
+#define FACET_LAYERS_GLSL
+
+#if defined(FACET_SPECULAR_EXT) || defined(FACET_CLEARCOAT) || defined(FACET_SHEEN)
+#define FACET_LAYERS
+
+layout(binding = 20) uniform sampler2D u_layer_specular_map;        // A: specular strength
+layout(binding = 21) uniform sampler2D u_layer_specular_color_map;  // rgb (sRGB): F0 tint
+layout(binding = 22) uniform sampler2D u_layer_clearcoat_map;       // R: clearcoat
+layout(binding = 23) uniform sampler2D u_layer_clearcoat_roughness_map;  // G
+layout(binding = 24) uniform sampler2D u_layer_clearcoat_normal_map;     // tangent space
+layout(binding = 25) uniform sampler2D u_layer_sheen_color_map;     // rgb (sRGB)
+layout(binding = 26) uniform sampler2D u_layer_sheen_roughness_map; // A
+
+// uv of layer slot s (0 specular, 1 specular colour, 2 clearcoat, 3 clearcoat roughness,
+// 4 clearcoat normal, 5 sheen colour, 6 sheen roughness).
+vec2 layer_uv(int s, vec2 uv0, vec2 uv1) {
+    float set = s < 4 ? u_material.uv_sets2[s] : u_material.uv_sets3[s - 4];
+    vec3 uv = vec3(set > 0.5 ? uv1 : uv0, 1.0);
+    return vec2(dot(u_material.layer_uv_xform[2 * s].xyz, uv), dot(u_material.layer_uv_xform[2 * s + 1].xyz, uv));
+}
+
+struct Layers {
+    float specular_weight;  // KHR_materials_specular: weights the dielectric's F0 and F90
+    vec3 f0_dielectric;     // from ior × specular colour (clamped to 1)
+    float clearcoat;        // 0 = no coat
+    float clearcoat_roughness;
+    vec3 clearcoat_normal;  // world, unit, on the viewer's side
+    vec3 clearcoat_f0;      // ((ior − 1) / (ior + 1))²
+    vec3 sheen_color;       // 0 = no sheen
+    float sheen_roughness;
+};
+
+// The F0 of a dielectric of index `ior` against air (the extension allows 0: F0 = 1).
+float layers_f0_from_ior(float ior) {
+    float r = (ior - 1.0) / (ior + 1.0);
+    return r * r;
+}
+
+// What the layers of this fragment are. `s` is the evaluated surface (its base F0 and normal),
+// world_normal / world_tangent / front_facing as for surface_evaluate.
+Layers layers_evaluate(Surface s, vec2 uv0, vec2 uv1, vec3 world_normal, vec4 world_tangent, bool front_facing) {
+    Layers ly;
+    float ior = u_material.layer_clearcoat.w;
+    ly.specular_weight = 1.0;
+    ly.f0_dielectric = s.f0_dielectric;
+#ifdef FACET_SPECULAR_EXT
+    // The extensions extend metallic-roughness only (a specular-glossiness F0 stays as it is).
+    if (int(u_material.alpha.w) == FACET_SHADING_METALLIC_ROUGHNESS) {
+        ly.f0_dielectric = vec3(layers_f0_from_ior(ior));
+        vec3 tint = u_material.layer_specular.rgb;
+        float weight = u_material.layer_specular.w;
+        if (u_material.has2.x != 0) weight *= texture(u_layer_specular_map, layer_uv(0, uv0, uv1)).a;
+        if (u_material.has2.y != 0) tint *= texture(u_layer_specular_color_map, layer_uv(1, uv0, uv1)).rgb;
+        ly.f0_dielectric = min(ly.f0_dielectric * tint, vec3(1.0));
+        ly.specular_weight = weight;
+    }
+#endif
+    ly.clearcoat = 0.0;
+    ly.clearcoat_roughness = 0.0;
+    ly.clearcoat_normal = s.normal;
+    ly.clearcoat_f0 = vec3(layers_f0_from_ior(ior));
+#ifdef FACET_CLEARCOAT
+    ly.clearcoat = u_material.layer_clearcoat.x;
+    if (u_material.has2.z != 0) ly.clearcoat *= texture(u_layer_clearcoat_map, layer_uv(2, uv0, uv1)).r;
+    ly.clearcoat_roughness = u_material.layer_clearcoat.y;
+    if (u_material.has2.w != 0)
+        ly.clearcoat_roughness *= texture(u_layer_clearcoat_roughness_map, layer_uv(3, uv0, uv1)).g;
+    ly.clearcoat = clamp(ly.clearcoat, 0.0, 1.0);
+    ly.clearcoat_roughness = clamp(ly.clearcoat_roughness, 0.0, 1.0);
+    // The coat's normal: its own map, else the geometric normal (not the base's normal map), as
+    // the Khronos renderer does (the coat is a smooth layer over the bumps).
+    ly.clearcoat_normal = s.geom_normal;
+    if (u_material.has3.x != 0) {
+        vec3 n = s.geom_normal;
+        vec3 t = world_tangent.xyz - n * dot(n, world_tangent.xyz);
+        float tl = length(t);
+        t = tl > 1e-6 ? t / tl : normalize(cross(abs(n.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0), n));
+        // geom_normal is already turned for a double-sided back face, which makes b the turned
+        // bitangent too; t turns as in sample_material.
+        vec3 b = (world_tangent.w < 0.0 ? -1.0 : 1.0) * cross(n, t);
+        if (u_material.alpha.z > 0.5 && !front_facing) t = -t;
+        vec3 tn = texture(u_layer_clearcoat_normal_map, layer_uv(4, uv0, uv1)).xyz * 2.0 - 1.0;
+        tn.xy *= u_material.layer_clearcoat.z;
+        vec3 mapped = mat3(t, b, n) * tn;
+        float ml = length(mapped);
+        ly.clearcoat_normal = ml > 1e-6 ? mapped / ml : n;
+    }
+#endif
+    ly.sheen_color = vec3(0.0);
+    ly.sheen_roughness = 0.0;
+#ifdef FACET_SHEEN
+    ly.sheen_color = u_material.layer_sheen.rgb;
+    if (u_material.has3.y != 0) ly.sheen_color *= texture(u_layer_sheen_color_map, layer_uv(5, uv0, uv1)).rgb;
+    ly.sheen_roughness = u_material.layer_sheen.w;
+    if (u_material.has3.z != 0)
+        ly.sheen_roughness *= texture(u_layer_sheen_roughness_map, layer_uv(6, uv0, uv1)).a;
+    ly.sheen_color = clamp(ly.sheen_color, 0.0, 1.0);
+    ly.sheen_roughness = clamp(ly.sheen_roughness, 0.0, 1.0);
+#endif
+    return ly;
+}
+
+#ifdef FACET_CLEARCOAT
+#include "common/clearcoat.glsl"
+#endif
+#ifdef FACET_SHEEN
+#include "common/sheen.glsl"
+#endif
+
+// The fragment's layers (forward.frag sets them once, before the lights).
+Layers g_layers;
+
+// One light: f(V, L) · (N·L) of every lobe.
+vec3 layers_eval_cos(BrdfInput m, Layers ly, vec3 N, vec3 V, vec3 L) {
+    brdf_f0_dielectric = ly.f0_dielectric;
+    brdf_specular_weight = ly.specular_weight;
+    vec3 color = brdf_eval_cos(m, N, V, L);
+#ifdef FACET_SHEEN
+    color = sheen_apply_light(color, ly, N, V, L);
+#endif
+#ifdef FACET_CLEARCOAT
+    color = clearcoat_apply_light(color, ly, V, L);
+#endif
+    return color;
+}
+
+#if defined(FACET_IBL) && defined(FACET_IBL_SAMPLE_GLSL)
+// The environment: the split-sum base, then each lobe's own lookup.
+vec3 layers_ibl(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao) {
+    brdf_f0_dielectric = ly.f0_dielectric;
+    brdf_specular_weight = ly.specular_weight;
+    vec3 color = ibl_ambient(m, N, V, ao);
+#ifdef FACET_SHEEN
+    color = sheen_apply_ibl(color, ly, N, V, ao);
+#endif
+#ifdef FACET_CLEARCOAT
+    color = clearcoat_apply_ibl(color, ly, V, ao);
+#endif
+    return color;
+}
+#endif
+
+#define SHADE_LIGHT(M, N, V, L) layers_eval_cos(M, g_layers, N, V, L)
+#define SHADE_IBL(M, N, V, AO) layers_ibl(M, g_layers, N, V, AO)
+#else
+#define SHADE_LIGHT(M, N, V, L) brdf_eval_cos(M, N, V, L)
+#define SHADE_IBL(M, N, V, AO) ibl_ambient(M, N, V, AO)
+#endif
+
+#endif
