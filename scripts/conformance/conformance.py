@@ -28,7 +28,8 @@ REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 # Extensions Facet reads (core/scene/gltf_json.cpp); variants: both renderers draw the default.
 FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform",
                     "KHR_materials_variants", "KHR_materials_unlit", "KHR_materials_pbrSpecularGlossiness",
-                    "KHR_mesh_quantization"}
+                    "KHR_mesh_quantization", "KHR_materials_ior", "KHR_materials_specular",
+                    "KHR_materials_clearcoat", "KHR_materials_sheen"}
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
 
