@@ -225,7 +225,9 @@ TEST_CASE("PBRForward layers: a sheen brightens a dark dielectric towards grazin
     const float front_gain = tilted(velvet, 0.0f).r / tilted(dark, 0.0f).r;
     const float grazing_gain = tilted(velvet, 80.0f).r / tilted(dark, 80.0f).r;
     MESSAGE("sheen gain over the dark dielectric: head-on " << front_gain << ", at 80 degrees " << grazing_gain);
-    CHECK(front_gain > 1.0f);
+    // Head-on the sheen lobe is faint and its albedo scaling takes a little of the base (0.97 here).
+    CHECK(front_gain > 0.9f);
+    CHECK(grazing_gain > 2.0f);
     CHECK(grazing_gain > 1.5f * front_gain);
 }
 
@@ -255,6 +257,7 @@ TEST_CASE("PBRForward layers: the lobes are per draw; a plain draw keeps the pla
     for (int y = 4; y < kSize - 4; ++y)
         for (int x = 2; x < kSize - 2; ++x) {
             const std::size_t i = std::size_t(y * kSize + x);
+            if (a[i].r <= 0.0f) continue;  // background (the quads cover x 6..33, y 6..33)
             if (x < kSize / 2 - 2) {
                 ++left;
                 same_left += a[i] == b[i];
@@ -264,6 +267,7 @@ TEST_CASE("PBRForward layers: the lobes are per draw; a plain draw keeps the pla
             }
         }
     CHECK(left > 100);
+    CHECK(right > 100);
     CHECK(same_left == left);  // bit-identical
     CHECK(differ_right == right);
 }
