@@ -15,7 +15,7 @@ void Panel::draw_materials() {
     if (scene.materials.empty() || !ImGui::TreeNode("Materials (layered extensions)")) return;
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         Material& m = scene.materials[i];
-        if (m.shading != ShadingModel::MetallicRoughness) continue;  // the extensions extend it
+        if (m.shading != ShadingModel::MetallicRoughness) continue; // the extensions extend it
         ImGui::PushID(int(i));
         std::string title = m.name.empty() ? "material " + std::to_string(i) : m.name;
         if (m.uses_clearcoat()) title += " [clearcoat]";
@@ -25,13 +25,16 @@ void Panel::draw_materials() {
             bool changed = false;
             // The extensions' ranges (core/scene/gltf_json.cpp refuses values outside them).
             changed |= ImGui::SliderFloat("ior", &m.ior, 1.0f, 3.0f);
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("KHR_materials_ior: F0 = ((ior - 1) / (ior + 1))^2");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("KHR_materials_ior: F0 = ((ior - 1) / (ior + 1))^2");
             changed |= ImGui::SliderFloat("specular", &m.specular_strength, 0.0f, 1.0f);
-            changed |= ImGui::ColorEdit3("specular colour", &m.specular_color[0], ImGuiColorEditFlags_Float |
-                                                                                  ImGuiColorEditFlags_HDR);
+            changed |= ImGui::ColorEdit3("specular colour", &m.specular_color[0],
+                                         ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
             changed |= ImGui::SliderFloat("clearcoat", &m.clearcoat_factor, 0.0f, 1.0f);
-            changed |= ImGui::SliderFloat("clearcoat roughness", &m.clearcoat_roughness, 0.0f, 1.0f);
-            changed |= ImGui::ColorEdit3("sheen colour", &m.sheen_color[0], ImGuiColorEditFlags_Float);
+            changed |=
+                ImGui::SliderFloat("clearcoat roughness", &m.clearcoat_roughness, 0.0f, 1.0f);
+            changed |=
+                ImGui::ColorEdit3("sheen colour", &m.sheen_color[0], ImGuiColorEditFlags_Float);
             changed |= ImGui::SliderFloat("sheen roughness", &m.sheen_roughness, 0.0f, 1.0f);
             if (changed) host_.material_changed(int(i));
             ImGui::TreePop();
@@ -41,4 +44,4 @@ void Panel::draw_materials() {
     ImGui::TreePop();
 }
 
-}  // namespace facet::app
+} // namespace facet::app

@@ -7,8 +7,8 @@
 namespace facet::passes {
 
 std::uint8_t ForwardLayers::lobe_bits(const Material& m) {
-    return std::uint8_t((m.uses_specular_ext() ? kSpecular : 0) | (m.uses_clearcoat() ? kClearcoat : 0) |
-                        (m.uses_sheen() ? kSheen : 0));
+    return std::uint8_t((m.uses_specular_ext() ? kSpecular : 0) |
+                        (m.uses_clearcoat() ? kClearcoat : 0) | (m.uses_sheen() ? kSheen : 0));
 }
 
 ForwardVariant ForwardLayers::with_lobes(ForwardVariant v, std::uint8_t bits) {
@@ -26,7 +26,7 @@ void ForwardLayers::begin_frame(const Scene& scene) {
         any_ = any_ || lobes_[i] != 0;
     }
     ready_.clear();
-    current_ = 0;  // unknown: the first layered draw's program() makes its choice current
+    current_ = 0; // unknown: the first layered draw's program() makes its choice current
 }
 
 void ForwardLayers::end_frame() {
@@ -43,8 +43,8 @@ void ForwardLayers::bind_sheen_lut() {
         const std::vector<float>& table = sheen::albedo_table();
         sheen_lut_ = gl::Texture(GL_TEXTURE_2D, "PBRForward/sheen albedo LUT");
         glTextureStorage2D(sheen_lut_.id(), 1, GL_R32F, sheen::kLutSize, sheen::kLutSize);
-        glTextureSubImage2D(sheen_lut_.id(), 0, 0, 0, sheen::kLutSize, sheen::kLutSize, GL_RED, GL_FLOAT,
-                            table.data());
+        glTextureSubImage2D(sheen_lut_.id(), 0, 0, 0, sheen::kLutSize, sheen::kLutSize, GL_RED,
+                            GL_FLOAT, table.data());
         glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -55,7 +55,8 @@ void ForwardLayers::bind_sheen_lut() {
     lut_bound_ = true;
 }
 
-std::vector<ForwardVariant> ForwardLayers::scene_variants(const Scene& scene, const ForwardVariant& v) {
+std::vector<ForwardVariant> ForwardLayers::scene_variants(const Scene& scene,
+                                                          const ForwardVariant& v) {
     std::vector<std::uint8_t> seen;
     std::vector<ForwardVariant> out;
     for (const Material& m : scene.materials) {
@@ -67,4 +68,4 @@ std::vector<ForwardVariant> ForwardLayers::scene_variants(const Scene& scene, co
     return out;
 }
 
-}  // namespace facet::passes
+} // namespace facet::passes

@@ -24,9 +24,10 @@ public:
     // Makes the result current (glUseProgram) when it changes.
     template <class Build>
     GLuint program(int material, const ForwardVariant& v, GLuint base, Build&& build) {
-        if (!any_) return base;  // the pass made it current: no state change at all
-        const std::uint8_t bits =
-            material >= 0 && std::size_t(material) < lobes_.size() ? lobes_[std::size_t(material)] : 0;
+        if (!any_) return base; // the pass made it current: no state change at all
+        const std::uint8_t bits = material >= 0 && std::size_t(material) < lobes_.size()
+                                      ? lobes_[std::size_t(material)]
+                                      : 0;
         GLuint id = base;
         if (bits) {
             id = 0;
@@ -57,12 +58,12 @@ private:
     static ForwardVariant with_lobes(ForwardVariant v, std::uint8_t bits);
     void bind_sheen_lut();
 
-    std::vector<std::uint8_t> lobes_;  // per scene material
+    std::vector<std::uint8_t> lobes_; // per scene material
     bool any_ = false;
     bool lut_bound_ = false;
     GLuint current_ = 0;
-    std::vector<std::pair<std::uint8_t, GLuint>> ready_;  // this frame's layered programs
+    std::vector<std::pair<std::uint8_t, GLuint>> ready_; // this frame's layered programs
     gl::Texture sheen_lut_;
 };
 
-}  // namespace facet::passes
+} // namespace facet::passes

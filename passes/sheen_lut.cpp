@@ -7,13 +7,14 @@ namespace facet::passes::sheen {
 namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
-constexpr float kMinNdotV = 1e-4f;  // BRDF_MIN_NDOTV
+constexpr float kMinNdotV = 1e-4f; // BRDF_MIN_NDOTV
 
 float lambda_fit(float x, float alpha) {
     const float t = (1.0f - alpha) * (1.0f - alpha);
     auto mix = [&](float a, float b) { return a + (b - a) * t; };
-    const float a = mix(21.5473f, 25.3245f), b = mix(3.82987f, 3.32435f), c = mix(0.19823f, 0.16801f),
-                d = mix(-1.97760f, -1.27393f), e = mix(-4.32054f, -4.85967f);
+    const float a = mix(21.5473f, 25.3245f), b = mix(3.82987f, 3.32435f),
+                c = mix(0.19823f, 0.16801f), d = mix(-1.97760f, -1.27393f),
+                e = mix(-4.32054f, -4.85967f);
     return a / (1.0f + b * std::pow(x, c)) + d * x + e;
 }
 
@@ -23,7 +24,7 @@ float lambda(float cos_theta, float alpha) {
                : std::exp(2.0f * lambda_fit(0.5f, alpha) - lambda_fit(1.0f - cos_theta, alpha));
 }
 
-}  // namespace
+} // namespace
 
 float D_charlie(float roughness, float NdotH) {
     float alpha = std::max(roughness, 1e-6f);
@@ -36,13 +37,15 @@ float D_charlie(float roughness, float NdotH) {
 float V_sheen(float NdotL, float NdotV, float roughness) {
     float alpha = std::max(roughness, 1e-6f);
     alpha *= alpha;
-    const float denom = (1.0f + lambda(NdotV, alpha) + lambda(NdotL, alpha)) * (4.0f * NdotV * NdotL);
+    const float denom =
+        (1.0f + lambda(NdotV, alpha) + lambda(NdotL, alpha)) * (4.0f * NdotV * NdotL);
     return denom > 0.0f ? std::clamp(1.0f / denom, 0.0f, 1.0f) : 1.0f;
 }
 
 float eval_cos(float NdotV, float NdotL, float NdotH, float roughness) {
     if (NdotL <= 0.0f) return 0.0f;
-    return D_charlie(roughness, NdotH) * V_sheen(NdotL, std::max(NdotV, kMinNdotV), roughness) * NdotL;
+    return D_charlie(roughness, NdotH) * V_sheen(NdotL, std::max(NdotV, kMinNdotV), roughness) *
+           NdotL;
 }
 
 float albedo(float NdotV, float roughness) {
@@ -73,10 +76,11 @@ const std::vector<float>& albedo_table() {
         std::vector<float> t(std::size_t(kLutSize * kLutSize));
         for (int j = 0; j < kLutSize; ++j)
             for (int i = 0; i < kLutSize; ++i)
-                t[std::size_t(j * kLutSize + i)] = albedo(float(i) / (kLutSize - 1), float(j) / (kLutSize - 1));
+                t[std::size_t(j * kLutSize + i)] =
+                    albedo(float(i) / (kLutSize - 1), float(j) / (kLutSize - 1));
         return t;
     }();
     return table;
 }
 
-}  // namespace facet::passes::sheen
+} // namespace facet::passes::sheen

@@ -2,7 +2,8 @@
 // KHR_materials_sheen's directional albedo E(μ, roughness) = ∫ f_sheen(V, L) (N·L) dL for a white
 // sheen colour: the albedo scaling of the base layer and the sheen's split-sum factor for IBL.
 // CPU twin of shaders/common/sheen.glsl (same formulas, float); the table is integrated once per
-// process (it depends on nothing but these formulas) and uploaded by PBRForward when a draw needs it.
+// process (it depends on nothing but these formulas) and uploaded by PBRForward when a draw needs
+// it.
 #include <vector>
 
 namespace facet::passes::sheen {
@@ -21,4 +22,4 @@ const std::vector<float>& albedo_table();
 // E(μ, roughness) integrated directly (the table's entries; tests use it off the grid).
 float albedo(float NdotV, float roughness);
 
-}  // namespace facet::passes::sheen
+} // namespace facet::passes::sheen

@@ -51,36 +51,46 @@ std::string import_error(const json& materials, const std::string& name) {
     return "(no error)";
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("layered materials: factors and textures of ior, specular, clearcoat and sheen import") {
     const json tex0 = {{"index", 0}};
     const json tex1 = {{"index", 0}, {"texCoord", 1}};
-    const json moved = {{"index", 0},
-                        {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.25}}, {"scale", {2, 2}}}}}}};
+    const json moved = {
+        {"index", 0},
+        {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.25}}, {"scale", {2, 2}}}}}}};
     const json materials = {
         {{"name", "plain"}},
         {{"name", "all"},
          {"extensions",
           {{"KHR_materials_ior", {{"ior", 1.8}}},
            {"KHR_materials_specular",
-            {{"specularFactor", 0.3}, {"specularColorFactor", {2.0, 0.5, 0.25}},
-             {"specularTexture", tex0}, {"specularColorTexture", tex1}}},
+            {{"specularFactor", 0.3},
+             {"specularColorFactor", {2.0, 0.5, 0.25}},
+             {"specularTexture", tex0},
+             {"specularColorTexture", tex1}}},
            {"KHR_materials_clearcoat",
-            {{"clearcoatFactor", 0.7}, {"clearcoatRoughnessFactor", 0.2},
-             {"clearcoatTexture", moved}, {"clearcoatRoughnessTexture", tex0},
+            {{"clearcoatFactor", 0.7},
+             {"clearcoatRoughnessFactor", 0.2},
+             {"clearcoatTexture", moved},
+             {"clearcoatRoughnessTexture", tex0},
              {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}}},
            {"KHR_materials_sheen",
-            {{"sheenColorFactor", {0.9, 0.4, 0.1}}, {"sheenRoughnessFactor", 0.6},
-             {"sheenColorTexture", tex1}, {"sheenRoughnessTexture", tex0}}}}}},
+            {{"sheenColorFactor", {0.9, 0.4, 0.1}},
+             {"sheenRoughnessFactor", 0.6},
+             {"sheenColorTexture", tex1},
+             {"sheenRoughnessTexture", tex0}}}}}},
         {{"name", "empty objects"},
          {"extensions",
-          {{"KHR_materials_ior", json::object()}, {"KHR_materials_specular", json::object()},
-           {"KHR_materials_clearcoat", json::object()}, {"KHR_materials_sheen", json::object()}}}},
+          {{"KHR_materials_ior", json::object()},
+           {"KHR_materials_specular", json::object()},
+           {"KHR_materials_clearcoat", json::object()},
+           {"KHR_materials_sheen", json::object()}}}},
         {{"name", "ior 0"}, {"extensions", {{"KHR_materials_ior", {{"ior", 0}}}}}}};
     test::GltfWriter w = writer(materials);
-    w.doc["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_specular", "KHR_materials_clearcoat",
-                               "KHR_materials_sheen", "KHR_texture_transform"};
+    w.doc["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_specular",
+                               "KHR_materials_clearcoat", "KHR_materials_sheen",
+                               "KHR_texture_transform"};
     const Scene s = import_scene(w.write(test::temp_dir("layered_import"), "layered.gltf"));
 
     const Material* plain = material_named(s, "plain");
@@ -107,9 +117,10 @@ TEST_CASE("layered materials: factors and textures of ior, specular, clearcoat a
     CHECK(all->uses_specular_ext());
     CHECK(all->uses_clearcoat());
     CHECK(all->uses_sheen());
-    for (const TextureSlot* ts : {&all->specular_texture, &all->specular_color_texture, &all->clearcoat_texture,
-                                  &all->clearcoat_roughness_texture, &all->clearcoat_normal_texture,
-                                  &all->sheen_color_texture, &all->sheen_roughness_texture})
+    for (const TextureSlot* ts :
+         {&all->specular_texture, &all->specular_color_texture, &all->clearcoat_texture,
+          &all->clearcoat_roughness_texture, &all->clearcoat_normal_texture,
+          &all->sheen_color_texture, &all->sheen_roughness_texture})
         CHECK(ts->valid());
     // Colour maps upload as sRGB, the others linear.
     CHECK(s.textures[std::size_t(all->specular_color_texture.texture)].srgb);
@@ -142,8 +153,8 @@ TEST_CASE("layered materials: factors and textures of ior, specular, clearcoat a
     CHECK(zero->uses_specular_ext());
 
     // Reported as supported, and not warned about.
-    for (const char* ext : {"KHR_materials_ior", "KHR_materials_specular", "KHR_materials_clearcoat",
-                            "KHR_materials_sheen"}) {
+    for (const char* ext : {"KHR_materials_ior", "KHR_materials_specular",
+                            "KHR_materials_clearcoat", "KHR_materials_sheen"}) {
         CAPTURE(ext);
         bool found = false;
         for (const auto& f : s.features)
@@ -152,12 +163,14 @@ TEST_CASE("layered materials: factors and textures of ior, specular, clearcoat a
                 CHECK(f.support == Support::Supported);
             }
         CHECK(found);
-        for (const auto& warning : s.warnings) CHECK(warning.find(ext) == std::string::npos);
+        for (const auto& warning : s.warnings)
+            CHECK(warning.find(ext) == std::string::npos);
     }
     CHECK(ignored_suffix(s.features).empty());
 }
 
-TEST_CASE("layered materials: values outside the extensions' ranges exit with file and JSON pointer") {
+TEST_CASE(
+    "layered materials: values outside the extensions' ranges exit with file and JSON pointer") {
     struct Case {
         json extensions;
         std::string message;
@@ -165,28 +178,38 @@ TEST_CASE("layered materials: values outside the extensions' ranges exit with fi
     const std::vector<Case> cases = {
         {{{"KHR_materials_ior", {{"ior", 0.5}}}},
          "/materials/0/extensions/KHR_materials_ior/ior: must be 0 or at least 1 (is 0.5)"},
-        {{{"KHR_materials_ior", {{"ior", "glass"}}}}, "/materials/0/extensions/KHR_materials_ior: 'ior' must be a number"},
+        {{{"KHR_materials_ior", {{"ior", "glass"}}}},
+         "/materials/0/extensions/KHR_materials_ior: 'ior' must be a number"},
         {{{"KHR_materials_specular", {{"specularFactor", 1.5}}}},
-         "/materials/0/extensions/KHR_materials_specular/specularFactor: must be in [0, 1] (is 1.5)"},
+         "/materials/0/extensions/KHR_materials_specular/specularFactor: must be in [0, 1] (is "
+         "1.5)"},
         {{{"KHR_materials_specular", {{"specularColorFactor", {1, -1, 1}}}}},
-         "/materials/0/extensions/KHR_materials_specular/specularColorFactor/1: must not be negative (is -1)"},
+         "/materials/0/extensions/KHR_materials_specular/specularColorFactor/1: must not be "
+         "negative (is -1)"},
         {{{"KHR_materials_specular", {{"specularColorFactor", {1, 1}}}}},
-         "/materials/0/extensions/KHR_materials_specular: 'specularColorFactor' must be an array of 3 numbers"},
+         "/materials/0/extensions/KHR_materials_specular: 'specularColorFactor' must be an array "
+         "of 3 numbers"},
         {{{"KHR_materials_clearcoat", {{"clearcoatFactor", -0.25}}}},
-         "/materials/0/extensions/KHR_materials_clearcoat/clearcoatFactor: must be in [0, 1] (is -0.25)"},
+         "/materials/0/extensions/KHR_materials_clearcoat/clearcoatFactor: must be in [0, 1] (is "
+         "-0.25)"},
         {{{"KHR_materials_clearcoat", {{"clearcoatRoughnessFactor", 2}}}},
-         "/materials/0/extensions/KHR_materials_clearcoat/clearcoatRoughnessFactor: must be in [0, 1] (is 2)"},
+         "/materials/0/extensions/KHR_materials_clearcoat/clearcoatRoughnessFactor: must be in [0, "
+         "1] (is 2)"},
         {{{"KHR_materials_clearcoat", {{"clearcoatTexture", {{"index", 4}}}}}},
          "material 0.clearcoatTexture: 'index' refers to texture 4, but the file has 1"},
         {{{"KHR_materials_sheen", {{"sheenColorFactor", {0.5, 1.5, 0}}}}},
-         "/materials/0/extensions/KHR_materials_sheen/sheenColorFactor/1: must be in [0, 1] (is 1.5)"},
+         "/materials/0/extensions/KHR_materials_sheen/sheenColorFactor/1: must be in [0, 1] (is "
+         "1.5)"},
         {{{"KHR_materials_sheen", {{"sheenRoughnessFactor", -1}}}},
-         "/materials/0/extensions/KHR_materials_sheen/sheenRoughnessFactor: must be in [0, 1] (is -1)"},
-        {{{"KHR_materials_sheen", 3}}, "/materials/0/extensions/KHR_materials_sheen: must be an object"},
+         "/materials/0/extensions/KHR_materials_sheen/sheenRoughnessFactor: must be in [0, 1] (is "
+         "-1)"},
+        {{{"KHR_materials_sheen", 3}},
+         "/materials/0/extensions/KHR_materials_sheen: must be an object"},
     };
     for (const auto& c : cases) {
         CAPTURE(c.extensions.dump());
-        const std::string err = import_error({{{"name", "bad"}, {"extensions", c.extensions}}}, "bad.gltf");
+        const std::string err =
+            import_error({{{"name", "bad"}, {"extensions", c.extensions}}}, "bad.gltf");
         CHECK(err.find("bad.gltf: ") != std::string::npos);
         CHECK(err.find(c.message) != std::string::npos);
         if (err.find(c.message) == std::string::npos) MESSAGE(err);

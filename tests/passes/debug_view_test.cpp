@@ -126,6 +126,36 @@ TEST_CASE("DebugView: every material view returns the expected channel of a flat
     check_rgb(wire.at(c + 6, c - 6), bg);  // inside a triangle, off the diagonal
 }
 
+TEST_CASE("DebugView: the layered materials' views (clearcoat, sheen, specular, ior)") {
+    test::GlErrorGuard guard;
+    Scene s;
+    Material m = test::flat_material({0.2f, 0.4f, 0.6f}, 0.0f, 0.7f);
+    m.clearcoat_factor = 0.6f;
+    m.clearcoat_roughness = 0.3f;
+    m.clearcoat_texture.texture = add_texture(s, 128, 0, 0, false);  // R 0.502
+    m.sheen_color = {0.9f, 0.5f, 0.1f};
+    m.sheen_roughness = 0.4f;
+    m.ior = 2.0f;
+    m.specular_strength = 0.5f;
+    m.specular_color = {1.0f, 2.0f, 0.5f};
+    auto tf = quad_scene(std::move(s), m);
+    const int c = kSize / 2;
+    check_rgb(run_debug(*tf, "clearcoat").at(c, c), glm::vec3(0.6f * 128.0f / 255.0f));
+    check_rgb(run_debug(*tf, "clearcoat_roughness").at(c, c), glm::vec3(0.3f));
+    check_rgb(run_debug(*tf, "sheen_color").at(c, c), srgb({0.9f, 0.5f, 0.1f}));
+    check_rgb(run_debug(*tf, "sheen_roughness").at(c, c), glm::vec3(0.4f));
+    // F0 at ior 2 is 1/9, × the colour (clamped to 1), × the weight 0.5.
+    const float f0 = 1.0f / 9.0f;
+    check_rgb(run_debug(*tf, "specular").at(c, c), srgb(glm::vec3(f0, 2.0f * f0, 0.5f * f0) * 0.5f));
+    check_rgb(run_debug(*tf, "ior").at(c, c), glm::vec3(0.5f));
+    // A plain material reads the extensions' defaults: no coat, no sheen, F0 0.04, ior 1.5.
+    auto plain = quad_scene(Scene{}, test::flat_material({0.2f, 0.4f, 0.6f}, 0.0f, 0.7f));
+    check_rgb(run_debug(*plain, "clearcoat").at(c, c), glm::vec3(0.0f));
+    check_rgb(run_debug(*plain, "sheen_color").at(c, c), glm::vec3(0.0f));
+    check_rgb(run_debug(*plain, "specular").at(c, c), srgb(glm::vec3(0.04f)));
+    check_rgb(run_debug(*plain, "ior").at(c, c), glm::vec3(0.25f));
+}
+
 TEST_CASE("DebugView: an sRGB texture of 0.5 shows 0.5 in the albedo view; linear maps are not decoded") {
     test::GlErrorGuard guard;
     Scene s;

@@ -34,8 +34,9 @@ DirectionalLight light(glm::vec3 travel, glm::vec3 color, float lux) {
     return l;
 }
 
-const std::vector<DirectionalLight> kLights = {light({-0.3f, -0.4f, -0.85f}, {1.0f, 0.95f, 0.9f}, 3.0f),
-                                               light({0.6f, 0.1f, -0.8f}, {0.8f, 0.9f, 1.0f}, 1.0f)};
+const std::vector<DirectionalLight> kLights = {
+    light({-0.3f, -0.4f, -0.85f}, {1.0f, 0.95f, 0.9f}, 3.0f),
+    light({0.6f, 0.1f, -0.8f}, {0.8f, 0.9f, 1.0f}, 1.0f)};
 
 test::ForwardOptions options() {
     test::ForwardOptions o;
@@ -44,21 +45,27 @@ test::ForwardOptions options() {
     return o;
 }
 
-Camera camera() { return test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f); }
+Camera camera() {
+    return test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f);
+}
 
 float f0_from_ior(float ior) {
     const float r = (ior - 1.0f) / (ior + 1.0f);
     return r * r;
 }
 
-float max3(glm::vec3 c) { return std::max(c.r, std::max(c.g, c.b)); }
+float max3(glm::vec3 c) {
+    return std::max(c.r, std::max(c.g, c.b));
+}
 
 // The layered f · (N·L) of material `mat` (factors only, normal +Z for base and coat), composed as
 // shaders/common/layers.glsl does.
-glm::vec3 layered_eval_cos(const Material& mat, const glm::vec3& N, const glm::vec3& V, const glm::vec3& L) {
+glm::vec3 layered_eval_cos(const Material& mat, const glm::vec3& N, const glm::vec3& V,
+                           const glm::vec3& L) {
     ref::BrdfInput m{glm::vec3(mat.base_color_factor), mat.metallic_factor, mat.roughness_factor};
     if (mat.uses_specular_ext()) {
-        m.f0_dielectric = glm::min(glm::vec3(f0_from_ior(mat.ior)) * mat.specular_color, glm::vec3(1.0f));
+        m.f0_dielectric =
+            glm::min(glm::vec3(f0_from_ior(mat.ior)) * mat.specular_color, glm::vec3(1.0f));
         m.specular_weight = mat.specular_strength;
     }
     glm::vec3 color = ref::brdf_eval_cos(m, N, V, L);
@@ -70,23 +77,27 @@ glm::vec3 layered_eval_cos(const Material& mat, const glm::vec3& N, const glm::v
         const float r = mat.sheen_roughness;
         const glm::vec3 lobe = mat.sheen_color * sheen::eval_cos(NdotV, NdotL, NdotH, r);
         const float mx = max3(mat.sheen_color);
-        const float scaling = std::min(1.0f - mx * sheen::albedo(NdotV, r), 1.0f - mx * sheen::albedo(NdotL, r));
+        const float scaling =
+            std::min(1.0f - mx * sheen::albedo(NdotV, r), 1.0f - mx * sheen::albedo(NdotL, r));
         color = lobe + color * scaling;
     }
     if (mat.uses_clearcoat()) {
-        const glm::vec3 w = mat.clearcoat_factor *
-                            ref::F_Schlick(glm::vec3(f0_from_ior(mat.ior)), std::clamp(glm::dot(N, V), 0.0f, 1.0f));
+        const glm::vec3 w =
+            mat.clearcoat_factor *
+            ref::F_Schlick(glm::vec3(f0_from_ior(mat.ior)), std::clamp(glm::dot(N, V), 0.0f, 1.0f));
         float coat = 0.0f;
         if (NdotL > 0.0f) {
             const float alpha = ref::alpha_from_roughness(mat.clearcoat_roughness);
-            coat = ref::D_GGX(NdotH, alpha) * ref::V_SmithGGXCorrelated(NdotL, NdotV, alpha) * NdotL;
+            coat =
+                ref::D_GGX(NdotH, alpha) * ref::V_SmithGGXCorrelated(NdotL, NdotV, alpha) * NdotL;
         }
         color = color * (glm::vec3(1.0f) - w) + coat * w;
     }
     return color;
 }
 
-std::unique_ptr<test::TestFrame> quad_frame(const Material& mat, const std::vector<DirectionalLight>& lights) {
+std::unique_ptr<test::TestFrame> quad_frame(const Material& mat,
+                                            const std::vector<DirectionalLight>& lights) {
     Scene s;
     test::add_object(s, test::make_quad(2.0f, 2.0f), mat, glm::mat4(1.0f));
     s.lights = lights;
@@ -108,11 +119,13 @@ int compare_quad(const Material& mat, float rel) {
             if (std::abs(hit.x) > 0.95f || std::abs(hit.y) > 0.95f) continue;
             const glm::vec3 V = glm::normalize(camera().position - hit);
             glm::vec3 expect(0.0f);
-            for (const auto& l : kLights) expect += layered_eval_cos(mat, N, V, -l.direction) * l.color * l.intensity;
+            for (const auto& l : kLights)
+                expect += layered_eval_cos(mat, N, V, -l.direction) * l.color * l.intensity;
             const glm::vec4 got = run.pixel(x, y);
             CAPTURE(x);
             CAPTURE(y);
-            for (int k = 0; k < 3; ++k) CHECK_ABS(got[k], expect[k], rel * std::max(1.0f, expect[k]));
+            for (int k = 0; k < 3; ++k)
+                CHECK_ABS(got[k], expect[k], rel * std::max(1.0f, expect[k]));
             ++compared;
         }
     return compared;
@@ -125,9 +138,10 @@ glm::vec4 head_on(const Material& mat) {
     return run.pixel(kSize / 2, kSize / 2);
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("PBRForward layers: ior and specular set the dielectric's F0 and weight (per pixel, CPU reference)") {
+TEST_CASE("PBRForward layers: ior and specular set the dielectric's F0 and weight (per pixel, CPU "
+          "reference)") {
     test::GlErrorGuard guard;
     Material m = test::flat_material({0.5f, 0.3f, 0.2f}, 0.0f, 0.35f);
     for (float ior : {1.0f, 1.33f, 1.8f, 3.0f}) {
@@ -144,7 +158,8 @@ TEST_CASE("PBRForward layers: ior and specular set the dielectric's F0 and weigh
     CHECK(compare_quad(m, 1e-4f) > 30);
 }
 
-TEST_CASE("PBRForward layers: ior 1 reflects nothing at normal incidence; specular factor 0 removes the highlight") {
+TEST_CASE("PBRForward layers: ior 1 reflects nothing at normal incidence; specular factor 0 "
+          "removes the highlight") {
     test::GlErrorGuard guard;
     // A black dielectric shows only its specular reflection.
     Material black = test::flat_material(glm::vec3(0.0f), 0.0f, 0.3f);
@@ -157,19 +172,21 @@ TEST_CASE("PBRForward layers: ior 1 reflects nothing at normal incidence; specul
     black.specular_strength = 1.0f;
     black.ior = 3.0f;
     const glm::vec4 ior3 = head_on(black);
-    MESSAGE("black dielectric head-on: ior 1.5 " << plain.r << ", ior 1 " << ior1.r << ", specular 0 "
-                                                 << spec0.r << ", ior 3 " << ior3.r);
+    MESSAGE("black dielectric head-on: ior 1.5 " << plain.r << ", ior 1 " << ior1.r
+                                                 << ", specular 0 " << spec0.r << ", ior 3 "
+                                                 << ior3.r);
     CHECK(plain.r > 0.1f);
     for (int k = 0; k < 3; ++k) {
         // F0 = 0: only Schlick's (1 − V·H)^5 is left, V·H ≈ 1 − 1e-4 off the centre of the view.
         CHECK(ior1[k] < 1e-6f);
-        CHECK(spec0[k] == 0.0f);  // the weight is exactly 0
+        CHECK(spec0[k] == 0.0f); // the weight is exactly 0
     }
     // F0 0.25 against 0.04: 6.25 times the highlight (the diffuse is black).
     CHECK_REL(ior3.r, plain.r * 6.25f, 1e-3);
 }
 
-TEST_CASE("PBRForward layers: a clearcoat adds a sharp highlight over a rough base and dims the base") {
+TEST_CASE(
+    "PBRForward layers: a clearcoat adds a sharp highlight over a rough base and dims the base") {
     test::GlErrorGuard guard;
     Material base = test::flat_material({0.6f, 0.1f, 0.1f}, 0.0f, 1.0f);
     Material coated = base;
@@ -178,7 +195,7 @@ TEST_CASE("PBRForward layers: a clearcoat adds a sharp highlight over a rough ba
     CHECK(compare_quad(coated, 1e-3f) > 30);
     coated.clearcoat_factor = 0.5f;
     coated.clearcoat_roughness = 0.4f;
-    coated.ior = 2.0f;  // the coat's F0 follows the ior
+    coated.ior = 2.0f; // the coat's F0 follows the ior
     CHECK(compare_quad(coated, 1e-3f) > 30);
 
     coated.clearcoat_factor = 1.0f;
@@ -186,7 +203,7 @@ TEST_CASE("PBRForward layers: a clearcoat adds a sharp highlight over a rough ba
     coated.ior = 1.5f;
     const glm::vec4 rough = head_on(base), coat = head_on(coated);
     MESSAGE("head-on: rough base " << rough.r << ", with a coat " << coat.r);
-    CHECK(coat.g > 10.0f * rough.g);  // the coat's highlight (green: the base reflects little)
+    CHECK(coat.g > 10.0f * rough.g); // the coat's highlight (green: the base reflects little)
     // Away from the highlight the coat only takes its Fresnel share of the base.
     Material side_base = base, side_coat = coated;
     auto off_axis = [](const Material& m) {
@@ -224,14 +241,17 @@ TEST_CASE("PBRForward layers: a sheen brightens a dark dielectric towards grazin
     };
     const float front_gain = tilted(velvet, 0.0f).r / tilted(dark, 0.0f).r;
     const float grazing_gain = tilted(velvet, 80.0f).r / tilted(dark, 80.0f).r;
-    MESSAGE("sheen gain over the dark dielectric: head-on " << front_gain << ", at 80 degrees " << grazing_gain);
-    // Head-on the sheen lobe is faint and its albedo scaling takes a little of the base (0.97 here).
+    MESSAGE("sheen gain over the dark dielectric: head-on " << front_gain << ", at 80 degrees "
+                                                            << grazing_gain);
+    // Head-on the sheen lobe is faint and its albedo scaling takes a little of the base (0.97
+    // here).
     CHECK(front_gain > 0.9f);
     CHECK(grazing_gain > 2.0f);
     CHECK(grazing_gain > 1.5f * front_gain);
 }
 
-TEST_CASE("PBRForward layers: the lobes are per draw; a plain draw keeps the plain program's pixels") {
+TEST_CASE(
+    "PBRForward layers: the lobes are per draw; a plain draw keeps the plain program's pixels") {
     test::GlErrorGuard guard;
     const Material plain = test::flat_material({0.4f, 0.5f, 0.6f}, 0.3f, 0.5f);
     Material layered = plain;
@@ -241,7 +261,8 @@ TEST_CASE("PBRForward layers: the lobes are per draw; a plain draw keeps the pla
     layered.ior = 1.7f;
     auto render = [&](bool with_layered) {
         Scene s;
-        test::add_object(s, test::make_quad(1.0f, 2.0f), plain, glm::translate(glm::mat4(1.0f), {-0.5f, 0, 0}));
+        test::add_object(s, test::make_quad(1.0f, 2.0f), plain,
+                         glm::translate(glm::mat4(1.0f), {-0.5f, 0, 0}));
         test::add_object(s, test::make_quad(1.0f, 2.0f), with_layered ? layered : plain,
                          glm::translate(glm::mat4(1.0f), {0.5f, 0, 0}));
         s.lights = kLights;
@@ -249,7 +270,8 @@ TEST_CASE("PBRForward layers: the lobes are per draw; a plain draw keeps the pla
         test::ForwardRun run(*tf, options());
         std::vector<glm::vec4> px;
         for (int y = 0; y < kSize; ++y)
-            for (int x = 0; x < kSize; ++x) px.push_back(run.pixel(x, y));
+            for (int x = 0; x < kSize; ++x)
+                px.push_back(run.pixel(x, y));
         return px;
     };
     const auto a = render(false), b = render(true);
@@ -257,7 +279,7 @@ TEST_CASE("PBRForward layers: the lobes are per draw; a plain draw keeps the pla
     for (int y = 4; y < kSize - 4; ++y)
         for (int x = 2; x < kSize - 2; ++x) {
             const std::size_t i = std::size_t(y * kSize + x);
-            if (a[i].r <= 0.0f) continue;  // background (the quads cover x 6..33, y 6..33)
+            if (a[i].r <= 0.0f) continue; // background (the quads cover x 6..33, y 6..33)
             if (x < kSize / 2 - 2) {
                 ++left;
                 same_left += a[i] == b[i];
@@ -268,6 +290,6 @@ TEST_CASE("PBRForward layers: the lobes are per draw; a plain draw keeps the pla
         }
     CHECK(left > 100);
     CHECK(right > 100);
-    CHECK(same_left == left);  // bit-identical
+    CHECK(same_left == left); // bit-identical
     CHECK(differ_right == right);
 }

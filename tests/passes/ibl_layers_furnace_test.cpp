@@ -23,7 +23,7 @@ struct Stats {
     float max = 0.0f;
     int pixels = 0;
     bool finite = true;
-    std::vector<float> px;  // r per pixel, -1 off the sphere
+    std::vector<float> px; // r per pixel, -1 off the sphere
 };
 
 Stats furnace(const test::IblChain& chain, const Material& mat) {
@@ -37,7 +37,8 @@ Stats furnace(const test::IblChain& chain, const Material& mat) {
     forward.input("irradiance", chain.irradiance_view);
     forward.input("prefiltered", chain.prefiltered_view);
     forward.input("brdf_lut", chain.lut_view);
-    const auto& color = forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
+    const auto& color =
+        forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
     forward.output("depth", {graph::Format::Depth32F, size.width, size.height, 1, 1});
     forward.run(frame->frame);
     const std::vector<float> px = test::read_rgba(color);
@@ -55,7 +56,8 @@ Stats furnace(const test::IblChain& chain, const Material& mat) {
             const std::size_t k = (std::size_t(y) * std::size_t(size.width) + std::size_t(x)) * 4;
             float m = 0.0f;
             for (int c = 0; c < 3; ++c) {
-                s.finite = s.finite && std::isfinite(px[k + std::size_t(c)]) && px[k + std::size_t(c)] >= 0.0f;
+                s.finite = s.finite && std::isfinite(px[k + std::size_t(c)]) &&
+                           px[k + std::size_t(c)] >= 0.0f;
                 m = std::max(m, px[k + std::size_t(c)]);
             }
             s.max = std::max(s.max, m);
@@ -65,7 +67,7 @@ Stats furnace(const test::IblChain& chain, const Material& mat) {
     return s;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("IBL white furnace: clearcoat and sheen add no energy (<= 1 + 2 % over a base <= 1)") {
     test::GlErrorGuard guard;
@@ -90,9 +92,10 @@ TEST_CASE("IBL white furnace: clearcoat and sheen add no energy (<= 1 + 2 % over
         all.clearcoat_roughness = r;
         all.ior = 1.3f;
         const Stats c = furnace(chain, all);
-        std::printf("IBL layered furnace r %.1f: coat over metal max %.4f, sheen over 0.8 dielectric %.4f, "
-                    "coat + sheen %.4f (%d px)\n",
-                    r, a.max, b.max, c.max, a.pixels);
+        std::printf(
+            "IBL layered furnace r %.1f: coat over metal max %.4f, sheen over 0.8 dielectric %.4f, "
+            "coat + sheen %.4f (%d px)\n",
+            r, a.max, b.max, c.max, a.pixels);
         for (const Stats* s : {&a, &b, &c}) {
             CHECK(s->finite);
             CHECK(s->pixels > 500);
@@ -117,8 +120,11 @@ TEST_CASE("IBL white furnace: clearcoat and sheen add no energy (<= 1 + 2 % over
         CHECK(plain.finite);
         int above = 0;
         for (std::size_t i = 0; i < s.px.size(); ++i)
-            if (s.px[i] >= 0.0f && plain.px[i] >= 0.0f && s.px[i] > std::max(1.0f, plain.px[i]) * 1.02f) ++above;
-        std::printf("IBL layered furnace over a white dielectric, ior %.1f: max %.4f (without the lobes %.4f), "
+            if (s.px[i] >= 0.0f && plain.px[i] >= 0.0f &&
+                s.px[i] > std::max(1.0f, plain.px[i]) * 1.02f)
+                ++above;
+        std::printf("IBL layered furnace over a white dielectric, ior %.1f: max %.4f (without the "
+                    "lobes %.4f), "
                     "%d px above\n",
                     ior, s.max, plain.max, above);
         CHECK(above == 0);

@@ -4,7 +4,9 @@
 // white furnace per lobe and per combination: ∫ f (N·L) dω ≤ 1 + 2 % for a coat over a white metal,
 // a sheen over a black base (where the integral is also the baked table's E, passes/sheen_lut.h),
 // and a sheen or a coat over a white dielectric never adds to what the dielectric alone reflects.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -22,7 +24,7 @@ using namespace facet;
 
 namespace {
 
-constexpr int kPhi = 512, kMu = 256;  // furnace grid: φ × cos θ (dω = dφ dμ)
+constexpr int kPhi = 512, kMu = 256; // furnace grid: φ × cos θ (dω = dφ dμ)
 
 // One case: the base, the lobes, the view, and an explicit L (explicit mode) or the furnace grid.
 struct Case {
@@ -105,7 +107,8 @@ std::vector<glm::vec4> run(const std::vector<Case>& cases, bool furnace) {
     glCreateBuffers(2, bufs);
     glNamedBufferStorage(bufs[0], GLsizeiptr(data.size() * sizeof(glm::vec4)), data.data(), 0);
     std::vector<glm::vec4> out(std::size_t(count), glm::vec4(-7.0f));
-    glNamedBufferStorage(bufs[1], GLsizeiptr(out.size() * sizeof(glm::vec4)), out.data(), GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferStorage(bufs[1], GLsizeiptr(out.size() * sizeof(glm::vec4)), out.data(),
+                         GL_DYNAMIC_STORAGE_BIT);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, bufs[0]);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, bufs[1]);
 
@@ -113,8 +116,8 @@ std::vector<glm::vec4> run(const std::vector<Case>& cases, bool furnace) {
     GLuint lut = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &lut);
     glTextureStorage2D(lut, 1, GL_R32F, passes::sheen::kLutSize, passes::sheen::kLutSize);
-    glTextureSubImage2D(lut, 0, 0, 0, passes::sheen::kLutSize, passes::sheen::kLutSize, GL_RED, GL_FLOAT,
-                        table.data());
+    glTextureSubImage2D(lut, 0, 0, 0, passes::sheen::kLutSize, passes::sheen::kLutSize, GL_RED,
+                        GL_FLOAT, table.data());
     glTextureParameteri(lut, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(lut, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(lut, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -147,7 +150,8 @@ std::vector<double> furnace(const std::vector<Case>& cases, bool& sane) {
         glm::dvec3 sum(0.0);
         for (int k = 0; k < kPhi * kMu; ++k) {
             const glm::vec4 v = out[c * std::size_t(kPhi * kMu) + std::size_t(k)];
-            for (int i = 0; i < 3; ++i) sane = sane && std::isfinite(v[i]) && v[i] >= 0.0f;
+            for (int i = 0; i < 3; ++i)
+                sane = sane && std::isfinite(v[i]) && v[i] >= 0.0f;
             sum += glm::dvec3(v) * d_omega;
         }
         e[c] = std::max(sum.x, std::max(sum.y, sum.z));
@@ -155,13 +159,15 @@ std::vector<double> furnace(const std::vector<Case>& cases, bool& sane) {
     return e;
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("GLSL layers: roughness 0 and 1, ior 1 and 3, grazing and opposite directions: finite, >= 0") {
+TEST_CASE(
+    "GLSL layers: roughness 0 and 1, ior 1 and 3, grazing and opposite directions: finite, >= 0") {
     test::GlErrorGuard guard;
     std::vector<Case> cases;
-    const std::vector<glm::vec3> ls = {{0, 0, 1}, {0.6f, 0, 0.8f}, {1, 0, 0}, {0.9999f, 0, 0.0141f},
-                                       {0, 1, 0}, {0.6f, 0, -0.8f}, {0, 0, -1}};
+    const std::vector<glm::vec3> ls = {
+        {0, 0, 1}, {0.6f, 0, 0.8f},  {1, 0, 0}, {0.9999f, 0, 0.0141f},
+        {0, 1, 0}, {0.6f, 0, -0.8f}, {0, 0, -1}};
     for (float r : {0.0f, 1.0f})
         for (float ior : {1.0f, 1.5f, 3.0f, 0.0f})
             for (float nv : {1.0f, 0.5f, 1e-5f, 0.0f})
@@ -186,8 +192,9 @@ TEST_CASE("GLSL layers: roughness 0 and 1, ior 1 and 3, grazing and opposite dir
         for (int k = 0; k < 3; ++k)
             if (!std::isfinite(out[i][k]) || out[i][k] < 0.0f || out[i][k] > 1e5f) {
                 if (bad++ < 5)
-                    MESSAGE("case " << i << ": roughness " << cases[i].roughness << " ior " << cases[i].ior
-                                    << " n.v " << cases[i].ndotv << " -> " << out[i][k]);
+                    MESSAGE("case " << i << ": roughness " << cases[i].roughness << " ior "
+                                    << cases[i].ior << " n.v " << cases[i].ndotv << " -> "
+                                    << out[i][k]);
             }
     CHECK(bad == 0);
 }
@@ -197,7 +204,7 @@ TEST_CASE("GLSL layers: white furnace <= 1 + 2 % per lobe and per combination") 
     std::vector<Case> cases;
     struct Expect {
         enum Kind { AtMostOne, NoGain, SheenTable } kind;
-        int reference = -1;  // NoGain: the case without the lobe
+        int reference = -1; // NoGain: the case without the lobe
     };
     std::vector<Expect> expect;
     auto add = [&](Case c, Expect e) {
@@ -252,6 +259,21 @@ TEST_CASE("GLSL layers: white furnace <= 1 + 2 % per lobe and per combination") 
     bool sane = true;
     const std::vector<double> e = furnace(cases, sane);
     CHECK(sane);
+    double worst_one = 0.0, worst_table = 0.0, worst_gain = 0.0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        if (expect[i].kind == Expect::AtMostOne) worst_one = std::max(worst_one, e[i]);
+        if (expect[i].kind == Expect::SheenTable)
+            worst_table = std::max(
+                worst_table,
+                std::abs(e[i] - passes::sheen::albedo(cases[i].ndotv, cases[i].sheen_roughness)));
+        if (expect[i].kind == Expect::NoGain && expect[i].reference >= 0)
+            worst_gain =
+                std::max(worst_gain, e[i] / std::max(1.0, e[std::size_t(expect[i].reference)]));
+    }
+    std::printf("layers furnace: %zu cases; coat over metal / ior 1, 3 near the normal: max %.4f; "
+                "sheen alone vs "
+                "the table: max |diff| %.4f; over a white dielectric: max ratio to it %.4f\n",
+                cases.size(), worst_one, worst_table, worst_gain);
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const Case& c = cases[i];
         CAPTURE(i);
@@ -261,7 +283,9 @@ TEST_CASE("GLSL layers: white furnace <= 1 + 2 % per lobe and per combination") 
         CAPTURE(c.ior);
         CAPTURE(e[i]);
         switch (expect[i].kind) {
-        case Expect::AtMostOne: CHECK(e[i] <= 1.02); break;
+        case Expect::AtMostOne:
+            CHECK(e[i] <= 1.02);
+            break;
         case Expect::SheenTable: {
             const double table = passes::sheen::albedo(c.ndotv, c.sheen_roughness);
             CAPTURE(table);
