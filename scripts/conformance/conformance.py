@@ -357,7 +357,10 @@ Conventions the harness had to match (found while building it):
   `environmentRotation` 90 (their equirectangular longitudes differ by half a turn; measured).
 - The npm package does not ship `lut_sheen_E.png` (the viewer app does): its request gets a
   loopback 404 (the "Failed to load resource" console error in `run_<mode>.json`); sheen's
-  albedo scaling then reads an empty texture.
+  albedo scaling then reads an empty texture, i.e. the reference skips the base's
+  1 − max(sheenColor)·E scaling that KHR_materials_sheen prescribes and Facet applies. Measured
+  in punctual mode with a copy of Facet's shaders without that scaling (FACET_ROOT, not
+  committed): SheenChair 32.1 → 42.3 dB, SheenCloth 34.1 → 35.0, GlamVelvetSofa 42.9 → 43.1.
 - Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
   with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
   ibl mode's committed run covers a few models only.

@@ -15,7 +15,7 @@ TEST_CASE("facet info lists what ToyCar uses and what Facet ignores") {
     INFO(r.out << r.err);
     REQUIRE(r.code == 0);
     CHECK(r.out.find("KHR_materials_transmission (") != std::string::npos);
-    CHECK(r.out.find("materials): ignored: rendered opaque (no transmission)\n") != std::string::npos);
+    CHECK(r.out.find("(1 material): ignored: rendered opaque (no transmission)\n") != std::string::npos);
     CHECK(r.out.find("KHR_texture_transform") != std::string::npos);
     CHECK(r.out.find("POSITION (") != std::string::npos);
     CHECK(r.out.find("  ignored: KHR_materials_transmission") != std::string::npos);
