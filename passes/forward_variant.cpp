@@ -41,6 +41,9 @@ std::string ForwardVariant::key() const {
     if (v.plain_lights) k += " plain";
     if (v.ibl) k += " ibl";
     if (v.ao) k += " ao";
+    if (v.specular_ext) k += " specular";
+    if (v.clearcoat) k += " clearcoat";
+    if (v.sheen) k += " sheen";
     return k;
 }
 
@@ -82,6 +85,9 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     if (v.visibility) d.defines.push_back("USE_VISIBILITY");
     if (v.ibl) d.defines.push_back("FACET_IBL");
     if (v.ao) d.defines.push_back("FACET_AO");
+    if (v.specular_ext) d.defines.push_back("FACET_SPECULAR_EXT");
+    if (v.clearcoat) d.defines.push_back("FACET_CLEARCOAT");
+    if (v.sheen) d.defines.push_back("FACET_SHEEN");
     add_shadow_defines(v, d);
     return d;
 }

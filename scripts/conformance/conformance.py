@@ -28,7 +28,8 @@ REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 # Extensions Facet reads (core/scene/gltf_json.cpp); variants: both renderers draw the default.
 FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform",
                     "KHR_materials_variants", "KHR_materials_unlit", "KHR_materials_pbrSpecularGlossiness",
-                    "KHR_mesh_quantization"}
+                    "KHR_mesh_quantization", "KHR_materials_ior", "KHR_materials_specular",
+                    "KHR_materials_clearcoat", "KHR_materials_sheen"}
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
 
@@ -356,7 +357,10 @@ Conventions the harness had to match (found while building it):
   `environmentRotation` 90 (their equirectangular longitudes differ by half a turn; measured).
 - The npm package does not ship `lut_sheen_E.png` (the viewer app does): its request gets a
   loopback 404 (the "Failed to load resource" console error in `run_<mode>.json`); sheen's
-  albedo scaling then reads an empty texture.
+  albedo scaling then reads an empty texture, i.e. the reference skips the base's
+  1 − max(sheenColor)·E scaling that KHR_materials_sheen prescribes and Facet applies. Measured
+  in punctual mode with a copy of Facet's shaders without that scaling (FACET_ROOT, not
+  committed): SheenChair 32.1 → 42.3 dB, SheenCloth 34.1 → 35.0, GlamVelvetSofa 42.9 → 43.1.
 - Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
   with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
   ibl mode's committed run covers a few models only.
