@@ -25,6 +25,48 @@ int CompileState::logical(std::string_view name, std::string_view display) {
     return id;
 }
 
+int CompileState::level_logical(std::string_view base, int level) {
+    const std::string name = level_name(base, level);
+    const int before = int(logicals.size());
+    const int id = logical(name, name);
+    if (id == before) {
+        Logical& l = logicals[std::size_t(id)];
+        l.level = level;
+        const auto d = decls.find(base);
+        l.decl = d == decls.end() ? nullptr : d->second;
+        if (l.decl) l.persistent = l.decl->persistent;
+    }
+    return id;
+}
+
+int CompileState::mip_count(std::string_view name) {
+    if (const auto it = mip_counts.find(name); it != mip_counts.end()) return it->second;
+    const auto d = decls.find(name);
+    const ResourceDecl* decl = d == decls.end() ? nullptr : d->second;
+    ResourceDesc desc;
+    bool described = false;
+    if (const auto w = described_by.find(name); w != described_by.end()) {
+        const DescPassInfo& info = passes[std::size_t(w->second.first)];
+        try {
+            desc = info.type->slots[std::size_t(w->second.second)].default_desc(info.params);
+            described = true;
+        } catch (const std::exception&) {
+            // A pass type's bug: reported (as no description) when resources are described.
+        }
+    }
+    if (decl) {
+        if (decl->size) desc.size = *decl->size;
+        if (decl->mips) desc.mips = *decl->mips;
+    }
+    int n = 1;
+    if ((described || (decl && decl->mips)) && !(decl && decl->imported)) {
+        const ResolvedDesc r = resolve(desc, options.screen);
+        n = std::clamp(r.mips, 1, full_mip_count(r.width, r.height));
+    }
+    mip_counts.emplace(key(name), n);
+    return n;
+}
+
 const std::vector<std::string>& CompileState::known_resource_names() {
     if (!known_names_built_) {
         for (const auto& [k, v] : enabled_writers)
@@ -52,6 +94,30 @@ std::string CompileState::empty_repeat_hint(std::string_view key) const {
 std::string slot_ref_text(const SlotRef& r) {
     return r.array ? cat(r.resource, "[]") : r.resource;
 }
+
+std::string level_name(std::string_view base, int level) {
+    return cat(base, ".mip[", std::to_string(level), "]");
+}
+
+namespace {
+// "0..4" or "2".
+std::string levels_text(int first, int last) {
+    return first == last ? std::to_string(first)
+                         : cat(std::to_string(first), "..", std::to_string(last));
+}
+// The levels a reference names within a resource of `n` levels; false (reported) when they
+// are not all there.
+bool ref_levels(CompileState& s, const SlotRef& ref, int n, int& first, int& last) {
+    first = ref.has_levels() ? ref.level_first : 0;
+    last = ref.has_levels() ? ref.level_last : n - 1;
+    if (last < n) return true;
+    s.sink.add(Msg::LevelRange, ref.loc,
+               {cat(ref.resource, ".mip[", levels_text(first, last), "]"), levels_text(first, last),
+                ref.resource, std::to_string(n - 1)},
+               n == 1 ? "describe it with \"mips\"" : "");
+    return false;
+}
+}  // namespace
 
 namespace {
 
@@ -87,6 +153,9 @@ void check_slots(CompileState& s, int desc_index, DescPassInfo& info, SlotDir di
             s.sink.add(Msg::UnknownSlot, ref.loc,
                        {s.label(desc_index), dir_name, slot_name, join_names(slot_names(t, dir))},
                        hint);
+        } else if (ref.array && ref.has_levels()) {
+            s.sink.add(Msg::LevelOfArray, ref.loc, {cat(ref.resource, "[]")});
+            ok = false;
         } else if (dir == SlotDir::Input && slot->array != ref.array) {
             s.sink.add(slot->array ? Msg::ArrayInputNeedsArray : Msg::ArrayInputNotArray, ref.loc,
                        {slot_name, s.label(desc_index), ref.resource});
@@ -113,6 +182,9 @@ void check_slots(CompileState& s, int desc_index, DescPassInfo& info, SlotDir di
             const std::size_t k = std::size_t(slot - t.slots.data());
             if (k < 64) bound |= 1ull << k;
             if (ok) {
+                if (dir == SlotDir::Output && writes && p.enabled && slot->default_desc &&
+                    !ref.array)
+                    s.described_by.try_emplace(key, desc_index, int(k));
                 info.refs[k] = &ref;
                 info.keys[k] = std::move(key);
             }
@@ -275,10 +347,10 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
     const std::string key(key_view);
     const SlotRef& ref = *b.ref;
     b.first = int(s.elem_logical.size());
-    auto never_written = [&](std::string hint) {
-        if (hint.empty()) hint = did_you_mean(key, s.known_resource_names());
+    auto never_written = [&](std::string hint, const std::string& name) {
+        if (hint.empty()) hint = did_you_mean(name, s.known_resource_names());
         // The file's pass name: every instance of a repeat reports the same line once.
-        s.sink.add(Msg::NeverWritten, ref.loc, {key, s.desc.passes[std::size_t(inst.desc)].name},
+        s.sink.add(Msg::NeverWritten, ref.loc, {name, s.desc.passes[std::size_t(inst.desc)].name},
                    hint);
         b.fallback = true;
     };
@@ -311,9 +383,31 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
         } else if (s.broken_keys.count(key)) {
             b.fallback = true;
         } else {
-            never_written({});
+            never_written({}, key);
         }
         return;
+    }
+    // A resource with mip levels: one element per level read (the whole chain by default).
+    if (s.enabled_writers.count(key) && (ref.has_levels() || s.mip_count(key) > 1)) {
+        int first = 0, last = 0;
+        if (!ref_levels(s, ref, s.mip_count(key), first, last)) {
+            b.fallback = true;
+            return;
+        }
+        if (s.mip_count(key) > 1) {
+            for (int k = first; k <= last; ++k) {
+                const std::string name = level_name(key, k);
+                if (const auto it = s.logical_index.find(name); it != s.logical_index.end())
+                    s.elem_logical.push_back(it->second);
+                else
+                    never_written(cat("no pass writes level ", std::to_string(k), " of '", key,
+                                      "'"),
+                                  name);
+            }
+            b.count = int(s.elem_logical.size()) - b.first;
+            b.fallback = b.count == 0;
+            return;
+        }
     }
     if (const auto it = s.logical_index.find(key); it != s.logical_index.end()) {
         s.elem_logical.push_back(it->second);
@@ -325,14 +419,14 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
         b.count = 1;
     } else if (s.enabled_writers.count(key)) {
         // Written only by a repeated pass that has no instances (an empty set this frame).
-        if (b.slot->required) never_written(s.empty_repeat_hint(key));
+        if (b.slot->required) never_written(s.empty_repeat_hint(key), key);
         b.fallback = true;
     } else if (const auto d = s.disabled_writers.find(key); d != s.disabled_writers.end()) {
         disabled(d->second);
     } else if (s.broken_keys.count(key)) {
         b.fallback = true;
     } else {
-        never_written({});
+        never_written({}, key);
     }
 }
 
@@ -400,7 +494,20 @@ bool expand(CompileState& s) {
                     continue;
                 }
                 b.first = int(s.elem_logical.size());
-                if (b.ref) {
+                if (b.ref && !b.ref->array &&
+                    (b.ref->has_levels() || s.mip_count(b.ref->resource) > 1)) {
+                    // Mip levels: one element per level written (the whole chain by default).
+                    const int levels = s.mip_count(b.ref->resource);
+                    int first = 0, last = 0;
+                    if (ref_levels(s, *b.ref, levels, first, last)) {
+                        for (int l = first; l <= last; ++l)
+                            s.elem_logical.push_back(levels > 1
+                                                         ? s.level_logical(b.ref->resource, l)
+                                                         : s.logical(b.ref->resource,
+                                                                     b.ref->resource));
+                        b.count = last - first + 1;
+                    }
+                } else if (b.ref) {
                     const SlotRef& ref = *b.ref;
                     const int l = ref.array
                                       ? s.logical(cat(ref.resource, "[", std::to_string(k), "]"),

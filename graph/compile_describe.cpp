@@ -28,8 +28,12 @@ struct Field {
 };
 
 struct Fields {
-    bool format = true, size = true, samples = true, layers = true;
+    bool format = true, size = true, samples = true, layers = true, mips = true;
 };
+
+std::string mips_text(int mips) {
+    return mips == kFullMipChain ? std::string("full") : std::to_string(mips);
+}
 
 // The fields (of those in `which`) in which two descriptions differ.
 std::vector<Field> differences(const ResourceDesc& a, const ResourceDesc& b, Extent screen,
@@ -44,6 +48,7 @@ std::vector<Field> differences(const ResourceDesc& a, const ResourceDesc& b, Ext
     add(which.size, "size", size_text(a, screen), size_text(b, screen));
     add(which.samples, "samples", std::to_string(a.samples), std::to_string(b.samples));
     add(which.layers, "layers", std::to_string(a.layers), std::to_string(b.layers));
+    add(which.mips, "mips", mips_text(a.mips), mips_text(b.mips));
     return out;
 }
 
@@ -79,7 +84,8 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
         }
     }
     // Samples are never compared here: SampleReq governs them (E020).
-    Fields explicit_fields{decl && decl->format, decl && decl->size, false, decl && decl->layers};
+    Fields explicit_fields{decl && decl->format, decl && decl->size, false, decl && decl->layers,
+                           decl && decl->mips};
     const Produced* base = nullptr;
     for (const auto& p : produced)
         if (p.strict) {
@@ -94,13 +100,14 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
             if (decl->format) explicit_desc.format = *decl->format;
             if (decl->size) explicit_desc.size = *decl->size;
             if (decl->layers) explicit_desc.layers = *decl->layers;
+            if (decl->mips) explicit_desc.mips = *decl->mips;
             for (const auto& f : differences(explicit_desc, p.desc, screen, explicit_fields))
                 s.sink.add(Msg::DescConflict, decl->loc,
                            {l.display, f.name, f.a, p.slot->name, s.label_of(p.inst), f.b});
         }
         if (&p == base || !base->strict) continue;
         const Fields rest{!explicit_fields.format, !explicit_fields.size, false,
-                          !explicit_fields.layers};
+                          !explicit_fields.layers, !explicit_fields.mips};
         const SlotRef* ref = nullptr;
         for (const auto& o : s.instances[std::size_t(p.inst)].outputs)
             if (o.slot == p.slot) ref = o.ref;
@@ -113,7 +120,22 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
     if (base) first = *base;
     ResourceDesc d;
     if (first) d = first->desc;
-    const bool has_format = (decl && decl->format) || first;
+    // A level nobody describes takes its chain's description (the pass that declares the chain
+    // usually writes level 0 only).
+    bool inherited = false;
+    if (!first && l.level >= 0) {
+        const std::string_view chain = std::string_view(l.name).substr(0, l.name.rfind(".mip["));
+        if (const auto w = s.described_by.find(chain); w != s.described_by.end()) {
+            const DescPassInfo& info = s.passes[std::size_t(w->second.first)];
+            try {
+                d = info.type->slots[std::size_t(w->second.second)].default_desc(info.params);
+                inherited = true;
+            } catch (const std::exception&) {
+                // A pass type's bug: no description (reported below).
+            }
+        }
+    }
+    const bool has_format = (decl && decl->format) || first || inherited;
     if (!has_format) {
         const Access* a = first_write ? first_write : first_access;
         if (a) {
@@ -132,6 +154,7 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
         if (decl->size) d.size = *decl->size;
         if (decl->samples) d.samples = *decl->samples;
         if (decl->layers) d.layers = *decl->layers;
+        if (decl->mips) d.mips = *decl->mips;
     }
     // Descriptions from a pass's code are checked like the file's.
     const SourceLoc loc = decl          ? decl->loc
@@ -162,6 +185,27 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
                 : cat(std::to_string(r.width), "x", std::to_string(r.height));
         s.sink.add(Msg::ResolvedSizeRange, loc, {l.display, shown});
         ok = false;
+    }
+    if (ok && d.mips != 1) {
+        const int full = full_mip_count(r.width, r.height);
+        const std::string base =
+            l.level >= 0 ? l.name.substr(0, l.name.rfind(".mip[")) : std::string(l.display);
+        if (d.mips != kFullMipChain && d.mips > full) {
+            s.sink.add(Msg::MipsOverChain, loc,
+                       {base, std::to_string(d.mips),
+                        cat(std::to_string(r.width), "x", std::to_string(r.height)),
+                        std::to_string(full)},
+                       cat("use \"mips\": \"full\" or at most ", std::to_string(full)));
+            ok = false;
+        } else if (d.samples > 1 && r.mips > 1) {
+            s.sink.add(Msg::MipsMultisample, loc,
+                       {base, std::to_string(d.samples), std::to_string(r.mips)});
+            ok = false;
+        } else if (l.display.size() > 2 && l.display.compare(l.display.size() - 2, 2, "[]") == 0 &&
+                   r.mips > 1) {
+            s.sink.add(Msg::MipsOnArray, loc, {l.display, cat(std::to_string(r.mips), " mips")});
+            ok = false;
+        }
     }
     if (!ok) return;
     l.desc = d;
@@ -194,9 +238,11 @@ void check_attachments(CompileState& s, int inst_index) {
     const Instance& inst = s.instances[std::size_t(inst_index)];
     auto attachments = [&](auto&& visit) {
         for (const Bind& b : inst.outputs) {
-            if (b.slot->access != SlotAccess::Attachment || b.count != 1) continue;
+            if (b.slot->access != SlotAccess::Attachment || b.count < 1) continue;
             const Logical& l = s.logicals[std::size_t(s.elem_logical[std::size_t(b.first)])];
-            if (l.described) visit(b, resolve(l.desc, s.options.screen));
+            if (!l.described) continue;
+            const ResolvedDesc r = resolve(l.desc, s.options.screen);
+            visit(b, l.level >= 0 ? level_desc(r, l.level) : r);
         }
     };
     int samples = -1, width = -1, height = -1;

@@ -87,7 +87,8 @@ std::vector<std::vector<int>> array_groups(const CompiledGraph& g) {
                 // A repeated pass's `x[]` output: its element is named "x[k]".
                 const CompiledResource& res = g.resources[std::size_t(r)];
                 const std::size_t bracket = res.name.find('[');
-                if (res.persistent || res.imported || res.first < 0 || bracket == std::string::npos)
+                if (res.persistent || res.imported || res.first < 0 || res.level >= 0 ||
+                    bracket == std::string::npos)
                     continue;
                 by_array[res.name.substr(0, bracket)].push_back({p.instance, r});
             }
@@ -109,44 +110,102 @@ std::vector<std::vector<int>> array_groups(const CompiledGraph& g) {
     return groups;
 }
 
-void allocate(CompiledGraph& g, bool alias) {
+// The levels of each resource with mip levels ("x.mip[k]" → x), which share one texture that
+// holds the whole chain: `whole` is that texture's description (by resource index).
+struct MipGroup {
+    std::vector<int> levels;
+    ResolvedDesc whole;
+};
+std::vector<MipGroup> mip_groups(const CompiledGraph& g, const std::vector<ResolvedDesc>& whole) {
+    std::vector<MipGroup> groups;
+    std::map<std::string_view, std::size_t, std::less<>> by_base;
+    for (int r = 0; r < int(g.resources.size()); ++r) {
+        const CompiledResource& res = g.resources[std::size_t(r)];
+        if (res.level < 0 || res.imported) continue;
+        const std::string_view base = std::string_view(res.name).substr(0, res.name.rfind(".mip["));
+        const auto [it, inserted] = by_base.try_emplace(base, groups.size());
+        if (inserted) groups.push_back({{}, whole[std::size_t(r)]});
+        groups[it->second].levels.push_back(r);
+    }
+    return groups;
+}
+
+void allocate(CompiledGraph& g, bool alias, const std::vector<ResolvedDesc>& whole) {
     const std::vector<std::vector<int>> groups = array_groups(g);
+    const std::vector<MipGroup> mips = mip_groups(g, whole);
     std::vector<char> grouped(g.resources.size(), 0);
     for (const auto& group : groups)
         for (const int r : group)
             grouped[std::size_t(r)] = 1;
-    std::vector<int> transient;
+    // What is allocated: one transient resource, or the levels of one (a negative id: -1 - the
+    // index into `mips`), alive from the first use of any of its levels to the last.
+    struct Unit {
+        int id, first, last;
+    };
+    std::vector<Unit> transient;
     for (int r = 0; r < int(g.resources.size()); ++r) {
         const auto& res = g.resources[std::size_t(r)];
-        if (!res.persistent && !res.imported && res.first >= 0 && !grouped[std::size_t(r)])
-            transient.push_back(r);
+        if (!res.persistent && !res.imported && res.first >= 0 && !grouped[std::size_t(r)] &&
+            res.level < 0)
+            transient.push_back({r, res.first, res.last});
     }
-    std::stable_sort(transient.begin(), transient.end(), [&](int a, int b) {
-        return g.resources[std::size_t(a)].first < g.resources[std::size_t(b)].first;
-    });
-    using Key = std::tuple<int, int, int, int, int, bool>;
+    for (int m = 0; m < int(mips.size()); ++m) {
+        Unit u{-1 - m, -1, -1};
+        bool persistent = false;
+        for (const int r : mips[std::size_t(m)].levels) {
+            const auto& res = g.resources[std::size_t(r)];
+            persistent = persistent || res.persistent;
+            if (res.first < 0) continue;
+            u.first = u.first < 0 ? res.first : std::min(u.first, res.first);
+            u.last = std::max(u.last, res.last);
+        }
+        if (persistent) {
+            PhysicalTexture t;
+            t.desc = mips[std::size_t(m)].whole;
+            t.persistent = true;
+            t.resources = mips[std::size_t(m)].levels;
+            for (const int r : t.resources)
+                g.resources[std::size_t(r)].physical = int(g.physical.size());
+            g.bytes_persistent += t.desc.bytes();
+            g.physical.push_back(std::move(t));
+        } else if (u.first >= 0) {
+            transient.push_back(u);
+        }
+    }
+    std::stable_sort(transient.begin(), transient.end(),
+                     [&](const Unit& a, const Unit& b) { return a.first < b.first; });
+    using Key = std::tuple<int, int, int, int, int, bool, int>;
     using Free = std::pair<int, int>;  // (last use of its current occupant, physical index)
     std::map<Key, std::priority_queue<Free, std::vector<Free>, std::greater<Free>>> pools;
-    for (const int r : transient) {
-        CompiledResource& res = g.resources[std::size_t(r)];
-        g.bytes_unaliased += res.desc.bytes();
-        const Key key{int(res.desc.format), res.desc.width, res.desc.height, res.desc.samples,
-                      res.desc.layers, res.desc.cube};
+    for (const Unit& u : transient) {
+        const ResolvedDesc& desc =
+            u.id >= 0 ? g.resources[std::size_t(u.id)].desc : mips[std::size_t(-1 - u.id)].whole;
+        g.bytes_unaliased += desc.bytes();
+        const Key key{int(desc.format), desc.width, desc.height, desc.samples,
+                      desc.layers,      desc.cube,  desc.mips};
         auto& pool = pools[key];
         int phys = -1;
-        if (alias && !pool.empty() && pool.top().first < res.first) {
+        if (alias && !pool.empty() && pool.top().first < u.first) {
             phys = pool.top().second;
             pool.pop();
         } else {
             phys = int(g.physical.size());
             PhysicalTexture t;
-            t.desc = res.desc;
+            t.desc = desc;
             g.physical.push_back(std::move(t));
-            g.bytes_aliased += res.desc.bytes();
+            g.bytes_aliased += desc.bytes();
         }
-        g.physical[std::size_t(phys)].resources.push_back(r);
-        res.physical = phys;
-        pool.push({res.last, phys});
+        auto& members = g.physical[std::size_t(phys)].resources;
+        if (u.id >= 0) {
+            members.push_back(u.id);
+            g.resources[std::size_t(u.id)].physical = phys;
+        } else {
+            for (const int r : mips[std::size_t(-1 - u.id)].levels) {
+                members.push_back(r);
+                g.resources[std::size_t(r)].physical = phys;
+            }
+        }
+        pool.push({u.last, phys});
     }
     // One layered texture per array (never aliased: its elements live as long as the array).
     for (const auto& group : groups) {
@@ -168,7 +227,7 @@ void allocate(CompiledGraph& g, bool alias) {
     }
     for (int r = 0; r < int(g.resources.size()); ++r) {
         CompiledResource& res = g.resources[std::size_t(r)];
-        if (!res.persistent || res.imported) continue;
+        if (!res.persistent || res.imported || res.level >= 0) continue;
         PhysicalTexture t;
         t.desc = res.desc;
         t.persistent = true;
@@ -188,6 +247,9 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
     g.options = s.options;
     g.culled = std::move(s.culled);
     Vec<int> res_of(s.versions.size(), -1, s.arena);
+    // The whole texture's description of each level resource (by resource index; filled only
+    // up to the last one).
+    std::vector<ResolvedDesc> whole;
     // Exact reader/writer counts per version, so those vectors allocate once.
     Vec<int> readers_of(s.versions.size(), 0, s.arena), writers_of(s.versions.size(), 0, s.arena);
     for (const int u : order) {
@@ -210,6 +272,12 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
             r.readers.reserve(std::size_t(readers_of[std::size_t(v)]));
             r.writers.reserve(std::size_t(writers_of[std::size_t(v)]));
             r.desc = resolve(l.desc, s.options.screen);
+            if (l.level >= 0) {
+                whole.resize(g.resources.size() + 1);
+                whole.back() = r.desc;
+                r.desc = level_desc(r.desc, l.level);
+                r.level = l.level;
+            }
             r.persistent = l.persistent;
             r.imported = l.imported;
             g.resources.push_back(std::move(r));
@@ -284,7 +352,8 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
         res.last = last;
     }
     assign_load_store(g);
-    allocate(g, s.options.alias);
+    whole.resize(g.resources.size());
+    allocate(g, s.options.alias, whole);
     return g;
 }
 

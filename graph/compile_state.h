@@ -78,6 +78,9 @@ struct Logical {
     std::string name;     // "hdr", "shadow_map[1]"
     std::string display;  // for messages: "hdr", "shadow_map[]"
     const ResourceDecl* decl = nullptr;
+    // A mip level of a resource with several ("bloom.mip[2]": level 2 of "bloom"); -1 otherwise.
+    // Each level is versioned and ordered on its own; they share one texture.
+    int level = -1;
     int access_first = 0, access_count = 0;  // in CompileState::accesses
     ResourceDesc desc;
     bool described = false;
@@ -103,7 +106,7 @@ struct CompileState {
         : desc(d), registry(r), options(o), sink(s), arena(a), passes(a), instances(a),
           elem_logical(a), elem_version(a), logicals(a), logical_index(a), accesses(a), versions(a),
           edge_list(a), succ_begin(a), succ(a), decls(a), enabled_writers(a), disabled_writers(a),
-          broken_keys(a) {}
+          broken_keys(a), mip_counts(a), described_by(a) {}
 
     const PipelineDesc& desc;
     const PassRegistry& registry;
@@ -142,12 +145,22 @@ struct CompileState {
     // are not reported again).
     StrMap<int> enabled_writers, disabled_writers;
     StrSet broken_keys;
+    StrMap<int> mip_counts;  // mip_count() cache
+    // Per resource key: the first enabled pass (desc index) whose output slot (index) describes
+    // it, for mip_count().
+    StrMap<std::pair<int, int>> described_by;
     int output_version = -1;
     std::vector<CulledPass> culled;
     std::vector<std::pair<const PassType*, std::vector<const ParamDecl*>>>
         sorted_params;  // per type
 
     int logical(std::string_view name, std::string_view display);  // get or create
+    // Level k of resource `base` ("base.mip[k]"), get or create.
+    int level_logical(std::string_view base, int level);
+    // How many mip levels resource `name` (not an array) will have: from its "resources" entry
+    // and the description of the slot of the first enabled pass writing it, clamped to the full
+    // chain (the excess is reported when the resource is described). 1 for imported ones.
+    int mip_count(std::string_view name);
     std::pmr::string key(std::string_view k) const { return std::pmr::string(k, arena); }
     // Keys written by enabled passes and imported names, sorted (for "did you mean").
     const std::vector<std::string>& known_resource_names();
@@ -200,5 +213,6 @@ Vec<char> cull(CompileState& s);
 CompiledGraph build_graph(CompileState& s, const Vec<int>& order);
 
 std::string slot_ref_text(const SlotRef& r);  // "hdr", "shadow_map[]"
+std::string level_name(std::string_view base, int level);  // "bloom.mip[2]"
 
 }  // namespace facet::graph::detail

@@ -74,6 +74,14 @@ void build_versions(CompileState& s) {
             const Bind& b = s.bind_of(a);
             const bool self_read =
                 idx > 0 && accesses[idx - 1].inst == a.inst && !accesses[idx - 1].write;
+            if (self_read && s.logicals[std::size_t(li)].level >= 0) {
+                // A new version of one level would need a texture of its own: refused.
+                const Logical& l = s.logicals[std::size_t(li)];
+                const std::string& name = l.name;
+                s.sink.add(Msg::LevelFeedback, s.bind_of(accesses[idx - 1]).ref->loc,
+                           {s.label_of(a.inst), std::to_string(l.level),
+                            name.substr(0, name.rfind(".mip["))});
+            }
             if (self_read) {
                 if (cur < 0) {
                     const Access& read = accesses[idx - 1];

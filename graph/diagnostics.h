@@ -32,6 +32,7 @@ enum class ErrorCode {
     ArrayMismatch,        // E029 array-mismatch (name[] where one resource is expected, or the reverse)
     BadOverride,          // E030 bad-override (--set / --disable)
     UnknownPass,          // E031 unknown-pass (--set / --disable naming no pass)
+    BadLevel,             // E032 bad-level (a mip level the resource lacks, a level read and written)
 };
 
 struct Diagnostic {

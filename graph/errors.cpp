@@ -63,6 +63,8 @@ constexpr std::array kCodes = {
             "a --set assignment is malformed or its value does not fit the param"},
     CodeRow{ErrorCode::UnknownPass, "E031", "unknown-pass",
             "--set or --disable names no pass of the pipeline"},
+    CodeRow{ErrorCode::BadLevel, "E032", "bad-level",
+            "a pass names a mip level its resource does not have, or reads and writes one level"},
 };
 
 struct MsgRow {
@@ -164,6 +166,23 @@ constexpr std::array kMessages = {
            "--set expects PASS.PARAM=VALUE, not '{0}'"},
     MsgRow{Msg::BadOverride, ErrorCode::BadOverride, "--set {0}: {1}"},
     MsgRow{Msg::UnknownPass, ErrorCode::UnknownPass, "no pass named '{0}'"},
+    MsgRow{Msg::BadMips, ErrorCode::BadResource, "mips must be 1..15 or \"full\", not {0}"},
+    MsgRow{Msg::BadLevelRef, ErrorCode::BadLevel,
+           "bad mip level reference '{0}': expected NAME.mip[k] or NAME.mip[first..last] with "
+           "0 <= first <= last <= {1}"},
+    MsgRow{Msg::LevelRange, ErrorCode::BadLevel,
+           "'{0}' names levels {1} of '{2}', which has levels 0..{3}"},
+    MsgRow{Msg::LevelOfArray, ErrorCode::BadLevel,
+           "'{0}' names mip levels of an array; array elements have one level"},
+    MsgRow{Msg::LevelFeedback, ErrorCode::BadLevel,
+           "pass {0} reads and writes level {1} of '{2}': a level cannot be sampled while it is "
+           "rendered"},
+    MsgRow{Msg::MipsOverChain, ErrorCode::BadResource,
+           "resource '{0}' has {1} mips, but its full chain at {2} has {3}"},
+    MsgRow{Msg::MipsMultisample, ErrorCode::BadResource,
+           "resource '{0}' has {1} samples and {2} mips; a multisampled texture has one level"},
+    MsgRow{Msg::MipsOnArray, ErrorCode::BadResource,
+           "resource '{0}' is an array written by a repeated pass and cannot have mips ({1})"},
 };
 
 const CodeRow& code_row(ErrorCode c) {

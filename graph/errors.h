@@ -23,7 +23,7 @@ enum class Msg {
     UnknownField,
     DuplicateKey,
     BadName,
-    // E010 .. E031
+    // E010 .. E032
     UnknownPassType,
     DuplicatePassName,
     UnknownSlot,
@@ -72,6 +72,14 @@ enum class Msg {
     BadOverrideSyntax,
     BadOverride,
     UnknownPass,
+    BadMips,
+    BadLevelRef,
+    LevelRange,
+    LevelOfArray,
+    LevelFeedback,
+    MipsOverChain,
+    MipsMultisample,
+    MipsOnArray,
 };
 
 // The catalogue row of one message: which code it reports and its template ("{0}", "{1}", ...).

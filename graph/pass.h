@@ -27,6 +27,12 @@ struct TextureView {
     // An array element: its first layer in `texture` (GL_TEXTURE_2D_ARRAY or
     // GL_TEXTURE_CUBE_MAP_ARRAY holding every element; a cube takes 6). -1: the whole texture.
     int layer = -1;
+    // The mip levels of `texture` this view covers: [level, level + levels). `desc` is the size
+    // of `level` (desc.mips == levels). An output ("bloom.mip[2]") is the resource's texture at
+    // its level (the framebuffer attaches `level`); an input naming only some levels of a chain
+    // is a GL texture view of exactly those, so level 0 of `texture` is the first level read.
+    int level = 0;
+    int levels = 1;
 };
 
 // What a shadow pass leaves for the passes after it, per scene light.

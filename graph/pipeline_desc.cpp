@@ -112,6 +112,37 @@ bool valid_resource_ref(std::string_view s) {
     return valid_name(s);
 }
 
+// A level reference's suffix: ".mip[k]" or ".mip[a..b]" at the end of `ref`. Returns the
+// position of ".mip[" (npos: none) and the levels (first > last or out of 0..kMaxMips-1: bad).
+std::size_t mip_suffix(std::string_view ref, int& first, int& last) {
+    const std::size_t at = ref.rfind(".mip[");
+    if (at == std::string_view::npos) return at;
+    first = last = -1;
+    std::string_view body = ref.substr(at + 5);
+    if (body.empty() || body.back() != ']') return at;
+    body.remove_suffix(1);
+    auto number = [](std::string_view t, int& out) {
+        if (t.empty() || t.size() > 2) return false;
+        int v = 0;
+        for (const char c : t) {
+            if (c < '0' || c > '9') return false;
+            v = v * 10 + (c - '0');
+        }
+        out = v;
+        return true;
+    };
+    const std::size_t dots = body.find("..");
+    int a = -1, b = -1;
+    const bool ok = dots == std::string_view::npos
+                        ? number(body, a) && number(body, b)
+                        : number(body.substr(0, dots), a) && number(body.substr(dots + 2), b);
+    if (ok && a <= b && b < kMaxMips) {
+        first = a;
+        last = b;
+    }
+    return at;
+}
+
 std::optional<double> number_of(const ojson& v) {
     if (v.is_number_unsigned()) return double(v.get<std::uint64_t>());
     if (v.is_number_integer()) return double(v.get<std::int64_t>());
@@ -254,7 +285,7 @@ public:
             return;
         }
         check_keys(v, pointer, "resource '" + name + "'",
-                   {"format", "size", "samples", "layers", "persistent", "imported"});
+                   {"format", "size", "samples", "layers", "mips", "persistent", "imported"});
         ResourceDecl r;
         r.name = name;
         r.loc = loc(pointer);
@@ -274,6 +305,15 @@ public:
             r.size = size(*it, pointer_append(pointer, "size"));
         r.samples = get_count(v, "samples", pointer, Msg::BadSamples, 1, 8, true);
         r.layers = get_count(v, "layers", pointer, Msg::BadLayers, 1, 2048, false);
+        if (const auto it = v.find("mips"); it != v.end()) {
+            if (it->is_string() && it->get<std::string>() == "full")
+                r.mips = kFullMipChain;
+            else if (it->is_string())
+                sink_.add(Msg::BadMips, loc(pointer_append(pointer, "mips")), {number_text(*it)},
+                          did_you_mean(it->get<std::string>(), {"full"}));
+            else
+                r.mips = get_count(v, "mips", pointer, Msg::BadMips, 1, kMaxMips, false);
+        }
         get_bool(v, "persistent", pointer, r.persistent);
         get_bool(v, "imported", pointer, r.imported);
         out.resources.push_back(std::move(r));
@@ -296,11 +336,19 @@ public:
                 continue;
             }
             std::string ref = value.get<std::string>();
+            SlotRef r;
+            if (const std::size_t at = mip_suffix(ref, r.level_first, r.level_last);
+                at != std::string::npos) {
+                if (r.level_first < 0) {
+                    sink_.add(Msg::BadLevelRef, loc(sp), {ref, std::to_string(kMaxMips - 1)});
+                    continue;
+                }
+                ref.resize(at);
+            }
             if (!valid_resource_ref(ref)) {
                 sink_.add(Msg::BadName, loc(sp), {"resource", ref});
                 continue;
             }
-            SlotRef r;
             r.array = ref.size() > 2 && ref.compare(ref.size() - 2, 2, "[]") == 0;
             if (r.array) ref.resize(ref.size() - 2);
             r.resource = std::move(ref);
@@ -477,7 +525,13 @@ ojson size_json(const SizeSpec& s) {
 }
 
 std::string ref_text(const SlotRef& r) {
-    return r.array ? r.resource + "[]" : r.resource;
+    std::string s = r.array ? r.resource + "[]" : r.resource;
+    if (r.has_levels())
+        s += r.level_first == r.level_last
+                 ? ".mip[" + std::to_string(r.level_first) + "]"
+                 : ".mip[" + std::to_string(r.level_first) + ".." + std::to_string(r.level_last) +
+                       "]";
+    return s;
 }
 
 ojson ordered(const PipelineDesc& desc) {
@@ -492,6 +546,7 @@ ojson ordered(const PipelineDesc& desc) {
             if (r.size) o["size"] = size_json(*r.size);
             if (r.samples) o["samples"] = *r.samples;
             if (r.layers) o["layers"] = *r.layers;
+            if (r.mips) o["mips"] = *r.mips == kFullMipChain ? ojson("full") : ojson(*r.mips);
             if (r.persistent) o["persistent"] = true;
             if (r.imported) o["imported"] = true;
             res[r.name] = std::move(o);

@@ -26,6 +26,7 @@ struct ResourceDecl {
     std::optional<SizeSpec> size;
     std::optional<int> samples;
     std::optional<int> layers;
+    std::optional<int> mips;  // "mips": n, or "full" (kFullMipChain)
     bool persistent = false;  // kept across frames, never aliased
     bool imported = false;    // provided by the host (e.g. "backbuffer"), never allocated
     SourceLoc loc;
@@ -35,6 +36,10 @@ struct SlotRef {
     // The name without brackets: the file's "shadow_map[]" is resource "shadow_map", array true.
     std::string resource;
     bool array = false;    // written with a trailing []
+    // Mip levels named with ".mip[k]" or ".mip[a..b]" (inclusive); -1: the whole resource
+    // (every level). "bloom.mip[2]" is resource "bloom", levels 2..2.
+    int level_first = -1, level_last = -1;
+    bool has_levels() const { return level_first >= 0; }
     SourceLoc loc;
 };
 

@@ -94,12 +94,16 @@ std::string lifetime_text(const CompiledResource& r) {
     return cat("[", std::to_string(r.first), ", ", std::to_string(r.last), "]");
 }
 
-std::string physical_text(const CompiledResource& r) {
+std::string physical_text(const CompiledGraph& g, const CompiledResource& r) {
     if (r.imported) return "imported";
     if (r.physical < 0) return "-";
-    // An array element: its layer of the array's texture.
+    // An array element: its layer of the array's texture; a mip level: its level of the chain.
+    std::string level;
+    if (r.level >= 0)
+        level = cat(" mip ", std::to_string(r.level), "/",
+                    std::to_string(g.physical[std::size_t(r.physical)].desc.mips));
     return cat("#", std::to_string(r.physical), r.layer >= 0 ? cat(" layer ", std::to_string(r.layer)) : "",
-               r.persistent ? " (persistent)" : "");
+               level, r.persistent ? " (persistent)" : "");
 }
 
 }  // namespace
@@ -169,7 +173,7 @@ std::string plan_to_text(const CompiledGraph& g) {
     for (const auto& r : g.resources) {
         rn = std::max(rn, r.name.size());
         rl = std::max(rl, lifetime_text(r).size());
-        rp = std::max(rp, physical_text(r).size());
+        rp = std::max(rp, physical_text(g, r).size());
         rd = std::max(rd, describe(r.desc).size());
     }
     s += cat("  ", pad("name", rn + 2), pad("lifetime", rl + 2), pad("physical", rp + 2),
@@ -177,7 +181,7 @@ std::string plan_to_text(const CompiledGraph& g) {
     for (std::size_t i = 0; i < g.resources.size(); ++i) {
         const auto& r = g.resources[i];
         s += cat("  ", pad(r.name, rn + 2), pad(lifetime_text(r), rl + 2),
-                 pad(physical_text(r), rp + 2), pad(describe(r.desc), rd + 2),
+                 pad(physical_text(g, r), rp + 2), pad(describe(r.desc), rd + 2),
                  std::to_string(r.desc.bytes()), int(i) == g.output ? "  (output)" : "", "\n");
     }
 
@@ -239,8 +243,9 @@ std::string plan_to_dot(const CompiledGraph& g) {
                  out ? ", peripheries=2" : "", ", label=\"", dot_escape(r.name), "\\n",
                  std::to_string(r.desc.width), "x", std::to_string(r.desc.height), " ",
                  format_name(r.desc.format), " x", std::to_string(r.desc.samples),
-                 r.desc.layers > 1 ? cat(" [", std::to_string(r.desc.layers), "]") : "", "\\n",
-                 lifetime_text(r), " ", physical_text(r), "\"];\n");
+                 r.desc.layers > 1 ? cat(" [", std::to_string(r.desc.layers), "]") : "",
+                 r.desc.mips > 1 ? cat(" ", std::to_string(r.desc.mips), " mips") : "", "\\n",
+                 lifetime_text(r), " ", physical_text(g, r), "\"];\n");
     }
     // Culled passes and the resources only they touch, in grey.
     std::set<std::string> known;
@@ -309,6 +314,7 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["height"] = d.height;
         o["samples"] = d.samples;
         o["layers"] = d.layers;
+        if (d.mips > 1) o["mips"] = d.mips;
         o["bytes"] = d.bytes();
     };
     ojson j = ojson::object();
@@ -376,6 +382,7 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["first"] = r.first;
         o["last"] = r.last;
         o["physical"] = r.physical;
+        if (r.level >= 0) o["level"] = r.level;
         ojson w = ojson::array(), rd = ojson::array();
         for (const int k : r.writers)
             w.push_back(g.passes[std::size_t(k)].name);

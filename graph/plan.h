@@ -59,12 +59,17 @@ struct CompiledResource {
     // An element of an array written by a repeated pass (`x[]`): its first layer in the
     // physical texture that holds every element (k × its own layers); -1 otherwise.
     int layer = -1;
+    // A mip level of a resource with several ("bloom.mip[2]"): its level in the physical
+    // texture, which holds the whole chain; `desc` is this level's own size, one level. -1
+    // otherwise.
+    int level = -1;
     std::vector<int> writers, readers;  // pass indices, in order
 };
 
 struct PhysicalTexture {
-    ResolvedDesc desc;
-    std::vector<int> resources;  // resources sharing it, disjoint lifetimes
+    ResolvedDesc desc;  // with every mip level
+    // Resources sharing it: disjoint lifetimes, or the levels of one resource (at once).
+    std::vector<int> resources;
     bool persistent = false;
 };
 

@@ -104,6 +104,31 @@ std::string registry_to_markdown(const PassRegistry& registry) {
             s += "\n";
         }
     }
+    // The resource kinds the file can name beyond plain textures (the compiler's, not a type's).
+    s += R"(### Mip levels
+
+A resource with `"mips"` (a count, or `"full"`: every level down to 1x1 at the resolved size) is a
+chain of levels, each a sub-resource of its own: `"x.mip[k]"` names level k, `"x.mip[a..b]"`
+levels a to b (inclusive), plain `"x"` the whole chain. Each level is versioned and ordered on its
+own, so a downsample chain (pass k reads level k-1, writes level k) orders itself; the levels share
+one texture, which the memory plan aliases as a whole. An output attaches the first level it names
+(the viewport is that level's size); an input naming some levels reads a view of exactly those
+(level 0 of the view is the first level named). A pass type's declared output may describe mips
+too (`ResourceDesc::mips`). Errors: a level past the chain or malformed (E032), a pass reading and
+writing one level (E032), mips on a multisampled or array resource, more mips than the chain
+(E026).
+
+```json
+"resources": {"bloom": {"format": "rgba16f", "size": {"scale": 0.5}, "mips": 5}},
+"passes": [
+  {"name": "bright", "type": "...", "inputs": {"src": "hdr"},          "outputs": {"dst": "bloom.mip[0]"}},
+  {"name": "down1",  "type": "...", "inputs": {"src": "bloom.mip[0]"}, "outputs": {"dst": "bloom.mip[1]"}},
+  {"name": "down2",  "type": "...", "inputs": {"src": "bloom.mip[1]"}, "outputs": {"dst": "bloom.mip[2]"}},
+  {"name": "use",    "type": "...", "inputs": {"bloom": "bloom.mip[0..2]"}, "outputs": {"dst": "out"}}
+]
+```
+
+)";
     return s;
 }
 

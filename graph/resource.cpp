@@ -1,5 +1,6 @@
 #include "graph/resource.h"
 
+#include <algorithm>
 #include <array>
 
 namespace facet::graph {
@@ -46,13 +47,32 @@ bool is_depth(Format f) { return info(f).depth; }
 bool is_float(Format f) { return info(f).floating; }
 int bytes_per_pixel(Format f) { return info(f).bytes; }
 
+int full_mip_count(int width, int height) {
+    int n = 1;
+    for (int m = std::max(width, height); m > 1; m >>= 1) ++n;
+    return n;
+}
+
 std::uint64_t ResolvedDesc::bytes() const {
-    return std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples) *
-           std::uint64_t(layers) * std::uint64_t(bytes_per_pixel(format));
+    std::uint64_t texels = 0;
+    for (int l = 0; l < std::max(1, mips); ++l) {
+        const ResolvedDesc d = level_desc(*this, l);
+        texels += std::uint64_t(d.width) * std::uint64_t(d.height);
+    }
+    return texels * std::uint64_t(samples) * std::uint64_t(layers) *
+           std::uint64_t(bytes_per_pixel(format));
+}
+
+ResolvedDesc level_desc(const ResolvedDesc& d, int level) {
+    ResolvedDesc r = d;
+    r.width = std::max(1, d.width >> level);
+    r.height = std::max(1, d.height >> level);
+    r.mips = 1;
+    return r;
 }
 
 ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
-    ResolvedDesc r{desc.format, 0, 0, desc.samples, desc.layers, desc.cube, false};
+    ResolvedDesc r{desc.format, 0, 0, desc.samples, desc.layers, desc.cube, false, 1};
     switch (desc.size.kind) {
     case SizeSpec::Kind::Screen: r.width = screen.width; r.height = screen.height; break;
     case SizeSpec::Kind::Fixed: r.width = desc.size.width; r.height = desc.size.height; break;
@@ -69,6 +89,9 @@ ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
         break;
     }
     }
+    // Beyond the chain is the compiler's error (E026); here it is only kept in range.
+    r.mips = desc.mips == kFullMipChain ? full_mip_count(r.width, r.height)
+                                        : std::clamp(desc.mips, 1, kMaxMips);
     return r;
 }
 
@@ -78,6 +101,11 @@ std::string describe(const ResolvedDesc& d) {
     if (d.samples > 1) s += " x" + std::to_string(d.samples);
     if (d.cube) s += d.layers > 6 ? " [" + std::to_string(d.layers / 6) + " cubes]" : " cube";
     else if (d.layers > 1 || d.array) s += " [" + std::to_string(d.layers) + " layers]";
+    if (d.mips > 1) {
+        s += ' ';
+        s += std::to_string(d.mips);
+        s += " mips";
+    }
     return s;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Resource descriptions: what a transient texture is (format, size, samples, layers), before
-// and after the screen size is known. Plain C++, no GL.
+// Resource descriptions: what a transient texture is (format, size, samples, layers, mip
+// levels), before and after the screen size is known. Plain C++, no GL.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,8 +34,16 @@ struct ResourceDesc {
     // A cube map: `layers` counts faces (6 per cube). Only pass types declare it (a point
     // light's shadow map); the file cannot.
     bool cube = false;
+    // Mip levels: 1 (one level), n, or kFullMipChain (down to 1x1 at the resolved size). Each
+    // level is a sub-resource the passes of a file name as "x.mip[k]" or "x.mip[a..b]".
+    int mips = 1;
     bool operator==(const ResourceDesc&) const = default;
 };
+inline constexpr int kFullMipChain = 0;
+inline constexpr int kMaxMips = 15;  // a 16384 texture has 15 levels
+
+// Levels of the full chain of a width x height texture (1 for 1x1).
+int full_mip_count(int width, int height);
 
 struct Extent {
     int width = 0, height = 0;
@@ -52,11 +60,14 @@ struct ResolvedDesc {
     // A layered target even with one layer (or one cube): the texture holding every element of
     // an array written by a repeated pass, so a shader's sampler type does not follow the count.
     bool array = false;
+    int mips = 1;  // levels, each half the size of the one above (at least 1x1)
     bool operator==(const ResolvedDesc&) const = default;
-    std::uint64_t bytes() const;
+    std::uint64_t bytes() const;  // every level
 };
 
 ResolvedDesc resolve(const ResourceDesc& desc, Extent screen);
-std::string describe(const ResolvedDesc& d);  // "1280x720 rgba16f x4"
+// Level `level` of `d` as a texture of its own: the size of that level, one level.
+ResolvedDesc level_desc(const ResolvedDesc& d, int level);
+std::string describe(const ResolvedDesc& d);  // "1280x720 rgba16f x4", "256x256 rgba16f 9 mips"
 
 }  // namespace facet::graph

@@ -106,6 +106,16 @@ Texture Texture::view_of(const Texture& source, std::string_view text) {
     label(GL_TEXTURE, id, text);
     return view;
 }
+Texture Texture::levels_of(GLuint source, GLenum target, GLenum internal_format, int first_level,
+                           int levels, int layers, std::string_view text) {
+    GLuint id = 0;
+    glGenTextures(1, &id);  // a view needs a name that was never bound
+    glTextureView(id, target, source, internal_format, GLuint(first_level), GLuint(levels), 0,
+                  GLuint(std::max(layers, 1)));
+    Texture view(id, target);
+    label(GL_TEXTURE, id, text);
+    return view;
+}
 Framebuffer::Framebuffer(std::string_view text) : Object(create_framebuffer()) {
     label(GL_FRAMEBUFFER, id_, text);
 }

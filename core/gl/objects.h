@@ -61,6 +61,11 @@ public:
     // A view of all levels of an immutable 2D texture, sharing its storage and swizzle but with
     // its own sampling state (glTextureView): one image sampled two ways costs no second copy.
     static Texture view_of(const Texture& source, std::string_view label);
+    // A view of levels [first_level, first_level + levels) and every layer of an immutable
+    // texture of `target` (its level 0 is `first_level` of the source): sampling reads exactly
+    // those levels, whatever the source's other levels hold.
+    static Texture levels_of(GLuint source, GLenum target, GLenum internal_format, int first_level,
+                             int levels, int layers, std::string_view label);
 
 private:
     Texture(GLuint id, GLenum target) : Object(id), target_(target) {}

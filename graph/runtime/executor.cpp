@@ -61,18 +61,44 @@ void reset_pass_state(GLuint vao) {
     glBindVertexArray(vao);
 }
 
-void poison_texture(GLuint texture, Format f) {
-    if (is_depth(f)) {
-        const float zero = 0.0f;
-        glClearTexImage(texture, 0, GL_DEPTH_COMPONENT, GL_FLOAT, &zero);
-    } else if (is_float(f)) {
-        const float nan = std::numeric_limits<float>::quiet_NaN();
-        const float value[4] = {nan, nan, nan, nan};
-        glClearTexImage(texture, 0, GL_RGBA, GL_FLOAT, value);
-    } else {
-        const float magenta[4] = {1.0f, 0.0f, 1.0f, 1.0f};
-        glClearTexImage(texture, 0, GL_RGBA, GL_FLOAT, magenta);
+struct Poison {
+    GLuint texture;
+    Format format;
+    int mips;
+};
+
+void poison_texture(const Poison& p) {
+    for (int level = 0; level < p.mips; ++level) {
+        if (is_depth(p.format)) {
+            const float zero = 0.0f;
+            glClearTexImage(p.texture, level, GL_DEPTH_COMPONENT, GL_FLOAT, &zero);
+        } else if (is_float(p.format)) {
+            const float nan = std::numeric_limits<float>::quiet_NaN();
+            const float value[4] = {nan, nan, nan, nan};
+            glClearTexImage(p.texture, level, GL_RGBA, GL_FLOAT, value);
+        } else {
+            const float magenta[4] = {1.0f, 0.0f, 1.0f, 1.0f};
+            glClearTexImage(p.texture, level, GL_RGBA, GL_FLOAT, magenta);
+        }
     }
+}
+
+// Consecutive mip levels of one texture, as a slot lists them ("bloom.mip[1..3]" binds three
+// level resources), become one view of those levels.
+void merge_levels(std::vector<TextureView>& views, std::vector<int>* first_index = nullptr) {
+    std::vector<TextureView> out;
+    for (std::size_t k = 0; k < views.size(); ++k) {
+        const TextureView& v = views[k];
+        if (!out.empty() && v.texture != 0 && out.back().texture == v.texture &&
+            out.back().layer == v.layer && v.level == out.back().level + out.back().levels) {
+            out.back().levels += v.levels;
+            out.back().desc.mips = out.back().levels;
+            continue;
+        }
+        out.push_back(v);
+        if (first_index) first_index->push_back(int(k));
+    }
+    views = std::move(out);
 }
 
 // One pass instance at run time: its Pass object, what the executor bound for it, and its
@@ -90,7 +116,8 @@ public:
     std::vector<DumpAttachment> dump_list;
     std::vector<GLenum> attached_points; // currently attached to `fbo` (to detach on rebind)
     std::vector<GLenum> load_invalidate, store_invalidate;
-    std::vector<std::pair<GLuint, Format>> poison;
+    std::vector<Poison> poison;
+    std::vector<gl::Texture> level_views;  // inputs naming some levels of a chain
     gl::Framebuffer fbo;
     GLuint fbo_id = 0;
     bool has_attachments = false, default_fb = false;
@@ -185,6 +212,7 @@ struct Executor::Impl {
             v.texture = pool.texture(res.physical);
             v.target = pool.target(res.physical);
             v.layer = res.layer;
+            if (res.level >= 0) v.level = res.level;
         }
         return v;
     }
@@ -229,6 +257,7 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
     rt.load_invalidate.clear();
     rt.store_invalidate.clear();
     rt.poison.clear();
+    rt.level_views.clear();
     rt.broken.clear();
     rt.warned_broken = false;
 
@@ -259,6 +288,28 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         if (in.binding)
             for (int r : in.binding->resources)
                 s.views.push_back(view(r));
+        merge_levels(s.views);
+        for (TextureView& v : s.views) {
+            const CompiledResource& res = plan.resources[std::size_t(v.resource)];
+            if (res.level < 0 || res.physical < 0) continue;
+            const ResolvedDesc& whole = plan.physical[std::size_t(res.physical)].desc;
+            if (v.level == 0 && v.levels == whole.mips) continue;
+            // Some levels of the chain: a view of exactly those (created with the plan, not
+            // per frame).
+            rt.level_views.push_back(gl::Texture::levels_of(
+                v.texture, v.target, gl_format(whole.format).internal_format, v.level, v.levels,
+                whole.layers, cp.name + "/" + std::string(s.slot)));
+            const GLuint id = rt.level_views.back().id();
+            const bool mipped = v.levels > 1;
+            glTextureParameteri(id, GL_TEXTURE_MIN_FILTER,
+                                mipped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+            glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            glTextureParameteri(id, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+            v.texture = id;
+            v.level = 0;
+        }
         s.first_unit = unit;
         // The elements of a layered array share one texture: one unit for all of them.
         const bool one_texture =
@@ -278,10 +329,13 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         SlotViews s;
         s.slot = b.slot;
         s.binding = &b;
-        for (std::size_t k = 0; k < b.resources.size(); ++k) {
-            const TextureView v = view(b.resources[k]);
-            s.views.push_back(v);
-            rt.dump_list.push_back({&b, int(k), v});
+        for (const int r : b.resources)
+            s.views.push_back(view(r));
+        std::vector<int> first_index;
+        merge_levels(s.views, &first_index);
+        for (std::size_t k = 0; k < s.views.size(); ++k) {
+            const TextureView& v = s.views[k];
+            rt.dump_list.push_back({&b, first_index[k], v});
             Attachment a;
             a.binding = &b;
             a.depth = is_depth(v.desc.format);
@@ -334,10 +388,11 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             const TextureView& v = rt.dump_list[k].view;
             // An array element is one layer of the array's texture (a cube's first face: a
             // pass that writes cubes attaches each face itself).
+            // A mip level range attaches its first level.
             if (v.layer >= 0)
-                glNamedFramebufferTextureLayer(rt.fbo.id(), a.point, v.texture, 0, v.layer);
+                glNamedFramebufferTextureLayer(rt.fbo.id(), a.point, v.texture, v.level, v.layer);
             else
-                glNamedFramebufferTexture(rt.fbo.id(), a.point, v.texture, 0);
+                glNamedFramebufferTexture(rt.fbo.id(), a.point, v.texture, v.level);
             rt.attached_points.push_back(a.point);
             if (!a.depth) draw.push_back(a.point);
         }
@@ -370,8 +425,8 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             return;
         const GLuint tex = pool.texture(res.physical);
         for (const auto& p : rt.poison)
-            if (p.first == tex) return;
-        rt.poison.emplace_back(tex, res.desc.format);
+            if (p.texture == tex) return;
+        rt.poison.push_back({tex, res.desc.format, plan.physical[std::size_t(res.physical)].desc.mips});
     };
     for (const auto& b : cp.inputs)
         for (int r : b.resources)
@@ -424,8 +479,8 @@ void Executor::Impl::run(FrameData& f) {
         const auto tp = Clock::now();
         reset_pass_state(empty_vao.id());
         if (poison)
-            for (const auto& [tex, format] : rt.poison)
-                poison_texture(tex, format);
+            for (const Poison& p : rt.poison)
+                poison_texture(p);
 
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, rt.fbo_id);
         if (rt.has_attachments) glViewport(0, 0, rt.size.width, rt.size.height);

@@ -1,5 +1,7 @@
 #include "graph/runtime/gl_format.h"
 
+#include <algorithm>
+
 namespace facet::graph {
 
 GlFormat gl_format(Format f) {
@@ -39,14 +41,12 @@ gl::Texture create_texture(const ResolvedDesc& d, std::string_view label) {
     const GLenum internal = gl_format(d.format).internal_format;
     switch (target) {
     case GL_TEXTURE_2D:
-        glTextureStorage2D(tex.id(), 1, internal, d.width, d.height);
-        break;
     case GL_TEXTURE_CUBE_MAP:
-        glTextureStorage2D(tex.id(), 1, internal, d.width, d.height);
+        glTextureStorage2D(tex.id(), std::max(1, d.mips), internal, d.width, d.height);
         break;
     case GL_TEXTURE_2D_ARRAY:
     case GL_TEXTURE_CUBE_MAP_ARRAY:
-        glTextureStorage3D(tex.id(), 1, internal, d.width, d.height, d.layers);
+        glTextureStorage3D(tex.id(), std::max(1, d.mips), internal, d.width, d.height, d.layers);
         break;
     case GL_TEXTURE_2D_MULTISAMPLE:
         glTextureStorage2DMultisample(tex.id(), d.samples, internal, d.width, d.height, GL_TRUE);
@@ -57,7 +57,8 @@ gl::Texture create_texture(const ResolvedDesc& d, std::string_view label) {
         break;
     }
     if (d.samples == 1) {
-        glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER,
+                            d.mips > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
         glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);

@@ -19,8 +19,8 @@ GlFormat gl_format(Format f);
 // GL_TEXTURE_2D, GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_2D_ARRAY or GL_TEXTURE_2D_MULTISAMPLE_ARRAY.
 GLenum texture_target(const ResolvedDesc& d);
 
-// Immutable storage, one mip level; single-sample textures get linear filtering and
-// clamp-to-edge (sampling needs no mip chain). Labelled `label`.
+// Immutable storage with d.mips levels; single-sample textures get linear filtering (trilinear
+// with mips) and clamp-to-edge. Labelled `label`.
 gl::Texture create_texture(const ResolvedDesc& d, std::string_view label);
 
 } // namespace facet::graph

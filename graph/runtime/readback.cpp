@@ -102,7 +102,9 @@ Image read_texture_raw(const TextureView& view, int layer) {
     const std::size_t bytes = img.is_float ? img.f32.size() * sizeof(float) : img.u8.size();
     void* data =
         img.is_float ? static_cast<void*>(img.f32.data()) : static_cast<void*>(img.u8.data());
-    glGetTextureSubImage(tex, 0, 0, 0, z, d.width, d.height, 1, format, type, GLsizei(bytes), data);
+    // A mip level reads at its own size (d is that level's description).
+    glGetTextureSubImage(tex, d.samples > 1 ? 0 : view.level, 0, 0, z, d.width, d.height, 1, format,
+                         type, GLsizei(bytes), data);
     flip_vertical(img);
     return img;
 }

@@ -197,6 +197,29 @@ inline PassRegistry make_test_registry() {
         t.slots.push_back(std::move(out));
         r.add(std::move(t));
     }
+    {
+        // One step of a mip chain: reads a level ("x.mip[k-1]"), writes the next ("x.mip[k]").
+        PassType t;
+        t.name = "Downsample";
+        t.help = "halves a level into the next";
+        t.slots.push_back(in_slot("src", SlotKind::Color, SampleReq::Single, true));
+        t.slots.push_back(out_slot("dst", SlotKind::Color, OutputInit::Overwrite));
+        r.add(std::move(t));
+    }
+    {
+        // Declares a mip chain itself: half the screen, every level down to 1x1.
+        PassType t;
+        t.name = "Pyramid";
+        t.help = "level 0 of a half-screen chain";
+        t.slots.push_back(in_slot("src", SlotKind::Color, SampleReq::Any, false, "black"));
+        t.slots.push_back(
+            out_slot("dst", SlotKind::Color, OutputInit::Overwrite, [](const ParamSet&) {
+                ResourceDesc d = desc_of(Format::RGBA16F, SizeSpec{SizeSpec::Kind::Scale, 0, 0, 0.5});
+                d.mips = kFullMipChain;
+                return d;
+            }, SampleReq::Single));
+        r.add(std::move(t));
+    }
     return r;
 }
 
