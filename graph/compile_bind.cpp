@@ -388,7 +388,7 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
         return;
     }
     // A resource with mip levels: one element per level read (the whole chain by default).
-    if (s.enabled_writers.count(key) && (ref.has_levels() || s.mip_count(key) > 1)) {
+    if ((ref.has_levels() || s.mip_count(key) > 1) && s.enabled_writers.count(key)) {
         int first = 0, last = 0;
         if (!ref_levels(s, ref, s.mip_count(key), first, last)) {
             b.fallback = true;

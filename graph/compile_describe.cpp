@@ -313,6 +313,11 @@ void check_output(CompileState& s) {
         s.output_version = last_version(it->second);
         return;
     }
+    // A chain of mip levels presents its level 0.
+    if (const auto it = s.logical_index.find(level_name(out, 0)); it != s.logical_index.end()) {
+        s.output_version = last_version(it->second);
+        return;
+    }
     if (const auto d = s.decls.find(out); d != s.decls.end() && d->second->imported) {
         const int li = s.logical(out, out);
         new_version_for_output(s, li);

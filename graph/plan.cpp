@@ -27,6 +27,13 @@ const SlotBinding* CompiledPass::output(std::string_view slot) const {
 int CompiledGraph::find_resource(std::string_view name) const {
     for (std::size_t i = 0; i < resources.size(); ++i)
         if (resources[i].name == name) return int(i);
+    // A chain of mip levels by its own name: its level 0.
+    if (name.find('.') == std::string_view::npos)
+        for (std::size_t i = 0; i < resources.size(); ++i)
+            if (resources[i].level == 0 && resources[i].name.size() == name.size() + 7 &&
+                resources[i].name.compare(0, name.size(), name) == 0 &&
+                resources[i].name.compare(name.size(), 7, ".mip[0]") == 0)
+                return int(i);
     return -1;
 }
 int CompiledGraph::find_pass(std::string_view name) const {

@@ -110,7 +110,8 @@ struct CompiledGraph {
     std::uint64_t bytes_unaliased = 0;  // transient bytes if each resource had its own texture
     std::uint64_t bytes_persistent = 0;
 
-    int find_resource(std::string_view name) const;  // -1 if none
+    // -1 if none; a resource with mip levels ("bloom") gives its level 0 ("bloom.mip[0]").
+    int find_resource(std::string_view name) const;
     int find_pass(std::string_view name) const;
 };
 

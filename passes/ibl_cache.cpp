@@ -14,7 +14,7 @@ namespace facet::passes {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'A', 'C', 'E', 'T', 'I', 'B', 'L'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the payload holds every mip level, level 0 first
 
 struct Header {
     char magic[8];
@@ -25,15 +25,23 @@ struct Header {
 // Readback/upload in the storage's own precision: half floats as GL_HALF_FLOAT.
 struct Transfer {
     GLenum format, type;
-    std::size_t bytes;
+    std::size_t texel_bytes;  // one texel of one layer
+    std::size_t bytes;        // every layer of every level
+    std::size_t level_bytes(const graph::ResolvedDesc& d, int level) const {
+        const graph::ResolvedDesc l = graph::level_desc(d, level);
+        return std::size_t(l.width) * std::size_t(l.height) * std::size_t(std::max(1, d.layers)) *
+               texel_bytes;
+    }
 };
 Transfer transfer_of(const graph::ResolvedDesc& d) {
     const graph::GlFormat f = graph::gl_format(d.format);
     const bool half = d.format == graph::Format::RGBA16F || d.format == graph::Format::RG16F;
     const std::size_t component = half ? 2 : (f.pixel_type == GL_UNSIGNED_BYTE ? 1 : 4);
-    return {f.pixel_format, GLenum(half ? GL_HALF_FLOAT : f.pixel_type),
-            std::size_t(d.width) * std::size_t(d.height) * std::size_t(std::max(1, d.layers)) *
-                std::size_t(f.channels) * component};
+    Transfer t{f.pixel_format, GLenum(half ? GL_HALF_FLOAT : f.pixel_type),
+               std::size_t(f.channels) * component, 0};
+    for (int level = 0; level < std::max(1, d.mips); ++level)
+        t.bytes += t.level_bytes(d, level);
+    return t;
 }
 
 }  // namespace
@@ -75,11 +83,17 @@ bool ibl_cache_load(const std::string& key, const graph::TextureView& tex) {
     if (!in.read(stored.data(), std::streamsize(stored.size())) || stored != key) return false;
     std::vector<char> payload(t.bytes);
     if (!in.read(payload.data(), std::streamsize(payload.size()))) return false;
-    if (tex.target == GL_TEXTURE_2D)
-        glTextureSubImage2D(tex.texture, 0, 0, 0, d.width, d.height, t.format, t.type, payload.data());
-    else
-        glTextureSubImage3D(tex.texture, 0, 0, 0, 0, d.width, d.height, std::max(1, d.layers),
-                            t.format, t.type, payload.data());
+    std::size_t at = 0;
+    for (int level = 0; level < std::max(1, d.mips); ++level) {
+        const graph::ResolvedDesc l = graph::level_desc(d, level);
+        if (tex.target == GL_TEXTURE_2D)
+            glTextureSubImage2D(tex.texture, tex.level + level, 0, 0, l.width, l.height, t.format,
+                                t.type, payload.data() + at);
+        else
+            glTextureSubImage3D(tex.texture, tex.level + level, 0, 0, 0, l.width, l.height,
+                                std::max(1, d.layers), t.format, t.type, payload.data() + at);
+        at += t.level_bytes(d, level);
+    }
     return true;
 }
 
@@ -87,7 +101,13 @@ void ibl_cache_store(const std::string& key, const graph::TextureView& tex) {
     const graph::ResolvedDesc& d = tex.desc;
     const Transfer t = transfer_of(d);
     std::vector<char> payload(t.bytes);
-    glGetTextureImage(tex.texture, 0, t.format, t.type, GLsizei(payload.size()), payload.data());
+    std::size_t at = 0;
+    for (int level = 0; level < std::max(1, d.mips); ++level) {
+        const std::size_t n = t.level_bytes(d, level);
+        glGetTextureImage(tex.texture, tex.level + level, t.format, t.type, GLsizei(n),
+                          payload.data() + at);
+        at += n;
+    }
     Header h{};
     std::memcpy(h.magic, kMagic, sizeof kMagic);
     h.version = kVersion;

@@ -62,17 +62,21 @@ GLuint CubeView::get(const graph::TextureView& v) {
     if (v.texture == 0 || v.target != GL_TEXTURE_2D_ARRAY || v.desc.width != v.desc.height ||
         v.desc.layers < 6 || v.desc.layers % 6 != 0)
         return 0;
-    if (v.texture == source_ && view_) return view_;
+    if (v.texture == source_ && view_ && v.level == level_ && v.levels == levels_) return view_;
     reset();
     glGenTextures(1, &view_);  // a view needs a name that was never bound
     const GLenum target = v.desc.layers == 6 ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_CUBE_MAP_ARRAY;
-    glTextureView(view_, target, v.texture, graph::gl_format(v.desc.format).internal_format, 0, 1,
-                  0, GLuint(v.desc.layers));
-    glTextureParameteri(view_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureView(view_, target, v.texture, graph::gl_format(v.desc.format).internal_format,
+                  GLuint(v.level), GLuint(std::max(1, v.levels)), 0, GLuint(v.desc.layers));
+    // With levels (the prefiltered roughnesses), a whole-number lod reads exactly one level.
+    glTextureParameteri(view_, GL_TEXTURE_MIN_FILTER,
+                        v.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTextureParameteri(view_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(view_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(view_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     source_ = v.texture;
+    level_ = v.level;
+    levels_ = v.levels;
     return view_;
 }
 

@@ -39,8 +39,8 @@ std::string hash_hex(const std::string& s);
 // FNV-1a of a file's bytes (throws std::runtime_error naming the file when unreadable).
 std::string file_hash_hex(const std::filesystem::path& path);
 
-// A cube map (6 layers) or cube map array (6n layers) view of a 2D-array resource, recreated when
-// the resource's texture changes. Views keep the storage alive, so drop them (reset()) whenever
+// A cube map (6 layers) or cube map array (6n layers) view of a 2D-array resource, with the mip
+// levels the TextureView covers, recreated when the resource's texture changes. Views keep the storage alive, so drop them (reset()) whenever
 // the plan changes: the pool may have reallocated the texture under the same name.
 class CubeView {
 public:
@@ -54,6 +54,7 @@ public:
 
 private:
     GLuint source_ = 0, view_ = 0;
+    int level_ = 0, levels_ = 0;
 };
 
 // A mipmapped cube map copy of a 6-layer environment resource (for filtered sampling).

@@ -61,14 +61,15 @@ void reset_pass_state(GLuint vao) {
     glBindVertexArray(vao);
 }
 
+// The levels of a texture a pass is the first to use (a level of a chain: that level only).
 struct Poison {
     GLuint texture;
     Format format;
-    int mips;
+    int level, levels;
 };
 
 void poison_texture(const Poison& p) {
-    for (int level = 0; level < p.mips; ++level) {
+    for (int level = p.level; level < p.level + p.levels; ++level) {
         if (is_depth(p.format)) {
             const float zero = 0.0f;
             glClearTexImage(p.texture, level, GL_DEPTH_COMPONENT, GL_FLOAT, &zero);
@@ -424,9 +425,11 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             plan.physical[std::size_t(res.physical)].persistent)
             return;
         const GLuint tex = pool.texture(res.physical);
+        const int level = std::max(0, res.level);
+        const int levels = res.level >= 0 ? 1 : plan.physical[std::size_t(res.physical)].desc.mips;
         for (const auto& p : rt.poison)
-            if (p.texture == tex) return;
-        rt.poison.push_back({tex, res.desc.format, plan.physical[std::size_t(res.physical)].desc.mips});
+            if (p.texture == tex && p.level == level) return;
+        rt.poison.push_back({tex, res.desc.format, level, levels});
     };
     for (const auto& b : cp.inputs)
         for (int r : b.resources)

@@ -134,6 +134,21 @@ TEST_CASE("a reference without levels names the whole chain; every level must be
     CHECK(e.find("no pass writes level 3 of 'pyr'") != std::string::npos);
 }
 
+TEST_CASE("a chain as the output presents its level 0; find_resource of a chain gives level 0") {
+    const CompiledGraph g = compile_ok(R"({
+  "resources": {"pyr": {"format": "rgba8", "size": "screen", "mips": 2}},
+  "passes": [
+    {"name": "base", "type": "Overlay", "outputs": {"dst": "pyr.mip[0]"}},
+    {"name": "d1", "type": "Downsample", "inputs": {"src": "pyr.mip[0]"}, "outputs": {"dst": "pyr.mip[1]"}}
+  ],
+  "output": "pyr"
+})");
+    CHECK(g.output == g.find_resource("pyr.mip[0]"));
+    CHECK(g.find_resource("pyr") == g.find_resource("pyr.mip[0]"));
+    // d1 writes only a level nothing reads: culled.
+    CHECK(pass_order(g) == std::vector<std::string>{"base"});
+}
+
 TEST_CASE("mip chains with disjoint lifetimes share one texture") {
     const CompiledGraph g = compile_ok(R"({
   "resources": {"a": {"format": "rgba16f", "size": [64, 64], "mips": 3},

@@ -15,6 +15,7 @@ TestTexture make_texture(const graph::ResolvedDesc& desc, const std::string& lab
     t.view.texture = t.texture.id();
     t.view.target = graph::texture_target(desc);
     t.view.desc = desc;
+    t.view.levels = std::max(1, desc.mips);
     return t;
 }
 

@@ -211,6 +211,15 @@ void main() {
     o_color = texelFetch(u_a, p, 0) + u_has_b * texelFetch(u_b, p, 0);
 }
 )");
+        write("halve.frag", R"(#version 450 core
+uniform sampler2D u_src;
+layout(location = 0) out vec4 o_color;
+void main() {
+    ivec2 p = 2 * ivec2(gl_FragCoord.xy);
+    o_color = 0.25 * (texelFetch(u_src, p, 0) + texelFetch(u_src, p + ivec2(1, 0), 0) +
+                      texelFetch(u_src, p + ivec2(0, 1), 0) + texelFetch(u_src, p + ivec2(1, 1), 0));
+}
+)");
         write("depth_ramp.frag", R"(#version 450 core
 uniform vec2 u_size;
 void main() {
@@ -297,6 +306,23 @@ public:
         glUniform1i(glGetUniformLocation(program_.id(), "u_a"), ctx.input_unit("a"));
         glUniform1i(glGetUniformLocation(program_.id(), "u_b"), ctx.input_unit("b"));
         glUniform1f(glGetUniformLocation(program_.id(), "u_has_b"), ctx.input("b") ? 1.0f : 0.0f);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+
+private:
+    gl::Program program_;
+};
+
+class HalvePass final : public Counted {
+public:
+    void prepare(const PrepareContext& c) override {
+        Counted::prepare(c);
+        if (!program_) program_ = program("Halve", "halve.frag");
+    }
+    void execute(PassContext& ctx) override {
+        ++counters().executes;
+        glUseProgram(program_.id());
+        glUniform1i(glGetUniformLocation(program_.id(), "u_src"), ctx.input_unit("src"));
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
 
@@ -413,6 +439,10 @@ const PassType& add_type() {
     // "b" is declared before "a": units follow the declaration, not the binding order.
     static const PassType t =
         make_type<AddPass>("Add", {in_slot("b", false), in_slot("a"), out_slot("out")});
+    return t;
+}
+const PassType& halve_type() {
+    static const PassType t = make_type<HalvePass>("Halve", {in_slot("src"), out_slot("dst")});
     return t;
 }
 const PassType& depth_ramp_type() {

@@ -58,6 +58,9 @@ const graph::PassType& add_type();
 // "DepthRamp": depth output gets gl_FragDepth = (x+0.5)/w on the left half, the right half
 // keeps the clear value.
 const graph::PassType& depth_ramp_type();
+// "Halve": dst(p) = mean of src's 2x2 block at 2p, read with texelFetch at lod 0 (a mip chain
+// step: src "x.mip[k-1]" is a view whose level 0 is level k-1).
+const graph::PassType& halve_type();
 // "Nothing": declares an output "out" and draws nothing (load actions only).
 const graph::PassType& nothing_type();
 // "BadGL": issues an invalid GL call (GL_INVALID_ENUM) inside its execute().
