@@ -52,21 +52,19 @@ void bake_prefilter(GLuint p, const graph::TextureView& env, const graph::Textur
                     int samples) {
     gl::Texture cube = make_mipped_cube(env, "SpecularPrefilter/source");
     const int src = env.desc.width;
-    const int levels = out.levels;
+    const int levels = out.desc.layers / 6;
     glUseProgram(p);
+    glProgramUniform1i(p, 0, out.desc.width);
     glProgramUniform1i(p, 3, samples);
     glProgramUniform1i(p, 4, src);
     glProgramUniform1f(p, 5, float(mip_levels(src) - 1));
     glBindTextureUnit(0, cube.id());
     glBindSampler(0, 0);
-    // Roughness l is mip l of the output, at its own size.
+    glBindImageTexture(0, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     for (int level = 0; level < levels; ++level) {
-        const int size = std::max(1, out.desc.width >> level);
-        glBindImageTexture(0, out.texture, out.level + level, GL_TRUE, 0, GL_WRITE_ONLY,
-                           GL_RGBA16F);
-        glProgramUniform1i(p, 0, size);
+        glProgramUniform1i(p, 1, level);
         glProgramUniform1f(p, 2, prefilter_roughness(level, levels));
-        dispatch_cube(size);
+        dispatch_cube(out.desc.width);
     }
     glMemoryBarrier(GL_ALL_BARRIER_BITS);
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
@@ -75,17 +73,12 @@ void bake_prefilter(GLuint p, const graph::TextureView& env, const graph::Textur
 }
 
 namespace {
-// Every level of a prefiltered cube, one after the other (each 6 faces).
-std::vector<std::vector<float>> read_levels(const graph::TextureView& v) {
-    std::vector<std::vector<float>> out;
-    for (int level = 0; level < v.levels; ++level) {
-        const int s = std::max(1, v.desc.width >> level);
-        std::vector<float> px(std::size_t(s) * std::size_t(s) * 6 * 4);
-        glGetTextureImage(v.texture, level, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
-                          px.data());
-        out.push_back(std::move(px));
-    }
-    return out;
+std::vector<float> read_layers(const graph::TextureView& v) {
+    std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height) *
+                          std::size_t(v.desc.layers) * 4);
+    glGetTextureImage(v.texture, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
+                      px.data());
+    return px;
 }
 double luminance(const float* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
 }  // namespace
@@ -94,20 +87,19 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
                                                    int levels, const std::vector<int>& samples,
                                                    int reference) {
     gl::Program program = gl::build_program(prefilter_program_desc());
-    graph::ResolvedDesc d{graph::Format::RGBA16F, size, size, 1, 6};
-    d.mips = levels;
+    graph::ResolvedDesc d{graph::Format::RGBA16F, size, size, 1, 6 * levels};
     auto make = [&](const char* label) {
         gl::Texture t = graph::create_texture(d, label);
         graph::TextureView v;
         v.texture = t.id();
         v.target = GL_TEXTURE_2D_ARRAY;
         v.desc = d;
-        v.levels = levels;
         return std::pair{std::move(t), v};
     };
     auto [ref_tex, ref_view] = make("convergence/reference");
     bake_prefilter(program.id(), env, ref_view, reference);
-    const std::vector<std::vector<float>> ref = read_levels(ref_view);
+    const std::vector<float> ref = read_layers(ref_view);
+    const std::size_t per_level = std::size_t(size) * std::size_t(size) * 6;
 
     std::vector<ConvergencePoint> series;
     auto [tex, view] = make("convergence/test");
@@ -120,16 +112,14 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
         pt.samples = n;
         pt.bake_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        const std::vector<std::vector<float>> got = read_levels(view);
+        const std::vector<float> got = read_layers(view);
         double se_all = 0.0, mean_all = 0.0;
         std::size_t count = 0;
         for (int level = 1; level < levels; ++level) {
             double se = 0.0, mean = 0.0;
-            const std::size_t per_level = ref[std::size_t(level)].size() / 4;
             for (std::size_t i = 0; i < per_level; ++i) {
-                const std::size_t k = i * 4;
-                const double r = luminance(&ref[std::size_t(level)][k]),
-                             g = luminance(&got[std::size_t(level)][k]);
+                const std::size_t k = (std::size_t(level) * per_level + i) * 4;
+                const double r = luminance(&ref[k]), g = luminance(&got[k]);
                 se += (g - r) * (g - r);
                 mean += r;
             }

@@ -14,7 +14,9 @@ namespace facet::passes {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'A', 'C', 'E', 'T', 'I', 'B', 'L'};
-constexpr std::uint32_t kVersion = 2;  // 2: the payload holds every mip level, level 0 first
+// The payload holds every mip level, level 0 first (every product has one level today, so
+// this is the same layout as before levels existed).
+constexpr std::uint32_t kVersion = 1;
 
 struct Header {
     char magic[8];

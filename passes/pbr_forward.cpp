@@ -78,7 +78,7 @@ public:
             const float angle = glm::radians(params.get_float("ibl_rotation"));
             glProgramUniform1f(p, 20, params.get_float("ibl_intensity"));
             glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
-            glProgramUniform1f(p, 22, float(prefiltered_in->levels));
+            glProgramUniform1f(p, 22, float(prefiltered_in->desc.layers / 6));
             glBindTextureUnit(kIblIrradianceUnit, irradiance);
             glBindTextureUnit(kIblPrefilteredUnit, prefiltered);
             glBindTextureUnit(kIblBrdfLutUnit, lut_in->texture);
@@ -178,7 +178,7 @@ graph::PassType declare_PBRForward() {
     t.slots.push_back(sampled_input("irradiance", SlotKind::Color, SampleReq::Single, false,
                                     "constant ambient", "DiffuseIrradiance cube (6 layers)"));
     t.slots.push_back(sampled_input("prefiltered", SlotKind::Color, SampleReq::Single, false,
-                                    "constant ambient", "SpecularPrefilter cube, a roughness per mip level"));
+                                    "constant ambient", "SpecularPrefilter levels (6 layers a level)"));
     t.slots.push_back(sampled_input("brdf_lut", SlotKind::Color, SampleReq::Single, false,
                                     "constant ambient", "BRDFLut split-sum table"));
     t.params.push_back(param_float("ambient", 0.03f, 0.0, 10.0,

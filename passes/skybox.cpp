@@ -30,8 +30,8 @@ public:
             // hold no complete texture of the sampler's type (see PBRForward's visibility).
             dummy_cube_ = gl::Texture(GL_TEXTURE_CUBE_MAP, "Skybox/no_environment");
             glTextureStorage2D(dummy_cube_.id(), 1, GL_RGBA16F, 1, 1);
-            dummy_array_ = gl::Texture(GL_TEXTURE_CUBE_MAP, "Skybox/no_prefiltered");
-            glTextureStorage2D(dummy_array_.id(), 1, GL_RGBA16F, 1, 1);
+            dummy_array_ = gl::Texture(GL_TEXTURE_CUBE_MAP_ARRAY, "Skybox/no_prefiltered");
+            glTextureStorage3D(dummy_array_.id(), 1, GL_RGBA16F, 1, 1, 6);
             const float zero[4 * 6] = {};
             glTextureSubImage3D(dummy_cube_.id(), 0, 0, 0, 0, 1, 1, 6, GL_RGBA, GL_FLOAT, zero);
             glTextureSubImage3D(dummy_array_.id(), 0, 0, 0, 0, 1, 1, 6, GL_RGBA, GL_FLOAT, zero);
@@ -66,7 +66,7 @@ public:
         glProgramUniform1f(p, 4, blur);
         glProgramUniform1f(p, 20, params.get_float("intensity"));
         glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
-        glProgramUniform1f(p, 22, pre_in ? float(pre_in->levels) : 1.0f);
+        glProgramUniform1f(p, 22, pre_in ? float(pre_in->desc.layers / 6) : 1.0f);
 
         reset_gl_state();
         glEnable(GL_DEPTH_TEST);

@@ -1,7 +1,6 @@
 // SpecularPrefilter: the environment convolved with the GGX lobe at `levels` roughnesses
-// (0, 1/(levels−1), …, 1) as the mip levels of a persistent cube (6 layers; level l is
-// size >> l), once per environment (or from the disk cache). PBRForward reads it at the
-// surface's roughness, mixing two levels.
+// (0, 1/(levels−1), …, 1) as a persistent cube array (6 layers a level), once per environment
+// (or from the disk cache). PBRForward reads it at the surface's roughness, mixing two levels.
 #include "passes/ibl_bake.h"
 #include "passes/ibl_common.h"
 #include "passes/pass_common.h"
@@ -19,7 +18,7 @@ private:
     }
     void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
         const graph::TextureView* env = ctx.input("environment");
-        if (!env || env->desc.layers != 6 || out.levels < 1) return;
+        if (!env || env->desc.layers != 6) return;
         bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
     }
     gl::Program program_;
@@ -38,28 +37,25 @@ graph::PassType declare_SpecularPrefilter() {
     using namespace graph;
     PassType t;
     t.name = "SpecularPrefilter";
-    t.help = "GGX-prefiltered environment, one roughness per mip level (a cube, 6 layers, "
-             "`levels` mips), importance-sampled once and cached on disk";
+    t.help = "GGX-prefiltered environment, one roughness per level (cube array, 6 layers a "
+             "level), importance-sampled once and cached on disk";
     t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, true, "",
                                     "the EnvironmentCubemap cube (6 layers)"));
     SlotDecl out = color_output("prefiltered", OutputInit::Overwrite,
-                                "prefiltered radiance: rgba16f, size × size × 6 layers, `levels` "
-                                "mips; mip l at roughness l/(levels−1)");
+                                "prefiltered radiance: rgba16f, size × size × 6·levels layers; "
+                                "level l at roughness l/(levels−1)");
     out.persistent = true;
     out.samples = SampleReq::Single;
     out.default_desc = [](const ParamSet& p) {
         ResourceDesc d;
         d.format = Format::RGBA16F;
         d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
-        d.layers = 6;
-        d.mips = p.get_int("levels");
+        d.layers = 6 * p.get_int("levels");
         return d;
     };
     t.slots.push_back(std::move(out));
     t.params.push_back(param_int("size", 128, 4, 1024, "cube face edge of every level"));
-    t.params.push_back(param_int("levels", 6, 2, 11,
-                                 "roughness levels (0 … 1, evenly spaced), the mips of the cube: at "
-                                 "most the chain of `size` (log2(size) + 1)"));
+    t.params.push_back(param_int("levels", 6, 2, 16, "roughness levels (0 … 1, evenly spaced)"));
     t.params.push_back(param_int("samples", kDefaultPrefilterSamples, 1, 65536,
                                  "GGX importance samples per texel (filtered importance sampling)"));
     t.params.push_back(param_no_cache());

@@ -177,11 +177,7 @@ TEST_CASE("facet graph pipelines/forward_ibl.json: the IBL products are persiste
     const auto plan = nlohmann::json::parse(r.out);
     std::map<std::string, nlohmann::json> resources;
     for (const auto& res : plan["resources"]) resources[res["name"].get<std::string>()] = res;
-    // The prefiltered cube is a chain of 6 mip levels (a roughness each), one texture.
-    const nlohmann::json prefiltered_levels = {"prefiltered_cube.mip[0]", "prefiltered_cube.mip[1]",
-                                               "prefiltered_cube.mip[2]", "prefiltered_cube.mip[3]",
-                                               "prefiltered_cube.mip[4]", "prefiltered_cube.mip[5]"};
-    for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube.mip[0]", "brdf_lut"}) {
+    for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube", "brdf_lut"}) {
         INFO(name);
         REQUIRE(resources.count(name) == 1);
         const auto& res = resources[name];
@@ -190,11 +186,7 @@ TEST_CASE("facet graph pipelines/forward_ibl.json: the IBL products are persiste
         REQUIRE(physical >= 0);
         const auto& texture = plan["physical"][std::size_t(physical)];
         CHECK(texture["persistent"] == true);
-        // Shared with nothing else.
-        if (std::string(name) == "prefiltered_cube.mip[0]")
-            CHECK(texture["resources"] == prefiltered_levels);
-        else
-            CHECK(texture["resources"] == nlohmann::json::array({name}));
+        CHECK(texture["resources"] == nlohmann::json::array({name}));  // shared with nothing
     }
     CHECK(plan["memory"]["bytes_persistent"].get<long long>() > 0);
 
@@ -203,7 +195,7 @@ TEST_CASE("facet graph pipelines/forward_ibl.json: the IBL products are persiste
     REQUIRE(text.code == 0);
     const auto table = text.out.find("resources (");
     REQUIRE(table != std::string::npos);
-    for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube.mip[0]", "brdf_lut"}) {
+    for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube", "brdf_lut"}) {
         const auto at = text.out.find("\n  " + std::string(name) + " ", table);
         REQUIRE_MESSAGE(at != std::string::npos, name);
         const auto line = text.out.substr(at + 1, text.out.find('\n', at + 1) - at - 1);

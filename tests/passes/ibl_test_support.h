@@ -13,7 +13,7 @@
 namespace facet::test {
 
 struct IblSizes {
-    int env = 16, irradiance = 8, prefiltered = 16, levels = 5, samples = 64, lut = 64,
+    int env = 16, irradiance = 8, prefiltered = 16, levels = 6, samples = 64, lut = 64,
         lut_samples = 512;
 };
 
@@ -43,9 +43,8 @@ struct IblChain {
         prefilter->set("samples", s.samples);
         prefilter->set("no_cache", no_cache);
         prefilter->input("environment", env_view);
-        graph::ResolvedDesc pre{graph::Format::RGBA16F, s.prefiltered, s.prefiltered, 1, 6};
-        pre.mips = s.levels;  // a roughness per mip level
-        prefiltered_view = prefilter->output("prefiltered", pre);
+        prefiltered_view = prefilter->output(
+            "prefiltered", {graph::Format::RGBA16F, s.prefiltered, s.prefiltered, 1, 6 * s.levels});
         lut = std::make_unique<PassHarness>("BRDFLut");
         lut->set("size", s.lut);
         lut->set("samples", s.lut_samples);
@@ -61,18 +60,12 @@ struct IblChain {
 };
 
 // Every layer of a (2D-array) colour texture as float RGBA.
-// Every layer of every mip level the view covers, level after level.
 inline std::vector<float> read_layers(const graph::TextureView& v) {
-    std::vector<float> all;
-    for (int level = 0; level < std::max(1, v.levels); ++level) {
-        const graph::ResolvedDesc d = graph::level_desc(v.desc, level);
-        std::vector<float> px(std::size_t(d.width) * std::size_t(d.height) *
-                              std::size_t(std::max(1, v.desc.layers)) * 4);
-        glGetTextureImage(v.texture, v.level + level, GL_RGBA, GL_FLOAT,
-                          GLsizei(px.size() * sizeof(float)), px.data());
-        all.insert(all.end(), px.begin(), px.end());
-    }
-    return all;
+    std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height) *
+                          std::size_t(std::max(1, v.desc.layers)) * 4);
+    glGetTextureImage(v.texture, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
+                      px.data());
+    return px;
 }
 // The raw half floats of an RGBA16F/RG16F texture (bit-exact comparisons).
 inline std::vector<std::uint16_t> read_half_bits(const graph::TextureView& v) {
