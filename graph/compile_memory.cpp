@@ -238,6 +238,48 @@ void allocate(CompiledGraph& g, bool alias, const std::vector<ResolvedDesc>& who
     }
 }
 
+// Each pass's scratch textures: a transient resource "pass/name" written (and read) only by it,
+// sized after the slot it names; allocate() aliases them like any transient.
+void add_scratch(CompiledGraph& g) {
+    for (int k = 0; k < int(g.passes.size()); ++k) {
+        CompiledPass& p = g.passes[std::size_t(k)];
+        if (!p.type) continue;
+        for (const ScratchDecl& d : p.type->scratch) {
+            if (!d.unless_bound.empty()) {
+                const SlotBinding* b = p.output(d.unless_bound);
+                if (b && !b->resources.empty()) continue;
+            }
+            ResolvedDesc desc;
+            desc.format = d.format;
+            desc.width = g.options.screen.width;
+            desc.height = g.options.screen.height;
+            const SlotBinding* rel = d.relative_to.empty() ? nullptr : p.input(d.relative_to);
+            if (!rel && !d.relative_to.empty()) rel = p.output(d.relative_to);
+            if (rel && !rel->resources.empty()) {
+                const ResolvedDesc& r = g.resources[std::size_t(rel->resources.front())].desc;
+                desc.width = r.width;
+                desc.height = r.height;
+            }
+            auto scaled = [&](int v) { return std::max(1, int(double(v) * d.scale + 0.5)); };
+            desc.width = d.width > 0 ? d.width : scaled(desc.width);
+            desc.height = d.height > 0 ? d.height : scaled(desc.height);
+            desc.mips = std::clamp(d.mips, 1, full_mip_count(desc.width, desc.height));
+            CompiledResource r;
+            r.name = cat(p.name, "/", d.name);
+            r.desc = desc;
+            r.scratch = true;
+            r.writers.push_back(k);
+            SlotBinding b;
+            b.slot = d.name;
+            b.resources.push_back(int(g.resources.size()));
+            b.load = d.attach ? LoadOp::Clear : LoadOp::DontCare;
+            b.store = StoreOp::DontCare;
+            p.scratch.push_back(std::move(b));
+            g.resources.push_back(std::move(r));
+        }
+    }
+}
+
 }  // namespace
 
 CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
@@ -333,6 +375,7 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
             p.outputs.push_back(bind_slot(b, &decltype(g.resources)::value_type::writers));
         g.passes.push_back(std::move(p));
     }
+    add_scratch(g);
     if (s.output_version >= 0) g.output = resource(s.output_version);
     const int last_pass = int(g.passes.size()) - 1;
     for (int r = 0; r < int(g.resources.size()); ++r) {

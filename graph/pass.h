@@ -95,6 +95,11 @@ public:
     virtual int input_unit(std::string_view /*slot*/) const { return -1; }
     // Size of the attachments (the viewport the executor set); {0,0} without attachments.
     virtual Extent viewport() const { return {}; }
+    // A scratch texture the type declares (PassType::scratch), allocated by the plan for this
+    // pass only (contents undefined at the start unless attached, which clears it). nullptr when
+    // its `unless_bound` output is bound; throws std::logic_error for a name the type does not
+    // declare (a misspelling is a bug, not a fallback).
+    virtual const TextureView* scratch(std::string_view /*name*/) const { return nullptr; }
 };
 
 // Compile-time context for prepare(): the pass's params and plan entry, nothing per-frame.

@@ -15,6 +15,12 @@ const SlotDecl* PassType::find_slot(std::string_view slot_name) const {
         if (s.name == slot_name) return &s;
     return nullptr;
 }
+const ScratchDecl* PassType::find_scratch(std::string_view scratch_name) const {
+    for (const auto& s : scratch)
+        if (s.name == scratch_name) return &s;
+    return nullptr;
+}
+
 const ParamDecl* PassType::find_param(std::string_view param_name) const {
     for (const auto& p : params)
         if (p.name == param_name) return &p;

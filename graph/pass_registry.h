@@ -66,10 +66,33 @@ struct SlotDecl {
     std::string help;
 };
 
+// A texture a pass type uses only inside its own execute() (a depth buffer of its own, a
+// ping-pong target): the plan allocates it as a transient that lives during that pass only,
+// aliased with other transients and counted in the memory report, so a pass allocates no
+// texture itself. PassContext::scratch(name) gives it to the pass.
+struct ScratchDecl {
+    std::string name;
+    Format format = Format::RGBA8;
+    // Size: `scale` × the resolved size of the slot `relative_to` (an input or output of the
+    // pass; the screen when "" or unbound), or fixed when width and height are > 0.
+    std::string relative_to;
+    double scale = 1.0;
+    int width = 0, height = 0;
+    int mips = 1;
+    // Allocated only when this output slot is unbound ("" = always): a private target that a
+    // bound output replaces (DebugView's depth).
+    std::string unless_bound;
+    // Attached to the pass's framebuffer (a depth format as its depth attachment, a colour one
+    // after the colour outputs) and cleared (depth 1, colour 0) before execute().
+    bool attach = false;
+    std::string help;
+};
+
 struct PassType {
     std::string name;  // "PBRForward"
     std::string help;  // one line for docs and `facet graph --params`
     std::vector<SlotDecl> slots;
+    std::vector<ScratchDecl> scratch;
     std::vector<ParamDecl> params;
     // Never culled even when its outputs do not reach the pipeline's output (dumps, readbacks).
     bool side_effect = false;
@@ -78,6 +101,7 @@ struct PassType {
     const SlotDecl* find_slot(std::string_view slot_name, SlotDir dir) const;
     const SlotDecl* find_slot(std::string_view slot_name) const;
     const ParamDecl* find_param(std::string_view param_name) const;
+    const ScratchDecl* find_scratch(std::string_view scratch_name) const;
 };
 
 class PassRegistry {

@@ -166,6 +166,8 @@ std::string plan_to_text(const CompiledGraph& g) {
                 s += cat(names_of(g, b.resources), "  load=", load_text(p, b),
                          " store=", store_name(b.store), "\n");
         }
+        for (const auto& b : p.scratch)
+            s += cat("        scratch ", b.slot, ": ", names_of(g, b.resources), "\n");
     }
 
     s += cat("\nculled (", std::to_string(g.culled.size()), "):\n");
@@ -283,6 +285,11 @@ std::string plan_to_dot(const CompiledGraph& g) {
             for (const int r : b.resources)
                 s += cat("  ", pass_id(p.name), " -> ", res_id(g.resources[std::size_t(r)].name),
                          " [label=\"write ", dot_escape(b.slot), "\"];\n");
+        for (const auto& b : p.scratch)
+            for (const int r : b.resources)
+                s += cat("  ", pass_id(p.name), " -> ", res_id(g.resources[std::size_t(r)].name),
+                         " [style=dotted, arrowhead=none, label=\"scratch ", dot_escape(b.slot),
+                         "\"];\n");
     }
     for (const auto& c : g.culled) {
         for (const auto& r : c.reads)
@@ -367,6 +374,12 @@ std::string plan_to_json(const CompiledGraph& g) {
             out.push_back(std::move(ob));
         }
         o["outputs"] = std::move(out);
+        if (!p.scratch.empty()) {
+            ojson scratch = ojson::array();
+            for (const auto& b : p.scratch)
+                scratch.push_back(ojson{{"name", b.slot}, {"resources", names(b.resources)}});
+            o["scratch"] = std::move(scratch);
+        }
         passes.push_back(std::move(o));
     }
     j["passes"] = std::move(passes);
@@ -390,6 +403,7 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["last"] = r.last;
         o["physical"] = r.physical;
         if (r.level >= 0) o["level"] = r.level;
+        if (r.scratch) o["scratch"] = true;
         ojson w = ojson::array(), rd = ojson::array();
         for (const int k : r.writers)
             w.push_back(g.passes[std::size_t(k)].name);

@@ -43,6 +43,9 @@ struct CompiledPass {
     ParamSet params;
     bool side_effect = false;
     std::vector<SlotBinding> inputs, outputs;
+    // Scratch textures of the type (PassType::scratch) the plan allocated, by name: one
+    // resource each, alive during this pass only. Attached ones carry their clear.
+    std::vector<SlotBinding> scratch;
     std::string pointer;  // "/passes/3"
 
     const SlotBinding* input(std::string_view slot) const;
@@ -63,6 +66,7 @@ struct CompiledResource {
     // texture, which holds the whole chain; `desc` is this level's own size, one level. -1
     // otherwise.
     int level = -1;
+    bool scratch = false;  // a pass's scratch texture ("pass/name"): lives during that pass only
     std::vector<int> writers, readers;  // pass indices, in order
 };
 

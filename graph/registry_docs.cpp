@@ -91,6 +91,21 @@ std::string registry_to_markdown(const PassRegistry& registry) {
             }
             s += "\n";
         }
+        if (!t->scratch.empty()) {
+            s += "| scratch | format | size | when | help |\n|---|---|---|---|---|\n";
+            for (const auto& sc : t->scratch) {
+                const std::string size =
+                    sc.width > 0 ? cat(std::to_string(sc.width), "x", std::to_string(sc.height))
+                                 : cat(sc.scale == 1.0 ? std::string() : cat(format_value(ParamValue(float(sc.scale))), " × "),
+                                       sc.relative_to.empty() ? "the screen" : cat("`", sc.relative_to, "`"));
+                const std::string when = cat(sc.unless_bound.empty() ? std::string("always")
+                                                                     : cat("`", sc.unless_bound, "` unbound"),
+                                             sc.attach ? ", attached" : "");
+                s += cat("| ", code(sc.name), " | ", format_name(sc.format), " | ", cell(size), " | ",
+                         cell(when), " | ", cell(sc.help), " |\n");
+            }
+            s += "\n";
+        }
         if (!t->params.empty()) {
             s += "| param | type | default | range | help |\n";
             s += "|---|---|---|---|---|\n";
@@ -127,6 +142,13 @@ writing one level (E032), mips on a multisampled or array resource, more mips th
   {"name": "use",    "type": "...", "inputs": {"bloom": "bloom.mip[0..2]"}, "outputs": {"dst": "out"}}
 ]
 ```
+
+### Scratch textures
+
+A pass type's `scratch` table (above, per type) lists the textures it uses only inside its own
+pass. The plan allocates each as a transient resource `PASS/NAME` alive during that pass only,
+aliased with other transients and counted in the memory report; `facet graph` shows it under the
+pass (`scratch NAME: PASS/NAME`). An attached scratch joins the pass's framebuffer, cleared.
 
 )";
     return s;

@@ -48,21 +48,8 @@ public:
             glSamplerParameteri(raw_sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
             glSamplerParameteri(raw_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         }
-        // Without a `depth` output bound in the pipeline, scene views use a depth buffer of
-        // their own, sized like the ldr output (allocated here, not per frame).
-        own_depth_ = {};
-        own_fbo_ = {};
-        const graph::SlotBinding* ldr = ctx.pass.output("ldr");
-        const graph::SlotBinding* depth = ctx.pass.output("depth");
-        const bool has_depth = depth && !depth->resources.empty();
-        if (ldr && !ldr->resources.empty() && !has_depth) {
-            const auto& desc = ctx.graph.resources[std::size_t(ldr->resources[0])].desc;
-            own_depth_ = gl::Texture(GL_TEXTURE_2D, ctx.pass.name + "/depth");
-            glTextureStorage2D(own_depth_.id(), 1, GL_DEPTH_COMPONENT32F, std::max(desc.width, 1),
-                               std::max(desc.height, 1));
-            own_fbo_ = gl::Framebuffer(ctx.pass.name + "/fbo");
-            glNamedFramebufferTexture(own_fbo_.id(), GL_DEPTH_ATTACHMENT, own_depth_.id(), 0);
-        }
+        // Without a `depth` output bound in the pipeline, scene views use the scratch depth
+        // (declared below): the plan allocates it and the executor attaches and clears it.
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -75,15 +62,8 @@ public:
         if (!ldr) return;
 
         reset_gl_state();
-        GLuint fbo = ctx.framebuffer();
+        const GLuint fbo = ctx.framebuffer();
         const bool scene_view = view != ShadowMap && view != Nonfinite;
-        if (scene_view && own_fbo_) {
-            glNamedFramebufferTexture(own_fbo_.id(), GL_COLOR_ATTACHMENT0, ldr->texture, 0);
-            glNamedFramebufferDrawBuffer(own_fbo_.id(), GL_COLOR_ATTACHMENT0);
-            fbo = own_fbo_.id();
-            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-            glViewport(0, 0, ldr->desc.width, ldr->desc.height);
-        }
         // Replace: start from the background colour (sRGB-encoded like the ldr image).
         if (opacity >= 1.0f) {
             const glm::vec3 bg = params.get_vec3("clear_color");
@@ -97,7 +77,6 @@ public:
         if (scene_view) draw_scene(ctx, frame, fbo, view, light, opacity);
         else draw_texture(ctx, frame, view, light, opacity);
 
-        if (own_fbo_) glNamedFramebufferTexture(own_fbo_.id(), GL_COLOR_ATTACHMENT0, 0, 0);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
         reset_gl_state();
     }
@@ -181,8 +160,6 @@ private:
     SceneDrawer drawer_;
     gl::VertexArray vao_;
     gl::Sampler raw_sampler_;
-    gl::Texture own_depth_;
-    gl::Framebuffer own_fbo_;
     std::vector<std::filesystem::path> watched_;
 };
 
@@ -221,6 +198,14 @@ graph::PassType declare_DebugView() {
         return d;
     };
     t.slots.push_back(std::move(depth));
+    ScratchDecl own_depth;
+    own_depth.name = "depth";
+    own_depth.format = Format::Depth32F;
+    own_depth.relative_to = "ldr";
+    own_depth.unless_bound = "depth";
+    own_depth.attach = true;
+    own_depth.help = "the scene views' depth buffer when no `depth` output is bound";
+    t.scratch.push_back(std::move(own_depth));
     t.params.push_back(param_enum("view", "normal", kViewNames,
                                   "albedo, metallic, roughness, normal (world, 0-1), ao, emissive, depth "
                                   "(linear near..far), wireframe, shadow_map, shadow_mask, lighting (white "

@@ -40,6 +40,7 @@ struct Attachment {
     int draw_buffer = 0; // colour: the index glClearNamedFramebufferfv takes
     bool depth = false;
     const SlotBinding* binding = nullptr;
+    TextureView view;    // what is attached
 };
 
 // Each pass starts from the same state, whatever the pass before it left behind.
@@ -112,7 +113,7 @@ public:
     std::string name, type; // identity across plans
     std::unique_ptr<Pass> object;
 
-    std::vector<SlotViews> inputs, outputs;
+    std::vector<SlotViews> inputs, outputs, scratch_views;
     std::vector<Attachment> attachments;
     std::vector<DumpAttachment> dump_list;
     std::vector<GLenum> attached_points; // currently attached to `fbo` (to detach on rebind)
@@ -151,6 +152,15 @@ public:
         return s ? s->first_unit : -1;
     }
     Extent viewport() const override { return size; }
+    const TextureView* scratch(std::string_view slot) const override {
+        if (const SlotViews* s = find(scratch_views, slot))
+            return s->views.empty() ? nullptr : &s->views[0];
+        const CompiledPass& cp = pass();
+        if (!cp.type || !cp.type->find_scratch(slot))
+            throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name + "): no scratch '" +
+                                   std::string(slot) + "' declared");
+        return nullptr;  // declared, not allocated (its `unless_bound` output is bound)
+    }
 
 private:
     static const SlotViews* find(const std::vector<SlotViews>& list, std::string_view slot) {
@@ -253,6 +263,7 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
     const CompiledPass& cp = plan.passes[std::size_t(rt.index)];
     rt.inputs.clear();
     rt.outputs.clear();
+    rt.scratch_views.clear();
     rt.attachments.clear();
     rt.dump_list.clear();
     rt.load_invalidate.clear();
@@ -339,6 +350,7 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             rt.dump_list.push_back({&b, first_index[k], v});
             Attachment a;
             a.binding = &b;
+            a.view = v;
             a.depth = is_depth(v.desc.format);
             if (v.texture == 0) {
                 rt.default_fb = true;
@@ -369,6 +381,34 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             rt.size.height =
                 rt.size.height == 0 ? v.desc.height : std::min(rt.size.height, v.desc.height);
         }
+    // Scratch textures; attached ones join the framebuffer after the outputs (cleared).
+    for (const auto& b : cp.scratch) {
+        SlotViews s;
+        s.slot = b.slot;
+        s.binding = &b;
+        for (const int r : b.resources)
+            s.views.push_back(view(r));
+        const ScratchDecl* decl = cp.type ? cp.type->find_scratch(b.slot) : nullptr;
+        if (decl && decl->attach && !s.views.empty() && !rt.default_fb) {
+            Attachment a;
+            a.binding = &b;
+            a.view = s.views.front();
+            a.depth = is_depth(a.view.desc.format);
+            has_textures = true;
+            if (a.depth) {
+                if (has_depth) rt.broken = "a depth output and an attached depth scratch";
+                has_depth = true;
+                a.point = GL_DEPTH_ATTACHMENT;
+            } else {
+                a.draw_buffer = color;
+                a.point = GLenum(GL_COLOR_ATTACHMENT0 + color++);
+            }
+            rt.attachments.push_back(a);
+            rt.store_invalidate.push_back(a.point);
+            if (rt.size.width == 0) rt.size = {a.view.desc.width, a.view.desc.height};
+        }
+        rt.scratch_views.push_back(std::move(s));
+    }
     rt.has_attachments = !rt.attachments.empty();
     if (rt.default_fb && has_textures)
         rt.broken = "writes the default framebuffer and textures at once";
@@ -386,7 +426,7 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         std::vector<GLenum> draw;
         for (std::size_t k = 0; k < rt.attachments.size(); ++k) {
             const Attachment& a = rt.attachments[k];
-            const TextureView& v = rt.dump_list[k].view;
+            const TextureView& v = a.view;
             // An array element is one layer of the array's texture (a cube's first face: a
             // pass that writes cubes attaches each face itself).
             // A mip level range attaches its first level.
@@ -435,6 +475,9 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         for (int r : b.resources)
             add_poison(r);
     for (const auto& b : cp.outputs)
+        for (int r : b.resources)
+            add_poison(r);
+    for (const auto& b : cp.scratch)
         for (int r : b.resources)
             add_poison(r);
 }

@@ -47,8 +47,8 @@ TEST_CASE("E010 unknown pass type, with did-you-mean") {
     {"name": "h", "type": "Zzzzzz", "outputs": {"out": "hdr"}})" +
                    kTail) == "test.json:2:19: /passes/0/type: error E010 unknown-pass-type: "
                              "unknown pass type 'Zzzzzz' (known types: "
-                             "Blend, DebugView, Downsample, EnvBake, MSAAResolve, Overlay, "
-                             "PBRForward, Pyramid, Readback, ShadowDepth, Tonemap)");
+                             "Blend, Blur, DebugView, Downsample, EnvBake, MSAAResolve, "
+                             "Overlay, PBRForward, Pyramid, Readback, ShadowDepth, Tonemap)");
 }
 
 TEST_CASE("E011 duplicate pass name") {

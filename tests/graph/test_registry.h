@@ -198,6 +198,32 @@ inline PassRegistry make_test_registry() {
         r.add(std::move(t));
     }
     {
+        // A two-step filter with a half-size scratch target of its own; "Own" keeps a depth
+        // buffer of its own only while its depth output is unbound.
+        PassType t;
+        t.name = "Blur";
+        t.help = "blurs through a half-size scratch";
+        t.slots.push_back(in_slot("src", SlotKind::Color, SampleReq::Single, true));
+        t.slots.push_back(out_slot("dst", SlotKind::Color, OutputInit::Overwrite,
+                                   [](const ParamSet&) { return desc_of(Format::RGBA16F); }));
+        ScratchDecl tmp;
+        tmp.name = "tmp";
+        tmp.format = Format::RGBA16F;
+        tmp.relative_to = "dst";
+        tmp.scale = 0.5;
+        t.scratch.push_back(tmp);
+        ScratchDecl own;
+        own.name = "own_depth";
+        own.format = Format::Depth32F;
+        own.relative_to = "dst";
+        own.unless_bound = "depth";
+        own.attach = true;
+        t.scratch.push_back(own);
+        t.slots.push_back(out_slot("depth", SlotKind::Depth, OutputInit::Clear,
+                                   [](const ParamSet&) { return desc_of(Format::Depth32F); }));
+        r.add(std::move(t));
+    }
+    {
         // One step of a mip chain: reads a level ("x.mip[k-1]"), writes the next ("x.mip[k]").
         PassType t;
         t.name = "Downsample";
