@@ -59,7 +59,7 @@ std::string explicit_chain(const std::string& mips, const std::string& reader_le
 })";
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("a downsample chain: each level is its own resource, ordered by the levels") {
     const CompiledGraph g = compile_ok(kChain);
@@ -81,17 +81,15 @@ TEST_CASE("a downsample chain: each level is its own resource, ordered by the le
         CHECK(r.desc.mips == 1);
         CHECK(r.writers.size() == 1);
     }
-    CHECK(res(g, "bloom.mip[3]").readers ==
-          std::vector<int>{g.find_pass("tonemap")});
+    CHECK(res(g, "bloom.mip[3]").readers == std::vector<int>{g.find_pass("tonemap")});
     CHECK(res(g, "bloom.mip[1]").readers ==
           std::vector<int>{g.find_pass("d2"), g.find_pass("tonemap")});
     CHECK(g.find_resource("bloom.mip[4]") == -1);
     // The tonemap's one slot binds the four levels, in order.
     const auto& in = pass(g, "tonemap").inputs.front();
-    CHECK(in.resources == std::vector<int>{g.find_resource("bloom.mip[0]"),
-                                           g.find_resource("bloom.mip[1]"),
-                                           g.find_resource("bloom.mip[2]"),
-                                           g.find_resource("bloom.mip[3]")});
+    CHECK(in.resources ==
+          std::vector<int>{g.find_resource("bloom.mip[0]"), g.find_resource("bloom.mip[1]"),
+                           g.find_resource("bloom.mip[2]"), g.find_resource("bloom.mip[3]")});
     // The memory plan counts the whole chain once: 640x360 .. 1x1 of rgba16f.
     std::uint64_t texels = 0;
     for (int k = 0; k < 10; ++k)
@@ -206,26 +204,27 @@ TEST_CASE("level errors: range, syntax, mips, feedback, arrays, multisampling") 
     {"name": "tonemap", "type": "Tonemap", "inputs": {"hdr": "x"}, "outputs": {"ldr": "ldr"}}
   ], "output": "ldr"})");
     // Syntax.
-    for (const char* bad : {"pyr.mip[2..1]", "pyr.mip[]", "pyr.mip[x]", "pyr.mip[15]", "pyr.mip[1"}) {
+    for (const char* bad :
+         {"pyr.mip[2..1]", "pyr.mip[]", "pyr.mip[x]", "pyr.mip[15]", "pyr.mip[1"}) {
         const std::string e = first_error(explicit_chain("3", bad));
         INFO(e);
         CHECK(e.find("/passes/3/inputs/hdr: error E032 bad-level: bad mip level reference '" +
                      std::string(bad) + "'") != std::string::npos);
     }
     // "mips" values.
-    CHECK(first_error(explicit_chain("16", "pyr")).find(
-              "/resources/pyr/mips: error E026 bad-resource: mips must be 1..15 or \"full\", not 16") !=
-          std::string::npos);
+    CHECK(first_error(explicit_chain("16", "pyr"))
+              .find("/resources/pyr/mips: error E026 bad-resource: mips must be 1..15 or \"full\", "
+                    "not 16") != std::string::npos);
     CHECK(first_error(explicit_chain("\"ful\"", "pyr"))
               .find("mips must be 1..15 or \"full\", not \"ful\" (did you mean 'full'?)") !=
           std::string::npos);
-    CHECK(all_errors(explicit_chain("12", "pyr")).find(
-              "E026 bad-resource: resource 'pyr' has 12 mips, but its full chain at 256x256 has 9 "
-              "(use \"mips\": \"full\" or at most 9)") != std::string::npos);
+    CHECK(all_errors(explicit_chain("12", "pyr"))
+              .find("E026 bad-resource: resource 'pyr' has 12 mips, but its full chain at 256x256 "
+                    "has 9 "
+                    "(use \"mips\": \"full\" or at most 9)") != std::string::npos);
     // A pass reading and writing one level.
-    const std::string fb = first_error(explicit_chain(
-        "3", "pyr.mip[0..2]",
-        R"(
+    const std::string fb = first_error(explicit_chain("3", "pyr.mip[0..2]",
+                                                      R"(
     {"name": "again", "type": "Downsample", "inputs": {"src": "pyr.mip[2]"}, "outputs": {"dst": "pyr.mip[2]"}},)"));
     CHECK(fb.find("/passes/3/inputs/src: error E032 bad-level: pass 'again' (Downsample) reads and "
                   "writes level 2 of 'pyr'") != std::string::npos);

@@ -41,7 +41,7 @@ public:
         glGetNamedFramebufferAttachmentParameteriv(ctx.framebuffer(), GL_DEPTH_ATTACHMENT,
                                                    GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
         seen().attached_depth = GLuint(name);
-        if (depth)  // cleared to 1 before execute()
+        if (depth) // cleared to 1 before execute()
             glGetTextureSubImage(depth->texture, 0, 0, 0, 0, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT,
                                  sizeof(float), &seen().depth_value);
         try {
@@ -112,7 +112,7 @@ std::uint64_t gl_bytes(GLuint tex, const ResolvedDesc& d) {
     return total;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("scratch textures: given to the pass, attached and cleared, undeclared names refused") {
     test::GlErrorGuard guard;
