@@ -31,8 +31,13 @@ graph::PipelineDesc with_mask(graph::PipelineDesc d, const SweepPoint& p) {
     mask.name = "bench_mask";
     mask.type = "ShadowMask";
     mask.side_effect = true;
-    mask.inputs["shadow_maps"] = graph::SlotRef{"shadow_map", true, {}};
-    mask.outputs["mask"] = graph::SlotRef{"bench_mask", false, {}};
+    // Fields by name: a positional {name, array, {}} would set the mip level fields too.
+    graph::SlotRef maps, out;
+    maps.resource = "shadow_map";
+    maps.array = true;
+    out.resource = "bench_mask";
+    mask.inputs["shadow_maps"] = maps;
+    mask.outputs["mask"] = out;
     d.passes.push_back(mask);
     for (auto s : point_sets(p))
         if (s.rfind("forward.", 0) == 0) set(d, "bench_mask." + s.substr(8));
