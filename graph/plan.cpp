@@ -27,6 +27,13 @@ const SlotBinding* CompiledPass::output(std::string_view slot) const {
 int CompiledGraph::find_resource(std::string_view name) const {
     for (std::size_t i = 0; i < resources.size(); ++i)
         if (resources[i].name == name) return int(i);
+    // A chain of mip levels by its own name: its level 0.
+    if (name.find('.') == std::string_view::npos)
+        for (std::size_t i = 0; i < resources.size(); ++i)
+            if (resources[i].level == 0 && resources[i].name.size() == name.size() + 7 &&
+                resources[i].name.compare(0, name.size(), name) == 0 &&
+                resources[i].name.compare(name.size(), 7, ".mip[0]") == 0)
+                return int(i);
     return -1;
 }
 int CompiledGraph::find_pass(std::string_view name) const {
@@ -94,12 +101,16 @@ std::string lifetime_text(const CompiledResource& r) {
     return cat("[", std::to_string(r.first), ", ", std::to_string(r.last), "]");
 }
 
-std::string physical_text(const CompiledResource& r) {
+std::string physical_text(const CompiledGraph& g, const CompiledResource& r) {
     if (r.imported) return "imported";
     if (r.physical < 0) return "-";
-    // An array element: its layer of the array's texture.
+    // An array element: its layer of the array's texture; a mip level: its level of the chain.
+    std::string level;
+    if (r.level >= 0)
+        level = cat(" mip ", std::to_string(r.level), "/",
+                    std::to_string(g.physical[std::size_t(r.physical)].desc.mips));
     return cat("#", std::to_string(r.physical), r.layer >= 0 ? cat(" layer ", std::to_string(r.layer)) : "",
-               r.persistent ? " (persistent)" : "");
+               level, r.persistent ? " (persistent)" : "");
 }
 
 }  // namespace
@@ -155,6 +166,8 @@ std::string plan_to_text(const CompiledGraph& g) {
                 s += cat(names_of(g, b.resources), "  load=", load_text(p, b),
                          " store=", store_name(b.store), "\n");
         }
+        for (const auto& b : p.scratch)
+            s += cat("        scratch ", b.slot, ": ", names_of(g, b.resources), "\n");
     }
 
     s += cat("\nculled (", std::to_string(g.culled.size()), "):\n");
@@ -169,7 +182,7 @@ std::string plan_to_text(const CompiledGraph& g) {
     for (const auto& r : g.resources) {
         rn = std::max(rn, r.name.size());
         rl = std::max(rl, lifetime_text(r).size());
-        rp = std::max(rp, physical_text(r).size());
+        rp = std::max(rp, physical_text(g, r).size());
         rd = std::max(rd, describe(r.desc).size());
     }
     s += cat("  ", pad("name", rn + 2), pad("lifetime", rl + 2), pad("physical", rp + 2),
@@ -177,7 +190,7 @@ std::string plan_to_text(const CompiledGraph& g) {
     for (std::size_t i = 0; i < g.resources.size(); ++i) {
         const auto& r = g.resources[i];
         s += cat("  ", pad(r.name, rn + 2), pad(lifetime_text(r), rl + 2),
-                 pad(physical_text(r), rp + 2), pad(describe(r.desc), rd + 2),
+                 pad(physical_text(g, r), rp + 2), pad(describe(r.desc), rd + 2),
                  std::to_string(r.desc.bytes()), int(i) == g.output ? "  (output)" : "", "\n");
     }
 
@@ -239,8 +252,9 @@ std::string plan_to_dot(const CompiledGraph& g) {
                  out ? ", peripheries=2" : "", ", label=\"", dot_escape(r.name), "\\n",
                  std::to_string(r.desc.width), "x", std::to_string(r.desc.height), " ",
                  format_name(r.desc.format), " x", std::to_string(r.desc.samples),
-                 r.desc.layers > 1 ? cat(" [", std::to_string(r.desc.layers), "]") : "", "\\n",
-                 lifetime_text(r), " ", physical_text(r), "\"];\n");
+                 r.desc.layers > 1 ? cat(" [", std::to_string(r.desc.layers), "]") : "",
+                 r.desc.mips > 1 ? cat(" ", std::to_string(r.desc.mips), " mips") : "", "\\n",
+                 lifetime_text(r), " ", physical_text(g, r), "\"];\n");
     }
     // Culled passes and the resources only they touch, in grey.
     std::set<std::string> known;
@@ -271,6 +285,11 @@ std::string plan_to_dot(const CompiledGraph& g) {
             for (const int r : b.resources)
                 s += cat("  ", pass_id(p.name), " -> ", res_id(g.resources[std::size_t(r)].name),
                          " [label=\"write ", dot_escape(b.slot), "\"];\n");
+        for (const auto& b : p.scratch)
+            for (const int r : b.resources)
+                s += cat("  ", pass_id(p.name), " -> ", res_id(g.resources[std::size_t(r)].name),
+                         " [style=dotted, arrowhead=none, label=\"scratch ", dot_escape(b.slot),
+                         "\"];\n");
     }
     for (const auto& c : g.culled) {
         for (const auto& r : c.reads)
@@ -309,6 +328,7 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["height"] = d.height;
         o["samples"] = d.samples;
         o["layers"] = d.layers;
+        if (d.mips > 1) o["mips"] = d.mips;
         o["bytes"] = d.bytes();
     };
     ojson j = ojson::object();
@@ -354,6 +374,12 @@ std::string plan_to_json(const CompiledGraph& g) {
             out.push_back(std::move(ob));
         }
         o["outputs"] = std::move(out);
+        if (!p.scratch.empty()) {
+            ojson scratch = ojson::array();
+            for (const auto& b : p.scratch)
+                scratch.push_back(ojson{{"name", b.slot}, {"resources", names(b.resources)}});
+            o["scratch"] = std::move(scratch);
+        }
         passes.push_back(std::move(o));
     }
     j["passes"] = std::move(passes);
@@ -376,6 +402,8 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["first"] = r.first;
         o["last"] = r.last;
         o["physical"] = r.physical;
+        if (r.level >= 0) o["level"] = r.level;
+        if (r.scratch) o["scratch"] = true;
         ojson w = ojson::array(), rd = ojson::array();
         for (const int k : r.writers)
             w.push_back(g.passes[std::size_t(k)].name);

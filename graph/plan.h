@@ -43,6 +43,9 @@ struct CompiledPass {
     ParamSet params;
     bool side_effect = false;
     std::vector<SlotBinding> inputs, outputs;
+    // Scratch textures of the type (PassType::scratch) the plan allocated, by name: one
+    // resource each, alive during this pass only. Attached ones carry their clear.
+    std::vector<SlotBinding> scratch;
     std::string pointer;  // "/passes/3"
 
     const SlotBinding* input(std::string_view slot) const;
@@ -59,12 +62,18 @@ struct CompiledResource {
     // An element of an array written by a repeated pass (`x[]`): its first layer in the
     // physical texture that holds every element (k × its own layers); -1 otherwise.
     int layer = -1;
+    // A mip level of a resource with several ("bloom.mip[2]"): its level in the physical
+    // texture, which holds the whole chain; `desc` is this level's own size, one level. -1
+    // otherwise.
+    int level = -1;
+    bool scratch = false;  // a pass's scratch texture ("pass/name"): lives during that pass only
     std::vector<int> writers, readers;  // pass indices, in order
 };
 
 struct PhysicalTexture {
-    ResolvedDesc desc;
-    std::vector<int> resources;  // resources sharing it, disjoint lifetimes
+    ResolvedDesc desc;  // with every mip level
+    // Resources sharing it: disjoint lifetimes, or the levels of one resource (at once).
+    std::vector<int> resources;
     bool persistent = false;
 };
 
@@ -105,7 +114,8 @@ struct CompiledGraph {
     std::uint64_t bytes_unaliased = 0;  // transient bytes if each resource had its own texture
     std::uint64_t bytes_persistent = 0;
 
-    int find_resource(std::string_view name) const;  // -1 if none
+    // -1 if none; a resource with mip levels ("bloom") gives its level 0 ("bloom.mip[0]").
+    int find_resource(std::string_view name) const;
     int find_pass(std::string_view name) const;
 };
 

@@ -91,6 +91,21 @@ std::string registry_to_markdown(const PassRegistry& registry) {
             }
             s += "\n";
         }
+        if (!t->scratch.empty()) {
+            s += "| scratch | format | size | when | help |\n|---|---|---|---|---|\n";
+            for (const auto& sc : t->scratch) {
+                const std::string size =
+                    sc.width > 0 ? cat(std::to_string(sc.width), "x", std::to_string(sc.height))
+                                 : cat(sc.scale == 1.0 ? std::string() : cat(format_value(ParamValue(float(sc.scale))), " × "),
+                                       sc.relative_to.empty() ? "the screen" : cat("`", sc.relative_to, "`"));
+                const std::string when = cat(sc.unless_bound.empty() ? std::string("always")
+                                                                     : cat("`", sc.unless_bound, "` unbound"),
+                                             sc.attach ? ", attached" : "");
+                s += cat("| ", code(sc.name), " | ", format_name(sc.format), " | ", cell(size), " | ",
+                         cell(when), " | ", cell(sc.help), " |\n");
+            }
+            s += "\n";
+        }
         if (!t->params.empty()) {
             s += "| param | type | default | range | help |\n";
             s += "|---|---|---|---|---|\n";
@@ -104,6 +119,38 @@ std::string registry_to_markdown(const PassRegistry& registry) {
             s += "\n";
         }
     }
+    // The resource kinds the file can name beyond plain textures (the compiler's, not a type's).
+    s += R"(### Mip levels
+
+A resource with `"mips"` (a count, or `"full"`: every level down to 1x1 at the resolved size) is a
+chain of levels, each a sub-resource of its own: `"x.mip[k]"` names level k, `"x.mip[a..b]"`
+levels a to b (inclusive), plain `"x"` the whole chain. Each level is versioned and ordered on its
+own, so a downsample chain (pass k reads level k-1, writes level k) orders itself; the levels share
+one texture, which the memory plan aliases as a whole. An output attaches the first level it names
+(the viewport is that level's size); an input naming some levels reads a view of exactly those
+(level 0 of the view is the first level named). A pass type's declared output may describe mips
+too (`ResourceDesc::mips`). Errors: a level past the chain or malformed (E032), a pass reading and
+writing one level (E032), mips on a multisampled or array resource, more mips than the chain
+(E026).
+
+```json
+"resources": {"bloom": {"format": "rgba16f", "size": {"scale": 0.5}, "mips": 5}},
+"passes": [
+  {"name": "bright", "type": "...", "inputs": {"src": "hdr"},          "outputs": {"dst": "bloom.mip[0]"}},
+  {"name": "down1",  "type": "...", "inputs": {"src": "bloom.mip[0]"}, "outputs": {"dst": "bloom.mip[1]"}},
+  {"name": "down2",  "type": "...", "inputs": {"src": "bloom.mip[1]"}, "outputs": {"dst": "bloom.mip[2]"}},
+  {"name": "use",    "type": "...", "inputs": {"bloom": "bloom.mip[0..2]"}, "outputs": {"dst": "out"}}
+]
+```
+
+### Scratch textures
+
+A pass type's `scratch` table (above, per type) lists the textures it uses only inside its own
+pass. The plan allocates each as a transient resource `PASS/NAME` alive during that pass only,
+aliased with other transients and counted in the memory report; `facet graph` shows it under the
+pass (`scratch NAME: PASS/NAME`). An attached scratch joins the pass's framebuffer, cleared.
+
+)";
     return s;
 }
 
