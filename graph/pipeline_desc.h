@@ -36,11 +36,12 @@ struct SlotRef {
     // The name without brackets: the file's "shadow_map[]" is resource "shadow_map", array true.
     std::string resource;
     bool array = false;    // written with a trailing []
+    SourceLoc loc;
     // Mip levels named with ".mip[k]" or ".mip[a..b]" (inclusive); -1: the whole resource
-    // (every level). "bloom.mip[2]" is resource "bloom", levels 2..2.
+    // (every level). "bloom.mip[2]" is resource "bloom", levels 2..2. Last, so that a positional
+    // SlotRef{name, array, loc} written before levels existed keeps meaning the whole resource.
     int level_first = -1, level_last = -1;
     bool has_levels() const { return level_first >= 0; }
-    SourceLoc loc;
 };
 
 struct ParamEntry {

@@ -3,6 +3,8 @@
 // map, a point light's cube) without acne or seams.
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <doctest/doctest.h>
 
 #include "tests/passes/test_scene.h"
@@ -208,4 +210,58 @@ TEST_CASE("point light shadow: a cube map without seams, shadow behind the box")
     MESSAGE("point light over a plane: " << bad << " of " << checked << " ground pixels differ by > 2 %");
     CHECK(checked > 1000);
     CHECK(bad == 0);
+}
+
+TEST_CASE("point light inside a closed room: every wall lit as without shadows, nothing leaks out") {
+    // Six single-sided walls facing inwards (a 4 m cube) and a ground outside, below the floor.
+    // From inside, each of the cube map's six faces holds a wall close to the light at every
+    // angle, corners included: acne or a seam would darken the walls. From outside, the walls
+    // must keep all light in (the ground is lit only without shadows).
+    test::GlErrorGuard guard;
+    using glm::radians;
+    const auto room = [](bool shadows, const Camera& cam) {
+        Scene s;
+        const Material wall = test::flat_material(glm::vec3(0.8f), 0.0f, 0.6f);
+        const glm::mat4 I(1.0f);
+        const glm::vec3 X(1, 0, 0), Y(0, 1, 0);
+        for (const glm::mat4& m :
+             {glm::translate(I, {0, 0, -2}), glm::rotate(glm::translate(I, {0, 0, 2}), radians(180.0f), Y),
+              glm::rotate(glm::translate(I, {-2, 0, 0}), radians(90.0f), Y),
+              glm::rotate(glm::translate(I, {2, 0, 0}), radians(-90.0f), Y),
+              glm::rotate(glm::translate(I, {0, -2, 0}), radians(-90.0f), X),
+              glm::rotate(glm::translate(I, {0, 2, 0}), radians(90.0f), X)})
+            test::add_object(s, test::make_quad(4.0f, 4.0f), wall, m);
+        test::add_object(s, test::make_quad(30.0f, 30.0f), wall,
+                         glm::rotate(glm::translate(I, {0, -2.5f, 0}), radians(-90.0f), X));
+        s.lights = {point_light({0.3f, 0.2f, -0.1f}, 10.0f, 0.0f, true)};
+        Shot shot;
+        shot.tf = test::make_frame(std::move(s), cam, kSize);
+        test::ForwardOptions o;
+        o.shadows = shadows;
+        o.forward_params = {{"ambient", 0.0f}};
+        o.point_shadow_params = {{"resolution", 256}};
+        shot.run = std::make_unique<test::ForwardRun>(*shot.tf, o);
+        return shot;
+    };
+    const Camera inside = test::look_camera({1.4f, 1.2f, 1.5f}, {-2.0f, -2.0f, -2.0f}, 0.05f, 20.0f, 100.0f);
+    const Shot lit = room(true, inside), open = room(false, inside);
+    int checked = 0, bad = 0;
+    for (int y = 0; y < kSize.height; ++y)
+        for (int x = 0; x < kSize.width; ++x) {
+            const float o = open.run->pixel(x, y).g;
+            if (o < 1e-4f) continue;
+            ++checked;
+            if (std::abs(lit.run->pixel(x, y).g - o) > 0.02f * o) ++bad;
+        }
+    MESSAGE("inside the room: " << bad << " of " << checked << " wall pixels differ by > 2 %");
+    CHECK(checked == kSize.width * kSize.height);  // a closed room: walls everywhere, all lit
+    CHECK(bad == 0);
+    // Outside, looking down at the ground next to the room (the camera sees no wall's front).
+    const Camera outside = test::look_camera({7.0f, 2.0f, 7.0f}, {3.0f, -2.5f, 3.0f}, 0.1f, 40.0f, 40.0f);
+    const Shot out_lit = room(true, outside), out_open = room(false, outside);
+    for (const glm::vec3 p : {glm::vec3(3.0f, -2.5f, 3.0f), glm::vec3(4.0f, -2.5f, 2.5f)}) {
+        CAPTURE(p);
+        CHECK(out_open.at(p) > 1e-3f);
+        CHECK(out_lit.at(p) == 0.0f);
+    }
 }
