@@ -73,9 +73,12 @@ public:
         glDepthFunc(GL_LEQUAL);
         glDepthMask(GL_FALSE);
         if (params.get_bool("under")) {
-            // Alpha-blended surfaces write no depth: draw the sky behind them, weighted by what
-            // their coverage (in alpha) leaves uncovered. Needs a forward pass that cleared to
-            // (0, 0, 0, 0) so its colour is premultiplied.
+            // Behind everything, weighted by what the surfaces' coverage (in alpha) leaves
+            // uncovered: opaque and mask surfaces write alpha 1 (weight 0), blended ones their
+            // accumulated coverage. No depth test: blended surfaces write depth
+            // (PBRForward blend_depth_write), and the sky must still show through them. Needs a
+            // forward pass that cleared to (0, 0, 0, 0), so its colour is premultiplied.
+            glDisable(GL_DEPTH_TEST);
             glEnable(GL_BLEND);
             glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
         }
@@ -132,9 +135,9 @@ graph::PassType declare_Skybox() {
                                    "environment rotation about +Y in degrees (match PBRForward's "
                                    "ibl_rotation)"));
     t.params.push_back(param_bool("under", false,
-                                  "composite under the forward pass's colour by its alpha, so "
-                                  "alpha-blended surfaces (which write no depth) stay in front; "
-                                  "needs PBRForward's clear_color = 0 and clear_alpha = 0"));
+                                  "composite under the forward pass's colour by its alpha "
+                                  "(no depth test), so the sky shows through alpha-blended "
+                                  "surfaces; needs PBRForward's clear_color = 0 and clear_alpha = 0"));
     t.create = [] { return std::make_unique<SkyboxPass>(); };
     return t;
 }

@@ -27,6 +27,7 @@
 #include "tests/passes/ibl_test_support.h"
 #include "tests/passes/test_scene.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tolerance.h"
 
 using namespace facet;
 namespace fs = std::filesystem;
@@ -398,4 +399,36 @@ TEST_CASE("forward.json is ShadowDepth x N -> PBRForward at 4x MSAA -> MSAAResol
     const auto& out = g->resources[std::size_t(g->output)].desc;
     CHECK(out.format == graph::Format::RGBA8);
     CHECK(out.samples == 1);
+}
+
+TEST_CASE("forward_ibl.json: the sky shows through an alpha-blended surface (Skybox under, blended depth writes)") {
+    // A black, unlit, 50 % blended quad filling the middle of the view in front of a solid sky:
+    // the output behind it is half the sky, elsewhere the whole sky. Blended surfaces write depth,
+    // so a Skybox that tested depth would leave black behind the quad.
+    test::GlErrorGuard guard;
+    auto desc = load_file(pipelines_dir() / "forward_ibl.json");
+    REQUIRE(desc);
+    use_test_bake_sizes(*desc);
+    for (const char* set : {"skybox.background=color", "skybox.color=0.5,0.5,0.5", "forward.ambient=0",
+                            "forward.ibl_intensity=0", "tonemap.operator=none", "tonemap.encoding=linear"}) {
+        const auto diags = graph::apply_set(*desc, passes::builtin_registry(), set);
+        REQUIRE_MESSAGE(diags.empty(), graph::format_all(diags));
+    }
+    auto g = compile_desc(*desc, 0, kSize);
+    REQUIRE(g);
+    Scene s;
+    Material glass = test::flat_material(glm::vec3(0.0f), 0.0f, 1.0f);
+    glass.base_color_factor.a = 0.5f;
+    glass.alpha_mode = AlphaMode::Blend;
+    test::add_object(s, test::make_quad(1.0f, 1.0f), glass, glm::mat4(1.0f));
+    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 0.1f, 10.0f), kSize);
+    graph::Executor ex;
+    ex.set_plan(*g, &tf->scene);
+    ex.execute(tf->frame);
+    const Image img = ex.read_back(g->output);
+    const auto at = [&](int x, int y) { return img.f32[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * std::size_t(img.channels)]; };
+    // The quad spans about ±0.5 of the view's ±1.24 at this distance: the centre is covered, the
+    // corner is sky. 8-bit output: within 1/255.
+    CHECK_ABS(at(kSize.width / 2, kSize.height / 2), 0.25, 1.0 / 255);
+    CHECK_ABS(at(2, 2), 0.5, 1.0 / 255);
 }
