@@ -17,7 +17,12 @@ jobs=${FACET_ASAN_JOBS:-$(nproc)}
 # Set before building too: doctest_discover_tests runs each test binary at build time.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:${ASAN_OPTIONS_EXTRA:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0"
+# use_tls=0: LeakSanitizer does not take thread-local storage as a root. GCC 12's LSan crashes in
+# its tracer scanning a bogus dynamic-TLS range that glibc 2.36 leaves in its table once the GL
+# driver has been loaded ("DTLS 12 at 0x000000000d8e-0x001800001e90", then "Tracer caught signal
+# 11: addr=0xd90", deterministic for one runtime test in CI). Fewer roots can only add reports,
+# never hide a leak; the two it adds, glibc's own per-thread state, are suppressed by name (lsan.supp).
+export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0:use_tls=0"
 # Mesa's on-disk shader cache writes from a thread of its own; when that thread is still busy
 # as the process exits, LeakSanitizer's tracer crashes while it stops the world ("Tracer caught
 # signal 11", no report, the test had passed): deterministic for a test whose shader variant was
