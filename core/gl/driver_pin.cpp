@@ -2,6 +2,8 @@
 
 #include <dlfcn.h>
 
+#include <initializer_list>
+
 namespace facet::gl {
 
 #ifdef __SANITIZE_ADDRESS__
