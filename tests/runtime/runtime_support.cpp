@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/gl/shader.h"
+#include "tests/support/gl_fixture.h"
 
 namespace facet::test::rt {
 namespace fs = std::filesystem;
@@ -178,11 +179,12 @@ bool bit_identical(const Image& a, const Image& b) {
 
 namespace {
 
-// The fake passes' shaders live in a temporary folder (absolute paths work with build_program).
+// The fake passes' shaders live in a temporary folder (absolute paths work with build_program),
+// one per process: test processes running side by side (ctest --parallel) rewrote one shared
+// folder's files while another compiled them, and a truncated add.frag failed a test now and then.
 const fs::path& shader_dir() {
     static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / "facet-test-runtime-shaders";
-        fs::create_directories(d);
+        const fs::path d = test::temp_dir("runtime-shaders");
         auto write = [&](const char* name, const char* text) { std::ofstream(d / name) << text; };
         write("fullscreen.vert", R"(#version 450 core
 void main() {
