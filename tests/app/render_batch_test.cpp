@@ -189,13 +189,9 @@ TEST_CASE(
     "the facet binary: its own context (created while the first model loads) renders a batch") {
     // In-process tests share the fixture's context; this runs the real process, whose context
     // comes from a helper thread and must be moved to the rendering thread.
-#if defined(__SANITIZE_ADDRESS__)
-    // Under ASan the batch process exits with two 56-byte "indirect leaks" whose allocation
-    // frames lie in a driver module unloaded at exit (no suppression can name them; found in
-    // session 5, not yet traced). The Release suite runs this case.
-    test::skip("the batch process's driver-internal leak report under AddressSanitizer");
-    return;
-#endif
+    // Under ASan this process once reported two "indirect leaks" in a driver module unloaded at
+    // exit: memory the driver's globals held, seen after the driver was gone. The binary now pins
+    // the driver in sanitizer builds (core/gl/driver_pin.h), and the case runs there too.
     const fs::path binary = fs::path(FACET_TEST_BIN_DIR) / "facet";
     REQUIRE_MESSAGE(fs::exists(binary), binary.string() << " is not built");
     const fs::path dir = test::temp_dir("batch-process");
