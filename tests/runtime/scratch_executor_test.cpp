@@ -80,11 +80,21 @@ const PassType& scratch_user_type() {
     return t;
 }
 
+// Static: a compiled plan points at its pass types in the registry, so the registry must outlive
+// every plan (a registry local to compile_with() left the plans dangling: ASan's use-after-free).
+const PassRegistry& scratch_registry() {
+    static const PassRegistry r = [] {
+        PassRegistry reg;
+        reg.add(scratch_user_type());
+        reg.add(gradient_type());
+        reg.add(halve_type());
+        return reg;
+    }();
+    return r;
+}
+
 CompiledGraph compile_with(const std::string& json) {
-    PassRegistry reg;
-    reg.add(scratch_user_type());
-    reg.add(gradient_type());
-    reg.add(halve_type());
+    const PassRegistry& reg = scratch_registry();
     std::vector<Diagnostic> d;
     auto desc = parse_pipeline(json, "scratch.json", d);
     REQUIRE(desc.has_value());
