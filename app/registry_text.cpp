@@ -17,7 +17,8 @@ std::string number(double v) {
 
 std::string describe_slot(const graph::SlotDecl& s) {
     std::string d = s.kind == graph::SlotKind::Depth ? "depth" : "color";
-    d += s.access == graph::SlotAccess::Sampled ? " sampled" : " attachment";
+    d += " ";
+    d += graph::slot_access_name(s.access);
     if (s.samples == graph::SampleReq::Single) d += ", single-sampled";
     if (s.samples == graph::SampleReq::Multi) d += ", multisampled";
     if (s.array) d += ", array";

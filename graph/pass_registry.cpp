@@ -5,6 +5,15 @@
 
 namespace facet::graph {
 
+std::string_view slot_access_name(SlotAccess a) {
+    switch (a) {
+    case SlotAccess::Sampled: return "sampled";
+    case SlotAccess::Attachment: return "attachment";
+    case SlotAccess::Written: return "written";
+    }
+    return "?";
+}
+
 const SlotDecl* PassType::find_slot(std::string_view slot_name, SlotDir dir) const {
     for (const auto& s : slots)
         if (s.name == slot_name && s.dir == dir) return &s;

@@ -31,8 +31,11 @@ struct RepeatSet {
 
 enum class SlotDir { Input, Output };
 enum class SlotKind { Color, Depth };
-// Input: Sampled (read as a texture). Output: Attachment (render target).
-enum class SlotAccess { Sampled, Attachment };
+// Input: Sampled (read as a texture). Output: Attachment (render target), or Written: the pass
+// fills it itself (a CPU upload, a compute dispatch) and the executor does not attach it, so the
+// pass's framebuffer holds only its attached scratch (ReferenceShadow's G-buffer).
+enum class SlotAccess { Sampled, Attachment, Written };
+std::string_view slot_access_name(SlotAccess a);  // "sampled", "attachment", "written"
 enum class SampleReq { Any, Single, Multi };
 // How an output attachment starts: Clear (clear value from the pass's `clear_color` param, or
 // depth 1), Preserve (keeps what an earlier writer left — drawing onto it; cleared if none),

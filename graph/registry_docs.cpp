@@ -85,7 +85,7 @@ std::string registry_to_markdown(const PassRegistry& registry) {
                     extra = cat(init_name(sl.init), sl.persistent ? ", persistent" : "");
                 s += cat("| ", code(sl.name), " | ", in ? "input" : "output", " | ",
                          sl.kind == SlotKind::Depth ? "depth" : "colour", " | ",
-                         sl.access == SlotAccess::Sampled ? "sampled" : "attachment", " | ",
+                         slot_access_name(sl.access), " | ",
                          samples_name(sl.samples), " | ", sl.required ? "yes" : "no", " | ",
                          sl.array ? "yes" : "no", " | ", cell(extra), " | ", cell(sl.help), " |\n");
             }

@@ -1,5 +1,6 @@
 // AOBlur: depth-aware (bilateral) blur of an AO image (shaders/ssao/blur.frag). Removes SSAO's
 // per-pixel noise pattern without bleeding occlusion across depth edges.
+#include "passes/fullscreen_draw.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
@@ -16,9 +17,7 @@ constexpr GLint kLocDepthToDistance = 10, kLocRadius = 14, kLocSharpness = 15;
 class AoBlurPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
-        watched_.clear();
-        program_ = build_pass_program(ctx, blur_program(), watched_);
-        if (!vao_) vao_ = make_empty_vao("AOBlur/vao");
+        draw_.build(ctx, blur_program());
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -26,34 +25,20 @@ public:
         const graph::TextureView* depth = ctx.input("depth");
         if (!ao || !depth || !ctx.output("dst")) return;
         const auto& p = ctx.params();
-        const GLuint prog = program_.id();
+        const GLuint prog = draw_.id();
         const glm::mat4 inv_proj = glm::inverse(ctx.frame().projection);
-        reset_gl_state();
         // View distance = -(z / w) of inv_proj × (0, 0, n, 1): two affine functions of n.
         glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2], inv_proj[2][3],
                            inv_proj[3][3]);
         glProgramUniform1i(prog, kLocRadius, p.get_int("radius"));
         glProgramUniform1f(prog, kLocSharpness, p.get_float("sharpness"));
-        glUseProgram(prog);
-        const GLuint unit = graph::PassContext::kFirstInputUnit;
-        glBindTextureUnit(unit, ao->texture);
-        glBindTextureUnit(unit + 1, depth->texture);
-        glBindSampler(unit, 0);
-        glBindSampler(unit + 1, 0);
-        glBindVertexArray(vao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glBindVertexArray(0);
-        glBindTextureUnit(unit, 0);
-        glBindTextureUnit(unit + 1, 0);
-        glUseProgram(0);
+        draw_.draw({{ao->texture}, {depth->texture}});
     }
 
-    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+    std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }
 
 private:
-    gl::Program program_;
-    gl::VertexArray vao_;
-    std::vector<std::filesystem::path> watched_;
+    FullscreenProgram draw_;
 };
 
 }  // namespace

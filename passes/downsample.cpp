@@ -1,6 +1,7 @@
 // Downsample: box reconstruction of a supersampled image, the mean of each factor × factor
 // block (the reference render: 4 × 4 = 16 samples per pixel). The output is sized by the file
 // (usually "screen"); the source should be factor times larger in each direction.
+#include "passes/fullscreen_draw.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
@@ -13,36 +14,24 @@ gl::ProgramDesc box_program() {
 }
 
 constexpr GLint kLocFactor = 10;
-constexpr GLuint kSrcUnit = graph::PassContext::kFirstInputUnit;
 
 class DownsamplePass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
-        watched_.clear();
-        program_ = build_pass_program(ctx, box_program(), watched_);
-        if (!vao_) vao_ = make_empty_vao("Downsample/vao");
+        draw_.build(ctx, box_program());
     }
 
     void execute(graph::PassContext& ctx) override {
         const graph::TextureView* src = ctx.input("src");
         if (!src || !ctx.output("dst")) return;
-        reset_gl_state();
-        glProgramUniform1i(program_.id(), kLocFactor, ctx.params().get_int("factor"));
-        glUseProgram(program_.id());
-        glBindTextureUnit(kSrcUnit, src->texture);
-        glBindVertexArray(vao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glBindVertexArray(0);
-        glBindTextureUnit(kSrcUnit, 0);
-        glUseProgram(0);
+        glProgramUniform1i(draw_.id(), kLocFactor, ctx.params().get_int("factor"));
+        draw_.draw({{src->texture}});
     }
 
-    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+    std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }
 
 private:
-    gl::Program program_;
-    gl::VertexArray vao_;
-    std::vector<std::filesystem::path> watched_;
+    FullscreenProgram draw_;
 };
 
 }  // namespace

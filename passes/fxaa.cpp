@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "passes/fullscreen_draw.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
@@ -24,46 +25,27 @@ constexpr GLint kLocThreshold = 10, kLocThresholdMin = 11, kLocSubpix = 12;
 class FxaaPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
-        watched_.clear();
-        program_ = build_pass_program(ctx, fxaa_program(ctx.pass.params.get_string("preset")), watched_);
-        if (!vao_) vao_ = make_empty_vao("FXAA/vao");
-        if (!sampler_) {
-            // FXAA reads between texels (bilinear) and past the border (clamped).
-            sampler_ = gl::Sampler("FXAA/linear_clamp");
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        }
+        draw_.build(ctx, fxaa_program(ctx.pass.params.get_string("preset")));
+        // FXAA reads between texels (bilinear) and past the border (clamped).
+        if (!sampler_) sampler_ = make_clamp_sampler("FXAA/linear_clamp", GL_LINEAR);
     }
 
     void execute(graph::PassContext& ctx) override {
         const graph::TextureView* src = ctx.input("src");
         if (!src || !ctx.output("dst")) return;
         const auto& p = ctx.params();
-        reset_gl_state();
-        glProgramUniform1f(program_.id(), kLocThreshold, p.get_float("edge_threshold"));
-        glProgramUniform1f(program_.id(), kLocThresholdMin, p.get_float("edge_threshold_min"));
-        glProgramUniform1f(program_.id(), kLocSubpix, p.get_float("subpix"));
-        glUseProgram(program_.id());
-        const GLuint unit = graph::PassContext::kFirstInputUnit;
-        glBindTextureUnit(unit, src->texture);
-        glBindSampler(unit, sampler_.id());
-        glBindVertexArray(vao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glBindVertexArray(0);
-        glBindSampler(unit, 0);
-        glBindTextureUnit(unit, 0);
-        glUseProgram(0);
+        const GLuint prog = draw_.id();
+        glProgramUniform1f(prog, kLocThreshold, p.get_float("edge_threshold"));
+        glProgramUniform1f(prog, kLocThresholdMin, p.get_float("edge_threshold_min"));
+        glProgramUniform1f(prog, kLocSubpix, p.get_float("subpix"));
+        draw_.draw({{src->texture, sampler_.id()}});
     }
 
-    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+    std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }
 
 private:
-    gl::Program program_;
-    gl::VertexArray vao_;
+    FullscreenProgram draw_;
     gl::Sampler sampler_;
-    std::vector<std::filesystem::path> watched_;
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "passes/fullscreen_draw.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
@@ -64,10 +65,10 @@ enum Loc : GLint {
 class PostGradePass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
-        watched_.clear();
         features_ = features_of(ctx.pass.params);
-        program_ = build_pass_program(ctx, grade_program(features_), watched_);
-        if (!vao_) vao_ = make_empty_vao("PostGrade/vao");
+        draw_.build(ctx, grade_program(features_));
+        // Bilinear, clamped: chromatic aberration samples between texels and past the edges.
+        if (!sampler_) sampler_ = make_clamp_sampler("PostGrade/linear_clamp", GL_LINEAR);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -78,10 +79,9 @@ public:
         // the variant follows them, so a filter switched on is never silently missing.
         if (const unsigned f = features_of(p); f != features_) {
             features_ = f;
-            program_ = build_named_program(pass_label(ctx.pass()), grade_program(f), watched_);
+            draw_.rebuild(pass_label(ctx.pass()), grade_program(f));
         }
-        const GLuint prog = program_.id();
-        reset_gl_state();
+        const GLuint prog = draw_.id();
         // Uniforms a variant compiled out are inactive: GL ignores location writes to them.
         glProgramUniform1f(prog, kBrightness, p.get_float("brightness"));
         glProgramUniform1f(prog, kContrast, p.get_float("contrast"));
@@ -97,38 +97,15 @@ public:
         glProgramUniform1f(prog, kVignetteSoftness, p.get_float("vignette_softness"));
         glProgramUniform1f(prog, kGrainAmount, p.get_float("grain"));
         glProgramUniform1ui(prog, kFrame, GLuint(ctx.frame().frame_index));
-        glUseProgram(prog);
-        const GLuint unit = graph::PassContext::kFirstInputUnit;
-        glBindTextureUnit(unit, src->texture);
-        // Bilinear, clamped: chromatic aberration samples between texels and past the edges.
-        glBindSampler(unit, sampler());
-        glBindVertexArray(vao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glBindVertexArray(0);
-        glBindSampler(unit, 0);
-        glBindTextureUnit(unit, 0);
-        glUseProgram(0);
+        draw_.draw({{src->texture, sampler_.id()}});
     }
 
-    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+    std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }
 
 private:
-    GLuint sampler() {
-        if (!sampler_) {
-            sampler_ = gl::Sampler("PostGrade/linear_clamp");
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        }
-        return sampler_.id();
-    }
-
     unsigned features_ = 0;
-    gl::Program program_;
-    gl::VertexArray vao_;
+    FullscreenProgram draw_;
     gl::Sampler sampler_;
-    std::vector<std::filesystem::path> watched_;
 };
 
 graph::ParamDecl param_vec3(std::string name, glm::vec3 def, double min, double max, std::string help) {

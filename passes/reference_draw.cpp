@@ -24,4 +24,44 @@ void draw_opaque_scene(const graph::FrameData& frame, GLuint program) {
     glUseProgram(0);
 }
 
+void declare_gbuffer_scratch(graph::PassType& type, const std::string& relative_to) {
+    auto add = [&](const char* name, graph::Format format, const char* help) {
+        graph::ScratchDecl s;
+        s.name = name;
+        s.format = format;
+        s.relative_to = relative_to;
+        s.attach = true;
+        s.help = help;
+        type.scratch.push_back(std::move(s));
+    };
+    add("position", graph::Format::RGBA32F, "G-buffer: world position of the nearest opaque surface (w = 1)");
+    add("normal", graph::Format::RGBA16F, "G-buffer: its geometric normal");
+    add("depth", graph::Format::Depth32F, "G-buffer: its depth buffer");
+}
+
+gl::ProgramDesc gbuffer_program(const std::string& pass_type) {
+    return {pass_type + "/gbuffer",
+            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "reference_shadow/gbuffer.frag"}},
+            {}};
+}
+
+bool render_gbuffer(graph::PassContext& ctx, GLuint program, std::vector<glm::vec4>& positions,
+                    std::vector<glm::vec4>& normals) {
+    const graph::FrameData& frame = ctx.frame();
+    const graph::TextureView* position = ctx.scratch("position");
+    const graph::TextureView* normal = ctx.scratch("normal");
+    if (!frame.scene || !frame.gpu || !position || !normal) return false;
+    const glm::mat4 view_proj = frame.projection * frame.view;
+    glProgramUniformMatrix4fv(program, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
+    draw_opaque_scene(frame, program);
+    const std::size_t n = std::size_t(position->desc.width) * std::size_t(position->desc.height);
+    positions.resize(n);
+    normals.resize(n);
+    const auto bytes = GLsizei(n * sizeof(glm::vec4));
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(position->texture, 0, GL_RGBA, GL_FLOAT, bytes, positions.data());
+    glGetTextureImage(normal->texture, 0, GL_RGBA, GL_FLOAT, bytes, normals.data());
+    return true;
+}
+
 }  // namespace facet::passes

@@ -1,9 +1,15 @@
 #pragma once
-// What ReferenceShadow and ShadowMask share: drawing the scene's opaque and alpha-masked draws
-// (blended ones do not cast and are shaded over what is behind them) with a scene.vert program
-// into a framebuffer of their own that holds a two-layer RGBA8 visibility image or a G-buffer.
+// What ReferenceShadow, ReferenceAO and ShadowMask share: drawing the scene's opaque and
+// alpha-masked draws (blended ones do not cast and are shaded over what is behind them) with a
+// scene.vert program into their framebuffer, which holds a two-layer RGBA8 visibility image or
+// the reference passes' G-buffer.
+#include <string>
+#include <vector>
+
 #include "core/gl/objects.h"
+#include "core/gl/shader.h"
 #include "graph/pass.h"
+#include "graph/pass_registry.h"
 #include "passes/scene_draw.h"
 
 namespace facet::passes {
@@ -15,5 +21,19 @@ graph::ResourceDesc visibility_desc();
 // Draws every non-blended draw with `program` (view-projection and camera set by the caller),
 // depth-tested, with the same culling rules as PBRForward.
 void draw_opaque_scene(const graph::FrameData& frame, GLuint program);
+
+// The reference passes' G-buffer: world position (RGBA32F, w = 1 where a surface is) and
+// geometric normal (RGBA16F) of the nearest opaque surface per pixel, from PBRForward's own
+// vertex shader and surface code (reference_shadow/gbuffer.frag), plus its depth buffer. Declared
+// as scratch sized like the output `relative_to` and attached to the pass's framebuffer, so the
+// plan allocates, aliases and reports it (at 4× supersampling of 1280×720 it is ~400 MB); that
+// output must be SlotAccess::Written (the pass uploads it) so the framebuffer holds only these.
+void declare_gbuffer_scratch(graph::PassType& type, const std::string& relative_to);
+gl::ProgramDesc gbuffer_program(const std::string& pass_type);
+// Draws the G-buffer into the pass's framebuffer (cleared by the executor) and reads it back,
+// rows bottom-up; the vectors are resized to the G-buffer's pixel count. False without a scene
+// or G-buffer.
+bool render_gbuffer(graph::PassContext& ctx, GLuint program, std::vector<glm::vec4>& positions,
+                    std::vector<glm::vec4>& normals);
 
 }  // namespace facet::passes

@@ -7,6 +7,7 @@
 // two estimate the same quantity (cosine-weighted visibility within that distance).
 #include <algorithm>
 
+#include "passes/fullscreen_draw.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
@@ -25,18 +26,9 @@ constexpr GLint kLocInvProj = 10, kLocView = 14, kLocRadius = 20, kLocPxPerUnit 
 class SsaoPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
-        watched_.clear();
-        program_ = build_pass_program(ctx, gtao_program(), watched_);
-        if (!vao_) vao_ = make_empty_vao("SSAO/vao");
-        if (!sampler_) {
-            // The depth is gathered (2×2 texels) at the borders too: clamped, not wrapped.
-            sampler_ = gl::Sampler("SSAO/depth_clamp");
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-            glSamplerParameteri(sampler_.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
-        }
+        draw_.build(ctx, gtao_program());
+        // The depth is gathered (2×2 texels) at the borders too: clamped, not wrapped.
+        if (!sampler_) sampler_ = make_clamp_sampler("SSAO/depth_clamp", GL_NEAREST);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -46,13 +38,12 @@ public:
         if (!depth || !normal || !out) return;
         const graph::FrameData& frame = ctx.frame();
         const auto& p = ctx.params();
-        const GLuint prog = program_.id();
+        const GLuint prog = draw_.id();
         const float scale = frame.scene && frame.scene->bounds.valid() ? frame.scene->bounds.radius() : 1.0f;
         const glm::mat4 inv_proj = glm::inverse(frame.projection);
         const bool ortho = frame.projection[3][3] == 1.0f;
         // Pixels per world unit at view distance 1 (perspective) or anywhere (orthographic).
         const float px_per_unit = frame.projection[1][1] * 0.5f * float(out->desc.height);
-        reset_gl_state();
         glProgramUniformMatrix4fv(prog, kLocInvProj, 1, GL_FALSE, &inv_proj[0][0]);
         glProgramUniformMatrix4fv(prog, kLocView, 1, GL_FALSE, &frame.view[0][0]);
         glProgramUniform1f(prog, kLocRadius, p.get_float("radius") * scale);
@@ -64,28 +55,14 @@ public:
         glProgramUniform1i(prog, kLocOrtho, ortho ? 1 : 0);
         glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2], inv_proj[2][3],
                            inv_proj[3][3]);
-        glUseProgram(prog);
-        const GLuint unit = graph::PassContext::kFirstInputUnit;
-        glBindTextureUnit(unit, depth->texture);
-        glBindTextureUnit(unit + 1, normal->texture);
-        glBindSampler(unit, sampler_.id());
-        glBindSampler(unit + 1, 0);
-        glBindVertexArray(vao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glBindVertexArray(0);
-        glBindSampler(unit, 0);
-        glBindTextureUnit(unit, 0);
-        glBindTextureUnit(unit + 1, 0);
-        glUseProgram(0);
+        draw_.draw({{depth->texture, sampler_.id()}, {normal->texture}});
     }
 
-    std::vector<std::filesystem::path> watched_files() const override { return watched_; }
+    std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }
 
 private:
-    gl::Program program_;
-    gl::VertexArray vao_;
+    FullscreenProgram draw_;
     gl::Sampler sampler_;
-    std::vector<std::filesystem::path> watched_;
 };
 
 }  // namespace

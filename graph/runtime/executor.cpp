@@ -345,9 +345,13 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             s.views.push_back(view(r));
         std::vector<int> first_index;
         merge_levels(s.views, &first_index);
+        // A Written output is filled by the pass itself (upload, compute): never attached.
+        const SlotDecl* decl = cp.type ? cp.type->find_slot(b.slot, SlotDir::Output) : nullptr;
+        const bool attach = !decl || decl->access != SlotAccess::Written;
         for (std::size_t k = 0; k < s.views.size(); ++k) {
             const TextureView& v = s.views[k];
             rt.dump_list.push_back({&b, first_index[k], v});
+            if (!attach) continue;
             Attachment a;
             a.binding = &b;
             a.view = v;

@@ -68,8 +68,11 @@ const graph::TextureView& PassHarness::output(const std::string& slot, const gra
     const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
     if (!decl) throw std::runtime_error("no output slot " + slot);
     TestTexture t = make_texture(desc, "test/" + pass_.name + "/" + slot);
-    const GLenum attachment = graph::is_depth(desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
-    glNamedFramebufferTexture(fbo_.id(), attachment, t.texture.id(), 0);
+    // As the executor: a Written output (the pass uploads it) is not attached.
+    if (decl->access != graph::SlotAccess::Written) {
+        const GLenum attachment = graph::is_depth(desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+        glNamedFramebufferTexture(fbo_.id(), attachment, t.texture.id(), 0);
+    }
     auto& stored = outputs_[slot] = std::move(t);
     prepared_ = false;
     return stored.view;
@@ -103,36 +106,96 @@ void PassHarness::rebuild_plan() {
     graph_.passes = {pass_};
 }
 
+// The type's scratch textures, sized as the compiler sizes them (relative to a bound slot, else
+// the outputs' size), attached after the outputs like the executor does (GL_COLOR_ATTACHMENT1
+// on: the harness's colour output, if any, is attachment 0).
+void PassHarness::allocate_scratch(int width, int height) {
+    for (const auto& [name, tex] : scratch_)
+        if (tex.attach_point != GL_NONE) glNamedFramebufferTexture(fbo_.id(), tex.attach_point, 0, 0);
+    scratch_.clear();
+    GLenum next_color = GL_COLOR_ATTACHMENT1;
+    for (const graph::ScratchDecl& d : type_->scratch) {
+        if (!d.unless_bound.empty() && outputs_.count(d.unless_bound)) continue;
+        int w = width, h = height;
+        const graph::TextureView* rel = d.relative_to.empty() ? nullptr : input(d.relative_to);
+        if (!rel && !d.relative_to.empty()) rel = output(d.relative_to);
+        if (rel) {
+            w = rel->desc.width;
+            h = rel->desc.height;
+        }
+        auto scaled = [&](int v) { return std::max(1, int(double(v) * d.scale + 0.5)); };
+        graph::ResolvedDesc desc{d.format, d.width > 0 ? d.width : scaled(w), d.height > 0 ? d.height : scaled(h), 1,
+                                 1};
+        desc.mips = std::max(1, d.mips);
+        Scratch s;
+        s.tex = make_texture(desc, "test/" + pass_.name + "/" + d.name);
+        if (d.attach) {
+            s.attach_point = graph::is_depth(d.format) ? GL_DEPTH_ATTACHMENT : next_color++;
+            glNamedFramebufferTexture(fbo_.id(), s.attach_point, s.tex.texture.id(), 0);
+        }
+        scratch_[d.name] = std::move(s);
+    }
+}
+
+const graph::TextureView* PassHarness::scratch(std::string_view name) const {
+    if (!type_->find_scratch(name))
+        throw std::logic_error("pass type " + type_->name + " declares no scratch '" + std::string(name) + "'");
+    const auto it = scratch_.find(name);
+    return it == scratch_.end() ? nullptr : &it->second.tex.view;
+}
+
 void PassHarness::run(graph::FrameData& frame) {
     frame_ = &frame;
     if (frame.scene && frame.shadows.size() < frame.scene->lights.size())
         frame.shadows.resize(frame.scene->lights.size());
     if (!pass_obj_) pass_obj_ = type_->create();
     rebuild_plan();
-    if (!prepared_) {
-        graph::PrepareContext pc{pass_, graph_, frame.scene};
-        pass_obj_->prepare(pc);
-        prepared_ = true;
-    }
-    // What the executor does before execute(): bind the framebuffer, set the viewport, apply
-    // the outputs' load actions.
     bool has_color = false;
     int w = 0, h = 0;
     for (auto& [slot, tex] : outputs_) {
         w = tex.view.desc.width;
         h = tex.view.desc.height;
-        if (!graph::is_depth(tex.view.desc.format)) has_color = true;
+        const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
+        if (!graph::is_depth(tex.view.desc.format) && decl->access != graph::SlotAccess::Written)
+            has_color = true;
     }
-    glNamedFramebufferDrawBuffer(fbo_.id(), has_color ? GL_COLOR_ATTACHMENT0 : GL_NONE);
+    if (!prepared_) {
+        allocate_scratch(w, h);
+        graph::PrepareContext pc{pass_, graph_, frame.scene};
+        pass_obj_->prepare(pc);
+        prepared_ = true;
+    }
+    // What the executor does before execute(): bind the framebuffer, set the viewport, apply
+    // the outputs' load actions, clear the attached scratch.
+    std::vector<GLenum> draw;
+    if (has_color) draw.push_back(GL_COLOR_ATTACHMENT0);
+    for (const auto& [name, s] : scratch_)
+        if (s.attach_point != GL_NONE && s.attach_point != GL_DEPTH_ATTACHMENT) draw.push_back(s.attach_point);
+    std::sort(draw.begin(), draw.end());
+    if (draw.empty())
+        glNamedFramebufferDrawBuffer(fbo_.id(), GL_NONE);
+    else
+        glNamedFramebufferDrawBuffers(fbo_.id(), GLsizei(draw.size()), draw.data());
     if (!outputs_.empty()) {
         const GLenum status = glCheckNamedFramebufferStatus(fbo_.id(), GL_DRAW_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("test framebuffer incomplete");
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, outputs_.empty() ? 0 : fbo_.id());
     glViewport(0, 0, w, h);
+    for (const auto& [name, s] : scratch_) {
+        if (s.attach_point == GL_NONE) continue;
+        if (s.attach_point == GL_DEPTH_ATTACHMENT) {
+            const float one = 1.0f;
+            glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
+        } else {
+            const float zero[4] = {0, 0, 0, 0};
+            const auto index = GLint(std::find(draw.begin(), draw.end(), s.attach_point) - draw.begin());
+            glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, index, zero);
+        }
+    }
     for (auto& [slot, tex] : outputs_) {
         const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
-        if (decl->init == graph::OutputInit::Overwrite) continue;
+        if (decl->init == graph::OutputInit::Overwrite || decl->access == graph::SlotAccess::Written) continue;
         if (graph::is_depth(tex.view.desc.format)) {
             const float one = 1.0f;
             glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);

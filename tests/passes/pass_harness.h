@@ -62,12 +62,18 @@ public:
     const graph::TextureView* input(std::string_view slot) const override;
     std::vector<graph::TextureView> input_array(std::string_view slot) const override;
     const graph::TextureView* output(std::string_view slot) const override;
+    const graph::TextureView* scratch(std::string_view name) const override;
     GLuint framebuffer() const override { return fbo_.id(); }
     graph::FrameData& frame() override { return *frame_; }
     int element() const override { return light_; }
 
 private:
+    struct Scratch {
+        TestTexture tex;
+        GLenum attach_point = GL_NONE;
+    };
     void rebuild_plan();
+    void allocate_scratch(int width, int height);
 
     graph::CompiledPass pass_;
     graph::CompiledGraph graph_;
@@ -77,6 +83,7 @@ private:
     std::map<std::string, graph::TextureView, std::less<>> inputs_;
     std::map<std::string, std::vector<graph::TextureView>, std::less<>> arrays_;
     std::map<std::string, TestTexture, std::less<>> outputs_;
+    std::map<std::string, Scratch, std::less<>> scratch_;
     gl::Framebuffer fbo_;
     graph::FrameData* frame_ = nullptr;
     int light_ = -1;

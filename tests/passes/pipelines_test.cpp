@@ -401,6 +401,38 @@ TEST_CASE("forward.json is ShadowDepth x N -> PBRForward at 4x MSAA -> MSAAResol
     CHECK(out.samples == 1);
 }
 
+TEST_CASE("reference.json: ReferenceShadow's G-buffer is plan scratch, sized like its visibility and aliased") {
+    // The G-buffer (position rgba32f, normal rgba16f, depth) lives only during exact_shadow, so
+    // the plan can give its normal and depth the memory of the later hdr_ss / depth_ss (the same
+    // format and 4x size); the visibility output is Written (uploaded), so not attached.
+    auto g = compile_file(pipelines_dir() / "reference.json", 2, {64, 48});
+    REQUIRE(g);
+    auto find = [&](const std::string& name) -> const graph::CompiledResource* {
+        for (const auto& r : g->resources)
+            if (r.name == name) return &r;
+        return nullptr;
+    };
+    const auto* position = find("exact_shadow/position");
+    const auto* normal = find("exact_shadow/normal");
+    const auto* depth = find("exact_shadow/depth");
+    REQUIRE(position);
+    REQUIRE(normal);
+    REQUIRE(depth);
+    CHECK(position->desc.format == graph::Format::RGBA32F);
+    CHECK(normal->desc.format == graph::Format::RGBA16F);
+    CHECK(depth->desc.format == graph::Format::Depth32F);
+    CHECK(position->desc.width == 256);
+    CHECK(position->desc.height == 192);
+    const auto* hdr_ss = find("hdr_ss");
+    const auto* depth_ss = find("depth_ss");
+    REQUIRE(hdr_ss);
+    REQUIRE(depth_ss);
+    CHECK(normal->physical == hdr_ss->physical);
+    CHECK(depth->physical == depth_ss->physical);
+    // The report counts the G-buffer: 256 x 192 x (16 + 8 + 4) bytes before aliasing.
+    CHECK(g->bytes_unaliased - g->bytes_aliased == 256u * 192u * (8u + 4u));
+}
+
 TEST_CASE("forward_ibl.json: the sky shows through an alpha-blended surface (Skybox under, blended depth writes)") {
     // A black, unlit, 50 % blended quad filling the middle of the view in front of a solid sky:
     // the output behind it is half the sky, elsewhere the whole sky. Blended surfaces write depth,

@@ -1,0 +1,49 @@
+#pragma once
+// The shared half of every fullscreen pass (FXAA, SSAO, AOBlur, PostGrade, Downsample, Bloom):
+// one program, an attribute-less VAO, and a draw that binds the pass's textures from the
+// executor's first input unit, draws the fullscreen triangle (common/fullscreen.vert) and
+// unbinds everything it bound. The pass keeps only its uniforms and its declarations.
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/gl/objects.h"
+#include "core/gl/shader.h"
+#include "graph/pass.h"
+
+namespace facet::passes {
+
+// One texture a fullscreen draw reads: texture unit kFirstInputUnit + its index in the list.
+// sampler 0 reads the texture's own sampling state (texelFetch-only inputs need nothing else).
+struct FullscreenInput {
+    GLuint texture = 0;
+    GLuint sampler = 0;
+};
+
+class FullscreenProgram {
+public:
+    // Builds the program at prepare time (errors name the pass); the VAO once.
+    void build(const graph::PrepareContext& ctx, const gl::ProgramDesc& desc);
+    // Rebuilds it at execute time (a variant switched by params edited in place).
+    void rebuild(const std::string& where, const gl::ProgramDesc& desc);
+
+    GLuint id() const { return program_.id(); }
+    const std::vector<std::filesystem::path>& watched() const { return watched_; }
+
+    // The pass entry state (reset_gl_state), then bind → draw → unbind. Set the uniforms first
+    // (glProgramUniform*: they do not depend on the bound program).
+    void draw(std::initializer_list<FullscreenInput> inputs) const;
+
+private:
+    gl::Program program_;
+    gl::VertexArray vao_;
+    std::vector<std::filesystem::path> watched_;
+};
+
+// A clamp-to-edge sampler with the given min/mag filter and no depth comparison (post passes
+// read past the border clamped, and depth as plain values).
+gl::Sampler make_clamp_sampler(std::string_view label, GLenum filter);
+
+}  // namespace facet::passes
