@@ -2,6 +2,7 @@
 // The runtime side of a pass type: an object the executor creates once per pass instance
 // (via PassType::create), prepares once (shaders, static buffers) and executes every frame.
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -100,6 +101,15 @@ public:
     // its `unless_bound` output is bound; throws std::logic_error for a name the type does not
     // declare (a misspelling is a bug, not a fallback).
     virtual const TextureView* scratch(std::string_view /*name*/) const { return nullptr; }
+    // Rendering into one mip level of a chain this pass owns (a downsample / upsample chain in
+    // its scratch or outputs): binds as GL_DRAW_FRAMEBUFFER a framebuffer of the executor's
+    // whose only attachment is level `level` of `target` (colour attachment 0), sets the
+    // viewport to that level's size and returns the framebuffer. framebuffer() is unchanged;
+    // bind it again for the pass's own attachments. Throws std::logic_error for a texture that
+    // is not an output or scratch of this pass, or a level it does not have.
+    virtual GLuint target_level(const TextureView& /*target*/, int /*level*/) {
+        throw std::logic_error("target_level: not supported by this context");
+    }
 };
 
 // Compile-time context for prepare(): the pass's params and plan entry, nothing per-frame.

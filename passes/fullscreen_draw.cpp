@@ -16,8 +16,12 @@ void FullscreenProgram::rebuild(const std::string& where, const gl::ProgramDesc&
     if (!vao_) vao_ = make_empty_vao(desc.label + "/vao");
 }
 
-void FullscreenProgram::draw(std::initializer_list<FullscreenInput> inputs) const {
+void FullscreenProgram::draw(std::initializer_list<FullscreenInput> inputs, FullscreenBlend blend) const {
     reset_gl_state();
+    if (blend == FullscreenBlend::Add) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+    }
     glUseProgram(program_.id());
     GLuint unit = graph::PassContext::kFirstInputUnit;
     for (const FullscreenInput& in : inputs) {
@@ -33,6 +37,7 @@ void FullscreenProgram::draw(std::initializer_list<FullscreenInput> inputs) cons
         glBindTextureUnit(u, 0);
     }
     glUseProgram(0);
+    if (blend != FullscreenBlend::None) glDisable(GL_BLEND);
 }
 
 gl::Sampler make_clamp_sampler(std::string_view label, GLenum filter) {

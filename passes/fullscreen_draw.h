@@ -17,6 +17,9 @@ namespace facet::passes {
 
 // One texture a fullscreen draw reads: texture unit kFirstInputUnit + its index in the list.
 // sampler 0 reads the texture's own sampling state (texelFetch-only inputs need nothing else).
+// How the draw writes: replace, or add to what the target holds (GL blending ONE, ONE).
+enum class FullscreenBlend { None, Add };
+
 struct FullscreenInput {
     GLuint texture = 0;
     GLuint sampler = 0;
@@ -34,7 +37,7 @@ public:
 
     // The pass entry state (reset_gl_state), then bind → draw → unbind. Set the uniforms first
     // (glProgramUniform*: they do not depend on the bound program).
-    void draw(std::initializer_list<FullscreenInput> inputs) const;
+    void draw(std::initializer_list<FullscreenInput> inputs, FullscreenBlend blend = FullscreenBlend::None) const;
 
 private:
     gl::Program program_;

@@ -121,6 +121,7 @@ public:
     std::vector<Poison> poison;
     std::vector<gl::Texture> level_views;  // inputs naming some levels of a chain
     gl::Framebuffer fbo;
+    gl::Framebuffer level_fbo;  // target_level(): one level of an owned chain, made on first use
     GLuint fbo_id = 0;
     bool has_attachments = false, default_fb = false;
     std::string broken; // why this pass cannot run ("" = fine)
@@ -160,6 +161,32 @@ public:
             throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name + "): no scratch '" +
                                    std::string(slot) + "' declared");
         return nullptr;  // declared, not allocated (its `unless_bound` output is bound)
+    }
+
+    GLuint target_level(const TextureView& target, int level) override {
+        const TextureView* owned = nullptr;
+        for (const auto* list : {&outputs, &scratch_views})
+            for (const SlotViews& s : *list)
+                for (const TextureView& v : s.views)
+                    if (v.texture != 0 && v.texture == target.texture) owned = &v;
+        const CompiledPass& cp = pass();
+        const std::string who = "pass '" + cp.name + "' (" + cp.type_name + "): target_level";
+        if (!owned) throw std::logic_error(who + ": the texture is not an output or scratch of this pass");
+        const int base = std::max(0, owned->level);
+        if (level < base || level >= base + std::max(1, owned->levels))
+            throw std::logic_error(who + ": level " + std::to_string(level) + " is outside the chain");
+        if (!level_fbo) level_fbo = gl::Framebuffer(cp.name + "/level");
+        if (owned->layer >= 0)
+            glNamedFramebufferTextureLayer(level_fbo.id(), GL_COLOR_ATTACHMENT0, target.texture, level, owned->layer);
+        else
+            glNamedFramebufferTexture(level_fbo.id(), GL_COLOR_ATTACHMENT0, target.texture, level);
+        glNamedFramebufferDrawBuffer(level_fbo.id(), GL_COLOR_ATTACHMENT0);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, level_fbo.id());
+        // Level sizes of the physical texture: its level-0 size halved per level, at least 1.
+        const int full_w = owned->desc.width << std::max(0, owned->level);
+        const int full_h = owned->desc.height << std::max(0, owned->level);
+        glViewport(0, 0, std::max(1, full_w >> level), std::max(1, full_h >> level));
+        return level_fbo.id();
     }
 
 private:
@@ -223,7 +250,10 @@ struct Executor::Impl {
             v.texture = pool.texture(res.physical);
             v.target = pool.target(res.physical);
             v.layer = res.layer;
-            if (res.level >= 0) v.level = res.level;
+            if (res.level >= 0)
+                v.level = res.level;
+            else
+                v.levels = std::max(1, res.desc.mips);  // the whole chain
         }
         return v;
     }

@@ -126,7 +126,9 @@ void PassHarness::allocate_scratch(int width, int height) {
         auto scaled = [&](int v) { return std::max(1, int(double(v) * d.scale + 0.5)); };
         graph::ResolvedDesc desc{d.format, d.width > 0 ? d.width : scaled(w), d.height > 0 ? d.height : scaled(h), 1,
                                  1};
-        desc.mips = std::max(1, d.mips);
+        int full = 1;  // the compiler's clamp: no more levels than the size has
+        while ((std::max(desc.width, desc.height) >> full) > 0) ++full;
+        desc.mips = std::clamp(d.mips, 1, full);
         Scratch s;
         s.tex = make_texture(desc, "test/" + pass_.name + "/" + d.name);
         if (d.attach) {
@@ -142,6 +144,22 @@ const graph::TextureView* PassHarness::scratch(std::string_view name) const {
         throw std::logic_error("pass type " + type_->name + " declares no scratch '" + std::string(name) + "'");
     const auto it = scratch_.find(name);
     return it == scratch_.end() ? nullptr : &it->second.tex.view;
+}
+
+GLuint PassHarness::target_level(const graph::TextureView& target, int level) {
+    const graph::TextureView* owned = nullptr;
+    for (const auto& [slot, tex] : outputs_)
+        if (tex.view.texture == target.texture) owned = &tex.view;
+    for (const auto& [name, s] : scratch_)
+        if (s.tex.view.texture == target.texture) owned = &s.tex.view;
+    if (!owned) throw std::logic_error("target_level: not an output or scratch of " + pass_.name);
+    if (level < 0 || level >= std::max(1, owned->levels)) throw std::logic_error("target_level: no level " + std::to_string(level));
+    if (!level_fbo_) level_fbo_ = gl::Framebuffer("test/" + pass_.name + "/level");
+    glNamedFramebufferTexture(level_fbo_.id(), GL_COLOR_ATTACHMENT0, target.texture, level);
+    glNamedFramebufferDrawBuffer(level_fbo_.id(), GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, level_fbo_.id());
+    glViewport(0, 0, std::max(1, owned->desc.width >> level), std::max(1, owned->desc.height >> level));
+    return level_fbo_.id();
 }
 
 void PassHarness::run(graph::FrameData& frame) {
@@ -182,6 +200,7 @@ void PassHarness::run(graph::FrameData& frame) {
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, outputs_.empty() ? 0 : fbo_.id());
     glViewport(0, 0, w, h);
+    viewport_ = {w, h};
     for (const auto& [name, s] : scratch_) {
         if (s.attach_point == GL_NONE) continue;
         if (s.attach_point == GL_DEPTH_ATTACHMENT) {

@@ -63,7 +63,9 @@ public:
     std::vector<graph::TextureView> input_array(std::string_view slot) const override;
     const graph::TextureView* output(std::string_view slot) const override;
     const graph::TextureView* scratch(std::string_view name) const override;
+    GLuint target_level(const graph::TextureView& target, int level) override;
     GLuint framebuffer() const override { return fbo_.id(); }
+    graph::Extent viewport() const override { return viewport_; }
     graph::FrameData& frame() override { return *frame_; }
     int element() const override { return light_; }
 
@@ -84,9 +86,10 @@ private:
     std::map<std::string, std::vector<graph::TextureView>, std::less<>> arrays_;
     std::map<std::string, TestTexture, std::less<>> outputs_;
     std::map<std::string, Scratch, std::less<>> scratch_;
-    gl::Framebuffer fbo_;
+    gl::Framebuffer fbo_, level_fbo_;
     graph::FrameData* frame_ = nullptr;
     int light_ = -1;
+    graph::Extent viewport_;
     glm::vec4 clear_color_{0.0f};
 };
 

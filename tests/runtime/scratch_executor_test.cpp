@@ -23,6 +23,10 @@ struct Seen {
     int tmp_width = 0;
     float depth_value = 0.0f;
     bool threw = false;
+    // target_level(): a framebuffer of its own holding the level, the viewport at its size.
+    GLuint level_fbo = 0, pass_fbo = 0, level_attached = 0;
+    GLint viewport_w = 0;
+    bool refused_level = false, refused_foreign = false;
 };
 Seen& seen() {
     static Seen s;
@@ -48,6 +52,30 @@ public:
             ctx.scratch("tmpp");
         } catch (const std::logic_error&) {
             seen().threw = true;
+        }
+        if (tmp) {
+            seen().pass_fbo = ctx.framebuffer();
+            seen().level_fbo = ctx.target_level(*tmp, 0);
+            GLint vp[4] = {};
+            glGetIntegerv(GL_VIEWPORT, vp);
+            seen().viewport_w = vp[2];
+            GLint attached = 0;
+            glGetNamedFramebufferAttachmentParameteriv(seen().level_fbo, GL_COLOR_ATTACHMENT0,
+                                                       GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &attached);
+            seen().level_attached = GLuint(attached);
+            try {
+                ctx.target_level(*tmp, tmp->levels);  // one past the last level
+            } catch (const std::logic_error&) {
+                seen().refused_level = true;
+            }
+            TextureView foreign = *tmp;
+            foreign.texture = tmp->texture + 1000;
+            try {
+                ctx.target_level(foreign, 0);
+            } catch (const std::logic_error&) {
+                seen().refused_foreign = true;
+            }
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
         }
     }
 };
@@ -124,7 +152,7 @@ std::uint64_t gl_bytes(GLuint tex, const ResolvedDesc& d) {
 
 } // namespace
 
-TEST_CASE("scratch textures: given to the pass, attached and cleared, undeclared names refused") {
+TEST_CASE("scratch textures: given to the pass, attached and cleared, undeclared names refused; target_level") {
     test::GlErrorGuard guard;
     const CompiledGraph g = compile_with(R"({
   "resources": {"out": {"format": "rgba8"}},
@@ -142,6 +170,12 @@ TEST_CASE("scratch textures: given to the pass, attached and cleared, undeclared
     CHECK(seen().attached_depth == seen().depth);
     CHECK(seen().depth_value == 1.0f);
     CHECK(seen().threw);
+    CHECK(seen().level_fbo != 0);
+    CHECK(seen().level_fbo != seen().pass_fbo);
+    CHECK(seen().level_attached == seen().tmp);
+    CHECK(seen().viewport_w == 8);
+    CHECK(seen().refused_level);
+    CHECK(seen().refused_foreign);
 }
 
 TEST_CASE("every texture the pool creates is in the plan, at the bytes the plan reports") {

@@ -1,0 +1,27 @@
+#version 450 core
+// Bloom, composite: the light that scatters (the soft-thresholded part) is moved, not added: a
+// share `intensity` of it leaves each pixel and the same share of its blur (the chain's sum
+// over `levels` blurs, divided by their number) arrives. Energy is conserved exactly for
+// threshold 0 and up to the threshold's nonlinearity otherwise (the chain thresholds bilinear
+// taps; this pass thresholds texels).
+#include "threshold.glsl"
+#include "upsample.glsl"
+
+layout(location = 0) out vec4 o_color;
+layout(location = 0) in vec2 v_uv;
+
+layout(binding = 8) uniform sampler2D u_hdr;    // the image, full size
+layout(binding = 9) uniform sampler2D u_chain;  // level 0 of the chain (half size)
+layout(location = 10) uniform vec2 u_texel;     // 1 / chain level 0 size
+layout(location = 11) uniform float u_radius;
+layout(location = 12) uniform float u_threshold;
+layout(location = 13) uniform float u_knee;
+layout(location = 14) uniform float u_intensity;
+layout(location = 15) uniform float u_inv_levels;
+
+void main() {
+    vec4 c = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0);
+    vec3 bloom = bloom_tent(u_chain, v_uv, u_texel, u_radius) * u_inv_levels;
+    vec3 scatter = bloom_scatter(c.rgb, u_threshold, u_knee);
+    o_color = vec4(c.rgb + u_intensity * (bloom - scatter), c.a);
+}
