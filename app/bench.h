@@ -28,6 +28,7 @@ struct BenchOptions {
     std::filesystem::path out_dir = "docs/bench";
     bool sweep = true, scaling = true, graph_cost = true, stability = true;
     bool shadow_fit = true;  // the model-on-a-large-ground study (app/bench_shadow_fit.h)
+    bool floor = true;       // the shading floor against PBRForward per covered pixel (app/bench_floor.h)
     bool assets = true;  // DamagedHelmet and the sci-fi case when ../shared/assets has them
     std::vector<std::string> scenes;  // only these (builtin, damaged_helmet, sci_fi_case); empty = all
     bool ibl = true;     // the IBL precompute and prefilter convergence (app/bench_ibl.cpp)

@@ -15,6 +15,7 @@
 #include "app/bench_front.h"
 #include "app/bench_measure.h"
 #include "app/bench_progress.h"
+#include "app/bench_floor.h"
 #include "app/bench_shadow_fit.h"
 #include "app/bench_stability.h"
 #include "app/paths.h"
@@ -592,6 +593,7 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
     if (o.graph_cost) run_graph_cost(o, out);
     if (o.scaling) run_scaling(o, progress);
     if (o.stability) run_stability(o, progress);
+    if (o.floor) run_floor(o.out_dir, o.quick ? graph::Extent{480, 270} : o.size, o.quick ? 1 : 2, o.quick ? 3 : 8, out);
     if (o.shadow_fit) run_shadow_fit(o.out_dir, o.quick ? graph::Extent{320, 180} : graph::Extent{640, 360}, out);
     out << "bench: done in " << Progress::format_duration(std::chrono::duration<double>(Clock::now() - t0).count())
         << "; CSV in " << o.out_dir.string() << "\n";

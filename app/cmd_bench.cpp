@@ -19,7 +19,7 @@ const CommandSpec& bench_spec() {
         s.summary = "Speed against accuracy: sweep shadow settings × MSAA, error against an exact reference, charts.";
         s.synopsis = {"bench [--quick] [--out DIR] [--size WxH] [--frames N] [--warmup N] [--scene NAME]...",
                       "bench [--asset-quick] [--scaling-frames N] [--no-sweep] [--no-scaling] [--no-graph-cost]",
-                      "bench [--no-stability] [--no-shadow-fit] [--no-ibl] [--no-assets] [--no-plot]",
+                      "bench [--no-stability] [--no-shadow-fit] [--no-floor] [--no-ibl] [--no-assets] [--no-plot]",
                       "bench --resummarize [--out DIR] [--scene NAME]...",
                       "bench --retime R [--frames N] [--out DIR] [--scene NAME]..."};
         s.options = {
@@ -38,6 +38,8 @@ const CommandSpec& bench_spec() {
             {"--no-stability", "", "skip acne/leak against elevation and error against shadow resolution"},
             {"--no-shadow-fit", "", "skip the model on a large ground: shadow-mask mismatch with ShadowDepth fit "
                                     "scene against view (shadow_fit.csv, shadow_fit.png)"},
+            {"--no-floor", "", "skip the shading floor: a fullscreen pass doing the default forward pass's per-pixel "
+                               "work, against PBRForward's time per covered pixel (floor.csv, floor.md)"},
             {"--no-ibl", "", "skip the IBL precompute timing (each 1k HDR, cold and cached) and the prefilter convergence"},
             {"--no-assets", "", "only the built-in scene (not DamagedHelmet and the sci-fi case)"},
             {"--no-plot", "", "write the CSV files only (no scripts/plot_bench.py)"},
@@ -83,13 +85,14 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
     o.graph_cost = !a.has("--no-graph-cost");
     o.stability = !a.has("--no-stability");
     o.shadow_fit = !a.has("--no-shadow-fit");
+    o.floor = !a.has("--no-floor");
     o.assets = !a.has("--no-assets");
     o.scenes = a.all("--scene");
     o.ibl = !a.has("--no-ibl");
     o.plot = !a.has("--no-plot");
     o.resummarize = a.has("--resummarize");
     if (auto v = a.get("--retime")) o.retime_rounds = parse_int(*v, "--retime", 1, 100);
-    if (o.resummarize || o.retime_rounds > 0) o.ibl = o.shadow_fit = false;  // only the sweep CSVs
+    if (o.resummarize || o.retime_rounds > 0) o.ibl = o.shadow_fit = o.floor = false;  // only the sweep CSVs
     o.tty = &out == &std::cout && isatty(fileno(stdout));
     o.command_line = "facet bench";
     for (const auto& s : args) o.command_line += " " + s;
