@@ -163,17 +163,13 @@ std::string describe_sampler(const TextureSampler& s) {
     return out;
 }
 
-// Wrap modes and filters of a slot's sampler; anisotropy only where the filter is trilinear-ish
-// (a file asking for NEAREST wants texels, not a smoothed footprint).
+// Wrap modes, filters and anisotropy (sampler_anisotropy) of a slot's sampler.
 void apply_sampler(GLuint tex, const TextureSampler& s, float anisotropy) {
     glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GLint(gl_wrap(s.wrap_s)));
     glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GLint(gl_wrap(s.wrap_t)));
-    const GLenum mag = gl_filter(s.mag_filter, GL_LINEAR);
-    const GLenum min = gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GLint(mag));
-    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GLint(min));
-    const bool smooth = mag == GL_LINEAR && (min == GL_LINEAR_MIPMAP_LINEAR || min == GL_LINEAR_MIPMAP_NEAREST);
-    if (anisotropy > 1.0f) glTextureParameterf(tex, kMaxAnisotropy, smooth ? anisotropy : 1.0f);
+    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GLint(gl_filter(s.mag_filter, GL_LINEAR)));
+    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GLint(gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR)));
+    if (anisotropy > 1.0f) glTextureParameterf(tex, kMaxAnisotropy, sampler_anisotropy(s, anisotropy));
 }
 
 int alpha_rank(AlphaMode m) { return m == AlphaMode::Opaque ? 0 : m == AlphaMode::Mask ? 1 : 2; }
@@ -194,6 +190,14 @@ void sort_draws(std::vector<DrawItem>& draws) {
 }
 
 }  // namespace
+
+float sampler_anisotropy(const TextureSampler& s, float max_anisotropy) {
+    const GLenum mag = gl_filter(s.mag_filter, GL_LINEAR);
+    const GLenum min = gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR);
+    const bool footprint = mag == GL_LINEAR && (min == GL_LINEAR_MIPMAP_LINEAR || min == GL_NEAREST_MIPMAP_LINEAR ||
+                                                min == GL_LINEAR_MIPMAP_NEAREST);
+    return footprint ? std::max(max_anisotropy, 1.0f) : 1.0f;
+}
 
 GpuMaterial make_gpu_material(const Material& m) {
     GpuMaterial g{};

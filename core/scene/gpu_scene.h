@@ -72,6 +72,15 @@ struct DrawItem {
     glm::vec3 world_centroid{0.0f};
 };
 
+// The anisotropy a slot's sampler gets, `max_anisotropy` being the driver's (clamped to 16):
+// the full amount wherever magnification is linear and minification reads a mip chain with
+// linear filtering in either direction (LINEAR_MIPMAP_LINEAR, NEAREST_MIPMAP_LINEAR,
+// LINEAR_MIPMAP_NEAREST; the default is the first), else 1. The Khronos glTF Sample Renderer
+// enables its 16x for the first two (TextureSettingsTest's NEAREST_MIPMAP_LINEAR: 33.3 dB
+// without, 36.4 with); the shoe's LINEAR_MIPMAP_NEAREST measured closer with it (36.6 against
+// 36.3 dB). A file asking for NEAREST magnification or no mips wants texels, not a footprint.
+float sampler_anisotropy(const TextureSampler& sampler, float max_anisotropy);
+
 // Per Scene::textures entry: whether code other than the upload reads its pixels (the reference
 // pipeline's shadow rays sample the base colour alpha of MASK materials on the CPU).
 std::vector<bool> cpu_textures(const Scene& scene);
