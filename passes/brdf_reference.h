@@ -10,7 +10,7 @@
 namespace facet::passes::reference {
 
 inline constexpr float kPi = 3.14159265358979323846f;
-inline constexpr float kMinRoughness = 0.045f;  // BRDF_MIN_ROUGHNESS
+inline constexpr float kMinRoughness = 0.025f;  // BRDF_MIN_ROUGHNESS
 inline constexpr float kMinNdotV = 1e-4f;       // BRDF_MIN_NDOTV
 
 inline float D_GGX(float NdotH, float alpha) {

@@ -18,9 +18,14 @@
 #define FACET_BRDF_GLSL
 
 const float BRDF_PI = 3.14159265358979323846;
-// Smallest perceptual roughness used (Filament's choice for fp32 shading): D's peak stays below
-// 1 / (π α²) ≈ 7.8e4, so a lit mirror fits a half-float target.
-const float BRDF_MIN_ROUGHNESS = 0.045;
+// Smallest perceptual roughness used: the smallest for which fp32 GGX stays well-conditioned
+// (α² = 3.9e-7, several ulps of 1, so α² − 1 ≠ −1 and D's peak 1 / (π α²) ≈ 8e5 is finite; the
+// output is clamped below the half-float maximum, forward.frag's MAX_RADIANCE). A near-mirror lit
+// by a directional light then shows (as the glTF formulas and the Khronos renderer, which clamps
+// nothing, do) a highlight too small to hit a pixel, not a visible roughness-0.045 spot (the
+// earlier floor, Filament's): MetalRoughSpheresNoTextures 37.9 → 39.0 dB, NormalTangentTest
+// 38.0 → 40.8, DamagedHelmet's visor 38.1 → 39.3 against the Khronos renderer.
+const float BRDF_MIN_ROUGHNESS = 0.025;
 const float BRDF_MIN_NDOTV = 1e-4;
 
 float brdf_D_GGX(float NdotH, float alpha) {

@@ -190,7 +190,9 @@ TEST_CASE(
     int bad = 0;
     for (std::size_t i = 0; i < cases.size(); ++i)
         for (int k = 0; k < 3; ++k)
-            if (!std::isfinite(out[i][k]) || out[i][k] < 0.0f || out[i][k] > 1e5f) {
+            // Bounded by the lobes' peaks: GGX D·V at the roughness floor (0.025: about 2e5 at
+            // normal incidence; the earlier floor 0.045 gave 2e4), base and coat together.
+            if (!std::isfinite(out[i][k]) || out[i][k] < 0.0f || out[i][k] > 4e6f) {
                 if (bad++ < 5)
                     MESSAGE("case " << i << ": roughness " << cases[i].roughness << " ior "
                                     << cases[i].ior << " n.v " << cases[i].ndotv << " -> "
