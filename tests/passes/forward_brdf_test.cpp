@@ -148,3 +148,35 @@ TEST_CASE("PBRForward: no NaN or Inf over roughness x metallic x grazing lights"
             CHECK(lit > 100);
         }
 }
+
+// A perfect mirror (roughness 0) lit by a directional light reflects it into a delta: a
+// rasterizer at 128 px sees at most a pixel or two lit where the normal is within a pixel's
+// angle of the half vector, as the glTF formulas and the Khronos glTF Sample Renderer (no floor)
+// give. Facet clamps roughness to BRDF_MIN_ROUGHNESS for fp32 safety; at the former floor (0.045)
+// GGX's α²/δ⁴ tail lit a visible spot (MetalRoughSpheresNoTextures' roughness-0 row; 14 px
+// above 0.25 here), at 0.025 it stays a few pixels (4 here).
+TEST_CASE("PBRForward: a roughness-0 mirror sphere under a directional light shows no visible "
+          "highlight spot") {
+    test::GlErrorGuard guard;
+    DirectionalLight key;
+    key.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
+    key.intensity = 3.0f;
+    const Camera cam = test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f);
+    auto tf =
+        test::make_frame(sphere_scene(test::flat_material(glm::vec3(1.0f), 1.0f, 0.0f), {key}, 192),
+                         cam, {128, 128});
+    test::ForwardOptions opt;
+    opt.shadows = false;
+    opt.forward_params = {{"ambient", 0.0f}, {"clear_color", glm::vec3(0.0f)}};
+    test::ForwardRun run(*tf, opt);
+    int bright = 0, finite = 0;
+    for (std::size_t i = 0; i < run.pixels().size(); i += 4) {
+        if (std::isfinite(run.pixels()[i])) ++finite;
+        if (run.pixels()[i] > 0.25f) ++bright;
+    }
+    MESSAGE(bright << " pixels above 0.25");
+    CHECK(finite == 128 * 128);
+    CHECK(bright >= 1);  // the highlight is there (at the pixel nearest the mirror direction)
+    CHECK(bright <= 8);
+}
+
