@@ -33,6 +33,19 @@ FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "K
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
 
+# Fixes of the reference itself, applied in every mode: viewer 1.1.0 uploads
+# KHR_materials_pbrSpecularGlossiness's diffuseTexture and specularGlossinessTexture as linear
+# RGBA (its gltfTextureInfo default), which the extension defines as sRGB (RGB; the glossiness in
+# A stays linear in an sRGB format). The glTF-Sample-Renderer's source/gltf/material.js sets
+# `linear = false` on both since; the patch is that line. Without it SpecGlossVsMetalRough's
+# spec-gloss bottle is lighter in the reference than the file says (27.8 dB against Facet).
+REFERENCE_FIXES = {
+    'diffuseTexture.samplerName = "u_DiffuseSampler";':
+        'diffuseTexture.samplerName = "u_DiffuseSampler"; diffuseTexture.linear = false;',
+    'specularGlossinessTexture.samplerName = "u_SpecularGlossinessSampler";':
+        'specularGlossinessTexture.samplerName = "u_SpecularGlossinessSampler"; specularGlossinessTexture.linear = false;',
+}
+
 MODES = {
     # Punctual: the file's (or the harness's) lights only, no ambient, no IBL, tone map none,
     # x^(1/2.2) output encoding (what the Khronos renderer's linearTosRGB does), no MSAA, no shadows.
@@ -196,7 +209,7 @@ def main():
             and not old_khr.get("results", {}).get(n, {}).get("ok")]
     spec = {"width": w, "height": h, "mode": mode, "toneMap": MODES[mode]["toneMap"],
             "clear": [CLEAR_8BIT] * 3, "timeout_s": args.timeout, "frames": 2,
-            "viewerPatch": MODES[mode]["viewerPatch"],
+            "viewerPatch": {**REFERENCE_FIXES, **MODES[mode]["viewerPatch"]},
             "roots": {"models": models_dir, "hdr": os.path.dirname(env)}, "jobs": jobs}
     with open(os.path.join(work, "jobs.json"), "w") as f:
         json.dump(spec, f, indent=1)
@@ -361,6 +374,21 @@ Conventions the harness had to match (found while building it):
   1 − max(sheenColor)·E scaling that KHR_materials_sheen prescribes and Facet applies. Measured
   in punctual mode with a copy of Facet's shaders without that scaling (FACET_ROOT, not
   committed): SheenChair 32.1 → 42.3 dB, SheenCloth 34.1 → 35.0, GlamVelvetSofa 42.9 → 43.1.
+- The reference's own bug fixed in the harness (`REFERENCE_FIXES`, every mode): viewer 1.1.0 uploads
+  KHR_materials_pbrSpecularGlossiness's `diffuseTexture` and `specularGlossinessTexture` as linear,
+  which the extension defines as sRGB (the renderer's later `source/gltf/material.js` sets
+  `linear = false` on both; the patch is that line). SpecGlossVsMetalRough: 27.8 → 43.3 dB.
+- Texture filtering: the reference enables 16x anisotropy for LINEAR_MIPMAP_LINEAR and
+  NEAREST_MIPMAP_LINEAR (a sampler's default is the first); Facet does for those and
+  LINEAR_MIPMAP_NEAREST (`sampler_anisotropy`). What stays different on the texture test models
+  (TextureSettingsTest, TextureTransformMultiTest, AlphaBlendModeTest's stripes) is how llvmpipe
+  (Facet here) and SwiftShader (the reference) pick mip levels for a long anisotropic footprint.
+- Where a file has no TANGENT, the reference builds a screen-space frame from uv derivatives and
+  replaces a uv step under 0.01 a pixel by (1,0) / (0,1), so at 320x240 its tangent mostly follows
+  the screen's x; Facet generates tangents per vertex as the spec asks (MaterialsVariantsShoe).
+- The reference tone-maps and encodes in each draw's fragment shader and blends BLEND materials
+  over that encoded output; Facet blends in linear HDR and encodes once (AlphaBlendModeTest's
+  Blend panel: about 2/255 lighter in Facet).
 - Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
   with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
   ibl mode's committed run covers a few models only.
