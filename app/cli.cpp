@@ -39,7 +39,8 @@ void print_main_help(std::ostream& out) {
     out << "\nRun 'facet COMMAND --help' for a command's options.\n"
            "Exit codes: 0 success, 2 bad input, 1 runtime failure.\n"
            "Environment: FACET_ROOT (where pipelines/ and shaders/ are; default: the source tree),\n"
-           "FACET_LOG=debug|info|warn|error|quiet, FACET_EGL_PLATFORM=device (headless on a GPU).\n";
+           "FACET_LOG=debug|info|warn|error|quiet, FACET_EGL_PLATFORM=device (headless on a GPU),\n"
+           "FACET_MAX_ANISOTROPY=1..16 (texture filtering; default 16, the driver's maximum).\n";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
@@ -191,6 +192,20 @@ void sort_draws(std::vector<DrawItem>& draws) {
 
 }  // namespace
 
+float anisotropy_limit() {
+    const char* env = std::getenv("FACET_MAX_ANISOTROPY");
+    if (!env || !*env) return 16.0f;
+    char* end = nullptr;
+    const float v = std::strtof(env, &end);
+    if (end == env || *end != '\0' || !(v >= 1.0f && v <= 16.0f)) {
+        static bool warned = false;
+        if (!warned) log::warn("FACET_MAX_ANISOTROPY={}: expected a number from 1 to 16; using 16", env);
+        warned = true;
+        return 16.0f;
+    }
+    return v;
+}
+
 float sampler_anisotropy(const TextureSampler& s, float max_anisotropy) {
     const GLenum mag = gl_filter(s.mag_filter, GL_LINEAR);
     const GLenum min = gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR);
@@ -324,7 +339,7 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
     if (has_extension("GL_ARB_texture_filter_anisotropic") || has_extension("GL_EXT_texture_filter_anisotropic")) {
         GLfloat max_aniso = 1.0f;
         glGetFloatv(kMaxMaxAnisotropy, &max_aniso);
-        anisotropy_ = std::clamp(max_aniso, 1.0f, 16.0f);
+        anisotropy_ = std::min(std::clamp(max_aniso, 1.0f, 16.0f), anisotropy_limit());
     }
     textures_.reserve(scene.textures.size());
     const std::vector<bool> keep = release ? cpu_textures(scene) : std::vector<bool>();

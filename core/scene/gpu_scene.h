@@ -81,6 +81,11 @@ struct DrawItem {
 // 36.3 dB). A file asking for NEAREST magnification or no mips wants texels, not a footprint.
 float sampler_anisotropy(const TextureSampler& sampler, float max_anisotropy);
 
+// The user's cap on anisotropic filtering: FACET_MAX_ANISOTROPY (1–16; absent: 16). On llvmpipe
+// 16x costs the textured models' forward pass 2–3× its time (docs/bench/floor.md); 1 turns it
+// off. A value out of range is warned about once and ignored.
+float anisotropy_limit();
+
 // Per Scene::textures entry: whether code other than the upload reads its pixels (the reference
 // pipeline's shadow rays sample the base colour alpha of MASK materials on the CPU).
 std::vector<bool> cpu_textures(const Scene& scene);

@@ -5,6 +5,7 @@
 // Khronos glTF Sample Renderer filters NEAREST_MIPMAP_LINEAR (TextureSettingsTest's filter)
 // anisotropically, and so must Facet: 33.3 dB against it without, 36.4 with.
 #include <algorithm>
+#include <cstdlib>
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -122,4 +123,18 @@ TEST_CASE("Anisotropic filtering: NEAREST_MIPMAP_LINEAR keeps stripes at a grazi
     CHECK(isotropic < 0.35f); // a coarse mip: the stripes are (nearly) grey
     CHECK(aniso > 0.6f);
     CHECK(trilinear > 0.6f);
+}
+
+TEST_CASE("FACET_MAX_ANISOTROPY caps the anisotropy; a bad value is ignored") {
+    ::unsetenv("FACET_MAX_ANISOTROPY");
+    CHECK(anisotropy_limit() == 16.0f);
+    ::setenv("FACET_MAX_ANISOTROPY", "4", 1);
+    CHECK(anisotropy_limit() == 4.0f);
+    ::setenv("FACET_MAX_ANISOTROPY", "1", 1);
+    CHECK(anisotropy_limit() == 1.0f);
+    for (const char* bad : {"0.5", "17", "abc", "4x"}) {
+        ::setenv("FACET_MAX_ANISOTROPY", bad, 1);
+        CHECK(anisotropy_limit() == 16.0f);
+    }
+    ::unsetenv("FACET_MAX_ANISOTROPY");
 }
