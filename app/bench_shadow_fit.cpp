@@ -25,6 +25,7 @@ graph::PipelineDesc fit_desc(const FitCase& c, int shadow_res) {
     std::ostringstream s;
     s << "shadow.shadow_distance=" << c.shadow_distance;
     set(d, s.str());
+    set(d, "shadow.cascade_lambda=" + std::to_string(c.cascade_lambda));
     return with_mask(d, p);
 }
 
@@ -35,6 +36,11 @@ double texel_world(const Scene& scene, const Camera& cam, const FitCase& c, grap
     const glm::vec3 dir = scene.lights[std::size_t(casting.front())].direction;
     if (c.fit == "scene") return passes::fit_directional_shadow(scene.bounds, dir, res).texel_world;
     const passes::ViewVolume v = passes::view_volume(cam, float(size.width) / float(std::max(size.height, 1)));
+    if (c.cascades > 1)
+        return passes::fit_cascades(scene.bounds, dir, v, c.shadow_distance, c.cascades,
+                                    c.cascade_lambda, res)
+            .boxes.front()
+            .texel_world;
     return passes::fit_directional_shadow_to_view(scene.bounds, dir, v, v.znear, c.shadow_distance, res).texel_world;
 }
 
@@ -95,6 +101,8 @@ std::vector<FitCase> shadow_fit_cases(float distance) {
 
 FitResult measure_fit(const FitCase& c, graph::Extent size, int shadow_res) {
     Scene scene = model_on_ground_scene(c.ground_scale);
+    for (Light& l : scene.lights)
+        l.shadow_cascades = c.cascades;
     const Camera cam = scene.cameras.front();  // the built-in camera, on the spheres
     FitResult res;
     res.c = c;
@@ -114,7 +122,8 @@ FitResult measure_fit(const FitCase& c, graph::Extent size, int shadow_res) {
     if (const char* dir = std::getenv("FACET_BENCH_DUMP"); dir && *dir) {  // the masks, per light
         std::filesystem::create_directories(dir);
         std::ostringstream tag;
-        tag << "fit_ground" << c.ground_scale << "_" << c.fit << "_d" << c.shadow_distance;
+        tag << "fit_ground" << c.ground_scale << "_" << c.fit << "_d" << c.shadow_distance << "_c"
+            << c.cascades;
         for (std::size_t i = 0; i < vis.size(); ++i) {
             save_png(std::filesystem::path(dir) / (tag.str() + "_mask" + std::to_string(i) + ".png"), vis[i]);
             save_png(std::filesystem::path(dir) / (tag.str() + "_exact" + std::to_string(i) + ".png"), exact[i]);

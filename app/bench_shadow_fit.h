@@ -23,12 +23,14 @@ struct FitCase {
     float ground_scale = 1.0f;
     std::string fit = "view";      // ShadowDepth's fit: "scene" or "view"
     float shadow_distance = 0.0f;  // ShadowDepth's shadow_distance (0: the camera's far plane)
+    int cascades = 1;              // every light's Light::shadow_cascades
+    float cascade_lambda = 0.75f;  // ShadowDepth's cascade_lambda
 };
 
 struct FitResult {
     FitCase c;
     int shadow_res = 0;
-    double texel_world = 0.0;   // light 0's map: world size of one texel
+    double texel_world = 0.0;   // light 0's map (its first cascade): world size of one texel
     double mismatch_pct = 0.0;  // shadow-mask mismatch against exact visibility (all lights)
     Image ldr;                  // the frame (RGBA float, rows top to bottom)
 };

@@ -109,7 +109,9 @@ void set_range(Light& light, float range) {
 std::vector<LightSlot> light_layout(const std::vector<Light>& lights) {
     std::vector<LightSlot> out;
     out.reserve(lights.size());
-    for (const auto& l : lights) out.push_back({l.type, l.casts_shadow});
+    for (const auto& l : lights)
+        out.push_back(
+            {l.type, l.casts_shadow, l.type == LightType::Directional ? l.shadow_cascades : 1});
     return out;
 }
 

@@ -39,10 +39,11 @@ void set_cone_degrees(Light& light, float inner_deg, float outer_deg);
 void set_range(Light& light, float range);
 
 // What of the lights the compiled plan and the passes' prepare() depend on: how many, their
-// kinds and which cast shadows (ShadowDepth instance i renders the i-th shadow caster).
+// kinds and which cast shadows (ShadowDepth instance i renders the i-th shadow caster's cascade).
 struct LightSlot {
     LightType type = LightType::Directional;
     bool casts_shadow = false;
+    int shadow_cascades = 1; // a ShadowDepth instance (and map layer) per cascade
     bool operator==(const LightSlot&) const = default;
 };
 std::vector<LightSlot> light_layout(const std::vector<Light>& lights);

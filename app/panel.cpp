@@ -410,6 +410,12 @@ void Panel::draw_lights() {
                                  1e6f, unit.c_str()))
                 l.intensity = std::max(l.intensity, 0.0f);
             ImGui::Checkbox("casts shadow", &l.casts_shadow);
+            if (l.type == LightType::Directional && l.casts_shadow) {
+                ImGui::SliderInt("cascades", &l.shadow_cascades, 1, kMaxShadowCascades);
+                l.shadow_cascades = std::clamp(l.shadow_cascades, 1, kMaxShadowCascades);
+                help_tooltip("cascaded shadow maps splitting the view's depth (ShadowDepth's "
+                             "cascade_lambda)");
+            }
             ImGui::TreePop();
         }
         ImGui::PopID();

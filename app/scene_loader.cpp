@@ -49,6 +49,9 @@ Scene load_scene(const SceneSetup& setup) {
         for (const auto& l : setup.point_spot_lights) scene.lights.push_back(l);
         for (std::size_t i = 0; i < scene.lights.size(); ++i) scene.lights[i].name = "light " + std::to_string(i);
     }
+    if (setup.shadow_cascades)
+        for (Light& l : scene.lights)
+            l.shadow_cascades = *setup.shadow_cascades;
     return scene;
 }
 

@@ -37,6 +37,11 @@ void add_scene_options(std::vector<OptionSpec>& o) {
                  "X,Y,Z aimed at TX,TY,TZ, candela and range as for --point-light, inner and "
                  "outer cone angles from the axis in degrees (0 <= IN < OUT <= 90; default 0, 45)",
                  true});
+    o.push_back(
+        {"--shadow-cascades", "N",
+         "cascaded shadow maps for every shadow-casting directional light (1..4; default 1: "
+         "one map fitted to the view up to ShadowDepth's shadow_distance, split by its "
+         "cascade_lambda)"});
     o.push_back({"--map", "SLOT=PATH",
                  "override a material map on every material; SLOT: albedo, normal, metallic, "
                  "roughness, ao, emissive, metallic_roughness",
@@ -100,6 +105,8 @@ SceneSetup scene_setup_from(const ParsedArgs& args) {
         s.point_spot_lights.push_back(parse_point_light(l, "--point-light"));
     for (const auto& l : args.all("--spot-light"))
         s.point_spot_lights.push_back(parse_spot_light(l, "--spot-light"));
+    if (auto c = args.get("--shadow-cascades"))
+        s.shadow_cascades = parse_int(*c, "--shadow-cascades", 1, kMaxShadowCascades);
     for (const auto& m : args.all("--map")) {
         auto [slot, path] = parse_key_value(m, "--map", "SLOT=PATH (e.g. --map albedo=wood.png)");
         check_map_slot(slot, "--map " + m);

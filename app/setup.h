@@ -24,6 +24,7 @@ struct SceneSetup {
     std::vector<Light> point_spot_lights;  // --point-light, then --spot-light
     // Any command-line light replaces all of the scene's lights (--light, then the others).
     bool replaces_lights() const { return !lights.empty() || !point_spot_lights.empty(); }
+    std::optional<int> shadow_cascades; // --shadow-cascades: every directional light's cascades
     std::vector<MapArg> maps;         // overrides of material maps (every material)
     std::vector<std::string> color_spaces;  // "SLOT=auto|linear|srgb"
     bool flip_v = false;

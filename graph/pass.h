@@ -52,6 +52,17 @@ struct ShadowView {
     float near = 0.0f;
     float bias_constant = 0.0f, bias_slope = 0.0f, bias_normal = 0.0f;
     TextureView map;  // a layer of the 2D shadow array, or a cube of the cube array
+    // Cascaded maps: the light's maps over consecutive slices of the view's depth, [0] being the
+    // one above; each ends at view depth `split_far` (a receiver uses the first whose slice
+    // holds it). Empty: one map. What a cascade means is the shadow pass's; the graph only
+    // carries it from the pass that writes it to the passes that read it.
+    struct Cascade {
+        glm::mat4 light_view_proj{1.0f};
+        float texel_world = 0.0f;
+        float split_far = 0.0f;
+        TextureView map;
+    };
+    std::vector<Cascade> cascades;
 };
 
 // Per-frame data every pass can read (and shadow passes write into `shadows`).

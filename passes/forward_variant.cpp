@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "passes/pass_common.h"
+#include "passes/shadow_sets.h"
 
 namespace facet::passes {
 namespace {
@@ -15,6 +16,7 @@ ForwardVariant normalized(ForwardVariant v) {
         v.map_lights = v.cube_lights = false;
     }
     if (!v.map_lights && !v.cube_lights) v.shadows = {ShadowFilter::Hard, 0, 1};
+    v.cascades = v.map_lights ? std::clamp(v.cascades, 1, kMaxShadowCascades) : 1;
     if (v.shadows.filter == ShadowFilter::Hard) v.shadows.radius = 0;
     if (v.shadows.filter != ShadowFilter::Poisson) v.shadows.poisson_samples = 1;
     return v;
@@ -37,6 +39,7 @@ std::string ForwardVariant::key() const {
     k += " r" + std::to_string(v.shadows.radius) + " n" + std::to_string(v.shadows.poisson_samples);
     k += " lights";
     if (v.map_lights) k += " map";
+    if (v.cascades > 1) k += " c" + std::to_string(v.cascades);
     if (v.cube_lights) k += " cube";
     if (v.plain_lights) k += " plain";
     if (v.ibl) k += " ibl";
@@ -55,6 +58,7 @@ ForwardVariant forward_variant(const LightBlock& lights, const ShadowSettings& s
     v.map_lights = lights.map_lights() > 0;
     v.cube_lights = lights.cube_lights() > 0;
     v.plain_lights = lights.plain_lights() > 0;
+    v.cascades = lights.max_cascades();
     v.shadows = shadows;
     return normalized(v);
 }
@@ -70,8 +74,11 @@ ForwardVariant likely_variant(const graph::PrepareContext& ctx) {
     for (const Light& l : ctx.scene->lights) {
         const bool point = l.type == LightType::Point;
         if (l.casts_shadow && point && cubes) v.cube_lights = true;
-        else if (l.casts_shadow && !point && maps) v.map_lights = true;
-        else v.plain_lights = true;
+        else if (l.casts_shadow && !point && maps) {
+            v.map_lights = true;
+            v.cascades = std::max(v.cascades, cascade_count(l));
+        } else
+            v.plain_lights = true;
     }
     return v;
 }
@@ -95,6 +102,7 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
 void add_shadow_defines(const ForwardVariant& variant, gl::ProgramDesc& d) {
     const ForwardVariant v = normalized(variant);
     if (v.map_lights) d.defines.push_back("FACET_MAP_LIGHTS");
+    if (v.cascades > 1) d.defines.push_back("FACET_SHADOW_CASCADES " + std::to_string(v.cascades));
     if (v.cube_lights) d.defines.push_back("FACET_CUBE_LIGHTS");
     if (v.plain_lights) d.defines.push_back("FACET_PLAIN_LIGHTS");
     d.defines.push_back("FACET_SHADOW_FILTER " + std::to_string(int(v.shadows.filter)));

@@ -23,6 +23,7 @@ struct ForwardVariant {
     bool cube_lights = false;  // FACET_CUBE_LIGHTS: some lights read a cube shadow map
     bool plain_lights = false; // FACET_PLAIN_LIGHTS: some lights have no shadow
     bool ao = false;           // FACET_AO: screen-space AO (the `ao` input) on the ambient term
+    int cascades = 1;          // FACET_SHADOW_CASCADES (> 1 only): the most cascades of a map light
     ShadowSettings shadows;    // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
     // The layered glTF lobes (common/layers.glsl), chosen per draw from its material, so that
     // draws without them run the program they always did.

@@ -71,6 +71,30 @@ void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::
     map_texture_ = maps.empty() ? 0 : maps.front().texture;
     cube_texture_ = cubes.empty() ? 0 : cubes.front().texture;
     std::vector<LightDataStd430> with_map, with_cube, plain;
+    cascade_records_.clear();
+    int most_cascades = 1;
+    // Cascades 1.. of `d`'s light as records of their own (cascade.y, their first index, is
+    // relative to cascade_records_ until the groups are laid out below).
+    const auto add_cascades = [&](LightDataStd430& d, const graph::ShadowView& sv,
+                                  const std::vector<graph::TextureView>& views) {
+        for (const auto& c : sv.cascades)
+            if (!c.map.texture || c.map.layer < 0 || !uses_texture(views, c.map.texture))
+                return; // stale: one map
+        const int count = int(std::min<std::size_t>(sv.cascades.size(), 4));
+        d.cascade = glm::vec4(float(count), float(cascade_records_.size()), 0.0f, 0.0f);
+        for (int k = 0; k < count; ++k)
+            d.cascade_far[k] = sv.cascades[std::size_t(k)].split_far;
+        for (int k = 1; k < count; ++k) {
+            const auto& c = sv.cascades[std::size_t(k)];
+            LightDataStd430 e = d;
+            e.cascade = glm::vec4(0.0f);
+            e.shadow_matrix = kClipToTexture * c.light_view_proj;
+            e.shadow_params.x = c.texel_world;
+            e.cone.z = float(c.map.layer);
+            cascade_records_.push_back(e);
+        }
+        most_cascades = std::max(most_cascades, count);
+    };
     const std::size_t count = frame.scene ? frame.scene->lights.size() : 0;
     for (std::size_t i = 0; i < count; ++i) {
         const Light& l = frame.scene->lights[i];
@@ -87,18 +111,27 @@ void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::
             d.shadow_params = glm::vec4(sv->texel_world,
                                         sv->depth_range > 0.0f ? 1.0f / sv->depth_range : 0.0f,
                                         sv->bias_constant, sv->bias_normal);
+            if (!cube && sv->cascades.size() > 1) add_cascades(d, *sv, maps);
             (cube ? with_cube : with_map).push_back(d);
         } else {
             plain.push_back(d);
         }
     }
-    lights_.reserve(count);
+    lights_.reserve(count + cascade_records_.size());
     for (const auto* group : {&with_map, &with_cube, &plain})
         lights_.insert(lights_.end(), group->begin(), group->end());
-    block_.config = glm::ivec4(int(with_map.size()), int(with_cube.size()), int(plain.size()),
-                               int(lights_.size()));
-    block_.shadow_config = glm::ivec4(int(shadows.filter), shadows.radius, shadows.poisson_samples, 0);
+    const float first_extra = float(lights_.size());
+    for (LightDataStd430& d : lights_)
+        if (d.cascade.x > 1.0f) d.cascade.y += first_extra;
+    lights_.insert(lights_.end(), cascade_records_.begin(), cascade_records_.end());
+    block_.config =
+        glm::ivec4(int(with_map.size()), int(with_cube.size()), int(plain.size()), int(count));
+    block_.shadow_config =
+        glm::ivec4(int(shadows.filter), shadows.radius, shadows.poisson_samples, most_cascades);
     block_.ambient = glm::vec4(ambient, 0, 0, 0);
+    // View depth = -(view · p).z: minus the view matrix's third row.
+    const glm::mat4& v = frame.view;
+    block_.view_depth = -glm::vec4(v[0][2], v[1][2], v[2][2], v[3][2]);
     glNamedBufferSubData(block_buffer_.id(), 0, sizeof block_, &block_);
     if (lights_.size() > capacity_) {
         // More lights than at prepare (an edit in the panel): grow the buffer, once per growth.

@@ -4,7 +4,11 @@
 // every scene light, grouped by shadow kind, plus the two shadow textures (the 2D array of the
 // directional and spot maps on unit 8, the cube array of the point maps on unit 9) with a
 // comparison sampler. Shared by PBRForward, ShadowMask and DebugView; built once per frame.
-// No limit on the number of lights: the buffer grows with the scene.
+// No limit on the number of lights: the buffer grows with the scene. A directional light with
+// cascaded maps has one more record per cascade after the `total` lights: a copy of its own with
+// that cascade's matrix, texel size and layer, so a receiver reads the cascade's map exactly as
+// it reads a single map.
+#include <algorithm>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -28,14 +32,17 @@ struct LightDataStd430 {
     glm::vec4 cone;
     glm::mat4 shadow_matrix;
     glm::vec4 shadow_params;
+    glm::vec4 cascade;     // x: cascade count (0 or 1: one map), y: the record of cascade 1
+    glm::vec4 cascade_far; // the view depth where cascade k's slice ends
 };
 struct LightBlockStd140 {
     glm::ivec4 config;         // lights with a 2D map, with a cube map, without, total
-    glm::ivec4 shadow_config;  // filter, radius, Poisson samples
+    glm::ivec4 shadow_config;  // filter, radius, Poisson samples, most cascades of a light
     glm::vec4 ambient;
+    glm::vec4 view_depth; // view depth of p = dot(xyz, p) + w (picks a cascade)
 };
-static_assert(sizeof(LightDataStd430) == 144);
-static_assert(sizeof(LightBlockStd140) == 48);
+static_assert(sizeof(LightDataStd430) == 176);
+static_assert(sizeof(LightBlockStd140) == 64);
 
 struct ShadowSettings {
     ShadowFilter filter = ShadowFilter::Pcf;
@@ -64,6 +71,8 @@ public:
     int map_lights() const { return block_.config.x; }
     int cube_lights() const { return block_.config.y; }
     int plain_lights() const { return block_.config.z; }
+    // The most cascades any light with a 2D map uses (1: none cascaded).
+    int max_cascades() const { return std::max(block_.shadow_config.w, 1); }
     // The shadow textures bound (0 if none).
     GLuint map_texture() const { return map_texture_; }
     GLuint cube_texture() const { return cube_texture_; }
@@ -75,6 +84,7 @@ private:
     gl::Sampler compare_sampler_;
     LightBlockStd140 block_{};
     std::vector<LightDataStd430> lights_;
+    std::vector<LightDataStd430> cascade_records_;
     GLuint map_texture_ = 0, cube_texture_ = 0;
 };
 

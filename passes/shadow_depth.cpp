@@ -1,24 +1,36 @@
-// ShadowDepth: one instance per shadow-casting directional or spot light (`"repeat":
-// "shadow_lights"`). Renders the scene's depth from the light into its layer of the
-// `shadow_map[]` array: an orthographic frustum fitted to the scene bounds for a directional
-// light (fitted to what the camera sees, "fit": "view", passes/shadow_fit.h: the receivers in
-// the view up to `shadow_distance`, every caster towards the light, texel-snapped; or to the
-// whole scene's bounds, "scene"), the cone's perspective frustum for a spot light (linear depth
-// along its axis). Records in FrameData::shadows[light] what a receiver needs.
+// ShadowDepth: one instance per shadow-casting spot light and per cascade of a shadow-casting
+// directional light (`"repeat": "shadow_lights"`, passes/shadow_sets.h). Renders the scene's
+// depth from the light into its layer of the `shadow_map[]` array: an orthographic frustum for a
+// directional light, fitted to what the camera sees ("fit": "view", passes/shadow_fit.h: the
+// receivers in the view up to `shadow_distance`, every caster towards the light, texel-snapped;
+// with cascades, the cascade's slice of that depth by the practical split `cascade_lambda`) or
+// to the whole scene's bounds ("scene"); the cone's perspective frustum for a spot light (linear
+// depth along its axis). Records in FrameData::shadows[light] what a receiver needs.
 #include <algorithm>
 
 #include "passes/pass_common.h"
 #include "passes/shadow_draw.h"
 #include "passes/shadow_fit.h"
 #include "passes/shadow_local_fit.h"
+#include "passes/shadow_sets.h"
 
 namespace facet::passes {
 namespace {
 
+float texel_of(const ShadowFit& fit, const graph::TextureView& map) {
+    return std::max(fit.extent.x / float(std::max(map.desc.width, 1)),
+                    fit.extent.y / float(std::max(map.desc.height, 1)));
+}
+
+ViewVolume frame_view(const graph::FrameData& frame) {
+    const float aspect =
+        frame.screen.height > 0 ? float(frame.screen.width) / float(frame.screen.height) : 1.0f;
+    return view_volume(frame.camera, aspect);
+}
+
 ShadowFit fit_for(const graph::FrameData& frame, const graph::ParamSet& params, const glm::vec3& dir, int res) {
     if (params.get_enum("fit") == "scene") return fit_directional_shadow(frame.scene->bounds, dir, res);
-    const float aspect = frame.screen.height > 0 ? float(frame.screen.width) / float(frame.screen.height) : 1.0f;
-    const ViewVolume view = view_volume(frame.camera, aspect);
+    const ViewVolume view = frame_view(frame);
     // One map: the first (and only) cascade of [znear, shadow_distance].
     const float distance = params.get_float("shadow_distance");
     return fit_directional_shadow_to_view(frame.scene->bounds, dir, view, view.znear, distance, res);
@@ -37,7 +49,8 @@ public:
         const graph::TextureView* out = ctx.output("depth");
         // The scene light this instance stands for, not the instance number: with lights
         // [A casting no shadow, B casting] instance 0 renders B.
-        const int light = ctx.element();
+        const int element = ctx.element();
+        const int light = element < 0 ? -1 : element_light(element);
         if (!out || !frame.scene || light < 0 || light >= int(frame.scene->lights.size())) return;
         if (int(frame.shadows.size()) < int(frame.scene->lights.size()))
             frame.shadows.resize(frame.scene->lights.size());
@@ -47,35 +60,66 @@ public:
         const int res = std::max(out->desc.width, out->desc.height);
         const bool spot = l.type == LightType::Spot;
 
+        // Cascades: only of a directional light fitted to the view (the scene fit has one box).
+        const int cascades = spot || params.get_enum("fit") == "scene" ? 1 : cascade_count(l);
+        const int cascade = element_cascade(element);
+        if (cascade >= cascades) return; // a stale element (the plan follows the scene's lights)
+
         graph::ShadowView& sv = frame.shadows[std::size_t(light)];
-        sv = graph::ShadowView{};
-        sv.valid = true;
-        sv.light_dir = glm::normalize(glm::dot(l.direction, l.direction) > 0.0f ? l.direction
-                                                                               : glm::vec3(0, -1, 0));
-        sv.bias_constant = params.get_float("bias_constant");
-        sv.bias_slope = params.get_float("bias_slope");
-        sv.bias_normal = params.get_float("bias_normal");
-        sv.map = *out;
+        if (cascade == 0) {
+            // Cascade 0 (or the only map) owns the record; later cascades only add theirs.
+            std::vector<graph::ShadowView::Cascade> kept = std::move(sv.cascades);
+            sv = graph::ShadowView{};
+            if (cascades > 1) sv.cascades = std::move(kept);
+        }
+        sv.cascades.resize(cascades > 1 ? std::size_t(cascades) : 0);
+        glm::mat4 view_proj;
+        if (cascade == 0) {
+            sv.valid = true;
+            sv.light_dir = glm::normalize(
+                glm::dot(l.direction, l.direction) > 0.0f ? l.direction : glm::vec3(0, -1, 0));
+            sv.bias_constant = params.get_float("bias_constant");
+            sv.bias_slope = params.get_float("bias_slope");
+            sv.bias_normal = params.get_float("bias_normal");
+            sv.map = *out;
+        }
         if (spot) {
             const LocalShadowFit fit = fit_spot_shadow(frame.scene->bounds, l, res);
-            sv.light_view_proj = fit.view_proj;
+            sv.light_view_proj = view_proj = fit.view_proj;
             sv.perspective = true;
             sv.near = fit.near;
             sv.depth_range = fit.far - fit.near;
             sv.texel_world = fit.texel_per_distance;
-        } else {
+        } else if (cascades == 1) {
             const ShadowFit fit = fit_for(frame, params, l.direction, res);
-            sv.light_view_proj = fit.view_proj;
-            sv.texel_world = std::max(fit.extent.x / float(std::max(out->desc.width, 1)),
-                                      fit.extent.y / float(std::max(out->desc.height, 1)));
+            sv.light_view_proj = view_proj = fit.view_proj;
+            sv.texel_world = texel_of(fit, *out);
             sv.depth_range = fit.depth_range;
+        } else {
+            // Every cascade computes the same splits (a pure function of the view and params)
+            // and renders its own slice; the depth range is the scene's for every slice.
+            const ViewVolume view = frame_view(frame);
+            const CascadeFit fits = fit_cascades(frame.scene->bounds, l.direction, view,
+                                                 params.get_float("shadow_distance"), cascades,
+                                                 params.get_float("cascade_lambda"), res);
+            const ShadowFit& fit = fits.boxes[std::size_t(cascade)];
+            graph::ShadowView::Cascade& c = sv.cascades[std::size_t(cascade)];
+            c.light_view_proj = view_proj = fit.view_proj;
+            c.texel_world = texel_of(fit, *out);
+            c.split_far = fits.splits[std::size_t(cascade) + 1];
+            c.map = *out;
+            if (cascade == 0) {
+                sv.light_view_proj = c.light_view_proj;
+                sv.texel_world = c.texel_world;
+                sv.depth_range = fit.depth_range;
+            }
         }
         if (!frame.gpu) return;
 
         const GLuint program = spot ? linear_.id() : ortho_.id();
         // Spot maps write linear depth from the shader: their slope bias is added there.
         begin_shadow_depth(spot ? 0.0f : sv.bias_slope);
-        glProgramUniformMatrix4fv(program, 0, 1, GL_FALSE, &sv.light_view_proj[0][0]);
+        glProgramUniformMatrix4fv(program, 0, 1, GL_FALSE, &view_proj[0][0]);
         if (spot) {
             glProgramUniform4f(program, 2, 1.0f, sv.near, 1.0f / sv.depth_range, sv.bias_slope);
             glProgramUniform3fv(program, 3, 1, &l.position[0]);
@@ -98,9 +142,11 @@ graph::PassType declare_ShadowDepth() {
     using namespace graph;
     PassType t;
     t.name = "ShadowDepth";
-    t.help = "Depth map of one directional light (orthographic, fitted to the view or the scene bounds) or "
-             "spot light (its cone's perspective) (use with \"repeat\": \"shadow_lights\"; the maps "
-             "are the layers of one array)";
+    t.help = "Depth map of one directional light or one of its cascades (orthographic, fitted to "
+             "the view or "
+             "the scene bounds) or spot light (its cone's perspective) (use with \"repeat\": "
+             "\"shadow_lights\"; "
+             "the maps are the layers of one array)";
     SlotDecl depth = depth_output("depth", OutputInit::Clear, "the light's depth map (depth32f, resolution²)");
     depth.samples = SampleReq::Single;
     depth.default_desc = [](const ParamSet& p) {
@@ -122,6 +168,11 @@ graph::PassType declare_ShadowDepth() {
                                    "fit view: receivers up to this view depth are in the map; beyond it they may fall "
                                    "outside (lit). World units; 0, or anything not beyond the near plane, = the "
                                    "camera's far plane"));
+    t.params.push_back(
+        param_float("cascade_lambda", 0.75f, 0.0, 1.0,
+                    "directional lights with cascades (Light::shadow_cascades, --shadow-cascades): "
+                    "the practical split of [near, shadow_distance], 1 = logarithmic, 0 = uniform "
+                    "(fit view only; fit scene renders one map)"));
     t.params.push_back(param_float("bias_constant", 0.5f, 0.0, 100.0,
                                    "constant depth bias along the light, in shadow texels (applied by the receiver)"));
     t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,

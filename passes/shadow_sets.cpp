@@ -1,33 +1,45 @@
 #include "passes/shadow_sets.h"
 
-namespace facet::passes {
-namespace {
+#include <algorithm>
 
-template <typename Keep> std::vector<int> casters(const Scene* scene, Keep keep) {
+namespace facet::passes {
+
+int cascade_count(const Light& light) {
+    return light.type == LightType::Directional
+               ? std::clamp(light.shadow_cascades, 1, kMaxShadowCascades)
+               : 1;
+}
+
+std::vector<int> map_shadow_lights(const Scene* scene) {
     std::vector<int> out;
     if (!scene) return out;
-    for (std::size_t i = 0; i < scene->lights.size(); ++i)
-        if (scene->lights[i].casts_shadow && keep(scene->lights[i].type)) out.push_back(int(i));
+    for (std::size_t i = 0; i < scene->lights.size(); ++i) {
+        const Light& l = scene->lights[i];
+        if (!l.casts_shadow || l.type == LightType::Point) continue;
+        for (int c = 0; c < cascade_count(l); ++c)
+            out.push_back(shadow_element(int(i), c));
+    }
     return out;
 }
 
-}  // namespace
-
-std::vector<int> map_shadow_lights(const Scene* scene) {
-    return casters(scene, [](LightType t) { return t != LightType::Point; });
-}
-
 std::vector<int> cube_shadow_lights(const Scene* scene) {
-    return casters(scene, [](LightType t) { return t == LightType::Point; });
+    std::vector<int> out;
+    if (!scene) return out;
+    for (std::size_t i = 0; i < scene->lights.size(); ++i)
+        if (scene->lights[i].casts_shadow && scene->lights[i].type == LightType::Point)
+            out.push_back(int(i));
+    return out;
 }
 
 std::vector<graph::RepeatSet> shadow_repeat_sets() {
     return {
-        {kShadowLightsSet, "directional and spot lights that cast shadows (a scene light each)",
+        {kShadowLightsSet,
+         "directional and spot lights that cast shadows (a scene light each; a directional light "
+         "once per cascade)",
          map_shadow_lights},
         {kPointShadowLightsSet, "point lights that cast shadows (a scene light each)",
          cube_shadow_lights},
     };
 }
 
-}  // namespace facet::passes
+} // namespace facet::passes

@@ -197,7 +197,12 @@ struct Light {
     float inner_cone_angle = 0.0f;
     float outer_cone_angle = 0.7853981634f;
     bool casts_shadow = true;
+    // Directional casters: how many cascaded shadow maps split the view's depth (1..4; 1 = one
+    // map fitted to the view up to ShadowDepth's shadow_distance). Each cascade is an element of
+    // the host's "shadow_lights" set (passes/shadow_sets.h), a layer of the shadow array.
+    int shadow_cascades = 1;
 };
+inline constexpr int kMaxShadowCascades = 4;
 // The old name, from when Facet had only directional lights.
 using DirectionalLight = Light;
 

@@ -5,6 +5,7 @@
 //   [0, n_map)               directional and spot lights with a 2D map (layer in u_shadow_maps)
 //   [n_map, n_map + n_cube)  point lights with a cube map (cube in u_shadow_cubes)
 //   [.., + n_plain)          lights without a shadow
+//   [total, ..)              cascades 1.. of cascaded directional lights (common/shadow.glsl)
 #ifndef FACET_LIGHTS_GLSL
 #define FACET_LIGHTS_GLSL
 
@@ -23,12 +24,17 @@ struct LightData {
     vec4 shadow_params;   // x: texel size (world; spot and point: per unit of distance),
                           // y: 1 / depth range (world), z: constant bias (texels),
                           // w: normal-offset bias (texels)
+    vec4 cascade;         // cascaded directional maps: x = count (0 or 1: one map), y = the
+                          // record of cascade 1 (cascades 1.. follow the lights, beyond total)
+    vec4 cascade_far;     // the view depth where cascade k's slice ends
 };
 
 layout(std140, binding = 3) uniform LightBlock {
     ivec4 u_light_config;   // x: n_map, y: n_cube, z: n_plain, w: total
-    ivec4 u_shadow_config;  // x: filter (0 hard, 1 pcf, 2 poisson), y: radius (texels), z: Poisson taps
+    ivec4 u_shadow_config;  // x: filter (0 hard, 1 pcf, 2 poisson), y: radius (texels), z: Poisson taps,
+                            // w: the most cascades of a light
     vec4 u_ambient;         // x: constant ambient factor (× albedo × AO)
+    vec4 u_view_depth;      // view depth of p = dot(xyz, p) + w
 };
 
 layout(std430, binding = 4) readonly buffer LightBuffer {

@@ -144,6 +144,27 @@ float shadow_map_visibility(LightData l, vec3 p, vec3 geom_normal, vec3 L, vec2 
     return shadow_filter_2d(uv, l.cone.z, z, pixel);
 }
 
+// Cascaded directional maps: the record (index into u_lights) whose map holds p for light
+// record i, picked by p's view depth: cascade k covers (cascade_far[k-1], cascade_far[k]], each
+// map fitted to its slice's bounding sphere, so consecutive slices meet with no gap. The choice
+// is an index, not a branch: every cascade is a layer of u_shadow_maps, read by one lookup.
+// FACET_SHADOW_CASCADES (a variant define, the most cascades of a light this frame) bounds the
+// loop; without it a light has its one map and the lookup is exactly what it always was.
+#if defined(FACET_SHADOW_CASCADES) && FACET_SHADOW_CASCADES > 1
+int shadow_cascade(int i, vec3 p) {
+    vec4 c = u_lights[i].cascade;
+    vec4 far = u_lights[i].cascade_far;
+    float depth = dot(u_view_depth.xyz, p) + u_view_depth.w;
+    int k = 0;
+    for (int j = 0; j < FACET_SHADOW_CASCADES - 1; ++j)
+        k += (float(j + 1) < c.x && depth > far[j]) ? 1 : 0;
+    return k == 0 ? i : int(c.y) + k - 1;
+}
+#define SHADOW_MAP_RECORD(i, p) u_lights[shadow_cascade(i, p)]
+#else
+#define SHADOW_MAP_RECORD(i, p) u_lights[i]
+#endif
+
 // --- cube maps (cube `layer` of u_shadow_cubes; depth = distance to the light / far) ---
 
 float shadow_cube_tap(vec3 dir, float layer, float z) {

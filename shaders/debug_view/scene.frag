@@ -50,7 +50,7 @@ void main() {
         for (int i = 0; i < u_light_config.w; ++i) {
             vec3 L;
             vec3 E = light_incident(u_lights[i], v_world_pos, L);
-            float vis = i < n_map ? shadow_map_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
+            float vis = i < n_map ? shadow_map_visibility(SHADOW_MAP_RECORD(i, v_world_pos), v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
                       : i < n_map + n_cube
                           ? shadow_cube_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
                           : 1.0;

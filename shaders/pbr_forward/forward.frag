@@ -91,7 +91,7 @@ void main() {
         vec3 lit = SHADE_LIGHT(m, s.normal, V, L);
         if (!all(equal(lit * E, vec3(0.0))))
             color += lit * E *
-                     shadow_map_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy);
+                     shadow_map_visibility(SHADOW_MAP_RECORD(i, v_world_pos), v_world_pos, s.geom_normal, L, gl_FragCoord.xy);
     }
 #endif
 #ifdef FACET_CUBE_LIGHTS

@@ -29,7 +29,7 @@ void main() {
         vec3 L;
         light_incident(u_lights[i], v_world_pos, L);
         float vis = dot(s.geom_normal, L) > 0.0
-                        ? shadow_map_visibility(u_lights[i], v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
+                        ? shadow_map_visibility(SHADOW_MAP_RECORD(i, v_world_pos), v_world_pos, s.geom_normal, L, gl_FragCoord.xy)
                         : 0.0;
         if (k < 8) v[k] = vis;
     }

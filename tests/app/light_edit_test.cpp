@@ -148,6 +148,16 @@ TEST_CASE("the Host recompiles when the light count, kinds or shadow casters cha
     CHECK(host.lights_changed());
     CHECK(host.plan().options.repeat_sets.at("shadow_lights") == 2);
     CHECK_FALSE(host.lights_changed());
+
+    // Cascades (the panel's slider): a ShadowDepth instance and map layer per cascade.
+    REQUIRE(lights[0].type == LightType::Directional);
+    lights[0].shadow_cascades = 3;
+    CHECK(host.lights_changed());
+    CHECK(host.plan().options.repeat_sets.at("shadow_lights") == 4);
+    CHECK(host.plan().find_pass("shadow[3]") >= 0);
+    lights[0].shadow_cascades = 1;
+    CHECK(host.lights_changed());
+    CHECK(host.plan().options.repeat_sets.at("shadow_lights") == 2);
 }
 
 TEST_CASE("facet info lists every light with kind, intensity and range; bad lights exit 2") {

@@ -135,3 +135,22 @@ TEST_CASE("bad --point-light / --spot-light values: exit 2 naming the option and
         }
     }
 }
+
+TEST_CASE("--shadow-cascades: every directional light's cascade count, 1..4; bad values exit 2") {
+    Scene s = load_scene(
+        setup_of({"--shadow-cascades", "3", "--light", "30,40,3", "--spot-light", "0,3,0,0,0,0"}));
+    REQUIRE(s.lights.size() == 2);
+    CHECK(s.lights[0].shadow_cascades == 3);
+    CHECK(load_scene(setup_of({})).lights.front().shadow_cascades == 1); // the default: one map
+    CHECK(load_scene(setup_of({"--shadow-cascades", "4"})).lights.front().shadow_cascades == 4);
+    for (const char* bad : {"0", "5", "-1", "two", "2.5", ""}) {
+        const auto r = test::run_facet({"render", "--shadow-cascades", bad});
+        CHECK_MESSAGE(r.code == 2, bad);
+        CHECK(r.err.rfind("facet render: --shadow-cascades", 0) == 0);
+        CHECK(r.out.empty());
+    }
+    CHECK(test::run_facet({"render", "--shadow-cascades", "5"}).err ==
+          "facet render: --shadow-cascades 5: must be between 1 and 4\n");
+    CHECK(test::run_facet({"render", "--shadow-cascades", "two"}).err ==
+          "facet render: --shadow-cascades: expected a whole number, got 'two'\n");
+}
