@@ -13,6 +13,7 @@
 
 #include "app/bench.h"
 #include "app/bench_front.h"
+#include "app/bench_light_kinds.h"
 #include "app/bench_measure.h"
 #include "app/bench_progress.h"
 #include "app/bench_shadow_fit.h"
@@ -592,7 +593,11 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
     if (o.graph_cost) run_graph_cost(o, out);
     if (o.scaling) run_scaling(o, progress);
     if (o.stability) run_stability(o, progress);
-    if (o.shadow_fit) run_shadow_fit(o.out_dir, o.quick ? graph::Extent{320, 180} : graph::Extent{640, 360}, out);
+    if (o.shadow_fit) {
+        const graph::Extent fit_size = o.quick ? graph::Extent{320, 180} : graph::Extent{640, 360};
+        run_shadow_fit(o.out_dir, fit_size, out);
+        run_light_kinds(o.out_dir, fit_size, out);
+    }
     out << "bench: done in " << Progress::format_duration(std::chrono::duration<double>(Clock::now() - t0).count())
         << "; CSV in " << o.out_dir.string() << "\n";
     if (o.plot) {

@@ -23,26 +23,45 @@ const CommandSpec& bench_spec() {
                       "bench --resummarize [--out DIR] [--scene NAME]...",
                       "bench --retime R [--frames N] [--out DIR] [--scene NAME]..."};
         s.options = {
-            {"--quick", "", "4 sweep points, built-in scene, 480x270, small stability/IBL runs, no scaling or assets"},
-            {"--out", "DIR", "where the CSV files, summary_<scene>.md and PNG charts go (default docs/bench)"},
+            {"--quick", "",
+             "4 sweep points, built-in scene, 480x270, small stability/IBL runs, no scaling or "
+             "assets"},
+            {"--out", "DIR",
+             "where the CSV files, summary_<scene>.md and PNG charts go (default docs/bench)"},
             {"--size", "WxH", "image size of the sweep and the graph cost (default 1280x720)"},
-            {"--frames", "N", "timed frames per sweep point, at least 20 (default 20); the median is reported"},
+            {"--frames", "N",
+             "timed frames per sweep point, at least 20 (default 20); the median is reported"},
             {"--warmup", "N", "untimed frames before them (default 5)"},
             {"--scaling-frames", "N", "timed frames per point of the scaling series (default 20)"},
-            {"--scene", "NAME", "sweep only this scene: builtin, damaged_helmet, sci_fi_case", true},
-            {"--asset-quick", "", "only the 4 --quick points (not all 48) on DamagedHelmet and the sci-fi case"},
-            {"--no-sweep", "", "skip the shadow resolution {512..4096} x filter {hard, pcf3, pcf5, poisson16} x "
-                               "MSAA {1,2,4} sweep"},
-            {"--no-scaling", "", "skip the series: frame time against 0.25-8 megapixels, 0-8 lights, 10k-2M triangles"},
-            {"--no-graph-cost", "", "skip compile time, executor overhead and transient memory with/without aliasing"},
-            {"--no-stability", "", "skip acne/leak against elevation and error against shadow resolution"},
-            {"--no-shadow-fit", "", "skip the model on a large ground: shadow-mask mismatch with ShadowDepth fit "
-                                    "scene against view (shadow_fit.csv, shadow_fit.png)"},
-            {"--no-ibl", "", "skip the IBL precompute timing (each 1k HDR, cold and cached) and the prefilter convergence"},
+            {"--scene", "NAME", "sweep only this scene: builtin, damaged_helmet, sci_fi_case",
+             true},
+            {"--asset-quick", "",
+             "only the 4 --quick points (not all 48) on DamagedHelmet and the sci-fi case"},
+            {"--no-sweep", "",
+             "skip the shadow resolution {512..4096} x filter {hard, pcf3, pcf5, poisson16} x "
+             "MSAA {1,2,4} sweep"},
+            {"--no-scaling", "",
+             "skip the series: frame time against 0.25-8 megapixels, 0-8 lights, 10k-2M triangles"},
+            {"--no-graph-cost", "",
+             "skip compile time, executor overhead and transient memory with/without aliasing"},
+            {"--no-stability", "",
+             "skip acne/leak against elevation and error against shadow resolution"},
+            {"--no-shadow-fit", "",
+             "skip the model on a large ground: shadow-mask mismatch with ShadowDepth fit "
+             "scene against view (shadow_fit.csv, shadow_fit.png), with 1-4 cascades "
+             "(shadow_cascades.csv), and of a directional, spot and point light "
+             "(shadow_kinds.csv)"},
+            {"--no-ibl", "",
+             "skip the IBL precompute timing (each 1k HDR, cold and cached) and the prefilter "
+             "convergence"},
             {"--no-assets", "", "only the built-in scene (not DamagedHelmet and the sci-fi case)"},
             {"--no-plot", "", "write the CSV files only (no scripts/plot_bench.py)"},
-            {"--resummarize", "", "measure nothing: Pareto columns, summaries and charts again from the sweep CSVs in --out"},
-            {"--retime", "R", "time every point of the sweep CSVs in --out again: R interleaved rounds, --frames in all"},
+            {"--resummarize", "",
+             "measure nothing: Pareto columns, summaries and charts again from the sweep CSVs in "
+             "--out"},
+            {"--retime", "R",
+             "time every point of the sweep CSVs in --out again: R interleaved rounds, --frames in "
+             "all"},
         };
         s.notes =
             "Each sweep point is timed without measuring passes (wall clock of a frame + glFinish, median, with\n"

@@ -520,6 +520,8 @@ ojson size_json(const SizeSpec& s) {
         return ojson::array({s.width, s.height});
     case SizeSpec::Kind::Scale:
         return ojson{{"scale", s.scale}};
+    case SizeSpec::Kind::ScreenPow2:
+        return ojson{{"screen_pow2", ojson::array({s.scale, s.width, s.height})}};
     }
     return "screen";
 }

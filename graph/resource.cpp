@@ -88,6 +88,15 @@ ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
         r.height = scaled(screen.height);
         break;
     }
+    case SizeSpec::Kind::ScreenPow2: {
+        const double m = double(std::max({screen.width, screen.height, 1})) * desc.size.scale;
+        int p = 1;
+        while (double(p) < m && p < (1 << 30))
+            p <<= 1;
+        r.width = r.height =
+            std::clamp(p, desc.size.width, std::max(desc.size.width, desc.size.height));
+        break;
+    }
     }
     // Beyond the chain is the compiler's error (E026); here it is only kept in range.
     r.mips = desc.mips == kFullMipChain ? full_mip_count(r.width, r.height)

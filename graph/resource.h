@@ -20,9 +20,12 @@ int bytes_per_pixel(Format f);
 
 // "screen", [w, h] or {"scale": s}.
 struct SizeSpec {
-    enum class Kind { Screen, Fixed, Scale } kind = Kind::Screen;
-    int width = 0, height = 0;  // Fixed
-    double scale = 1.0;         // Scale (of the screen)
+    // ScreenPow2: a square whose side follows the screen, the next power of two of
+    // max(width, height) × scale, clamped to [width, height] (the smallest and largest side).
+    // Only pass types declare it (a shadow map at "auto" resolution); the file cannot.
+    enum class Kind { Screen, Fixed, Scale, ScreenPow2 } kind = Kind::Screen;
+    int width = 0, height = 0; // Fixed; ScreenPow2: the clamp
+    double scale = 1.0;        // Scale (of the screen); ScreenPow2: of the screen's larger side
     bool operator==(const SizeSpec&) const = default;
 };
 

@@ -83,16 +83,30 @@ graph::PassType declare_PointShadowDepth() {
     depth.default_desc = [](const ParamSet& p) {
         ResourceDesc d;
         d.format = Format::Depth32F;
-        const int r = p.has("resolution") ? p.get_int("resolution") : 512;
-        d.size.kind = SizeSpec::Kind::Fixed;
-        d.size.width = r;
-        d.size.height = r;
+        if (p.has("resolution_mode") && p.get_enum("resolution_mode") == "auto") {
+            // A face spans 90°: half the output's larger side, to a power of two, 128..2048.
+            d.size.kind = SizeSpec::Kind::ScreenPow2;
+            d.size.scale = 0.5;
+            d.size.width = 128;
+            d.size.height = 2048;
+        } else {
+            const int r = p.has("resolution") ? p.get_int("resolution") : 512;
+            d.size.kind = SizeSpec::Kind::Fixed;
+            d.size.width = r;
+            d.size.height = r;
+        }
         d.layers = 6;
         d.cube = true;
         return d;
     };
     t.slots.push_back(std::move(depth));
-    t.params.push_back(param_int("resolution", 512, 16, 8192, "width and height of each cube face (texels)"));
+    t.params.push_back(
+        param_int("resolution", 512, 16, 8192,
+                  "width and height of each cube face (texels; resolution_mode fixed)"));
+    t.params.push_back(
+        param_enum("resolution_mode", "fixed", {"fixed", "auto"},
+                   "fixed = `resolution`; auto = follows the output: the next power of two of half "
+                   "max(width, height), clamped to 128..2048 (320x180 -> 256, 1280x720 -> 1024)"));
     t.params.push_back(param_float("bias_constant", 1.0f, 0.0, 100.0,
                                    "constant bias along the light ray, in texels at the receiver (applied by the receiver)"));
     t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,

@@ -152,6 +152,13 @@ graph::PassType declare_ShadowDepth() {
     depth.default_desc = [](const ParamSet& p) {
         ResourceDesc d;
         d.format = Format::Depth32F;
+        if (p.has("resolution_mode") && p.get_enum("resolution_mode") == "auto") {
+            // passes/shadow_fit.h auto_shadow_resolution: 320×180 → 512², 1280×720 → 2048².
+            d.size.kind = SizeSpec::Kind::ScreenPow2;
+            d.size.width = kAutoShadowMin;
+            d.size.height = kAutoShadowMax;
+            return d;
+        }
         const int r = p.has("resolution") ? p.get_int("resolution") : 2048;
         d.size.kind = SizeSpec::Kind::Fixed;
         d.size.width = r;
@@ -159,7 +166,12 @@ graph::PassType declare_ShadowDepth() {
         return d;
     };
     t.slots.push_back(std::move(depth));
-    t.params.push_back(param_int("resolution", 2048, 16, 16384, "shadow map width and height (texels)"));
+    t.params.push_back(param_int("resolution", 2048, 16, 16384,
+                                 "shadow map width and height (texels; resolution_mode fixed)"));
+    t.params.push_back(
+        param_enum("resolution_mode", "fixed", {"fixed", "auto"},
+                   "fixed = `resolution`; auto = follows the output: the next power of two of "
+                   "max(width, height), clamped to 256..4096 (320x180 -> 512, 1280x720 -> 2048)"));
     t.params.push_back(param_enum("fit", "view", {"view", "scene"},
                                   "directional light frustum: view = the receivers the camera sees up to "
                                   "shadow_distance (and every caster towards the light), texel-snapped; scene = "

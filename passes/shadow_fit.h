@@ -83,7 +83,9 @@ CascadeFit fit_cascades(const Bounds& world_bounds, const glm::vec3& direction, 
                         float shadow_distance, int count, float lambda, int resolution);
 
 // A shadow map size that follows the output: the next power of two of max(width, height),
-// clamped to [lo, hi] (320×180 → 512, 1280×720 → 2048, 3840×2160 → 4096).
-int auto_shadow_resolution(int width, int height, int lo = 256, int hi = 4096);
+// clamped to [lo, hi] (320×180 → 512, 1280×720 → 2048, 3840×2160 → 4096). ShadowDepth's
+// resolution_mode auto is this (graph SizeSpec::Kind::ScreenPow2 with the same clamp).
+inline constexpr int kAutoShadowMin = 256, kAutoShadowMax = 4096;
+int auto_shadow_resolution(int width, int height, int lo = kAutoShadowMin, int hi = kAutoShadowMax);
 
 }  // namespace facet::passes

@@ -7,6 +7,8 @@
 
 #include <doctest/doctest.h>
 
+#include "graph/params.h"
+#include "passes/registry.h"
 #include "passes/shadow_fit.h"
 #include "passes/shadow_sets.h"
 #include "tests/support/tolerance.h"
@@ -163,4 +165,30 @@ TEST_CASE("shadow cascades: orbiting, every cascade keeps a fixed world point in
     // one's slice, [~10, 40], spans most of the 50-unit ground and may stay put.
     CHECK(moved[0] > 3);
     CHECK(moved[1] > 3);
+}
+
+TEST_CASE("ShadowDepth defaults: shadow_distance 0 = the camera's far plane, one cascade, a fixed "
+          "2048² map") {
+    // The decision (README "Lights"): shadow_distance stays 0, the camera's far plane. The view
+    // fit then equals the whole-scene fit whenever the view holds the scene (the shipped
+    // pipelines' reference images, shadow_fit_test.cpp and stability_shadow_fit_test.cpp), and
+    // a scene much larger than the model is the cascades' case: they split [near, far] so the
+    // near slice gets fine texels without a distance tuned per scene.
+    const graph::PassType* t = passes::builtin_registry().find("ShadowDepth");
+    REQUIRE(t);
+    auto def = [&](const char* name) -> const graph::ParamValue& {
+        for (const auto& p : t->params)
+            if (p.name == name) return p.default_value;
+        FAIL("no param " << name);
+        throw 0;
+    };
+    CHECK(graph::format_value(def("shadow_distance")) == "0");
+    CHECK(graph::format_value(def("cascade_lambda")) == "0.75");
+    CHECK(graph::format_value(def("resolution_mode")) == "fixed");
+    CHECK(graph::format_value(def("resolution")) == "2048");
+    CHECK(Light{}.shadow_cascades == 1);
+    // Distance 0 with cascades: the last slice ends at the far plane.
+    const passes::ViewVolume v = orbit(20.0f);
+    const passes::CascadeFit c = passes::fit_cascades(kLargeGround, kSun, v, 0.0f, 3, 0.75f, 1024);
+    CHECK(c.splits.back() == v.zfar);
 }
