@@ -39,16 +39,21 @@ Scene light_kind_scene(const std::string& kind) {
     return s;
 }
 
-KindResult measure_light_kind(const std::string& kind, graph::Extent size) {
+KindResult measure_light_kind(const std::string& kind, graph::Extent size, int cube_res) {
     Scene scene = light_kind_scene(kind);
     const Camera cam = scene.cameras.front();
     Renderer r(std::move(scene), cam);
     const std::vector<Image> exact = reference_visibility(r, size);
     const SweepPoint p{2048, "pcf3", 1};
+    graph::PipelineDesc d = point_desc(p);
+    set(d, "point_shadow.resolution=" + std::to_string(cube_res));
+    r.use(with_mask(d, p), size);
+    r.render();
+    const auto vis = r.read_visibility("bench_mask", compared_lights(r.scene()));
     KindResult res;
     res.kind = kind;
-    res.shadow_res = kind == "point" ? 512 : p.shadow_res; // PointShadowDepth's default faces
-    res.mismatch_pct = mask_mismatch(r, p, size, exact).percent;
+    res.shadow_res = kind == "point" ? cube_res : p.shadow_res;
+    res.mismatch_pct = metrics::shadow_mismatch(vis, exact).percent;
     return res;
 }
 
@@ -81,8 +86,10 @@ void run_light_kinds(const std::filesystem::path& out_dir, graph::Extent size, s
     };
     std::ofstream kinds = open("shadow_kinds.csv");
     kinds << "scene,kind,shadow_res,width,height,mismatch_pct\n";
-    for (const char* kind : {"directional", "spot", "point"}) {
-        const KindResult k = measure_light_kind(kind, size);
+    const std::pair<const char*, int> cases[] = {
+        {"directional", 512}, {"spot", 512}, {"point", 512}, {"point", 2048}};
+    for (const auto& [kind, cube_res] : cases) {
+        const KindResult k = measure_light_kind(kind, size, cube_res);
         kinds << "builtin," << k.kind << "," << k.shadow_res << "," << size.width << ","
               << size.height << "," << std::setprecision(4) << k.mismatch_pct << "\n";
         out << "bench: shadow kinds, " << k.kind << " (" << k.shadow_res << "): mismatch "

@@ -28,7 +28,8 @@ struct KindResult {
     int shadow_res = 0; // 2D map side, or cube face side
     double mismatch_pct = 0.0;
 };
-KindResult measure_light_kind(const std::string& kind, graph::Extent size);
+// `cube_res`: PointShadowDepth's face size (the default pipeline's: 512).
+KindResult measure_light_kind(const std::string& kind, graph::Extent size, int cube_res = 512);
 
 struct CascadeResult {
     int cascades = 1;

@@ -37,6 +37,15 @@ graph::PipelineDesc with_mask(graph::PipelineDesc d, const SweepPoint& p) {
     maps.array = true;
     out.resource = "bench_mask";
     mask.inputs["shadow_maps"] = maps;
+    // Point lights' cubes too, when the pipeline renders them (without, a point light's mask
+    // was "unshadowed": its whole shadow counted as mismatch).
+    if (std::any_of(d.passes.begin(), d.passes.end(),
+                    [](const graph::PassDesc& p) { return p.type == "PointShadowDepth"; })) {
+        graph::SlotRef cubes;
+        cubes.resource = "shadow_cube";
+        cubes.array = true;
+        mask.inputs["shadow_cubes"] = cubes;
+    }
     mask.outputs["mask"] = out;
     d.passes.push_back(mask);
     for (auto s : point_sets(p))

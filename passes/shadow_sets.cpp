@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/log.h"
+
 namespace facet::passes {
 
 int cascade_count(const Light& light) {
@@ -16,6 +18,13 @@ std::vector<int> map_shadow_lights(const Scene* scene) {
     for (std::size_t i = 0; i < scene->lights.size(); ++i) {
         const Light& l = scene->lights[i];
         if (!l.casts_shadow || l.type == LightType::Point) continue;
+        if (i >= (std::size_t(1) << kShadowCascadeShift)) {
+            // The element keeps the light index in its low bits: past them it would name another.
+            log::error("light {}: no shadow map, only scene lights 0..{} can cast a directional or "
+                       "spot shadow",
+                       i, (1 << kShadowCascadeShift) - 1);
+            continue;
+        }
         for (int c = 0; c < cascade_count(l); ++c)
             out.push_back(shadow_element(int(i), c));
     }

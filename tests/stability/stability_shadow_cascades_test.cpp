@@ -5,6 +5,7 @@
 // three cascades give the model's slice its own finer map.
 #include <doctest/doctest.h>
 
+#include "app/bench_light_kinds.h"
 #include "app/bench_measure.h"
 #include "app/bench_shadow_fit.h"
 #include "tests/support/gl_fixture.h"
@@ -40,4 +41,26 @@ TEST_CASE("shadow cascades, model on a large ground: 3 cascades match the exact 
     // the model's shadows lit or misplaced: tens of % of the mask).
     CHECK(rf.mismatch_pct < r1.mismatch_pct);
     CHECK(r3.mismatch_pct <= 2.0 * small.mismatch_pct);
+}
+
+TEST_CASE("shadow kinds: a spot and a point light's shadow masks match exact visibility towards "
+          "their position") {
+    // app/bench_light_kinds.h: the built-in scene lit by one light of each kind, the default
+    // maps against ReferenceShadow's rays towards the light's position (spot, point) or along
+    // its direction. Recorded at 640x360 (docs/bench/shadow_kinds.csv): directional 0.045 %,
+    // spot 0.055 %, point 0.18 % (512² faces) and 0.039 % (2048²).
+    test::GlErrorGuard guard;
+    const graph::Extent size{320, 180};
+    const KindResult dir = measure_light_kind("directional", size);
+    const KindResult spot = measure_light_kind("spot", size);
+    const KindResult point = measure_light_kind("point", size, 512);
+    const KindResult fine = measure_light_kind("point", size, 2048);
+    MESSAGE("mismatch: directional " << dir.mismatch_pct << "%, spot " << spot.mismatch_pct
+                                     << "%, point 512 " << point.mismatch_pct << "%, point 2048 "
+                                     << fine.mismatch_pct << "%");
+    // A mask without the light's map (unshadowed) is off by the whole shadow: ~5 % here.
+    CHECK(dir.mismatch_pct < 0.3);
+    CHECK(spot.mismatch_pct < 0.3);
+    CHECK(point.mismatch_pct < 0.6);
+    CHECK(fine.mismatch_pct < point.mismatch_pct);
 }
