@@ -6,23 +6,25 @@
 
 namespace facet::passes {
 
-std::uint8_t ForwardLayers::lobe_bits(const Material& m) {
+std::uint8_t ForwardLayers::lobe_bits(const Material& m, bool transmission) {
     return std::uint8_t((m.uses_specular_ext() ? kSpecular : 0) |
-                        (m.uses_clearcoat() ? kClearcoat : 0) | (m.uses_sheen() ? kSheen : 0));
+                        (m.uses_clearcoat() ? kClearcoat : 0) | (m.uses_sheen() ? kSheen : 0) |
+                        (transmission && m.uses_transmission() ? kTransmission : 0));
 }
 
 ForwardVariant ForwardLayers::with_lobes(ForwardVariant v, std::uint8_t bits) {
     v.specular_ext = (bits & kSpecular) != 0;
     v.clearcoat = (bits & kClearcoat) != 0;
     v.sheen = (bits & kSheen) != 0;
+    v.transmission = (bits & kTransmission) != 0;
     return v;
 }
 
-void ForwardLayers::begin_frame(const Scene& scene) {
+void ForwardLayers::begin_frame(const Scene& scene, bool transmission) {
     lobes_.resize(scene.materials.size());
     any_ = false;
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-        lobes_[i] = lobe_bits(scene.materials[i]);
+        lobes_[i] = lobe_bits(scene.materials[i], transmission);
         any_ = any_ || lobes_[i] != 0;
     }
     ready_.clear();
@@ -56,11 +58,11 @@ void ForwardLayers::bind_sheen_lut() {
 }
 
 std::vector<ForwardVariant> ForwardLayers::scene_variants(const Scene& scene,
-                                                          const ForwardVariant& v) {
+                                                          const ForwardVariant& v, bool transmission) {
     std::vector<std::uint8_t> seen;
     std::vector<ForwardVariant> out;
     for (const Material& m : scene.materials) {
-        const std::uint8_t bits = lobe_bits(m);
+        const std::uint8_t bits = lobe_bits(m, transmission);
         if (!bits || std::find(seen.begin(), seen.end(), bits) != seen.end()) continue;
         seen.push_back(bits);
         out.push_back(with_lobes(v, bits));

@@ -12,13 +12,17 @@
 
 namespace facet::passes {
 
-// The sheen table's unit (common/sheen.glsl): after the layer maps (20-26).
-inline constexpr GLuint kSheenLutUnit = 27;
+// The sheen table's unit (common/sheen.glsl): after the layer maps (20-28).
+inline constexpr GLuint kSheenLutUnit = 30;
+// The scene colour refracting draws sample (common/transmission.glsl).
+inline constexpr GLuint kSceneColorUnit = 31;
 
 class ForwardLayers {
 public:
     // Which lobes each material needs (the panel may have changed a factor since last frame).
-    void begin_frame(const Scene& scene);
+    // `transmission`: the pass has the opaque scene to refract (its scene_color input); without
+    // it a transmissive material shades as opaque.
+    void begin_frame(const Scene& scene, bool transmission);
     // The program for a draw of `material`: `base` (the frame's variant `v`) without lobes, else
     // `build(v with the lobes)`, called once per frame and lobe set (it links and sets uniforms).
     // Makes the result current (glUseProgram) when it changes.
@@ -50,11 +54,14 @@ public:
 
     // Every lobe combination the scene's materials use (prepare() builds them, so that a shader
     // error shows there).
-    static std::vector<ForwardVariant> scene_variants(const Scene& scene, const ForwardVariant& v);
+    static std::vector<ForwardVariant> scene_variants(const Scene& scene, const ForwardVariant& v,
+                                                      bool transmission);
+    // Whether material `m` refracts (PBRForward's "opaque" mode skips those draws).
+    static bool transmits(const Material& m) { return m.uses_transmission(); }
 
 private:
-    static constexpr std::uint8_t kSpecular = 1, kClearcoat = 2, kSheen = 4;
-    static std::uint8_t lobe_bits(const Material& m);
+    static constexpr std::uint8_t kSpecular = 1, kClearcoat = 2, kSheen = 4, kTransmission = 8;
+    static std::uint8_t lobe_bits(const Material& m, bool transmission);
     static ForwardVariant with_lobes(ForwardVariant v, std::uint8_t bits);
     void bind_sheen_lut();
 

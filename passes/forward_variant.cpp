@@ -44,6 +44,7 @@ std::string ForwardVariant::key() const {
     if (v.specular_ext) k += " specular";
     if (v.clearcoat) k += " clearcoat";
     if (v.sheen) k += " sheen";
+    if (v.transmission) k += " transmission";
     return k;
 }
 
@@ -88,6 +89,7 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     if (v.specular_ext) d.defines.push_back("FACET_SPECULAR_EXT");
     if (v.clearcoat) d.defines.push_back("FACET_CLEARCOAT");
     if (v.sheen) d.defines.push_back("FACET_SHEEN");
+    if (v.transmission) d.defines.push_back("FACET_TRANSMISSION");
     add_shadow_defines(v, d);
     return d;
 }

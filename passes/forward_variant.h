@@ -29,6 +29,7 @@ struct ForwardVariant {
     bool specular_ext = false; // FACET_SPECULAR_EXT: KHR_materials_ior / _specular
     bool clearcoat = false;    // FACET_CLEARCOAT
     bool sheen = false;        // FACET_SHEEN
+    bool transmission = false; // FACET_TRANSMISSION: KHR_materials_transmission / _volume
 
     // A key that ignores what the variant does not read (the kernel of an unused filter, the
     // filter when no light has a map), so changing those does not compile another program.

@@ -47,6 +47,18 @@ public:
         use_visibility_ = vis && !vis->fallback && !vis->resources.empty();
         const graph::SlotBinding* ao = ctx.pass.input("ao");
         use_ao_ = ao && !ao->fallback && !ao->resources.empty();
+        const graph::SlotBinding* sc = ctx.pass.input("scene_color");
+        opaque_only_ = enum_index(*ctx.pass.type, ctx.pass.params, "draws") == 1;
+        use_scene_color_ = !opaque_only_ && sc && !sc->fallback && !sc->resources.empty();
+        if (use_scene_color_ && !scene_sampler_) {
+            // Trilinear over the chain (inputs come with one level's filtering: never change
+            // their texture parameters, the memory plan shares them).
+            scene_sampler_ = gl::Sampler("PBRForward/scene colour");
+            glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+            glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
         lights_.create("PBRForward/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         irradiance_view_.reset();
         prefiltered_view_.reset();
@@ -59,7 +71,7 @@ public:
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(forward_program_desc(guess), where_, watched_);
         if (ctx.scene)
-            for (const ForwardVariant& v : ForwardLayers::scene_variants(*ctx.scene, guess))
+            for (const ForwardVariant& v : ForwardLayers::scene_variants(*ctx.scene, guess, use_scene_color_))
                 programs_.get(forward_program_desc(v), where_, watched_);
     }
 
@@ -99,7 +111,12 @@ public:
             glProgramUniform3fv(prog, kLocCameraPos, 1, &eye[0]);
         };
         set_uniforms(p);
-        layers_.begin_frame(*frame.scene);
+        const graph::TextureView* scene_color = use_scene_color_ ? ctx.input("scene_color") : nullptr;
+        layers_.begin_frame(*frame.scene, scene_color != nullptr);
+        if (scene_color) {
+            glBindTextureUnit(kSceneColorUnit, scene_color->texture);
+            glBindSampler(kSceneColorUnit, scene_sampler_.id());
+        }
         if (ibl) {
             glBindTextureUnit(kIblIrradianceUnit, irradiance);
             glBindTextureUnit(kIblPrefilteredUnit, prefiltered);
@@ -131,6 +148,11 @@ public:
         const bool blend_depth_write = params.get_bool("blend_depth_write");
         for (int index : drawer_.order()) {
             const DrawItem& item = draws[std::size_t(index)];
+            // "opaque": the scene that transmissive draws refract, without them.
+            if (opaque_only_ && item.material >= 0 &&
+                std::size_t(item.material) < frame.scene->materials.size() &&
+                ForwardLayers::transmits(frame.scene->materials[std::size_t(item.material)]))
+                continue;
             if (item.alpha_mode == AlphaMode::Blend && !blending) {
                 // Straight alpha over what is behind; coverage accumulates in the alpha channel.
                 glEnable(GL_BLEND);
@@ -147,6 +169,10 @@ public:
             SceneDrawer::draw(*frame.gpu, item, prog);
         }
         layers_.end_frame();
+        if (scene_color) {
+            glBindTextureUnit(kSceneColorUnit, 0);
+            glBindSampler(kSceneColorUnit, 0);
+        }
         glBindVertexArray(0);
         lights_.unbind();
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, 0);
@@ -166,6 +192,9 @@ private:
     SceneDrawer drawer_;
     bool use_visibility_ = false;
     bool use_ao_ = false;
+    bool use_scene_color_ = false;
+    bool opaque_only_ = false;
+    gl::Sampler scene_sampler_;
     CubeView irradiance_view_, prefiltered_view_;
     ForwardLayers layers_;
     std::vector<std::filesystem::path> watched_;
@@ -217,6 +246,15 @@ graph::PassType declare_PBRForward() {
     // Screen-space AO (SSAO → AOBlur): multiplies the ambient / IBL term only, never direct light.
     t.slots.push_back(sampled_input("ao", SlotKind::Color, SampleReq::Single, false, "no AO",
                                     "ambient visibility, one texel per pixel of color (R8: AOBlur's dst)"));
+    // KHR_materials_transmission: the opaque scene, rendered first (this pass type with draws =
+    // "opaque") into a mip chain (GenerateMips), that transmissive draws refract.
+    t.slots.push_back(sampled_input("scene_color", SlotKind::Color, SampleReq::Single, false,
+                                    "transmission shades as opaque",
+                                    "the opaque scene with its mip chain (a PBRForward with draws = "
+                                    "opaque, then GenerateMips), sampled by transmissive draws"));
+    t.params.push_back(param_enum("draws", "all", {"all", "opaque"},
+                                  "all = every draw; opaque = all but the transmissive ones (the scene "
+                                  "they refract; scene_color is not read)"));
     t.params.push_back(param_float("ambient", 0.03f, 0.0, 10.0,
                                    "constant ambient: ambient × albedo × AO (0 turns it off)"));
     t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
@@ -274,6 +312,16 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
             v.specular_ext = (lobes & 1) != 0;
             v.clearcoat = (lobes & 2) != 0;
             v.sheen = (lobes & 4) != 0;
+            all.push_back(forward_program_desc(v));
+        }
+    // KHR_materials_transmission / _volume, alone and with the ior / specular lobe.
+    for (bool ibl : {false, true})
+        for (bool spec : {false, true}) {
+            ForwardVariant v;
+            v.ibl = ibl;
+            v.map_lights = v.cube_lights = v.plain_lights = true;
+            v.specular_ext = spec;
+            v.transmission = true;
             all.push_back(forward_program_desc(v));
         }
     return all;

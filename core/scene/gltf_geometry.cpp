@@ -99,7 +99,9 @@ std::set<int> material_sets(const json& m) {
     static const std::pair<const char*, std::vector<const char*>> kLayered[] = {
         {"KHR_materials_specular", {"specularTexture", "specularColorTexture"}},
         {"KHR_materials_clearcoat", {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}},
-        {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}}};
+        {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}},
+        {"KHR_materials_transmission", {"transmissionTexture"}},
+        {"KHR_materials_volume", {"thicknessTexture"}}};
     if (auto e = m.find("extensions"); e != m.end() && e->is_object())
         for (const auto& [ext, keys] : kLayered)
             if (auto x = e->find(ext); x != e->end() && x->is_object())

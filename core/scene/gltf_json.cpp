@@ -214,7 +214,7 @@ glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 s
 
 namespace {
 
-// KHR_materials_ior, _specular, _clearcoat and _sheen of material `index`. A value outside the
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume of material `index`. A value outside the
 // extension's range is an error naming its JSON pointer (the schema's bounds: Facet would
 // otherwise shade something the file cannot mean, e.g. a negative coat).
 template <class Tex>
@@ -272,6 +272,27 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
         out.sheen_roughness = unit(*o, "KHR_materials_sheen", "sheenRoughnessFactor", 0.0f);
         tex(*o, "sheenColorTexture", out.sheen_color_texture);
         tex(*o, "sheenRoughnessTexture", out.sheen_roughness_texture);
+    }
+    if (const json* o = object("KHR_materials_transmission")) {
+        out.transmission_factor = unit(*o, "KHR_materials_transmission", "transmissionFactor", 0.0f);
+        tex(*o, "transmissionTexture", out.transmission_texture);
+    }
+    if (const json* o = object("KHR_materials_volume")) {
+        const std::string w = base + "KHR_materials_volume";
+        out.thickness_factor = float(r.number(*o, "thicknessFactor", 0.0, w));
+        if (out.thickness_factor < 0.0f)
+            r.fail(log::format("{}/thicknessFactor: must not be negative (is {})", w, out.thickness_factor));
+        tex(*o, "thicknessTexture", out.thickness_texture);
+        // The schema: exclusiveMinimum 0, default +infinity (no absorption).
+        if (o->contains("attenuationDistance")) {
+            out.attenuation_distance = float(r.number(*o, "attenuationDistance", 0.0, w));
+            if (!(out.attenuation_distance > 0.0f))
+                r.fail(log::format("{}/attenuationDistance: must be greater than 0 (is {})", w,
+                                   out.attenuation_distance));
+        }
+        out.attenuation_color = r.vec<3>(*o, "attenuationColor", glm::vec3(1.0f), w);
+        for (int c = 0; c < 3; ++c)
+            in_range(out.attenuation_color[c], log::format("{}/attenuationColor/{}", w, c), 0.0f, 1.0f);
     }
 }
 

@@ -47,6 +47,13 @@ struct GltfMaterialInfo {
     glm::vec3 sheen_color{0.0f};
     float sheen_roughness = 0.0f;
     GltfTextureRef sheen_color_texture, sheen_roughness_texture;
+    // KHR_materials_transmission and KHR_materials_volume.
+    float transmission_factor = 0.0f;
+    GltfTextureRef transmission_texture;
+    float thickness_factor = 0.0f;
+    GltfTextureRef thickness_texture;
+    float attenuation_distance = std::numeric_limits<float>::infinity();
+    glm::vec3 attenuation_color{1.0f};
     // The core properties as the JSON has them: Assimp loads only the materials some primitive
     // uses by default, so one that only a KHR_materials_variants mapping names is built from
     // these (import_assimp.cpp json_material).

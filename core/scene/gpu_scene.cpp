@@ -46,7 +46,8 @@ void set_uv_xform(glm::vec4* xform, int slot, const TextureSlot& ts) {
 // The layer slots in unit order (kFirstLayerUnit + i; common/layers.glsl agrees).
 std::array<const TextureSlot*, kLayerUnitCount> layer_slots(const Material& m) {
     return {&m.specular_texture, &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
-            &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture};
+            &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture,
+            &m.transmission_texture, &m.thickness_texture};
 }
 
 gl::Texture upload_texture(const TextureData& td, std::size_t index, float anisotropy) {
@@ -228,12 +229,21 @@ GpuMaterial make_gpu_material(const Material& m) {
         if (i < 4) {
             g.has2[i] = has;
             g.uv_sets2[i] = uv;
-        } else {
+        } else if (i < 8) {
             g.has3[i - 4] = has;
             g.uv_sets3[i - 4] = uv;
+        } else {
+            g.has4[i - 8] = has;
+            g.uv_sets4[i - 8] = uv;
         }
-        set_uv_xform(g.layer_uv_xform, i, *layers[std::size_t(i)]);
+        // Slot 7 (transmission) and 8 (thickness) continue in layer_uv_xform2.
+        if (i < 7) set_uv_xform(g.layer_uv_xform, i, *layers[std::size_t(i)]);
+        else set_uv_xform(g.layer_uv_xform2, i - 7, *layers[std::size_t(i)]);
     }
+    // Slot 7 sits in has3.w / uv_sets3.w (the loop above put it there).
+    g.layer_transmission = glm::vec4(m.transmission_factor, m.thickness_factor,
+                                     std::isfinite(m.attenuation_distance) ? m.attenuation_distance : 0.0f, 0.0f);
+    g.layer_attenuation = glm::vec4(m.attenuation_color, 0.0f);
     return g;
 }
 
@@ -370,7 +380,8 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         for (TextureSlot* ts : {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness, &m.normal,
                                 &m.occlusion, &m.emissive, &m.specular_glossiness, &m.specular_texture,
                                 &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
-                                &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture})
+                                &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture,
+                                &m.transmission_texture, &m.thickness_texture})
             if (ts->texture >= int(textures_.size())) ts->texture = -1;
         const GpuMaterial g = make_gpu_material(m);
         materials_.push_back(g);
@@ -450,6 +461,7 @@ void GpuScene::update_material(int index, const Material& material) {
     g.has1 = old.has1;
     g.has2 = old.has2;
     g.has3 = old.has3;
+    g.has4 = old.has4;
     materials_[std::size_t(index)] = g;
     glNamedBufferSubData(material_ubo_.id(), GLintptr(index) * ubo_align_, sizeof(GpuMaterial), &g);
 }

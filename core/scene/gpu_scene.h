@@ -35,12 +35,20 @@ struct GpuMaterial {
     glm::vec4 layer_clearcoat;  // x factor, y roughness, z normal scale, w ior
     glm::vec4 layer_sheen;      // rgb sheen colour factor, w sheen roughness factor
     // Layer texture presence: specular, specular colour, clearcoat, clearcoat roughness |
-    // clearcoat normal, sheen colour, sheen roughness, -; uv sets and transforms in that order.
+    // clearcoat normal, sheen colour, sheen roughness, transmission; uv sets and transforms in
+    // that order (the transmission map's transform is layer_uv_xform2[0..1]).
     glm::ivec4 has2, has3;
     glm::vec4 uv_sets2, uv_sets3;
     glm::vec4 layer_uv_xform[14];
+    // KHR_materials_transmission / _volume: x transmission, y thickness, z attenuation distance
+    // (0 = infinite: no absorption), w -; attenuation colour in layer_attenuation.rgb.
+    glm::vec4 layer_transmission;
+    glm::vec4 layer_attenuation;
+    glm::ivec4 has4;  // x thickness map (the transmission map is has3.w)
+    glm::vec4 uv_sets4;
+    glm::vec4 layer_uv_xform2[4];  // the transmission and thickness maps, as uv_xform
 };
-static_assert(sizeof(GpuMaterial) == 45 * 16, "GpuMaterial must match std140 FacetMaterial");
+static_assert(sizeof(GpuMaterial) == 53 * 16, "GpuMaterial must match std140 FacetMaterial");
 
 // Binding point of the FacetMaterial uniform block (bind_material() binds one material's range).
 inline constexpr GLuint kMaterialUboBinding = 1;
@@ -88,9 +96,9 @@ enum MaterialTextureUnit : GLuint {
     kFirstFreeUnit = 8,  // passes bind their own inputs from here
     // The layered extensions' maps (after the IBL units 16-19), bound only for materials with any:
     // specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen colour,
-    // sheen roughness.
+    // sheen roughness, transmission, thickness.
     kFirstLayerUnit = 20,
-    kLayerUnitCount = 7,
+    kLayerUnitCount = 9,
 };
 
 class GpuScene {

@@ -40,8 +40,8 @@ struct ExtensionRule {
 
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
 // KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
-// (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat
-// and _sheen (gltf_json.cpp reads them, import_assimp.cpp binds their textures from the JSON)
+// (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat,
+// _sheen, _transmission and _volume (gltf_json.cpp reads them, import_assimp.cpp binds their textures from the JSON)
 // and KHR_lights_punctual (every kind:
 // core/scene/gltf_lights.h). Assimp 5.2.5 decodes the others listed here into aiMaterial keys
 // that Facet's glTF material path does not read.
@@ -67,9 +67,12 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"KHR_materials_clearcoat",
          {Support::Supported, "clearcoat factor, roughness and normal (factors and textures): a "
                               "second GGX lobe over the base"}},
-        {"KHR_materials_transmission", {Support::Ignored, "rendered opaque (no transmission)"}},
+        {"KHR_materials_transmission",
+         {Support::Supported, "transmission factor and texture: the opaque scene behind, "
+                              "refracted and blurred by roughness (a mip-chained scene colour)"}},
         {"KHR_materials_volume",
-         {Support::Ignored, "rendered without volume (thickness, attenuation)"}},
+         {Support::Supported, "thickness (factor and texture, × the node's scale), attenuation "
+                              "colour and distance (Beer–Lambert)"}},
         {"KHR_materials_ior", {Support::Supported, "the dielectric's (and clearcoat's) F0 from the ior"}},
         {"KHR_materials_specular",
          {Support::Supported, "specular strength and colour (factors and textures)"}},

@@ -37,7 +37,9 @@ enum class MapSlot {
     ClearcoatRoughness,
     ClearcoatNormal,
     SheenColor,
-    SheenRoughness
+    SheenRoughness,
+    Transmission,
+    Thickness
 };
 // "albedo" (also basecolor, base_color, diffuse), "normal", "metallic", "roughness",
 // "ao" (also occlusion), "emissive", "metallic_roughness" (glTF packed: G rough, B metal).

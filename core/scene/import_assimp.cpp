@@ -121,6 +121,8 @@ TextureSlot Material::*slot_member(MapSlot slot) {
     case MapSlot::ClearcoatNormal: return &Material::clearcoat_normal_texture;
     case MapSlot::SheenColor: return &Material::sheen_color_texture;
     case MapSlot::SheenRoughness: return &Material::sheen_roughness_texture;
+    case MapSlot::Transmission: return &Material::transmission_texture;
+    case MapSlot::Thickness: return &Material::thickness_texture;
     }
     return &Material::base_color;
 }
@@ -432,7 +434,7 @@ int json_image_source(Context& cx, int image) {
     return cx.textures.add_encoded(key, std::vector<std::uint8_t>(p, p + im.length));
 }
 
-// KHR_materials_ior, _specular, _clearcoat and _sheen: factors and textures from the JSON (Assimp
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume: factors and textures from the JSON (Assimp
 // 5.2.5 reads only part of them, and files no texture transform or sampler with them).
 void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int json_index) {
     {
@@ -445,6 +447,10 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
         m.clearcoat_normal_scale = gi.clearcoat_normal_scale;
         m.sheen_color = gi.sheen_color;
         m.sheen_roughness = gi.sheen_roughness;
+        m.transmission_factor = gi.transmission_factor;
+        m.thickness_factor = gi.thickness_factor;
+        m.attenuation_distance = gi.attenuation_distance;
+        m.attenuation_color = gi.attenuation_color;
     }
     auto slot = [&](const GltfTextureRef& ref, MapSlot s) {
         if (!ref.present || ref.image < 0) return;
@@ -461,6 +467,8 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
     slot(gi.clearcoat_normal_texture, MapSlot::ClearcoatNormal);
     slot(gi.sheen_color_texture, MapSlot::SheenColor);
     slot(gi.sheen_roughness_texture, MapSlot::SheenRoughness);
+    slot(gi.transmission_texture, MapSlot::Transmission);
+    slot(gi.thickness_texture, MapSlot::Thickness);
 }
 
 // A scene material built from the JSON alone, for a glTF material only a variant names.

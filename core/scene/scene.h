@@ -162,11 +162,25 @@ struct Material {
     float sheen_roughness = 0.0f;
     TextureSlot sheen_color_texture;      // sRGB, rgb
     TextureSlot sheen_roughness_texture;  // linear, A
+    // KHR_materials_transmission: the fraction of light the dielectric lets through (the opaque
+    // scene behind, refracted); 0 = opaque as without it.
+    float transmission_factor = 0.0f;
+    TextureSlot transmission_texture;  // linear, R
+    // KHR_materials_volume: thickness 0 = thin-walled (no refraction offset, no absorption);
+    // else the volume's thickness in the mesh's units (× the node's scale) and Beer–Lambert
+    // absorption: colour = attenuation_color^(distance / attenuation_distance).
+    float thickness_factor = 0.0f;
+    TextureSlot thickness_texture;  // linear, G
+    float attenuation_distance = std::numeric_limits<float>::infinity();  // inf = no absorption
+    glm::vec3 attenuation_color{1.0f};
 
     // Whether the lobes differ from plain metallic-roughness (so the draw needs their variant).
     bool uses_specular_ext() const;
     bool uses_clearcoat() const;
     bool uses_sheen() const;
+    // Whether the draw refracts the opaque scene (transmission factor or map; the panel's edits
+    // of a material with the extension keep it in the transmissive set).
+    bool uses_transmission() const;
 };
 
 // KHR_materials_variants: a named set of material choices. A mesh whose glTF primitive maps the

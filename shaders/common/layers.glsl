@@ -3,6 +3,7 @@
 //   FACET_SPECULAR_EXT  KHR_materials_ior + KHR_materials_specular (the dielectric's F0 and weight)
 //   FACET_CLEARCOAT     KHR_materials_clearcoat (common/clearcoat.glsl)
 //   FACET_SHEEN         KHR_materials_sheen (common/sheen.glsl)
+//   FACET_TRANSMISSION  KHR_materials_transmission + _volume (common/transmission.glsl)
 // Without any of them SHADE_LIGHT / SHADE_IBL are the plain BRDF and split-sum calls, so a scene
 // without layered materials compiles the program it always did.
 //
@@ -14,7 +15,7 @@
 #ifndef FACET_LAYERS_GLSL
 #define FACET_LAYERS_GLSL
 
-#if defined(FACET_SPECULAR_EXT) || defined(FACET_CLEARCOAT) || defined(FACET_SHEEN)
+#if defined(FACET_SPECULAR_EXT) || defined(FACET_CLEARCOAT) || defined(FACET_SHEEN) || defined(FACET_TRANSMISSION)
 #define FACET_LAYERS
 
 layout(binding = 20) uniform sampler2D u_layer_specular_map;        // A: specular strength
@@ -24,12 +25,17 @@ layout(binding = 23) uniform sampler2D u_layer_clearcoat_roughness_map;  // G
 layout(binding = 24) uniform sampler2D u_layer_clearcoat_normal_map;     // tangent space
 layout(binding = 25) uniform sampler2D u_layer_sheen_color_map;     // rgb (sRGB)
 layout(binding = 26) uniform sampler2D u_layer_sheen_roughness_map; // A
+layout(binding = 27) uniform sampler2D u_layer_transmission_map;    // R
+layout(binding = 28) uniform sampler2D u_layer_thickness_map;       // G
 
 // uv of layer slot s (0 specular, 1 specular colour, 2 clearcoat, 3 clearcoat roughness,
-// 4 clearcoat normal, 5 sheen colour, 6 sheen roughness).
+// 4 clearcoat normal, 5 sheen colour, 6 sheen roughness, 7 transmission, 8 thickness).
 vec2 layer_uv(int s, vec2 uv0, vec2 uv1) {
-    float set = s < 4 ? u_material.uv_sets2[s] : u_material.uv_sets3[s - 4];
+    float set = s < 4 ? u_material.uv_sets2[s] : s < 8 ? u_material.uv_sets3[s - 4] : u_material.uv_sets4[s - 8];
     vec3 uv = vec3(set > 0.5 ? uv1 : uv0, 1.0);
+    if (s >= 7)
+        return vec2(dot(u_material.layer_uv_xform2[2 * (s - 7)].xyz, uv),
+                    dot(u_material.layer_uv_xform2[2 * (s - 7) + 1].xyz, uv));
     return vec2(dot(u_material.layer_uv_xform[2 * s].xyz, uv), dot(u_material.layer_uv_xform[2 * s + 1].xyz, uv));
 }
 
@@ -42,6 +48,12 @@ struct Layers {
     vec3 clearcoat_f0;      // ((ior − 1) / (ior + 1))²
     vec3 sheen_color;       // 0 = no sheen
     float sheen_roughness;
+    float ior;
+    float transmission;     // 0 = opaque
+    float thickness;        // 0 = thin-walled (mesh units; the node's scale applies)
+    vec3 attenuation_color;
+    float attenuation_distance;  // 0 = infinite (no absorption)
+    vec3 position;          // world position of the fragment (forward.frag sets it)
 };
 
 // The F0 of a dielectric of index `ior` against air (the extension allows 0: F0 = 1).
@@ -111,6 +123,22 @@ Layers layers_evaluate(Surface s, vec2 uv0, vec2 uv1, vec3 world_normal, vec4 wo
     ly.sheen_color = clamp(ly.sheen_color, 0.0, 1.0);
     ly.sheen_roughness = clamp(ly.sheen_roughness, 0.0, 1.0);
 #endif
+    ly.ior = ior;
+    ly.transmission = 0.0;
+    ly.thickness = 0.0;
+    ly.attenuation_color = vec3(1.0);
+    ly.attenuation_distance = 0.0;
+    ly.position = vec3(0.0);
+#ifdef FACET_TRANSMISSION
+    ly.transmission = u_material.layer_transmission.x;
+    if (u_material.has3.w != 0) ly.transmission *= texture(u_layer_transmission_map, layer_uv(7, uv0, uv1)).r;
+    ly.transmission = clamp(ly.transmission, 0.0, 1.0);
+    ly.thickness = u_material.layer_transmission.y;
+    if (u_material.has4.x != 0) ly.thickness *= texture(u_layer_thickness_map, layer_uv(8, uv0, uv1)).g;
+    ly.thickness = max(ly.thickness, 0.0);
+    ly.attenuation_distance = u_material.layer_transmission.z;
+    ly.attenuation_color = clamp(u_material.layer_attenuation.rgb, 0.0, 1.0);
+#endif
     return ly;
 }
 
@@ -120,6 +148,9 @@ Layers layers_evaluate(Surface s, vec2 uv0, vec2 uv1, vec3 world_normal, vec4 wo
 #ifdef FACET_SHEEN
 #include "common/sheen.glsl"
 #endif
+#ifdef FACET_TRANSMISSION
+#include "common/transmission.glsl"
+#endif
 
 // The fragment's layers (forward.frag sets them once, before the lights).
 Layers g_layers;
@@ -128,7 +159,12 @@ Layers g_layers;
 vec3 layers_eval_cos(BrdfInput m, Layers ly, vec3 N, vec3 V, vec3 L) {
     brdf_f0_dielectric = ly.f0_dielectric;
     brdf_specular_weight = ly.specular_weight;
+#ifdef FACET_TRANSMISSION
+    vec3 color = transmission_eval_cos(m, N, V, L, ly.transmission, ly.ior, ly.thickness,
+                                       ly.attenuation_color, ly.attenuation_distance);
+#else
     vec3 color = brdf_eval_cos(m, N, V, L);
+#endif
 #ifdef FACET_SHEEN
     color = sheen_apply_light(color, ly, N, V, L);
 #endif
@@ -138,12 +174,54 @@ vec3 layers_eval_cos(BrdfInput m, Layers ly, vec3 N, vec3 V, vec3 L) {
     return color;
 }
 
+#if defined(FACET_IBL) && defined(FACET_IBL_SAMPLE_GLSL) && defined(FACET_TRANSMISSION)
+// ibl_ambient with the dielectric's diffuse mixed, by the transmission, with the refracted scene
+// (which the environment's intensity does not scale: it is lit already).
+vec3 layers_ibl_transmission(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao) {
+    float ndotv = clamp(abs(dot(N, V)), BRDF_MIN_NDOTV, 1.0);
+    float roughness = clamp(m.roughness, 0.0, 1.0);
+    float metallic = clamp(m.metallic, 0.0, 1.0);
+    vec3 R = reflect(-V, N);
+    vec3 irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
+    vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
+    vec2 ab = ibl_brdf_lut(ndotv, roughness);
+    float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
+    vec3 specular = prefiltered * spec_ao;
+    vec3 refracted = transmission_refraction(m.base_color, m.roughness, N, V, ly.position, ly.ior, ly.thickness,
+                                             ly.attenuation_color, ly.attenuation_distance);
+    vec3 dielectric = u_ibl_intensity * ((1.0 - ly.transmission) * irradiance * m.base_color * ao +
+                                         specular * (brdf_specular_weight * (brdf_f0_dielectric * ab.x + ab.y))) +
+                      ly.transmission * refracted;
+    vec3 metal = u_ibl_intensity * specular * (m.base_color * ab.x + ab.y);
+    return mix(dielectric, metal, metallic);
+}
+#endif
+
+// The constant ambient (the variants without IBL): ambient × albedo × AO, with the dielectric's
+// part mixed, by the transmission, with the refracted scene.
+vec3 layers_ambient(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao, float ambient) {
+    vec3 color = ambient * m.base_color * ao;
+#ifdef FACET_TRANSMISSION
+    brdf_f0_dielectric = ly.f0_dielectric;
+    brdf_specular_weight = ly.specular_weight;
+    float k = ly.transmission * (1.0 - clamp(m.metallic, 0.0, 1.0));
+    vec3 refracted = transmission_refraction(m.base_color, m.roughness, N, V, ly.position, ly.ior, ly.thickness,
+                                             ly.attenuation_color, ly.attenuation_distance);
+    color = color * (1.0 - k) + k * refracted;
+#endif
+    return color;
+}
+
 #if defined(FACET_IBL) && defined(FACET_IBL_SAMPLE_GLSL)
 // The environment: the split-sum base, then each lobe's own lookup.
 vec3 layers_ibl(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao) {
     brdf_f0_dielectric = ly.f0_dielectric;
     brdf_specular_weight = ly.specular_weight;
+#ifdef FACET_TRANSMISSION
+    vec3 color = layers_ibl_transmission(m, ly, N, V, ao);
+#else
     vec3 color = ibl_ambient(m, N, V, ao);
+#endif
 #ifdef FACET_SHEEN
     color = sheen_apply_ibl(color, ly, N, V, ao);
 #endif
@@ -156,9 +234,11 @@ vec3 layers_ibl(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao) {
 
 #define SHADE_LIGHT(M, N, V, L) layers_eval_cos(M, g_layers, N, V, L)
 #define SHADE_IBL(M, N, V, AO) layers_ibl(M, g_layers, N, V, AO)
+#define SHADE_AMBIENT(M, N, V, AO, K) layers_ambient(M, g_layers, N, V, AO, K)
 #else
 #define SHADE_LIGHT(M, N, V, L) brdf_eval_cos(M, N, V, L)
 #define SHADE_IBL(M, N, V, AO) ibl_ambient(M, N, V, AO)
+#define SHADE_AMBIENT(M, N, V, AO, K) ((K) * (M).base_color * (AO))
 #endif
 
 #endif

@@ -73,10 +73,17 @@ layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
     vec4 layer_clearcoat;    // x factor, y roughness, z normal scale (KHR_materials_clearcoat), w ior
     vec4 layer_sheen;        // rgb colour, w roughness (KHR_materials_sheen)
     ivec4 has2;              // x specular, y specular colour, z clearcoat, w clearcoat roughness
-    ivec4 has3;              // x clearcoat normal, y sheen colour, z sheen roughness
+    ivec4 has3;              // x clearcoat normal, y sheen colour, z sheen roughness, w transmission
     vec4 uv_sets2;           // order as has2
     vec4 uv_sets3;           // order as has3
-    vec4 layer_uv_xform[14]; // per layer slot, as uv_xform
+    vec4 layer_uv_xform[14]; // per layer slot 0-6, as uv_xform
+    // KHR_materials_transmission / _volume: x transmission, y thickness, z attenuation distance
+    // (0 = infinite), w -; rgb attenuation colour.
+    vec4 layer_transmission;
+    vec4 layer_attenuation;
+    ivec4 has4;              // x thickness
+    vec4 uv_sets4;           // order as has4
+    vec4 layer_uv_xform2[4]; // layer slots 7 (transmission) and 8 (thickness)
 } u_material;
 
 layout(binding = FACET_UNIT_BASE_COLOR) uniform sampler2D u_base_color_map;

@@ -6,7 +6,7 @@
 #ifndef FACET_SHEEN_GLSL
 #define FACET_SHEEN_GLSL
 
-layout(binding = 27) uniform sampler2D u_sheen_lut;  // r: E(n·v, sheen roughness)
+layout(binding = 30) uniform sampler2D u_sheen_lut;  // r: E(n·v, sheen roughness)
 
 float sheen_D_charlie(float roughness, float NdotH) {
     float alpha = max(roughness, 1e-6);

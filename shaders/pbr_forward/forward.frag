@@ -57,6 +57,7 @@ void main() {
     brdf_f0_dielectric = s.f0_dielectric;  // specular-glossiness materials: their specular colour
 #ifdef FACET_LAYERS
     g_layers = layers_evaluate(s, v_uv0, v_uv1, v_normal, v_tangent, gl_FrontFacing);
+    g_layers.position = v_world_pos;
 #endif
 
 #ifdef FACET_AO
@@ -67,7 +68,7 @@ void main() {
     // Image-based lighting (PBRForward's IBL variant) replaces the constant ambient.
     vec3 color = s.emissive + SHADE_IBL(m, s.normal, V, s.occlusion);
 #else
-    vec3 color = s.emissive + u_ambient.x * s.base_color * s.occlusion;
+    vec3 color = s.emissive + SHADE_AMBIENT(m, s.normal, V, s.occlusion, u_ambient.x);
 #endif
     // The lights, one loop per shadow group (common/lights.glsl): the variant compiles only the
     // groups the frame has (FACET_MAP_LIGHTS, FACET_CUBE_LIGHTS, FACET_PLAIN_LIGHTS from
