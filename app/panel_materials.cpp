@@ -1,7 +1,10 @@
 // The panel's material editor (under Model): the layered glTF extensions' factors of each material
-// (KHR_materials_ior, _specular, _clearcoat, _sheen), edited in place. A change re-uploads the
-// material (Host::material_changed); PBRForward picks the draw's lobes from the factors every
-// frame, so raising a clearcoat from 0 switches that draw to the coated variant.
+// (KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume), edited in place. A
+// change re-uploads the material (Host::material_changed); PBRForward picks the draw's lobes from
+// the factors every frame, so raising a clearcoat from 0 switches that draw to the coated variant
+// (and the first transmission raised from 0 recompiles: the opaque scene-colour passes join).
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include <imgui.h>
@@ -21,6 +24,7 @@ void Panel::draw_materials() {
         if (m.uses_clearcoat()) title += " [clearcoat]";
         if (m.uses_sheen()) title += " [sheen]";
         if (m.uses_specular_ext()) title += " [specular]";
+        if (m.uses_transmission()) title += " [transmission]";
         if (ImGui::TreeNode("##material", "%s", title.c_str())) {
             bool changed = false;
             // The extensions' ranges (core/scene/gltf_json.cpp refuses values outside them).
@@ -36,6 +40,23 @@ void Panel::draw_materials() {
             changed |=
                 ImGui::ColorEdit3("sheen colour", &m.sheen_color[0], ImGuiColorEditFlags_Float);
             changed |= ImGui::SliderFloat("sheen roughness", &m.sheen_roughness, 0.0f, 1.0f);
+            changed |= ImGui::SliderFloat("transmission", &m.transmission_factor, 0.0f, 1.0f);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("KHR_materials_transmission: refracts the opaque scene (pipelines "
+                                  "with the 'opaque' pass: forward, forward_ibl, forward_noshadow)");
+            changed |= ImGui::SliderFloat("thickness", &m.thickness_factor, 0.0f, 10.0f, "%.3f",
+                                          ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("KHR_materials_volume: 0 = thin-walled; mesh units (x the node's scale)");
+            changed |= ImGui::ColorEdit3("attenuation colour", &m.attenuation_color[0], ImGuiColorEditFlags_Float);
+            bool absorbs = std::isfinite(m.attenuation_distance);
+            if (ImGui::Checkbox("absorbs", &absorbs)) {
+                m.attenuation_distance = absorbs ? 1.0f : std::numeric_limits<float>::infinity();
+                changed = true;
+            }
+            if (absorbs)
+                changed |= ImGui::SliderFloat("attenuation distance", &m.attenuation_distance, 0.001f, 100.0f,
+                                              "%.3f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
             if (changed) host_.material_changed(int(i));
             ImGui::TreePop();
         }

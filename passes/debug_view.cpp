@@ -11,20 +11,23 @@ namespace {
 
 enum View {
     Albedo, Metallic, Roughness, Normal, Ao, Emissive, Depth, Wireframe, ShadowMap, ShadowMask,
-    Lighting, Nonfinite, Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, Ior
+    Lighting, Nonfinite, Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, Ior,
+    Transmission, Thickness
 };
 const std::vector<std::string> kViewNames = {"albedo", "metallic", "roughness", "normal", "ao", "emissive",
                                              "depth", "wireframe", "shadow_map", "shadow_mask", "lighting",
                                              "nonfinite", "clearcoat", "clearcoat_roughness", "sheen_color",
-                                             "sheen_roughness", "specular", "ior"};
+                                             "sheen_roughness", "specular", "ior", "transmission",
+                                             "thickness"};
 
-// The layered materials' views (KHR_materials_clearcoat, _sheen, _specular, _ior) sample the
+// The layered materials' views (KHR_materials_clearcoat, _sheen, _specular, _ior, _transmission,
+// _volume) sample the
 // layer maps: a program of their own, so the other views run the program they always did.
 gl::ProgramDesc scene_program(bool layers = false) {
     gl::ProgramDesc d{layers ? "DebugView/scene layers" : "DebugView/scene",
                       {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
                       {}};
-    if (layers) d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN"};
+    if (layers) d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN", "FACET_TRANSMISSION"};
     return d;
 }
 gl::ProgramDesc fullscreen_program() {
@@ -217,7 +220,8 @@ graph::PassType declare_DebugView() {
                                   "(linear near..far), wireframe, shadow_map, shadow_mask, lighting (white "
                                   "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan), clearcoat, "
                                   "clearcoat_roughness, sheen_color (sRGB), sheen_roughness, specular (the "
-                                  "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2)"));
+                                  "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2), "
+                                  "transmission, thickness (t / (t + 1): thin-walled black)"));
     t.params.push_back(param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
     t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0, "1 replaces the image; less blends the view over it"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.0f), "background of the replaced image (display values)"));

@@ -29,7 +29,8 @@ REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform",
                     "KHR_materials_variants", "KHR_materials_unlit", "KHR_materials_pbrSpecularGlossiness",
                     "KHR_mesh_quantization", "KHR_materials_ior", "KHR_materials_specular",
-                    "KHR_materials_clearcoat", "KHR_materials_sheen"}
+                    "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_transmission",
+                    "KHR_materials_volume"}
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
 
@@ -45,8 +46,11 @@ MODES = {
                         "this.lutResolution = 1024;": "this.lutResolution = 16;",
                         "this.lowestMipLevel = 4;": "this.lowestMipLevel = 1;"},
         "pipeline": os.path.join(REPO, "pipelines", "forward_noshadow.json"),
+        # `opaque` (the scene transmissive draws refract; culled without them) as `forward`.
         "facet_args": ["--set", "forward.ambient=0",
                        "--set", f"forward.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
+                       "--set", "opaque.ambient=0",
+                       "--set", f"opaque.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
                        "--set", "tonemap.operator=none", "--set", "tonemap.encoding=gamma",
                        "--set", "tonemap.exposure=1"],
         "toneMap": "NONE",
@@ -65,6 +69,7 @@ MODES = {
         # ("+Z is the front"): their equirectangular u differ by half a turn (measured on
         # DamagedHelmet: 31.7 dB at 180 against 20-21 dB at 0, 90, 270).
         "facet_args": ["--set", "forward.clear_color=0.24,0.24,0.24", "--set", "forward.ibl_rotation=180",
+                       "--set", "opaque.clear_color=0.24,0.24,0.24", "--set", "opaque.ibl_rotation=180",
                        "--set", "tonemap.operator=khronos_neutral", "--set", "tonemap.encoding=gamma",
                        "--set", "tonemap.exposure=1"],
         "toneMap": "KHR_PBR_NEUTRAL",

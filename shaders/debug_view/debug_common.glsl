@@ -21,5 +21,7 @@ const int DEBUG_SHEEN_COLOR = 14;          // sRGB-encoded
 const int DEBUG_SHEEN_ROUGHNESS = 15;      // grey
 const int DEBUG_SPECULAR = 16;             // the dielectric's F0 × specular weight as shaded, sRGB-encoded
 const int DEBUG_IOR = 17;                  // (ior − 1) / 2 as grey: 1 → black, 1.5 → 0.25, 3 → white
+const int DEBUG_TRANSMISSION = 18;         // transmission factor × texture, grey
+const int DEBUG_THICKNESS = 19;            // t / (t + 1) as grey, t = thickness × texture: thin-walled → black
 
 #endif

@@ -68,6 +68,8 @@ void main() {
         else if (u_view == DEBUG_SHEEN_ROUGHNESS) c = vec3(ly.sheen_roughness);
         else if (u_view == DEBUG_SPECULAR) c = encode_srgb(clamp(ly.f0_dielectric * ly.specular_weight, 0.0, 1.0));
         else if (u_view == DEBUG_IOR) c = vec3(clamp((u_material.layer_clearcoat.w - 1.0) * 0.5, 0.0, 1.0));
+        else if (u_view == DEBUG_TRANSMISSION) c = vec3(ly.transmission);
+        else if (u_view == DEBUG_THICKNESS) c = vec3(ly.thickness / (ly.thickness + 1.0));
     }
 #endif
     o_color = vec4(c, u_opacity);

@@ -8,19 +8,27 @@
 using namespace facet;
 namespace fs = std::filesystem;
 
-TEST_CASE("facet info lists what ToyCar uses and what Facet ignores") {
+TEST_CASE("facet info lists what IridescenceLamp and ToyCar use and what Facet ignores") {
+    const auto lamp = test::asset_or_skip("gltf_khronos_more/IridescenceLamp/IridescenceLamp.gltf");
+    if (lamp.empty()) return;
+    const auto l = test::run_facet({"info", lamp.string()});
+    INFO(l.out << l.err);
+    REQUIRE(l.code == 0);
+    CHECK(l.out.find("(2 materials): ignored: rendered without iridescence\n") != std::string::npos);
+    CHECK(l.out.find("KHR_materials_transmission (1 material): supported: ") != std::string::npos);
+    CHECK(l.out.find("KHR_materials_volume (1 material): supported: ") != std::string::npos);
+    CHECK(l.out.find("  ignored: KHR_materials_iridescence\n") != std::string::npos);
+
     const auto p = test::asset_or_skip("gltf_khronos_more/ToyCar/ToyCar.gltf");
     if (p.empty()) return;
     const auto r = test::run_facet({"info", p.string()});
     INFO(r.out << r.err);
     REQUIRE(r.code == 0);
-    CHECK(r.out.find("KHR_materials_transmission (") != std::string::npos);
-    CHECK(r.out.find("(1 material): ignored: rendered opaque (no transmission)\n") != std::string::npos);
+    CHECK(r.out.find("KHR_materials_transmission (1 material): supported: ") != std::string::npos);
     CHECK(r.out.find("KHR_texture_transform") != std::string::npos);
     CHECK(r.out.find("POSITION (") != std::string::npos);
-    CHECK(r.out.find("  ignored: KHR_materials_transmission") != std::string::npos);
     // The layered extensions Facet shades are listed as supported, not ignored.
-    CHECK(r.out.find("  ignored: KHR_materials_transmission\n") != std::string::npos);
+    CHECK(r.out.find("  ignored: nothing\n") != std::string::npos);
 
     const auto j = test::run_facet({"info", p.string(), "--json"});
     REQUIRE(j.code == 0);
@@ -30,7 +38,7 @@ TEST_CASE("facet info lists what ToyCar uses and what Facet ignores") {
     for (const auto& f : doc["features"]) {
         if (f["name"] == "KHR_materials_transmission") {
             ++transmission;
-            CHECK(f["support"] == "ignored");
+            CHECK(f["support"] == "supported");
         }
         if (f["name"] == "KHR_materials_sheen" || f["name"] == "KHR_materials_clearcoat") {
             ++layered;

@@ -73,15 +73,28 @@ TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and its vari
     CHECK(sheen);
 }
 
-TEST_CASE("ignored features: ToyCar reports KHR_materials_transmission once as ignored") {
+TEST_CASE("ignored features: IridescenceLamp reports KHR_materials_iridescence once as ignored") {
+    const auto p = test::asset_or_skip(kMore + "IridescenceLamp/IridescenceLamp.gltf");
+    if (p.empty()) return;
+    const Scene s = load(p);
+    REQUIRE(find(s, "extension", "KHR_materials_iridescence"));
+    CHECK(find(s, "extension", "KHR_materials_iridescence")->support == Support::Ignored);
+    CHECK(warned(s, "extension KHR_materials_iridescence") == 1);
+    CHECK(ignored_suffix(s.features) == "; ignored: KHR_materials_iridescence");
+    for (const char* ext : {"KHR_materials_transmission", "KHR_materials_volume"}) {
+        CAPTURE(ext);
+        REQUIRE(find(s, "extension", ext));
+        CHECK(find(s, "extension", ext)->support == Support::Supported);
+        CHECK(warned(s, ext) == 0);
+    }
+}
+
+TEST_CASE("ignored features: ToyCar's transmission, sheen and clearcoat are supported: nothing ignored") {
     const auto p = test::asset_or_skip(kMore + "ToyCar/ToyCar.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
-    REQUIRE(find(s, "extension", "KHR_materials_transmission"));
-    CHECK(find(s, "extension", "KHR_materials_transmission")->support == Support::Ignored);
-    CHECK(warned(s, "extension KHR_materials_transmission") == 1);
-    CHECK(ignored_suffix(s.features) == "; ignored: KHR_materials_transmission");
-    for (const char* ext : {"KHR_materials_sheen", "KHR_materials_clearcoat"}) {
+    CHECK(ignored_suffix(s.features).empty());
+    for (const char* ext : {"KHR_materials_sheen", "KHR_materials_clearcoat", "KHR_materials_transmission"}) {
         CAPTURE(ext);
         CHECK(find(s, "extension", ext)->support == Support::Supported);
         CHECK(warned(s, ext) == 0);
@@ -99,7 +112,7 @@ TEST_CASE("ignored features: LightsPunctualLamp's point lights are supported, no
     CHECK(warned(s, "point light") == 0);
     MESSAGE("LightsPunctualLamp: " << ignored_suffix(s.features));
     CHECK(find(s, "extension", "KHR_lights_punctual")->support == Support::Supported);
-    CHECK(ignored_suffix(s.features) == "; ignored: KHR_materials_transmission");
+    CHECK(ignored_suffix(s.features).empty());  // its transmissive shade is supported too
 }
 
 TEST_CASE("ignored features: SpecGlossVsMetalRough requires a supported extension: it loads") {
