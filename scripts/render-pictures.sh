@@ -56,3 +56,14 @@ defaults_pair() {  # NAME MODEL
 defaults_pair cat "$assets/sketchfab_cat/scene.gltf"
 defaults_pair scifi "$assets/sketchfab_sci_fi_case/sci_fi_case.glb"
 defaults_pair helmet_obj "$assets/helmet_obj/helmet.obj"
+
+# Transmission (README feature list): each model with KHR_materials_transmission / _volume shaded
+# (*_transmission.png) and without (*_opaque.png: the opaque scene-colour passes of forward_ibl.json, the default here, disabled, so
+# PBRForward's scene_color input takes its fallback and the surfaces shade as opaque). The file's
+# camera and the default lights and neutral environment.
+transmission_pair() {  # NAME MODEL
+  "$facet" render --size 480x270 --scene "$2" --camera 0 --disable opaque --disable opaque_sky --disable scene_mips --out $out/${1}_opaque.png
+  "$facet" render --size 480x270 --scene "$2" --camera 0 --out $out/${1}_transmission.png
+}
+transmission_pair transmission_test "$assets/gltf_khronos_more/TransmissionTest/TransmissionTest.gltf"
+transmission_pair attenuation_test "$assets/gltf_khronos_more/AttenuationTest/AttenuationTest.gltf"

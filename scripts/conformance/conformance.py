@@ -33,6 +33,10 @@ FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "K
                     "KHR_materials_volume"}
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
+# The Khronos renderer clears its transmission framebuffer (linear HDR, what transmissive
+# surfaces refract) with the same clearColor it gives the canvas, 123/255 as it is: Facet's
+# `opaque` pass (the scene-colour PBRForward; culled without transmission) clears to that.
+CLEAR_TRANSMISSION = CLEAR_8BIT / 255
 
 MODES = {
     # Punctual: the file's (or the harness's) lights only, no ambient, no IBL, tone map none,
@@ -50,7 +54,7 @@ MODES = {
         "facet_args": ["--set", "forward.ambient=0",
                        "--set", f"forward.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
                        "--set", "opaque.ambient=0",
-                       "--set", f"opaque.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
+                       "--set", "opaque.clear_color={0},{0},{0}".format(CLEAR_TRANSMISSION),
                        "--set", "tonemap.operator=none", "--set", "tonemap.encoding=gamma",
                        "--set", "tonemap.exposure=1"],
         "toneMap": "NONE",
@@ -69,7 +73,8 @@ MODES = {
         # ("+Z is the front"): their equirectangular u differ by half a turn (measured on
         # DamagedHelmet: 31.7 dB at 180 against 20-21 dB at 0, 90, 270).
         "facet_args": ["--set", "forward.clear_color=0.24,0.24,0.24", "--set", "forward.ibl_rotation=180",
-                       "--set", "opaque.clear_color=0.24,0.24,0.24", "--set", "opaque.ibl_rotation=180",
+                       "--set", "opaque.clear_color={0},{0},{0}".format(CLEAR_TRANSMISSION),
+                       "--set", "opaque.ibl_rotation=180",
                        "--set", "tonemap.operator=khronos_neutral", "--set", "tonemap.encoding=gamma",
                        "--set", "tonemap.exposure=1"],
         "toneMap": "KHR_PBR_NEUTRAL",

@@ -17,6 +17,7 @@
 
 #include "core/gl/gl.h"
 #include "core/gl/shader.h"
+#include "passes/forward_layers.h"
 #include "passes/sheen_lut.h"
 #include "tests/support/gl_fixture.h"
 
@@ -122,7 +123,7 @@ std::vector<glm::vec4> run(const std::vector<Case>& cases, bool furnace) {
     glTextureParameteri(lut, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(lut, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(lut, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTextureUnit(27, lut);
+    glBindTextureUnit(passes::kSheenLutUnit, lut);
 
     glUseProgram(prog.id());
     glProgramUniform1i(prog.id(), 0, count);
@@ -132,7 +133,7 @@ std::vector<glm::vec4> run(const std::vector<Case>& cases, bool furnace) {
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glGetNamedBufferSubData(bufs[1], 0, GLsizeiptr(out.size() * sizeof(glm::vec4)), out.data());
     glUseProgram(0);
-    glBindTextureUnit(27, 0);
+    glBindTextureUnit(passes::kSheenLutUnit, 0);
     glDeleteTextures(1, &lut);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, 0);
