@@ -283,7 +283,8 @@ void Host::material_changed(int index) {
         gpu_->update_material(index, scene_.materials[std::size_t(index)]);
     // A transmission raised from 0 on the scene's first transmissive material (or lowered on its
     // last) changes the "transmissive_scene" set: the opaque scene-colour passes come or go.
-    if (plan_ && plan_->options.repeat_sets != passes::builtin_registry().set_sizes(&scene_)) recompile();
+    if (plan_ && plan_->options.repeat_sets != passes::builtin_registry().set_sizes(&scene_))
+        recompile();
 }
 
 void Host::select_variant(int variant) {

@@ -42,21 +42,26 @@ void Panel::draw_materials() {
             changed |= ImGui::SliderFloat("sheen roughness", &m.sheen_roughness, 0.0f, 1.0f);
             changed |= ImGui::SliderFloat("transmission", &m.transmission_factor, 0.0f, 1.0f);
             if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("KHR_materials_transmission: refracts the opaque scene (pipelines "
-                                  "with the 'opaque' pass: forward, forward_ibl, forward_noshadow)");
-            changed |= ImGui::SliderFloat("thickness", &m.thickness_factor, 0.0f, 10.0f, "%.3f",
-                                          ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+                ImGui::SetTooltip(
+                    "KHR_materials_transmission: refracts the opaque scene (pipelines "
+                    "with the 'opaque' pass: forward, forward_ibl, forward_noshadow)");
+            changed |=
+                ImGui::SliderFloat("thickness", &m.thickness_factor, 0.0f, 10.0f, "%.3f",
+                                   ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
             if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("KHR_materials_volume: 0 = thin-walled; mesh units (x the node's scale)");
-            changed |= ImGui::ColorEdit3("attenuation colour", &m.attenuation_color[0], ImGuiColorEditFlags_Float);
+                ImGui::SetTooltip(
+                    "KHR_materials_volume: 0 = thin-walled; mesh units (x the node's scale)");
+            changed |= ImGui::ColorEdit3("attenuation colour", &m.attenuation_color[0],
+                                         ImGuiColorEditFlags_Float);
             bool absorbs = std::isfinite(m.attenuation_distance);
             if (ImGui::Checkbox("absorbs", &absorbs)) {
                 m.attenuation_distance = absorbs ? 1.0f : std::numeric_limits<float>::infinity();
                 changed = true;
             }
             if (absorbs)
-                changed |= ImGui::SliderFloat("attenuation distance", &m.attenuation_distance, 0.001f, 100.0f,
-                                              "%.3f", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+                changed |= ImGui::SliderFloat(
+                    "attenuation distance", &m.attenuation_distance, 0.001f, 100.0f, "%.3f",
+                    ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
             if (changed) host_.material_changed(int(i));
             ImGui::TreePop();
         }

@@ -81,7 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t k = size % 7;
     static const Extent kScreens[] = {{1280, 720}, {1, 1}, {16384, 16384}, {3, 5000}};
     options.screen = kScreens[k % 4];
-    options.with_set("shadow_lights", int(k % 5)).with_set("transmissive_scene", int(k % 2));  // 0..4
+    options.with_set("shadow_lights", int(k % 5))
+        .with_set("transmissive_scene", int(k % 2)); // 0..4
     options.with_set("point_shadow_lights", int(k / 5 % 3));
     options.cull = k != 5;
     options.alias = k != 6;

@@ -391,7 +391,8 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
     if ((ref.has_levels() || s.mip_count(key) > 1) && s.enabled_writers.count(key)) {
         // Written only by a repeated pass that has no instances (an empty set this frame): the
         // fallback, as for a resource without levels below.
-        const std::string& set = s.desc.passes[std::size_t(s.enabled_writers.find(key)->second)].repeat;
+        const std::string& set =
+            s.desc.passes[std::size_t(s.enabled_writers.find(key)->second)].repeat;
         if (!set.empty() && s.set_size(set) == 0) {
             if (b.slot->required) never_written(s.empty_repeat_hint(key), key);
             b.fallback = true;

@@ -57,8 +57,8 @@ void ForwardLayers::bind_sheen_lut() {
     lut_bound_ = true;
 }
 
-std::vector<ForwardVariant> ForwardLayers::scene_variants(const Scene& scene,
-                                                          const ForwardVariant& v, bool transmission) {
+std::vector<ForwardVariant>
+ForwardLayers::scene_variants(const Scene& scene, const ForwardVariant& v, bool transmission) {
     std::vector<std::uint8_t> seen;
     std::vector<ForwardVariant> out;
     for (const Material& m : scene.materials) {

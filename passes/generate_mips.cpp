@@ -21,9 +21,11 @@ public:
         // only dst's level can be checked here).
         if (dst->level < 1 || dst->target != GL_TEXTURE_2D) {
             if (!warned_)
-                log::warn("pass '{}' (GenerateMips): src must be the level just below dst's first level "
-                          "of the same 2D resource (e.g. src x.mip[0], dst x.mip[1..n]); nothing generated",
-                          ctx.pass().name);
+                log::warn(
+                    "pass '{}' (GenerateMips): src must be the level just below dst's first level "
+                    "of the same 2D resource (e.g. src x.mip[0], dst x.mip[1..n]); nothing "
+                    "generated",
+                    ctx.pass().name);
             warned_ = true;
             return;
         }
@@ -42,7 +44,7 @@ private:
     bool warned_ = false;
 };
 
-}  // namespace
+} // namespace
 
 graph::PassType declare_GenerateMips() {
     using namespace graph;
@@ -55,7 +57,7 @@ graph::PassType declare_GenerateMips() {
     SlotDecl dst = color_output("dst", OutputInit::Overwrite,
                                 "the levels filled (x.mip[1..n]: every level after src)");
     dst.samples = SampleReq::Single;
-    dst.desc_overridable = true;  // the file's resource (its format, size and mips)
+    dst.desc_overridable = true; // the file's resource (its format, size and mips)
     dst.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::RGBA16F;
@@ -66,6 +68,8 @@ graph::PassType declare_GenerateMips() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_GenerateMips() { return {}; }
+std::vector<gl::ProgramDesc> programs_GenerateMips() {
+    return {};
+}
 
-}  // namespace facet::passes
+} // namespace facet::passes

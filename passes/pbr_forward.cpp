@@ -54,7 +54,8 @@ public:
             // Trilinear over the chain (inputs come with one level's filtering: never change
             // their texture parameters, the memory plan shares them).
             scene_sampler_ = gl::Sampler("PBRForward/scene colour");
-            glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+            glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_MIN_FILTER,
+                                GL_LINEAR_MIPMAP_LINEAR);
             glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
             glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
             glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
@@ -71,7 +72,8 @@ public:
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(forward_program_desc(guess), where_, watched_);
         if (ctx.scene)
-            for (const ForwardVariant& v : ForwardLayers::scene_variants(*ctx.scene, guess, use_scene_color_))
+            for (const ForwardVariant& v :
+                 ForwardLayers::scene_variants(*ctx.scene, guess, use_scene_color_))
                 programs_.get(forward_program_desc(v), where_, watched_);
     }
 
@@ -111,7 +113,8 @@ public:
             glProgramUniform3fv(prog, kLocCameraPos, 1, &eye[0]);
         };
         set_uniforms(p);
-        const graph::TextureView* scene_color = use_scene_color_ ? ctx.input("scene_color") : nullptr;
+        const graph::TextureView* scene_color =
+            use_scene_color_ ? ctx.input("scene_color") : nullptr;
         layers_.begin_frame(*frame.scene, scene_color != nullptr);
         if (scene_color) {
             glBindTextureUnit(kSceneColorUnit, scene_color->texture);
@@ -248,13 +251,14 @@ graph::PassType declare_PBRForward() {
                                     "ambient visibility, one texel per pixel of color (R8: AOBlur's dst)"));
     // KHR_materials_transmission: the opaque scene, rendered first (this pass type with draws =
     // "opaque") into a mip chain (GenerateMips), that transmissive draws refract.
-    t.slots.push_back(sampled_input("scene_color", SlotKind::Color, SampleReq::Single, false,
-                                    "transmission shades as opaque",
-                                    "the opaque scene with its mip chain (a PBRForward with draws = "
-                                    "opaque, then GenerateMips), sampled by transmissive draws"));
-    t.params.push_back(param_enum("draws", "all", {"all", "opaque"},
-                                  "all = every draw; opaque = all but the transmissive ones (the scene "
-                                  "they refract; scene_color is not read)"));
+    t.slots.push_back(sampled_input(
+        "scene_color", SlotKind::Color, SampleReq::Single, false, "transmission shades as opaque",
+        "the opaque scene with its mip chain (a PBRForward with draws = "
+        "opaque, then GenerateMips), sampled by transmissive draws"));
+    t.params.push_back(
+        param_enum("draws", "all", {"all", "opaque"},
+                   "all = every draw; opaque = all but the transmissive ones (the scene "
+                   "they refract; scene_color is not read)"));
     t.params.push_back(param_float("ambient", 0.03f, 0.0, 10.0,
                                    "constant ambient: ambient × albedo × AO (0 turns it off)"));
     t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},

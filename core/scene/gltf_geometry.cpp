@@ -98,7 +98,8 @@ std::set<int> material_sets(const json& m) {
     // The layered extensions' maps (core/scene/gltf_json.cpp reads them).
     static const std::pair<const char*, std::vector<const char*>> kLayered[] = {
         {"KHR_materials_specular", {"specularTexture", "specularColorTexture"}},
-        {"KHR_materials_clearcoat", {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}},
+        {"KHR_materials_clearcoat",
+         {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}},
         {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}},
         {"KHR_materials_transmission", {"transmissionTexture"}},
         {"KHR_materials_volume", {"thicknessTexture"}}};

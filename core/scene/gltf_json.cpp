@@ -214,9 +214,9 @@ glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 s
 
 namespace {
 
-// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume of material `index`. A value outside the
-// extension's range is an error naming its JSON pointer (the schema's bounds: Facet would
-// otherwise shade something the file cannot mean, e.g. a negative coat).
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume of material `index`.
+// A value outside the extension's range is an error naming its JSON pointer (the schema's bounds:
+// Facet would otherwise shade something the file cannot mean, e.g. a negative coat).
 template <class Tex>
 void read_layered_extensions(const Reader& r, const json& ext, std::size_t index, Tex& tex,
                              GltfMaterialInfo& out) {
@@ -274,14 +274,16 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
         tex(*o, "sheenRoughnessTexture", out.sheen_roughness_texture);
     }
     if (const json* o = object("KHR_materials_transmission")) {
-        out.transmission_factor = unit(*o, "KHR_materials_transmission", "transmissionFactor", 0.0f);
+        out.transmission_factor =
+            unit(*o, "KHR_materials_transmission", "transmissionFactor", 0.0f);
         tex(*o, "transmissionTexture", out.transmission_texture);
     }
     if (const json* o = object("KHR_materials_volume")) {
         const std::string w = base + "KHR_materials_volume";
         out.thickness_factor = float(r.number(*o, "thicknessFactor", 0.0, w));
         if (out.thickness_factor < 0.0f)
-            r.fail(log::format("{}/thicknessFactor: must not be negative (is {})", w, out.thickness_factor));
+            r.fail(log::format("{}/thicknessFactor: must not be negative (is {})", w,
+                               out.thickness_factor));
         tex(*o, "thicknessTexture", out.thickness_texture);
         // The schema: exclusiveMinimum 0, default +infinity (no absorption).
         if (o->contains("attenuationDistance")) {
@@ -292,7 +294,8 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
         }
         out.attenuation_color = r.vec<3>(*o, "attenuationColor", glm::vec3(1.0f), w);
         for (int c = 0; c < 3; ++c)
-            in_range(out.attenuation_color[c], log::format("{}/attenuationColor/{}", w, c), 0.0f, 1.0f);
+            in_range(out.attenuation_color[c], log::format("{}/attenuationColor/{}", w, c), 0.0f,
+                     1.0f);
     }
 }
 

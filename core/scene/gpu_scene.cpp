@@ -45,9 +45,11 @@ void set_uv_xform(glm::vec4* xform, int slot, const TextureSlot& ts) {
 
 // The layer slots in unit order (kFirstLayerUnit + i; common/layers.glsl agrees).
 std::array<const TextureSlot*, kLayerUnitCount> layer_slots(const Material& m) {
-    return {&m.specular_texture, &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
-            &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture,
-            &m.transmission_texture, &m.thickness_texture};
+    return {&m.specular_texture,         &m.specular_color_texture,
+            &m.clearcoat_texture,        &m.clearcoat_roughness_texture,
+            &m.clearcoat_normal_texture, &m.sheen_color_texture,
+            &m.sheen_roughness_texture,  &m.transmission_texture,
+            &m.thickness_texture};
 }
 
 gl::Texture upload_texture(const TextureData& td, std::size_t index, float anisotropy) {
@@ -237,12 +239,15 @@ GpuMaterial make_gpu_material(const Material& m) {
             g.uv_sets4[i - 8] = uv;
         }
         // Slot 7 (transmission) and 8 (thickness) continue in layer_uv_xform2.
-        if (i < 7) set_uv_xform(g.layer_uv_xform, i, *layers[std::size_t(i)]);
-        else set_uv_xform(g.layer_uv_xform2, i - 7, *layers[std::size_t(i)]);
+        if (i < 7)
+            set_uv_xform(g.layer_uv_xform, i, *layers[std::size_t(i)]);
+        else
+            set_uv_xform(g.layer_uv_xform2, i - 7, *layers[std::size_t(i)]);
     }
     // Slot 7 sits in has3.w / uv_sets3.w (the loop above put it there).
-    g.layer_transmission = glm::vec4(m.transmission_factor, m.thickness_factor,
-                                     std::isfinite(m.attenuation_distance) ? m.attenuation_distance : 0.0f, 0.0f);
+    g.layer_transmission =
+        glm::vec4(m.transmission_factor, m.thickness_factor,
+                  std::isfinite(m.attenuation_distance) ? m.attenuation_distance : 0.0f, 0.0f);
     g.layer_attenuation = glm::vec4(m.attenuation_color, 0.0f);
     return g;
 }
@@ -377,11 +382,12 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
     for (std::size_t i = 0; i < mats.size(); ++i) {
         Material m = mats[i];
         // A slot pointing at a texture that failed to upload reads as absent.
-        for (TextureSlot* ts : {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness, &m.normal,
-                                &m.occlusion, &m.emissive, &m.specular_glossiness, &m.specular_texture,
-                                &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
-                                &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture,
-                                &m.transmission_texture, &m.thickness_texture})
+        for (TextureSlot* ts :
+             {&m.base_color, &m.metallic_roughness, &m.metallic, &m.roughness, &m.normal,
+              &m.occlusion, &m.emissive, &m.specular_glossiness, &m.specular_texture,
+              &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
+              &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture,
+              &m.transmission_texture, &m.thickness_texture})
             if (ts->texture >= int(textures_.size())) ts->texture = -1;
         const GpuMaterial g = make_gpu_material(m);
         materials_.push_back(g);

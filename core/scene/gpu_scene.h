@@ -44,9 +44,9 @@ struct GpuMaterial {
     // (0 = infinite: no absorption), w -; attenuation colour in layer_attenuation.rgb.
     glm::vec4 layer_transmission;
     glm::vec4 layer_attenuation;
-    glm::ivec4 has4;  // x thickness map (the transmission map is has3.w)
+    glm::ivec4 has4; // x thickness map (the transmission map is has3.w)
     glm::vec4 uv_sets4;
-    glm::vec4 layer_uv_xform2[4];  // the transmission and thickness maps, as uv_xform
+    glm::vec4 layer_uv_xform2[4]; // the transmission and thickness maps, as uv_xform
 };
 static_assert(sizeof(GpuMaterial) == 53 * 16, "GpuMaterial must match std140 FacetMaterial");
 
@@ -93,7 +93,7 @@ enum MaterialTextureUnit : GLuint {
     kUnitNormal = 4,
     kUnitOcclusion = 5,
     kUnitEmissive = 6,
-    kFirstFreeUnit = 8,  // passes bind their own inputs from here
+    kFirstFreeUnit = 8, // passes bind their own inputs from here
     // The layered extensions' maps (after the IBL units 16-19), bound only for materials with any:
     // specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen colour,
     // sheen roughness, transmission, thickness.

@@ -41,10 +41,10 @@ struct ExtensionRule {
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
 // KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
 // (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat,
-// _sheen, _transmission and _volume (gltf_json.cpp reads them, import_assimp.cpp binds their textures from the JSON)
-// and KHR_lights_punctual (every kind:
-// core/scene/gltf_lights.h). Assimp 5.2.5 decodes the others listed here into aiMaterial keys
-// that Facet's glTF material path does not read.
+// _sheen, _transmission and _volume (gltf_json.cpp reads them, import_assimp.cpp binds their
+// textures from the JSON) and KHR_lights_punctual (every kind: core/scene/gltf_lights.h).
+// Assimp 5.2.5 decodes the others listed here into aiMaterial keys that Facet's glTF material path
+// does not read.
 const std::map<std::string, ExtensionRule>& extension_rules() {
     static const std::map<std::string, ExtensionRule> rules = {
         {"KHR_texture_transform",
@@ -73,14 +73,16 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"KHR_materials_volume",
          {Support::Supported, "thickness (factor and texture, × the node's scale), attenuation "
                               "colour and distance (Beer–Lambert)"}},
-        {"KHR_materials_ior", {Support::Supported, "the dielectric's (and clearcoat's) F0 from the ior"}},
+        {"KHR_materials_ior",
+         {Support::Supported, "the dielectric's (and clearcoat's) F0 from the ior"}},
         {"KHR_materials_specular",
          {Support::Supported, "specular strength and colour (factors and textures)"}},
         {"KHR_materials_iridescence", {Support::Ignored, "rendered without iridescence"}},
         {"KHR_materials_anisotropy", {Support::Ignored, "rendered isotropic"}},
         {"KHR_materials_dispersion", {Support::Ignored, "rendered without dispersion"}},
         {"KHR_materials_variants",
-         {Support::Supported, "the default materials; --variant NAME (render) or the panel picks one"}},
+         {Support::Supported,
+          "the default materials; --variant NAME (render) or the panel picks one"}},
         {"KHR_texture_basisu", {Support::Ignored, "KTX2 / Basis images are not decoded"}},
         {"EXT_texture_webp", {Support::Ignored, "WebP images are not decoded"}},
         {"KHR_mesh_quantization",

@@ -121,8 +121,10 @@ TextureSlot Material::*slot_member(MapSlot slot) {
     case MapSlot::ClearcoatNormal: return &Material::clearcoat_normal_texture;
     case MapSlot::SheenColor: return &Material::sheen_color_texture;
     case MapSlot::SheenRoughness: return &Material::sheen_roughness_texture;
-    case MapSlot::Transmission: return &Material::transmission_texture;
-    case MapSlot::Thickness: return &Material::thickness_texture;
+    case MapSlot::Transmission:
+        return &Material::transmission_texture;
+    case MapSlot::Thickness:
+        return &Material::thickness_texture;
     }
     return &Material::base_color;
 }
@@ -434,8 +436,9 @@ int json_image_source(Context& cx, int image) {
     return cx.textures.add_encoded(key, std::vector<std::uint8_t>(p, p + im.length));
 }
 
-// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume: factors and textures from the JSON (Assimp
-// 5.2.5 reads only part of them, and files no texture transform or sampler with them).
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume: factors and textures
+// from the JSON (Assimp 5.2.5 reads only part of them, and files no texture transform or sampler
+// with them).
 void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int json_index) {
     {
         Material& m = cx.scene.materials[std::size_t(index)];

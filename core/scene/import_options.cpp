@@ -50,8 +50,10 @@ const char* map_slot_name(MapSlot slot) {
     case MapSlot::ClearcoatNormal: return "clearcoat_normal";
     case MapSlot::SheenColor: return "sheen_color";
     case MapSlot::SheenRoughness: return "sheen_roughness";
-    case MapSlot::Transmission: return "transmission";
-    case MapSlot::Thickness: return "thickness";
+    case MapSlot::Transmission:
+        return "transmission";
+    case MapSlot::Thickness:
+        return "thickness";
     }
     return "?";
 }

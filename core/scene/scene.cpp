@@ -85,7 +85,8 @@ bool Material::uses_sheen() const {
 }
 
 bool Material::uses_transmission() const {
-    return shading == ShadingModel::MetallicRoughness && (transmission_factor > 0.0f || transmission_texture.valid());
+    return shading == ShadingModel::MetallicRoughness &&
+           (transmission_factor > 0.0f || transmission_texture.valid());
 }
 
 const char* shading_model_name(ShadingModel model) {

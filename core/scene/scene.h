@@ -165,13 +165,13 @@ struct Material {
     // KHR_materials_transmission: the fraction of light the dielectric lets through (the opaque
     // scene behind, refracted); 0 = opaque as without it.
     float transmission_factor = 0.0f;
-    TextureSlot transmission_texture;  // linear, R
+    TextureSlot transmission_texture; // linear, R
     // KHR_materials_volume: thickness 0 = thin-walled (no refraction offset, no absorption);
     // else the volume's thickness in the mesh's units (× the node's scale) and Beer–Lambert
     // absorption: colour = attenuation_color^(distance / attenuation_distance).
     float thickness_factor = 0.0f;
-    TextureSlot thickness_texture;  // linear, G
-    float attenuation_distance = std::numeric_limits<float>::infinity();  // inf = no absorption
+    TextureSlot thickness_texture;                                       // linear, G
+    float attenuation_distance = std::numeric_limits<float>::infinity(); // inf = no absorption
     glm::vec3 attenuation_color{1.0f};
 
     // Whether the lobes differ from plain metallic-roughness (so the draw needs their variant).

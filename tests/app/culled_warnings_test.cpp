@@ -18,7 +18,9 @@ graph::CompiledGraph compile_text(const std::string& text) {
     REQUIRE_MESSAGE(desc, graph::format_all(diags));
     graph::CompileOptions opt;
     opt.screen = {64, 48};
-    opt.with_set("shadow_lights", 1).with_set("point_shadow_lights", 0).with_set("transmissive_scene", 0);
+    opt.with_set("shadow_lights", 1)
+        .with_set("point_shadow_lights", 0)
+        .with_set("transmissive_scene", 0);
     auto result = graph::compile(*desc, passes::builtin_registry(), opt);
     REQUIRE_MESSAGE(result.ok(), graph::format_all(result.diagnostics));
     return std::move(*result.graph);
@@ -54,7 +56,9 @@ TEST_CASE("culled warnings: none for the shipped debug pipeline, whose DebugView
     REQUIRE(desc);
     graph::CompileOptions opt;
     opt.screen = {64, 48};
-    opt.with_set("shadow_lights", 2).with_set("point_shadow_lights", 0).with_set("transmissive_scene", 0);
+    opt.with_set("shadow_lights", 2)
+        .with_set("point_shadow_lights", 0)
+        .with_set("transmissive_scene", 0);
     auto result = graph::compile(*desc, passes::builtin_registry(), opt);
     REQUIRE(result.ok());
     CHECK(app::culled_pass_warnings(*result.graph, "debug.json").empty());

@@ -14,7 +14,8 @@ TEST_CASE("facet info lists what IridescenceLamp and ToyCar use and what Facet i
     const auto l = test::run_facet({"info", lamp.string()});
     INFO(l.out << l.err);
     REQUIRE(l.code == 0);
-    CHECK(l.out.find("(2 materials): ignored: rendered without iridescence\n") != std::string::npos);
+    CHECK(l.out.find("(2 materials): ignored: rendered without iridescence\n") !=
+          std::string::npos);
     CHECK(l.out.find("KHR_materials_transmission (1 material): supported: ") != std::string::npos);
     CHECK(l.out.find("KHR_materials_volume (1 material): supported: ") != std::string::npos);
     CHECK(l.out.find("  ignored: KHR_materials_iridescence\n") != std::string::npos);

@@ -89,12 +89,14 @@ TEST_CASE("ignored features: IridescenceLamp reports KHR_materials_iridescence o
     }
 }
 
-TEST_CASE("ignored features: ToyCar's transmission, sheen and clearcoat are supported: nothing ignored") {
+TEST_CASE(
+    "ignored features: ToyCar's transmission, sheen and clearcoat are supported: nothing ignored") {
     const auto p = test::asset_or_skip(kMore + "ToyCar/ToyCar.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
     CHECK(ignored_suffix(s.features).empty());
-    for (const char* ext : {"KHR_materials_sheen", "KHR_materials_clearcoat", "KHR_materials_transmission"}) {
+    for (const char* ext :
+         {"KHR_materials_sheen", "KHR_materials_clearcoat", "KHR_materials_transmission"}) {
         CAPTURE(ext);
         CHECK(find(s, "extension", ext)->support == Support::Supported);
         CHECK(warned(s, ext) == 0);
@@ -112,7 +114,7 @@ TEST_CASE("ignored features: LightsPunctualLamp's point lights are supported, no
     CHECK(warned(s, "point light") == 0);
     MESSAGE("LightsPunctualLamp: " << ignored_suffix(s.features));
     CHECK(find(s, "extension", "KHR_lights_punctual")->support == Support::Supported);
-    CHECK(ignored_suffix(s.features).empty());  // its transmissive shade is supported too
+    CHECK(ignored_suffix(s.features).empty()); // its transmissive shade is supported too
 }
 
 TEST_CASE("ignored features: SpecGlossVsMetalRough requires a supported extension: it loads") {

@@ -58,19 +58,20 @@ std::string import_error(const json& materials, const std::string& name) {
 TEST_CASE("transmission import: factors and textures of transmission and volume, and defaults") {
     const json tex0 = {{"index", 0}};
     const json tex1 = {{"index", 0}, {"texCoord", 1}};
-    const json materials = {
-        {{"name", "plain"}},
-        {{"name", "glass"},
-         {"extensions",
-          {{"KHR_materials_transmission", {{"transmissionFactor", 0.75}, {"transmissionTexture", tex0}}},
-           {"KHR_materials_volume",
-            {{"thicknessFactor", 2.5},
-             {"thicknessTexture", tex1},
-             {"attenuationDistance", 0.4},
-             {"attenuationColor", {0.9, 0.5, 0.25}}}}}}},
-        {{"name", "empty objects"},
-         {"extensions",
-          {{"KHR_materials_transmission", json::object()}, {"KHR_materials_volume", json::object()}}}}};
+    const json materials = {{{"name", "plain"}},
+                            {{"name", "glass"},
+                             {"extensions",
+                              {{"KHR_materials_transmission",
+                                {{"transmissionFactor", 0.75}, {"transmissionTexture", tex0}}},
+                               {"KHR_materials_volume",
+                                {{"thicknessFactor", 2.5},
+                                 {"thicknessTexture", tex1},
+                                 {"attenuationDistance", 0.4},
+                                 {"attenuationColor", {0.9, 0.5, 0.25}}}}}}},
+                            {{"name", "empty objects"},
+                             {"extensions",
+                              {{"KHR_materials_transmission", json::object()},
+                               {"KHR_materials_volume", json::object()}}}}};
     test::GltfWriter w = writer(materials);
     w.doc["extensionsUsed"] = {"KHR_materials_transmission", "KHR_materials_volume"};
     const Scene s = import_scene(w.write(test::temp_dir("transmission_import"), "glass.gltf"));
@@ -122,34 +123,43 @@ TEST_CASE("transmission import: factors and textures of transmission and volume,
     CHECK(ignored_suffix(s.features).empty());
 }
 
-TEST_CASE("transmission import: values outside the extensions' ranges exit with file and JSON pointer") {
+TEST_CASE(
+    "transmission import: values outside the extensions' ranges exit with file and JSON pointer") {
     struct Case {
         json extensions;
         std::string message;
     };
     const std::vector<Case> cases = {
         {{{"KHR_materials_transmission", {{"transmissionFactor", 1.5}}}},
-         "/materials/0/extensions/KHR_materials_transmission/transmissionFactor: must be in [0, 1] (is 1.5)"},
+         "/materials/0/extensions/KHR_materials_transmission/transmissionFactor: must be in [0, 1] "
+         "(is 1.5)"},
         {{{"KHR_materials_transmission", {{"transmissionFactor", "clear"}}}},
-         "/materials/0/extensions/KHR_materials_transmission: 'transmissionFactor' must be a number"},
+         "/materials/0/extensions/KHR_materials_transmission: 'transmissionFactor' must be a "
+         "number"},
         {{{"KHR_materials_transmission", {{"transmissionTexture", {{"index", 3}}}}}},
          "'index' refers to texture 3, but the file has 1"},
         {{{"KHR_materials_transmission", 1}},
          "/materials/0/extensions/KHR_materials_transmission: must be an object"},
         {{{"KHR_materials_volume", {{"thicknessFactor", -0.5}}}},
-         "/materials/0/extensions/KHR_materials_volume/thicknessFactor: must not be negative (is -0.5)"},
+         "/materials/0/extensions/KHR_materials_volume/thicknessFactor: must not be negative (is "
+         "-0.5)"},
         {{{"KHR_materials_volume", {{"attenuationDistance", 0}}}},
-         "/materials/0/extensions/KHR_materials_volume/attenuationDistance: must be greater than 0 (is 0)"},
+         "/materials/0/extensions/KHR_materials_volume/attenuationDistance: must be greater than 0 "
+         "(is 0)"},
         {{{"KHR_materials_volume", {{"attenuationDistance", -2}}}},
-         "/materials/0/extensions/KHR_materials_volume/attenuationDistance: must be greater than 0 (is -2)"},
+         "/materials/0/extensions/KHR_materials_volume/attenuationDistance: must be greater than 0 "
+         "(is -2)"},
         {{{"KHR_materials_volume", {{"attenuationColor", {0.5, 1.25, 0}}}}},
-         "/materials/0/extensions/KHR_materials_volume/attenuationColor/1: must be in [0, 1] (is 1.25)"},
+         "/materials/0/extensions/KHR_materials_volume/attenuationColor/1: must be in [0, 1] (is "
+         "1.25)"},
         {{{"KHR_materials_volume", {{"attenuationColor", {0.5, 0.5}}}}},
-         "/materials/0/extensions/KHR_materials_volume: 'attenuationColor' must be an array of 3 numbers"},
+         "/materials/0/extensions/KHR_materials_volume: 'attenuationColor' must be an array of 3 "
+         "numbers"},
     };
     for (const auto& c : cases) {
         CAPTURE(c.extensions.dump());
-        const std::string err = import_error({{{"name", "bad"}, {"extensions", c.extensions}}}, "bad.gltf");
+        const std::string err =
+            import_error({{{"name", "bad"}, {"extensions", c.extensions}}}, "bad.gltf");
         CHECK(err.find("bad.gltf: ") != std::string::npos);
         CHECK(err.find(c.message) != std::string::npos);
         if (err.find(c.message) == std::string::npos) MESSAGE(err);

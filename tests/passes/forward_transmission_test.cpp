@@ -58,12 +58,13 @@ Material unlit(glm::vec3 c) {
 
 struct Slab {
     Material material;
-    float tilt_deg = 0.0f;  // about +Y
-    float scale = 1.0f;     // uniform node scale
+    float tilt_deg = 0.0f; // about +Y
+    float scale = 1.0f;    // uniform node scale
 };
 
 // Background: left half `left`, right half `right` (an edge at x = 0), 2 units behind the slab.
-Image render(const Slab& slab, glm::vec3 left = {1.0f, 0.2f, 0.1f}, glm::vec3 right = {0.1f, 0.3f, 1.0f},
+Image render(const Slab& slab, glm::vec3 left = {1.0f, 0.2f, 0.1f},
+             glm::vec3 right = {0.1f, 0.3f, 1.0f},
              const std::vector<DirectionalLight>& lights = {}) {
     Scene s;
     test::add_object(s, test::make_quad(4.0f, 8.0f), unlit(left),
@@ -84,7 +85,8 @@ Image render(const Slab& slab, glm::vec3 left = {1.0f, 0.2f, 0.1f}, glm::vec3 ri
     auto result = graph::compile(*desc, passes::builtin_registry(), opt);
     REQUIRE_MESSAGE(result.ok(), graph::format_all(result.diagnostics));
     const graph::CompiledGraph g = std::move(*result.graph);
-    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 4}, {0, 0, 0}, 0.5f, 20.0f, 40.0f), kSize);
+    auto tf = test::make_frame(std::move(s),
+                               test::look_camera({0, 0, 4}, {0, 0, 0}, 0.5f, 20.0f, 40.0f), kSize);
     graph::Executor ex;
     ex.set_plan(g, &tf->scene);
     ex.execute(tf->frame);
@@ -93,7 +95,8 @@ Image render(const Slab& slab, glm::vec3 left = {1.0f, 0.2f, 0.1f}, glm::vec3 ri
 
 // Pixel (x right, y down).
 glm::vec3 px(const Image& img, int x, int y) {
-    const std::size_t i = (std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * std::size_t(img.channels);
+    const std::size_t i =
+        (std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * std::size_t(img.channels);
     return {img.f32[i], img.f32[i + 1], img.f32[i + 2]};
 }
 
@@ -142,7 +145,7 @@ float edge_position(const Image& img, int y) {
     return -1.0f;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("transmission: a thin slab shows the background behind it, tinted by its base colour") {
     test::GlErrorGuard guard;
@@ -154,7 +157,8 @@ TEST_CASE("transmission: a thin slab shows the background behind it, tinted by i
     for (const auto& [x, bg] : {std::pair{26, left}, std::pair{37, right}}) {
         CAPTURE(x);
         const glm::vec3 got = px(img, x, 32);
-        for (int c = 0; c < 3; ++c) CHECK(got[c] == doctest::Approx(bg[c] * base[c] * through).epsilon(0.01));
+        for (int c = 0; c < 3; ++c)
+            CHECK(got[c] == doctest::Approx(bg[c] * base[c] * through).epsilon(0.01));
     }
     // The same slab without transmission is black here (no light, no ambient): it was the light
     // from behind.
@@ -176,13 +180,15 @@ TEST_CASE("transmission: roughness blurs the background (the level rises), ior 1
     Material ior1 = glass(glm::vec3(1.0f), 0.6f);
     ior1.ior = 1.0f;
     const int rough_ior1 = edge_width(render({ior1}), 32);
-    MESSAGE("edge width in pixels: smooth " << sharp << ", roughness 0.6 " << rough << ", ior 1 " << rough_ior1);
+    MESSAGE("edge width in pixels: smooth " << sharp << ", roughness 0.6 " << rough << ", ior 1 "
+                                            << rough_ior1);
     CHECK(sharp <= 2);
     CHECK(rough >= sharp + 3);
     CHECK(rough_ior1 <= 2);
 }
 
-TEST_CASE("transmission: attenuation darkens as attenuationColor^(t / d) per channel, t × the node's scale") {
+TEST_CASE("transmission: attenuation darkens as attenuationColor^(t / d) per channel, t × the "
+          "node's scale") {
     test::GlErrorGuard guard;
     const glm::vec3 color(0.8f, 0.5f, 0.2f);
     const float d = 0.5f;
@@ -196,9 +202,10 @@ TEST_CASE("transmission: attenuation darkens as attenuationColor^(t / d) per cha
             CAPTURE(t);
             Material m = thin;
             m.thickness_factor = t;
-            const glm::vec3 got = px(render({m, 0.0f, scale}, glm::vec3(1.0f), glm::vec3(1.0f)), 32, 32);
+            const glm::vec3 got =
+                px(render({m, 0.0f, scale}, glm::vec3(1.0f), glm::vec3(1.0f)), 32, 32);
             for (int c = 0; c < 3; ++c) {
-                const float expect = std::exp(std::log(color[c]) * t * scale / d);  // = c^(t s / d)
+                const float expect = std::exp(std::log(color[c]) * t * scale / d); // = c^(t s / d)
                 CHECK(got[c] / ref[c] == doctest::Approx(expect).epsilon(0.01));
             }
         }
@@ -214,7 +221,8 @@ TEST_CASE("transmission: ior 1 shifts nothing through a thick tilted slab, ior 1
     const float ior1 = edge_position(render({thick, 35.0f}), 32);
     thick.ior = 1.5f;
     const float ior15 = edge_position(render({thick, 35.0f}), 32);
-    MESSAGE("edge at x: thin " << direct << ", thick ior 1 " << ior1 << ", thick ior 1.5 " << ior15);
+    MESSAGE("edge at x: thin " << direct << ", thick ior 1 " << ior1 << ", thick ior 1.5 "
+                               << ior15);
     REQUIRE(direct > 0.0f);
     CHECK(std::abs(ior1 - direct) < 0.25f);
     CHECK(std::abs(ior15 - direct) > 2.0f);
@@ -227,7 +235,7 @@ TEST_CASE("transmission: furnace (a white background stays ≤ 1 + 2 %), zero th
     front.intensity = 2.0f;
     front.casts_shadow = false;
     DirectionalLight behind = front;
-    behind.direction = glm::vec3(0.0f, 0.0f, 1.0f);  // from behind the slab, towards the camera
+    behind.direction = glm::vec3(0.0f, 0.0f, 1.0f); // from behind the slab, towards the camera
     float worst = 0.0f;
     int nonfinite = 0;
     for (float roughness : {0.0f, 0.5f, 1.0f})
@@ -240,10 +248,12 @@ TEST_CASE("transmission: furnace (a white background stays ≤ 1 + 2 %), zero th
                         m.thickness_factor = thickness;
                         m.metallic_factor = metallic;
                         const Image furnace = render({m, tilt}, glm::vec3(1.0f), glm::vec3(1.0f));
-                        const Image lit = render({m, tilt}, glm::vec3(1.0f), glm::vec3(1.0f), {front, behind});
+                        const Image lit =
+                            render({m, tilt}, glm::vec3(1.0f), glm::vec3(1.0f), {front, behind});
                         for (std::size_t i = 0; i < furnace.f32.size(); ++i) {
                             worst = std::max(worst, furnace.f32[i]);
-                            nonfinite += !std::isfinite(furnace.f32[i]) + !std::isfinite(lit.f32[i]);
+                            nonfinite +=
+                                !std::isfinite(furnace.f32[i]) + !std::isfinite(lit.f32[i]);
                         }
                     }
     MESSAGE("furnace: brightest channel " << worst);
@@ -251,23 +261,30 @@ TEST_CASE("transmission: furnace (a white background stays ≤ 1 + 2 %), zero th
     CHECK(nonfinite == 0);
 }
 
-TEST_CASE("transmission: without a transmissive material the shipped pipelines cull the opaque passes and their memory") {
+TEST_CASE("transmission: without a transmissive material the shipped pipelines cull the opaque "
+          "passes and their memory") {
     for (const char* file : {"forward.json", "forward_ibl.json", "forward_noshadow.json"}) {
         CAPTURE(file);
         std::vector<graph::Diagnostic> diags;
-        auto desc = graph::load_pipeline(std::string(FACET_SOURCE_ROOT) + "/pipelines/" + file, diags);
+        auto desc =
+            graph::load_pipeline(std::string(FACET_SOURCE_ROOT) + "/pipelines/" + file, diags);
         REQUIRE(desc);
         for (int transmissive : {0, 1}) {
             CAPTURE(transmissive);
             graph::CompileOptions opt;
             opt.screen = {320, 240};
-            opt.with_set("shadow_lights", 1).with_set("point_shadow_lights", 0).with_set("transmissive_scene", transmissive);
+            opt.with_set("shadow_lights", 1)
+                .with_set("point_shadow_lights", 0)
+                .with_set("transmissive_scene", transmissive);
             auto result = graph::compile(*desc, passes::builtin_registry(), opt);
             REQUIRE_MESSAGE(result.ok(), graph::format_all(result.diagnostics));
             const graph::CompiledGraph& g = *result.graph;
             bool opaque_runs = false, scene_color = false;
-            for (const auto& p : g.passes) opaque_runs = opaque_runs || p.name.rfind("opaque", 0) == 0 || p.name.rfind("scene_mips", 0) == 0;
-            for (const auto& r : g.resources) scene_color = scene_color || r.name.rfind("scene_", 0) == 0;
+            for (const auto& p : g.passes)
+                opaque_runs = opaque_runs || p.name.rfind("opaque", 0) == 0 ||
+                              p.name.rfind("scene_mips", 0) == 0;
+            for (const auto& r : g.resources)
+                scene_color = scene_color || r.name.rfind("scene_", 0) == 0;
             CHECK(opaque_runs == (transmissive == 1));
             CHECK(scene_color == (transmissive == 1));
         }

@@ -145,7 +145,7 @@ TEST_CASE("limits: a screen size outside 1..16384 is refused by the compiler") {
     }
     graph::CompileOptions edge;
     edge.screen = {16384, 1};
-    edge.with_set("transmissive_scene", 0);  // its opaque passes repeat over it
+    edge.with_set("transmissive_scene", 0); // its opaque passes repeat over it
     CHECK(graph::compile(*desc, passes::builtin_registry(), edge).ok());
 }
 
