@@ -29,9 +29,14 @@ REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform",
                     "KHR_materials_variants", "KHR_materials_unlit", "KHR_materials_pbrSpecularGlossiness",
                     "KHR_mesh_quantization", "KHR_materials_ior", "KHR_materials_specular",
-                    "KHR_materials_clearcoat", "KHR_materials_sheen"}
+                    "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_transmission",
+                    "KHR_materials_volume"}
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
+# The Khronos renderer clears its transmission framebuffer (linear HDR, what transmissive
+# surfaces refract) with the same clearColor it gives the canvas, 123/255 as it is: Facet's
+# `opaque` pass (the scene-colour PBRForward; culled without transmission) clears to that.
+CLEAR_TRANSMISSION = CLEAR_8BIT / 255
 
 # Fixes of the reference itself, applied in every mode: viewer 1.1.0 uploads
 # KHR_materials_pbrSpecularGlossiness's diffuseTexture and specularGlossinessTexture as linear
@@ -58,8 +63,11 @@ MODES = {
                         "this.lutResolution = 1024;": "this.lutResolution = 16;",
                         "this.lowestMipLevel = 4;": "this.lowestMipLevel = 1;"},
         "pipeline": os.path.join(REPO, "pipelines", "forward_noshadow.json"),
+        # `opaque` (the scene transmissive draws refract; culled without them) as `forward`.
         "facet_args": ["--set", "forward.ambient=0",
                        "--set", f"forward.clear_color={CLEAR_LINEAR},{CLEAR_LINEAR},{CLEAR_LINEAR}",
+                       "--set", "opaque.ambient=0",
+                       "--set", "opaque.clear_color={0},{0},{0}".format(CLEAR_TRANSMISSION),
                        "--set", "tonemap.operator=none", "--set", "tonemap.encoding=gamma",
                        "--set", "tonemap.exposure=1"],
         "toneMap": "NONE",
@@ -78,6 +86,8 @@ MODES = {
         # ("+Z is the front"): their equirectangular u differ by half a turn (measured on
         # DamagedHelmet: 31.7 dB at 180 against 20-21 dB at 0, 90, 270).
         "facet_args": ["--set", "forward.clear_color=0.24,0.24,0.24", "--set", "forward.ibl_rotation=180",
+                       "--set", "opaque.clear_color={0},{0},{0}".format(CLEAR_TRANSMISSION),
+                       "--set", "opaque.ibl_rotation=180",
                        "--set", "tonemap.operator=khronos_neutral", "--set", "tonemap.encoding=gamma",
                        "--set", "tonemap.exposure=1"],
         "toneMap": "KHR_PBR_NEUTRAL",
