@@ -35,7 +35,7 @@ constexpr GLint kLocCameraPos = 10;
 // maps (8, 9).
 constexpr GLuint kVisibilityUnit = 7;
 // The `ao` input's unit: above the IBL units (16-19).
-constexpr GLuint kAoUnit = 20;
+constexpr GLuint kAoUnit = 29;  // shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-28)
 
 class PbrForwardPass final : public graph::Pass {
 public:

@@ -32,7 +32,7 @@ layout(binding = 7) uniform sampler2DArray u_visibility;
 #endif
 #ifdef FACET_AO
 // Screen-space ambient occlusion (SSAO → AOBlur), one texel per pixel of this target.
-layout(binding = 20) uniform sampler2D u_ao;
+layout(binding = 29) uniform sampler2D u_ao;  // after the layer maps (20-28), before the sheen table (30)
 #endif
 
 #ifdef USE_VISIBILITY

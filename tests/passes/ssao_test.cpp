@@ -227,10 +227,10 @@ TEST_CASE("SSAO against ray-traced AO (ReferenceAO) on the default scene at 128 
     }
 }
 
-TEST_CASE("PBRForward: the ao input darkens the ambient term only") {
-    test::GlErrorGuard guard;
+static void check_ao_darkens_ambient_only(bool layered) {
     // Ambient only (no lights) vs one light with ambient 0: AO 0.25 everywhere scales the first
-    // by 0.25 and leaves the second as it is.
+    // by 0.25 and leaves the second as it is. Layered (clearcoat) materials bind their layer maps
+    // to units of their own: the AO's unit must not be one of them.
     const int w = 48, h = 36;
     std::vector<float> quarter(std::size_t(w) * h * 4, 0.25f);
     auto ao = test::make_float_texture(w, h, quarter, graph::Format::RGBA8);
@@ -241,8 +241,22 @@ TEST_CASE("PBRForward: the ao input darkens the ambient term only") {
         l.casts_shadow = false;
         std::vector<DirectionalLight> lights;
         if (lit) lights.push_back(l);
-        auto f = test::make_frame(test::plane_and_box_scene(lights, true),
-                                  test::look_camera({2.0f, 3.0f, 4.0f}, {0.0f, 0.3f, 0.0f}), {w, h});
+        Scene scene = test::plane_and_box_scene(lights, true);
+        if (layered) {
+            // A white KHR_materials_specular map (strength × 1: the same shading) on unit 20,
+            // where the AO once was bound too: the layered draws read AO 1 then.
+            TextureData white;
+            white.source = "<test white>";
+            white.image.width = white.image.height = 2;
+            white.image.channels = 4;
+            white.image.u8.assign(16, 255);
+            scene.textures.push_back(std::move(white));
+            for (Material& m : scene.materials) {
+                m.clearcoat_factor = 1.0f;
+                m.specular_texture.texture = int(scene.textures.size()) - 1;
+            }
+        }
+        auto f = test::make_frame(std::move(scene), test::look_camera({2.0f, 3.0f, 4.0f}, {0.0f, 0.3f, 0.0f}), {w, h});
         test::PassHarness fwd("PBRForward");
         fwd.set("ambient", lit ? 0.0f : 0.5f);
         if (with_ao) fwd.input("ao", ao.view);
@@ -266,6 +280,16 @@ TEST_CASE("PBRForward: the ao input darkens the ambient term only") {
         }
     }
     CHECK(checked > 100);
+}
+
+TEST_CASE("PBRForward: the ao input darkens the ambient term only") {
+    test::GlErrorGuard guard;
+    check_ao_darkens_ambient_only(false);
+}
+
+TEST_CASE("PBRForward: the ao input reaches layered (clearcoat) draws too") {
+    test::GlErrorGuard guard;
+    check_ao_darkens_ambient_only(true);
 }
 
 TEST_CASE("ReferenceAO: a plane is open, the foot of a wall is half closed") {
