@@ -11,6 +11,7 @@
 #include "app/bench_runner.h"
 #include "core/gl/objects.h"
 #include "core/gl/shader.h"
+#include "passes/registry.h"
 
 namespace facet::app::bench {
 namespace {
@@ -68,8 +69,7 @@ std::size_t covered_pixels(const Image& hdr) {
 }  // namespace
 
 FloorTiming time_floor(graph::Extent size, int samples, int warmup, int frames) {
-    gl::Program program = gl::build_program(
-        {"bench/floor", {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "bench/floor.frag"}}, {}});
+    gl::Program program = gl::build_program(passes::shading_floor_program());
     const gl::Texture maps[5] = {noise_map(1, "bench/floor/base"), noise_map(2, "bench/floor/normal"),
                                  noise_map(3, "bench/floor/mr"), noise_map(4, "bench/floor/occlusion"),
                                  noise_map(5, "bench/floor/emissive")};

@@ -39,7 +39,12 @@ std::vector<PassProgram> builtin_programs() {
     for (auto& desc : programs_##Name()) all.push_back({#Name, std::move(desc)});
     FACET_PASS_LIST(FACET_PROGRAMS)
 #undef FACET_PROGRAMS
+    all.push_back({"(bench)", shading_floor_program()});
     return all;
+}
+
+gl::ProgramDesc shading_floor_program() {
+    return {"bench/floor", {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "bench/floor.frag"}}, {}};
 }
 
 }  // namespace facet::passes

@@ -265,3 +265,33 @@ TEST_CASE("point light inside a closed room: every wall lit as without shadows, 
         CHECK(out_lit.at(p) == 0.0f);
     }
 }
+
+TEST_CASE("shadowed point and spot lights at ranges near zero and huge: finite, dark or as unlimited") {
+    // The cube and the cone map take their far plane from the range: a range of 1e-4 (the light
+    // reaches nothing) must give exactly black ground and no NaN from a degenerate projection; a
+    // range of 1e7 must shadow as an unlimited light does (the depth precision of the far plane
+    // is the risk: the box's shadow must survive and the open ground must show no acne).
+    test::GlErrorGuard guard;
+    const glm::vec3 pos(2.0f, 2.0f, 0.0f);
+    const glm::vec3 behind(-0.8f, 0.0f, 0.0f), open_ground(0.0f, 0.0f, 2.0f);
+    for (const bool spot : {false, true}) {
+        CAPTURE(spot);
+        auto make = [&](float range) {
+            Light l = spot ? spot_light(pos, -pos, 12.0f, 30.0f, 60.0f, true) : point_light(pos, 12.0f, 0.0f, true);
+            l.range = range;
+            return l;
+        };
+        const Shot tiny = shoot({make(1e-4f)}, true, true);
+        int finite = 0;
+        for_ground_pixels(tiny, [&](int x, int y, glm::vec3) {
+            const glm::vec4 c = tiny.run->pixel(x, y);
+            if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) ++finite;
+            CHECK(c.g == 0.0f);
+        });
+        CHECK(finite > 1000);
+        const Shot huge = shoot({make(1e7f)}, true, true);
+        const Shot unlimited = shoot({make(0.0f)}, true, true);
+        CHECK_REL(huge.at(open_ground), unlimited.at(open_ground), 0.02);
+        CHECK(huge.at(behind) < 0.05f * huge.at(open_ground) + 1e-6f);
+    }
+}
