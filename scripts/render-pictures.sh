@@ -44,6 +44,14 @@ viewer default sky
 viewer helmet "$hdri/royal_esplanade_1k.hdr" --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10,2.6
 viewer scifi "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20,2.6
 viewer cat "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6
+# Bloom (README "Post effects"): the helmet's viewer view with bloom off and strong; the default
+# (threshold 1, intensity 0.05) is helmet_viewer.png above.
+"$facet" render --size $size --env "$hdri/royal_esplanade_1k.hdr" --pipeline pipelines/viewer.json \
+  --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10,2.6 \
+  --set bloom.intensity=0 --out $out/helmet_viewer_nobloom.png
+"$facet" render --size $size --env "$hdri/royal_esplanade_1k.hdr" --pipeline pipelines/viewer.json \
+  --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10,2.6 \
+  --set bloom.intensity=0.3 --set bloom.threshold=0.8 --out $out/helmet_viewer_bloom.png
 
 # Defaults (README "Defaults for models that bring nothing"): a model without camera or lights,
 # before (the old default, reproduced: an orbit from the front, 10 degrees up, the bounding
