@@ -178,15 +178,10 @@ vec3 layers_eval_cos(BrdfInput m, Layers ly, vec3 N, vec3 V, vec3 L) {
 // ibl_ambient with the dielectric's diffuse mixed, by the transmission, with the refracted scene
 // (which the environment's intensity does not scale: it is lit already).
 vec3 layers_ibl_transmission(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao) {
-    float ndotv = clamp(abs(dot(N, V)), BRDF_MIN_NDOTV, 1.0);
-    float roughness = clamp(m.roughness, 0.0, 1.0);
-    float metallic = clamp(m.metallic, 0.0, 1.0);
-    vec3 R = reflect(-V, N);
-    vec3 irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
-    vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
-    vec2 ab = ibl_brdf_lut(ndotv, roughness);
-    float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
-    vec3 specular = prefiltered * spec_ao;
+    IblTerms t = ibl_terms(m, N, V, ao);
+    vec3 irradiance = t.irradiance, specular = t.specular;
+    vec2 ab = t.ab;
+    float metallic = t.metallic;
     vec3 refracted = transmission_refraction(m.base_color, m.roughness, N, V, ly.position, ly.ior, ly.thickness,
                                              ly.attenuation_color, ly.attenuation_distance);
     vec3 dielectric = u_ibl_intensity * ((1.0 - ly.transmission) * irradiance * m.base_color * ao +

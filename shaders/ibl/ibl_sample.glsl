@@ -45,16 +45,35 @@ vec2 ibl_brdf_lut(float ndotv, float roughness) {
 // is not weighted by 1 − Fresnel here (as before the layered form: for metallic 0 and 1 the
 // result is unchanged; for f0_dielectric = 0.04 it equals the lerped-F0 form at any metallic,
 // the split-sum term being linear in F0).
-vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
+// The split-sum pieces that ibl_ambient and the layered forms (common/layers.glsl) share: the
+// irradiance at N, the prefiltered radiance along R × the specular occlusion, and the BRDF
+// table's scale and bias (ab).
+struct IblTerms {
+    vec3 irradiance;
+    vec3 specular;
+    vec2 ab;
+    float metallic;
+};
+
+IblTerms ibl_terms(BrdfInput m, vec3 N, vec3 V, float ao) {
     float ndotv = clamp(abs(dot(N, V)), BRDF_MIN_NDOTV, 1.0);
     float roughness = clamp(m.roughness, 0.0, 1.0);
-    float metallic = clamp(m.metallic, 0.0, 1.0);
+    IblTerms t;
+    t.metallic = clamp(m.metallic, 0.0, 1.0);
     vec3 R = reflect(-V, N);
-    vec3 irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
+    t.irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
     vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
-    vec2 ab = ibl_brdf_lut(ndotv, roughness);
+    t.ab = ibl_brdf_lut(ndotv, roughness);
     float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
-    vec3 specular = prefiltered * spec_ao;
+    t.specular = prefiltered * spec_ao;
+    return t;
+}
+
+vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
+    IblTerms t = ibl_terms(m, N, V, ao);
+    vec3 irradiance = t.irradiance, specular = t.specular;
+    vec2 ab = t.ab;
+    float metallic = t.metallic;
     vec3 dielectric = irradiance * m.base_color * ao +
                       specular * (brdf_specular_weight * (brdf_f0_dielectric * ab.x + ab.y));
     vec3 metal = specular * (m.base_color * ab.x + ab.y);

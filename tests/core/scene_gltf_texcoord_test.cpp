@@ -4,21 +4,14 @@
 
 #include "core/scene/import.h"
 #include "tests/core/gltf_test_writer.h"
+#include "tests/core/material_test_writer.h"
 #include "tests/core/scene_test_util.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet;
 using nlohmann::json;
 
-namespace {
-
-const Material* material_named(const Scene& s, const std::string& name) {
-    for (const auto& m : s.materials)
-        if (m.name == name) return &m;
-    return nullptr;
-}
-
-}  // namespace
+using test::material_named;
 
 TEST_CASE("texCoord sets beyond 1 are remapped into the two uv slots") {
     test::GltfWriter w;

@@ -5,6 +5,7 @@
 
 #include "core/scene/import.h"
 #include "tests/core/gltf_test_writer.h"
+#include "tests/core/material_test_writer.h"
 #include "tests/core/scene_test_util.h"
 #include "tests/support/gl_fixture.h"
 
@@ -13,45 +14,16 @@ using nlohmann::json;
 
 namespace {
 
-const Material* material_named(const Scene& s, const std::string& name) {
-    for (const auto& m : s.materials)
-        if (m.name == name) return &m;
-    return nullptr;
-}
-
 // One triangle per material (in order), two uv sets, one white texture.
-test::GltfWriter writer(const json& materials) {
-    test::GltfWriter w;
-    const int p = w.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", 3);
-    const int t0 = w.floats({0, 0, 1, 0, 0, 1}, "VEC2", 2);
-    const int t1 = w.floats({0, 0, 1, 0, 0, 1}, "VEC2", 2);
-    const json attrs = {{"POSITION", p}, {"TEXCOORD_0", t0}, {"TEXCOORD_1", t1}};
-    w.doc["images"] = {{{"uri", test::kWhitePng}}};
-    w.doc["textures"] = {{{"source", 0}}};
-    w.doc["materials"] = materials;
-    json nodes = json::array(), roots = json::array();
-    for (std::size_t i = 0; i < materials.size(); ++i) {
-        w.doc["meshes"].push_back({{"primitives", {{{"attributes", attrs}, {"material", i}}}}});
-        nodes.push_back({{"mesh", i}});
-        roots.push_back(i);
-    }
-    w.doc["nodes"] = nodes;
-    w.doc["scenes"] = {{{"nodes", roots}}};
-    return w;
-}
+test::GltfWriter writer(const json& materials) { return test::one_triangle_per_material(materials); }
 
 std::string import_error(const json& materials, const std::string& name) {
-    test::GltfWriter w = writer(materials);
-    const auto path = w.write(test::temp_dir("layered_bad"), name);
-    try {
-        import_scene(path);
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "(no error)";
+    return test::material_import_error(materials, "layered_bad", name);
 }
 
-} // namespace
+using test::material_named;
+
+}  // namespace
 
 TEST_CASE("layered materials: factors and textures of ior, specular, clearcoat and sheen import") {
     const json tex0 = {{"index", 0}};
