@@ -17,6 +17,7 @@ option(FACET_WERROR "Treat warnings as errors" OFF)
 option(FACET_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FACET_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(FACET_BUILD_TESTS "Build the doctest suites" ON)
+option(FACET_UNITY "Unity-build the libraries core, graph and app (faster from-scratch builds: CI)" OFF)
 option(FACET_BUILD_BENCH "Build the bench/ executables (the sanitizer build leaves them out)" ON)
 
 # ccache (when installed) makes rebuilds in a second tree or after a clean nearly free.

@@ -17,9 +17,11 @@
 #include "app/camera_control.h"
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/desc_edit.h"
 #include "app/command_util.h"
 #include "app/errors.h"
 #include "app/host.h"
+#include "app/motion_policy.h"
 #include "app/panel.h"
 #include "app/present.h"
 #include "core/log.h"
@@ -48,6 +50,14 @@ const CommandSpec& view_spec() {
         s.options.push_back({"--screenshot-ui", "FILE.png", "with --frames: save the last frame with the panel"});
         s.options.push_back({"--no-vsync", "", "do not wait for the display's refresh"});
         s.options.push_back({"--no-panel", "", "start with the panel hidden (H toggles it)"});
+        s.options.push_back({"--motion-target", "MS",
+                             "while the camera moves, lower the resolution to stay near MS per "
+                             "frame (default 66; 0 = always full quality)"});
+        s.options.push_back({"--spin", "DEG",
+                             "orbit the camera by DEG degrees per frame (demos; with --frames, "
+                             "measures the moving-camera frames)"});
+        s.options.push_back({"--motion-disable", "PASS",
+                             "also switch PASS off while the camera moves (repeatable)"});
         add_debug_options(s.options);
         s.notes =
             "Controls: orbit - left drag rotate, right drag or shift+left drag pan, wheel zoom,\n"
@@ -55,7 +65,10 @@ const CommandSpec& view_spec() {
             "wheel changes the speed; H hides the panel; Esc quits. Drop a model file on the\n"
             "window to load it, or an image to use it as the panel's selected map.\n"
             "Saving a pipeline or shader file reloads it; errors show in the panel while the last\n"
-            "good pipeline keeps rendering. Needs a display; use 'facet render' without one.\n";
+            "good pipeline keeps rendering. Needs a display; use 'facet render' without one.\n"
+            "While the camera moves, frames slower than --motion-target render at a lower\n"
+            "resolution (steps of about half the pixels, down to 1/8 per axis); the full frame\n"
+            "returns 0.3 s after the camera stops. The panel's Timing section switches it.\n";
         return s;
     }();
     return spec;
@@ -116,6 +129,13 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
     config.pipeline = pipeline_setup_from(a);
     if (auto s = a.get("--size")) config.screen = parse_size(*s, "--size");
     const int frames = a.has("--frames") ? parse_int(*a.get("--frames"), "--frames", 1, 1000000) : 0;
+    MotionPolicy motion;
+    if (auto t = a.get("--motion-target")) {
+        motion.target_ms = double(parse_int(*t, "--motion-target", 0, 100000));
+        motion.enabled = motion.target_ms > 0.0;
+    }
+    motion.disable = a.all("--motion-disable");
+    const float spin_deg = a.has("--spin") ? parse_float(*a.get("--spin"), "--spin") : 0.0f;
     const std::string screenshot = a.get_or("--screenshot", "");
     const std::string screenshot_ui = a.get_or("--screenshot-ui", "");
     for (const char* flag : {"--screenshot", "--screenshot-ui"}) {
@@ -133,6 +153,9 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
     // Order matters for destruction: window (context) outlives everything that holds GL names.
     std::unique_ptr<gl::WindowContext> window;
     Host host(std::move(config));  // bad scene / pipeline → exit 2 before a window opens
+    for (const auto& name : motion.disable)
+        if (find_pass(host.desc(), name) < 0)
+            throw input_error("--motion-disable " + name + ": the pipeline has no pass of that name");
     try {
         window = std::make_unique<gl::WindowContext>(wo);
     } catch (const gl::ContextError& e) {
@@ -158,6 +181,10 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
     ImGuiSession imgui(win);
     CameraController camera;
     camera.reset(host.camera(), host.scene().bounds);
+    MotionGovernor governor(std::move(motion));
+    MotionTimings timings;
+    MotionState shown;
+    double last_frame_ms = 0.0;
     Panel panel(host, camera);
     bool show_panel = !a.has("--no-panel");
 
@@ -172,6 +199,7 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         const double dt = now - last_time;
         last_time = now;
         smoothed_ms += (dt * 1000.0 - smoothed_ms) * 0.05;
+        last_frame_ms = dt * 1000.0;
 
         ImGuiIO& io = ImGui::GetIO();
         // ---- files dropped on the window ----
@@ -223,6 +251,7 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
             camera.zoom(float(input.scroll));
         }
         input.scroll = 0.0;
+        if (spin_deg != 0.0f) camera.rotate(spin_deg / 0.3f, 0.0f);  // rotate() takes pixels
         // The controller returns the camera it was reset to until it is moved, so an untouched
         // view renders exactly what `facet render` does with the same options.
         host.camera() = camera.camera();
@@ -244,6 +273,15 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         if (panel.take_recompile(now)) host.recompile();
 
         // ---- the frame ----
+        if (frame > 0) timings.add(shown, last_frame_ms);  // the previous frame, as it was shown
+        // Moving camera: a cheaper frame (app/motion_policy.h); a failed recompile turns it off.
+        if (!host.set_motion_state(governor.update(host.camera(), now, last_frame_ms),
+                                   governor.policy().disable)) {
+            governor.policy().enabled = false;
+            panel.set_status("moving-camera frames turned off: the reduced plan does not compile",
+                             true);
+        }
+        shown = host.motion_state();
         host.render_frame();
         presenter->blit_to_window(host.output_view(), fb_w, fb_h);
         ++frame;
@@ -254,11 +292,14 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        if (show_panel) panel.draw({smoothed_ms, smoothed_ms > 0.0 ? 1000.0 / smoothed_ms : 0.0});
+        if (show_panel)
+            panel.draw({smoothed_ms, smoothed_ms > 0.0 ? 1000.0 / smoothed_ms : 0.0, last_frame_ms,
+                        &governor.policy()});
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (last) {
             if (!screenshot_ui.empty()) write_png(screenshot_ui, presenter->read_window(fb_w, fb_h), out);
+            out << timings.summary() << "\n";
             break;
         }
         window->swap_buffers();

@@ -2,6 +2,7 @@
 
 #include <regex>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -144,7 +145,7 @@ Host::~Host() = default;
 
 graph::CompileOptions Host::compile_options() const {
     graph::CompileOptions o;
-    o.screen = config_.screen;
+    o.screen = render_screen();
     o.repeat_sets = passes::builtin_registry().set_sizes(&scene_);
     o.cull = config_.pipeline.cull;
     o.alias = config_.pipeline.alias;
@@ -168,7 +169,48 @@ bool Host::load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) c
     return true;
 }
 
-bool Host::compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostError>& errors) {
+graph::Extent Host::render_screen() const {
+    if (!motion_.reduced) return config_.screen;
+    auto scaled = [&](int v) { return std::max(1, int(std::lround(double(v) * motion_.scale))); };
+    return {scaled(config_.screen.width), scaled(config_.screen.height)};
+}
+
+bool Host::set_motion_state(const MotionState& state, const std::vector<std::string>& disable) {
+    if (gpu_) gpu_->cap_anisotropy(state.reduced ? state.anisotropy : 16.0f);
+    const bool same_plan = state.reduced == motion_.reduced && state.scale == motion_.scale &&
+                           (!state.reduced || disable == motion_disable_);
+    if (same_plan) {
+        motion_ = state;
+        return true;
+    }
+    const MotionState old_state = motion_;
+    std::vector<std::string> old_disable = std::move(motion_disable_);
+    motion_ = state;
+    motion_disable_ = disable;
+    std::vector<HostError> errors;
+    if (!compile_and_apply(desc_, errors)) {
+        motion_ = old_state;
+        motion_disable_ = std::move(old_disable);
+        errors_ = std::move(errors);
+        return false;
+    }
+    return true;
+}
+
+graph::PipelineDesc Host::with_motion(const graph::PipelineDesc& desc) const {
+    // While the camera moves, the policy's passes are off (a copy: desc_ stays what the user set).
+    graph::PipelineDesc out = desc;
+    if (motion_.reduced)
+        for (auto& pass : out.passes)
+            if (std::find(motion_disable_.begin(), motion_disable_.end(), pass.name) !=
+                motion_disable_.end())
+                pass.enabled = false;
+    return out;
+}
+
+bool Host::compile_and_apply(const graph::PipelineDesc& file_desc,
+                             std::vector<HostError>& errors) {
+    const graph::PipelineDesc desc = with_motion(file_desc);
     auto result = graph::compile(desc, passes::builtin_registry(), compile_options());
     if (!result.ok()) {
         errors = to_host_errors(result.diagnostics);
@@ -185,7 +227,7 @@ bool Host::compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostEr
     }
     plan_ = std::move(*result.graph);
     light_layout_ = light_layout(scene_.lights);
-    warn_culled_passes();
+    if (!motion_.reduced) warn_culled_passes();  // a moving frame's switched-off passes are no news
     return true;
 }
 
@@ -303,7 +345,7 @@ void Host::set_scene(Scene next, const SceneSetup& setup, bool keep_view) {
     // CPU first: a scene the pipeline cannot compile for changes nothing.
     Scene previous = std::move(scene_);
     scene_ = std::move(next);
-    auto result = graph::compile(desc_, passes::builtin_registry(), compile_options());
+    auto result = graph::compile(with_motion(desc_), passes::builtin_registry(), compile_options());
     if (!result.ok()) {
         scene_ = std::move(previous);
         throw input_error("the pipeline does not compile for this scene",
@@ -346,7 +388,7 @@ void Host::prepare_frame() {
     frame_.scene = &scene_;
     frame_.gpu = gpu_.get();
     frame_.camera = camera_;
-    frame_.screen = config_.screen;
+    frame_.screen = render_screen();
     frame_.view = camera_.view();
     frame_.projection =
         camera_.projection(float(config_.screen.width) / float(config_.screen.height));

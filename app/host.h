@@ -16,6 +16,7 @@
 
 #include "app/file_watch.h"
 #include "app/light_edit.h"
+#include "app/motion_policy.h"
 #include "app/setup.h"
 #include "core/image/image.h"
 #include "core/scene/scene.h"
@@ -85,6 +86,14 @@ public:
     void save_pipeline(const std::filesystem::path& path) const;
     void resize(graph::Extent screen);
     graph::Extent screen() const { return config_.screen; }
+    // The viewer's moving-camera frame (app/motion_policy.h): a reduced state renders at
+    // `state.scale` of screen() per axis with the passes named in `disable` switched off (a
+    // name the plan does not have is ignored). Recompiles when the state changes; returns
+    // false (and errors()) when that does not compile, keeping the previous state.
+    bool set_motion_state(const MotionState& state, const std::vector<std::string>& disable = {});
+    const MotionState& motion_state() const { return motion_; }
+    // The size the plan renders at: screen(), scaled while the motion state is reduced.
+    graph::Extent render_screen() const;
 
     Scene& scene() { return scene_; }
     const Scene& scene() const { return scene_; }
@@ -125,6 +134,7 @@ private:
     std::unique_ptr<GpuScene> upload(Scene& scene) const;
     bool load_desc(graph::PipelineDesc& out, std::vector<HostError>& errors) const;
     bool compile_and_apply(const graph::PipelineDesc& desc, std::vector<HostError>& errors);
+    graph::PipelineDesc with_motion(const graph::PipelineDesc& desc) const;
     graph::CompileOptions compile_options() const;
     void rewatch();
     void prepare_frame();
@@ -145,6 +155,8 @@ private:
     std::uint64_t scene_generation_ = 0;
     std::string culled_warned_;  // the culled-pass warnings last logged
     std::vector<LightSlot> light_layout_;  // the lights the current plan was compiled for
+    MotionState motion_;
+    std::vector<std::string> motion_disable_;
 };
 
 // Diagnostics as HostErrors (file, line and the formatted line).

@@ -17,14 +17,6 @@ struct Parts {
     std::vector<std::string> color;    // after it (empty without a colon)
 };
 
-std::vector<std::string> split(const std::string& text, char sep) {
-    std::vector<std::string> out(1);
-    for (char c : text) {
-        if (c == sep) out.emplace_back();
-        else out.back() += c;
-    }
-    return out;
-}
 
 bool number(const std::string& s, float& out) {
     if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;

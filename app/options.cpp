@@ -171,6 +171,8 @@ bool parse_number(const std::string& text, double& out) {
     return true;
 }
 
+}  // namespace
+
 std::vector<std::string> split(const std::string& text, char sep) {
     std::vector<std::string> parts;
     std::string cur;
@@ -185,8 +187,6 @@ std::vector<std::string> split(const std::string& text, char sep) {
     parts.push_back(cur);
     return parts;
 }
-
-}  // namespace
 
 graph::Extent parse_size(const std::string& text, const std::string& flag) {
     const auto x = text.find_first_of("xX");

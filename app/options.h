@@ -74,6 +74,8 @@ graph::Extent parse_size(const std::string& text, const std::string& flag);
 int parse_int(const std::string& text, const std::string& flag, int min, int max);
 // One finite number.
 float parse_float(const std::string& text, const std::string& flag);
+// `text` cut at every `sep`, empty parts kept ("a,,b" → "a", "", "b"; "" → one empty part).
+std::vector<std::string> split(const std::string& text, char sep);
 // Comma-separated finite numbers; their count must lie in [min_count, max_count].
 std::vector<float> parse_floats(const std::string& text, const std::string& flag,
                                 std::size_t min_count, std::size_t max_count,

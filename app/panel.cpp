@@ -196,6 +196,12 @@ void Panel::draw(const ViewerStats& stats) {
     ImGui::SetNextWindowSize(ImVec2(380, 640), ImGuiCond_FirstUseEver);
     ImGui::Begin("Facet");
     ImGui::Text("%.2f ms  %.1f FPS", stats.frame_ms, stats.fps);
+    if (host_.motion_state().reduced) {
+        const graph::Extent r = host_.render_screen();
+        ImGui::SameLine();
+        ImGui::Text(" moving: %dx%d (%.0f %%)", r.width, r.height,
+                    double(host_.motion_state().scale) * 100.0);
+    }
     if (!status_.empty()) {
         if (status_error_) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
         ImGui::TextWrapped("%s", status_.c_str());
@@ -545,8 +551,21 @@ void Panel::draw_timing(const ViewerStats& stats) {
         report_ = host_.executor().report();
         last_report_ = now;
     }
-    ImGui::Text("frame %.2f ms (%.1f FPS); passes: GPU %.2f ms, CPU %.2f ms", stats.frame_ms,
-                stats.fps, report_.frame_gpu_ms, report_.frame_cpu_ms);
+    ImGui::Text("frame %.2f ms (%.1f FPS, last %.1f ms); passes: GPU %.2f ms, CPU %.2f ms",
+                stats.frame_ms, stats.fps, stats.last_frame_ms, report_.frame_gpu_ms,
+                report_.frame_cpu_ms);
+    if (stats.motion) {
+        // The moving-camera policy (app/motion_policy.h): fewer pixels while the camera moves.
+        ImGui::Checkbox("cheaper frames while moving", &stats.motion->enabled);
+        help_tooltip("While the camera moves, render at a lower resolution (and without the\n"
+                     "passes given by --motion-disable) to stay near the target frame time;\n"
+                     "the full frame returns when the camera rests.");
+        if (stats.motion->enabled) {
+            float target = float(stats.motion->target_ms);
+            if (ImGui::SliderFloat("target ms", &target, 16.0f, 500.0f, "%.0f"))
+                stats.motion->target_ms = double(target);
+        }
+    }
     if (ImGui::BeginTable("timing", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
         ImGui::TableSetupColumn("pass");
         ImGui::TableSetupColumn("GPU ms");

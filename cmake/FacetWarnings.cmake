@@ -1,6 +1,17 @@
 # One place for warning and sanitizer flags; every Facet target calls facet_target_defaults().
 function(facet_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+  # FACET_UNITY: a from-scratch build (CI's clean clone) compiles the libraries' sources in
+  # batches of 8 per translation unit, parsing the shared headers (nlohmann/json, glm, the STL)
+  # once per batch. Passes and tests keep one TU per file: their file-local names (uniform
+  # locations, kSize, test helpers) repeat by design. In a batch, GCC's -Wsubobject-linkage sees
+  # a file's own Impl holding a type of its anonymous namespace as if it came from a header.
+  if(FACET_UNITY AND target MATCHES "^facet_(core|graph_compiler|graph|app)$")
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+    endif()
+  endif()
   if(FACET_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -41,7 +41,7 @@ command -v clang >/dev/null && command -v clang++ >/dev/null ||
 
 if [ ! -f "$build/build.ninja" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DFACET_FUZZ=ON -DFACET_BUILD_TESTS=OFF >/dev/null
+    -DFACET_FUZZ=ON -DFACET_BUILD_TESTS=OFF "${FACET_UNITY_FLAG:--DFACET_UNITY=ON}" >/dev/null
 fi
 jobs=${FACET_FUZZ_BUILD_JOBS:-$(nproc)}
 nice -n "$nice_level" cmake --build "$build" --target "$target" --parallel "$jobs"

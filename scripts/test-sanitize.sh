@@ -28,7 +28,15 @@ export LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppr
 # signal 11", no report, the test had passed): deterministic for a test whose shader variant was
 # not yet cached (tests/passes/negative_scale_test.cpp run from build-asan/tests). The cache is a
 # driver speed-up, not our code; the Release suite keeps it on.
-export MESA_SHADER_CACHE_DISABLE=true
+# Mesa's on-disk shader cache stays on: the Release suite, run just before (scripts/test.sh), has
+# filled it with every program the suite builds (the GLSL is the same), so the sanitizer suite
+# reads its LLVM-compiled shaders instead of compiling each one again in every test process
+# (842 s of test time with the cache off, see scripts/sanitizers/README.md). With nothing new to
+# write, Mesa's writer thread is idle at exit, which is what once made LSan's tracer crash.
+# FACET_ASAN_SHADER_CACHE=0 turns it off (as before 2026-12-22).
+if [ "${FACET_ASAN_SHADER_CACHE:-1}" = 0 ]; then
+  export MESA_SHADER_CACHE_DISABLE=true
+fi
 
 start=$(date +%s)
 # -O1 -g1: instrumented code at -O2 -g takes GCC several times longer to build, and the tests'
@@ -36,7 +44,7 @@ start=$(date +%s)
 # and line in every stack. bench/ is left out: those executables are never tests. Configured on
 # every run (cheap) so a build dir made with other flags is brought to these.
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACET_SANITIZE=ON \
-  -DFACET_WERROR=ON -DFACET_BUILD_BENCH=OFF \
+  -DFACET_WERROR=ON -DFACET_BUILD_BENCH=OFF "${FACET_UNITY_FLAG:--DFACET_UNITY=ON}" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build "$build" --parallel "$jobs"

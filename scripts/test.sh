@@ -10,7 +10,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
-bash scripts/setup.sh -DFACET_WERROR=ON
+# FACET_UNITY (CMakeLists.txt): the libraries compile in batches, which a from-scratch build (CI)
+# gains most from; FACET_UNITY=OFF keeps one translation unit per file.
+unity=-DFACET_UNITY=${FACET_UNITY:-ON}
+export FACET_UNITY_FLAG=$unity
+bash scripts/setup.sh -DFACET_WERROR=ON "$unity"
 ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600
 bash scripts/smoke-window.sh
 release_done=$(date +%s)

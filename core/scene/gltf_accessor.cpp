@@ -47,11 +47,6 @@ std::uint32_t le32(const std::uint8_t* p) {
     return v;
 }
 
-std::int64_t int_or(const json& obj, const char* key, std::int64_t def) {
-    auto it = obj.find(key);
-    if (it == obj.end() || !(it->is_number_integer() || it->is_number_unsigned())) return def;
-    return it->get<std::int64_t>();
-}
 
 std::size_t component_bytes(std::int64_t type) {
     switch (type) {
@@ -93,6 +88,12 @@ std::uint32_t read_index(const std::uint8_t* p, std::int64_t type) {
 }
 
 }  // namespace
+
+std::int64_t json_int_or(const nlohmann::json& obj, const char* key, std::int64_t def) {
+    auto it = obj.find(key);
+    if (it == obj.end() || !(it->is_number_integer() || it->is_number_unsigned())) return def;
+    return it->get<std::int64_t>();
+}
 
 GltfBuffers load_gltf_buffers(const json& doc, std::span<const std::uint8_t> bytes, bool is_glb,
                               const std::filesystem::path& base_dir, const std::string& name) {
@@ -170,10 +171,10 @@ static ViewBytes view_bytes(const json& doc, const GltfBuffers& buffers, std::in
     const json& v = (*views)[std::size_t(view)];
     const std::string vp = log::format("/bufferViews/{}", view);
     if (!v.is_object()) a.fail(vp, "expected an object");
-    const std::int64_t buf = int_or(v, "buffer", -1);
+    const std::int64_t buf = json_int_or(v, "buffer", -1);
     if (buf < 0 || std::size_t(buf) >= buffers.data.size()) a.fail(vp + "/buffer", "expected a buffer index");
-    const std::int64_t off = std::max<std::int64_t>(0, int_or(v, "byteOffset", 0));
-    const std::int64_t len = int_or(v, "byteLength", -1);
+    const std::int64_t off = std::max<std::int64_t>(0, json_int_or(v, "byteOffset", 0));
+    const std::int64_t len = json_int_or(v, "byteLength", -1);
     if (v.contains("extensions") && v["extensions"].is_object() && v["extensions"].contains("EXT_meshopt_compression")) {
         // Decoded from the compressed buffer; the view's own buffer is only the fallback.
         auto it = buffers.decoded_views.find(view);
@@ -188,7 +189,7 @@ static ViewBytes view_bytes(const json& doc, const GltfBuffers& buffers, std::in
         ViewBytes out;
         out.data = it->second.data();
         out.size = std::size_t(len);
-        out.stride = std::size_t(std::max<std::int64_t>(0, int_or(v, "byteStride", 0)));
+        out.stride = std::size_t(std::max<std::int64_t>(0, json_int_or(v, "byteStride", 0)));
         return out;
     }
     if (buffers.missing[std::size_t(buf)]) a.fail(vp, log::format("buffer {} has no data (no uri)", buf));
@@ -198,7 +199,7 @@ static ViewBytes view_bytes(const json& doc, const GltfBuffers& buffers, std::in
     ViewBytes out;
     out.data = bytes.data() + off;
     out.size = std::size_t(len);
-    out.stride = std::size_t(std::max<std::int64_t>(0, int_or(v, "byteStride", 0)));
+    out.stride = std::size_t(std::max<std::int64_t>(0, json_int_or(v, "byteStride", 0)));
     return out;
 }
 
@@ -212,12 +213,12 @@ FloatAccessor GltfAccessors::floats(std::int64_t index, const char* expect_type,
     const std::string type = a.contains("type") && a["type"].is_string() ? a["type"].get<std::string>() : "";
     if (*expect_type && type != expect_type)
         fail(ap + "/type", log::format("{} needs a {} accessor, this one is '{}'", use, expect_type, type));
-    const std::int64_t ctype = int_or(a, "componentType", 0);
+    const std::int64_t ctype = json_int_or(a, "componentType", 0);
     const std::size_t csize = component_bytes(ctype);
     const int ncomp = type_components(type);
     if (!csize || !ncomp) fail(ap, "expected a valid componentType and type");
     const bool normalized = a.contains("normalized") && a["normalized"].is_boolean() && a["normalized"].get<bool>();
-    const std::int64_t count = int_or(a, "count", -1);
+    const std::int64_t count = json_int_or(a, "count", -1);
     if (count < 0) fail(ap + "/count", "expected a non-negative integer");
 
     FloatAccessor out;
@@ -236,9 +237,9 @@ FloatAccessor GltfAccessors::floats(std::int64_t index, const char* expect_type,
                 dst[c * rows + r] = read_component(p + std::size_t(c) * col_bytes + std::size_t(r) * csize, ctype, normalized);
     };
 
-    if (const std::int64_t view = int_or(a, "bufferView", -1); view >= 0 && count > 0) {
+    if (const std::int64_t view = json_int_or(a, "bufferView", -1); view >= 0 && count > 0) {
         const ViewBytes vb = view_bytes(doc_, buffers_, view, *this, ap + "/bufferView");
-        const std::size_t off = std::size_t(std::max<std::int64_t>(0, int_or(a, "byteOffset", 0)));
+        const std::size_t off = std::size_t(std::max<std::int64_t>(0, json_int_or(a, "byteOffset", 0)));
         const std::size_t stride = vb.stride ? vb.stride : elem;
         if (off + stride * (out.count - 1) + elem > vb.size)
             fail(ap, log::format("{} elements of {} bytes from byte {} need more than bufferView {}'s {} bytes", count,
@@ -249,19 +250,19 @@ FloatAccessor GltfAccessors::floats(std::int64_t index, const char* expect_type,
     if (auto sp = a.find("sparse"); sp != a.end()) {
         const std::string spp = ap + "/sparse";
         if (!sp->is_object()) fail(spp, "expected an object");
-        const std::int64_t n = int_or(*sp, "count", -1);
+        const std::int64_t n = json_int_or(*sp, "count", -1);
         if (n < 0 || n > count) fail(spp + "/count", log::format("expected 0..{} substitutions", count));
         auto ind = sp->find("indices");
         auto val = sp->find("values");
         if (ind == sp->end() || !ind->is_object()) fail(spp + "/indices", "expected an object");
         if (val == sp->end() || !val->is_object()) fail(spp + "/values", "expected an object");
-        const std::int64_t itype = int_or(*ind, "componentType", 0);
+        const std::int64_t itype = json_int_or(*ind, "componentType", 0);
         if (itype != 5121 && itype != 5123 && itype != 5125)
             fail(spp + "/indices/componentType", "expected 5121, 5123 or 5125 (unsigned integers)");
-        const ViewBytes ib = view_bytes(doc_, buffers_, int_or(*ind, "bufferView", -1), *this, spp + "/indices/bufferView");
-        const ViewBytes vb = view_bytes(doc_, buffers_, int_or(*val, "bufferView", -1), *this, spp + "/values/bufferView");
-        const std::size_t ioff = std::size_t(std::max<std::int64_t>(0, int_or(*ind, "byteOffset", 0)));
-        const std::size_t voff = std::size_t(std::max<std::int64_t>(0, int_or(*val, "byteOffset", 0)));
+        const ViewBytes ib = view_bytes(doc_, buffers_, json_int_or(*ind, "bufferView", -1), *this, spp + "/indices/bufferView");
+        const ViewBytes vb = view_bytes(doc_, buffers_, json_int_or(*val, "bufferView", -1), *this, spp + "/values/bufferView");
+        const std::size_t ioff = std::size_t(std::max<std::int64_t>(0, json_int_or(*ind, "byteOffset", 0)));
+        const std::size_t voff = std::size_t(std::max<std::int64_t>(0, json_int_or(*val, "byteOffset", 0)));
         const std::size_t isize = component_bytes(itype);
         if (ioff + isize * std::size_t(n) > ib.size) fail(spp + "/indices", "the indices lie outside their bufferView");
         if (voff + elem * std::size_t(n) > vb.size) fail(spp + "/values", "the values lie outside their bufferView");
@@ -283,15 +284,15 @@ std::span<const std::uint8_t> GltfAccessors::view(std::int64_t index, const std:
 std::vector<std::uint32_t> GltfAccessors::indices(std::int64_t index, const std::string& use) const {
     const FloatAccessor f = floats(index, "SCALAR", use);
     const json& a = doc_["accessors"][std::size_t(index)];
-    const std::int64_t ctype = int_or(a, "componentType", 0);
+    const std::int64_t ctype = json_int_or(a, "componentType", 0);
     if (ctype != 5121 && ctype != 5123 && ctype != 5125)
         fail(log::format("/accessors/{}/componentType", index), "indices must be unsigned integers (5121, 5123, 5125)");
     std::vector<std::uint32_t> out(f.count);
     // Floats hold every 24-bit integer exactly; larger 32-bit indices are re-read exactly.
     for (std::size_t i = 0; i < f.count; ++i) out[i] = std::uint32_t(f.values[i]);
     if (ctype == 5125 && !a.contains("sparse") && a.contains("bufferView")) {
-        const ViewBytes vb = view_bytes(doc_, buffers_, int_or(a, "bufferView", -1), *this, use);
-        const std::size_t off = std::size_t(std::max<std::int64_t>(0, int_or(a, "byteOffset", 0)));
+        const ViewBytes vb = view_bytes(doc_, buffers_, json_int_or(a, "bufferView", -1), *this, use);
+        const std::size_t off = std::size_t(std::max<std::int64_t>(0, json_int_or(a, "byteOffset", 0)));
         const std::size_t stride = vb.stride ? vb.stride : 4;
         for (std::size_t i = 0; i < f.count; ++i) out[i] = read_index(vb.data + off + i * stride, 5125);
     }

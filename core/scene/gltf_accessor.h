@@ -25,6 +25,9 @@ struct GltfBuffers {
     mutable std::map<std::int64_t, std::vector<std::uint8_t>> decoded_views;
 };
 
+// obj[key] as an integer, or `def` when it is absent or not an integer (validation reports that).
+std::int64_t json_int_or(const nlohmann::json& obj, const char* key, std::int64_t def);
+
 // `bytes` is the whole file. `base_dir` empty: external buffers cannot be resolved.
 GltfBuffers load_gltf_buffers(const nlohmann::json& doc, std::span<const std::uint8_t> bytes, bool is_glb,
                               const std::filesystem::path& base_dir, const std::string& name);

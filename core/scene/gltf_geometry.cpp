@@ -38,11 +38,6 @@ const json& array_of(const json& obj, const char* key) {
     return it != obj.end() && it->is_array() ? *it : empty;
 }
 
-std::int64_t int_or(const json& obj, const char* key, std::int64_t def) {
-    auto it = obj.find(key);
-    if (it == obj.end() || !(it->is_number_integer() || it->is_number_unsigned())) return def;
-    return it->get<std::int64_t>();
-}
 
 json parse_doc(std::span<const std::uint8_t> bytes, bool is_glb) {
     if (!is_glb) return json::parse(bytes.begin(), bytes.end());
@@ -82,10 +77,10 @@ std::set<int> material_sets(const json& m) {
     auto add = [&](const json& owner, const char* key) {
         auto it = owner.find(key);
         if (it == owner.end() || !it->is_object()) return;
-        int set = int(std::max<std::int64_t>(0, int_or(*it, "texCoord", 0)));
+        int set = int(std::max<std::int64_t>(0, json_int_or(*it, "texCoord", 0)));
         if (auto e = it->find("extensions"); e != it->end() && e->is_object())
             if (auto tt = e->find("KHR_texture_transform"); tt != e->end() && tt->is_object())
-                set = int(std::max<std::int64_t>(0, int_or(*tt, "texCoord", set)));
+                set = int(std::max<std::int64_t>(0, json_int_or(*tt, "texCoord", set)));
         out.insert(set);
     };
     if (auto pbr = m.find("pbrMetallicRoughness"); pbr != m.end() && pbr->is_object()) {
@@ -113,10 +108,10 @@ std::set<int> material_sets(const json& m) {
 int normal_set(const json& m) {
     auto it = m.find("normalTexture");
     if (it == m.end() || !it->is_object()) return 0;
-    int set = int(std::max<std::int64_t>(0, int_or(*it, "texCoord", 0)));
+    int set = int(std::max<std::int64_t>(0, json_int_or(*it, "texCoord", 0)));
     if (auto e = it->find("extensions"); e != it->end() && e->is_object())
         if (auto tt = e->find("KHR_texture_transform"); tt != e->end() && tt->is_object())
-            set = int(std::max<std::int64_t>(0, int_or(*tt, "texCoord", set)));
+            set = int(std::max<std::int64_t>(0, json_int_or(*tt, "texCoord", set)));
     return set;
 }
 
@@ -205,7 +200,7 @@ std::vector<glm::mat4> Builder::joint_matrices(std::int64_t skin) {
     const json& joints = array_of(s, "joints");
     std::vector<glm::mat4> out(joints.size(), glm::mat4(1.0f));
     FloatAccessor ibm;
-    if (const auto a = int_or(s, "inverseBindMatrices", -1); a >= 0) {
+    if (const auto a = json_int_or(s, "inverseBindMatrices", -1); a >= 0) {
         ibm = acc_.floats(a, "MAT4", sp + "/inverseBindMatrices");
         if (ibm.count < joints.size())
             acc_.fail(sp + "/inverseBindMatrices", log::format("{} matrices for {} joints", ibm.count, joints.size()));
@@ -226,13 +221,13 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
     const json& m = array_of(doc_, "meshes")[mi];
     const json& prim = array_of(m, "primitives")[p];
     const std::string pp = log::format("/meshes/{}/primitives/{}", mi, p);
-    const std::int64_t mode = int_or(prim, "mode", 4);
+    const std::int64_t mode = json_int_or(prim, "mode", 4);
     if (mode < 4 || mode > 6) {  // points and lines: Facet draws triangles
         ++skipped_modes_;
         return false;
     }
     const json& attrs = prim["attributes"];
-    auto attr = [&](const std::string& key) { return int_or(attrs, key.c_str(), -1); };
+    auto attr = [&](const std::string& key) { return json_int_or(attrs, key.c_str(), -1); };
     // KHR_draco_mesh_compression: the attributes it names (and the indices) come from the
     // payload; the accessors only describe them.
     DracoPrimitive draco;
@@ -241,7 +236,7 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         const json& d = (*e)["KHR_draco_mesh_compression"];
         const std::string dp = pp + "/extensions/KHR_draco_mesh_compression";
         if (!d.is_object()) acc_.fail(dp, "expected an object");
-        const auto view = int_or(d, "bufferView", -1);
+        const auto view = json_int_or(d, "bufferView", -1);
         if (view < 0) acc_.fail(dp + "/bufferView", "expected a bufferView index");
         draco = decode_draco(acc_.view(view, dp + "/bufferView"), d.contains("attributes") ? d["attributes"] : json::object(),
                              name_, dp);
@@ -282,7 +277,7 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
 
     mesh.name = m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : log::format("mesh {}", mi);
     if (array_of(m, "primitives").size() > 1) mesh.name += "-" + std::to_string(p);
-    const std::int64_t material = int_or(prim, "material", -1);
+    const std::int64_t material = json_int_or(prim, "material", -1);
     mesh.material = int(material);
 
     // The attributes behind the two uv slots: the material's sets (uv_slots()).
@@ -323,7 +318,7 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
 
     // Triangles from the indices (or the vertex order), strips and fans unrolled.
     std::vector<std::uint32_t> idx;
-    if (const auto ia = int_or(prim, "indices", -1); ia >= 0 || compressed) {
+    if (const auto ia = json_int_or(prim, "indices", -1); ia >= 0 || compressed) {
         idx = compressed ? std::move(draco.indices) : acc_.indices(ia, pp + "/indices");
         for (std::size_t k = 0; k < idx.size(); ++k)
             if (idx[k] >= n)
@@ -353,7 +348,7 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         for (std::size_t t = 0; t < targets.size(); ++t) {
             const std::string tp = log::format("{}/targets/{}", pp, t);
             auto delta = [&](const char* key, std::vector<glm::vec3>& dst) {
-                const auto a = targets[t].is_object() ? int_or(targets[t], key, -1) : -1;
+                const auto a = targets[t].is_object() ? json_int_or(targets[t], key, -1) : -1;
                 if (a < 0) return;
                 const FloatAccessor f = acc_.floats(a, "VEC3", tp + "/" + key);
                 if (f.count != n) acc_.fail(tp + "/" + key, log::format("{} elements, POSITION has {}", f.count, n));
@@ -452,7 +447,7 @@ void Builder::instances() {
     const json& nodes = array_of(doc_, "nodes");
     const json& meshes = array_of(doc_, "meshes");
     const json& scenes = array_of(doc_, "scenes");
-    const std::int64_t si = std::max<std::int64_t>(0, int_or(doc_, "scene", 0));
+    const std::int64_t si = std::max<std::int64_t>(0, json_int_or(doc_, "scene", 0));
     if (std::size_t(si) >= scenes.size()) return;
     // Built once per (mesh, skin, weights): instancing shares the unskinned, unmorphed meshes.
     std::map<std::tuple<std::int64_t, std::int64_t, std::vector<float>>, std::vector<int>> built;
@@ -471,9 +466,9 @@ void Builder::instances() {
     }
     for (std::size_t ni : order) {
         const json& n = nodes[ni];
-        const std::int64_t mi = int_or(n, "mesh", -1);
+        const std::int64_t mi = json_int_or(n, "mesh", -1);
         if (mi < 0 || std::size_t(mi) >= meshes.size()) continue;
-        const std::int64_t skin = int_or(n, "skin", -1);
+        const std::int64_t skin = json_int_or(n, "skin", -1);
         std::vector<float> weights = weights_of(n);
         if (weights.empty()) weights = weights_of(meshes[std::size_t(mi)]);
         bool has_targets = false;
@@ -501,8 +496,8 @@ void Builder::instances() {
     for (const auto& [key, list] : built) drawn.insert(std::get<0>(key));
     for (std::int64_t mi : drawn)  // std::set: file order
         for (const auto& p : array_of(meshes[std::size_t(mi)], "primitives")) {
-            const int mat = int(int_or(p, "material", -1));
-            const std::int64_t mode = int_or(p, "mode", 4);
+            const int mat = int(json_int_or(p, "material", -1));
+            const std::int64_t mode = json_int_or(p, "mode", 4);
             if (mode >= 4 && mode <= 6 &&
                 std::find(out_.material_order.begin(), out_.material_order.end(), mat) == out_.material_order.end())
                 out_.material_order.push_back(mat);

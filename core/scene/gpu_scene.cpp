@@ -356,6 +356,7 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         glGetFloatv(kMaxMaxAnisotropy, &max_aniso);
         anisotropy_ = std::min(std::clamp(max_aniso, 1.0f, 16.0f), anisotropy_limit());
     }
+    applied_anisotropy_ = anisotropy_;
     textures_.reserve(scene.textures.size());
     const std::vector<bool> keep = release ? cpu_textures(scene) : std::vector<bool>();
     for (std::size_t i = 0; i < scene.textures.size(); ++i) {
@@ -392,6 +393,7 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
             apply_sampler(view.id(), ts.sampler, anisotropy_);
             it = index.emplace(key, sampler_views_.size()).first;
             sampler_views_.push_back(std::move(view));
+            sampler_view_samplers_.push_back(ts.sampler);
         }
         return sampler_views_[it->second].id();
     };
@@ -457,6 +459,18 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
     }
     sort_draws(draws_);
     if (scene.variant >= 0) select_variant(scene.variant);
+}
+
+void GpuScene::cap_anisotropy(float cap) {
+    const float a = std::clamp(cap, 1.0f, anisotropy_);
+    if (a == applied_anisotropy_ || anisotropy_ <= 1.0f) return;
+    applied_anisotropy_ = a;
+    // The same parameters the upload set (upload_texture, apply_sampler), at the capped value.
+    for (const auto& t : textures_)
+        if (t) glTextureParameterf(t.id(), kMaxAnisotropy, a);
+    for (std::size_t i = 0; i < sampler_views_.size(); ++i)
+        glTextureParameterf(sampler_views_[i].id(), kMaxAnisotropy,
+                            std::max(1.0f, sampler_anisotropy(sampler_view_samplers_[i], a)));
 }
 
 void GpuScene::select_variant(int variant) {

@@ -133,6 +133,11 @@ public:
     GLuint material_ubo() const { return material_ubo_.id(); }
     GLint material_stride() const { return ubo_align_; }  // bytes between materials in the UBO
     float max_anisotropy() const { return anisotropy_; }
+    // Caps the anisotropic filtering of every texture at `cap` (1 = trilinear only; 16 or more
+    // restores what the upload gave them). The viewer's moving-camera frames use it: on llvmpipe
+    // 16x filtering of minified maps costs the helmet's forward pass 2-3x.
+    void cap_anisotropy(float cap);
+    float anisotropy_in_use() const { return applied_anisotropy_; }
     GLuint vertex_array() const { return vao_.id(); }
     // Binds the material's textures to the kUnit* units (fallbacks: white, flat normal) and its
     // range of the material UBO to kMaterialUboBinding.
@@ -158,6 +163,7 @@ private:
     // Views of textures_ with a slot's non-default sampler (glTF wrap modes, filters), shared by
     // every slot with the same (texture, sampler) pair.
     std::vector<gl::Texture> sampler_views_;
+    std::vector<TextureSampler> sampler_view_samplers_;  // each view's sampler, for cap_anisotropy
     gl::Texture white_, flat_normal_;
     std::vector<GpuMaterial> materials_;
     std::vector<std::vector<GLuint>> material_textures_;  // per material: GL texture per unit (0: fallback)
@@ -172,6 +178,7 @@ private:
     int variant_ = -1;
     GLint ubo_align_ = 256;
     float anisotropy_ = 1.0f;
+    float applied_anisotropy_ = 1.0f;  // anisotropy_ unless cap_anisotropy lowered it
 };
 
 }  // namespace facet

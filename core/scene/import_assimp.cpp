@@ -26,6 +26,8 @@
 #include "core/scene/tangents.h"
 #include "core/scene/texture_set.h"
 
+#include "core/text.h"
+
 namespace facet {
 namespace {
 
@@ -33,10 +35,6 @@ constexpr unsigned kAssimpFlags = aiProcess_Triangulate | aiProcess_JoinIdentica
                                   aiProcess_SortByPType | aiProcess_GenSmoothNormals |
                                   aiProcess_ValidateDataStructure;
 
-std::string lower(std::string s) {
-    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
 
 glm::mat4 to_glm(const aiMatrix4x4& m) {
     // Assimp is row-major (a1..a4 is the first row); glm is column-major.
@@ -935,7 +933,7 @@ Scene import_scene(const std::filesystem::path& path, const ImportOptions& optio
     cx.name = name;
     cx.dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
     cx.options = &options;
-    std::string ext = lower(path.extension().string());
+    std::string ext = ascii_lower(path.extension().string());
     if (!ext.empty()) ext = ext.substr(1);
     GltfInfo info;
     std::vector<std::uint8_t> bytes;  // kept: a variant's image may lie in a .glb's BIN chunk
@@ -961,7 +959,7 @@ Scene import_scene(const std::filesystem::path& path, const ImportOptions& optio
 
 Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_view hint_extension,
                                const ImportOptions& options) {
-    std::string ext = lower(std::string(hint_extension));
+    std::string ext = ascii_lower(std::string(hint_extension));
     if (!ext.empty() && ext[0] == '.') ext = ext.substr(1);
     Context cx;
     cx.name = "<memory>." + ext;

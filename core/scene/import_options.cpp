@@ -3,15 +3,11 @@
 #include <cctype>
 
 #include "core/log.h"
+#include "core/text.h"
 #include "core/scene/import.h"
 
 namespace facet {
 namespace {
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (auto& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
 std::pair<std::string, std::string> split_spec(std::string_view spec, const char* what) {
     const auto eq = spec.find('=');
     if (eq == std::string_view::npos || eq == 0 || eq + 1 == spec.size())
@@ -22,7 +18,7 @@ std::pair<std::string, std::string> split_spec(std::string_view spec, const char
 }  // namespace
 
 std::optional<MapSlot> parse_map_slot(std::string_view name) {
-    const std::string n = lower(name);
+    const std::string n = ascii_lower(name);
     if (n == "albedo" || n == "basecolor" || n == "base_color" || n == "diffuse") return MapSlot::Albedo;
     if (n == "normal") return MapSlot::Normal;
     if (n == "metallic" || n == "metalness") return MapSlot::Metallic;
@@ -74,7 +70,7 @@ void add_color_space(ImportOptions& options, std::string_view spec) {
     const auto [slot, value] = split_spec(spec, "colour space");
     const auto s = parse_map_slot(slot);
     if (!s) throw SceneError(log::format("colour space '{}': unknown map slot '{}'", spec, slot));
-    const std::string v = lower(value);
+    const std::string v = ascii_lower(value);
     if (v == "srgb") options.color_spaces[*s] = ColorSpace::Srgb;
     else if (v == "linear") options.color_spaces[*s] = ColorSpace::Linear;
     else if (v == "auto") options.color_spaces[*s] = ColorSpace::Auto;

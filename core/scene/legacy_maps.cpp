@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <cctype>
 
+#include "core/text.h"
+
 namespace facet {
 namespace {
 
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (auto& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
 
 // Words of a file stem: split at non-alphanumerics and lower→Upper steps ("baseColor").
 std::vector<std::string> words(std::string_view stem) {
@@ -19,22 +16,22 @@ std::vector<std::string> words(std::string_view stem) {
     for (std::size_t i = 0; i < stem.size(); ++i) {
         const unsigned char c = static_cast<unsigned char>(stem[i]);
         if (!std::isalnum(c)) {
-            if (!cur.empty()) out.push_back(lower(cur));
+            if (!cur.empty()) out.push_back(ascii_lower(cur));
             cur.clear();
             continue;
         }
         if (!cur.empty() && std::isupper(c) && std::islower(static_cast<unsigned char>(cur.back()))) {
-            out.push_back(lower(cur));
+            out.push_back(ascii_lower(cur));
             cur.clear();
         }
         cur += char(c);
     }
-    if (!cur.empty()) out.push_back(lower(cur));
+    if (!cur.empty()) out.push_back(ascii_lower(cur));
     return out;
 }
 
 bool is_image_ext(std::string ext) {
-    ext = lower(ext);
+    ext = ascii_lower(ext);
     return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp" ||
            ext == ".psd" || ext == ".gif" || ext == ".hdr" || ext == ".pic" || ext == ".pnm" ||
            ext == ".ppm" || ext == ".pgm";
@@ -107,7 +104,7 @@ SiblingMaps::SiblingMaps(const std::filesystem::path& dir) {
     std::vector<std::filesystem::path> dirs{dir};
     for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
         if (!it->is_directory(ec)) continue;
-        const std::string name = lower(it->path().filename().string());
+        const std::string name = ascii_lower(it->path().filename().string());
         if (name == "textures" || name == "texture" || name == "tex" || name == "maps") dirs.push_back(it->path());
     }
     for (const auto& d : dirs)
@@ -170,13 +167,13 @@ std::filesystem::path resolve_texture_path(const std::filesystem::path& model_di
     for (const auto& t : tries)
         if (std::filesystem::is_regular_file(t, ec)) return t;
     // Case-insensitive match by file name in the folder and its texture folders.
-    const std::string want = lower(file.string());
+    const std::string want = ascii_lower(file.string());
     if (!want.empty()) {
         const SiblingMaps listing(model_dir);
         for (const auto& f : listing.files())
-            if (lower(f.filename().string()) == want) return f;
+            if (ascii_lower(f.filename().string()) == want) return f;
         for (std::filesystem::directory_iterator it(model_dir, ec), end; !ec && it != end; it.increment(ec))
-            if (it->is_regular_file(ec) && lower(it->path().filename().string()) == want) return it->path();
+            if (it->is_regular_file(ec) && ascii_lower(it->path().filename().string()) == want) return it->path();
     }
     return tries.front();
 }

@@ -71,6 +71,8 @@ TEST_CASE("bad values are refused before anything is loaded") {
         {{"render", "--camera", "0", "--orbit", "0,0"}, "--camera and --orbit both choose the camera: give one of them"},
         {{"view", "--screenshot", "x.png"}, "--screenshot needs --frames N (which frame to save)"},
         {{"view", "--screenshot-ui", "x.png"}, "--screenshot-ui needs --frames N (which frame to save)"},
+        {{"view", "--motion-target", "-1"}, "--motion-target -1: must be between 0 and 100000"},
+        {{"view", "--motion-disable", "nosuch"}, "--motion-disable nosuch: the pipeline has no pass of that name"},
         {{"graph"}, "missing PIPELINE; usage: facet graph PIPELINE [--scene PATH | --lights N] [--size WxH] [--dot FILE] [--json FILE]"},
         {{"graph", "p.json", "--lights", "-1"}, "--lights -1: must be between 0 and 64"},
     };

@@ -41,7 +41,7 @@ int add_stripe_texture(Scene& s) {
 // The albedo's contrast (max - min of red) along a screen row just above the middle (the floor
 // about 5.7 units away: ~90 texels a pixel along v, ~1.4 along u), over the
 // floor's pixels only (the background is cleared to a negative marker by the DebugView pass).
-float stripe_contrast(TextureFilter min_filter) {
+float stripe_contrast(TextureFilter min_filter, float anisotropy_cap = 16.0f) {
     Scene s;
     Material m;
     m.name = "stripes";
@@ -56,6 +56,7 @@ float stripe_contrast(TextureFilter min_filter) {
     auto tf = test::make_frame(std::move(s),
                                test::look_camera({0, 0.35f, 4.2f}, {0, 0, 0}, 0.05f, 20.0f, 40.0f),
                                {kSize, kSize});
+    tf->gpu->cap_anisotropy(anisotropy_cap);
     test::PassHarness h("DebugView", "debug");
     h.set("view", std::string("albedo"));
     const auto& ldr = h.output("ldr", {graph::Format::RGBA8, kSize, kSize, 1, 1});
@@ -123,6 +124,41 @@ TEST_CASE("Anisotropic filtering: NEAREST_MIPMAP_LINEAR keeps stripes at a grazi
     CHECK(isotropic < 0.35f); // a coarse mip: the stripes are (nearly) grey
     CHECK(aniso > 0.6f);
     CHECK(trilinear > 0.6f);
+}
+
+TEST_CASE("GpuScene::cap_anisotropy: capped at 1 the stripes grey as isotropic filtering does; "
+          "the cap lifted, they come back") {
+    test::GlErrorGuard guard;
+    GLfloat max_aniso = 1.0f;
+    glGetFloatv(0x84FF, &max_aniso); // GL_MAX_TEXTURE_MAX_ANISOTROPY
+    if (max_aniso < 8.0f) {
+        MESSAGE("driver offers anisotropy " << max_aniso << ": skipped");
+        return;
+    }
+    // Trilinear slots (the base textures) and NEAREST_MIPMAP_LINEAR ones (sampler views) alike.
+    CHECK(stripe_contrast(TextureFilter::LinearMipmapLinear, 1.0f) < 0.35f);
+    CHECK(stripe_contrast(TextureFilter::NearestMipmapLinear, 1.0f) < 0.35f);
+    CHECK(stripe_contrast(TextureFilter::NearestMipmapLinear, 16.0f) > 0.6f);
+
+    // Lifting the cap on the same GpuScene restores the upload's value on every texture.
+    Scene s;
+    Material m;
+    m.base_color.texture = add_stripe_texture(s);
+    m.base_color.sampler.min_filter = TextureFilter::NearestMipmapLinear;
+    test::add_object(s, test::make_quad(1.0f, 1.0f), m, glm::mat4(1.0f));
+    GpuScene gpu(s);
+    auto aniso_of = [](GLuint tex) {
+        GLfloat v = 0.0f;
+        glGetTextureParameterfv(tex, 0x84FE, &v); // GL_TEXTURE_MAX_ANISOTROPY
+        return v;
+    };
+    CHECK(aniso_of(gpu.texture(0)) == gpu.max_anisotropy());
+    gpu.cap_anisotropy(1.0f);
+    CHECK(gpu.anisotropy_in_use() == 1.0f);
+    CHECK(aniso_of(gpu.texture(0)) == 1.0f);
+    gpu.cap_anisotropy(16.0f);
+    CHECK(gpu.anisotropy_in_use() == gpu.max_anisotropy());
+    CHECK(aniso_of(gpu.texture(0)) == gpu.max_anisotropy());
 }
 
 TEST_CASE("FACET_MAX_ANISOTROPY caps the anisotropy; a bad value is ignored") {
