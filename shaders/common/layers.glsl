@@ -179,16 +179,13 @@ vec3 layers_eval_cos(BrdfInput m, Layers ly, vec3 N, vec3 V, vec3 L) {
 // (which the environment's intensity does not scale: it is lit already).
 vec3 layers_ibl_transmission(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao) {
     IblTerms t = ibl_terms(m, N, V, ao);
-    vec3 irradiance = t.irradiance, specular = t.specular;
-    vec2 ab = t.ab;
-    float metallic = t.metallic;
     vec3 refracted = transmission_refraction(m.base_color, m.roughness, N, V, ly.position, ly.ior, ly.thickness,
                                              ly.attenuation_color, ly.attenuation_distance);
-    vec3 dielectric = u_ibl_intensity * ((1.0 - ly.transmission) * irradiance * m.base_color * ao +
-                                         specular * (brdf_specular_weight * (brdf_f0_dielectric * ab.x + ab.y))) +
-                      ly.transmission * refracted;
-    vec3 metal = u_ibl_intensity * specular * (m.base_color * ab.x + ab.y);
-    return mix(dielectric, metal, metallic);
+    // The refracted scene is lit already: it enters unscaled by the environment's intensity.
+    vec3 base = mix(u_ibl_intensity * t.irradiance * m.base_color * ao, refracted, ly.transmission);
+    vec3 dielectric = mix(base, u_ibl_intensity * t.specular, t.fresnel_dielectric);
+    vec3 metal = u_ibl_intensity * t.specular * t.fresnel_metal;
+    return mix(dielectric, metal, t.metallic);
 }
 #endif
 

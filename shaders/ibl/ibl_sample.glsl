@@ -37,21 +37,38 @@ vec2 ibl_brdf_lut(float ndotv, float roughness) {
 }
 
 #ifdef FACET_BRDF_GLSL
+// The split-sum Fresnel of one layer, as the glTF Sample Renderer's getIBLGGXFresnel computes
+// it: the single-scatter term F0·A + B with a roughness-dependent Fresnel (Fdez-Agüera 2019,
+// F90 → max(1 − roughness, F0)), plus the multiple-scattering term Ems·FssEss·Favg/(1 − Favg·Ems)
+// that gives back the energy a single GGX bounce loses (Ems = 1 − A − B). Without that term a
+// fully rough white metal reflected A + B ≈ 0.5 of a uniform sky, where the reference (and
+// energy conservation) gives 1: BoxVertexColors and SimpleSkin's default material were about
+// twice too dark in the conformance harness's IBL mode.
+vec3 ibl_ggx_fresnel(vec2 ab, float ndotv, float roughness, vec3 f0, float specular_weight) {
+    vec3 fr = max(vec3(1.0 - roughness), f0) - f0;
+    vec3 k_s = f0 + fr * pow(1.0 - ndotv, 5.0);
+    vec3 fss_ess = specular_weight * (k_s * ab.x + ab.y);
+    float ems = 1.0 - (ab.x + ab.y);
+    vec3 f_avg = specular_weight * (f0 + (1.0 - f0) / 21.0);
+    vec3 fms_ems = ems * fss_ess * f_avg / (1.0 - f_avg * ems);
+    return fss_ess + fms_ems;
+}
+
 // Split-sum image-based lighting in the layered form of brdf.glsl, mix(dielectric, metal,
-// metallic), with the split-sum factor (F0·A + B) as each layer's Fresnel:
-//   dielectric = c × E/π × AO + prefiltered(r, roughness) × (f0_dielectric·A + B) × spec AO
-//   metal      =                prefiltered(r, roughness) × (baseColor·A + B) × spec AO
-// (specular occlusion from AO and n·v: Lagarde & de Rousiers 2014), × intensity. The diffuse
-// is not weighted by 1 − Fresnel here (as before the layered form: for metallic 0 and 1 the
-// result is unchanged; for f0_dielectric = 0.04 it equals the lerped-F0 form at any metallic,
-// the split-sum term being linear in F0).
+// metallic), with each layer's split-sum Fresnel F (ibl_ggx_fresnel) as the glTF Sample
+// Renderer weights them:
+//   dielectric = mix(c × E/π × AO, prefiltered(r, roughness) × spec AO, F(f0_dielectric))
+//   metal      = prefiltered(r, roughness) × spec AO × F(baseColor)
+// (specular occlusion from AO and n·v: Lagarde & de Rousiers 2014), × intensity. A uniform
+// white sky thus gives 1 for a white dielectric and a white metal at any roughness.
 // The split-sum pieces that ibl_ambient and the layered forms (common/layers.glsl) share: the
-// irradiance at N, the prefiltered radiance along R × the specular occlusion, and the BRDF
-// table's scale and bias (ab).
+// irradiance at N, the prefiltered radiance along R × the specular occlusion, and both layers'
+// Fresnel.
 struct IblTerms {
     vec3 irradiance;
     vec3 specular;
-    vec2 ab;
+    vec3 fresnel_dielectric;
+    vec3 fresnel_metal;
     float metallic;
 };
 
@@ -63,21 +80,24 @@ IblTerms ibl_terms(BrdfInput m, vec3 N, vec3 V, float ao) {
     vec3 R = reflect(-V, N);
     t.irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
     vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
-    t.ab = ibl_brdf_lut(ndotv, roughness);
+    vec2 ab = ibl_brdf_lut(ndotv, roughness);
+    t.fresnel_dielectric = ibl_ggx_fresnel(ab, ndotv, roughness, brdf_f0_dielectric, brdf_specular_weight);
+    t.fresnel_metal = ibl_ggx_fresnel(ab, ndotv, roughness, m.base_color, 1.0);
     float spec_ao = clamp(pow(ndotv + ao, exp2(-16.0 * roughness - 1.0)) - 1.0 + ao, 0.0, 1.0);
     t.specular = prefiltered * spec_ao;
     return t;
 }
 
+// The dielectric layer with `diffuse` (the lit base colour) under its specular reflection.
+vec3 ibl_dielectric(IblTerms t, vec3 diffuse) {
+    return mix(diffuse, t.specular, t.fresnel_dielectric);
+}
+
 vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
     IblTerms t = ibl_terms(m, N, V, ao);
-    vec3 irradiance = t.irradiance, specular = t.specular;
-    vec2 ab = t.ab;
-    float metallic = t.metallic;
-    vec3 dielectric = irradiance * m.base_color * ao +
-                      specular * (brdf_specular_weight * (brdf_f0_dielectric * ab.x + ab.y));
-    vec3 metal = specular * (m.base_color * ab.x + ab.y);
-    return u_ibl_intensity * mix(dielectric, metal, metallic);
+    vec3 dielectric = ibl_dielectric(t, t.irradiance * m.base_color * ao);
+    vec3 metal = t.specular * t.fresnel_metal;
+    return u_ibl_intensity * mix(dielectric, metal, t.metallic);
 }
 #endif
 

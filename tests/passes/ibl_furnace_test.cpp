@@ -1,8 +1,13 @@
-// White furnace: a uniform white environment on white dielectric and metal spheres. The IBL
-// term must return, per pixel, c_diff (the irradiance/π of a uniform white sky is 1) plus the
-// exact directional albedo of the specular lobe, ∫ F·D·V·(n·l) dω, which the CPU integrates
-// here in double with passes/brdf_reference.h (a 256² stratified GGX quadrature, independent of
-// the GPU's Hammersley LUT). Within 2 % for roughness 0.05 … 1 and n·v ≥ 0.2.
+// White furnace: a uniform white environment on dielectric and metal spheres. The IBL term must
+// return, per pixel, the glTF Sample Renderer's split sum (getIBLGGXFresnel): for each layer the
+// single-scatter Fresnel k_S·A + B (k_S = F0 + (max(1 − r, F0) − F0)(1 − n·v)^5) plus the
+// multiple-scattering term Ems·FssEss·Favg/(1 − Favg·Ems), the dielectric mixing its diffuse
+// (the irradiance/π of a uniform white sky is 1) under that Fresnel. A and B are the exact
+// directional albedo of the GGX lobe, ∫ F·D·V·(n·l) dω, which the CPU integrates here in double
+// with passes/brdf_reference.h (a 256² stratified GGX quadrature, independent of the GPU's
+// Hammersley LUT). Within 2 % for roughness 0.05 … 1 and n·v ≥ 0.2, on white and coloured bases;
+// white gives 1 at every roughness (the multi-scatter term conserves energy: without it a fully
+// rough white metal reflected about half of the sky).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -44,17 +49,17 @@ double specular_albedo(double ndotv, float roughness, float f0) {
     return sum / (double(n) * n);
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("IBL white furnace: uniform white sky gives the exact albedo within 2 %") {
+TEST_CASE("IBL white furnace: the glTF Sample Renderer's split sum with multiple scattering, within 2 %") {
     test::GlErrorGuard guard;
     test::use_temp_cache("ibl-furnace");
     test::IblChain chain("", "uniform", {});
     chain.run();
 
     // The products of a uniform environment are uniform: E/π = 1 and every prefiltered level 1.
-    for (const auto& [name, view] :
-         {std::pair{"irradiance", chain.irradiance_view}, std::pair{"prefiltered", chain.prefiltered_view}}) {
+    for (const auto& [name, view] : {std::pair{"irradiance", chain.irradiance_view},
+                                     std::pair{"prefiltered", chain.prefiltered_view}}) {
         const std::vector<float> px = test::read_layers(view);
         float lo = 1e9f, hi = -1e9f;
         for (std::size_t i = 0; i < px.size(); i += 4) {
@@ -68,58 +73,84 @@ TEST_CASE("IBL white furnace: uniform white sky gives the exact albedo within 2 
 
     const Camera cam = test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f);
     const graph::Extent size{64, 64};
-    for (const float metallic : {0.0f, 1.0f}) {
-        for (const float roughness : {0.05f, 0.25f, 0.5f, 0.75f, 1.0f}) {
-            Scene scene;
-            scene.source = "<furnace sphere>";
-            test::add_object(scene, make_uv_sphere(1.0f, 128, 64),
-                             test::flat_material(glm::vec3(1.0f), metallic, roughness), glm::mat4(1.0f));
-            auto frame = test::make_frame(std::move(scene), cam, size);
-            test::PassHarness forward("PBRForward");
-            forward.set("ambient", 0.5f);  // must be ignored: IBL replaces it
-            forward.input("irradiance", chain.irradiance_view);
-            forward.input("prefiltered", chain.prefiltered_view);
-            forward.input("brdf_lut", chain.lut_view);
-            const auto& color = forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
-            forward.output("depth", {graph::Format::Depth32F, size.width, size.height, 1, 1});
-            forward.run(frame->frame);
-            const std::vector<float> px = test::read_rgba(color);
+    const glm::dvec3 gold(0.9, 0.55, 0.2);
+    for (const glm::dvec3 base : {glm::dvec3(1.0), gold}) {
+        for (const float metallic : {0.0f, 1.0f}) {
+            for (const float roughness : {0.05f, 0.25f, 0.5f, 0.75f, 1.0f}) {
+                Scene scene;
+                scene.source = "<furnace sphere>";
+                test::add_object(scene, make_uv_sphere(1.0f, 128, 64),
+                                 test::flat_material(glm::vec3(base), metallic, roughness),
+                                 glm::mat4(1.0f));
+                auto frame = test::make_frame(std::move(scene), cam, size);
+                test::PassHarness forward("PBRForward");
+                forward.set("ambient", 0.5f); // must be ignored: IBL replaces it
+                forward.input("irradiance", chain.irradiance_view);
+                forward.input("prefiltered", chain.prefiltered_view);
+                forward.input("brdf_lut", chain.lut_view);
+                const auto& color = forward.output(
+                    "color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
+                forward.output("depth", {graph::Format::Depth32F, size.width, size.height, 1, 1});
+                forward.run(frame->frame);
+                const std::vector<float> px = test::read_rgba(color);
 
-            const float f0 = metallic > 0.5f ? 1.0f : 0.04f;
-            const double c_diff = metallic > 0.5f ? 0.0 : 1.0;
-            // The exact albedo on a fine n·v table (linear in between: smooth there).
-            constexpr int kTable = 161;
-            std::vector<double> table(kTable);
-            for (int i = 0; i < kTable; ++i)
-                table[std::size_t(i)] = specular_albedo(0.2 + 0.8 * i / (kTable - 1), roughness, f0);
-            auto albedo = [&](double ndotv) {
-                const double t = std::clamp((ndotv - 0.2) / 0.8, 0.0, 1.0) * (kTable - 1);
-                const int i = std::min(int(t), kTable - 2);
-                return table[std::size_t(i)] + (t - i) * (table[std::size_t(i) + 1] - table[std::size_t(i)]);
-            };
-            double worst = 0.0;
-            int tested = 0;
-            for (int y = 0; y < size.height; ++y)
-                for (int x = 0; x < size.width; ++x) {
-                    const test::Ray ray = test::pixel_ray(*frame, x, y);
-                    // Analytic unit sphere hit.
-                    const float b = glm::dot(ray.origin, ray.dir);
-                    const float disc = b * b - (glm::dot(ray.origin, ray.origin) - 1.0f);
-                    if (disc <= 0.0f) continue;
-                    const glm::vec3 p = ray.origin + (-b - std::sqrt(disc)) * ray.dir;
-                    const double ndotv = glm::dot(glm::normalize(p), -ray.dir);
-                    if (ndotv < 0.2) continue;
-                    const std::size_t k = (std::size_t(y) * std::size_t(size.width) + std::size_t(x)) * 4;
-                    REQUIRE(std::isfinite(px[k]));
-                    const double expected = c_diff + albedo(ndotv);
-                    worst = std::max(worst, std::abs(px[k] - expected) / expected);
-                    ++tested;
+                // The split-sum table A(n·v), B(n·v) on a fine n·v grid (linear in between: smooth
+                // there).
+                constexpr int kTable = 161;
+                std::vector<double> ta(kTable), tb(kTable);
+                for (int i = 0; i < kTable; ++i) {
+                    const double mu = 0.2 + 0.8 * i / (kTable - 1);
+                    tb[std::size_t(i)] = specular_albedo(mu, roughness, 0.0f);
+                    ta[std::size_t(i)] = specular_albedo(mu, roughness, 1.0f) - tb[std::size_t(i)];
                 }
-            std::printf("furnace metallic %.0f roughness %.2f: %d px, worst relative error %.3f %%\n",
-                        metallic, roughness, tested, worst * 100.0);
-            INFO("metallic " << metallic << " roughness " << roughness);
-            CHECK(tested > 500);
-            CHECK(worst < 0.02);
+                auto lerp_table = [&](const std::vector<double>& t, double ndotv) {
+                    const double u = std::clamp((ndotv - 0.2) / 0.8, 0.0, 1.0) * (kTable - 1);
+                    const int i = std::min(int(u), kTable - 2);
+                    return t[std::size_t(i)] +
+                           (u - i) * (t[std::size_t(i) + 1] - t[std::size_t(i)]);
+                };
+                // getIBLGGXFresnel of the glTF Sample Renderer, one channel.
+                auto fresnel = [&](double ndotv, double f0) {
+                    const double a = lerp_table(ta, ndotv), b = lerp_table(tb, ndotv);
+                    const double k_s =
+                        f0 + (std::max(1.0 - roughness, f0) - f0) * std::pow(1.0 - ndotv, 5.0);
+                    const double fss_ess = k_s * a + b;
+                    const double ems = 1.0 - (a + b);
+                    const double f_avg = f0 + (1.0 - f0) / 21.0;
+                    return fss_ess + ems * fss_ess * f_avg / (1.0 - f_avg * ems);
+                };
+                double worst = 0.0;
+                int tested = 0;
+                for (int y = 0; y < size.height; ++y)
+                    for (int x = 0; x < size.width; ++x) {
+                        const test::Ray ray = test::pixel_ray(*frame, x, y);
+                        // Analytic unit sphere hit.
+                        const float b = glm::dot(ray.origin, ray.dir);
+                        const float disc = b * b - (glm::dot(ray.origin, ray.origin) - 1.0f);
+                        if (disc <= 0.0f) continue;
+                        const glm::vec3 p = ray.origin + (-b - std::sqrt(disc)) * ray.dir;
+                        const double ndotv = glm::dot(glm::normalize(p), -ray.dir);
+                        if (ndotv < 0.2) continue;
+                        const std::size_t k =
+                            (std::size_t(y) * std::size_t(size.width) + std::size_t(x)) * 4;
+                        for (int c = 0; c < 3; ++c) {
+                            REQUIRE(std::isfinite(px[k + std::size_t(c)]));
+                            const double fd = fresnel(ndotv, 0.04);
+                            const double expected = metallic > 0.5f ? fresnel(ndotv, base[c])
+                                                                    : base[c] * (1.0 - fd) + fd;
+                            worst = std::max(worst, std::abs(px[k + std::size_t(c)] - expected) /
+                                                        expected);
+                        }
+                        ++tested;
+                    }
+                std::printf("furnace base %.2f %.2f %.2f metallic %.0f roughness %.2f: %d px, "
+                            "worst relative error %.3f %%\n",
+                            base.r, base.g, base.b, metallic, roughness, tested, worst * 100.0);
+                INFO("base " << base.r << " " << base.g << " " << base.b << " metallic " << metallic
+                             << " roughness " << roughness);
+                CHECK(tested > 500);
+                CHECK(worst < 0.02);
+            }
         }
     }
 }

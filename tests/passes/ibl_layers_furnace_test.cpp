@@ -2,8 +2,8 @@
 // FACET_CLEARCOAT / FACET_SHEEN / FACET_SPECULAR_EXT): a uniform white sky on spheres. The coat
 // over a white metal and a sheen over an albedo-0.8 dielectric reflect at most 1 + 2 % at every
 // pixel (n·v from 1 down to grazing); a coat and sheen over a white dielectric never reflect more
-// than that dielectric alone (which Facet's split sum already puts above 1, more so at ior 3: its
-// diffuse is not weighted by 1 − F, tests/passes/ibl_furnace_test.cpp); ior 1 and 3, roughness 0
+// than that dielectric alone (the split sum with multiple scattering gives a white dielectric 1,
+// tests/passes/ibl_furnace_test.cpp); ior 1 and 3, roughness 0
 // and 1: finite.
 #include <algorithm>
 #include <cmath>
