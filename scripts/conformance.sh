@@ -6,6 +6,7 @@
 #   scripts/install-deps.sh --conformance     # once: chromium, python3-numpy/pil, npm packages
 #   scripts/conformance.sh [--mode punctual|ibl] [--models PATTERN] [--size WxH] [--timeout S]
 #                          [--env FILE.hdr] [--facet PATH] [--reuse-khronos] [--merge]
+#                          [--no-anisotropy] [--work DIR] [--docs DIR]
 #
 # --merge with --models: only those models' rows and contact sheets are replaced; the other rows
 # of results_<mode>.csv stay, and run_<mode>.json lists the partial run under partial_runs.

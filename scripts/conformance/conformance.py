@@ -51,6 +51,10 @@ REFERENCE_FIXES = {
         'specularGlossinessTexture.samplerName = "u_SpecularGlossinessSampler"; specularGlossinessTexture.linear = false;',
 }
 
+# --no-anisotropy: the reference then sets no TEXTURE_MAX_ANISOTROPY on any sampler.
+NO_ANISOTROPY = {"this.context.supports_EXT_texture_filter_anisotropic = true;":
+                 "this.context.supports_EXT_texture_filter_anisotropic = false;"}
+
 MODES = {
     # Punctual: the file's (or the harness's) lights only, no ambient, no IBL, tone map none,
     # x^(1/2.2) output encoding (what the Khronos renderer's linearTosRGB does), no MSAA, no shadows.
@@ -118,7 +122,7 @@ def collection(path, assets):
     return os.path.relpath(path, assets).split(os.sep)[0]
 
 
-def run_facet(facet, mode, gltf, out, size, timeout, env):
+def run_facet(facet, mode, gltf, out, size, timeout, env, extra_env=None):
     # --allow-unsupported: a file that requires an extension Facet lacks (UnlitTest, SpecGloss)
     # is still compared; the table's note names what is missing.
     cmd = [facet, "render", "--scene", gltf, "--camera", "0", "--size", size, "--allow-unsupported",
@@ -128,7 +132,7 @@ def run_facet(facet, mode, gltf, out, size, timeout, env):
     t0 = time.time()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
-                           env={**os.environ, "FACET_LOG": "warn"})
+                           env={**os.environ, "FACET_LOG": "warn", **(extra_env or {})})
     except subprocess.TimeoutExpired:
         return {"ok": False, "error": f"timed out after {timeout} s", "seconds": timeout, "warnings": []}
     warnings = [l.strip() for l in (p.stderr or "").splitlines() if l.strip()]
@@ -177,6 +181,10 @@ def main():
                          "prefilters the environment on SwiftShader for every model, ~2 min)")
     ap.add_argument("--reuse-khronos", action="store_true",
                     help="keep the Khronos images of the last run of this mode (only Facet renders again)")
+    ap.add_argument("--no-anisotropy", action="store_true",
+                    help="an experiment: anisotropic filtering off on both sides (the reference's "
+                         "EXT_texture_filter_anisotropic unused, Facet with FACET_MAX_ANISOTROPY=1), to "
+                         "tell the filter's share of a texture model's difference; write it to another --docs")
     ap.add_argument("--merge", action="store_true",
                     help="replace only the rows (and contact sheets) of the models run; keep the other rows of "
                          "results_<mode>.csv, and record the partial run in run_<mode>.json")
@@ -219,7 +227,7 @@ def main():
             and not old_khr.get("results", {}).get(n, {}).get("ok")]
     spec = {"width": w, "height": h, "mode": mode, "toneMap": MODES[mode]["toneMap"],
             "clear": [CLEAR_8BIT] * 3, "timeout_s": args.timeout, "frames": 2,
-            "viewerPatch": {**REFERENCE_FIXES, **MODES[mode]["viewerPatch"]},
+            "viewerPatch": {**REFERENCE_FIXES, **MODES[mode]["viewerPatch"], **(NO_ANISOTROPY if args.no_anisotropy else {})},
             "roots": {"models": models_dir, "hdr": os.path.dirname(env)}, "jobs": jobs}
     with open(os.path.join(work, "jobs.json"), "w") as f:
         json.dump(spec, f, indent=1)
@@ -238,6 +246,7 @@ def main():
         with open(res_path, "w") as f:
             json.dump(khr, f, indent=1)
 
+    facet_env = {"FACET_MAX_ANISOTROPY": "1"} if args.no_anisotropy else {}
     print(f"conformance: Facet ({args.facet}) ...", flush=True)
     for name, _ in models:
         if "error" in infos[name]:
@@ -245,7 +254,7 @@ def main():
             continue
         facet_results[name] = run_facet(args.facet, mode, os.path.join(models_dir, name, "model.gltf"),
                                         os.path.join(work, f"{name}.facet.png"), args.size, args.timeout,
-                                        env if mode == "ibl" else None)
+                                        env if mode == "ibl" else None, facet_env)
         r = facet_results[name]
         print(f"facet: {name}: {'ok' if r['ok'] else 'FAILED ' + r['error']} ({r['seconds']:.1f} s)", flush=True)
 
@@ -300,7 +309,7 @@ def main():
         a = compare.load_rgb(os.path.join(work, f"{n}.facet.png"))
         again = os.path.join(work, f"{n}.facet.again.png")
         r2 = run_facet(args.facet, mode, os.path.join(models_dir, n, "model.gltf"), again, args.size, args.timeout,
-                       env if mode == "ibl" else None)
+                       env if mode == "ibl" else None, facet_env)
         same = compare.metrics(a, a, [CLEAR_8BIT] * 3)
         meta["sanity"] = {"model": n, "facet_vs_itself_psnr": fmt_db(same["psnr"]),
                           "facet_vs_itself_mismatch_pct": 100 * same["mismatch"]}
