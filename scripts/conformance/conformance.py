@@ -401,13 +401,18 @@ Conventions the harness had to match (found while building it):
   NEAREST_MIPMAP_LINEAR (a sampler's default is the first); Facet does for those and
   LINEAR_MIPMAP_NEAREST (`sampler_anisotropy`). What stays different on the texture test models
   (TextureSettingsTest, TextureTransformMultiTest, AlphaBlendModeTest's stripes) is how llvmpipe
-  (Facet here) and SwiftShader (the reference) pick mip levels for a long anisotropic footprint.
+  (Facet here) and SwiftShader (the reference) pick mip levels for a long anisotropic footprint,
+  which GL and WebGL leave to the implementation. Measured with `--no-anisotropy` (anisotropy off
+  on both sides; 2026-12-22): TextureSettingsTest 36.4 → 39.6 dB, AlphaBlendModeTest
+  36.8 → 42.5, TextureTransformMultiTest 35.8 → 37.2.
 - Where a file has no TANGENT, the reference builds a screen-space frame from uv derivatives and
   replaces a uv step under 0.01 a pixel by (1,0) / (0,1), so at 320x240 its tangent mostly follows
   the screen's x; Facet generates tangents per vertex as the spec asks (MaterialsVariantsShoe).
 - The reference tone-maps and encodes in each draw's fragment shader and blends BLEND materials
   over that encoded output; Facet blends in linear HDR and encodes once (AlphaBlendModeTest's
-  Blend panel: about 2/255 lighter in Facet).
+  Blend panel: about 2/255 lighter in Facet). `blend_space.py` measures it: with anisotropy off,
+  the panel is 33.8 dB from the reference, and Facet's own renders of the surface and of what is
+  behind it, composited in encoded space with Facet's alpha, are 47.2 dB from it.
 - Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
   with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
   ibl mode's committed run covers a few models only.
