@@ -413,9 +413,16 @@ Conventions the harness had to match (found while building it):
   Blend panel: about 2/255 lighter in Facet). `blend_space.py` measures it: with anisotropy off,
   the panel is 33.8 dB from the reference, and Facet's own renders of the surface and of what is
   behind it, composited in encoded space with Facet's alpha, are 47.2 dB from it.
+- The reference's image-based split sum (getIBLGGXFresnel) adds the multiple-scattering term
+  of Fdez-Agüera (2019) and a roughness-dependent Fresnel to F0·A + B, and puts the dielectric's
+  diffuse under 1 − F; Facet had the single-scatter term only, so a fully rough white metal
+  reflected about half the environment the reference's does. Facet uses the same form since
+  2026-12-22 (`ibl_ggx_fresnel`): BoxVertexColors 20.4 → 45.0 dB, SimpleSkin 18.5 → 45.5 in
+  ibl mode.
 - Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
   with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
-  ibl mode's committed run covers a few models only.
+  ibl mode's rows are added a few models at a time (`--merge`), and Facet-only reruns reuse the
+  Khronos images (`--reuse-khronos`).
 """
 
 
