@@ -51,6 +51,10 @@ REFERENCE_FIXES = {
         'specularGlossinessTexture.samplerName = "u_SpecularGlossinessSampler"; specularGlossinessTexture.linear = false;',
 }
 
+# --no-anisotropy: the reference then sets no TEXTURE_MAX_ANISOTROPY on any sampler.
+NO_ANISOTROPY = {"this.context.supports_EXT_texture_filter_anisotropic = true;":
+                 "this.context.supports_EXT_texture_filter_anisotropic = false;"}
+
 MODES = {
     # Punctual: the file's (or the harness's) lights only, no ambient, no IBL, tone map none,
     # x^(1/2.2) output encoding (what the Khronos renderer's linearTosRGB does), no MSAA, no shadows.
@@ -118,7 +122,7 @@ def collection(path, assets):
     return os.path.relpath(path, assets).split(os.sep)[0]
 
 
-def run_facet(facet, mode, gltf, out, size, timeout, env):
+def run_facet(facet, mode, gltf, out, size, timeout, env, extra_env=None):
     # --allow-unsupported: a file that requires an extension Facet lacks (UnlitTest, SpecGloss)
     # is still compared; the table's note names what is missing.
     cmd = [facet, "render", "--scene", gltf, "--camera", "0", "--size", size, "--allow-unsupported",
@@ -128,7 +132,7 @@ def run_facet(facet, mode, gltf, out, size, timeout, env):
     t0 = time.time()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
-                           env={**os.environ, "FACET_LOG": "warn"})
+                           env={**os.environ, "FACET_LOG": "warn", **(extra_env or {})})
     except subprocess.TimeoutExpired:
         return {"ok": False, "error": f"timed out after {timeout} s", "seconds": timeout, "warnings": []}
     warnings = [l.strip() for l in (p.stderr or "").splitlines() if l.strip()]
@@ -177,6 +181,10 @@ def main():
                          "prefilters the environment on SwiftShader for every model, ~2 min)")
     ap.add_argument("--reuse-khronos", action="store_true",
                     help="keep the Khronos images of the last run of this mode (only Facet renders again)")
+    ap.add_argument("--no-anisotropy", action="store_true",
+                    help="an experiment: anisotropic filtering off on both sides (the reference's "
+                         "EXT_texture_filter_anisotropic unused, Facet with FACET_MAX_ANISOTROPY=1), to "
+                         "tell the filter's share of a texture model's difference; write it to another --docs")
     ap.add_argument("--merge", action="store_true",
                     help="replace only the rows (and contact sheets) of the models run; keep the other rows of "
                          "results_<mode>.csv, and record the partial run in run_<mode>.json")
@@ -219,7 +227,7 @@ def main():
             and not old_khr.get("results", {}).get(n, {}).get("ok")]
     spec = {"width": w, "height": h, "mode": mode, "toneMap": MODES[mode]["toneMap"],
             "clear": [CLEAR_8BIT] * 3, "timeout_s": args.timeout, "frames": 2,
-            "viewerPatch": {**REFERENCE_FIXES, **MODES[mode]["viewerPatch"]},
+            "viewerPatch": {**REFERENCE_FIXES, **MODES[mode]["viewerPatch"], **(NO_ANISOTROPY if args.no_anisotropy else {})},
             "roots": {"models": models_dir, "hdr": os.path.dirname(env)}, "jobs": jobs}
     with open(os.path.join(work, "jobs.json"), "w") as f:
         json.dump(spec, f, indent=1)
@@ -238,6 +246,7 @@ def main():
         with open(res_path, "w") as f:
             json.dump(khr, f, indent=1)
 
+    facet_env = {"FACET_MAX_ANISOTROPY": "1"} if args.no_anisotropy else {}
     print(f"conformance: Facet ({args.facet}) ...", flush=True)
     for name, _ in models:
         if "error" in infos[name]:
@@ -245,7 +254,7 @@ def main():
             continue
         facet_results[name] = run_facet(args.facet, mode, os.path.join(models_dir, name, "model.gltf"),
                                         os.path.join(work, f"{name}.facet.png"), args.size, args.timeout,
-                                        env if mode == "ibl" else None)
+                                        env if mode == "ibl" else None, facet_env)
         r = facet_results[name]
         print(f"facet: {name}: {'ok' if r['ok'] else 'FAILED ' + r['error']} ({r['seconds']:.1f} s)", flush=True)
 
@@ -300,7 +309,7 @@ def main():
         a = compare.load_rgb(os.path.join(work, f"{n}.facet.png"))
         again = os.path.join(work, f"{n}.facet.again.png")
         r2 = run_facet(args.facet, mode, os.path.join(models_dir, n, "model.gltf"), again, args.size, args.timeout,
-                       env if mode == "ibl" else None)
+                       env if mode == "ibl" else None, facet_env)
         same = compare.metrics(a, a, [CLEAR_8BIT] * 3)
         meta["sanity"] = {"model": n, "facet_vs_itself_psnr": fmt_db(same["psnr"]),
                           "facet_vs_itself_mismatch_pct": 100 * same["mismatch"]}
@@ -392,16 +401,28 @@ Conventions the harness had to match (found while building it):
   NEAREST_MIPMAP_LINEAR (a sampler's default is the first); Facet does for those and
   LINEAR_MIPMAP_NEAREST (`sampler_anisotropy`). What stays different on the texture test models
   (TextureSettingsTest, TextureTransformMultiTest, AlphaBlendModeTest's stripes) is how llvmpipe
-  (Facet here) and SwiftShader (the reference) pick mip levels for a long anisotropic footprint.
+  (Facet here) and SwiftShader (the reference) pick mip levels for a long anisotropic footprint,
+  which GL and WebGL leave to the implementation. Measured with `--no-anisotropy` (anisotropy off
+  on both sides; 2026-12-22): TextureSettingsTest 36.4 → 39.6 dB, AlphaBlendModeTest
+  36.8 → 42.5, TextureTransformMultiTest 35.8 → 37.2.
 - Where a file has no TANGENT, the reference builds a screen-space frame from uv derivatives and
   replaces a uv step under 0.01 a pixel by (1,0) / (0,1), so at 320x240 its tangent mostly follows
   the screen's x; Facet generates tangents per vertex as the spec asks (MaterialsVariantsShoe).
 - The reference tone-maps and encodes in each draw's fragment shader and blends BLEND materials
   over that encoded output; Facet blends in linear HDR and encodes once (AlphaBlendModeTest's
-  Blend panel: about 2/255 lighter in Facet).
+  Blend panel: about 2/255 lighter in Facet). `blend_space.py` measures it: with anisotropy off,
+  the panel is 33.8 dB from the reference, and Facet's own renders of the surface and of what is
+  behind it, composited in encoded space with Facet's alpha, are 47.2 dB from it.
+- The reference's image-based split sum (getIBLGGXFresnel) adds the multiple-scattering term
+  of Fdez-Agüera (2019) and a roughness-dependent Fresnel to F0·A + B, and puts the dielectric's
+  diffuse under 1 − F; Facet had the single-scatter term only, so a fully rough white metal
+  reflected about half the environment the reference's does. Facet uses the same form since
+  2026-12-22 (`ibl_ggx_fresnel`): BoxVertexColors 20.4 → 45.0 dB, SimpleSkin 18.5 → 45.5 in
+  ibl mode.
 - Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
   with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
-  ibl mode's committed run covers a few models only.
+  ibl mode's rows are added a few models at a time (`--merge`), and Facet-only reruns reuse the
+  Khronos images (`--reuse-khronos`).
 """
 
 
