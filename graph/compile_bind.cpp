@@ -18,8 +18,10 @@ int CompileState::logical(std::string_view name, std::string_view display) {
     const auto d = decls.find(display);
     l.decl = d == decls.end() ? nullptr : d->second;
     if (l.decl) {
-        l.persistent = l.decl->persistent;
+        // A history resource is kept for the next frame: never aliased, like a persistent one.
+        l.persistent = l.decl->persistent || l.decl->history;
         l.imported = l.decl->imported;
+        l.history = l.decl->history && !l.decl->imported;
     }
     logicals.push_back(std::move(l));
     return id;
@@ -156,6 +158,14 @@ void check_slots(CompileState& s, int desc_index, DescPassInfo& info, SlotDir di
         } else if (ref.array && ref.has_levels()) {
             s.sink.add(Msg::LevelOfArray, ref.loc, {cat(ref.resource, "[]")});
             ok = false;
+        } else if (ref.previous && dir == SlotDir::Output) {
+            s.sink.add(Msg::PrevWritten, ref.loc, {s.label(desc_index), ref.resource});
+            ok = false;
+        } else if (ref.previous && (ref.array || ref.has_levels())) {
+            s.sink.add(Msg::PrevOfPart, ref.loc,
+                       {cat(slot_ref_text(ref), ".prev"),
+                        ref.array ? "an array" : cat("mip levels of '", ref.resource, "'")});
+            ok = false;
         } else if (dir == SlotDir::Input && slot->array != ref.array) {
             s.sink.add(slot->array ? Msg::ArrayInputNeedsArray : Msg::ArrayInputNotArray, ref.loc,
                        {slot_name, s.label(desc_index), ref.resource});
@@ -171,6 +181,7 @@ void check_slots(CompileState& s, int desc_index, DescPassInfo& info, SlotDir di
         }
         std::pmr::string key(ref.resource, s.arena);
         if (ref.array) key += "[]";
+        if (ref.previous) key += ".prev";
         if (dir == SlotDir::Output) {
             if (!ok) {
                 if (p.enabled) s.broken_keys.insert(key);
@@ -363,6 +374,30 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
         }
         b.fallback = true;
     };
+    if (ref.previous) {
+        // The previous frame of a history resource: a logical of its own that holds contents
+        // at the start of the frame (nobody writes it this frame; the executor copies it).
+        const auto d = s.decls.find(ref.resource);
+        if (d == s.decls.end() || !d->second->history || d->second->imported) {
+            s.sink.add(Msg::PrevOfNonHistory, ref.loc,
+                       {s.label(inst.desc), ref.resource},
+                       cat("declare it: \"resources\": {\"", ref.resource,
+                           "\": {\"history\": true}}"));
+            b.fallback = true;
+            return;
+        }
+        if (!s.enabled_writers.count(ref.resource)) {  // reported by check_history
+            b.fallback = true;
+            return;
+        }
+        const int source = s.logical(ref.resource, ref.resource);
+        const int prev = s.logical(key, key);
+        s.logicals[std::size_t(prev)].history_of = source;
+        s.logicals[std::size_t(prev)].persistent = true;
+        s.elem_logical.push_back(prev);
+        b.count = 1;
+        return;
+    }
     if (ref.array) {
         if (s.enabled_writers.count(key)) {
             std::string element = cat(ref.resource, "[");

@@ -281,8 +281,10 @@ void describe_resources(CompileState& s) {
         const bool is_output =
             s.output_version >= 0 && s.versions[std::size_t(s.output_version)].logical == li;
         if (l.access_count == 0 && !is_output) continue;
+        if (l.history_of >= 0) continue;  // "x.prev" is described as x (describe_history)
         describe(s, l, produced);
     }
+    describe_history(s);
     for (int i = 0; i < int(s.instances.size()); ++i) {
         for (const Bind& b : s.instances[std::size_t(i)].inputs)
             check_binding(s, i, b);

@@ -231,10 +231,12 @@ void allocate(CompiledGraph& g, bool alias, const std::vector<ResolvedDesc>& who
         PhysicalTexture t;
         t.desc = res.desc;
         t.persistent = true;
+        t.history = res.history >= 0;
         t.resources.push_back(r);
         res.physical = int(g.physical.size());
         g.physical.push_back(std::move(t));
         g.bytes_persistent += res.desc.bytes();
+        if (res.history >= 0) g.bytes_history += res.desc.bytes();
     }
 }
 
@@ -377,6 +379,18 @@ CompiledGraph build_graph(CompileState& s, const Vec<int>& order) {
     }
     add_scratch(g);
     if (s.output_version >= 0) g.output = resource(s.output_version);
+    // "x.prev" read this frame: linked to x's final version, which the executor copies into it.
+    for (std::size_t v = 0; v < s.versions.size(); ++v) {
+        const Logical& l = s.logicals[std::size_t(s.versions[v].logical)];
+        if (l.history_of < 0 || res_of[v] < 0) continue;
+        const Logical& src = s.logicals[std::size_t(l.history_of)];
+        if (src.version_count == 0) continue;
+        const int prev = res_of[v];
+        const int cur = resource(src.first_version + src.version_count - 1);
+        g.resources[std::size_t(prev)].previous = true;
+        g.resources[std::size_t(prev)].history = cur;
+        g.resources[std::size_t(cur)].history = prev;
+    }
     const int last_pass = int(g.passes.size()) - 1;
     for (int r = 0; r < int(g.resources.size()); ++r) {
         CompiledResource& res = g.resources[std::size_t(r)];

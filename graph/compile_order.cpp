@@ -114,12 +114,31 @@ Vec<char> cull(CompileState& s) {
         }
         for (int u = 0; u < n; ++u)
             if (s.instances[std::size_t(u)].side_effect) mark(u);
-        while (!stack.empty()) {
-            const int u = stack.back();
-            stack.pop_back();
-            for (int k = begin[std::size_t(u)]; k < begin[std::size_t(u) + 1]; ++k)
-                mark(needs[std::size_t(k)]);
-        }
+        // A kept pass reading "x.prev" needs x written this frame (for the next one): the last
+        // writer of a history resource is kept while its previous frame is read.
+        auto history_roots = [&] {
+            for (const Logical& l : s.logicals) {
+                if (l.history_of < 0) continue;
+                const auto reads = s.accesses_of(l);
+                if (std::none_of(reads.begin(), reads.end(),
+                                 [&](const Access& a) { return keep[std::size_t(a.inst)] != 0; }))
+                    continue;
+                const Logical& src = s.logicals[std::size_t(l.history_of)];
+                if (src.version_count == 0) continue;
+                const int w =
+                    s.versions[std::size_t(src.first_version + src.version_count - 1)].last_writer;
+                if (w >= 0) mark(w);
+            }
+        };
+        do {
+            while (!stack.empty()) {
+                const int u = stack.back();
+                stack.pop_back();
+                for (int k = begin[std::size_t(u)]; k < begin[std::size_t(u) + 1]; ++k)
+                    mark(needs[std::size_t(k)]);
+            }
+            history_roots();
+        } while (!stack.empty());
     }
     // The culled list in file order: disabled passes (listed by expand) and culled instances
     // (here), both already in file order, merged.

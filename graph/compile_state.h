@@ -85,6 +85,10 @@ struct Logical {
     ResourceDesc desc;
     bool described = false;
     bool persistent = false, imported = false;
+    bool history = false;  // declared "history": its final value is kept for the next frame
+    // "x.prev" (the previous frame of history resource x): the logical of x. It has contents at
+    // the start of the frame (like an imported resource) and x's description.
+    int history_of = -1;
     int first_version = -1, version_count = 0;  // versions of one logical are contiguous
 };
 
@@ -206,6 +210,10 @@ void check_output(CompileState& s);
 void new_version_for_output(CompileState& s, int logical);  // an output no pass touches
 void describe_resources(CompileState& s);
 void check_unused(CompileState& s);
+// History resources (compile_history.cpp): nobody writes one, or one of a kind history does
+// not support; the description of "x.prev" from x's (called by describe_resources).
+void check_history(CompileState& s);
+void describe_history(CompileState& s);
 // Kahn's algorithm with file-order tie-break over the instances in `keep` (all when null);
 // reports cycles when `report` and returns the order (partial when there is a cycle).
 Vec<int> order_instances(CompileState& s, const Vec<char>* keep, bool report);

@@ -58,7 +58,9 @@ void build_versions(CompileState& s) {
         int cur = -1, last_writer = -1;
         pending.clear();
         early.clear();
-        if (s.logicals[std::size_t(li)].imported) cur = new_version(s, li);
+        // Imported resources and a history's previous frame hold contents before any write.
+        if (s.logicals[std::size_t(li)].imported || s.logicals[std::size_t(li)].history_of >= 0)
+            cur = new_version(s, li);
         for (std::size_t idx = 0; idx < accesses.size(); ++idx) {
             const Access& a = accesses[idx];
             if (!a.write) {

@@ -38,6 +38,7 @@ CompileResult compile(const PipelineDesc& desc, const PassRegistry& registry,
         sink.dedupe();
         return result;
     }
+    detail::check_history(s);
     detail::build_versions(s);
     detail::check_output(s);
     detail::describe_resources(s);

@@ -33,6 +33,7 @@ enum class ErrorCode {
     BadOverride,          // E030 bad-override (--set / --disable)
     UnknownPass,          // E031 unknown-pass (--set / --disable naming no pass)
     BadLevel,             // E032 bad-level (a mip level the resource lacks, a level read and written)
+    BadHistory,           // E033 bad-history (history nobody writes, .prev of a non-history, ...)
 };
 
 struct Diagnostic {

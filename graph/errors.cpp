@@ -65,6 +65,8 @@ constexpr std::array kCodes = {
             "--set or --disable names no pass of the pipeline"},
     CodeRow{ErrorCode::BadLevel, "E032", "bad-level",
             "a pass names a mip level its resource does not have, or reads and writes one level"},
+    CodeRow{ErrorCode::BadHistory, "E033", "bad-history",
+            "a history resource nobody writes or of an unsupported kind, or a bad '.prev' read"},
 };
 
 struct MsgRow {
@@ -183,6 +185,18 @@ constexpr std::array kMessages = {
            "resource '{0}' has {1} samples and {2} mips; a multisampled texture has one level"},
     MsgRow{Msg::MipsOnArray, ErrorCode::BadResource,
            "resource '{0}' is an array written by a repeated pass and cannot have mips ({1})"},
+    MsgRow{Msg::HistoryNotWritten, ErrorCode::BadHistory,
+           "resource '{0}' is declared \"history\" but no enabled pass writes it"},
+    MsgRow{Msg::PrevOfNonHistory, ErrorCode::BadHistory,
+           "pass {0} reads '{1}.prev', but '{1}' is not declared \"history\": true"},
+    MsgRow{Msg::PrevWritten, ErrorCode::BadHistory,
+           "pass {0} writes '{1}.prev': the previous frame is read-only (write '{1}')"},
+    MsgRow{Msg::PrevOfPart, ErrorCode::BadHistory,
+           "'{0}' reads the previous frame of {1}; a history resource is one whole texture"},
+    MsgRow{Msg::HistoryMultisample, ErrorCode::BadHistory,
+           "history resource '{0}' has {1} samples; history is single-sampled (resolve first)"},
+    MsgRow{Msg::HistoryShape, ErrorCode::BadHistory,
+           "history resource '{0}' cannot be {1}; history is one single-level 2D texture"},
 };
 
 const CodeRow& code_row(ErrorCode c) {

@@ -80,6 +80,12 @@ enum class Msg {
     MipsOverChain,
     MipsMultisample,
     MipsOnArray,
+    HistoryNotWritten,
+    PrevOfNonHistory,
+    PrevWritten,
+    PrevOfPart,
+    HistoryMultisample,
+    HistoryShape,
 };
 
 // The catalogue row of one message: which code it reports and its template ("{0}", "{1}", ...).

@@ -121,6 +121,12 @@ public:
     virtual GLuint target_level(const TextureView& /*target*/, int /*level*/) {
         throw std::logic_error("target_level: not supported by this context");
     }
+    // Whether an input bound to a history's previous frame ("x.prev") holds what x was at the
+    // end of the last frame. False on the first frame after a (re)allocation — the first frame,
+    // a resize, a recompile — when the texture is black: implement the slot's declared
+    // fallback. False for an input that is not a previous frame; throws std::logic_error for a
+    // slot the pass type does not declare.
+    virtual bool history_valid(std::string_view /*slot*/) const { return false; }
 };
 
 // Compile-time context for prepare(): the pass's params and plan entry, nothing per-frame.

@@ -285,7 +285,7 @@ public:
             return;
         }
         check_keys(v, pointer, "resource '" + name + "'",
-                   {"format", "size", "samples", "layers", "mips", "persistent", "imported"});
+                   {"format", "size", "samples", "layers", "mips", "persistent", "imported", "history"});
         ResourceDecl r;
         r.name = name;
         r.loc = loc(pointer);
@@ -316,6 +316,7 @@ public:
         }
         get_bool(v, "persistent", pointer, r.persistent);
         get_bool(v, "imported", pointer, r.imported);
+        get_bool(v, "history", pointer, r.history);
         out.resources.push_back(std::move(r));
     }
 
@@ -337,6 +338,12 @@ public:
             }
             std::string ref = value.get<std::string>();
             SlotRef r;
+            constexpr std::string_view kPrev = ".prev";
+            if (ref.size() > kPrev.size() && ref.compare(ref.size() - kPrev.size(), kPrev.size(),
+                                                         kPrev) == 0) {
+                r.previous = true;
+                ref.resize(ref.size() - kPrev.size());
+            }
             if (const std::size_t at = mip_suffix(ref, r.level_first, r.level_last);
                 at != std::string::npos) {
                 if (r.level_first < 0) {
@@ -533,6 +540,7 @@ std::string ref_text(const SlotRef& r) {
                  ? ".mip[" + std::to_string(r.level_first) + "]"
                  : ".mip[" + std::to_string(r.level_first) + ".." + std::to_string(r.level_last) +
                        "]";
+    if (r.previous) s += ".prev";
     return s;
 }
 
@@ -551,6 +559,7 @@ ojson ordered(const PipelineDesc& desc) {
             if (r.mips) o["mips"] = *r.mips == kFullMipChain ? ojson("full") : ojson(*r.mips);
             if (r.persistent) o["persistent"] = true;
             if (r.imported) o["imported"] = true;
+            if (r.history) o["history"] = true;
             res[r.name] = std::move(o);
         }
         j["resources"] = std::move(res);

@@ -29,6 +29,10 @@ struct ResourceDecl {
     std::optional<int> mips;  // "mips": n, or "full" (kFullMipChain)
     bool persistent = false;  // kept across frames, never aliased
     bool imported = false;    // provided by the host (e.g. "backbuffer"), never allocated
+    // "history": true — what the passes wrote last frame stays readable this frame as
+    // "name.prev" (a second texture, never aliased). After a (re)allocation the previous frame
+    // is invalid: the reader gets black and PassContext::history_valid() says so.
+    bool history = false;
     SourceLoc loc;
 };
 
@@ -42,6 +46,8 @@ struct SlotRef {
     // SlotRef{name, array, loc} written before levels existed keeps meaning the whole resource.
     int level_first = -1, level_last = -1;
     bool has_levels() const { return level_first >= 0; }
+    // "taa.prev": the previous frame's value of history resource "taa" (inputs only).
+    bool previous = false;
 };
 
 struct ParamEntry {

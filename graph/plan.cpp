@@ -110,7 +110,11 @@ std::string physical_text(const CompiledGraph& g, const CompiledResource& r) {
         level = cat(" mip ", std::to_string(r.level), "/",
                     std::to_string(g.physical[std::size_t(r.physical)].desc.mips));
     return cat("#", std::to_string(r.physical), r.layer >= 0 ? cat(" layer ", std::to_string(r.layer)) : "",
-               level, r.persistent ? " (persistent)" : "");
+               level,
+               r.previous        ? " (history: previous frame)"
+               : r.history >= 0  ? " (history)"
+               : r.persistent    ? " (persistent)"
+                                 : "");
 }
 
 }  // namespace
@@ -206,7 +210,11 @@ std::string plan_to_text(const CompiledGraph& g) {
              mib(g.bytes_unaliased), ") without; ", std::to_string(transient_textures),
              " textures for ", std::to_string(transient_resources),
              " transient resources; persistent ", std::to_string(g.bytes_persistent), " bytes (",
-             mib(g.bytes_persistent), ")\n");
+             mib(g.bytes_persistent), ")",
+             g.bytes_history ? cat(", of which history ", std::to_string(g.bytes_history),
+                                   " bytes (", mib(g.bytes_history), ")")
+                             : "",
+             "\n");
     return s;
 }
 
@@ -291,6 +299,11 @@ std::string plan_to_dot(const CompiledGraph& g) {
                          " [style=dotted, arrowhead=none, label=\"scratch ", dot_escape(b.slot),
                          "\"];\n");
     }
+    // History: the end-of-frame copy into the previous frame's texture.
+    for (const auto& r : g.resources)
+        if (r.previous && r.history >= 0)
+            s += cat("  ", res_id(g.resources[std::size_t(r.history)].name), " -> ", res_id(r.name),
+                     " [style=dashed, color=\"#6a8f3a\", label=\"next frame\"];\n");
     for (const auto& c : g.culled) {
         for (const auto& r : c.reads)
             s +=
@@ -404,6 +417,10 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["physical"] = r.physical;
         if (r.level >= 0) o["level"] = r.level;
         if (r.scratch) o["scratch"] = true;
+        if (r.history >= 0) {
+            o["history"] = g.resources[std::size_t(r.history)].name;
+            o["previous"] = r.previous;
+        }
         ojson w = ojson::array(), rd = ojson::array();
         for (const int k : r.writers)
             w.push_back(g.passes[std::size_t(k)].name);
@@ -421,6 +438,7 @@ std::string plan_to_json(const CompiledGraph& g) {
         o["index"] = i;
         desc_json(o, t.desc);
         o["persistent"] = t.persistent;
+        if (t.history) o["history"] = true;
         o["resources"] = names(t.resources);
         physical.push_back(std::move(o));
     }
@@ -428,7 +446,8 @@ std::string plan_to_json(const CompiledGraph& g) {
     j["output"] = g.output >= 0 ? ojson(g.resources[std::size_t(g.output)].name) : ojson(nullptr);
     j["memory"] = ojson{{"bytes_aliased", g.bytes_aliased},
                         {"bytes_unaliased", g.bytes_unaliased},
-                        {"bytes_persistent", g.bytes_persistent}};
+                        {"bytes_persistent", g.bytes_persistent},
+                        {"bytes_history", g.bytes_history}};
     return j.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 

@@ -67,6 +67,11 @@ struct CompiledResource {
     // otherwise.
     int level = -1;
     bool scratch = false;  // a pass's scratch texture ("pass/name"): lives during that pass only
+    // History: on "x.prev" (previous = true) the resource whose end-of-frame value the executor
+    // copies into it for the next frame (x's final version); on that resource, "x.prev". -1
+    // otherwise. Both are persistent (own textures, never aliased).
+    int history = -1;
+    bool previous = false;
     std::vector<int> writers, readers;  // pass indices, in order
 };
 
@@ -75,6 +80,7 @@ struct PhysicalTexture {
     // Resources sharing it: disjoint lifetimes, or the levels of one resource (at once).
     std::vector<int> resources;
     bool persistent = false;
+    bool history = false;  // holds a history resource or its previous frame
 };
 
 struct CulledPass {
@@ -113,6 +119,7 @@ struct CompiledGraph {
     std::uint64_t bytes_aliased = 0;    // transient bytes with the memory plan
     std::uint64_t bytes_unaliased = 0;  // transient bytes if each resource had its own texture
     std::uint64_t bytes_persistent = 0;
+    std::uint64_t bytes_history = 0;  // of bytes_persistent: history textures (two per history)
 
     // -1 if none; a resource with mip levels ("bloom") gives its level 0 ("bloom.mip[0]").
     int find_resource(std::string_view name) const;

@@ -128,6 +128,7 @@ public:
     bool warned_broken = false;
     Extent size;
     int element_value = -1;
+    const std::vector<char>* history_valid_of = nullptr;  // the executor's, by resource
 
     QueryRing timer;
     SampleWindow cpu, gpu;
@@ -161,6 +162,18 @@ public:
             throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name + "): no scratch '" +
                                    std::string(slot) + "' declared");
         return nullptr;  // declared, not allocated (its `unless_bound` output is bound)
+    }
+
+    bool history_valid(std::string_view slot) const override {
+        const SlotViews* s = find(inputs, slot);
+        const CompiledPass& cp = pass();
+        if (!s)
+            throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name + "): no input '" +
+                                   std::string(slot) + "' declared");
+        if (!s->binding || s->binding->resources.size() != 1 || !history_valid_of) return false;
+        const int r = s->binding->resources.front();
+        return plan->resources[std::size_t(r)].previous &&
+               (*history_valid_of)[std::size_t(r)] != 0;
     }
 
     GLuint target_level(const TextureView& target, int level) override {
@@ -222,6 +235,9 @@ struct Executor::Impl {
     bool poison = false;
     DumpWriter* dump = nullptr;
 
+    // Per resource: a previous frame ("x.prev") holding x's value at the end of the last frame.
+    std::vector<char> history_valid;
+
     bool timing = true;
     int window = 60;
     std::uint64_t frames = 0;
@@ -277,6 +293,32 @@ struct Executor::Impl {
             else if (s)
                 log::warn("pass '{}': instance {} of repeat \"{}\" has no element (the set has {})",
                           rt->name, cp.instance, cp.repeat, e.size());
+        }
+    }
+
+    // A new plan's previous frames: invalid and black until a frame has written their source.
+    void reset_history() {
+        history_valid.assign(plan.resources.size(), 0);
+        const float black[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        for (const CompiledResource& res : plan.resources)
+            if (res.previous && res.physical >= 0)
+                glClearTexImage(pool.texture(res.physical), 0,
+                                is_depth(res.desc.format) ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT,
+                                black);
+    }
+    // After a frame: each history resource written this frame is copied to its previous frame.
+    void keep_history(const std::vector<char>& ran) {
+        for (std::size_t r = 0; r < plan.resources.size(); ++r) {
+            const CompiledResource& prev = plan.resources[r];
+            if (!prev.previous || prev.history < 0 || prev.physical < 0) continue;
+            const CompiledResource& src = plan.resources[std::size_t(prev.history)];
+            if (src.physical < 0 || std::none_of(src.writers.begin(), src.writers.end(),
+                                                 [&](int k) { return ran[std::size_t(k)] != 0; }))
+                continue;
+            glCopyImageSubData(pool.texture(src.physical), pool.target(src.physical), 0, 0, 0, 0,
+                               pool.texture(prev.physical), pool.target(prev.physical), 0, 0, 0, 0,
+                               src.desc.width, src.desc.height, 1);
+            history_valid[r] = 1;
         }
     }
 
@@ -546,6 +588,7 @@ void Executor::Impl::run(FrameData& f) {
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 
     double pass_cpu = 0.0;
+    std::vector<char> ran(passes.size(), 0);  // by plan index, for keep_history
     for (auto& rtp : passes) {
         PassRuntime& rt = *rtp;
         const CompiledPass& cp = plan.passes[std::size_t(rt.index)];
@@ -600,6 +643,7 @@ void Executor::Impl::run(FrameData& f) {
             throw;
         }
         if (record) rt.timer.end();
+        ran[std::size_t(rt.index)] = 1;
         if (!gl::debug_output_active()) gl::drain_errors(cp.name);
         const double cpu = ms_since(tp);
         pass_cpu += cpu;
@@ -610,6 +654,7 @@ void Executor::Impl::run(FrameData& f) {
             glInvalidateNamedFramebufferData(rt.fbo_id, GLsizei(rt.store_invalidate.size()),
                                              rt.store_invalidate.data());
     }
+    keep_history(ran);
     if (record) {
         const double total = ms_since(t0);
         frame_cpu.push(frame_no, total);
@@ -699,6 +744,7 @@ void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
         runtimes[i]->plan = &m.plan;
         runtimes[i]->current_frame = &m.frame;
         runtimes[i]->index = int(i);
+        runtimes[i]->history_valid_of = &m.history_valid;
     }
     m.passes = std::move(runtimes); // passes that did not survive are destroyed here
     m.plan = std::move(next);
@@ -713,6 +759,7 @@ void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
     m.stats = stats;
     for (auto& rt : m.passes)
         if (m.timing && !rt->timer.created()) rt->timer.create(rt->name);
+    m.reset_history();
     m.bind_all(); // counts framebuffers into m.stats
     m.update_elements(scene);
     log::debug("executor: plan '{}': {} passes ({} kept), textures {} new / {} kept",

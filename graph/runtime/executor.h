@@ -24,6 +24,9 @@
 //    RepeatSet::elements for the frame's scene; for "shadow_lights" a scene light index);
 //    CompiledPass::instance is the instance index. FrameData::shadows has one entry per scene
 //    light, reset to invalid at the start of every frame.
+//  - History: an input bound to "x.prev" holds x as the last frame left it (the executor copies
+//    x into it after each frame). ctx.history_valid(slot) is false on the first frame of a plan
+//    (first frame, resize, recompile), when the texture is black: implement the fallback.
 //  - Do not use GL_TIME_ELAPSED queries (the executor's timer is active around execute()),
 //    allocate no GL objects in execute(), and build programs in prepare() so that a failure
 //    leaves the pass as it was (prepare() must not half-replace its programs).
