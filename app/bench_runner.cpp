@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/scene/gpu_scene.h"
+#include "graph/runtime/jitter.h"
 #include "passes/registry.h"
 
 namespace facet::app::bench {
@@ -96,6 +97,7 @@ void Renderer::render() {
     frame_.screen = plan_->options.screen;
     frame_.view = camera_.view();
     frame_.projection = camera_.projection(float(frame_.screen.width) / float(std::max(frame_.screen.height, 1)));
+    graph::apply_jitter(frame_, graph::wants_jitter(*plan_));
     executor_->execute(frame_);
     ++frame_.frame_index;
 }

@@ -16,6 +16,7 @@
 #include "core/log.h"
 #include "core/scene/gpu_scene.h"
 #include "graph/runtime/gl_limits.h"
+#include "graph/runtime/jitter.h"
 #include "graph/runtime/readback.h"
 #include "passes/registry.h"
 
@@ -350,6 +351,8 @@ void Host::prepare_frame() {
     frame_.view = camera_.view();
     frame_.projection =
         camera_.projection(float(config_.screen.width) / float(config_.screen.height));
+    // A plan with temporal AA gets a new sub-pixel offset each frame (frame_index advances).
+    graph::apply_jitter(frame_, plan_ && graph::wants_jitter(*plan_));
 }
 
 void Host::render_frame() {

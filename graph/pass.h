@@ -74,6 +74,11 @@ struct FrameData {
     glm::mat4 view{1.0f}, projection{1.0f};
     Extent screen;
     std::uint64_t frame_index = 0;
+    // Sub-pixel jitter (graph/runtime/jitter.h) when the plan has a pass that asks for it:
+    // `projection` is jittered by `jitter` pixels; `unjittered_projection` is the camera's own
+    // (what reprojection between frames uses). Without jitter both are the same.
+    glm::vec2 jitter{0.0f};
+    glm::mat4 unjittered_projection{1.0f};
     std::vector<ShadowView> shadows;  // indexed by scene light index (size = scene lights)
 };
 

@@ -99,6 +99,9 @@ struct PassType {
     std::vector<ParamDecl> params;
     // Never culled even when its outputs do not reach the pipeline's output (dumps, readbacks).
     bool side_effect = false;
+    // Needs a sub-pixel jitter of the camera's projection every frame (temporal AA): a host
+    // whose plan holds such a pass jitters the projection (graph/runtime/jitter.h).
+    bool jitter = false;
     std::function<std::unique_ptr<Pass>()> create;  // null in GL-free tests
 
     const SlotDecl* find_slot(std::string_view slot_name, SlotDir dir) const;

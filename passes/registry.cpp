@@ -11,7 +11,7 @@ namespace facet::passes {
 #define FACET_PASS_LIST(X) X(ShadowDepth) X(PointShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
     X(ReferenceShadow) X(ShadowMask) X(Downsample) \
     X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(BRDFLut) X(Skybox) \
-    X(PostGrade) X(FXAA) X(DepthNormal) X(SSAO) X(AOBlur) X(ReferenceAO) X(Bloom) X(GenerateMips)
+    X(PostGrade) X(FXAA) X(DepthNormal) X(SSAO) X(AOBlur) X(ReferenceAO) X(Bloom) X(GenerateMips) X(TAA)
 
 #define FACET_DECLARE(Name)         \
     graph::PassType declare_##Name(); \

@@ -68,6 +68,10 @@ public:
     graph::Extent viewport() const override { return viewport_; }
     graph::FrameData& frame() override { return *frame_; }
     int element() const override { return light_; }
+    // What history_valid() answers for every slot (the executor's is per resource; a test
+    // sets it as the frame it stands for would have it). Default false: a first frame.
+    void set_history_valid(bool valid) { history_valid_ = valid; }
+    bool history_valid(std::string_view) const override { return history_valid_; }
 
 private:
     struct Scratch {
@@ -91,6 +95,7 @@ private:
     int light_ = -1;
     graph::Extent viewport_;
     glm::vec4 clear_color_{0.0f};
+    bool history_valid_ = false;
 };
 
 }  // namespace facet::test

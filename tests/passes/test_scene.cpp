@@ -109,6 +109,7 @@ std::unique_ptr<TestFrame> make_frame(Scene scene, const Camera& camera, graph::
     f->frame.view = camera.view();
     f->frame.projection = camera.projection(float(size.width) / float(size.height));
     f->frame.screen = size;
+    f->frame.unjittered_projection = f->frame.projection;
     f->frame.shadows.assign(f->scene.lights.size(), graph::ShadowView{});
     return f;
 }
