@@ -70,6 +70,9 @@ std::string registry_to_markdown(const PassRegistry& registry) {
         s += cat("### ", t->name, "\n\n");
         if (!t->help.empty()) s += cat(t->help, "\n\n");
         if (t->side_effect) s += "Side effect: never culled.\n\n";
+        if (t->jitter)
+            s += "Jitter: a pipeline with this pass gets a sub-pixel (Halton 2,3) offset of the "
+                 "projection every frame.\n\n";
         if (!t->slots.empty()) {
             s += "| slot | direction | kind | access | samples | required | array | init / "
                  "fallback | help |\n";
@@ -150,7 +153,33 @@ pass. The plan allocates each as a transient resource `PASS/NAME` alive during t
 aliased with other transients and counted in the memory report; `facet graph` shows it under the
 pass (`scratch NAME: PASS/NAME`). An attached scratch joins the pass's framebuffer, cleared.
 
+### History resources
+
+A resource described with `"history": true` keeps what the passes left in it at the end of a
+frame for the next frame, where a pass reads it as `"x.prev"`. The plan gives `x.prev` a texture
+of its own with x's description (both persistent, never aliased, counted as `history` in the
+memory report); the executor copies x into it after each frame, and the last writer of x is kept
+while a kept pass reads `x.prev`. After every new plan (the first frame, a resize, a recompile)
+`x.prev` is black and `PassContext::history_valid(slot)` is false: the reading pass implements
+its slot's fallback. Errors (E033): a history no enabled pass writes, a multisampled, mip-chained,
+layered or imported history, `.prev` of a resource that is not a history, of an array or of mip
+levels, and a pass writing `x.prev`.
+
+```json
+"resources": {"taa": {"format": "rgba16f", "history": true}},
+"passes": [
+  {"name": "taa", "type": "TAA", "inputs": {"color": "hdr", "depth": "depth", "history": "taa.prev"},
+   "outputs": {"color": "taa"}},
+  {"name": "tonemap", "type": "Tonemap", "inputs": {"hdr": "taa"}, "outputs": {"ldr": "ldr"}}
+]
+```
+
+### Error codes
+
+Every compile error names the file, the JSON pointer (and line:column) and one of these codes.
+
 )";
+    s += errors_to_markdown();
     return s;
 }
 
