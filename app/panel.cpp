@@ -575,6 +575,8 @@ void Panel::draw_memory() {
         ImGui::Text("aliasing saves %.1f%%",
                     100.0 * (1.0 - double(plan.bytes_aliased) / double(plan.bytes_unaliased)));
     ImGui::Text("persistent: %s", bytes_text(plan.bytes_persistent).c_str());
+    if (plan.bytes_history > 0)  // part of persistent: two textures per history resource
+        ImGui::Text("of which history: %s", bytes_text(plan.bytes_history).c_str());
     ImGui::Text("%zu resources in %zu textures; %zu passes, %zu culled", plan.resources.size(),
                 plan.physical.size(), plan.passes.size(), plan.culled.size());
 }

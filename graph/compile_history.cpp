@@ -15,7 +15,7 @@ SourceLoc history_loc(const ResourceDecl& d) {
     return loc;
 }
 
-}  // namespace
+} // namespace
 
 void check_history(CompileState& s) {
     for (const ResourceDecl& d : s.desc.resources) {
@@ -47,8 +47,9 @@ void describe_history(CompileState& s) {
                            {l.display, std::to_string(l.desc.samples)},
                            "insert an MSAAResolve pass and make its output the history");
             else if (l.desc.layers > 1 || l.desc.cube)
-                s.sink.add(Msg::HistoryShape, history_loc(*l.decl),
-                           {l.display, cat("layered (", std::to_string(l.desc.layers), " layers)")});
+                s.sink.add(
+                    Msg::HistoryShape, history_loc(*l.decl),
+                    {l.display, cat("layered (", std::to_string(l.desc.layers), " layers)")});
         }
     }
     for (Logical& l : s.logicals) {
@@ -60,4 +61,4 @@ void describe_history(CompileState& s) {
     }
 }
 
-}  // namespace facet::graph::detail
+} // namespace facet::graph::detail

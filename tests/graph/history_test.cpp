@@ -39,7 +39,7 @@ std::string first_error(const std::string& json) {
     return out.diagnostics.front().format();
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("history: x.prev is a second texture holding last frame's x, never aliased") {
     const CompiledGraph g = compile_ok(temporal(R"("taa": {"history": true})"));
@@ -66,7 +66,7 @@ TEST_CASE("history: x.prev is a second texture holding last frame's x, never ali
         const PhysicalTexture& t = g.physical[std::size_t(phys)];
         CHECK(t.history);
         CHECK(t.persistent);
-        CHECK(t.resources.size() == 1);  // nothing shares a history texture
+        CHECK(t.resources.size() == 1); // nothing shares a history texture
     }
     const std::uint64_t one = 1280ull * 720 * 8;
     CHECK(g.bytes_history == 2 * one);
@@ -137,33 +137,36 @@ TEST_CASE("history: errors with the JSON pointer (E033)") {
   ],
   "output": "ldr"
 })") == "test.json:2:17: /resources/nothing/history: error E033 bad-history: resource 'nothing' "
-           "is declared \"history\" but no enabled pass writes it");
+        "is declared \"history\" but no enabled pass writes it");
     // Reading .prev of a resource that is not a history.
     CHECK(first_error(temporal(R"("taa": {"format": "rgba16f"})")) ==
           "test.json:5:65: /passes/1/inputs/b: error E033 bad-history: pass 'resolve' (Blend) "
           "reads 'taa.prev', but 'taa' is not declared \"history\": true (declare it: "
           "\"resources\": {\"taa\": {\"history\": true}})");
     // Writing a previous frame.
-    CHECK(first_error(temporal(R"("taa": {"history": true})", "hdr", "taa.prev")).find(
-              "/passes/1/outputs/out: error E033 bad-history: pass 'resolve' (Blend) writes "
-              "'taa.prev': the previous frame is read-only (write 'taa')") != std::string::npos);
+    CHECK(first_error(temporal(R"("taa": {"history": true})", "hdr", "taa.prev"))
+              .find("/passes/1/outputs/out: error E033 bad-history: pass 'resolve' (Blend) writes "
+                    "'taa.prev': the previous frame is read-only (write 'taa')") !=
+          std::string::npos);
     // A multisampled history.
-    CHECK(first_error(temporal(R"("taa": {"history": true, "samples": 4})")).find(
-              "/resources/taa/history: error E033 bad-history: history resource 'taa' has 4 "
-              "samples; history is single-sampled (resolve first)") != std::string::npos);
+    CHECK(first_error(temporal(R"("taa": {"history": true, "samples": 4})"))
+              .find("/resources/taa/history: error E033 bad-history: history resource 'taa' has 4 "
+                    "samples; history is single-sampled (resolve first)") != std::string::npos);
     // A history with mip levels.
-    CHECK(first_error(temporal(R"("taa": {"history": true, "mips": 3})")).find(
-              "/resources/taa/history: error E033 bad-history: history resource 'taa' cannot be "
-              "a mip chain (3 levels)") != std::string::npos);
+    CHECK(
+        first_error(temporal(R"("taa": {"history": true, "mips": 3})"))
+            .find(
+                "/resources/taa/history: error E033 bad-history: history resource 'taa' cannot be "
+                "a mip chain (3 levels)") != std::string::npos);
     // An imported history.
     CHECK(compile_text(temporal(R"("taa": {"history": true, "imported": true})"))
               .errors()
               .find("/resources/taa/history: error E033 bad-history: history resource 'taa' "
                     "cannot be imported") != std::string::npos);
     // The previous frame of some levels.
-    CHECK(first_error(temporal(R"("taa": {"history": true})", "taa.mip[1].prev")).find(
-              "error E033 bad-history: 'taa.prev' reads the previous frame of mip levels of "
-              "'taa'") != std::string::npos);
+    CHECK(first_error(temporal(R"("taa": {"history": true})", "taa.mip[1].prev"))
+              .find("error E033 bad-history: 'taa.prev' reads the previous frame of mip levels of "
+                    "'taa'") != std::string::npos);
 }
 
 TEST_CASE("history: the file round-trips with \"history\" and \".prev\"") {
