@@ -72,7 +72,7 @@ const CommandSpec& render_spec() {
         add_pipeline_options(s.options);
         s.options.push_back({"--out", "FILE.png", "where to write the frame (default out/frame.png); with several models a folder or a pattern with {name}, {dir}, {index} (default out/{name}.png)"});
         s.options.push_back({"--size", "WxH", "image size in pixels, 1..16384 each (default 1280x720)"});
-        s.options.push_back({"--frames", "N", "frames to render before writing (default 1; timing takes the median)"});
+        s.options.push_back({"--frames", "N", "frames to render before writing (default 1; timing takes the median; a TAA pipeline writes the N-th jittered, accumulated frame)"});
         s.options.push_back({"--dump", "DIR", "write every attachment of the last frame, right after its pass, plus manifest.json"});
         s.options.push_back({"--dump-pass", "NAME", "with --dump: only this pass (base or instance name)"});
         s.options.push_back({"--stats", "FILE.json", "write per-pass GPU/CPU times (median over the frames)"});
