@@ -74,6 +74,11 @@ struct FrameData {
     glm::mat4 view{1.0f}, projection{1.0f};
     Extent screen;
     std::uint64_t frame_index = 0;
+    // Sub-pixel jitter (graph/runtime/jitter.h) when the plan has a pass that asks for it:
+    // `projection` is jittered by `jitter` pixels; `unjittered_projection` is the camera's own
+    // (what reprojection between frames uses). Without jitter both are the same.
+    glm::vec2 jitter{0.0f};
+    glm::mat4 unjittered_projection{1.0f};
     std::vector<ShadowView> shadows;  // indexed by scene light index (size = scene lights)
 };
 
@@ -121,6 +126,12 @@ public:
     virtual GLuint target_level(const TextureView& /*target*/, int /*level*/) {
         throw std::logic_error("target_level: not supported by this context");
     }
+    // Whether an input bound to a history's previous frame ("x.prev") holds what x was at the
+    // end of the last frame. False on the first frame after a (re)allocation — the first frame,
+    // a resize, a recompile — when the texture is black: implement the slot's declared
+    // fallback. False for an input that is not a previous frame; throws std::logic_error for a
+    // slot the pass type does not declare.
+    virtual bool history_valid(std::string_view /*slot*/) const { return false; }
 };
 
 // Compile-time context for prepare(): the pass's params and plan entry, nothing per-frame.
