@@ -37,7 +37,9 @@ struct BakeSize {
 constexpr BakeSize kNeutralSizes[] = {{"EnvironmentCubemap", "size", 64},
                                       {"DiffuseIrradiance", "size", 16},
                                       {"SpecularPrefilter", "size", 32},
-                                      {"SpecularPrefilter", "samples", 64}};
+                                      {"SpecularPrefilter", "samples", 64},
+                                      {"SheenPrefilter", "size", 16},
+                                      {"SheenPrefilter", "samples", 64}};
 
 bool is_neutral(const graph::PassDesc& env_pass) {
     const auto file = env_pass.params.find("file");

@@ -16,6 +16,10 @@ namespace facet::passes {
 inline constexpr GLuint kSheenLutUnit = 30;
 // The scene colour refracting draws sample (common/transmission.glsl).
 inline constexpr GLuint kSceneColorUnit = 31;
+// SheenPrefilter's Charlie cube (common/sheen.glsl, FACET_SHEEN_CUBE): units 0-31 are taken; a
+// binding may go up to GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (≥ 80 in GL 4.5).
+inline constexpr GLuint kSheenCubeUnit = 32;
+inline constexpr GLint kLocSheenLevels = 23;
 
 class ForwardLayers {
 public:

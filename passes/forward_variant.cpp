@@ -19,6 +19,7 @@ ForwardVariant normalized(ForwardVariant v) {
     v.cascades = v.map_lights ? std::clamp(v.cascades, 1, kMaxShadowCascades) : 1;
     if (v.shadows.filter == ShadowFilter::Hard) v.shadows.radius = 0;
     if (v.shadows.filter != ShadowFilter::Poisson) v.shadows.poisson_samples = 1;
+    if (!v.sheen || !v.ibl) v.sheen_cube = false;
     return v;
 }
 
@@ -47,6 +48,7 @@ std::string ForwardVariant::key() const {
     if (v.specular_ext) k += " specular";
     if (v.clearcoat) k += " clearcoat";
     if (v.sheen) k += " sheen";
+    if (v.sheen_cube) k += " sheencube";
     if (v.transmission) k += " transmission";
     return k;
 }
@@ -96,6 +98,7 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     if (v.specular_ext) d.defines.push_back("FACET_SPECULAR_EXT");
     if (v.clearcoat) d.defines.push_back("FACET_CLEARCOAT");
     if (v.sheen) d.defines.push_back("FACET_SHEEN");
+    if (v.sheen_cube) d.defines.push_back("FACET_SHEEN_CUBE");
     if (v.transmission) d.defines.push_back("FACET_TRANSMISSION");
     add_shadow_defines(v, d);
     return d;

@@ -31,6 +31,9 @@ struct ForwardVariant {
     bool clearcoat = false;    // FACET_CLEARCOAT
     bool sheen = false;        // FACET_SHEEN
     bool transmission = false; // FACET_TRANSMISSION: KHR_materials_transmission / _volume
+    // FACET_SHEEN_CUBE: the sheen's environment term reads SheenPrefilter's Charlie cube (the
+    // `sheen_prefiltered` input); only with sheen and ibl (else the key drops it).
+    bool sheen_cube = false;
 
     // A key that ignores what the variant does not read (the kernel of an unused filter, the
     // filter when no light has a map), so changing those does not compile another program.

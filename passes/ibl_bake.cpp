@@ -15,6 +15,10 @@ gl::ProgramDesc prefilter_program_desc() {
     return {"SpecularPrefilter/prefilter", {{GL_COMPUTE_SHADER, "ibl/prefilter.comp"}}, {}};
 }
 
+gl::ProgramDesc charlie_prefilter_program_desc() {
+    return {"SheenPrefilter/prefilter", {{GL_COMPUTE_SHADER, "ibl/prefilter.comp"}}, {"IBL_CHARLIE"}};
+}
+
 float prefilter_roughness(int level, int levels) {
     return levels <= 1 ? 0.0f : float(level) / float(levels - 1);
 }

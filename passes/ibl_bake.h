@@ -11,6 +11,9 @@ namespace facet::passes {
 
 gl::ProgramDesc irradiance_program_desc();
 gl::ProgramDesc prefilter_program_desc();
+// SheenPrefilter's program: prefilter.comp with the Charlie distribution (IBL_CHARLIE); it takes
+// bake_prefilter's uniforms, so bake_prefilter runs it too.
+gl::ProgramDesc charlie_prefilter_program_desc();
 
 // Irradiance/π cube into `out` (a 6-layer rgba16f array) from the environment `env` (6 layers).
 void bake_irradiance(GLuint program, const graph::TextureView& env, const graph::TextureView& out);

@@ -63,10 +63,14 @@ public:
         lights_.create("PBRForward/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         irradiance_view_.reset();
         prefiltered_view_.reset();
+        sheen_view_.reset();
+        const graph::SlotBinding* sheen = ctx.pass.input("sheen_prefiltered");
+        use_sheen_cube_ = sheen && !sheen->fallback && !sheen->resources.empty();
         // Build the variant the first frame most likely needs now, so that a shader error shows
         // at prepare and the first frame finds it: every light has a map while there are maps.
         ForwardVariant guess = likely_variant(ctx);
         guess.ibl = binds_ibl(ctx.pass);
+        guess.sheen_cube = use_sheen_cube_;
         guess.visibility = use_visibility_;
         guess.ao = use_ao_;
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
@@ -94,25 +98,31 @@ public:
         const GLuint irradiance = irradiance_in ? irradiance_view_.get(*irradiance_in) : 0;
         const GLuint prefiltered = prefiltered_in ? prefiltered_view_.get(*prefiltered_in) : 0;
         const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
+        // The sheen's own environment (SheenPrefilter), read by the sheen draws only.
+        const graph::TextureView* sheen_in = use_sheen_cube_ ? ctx.input("sheen_prefiltered") : nullptr;
+        const GLuint sheen_cube = ibl && sheen_in ? sheen_view_.get(*sheen_in) : 0;
 
         ForwardVariant variant = forward_variant(lights_, shadows, ibl, use_visibility_);
         const graph::TextureView* ao = ctx.input("ao");
         variant.ao = ao != nullptr;
+        variant.sheen_cube = sheen_cube != 0;
         const GLuint p = programs_.get(forward_program_desc(variant), where_, watched_).id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
         // The per-program uniforms, for the frame's variant and each layered one a draw picks.
-        auto set_uniforms = [&](GLuint prog) {
+        auto set_uniforms = [&](GLuint prog, const ForwardVariant& v) {
             if (ibl) {
                 const float angle = glm::radians(params.get_float("ibl_rotation"));
                 glProgramUniform1f(prog, 20, params.get_float("ibl_intensity"));
                 glProgramUniform2f(prog, 21, std::cos(angle), std::sin(angle));
                 glProgramUniform1f(prog, 22, float(prefiltered_in->desc.layers / 6));
+                if (v.sheen && v.sheen_cube)
+                    glProgramUniform1f(prog, kLocSheenLevels, float(sheen_in->desc.layers / 6));
             }
             glProgramUniformMatrix4fv(prog, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
             glProgramUniform3fv(prog, kLocCameraPos, 1, &eye[0]);
         };
-        set_uniforms(p);
+        set_uniforms(p, variant);
         const graph::TextureView* scene_color =
             use_scene_color_ ? ctx.input("scene_color") : nullptr;
         layers_.begin_frame(*frame.scene, scene_color != nullptr);
@@ -125,6 +135,10 @@ public:
             glBindTextureUnit(kIblPrefilteredUnit, prefiltered);
             glBindTextureUnit(kIblBrdfLutUnit, lut_in->texture);
             for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindSampler(u, 0);
+        }
+        if (sheen_cube) {
+            glBindTextureUnit(kSheenCubeUnit, sheen_cube);
+            glBindSampler(kSheenCubeUnit, 0);
         }
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, visibility ? visibility->texture : 0);
         if (ao) {
@@ -166,7 +180,7 @@ public:
             // A material with layered lobes draws with its variant (ForwardLayers); others with p.
             const GLuint prog = layers_.program(item.material, variant, p, [&](const ForwardVariant& v) {
                 const GLuint id = programs_.get(forward_program_desc(v), where_, watched_).id();
-                set_uniforms(id);
+                set_uniforms(id, v);
                 return id;
             });
             SceneDrawer::draw(*frame.gpu, item, prog);
@@ -182,6 +196,7 @@ public:
         if (ao) glBindTextureUnit(kAoUnit, 0);
         if (ibl)
             for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindTextureUnit(u, 0);
+        if (sheen_cube) glBindTextureUnit(kSheenCubeUnit, 0);
         glUseProgram(0);
         reset_gl_state();
     }
@@ -198,7 +213,8 @@ private:
     bool use_scene_color_ = false;
     bool opaque_only_ = false;
     gl::Sampler scene_sampler_;
-    CubeView irradiance_view_, prefiltered_view_;
+    bool use_sheen_cube_ = false;
+    CubeView irradiance_view_, prefiltered_view_, sheen_view_;
     ForwardLayers layers_;
     std::vector<std::filesystem::path> watched_;
 };
@@ -246,6 +262,11 @@ graph::PassType declare_PBRForward() {
                                     "constant ambient", "SpecularPrefilter levels (6 layers a level)"));
     t.slots.push_back(sampled_input("brdf_lut", SlotKind::Color, SampleReq::Single, false,
                                     "constant ambient", "BRDFLut split-sum table"));
+    // KHR_materials_sheen's environment (SheenPrefilter): read by sheen draws with IBL only.
+    t.slots.push_back(sampled_input("sheen_prefiltered", SlotKind::Color, SampleReq::Single, false,
+                                    "the GGX prefiltered cube at the sheen roughness",
+                                    "SheenPrefilter levels (6 layers a level): the sheen's "
+                                    "Charlie-filtered environment"));
     // Screen-space AO (SSAO → AOBlur): multiplies the ambient / IBL term only, never direct light.
     t.slots.push_back(sampled_input("ao", SlotKind::Color, SampleReq::Single, false, "no AO",
                                     "ambient visibility, one texel per pixel of color (R8: AOBlur's dst)"));
@@ -318,6 +339,14 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
             v.sheen = (lobes & 4) != 0;
             all.push_back(forward_program_desc(v));
         }
+    // The sheen with SheenPrefilter's cube (the shipped IBL pipelines' sheen draws).
+    {
+        ForwardVariant v;
+        v.ibl = true;
+        v.map_lights = v.cube_lights = v.plain_lights = true;
+        v.sheen = v.sheen_cube = true;
+        all.push_back(forward_program_desc(v));
+    }
     // KHR_materials_transmission / _volume, alone and with the ior / specular lobe.
     for (bool ibl : {false, true})
         for (bool spec : {false, true}) {

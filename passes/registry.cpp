@@ -4,13 +4,14 @@
 #include "passes/registry.h"
 
 #include "passes/shadow_sets.h"
+#include "passes/sheen_sets.h"
 #include "passes/transmission_sets.h"
 
 namespace facet::passes {
 
 #define FACET_PASS_LIST(X) X(ShadowDepth) X(PointShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
     X(ReferenceShadow) X(ShadowMask) X(Downsample) \
-    X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(BRDFLut) X(Skybox) \
+    X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(SheenPrefilter) X(BRDFLut) X(Skybox) \
     X(PostGrade) X(FXAA) X(DepthNormal) X(SSAO) X(AOBlur) X(ReferenceAO) X(Bloom) X(GenerateMips)
 
 #define FACET_DECLARE(Name)         \
@@ -28,6 +29,7 @@ const graph::PassRegistry& builtin_registry() {
         for (auto& set : shadow_repeat_sets())
             r.add_set(std::move(set));
         r.add_set(transmission_repeat_set());
+        r.add_set(sheen_repeat_set());
         return r;
     }();
     return registry;

@@ -60,14 +60,37 @@ vec3 sheen_apply_light(vec3 base, Layers ly, vec3 N, vec3 V, vec3 L) {
 }
 
 #if defined(FACET_IBL) && defined(FACET_IBL_SAMPLE_GLSL)
-// The environment: E × the prefiltered radiance along the reflection. Facet has no Charlie-
-// prefiltered cube; the GGX one at the sheen roughness stands in for it (the choice is measured
-// in docs/conformance: SheenChair, SheenCloth, GlamVelvetSofa in the IBL mode).
+#ifdef FACET_SHEEN_CUBE
+// SheenPrefilter's Charlie-filtered environment (PBRForward's `sheen_prefiltered` input): level l
+// at sheen roughness l / (levels − 1), two levels mixed as ibl_prefiltered does. Unit 32: every
+// unit below is taken (forward_layers.h).
+layout(binding = 32) uniform samplerCubeArray u_sheen_prefiltered;
+layout(location = 23) uniform float u_sheen_levels;
+
+vec3 sheen_prefiltered(vec3 dir, float roughness) {
+    float lod = clamp(roughness, 0.0, 1.0) * (u_sheen_levels - 1.0);
+    float l0 = floor(lod);
+    float l1 = min(l0 + 1.0, u_sheen_levels - 1.0);
+    vec3 a = textureLod(u_sheen_prefiltered, vec4(dir, l0), 0.0).rgb;
+    vec3 b = textureLod(u_sheen_prefiltered, vec4(dir, l1), 0.0).rgb;
+    return mix(a, b, lod - l0);
+}
+#endif
+
+// The environment, split-sum style: the radiance along the reflection filtered by the Charlie
+// lobe at the sheen roughness (SheenPrefilter's cube, as the Khronos renderer reads its Charlie
+// cube) × E, the sheen's directional albedo (the same table as the albedo scaling, so a uniform
+// environment gives exactly sheenColor × E: the furnace stays ≤ 1). Without the cube (a pipeline
+// without SheenPrefilter) the GGX-prefiltered cube at the sheen roughness stands in for it.
 vec3 sheen_apply_ibl(vec3 base, Layers ly, vec3 N, vec3 V, float ao) {
     float NdotV = clamp(abs(dot(N, V)), BRDF_MIN_NDOTV, 1.0);
     float r = ly.sheen_roughness;
     float E = sheen_E(NdotV, r);
+#ifdef FACET_SHEEN_CUBE
+    vec3 light = u_ibl_intensity * sheen_prefiltered(ibl_rotate(reflect(-V, N)), r);
+#else
     vec3 light = u_ibl_intensity * ibl_prefiltered(ibl_rotate(reflect(-V, N)), r);
+#endif
     return light * ly.sheen_color * (E * ao) + base * (1.0 - sheen_max3(ly.sheen_color) * E);
 }
 #endif

@@ -20,7 +20,7 @@ graph::CompiledGraph compile_text(const std::string& text) {
     opt.screen = {64, 48};
     opt.with_set("shadow_lights", 1)
         .with_set("point_shadow_lights", 0)
-        .with_set("transmissive_scene", 0);
+        .with_set("transmissive_scene", 0).with_set("sheen_scene", 0);
     auto result = graph::compile(*desc, passes::builtin_registry(), opt);
     REQUIRE_MESSAGE(result.ok(), graph::format_all(result.diagnostics));
     return std::move(*result.graph);
@@ -58,7 +58,7 @@ TEST_CASE("culled warnings: none for the shipped debug pipeline, whose DebugView
     opt.screen = {64, 48};
     opt.with_set("shadow_lights", 2)
         .with_set("point_shadow_lights", 0)
-        .with_set("transmissive_scene", 0);
+        .with_set("transmissive_scene", 0).with_set("sheen_scene", 0);
     auto result = graph::compile(*desc, passes::builtin_registry(), opt);
     REQUIRE(result.ok());
     CHECK(app::culled_pass_warnings(*result.graph, "debug.json").empty());

@@ -275,7 +275,7 @@ TEST_CASE("transmission: without a transmissive material the shipped pipelines c
             opt.screen = {320, 240};
             opt.with_set("shadow_lights", 1)
                 .with_set("point_shadow_lights", 0)
-                .with_set("transmissive_scene", transmissive);
+                .with_set("transmissive_scene", transmissive).with_set("sheen_scene", 0);
             auto result = graph::compile(*desc, passes::builtin_registry(), opt);
             REQUIRE_MESSAGE(result.ok(), graph::format_all(result.diagnostics));
             const graph::CompiledGraph& g = *result.graph;

@@ -88,7 +88,7 @@ std::optional<graph::CompiledGraph> compile_desc(const graph::PipelineDesc& desc
     opt.screen = size;
     opt.with_set("shadow_lights", lights)
         .with_set("point_shadow_lights", 0)
-        .with_set("transmissive_scene", 0);
+        .with_set("transmissive_scene", 0).with_set("sheen_scene", 0);
     auto result = graph::compile(desc, passes::builtin_registry(), opt);
     if (!result.ok()) {
         FAIL_CHECK(graph::format_all(result.diagnostics));

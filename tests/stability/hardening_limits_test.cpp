@@ -119,7 +119,7 @@ TEST_CASE("limits: repeat may not expand a pipeline past 10000 pass instances") 
     const auto desc = graph::parse_pipeline(json, "rep.json", diags);
     REQUIRE_MESSAGE(desc.has_value(), graph::format_all(diags));
     graph::CompileOptions options;
-    options.with_set("shadow_lights", 4).with_set("transmissive_scene", 0);
+    options.with_set("shadow_lights", 4).with_set("transmissive_scene", 0).with_set("sheen_scene", 0);
     const auto result = graph::compile(*desc, passes::builtin_registry(), options);
     CHECK_FALSE(result.ok());
     REQUIRE_FALSE(result.diagnostics.empty());
@@ -145,7 +145,7 @@ TEST_CASE("limits: a screen size outside 1..16384 is refused by the compiler") {
     }
     graph::CompileOptions edge;
     edge.screen = {16384, 1};
-    edge.with_set("transmissive_scene", 0); // its opaque passes repeat over it
+    edge.with_set("transmissive_scene", 0).with_set("sheen_scene", 0); // its opaque passes repeat over it
     CHECK(graph::compile(*desc, passes::builtin_registry(), edge).ok());
 }
 

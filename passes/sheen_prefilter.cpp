@@ -1,0 +1,67 @@
+// SheenPrefilter: the environment convolved with KHR_materials_sheen's Charlie lobe at `levels`
+// sheen roughnesses (0, 1/(levels−1), …, 1), as a persistent cube array (6 layers a level), once
+// per environment (or from the disk cache), the Khronos Sample Renderer's "Charlie" cube.
+// PBRForward's sheen draws read it along the reflection at the sheen roughness, × the sheen's
+// directional albedo E (the sheen table): the split-sum form of the sheen's environment term.
+// The shipped IBL pipelines repeat it over "sheen_scene" (passes/sheen_sets.h): a scene without
+// sheen does not bake it.
+#include "passes/ibl_bake.h"
+#include "passes/ibl_common.h"
+#include "passes/pass_common.h"
+
+namespace facet::passes {
+namespace {
+
+class SheenPrefilterPass final : public IblBakePass {
+public:
+    SheenPrefilterPass() : IblBakePass("prefiltered", {"environment"}) {}
+
+private:
+    void prepare_programs(const graph::PrepareContext& ctx) override {
+        program_ = build_pass_program(ctx, charlie_prefilter_program_desc(), watched_);
+    }
+    void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
+        const graph::TextureView* env = ctx.input("environment");
+        if (!env || env->desc.layers != 6) return;
+        bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
+    }
+    gl::Program program_;
+};
+
+}  // namespace
+
+graph::PassType declare_SheenPrefilter() {
+    using namespace graph;
+    PassType t;
+    t.name = "SheenPrefilter";
+    t.help = "Charlie-prefiltered environment for KHR_materials_sheen, one sheen roughness per "
+             "level (cube array, 6 layers a level), importance-sampled once and cached on disk";
+    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, true, "",
+                                    "the EnvironmentCubemap cube (6 layers)"));
+    SlotDecl out = color_output("prefiltered", OutputInit::Overwrite,
+                                "sheen radiance: rgba16f, size × size × 6·levels layers; level l at "
+                                "sheen roughness l/(levels−1)");
+    out.persistent = true;
+    out.samples = SampleReq::Single;
+    out.default_desc = [](const ParamSet& p) {
+        ResourceDesc d;
+        d.format = Format::RGBA16F;
+        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
+        d.layers = 6 * p.get_int("levels");
+        return d;
+    };
+    t.slots.push_back(std::move(out));
+    // The Charlie lobe is broad (its narrowest useful level, roughness 1/(levels−1), already
+    // spans tens of degrees): 64² a face is what it resolves.
+    t.params.push_back(param_int("size", 64, 4, 1024, "cube face edge of every level"));
+    t.params.push_back(param_int("levels", 6, 2, 16, "sheen roughness levels (0 … 1, evenly spaced)"));
+    t.params.push_back(param_int("samples", 256, 1, 65536,
+                                 "Charlie importance samples per texel (filtered importance sampling)"));
+    t.params.push_back(param_no_cache());
+    t.create = [] { return std::make_unique<SheenPrefilterPass>(); };
+    return t;
+}
+
+std::vector<gl::ProgramDesc> programs_SheenPrefilter() { return {charlie_prefilter_program_desc()}; }
+
+}  // namespace facet::passes
