@@ -1,5 +1,6 @@
 // The panel's material editor (under Model): the layered glTF extensions' factors of each material
-// (KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume), edited in place. A
+// (KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume, _iridescence), edited
+// in place. A
 // change re-uploads the material (Host::material_changed); PBRForward picks the draw's lobes from
 // the factors every frame, so raising a clearcoat from 0 switches that draw to the coated variant
 // (and the first transmission raised from 0 recompiles: the opaque scene-colour passes join).
@@ -25,6 +26,7 @@ void Panel::draw_materials() {
         if (m.uses_sheen()) title += " [sheen]";
         if (m.uses_specular_ext()) title += " [specular]";
         if (m.uses_transmission()) title += " [transmission]";
+        if (m.uses_iridescence()) title += " [iridescence]";
         if (ImGui::TreeNode("##material", "%s", title.c_str())) {
             bool changed = false;
             // The extensions' ranges (core/scene/gltf_json.cpp refuses values outside them).
@@ -62,6 +64,16 @@ void Panel::draw_materials() {
                 changed |= ImGui::SliderFloat(
                     "attenuation distance", &m.attenuation_distance, 0.001f, 100.0f, "%.3f",
                     ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+            changed |= ImGui::SliderFloat("iridescence", &m.iridescence_factor, 0.0f, 1.0f);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("KHR_materials_iridescence: the thin film's weight (0 = none)");
+            changed |= ImGui::SliderFloat("iridescence ior", &m.iridescence_ior, 1.0f, 3.0f);
+            changed |= ImGui::SliderFloat("iridescence thickness min", &m.iridescence_thickness_min,
+                                          0.0f, 1200.0f, "%.0f nm");
+            changed |= ImGui::SliderFloat("iridescence thickness max", &m.iridescence_thickness_max,
+                                          0.0f, 1200.0f, "%.0f nm");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("the film's thickness without a thickness texture");
             if (changed) host_.material_changed(int(i));
             ImGui::TreePop();
         }

@@ -12,22 +12,24 @@ namespace {
 enum View {
     Albedo, Metallic, Roughness, Normal, Ao, Emissive, Depth, Wireframe, ShadowMap, ShadowMask,
     Lighting, Nonfinite, Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, Ior,
-    Transmission, Thickness
+    Transmission, Thickness, Iridescence, IridescenceThickness
 };
 const std::vector<std::string> kViewNames = {"albedo", "metallic", "roughness", "normal", "ao", "emissive",
                                              "depth", "wireframe", "shadow_map", "shadow_mask", "lighting",
                                              "nonfinite", "clearcoat", "clearcoat_roughness", "sheen_color",
                                              "sheen_roughness", "specular", "ior", "transmission",
-                                             "thickness"};
+                                             "thickness", "iridescence", "iridescence_thickness"};
 
 // The layered materials' views (KHR_materials_clearcoat, _sheen, _specular, _ior, _transmission,
-// _volume) sample the
+// _volume, _iridescence) sample the
 // layer maps: a program of their own, so the other views run the program they always did.
 gl::ProgramDesc scene_program(bool layers = false) {
     gl::ProgramDesc d{layers ? "DebugView/scene layers" : "DebugView/scene",
                       {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
                       {}};
-    if (layers) d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN", "FACET_TRANSMISSION"};
+    if (layers)
+        d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN", "FACET_TRANSMISSION",
+                     "FACET_IRIDESCENCE"};
     return d;
 }
 gl::ProgramDesc fullscreen_program() {
@@ -221,7 +223,9 @@ graph::PassType declare_DebugView() {
                                   "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan), clearcoat, "
                                   "clearcoat_roughness, sheen_color (sRGB), sheen_roughness, specular (the "
                                   "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2), "
-                                  "transmission, thickness (t / (t + 1): thin-walled black)"));
+                                  "transmission, thickness (t / (t + 1): thin-walled black), iridescence "
+                                  "(the film's weight), iridescence_thickness (nm / 1200, as the "
+                                  "Khronos renderer shows it)"));
     t.params.push_back(param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
     t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0, "1 replaces the image; less blends the view over it"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.0f), "background of the replaced image (display values)"));

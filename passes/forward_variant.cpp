@@ -50,6 +50,7 @@ std::string ForwardVariant::key() const {
     if (v.sheen) k += " sheen";
     if (v.sheen_cube) k += " sheencube";
     if (v.transmission) k += " transmission";
+    if (v.iridescence) k += " iridescence";
     return k;
 }
 
@@ -100,6 +101,7 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     if (v.sheen) d.defines.push_back("FACET_SHEEN");
     if (v.sheen_cube) d.defines.push_back("FACET_SHEEN_CUBE");
     if (v.transmission) d.defines.push_back("FACET_TRANSMISSION");
+    if (v.iridescence) d.defines.push_back("FACET_IRIDESCENCE");
     add_shadow_defines(v, d);
     return d;
 }

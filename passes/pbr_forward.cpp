@@ -35,7 +35,7 @@ constexpr GLint kLocCameraPos = 10;
 // maps (8, 9).
 constexpr GLuint kVisibilityUnit = 7;
 // The `ao` input's unit: above the IBL units (16-19).
-constexpr GLuint kAoUnit = 29;  // shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-28)
+constexpr GLuint kAoUnit = 31;  // shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-30)
 
 class PbrForwardPass final : public graph::Pass {
 public:
@@ -99,7 +99,8 @@ public:
         const GLuint prefiltered = prefiltered_in ? prefiltered_view_.get(*prefiltered_in) : 0;
         const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
         // The sheen's own environment (SheenPrefilter), read by the sheen draws only.
-        const graph::TextureView* sheen_in = use_sheen_cube_ ? ctx.input("sheen_prefiltered") : nullptr;
+        // (Decided here, from what is bound, not at prepare: prepare only guesses the variants.)
+        const graph::TextureView* sheen_in = ctx.input("sheen_prefiltered");
         const GLuint sheen_cube = ibl && sheen_in ? sheen_view_.get(*sheen_in) : 0;
 
         ForwardVariant variant = forward_variant(lights_, shadows, ibl, use_visibility_);
@@ -347,6 +348,16 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
         v.sheen = v.sheen_cube = true;
         all.push_back(forward_program_desc(v));
     }
+    // KHR_materials_iridescence, alone and with the ior / specular lobe, with and without IBL.
+    for (bool ibl : {false, true})
+        for (bool spec : {false, true}) {
+            ForwardVariant v;
+            v.ibl = ibl;
+            v.map_lights = v.cube_lights = v.plain_lights = true;
+            v.specular_ext = spec;
+            v.iridescence = true;
+            all.push_back(forward_program_desc(v));
+        }
     // KHR_materials_transmission / _volume, alone and with the ior / specular lobe.
     for (bool ibl : {false, true})
         for (bool spec : {false, true}) {

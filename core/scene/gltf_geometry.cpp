@@ -102,7 +102,8 @@ std::set<int> material_sets(const json& m) {
          {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}},
         {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}},
         {"KHR_materials_transmission", {"transmissionTexture"}},
-        {"KHR_materials_volume", {"thicknessTexture"}}};
+        {"KHR_materials_volume", {"thicknessTexture"}},
+        {"KHR_materials_iridescence", {"iridescenceTexture", "iridescenceThicknessTexture"}}};
     if (auto e = m.find("extensions"); e != m.end() && e->is_object())
         for (const auto& [ext, keys] : kLayered)
             if (auto x = e->find(ext); x != e->end() && x->is_object())

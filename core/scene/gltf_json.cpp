@@ -214,7 +214,8 @@ glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 s
 
 namespace {
 
-// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume of material `index`.
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume and _iridescence of
+// material `index`.
 // A value outside the extension's range is an error naming its JSON pointer (the schema's bounds:
 // Facet would otherwise shade something the file cannot mean, e.g. a negative coat).
 template <class Tex>
@@ -296,6 +297,26 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
         for (int c = 0; c < 3; ++c)
             in_range(out.attenuation_color[c], log::format("{}/attenuationColor/{}", w, c), 0.0f,
                      1.0f);
+    }
+    if (const json* o = object("KHR_materials_iridescence")) {
+        const std::string w = base + "KHR_materials_iridescence";
+        out.iridescence_factor = unit(*o, "KHR_materials_iridescence", "iridescenceFactor", 0.0f);
+        // The schema: ior ≥ 1, thicknesses ≥ 0 (nm); a minimum above the maximum is allowed (the
+        // texture then runs from thick to thin).
+        out.iridescence_ior = float(r.number(*o, "iridescenceIor", 1.3, w));
+        if (!(out.iridescence_ior >= 1.0f))
+            r.fail(log::format("{}/iridescenceIor: must be at least 1 (is {})", w, out.iridescence_ior));
+        out.iridescence_thickness_min =
+            float(r.number(*o, "iridescenceThicknessMinimum", 100.0, w));
+        out.iridescence_thickness_max =
+            float(r.number(*o, "iridescenceThicknessMaximum", 400.0, w));
+        for (const auto& [key, v] :
+             {std::pair{"iridescenceThicknessMinimum", out.iridescence_thickness_min},
+              std::pair{"iridescenceThicknessMaximum", out.iridescence_thickness_max}})
+            if (!(v >= 0.0f))
+                r.fail(log::format("{}/{}: must not be negative (is {})", w, key, v));
+        tex(*o, "iridescenceTexture", out.iridescence_texture);
+        tex(*o, "iridescenceThicknessTexture", out.iridescence_thickness_texture);
     }
 }
 

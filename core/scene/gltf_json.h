@@ -54,6 +54,10 @@ struct GltfMaterialInfo {
     GltfTextureRef thickness_texture;
     float attenuation_distance = std::numeric_limits<float>::infinity();
     glm::vec3 attenuation_color{1.0f};
+    // KHR_materials_iridescence (thicknesses in nm).
+    float iridescence_factor = 0.0f, iridescence_ior = 1.3f;
+    float iridescence_thickness_min = 100.0f, iridescence_thickness_max = 400.0f;
+    GltfTextureRef iridescence_texture, iridescence_thickness_texture;
     // The core properties as the JSON has them: Assimp loads only the materials some primitive
     // uses by default, so one that only a KHR_materials_variants mapping names is built from
     // these (import_assimp.cpp json_material).

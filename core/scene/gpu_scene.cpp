@@ -50,7 +50,8 @@ std::array<const TextureSlot*, kLayerUnitCount> layer_slots(const Material& m) {
             &m.clearcoat_texture,        &m.clearcoat_roughness_texture,
             &m.clearcoat_normal_texture, &m.sheen_color_texture,
             &m.sheen_roughness_texture,  &m.transmission_texture,
-            &m.thickness_texture};
+            &m.thickness_texture,        &m.iridescence_texture,
+            &m.iridescence_thickness_texture};
 }
 
 gl::Texture upload_texture(const TextureData& td, std::size_t index, float anisotropy) {
@@ -257,7 +258,8 @@ GpuMaterial make_gpu_material(const Material& m) {
             g.has4[i - 8] = has;
             g.uv_sets4[i - 8] = uv;
         }
-        // Slot 7 (transmission) and 8 (thickness) continue in layer_uv_xform2.
+        // Slots 7 (transmission), 8 (thickness), 9 and 10 (iridescence) continue in
+        // layer_uv_xform2.
         if (i < 7)
             set_uv_xform(g.layer_uv_xform, i, *layers[std::size_t(i)]);
         else
@@ -268,6 +270,8 @@ GpuMaterial make_gpu_material(const Material& m) {
         glm::vec4(m.transmission_factor, m.thickness_factor,
                   std::isfinite(m.attenuation_distance) ? m.attenuation_distance : 0.0f, 0.0f);
     g.layer_attenuation = glm::vec4(m.attenuation_color, 0.0f);
+    g.layer_iridescence = glm::vec4(m.iridescence_factor, m.iridescence_ior,
+                                    m.iridescence_thickness_min, m.iridescence_thickness_max);
     return g;
 }
 
@@ -406,7 +410,8 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
               &m.occlusion, &m.emissive, &m.specular_glossiness, &m.specular_texture,
               &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
               &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture,
-              &m.transmission_texture, &m.thickness_texture})
+              &m.transmission_texture, &m.thickness_texture, &m.iridescence_texture,
+              &m.iridescence_thickness_texture})
             if (ts->texture >= int(textures_.size())) ts->texture = -1;
         const GpuMaterial g = make_gpu_material(m);
         materials_.push_back(g);

@@ -44,11 +44,16 @@ struct GpuMaterial {
     // (0 = infinite: no absorption), w -; attenuation colour in layer_attenuation.rgb.
     glm::vec4 layer_transmission;
     glm::vec4 layer_attenuation;
-    glm::ivec4 has4; // x thickness map (the transmission map is has3.w)
+    // x thickness map (the transmission map is has3.w), y iridescence map, z iridescence
+    // thickness map.
+    glm::ivec4 has4;
     glm::vec4 uv_sets4;
-    glm::vec4 layer_uv_xform2[4]; // the transmission and thickness maps, as uv_xform
+    // The transmission, thickness, iridescence and iridescence thickness maps, as uv_xform.
+    glm::vec4 layer_uv_xform2[8];
+    // KHR_materials_iridescence: x factor, y film ior, z thickness minimum, w maximum (nm).
+    glm::vec4 layer_iridescence;
 };
-static_assert(sizeof(GpuMaterial) == 53 * 16, "GpuMaterial must match std140 FacetMaterial");
+static_assert(sizeof(GpuMaterial) == 58 * 16, "GpuMaterial must match std140 FacetMaterial");
 
 // Binding point of the FacetMaterial uniform block (bind_material() binds one material's range).
 inline constexpr GLuint kMaterialUboBinding = 1;
@@ -110,9 +115,9 @@ enum MaterialTextureUnit : GLuint {
     kFirstFreeUnit = 8, // passes bind their own inputs from here
     // The layered extensions' maps (after the IBL units 16-19), bound only for materials with any:
     // specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen colour,
-    // sheen roughness, transmission, thickness.
+    // sheen roughness, transmission, thickness, iridescence, iridescence thickness (20-30).
     kFirstLayerUnit = 20,
-    kLayerUnitCount = 9,
+    kLayerUnitCount = 11,
 };
 
 class GpuScene {

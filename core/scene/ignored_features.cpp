@@ -41,7 +41,7 @@ struct ExtensionRule {
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
 // KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
 // (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat,
-// _sheen, _transmission and _volume (gltf_json.cpp reads them, import_assimp.cpp binds their
+// _sheen, _transmission, _volume and _iridescence (gltf_json.cpp reads them, import_assimp.cpp binds their
 // textures from the JSON) and KHR_lights_punctual (every kind: core/scene/gltf_lights.h).
 // Assimp 5.2.5 decodes the others listed here into aiMaterial keys that Facet's glTF material path
 // does not read.
@@ -77,7 +77,9 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
          {Support::Supported, "the dielectric's (and clearcoat's) F0 from the ior"}},
         {"KHR_materials_specular",
          {Support::Supported, "specular strength and colour (factors and textures)"}},
-        {"KHR_materials_iridescence", {Support::Ignored, "rendered without iridescence"}},
+        {"KHR_materials_iridescence",
+         {Support::Supported, "iridescence factor, film ior and thickness range (factors and "
+                              "textures): the thin-film Fresnel of the specular lobes"}},
         {"KHR_materials_anisotropy", {Support::Ignored, "rendered isotropic"}},
         {"KHR_materials_dispersion", {Support::Ignored, "rendered without dispersion"}},
         {"KHR_materials_variants",

@@ -39,7 +39,9 @@ enum class MapSlot {
     SheenColor,
     SheenRoughness,
     Transmission,
-    Thickness
+    Thickness,
+    Iridescence,
+    IridescenceThickness
 };
 // "albedo" (also basecolor, base_color, diffuse), "normal", "metallic", "roughness",
 // "ao" (also occlusion), "emissive", "metallic_roughness" (glTF packed: G rough, B metal).

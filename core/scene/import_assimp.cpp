@@ -125,6 +125,8 @@ TextureSlot Material::*slot_member(MapSlot slot) {
         return &Material::transmission_texture;
     case MapSlot::Thickness:
         return &Material::thickness_texture;
+    case MapSlot::Iridescence: return &Material::iridescence_texture;
+    case MapSlot::IridescenceThickness: return &Material::iridescence_thickness_texture;
     }
     return &Material::base_color;
 }
@@ -436,7 +438,8 @@ int json_image_source(Context& cx, int image) {
     return cx.textures.add_encoded(key, std::vector<std::uint8_t>(p, p + im.length));
 }
 
-// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission and _volume: factors and textures
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume and _iridescence:
+// factors and textures
 // from the JSON (Assimp 5.2.5 reads only part of them, and files no texture transform or sampler
 // with them).
 void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int json_index) {
@@ -454,6 +457,10 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
         m.thickness_factor = gi.thickness_factor;
         m.attenuation_distance = gi.attenuation_distance;
         m.attenuation_color = gi.attenuation_color;
+        m.iridescence_factor = gi.iridescence_factor;
+        m.iridescence_ior = gi.iridescence_ior;
+        m.iridescence_thickness_min = gi.iridescence_thickness_min;
+        m.iridescence_thickness_max = gi.iridescence_thickness_max;
     }
     auto slot = [&](const GltfTextureRef& ref, MapSlot s) {
         if (!ref.present || ref.image < 0) return;
@@ -472,6 +479,8 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
     slot(gi.sheen_roughness_texture, MapSlot::SheenRoughness);
     slot(gi.transmission_texture, MapSlot::Transmission);
     slot(gi.thickness_texture, MapSlot::Thickness);
+    slot(gi.iridescence_texture, MapSlot::Iridescence);
+    slot(gi.iridescence_thickness_texture, MapSlot::IridescenceThickness);
 }
 
 // A scene material built from the JSON alone, for a glTF material only a variant names.

@@ -54,6 +54,8 @@ const char* map_slot_name(MapSlot slot) {
         return "transmission";
     case MapSlot::Thickness:
         return "thickness";
+    case MapSlot::Iridescence: return "iridescence";
+    case MapSlot::IridescenceThickness: return "iridescence_thickness";
     }
     return "?";
 }

@@ -84,6 +84,10 @@ bool Material::uses_sheen() const {
     return shading == ShadingModel::MetallicRoughness && glm::any(glm::greaterThan(sheen_color, glm::vec3(0.0f)));
 }
 
+bool Material::uses_iridescence() const {
+    return shading == ShadingModel::MetallicRoughness && iridescence_factor > 0.0f;
+}
+
 bool Material::uses_transmission() const {
     return shading == ShadingModel::MetallicRoughness &&
            (transmission_factor > 0.0f || transmission_texture.valid());

@@ -173,11 +173,22 @@ struct Material {
     TextureSlot thickness_texture;                                       // linear, G
     float attenuation_distance = std::numeric_limits<float>::infinity(); // inf = no absorption
     glm::vec3 attenuation_color{1.0f};
+    // KHR_materials_iridescence: a thin film (Belcour & Barla 2017) over the base whose
+    // interference Fresnel replaces the specular lobes' F, weighted by iridescence_factor × texture
+    // R (0 turns it off); film ior, thickness in nm: thickness_max without a thickness texture,
+    // else mix(min, max, texture G).
+    float iridescence_factor = 0.0f;
+    float iridescence_ior = 1.3f;
+    float iridescence_thickness_min = 100.0f;
+    float iridescence_thickness_max = 400.0f;
+    TextureSlot iridescence_texture;            // linear, R
+    TextureSlot iridescence_thickness_texture;  // linear, G
 
     // Whether the lobes differ from plain metallic-roughness (so the draw needs their variant).
     bool uses_specular_ext() const;
     bool uses_clearcoat() const;
     bool uses_sheen() const;
+    bool uses_iridescence() const;
     // Whether the draw refracts the opaque scene (transmission factor or map; the panel's edits
     // of a material with the extension keep it in the transmissive set).
     bool uses_transmission() const;

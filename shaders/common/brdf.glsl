@@ -63,6 +63,23 @@ vec3 brdf_f0_dielectric = vec3(0.04);
 // leaves every product exact (common/layers.glsl sets it for the variants with that lobe).
 float brdf_specular_weight = 1.0;
 
+#ifdef FACET_IRIDESCENCE
+// KHR_materials_iridescence's film, set per fragment by common/iridescence.glsl: its weight and
+// its Fresnel over the dielectric and over the metal (at n·v). The lobes mix it in with these.
+float brdf_iridescence = 0.0;
+vec3 brdf_iridescence_F_dielectric = vec3(0.0);
+vec3 brdf_iridescence_F_metal = vec3(0.0);
+
+// The dielectric with the film's F (its largest channel takes the diffuse's share).
+vec3 brdf_iridescent_dielectric(vec3 dielectric, vec3 diffuse, vec3 specular) {
+    vec3 F = brdf_iridescence_F_dielectric;
+    return mix(dielectric, (1.0 - max(F.r, max(F.g, F.b))) * diffuse + F * specular, brdf_iridescence);
+}
+vec3 brdf_iridescent_metal(vec3 metal, vec3 specular) {
+    return mix(metal, brdf_iridescence_F_metal * specular, brdf_iridescence);
+}
+#endif
+
 float brdf_alpha(float roughness) {
     float r = clamp(roughness, BRDF_MIN_ROUGHNESS, 1.0);
     return r * r;
@@ -93,6 +110,12 @@ vec3 brdf_eval_cos(BrdfInput m, vec3 N, vec3 V, vec3 L) {
     vec3 F_metal = brdf_F_Schlick(m.base_color, VdotH);
     vec3 dielectric = (vec3(1.0) - F_dielectric) * m.base_color * (1.0 / BRDF_PI) + F_dielectric * spec;
     vec3 metal = F_metal * spec;
+#ifdef FACET_IRIDESCENCE
+    // (Apart from the expressions above, so that a program without the film computes exactly
+    // what it did.)
+    dielectric = brdf_iridescent_dielectric(dielectric, m.base_color * (1.0 / BRDF_PI), vec3(spec));
+    metal = brdf_iridescent_metal(metal, vec3(spec));
+#endif
     return mix(dielectric, metal, metallic) * NdotL;
 }
 

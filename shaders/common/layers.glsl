@@ -4,6 +4,7 @@
 //   FACET_CLEARCOAT     KHR_materials_clearcoat (common/clearcoat.glsl)
 //   FACET_SHEEN         KHR_materials_sheen (common/sheen.glsl)
 //   FACET_TRANSMISSION  KHR_materials_transmission + _volume (common/transmission.glsl)
+//   FACET_IRIDESCENCE   KHR_materials_iridescence (common/iridescence.glsl)
 // Without any of them SHADE_LIGHT / SHADE_IBL are the plain BRDF and split-sum calls, so a scene
 // without layered materials compiles the program it always did.
 //
@@ -15,7 +16,8 @@
 #ifndef FACET_LAYERS_GLSL
 #define FACET_LAYERS_GLSL
 
-#if defined(FACET_SPECULAR_EXT) || defined(FACET_CLEARCOAT) || defined(FACET_SHEEN) || defined(FACET_TRANSMISSION)
+#if defined(FACET_SPECULAR_EXT) || defined(FACET_CLEARCOAT) || defined(FACET_SHEEN) || defined(FACET_TRANSMISSION) || \
+    defined(FACET_IRIDESCENCE)
 #define FACET_LAYERS
 
 layout(binding = 20) uniform sampler2D u_layer_specular_map;        // A: specular strength
@@ -27,9 +29,12 @@ layout(binding = 25) uniform sampler2D u_layer_sheen_color_map;     // rgb (sRGB
 layout(binding = 26) uniform sampler2D u_layer_sheen_roughness_map; // A
 layout(binding = 27) uniform sampler2D u_layer_transmission_map;    // R
 layout(binding = 28) uniform sampler2D u_layer_thickness_map;       // G
+layout(binding = 29) uniform sampler2D u_layer_iridescence_map;     // R
+layout(binding = 30) uniform sampler2D u_layer_iridescence_thickness_map;  // G
 
 // uv of layer slot s (0 specular, 1 specular colour, 2 clearcoat, 3 clearcoat roughness,
-// 4 clearcoat normal, 5 sheen colour, 6 sheen roughness, 7 transmission, 8 thickness).
+// 4 clearcoat normal, 5 sheen colour, 6 sheen roughness, 7 transmission, 8 thickness,
+// 9 iridescence, 10 iridescence thickness).
 vec2 layer_uv(int s, vec2 uv0, vec2 uv1) {
     float set = s < 4 ? u_material.uv_sets2[s] : s < 8 ? u_material.uv_sets3[s - 4] : u_material.uv_sets4[s - 8];
     vec3 uv = vec3(set > 0.5 ? uv1 : uv0, 1.0);
@@ -54,6 +59,9 @@ struct Layers {
     vec3 attenuation_color;
     float attenuation_distance;  // 0 = infinite (no absorption)
     vec3 position;          // world position of the fragment (forward.frag sets it)
+    float iridescence;      // 0 = no thin film
+    float iridescence_ior;
+    float iridescence_thickness;  // nm
 };
 
 // The F0 of a dielectric of index `ior` against air (the extension allows 0: F0 = 1).
@@ -139,6 +147,23 @@ Layers layers_evaluate(Surface s, vec2 uv0, vec2 uv1, vec3 world_normal, vec4 wo
     ly.attenuation_distance = u_material.layer_transmission.z;
     ly.attenuation_color = clamp(u_material.layer_attenuation.rgb, 0.0, 1.0);
 #endif
+    ly.iridescence = 0.0;
+    ly.iridescence_ior = 1.3;
+    ly.iridescence_thickness = 0.0;
+#ifdef FACET_IRIDESCENCE
+    ly.iridescence = u_material.layer_iridescence.x;
+    if (u_material.has4.y != 0) ly.iridescence *= texture(u_layer_iridescence_map, layer_uv(9, uv0, uv1)).r;
+    ly.iridescence = clamp(ly.iridescence, 0.0, 1.0);
+    ly.iridescence_ior = max(u_material.layer_iridescence.y, 1.0);
+    // Without a thickness map the film is the maximum thick (the extension's rule).
+    ly.iridescence_thickness = u_material.layer_iridescence.w;
+    if (u_material.has4.z != 0)
+        ly.iridescence_thickness = mix(u_material.layer_iridescence.z, u_material.layer_iridescence.w,
+                                       texture(u_layer_iridescence_thickness_map, layer_uv(10, uv0, uv1)).g);
+    ly.iridescence_thickness = max(ly.iridescence_thickness, 0.0);
+    // A film of no thickness is no film (as the Khronos renderer decides).
+    if (ly.iridescence_thickness == 0.0) ly.iridescence = 0.0;
+#endif
     return ly;
 }
 
@@ -150,6 +175,9 @@ Layers layers_evaluate(Surface s, vec2 uv0, vec2 uv1, vec3 world_normal, vec4 wo
 #endif
 #ifdef FACET_TRANSMISSION
 #include "common/transmission.glsl"
+#endif
+#ifdef FACET_IRIDESCENCE
+#include "common/iridescence.glsl"
 #endif
 
 // The fragment's layers (forward.frag sets them once, before the lights).
@@ -188,6 +216,11 @@ vec3 layers_ibl_transmission(BrdfInput m, Layers ly, vec3 N, vec3 V, float ao) {
                                          specular * (brdf_specular_weight * (brdf_f0_dielectric * ab.x + ab.y))) +
                       ly.transmission * refracted;
     vec3 metal = u_ibl_intensity * specular * (m.base_color * ab.x + ab.y);
+#ifdef FACET_IRIDESCENCE
+    vec3 diffuse = u_ibl_intensity * (1.0 - ly.transmission) * irradiance * m.base_color * ao + ly.transmission * refracted;
+    dielectric = brdf_iridescent_dielectric(dielectric, diffuse, u_ibl_intensity * specular);
+    metal = brdf_iridescent_metal(metal, u_ibl_intensity * specular);
+#endif
     return mix(dielectric, metal, metallic);
 }
 #endif

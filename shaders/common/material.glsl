@@ -81,9 +81,11 @@ layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
     // (0 = infinite), w -; rgb attenuation colour.
     vec4 layer_transmission;
     vec4 layer_attenuation;
-    ivec4 has4;              // x thickness
+    ivec4 has4;              // x thickness, y iridescence, z iridescence thickness
     vec4 uv_sets4;           // order as has4
-    vec4 layer_uv_xform2[4]; // layer slots 7 (transmission) and 8 (thickness)
+    vec4 layer_uv_xform2[8]; // layer slots 7 (transmission), 8 (thickness), 9, 10 (iridescence)
+    // KHR_materials_iridescence: x factor, y film ior, z thickness minimum, w maximum (nm).
+    vec4 layer_iridescence;
 } u_material;
 
 layout(binding = FACET_UNIT_BASE_COLOR) uniform sampler2D u_base_color_map;

@@ -16,7 +16,7 @@
 #define FACET_TRANSMISSION_GLSL
 
 // The opaque scene (PBRForward's scene_color input: every level of the chain, trilinear).
-layout(binding = 31) uniform sampler2D u_scene_color;
+layout(binding = 33) uniform sampler2D u_scene_color;
 // scene.vert's uniforms (one program: the fragment stage reads the same locations).
 layout(location = 0) uniform mat4 u_view_proj;
 layout(location = 1) uniform mat4 u_model;
@@ -112,6 +112,10 @@ vec3 transmission_eval_cos(BrdfInput m, vec3 N, vec3 V, vec3 L, float t, float i
     vec3 diffuse = mix(m.base_color * (1.0 / BRDF_PI) * NdotL, transmitted, t);
     vec3 dielectric = (vec3(1.0) - F_dielectric) * diffuse + F_dielectric * spec * NdotL;
     vec3 metal = F_metal * spec * NdotL;
+#ifdef FACET_IRIDESCENCE
+    dielectric = brdf_iridescent_dielectric(dielectric, diffuse, vec3(spec * NdotL));
+    metal = brdf_iridescent_metal(metal, vec3(spec * NdotL));
+#endif
     return mix(dielectric, metal, metallic);
 }
 

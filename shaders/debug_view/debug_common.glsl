@@ -23,5 +23,7 @@ const int DEBUG_SPECULAR = 16;             // the dielectric's F0 × specular we
 const int DEBUG_IOR = 17;                  // (ior − 1) / 2 as grey: 1 → black, 1.5 → 0.25, 3 → white
 const int DEBUG_TRANSMISSION = 18;         // transmission factor × texture, grey
 const int DEBUG_THICKNESS = 19;            // t / (t + 1) as grey, t = thickness × texture: thin-walled → black
+const int DEBUG_IRIDESCENCE = 20;          // iridescence factor × texture, grey (0 where the film has no thickness)
+const int DEBUG_IRIDESCENCE_THICKNESS = 21;  // film thickness / 1200 nm, grey
 
 #endif

@@ -70,6 +70,8 @@ void main() {
         else if (u_view == DEBUG_IOR) c = vec3(clamp((u_material.layer_clearcoat.w - 1.0) * 0.5, 0.0, 1.0));
         else if (u_view == DEBUG_TRANSMISSION) c = vec3(ly.transmission);
         else if (u_view == DEBUG_THICKNESS) c = vec3(ly.thickness / (ly.thickness + 1.0));
+        else if (u_view == DEBUG_IRIDESCENCE) c = vec3(ly.iridescence);
+        else if (u_view == DEBUG_IRIDESCENCE_THICKNESS) c = vec3(clamp(ly.iridescence_thickness / 1200.0, 0.0, 1.0));
     }
 #endif
     o_color = vec4(c, u_opacity);

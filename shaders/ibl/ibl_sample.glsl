@@ -77,6 +77,11 @@ vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
     vec3 dielectric = irradiance * m.base_color * ao +
                       specular * (brdf_specular_weight * (brdf_f0_dielectric * ab.x + ab.y));
     vec3 metal = specular * (m.base_color * ab.x + ab.y);
+#ifdef FACET_IRIDESCENCE
+    // The film's F replaces the split sum's F0·A + B (as the Khronos renderer does).
+    dielectric = brdf_iridescent_dielectric(dielectric, irradiance * m.base_color * ao, specular);
+    metal = brdf_iridescent_metal(metal, specular);
+#endif
     return u_ibl_intensity * mix(dielectric, metal, metallic);
 }
 #endif

@@ -32,7 +32,7 @@ layout(binding = 7) uniform sampler2DArray u_visibility;
 #endif
 #ifdef FACET_AO
 // Screen-space ambient occlusion (SSAO → AOBlur), one texel per pixel of this target.
-layout(binding = 29) uniform sampler2D u_ao;  // after the layer maps (20-28), before the sheen table (30)
+layout(binding = 31) uniform sampler2D u_ao;  // after the layer maps (20-30), before the sheen table (32)
 #endif
 
 #ifdef USE_VISIBILITY
@@ -58,6 +58,9 @@ void main() {
 #ifdef FACET_LAYERS
     g_layers = layers_evaluate(s, v_uv0, v_uv1, v_normal, v_tangent, gl_FrontFacing);
     g_layers.position = v_world_pos;
+#endif
+#ifdef FACET_IRIDESCENCE
+    iridescence_prepare(g_layers, m, s.normal, V);
 #endif
 
 #ifdef FACET_AO

@@ -8,17 +8,16 @@
 using namespace facet;
 namespace fs = std::filesystem;
 
-TEST_CASE("facet info lists what IridescenceLamp and ToyCar use and what Facet ignores") {
+TEST_CASE("facet info lists what IridescenceLamp and ToyCar use, all supported") {
     const auto lamp = test::asset_or_skip("gltf_khronos_more/IridescenceLamp/IridescenceLamp.gltf");
     if (lamp.empty()) return;
     const auto l = test::run_facet({"info", lamp.string()});
     INFO(l.out << l.err);
     REQUIRE(l.code == 0);
-    CHECK(l.out.find("(2 materials): ignored: rendered without iridescence\n") !=
-          std::string::npos);
+    CHECK(l.out.find("KHR_materials_iridescence (2 materials): supported: ") != std::string::npos);
     CHECK(l.out.find("KHR_materials_transmission (1 material): supported: ") != std::string::npos);
     CHECK(l.out.find("KHR_materials_volume (1 material): supported: ") != std::string::npos);
-    CHECK(l.out.find("  ignored: KHR_materials_iridescence\n") != std::string::npos);
+    CHECK(l.out.find("  ignored: nothing\n") != std::string::npos);
 
     const auto p = test::asset_or_skip("gltf_khronos_more/ToyCar/ToyCar.gltf");
     if (p.empty()) return;
@@ -53,11 +52,11 @@ TEST_CASE("facet info lists what IridescenceLamp and ToyCar use and what Facet i
 TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsupported") {
     test::use_test_context();
     const fs::path dir = test::temp_dir("allow_unsupported");
-    // One triangle requiring KHR_materials_iridescence (SpecGlossVsMetalRough and then
-    // KHR_materials_sheen, which this test used, are supported now).
-    const fs::path p = dir / "requires_iridescence.gltf";
-    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_iridescence"],
-"extensionsRequired":["KHR_materials_iridescence"],"scene":0,"scenes":[{"nodes":[0]}],
+    // One triangle requiring KHR_materials_dispersion (SpecGlossVsMetalRough, then
+    // KHR_materials_sheen and KHR_materials_dispersion, which this test used, are supported now).
+    const fs::path p = dir / "requires_dispersion.gltf";
+    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_dispersion"],
+"extensionsRequired":["KHR_materials_dispersion"],"scene":0,"scenes":[{"nodes":[0]}],
 "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
 "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
 "bufferViews":[{"buffer":0,"byteLength":36}],
@@ -67,7 +66,7 @@ TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsu
     const auto refused = test::run_facet(base);
     CHECK(refused.code == 2);
     CHECK(refused.err.find(p.string() + ": /extensionsRequired/0: the file requires "
-                                        "KHR_materials_iridescence") != std::string::npos);
+                                        "KHR_materials_dispersion") != std::string::npos);
     CHECK(refused.err.find("--allow-unsupported") != std::string::npos);
     CHECK(!fs::exists(dir / "out.png"));
 
@@ -81,7 +80,7 @@ TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsu
     // info lists it as required instead of refusing it.
     const auto info = test::run_facet({"info", p.string()});
     CHECK(info.code == 0);
-    CHECK(info.out.find("extension KHR_materials_iridescence [required]: ignored: ") != std::string::npos);
+    CHECK(info.out.find("extension KHR_materials_dispersion [required]: ignored: ") != std::string::npos);
 }
 
 TEST_CASE("facet info: bad input exits 2 with the JSON pointer") {

@@ -73,15 +73,16 @@ TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and its vari
     CHECK(sheen);
 }
 
-TEST_CASE("ignored features: IridescenceLamp reports KHR_materials_iridescence once as ignored") {
+TEST_CASE("ignored features: IridescenceLamp's iridescence, transmission and volume are supported") {
     const auto p = test::asset_or_skip(kMore + "IridescenceLamp/IridescenceLamp.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
-    REQUIRE(find(s, "extension", "KHR_materials_iridescence"));
-    CHECK(find(s, "extension", "KHR_materials_iridescence")->support == Support::Ignored);
-    CHECK(warned(s, "extension KHR_materials_iridescence") == 1);
-    CHECK(ignored_suffix(s.features) == "; ignored: KHR_materials_iridescence");
-    for (const char* ext : {"KHR_materials_transmission", "KHR_materials_volume"}) {
+    CHECK(ignored_suffix(s.features).empty());
+    bool film = false;
+    for (const Material& m : s.materials) film = film || m.uses_iridescence();
+    CHECK(film);
+    for (const char* ext :
+         {"KHR_materials_iridescence", "KHR_materials_transmission", "KHR_materials_volume"}) {
         CAPTURE(ext);
         REQUIRE(find(s, "extension", ext));
         CHECK(find(s, "extension", ext)->support == Support::Supported);

@@ -161,22 +161,29 @@ TEST_CASE("Sheen IBL with the Charlie cube: a uniform sky gives sheenColor x E +
     }
 }
 
-TEST_CASE("Sheen IBL: without the Charlie cube the GGX cube stands in (the same under a uniform "
-          "sky)") {
+TEST_CASE("Sheen IBL: the draw reads the Charlie cube (a sky differs from the GGX stand-in; a "
+          "uniform sky does not)") {
     test::GlErrorGuard guard;
     test::use_temp_cache("ibl-sheen-fallback");
-    test::IblChain chain("", "uniform", {});
-    chain.run();
-    const SheenCube cube = sheen_cube(chain);
     Material velvet = test::flat_material(glm::vec3(0.5f), 0.0f, 0.8f);
     velvet.sheen_color = glm::vec3(0.9f, 0.6f, 0.3f);
     velvet.sheen_roughness = 0.5f;
-    const Sphere a = render(chain, &cube.view, velvet);
-    const Sphere b = render(chain, nullptr, velvet);
-    float worst = 0.0f;
-    for (std::size_t i = 0; i < a.r.size(); ++i)
-        if (a.r[i] >= 0.0f) worst = std::max(worst, std::abs(a.r[i] - b.r[i]));
-    CHECK(worst <= 2e-3f);
+    for (const char* env : {"uniform", "sky"}) {
+        CAPTURE(env);
+        test::IblChain chain("", env, {});
+        chain.run();
+        const SheenCube cube = sheen_cube(chain);
+        const Sphere a = render(chain, &cube.view, velvet);
+        const Sphere b = render(chain, nullptr, velvet);
+        float worst = 0.0f;
+        for (std::size_t i = 0; i < a.r.size(); ++i)
+            if (a.r[i] >= 0.0f) worst = std::max(worst, std::abs(a.r[i] - b.r[i]));
+        std::printf("sheen IBL, %s sky: Charlie cube vs GGX stand-in, max |diff| %.4f\n", env, worst);
+        if (std::string(env) == "uniform")
+            CHECK(worst <= 2e-3f);
+        else
+            CHECK(worst > 0.01f);
+    }
 }
 
 TEST_CASE("The shipped IBL pipelines bake the Charlie cube only for a scene with a sheen") {
