@@ -3,7 +3,8 @@
 // in place. A
 // change re-uploads the material (Host::material_changed); PBRForward picks the draw's lobes from
 // the factors every frame, so raising a clearcoat from 0 switches that draw to the coated variant
-// (and the first transmission raised from 0 recompiles: the opaque scene-colour passes join).
+// (and the first transmission or sheen raised from 0 recompiles: the opaque scene-colour passes,
+// or SheenPrefilter, join).
 #include <cmath>
 #include <limits>
 #include <string>

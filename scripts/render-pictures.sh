@@ -75,3 +75,14 @@ transmission_pair() {  # NAME MODEL
 }
 transmission_pair transmission_test "$assets/gltf_khronos_more/TransmissionTest/TransmissionTest.gltf"
 transmission_pair attenuation_test "$assets/gltf_khronos_more/AttenuationTest/AttenuationTest.gltf"
+
+# Sheen's environment (README feature list): KHR_materials_sheen lit by an HDR with the GGX
+# prefiltered cube at the sheen roughness standing in (*_sheen_ggx.png: SheenPrefilter disabled,
+# PBRForward's sheen_prefiltered input takes its fallback) and with SheenPrefilter's Charlie cube
+# (*_sheen_charlie.png). The file's camera and lights.
+sheen_pair() {  # NAME MODEL
+  local env="$assets/hdri/royal_esplanade_1k.hdr"
+  "$facet" render --size 480x270 --scene "$2" --camera 0 --env "$env" --disable sheen_prefilter --out $out/${1}_sheen_ggx.png
+  "$facet" render --size 480x270 --scene "$2" --camera 0 --env "$env" --out $out/${1}_sheen_charlie.png
+}
+sheen_pair glam_velvet_sofa "$assets/gltf_khronos_more/GlamVelvetSofa/GlamVelvetSofa.gltf"
