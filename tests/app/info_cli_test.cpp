@@ -96,3 +96,24 @@ TEST_CASE("facet info: bad input exits 2 with the JSON pointer") {
     CHECK(missing.code == 2);
     CHECK(missing.err.find("file not found") != std::string::npos);
 }
+
+TEST_CASE("a bad KHR_materials_iridescence value exits 2 with the file and JSON pointer") {
+    test::use_test_context();
+    const fs::path dir = test::temp_dir("iridescence_bad_cli");
+    const fs::path p = dir / "bad_film.gltf";
+    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_iridescence"],
+"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"materials":[{"extensions":{"KHR_materials_iridescence":{"iridescenceFactor":1,"iridescenceIor":0.5}}}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+    const auto r = test::run_facet(
+        {"render", "--scene", p.string(), "--size", "16x16", "--out", (dir / "out.png").string()});
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(r.err.find(p.string()) != std::string::npos);
+    CHECK(r.err.find("/materials/0/extensions/KHR_materials_iridescence/iridescenceIor: must be at "
+                     "least 1 (is 0.5)") != std::string::npos);
+    CHECK(!fs::exists(dir / "out.png"));
+}
