@@ -95,8 +95,14 @@ vec3 ibl_dielectric(IblTerms t, vec3 diffuse) {
 
 vec3 ibl_ambient(BrdfInput m, vec3 N, vec3 V, float ao) {
     IblTerms t = ibl_terms(m, N, V, ao);
-    vec3 dielectric = ibl_dielectric(t, t.irradiance * m.base_color * ao);
+    vec3 diffuse = t.irradiance * m.base_color * ao;
+    vec3 dielectric = ibl_dielectric(t, diffuse);
     vec3 metal = t.specular * t.fresnel_metal;
+#ifdef FACET_IRIDESCENCE
+    // The film's F replaces the split sum's Fresnel (as the Khronos renderer does).
+    dielectric = brdf_iridescent_dielectric(dielectric, diffuse, t.specular);
+    metal = brdf_iridescent_metal(metal, t.specular);
+#endif
     return u_ibl_intensity * mix(dielectric, metal, t.metallic);
 }
 #endif
