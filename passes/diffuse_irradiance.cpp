@@ -31,20 +31,10 @@ graph::PassType declare_DiffuseIrradiance() {
     t.name = "DiffuseIrradiance";
     t.help = "cosine-convolved environment (irradiance / π) as a small persistent cube map, "
              "computed once and cached on disk";
-    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, true, "",
-                                    "the EnvironmentCubemap cube (6 layers)"));
-    SlotDecl out = color_output("irradiance", OutputInit::Overwrite,
-                                "irradiance / π cube: rgba16f, size × size × 6 layers");
-    out.persistent = true;
-    out.samples = SampleReq::Single;
-    out.default_desc = [](const ParamSet& p) {
-        ResourceDesc d;
-        d.format = Format::RGBA16F;
-        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
-        d.layers = 6;
-        return d;
-    };
-    t.slots.push_back(std::move(out));
+    t.slots.push_back(environment_cube_input());
+    t.slots.push_back(persistent_cube_output(
+        "irradiance", "irradiance / π cube: rgba16f, size × size × 6 layers",
+        /*per_level=*/false));
     t.params.push_back(param_int("size", 32, 4, 256,
                                  "cube face edge (irradiance is smooth: 32 is plenty)"));
     t.params.push_back(param_no_cache());

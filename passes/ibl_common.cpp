@@ -112,6 +112,26 @@ std::vector<IblBakeRecord>& ibl_bake_log() {
     return log;
 }
 
+graph::SlotDecl environment_cube_input() {
+    return sampled_input("environment", graph::SlotKind::Color, graph::SampleReq::Single, true,
+                                "", "the EnvironmentCubemap cube (6 layers)");
+}
+
+graph::SlotDecl persistent_cube_output(std::string name, std::string help, bool per_level) {
+    using namespace graph;
+    SlotDecl out = color_output(std::move(name), OutputInit::Overwrite, std::move(help));
+    out.persistent = true;
+    out.samples = SampleReq::Single;
+    out.default_desc = [per_level](const ParamSet& p) {
+        ResourceDesc d;
+        d.format = Format::RGBA16F;
+        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
+        d.layers = 6 * (per_level ? p.get_int("levels") : 1);
+        return d;
+    };
+    return out;
+}
+
 graph::ParamDecl param_no_cache() {
     return param_bool("no_cache", false,
                       "recompute even when the disk cache has this result (env FACET_NO_CACHE=1 too); "

@@ -20,6 +20,7 @@
 
 #include "core/gl/objects.h"
 #include "graph/pass.h"
+#include "graph/pass_registry.h"
 
 namespace facet::passes {
 
@@ -98,5 +99,11 @@ private:
 
 // Declares the `no_cache` param every producer has.
 graph::ParamDecl param_no_cache();
+
+// The `environment` input every IBL product reads: the EnvironmentCubemap cube.
+graph::SlotDecl environment_cube_input();
+// A persistent RGBA16F cube output of `size` (a param) × `levels_per_cube` cubes (1, or the
+// `levels` param when per_level): the shape of the irradiance and prefiltered products.
+graph::SlotDecl persistent_cube_output(std::string name, std::string help, bool per_level);
 
 }  // namespace facet::passes

@@ -36,21 +36,11 @@ graph::PassType declare_SheenPrefilter() {
     t.name = "SheenPrefilter";
     t.help = "Charlie-prefiltered environment for KHR_materials_sheen, one sheen roughness per "
              "level (cube array, 6 layers a level), importance-sampled once and cached on disk";
-    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, true, "",
-                                    "the EnvironmentCubemap cube (6 layers)"));
-    SlotDecl out = color_output("prefiltered", OutputInit::Overwrite,
-                                "sheen radiance: rgba16f, size × size × 6·levels layers; level l at "
-                                "sheen roughness l/(levels−1)");
-    out.persistent = true;
-    out.samples = SampleReq::Single;
-    out.default_desc = [](const ParamSet& p) {
-        ResourceDesc d;
-        d.format = Format::RGBA16F;
-        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
-        d.layers = 6 * p.get_int("levels");
-        return d;
-    };
-    t.slots.push_back(std::move(out));
+    t.slots.push_back(environment_cube_input());
+    t.slots.push_back(persistent_cube_output(
+        "prefiltered", "sheen radiance: rgba16f, size × size × 6·levels layers; level l at "
+        "sheen roughness l/(levels−1)",
+        /*per_level=*/true));
     // The Charlie lobe is broad (its narrowest useful level, roughness 1/(levels−1), already
     // spans tens of degrees): 64² a face is what it resolves.
     t.params.push_back(param_int("size", 64, 4, 1024, "cube face edge of every level"));

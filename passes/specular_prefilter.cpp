@@ -39,21 +39,11 @@ graph::PassType declare_SpecularPrefilter() {
     t.name = "SpecularPrefilter";
     t.help = "GGX-prefiltered environment, one roughness per level (cube array, 6 layers a "
              "level), importance-sampled once and cached on disk";
-    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, true, "",
-                                    "the EnvironmentCubemap cube (6 layers)"));
-    SlotDecl out = color_output("prefiltered", OutputInit::Overwrite,
-                                "prefiltered radiance: rgba16f, size × size × 6·levels layers; "
-                                "level l at roughness l/(levels−1)");
-    out.persistent = true;
-    out.samples = SampleReq::Single;
-    out.default_desc = [](const ParamSet& p) {
-        ResourceDesc d;
-        d.format = Format::RGBA16F;
-        d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
-        d.layers = 6 * p.get_int("levels");
-        return d;
-    };
-    t.slots.push_back(std::move(out));
+    t.slots.push_back(environment_cube_input());
+    t.slots.push_back(persistent_cube_output(
+        "prefiltered", "prefiltered radiance: rgba16f, size × size × 6·levels layers; "
+        "level l at roughness l/(levels−1)",
+        /*per_level=*/true));
     t.params.push_back(param_int("size", 128, 4, 1024, "cube face edge of every level"));
     t.params.push_back(param_int("levels", 6, 2, 16, "roughness levels (0 … 1, evenly spaced)"));
     t.params.push_back(param_int("samples", kDefaultPrefilterSamples, 1, 65536,
