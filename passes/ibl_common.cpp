@@ -8,6 +8,7 @@
 #include "core/gl/debug.h"
 #include "core/log.h"
 #include "graph/runtime/gl_format.h"
+#include "passes/ibl_bake.h"
 #include "passes/ibl_cache.h"
 #include "passes/pass_common.h"
 
@@ -110,6 +111,16 @@ gl::Texture make_mipped_cube(const graph::TextureView& env, std::string_view lab
 std::vector<IblBakeRecord>& ibl_bake_log() {
     static std::vector<IblBakeRecord> log;
     return log;
+}
+
+void CubePrefilterPass::prepare_programs(const graph::PrepareContext& ctx) {
+    program_ = build_pass_program(ctx, desc_(), watched_);
+}
+
+void CubePrefilterPass::bake(graph::PassContext& ctx, const graph::TextureView& out) {
+    const graph::TextureView* env = ctx.input("environment");
+    if (!env || env->desc.layers != 6) return;
+    bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
 }
 
 graph::SlotDecl environment_cube_input() {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/gl/objects.h"
+#include "core/gl/shader.h"
 #include "graph/pass.h"
 #include "graph/pass_registry.h"
 
@@ -95,6 +96,20 @@ private:
     bool done_ = false;
     GLuint baked_texture_ = 0;
     std::string baked_upstream_;
+};
+
+// SpecularPrefilter and SheenPrefilter: bake_prefilter (passes/ibl_bake.h) of the environment
+// with the program `desc()` gives (GGX or Charlie importance sampling), `samples` per texel.
+class CubePrefilterPass final : public IblBakePass {
+public:
+    explicit CubePrefilterPass(gl::ProgramDesc (*desc)())
+        : IblBakePass("prefiltered", {"environment"}), desc_(desc) {}
+
+private:
+    void prepare_programs(const graph::PrepareContext& ctx) override;
+    void bake(graph::PassContext& ctx, const graph::TextureView& out) override;
+    gl::ProgramDesc (*desc_)();
+    gl::Program program_;
 };
 
 // Declares the `no_cache` param every producer has.

@@ -348,26 +348,18 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
         v.sheen = v.sheen_cube = true;
         all.push_back(forward_program_desc(v));
     }
-    // KHR_materials_iridescence, alone and with the ior / specular lobe, with and without IBL.
-    for (bool ibl : {false, true})
-        for (bool spec : {false, true}) {
-            ForwardVariant v;
-            v.ibl = ibl;
-            v.map_lights = v.cube_lights = v.plain_lights = true;
-            v.specular_ext = spec;
-            v.iridescence = true;
-            all.push_back(forward_program_desc(v));
-        }
-    // KHR_materials_transmission / _volume, alone and with the ior / specular lobe.
-    for (bool ibl : {false, true})
-        for (bool spec : {false, true}) {
-            ForwardVariant v;
-            v.ibl = ibl;
-            v.map_lights = v.cube_lights = v.plain_lights = true;
-            v.specular_ext = spec;
-            v.transmission = true;
-            all.push_back(forward_program_desc(v));
-        }
+    // KHR_materials_iridescence and KHR_materials_transmission / _volume, each alone and with
+    // the ior / specular lobe, with and without IBL.
+    for (bool ForwardVariant::*lobe : {&ForwardVariant::iridescence, &ForwardVariant::transmission})
+        for (bool ibl : {false, true})
+            for (bool spec : {false, true}) {
+                ForwardVariant v;
+                v.ibl = ibl;
+                v.map_lights = v.cube_lights = v.plain_lights = true;
+                v.specular_ext = spec;
+                v.*lobe = true;
+                all.push_back(forward_program_desc(v));
+            }
     return all;
 }
 

@@ -10,25 +10,6 @@
 #include "passes/pass_common.h"
 
 namespace facet::passes {
-namespace {
-
-class SheenPrefilterPass final : public IblBakePass {
-public:
-    SheenPrefilterPass() : IblBakePass("prefiltered", {"environment"}) {}
-
-private:
-    void prepare_programs(const graph::PrepareContext& ctx) override {
-        program_ = build_pass_program(ctx, charlie_prefilter_program_desc(), watched_);
-    }
-    void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
-        const graph::TextureView* env = ctx.input("environment");
-        if (!env || env->desc.layers != 6) return;
-        bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
-    }
-    gl::Program program_;
-};
-
-}  // namespace
 
 graph::PassType declare_SheenPrefilter() {
     using namespace graph;
@@ -48,7 +29,7 @@ graph::PassType declare_SheenPrefilter() {
     t.params.push_back(param_int("samples", 256, 1, 65536,
                                  "Charlie importance samples per texel (filtered importance sampling)"));
     t.params.push_back(param_no_cache());
-    t.create = [] { return std::make_unique<SheenPrefilterPass>(); };
+    t.create = [] { return std::make_unique<CubePrefilterPass>(&charlie_prefilter_program_desc); };
     return t;
 }
 

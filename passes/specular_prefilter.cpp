@@ -6,25 +6,6 @@
 #include "passes/pass_common.h"
 
 namespace facet::passes {
-namespace {
-
-class SpecularPrefilterPass final : public IblBakePass {
-public:
-    SpecularPrefilterPass() : IblBakePass("prefiltered", {"environment"}) {}
-
-private:
-    void prepare_programs(const graph::PrepareContext& ctx) override {
-        program_ = build_pass_program(ctx, prefilter_program_desc(), watched_);
-    }
-    void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
-        const graph::TextureView* env = ctx.input("environment");
-        if (!env || env->desc.layers != 6) return;
-        bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
-    }
-    gl::Program program_;
-};
-
-}  // namespace
 
 // Chosen from the convergence series (`facet bench` → docs/bench/ibl_prefilter.csv, charted in
 // ibl_prefilter.png; tests/passes/ibl_prefilter_test.cpp checks it): the smallest N whose
@@ -49,7 +30,7 @@ graph::PassType declare_SpecularPrefilter() {
     t.params.push_back(param_int("samples", kDefaultPrefilterSamples, 1, 65536,
                                  "GGX importance samples per texel (filtered importance sampling)"));
     t.params.push_back(param_no_cache());
-    t.create = [] { return std::make_unique<SpecularPrefilterPass>(); };
+    t.create = [] { return std::make_unique<CubePrefilterPass>(&prefilter_program_desc); };
     return t;
 }
 
