@@ -15,11 +15,17 @@
 #include "app/render_batch.h"
 #include "app/scene_loader.h"
 #include "core/log.h"
+#include "graph/runtime/jitter.h"
 #include "passes/ibl_common.h"
 
 namespace facet::app {
 
 namespace {
+
+// Frames a TAA pipeline renders without --frames: its error against the 16x reference is within
+// 15 % of the 32-frame value by then (docs/bench/taa.md: RMSE 1.45 at 16, 1.25 at 32, 5.66 at 1).
+constexpr int kTemporalDefaultFrames = 16;
+
 HeadlessContextProvider& provider() {
     static HeadlessContextProvider p;
     return p;
@@ -72,7 +78,7 @@ const CommandSpec& render_spec() {
         add_pipeline_options(s.options);
         s.options.push_back({"--out", "FILE.png", "where to write the frame (default out/frame.png); with several models a folder or a pattern with {name}, {dir}, {index} (default out/{name}.png)"});
         s.options.push_back({"--size", "WxH", "image size in pixels, 1..16384 each (default 1280x720)"});
-        s.options.push_back({"--frames", "N", "frames to render before writing (default 1; timing takes the median; a TAA pipeline writes the N-th jittered, accumulated frame)"});
+        s.options.push_back({"--frames", "N", "frames to render before writing (default 1, or 16 for a TAA pipeline; timing takes the median; a TAA pipeline writes the N-th jittered, accumulated frame)"});
         s.options.push_back({"--dump", "DIR", "write every attachment of the last frame, right after its pass, plus manifest.json"});
         s.options.push_back({"--dump-pass", "NAME", "with --dump: only this pass (base or instance name)"});
         s.options.push_back({"--stats", "FILE.json", "write per-pass GPU/CPU times (median over the frames)"});
@@ -223,8 +229,15 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
         const double gpu_ms = ms_since(t1);
         const auto t2 = std::chrono::steady_clock::now();
         const std::size_t ibl_records = passes::ibl_bake_log().size();
-        host->executor().set_timing_window(std::min(frames, 1000));
-        for (int f = 0; f + 1 < frames; ++f) host->render_frame();
+        // A temporal pipeline (TAA) accumulates jittered frames: one frame alone is a single
+        // jittered sample, worse than no AA, so without --frames it gets enough to converge.
+        const bool temporal = graph::wants_jitter(host->plan());
+        const int model_frames = a.has("--frames") || !temporal ? frames : kTemporalDefaultFrames;
+        if (temporal && !a.has("--frames") && i == 0)
+            log::info("{}: temporal anti-aliasing, rendering {} frames (--frames N to change)",
+                      host->pipeline_path().filename().string(), kTemporalDefaultFrames);
+        host->executor().set_timing_window(std::min(model_frames, 1000));
+        for (int f = 0; f + 1 < model_frames; ++f) host->render_frame();
         if (auto dir = a.get("--dump")) {
             graph::DumpOptions dump;
             dump.dir = per_model(*dir, "--dump", true, entries, i);

@@ -198,3 +198,17 @@ TEST_CASE("graph prints the plan and writes dot and plan.json; --params lists de
     for (const char* s : {"ShadowDepth", "PBRForward", "Tonemap", "exposure", "resolution"})
         CHECK_MESSAGE(params.out.find(s) != std::string::npos, s);
 }
+
+TEST_CASE("a TAA pipeline renders 16 accumulated frames unless --frames says otherwise") {
+    test::GlErrorGuard guard;
+    const auto dir = test::temp_dir("app-taa-frames");
+    const std::string taa = (test::source_root() / "pipelines" / "taa.json").string();
+    const Image by_default = render_to(dir / "default.png", {"--pipeline", taa});
+    const Image sixteen = render_to(dir / "16.png", {"--pipeline", taa, "--frames", "16"});
+    const Image one = render_to(dir / "1.png", {"--pipeline", taa, "--frames", "1"});
+    REQUIRE(by_default.u8.size() == sixteen.u8.size());
+    CHECK(by_default.u8 == sixteen.u8);  // the same jitter sequence, the same accumulation
+    CHECK(by_default.u8 != one.u8);      // one jittered frame is not the converged image
+    // A pipeline without TAA still renders one frame: --frames 1 gives the same bytes.
+    CHECK(render_to(dir / "plain.png").u8 == render_to(dir / "plain1.png", {"--frames", "1"}).u8);
+}
