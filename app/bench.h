@@ -23,19 +23,24 @@ struct BenchOptions {
     graph::Extent size{1280, 720};
     bool quick = false;  // 4 sweep points, built-in scene, smaller image, no scaling series
     int warmup = 5, frames = 20;
-    int scaling_frames = 20;  // timed frames per scaling point (8 MP frames are slow in software GL)
-    bool asset_quick = false;  // the 4 quick points (not all 48) on DamagedHelmet and the sci-fi case
+    int scaling_frames =
+        20;  // timed frames per scaling point (8 MP frames are slow in software GL)
+    bool asset_quick =
+        false;  // the 4 quick points (not all 48) on DamagedHelmet and the sci-fi case
     std::filesystem::path out_dir = "docs/bench";
     bool sweep = true, scaling = true, graph_cost = true, stability = true;
     bool shadow_fit = true;  // the model-on-a-large-ground study (app/bench_shadow_fit.h)
-    bool floor = true;       // the shading floor against PBRForward per covered pixel (app/bench_floor.h)
+    bool floor =
+        true;  // the shading floor against PBRForward per covered pixel (app/bench_floor.h)
     bool assets = true;  // DamagedHelmet and the sci-fi case when ../shared/assets has them
-    std::vector<std::string> scenes;  // only these (builtin, damaged_helmet, sci_fi_case); empty = all
-    bool ibl = true;     // the IBL precompute and prefilter convergence (app/bench_ibl.cpp)
-    bool plot = true;    // run scripts/plot_bench.py on the CSVs
+    std::vector<std::string>
+        scenes;                // only these (builtin, damaged_helmet, sci_fi_case); empty = all
+    bool ibl = true;           // the IBL precompute and prefilter convergence (app/bench_ibl.cpp)
+    bool plot = true;          // run scripts/plot_bench.py on the CSVs
     bool resummarize = false;  // rebuild the Pareto columns and summaries from the sweep CSVs only
-    int retime_rounds = 0;     // > 0: time every point of the sweep CSVs again, interleaved, in this many rounds
-    bool tty = false;    // progress line rewritten in place
+    int retime_rounds =
+        0;  // > 0: time every point of the sweep CSVs again, interleaved, in this many rounds
+    bool tty = false;          // progress line rewritten in place
     std::string command_line;  // recorded in the summary
 };
 
@@ -66,7 +71,7 @@ std::vector<SweepPoint> full_sweep();
 std::vector<SweepPoint> quick_sweep();
 // The forward pipeline desc for a point (forward.json, or forward_nomsaa.json for MSAA 1).
 std::vector<std::string> point_sets(const SweepPoint& p);  // the --set edits of a point
-std::string point_label(const SweepPoint& p);             // "2048 pcf3 4x"
+std::string point_label(const SweepPoint& p);              // "2048 pcf3 4x"
 
 // Scene builders for the scaling series.
 Scene lights_scene(int lights);  // the built-in scene with N shadow-casting lights

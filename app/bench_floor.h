@@ -11,14 +11,14 @@
 namespace facet::app::bench {
 
 struct FloorTiming {
-    int samples = 1;          // MSAA samples of the target (the driver's actual count)
+    int samples = 1;  // MSAA samples of the target (the driver's actual count)
     // One fullscreen draw on the wall clock, glFinish before and after: on llvmpipe a
     // GL_TIME_ELAPSED query around a lone draw ends before the tiles are rasterized (it read
     // 10 ms where the wall clock read 223 ms at 1280×720), so the wall clock is the measure.
     double median_ms = 0.0;
     double min_ms = 0.0, max_ms = 0.0;
     double ns_per_pixel = 0.0;
-    double query_ms = 0.0;    // the GL_TIME_ELAPSED median, for the record
+    double query_ms = 0.0;  // the GL_TIME_ELAPSED median, for the record
 };
 
 // Times the floor shader over a size.width × size.height target with `samples` samples, `frames`

@@ -13,7 +13,7 @@
 
 namespace facet::app::bench {
 
-struct ScenePoint { // one row of a scene's sweep
+struct ScenePoint {  // one row of a scene's sweep
     SweepPoint point;
     int msaa_actual = 0;
     double frame_ms = 0.0, rmse = 0.0, mismatch_pct = 0.0;
@@ -22,7 +22,7 @@ struct ScenePoint { // one row of a scene's sweep
 struct AllScenesPoint {
     SweepPoint point;
     int msaa_actual = 0;
-    double rel_frame_ms = 1.0, rel_rmse = 1.0, rel_mismatch = 1.0; // geometric means of ratios
+    double rel_frame_ms = 1.0, rel_rmse = 1.0, rel_mismatch = 1.0;  // geometric means of ratios
     bool front_rmse = false, front_mismatch = false;
 };
 

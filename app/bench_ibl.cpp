@@ -58,8 +58,10 @@ public:
         setenv("XDG_CACHE_HOME", dir.c_str(), 1);
     }
     ~ScopedCache() {
-        if (had_) setenv("XDG_CACHE_HOME", saved_.c_str(), 1);
-        else unsetenv("XDG_CACHE_HOME");
+        if (had_)
+            setenv("XDG_CACHE_HOME", saved_.c_str(), 1);
+        else
+            unsetenv("XDG_CACHE_HOME");
     }
 
 private:
@@ -90,10 +92,12 @@ void run_ibl(const BenchOptions& o, std::ostream& out) {
     std::ofstream csv(o.out_dir / "ibl_precompute.csv");
     csv << "hdr,mode,repeat,environment_ms,irradiance_ms,prefilter_ms,brdf_lut_ms,total_ms\n";
     std::vector<std::string> envs;
-    for (const auto& f : files) envs.push_back(f.string());
+    for (const auto& f : files)
+        envs.push_back(f.string());
     if (envs.empty()) envs.push_back("sky");  // no assets: the procedural sky still says something
     for (const auto& env : envs) {
-        const std::string name = env == "sky" ? "sky" : std::filesystem::path(env).filename().string();
+        const std::string name =
+            env == "sky" ? "sky" : std::filesystem::path(env).filename().string();
         std::map<std::string, std::vector<double>> totals;
         for (const bool cold : {true, false}) {
             for (int r = 0; r < repeats; ++r) {
@@ -105,7 +109,8 @@ void run_ibl(const BenchOptions& o, std::ostream& out) {
                     total += rec.ms;
                 }
                 csv << name << "," << (cold ? "cold" : "cache") << "," << r;
-                for (const char* p : kProducts) csv << "," << ms[p];
+                for (const char* p : kProducts)
+                    csv << "," << ms[p];
                 csv << "," << total << "\n";
                 totals[cold ? "cold" : "cache"].push_back(total);
                 if (cold)
@@ -145,8 +150,8 @@ void run_ibl(const BenchOptions& o, std::ostream& out) {
         for (const auto& p : series) {
             pcsv << p.samples << "," << p.rms_relative << "," << p.max_level_error << ","
                  << p.bake_ms << "," << name << "," << size << "," << levels << ",4096\n";
-            out << log::format("bench: prefilter {} N={}: {}% RMS ({}% worst level), {} ms\n",
-                               name, p.samples, std::round(p.rms_relative * 1000.0) / 10.0,
+            out << log::format("bench: prefilter {} N={}: {}% RMS ({}% worst level), {} ms\n", name,
+                               p.samples, std::round(p.rms_relative * 1000.0) / 10.0,
                                std::round(p.max_level_error * 1000.0) / 10.0,
                                std::lround(p.bake_ms));
         }
@@ -159,10 +164,13 @@ void run_ibl(const BenchOptions& o, std::ostream& out) {
     log::set_level(level);
     if (o.plot) {
         const auto script = facet_root() / "scripts" / "plot_ibl.py";
-        const char* py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-        const std::string cmd = std::string(py) + " \"" + script.string() + "\" \"" + o.out_dir.string() + "\"";
+        const char* py =
+            std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+        const std::string cmd =
+            std::string(py) + " \"" + script.string() + "\" \"" + o.out_dir.string() + "\"";
         if (std::system(cmd.c_str()) != 0)
-            out << "bench: the IBL chart was not drawn (" << cmd << " failed; needs python3-matplotlib)\n";
+            out << "bench: the IBL chart was not drawn (" << cmd
+                << " failed; needs python3-matplotlib)\n";
     }
 }
 

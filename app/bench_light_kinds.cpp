@@ -115,4 +115,4 @@ void run_light_kinds(const std::filesystem::path& out_dir, graph::Extent size, s
     out << "bench: wrote shadow_kinds.csv and shadow_cascades.csv in " << out_dir.string() << "\n";
 }
 
-} // namespace facet::app::bench
+}  // namespace facet::app::bench

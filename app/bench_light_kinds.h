@@ -25,7 +25,7 @@ Scene light_kind_scene(const std::string& kind);
 
 struct KindResult {
     std::string kind;
-    int shadow_res = 0; // 2D map side, or cube face side
+    int shadow_res = 0;  // 2D map side, or cube face side
     double mismatch_pct = 0.0;
 };
 // `cube_res`: PointShadowDepth's face size (the default pipeline's: 512).
@@ -33,13 +33,13 @@ KindResult measure_light_kind(const std::string& kind, graph::Extent size, int c
 
 struct CascadeResult {
     int cascades = 1;
-    double texel_world = 0.0; // the first cascade's
+    double texel_world = 0.0;  // the first cascade's
     double mismatch_pct = 0.0;
-    FrameTiming timing; // the frame without the measuring pass
+    FrameTiming timing;  // the frame without the measuring pass
 };
 CascadeResult measure_cascades(int cascades, graph::Extent size, int shadow_res, int warmup,
                                int frames);
 
 void run_light_kinds(const std::filesystem::path& out_dir, graph::Extent size, std::ostream& out);
 
-} // namespace facet::app::bench
+}  // namespace facet::app::bench

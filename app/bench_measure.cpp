@@ -12,17 +12,23 @@
 
 namespace facet::app::bench {
 
-int compared_lights(const Scene& scene) { return int(std::min<std::size_t>(scene.lights.size(), 8)); }
+int compared_lights(const Scene& scene) {
+    return int(std::min<std::size_t>(scene.lights.size(), 8));
+}
 
-std::string pipeline_path(const std::string& file) { return (facet_root() / "pipelines" / file).string(); }
+std::string pipeline_path(const std::string& file) {
+    return (facet_root() / "pipelines" / file).string();
+}
 
 graph::PipelineDesc point_desc(const SweepPoint& p) {
-    graph::PipelineDesc d = load_desc(pipeline_path(p.msaa > 1 ? "forward.json" : "forward_nomsaa.json"));
+    graph::PipelineDesc d =
+        load_desc(pipeline_path(p.msaa > 1 ? "forward.json" : "forward_nomsaa.json"));
     if (p.msaa > 1) {
         set_samples(d, "hdr_ms", p.msaa);
         set_samples(d, "depth_ms", p.msaa);
     }
-    for (const auto& s : point_sets(p)) set(d, s);
+    for (const auto& s : point_sets(p))
+        set(d, s);
     return d;
 }
 
@@ -87,8 +93,8 @@ metrics::Mismatch mask_mismatch(Renderer& r, const SweepPoint& p, graph::Extent 
     return metrics::shadow_mismatch(vis, reference_vis);
 }
 
-PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size, const Reference& ref,
-                          int warmup, int frames) {
+PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size,
+                          const Reference& ref, int warmup, int frames) {
     PointResult res;
     res.point = p;
     // Timed without the measuring pass: the frame is exactly the pipeline's.
@@ -103,7 +109,8 @@ PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size, 
     res.rel_rmse = metrics::rel_rmse_rgb(hdr, ref.hdr);
     dump_error(point_label(p), hdr, ref.hdr);
     res.psnr_db = metrics::psnr_display(r.read("ldr"), ref.ldr);
-    res.mismatch = metrics::shadow_mismatch(r.read_visibility("bench_mask", compared_lights(r.scene())), ref.vis);
+    res.mismatch = metrics::shadow_mismatch(
+        r.read_visibility("bench_mask", compared_lights(r.scene())), ref.vis);
     return res;
 }
 
@@ -145,18 +152,24 @@ void dump_error(const std::string& tag, const Image& a, const Image& b) {
     std::vector<double> sorted = sq;
     std::sort(sorted.begin(), sorted.end(), std::greater<>());
     auto share = [&](double fraction) {
-        const std::size_t n = std::max<std::size_t>(1, std::size_t(fraction * double(sorted.size())));
+        const std::size_t n =
+            std::max<std::size_t>(1, std::size_t(fraction * double(sorted.size())));
         double s = 0.0;
-        for (std::size_t i = 0; i < n && i < sorted.size(); ++i) s += sorted[i];
+        for (std::size_t i = 0; i < n && i < sorted.size(); ++i)
+            s += sorted[i];
         return total > 0.0 ? 100.0 * s / total : 0.0;
     };
     const double n = double(a.pixel_count());
     double top10 = 0.0;
-    for (std::size_t i = 0; i < 10 && i < sorted.size(); ++i) top10 += sorted[i];
-    log::info("bench dump {}: raw RMSE {}; top 10 px carry {}% of the squared error, top 0.1% {}%, top 1% {}%; "
-              "{} px with reference > 16; mean signed diff (hdr - ref) R {} G {} B {}; mean reference max-channel {}",
-              tag, std::sqrt(total / (3.0 * n)), total > 0 ? 100.0 * top10 / total : 0.0, share(0.001), share(0.01),
-              bright, mean_d[0] / n, mean_d[1] / n, mean_d[2] / n, mean_ref / n);
+    for (std::size_t i = 0; i < 10 && i < sorted.size(); ++i)
+        top10 += sorted[i];
+    log::info("bench dump {}: raw RMSE {}; top 10 px carry {}% of the squared error, top 0.1% {}%, "
+              "top 1% {}%; "
+              "{} px with reference > 16; mean signed diff (hdr - ref) R {} G {} B {}; mean "
+              "reference max-channel {}",
+              tag, std::sqrt(total / (3.0 * n)), total > 0 ? 100.0 * top10 / total : 0.0,
+              share(0.001), share(0.01), bright, mean_d[0] / n, mean_d[1] / n, mean_d[2] / n,
+              mean_ref / n);
 }
 
 }  // namespace facet::app::bench

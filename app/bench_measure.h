@@ -20,13 +20,14 @@ inline constexpr float kRmseClamp = 16.0f;
 
 struct PointResult {
     SweepPoint point;
-    int msaa_actual = 0;       // the samples the driver gave (llvmpipe: 2 → 4)
+    int msaa_actual = 0;  // the samples the driver gave (llvmpipe: 2 → 4)
     FrameTiming timing;
-    double sweep_ms = 0.0;     // the frame time the sweep measured (= timing.median_ms unless re-timed)
-    metrics::Rmse rmse;        // linear radiance clamped at kRmseClamp (16)
-    double rmse_raw = 0.0;     // linear radiance, unclamped
-    double rmse_unit = 0.0;    // linear radiance clamped to [0, 1]
-    double rel_rmse = 0.0;     // metrics::rel_rmse_rgb (eps 0.01)
+    double sweep_ms =
+        0.0;             // the frame time the sweep measured (= timing.median_ms unless re-timed)
+    metrics::Rmse rmse;  // linear radiance clamped at kRmseClamp (16)
+    double rmse_raw = 0.0;   // linear radiance, unclamped
+    double rmse_unit = 0.0;  // linear radiance clamped to [0, 1]
+    double rel_rmse = 0.0;   // metrics::rel_rmse_rgb (eps 0.01)
     double psnr_db = 0.0;
     metrics::Mismatch mismatch;
 };
@@ -47,8 +48,8 @@ graph::PipelineDesc with_mask(graph::PipelineDesc desc, const SweepPoint& p);
 graph::PipelineDesc reference_mask_desc();
 
 Reference render_reference(Renderer& r, graph::Extent size);
-PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size, const Reference& ref,
-                          int warmup, int frames);
+PointResult measure_point(Renderer& r, const SweepPoint& p, graph::Extent size,
+                          const Reference& ref, int warmup, int frames);
 // Only the shadow-mask mismatch of a point (no timing, no reference image).
 metrics::Mismatch mask_mismatch(Renderer& r, const SweepPoint& p, graph::Extent size,
                                 const std::vector<Image>& reference_vis);

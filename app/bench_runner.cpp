@@ -13,7 +13,8 @@ namespace facet::app::bench {
 namespace {
 std::string join(const std::vector<graph::Diagnostic>& diags) {
     std::string s;
-    for (const auto& d : diags) s += d.format() + "\n";
+    for (const auto& d : diags)
+        s += d.format() + "\n";
     return s;
 }
 }  // namespace
@@ -77,13 +78,16 @@ void Renderer::set_scene(Scene scene) {
     if (plan_) executor_->set_plan(*plan_, &scene_);  // passes holding per-scene data re-prepare
 }
 
-const graph::CompiledGraph& Renderer::use(const graph::PipelineDesc& desc, graph::Extent size, bool alias) {
+const graph::CompiledGraph& Renderer::use(const graph::PipelineDesc& desc, graph::Extent size,
+                                          bool alias) {
     graph::CompileOptions o;
     o.screen = size;
     o.repeat_sets = passes::builtin_registry().set_sizes(&scene_);
     o.alias = alias;
     auto result = graph::compile(desc, passes::builtin_registry(), o);
-    if (!result.ok()) throw std::runtime_error("pipeline '" + desc.name + "' does not compile:\n" + join(result.diagnostics));
+    if (!result.ok())
+        throw std::runtime_error("pipeline '" + desc.name + "' does not compile:\n" +
+                                 join(result.diagnostics));
     executor_->set_plan(*result.graph, &scene_);
     plan_ = std::move(*result.graph);
     return *plan_;
@@ -96,14 +100,16 @@ void Renderer::render() {
     frame_.camera = camera_;
     frame_.screen = plan_->options.screen;
     frame_.view = camera_.view();
-    frame_.projection = camera_.projection(float(frame_.screen.width) / float(std::max(frame_.screen.height, 1)));
+    frame_.projection =
+        camera_.projection(float(frame_.screen.width) / float(std::max(frame_.screen.height, 1)));
     graph::apply_jitter(frame_, graph::wants_jitter(*plan_));
     executor_->execute(frame_);
     ++frame_.frame_index;
 }
 
 FrameTiming Renderer::time_frames(int warmup, int frames) {
-    for (int i = 0; i < warmup; ++i) render();
+    for (int i = 0; i < warmup; ++i)
+        render();
     glFinish();
     executor_->set_timing_window(frames);
     std::vector<double> ms;
@@ -112,7 +118,9 @@ FrameTiming Renderer::time_frames(int warmup, int frames) {
         const auto t0 = std::chrono::steady_clock::now();
         render();
         glFinish();  // the frame is done when the GPU is: wall time is the honest frame time
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
     }
     executor_->flush_timings();
     FrameTiming t;
@@ -135,7 +143,8 @@ Image Renderer::read(const std::string& resource, int layer) const {
 
 std::vector<Image> Renderer::read_visibility(const std::string& resource, int lights) const {
     std::vector<Image> layers, out;
-    for (int l = 0; l * 4 < lights; ++l) layers.push_back(read(resource, l));
+    for (int l = 0; l * 4 < lights; ++l)
+        layers.push_back(read(resource, l));
     for (int i = 0; i < lights; ++i) {
         const Image& src = layers[std::size_t(i / 4)];
         Image img;

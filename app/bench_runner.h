@@ -34,7 +34,7 @@ struct FrameTiming {
     double round_min_ms = 0.0, round_max_ms = 0.0;
     int frames = 0;
     std::vector<double> samples;  // every timed frame, ms
-    graph::FrameReport report;  // per-pass GPU/CPU medians over the same frames
+    graph::FrameReport report;    // per-pass GPU/CPU medians over the same frames
 };
 
 class Renderer {
@@ -50,7 +50,8 @@ public:
     Camera& camera() { return camera_; }
 
     // Compiles and realizes a pipeline at `size`. Throws std::runtime_error with diagnostics.
-    const graph::CompiledGraph& use(const graph::PipelineDesc& desc, graph::Extent size, bool alias = true);
+    const graph::CompiledGraph& use(const graph::PipelineDesc& desc, graph::Extent size,
+                                    bool alias = true);
     const graph::CompiledGraph& plan() const { return *plan_; }
     void render();  // one frame
     FrameTiming time_frames(int warmup, int frames);

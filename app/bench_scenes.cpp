@@ -7,8 +7,8 @@
 #include "app/bench.h"
 #include "app/paths.h"
 #include "app/scene_loader.h"
-#include "core/log.h"
 #include "core/gl/gl.h"
+#include "core/log.h"
 #include "core/scene/default_scene.h"
 
 namespace facet::app::bench {
@@ -42,13 +42,14 @@ std::vector<BenchScene> asset_scenes(const std::filesystem::path& dir) {
         setup.path = path.string();
         BenchScene s;
         s.name = name;
-        s.scene = load_scene(setup);  // the same import and default lights as `facet render --scene`
+        s.scene =
+            load_scene(setup);  // the same import and default lights as `facet render --scene`
         // The view the recorded sweeps (docs/bench) were measured from, pinned: the old
         // default orbit of a file without a camera (from the front, 10° up, the bounding
         // sphere filling 1/1.1 of the height), not today's framing view.
-        s.camera = s.scene.uses_default_camera
-                       ? orbit_camera(s.scene.bounds, 0.0f, 10.0f, 1.1f / std::sin(glm::radians(22.5f)))
-                       : choose_camera(s.scene, setup, 16.0f / 9.0f);
+        s.camera = s.scene.uses_default_camera ? orbit_camera(s.scene.bounds, 0.0f, 10.0f,
+                                                              1.1f / std::sin(glm::radians(22.5f)))
+                                               : choose_camera(s.scene, setup, 16.0f / 9.0f);
         out.push_back(std::move(s));
     }
     return out;
@@ -59,20 +60,25 @@ int actual_samples(int requested) {
     GLint count = 0;
     glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_NUM_SAMPLE_COUNTS, 1, &count);
     std::vector<GLint> counts(std::size_t(std::max(count, 0)));
-    if (count > 0) glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_SAMPLES, count, counts.data());
+    if (count > 0)
+        glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_SAMPLES, count,
+                              counts.data());
     int best = 0;
     for (GLint c : counts)  // listed in descending order; take the smallest ≥ requested
         if (c >= requested && (best == 0 || c < best)) best = c;
     return best ? best : requested;
 }
 
-SweepPoint default_point() { return {2048, "pcf3", 4}; }
+SweepPoint default_point() {
+    return {2048, "pcf3", 4};
+}
 
 std::vector<SweepPoint> full_sweep() {
     std::vector<SweepPoint> v;
     for (int res : {512, 1024, 2048, 4096})
         for (const char* f : {"hard", "pcf3", "pcf5", "poisson16"})
-            for (int msaa : {1, 2, 4}) v.push_back({res, f, msaa});
+            for (int msaa : {1, 2, 4})
+                v.push_back({res, f, msaa});
     return v;
 }
 
@@ -134,7 +140,8 @@ Scene triangles_scene(std::size_t triangles, int grid) {
         for (int x = 0; x < grid; ++x) {
             MeshInstance inst;
             inst.mesh = 0;
-            const glm::vec3 p((float(x) - float(grid - 1) * 0.5f) * spacing, r, (float(z) - float(grid - 1) * 0.5f) * spacing);
+            const glm::vec3 p((float(x) - float(grid - 1) * 0.5f) * spacing, r,
+                              (float(z) - float(grid - 1) * 0.5f) * spacing);
             inst.transform = glm::scale(glm::translate(glm::mat4(1.0f), p), glm::vec3(r));
             s.instances.push_back(inst);
         }
@@ -144,7 +151,8 @@ Scene triangles_scene(std::size_t triangles, int grid) {
     g.metallic_factor = 0.0f;
     g.roughness_factor = 0.85f;
     s.materials.push_back(g);
-    MeshData plane = make_ground_plane(float(grid) * spacing + 2.0f, float(grid) * spacing + 2.0f, 1.0f);
+    MeshData plane =
+        make_ground_plane(float(grid) * spacing + 2.0f, float(grid) * spacing + 2.0f, 1.0f);
     plane.material = 1;
     s.meshes.push_back(std::move(plane));
     MeshInstance gi;

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
 #include "app/bench.h"
 #include "app/bench_floor.h"
@@ -43,8 +43,7 @@ public:
         if (!out_) throw std::runtime_error("cannot write " + path.string());
         out_ << header << "\n";
     }
-    template <typename... T>
-    void row(const T&... cells) {
+    template <typename... T> void row(const T&... cells) {
         std::size_t i = 0;
         ((out_ << (i++ ? "," : "") << cells), ...);
         out_ << "\n";
@@ -76,19 +75,24 @@ int recommend(const SceneSweep& s, int def) {
     for (std::size_t i = 0; i < s.points.size(); ++i) {
         if (!s.front_rmse[i]) continue;
         if (s.points[i].timing.median_ms > s.points[std::size_t(def)].timing.median_ms) continue;
-        if (best < 0 || s.points[i].rmse_unit < s.points[std::size_t(best)].rmse_unit) best = int(i);
+        if (best < 0 || s.points[i].rmse_unit < s.points[std::size_t(best)].rmse_unit)
+            best = int(i);
     }
     return best;
 }
 
 const char* const kSweepHeader =
-    "scene,shadow_res,filter,msaa,msaa_actual,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,frame_ms_sweep,"
+    "scene,shadow_res,filter,msaa,msaa_actual,is_default,frame_ms,frame_min_ms,frame_max_ms,frames,"
+    "frame_ms_sweep,"
     "gpu_ms,cpu_ms,"
-    "executor_overhead_ms,rmse,rmse_clamp16,rmse_raw,rel_rmse,max_abs,psnr_db,mismatch_pct,pareto_rmse,"
+    "executor_overhead_ms,rmse,rmse_clamp16,rmse_raw,rel_rmse,max_abs,psnr_db,mismatch_pct,pareto_"
+    "rmse,"
     "pareto_mismatch,frame_q1_ms,frame_q3_ms,round_min_ms,round_max_ms";
 
 // A spread column: empty where it was not recorded (CSVs from before these columns).
-std::string opt_num(double v) { return v > 0.0 ? num(v) : std::string(); }
+std::string opt_num(double v) {
+    return v > 0.0 ? num(v) : std::string();
+}
 
 // The fronts (twins: the same shadow settings and the same actual sample count) and the CSV.
 void finish_sweep(const BenchOptions& o, SceneSweep& s) {
@@ -111,18 +115,20 @@ void finish_sweep(const BenchOptions& o, SceneSweep& s) {
         const auto& pr = s.points[i];
         const auto& rep = pr.timing.report;
         csv.row(s.scene, pr.point.shadow_res, pr.point.filter, pr.point.msaa, pr.msaa_actual,
-                pr.point == default_point() ? 1 : 0, num(pr.timing.median_ms), num(pr.timing.min_ms),
-                num(pr.timing.max_ms), pr.timing.frames, num(pr.sweep_ms > 0 ? pr.sweep_ms : pr.timing.median_ms),
-                num(rep.frame_gpu_ms), num(rep.frame_cpu_ms),
-                num(rep.executor_overhead_ms), num(pr.rmse_unit, 6), num(pr.rmse.rmse, 6), num(pr.rmse_raw, 6),
-                num(pr.rel_rmse, 6), num(pr.rmse.max_abs, 4), num(pr.psnr_db, 3), num(pr.mismatch.percent, 4),
+                pr.point == default_point() ? 1 : 0, num(pr.timing.median_ms),
+                num(pr.timing.min_ms), num(pr.timing.max_ms), pr.timing.frames,
+                num(pr.sweep_ms > 0 ? pr.sweep_ms : pr.timing.median_ms), num(rep.frame_gpu_ms),
+                num(rep.frame_cpu_ms), num(rep.executor_overhead_ms), num(pr.rmse_unit, 6),
+                num(pr.rmse.rmse, 6), num(pr.rmse_raw, 6), num(pr.rel_rmse, 6),
+                num(pr.rmse.max_abs, 4), num(pr.psnr_db, 3), num(pr.mismatch.percent, 4),
                 s.front_rmse[i] ? 1 : 0, s.front_mismatch[i] ? 1 : 0, opt_num(pr.timing.q1_ms),
-                opt_num(pr.timing.q3_ms), opt_num(pr.timing.round_min_ms), opt_num(pr.timing.round_max_ms));
+                opt_num(pr.timing.q3_ms), opt_num(pr.timing.round_min_ms),
+                opt_num(pr.timing.round_max_ms));
     }
 }
 
-void run_sweeps(const BenchOptions& o, std::vector<BenchScene>& scenes, Progress& progress, std::ostream& out,
-                std::vector<SceneSweep>& results) {
+void run_sweeps(const BenchOptions& o, std::vector<BenchScene>& scenes, Progress& progress,
+                std::ostream& out, std::vector<SceneSweep>& results) {
     for (auto& bs : scenes) {
         const bool few = o.quick || (o.asset_quick && bs.name != "builtin");
         const auto points = few ? quick_sweep() : full_sweep();
@@ -135,21 +141,24 @@ void run_sweeps(const BenchOptions& o, std::vector<BenchScene>& scenes, Progress
         SceneSweep s;
         s.scene = bs.name;
         out << "bench: " << bs.name << ": reference (" << o.size.width << "x" << o.size.height
-            << ", 16 spp, exact visibility)...\n" << std::flush;
+            << ", 16 spp, exact visibility)...\n"
+            << std::flush;
         s.ref = render_reference(r, o.size);
         out << "bench: " << bs.name << ": reference took " << num(s.ref.seconds, 2) << " s\n";
-        ref_csv.row(bs.name, o.size.width, o.size.height, 16, num(s.ref.seconds, 3), bs.scene.triangle_count(),
-                    bs.scene.lights.size());
+        ref_csv.row(bs.name, o.size.width, o.size.height, 16, num(s.ref.seconds, 3),
+                    bs.scene.triangle_count(), bs.scene.lights.size());
         progress.begin("sweep " + bs.name, int(points.size()));
         for (const auto& p : points) {
             progress.step(point_label(p));
             PointResult pr = measure_point(r, p, o.size, s.ref, o.warmup, o.frames);
             pr.msaa_actual = actual_samples(p.msaa);
-            progress.done(num(pr.timing.median_ms, 1) + " ms, RMSE " + num(pr.rmse_unit, 4) + " (<=16 " +
-                          num(pr.rmse.rmse, 4) + ", raw " + num(pr.rmse_raw, 4) + ", rel " + num(pr.rel_rmse, 4) +
-                          "), PSNR " + num(pr.psnr_db, 1) + " dB, mismatch " + num(pr.mismatch.percent, 2) + "%");
+            progress.done(num(pr.timing.median_ms, 1) + " ms, RMSE " + num(pr.rmse_unit, 4) +
+                          " (<=16 " + num(pr.rmse.rmse, 4) + ", raw " + num(pr.rmse_raw, 4) +
+                          ", rel " + num(pr.rel_rmse, 4) + "), PSNR " + num(pr.psnr_db, 1) +
+                          " dB, mismatch " + num(pr.mismatch.percent, 2) + "%");
             for (const auto& pt : pr.timing.report.passes)
-                passes_csv.row(bs.name, p.shadow_res, p.filter, p.msaa, pt.pass, pt.type, num(pt.gpu_ms), num(pt.cpu_ms));
+                passes_csv.row(bs.name, p.shadow_res, p.filter, p.msaa, pt.pass, pt.type,
+                               num(pt.gpu_ms), num(pt.cpu_ms));
             s.points.push_back(std::move(pr));
         }
         progress.end();
@@ -167,7 +176,8 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::
     auto split = [](const std::string& l) {
         std::vector<std::string> cells;
         std::stringstream ss(l);
-        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        for (std::string c; std::getline(ss, c, ',');)
+            cells.push_back(c);
         return cells;
     };
     if (!std::getline(in, line)) return rows;
@@ -175,7 +185,8 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::
     while (std::getline(in, line)) {
         const auto cells = split(line);
         std::map<std::string, std::string> row;
-        for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+        for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i)
+            row[header[i]] = cells[i];
         rows.push_back(std::move(row));
     }
     return rows;
@@ -184,21 +195,26 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::
 std::vector<SceneSweep> read_sweeps(const BenchOptions& o) {
     std::vector<SceneSweep> out;
     for (const char* scene : {"builtin", "damaged_helmet", "sci_fi_case"}) {
-        if (!o.scenes.empty() && std::find(o.scenes.begin(), o.scenes.end(), scene) == o.scenes.end()) continue;
+        if (!o.scenes.empty() &&
+            std::find(o.scenes.begin(), o.scenes.end(), scene) == o.scenes.end())
+            continue;
         const auto rows = read_csv(o.out_dir / (std::string("sweep_") + scene + ".csv"));
         if (rows.empty()) continue;
         SceneSweep s;
         s.scene = scene;
         for (const auto& ref : read_csv(o.out_dir / (std::string("reference_") + scene + ".csv")))
             s.ref.seconds = std::stod(ref.at("seconds"));
-        auto get = [](const std::map<std::string, std::string>& r, const char* k, const char* fallback = "0") {
+        auto get = [](const std::map<std::string, std::string>& r, const char* k,
+                      const char* fallback = "0") {
             const auto it = r.find(k);
             return it == r.end() ? std::string(fallback) : it->second;
         };
         for (const auto& r : rows) {
             PointResult p;
-            p.point = {std::stoi(get(r, "shadow_res")), get(r, "filter"), std::stoi(get(r, "msaa"))};
-            p.msaa_actual = r.count("msaa_actual") ? std::stoi(get(r, "msaa_actual")) : actual_samples(p.point.msaa);
+            p.point = {std::stoi(get(r, "shadow_res")), get(r, "filter"),
+                       std::stoi(get(r, "msaa"))};
+            p.msaa_actual = r.count("msaa_actual") ? std::stoi(get(r, "msaa_actual"))
+                                                   : actual_samples(p.point.msaa);
             p.timing.median_ms = std::stod(get(r, "frame_ms"));
             p.timing.min_ms = std::stod(get(r, "frame_min_ms"));
             p.timing.max_ms = std::stod(get(r, "frame_max_ms"));
@@ -233,7 +249,8 @@ std::vector<SceneSweep> read_sweeps(const BenchOptions& o) {
 void run_scaling(const BenchOptions& o, Progress& progress) {
     const int warm = std::max(1, std::min(2, o.warmup)), frames = o.scaling_frames;
     {
-        Csv csv(o.out_dir / "scaling_resolution.csv", "megapixels,width,height,frame_ms,gpu_ms,cpu_ms");
+        Csv csv(o.out_dir / "scaling_resolution.csv",
+                "megapixels,width,height,frame_ms,gpu_ms,cpu_ms");
         const double mps[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0};
         BenchScene bs = builtin_scene();
         Renderer r(bs.scene, bs.camera);
@@ -244,7 +261,8 @@ void run_scaling(const BenchOptions& o, Progress& progress) {
             progress.step(std::to_string(size.width) + "x" + std::to_string(size.height));
             r.use(desc, size);
             const auto t = r.time_frames(warm, frames);
-            csv.row(num(mp, 2), size.width, size.height, num(t.median_ms), num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms));
+            csv.row(num(mp, 2), size.width, size.height, num(t.median_ms),
+                    num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms));
             progress.done(num(t.median_ms, 1) + " ms");
         }
         progress.end();
@@ -263,13 +281,15 @@ void run_scaling(const BenchOptions& o, Progress& progress) {
             double shadow = 0.0;
             for (const auto& p : t.report.passes)
                 if (p.type == "ShadowDepth") shadow += p.gpu_ms;
-            csv.row(n, num(t.median_ms), num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms), num(shadow));
+            csv.row(n, num(t.median_ms), num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms),
+                    num(shadow));
             progress.done(num(t.median_ms, 1) + " ms");
         }
         progress.end();
     }
     {
-        Csv csv(o.out_dir / "scaling_triangles.csv", "target_triangles,triangles,instances,frame_ms,gpu_ms,cpu_ms");
+        Csv csv(o.out_dir / "scaling_triangles.csv",
+                "target_triangles,triangles,instances,frame_ms,gpu_ms,cpu_ms");
         const std::size_t targets[] = {10000, 30000, 100000, 300000, 1000000, 2000000};
         Scene first = triangles_scene(targets[0]);
         Camera cam = first.cameras.front();
@@ -284,7 +304,8 @@ void run_scaling(const BenchOptions& o, Progress& progress) {
             r.set_scene(std::move(s));
             r.use(desc, o.size);
             const auto t = r.time_frames(warm, frames);
-            csv.row(target, tris, inst, num(t.median_ms), num(t.report.frame_gpu_ms), num(t.report.frame_cpu_ms));
+            csv.row(target, tris, inst, num(t.median_ms), num(t.report.frame_gpu_ms),
+                    num(t.report.frame_cpu_ms));
             progress.done(num(t.median_ms, 1) + " ms");
         }
         progress.end();
@@ -293,7 +314,8 @@ void run_scaling(const BenchOptions& o, Progress& progress) {
 
 void run_graph_cost(const BenchOptions& o, std::ostream& out) {
     Csv csv(o.out_dir / "graph_cost.csv",
-            "pipeline,passes,resources,physical_textures,compile_us_median,compile_us_min,executor_overhead_ms,"
+            "pipeline,passes,resources,physical_textures,compile_us_median,compile_us_min,executor_"
+            "overhead_ms,"
             "frame_cpu_ms,bytes_aliased,bytes_unaliased,aliasing_saving_pct");
     BenchScene bs = builtin_scene();
     Renderer r(bs.scene, bs.camera);
@@ -316,7 +338,7 @@ void run_graph_cost(const BenchOptions& o, std::ostream& out) {
           {"name": "post3", "type": "Downsample", "inputs": {"src": "hdr2"}, "outputs": {"dst": "hdr3"}, "params": {"factor": 1}},
           {"name": "tonemap", "type": "Tonemap", "inputs": {"hdr": "hdr3"}, "outputs": {"ldr": "ldr"}}],
         "output": "ldr"})",
-                                                              "<post_chain>"));
+                                                    "<post_chain>"));
     for (const auto& [name, desc] : pipelines) {
         const std::string file = name;
         graph::CompileOptions co;
@@ -337,31 +359,39 @@ void run_graph_cost(const BenchOptions& o, std::ostream& out) {
         const bool is_ref = file == "reference.json";
         r.use(desc, o.size);
         const auto t = r.time_frames(is_ref ? 0 : 2, is_ref ? 1 : std::min(o.frames, 10));
-        const double saving = g->bytes_unaliased ? 100.0 * (1.0 - double(g->bytes_aliased) / double(g->bytes_unaliased)) : 0.0;
+        const double saving =
+            g->bytes_unaliased
+                ? 100.0 * (1.0 - double(g->bytes_aliased) / double(g->bytes_unaliased))
+                : 0.0;
         csv.row(file, g->passes.size(), g->resources.size(), g->physical.size(), num(median(us), 1),
-                num(*std::min_element(us.begin(), us.end()), 1), num(t.report.executor_overhead_ms, 4),
-                num(t.report.frame_cpu_ms, 4), g->bytes_aliased, g->bytes_unaliased, num(saving, 1));
-        out << "bench: graph cost " << file << ": compile " << num(median(us), 0) << " us, executor overhead "
-            << num(t.report.executor_overhead_ms, 3) << " ms/frame, transients " << g->bytes_aliased / (1 << 20)
-            << " MiB aliased vs " << g->bytes_unaliased / (1 << 20) << " MiB\n";
+                num(*std::min_element(us.begin(), us.end()), 1),
+                num(t.report.executor_overhead_ms, 4), num(t.report.frame_cpu_ms, 4),
+                g->bytes_aliased, g->bytes_unaliased, num(saving, 1));
+        out << "bench: graph cost " << file << ": compile " << num(median(us), 0)
+            << " us, executor overhead " << num(t.report.executor_overhead_ms, 3)
+            << " ms/frame, transients " << g->bytes_aliased / (1 << 20) << " MiB aliased vs "
+            << g->bytes_unaliased / (1 << 20) << " MiB\n";
     }
 }
 
 void run_stability(const BenchOptions& o, Progress& progress) {
-    const std::vector<float> elevations = o.quick ? std::vector<float>{2, 5, 30, 89}
-                                                  : std::vector<float>{2, 3, 5, 8, 10, 15, 20, 30, 45, 60, 75, 89};
+    const std::vector<float> elevations =
+        o.quick ? std::vector<float>{2, 5, 30, 89}
+                : std::vector<float>{2, 3, 5, 8, 10, 15, 20, 30, 45, 60, 75, 89};
     const auto biases = o.quick ? std::vector<BiasSetting>{default_bias()} : bias_settings();
     {
         Csv csv(o.out_dir / "stability_bias.csv",
-                "bias,bias_constant,bias_slope,bias_normal,elevation_deg,acne_fraction,leak_texels,texel_world");
+                "bias,bias_constant,bias_slope,bias_normal,elevation_deg,acne_fraction,leak_texels,"
+                "texel_world");
         progress.begin("stability bias", int(elevations.size() * biases.size()));
         for (const auto& b : biases)
             for (float e : elevations) {
                 progress.step(b.name + " " + num(e, 0) + " deg");
                 const AcneLeak a = measure_acne_leak(e, b);
-                csv.row(b.name, num(b.constant, 2), num(b.slope, 2), num(b.normal, 2), num(e, 1), num(a.acne_fraction, 5),
-                        num(a.leak_texels, 3), num(a.texel_world, 5));
-                progress.done("acne " + num(100.0 * a.acne_fraction, 2) + "%, leak " + num(a.leak_texels, 2) + " texels");
+                csv.row(b.name, num(b.constant, 2), num(b.slope, 2), num(b.normal, 2), num(e, 1),
+                        num(a.acne_fraction, 5), num(a.leak_texels, 3), num(a.texel_world, 5));
+                progress.done("acne " + num(100.0 * a.acne_fraction, 2) + "%, leak " +
+                              num(a.leak_texels, 2) + " texels");
             }
         progress.end();
     }
@@ -372,7 +402,9 @@ void run_stability(const BenchOptions& o, Progress& progress) {
         Renderer r(bs.scene, bs.camera);
         const graph::Extent size = o.quick ? graph::Extent{320, 180} : graph::Extent{640, 360};
         const auto ref = reference_visibility(r, size);
-        const std::vector<int> res = o.quick ? std::vector<int>{64, 8192} : std::vector<int>{64, 128, 256, 512, 1024, 2048, 4096, 8192};
+        const std::vector<int> res =
+            o.quick ? std::vector<int>{64, 8192}
+                    : std::vector<int>{64, 128, 256, 512, 1024, 2048, 4096, 8192};
         progress.begin("stability resolution", int(res.size()));
         for (int s : res) {
             progress.step(std::to_string(s) + "^2");
@@ -388,20 +420,26 @@ void run_stability(const BenchOptions& o, Progress& progress) {
 std::string spread_text(const FrameTiming& t) {
     std::string s;
     if (t.q1_ms > 0.0) s += "IQR " + num(t.q1_ms, 0) + "–" + num(t.q3_ms, 0) + ", ";
-    if (t.round_min_ms > 0.0) s += "rounds " + num(t.round_min_ms, 0) + "–" + num(t.round_max_ms, 0) + ", ";
+    if (t.round_min_ms > 0.0)
+        s += "rounds " + num(t.round_min_ms, 0) + "–" + num(t.round_max_ms, 0) + ", ";
     return s + "frames " + num(t.min_ms, 0) + "–" + num(t.max_ms, 0);
 }
 
-void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps, std::ostream& out) {
+void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
+                   std::ostream& out) {
     for (const auto& s : sweeps) {
         const auto md_path = o.out_dir / ("summary_" + s.scene + ".md");
         std::string command = "Command: `" + o.command_line + "`";
         std::ostringstream size_line;
-        size_line << "Size " << o.size.width << "x" << o.size.height << ", " << o.frames << " timed frames after "
-                  << o.warmup << " warm-up frames per point. Frame time: wall clock of one frame including glFinish "
-                  << "(median).";
+        size_line
+            << "Size " << o.size.width << "x" << o.size.height << ", " << o.frames
+            << " timed frames after " << o.warmup
+            << " warm-up frames per point. Frame time: wall clock of one frame including glFinish "
+            << "(median).";
         std::string size_text = size_line.str();
-        if (o.resummarize || o.retime_rounds > 0) {  // the run's own command line and settings, and how it was rebuilt
+        if (o.resummarize ||
+            o.retime_rounds >
+                0) {  // the run's own command line and settings, and how it was rebuilt
             std::ifstream old(md_path);
             for (std::string line; std::getline(old, line);) {
                 if (line.rfind("Command: ", 0) == 0) command = line;
@@ -415,11 +453,15 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
         md << size_text << "\n\n";
         if (!s.points.empty() && s.points.front().sweep_ms > 0.0 &&
             s.points.front().sweep_ms != s.points.front().timing.median_ms)
-            md << "Frame times re-measured after the sweep (`--retime`): every point again in interleaved rounds, "
-                  "alternating order, median of " << s.points.front().timing.frames << " frames; `frame_ms_sweep` "
+            md << "Frame times re-measured after the sweep (`--retime`): every point again in "
+                  "interleaved rounds, "
+                  "alternating order, median of "
+               << s.points.front().timing.frames
+               << " frames; `frame_ms_sweep` "
                   "in the CSV has the sweep's own (drifting with the shared machine's load).\n\n";
         md << "## " << s.scene << "\n\nReference: " << num(s.ref.seconds, 2) << " s a frame.\n\n"
-           << "| point | frame ms | spread ms | RMSE [0,1] | RMSE ≤16 | RMSE raw | rel. RMSE | PSNR dB | "
+           << "| point | frame ms | spread ms | RMSE [0,1] | RMSE ≤16 | RMSE raw | rel. RMSE | "
+              "PSNR dB | "
               "mismatch % | Pareto (RMSE) | Pareto (mismatch) |\n"
            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         int def = -1;
@@ -428,47 +470,59 @@ void write_summary(const BenchOptions& o, const std::vector<SceneSweep>& sweeps,
             const bool is_def = p.point == default_point();
             if (is_def) def = int(i);
             if (!s.front_rmse[i] && !s.front_mismatch[i] && !is_def) continue;
-            md << "| " << point_label(p.point) << (is_def ? " **(default)**" : "") << " | " << num(p.timing.median_ms, 2)
-               << " | " << spread_text(p.timing) << " | " << num(p.rmse_unit, 5) << " | " << num(p.rmse.rmse, 5) << " | " << num(p.rmse_raw, 5)
-               << " | " << num(p.rel_rmse, 4) << " | " << num(p.psnr_db, 2) << " | " << num(p.mismatch.percent, 3)
-               << " | " << (s.front_rmse[i] ? "yes" : "") << " | " << (s.front_mismatch[i] ? "yes" : "") << " |\n";
+            md << "| " << point_label(p.point) << (is_def ? " **(default)**" : "") << " | "
+               << num(p.timing.median_ms, 2) << " | " << spread_text(p.timing) << " | "
+               << num(p.rmse_unit, 5) << " | " << num(p.rmse.rmse, 5) << " | " << num(p.rmse_raw, 5)
+               << " | " << num(p.rel_rmse, 4) << " | " << num(p.psnr_db, 2) << " | "
+               << num(p.mismatch.percent, 3) << " | " << (s.front_rmse[i] ? "yes" : "") << " | "
+               << (s.front_mismatch[i] ? "yes" : "") << " |\n";
         }
-        md << "\n(Only Pareto points and the default are listed; sweep_" << s.scene << ".csv has all.)\n\n";
+        md << "\n(Only Pareto points and the default are listed; sweep_" << s.scene
+           << ".csv has all.)\n\n";
         for (int req : {2, 4})
             for (const auto& p : s.points)
                 if (p.point.msaa == req && p.msaa_actual != req) {
-                    md << "The driver gives " << p.msaa_actual << " samples for MSAA " << req << "x: those rows render "
-                       << "the same frame as the " << p.msaa_actual << "x rows (equal error, timing noise apart) and "
+                    md << "The driver gives " << p.msaa_actual << " samples for MSAA " << req
+                       << "x: those rows render "
+                       << "the same frame as the " << p.msaa_actual
+                       << "x rows (equal error, timing noise apart) and "
                        << "are not counted as dominating them.\n\n";
                     break;
                 }
         std::vector<ScenePoint> pts;
         for (const auto& p : s.points)
-            pts.push_back({p.point, p.msaa_actual, p.timing.median_ms, p.rmse_unit, p.mismatch.percent});
+            pts.push_back(
+                {p.point, p.msaa_actual, p.timing.median_ms, p.rmse_unit, p.mismatch.percent});
         const TwinNoise noise = twin_noise(pts);
         if (def >= 0 && noise.pairs > 0) {
             const auto& d = s.points[std::size_t(def)];
-            md << "Timing noise: " << twin_noise_text(noise, "MSAA 2x and 4x where the driver gives the same samples")
-               << "; single frames of the default took " << num(d.timing.min_ms, 0) << "–" << num(d.timing.max_ms, 0)
-               << " ms around its median of " << num(d.timing.median_ms, 0) << " ms";
+            md << "Timing noise: "
+               << twin_noise_text(noise, "MSAA 2x and 4x where the driver gives the same samples")
+               << "; single frames of the default took " << num(d.timing.min_ms, 0) << "–"
+               << num(d.timing.max_ms, 0) << " ms around its median of "
+               << num(d.timing.median_ms, 0) << " ms";
             if (d.sweep_ms > 0.0 && d.sweep_ms != d.timing.median_ms)
                 md << " (the sweep's own median: " << num(d.sweep_ms, 0) << " ms)";
-            md << ". A frame-time margin under " << num(noise.max_pct, 1) << " % is inside the noise.\n\n";
+            md << ". A frame-time margin under " << num(noise.max_pct, 1)
+               << " % is inside the noise.\n\n";
         }
         if (def >= 0) {
             const bool on = s.front_rmse[std::size_t(def)];
-            std::string line = s.scene + ": the default (" + point_label(default_point()) + ") is " +
-                               (on ? "on" : "NOT on") + " the Pareto front (frame time vs RMSE [0,1])";
+            std::string line = s.scene + ": the default (" + point_label(default_point()) +
+                               ") is " + (on ? "on" : "NOT on") +
+                               " the Pareto front (frame time vs RMSE [0,1])";
             if (!on) {
                 const int rec = recommend(s, def);
                 if (rec >= 0) {
                     const auto& r = s.points[std::size_t(rec)];
                     line += "; better: " + point_label(r.point);
-                    const double t0 = s.points[std::size_t(def)].timing.median_ms, t1 = r.timing.median_ms;
+                    const double t0 = s.points[std::size_t(def)].timing.median_ms,
+                                 t1 = r.timing.median_ms;
                     if (noise.pairs > 0 && t1 > 0.0) {
                         const double margin = 100.0 * (t0 - t1) / t1;
-                        line += " (" + num(margin, 1) + " % faster: " +
-                                (margin > noise.max_pct ? "outside" : "inside") + " the timing noise)";
+                        line += " (" + num(margin, 1) +
+                                " % faster: " + (margin > noise.max_pct ? "outside" : "inside") +
+                                " the timing noise)";
                     }
                 }
             }
@@ -496,7 +550,8 @@ void write_all_scenes_front(const BenchOptions& o, std::ostream& out) {
         if (this_size != size) continue;
         std::vector<ScenePoint> pts;
         for (const auto& p : s.points)
-            pts.push_back({p.point, p.msaa_actual, p.timing.median_ms, p.rmse_unit, p.mismatch.percent});
+            pts.push_back(
+                {p.point, p.msaa_actual, p.timing.median_ms, p.rmse_unit, p.mismatch.percent});
         scenes.push_back(std::move(pts));
         names.push_back(s.scene);
     }
@@ -513,10 +568,12 @@ void write_all_scenes_front(const BenchOptions& o, std::ostream& out) {
 void retime_sweeps(const BenchOptions& o, std::vector<SceneSweep>& sweeps, Progress& progress) {
     std::vector<BenchScene> scenes;
     scenes.push_back(builtin_scene());
-    for (auto& s : asset_scenes(default_assets_dir())) scenes.push_back(std::move(s));
+    for (auto& s : asset_scenes(default_assets_dir()))
+        scenes.push_back(std::move(s));
     const int rounds = o.retime_rounds, per = std::max(1, (o.frames + rounds - 1) / rounds);
     for (auto& s : sweeps) {
-        const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const BenchScene& b) { return b.name == s.scene; });
+        const auto it = std::find_if(scenes.begin(), scenes.end(),
+                                     [&](const BenchScene& b) { return b.name == s.scene; });
         if (it == scenes.end()) continue;
         graph::Extent size = o.size;
         for (const auto& ref : read_csv(o.out_dir / ("reference_" + s.scene + ".csv")))
@@ -573,7 +630,8 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
     std::vector<SceneSweep> sweeps;
     if (o.resummarize || o.retime_rounds > 0) {  // only the fronts, summaries and charts again
         sweeps = read_sweeps(o);
-        if (sweeps.empty()) throw std::runtime_error("no sweep_<scene>.csv in " + o.out_dir.string());
+        if (sweeps.empty())
+            throw std::runtime_error("no sweep_<scene>.csv in " + o.out_dir.string());
         if (o.retime_rounds > 0) retime_sweeps(o, sweeps, progress);
         write_summary(o, sweeps, out);
         write_all_scenes_front(o, out);
@@ -581,7 +639,8 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
     } else if (o.sweep) {
         std::vector<BenchScene> scenes;
         auto wanted = [&](const std::string& name) {
-            return o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
+            return o.scenes.empty() ||
+                   std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end();
         };
         if (wanted("builtin")) scenes.push_back(builtin_scene());
         if (o.assets)
@@ -599,15 +658,21 @@ int run_bench(const BenchOptions& opts, std::ostream& out, std::ostream& err) {
         run_shadow_fit(o.out_dir, fit_size, out);
         run_light_kinds(o.out_dir, fit_size, out);
     }
-    if (o.floor) run_floor(o.out_dir, o.quick ? graph::Extent{480, 270} : o.size, o.quick ? 1 : 2, o.quick ? 3 : 8, out);
-    out << "bench: done in " << Progress::format_duration(std::chrono::duration<double>(Clock::now() - t0).count())
+    if (o.floor)
+        run_floor(o.out_dir, o.quick ? graph::Extent{480, 270} : o.size, o.quick ? 1 : 2,
+                  o.quick ? 3 : 8, out);
+    out << "bench: done in "
+        << Progress::format_duration(std::chrono::duration<double>(Clock::now() - t0).count())
         << "; CSV in " << o.out_dir.string() << "\n";
     if (o.plot) {
         const auto script = facet_root() / "scripts" / "plot_bench.py";
-        const char* py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-        const std::string cmd = std::string(py) + " \"" + script.string() + "\" \"" + o.out_dir.string() + "\"";
+        const char* py =
+            std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+        const std::string cmd =
+            std::string(py) + " \"" + script.string() + "\" \"" + o.out_dir.string() + "\"";
         if (std::system(cmd.c_str()) != 0)
-            err << "bench: the charts were not drawn (" << cmd << " failed; needs python3-matplotlib)\n";
+            err << "bench: the charts were not drawn (" << cmd
+                << " failed; needs python3-matplotlib)\n";
     }
     return 0;
 }

@@ -72,7 +72,8 @@ std::vector<PixelHit> primary_hits(const rt::RayScene& rs, const Camera& cam, in
         for (int x = 0; x < size; ++x) {
             const float nx = (float(x) + 0.5f) / float(size) * 2.0f - 1.0f;
             const float ny = 1.0f - (float(y) + 0.5f) / float(size) * 2.0f;
-            glm::vec4 a = inv * glm::vec4(nx, ny, -1.0f, 1.0f), b = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
+            glm::vec4 a = inv * glm::vec4(nx, ny, -1.0f, 1.0f),
+                      b = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
             const glm::vec3 o = glm::vec3(a) / a.w, e = glm::vec3(b) / b.w;
             if (auto h = rs.intersect({o, e - o, 0.0f, 1.0f})) {
                 PixelHit& ph = out[std::size_t(y) * std::size_t(size) + std::size_t(x)];
@@ -93,7 +94,9 @@ std::vector<BiasSetting> bias_settings() {
             {"large", 4.0f, 4.0f, 4.0f}};
 }
 
-BiasSetting default_bias() { return {"default", 0.5f, 1.5f, 1.0f}; }
+BiasSetting default_bias() {
+    return {"default", 0.5f, 1.5f, 1.0f};
+}
 
 Scene contact_scene(float elevation_deg, float height) {
     Scene s;
@@ -130,7 +133,8 @@ AcneLeak measure_acne_leak(float elevation_deg, const BiasSetting& bias, int siz
     Scene scene = contact_scene(elevation_deg, height);
     const rt::RayScene rs(scene);
     const float cam_h = 10.0f;
-    const Camera acne_cam = top_down({3.0f, 0.0f, 0.0f}, cam_h), leak_cam = top_down({-0.5f * kWallThickness, 0.0f, 0.0f}, cam_h);
+    const Camera acne_cam = top_down({3.0f, 0.0f, 0.0f}, cam_h),
+                 leak_cam = top_down({-0.5f * kWallThickness, 0.0f, 0.0f}, cam_h);
     Renderer r(scene, acne_cam);
     const graph::Extent ext{size, size};
     SweepPoint p{shadow_res, filter, 1};
@@ -141,7 +145,9 @@ AcneLeak measure_acne_leak(float elevation_deg, const BiasSetting& bias, int siz
 
     AcneLeak out;
     out.elevation_deg = elevation_deg;
-    out.texel_world = passes::fit_directional_shadow(scene.bounds, scene.lights[0].direction, shadow_res).texel_world;
+    out.texel_world =
+        passes::fit_directional_shadow(scene.bounds, scene.lights[0].direction, shadow_res)
+            .texel_world;
 
     // Acne: the lit patch on the +x side.
     r.use(desc, ext);
@@ -154,7 +160,8 @@ AcneLeak measure_acne_leak(float elevation_deg, const BiasSetting& bias, int siz
             ++out.patch_pixels;
             if (vis.f32[i] < 254.5f / 255.0f) ++out.acne_pixels;
         }
-        out.acne_fraction = out.patch_pixels ? double(out.acne_pixels) / double(out.patch_pixels) : 0.0;
+        out.acne_fraction =
+            out.patch_pixels ? double(out.acne_pixels) / double(out.patch_pixels) : 0.0;
     }
 
     // Leak: beside the wall's shadowed (−x) contact edge, within half the exact shadow's length

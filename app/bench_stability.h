@@ -39,7 +39,7 @@ Scene contact_scene(float elevation_deg, float height = 1.0f);
 
 // Renders both views at size×size with the default pipeline's shadow settings (PCF 3×3) and
 // the given bias and shadow resolution. Needs a current GL context.
-AcneLeak measure_acne_leak(float elevation_deg, const BiasSetting& bias, int size = 192, int shadow_res = 1024,
-                           const std::string& filter = "pcf3");
+AcneLeak measure_acne_leak(float elevation_deg, const BiasSetting& bias, int size = 192,
+                           int shadow_res = 1024, const std::string& filter = "pcf3");
 
 }  // namespace facet::app::bench

@@ -24,8 +24,10 @@ constexpr Command kCommands[] = {
     {"view", "interactive window: orbit/fly camera, live panel, hot reload", cmd_view},
     {"graph", "compile a pipeline and print the plan; Graphviz dot, plan.json", cmd_graph},
     {"info", "what a model file uses and what Facet does with each (no GPU needed)", cmd_info},
-    {"compare", "compare two PNGs (e.g. a windowed screenshot with a headless render)", cmd_compare},
-    {"bench", "speed against accuracy: shadow settings x MSAA against an exact reference", cmd_bench},
+    {"compare", "compare two PNGs (e.g. a windowed screenshot with a headless render)",
+     cmd_compare},
+    {"bench", "speed against accuracy: shadow settings x MSAA against an exact reference",
+     cmd_bench},
 };
 
 void print_main_help(std::ostream& out) {
@@ -38,7 +40,8 @@ void print_main_help(std::ostream& out) {
     }
     out << "\nRun 'facet COMMAND --help' for a command's options.\n"
            "Exit codes: 0 success, 2 bad input, 1 runtime failure.\n"
-           "Environment: FACET_ROOT (where pipelines/ and shaders/ are; default: the source tree),\n"
+           "Environment: FACET_ROOT (where pipelines/ and shaders/ are; default: the source "
+           "tree),\n"
            "FACET_LOG=debug|info|warn|error|quiet, FACET_EGL_PLATFORM=device (headless on a GPU),\n"
            "FACET_MAX_ANISOTROPY=1..16 (texture filtering; default 16, the driver's maximum).\n";
 }
@@ -49,16 +52,19 @@ std::string cli_markdown() {
     std::ostringstream md;
     md << "Every command prints `--help`; errors go to stderr; exit codes: 0 success, 2 bad input\n"
           "(unknown flag, bad value, unreadable scene or pipeline, pipeline errors: every\n"
-          "diagnostic is printed), 1 runtime failure (no OpenGL 4.5 context, a shader that does not\n"
+          "diagnostic is printed), 1 runtime failure (no OpenGL 4.5 context, a shader that does "
+          "not\n"
           "build). `FACET_ROOT` says where `pipelines/` and `shaders/` are (default: the source\n"
           "tree the binary was built from); `FACET_LOG=debug|info|warn|error|quiet`;\n"
           "`FACET_EGL_PLATFORM=device` renders headless on a GPU through EGL devices.\n";
-    for (const CommandSpec* spec : {&render_spec(), &view_spec(), &graph_spec(), &info_spec(), &compare_spec()}) {
+    for (const CommandSpec* spec :
+         {&render_spec(), &view_spec(), &graph_spec(), &info_spec(), &compare_spec()}) {
         md << "\n### `facet " << spec->name << "`\n\n";
         std::string summary = spec->summary;
         std::replace(summary.begin(), summary.end(), '\n', ' ');
         md << summary << "\n\n```\n";
-        for (const auto& line : spec->synopsis) md << (line.starts_with(' ') ? "" : "facet ") << line << "\n";
+        for (const auto& line : spec->synopsis)
+            md << (line.starts_with(' ') ? "" : "facet ") << line << "\n";
         md << "```\n\n| option | meaning |\n|---|---|\n";
         for (const auto& o : spec->options) {
             std::string help = o.help;
@@ -67,7 +73,8 @@ std::string cli_markdown() {
             std::string label = o.metavar.empty() ? o.name : o.name + " " + o.metavar;
             for (std::size_t p = 0; (p = label.find('|', p)) != std::string::npos; p += 2)
                 label.replace(p, 1, "\\|");
-            md << "| `" << label << "` | " << help << (o.repeatable ? " (repeatable)" : "") << " |\n";
+            md << "| `" << label << "` | " << help << (o.repeatable ? " (repeatable)" : "")
+               << " |\n";
         }
         if (!spec->notes.empty()) md << "\n" << spec->notes;
     }
@@ -99,7 +106,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         if (first == c.name) command = &c;
     if (!command) {
         std::vector<std::string> names;
-        for (const auto& c : kCommands) names.push_back(c.name);
+        for (const auto& c : kCommands)
+            names.push_back(c.name);
         err << "facet: unknown command '" << first << "'";
         if (auto c = closest(first, names); !c.empty()) err << " (did you mean '" << c << "'?)";
         err << "; see 'facet --help'\n";
@@ -110,7 +118,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         return command->run(rest, out, err);
     } catch (const CliError& e) {
         err << "facet " << command->name << ": " << e.what() << "\n";
-        for (const auto& line : e.details) err << line << "\n";
+        for (const auto& line : e.details)
+            err << line << "\n";
         return e.exit_code;
     } catch (const std::exception& e) {
         err << "facet " << command->name << ": internal error: " << e.what() << "\n";

@@ -16,12 +16,16 @@ const CommandSpec& bench_spec() {
     static const CommandSpec spec = [] {
         CommandSpec s;
         s.name = "bench";
-        s.summary = "Speed against accuracy: sweep shadow settings × MSAA, error against an exact reference, charts.";
-        s.synopsis = {"bench [--quick] [--out DIR] [--size WxH] [--frames N] [--warmup N] [--scene NAME]...",
-                      "bench [--asset-quick] [--scaling-frames N] [--no-sweep] [--no-scaling] [--no-graph-cost]",
-                      "bench [--no-stability] [--no-shadow-fit] [--no-floor] [--no-ibl] [--no-assets] [--no-plot]",
-                      "bench --resummarize [--out DIR] [--scene NAME]...",
-                      "bench --retime R [--frames N] [--out DIR] [--scene NAME]..."};
+        s.summary = "Speed against accuracy: sweep shadow settings × MSAA, error against an exact "
+                    "reference, charts.";
+        s.synopsis = {
+            "bench [--quick] [--out DIR] [--size WxH] [--frames N] [--warmup N] [--scene NAME]...",
+            "bench [--asset-quick] [--scaling-frames N] [--no-sweep] [--no-scaling] "
+            "[--no-graph-cost]",
+            "bench [--no-stability] [--no-shadow-fit] [--no-floor] [--no-ibl] [--no-assets] "
+            "[--no-plot]",
+            "bench --resummarize [--out DIR] [--scene NAME]...",
+            "bench --retime R [--frames N] [--out DIR] [--scene NAME]..."};
         s.options = {
             {"--quick", "",
              "4 sweep points, built-in scene, 480x270, small stability/IBL runs, no scaling or "
@@ -66,19 +70,24 @@ const CommandSpec& bench_spec() {
              "time every point of the sweep CSVs in --out again: R interleaved rounds, --frames in "
              "all"},
         };
-        s.notes =
-            "Each sweep point is timed without measuring passes (wall clock of a frame + glFinish, median, with\n"
-            "per-pass GPU and CPU medians), then compared with a reference of 16 samples a pixel and exact\n"
-            "visibility (Embree shadow rays on the CPU: seconds a frame): RMSE of linear radiance clamped to\n"
-            "[0,1] (the Pareto axis), also clamped at 16 and raw, relative RMSE, PSNR of the display image and\n"
-            "the shadow-mask mismatch. docs/bench/README.md defines each. On a terminal one progress line shows\n"
-            "the current point and an ETA; otherwise one plain line a point.\n"
-            "Asset scenes come from ../shared/assets (FACET_ASSETS overrides); FACET_BENCH_DUMP=DIR writes each\n"
-            "point's HDR image, the reference and an error image there.\n"
-            "Examples:\n"
-            "  facet bench --quick --out out/bench\n"
-            "  nice facet bench --out docs/bench\n"
-            "  facet bench --scene builtin --no-scaling --no-stability --out out/bench\n";
+        s.notes = "Each sweep point is timed without measuring passes (wall clock of a frame + "
+                  "glFinish, median, with\n"
+                  "per-pass GPU and CPU medians), then compared with a reference of 16 samples a "
+                  "pixel and exact\n"
+                  "visibility (Embree shadow rays on the CPU: seconds a frame): RMSE of linear "
+                  "radiance clamped to\n"
+                  "[0,1] (the Pareto axis), also clamped at 16 and raw, relative RMSE, PSNR of the "
+                  "display image and\n"
+                  "the shadow-mask mismatch. docs/bench/README.md defines each. On a terminal one "
+                  "progress line shows\n"
+                  "the current point and an ETA; otherwise one plain line a point.\n"
+                  "Asset scenes come from ../shared/assets (FACET_ASSETS overrides); "
+                  "FACET_BENCH_DUMP=DIR writes each\n"
+                  "point's HDR image, the reference and an error image there.\n"
+                  "Examples:\n"
+                  "  facet bench --quick --out out/bench\n"
+                  "  nice facet bench --out docs/bench\n"
+                  "  facet bench --scene builtin --no-scaling --no-stability --out out/bench\n";
         return s;
     }();
     return spec;
@@ -98,7 +107,8 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
     if (auto v = a.get("--size")) o.size = parse_size(*v, "--size");
     if (auto v = a.get("--frames")) o.frames = parse_int(*v, "--frames", 20, 100000);
     if (auto v = a.get("--warmup")) o.warmup = parse_int(*v, "--warmup", 0, 100000);
-    if (auto v = a.get("--scaling-frames")) o.scaling_frames = parse_int(*v, "--scaling-frames", 1, 100000);
+    if (auto v = a.get("--scaling-frames"))
+        o.scaling_frames = parse_int(*v, "--scaling-frames", 1, 100000);
     o.asset_quick = a.has("--asset-quick");
     o.sweep = !a.has("--no-sweep");
     o.scaling = !a.has("--no-scaling");
@@ -112,10 +122,12 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
     o.plot = !a.has("--no-plot");
     o.resummarize = a.has("--resummarize");
     if (auto v = a.get("--retime")) o.retime_rounds = parse_int(*v, "--retime", 1, 100);
-    if (o.resummarize || o.retime_rounds > 0) o.ibl = o.shadow_fit = o.floor = false;  // only the sweep CSVs
+    if (o.resummarize || o.retime_rounds > 0)
+        o.ibl = o.shadow_fit = o.floor = false;  // only the sweep CSVs
     o.tty = &out == &std::cout && isatty(fileno(stdout));
     o.command_line = "facet bench";
-    for (const auto& s : args) o.command_line += " " + s;
+    for (const auto& s : args)
+        o.command_line += " " + s;
 
     std::unique_ptr<gl::Context> context;
     try {

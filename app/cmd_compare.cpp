@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "app/cli.h"
-#include "app/commands.h"
 #include "app/command_util.h"
+#include "app/commands.h"
 #include "app/errors.h"
 #include "app/options.h"
 #include "core/image/image.h"
@@ -18,17 +18,19 @@ const CommandSpec& compare_spec() {
     static const CommandSpec spec = [] {
         CommandSpec s;
         s.name = "compare";
-        s.summary =
-            "Compare two images pixel by pixel (RGB, 8-bit): prints the largest channel\n"
-            "difference, the RMSE and the share of pixels beyond the tolerance.";
+        s.summary = "Compare two images pixel by pixel (RGB, 8-bit): prints the largest channel\n"
+                    "difference, the RMSE and the share of pixels beyond the tolerance.";
         s.synopsis = {"compare A.png B.png [--tolerance T] [--max-fraction F] [--diff FILE.png]"};
         s.positionals = {"A.png", "B.png"};
         s.options = {
-            {"--tolerance", "T", "largest per-channel difference (0..255) that still counts as equal (default 0)"},
-            {"--max-fraction", "F", "share of pixels (0..1) allowed beyond the tolerance (default 0)"},
+            {"--tolerance", "T",
+             "largest per-channel difference (0..255) that still counts as equal (default 0)"},
+            {"--max-fraction", "F",
+             "share of pixels (0..1) allowed beyond the tolerance (default 0)"},
             {"--diff", "FILE.png", "write |A - B| scaled x8 as an image"},
         };
-        s.notes = "Exit codes: 0 within tolerance, 1 the images differ (or differ in size), 2 unreadable input.\n";
+        s.notes = "Exit codes: 0 within tolerance, 1 the images differ (or differ in size), 2 "
+                  "unreadable input.\n";
         return s;
     }();
     return spec;
@@ -41,7 +43,8 @@ int cmd_compare(const std::vector<std::string>& args, std::ostream& out, std::os
         out << format_help(spec);
         return kExitOk;
     }
-    const int tolerance = a.has("--tolerance") ? parse_int(*a.get("--tolerance"), "--tolerance", 0, 255) : 0;
+    const int tolerance =
+        a.has("--tolerance") ? parse_int(*a.get("--tolerance"), "--tolerance", 0, 255) : 0;
     float max_fraction = 0.0f;
     if (auto f = a.get("--max-fraction")) {
         max_fraction = parse_float(*f, "--max-fraction");

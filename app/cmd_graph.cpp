@@ -2,14 +2,13 @@
 #include <fstream>
 
 #include "app/cli.h"
-#include "app/commands.h"
 #include "app/command_util.h"
+#include "app/commands.h"
 #include "app/errors.h"
 #include "app/pipeline_load.h"
 #include "app/registry_text.h"
 #include "app/scene_loader.h"
 #include "graph/compiler.h"
-#include "graph/registry_docs.h"
 #include "graph/registry_docs.h"
 #include "passes/registry.h"
 #include "passes/shadow_sets.h"

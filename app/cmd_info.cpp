@@ -38,8 +38,12 @@ const CommandSpec& info_spec() {
 namespace {
 
 // The import gives Facet's own lights / camera when the file has none (and says so).
-bool default_lights(const Scene& s) { return s.uses_default_lights; }
-bool default_camera(const Scene& s) { return s.uses_default_camera; }
+bool default_lights(const Scene& s) {
+    return s.uses_default_lights;
+}
+bool default_camera(const Scene& s) {
+    return s.uses_default_camera;
+}
 
 std::string section_of(const FileFeature& f) {
     if (f.kind == "extension") return "extensions";
@@ -54,7 +58,9 @@ std::string text_report(const Scene& s) {
       << s.triangle_count() << ", materials " << s.materials.size() << ", textures "
       << s.textures.size() << "\n";
     o << "  lights: " << s.lights.size()
-      << (default_lights(s) ? " (Facet's default key + fill, with the neutral environment: the file has none it can draw)" : "");
+      << (default_lights(s) ? " (Facet's default key + fill, with the neutral environment: the "
+                              "file has none it can draw)"
+                            : "");
     for (const auto& f : s.features)
         if (f.kind == "light" && f.support == Support::Ignored)
             o << ", " << f.count << " " << f.name << " (skipped)";
@@ -65,7 +71,8 @@ std::string text_report(const Scene& s) {
       << (default_camera(s) ? " (Facet's framing view: the file has none)" : "") << "\n";
     if (!s.variants.empty()) {
         o << "  variants (--variant NAME):";
-        for (const auto& v : s.variants) o << " " << v.name;
+        for (const auto& v : s.variants)
+            o << " " << v.name;
         o << "\n";
     }
     for (const char* section : {"extensions", "attributes", "other"}) {
@@ -109,7 +116,8 @@ std::string json_report(const Scene& s) {
             e["position"] = {l.position.x, l.position.y, l.position.z};
             e["range"] = l.range;  // 0 = unlimited
         }
-        if (l.type != LightType::Point) e["direction"] = {l.direction.x, l.direction.y, l.direction.z};
+        if (l.type != LightType::Point)
+            e["direction"] = {l.direction.x, l.direction.y, l.direction.z};
         if (l.type == LightType::Spot) {
             e["inner_cone_deg"] = glm::degrees(l.inner_cone_angle);
             e["outer_cone_deg"] = glm::degrees(l.outer_cone_angle);
@@ -120,7 +128,8 @@ std::string json_report(const Scene& s) {
     j["cameras"] = s.cameras.size();
     j["default_camera"] = default_camera(s);
     j["variants"] = json::array();
-    for (const auto& v : s.variants) j["variants"].push_back(v.name);
+    for (const auto& v : s.variants)
+        j["variants"].push_back(v.name);
     j["features"] = json::array();
     for (const auto& f : s.features) {
         json e;
@@ -136,7 +145,7 @@ std::string json_report(const Scene& s) {
     return j.dump(2) + "\n";
 }
 
-} // namespace
+}  // namespace
 
 int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostream&) {
     const CommandSpec& spec = info_spec();
@@ -146,7 +155,7 @@ int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostre
         return kExitOk;
     }
     ImportOptions options;
-    options.allow_unsupported = true; // listing a file is never refused for what it requires
+    options.allow_unsupported = true;  // listing a file is never refused for what it requires
     Scene scene;
     try {
         scene = import_scene(a.positionals.front(), options);
@@ -157,4 +166,4 @@ int cmd_info(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return kExitOk;
 }
 
-} // namespace facet::app
+}  // namespace facet::app

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "app/cli.h"
-#include "app/commands.h"
 #include "app/command_util.h"
+#include "app/commands.h"
 #include "app/environment_setup.h"
 #include "app/errors.h"
 #include "app/host.h"
@@ -34,7 +34,7 @@ HeadlessContextProvider& provider() {
 
 // A pass name (instance "shadow[1]" or base "shadow") that the plan executes.
 static void check_pass_name(const graph::CompiledGraph& plan, const std::string& name,
-                     const std::string& flag) {
+                            const std::string& flag) {
     std::vector<std::string> names;
     for (const auto& p : plan.passes) {
         if (p.name == name || p.base_name == name) return;
@@ -44,26 +44,31 @@ static void check_pass_name(const graph::CompiledGraph& plan, const std::string&
     std::string msg = flag + " " + name + ": no executed pass has that name";
     if (auto c = closest(name, names); !c.empty()) msg += " (did you mean '" + c + "'?)";
     for (const auto& c : plan.culled)
-        if (c.name == name) msg = flag + " " + name + ": the pass is not executed (" + c.reason + ")";
+        if (c.name == name)
+            msg = flag + " " + name + ": the pass is not executed (" + c.reason + ")";
     throw input_error(msg);
 }
 
-void set_headless_context_provider(HeadlessContextProvider p) { provider() = std::move(p); }
+void set_headless_context_provider(HeadlessContextProvider p) {
+    provider() = std::move(p);
+}
 
 const CommandSpec& render_spec() {
     static const CommandSpec spec = [] {
         CommandSpec s;
         s.name = "render";
         s.summary = "Render one view headless (EGL, no display needed) and write it as a PNG.";
-        s.synopsis = {
-            "render [--scene PATH]... [--scene-list FILE] [--pipeline PATH] [--out FILE.png|DIR|PATTERN]",
-            "             [--size WxH] [--frames N]",
-            "             [--dump DIR] [--dump-pass NAME] [--stats FILE.json]",
-            "             [--set PASS.PARAM=VALUE]... [--disable PASS]...",
-            "             [--camera N] [--orbit YAW,PITCH[,DIST]] [--light AZIMUTH,ELEVATION,LUX[,R,G,B]]...",
-            "             [--point-light X,Y,Z[,CD[,RANGE]][:R,G,B]]...",
-            "             [--spot-light X,Y,Z,TX,TY,TZ[,CD[,RANGE[,IN,OUT]]][:R,G,B]]...",
-            "             [--map SLOT=PATH]... [--flip-v] [--env FILE.hdr|sky|neutral|none] [--no-cache]"};
+        s.synopsis = {"render [--scene PATH]... [--scene-list FILE] [--pipeline PATH] [--out "
+                      "FILE.png|DIR|PATTERN]",
+                      "             [--size WxH] [--frames N]",
+                      "             [--dump DIR] [--dump-pass NAME] [--stats FILE.json]",
+                      "             [--set PASS.PARAM=VALUE]... [--disable PASS]...",
+                      "             [--camera N] [--orbit YAW,PITCH[,DIST]] [--light "
+                      "AZIMUTH,ELEVATION,LUX[,R,G,B]]...",
+                      "             [--point-light X,Y,Z[,CD[,RANGE]][:R,G,B]]...",
+                      "             [--spot-light X,Y,Z,TX,TY,TZ[,CD[,RANGE[,IN,OUT]]][:R,G,B]]...",
+                      "             [--map SLOT=PATH]... [--flip-v] [--env "
+                      "FILE.hdr|sky|neutral|none] [--no-cache]"};
         add_scene_options(s.options);
         // render alone takes several models (one process, one context: see the notes).
         for (auto& o : s.options)
@@ -76,48 +81,73 @@ const CommandSpec& render_spec() {
                              "render every model named in FILE (one path per line, relative to the "
                              "file's folder; '#' comments), after the --scene ones"});
         add_pipeline_options(s.options);
-        s.options.push_back({"--out", "FILE.png", "where to write the frame (default out/frame.png); with several models a folder or a pattern with {name}, {dir}, {index} (default out/{name}.png)"});
-        s.options.push_back({"--size", "WxH", "image size in pixels, 1..16384 each (default 1280x720)"});
-        s.options.push_back({"--frames", "N", "frames to render before writing (default 1, or 16 for a TAA pipeline; timing takes the median; a TAA pipeline writes the N-th jittered, accumulated frame)"});
-        s.options.push_back({"--dump", "DIR", "write every attachment of the last frame, right after its pass, plus manifest.json"});
-        s.options.push_back({"--dump-pass", "NAME", "with --dump: only this pass (base or instance name)"});
-        s.options.push_back({"--stats", "FILE.json", "write per-pass GPU/CPU times (median over the frames)"});
+        s.options.push_back(
+            {"--out", "FILE.png",
+             "where to write the frame (default out/frame.png); with several models a folder or a "
+             "pattern with {name}, {dir}, {index} (default out/{name}.png)"});
+        s.options.push_back(
+            {"--size", "WxH", "image size in pixels, 1..16384 each (default 1280x720)"});
+        s.options.push_back(
+            {"--frames", "N",
+             "frames to render before writing (default 1, or 16 for a TAA pipeline; timing takes "
+             "the median; a TAA pipeline writes the N-th jittered, accumulated frame)"});
+        s.options.push_back(
+            {"--dump", "DIR",
+             "write every attachment of the last frame, right after its pass, plus manifest.json"});
+        s.options.push_back(
+            {"--dump-pass", "NAME", "with --dump: only this pass (base or instance name)"});
+        s.options.push_back(
+            {"--stats", "FILE.json", "write per-pass GPU/CPU times (median over the frames)"});
         add_debug_options(s.options);
         s.notes =
-            "Prints one line per file written. Exit codes: 0 success, 2 bad input (options, scene,\n"
+            "Prints one line per file written. Exit codes: 0 success, 2 bad input (options, "
+            "scene,\n"
             "pipeline errors), 1 runtime failure (no OpenGL 4.5 context, a shader that fails).\n"
             "Examples:\n"
             "  facet render\n"
             "  facet render --scene helmet.glb --orbit 30,15 --size 1920x1080 --out helmet.png\n"
-            "  facet render --set tonemap.operator=aces --set tonemap.exposure=1.5 --disable shadow\n"
+            "  facet render --set tonemap.operator=aces --set tonemap.exposure=1.5 --disable "
+            "shadow\n"
             "  facet render --scene helmet.glb --env venice_sunset_1k.hdr --out helmet_ibl.png\n"
             "  facet render --env sky --set skybox.blur=0.3\n"
-            "  facet render --point-light 0,2,1,20:1,0.8,0.6 --spot-light 2,3,2,0,0,0,80,inf,15,25\n"
-            "  facet render --scene-list models.txt --env studio.hdr --out renders/{dir}_{name}.png\n"
-            "Lights: --light (directional, lux), --point-light and --spot-light (candela) together\n"
+            "  facet render --point-light 0,2,1,20:1,0.8,0.6 --spot-light "
+            "2,3,2,0,0,0,80,inf,15,25\n"
+            "  facet render --scene-list models.txt --env studio.hdr --out "
+            "renders/{dir}_{name}.png\n"
+            "Lights: --light (directional, lux), --point-light and --spot-light (candela) "
+            "together\n"
             "replace the scene's lights, in that order; each casts a shadow. RANGE is where the\n"
             "light fades to zero (metres; inf = unlimited, the default).\n"
-            "Several models (--scene repeated, --scene-list): one process renders them in turn with\n"
+            "Several models (--scene repeated, --scene-list): one process renders them in turn "
+            "with\n"
             "one GL context, the passes and programs built once and the IBL products computed (or\n"
             "loaded) once. Each image goes to --out with {name} (the model's file name without\n"
             "extension), {dir} (its folder's name) and {index} (1-based) replaced; a folder means\n"
-            "FOLDER/{name}.png. Two models writing one file is an error (exit 2, before rendering);\n"
+            "FOLDER/{name}.png. Two models writing one file is an error (exit 2, before "
+            "rendering);\n"
             "so is a list entry that does not exist (naming LIST:LINE). A model that exists but\n"
-            "cannot be loaded is reported and skipped: the others are rendered, then exit 2 names it.\n"
+            "cannot be loaded is reported and skipped: the others are rendered, then exit 2 names "
+            "it.\n"
             "--dump DIR gets a subfolder per model; --stats needs a pattern.\n"
             "Image-based lighting: --env FILE.hdr (equirectangular Radiance) or --env sky (a\n"
-            "procedural sky gradient with a soft sun; --env uniform is a constant white, the furnace\n"
-            "test) renders with pipelines/forward_ibl.json unless --pipeline names another one with\n"
-            "an EnvironmentCubemap pass. The environment cube, irradiance, prefiltered specular and\n"
-            "BRDF LUT are computed once and cached in $XDG_CACHE_HOME/facet/ibl (~/.cache/facet/ibl),\n"
+            "procedural sky gradient with a soft sun; --env uniform is a constant white, the "
+            "furnace\n"
+            "test) renders with pipelines/forward_ibl.json unless --pipeline names another one "
+            "with\n"
+            "an EnvironmentCubemap pass. The environment cube, irradiance, prefiltered specular "
+            "and\n"
+            "BRDF LUT are computed once and cached in $XDG_CACHE_HOME/facet/ibl "
+            "(~/.cache/facet/ibl),\n"
             "keyed by the file's content and the params: a second render loads them (the log says\n"
             "so); --no-cache (or FACET_NO_CACHE=1) recomputes them. Intensity and rotation:\n"
             "--set forward.ibl_intensity=0.8 --set forward.ibl_rotation=90 (and skybox.rotation).\n"
             "Defaults for a model that brings nothing: without a camera, a 3/4 view (30 degrees\n"
             "right of the front, 20 up, more for flat models) at the closest distance where every\n"
             "part's box fits the image at this --size, 7.5 % free at the edges (--orbit YAW,PITCH\n"
-            "picks the direction; --orbit YAW,PITCH,DIST the old bounding-sphere distance). Without\n"
-            "lights, the key + fill pair and --env neutral, a grey studio with two soft boxes whose\n"
+            "picks the direction; --orbit YAW,PITCH,DIST the old bounding-sphere distance). "
+            "Without\n"
+            "lights, the key + fill pair and --env neutral, a grey studio with two soft boxes "
+            "whose\n"
             "small precompute is cached like an HDR's; --env none, --env FILE, --light or\n"
             "--pipeline each keep it out. The built-in scene keeps its own camera and lights.\n";
         return s;
@@ -136,7 +166,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 std::string per_model(const std::string& value, const std::string& flag, bool folder,
                       const std::vector<BatchEntry>& entries, std::size_t i) {
     if (entries.size() <= 1 || has_placeholder(value)) return expand_pattern(value, entries[i], i);
-    if (folder) return (std::filesystem::path(value) / expand_pattern("{name}", entries[i], i)).string();
+    if (folder)
+        return (std::filesystem::path(value) / expand_pattern("{name}", entries[i], i)).string();
     throw input_error(flag + " " + value + ": with " + std::to_string(entries.size()) +
                       " models give a pattern with {name}, {dir} or {index}");
 }
@@ -190,7 +221,8 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
         try {
             scene = load_scene(setup);
             // A --camera this model lacks.
-            (void)choose_camera(scene, setup, float(config.screen.width) / float(config.screen.height));
+            (void)choose_camera(scene, setup,
+                                float(config.screen.width) / float(config.screen.height));
         } catch (const CliError& e) {
             if (!batch) throw;
             failed.push_back(entries[i].origin + ": " + e.what());
@@ -237,7 +269,8 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
             log::info("{}: temporal anti-aliasing, rendering {} frames (--frames N to change)",
                       host->pipeline_path().filename().string(), kTemporalDefaultFrames);
         host->executor().set_timing_window(std::min(model_frames, 1000));
-        for (int f = 0; f + 1 < model_frames; ++f) host->render_frame();
+        for (int f = 0; f + 1 < model_frames; ++f)
+            host->render_frame();
         if (auto dir = a.get("--dump")) {
             graph::DumpOptions dump;
             dump.dir = per_model(*dir, "--dump", true, entries, i);
@@ -248,7 +281,8 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
             } catch (const std::exception& e) {
                 throw runtime_error(std::string("--dump ") + dump.dir.string() + ": " + e.what());
             }
-            for (const auto& f : files) out << "wrote " << f.string() << "\n";
+            for (const auto& f : files)
+                out << "wrote " << f.string() << "\n";
         } else {
             host->render_frame();
         }
@@ -265,9 +299,10 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
         // The figures docs/bench/ttfi.md reports (FACET_LOG=debug for one model).
         const std::string timing = log::format(
             "render {}/{} {}: {} ms (load {}, {} {}, frames {}, png {})", i + 1, entries.size(),
-            entries[i].path.empty() ? entries[i].origin : entries[i].path, std::lround(ms_since(t0)),
-            std::lround(load_ms), with_context ? "context+upload+prepare" : "upload+prepare",
-            std::lround(gpu_ms), std::lround(frame_ms), std::lround(ms_since(t3)));
+            entries[i].path.empty() ? entries[i].origin : entries[i].path,
+            std::lround(ms_since(t0)), std::lround(load_ms),
+            with_context ? "context+upload+prepare" : "upload+prepare", std::lround(gpu_ms),
+            std::lround(frame_ms), std::lround(ms_since(t3)));
         if (batch)
             log::info("{}", timing);
         else

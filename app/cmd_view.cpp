@@ -16,9 +16,9 @@
 
 #include "app/camera_control.h"
 #include "app/cli.h"
+#include "app/command_util.h"
 #include "app/commands.h"
 #include "app/desc_edit.h"
-#include "app/command_util.h"
 #include "app/errors.h"
 #include "app/host.h"
 #include "app/motion_policy.h"
@@ -46,8 +46,10 @@ const CommandSpec& view_spec() {
         add_pipeline_options(s.options);
         s.options.push_back({"--size", "WxH", "window size in pixels (default 1280x720)"});
         s.options.push_back({"--frames", "N", "render N frames, then exit (automated runs)"});
-        s.options.push_back({"--screenshot", "FILE.png", "with --frames: save the last frame (without the panel)"});
-        s.options.push_back({"--screenshot-ui", "FILE.png", "with --frames: save the last frame with the panel"});
+        s.options.push_back(
+            {"--screenshot", "FILE.png", "with --frames: save the last frame (without the panel)"});
+        s.options.push_back(
+            {"--screenshot-ui", "FILE.png", "with --frames: save the last frame with the panel"});
         s.options.push_back({"--no-vsync", "", "do not wait for the display's refresh"});
         s.options.push_back({"--no-panel", "", "start with the panel hidden (H toggles it)"});
         s.options.push_back({"--motion-target", "MS",
@@ -89,7 +91,8 @@ void on_scroll(GLFWwindow*, double, double dy) {
 }
 void on_drop(GLFWwindow*, int count, const char** paths) {
     if (!g_input) return;
-    for (int i = 0; i < count; ++i) g_input->drops.emplace_back(paths[i]);
+    for (int i = 0; i < count; ++i)
+        g_input->drops.emplace_back(paths[i]);
 }
 void on_key(GLFWwindow*, int key, int, int action, int) {
     if (g_input && action == GLFW_PRESS) g_input->keys.push_back(key);
@@ -128,7 +131,8 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
     config.scene = scene_setup_from(a);
     config.pipeline = pipeline_setup_from(a);
     if (auto s = a.get("--size")) config.screen = parse_size(*s, "--size");
-    const int frames = a.has("--frames") ? parse_int(*a.get("--frames"), "--frames", 1, 1000000) : 0;
+    const int frames =
+        a.has("--frames") ? parse_int(*a.get("--frames"), "--frames", 1, 1000000) : 0;
     MotionPolicy motion;
     if (auto t = a.get("--motion-target")) {
         motion.target_ms = double(parse_int(*t, "--motion-target", 0, 100000));
@@ -141,13 +145,15 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
     for (const char* flag : {"--screenshot", "--screenshot-ui"}) {
         if (a.has(flag) && frames == 0)
             throw input_error(std::string(flag) + " needs --frames N (which frame to save)");
-        if (a.has(flag) && a.get(flag)->empty()) throw input_error(std::string(flag) + ": empty path");
+        if (a.has(flag) && a.get(flag)->empty())
+            throw input_error(std::string(flag) + ": empty path");
     }
 
     gl::WindowOptions wo;
     wo.width = config.screen.width;
     wo.height = config.screen.height;
-    wo.title = "Facet - " + (config.scene.path.empty() ? std::string("built-in scene") : config.scene.path);
+    wo.title = "Facet - " +
+               (config.scene.path.empty() ? std::string("built-in scene") : config.scene.path);
     wo.vsync = !a.has("--no-vsync") && frames == 0;
 
     // Order matters for destruction: window (context) outlives everything that holds GL names.
@@ -155,7 +161,8 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
     Host host(std::move(config));  // bad scene / pipeline → exit 2 before a window opens
     for (const auto& name : motion.disable)
         if (find_pass(host.desc(), name) < 0)
-            throw input_error("--motion-disable " + name + ": the pipeline has no pass of that name");
+            throw input_error("--motion-disable " + name +
+                              ": the pipeline has no pass of that name");
     try {
         window = std::make_unique<gl::WindowContext>(wo);
     } catch (const gl::ContextError& e) {
@@ -203,7 +210,8 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
 
         ImGuiIO& io = ImGui::GetIO();
         // ---- files dropped on the window ----
-        for (const auto& path : input.drops) panel.open_file(path);
+        for (const auto& path : input.drops)
+            panel.open_file(path);
         input.drops.clear();
 
         // ---- keys ----
@@ -223,7 +231,8 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
                                      down(GLFW_KEY_E) - down(GLFW_KEY_Q),
                                      down(GLFW_KEY_W) - down(GLFW_KEY_S));
                 if (move != glm::vec3(0.0f)) {
-                    const float boost = glfwGetKey(win, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 4.0f : 1.0f;
+                    const float boost =
+                        glfwGetKey(win, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 4.0f : 1.0f;
                     camera.fly(move, float(dt) * boost, 0.0f, 0.0f);
                 }
             }
@@ -238,14 +247,19 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         last_y = y;
         const bool left = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
         const bool right = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-        if (!left && !right) dragging = false;
-        else if (!dragging && !io.WantCaptureMouse) dragging = true;
+        if (!left && !right)
+            dragging = false;
+        else if (!dragging && !io.WantCaptureMouse)
+            dragging = true;
         if (dragging && (dx != 0.0f || dy != 0.0f)) {
             const bool shift = glfwGetKey(win, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                                glfwGetKey(win, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-            if (camera.mode() == CameraController::Mode::Fly) camera.fly({}, 0.0f, dx, dy);
-            else if (right || shift) camera.pan(dx, dy, float(std::max(fb_h, 1)));
-            else camera.rotate(dx, dy);
+            if (camera.mode() == CameraController::Mode::Fly)
+                camera.fly({}, 0.0f, dx, dy);
+            else if (right || shift)
+                camera.pan(dx, dy, float(std::max(fb_h, 1)));
+            else
+                camera.rotate(dx, dy);
         }
         if (input.scroll != 0.0 && !io.WantCaptureMouse) {
             camera.zoom(float(input.scroll));
@@ -266,8 +280,9 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         if (now - last_poll > 0.25) {
             last_poll = now;
             if (host.reload_if_changed())
-                panel.set_status(host.errors().empty() ? "reloaded " + host.pipeline_path().filename().string()
-                                                       : "reload failed (see Pipeline)",
+                panel.set_status(host.errors().empty()
+                                     ? "reloaded " + host.pipeline_path().filename().string()
+                                     : "reload failed (see Pipeline)",
                                  !host.errors().empty());
         }
         if (panel.take_recompile(now)) host.recompile();
@@ -298,7 +313,8 @@ int cmd_view(const std::vector<std::string>& args, std::ostream& out, std::ostre
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (last) {
-            if (!screenshot_ui.empty()) write_png(screenshot_ui, presenter->read_window(fb_w, fb_h), out);
+            if (!screenshot_ui.empty())
+                write_png(screenshot_ui, presenter->read_window(fb_w, fb_h), out);
             out << timings.summary() << "\n";
             break;
         }

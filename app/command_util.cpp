@@ -7,12 +7,14 @@ namespace facet::app {
 namespace {
 std::vector<std::string> lines_of(const std::vector<graph::Diagnostic>& diagnostics) {
     std::vector<std::string> lines;
-    for (const auto& d : diagnostics) lines.push_back(d.format());
+    for (const auto& d : diagnostics)
+        lines.push_back(d.format());
     return lines;
 }
 }  // namespace
 
-CliError pipeline_load_error(const std::string& path, const std::vector<graph::Diagnostic>& diagnostics) {
+CliError pipeline_load_error(const std::string& path,
+                             const std::vector<graph::Diagnostic>& diagnostics) {
     return input_error("cannot use pipeline '" + path + "'", lines_of(diagnostics));
 }
 

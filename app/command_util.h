@@ -13,7 +13,8 @@ namespace facet::app {
 
 // CliError(2) with every Diagnostic::format() line: "cannot use pipeline 'P'" (unreadable,
 // malformed, a bad --set/--disable) and "pipeline 'P' does not compile (N errors)".
-CliError pipeline_load_error(const std::string& path, const std::vector<graph::Diagnostic>& diagnostics);
+CliError pipeline_load_error(const std::string& path,
+                             const std::vector<graph::Diagnostic>& diagnostics);
 CliError pipeline_compile_error(const std::string& path,
                                 const std::vector<graph::Diagnostic>& diagnostics);
 

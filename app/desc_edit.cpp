@@ -33,7 +33,8 @@ int find_pass_of_type(const graph::PipelineDesc& desc, std::string_view type) {
     return -1;
 }
 
-void append_wired_pass(graph::PipelineDesc& desc, const graph::PassType& type, const std::string& name) {
+void append_wired_pass(graph::PipelineDesc& desc, const graph::PassType& type,
+                       const std::string& name) {
     graph::PassDesc pass;
     pass.name = name;
     pass.type = type.name;
@@ -48,7 +49,8 @@ void append_wired_pass(graph::PipelineDesc& desc, const graph::PassType& type, c
     bool output_taken = false;
     for (const auto& slot : type.slots) {
         graph::SlotRef ref;
-        ref.loc.pointer = pointer + (slot.dir == graph::SlotDir::Input ? "/inputs/" : "/outputs/") + slot.name;
+        ref.loc.pointer =
+            pointer + (slot.dir == graph::SlotDir::Input ? "/inputs/" : "/outputs/") + slot.name;
         if (slot.dir == graph::SlotDir::Input) {
             if (slot.array) {
                 for (const auto& p : desc.passes)

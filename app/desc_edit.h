@@ -25,6 +25,7 @@ int find_pass_of_type(const graph::PipelineDesc& desc, std::string_view type);
 // an array input takes the first `x[]` some pass writes, a single input the resource of its own
 // name when some pass writes it. Other outputs get fresh names ("<name>_<slot>"). The result
 // may not compile (the caller compiles and reverts): this is the panel's "add a DebugView".
-void append_wired_pass(graph::PipelineDesc& desc, const graph::PassType& type, const std::string& name);
+void append_wired_pass(graph::PipelineDesc& desc, const graph::PassType& type,
+                       const std::string& name);
 
 }  // namespace facet::app

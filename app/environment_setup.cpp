@@ -34,12 +34,10 @@ struct BakeSize {
     const char* param;
     int value;
 };
-constexpr BakeSize kNeutralSizes[] = {{"EnvironmentCubemap", "size", 64},
-                                      {"DiffuseIrradiance", "size", 16},
-                                      {"SpecularPrefilter", "size", 32},
-                                      {"SpecularPrefilter", "samples", 64},
-                                      {"SheenPrefilter", "size", 16},
-                                      {"SheenPrefilter", "samples", 64}};
+constexpr BakeSize kNeutralSizes[] = {
+    {"EnvironmentCubemap", "size", 64}, {"DiffuseIrradiance", "size", 16},
+    {"SpecularPrefilter", "size", 32},  {"SpecularPrefilter", "samples", 64},
+    {"SheenPrefilter", "size", 16},     {"SheenPrefilter", "samples", 64}};
 
 bool is_neutral(const graph::PassDesc& env_pass) {
     const auto file = env_pass.params.find("file");
@@ -118,8 +116,10 @@ bool apply_environment(graph::PipelineDesc& desc, const std::optional<std::strin
             }
         }
     }
-    if (env && found && *env == kNeutralEnv) neutral_sizes(desc, true);
-    else if (env && found && was_neutral) neutral_sizes(desc, false);
+    if (env && found && *env == kNeutralEnv)
+        neutral_sizes(desc, true);
+    else if (env && found && was_neutral)
+        neutral_sizes(desc, false);
     if (env && !found) {
         message = "--env " + *env + ": pipeline '" + desc.file +
                   "' has no EnvironmentCubemap pass (leave out --pipeline to use "

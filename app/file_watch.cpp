@@ -19,7 +19,8 @@ void FileWatcher::watch(std::vector<std::filesystem::path> files) {
     files.erase(std::unique(files.begin(), files.end()), files.end());
     files_ = std::move(files);
     stamps_.clear();
-    for (const auto& f : files_) stamps_.push_back(stamp(f));
+    for (const auto& f : files_)
+        stamps_.push_back(stamp(f));
 }
 
 std::vector<std::filesystem::path> FileWatcher::poll() {

@@ -25,13 +25,15 @@ namespace facet::app {
 
 std::vector<HostError> to_host_errors(const std::vector<graph::Diagnostic>& diagnostics) {
     std::vector<HostError> out;
-    for (const auto& d : diagnostics) out.push_back({d.file, d.line, d.format()});
+    for (const auto& d : diagnostics)
+        out.push_back({d.file, d.line, d.format()});
     return out;
 }
 
 std::vector<std::string> error_lines(const std::vector<HostError>& errors) {
     std::vector<std::string> lines;
-    for (const auto& e : errors) lines.push_back(e.message);
+    for (const auto& e : errors)
+        lines.push_back(e.message);
     return lines;
 }
 
@@ -45,8 +47,9 @@ Image to_rgb8(const Image& rgba) {
     for (std::size_t i = 0; i < rgba.pixel_count(); ++i) {
         for (int c = 0; c < 3; ++c) {
             const int src = std::min(c, in_channels - 1);
-            float v = rgba.is_float ? rgba.f32[i * std::size_t(in_channels) + std::size_t(src)]
-                                    : rgba.u8[i * std::size_t(in_channels) + std::size_t(src)] / 255.0f;
+            float v = rgba.is_float
+                          ? rgba.f32[i * std::size_t(in_channels) + std::size_t(src)]
+                          : rgba.u8[i * std::size_t(in_channels) + std::size_t(src)] / 255.0f;
             if (!(v >= 0.0f)) v = 0.0f;  // NaN → black
             if (v > 1.0f) v = 1.0f;
             out.u8[i * 3 + std::size_t(c)] = std::uint8_t(std::lround(v * 255.0f));
@@ -63,7 +66,8 @@ HostError error_from_text(const std::string& text) {
     HostError e{"", 0, text};
     for (std::size_t i = text.find(':'); i != std::string::npos; i = text.find(':', i + 1)) {
         std::size_t j = i + 1;
-        while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+        while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j])))
+            ++j;
         if (j == i + 1 || j >= text.size() || text[j] != ':') continue;
         std::size_t b = text.find_last_of(" \t\n'\"(", i);
         b = b == std::string::npos ? 0 : b + 1;
@@ -95,7 +99,7 @@ void use_default_environment(HostConfig& config, const Scene& scene) {
 }  // namespace
 
 Host::Host(HostConfig config) : config_(std::move(config)) {
-    check_screen(config_.screen);  // before the (slow) scene load
+    check_screen(config_.screen);                                // before the (slow) scene load
     if (config_.pipeline.env) check_env(*config_.pipeline.env);  // exit 2 before any work
     scene_ = app::load_scene(config_.scene);
     use_default_environment(config_, scene_);
@@ -136,10 +140,12 @@ void Host::warn_culled_passes() {
     // repeat what the user has already been told.
     const auto lines = culled_pass_warnings(*plan_, display_path(pipeline_path_));
     std::string text;
-    for (const auto& line : lines) text += line + "\n";
+    for (const auto& line : lines)
+        text += line + "\n";
     if (text == culled_warned_) return;
     culled_warned_ = text;
-    for (const auto& line : lines) log::warn("{}", line);
+    for (const auto& line : lines)
+        log::warn("{}", line);
 }
 
 Host::~Host() = default;
@@ -209,8 +215,7 @@ graph::PipelineDesc Host::with_motion(const graph::PipelineDesc& desc) const {
     return out;
 }
 
-bool Host::compile_and_apply(const graph::PipelineDesc& file_desc,
-                             std::vector<HostError>& errors) {
+bool Host::compile_and_apply(const graph::PipelineDesc& file_desc, std::vector<HostError>& errors) {
     const graph::PipelineDesc desc = with_motion(file_desc);
     auto result = graph::compile(desc, passes::builtin_registry(), compile_options());
     if (!result.ok()) {
@@ -256,14 +261,16 @@ void Host::start_gpu() {
 void Host::rewatch() {
     std::vector<std::filesystem::path> files{pipeline_path_};
     if (gpu_)
-        for (auto& f : executor_->watched_files()) files.push_back(f);
+        for (auto& f : executor_->watched_files())
+            files.push_back(f);
     watcher_.watch(std::move(files));
 }
 
 bool Host::reload_if_changed() {
     const auto changed = watcher_.poll();
     if (changed.empty()) return false;
-    for (const auto& f : changed) log::info("reload: {} changed", display_path(f));
+    for (const auto& f : changed)
+        log::info("reload: {} changed", display_path(f));
     reload();
     return true;
 }
@@ -276,10 +283,12 @@ bool Host::reload() {
         desc_ = std::move(desc);
         errors_.clear();
         ++reloads_;
-        log::info("reload: {} applied ({} passes)", display_path(pipeline_path_), plan_->passes.size());
+        log::info("reload: {} applied ({} passes)", display_path(pipeline_path_),
+                  plan_->passes.size());
     } else {
         errors_ = std::move(errors);
-        for (const auto& e : errors_) log::error("reload failed: {}", e.message);
+        for (const auto& e : errors_)
+            log::error("reload failed: {}", e.message);
     }
     // Shaders may have come or gone with the new plan; a failed reload keeps watching what
     // the last good plan uses (plus the pipeline file, which the user is fixing).
@@ -421,12 +430,15 @@ Image Host::output_image() const {
         out.channels = 3;
         out.u8.resize(raw.pixel_count() * 3);
         for (std::size_t i = 0; i < raw.pixel_count(); ++i)
-            for (std::size_t c = 0; c < 3; ++c) out.u8[i * 3 + c] = raw.u8[i * 4 + c];
+            for (std::size_t c = 0; c < 3; ++c)
+                out.u8[i * 3 + c] = raw.u8[i * 4 + c];
         return out;
     }
     return to_rgb8(graph::to_float_rgba(raw));
 }
 
-graph::TextureView Host::output_view() const { return executor_->view(plan_->output); }
+graph::TextureView Host::output_view() const {
+    return executor_->view(plan_->output);
+}
 
 }  // namespace facet::app

@@ -153,7 +153,7 @@ private:
     std::vector<HostError> errors_;
     std::uint64_t reloads_ = 0;
     std::uint64_t scene_generation_ = 0;
-    std::string culled_warned_;  // the culled-pass warnings last logged
+    std::string culled_warned_;            // the culled-pass warnings last logged
     std::vector<LightSlot> light_layout_;  // the lights the current plan was compiled for
     MotionState motion_;
     std::vector<std::string> motion_disable_;

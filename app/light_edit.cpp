@@ -9,8 +9,8 @@
 namespace facet::app {
 namespace {
 
-constexpr float kNewLightLux = 2.0f;       // what a new light gives at the bounds' centre
-constexpr float kMinConeGapDeg = 0.1f;     // inner stays this far below outer
+constexpr float kNewLightLux = 2.0f;    // what a new light gives at the bounds' centre
+constexpr float kMinConeGapDeg = 0.1f;  // inner stays this far below outer
 
 struct Frame {
     glm::vec3 center{0.0f};
@@ -27,14 +27,19 @@ Frame frame_of(const Bounds& b) {
 
 }  // namespace
 
-const char* intensity_unit(LightType type) { return type == LightType::Directional ? "lux" : "cd"; }
+const char* intensity_unit(LightType type) {
+    return type == LightType::Directional ? "lux" : "cd";
+}
 
 std::string light_summary(const Light& l) {
-    std::string s = log::format("{}, {} {}", light_type_name(l.type), l.intensity, intensity_unit(l.type));
+    std::string s =
+        log::format("{}, {} {}", light_type_name(l.type), l.intensity, intensity_unit(l.type));
     if (l.type != LightType::Directional)
-        s += l.range > 0.0f ? log::format(", range {} m", l.range) : std::string(", range unlimited");
+        s += l.range > 0.0f ? log::format(", range {} m", l.range)
+                            : std::string(", range unlimited");
     if (l.type == LightType::Spot)
-        s += log::format(", cone {}-{} deg", std::round(glm::degrees(l.inner_cone_angle) * 10.0f) / 10.0f,
+        s += log::format(", cone {}-{} deg",
+                         std::round(glm::degrees(l.inner_cone_angle) * 10.0f) / 10.0f,
                          std::round(glm::degrees(l.outer_cone_angle) * 10.0f) / 10.0f);
     s += l.casts_shadow ? ", casts shadow" : ", no shadow";
     return s;
@@ -47,7 +52,8 @@ Light new_light(LightType type, const Bounds& bounds, std::size_t index) {
     } else {
         const Frame f = frame_of(bounds);
         // Point lights above and in front; spots from the other side, so two new lights differ.
-        const glm::vec3 offset = type == LightType::Point ? glm::vec3(0.0f, 1.5f, 1.0f) : glm::vec3(1.0f, 1.5f, 0.0f);
+        const glm::vec3 offset =
+            type == LightType::Point ? glm::vec3(0.0f, 1.5f, 1.0f) : glm::vec3(1.0f, 1.5f, 0.0f);
         l.type = type;
         l.position = f.center + offset * f.radius;
         const float d = glm::length(offset) * f.radius;

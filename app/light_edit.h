@@ -43,7 +43,7 @@ void set_range(Light& light, float range);
 struct LightSlot {
     LightType type = LightType::Directional;
     bool casts_shadow = false;
-    int shadow_cascades = 1; // a ShadowDepth instance (and map layer) per cascade
+    int shadow_cascades = 1;  // a ShadowDepth instance (and map layer) per cascade
     bool operator==(const LightSlot&) const = default;
 };
 std::vector<LightSlot> light_layout(const std::vector<Light>& lights);

@@ -17,7 +17,6 @@ struct Parts {
     std::vector<std::string> color;    // after it (empty without a colon)
 };
 
-
 bool number(const std::string& s, float& out) {
     if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
     char* end = nullptr;
@@ -36,7 +35,8 @@ public:
         throw input_error(flag_ + " " + text_ + ": " + what);
     }
     [[noreturn]] void fail_syntax(const std::string& detail) const {
-        throw input_error(flag_ + ": expected " + syntax_ + ", got '" + text_ + "' (" + detail + ")");
+        throw input_error(flag_ + ": expected " + syntax_ + ", got '" + text_ + "' (" + detail +
+                          ")");
     }
 
     Parts split_parts(std::size_t min_count, std::size_t max_count) const {
@@ -45,8 +45,8 @@ public:
         Parts p;
         p.numbers = split(halves[0], ',');
         if (p.numbers.size() < min_count || p.numbers.size() > max_count)
-            fail_syntax(std::to_string(p.numbers.size()) + " number" + (p.numbers.size() == 1 ? "" : "s") +
-                        " before the colour");
+            fail_syntax(std::to_string(p.numbers.size()) + " number" +
+                        (p.numbers.size() == 1 ? "" : "s") + " before the colour");
         if (halves.size() == 2) p.color = split(halves[1], ',');
         return p;
     }
@@ -69,11 +69,13 @@ public:
     }
     glm::vec3 color(const std::vector<std::string>& parts) const {
         if (parts.size() != 3)
-            fail_syntax("the colour after ':' needs 3 numbers R,G,B, got " + std::to_string(parts.size()));
+            fail_syntax("the colour after ':' needs 3 numbers R,G,B, got " +
+                        std::to_string(parts.size()));
         glm::vec3 c(0.0f);
         for (int i = 0; i < 3; ++i) {
             c[i] = value(parts[std::size_t(i)], "colour component");
-            if (c[i] < 0.0f) fail("colour component " + parts[std::size_t(i)] + " must not be negative");
+            if (c[i] < 0.0f)
+                fail("colour component " + parts[std::size_t(i)] + " must not be negative");
         }
         return c;
     }
@@ -91,7 +93,8 @@ private:
 }  // namespace
 
 Light parse_point_light(const std::string& text, const std::string& flag) {
-    const LightText t(text, flag, "X,Y,Z[,CANDELA[,RANGE]][:R,G,B] (metres, candela, metres or inf, colour)");
+    const LightText t(text, flag,
+                      "X,Y,Z[,CANDELA[,RANGE]][:R,G,B] (metres, candela, metres or inf, colour)");
     const Parts p = t.split_parts(3, 5);
     Light l;
     l.type = LightType::Point;
@@ -104,9 +107,10 @@ Light parse_point_light(const std::string& text, const std::string& flag) {
 }
 
 Light parse_spot_light(const std::string& text, const std::string& flag) {
-    const LightText t(text, flag,
-                      "X,Y,Z,TX,TY,TZ[,CANDELA[,RANGE[,INNER,OUTER]]][:R,G,B] (position and target in "
-                      "metres, candela, metres or inf, cone angles in degrees, colour)");
+    const LightText t(
+        text, flag,
+        "X,Y,Z,TX,TY,TZ[,CANDELA[,RANGE[,INNER,OUTER]]][:R,G,B] (position and target in "
+        "metres, candela, metres or inf, cone angles in degrees, colour)");
     const Parts p = t.split_parts(6, 10);
     if (p.numbers.size() == 9) t.fail_syntax("INNER without OUTER: give both cone angles");
     Light l;
@@ -122,11 +126,13 @@ Light parse_spot_light(const std::string& text, const std::string& flag) {
     l.range = p.numbers.size() > 7 ? t.range(p.numbers[7]) : 0.0f;
     if (p.numbers.size() == 10) {
         const float inner = t.value(p.numbers[8], "INNER"), outer = t.value(p.numbers[9], "OUTER");
-        if (inner < 0.0f) t.fail("inner cone angle " + p.numbers[8] + " must not be negative (degrees)");
-        if (outer > 90.0f) t.fail("outer cone angle " + p.numbers[9] + " must be at most 90 degrees");
+        if (inner < 0.0f)
+            t.fail("inner cone angle " + p.numbers[8] + " must not be negative (degrees)");
+        if (outer > 90.0f)
+            t.fail("outer cone angle " + p.numbers[9] + " must be at most 90 degrees");
         if (!(inner < outer))
-            t.fail("inner cone angle " + p.numbers[8] + " must be less than the outer " + p.numbers[9] +
-                   " (degrees)");
+            t.fail("inner cone angle " + p.numbers[8] + " must be less than the outer " +
+                   p.numbers[9] + " (degrees)");
         l.inner_cone_angle = glm::radians(inner);
         l.outer_cone_angle = glm::radians(outer);
     }

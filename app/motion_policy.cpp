@@ -71,7 +71,8 @@ namespace {
 
 std::string median_range(std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    const double median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    const double median =
+        v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
     char buf[96];
     std::snprintf(buf, sizeof buf, "median %.0f ms (%.0f-%.0f)", median, v.front(), v.back());
     return buf;
@@ -80,11 +81,12 @@ std::string median_range(std::vector<double> v) {
 }  // namespace
 
 std::string MotionTimings::summary() const {
-    std::string s = "view: " + std::to_string(moving_ms_.size() + full_ms_.size()) + " frames timed";
+    std::string s =
+        "view: " + std::to_string(moving_ms_.size() + full_ms_.size()) + " frames timed";
     if (!moving_ms_.empty()) {
         char buf[96];
-        std::snprintf(buf, sizeof buf, ": %zu moving at %.0f-%.0f %% resolution, ", moving_ms_.size(),
-                      double(min_scale_) * 100.0, double(max_scale_) * 100.0);
+        std::snprintf(buf, sizeof buf, ": %zu moving at %.0f-%.0f %% resolution, ",
+                      moving_ms_.size(), double(min_scale_) * 100.0, double(max_scale_) * 100.0);
         s += buf + median_range(moving_ms_);
     }
     if (!full_ms_.empty())

@@ -28,8 +28,8 @@ struct MotionPolicy {
 
 // What the Host renders now.
 struct MotionState {
-    bool reduced = false;  // true while moving (and the policy is on)
-    float scale = 1.0f;    // per-axis resolution factor; 1 when not reduced
+    bool reduced = false;      // true while moving (and the policy is on)
+    float scale = 1.0f;        // per-axis resolution factor; 1 when not reduced
     float anisotropy = 16.0f;  // the textures' anisotropic filtering cap (16: as uploaded)
     bool operator==(const MotionState&) const = default;
 };
@@ -59,8 +59,8 @@ private:
     bool have_camera_ = false;
     Camera last_camera_;
     double last_move_ = -1e30;
-    double full_ms_ = 0.0;   // the last full frame's time
-    std::size_t step_ = 0;   // index into motion_scale_steps() while reduced
+    double full_ms_ = 0.0;      // the last full frame's time
+    std::size_t step_ = 0;      // index into motion_scale_steps() while reduced
     bool was_reduced_ = false;  // the frame before this one was rendered reduced
 };
 

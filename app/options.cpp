@@ -36,20 +36,24 @@ namespace {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
     for (std::size_t i = 1; i <= a.size(); ++i) {
         std::size_t diag = row[0];
         row[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j) {
             const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+            row[j] =
+                std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
             diag = up;
         }
     }
     return row[b.size()];
 }
 
-std::string command_prefix(const CommandSpec& spec) { return "facet " + spec.name; }
+std::string command_prefix(const CommandSpec& spec) {
+    return "facet " + spec.name;
+}
 
 }  // namespace
 
@@ -98,7 +102,8 @@ ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& a
         const OptionSpec* opt = spec.find(name);
         if (!opt) {
             std::vector<std::string> names;
-            for (const auto& o : spec.options) names.push_back(o.name);
+            for (const auto& o : spec.options)
+                names.push_back(o.name);
             std::string msg = "unknown option '" + name + "'";
             if (auto c = closest(name, names); !c.empty()) msg += " (did you mean '" + c + "'?)";
             msg += "; see '" + command_prefix(spec) + " --help'";
@@ -112,14 +117,13 @@ ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& a
                 throw input_error(name + " needs a value: " + name + " " + opt->metavar);
             value = args[++i];
         }
-        if (!opt->repeatable && parsed.has(name))
-            throw input_error(name + " given more than once");
+        if (!opt->repeatable && parsed.has(name)) throw input_error(name + " given more than once");
         parsed.add(name, value);
     }
     const std::size_t required = spec.positionals.size() - spec.optional_positionals;
     if (parsed.positionals.size() < required)
-        throw input_error("missing " + spec.positionals[parsed.positionals.size()] + "; usage: " +
-                          "facet " + spec.synopsis.front());
+        throw input_error("missing " + spec.positionals[parsed.positionals.size()] +
+                          "; usage: " + "facet " + spec.synopsis.front());
     if (parsed.positionals.size() > spec.positionals.size())
         throw input_error("unexpected argument '" + parsed.positionals[spec.positionals.size()] +
                           "'; see '" + command_prefix(spec) + " --help'");
@@ -131,7 +135,9 @@ std::string format_help(const CommandSpec& spec) {
     for (std::size_t i = 0; i < spec.synopsis.size(); ++i)
         // A synopsis line that starts with a space continues the one above (aligned by its
         // author); any other line is another form of the command.
-        out << (i == 0 ? "usage: facet " : spec.synopsis[i].starts_with(' ') ? "       " : "       facet ")
+        out << (i == 0                              ? "usage: facet "
+                : spec.synopsis[i].starts_with(' ') ? "       "
+                                                    : "       facet ")
             << spec.synopsis[i] << "\n";
     out << "\n" << spec.summary << "\n";
     if (!spec.options.empty()) {
@@ -140,16 +146,20 @@ std::string format_help(const CommandSpec& spec) {
         auto label = [](const OptionSpec& o) {
             return o.metavar.empty() ? o.name : o.name + " " + o.metavar;
         };
-        for (const auto& o : spec.options) width = std::max(width, label(o).size());
+        for (const auto& o : spec.options)
+            width = std::max(width, label(o).size());
         width = std::min<std::size_t>(width, 30);
         for (const auto& o : spec.options) {
             std::string l = label(o);
             out << "  " << l;
-            if (l.size() > width) out << "\n  " << std::string(width, ' ');
-            else out << std::string(width - l.size(), ' ');
+            if (l.size() > width)
+                out << "\n  " << std::string(width, ' ');
+            else
+                out << std::string(width - l.size(), ' ');
             out << "  " << o.help << (o.repeatable ? " (repeatable)" : "") << "\n";
         }
-        out << "  " << "-h, --help" << std::string(width > 10 ? width - 10 : 0, ' ')
+        out << "  "
+            << "-h, --help" << std::string(width > 10 ? width - 10 : 0, ' ')
             << "  show this help\n";
     }
     if (!spec.notes.empty()) out << "\n" << spec.notes;
@@ -204,7 +214,8 @@ graph::Extent parse_size(const std::string& text, const std::string& flag) {
 
 int parse_int(const std::string& text, const std::string& flag, int min, int max) {
     double v = 0;
-    if (!parse_number(text, v) || v != std::floor(v) || text.find_first_of(".eE") != std::string::npos)
+    if (!parse_number(text, v) || v != std::floor(v) ||
+        text.find_first_of(".eE") != std::string::npos)
         throw input_error(flag + ": expected a whole number, got '" + text + "'");
     if (v < min || v > max)
         throw input_error(flag + " " + text + ": must be between " + std::to_string(min) + " and " +
@@ -241,10 +252,12 @@ OrbitArg parse_orbit(const std::string& text, const std::string& flag) {
     const auto v = parse_floats(text, flag, 2, 3, "YAW,PITCH[,DISTANCE] (degrees, degrees, radii)");
     OrbitArg o{v[0], v[1], std::nullopt};
     if (o.pitch_deg < -89.9f || o.pitch_deg > 89.9f)
-        throw input_error(flag + " " + text + ": pitch must lie strictly between -90 and 90 degrees");
+        throw input_error(flag + " " + text +
+                          ": pitch must lie strictly between -90 and 90 degrees");
     if (v.size() == 3) {
         if (v[2] <= 0.0f)
-            throw input_error(flag + " " + text + ": distance must be positive (bounding-sphere radii)");
+            throw input_error(flag + " " + text +
+                              ": distance must be positive (bounding-sphere radii)");
         o.distance_radii = v[2];
     }
     return o;
@@ -254,12 +267,15 @@ LightArg parse_light(const std::string& text, const std::string& flag) {
     const auto v = parse_floats(text, flag, 3, 6,
                                 "AZIMUTH,ELEVATION,LUX[,R,G,B] (degrees, degrees, lux, colour)");
     if (v.size() != 3 && v.size() != 6)
-        throw input_error(flag + ": expected AZIMUTH,ELEVATION,LUX or AZIMUTH,ELEVATION,LUX,R,G,B, "
-                                 "got '" + text + "'");
+        throw input_error(flag +
+                          ": expected AZIMUTH,ELEVATION,LUX or AZIMUTH,ELEVATION,LUX,R,G,B, "
+                          "got '" +
+                          text + "'");
     LightArg l{v[0], v[1], v[2], glm::vec3(1.0f)};
     if (l.elevation_deg < -90.0f || l.elevation_deg > 90.0f)
         throw input_error(flag + " " + text + ": elevation must be between -90 and 90 degrees");
-    if (l.lux < 0.0f) throw input_error(flag + " " + text + ": intensity (lux) must not be negative");
+    if (l.lux < 0.0f)
+        throw input_error(flag + " " + text + ": intensity (lux) must not be negative");
     if (v.size() == 6) {
         l.color = {v[3], v[4], v[5]};
         if (v[3] < 0 || v[4] < 0 || v[5] < 0)
@@ -268,9 +284,8 @@ LightArg parse_light(const std::string& text, const std::string& flag) {
     return l;
 }
 
-std::pair<std::string, std::string> parse_key_value(const std::string& text,
-                                                    const std::string& flag,
-                                                    const std::string& expected) {
+std::pair<std::string, std::string>
+parse_key_value(const std::string& text, const std::string& flag, const std::string& expected) {
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
         throw input_error(flag + ": expected " + expected + ", got '" + text + "'");

@@ -104,8 +104,7 @@ Light parse_point_light(const std::string& text, const std::string& flag);
 Light parse_spot_light(const std::string& text, const std::string& flag);
 
 // "KEY=VALUE" with both non-empty.
-std::pair<std::string, std::string> parse_key_value(const std::string& text,
-                                                    const std::string& flag,
-                                                    const std::string& expected);
+std::pair<std::string, std::string>
+parse_key_value(const std::string& text, const std::string& flag, const std::string& expected);
 
 }  // namespace facet::app

@@ -25,8 +25,10 @@ const ImVec4 kDimColor(0.6f, 0.6f, 0.6f, 1.0f);
 
 std::string bytes_text(std::uint64_t b) {
     char buf[64];
-    if (b >= (1ull << 20)) std::snprintf(buf, sizeof buf, "%.1f MiB", double(b) / double(1 << 20));
-    else std::snprintf(buf, sizeof buf, "%.1f KiB", double(b) / 1024.0);
+    if (b >= (1ull << 20))
+        std::snprintf(buf, sizeof buf, "%.1f MiB", double(b) / double(1 << 20));
+    else
+        std::snprintf(buf, sizeof buf, "%.1f KiB", double(b) / 1024.0);
     return buf;
 }
 
@@ -49,7 +51,8 @@ bool param_widget(const graph::ParamDecl& d, graph::ParamValue& v) {
         if (d.min && d.max && *d.max - *d.min <= 4096.0) {
             changed = ImGui::SliderInt(label, &i, int(*d.min), int(*d.max));
         } else {
-            changed = ImGui::DragInt(label, &i, 1.0f, d.min ? int(*d.min) : 0, d.max ? int(*d.max) : 0);
+            changed =
+                ImGui::DragInt(label, &i, 1.0f, d.min ? int(*d.min) : 0, d.max ? int(*d.max) : 0);
         }
         if (changed) {
             if (d.min) i = std::max(i, int(*d.min));
@@ -108,7 +111,8 @@ bool param_widget(const graph::ParamDecl& d, graph::ParamValue& v) {
     }
     case graph::ParamType::String: {
         std::string s = std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : "";
-        if (ImGui::InputText(label, &s, ImGuiInputTextFlags_EnterReturnsTrue)) v = s, changed = true;
+        if (ImGui::InputText(label, &s, ImGuiInputTextFlags_EnterReturnsTrue))
+            v = s, changed = true;
         break;
     }
     }
@@ -126,8 +130,10 @@ const graph::ParamDecl* first_enum(const graph::PassType& t) {
 
 bool is_image_path(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    for (const char* e : {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".psd", ".gif", ".hdr", ".pic", ".pnm", ".ppm", ".pgm"})
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    for (const char* e : {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".psd", ".gif", ".hdr", ".pic",
+                          ".pnm", ".ppm", ".pgm"})
         if (ext == e) return true;
     return false;
 }
@@ -155,10 +161,12 @@ void Panel::reimport(const SceneSetup& setup, bool keep_view) {
     try {
         host_.load_scene(setup, keep_view);
         if (!keep_view) camera_.reset(host_.camera(), host_.scene().bounds);
-        set_status("loaded " + (setup.path.empty() ? std::string("the built-in scene") : setup.path));
+        set_status("loaded " +
+                   (setup.path.empty() ? std::string("the built-in scene") : setup.path));
     } catch (const CliError& e) {
         std::string msg = e.what();
-        for (const auto& d : e.details) msg += "\n" + d;
+        for (const auto& d : e.details)
+            msg += "\n" + d;
         set_status(msg, true);
     }
 }
@@ -171,7 +179,9 @@ void Panel::open_file(const std::string& path) {
     }
     if (is_image_path(path)) {
         if (setup.path.empty()) {
-            set_status("maps apply to an imported model: load a model first (the built-in scene has no maps)", true);
+            set_status("maps apply to an imported model: load a model first (the built-in scene "
+                       "has no maps)",
+                       true);
             return;
         }
         const std::string slot = map_slots()[std::size_t(map_slot_)];
@@ -258,23 +268,27 @@ void Panel::draw_display() {
     if (int t = find_pass_of_type(desc, "Tonemap"); t >= 0) {
         if (const auto* type = registry.find("Tonemap")) {
             ImGui::PushID("tonemap");
-            for (const auto& p : type->params) dirty_ |= draw_param(p, std::size_t(t));
+            for (const auto& p : type->params)
+                dirty_ |= draw_param(p, std::size_t(t));
             ImGui::PopID();
         }
     }
     // Debug view: "off" disables the pass, a choice enables it with that view. A pipeline
     // without one can get one appended (drawing onto the output).
     if (find_pass_of_type(desc, "DebugView") < 0) {
-        if (const auto* type = registry.find("DebugView"); type && ImGui::Button("Add a DebugView pass")) {
+        if (const auto* type = registry.find("DebugView");
+            type && ImGui::Button("Add a DebugView pass")) {
             std::string name = "debug";
-            while (find_pass(desc, name) >= 0) name += "_";
+            while (find_pass(desc, name) >= 0)
+                name += "_";
             append_wired_pass(desc, *type, name);
             desc.passes.back().enabled = false;
             if (!host_.recompile()) {
                 desc.passes.pop_back();
-                set_status("this pipeline cannot take a DebugView pass: " +
-                               (host_.errors().empty() ? std::string() : host_.errors().front().message),
-                           true);
+                set_status(
+                    "this pipeline cannot take a DebugView pass: " +
+                        (host_.errors().empty() ? std::string() : host_.errors().front().message),
+                    true);
                 host_.recompile();
             }
         }
@@ -336,7 +350,8 @@ void Panel::draw_passes() {
         if (open) {
             if (const auto* type = registry.find(pass.type)) {
                 if (!type->help.empty()) ImGui::TextColored(kDimColor, "%s", type->help.c_str());
-                for (const auto& p : type->params) dirty_ |= draw_param(p, i);
+                for (const auto& p : type->params)
+                    dirty_ |= draw_param(p, i);
                 if (type->params.empty()) ImGui::TextColored(kDimColor, "(no parameters)");
             }
             ImGui::TreePop();
@@ -354,7 +369,8 @@ void Panel::sync_lights() {
     if (light_generation_ == host_.scene_generation() && light_rows_.size() == lights.size())
         return;
     light_rows_.clear();
-    for (const auto& l : lights) light_rows_.push_back(light_row(l));
+    for (const auto& l : lights)
+        light_rows_.push_back(light_row(l));
     light_generation_ = host_.scene_generation();
 }
 
@@ -371,8 +387,8 @@ void Panel::draw_lights() {
         ImGui::PushID(int(i));
         ImGui::Separator();
         const std::string name = l.name.empty() ? "light " + std::to_string(i) : l.name;
-        const bool open = ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%s (%s)", name.c_str(),
-                                            light_type_name(l.type));
+        const bool open = ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%s (%s)",
+                                            name.c_str(), light_type_name(l.type));
         help_tooltip(light_summary(l));
         ImGui::SameLine();
         if (ImGui::SmallButton("remove")) remove = int(i);
@@ -383,11 +399,15 @@ void Panel::draw_lights() {
                 row = light_row(l);
             }
             if (l.type == LightType::Directional) {
-                bool moved = ImGui::SliderFloat("azimuth", &row.angles.azimuth_deg, -180.0f, 180.0f, "%.1f deg");
+                bool moved = ImGui::SliderFloat("azimuth", &row.angles.azimuth_deg, -180.0f, 180.0f,
+                                                "%.1f deg");
                 help_tooltip("about +Y: 0 = light arriving from +Z, 90 = from +X");
-                moved |= ImGui::SliderFloat("elevation", &row.angles.elevation_deg, -90.0f, 90.0f, "%.1f deg");
+                moved |= ImGui::SliderFloat("elevation", &row.angles.elevation_deg, -90.0f, 90.0f,
+                                            "%.1f deg");
                 if (moved)
-                    l.direction = light_from_angles(row.angles.azimuth_deg, row.angles.elevation_deg, 1.0f).direction;
+                    l.direction =
+                        light_from_angles(row.angles.azimuth_deg, row.angles.elevation_deg, 1.0f)
+                            .direction;
             } else {
                 const float step = std::max(bounds.valid() ? bounds.radius() : 1.0f, 1e-3f) * 0.01f;
                 if (ImGui::DragFloat3("position", &l.position.x, step, 0.0f, 0.0f, "%.3f") &&
@@ -398,22 +418,29 @@ void Panel::draw_lights() {
                     if (ImGui::DragFloat3("target", &row.target.x, step, 0.0f, 0.0f, "%.3f"))
                         aim_light(l, row.target);
                     help_tooltip("the point the spot aims at (world space)");
-                    float inner = glm::degrees(l.inner_cone_angle), outer = glm::degrees(l.outer_cone_angle);
-                    bool cone = ImGui::DragFloat("inner cone", &inner, 0.1f, 0.0f, 90.0f, "%.1f deg");
+                    float inner = glm::degrees(l.inner_cone_angle),
+                          outer = glm::degrees(l.outer_cone_angle);
+                    bool cone =
+                        ImGui::DragFloat("inner cone", &inner, 0.1f, 0.0f, 90.0f, "%.1f deg");
                     cone |= ImGui::DragFloat("outer cone", &outer, 0.1f, 0.0f, 90.0f, "%.1f deg");
-                    help_tooltip("angles from the axis: full intensity inside the inner, none outside the outer");
+                    help_tooltip("angles from the axis: full intensity inside the inner, none "
+                                 "outside the outer");
                     if (cone) set_cone_degrees(l, inner, outer);
                 }
                 float range = l.range;
-                if (ImGui::DragFloat("range", &range, step, 0.0f, 1e6f, range > 0.0f ? "%.3f m" : "unlimited"))
+                if (ImGui::DragFloat("range", &range, step, 0.0f, 1e6f,
+                                     range > 0.0f ? "%.3f m" : "unlimited"))
                     set_range(l, range);
-                help_tooltip("where the light fades to zero (metres); 0 = unlimited (inverse square)");
+                help_tooltip(
+                    "where the light fades to zero (metres); 0 = unlimited (inverse square)");
             }
             float c[3] = {l.color.r, l.color.g, l.color.b};
-            if (ImGui::ColorEdit3("colour", c, ImGuiColorEditFlags_Float)) l.color = {c[0], c[1], c[2]};
+            if (ImGui::ColorEdit3("colour", c, ImGuiColorEditFlags_Float))
+                l.color = {c[0], c[1], c[2]};
             const std::string unit = std::string("%.2f ") + intensity_unit(l.type);
-            if (ImGui::DragFloat("intensity", &l.intensity, l.type == LightType::Directional ? 0.05f : 0.5f, 0.0f,
-                                 1e6f, unit.c_str()))
+            if (ImGui::DragFloat("intensity", &l.intensity,
+                                 l.type == LightType::Directional ? 0.05f : 0.5f, 0.0f, 1e6f,
+                                 unit.c_str()))
                 l.intensity = std::max(l.intensity, 0.0f);
             ImGui::Checkbox("casts shadow", &l.casts_shadow);
             if (l.type == LightType::Directional && l.casts_shadow) {
@@ -460,8 +487,9 @@ void Panel::draw_model() {
     }
 
     if (!scene.variants.empty()) {  // KHR_materials_variants: switching only rebinds materials
-        const std::string current =
-            scene.variant >= 0 ? scene.variants[std::size_t(scene.variant)].name : "(default materials)";
+        const std::string current = scene.variant >= 0
+                                        ? scene.variants[std::size_t(scene.variant)].name
+                                        : "(default materials)";
         if (ImGui::BeginCombo("variant", current.c_str())) {
             if (ImGui::Selectable("(default materials)", scene.variant < 0) && scene.variant >= 0)
                 host_.select_variant(-1);
@@ -483,7 +511,8 @@ void Panel::draw_model() {
         ImGui::EndCombo();
     }
     ImGui::InputText("map file", &map_path_);
-    help_tooltip("an image for the selected slot on every material; or drop an image on the window");
+    help_tooltip(
+        "an image for the selected slot on every material; or drop an image on the window");
     if (ImGui::Button("Apply map") && !map_path_.empty()) open_file(map_path_);
     for (std::size_t i = 0; i < setup.maps.size(); ++i) {
         ImGui::PushID(int(i));
@@ -508,14 +537,16 @@ void Panel::draw_model() {
         for (const char* s : {"auto", "linear", "srgb"}) {
             if (ImGui::Selectable(s, space == s) && space != s) {
                 SceneSetup next = setup;
-                std::erase_if(next.color_spaces, [&](const std::string& c) { return c.rfind(slot + "=", 0) == 0; });
+                std::erase_if(next.color_spaces,
+                              [&](const std::string& c) { return c.rfind(slot + "=", 0) == 0; });
                 if (std::string(s) != "auto") next.color_spaces.push_back(slot + "=" + s);
                 reimport(next, true);
             }
         }
         ImGui::EndCombo();
     }
-    help_tooltip("how the selected slot's textures are decoded (auto: sRGB for albedo and emissive)");
+    help_tooltip(
+        "how the selected slot's textures are decoded (auto: sRGB for albedo and emissive)");
     bool flip = setup.flip_v;
     if (ImGui::Checkbox("flip V", &flip)) {
         SceneSetup next = setup;
@@ -588,8 +619,8 @@ void Panel::draw_timing(const ViewerStats& stats) {
 void Panel::draw_memory() {
     if (!ImGui::CollapsingHeader("Memory")) return;
     const auto& plan = host_.plan();
-    ImGui::Text("transients: %s aliased, %s without aliasing", bytes_text(plan.bytes_aliased).c_str(),
-                bytes_text(plan.bytes_unaliased).c_str());
+    ImGui::Text("transients: %s aliased, %s without aliasing",
+                bytes_text(plan.bytes_aliased).c_str(), bytes_text(plan.bytes_unaliased).c_str());
     if (plan.bytes_unaliased > 0)
         ImGui::Text("aliasing saves %.1f%%",
                     100.0 * (1.0 - double(plan.bytes_aliased) / double(plan.bytes_unaliased)));

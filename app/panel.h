@@ -17,8 +17,8 @@ namespace facet::app {
 struct ViewerStats {
     double frame_ms = 0.0;  // smoothed wall time per frame
     double fps = 0.0;
-    double last_frame_ms = 0.0;        // the frame just shown
-    MotionPolicy* motion = nullptr;    // the viewer's moving-camera policy (editable), if any
+    double last_frame_ms = 0.0;      // the frame just shown
+    MotionPolicy* motion = nullptr;  // the viewer's moving-camera policy (editable), if any
 };
 
 class Panel {

@@ -70,7 +70,8 @@ void Panel::draw_environment() {
         if (const auto* type = passes::builtin_registry().find("Skybox")) {
             ImGui::PushID("skybox");
             for (const char* name : {"background", "blur", "color"})
-                if (const auto* p = type->find_param(name)) dirty_ |= draw_param(*p, std::size_t(sky));
+                if (const auto* p = type->find_param(name))
+                    dirty_ |= draw_param(*p, std::size_t(sky));
             ImGui::PopID();
         }
     }

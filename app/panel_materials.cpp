@@ -20,7 +20,7 @@ void Panel::draw_materials() {
     if (scene.materials.empty() || !ImGui::TreeNode("Materials (layered extensions)")) return;
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         Material& m = scene.materials[i];
-        if (m.shading != ShadingModel::MetallicRoughness) continue; // the extensions extend it
+        if (m.shading != ShadingModel::MetallicRoughness) continue;  // the extensions extend it
         ImGui::PushID(int(i));
         std::string title = m.name.empty() ? "material " + std::to_string(i) : m.name;
         if (m.uses_clearcoat()) title += " [clearcoat]";
@@ -83,4 +83,4 @@ void Panel::draw_materials() {
     ImGui::TreePop();
 }
 
-} // namespace facet::app
+}  // namespace facet::app

@@ -11,7 +11,9 @@ std::filesystem::path facet_root() {
     return FACET_SOURCE_ROOT;
 }
 
-std::filesystem::path default_pipeline_path() { return facet_root() / "pipelines" / "forward.json"; }
+std::filesystem::path default_pipeline_path() {
+    return facet_root() / "pipelines" / "forward.json";
+}
 
 std::string display_path(const std::filesystem::path& p) {
     std::error_code ec;

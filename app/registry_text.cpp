@@ -58,8 +58,10 @@ std::string describe_pass_types(const graph::PassRegistry& registry) {
         if (t.side_effect) out << " [side effect]";
         out << "\n";
         std::size_t w = 4;
-        for (const auto& s : t.slots) w = std::max(w, s.name.size());
-        for (const auto& p : t.params) w = std::max(w, p.name.size());
+        for (const auto& s : t.slots)
+            w = std::max(w, s.name.size());
+        for (const auto& p : t.params)
+            w = std::max(w, p.name.size());
         for (const auto& s : t.slots) {
             out << "  " << (s.dir == graph::SlotDir::Input ? "in   " : "out  ") << s.name
                 << std::string(w - s.name.size() + 2, ' ') << describe_slot(s);

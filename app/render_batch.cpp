@@ -26,7 +26,7 @@ void replace_all(std::string& s, const std::string& what, const std::string& wit
         s.replace(pos, what.size(), with);
 }
 
-} // namespace
+}  // namespace
 
 std::vector<BatchEntry> collect_batch(const std::vector<std::string>& scenes,
                                       const std::optional<std::string>& list) {
@@ -104,7 +104,7 @@ std::vector<std::filesystem::path> batch_outputs(const std::vector<BatchEntry>& 
     } else if (!out) {
         pattern = "out/{name}.png";
     } else if (!is_png_name(*out)) {
-        pattern = (std::filesystem::path(*out) / "{name}.png").string(); // a folder
+        pattern = (std::filesystem::path(*out) / "{name}.png").string();  // a folder
     } else if (!has_placeholder(*out)) {
         throw input_error("--out " + *out + ": " + std::to_string(entries.size()) +
                           " models would overwrite one file; give a folder or a pattern with "
@@ -127,4 +127,4 @@ std::vector<std::filesystem::path> batch_outputs(const std::vector<BatchEntry>& 
     return paths;
 }
 
-} // namespace facet::app
+}  // namespace facet::app

@@ -12,8 +12,8 @@
 namespace facet::app {
 
 struct BatchEntry {
-    std::string path;   // the model as the loader gets it ("" = the built-in scene)
-    std::string origin; // where it was named, for messages: "--scene #2", "models.txt:4"
+    std::string path;    // the model as the loader gets it ("" = the built-in scene)
+    std::string origin;  // where it was named, for messages: "--scene #2", "models.txt:4"
 };
 
 // The --scene values, then the --scene-list entries, in order; no --scene and no list: the
@@ -36,4 +36,4 @@ std::vector<std::filesystem::path> batch_outputs(const std::vector<BatchEntry>& 
 std::string expand_pattern(const std::string& pattern, const BatchEntry& entry, std::size_t index);
 bool has_placeholder(const std::string& pattern);
 
-} // namespace facet::app
+}  // namespace facet::app

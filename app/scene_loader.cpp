@@ -23,8 +23,10 @@ Scene load_scene(const SceneSetup& setup) {
         options.flip_v = setup.flip_v;
         options.allow_unsupported = setup.allow_unsupported;
         try {
-            for (const auto& m : setup.maps) add_map_override(options, m.slot + "=" + m.path);
-            for (const auto& c : setup.color_spaces) add_color_space(options, c);
+            for (const auto& m : setup.maps)
+                add_map_override(options, m.slot + "=" + m.path);
+            for (const auto& c : setup.color_spaces)
+                add_color_space(options, c);
             scene = import_scene(setup.path, options);
         } catch (const SceneError& e) {
             throw input_error(std::string("cannot load scene: ") + e.what());
@@ -34,20 +36,26 @@ Scene load_scene(const SceneSetup& setup) {
         scene.variant = scene.find_variant(setup.variant);
         if (scene.variant < 0) {
             std::string known;
-            for (const auto& v : scene.variants) known += (known.empty() ? "" : ", ") + v.name;
-            throw input_error("--variant " + setup.variant + ": " +
-                              (setup.path.empty() ? std::string("the built-in scene") : setup.path) +
-                              (known.empty() ? " has no material variants (KHR_materials_variants)"
-                                             : " has no variant '" + setup.variant + "'; its variants: " + known));
+            for (const auto& v : scene.variants)
+                known += (known.empty() ? "" : ", ") + v.name;
+            throw input_error(
+                "--variant " + setup.variant + ": " +
+                (setup.path.empty() ? std::string("the built-in scene") : setup.path) +
+                (known.empty()
+                     ? " has no material variants (KHR_materials_variants)"
+                     : " has no variant '" + setup.variant + "'; its variants: " + known));
         }
     }
     if (setup.replaces_lights()) {
         scene.lights.clear();
         scene.uses_default_lights = false;
         for (const auto& l : setup.lights)
-            scene.lights.push_back(light_from_angles(l.azimuth_deg, l.elevation_deg, l.lux, l.color));
-        for (const auto& l : setup.point_spot_lights) scene.lights.push_back(l);
-        for (std::size_t i = 0; i < scene.lights.size(); ++i) scene.lights[i].name = "light " + std::to_string(i);
+            scene.lights.push_back(
+                light_from_angles(l.azimuth_deg, l.elevation_deg, l.lux, l.color));
+        for (const auto& l : setup.point_spot_lights)
+            scene.lights.push_back(l);
+        for (std::size_t i = 0; i < scene.lights.size(); ++i)
+            scene.lights[i].name = "light " + std::to_string(i);
     }
     if (setup.shadow_cascades)
         for (Light& l : scene.lights)

@@ -11,15 +11,16 @@
 namespace facet::app {
 
 const std::vector<std::string>& map_slots() {
-    static const std::vector<std::string> slots = {"albedo", "normal",   "metallic",
-                                                   "roughness", "ao", "emissive",
-                                                   "metallic_roughness"};
+    static const std::vector<std::string> slots = {
+        "albedo", "normal", "metallic", "roughness", "ao", "emissive", "metallic_roughness"};
     return slots;
 }
 
 void add_scene_options(std::vector<OptionSpec>& o) {
-    o.push_back({"--scene", "PATH", "model to render (glTF, GLB, OBJ, FBX, ...); default: the built-in scene"});
-    o.push_back({"--camera", "N", "use the file's camera N (0 = first) instead of the orbit camera"});
+    o.push_back({"--scene", "PATH",
+                 "model to render (glTF, GLB, OBJ, FBX, ...); default: the built-in scene"});
+    o.push_back(
+        {"--camera", "N", "use the file's camera N (0 = first) instead of the orbit camera"});
     o.push_back({"--orbit", "YAW,PITCH[,DIST]",
                  "orbit camera: yaw and pitch in degrees; without DIST the closest view where the "
                  "model fits the image (7.5 % margins), DIST in bounding-sphere radii"});
@@ -47,8 +48,10 @@ void add_scene_options(std::vector<OptionSpec>& o) {
                  "roughness, ao, emissive, metallic_roughness",
                  true});
     o.push_back({"--color-space", "SLOT=auto|linear|srgb",
-                 "force how a map slot's textures are decoded (auto: sRGB for albedo/emissive)", true});
-    o.push_back({"--flip-v", "", "flip texture V coordinates (models whose maps look upside down)"});
+                 "force how a map slot's textures are decoded (auto: sRGB for albedo/emissive)",
+                 true});
+    o.push_back(
+        {"--flip-v", "", "flip texture V coordinates (models whose maps look upside down)"});
     o.push_back({"--allow-unsupported", "",
                  "load a glTF whose extensionsRequired names an extension Facet does not support "
                  "(exit 2 otherwise); it renders without it, with a warning"});
@@ -67,7 +70,8 @@ void add_scene_options(std::vector<OptionSpec>& o) {
 
 void add_pipeline_options(std::vector<OptionSpec>& o, bool pipeline_flag) {
     if (pipeline_flag)
-        o.push_back({"--pipeline", "PATH", "pipeline JSON; default: pipelines/forward.json of the Facet root"});
+        o.push_back({"--pipeline", "PATH",
+                     "pipeline JSON; default: pipelines/forward.json of the Facet root"});
     o.push_back({"--set", "PASS.PARAM=VALUE",
                  "set a pass parameter without editing the file (numbers, true/false, enum names, "
                  "vectors as 0,0,0)",
@@ -87,7 +91,8 @@ void check_map_slot(const std::string& slot, const std::string& context) {
     std::string msg = context + ": unknown map slot '" + slot + "'";
     if (auto c = closest(slot, map_slots()); !c.empty()) msg += " (did you mean '" + c + "'?)";
     msg += "; slots:";
-    for (const auto& s : map_slots()) msg += " " + s;
+    for (const auto& s : map_slots())
+        msg += " " + s;
     throw input_error(msg);
 }
 }  // namespace
@@ -100,7 +105,8 @@ SceneSetup scene_setup_from(const ParsedArgs& args) {
     if (auto o = args.get("--orbit")) s.orbit = parse_orbit(*o, "--orbit");
     if (s.camera && s.orbit)
         throw input_error("--camera and --orbit both choose the camera: give one of them");
-    for (const auto& l : args.all("--light")) s.lights.push_back(parse_light(l, "--light"));
+    for (const auto& l : args.all("--light"))
+        s.lights.push_back(parse_light(l, "--light"));
     for (const auto& l : args.all("--point-light"))
         s.point_spot_lights.push_back(parse_point_light(l, "--point-light"));
     for (const auto& l : args.all("--spot-light"))
@@ -133,13 +139,15 @@ PipelineSetup pipeline_setup_from(const ParsedArgs& args) {
     if (auto env = args.get("--env")) {
         if (env->empty())
             throw input_error("--env: empty value; give FILE.hdr, 'sky', 'neutral' or 'none'");
-        if (*env == kNoEnv) p.env_off = true;
-        else p.env = *env;
+        if (*env == kNoEnv)
+            p.env_off = true;
+        else
+            p.env = *env;
     }
     p.pipeline_given = args.has("--pipeline");
     p.no_cache = args.has("--no-cache");
-    p.path = args.get_or("--pipeline", (p.env ? default_ibl_pipeline_path()
-                                              : default_pipeline_path()).string());
+    p.path = args.get_or("--pipeline",
+                         (p.env ? default_ibl_pipeline_path() : default_pipeline_path()).string());
     if (p.path.empty()) throw input_error("--pipeline: empty path");
     p.sets = args.all("--set");
     p.disables = args.all("--disable");

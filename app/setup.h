@@ -17,20 +17,21 @@ struct MapArg {
 };
 
 struct SceneSetup {
-    std::string path;                 // "" = the built-in scene
-    std::optional<int> camera;        // index into the file's cameras (0 = first)
-    std::optional<OrbitArg> orbit;    // orbit camera around the bounds
-    std::vector<LightArg> lights;     // --light (directional)
+    std::string path;                      // "" = the built-in scene
+    std::optional<int> camera;             // index into the file's cameras (0 = first)
+    std::optional<OrbitArg> orbit;         // orbit camera around the bounds
+    std::vector<LightArg> lights;          // --light (directional)
     std::vector<Light> point_spot_lights;  // --point-light, then --spot-light
     // Any command-line light replaces all of the scene's lights (--light, then the others).
     bool replaces_lights() const { return !lights.empty() || !point_spot_lights.empty(); }
-    std::optional<int> shadow_cascades; // --shadow-cascades: every directional light's cascades
-    std::vector<MapArg> maps;         // overrides of material maps (every material)
+    std::optional<int> shadow_cascades;     // --shadow-cascades: every directional light's cascades
+    std::vector<MapArg> maps;               // overrides of material maps (every material)
     std::vector<std::string> color_spaces;  // "SLOT=auto|linear|srgb"
     bool flip_v = false;
-    bool allow_unsupported = false;   // --allow-unsupported: load files requiring unsupported extensions
-    std::string variant;              // --variant: a KHR_materials_variants name ("" = the defaults)
-    std::string env;                  // --env as given (the pipeline applies it: PipelineSetup)
+    bool allow_unsupported =
+        false;            // --allow-unsupported: load files requiring unsupported extensions
+    std::string variant;  // --variant: a KHR_materials_variants name ("" = the defaults)
+    std::string env;      // --env as given (the pipeline applies it: PipelineSetup)
 };
 
 struct PipelineSetup {
@@ -45,7 +46,7 @@ struct PipelineSetup {
     std::optional<std::string> env;
     bool env_off = false;         // --env none: no environment, not even the default
     bool pipeline_given = false;  // --pipeline was given (the default environment stays out)
-    bool no_cache = false;  // --no-cache: every IBL product is recomputed (and re-cached)
+    bool no_cache = false;        // --no-cache: every IBL product is recomputed (and re-cached)
 };
 
 // The map slots that --map accepts, in display order (aliases such as basecolor also work).

@@ -35,7 +35,6 @@
 #include "core/build_paths.h"
 #include "graph/compiler.h"
 #include "passes/registry.h"
-#include "passes/registry.h"
 #include "tests/graph/synthetic.h"
 #include "tests/graph/test_registry.h"
 
@@ -219,7 +218,9 @@ int main(int argc, char** argv) {
     const PassRegistry& real = facet::passes::builtin_registry();
     CompileOptions options;
     options.screen = {1920, 1080};
-    options.with_set("shadow_lights", 4).with_set("transmissive_scene", 0).with_set("sheen_scene", 0);
+    options.with_set("shadow_lights", 4)
+        .with_set("transmissive_scene", 0)
+        .with_set("sheen_scene", 0);
 
     std::vector<Case> cases;
     const auto add = [&](std::string name, std::string reg_name, std::string json,

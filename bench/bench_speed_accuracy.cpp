@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
         return facet::app::cmd_bench(args, std::cout, std::cerr);
     } catch (const facet::app::CliError& e) {
         std::cerr << "bench_speed_accuracy: " << e.what() << "\n";
-        for (const auto& d : e.details) std::cerr << d << "\n";
+        for (const auto& d : e.details)
+            std::cerr << d << "\n";
         return e.exit_code;
     }
 }

@@ -19,8 +19,12 @@ Level initial_level() {
 std::atomic<Level> g_level{initial_level()};
 }  // namespace
 
-Level level() { return g_level.load(); }
-void set_level(Level l) { g_level = l; }
+Level level() {
+    return g_level.load();
+}
+void set_level(Level l) {
+    g_level = l;
+}
 
 void write(Level l, const std::string& message) {
     static const char* const prefix[] = {"debug: ", "", "warning: ", "error: ", ""};

@@ -13,7 +13,9 @@ void set_level(Level l);
 void write(Level l, const std::string& message);
 
 namespace detail {
-inline void format_to(std::ostringstream& out, std::string_view fmt) { out << fmt; }
+inline void format_to(std::ostringstream& out, std::string_view fmt) {
+    out << fmt;
+}
 template <typename T, typename... Rest>
 void format_to(std::ostringstream& out, std::string_view fmt, const T& first, const Rest&... rest) {
     const auto pos = fmt.find("{}");
@@ -27,27 +29,22 @@ void format_to(std::ostringstream& out, std::string_view fmt, const T& first, co
 }  // namespace detail
 
 // format("{} of {}", 1, 2) == "1 of 2"
-template <typename... Args>
-std::string format(std::string_view fmt, const Args&... args) {
+template <typename... Args> std::string format(std::string_view fmt, const Args&... args) {
     std::ostringstream out;
     detail::format_to(out, fmt, args...);
     return out.str();
 }
 
-template <typename... Args>
-void debug(std::string_view fmt, const Args&... a) {
+template <typename... Args> void debug(std::string_view fmt, const Args&... a) {
     if (level() <= Level::Debug) write(Level::Debug, format(fmt, a...));
 }
-template <typename... Args>
-void info(std::string_view fmt, const Args&... a) {
+template <typename... Args> void info(std::string_view fmt, const Args&... a) {
     if (level() <= Level::Info) write(Level::Info, format(fmt, a...));
 }
-template <typename... Args>
-void warn(std::string_view fmt, const Args&... a) {
+template <typename... Args> void warn(std::string_view fmt, const Args&... a) {
     if (level() <= Level::Warn) write(Level::Warn, format(fmt, a...));
 }
-template <typename... Args>
-void error(std::string_view fmt, const Args&... a) {
+template <typename... Args> void error(std::string_view fmt, const Args&... a) {
     if (level() <= Level::Error) write(Level::Error, format(fmt, a...));
 }
 

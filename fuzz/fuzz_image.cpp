@@ -31,8 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::span<const std::uint8_t> bytes(data + 1, size - 1);
 
     int w = 0, h = 0, c = 0;
-    if (!bytes.empty() &&
-        stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &c) &&
+    if (!bytes.empty() && stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &c) &&
         (long long)w * h > kMaxFuzzPixels)
         return 0;
 

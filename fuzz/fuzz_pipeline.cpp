@@ -35,8 +35,10 @@ std::string split_edits(const std::string& input, std::vector<Edit>& edits) {
         std::size_t end = input.find('\n', pos);
         if (end == std::string::npos) end = input.size();
         const std::string line = input.substr(pos, end - pos);
-        if (line.rfind("@set ", 0) == 0) edits.push_back({false, line.substr(5)});
-        else if (line.rfind("@disable ", 0) == 0) edits.push_back({true, line.substr(9)});
+        if (line.rfind("@set ", 0) == 0)
+            edits.push_back({false, line.substr(5)});
+        else if (line.rfind("@disable ", 0) == 0)
+            edits.push_back({true, line.substr(9)});
         pos = end < input.size() ? end + 1 : end;
     }
     return input.substr(pos);
@@ -82,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const Extent kScreens[] = {{1280, 720}, {1, 1}, {16384, 16384}, {3, 5000}};
     options.screen = kScreens[k % 4];
     options.with_set("shadow_lights", int(k % 5))
-        .with_set("transmissive_scene", int(k % 2)); // 0..4
+        .with_set("transmissive_scene", int(k % 2));  // 0..4
     options.with_set("point_shadow_lights", int(k / 5 % 3));
     options.cull = k != 5;
     options.alias = k != 6;

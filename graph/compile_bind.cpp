@@ -290,8 +290,9 @@ bool check_limits(CompileState& s) {
     }
     for (const auto& [name, count] : o.repeat_sets) {
         if (count > kMaxSetElements) {
-            s.sink.add(Msg::TooManyLights, "", 0, 0,
-                       {cat("\"", name, "\""), std::to_string(count), std::to_string(kMaxSetElements)});
+            s.sink.add(
+                Msg::TooManyLights, "", 0, 0,
+                {cat("\"", name, "\""), std::to_string(count), std::to_string(kMaxSetElements)});
             return false;
         }
         s.sets[name] = std::max(0, count);
@@ -332,10 +333,12 @@ void check_passes(CompileState& s) {
             std::vector<std::string> names;
             for (const auto& [name, count] : s.sets)
                 names.push_back(name);
-            std::string known = names.empty() ? std::string("none") : cat("\"", names.front(), "\"");
+            std::string known =
+                names.empty() ? std::string("none") : cat("\"", names.front(), "\"");
             for (std::size_t k = 1; k < names.size(); ++k)
                 known = cat(known, ", \"", names[k], "\"");
-            s.sink.add(Msg::BadRepeat, p.repeat_loc, {p.repeat, known}, did_you_mean(p.repeat, names));
+            s.sink.add(Msg::BadRepeat, p.repeat_loc, {p.repeat, known},
+                       did_you_mean(p.repeat, names));
             repeat_ok = false;
         }
         info.refs.assign(info.type->slots.size(), nullptr);
@@ -379,10 +382,9 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
         // at the start of the frame (nobody writes it this frame; the executor copies it).
         const auto d = s.decls.find(ref.resource);
         if (d == s.decls.end() || !d->second->history || d->second->imported) {
-            s.sink.add(Msg::PrevOfNonHistory, ref.loc,
-                       {s.label(inst.desc), ref.resource},
-                       cat("declare it: \"resources\": {\"", ref.resource,
-                           "\": {\"history\": true}}"));
+            s.sink.add(
+                Msg::PrevOfNonHistory, ref.loc, {s.label(inst.desc), ref.resource},
+                cat("declare it: \"resources\": {\"", ref.resource, "\": {\"history\": true}}"));
             b.fallback = true;
             return;
         }
@@ -444,9 +446,8 @@ void bind_input(CompileState& s, Instance& inst, Bind& b, std::string_view key_v
                 if (const auto it = s.logical_index.find(name); it != s.logical_index.end())
                     s.elem_logical.push_back(it->second);
                 else
-                    never_written(cat("no pass writes level ", std::to_string(k), " of '", key,
-                                      "'"),
-                                  name);
+                    never_written(
+                        cat("no pass writes level ", std::to_string(k), " of '", key, "'"), name);
             }
             b.count = int(s.elem_logical.size()) - b.first;
             b.fallback = b.count == 0;
@@ -545,10 +546,9 @@ bool expand(CompileState& s) {
                     int first = 0, last = 0;
                     if (ref_levels(s, *b.ref, levels, first, last)) {
                         for (int l = first; l <= last; ++l)
-                            s.elem_logical.push_back(levels > 1
-                                                         ? s.level_logical(b.ref->resource, l)
-                                                         : s.logical(b.ref->resource,
-                                                                     b.ref->resource));
+                            s.elem_logical.push_back(
+                                levels > 1 ? s.level_logical(b.ref->resource, l)
+                                           : s.logical(b.ref->resource, b.ref->resource));
                         b.count = last - first + 1;
                     }
                 } else if (b.ref) {

@@ -327,8 +327,7 @@ void check_output(CompileState& s) {
         return;
     }
     if (s.enabled_writers.count(out)) {
-        s.sink.add(Msg::UnknownOutput, s.desc.output_loc, {out},
-                   s.empty_repeat_hint(out));
+        s.sink.add(Msg::UnknownOutput, s.desc.output_loc, {out}, s.empty_repeat_hint(out));
     } else if (const auto d = s.disabled_writers.find(out); d != s.disabled_writers.end()) {
         s.sink.add(Msg::DisabledOutput, s.desc.output_loc,
                    {out, s.desc.passes[std::size_t(d->second)].name});

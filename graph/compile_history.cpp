@@ -15,7 +15,7 @@ SourceLoc history_loc(const ResourceDecl& d) {
     return loc;
 }
 
-} // namespace
+}  // namespace
 
 void check_history(CompileState& s) {
     for (const ResourceDecl& d : s.desc.resources) {
@@ -61,4 +61,4 @@ void describe_history(CompileState& s) {
     }
 }
 
-} // namespace facet::graph::detail
+}  // namespace facet::graph::detail

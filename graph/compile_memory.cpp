@@ -100,8 +100,8 @@ std::vector<std::vector<int>> array_groups(const CompiledGraph& g) {
         std::vector<int> group;
         bool same = true;
         for (const auto& [instance, r] : elems) {
-            if (!group.empty() && !(g.resources[std::size_t(r)].desc ==
-                                    g.resources[std::size_t(group.front())].desc))
+            if (!group.empty() &&
+                !(g.resources[std::size_t(r)].desc == g.resources[std::size_t(group.front())].desc))
                 same = false;
             if (std::find(group.begin(), group.end(), r) == group.end()) group.push_back(r);
         }

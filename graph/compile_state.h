@@ -220,7 +220,7 @@ Vec<int> order_instances(CompileState& s, const Vec<char>* keep, bool report);
 Vec<char> cull(CompileState& s);
 CompiledGraph build_graph(CompileState& s, const Vec<int>& order);
 
-std::string slot_ref_text(const SlotRef& r);  // "hdr", "shadow_map[]"
+std::string slot_ref_text(const SlotRef& r);               // "hdr", "shadow_map[]"
 std::string level_name(std::string_view base, int level);  // "bloom.mip[2]"
 
 }  // namespace facet::graph::detail

@@ -14,7 +14,8 @@
 namespace facet::graph {
 
 enum class ParamType { Bool, Int, Float, Enum, Vec3, Color, String };
-std::string_view param_type_name(ParamType t);  // "bool", "int", "float", "enum", "vec3", "color", "string"
+std::string_view
+param_type_name(ParamType t);  // "bool", "int", "float", "enum", "vec3", "color", "string"
 
 // bool, int, float, enum/string, vec3/color.
 using ParamValue = std::variant<bool, int, float, std::string, glm::vec3>;
@@ -23,8 +24,8 @@ struct ParamDecl {
     std::string name;
     ParamType type = ParamType::Float;
     ParamValue default_value;
-    std::optional<double> min, max;   // Int and Float (inclusive); Vec3/Color per component
-    std::vector<std::string> choices; // Enum
+    std::optional<double> min, max;    // Int and Float (inclusive); Vec3/Color per component
+    std::vector<std::string> choices;  // Enum
     std::string help;
 };
 
@@ -41,7 +42,8 @@ public:
     using Map = std::map<std::string, ParamValue>;
     ParamSet() = default;
     ParamSet(const ParamSet& o) : entries_(o.entries_) {}
-    ParamSet(ParamSet&& o) noexcept : entries_(std::move(o.entries_)), map_(o.map_.exchange(nullptr)) {}
+    ParamSet(ParamSet&& o) noexcept
+        : entries_(std::move(o.entries_)), map_(o.map_.exchange(nullptr)) {}
     ParamSet& operator=(const ParamSet& o);
     ParamSet& operator=(ParamSet&& o) noexcept;
     ~ParamSet();
@@ -54,7 +56,9 @@ public:
     bool get_bool(const std::string& name) const { return std::get<bool>(get(name)); }
     int get_int(const std::string& name) const { return std::get<int>(get(name)); }
     float get_float(const std::string& name) const { return std::get<float>(get(name)); }
-    const std::string& get_enum(const std::string& name) const { return std::get<std::string>(get(name)); }
+    const std::string& get_enum(const std::string& name) const {
+        return std::get<std::string>(get(name));
+    }
     const std::string& get_string(const std::string& name) const { return get_enum(name); }
     glm::vec3 get_vec3(const std::string& name) const { return std::get<glm::vec3>(get(name)); }
     const Map& values() const;

@@ -22,7 +22,8 @@ namespace facet::graph {
 // A realized resource as a pass sees it.
 struct TextureView {
     GLuint texture = 0;
-    GLenum target = 0;  // GL_TEXTURE_2D, GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP
+    GLenum target =
+        0;  // GL_TEXTURE_2D, GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP
     ResolvedDesc desc;  // the resource's own description (one element of an array)
     int resource = -1;  // index into CompiledGraph::resources
     // An array element: its first layer in `texture` (GL_TEXTURE_2D_ARRAY or
@@ -42,7 +43,7 @@ struct ShadowView {
     // World → light clip space ([-1,1]^3): orthographic (directional), perspective (spot); unused
     // for a point light's cube.
     glm::mat4 light_view_proj{1.0f};
-    glm::vec3 light_dir{0, -1, 0};    // direction the light travels
+    glm::vec3 light_dir{0, -1, 0};  // direction the light travels
     // World size of one texel; for spot and point maps (`perspective`) at unit distance from
     // the light (the receiver scales it by its distance).
     float texel_world = 0.0f;

@@ -7,9 +7,12 @@ namespace facet::graph {
 
 std::string_view slot_access_name(SlotAccess a) {
     switch (a) {
-    case SlotAccess::Sampled: return "sampled";
-    case SlotAccess::Attachment: return "attachment";
-    case SlotAccess::Written: return "written";
+    case SlotAccess::Sampled:
+        return "sampled";
+    case SlotAccess::Attachment:
+        return "attachment";
+    case SlotAccess::Written:
+        return "written";
     }
     return "?";
 }
@@ -63,7 +66,8 @@ std::map<std::string, int, std::less<>> PassRegistry::set_sizes(const Scene* sce
 
 std::vector<std::string> PassRegistry::names() const {
     std::vector<std::string> n;
-    for (const auto& t : types_) n.push_back(t.name);
+    for (const auto& t : types_)
+        n.push_back(t.name);
     std::sort(n.begin(), n.end());
     return n;
 }

@@ -64,7 +64,8 @@ struct SlotDecl {
     // while samples are the file's choice within `samples` (SampleReq; E020 when violated).
     // True: default_desc only fills in what the file leaves out.
     bool desc_overridable = false;
-    // Outputs written to persistent resources (precomputed data): never aliased, kept across frames.
+    // Outputs written to persistent resources (precomputed data): never aliased, kept across
+    // frames.
     bool persistent = false;
     std::string help;
 };

@@ -284,8 +284,9 @@ public:
             wrong_type(pointer, "resource '" + name + "'", "an object", v);
             return;
         }
-        check_keys(v, pointer, "resource '" + name + "'",
-                   {"format", "size", "samples", "layers", "mips", "persistent", "imported", "history"});
+        check_keys(
+            v, pointer, "resource '" + name + "'",
+            {"format", "size", "samples", "layers", "mips", "persistent", "imported", "history"});
         ResourceDecl r;
         r.name = name;
         r.loc = loc(pointer);
@@ -339,8 +340,8 @@ public:
             std::string ref = value.get<std::string>();
             SlotRef r;
             constexpr std::string_view kPrev = ".prev";
-            if (ref.size() > kPrev.size() && ref.compare(ref.size() - kPrev.size(), kPrev.size(),
-                                                         kPrev) == 0) {
+            if (ref.size() > kPrev.size() &&
+                ref.compare(ref.size() - kPrev.size(), kPrev.size(), kPrev) == 0) {
                 r.previous = true;
                 ref.resize(ref.size() - kPrev.size());
             }
@@ -536,10 +537,9 @@ ojson size_json(const SizeSpec& s) {
 std::string ref_text(const SlotRef& r) {
     std::string s = r.array ? r.resource + "[]" : r.resource;
     if (r.has_levels())
-        s += r.level_first == r.level_last
-                 ? ".mip[" + std::to_string(r.level_first) + "]"
-                 : ".mip[" + std::to_string(r.level_first) + ".." + std::to_string(r.level_last) +
-                       "]";
+        s += r.level_first == r.level_last ? ".mip[" + std::to_string(r.level_first) + "]"
+                                           : ".mip[" + std::to_string(r.level_first) + ".." +
+                                                 std::to_string(r.level_last) + "]";
     if (r.previous) s += ".prev";
     return s;
 }

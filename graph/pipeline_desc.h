@@ -39,7 +39,7 @@ struct ResourceDecl {
 struct SlotRef {
     // The name without brackets: the file's "shadow_map[]" is resource "shadow_map", array true.
     std::string resource;
-    bool array = false;    // written with a trailing []
+    bool array = false;  // written with a trailing []
     SourceLoc loc;
     // Mip levels named with ".mip[k]" or ".mip[a..b]" (inclusive); -1: the whole resource
     // (every level). "bloom.mip[2]" is resource "bloom", levels 2..2. Last, so that a positional
@@ -60,7 +60,7 @@ struct PassDesc {
     std::string type;
     bool enabled = true;
     bool side_effect = false;
-    std::string repeat;  // "" or "shadow_lights"
+    std::string repeat;                              // "" or "shadow_lights"
     std::map<std::string, SlotRef> inputs, outputs;  // slot → resource
     std::map<std::string, ParamEntry> params;
     SourceLoc loc, type_loc, name_loc, repeat_loc;
@@ -86,7 +86,8 @@ inline constexpr std::size_t kMaxResources = 40000;  // described under "resourc
 std::optional<PipelineDesc> parse_pipeline(const std::string& text, const std::string& file,
                                            std::vector<Diagnostic>& diagnostics);
 // Reads and parses a file (unreadable file → diagnostic).
-std::optional<PipelineDesc> load_pipeline(const std::string& path, std::vector<Diagnostic>& diagnostics);
+std::optional<PipelineDesc> load_pipeline(const std::string& path,
+                                          std::vector<Diagnostic>& diagnostics);
 // Back to JSON (the viewer's Save button); parse(to_json(d)) == d.
 nlohmann::json to_json(const PipelineDesc& desc);
 // The same as pretty text in the file's key order (pipeline, description, resources, passes,

@@ -109,12 +109,12 @@ std::string physical_text(const CompiledGraph& g, const CompiledResource& r) {
     if (r.level >= 0)
         level = cat(" mip ", std::to_string(r.level), "/",
                     std::to_string(g.physical[std::size_t(r.physical)].desc.mips));
-    return cat("#", std::to_string(r.physical), r.layer >= 0 ? cat(" layer ", std::to_string(r.layer)) : "",
-               level,
-               r.previous        ? " (history: previous frame)"
-               : r.history >= 0  ? " (history)"
-               : r.persistent    ? " (persistent)"
-                                 : "");
+    return cat("#", std::to_string(r.physical),
+               r.layer >= 0 ? cat(" layer ", std::to_string(r.layer)) : "", level,
+               r.previous       ? " (history: previous frame)"
+               : r.history >= 0 ? " (history)"
+               : r.persistent   ? " (persistent)"
+                                : "");
 }
 
 }  // namespace
@@ -132,9 +132,8 @@ std::string plan_to_text(const CompiledGraph& g) {
     s +=
         cat("pipeline '", g.pipeline_name, "'", g.file.empty() ? "" : cat(" (", g.file, ")"), "\n");
     s += cat("screen ", std::to_string(g.options.screen.width), "x",
-             std::to_string(g.options.screen.height), ", sets ", sets_text(g.options),
-             "; cull ", g.options.cull ? "on" : "off", ", alias ",
-             g.options.alias ? "on" : "off", ", poison ",
+             std::to_string(g.options.screen.height), ", sets ", sets_text(g.options), "; cull ",
+             g.options.cull ? "on" : "off", ", alias ", g.options.alias ? "on" : "off", ", poison ",
              g.options.poison_transients ? "on" : "off", "\n\n");
 
     s += cat("order (", std::to_string(g.passes.size()), " passes):\n");

@@ -35,11 +35,11 @@ struct CompiledPass {
     std::string base_name;  // "shadow"
     std::string type_name;  // "ShadowDepth"
     const PassType* type = nullptr;
-    int instance = -1;     // index within a repeat, -1 if not repeated
-    std::string repeat;    // the set a repeated pass runs over ("" if not repeated); the host's
-                           // element for this instance is PassContext::element()
+    int instance = -1;   // index within a repeat, -1 if not repeated
+    std::string repeat;  // the set a repeated pass runs over ("" if not repeated); the host's
+                         // element for this instance is PassContext::element()
     const RepeatSet* repeat_set = nullptr;  // its registration, when the registry has one
-    int file_index = 0;    // position of its pass in the file
+    int file_index = 0;                     // position of its pass in the file
     ParamSet params;
     bool side_effect = false;
     std::vector<SlotBinding> inputs, outputs;
@@ -103,8 +103,8 @@ struct CompileOptions {
         repeat_sets[std::move(name)] = count;
         return *this;
     }
-    bool cull = true;       // debug switch: false keeps every enabled pass
-    bool alias = true;      // debug switch: false gives every transient its own texture
+    bool cull = true;                // debug switch: false keeps every enabled pass
+    bool alias = true;               // debug switch: false gives every transient its own texture
     bool poison_transients = false;  // executor fills transients with NaN/magenta on acquire
 };
 
@@ -115,7 +115,7 @@ struct CompiledGraph {
     std::vector<CulledPass> culled;
     std::vector<CompiledResource> resources;
     std::vector<PhysicalTexture> physical;
-    int output = -1;  // resource index of the pipeline's output
+    int output = -1;                    // resource index of the pipeline's output
     std::uint64_t bytes_aliased = 0;    // transient bytes with the memory plan
     std::uint64_t bytes_unaliased = 0;  // transient bytes if each resource had its own texture
     std::uint64_t bytes_persistent = 0;

@@ -61,9 +61,12 @@ std::string registry_to_markdown(const PassRegistry& registry) {
     std::string s;
     if (!registry.sets().empty()) {
         // The sets a pass may "repeat" over: the host's, not the graph's.
-        s += "### Repeat sets\n\nA pass with `\"repeat\": \"SET\"` runs once per element of the set (its "
-             "`name[]` outputs become the layers of one array texture).\n\n| set | elements |\n|---|---|\n";
-        for (const auto& set : registry.sets()) s += cat("| ", code(set.name), " | ", cell(set.help), " |\n");
+        s += "### Repeat sets\n\nA pass with `\"repeat\": \"SET\"` runs once per element of the "
+             "set (its "
+             "`name[]` outputs become the layers of one array texture).\n\n| set | elements "
+             "|\n|---|---|\n";
+        for (const auto& set : registry.sets())
+            s += cat("| ", code(set.name), " | ", cell(set.help), " |\n");
         s += "\n";
     }
     for (const PassType* t : types) {
@@ -88,9 +91,9 @@ std::string registry_to_markdown(const PassRegistry& registry) {
                     extra = cat(init_name(sl.init), sl.persistent ? ", persistent" : "");
                 s += cat("| ", code(sl.name), " | ", in ? "input" : "output", " | ",
                          sl.kind == SlotKind::Depth ? "depth" : "colour", " | ",
-                         slot_access_name(sl.access), " | ",
-                         samples_name(sl.samples), " | ", sl.required ? "yes" : "no", " | ",
-                         sl.array ? "yes" : "no", " | ", cell(extra), " | ", cell(sl.help), " |\n");
+                         slot_access_name(sl.access), " | ", samples_name(sl.samples), " | ",
+                         sl.required ? "yes" : "no", " | ", sl.array ? "yes" : "no", " | ",
+                         cell(extra), " | ", cell(sl.help), " |\n");
             }
             s += "\n";
         }
@@ -99,13 +102,17 @@ std::string registry_to_markdown(const PassRegistry& registry) {
             for (const auto& sc : t->scratch) {
                 const std::string size =
                     sc.width > 0 ? cat(std::to_string(sc.width), "x", std::to_string(sc.height))
-                                 : cat(sc.scale == 1.0 ? std::string() : cat(format_value(ParamValue(float(sc.scale))), " × "),
-                                       sc.relative_to.empty() ? "the screen" : cat("`", sc.relative_to, "`"));
-                const std::string when = cat(sc.unless_bound.empty() ? std::string("always")
-                                                                     : cat("`", sc.unless_bound, "` unbound"),
-                                             sc.attach ? ", attached" : "");
-                s += cat("| ", code(sc.name), " | ", format_name(sc.format), " | ", cell(size), " | ",
-                         cell(when), " | ", cell(sc.help), " |\n");
+                                 : cat(sc.scale == 1.0
+                                           ? std::string()
+                                           : cat(format_value(ParamValue(float(sc.scale))), " × "),
+                                       sc.relative_to.empty() ? "the screen"
+                                                              : cat("`", sc.relative_to, "`"));
+                const std::string when =
+                    cat(sc.unless_bound.empty() ? std::string("always")
+                                                : cat("`", sc.unless_bound, "` unbound"),
+                        sc.attach ? ", attached" : "");
+                s += cat("| ", code(sc.name), " | ", format_name(sc.format), " | ", cell(size),
+                         " | ", cell(when), " | ", cell(sc.help), " |\n");
             }
             s += "\n";
         }

@@ -29,7 +29,9 @@ const FormatInfo& info(Format f) {
 }
 }  // namespace
 
-std::string_view format_name(Format f) { return info(f).name; }
+std::string_view format_name(Format f) {
+    return info(f).name;
+}
 std::optional<Format> parse_format(std::string_view name) {
     for (const auto& i : kFormats)
         if (i.name == name) return i.format;
@@ -38,18 +40,26 @@ std::optional<Format> parse_format(std::string_view name) {
 const std::vector<Format>& all_formats() {
     static const std::vector<Format> formats = [] {
         std::vector<Format> v;
-        for (const auto& i : kFormats) v.push_back(i.format);
+        for (const auto& i : kFormats)
+            v.push_back(i.format);
         return v;
     }();
     return formats;
 }
-bool is_depth(Format f) { return info(f).depth; }
-bool is_float(Format f) { return info(f).floating; }
-int bytes_per_pixel(Format f) { return info(f).bytes; }
+bool is_depth(Format f) {
+    return info(f).depth;
+}
+bool is_float(Format f) {
+    return info(f).floating;
+}
+int bytes_per_pixel(Format f) {
+    return info(f).bytes;
+}
 
 int full_mip_count(int width, int height) {
     int n = 1;
-    for (int m = std::max(width, height); m > 1; m >>= 1) ++n;
+    for (int m = std::max(width, height); m > 1; m >>= 1)
+        ++n;
     return n;
 }
 
@@ -74,8 +84,14 @@ ResolvedDesc level_desc(const ResolvedDesc& d, int level) {
 ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
     ResolvedDesc r{desc.format, 0, 0, desc.samples, desc.layers, desc.cube, false, 1};
     switch (desc.size.kind) {
-    case SizeSpec::Kind::Screen: r.width = screen.width; r.height = screen.height; break;
-    case SizeSpec::Kind::Fixed: r.width = desc.size.width; r.height = desc.size.height; break;
+    case SizeSpec::Kind::Screen:
+        r.width = screen.width;
+        r.height = screen.height;
+        break;
+    case SizeSpec::Kind::Fixed:
+        r.width = desc.size.width;
+        r.height = desc.size.height;
+        break;
     case SizeSpec::Kind::Scale: {
         // Clamped before the conversion: a hostile scale must not overflow an int (the
         // compiler then reports the size as out of range).
@@ -108,8 +124,10 @@ std::string describe(const ResolvedDesc& d) {
     std::string s = std::to_string(d.width) + "x" + std::to_string(d.height) + " " +
                     std::string(format_name(d.format));
     if (d.samples > 1) s += " x" + std::to_string(d.samples);
-    if (d.cube) s += d.layers > 6 ? " [" + std::to_string(d.layers / 6) + " cubes]" : " cube";
-    else if (d.layers > 1 || d.array) s += " [" + std::to_string(d.layers) + " layers]";
+    if (d.cube)
+        s += d.layers > 6 ? " [" + std::to_string(d.layers / 6) + " cubes]" : " cube";
+    else if (d.layers > 1 || d.array)
+        s += " [" + std::to_string(d.layers) + " layers]";
     if (d.mips > 1) {
         s += ' ';
         s += std::to_string(d.mips);

@@ -11,9 +11,9 @@ namespace facet::graph {
 
 enum class Format { RGBA8, SRGBA8, RGBA16F, RGBA32F, RG16F, R32F, R8, Depth32F, Depth24 };
 
-std::string_view format_name(Format f);                   // "rgba16f"
+std::string_view format_name(Format f);                     // "rgba16f"
 std::optional<Format> parse_format(std::string_view name);  // inverse of format_name
-const std::vector<Format>& all_formats();                 // every format, in declaration order
+const std::vector<Format>& all_formats();                   // every format, in declaration order
 bool is_depth(Format f);
 bool is_float(Format f);
 int bytes_per_pixel(Format f);
@@ -24,8 +24,8 @@ struct SizeSpec {
     // max(width, height) × scale, clamped to [width, height] (the smallest and largest side).
     // Only pass types declare it (a shadow map at "auto" resolution); the file cannot.
     enum class Kind { Screen, Fixed, Scale, ScreenPow2 } kind = Kind::Screen;
-    int width = 0, height = 0; // Fixed; ScreenPow2: the clamp
-    double scale = 1.0;        // Scale (of the screen); ScreenPow2: of the screen's larger side
+    int width = 0, height = 0;  // Fixed; ScreenPow2: the clamp
+    double scale = 1.0;         // Scale (of the screen); ScreenPow2: of the screen's larger side
     bool operator==(const SizeSpec&) const = default;
 };
 
@@ -59,7 +59,7 @@ struct ResolvedDesc {
     int width = 0, height = 0;
     int samples = 1;
     int layers = 1;
-    bool cube = false;   // faces in `layers`, 6 per cube
+    bool cube = false;  // faces in `layers`, 6 per cube
     // A layered target even with one layer (or one cube): the texture holding every element of
     // an array written by a repeated pass, so a shader's sampler type does not follow the count.
     bool array = false;

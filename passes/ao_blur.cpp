@@ -16,9 +16,7 @@ constexpr GLint kLocDepthToDistance = 10, kLocRadius = 14, kLocSharpness = 15;
 
 class AoBlurPass final : public graph::Pass {
 public:
-    void prepare(const graph::PrepareContext& ctx) override {
-        draw_.build(ctx, blur_program());
-    }
+    void prepare(const graph::PrepareContext& ctx) override { draw_.build(ctx, blur_program()); }
 
     void execute(graph::PassContext& ctx) override {
         const graph::TextureView* ao = ctx.input("ao");
@@ -28,8 +26,8 @@ public:
         const GLuint prog = draw_.id();
         const glm::mat4 inv_proj = glm::inverse(ctx.frame().projection);
         // View distance = -(z / w) of inv_proj × (0, 0, n, 1): two affine functions of n.
-        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2], inv_proj[2][3],
-                           inv_proj[3][3]);
+        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2],
+                           inv_proj[2][3], inv_proj[3][3]);
         glProgramUniform1i(prog, kLocRadius, p.get_int("radius"));
         glProgramUniform1f(prog, kLocSharpness, p.get_float("sharpness"));
         draw_.draw({{ao->texture}, {depth->texture}});
@@ -48,7 +46,8 @@ graph::PassType declare_AOBlur() {
     PassType t;
     t.name = "AOBlur";
     t.help = "Depth-aware (bilateral) blur of an AO image: smooths SSAO's noise, keeps depth edges";
-    t.slots.push_back(sampled_input("ao", SlotKind::Color, SampleReq::Single, true, "", "SSAO's output"));
+    t.slots.push_back(
+        sampled_input("ao", SlotKind::Color, SampleReq::Single, true, "", "SSAO's output"));
     t.slots.push_back(sampled_input("depth", SlotKind::Depth, SampleReq::Single, true, "",
                                     "the depth SSAO read (DepthNormal's)"));
     SlotDecl dst = color_output("dst", OutputInit::Overwrite, "the blurred AO (R8)");
@@ -59,7 +58,8 @@ graph::PassType declare_AOBlur() {
         return d;
     };
     t.slots.push_back(std::move(dst));
-    t.params.push_back(param_int("radius", 2, 0, 8, "kernel radius r: (2r+1)² taps (2 covers the 4×4 noise)"));
+    t.params.push_back(
+        param_int("radius", 2, 0, 8, "kernel radius r: (2r+1)² taps (2 covers the 4×4 noise)"));
     t.params.push_back(param_float("sharpness", 50.0f, 0.0, 10000.0,
                                    "depth weight exp(-sharpness × |Δz| / z): 50 → a 2 % depth step "
                                    "weighs e^-1; 0 = a plain box blur"));
@@ -67,6 +67,8 @@ graph::PassType declare_AOBlur() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_AOBlur() { return {blur_program()}; }
+std::vector<gl::ProgramDesc> programs_AOBlur() {
+    return {blur_program()};
+}
 
 }  // namespace facet::passes

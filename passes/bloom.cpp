@@ -27,8 +27,9 @@ gl::ProgramDesc bloom_program(const char* name) {
 }
 
 // Uniform locations in shaders/bloom/*.frag.
-constexpr GLint kLocTexel = 10, kLocPrefilter = 11, kLocThreshold = 12, kLocKnee = 13;  // downsample
-constexpr GLint kLocUpRadius = 11;                                                       // upsample
+constexpr GLint kLocTexel = 10, kLocPrefilter = 11, kLocThreshold = 12,
+                kLocKnee = 13;      // downsample
+constexpr GLint kLocUpRadius = 11;  // upsample
 constexpr GLint kLocRadius = 11, kLocCThreshold = 12, kLocCKnee = 13, kLocIntensity = 14,
                 kLocInvLevels = 15;  // composite
 
@@ -51,8 +52,12 @@ public:
         const float knee = threshold * p.get_float("knee");
         const float radius = p.get_float("radius");
         const GLuint tex = chain->texture;
-        auto texel_of = [&](int w, int h) { return glm::vec2(1.0f / float(std::max(w, 1)), 1.0f / float(std::max(h, 1))); };
-        auto level_texel = [&](int level) { return texel_of(chain->desc.width >> level, chain->desc.height >> level); };
+        auto texel_of = [&](int w, int h) {
+            return glm::vec2(1.0f / float(std::max(w, 1)), 1.0f / float(std::max(h, 1)));
+        };
+        auto level_texel = [&](int level) {
+            return texel_of(chain->desc.width >> level, chain->desc.height >> level);
+        };
         auto read_level = [&](int level) {
             glTextureParameteri(tex, GL_TEXTURE_BASE_LEVEL, level);
             glTextureParameteri(tex, GL_TEXTURE_MAX_LEVEL, level);
@@ -107,7 +112,8 @@ public:
 
     std::vector<std::filesystem::path> watched_files() const override {
         std::vector<std::filesystem::path> w = down_.watched();
-        for (const auto* d : {&up_, &composite_}) w.insert(w.end(), d->watched().begin(), d->watched().end());
+        for (const auto* d : {&up_, &composite_})
+            w.insert(w.end(), d->watched().begin(), d->watched().end());
         return w;
     }
 
@@ -122,10 +128,12 @@ graph::PassType declare_Bloom() {
     using namespace graph;
     PassType t;
     t.name = "Bloom";
-    t.help = "Glow around bright light: the part above a soft threshold is blurred by a half-size mip "
-             "chain (13-tap down, tent up) and a share of it moved into the blur (energy-conserving)";
-    t.slots.push_back(sampled_input("hdr", SlotKind::Color, SampleReq::Single, true, "",
-                                    "linear HDR colour (MSAAResolve's or PBRForward's single-sample output)"));
+    t.help =
+        "Glow around bright light: the part above a soft threshold is blurred by a half-size mip "
+        "chain (13-tap down, tent up) and a share of it moved into the blur (energy-conserving)";
+    t.slots.push_back(
+        sampled_input("hdr", SlotKind::Color, SampleReq::Single, true, "",
+                      "linear HDR colour (MSAAResolve's or PBRForward's single-sample output)"));
     SlotDecl dst = color_output("dst", OutputInit::Overwrite, "the image with its bloom (RGBA16F)");
     dst.samples = SampleReq::Single;
     dst.default_desc = [](const ParamSet&) {
@@ -142,16 +150,18 @@ graph::PassType declare_Bloom() {
     chain.mips = kMaxLevels;
     chain.help = "the blur's mip chain (half the image's size, up to 8 levels)";
     t.scratch.push_back(std::move(chain));
-    t.params.push_back(param_float("threshold", 1.0f, 0.0, 1000.0,
-                                   "brightness (max channel, linear) above which light scatters; 0 = all light "
-                                   "(the pass is then a blur blend)"));
-    t.params.push_back(param_float("knee", 0.5f, 0.0, 1.0,
-                                   "softness of the threshold, as a fraction of it (0 = a hard cut)"));
+    t.params.push_back(
+        param_float("threshold", 1.0f, 0.0, 1000.0,
+                    "brightness (max channel, linear) above which light scatters; 0 = all light "
+                    "(the pass is then a blur blend)"));
+    t.params.push_back(param_float(
+        "knee", 0.5f, 0.0, 1.0, "softness of the threshold, as a fraction of it (0 = a hard cut)"));
     t.params.push_back(param_float("intensity", 0.05f, 0.0, 1.0,
                                    "share of the scattered light moved into the glow (0 = off)"));
-    t.params.push_back(param_int("levels", 6, 1, kMaxLevels,
-                                 "depth of the blur chain: each level doubles the glow's reach (capped by the "
-                                 "image size)"));
+    t.params.push_back(
+        param_int("levels", 6, 1, kMaxLevels,
+                  "depth of the blur chain: each level doubles the glow's reach (capped by the "
+                  "image size)"));
     t.params.push_back(param_float("radius", 1.0f, 0.25, 4.0,
                                    "spread of each level's tent filter, in that level's texels"));
     t.create = [] { return std::make_unique<BloomPass>(); };

@@ -58,6 +58,8 @@ graph::PassType declare_BRDFLut() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_BRDFLut() { return {lut_program()}; }
+std::vector<gl::ProgramDesc> programs_BRDFLut() {
+    return {lut_program()};
+}
 
 }  // namespace facet::passes

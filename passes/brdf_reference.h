@@ -58,8 +58,8 @@ inline glm::vec3 half_vector(const glm::vec3& N, const glm::vec3& V, const glm::
 }
 
 // f(V, L) · (N·L); N, V, L normalized, L towards the light. The specification's layered form:
-// mix(dielectric, metal, metallic), dielectric = (1 − F(f0_dielectric)) base/π + F(f0_dielectric) D V,
-// metal = F(base) D V.
+// mix(dielectric, metal, metallic), dielectric = (1 − F(f0_dielectric)) base/π + F(f0_dielectric) D
+// V, metal = F(base) D V.
 inline glm::vec3 brdf_eval_cos(const BrdfInput& m, const glm::vec3& N, const glm::vec3& V,
                                const glm::vec3& L) {
     const float NdotL = std::clamp(glm::dot(N, L), 0.0f, 1.0f);

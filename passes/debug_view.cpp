@@ -10,23 +10,49 @@ namespace facet::passes {
 namespace {
 
 enum View {
-    Albedo, Metallic, Roughness, Normal, Ao, Emissive, Depth, Wireframe, ShadowMap, ShadowMask,
-    Lighting, Nonfinite, Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, Ior,
-    Transmission, Thickness, Iridescence, IridescenceThickness
+    Albedo,
+    Metallic,
+    Roughness,
+    Normal,
+    Ao,
+    Emissive,
+    Depth,
+    Wireframe,
+    ShadowMap,
+    ShadowMask,
+    Lighting,
+    Nonfinite,
+    Clearcoat,
+    ClearcoatRoughness,
+    SheenColor,
+    SheenRoughness,
+    Specular,
+    Ior,
+    Transmission,
+    Thickness,
+    Iridescence,
+    IridescenceThickness
 };
-const std::vector<std::string> kViewNames = {"albedo", "metallic", "roughness", "normal", "ao", "emissive",
-                                             "depth", "wireframe", "shadow_map", "shadow_mask", "lighting",
-                                             "nonfinite", "clearcoat", "clearcoat_roughness", "sheen_color",
-                                             "sheen_roughness", "specular", "ior", "transmission",
-                                             "thickness", "iridescence", "iridescence_thickness"};
+const std::vector<std::string> kViewNames = {"albedo",       "metallic",
+                                             "roughness",    "normal",
+                                             "ao",           "emissive",
+                                             "depth",        "wireframe",
+                                             "shadow_map",   "shadow_mask",
+                                             "lighting",     "nonfinite",
+                                             "clearcoat",    "clearcoat_roughness",
+                                             "sheen_color",  "sheen_roughness",
+                                             "specular",     "ior",
+                                             "transmission", "thickness",
+                                             "iridescence",  "iridescence_thickness"};
 
 // The layered materials' views (KHR_materials_clearcoat, _sheen, _specular, _ior, _transmission,
 // _volume, _iridescence) sample the
 // layer maps: a program of their own, so the other views run the program they always did.
 gl::ProgramDesc scene_program(bool layers = false) {
-    gl::ProgramDesc d{layers ? "DebugView/scene layers" : "DebugView/scene",
-                      {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
-                      {}};
+    gl::ProgramDesc d{
+        layers ? "DebugView/scene layers" : "DebugView/scene",
+        {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
+        {}};
     if (layers)
         d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN", "FACET_TRANSMISSION",
                      "FACET_IRIDESCENCE"};
@@ -34,13 +60,15 @@ gl::ProgramDesc scene_program(bool layers = false) {
 }
 gl::ProgramDesc fullscreen_program() {
     return {"DebugView/fullscreen",
-            {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "debug_view/fullscreen.frag"}},
+            {{GL_VERTEX_SHADER, "common/fullscreen.vert"},
+             {GL_FRAGMENT_SHADER, "debug_view/fullscreen.frag"}},
             {}};
 }
 
 // Uniform locations (shaders/debug_view/*.frag).
-constexpr GLint kLocCameraPos = 10, kLocView = 11, kLocLight = 12, kLocNearFar = 13, kLocViewMatrix = 14,
-                kLocOpacity = 15, kLocWireColor = 16, kLocHasSource = 17, kLocLayer = 18;
+constexpr GLint kLocCameraPos = 10, kLocView = 11, kLocLight = 12, kLocNearFar = 13,
+                kLocViewMatrix = 14, kLocOpacity = 15, kLocWireColor = 16, kLocHasSource = 17,
+                kLocLayer = 18;
 
 class DebugViewPass final : public graph::Pass {
 public:
@@ -85,8 +113,10 @@ public:
             glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         }
 
-        if (scene_view) draw_scene(ctx, frame, fbo, view, light, opacity);
-        else draw_texture(ctx, frame, view, light, opacity);
+        if (scene_view)
+            draw_scene(ctx, frame, fbo, view, light, opacity);
+        else
+            draw_texture(ctx, frame, view, light, opacity);
 
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
         reset_gl_state();
@@ -95,14 +125,15 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    void draw_scene(graph::PassContext& ctx, graph::FrameData& frame, GLuint fbo, int view, int light,
-                    float opacity) {
+    void draw_scene(graph::PassContext& ctx, graph::FrameData& frame, GLuint fbo, int view,
+                    int light, float opacity) {
         if (!frame.scene || !frame.gpu) return;
         const float one = 1.0f;
         glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
-        ShadowSettings shadows;  // the default filter: the mask shows what PBRForward sees by default
-        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"), shadows,
-                       view == Lighting ? 0.03f : 0.0f);
+        ShadowSettings
+            shadows;  // the default filter: the mask shows what PBRForward sees by default
+        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"),
+                       shadows, view == Lighting ? 0.03f : 0.0f);
         const GLuint p = view >= Clearcoat ? scene_layers_.id() : scene_.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
@@ -131,7 +162,8 @@ private:
         glUseProgram(0);
     }
 
-    void draw_texture(graph::PassContext& ctx, graph::FrameData& frame, int view, int light, float opacity) {
+    void draw_texture(graph::PassContext& ctx, graph::FrameData& frame, int view, int light,
+                      float opacity) {
         GLuint texture = 0, shadow_array = 0;
         int layer = 0;
         if (view == Nonfinite) {
@@ -155,7 +187,8 @@ private:
         const GLuint unit = graph::PassContext::kFirstInputUnit;
         glBindTextureUnit(unit, texture);
         glBindTextureUnit(unit + 1, shadow_array);
-        for (GLuint u : {unit, unit + 1}) glBindSampler(u, raw_sampler_.id());
+        for (GLuint u : {unit, unit + 1})
+            glBindSampler(u, raw_sampler_.id());
         glBindVertexArray(vao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glBindVertexArray(0);
@@ -183,16 +216,20 @@ graph::PassType declare_DebugView() {
     t.help = "Replaces (opacity 1) or overlays the LDR output with a diagnostic view: material "
              "channels, normals, depth, wireframe, shadow maps and masks, lighting only, NaN/Inf";
     t.slots.push_back(sampled_input("hdr", SlotKind::Color, SampleReq::Single, false,
-                                    "the NaN/Inf view shows black", "linear HDR colour (for the nonfinite view)"));
-    SlotDecl maps = sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                  "the ShadowDepth maps (shadow_map and shadow_mask views)");
+                                    "the NaN/Inf view shows black",
+                                    "linear HDR colour (for the nonfinite view)"));
+    SlotDecl maps =
+        sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                      "the ShadowDepth maps (shadow_map and shadow_mask views)");
     maps.array = true;
     t.slots.push_back(std::move(maps));
-    SlotDecl cubes = sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                   "the PointShadowDepth cubes (shadow_mask and lighting views)");
+    SlotDecl cubes =
+        sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                      "the PointShadowDepth cubes (shadow_mask and lighting views)");
     cubes.array = true;
     t.slots.push_back(std::move(cubes));
-    SlotDecl ldr = color_output("ldr", OutputInit::Preserve, "the display image to replace or draw over (RGBA8)");
+    SlotDecl ldr = color_output("ldr", OutputInit::Preserve,
+                                "the display image to replace or draw over (RGBA8)");
     ldr.samples = SampleReq::Single;
     ldr.default_desc = [](const ParamSet&) {
         ResourceDesc d;
@@ -200,8 +237,9 @@ graph::PassType declare_DebugView() {
         return d;
     };
     t.slots.push_back(std::move(ldr));
-    SlotDecl depth = depth_output("depth", OutputInit::Clear,
-                                  "depth for the scene views (optional: the pass keeps its own without it)");
+    SlotDecl depth =
+        depth_output("depth", OutputInit::Clear,
+                     "depth for the scene views (optional: the pass keeps its own without it)");
     depth.samples = SampleReq::Single;
     depth.default_desc = [](const ParamSet&) {
         ResourceDesc d;
@@ -217,18 +255,22 @@ graph::PassType declare_DebugView() {
     own_depth.attach = true;
     own_depth.help = "the scene views' depth buffer when no `depth` output is bound";
     t.scratch.push_back(std::move(own_depth));
-    t.params.push_back(param_enum("view", "normal", kViewNames,
-                                  "albedo, metallic, roughness, normal (world, 0-1), ao, emissive, depth "
-                                  "(linear near..far), wireframe, shadow_map, shadow_mask, lighting (white "
-                                  "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan), clearcoat, "
-                                  "clearcoat_roughness, sheen_color (sRGB), sheen_roughness, specular (the "
-                                  "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2), "
-                                  "transmission, thickness (t / (t + 1): thin-walled black), iridescence "
-                                  "(the film's weight), iridescence_thickness (nm / 1200, as the "
-                                  "Khronos renderer shows it)"));
-    t.params.push_back(param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
-    t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0, "1 replaces the image; less blends the view over it"));
-    t.params.push_back(param_color("clear_color", glm::vec3(0.0f), "background of the replaced image (display values)"));
+    t.params.push_back(
+        param_enum("view", "normal", kViewNames,
+                   "albedo, metallic, roughness, normal (world, 0-1), ao, emissive, depth "
+                   "(linear near..far), wireframe, shadow_map, shadow_mask, lighting (white "
+                   "albedo), nonfinite (NaN magenta, +Inf yellow, -Inf cyan), clearcoat, "
+                   "clearcoat_roughness, sheen_color (sRGB), sheen_roughness, specular (the "
+                   "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2), "
+                   "transmission, thickness (t / (t + 1): thin-walled black), iridescence "
+                   "(the film's weight), iridescence_thickness (nm / 1200, as the "
+                   "Khronos renderer shows it)"));
+    t.params.push_back(
+        param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
+    t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0,
+                                   "1 replaces the image; less blends the view over it"));
+    t.params.push_back(param_color("clear_color", glm::vec3(0.0f),
+                                   "background of the replaced image (display values)"));
     t.create = [] { return std::make_unique<DebugViewPass>(); };
     return t;
 }

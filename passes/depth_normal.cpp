@@ -9,9 +9,10 @@ namespace facet::passes {
 namespace {
 
 gl::ProgramDesc depth_normal_program() {
-    return {"DepthNormal/depth_normal",
-            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "ssao/depth_normal.frag"}},
-            {}};
+    return {
+        "DepthNormal/depth_normal",
+        {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "ssao/depth_normal.frag"}},
+        {}};
 }
 
 class DepthNormalPass final : public graph::Pass {
@@ -46,9 +47,10 @@ graph::PassType declare_DepthNormal() {
     t.name = "DepthNormal";
     t.help = "Depth and world geometric normal prepass of the opaque and masked draws "
              "(single-sample), for screen-space AO";
-    SlotDecl normal = color_output("normal", OutputInit::Clear,
-                                   "world geometric normal in xyz, 1 in w where a surface was drawn "
-                                   "(0 background) (RGBA16F)");
+    SlotDecl normal =
+        color_output("normal", OutputInit::Clear,
+                     "world geometric normal in xyz, 1 in w where a surface was drawn "
+                     "(0 background) (RGBA16F)");
     normal.samples = SampleReq::Single;
     normal.default_desc = [](const ParamSet&) {
         ResourceDesc d;
@@ -68,6 +70,8 @@ graph::PassType declare_DepthNormal() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_DepthNormal() { return {depth_normal_program()}; }
+std::vector<gl::ProgramDesc> programs_DepthNormal() {
+    return {depth_normal_program()};
+}
 
 }  // namespace facet::passes

@@ -32,16 +32,18 @@ graph::PassType declare_DiffuseIrradiance() {
     t.help = "cosine-convolved environment (irradiance / π) as a small persistent cube map, "
              "computed once and cached on disk";
     t.slots.push_back(environment_cube_input());
-    t.slots.push_back(persistent_cube_output(
-        "irradiance", "irradiance / π cube: rgba16f, size × size × 6 layers",
-        /*per_level=*/false));
-    t.params.push_back(param_int("size", 32, 4, 256,
-                                 "cube face edge (irradiance is smooth: 32 is plenty)"));
+    t.slots.push_back(persistent_cube_output("irradiance",
+                                             "irradiance / π cube: rgba16f, size × size × 6 layers",
+                                             /*per_level=*/false));
+    t.params.push_back(
+        param_int("size", 32, 4, 256, "cube face edge (irradiance is smooth: 32 is plenty)"));
     t.params.push_back(param_no_cache());
     t.create = [] { return std::make_unique<DiffuseIrradiancePass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_DiffuseIrradiance() { return {irradiance_program_desc()}; }
+std::vector<gl::ProgramDesc> programs_DiffuseIrradiance() {
+    return {irradiance_program_desc()};
+}
 
 }  // namespace facet::passes

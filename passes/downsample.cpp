@@ -8,18 +8,17 @@ namespace facet::passes {
 namespace {
 
 gl::ProgramDesc box_program() {
-    return {"Downsample/box",
-            {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "downsample/box.frag"}},
-            {}};
+    return {
+        "Downsample/box",
+        {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "downsample/box.frag"}},
+        {}};
 }
 
 constexpr GLint kLocFactor = 10;
 
 class DownsamplePass final : public graph::Pass {
 public:
-    void prepare(const graph::PrepareContext& ctx) override {
-        draw_.build(ctx, box_program());
-    }
+    void prepare(const graph::PrepareContext& ctx) override { draw_.build(ctx, box_program()); }
 
     void execute(graph::PassContext& ctx) override {
         const graph::TextureView* src = ctx.input("src");
@@ -53,11 +52,14 @@ graph::PassType declare_Downsample() {
         return d;
     };
     t.slots.push_back(std::move(dst));
-    t.params.push_back(param_int("factor", 4, 1, 16, "block edge in source pixels (4: 16 samples per pixel)"));
+    t.params.push_back(
+        param_int("factor", 4, 1, 16, "block edge in source pixels (4: 16 samples per pixel)"));
     t.create = [] { return std::make_unique<DownsamplePass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_Downsample() { return {box_program()}; }
+std::vector<gl::ProgramDesc> programs_Downsample() {
+    return {box_program()};
+}
 
 }  // namespace facet::passes

@@ -88,8 +88,9 @@ graph::PassType declare_EnvironmentCubemap() {
     t.name = "EnvironmentCubemap";
     t.help = "an equirectangular .hdr (or a procedural sky) as a persistent cube map (6 layers), "
              "computed once and cached on disk";
-    SlotDecl out = color_output("environment", OutputInit::Overwrite,
-                                "radiance cube: rgba16f, size × size × 6 layers (+X −X +Y −Y +Z −Z)");
+    SlotDecl out =
+        color_output("environment", OutputInit::Overwrite,
+                     "radiance cube: rgba16f, size × size × 6 layers (+X −X +Y −Y +Z −Z)");
     out.persistent = true;
     out.samples = SampleReq::Single;
     out.default_desc = [](const ParamSet& p) {
@@ -110,14 +111,16 @@ graph::PassType declare_EnvironmentCubemap() {
                                   "without a file: sky = a sky gradient with a soft sun; uniform = "
                                   "constant white (the furnace test); neutral = a grey studio with "
                                   "two soft boxes (the default for models without lights)"));
-    t.params.push_back(param_int("size", 256, 8, 2048,
-                                 "cube face edge in texels (256 matches a 1k equirect)"));
+    t.params.push_back(
+        param_int("size", 256, 8, 2048, "cube face edge in texels (256 matches a 1k equirect)"));
     t.params.push_back(param_float("intensity", 1.0f, 0.0, 1000.0, "radiance multiplier"));
     t.params.push_back(param_no_cache());
     t.create = [] { return std::make_unique<EnvironmentCubemapPass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_EnvironmentCubemap() { return {environment_program()}; }
+std::vector<gl::ProgramDesc> programs_EnvironmentCubemap() {
+    return {environment_program()};
+}
 
 }  // namespace facet::passes

@@ -30,7 +30,7 @@ void ForwardLayers::begin_frame(const Scene& scene, bool transmission) {
         any_ = any_ || lobes_[i] != 0;
     }
     ready_.clear();
-    current_ = 0; // unknown: the first layered draw's program() makes its choice current
+    current_ = 0;  // unknown: the first layered draw's program() makes its choice current
 }
 
 void ForwardLayers::end_frame() {
@@ -72,4 +72,4 @@ ForwardLayers::scene_variants(const Scene& scene, const ForwardVariant& v, bool 
     return out;
 }
 
-} // namespace facet::passes
+}  // namespace facet::passes

@@ -1,8 +1,9 @@
 #pragma once
 // PBRForward's per-draw choice of the layered glTF lobes (KHR_materials_ior / _specular,
-// _clearcoat, _sheen, _transmission, _iridescence: passes/forward_variant.h). A frame whose materials use none of them draws
-// everything with the frame's program, exactly as before; a draw whose material uses some takes
-// the variant with those lobes, built once (ProgramCache) and set up once per frame.
+// _clearcoat, _sheen, _transmission, _iridescence: passes/forward_variant.h). A frame whose
+// materials use none of them draws everything with the frame's program, exactly as before; a draw
+// whose material uses some takes the variant with those lobes, built once (ProgramCache) and set up
+// once per frame.
 #include <cstdint>
 #include <vector>
 
@@ -34,7 +35,7 @@ public:
     // Makes the result current (glUseProgram) when it changes.
     template <class Build>
     GLuint program(int material, const ForwardVariant& v, GLuint base, Build&& build) {
-        if (!any_) return base; // the pass made it current: no state change at all
+        if (!any_) return base;  // the pass made it current: no state change at all
         const std::uint8_t bits = material >= 0 && std::size_t(material) < lobes_.size()
                                       ? lobes_[std::size_t(material)]
                                       : 0;
@@ -72,12 +73,12 @@ private:
     static ForwardVariant with_lobes(ForwardVariant v, std::uint8_t bits);
     void bind_sheen_lut();
 
-    std::vector<std::uint8_t> lobes_; // per scene material
+    std::vector<std::uint8_t> lobes_;  // per scene material
     bool any_ = false;
     bool lut_bound_ = false;
     GLuint current_ = 0;
-    std::vector<std::pair<std::uint8_t, GLuint>> ready_; // this frame's layered programs
+    std::vector<std::pair<std::uint8_t, GLuint>> ready_;  // this frame's layered programs
     gl::Texture sheen_lut_;
 };
 
-} // namespace facet::passes
+}  // namespace facet::passes

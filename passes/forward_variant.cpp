@@ -25,9 +25,12 @@ ForwardVariant normalized(ForwardVariant v) {
 
 const char* filter_name(ShadowFilter f) {
     switch (f) {
-    case ShadowFilter::Hard: return "hard";
-    case ShadowFilter::Pcf: return "pcf";
-    case ShadowFilter::Poisson: return "poisson";
+    case ShadowFilter::Hard:
+        return "hard";
+    case ShadowFilter::Pcf:
+        return "pcf";
+    case ShadowFilter::Poisson:
+        return "poisson";
     }
     return "?";
 }
@@ -77,7 +80,8 @@ ForwardVariant likely_variant(const graph::PrepareContext& ctx) {
     const bool maps = bound("shadow_maps"), cubes = bound("shadow_cubes");
     for (const Light& l : ctx.scene->lights) {
         const bool point = l.type == LightType::Point;
-        if (l.casts_shadow && point && cubes) v.cube_lights = true;
+        if (l.casts_shadow && point && cubes)
+            v.cube_lights = true;
         else if (l.casts_shadow && !point && maps) {
             v.map_lights = true;
             v.cascades = std::max(v.cascades, cascade_count(l));
@@ -89,10 +93,10 @@ ForwardVariant likely_variant(const graph::PrepareContext& ctx) {
 
 gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     const ForwardVariant v = normalized(variant);
-    gl::ProgramDesc d{"PBRForward/forward[" + v.key() + "]",
-                      {{GL_VERTEX_SHADER, "common/scene.vert"},
-                       {GL_FRAGMENT_SHADER, "pbr_forward/forward.frag"}},
-                      {}};
+    gl::ProgramDesc d{
+        "PBRForward/forward[" + v.key() + "]",
+        {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "pbr_forward/forward.frag"}},
+        {}};
     if (v.visibility) d.defines.push_back("USE_VISIBILITY");
     if (v.ibl) d.defines.push_back("FACET_IBL");
     if (v.ao) d.defines.push_back("FACET_AO");
@@ -120,8 +124,10 @@ void add_shadow_defines(const ForwardVariant& variant, gl::ProgramDesc& d) {
 const gl::Program& ProgramCache::get(const gl::ProgramDesc& desc, const std::string& where,
                                      std::vector<std::filesystem::path>& watched) {
     std::string key = desc.label;
-    for (const auto& stage : desc.stages) key.append("\n").append(stage.path.string());
-    for (const auto& d : desc.defines) key.append("\n").append(d);
+    for (const auto& stage : desc.stages)
+        key.append("\n").append(stage.path.string());
+    for (const auto& d : desc.defines)
+        key.append("\n").append(d);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
     gl::Program p = build_named_program(where, desc, watched);
     return programs_.emplace(std::move(key), std::move(p)).first->second;

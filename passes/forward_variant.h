@@ -17,21 +17,21 @@
 namespace facet::passes {
 
 struct ForwardVariant {
-    bool ibl = false;          // FACET_IBL: the environment's ambient term
-    bool visibility = false;   // USE_VISIBILITY: exact visibility instead of shadow maps
-    bool map_lights = false;   // FACET_MAP_LIGHTS: some lights read a 2D shadow map
-    bool cube_lights = false;  // FACET_CUBE_LIGHTS: some lights read a cube shadow map
-    bool plain_lights = false; // FACET_PLAIN_LIGHTS: some lights have no shadow
-    bool ao = false;           // FACET_AO: screen-space AO (the `ao` input) on the ambient term
-    int cascades = 1;          // FACET_SHADOW_CASCADES (> 1 only): the most cascades of a map light
-    ShadowSettings shadows;    // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
+    bool ibl = false;           // FACET_IBL: the environment's ambient term
+    bool visibility = false;    // USE_VISIBILITY: exact visibility instead of shadow maps
+    bool map_lights = false;    // FACET_MAP_LIGHTS: some lights read a 2D shadow map
+    bool cube_lights = false;   // FACET_CUBE_LIGHTS: some lights read a cube shadow map
+    bool plain_lights = false;  // FACET_PLAIN_LIGHTS: some lights have no shadow
+    bool ao = false;            // FACET_AO: screen-space AO (the `ao` input) on the ambient term
+    int cascades = 1;        // FACET_SHADOW_CASCADES (> 1 only): the most cascades of a map light
+    ShadowSettings shadows;  // FACET_SHADOW_FILTER / _RADIUS / _SAMPLES
     // The layered glTF lobes (common/layers.glsl), chosen per draw from its material, so that
     // draws without them run the program they always did.
-    bool specular_ext = false; // FACET_SPECULAR_EXT: KHR_materials_ior / _specular
-    bool clearcoat = false;    // FACET_CLEARCOAT
-    bool sheen = false;        // FACET_SHEEN
-    bool transmission = false; // FACET_TRANSMISSION: KHR_materials_transmission / _volume
-    bool iridescence = false;  // FACET_IRIDESCENCE: KHR_materials_iridescence
+    bool specular_ext = false;  // FACET_SPECULAR_EXT: KHR_materials_ior / _specular
+    bool clearcoat = false;     // FACET_CLEARCOAT
+    bool sheen = false;         // FACET_SHEEN
+    bool transmission = false;  // FACET_TRANSMISSION: KHR_materials_transmission / _volume
+    bool iridescence = false;   // FACET_IRIDESCENCE: KHR_materials_iridescence
     // FACET_SHEEN_CUBE: the sheen's environment term reads SheenPrefilter's Charlie cube (the
     // `sheen_prefiltered` input); only with sheen and ibl (else the key drops it).
     bool sheen_cube = false;

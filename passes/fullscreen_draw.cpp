@@ -16,7 +16,8 @@ void FullscreenProgram::rebuild(const std::string& where, const gl::ProgramDesc&
     if (!vao_) vao_ = make_empty_vao(desc.label + "/vao");
 }
 
-void FullscreenProgram::draw(std::initializer_list<FullscreenInput> inputs, FullscreenBlend blend) const {
+void FullscreenProgram::draw(std::initializer_list<FullscreenInput> inputs,
+                             FullscreenBlend blend) const {
     reset_gl_state();
     if (blend == FullscreenBlend::Add) {
         glEnable(GL_BLEND);

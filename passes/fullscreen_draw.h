@@ -37,7 +37,8 @@ public:
 
     // The pass entry state (reset_gl_state), then bind → draw → unbind. Set the uniforms first
     // (glProgramUniform*: they do not depend on the bound program).
-    void draw(std::initializer_list<FullscreenInput> inputs, FullscreenBlend blend = FullscreenBlend::None) const;
+    void draw(std::initializer_list<FullscreenInput> inputs,
+              FullscreenBlend blend = FullscreenBlend::None) const;
 
 private:
     gl::Program program_;

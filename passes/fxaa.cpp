@@ -58,7 +58,8 @@ graph::PassType declare_FXAA() {
              "blends across luma edges found in a 3×3 neighbourhood; flat regions untouched";
     t.slots.push_back(sampled_input("src", SlotKind::Color, SampleReq::Single, true, "",
                                     "display-encoded colour (Tonemap's ldr)"));
-    SlotDecl dst = color_output("dst", OutputInit::Overwrite, "the anti-aliased colour (RGBA8 UNORM)");
+    SlotDecl dst =
+        color_output("dst", OutputInit::Overwrite, "the anti-aliased colour (RGBA8 UNORM)");
     dst.samples = SampleReq::Single;
     dst.default_desc = [](const ParamSet&) {
         ResourceDesc d;
@@ -66,12 +67,14 @@ graph::PassType declare_FXAA() {
         return d;
     };
     t.slots.push_back(std::move(dst));
-    t.params.push_back(param_enum("preset", "12", kPresets,
-                                  "Fxaa3_11.h quality preset: 20 = 3 search probes (fastest), 12 = 5 "
-                                  "(the default), 39 = 12 (longest edges)"));
-    t.params.push_back(param_float("edge_threshold", 0.166f, 0.0, 1.0,
-                                   "minimum local contrast, relative to the brightest neighbour, "
-                                   "for a pixel to be processed (0.333 too little, 0.063 overkill)"));
+    t.params.push_back(
+        param_enum("preset", "12", kPresets,
+                   "Fxaa3_11.h quality preset: 20 = 3 search probes (fastest), 12 = 5 "
+                   "(the default), 39 = 12 (longest edges)"));
+    t.params.push_back(
+        param_float("edge_threshold", 0.166f, 0.0, 1.0,
+                    "minimum local contrast, relative to the brightest neighbour, "
+                    "for a pixel to be processed (0.333 too little, 0.063 overkill)"));
     t.params.push_back(param_float("edge_threshold_min", 0.0833f, 0.0, 1.0,
                                    "absolute contrast below which dark pixels are skipped"));
     t.params.push_back(param_float("subpix", 0.75f, 0.0, 1.0,
@@ -82,7 +85,8 @@ graph::PassType declare_FXAA() {
 
 std::vector<gl::ProgramDesc> programs_FXAA() {
     std::vector<gl::ProgramDesc> v;
-    for (const auto& p : kPresets) v.push_back(fxaa_program(p));
+    for (const auto& p : kPresets)
+        v.push_back(fxaa_program(p));
     return v;
 }
 

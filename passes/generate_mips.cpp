@@ -44,7 +44,7 @@ private:
     bool warned_ = false;
 };
 
-} // namespace
+}  // namespace
 
 graph::PassType declare_GenerateMips() {
     using namespace graph;
@@ -57,7 +57,7 @@ graph::PassType declare_GenerateMips() {
     SlotDecl dst = color_output("dst", OutputInit::Overwrite,
                                 "the levels filled (x.mip[1..n]: every level after src)");
     dst.samples = SampleReq::Single;
-    dst.desc_overridable = true; // the file's resource (its format, size and mips)
+    dst.desc_overridable = true;  // the file's resource (its format, size and mips)
     dst.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::RGBA16F;
@@ -72,4 +72,4 @@ std::vector<gl::ProgramDesc> programs_GenerateMips() {
     return {};
 }
 
-} // namespace facet::passes
+}  // namespace facet::passes

@@ -16,7 +16,8 @@ gl::ProgramDesc prefilter_program_desc() {
 }
 
 gl::ProgramDesc charlie_prefilter_program_desc() {
-    return {"SheenPrefilter/prefilter", {{GL_COMPUTE_SHADER, "ibl/prefilter.comp"}}, {"IBL_CHARLIE"}};
+    return {
+        "SheenPrefilter/prefilter", {{GL_COMPUTE_SHADER, "ibl/prefilter.comp"}}, {"IBL_CHARLIE"}};
 }
 
 float prefilter_roughness(int level, int levels) {
@@ -37,7 +38,8 @@ void bake_irradiance(GLuint p, const graph::TextureView& env, const graph::Textu
     gl::Texture cube = make_mipped_cube(env, "DiffuseIrradiance/source");
     const int src = env.desc.width;
     int lod = 0;
-    while ((src >> lod) > kIrradianceSourceSize) ++lod;
+    while ((src >> lod) > kIrradianceSourceSize)
+        ++lod;
     glUseProgram(p);
     glProgramUniform1i(p, 0, out.desc.width);
     glProgramUniform1i(p, 1, std::max(1, src >> lod));
@@ -84,7 +86,9 @@ std::vector<float> read_layers(const graph::TextureView& v) {
                       px.data());
     return px;
 }
-double luminance(const float* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
+double luminance(const float* p) {
+    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+}
 }  // namespace
 
 std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env, int size,
@@ -115,7 +119,8 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
         ConvergencePoint pt;
         pt.samples = n;
         pt.bake_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
         const std::vector<float> got = read_layers(view);
         double se_all = 0.0, mean_all = 0.0;
         std::size_t count = 0;
@@ -130,12 +135,13 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
             se_all += se;
             mean_all += mean;
             count += per_level;
-            const double err = std::sqrt(se / double(per_level)) / std::max(mean / double(per_level), 1e-12);
+            const double err =
+                std::sqrt(se / double(per_level)) / std::max(mean / double(per_level), 1e-12);
             pt.max_level_error = std::max(pt.max_level_error, err);
         }
-        pt.rms_relative = count ? std::sqrt(se_all / double(count)) /
-                                      std::max(mean_all / double(count), 1e-12)
-                                : 0.0;
+        pt.rms_relative =
+            count ? std::sqrt(se_all / double(count)) / std::max(mean_all / double(count), 1e-12)
+                  : 0.0;
         series.push_back(pt);
     }
     return series;

@@ -32,20 +32,27 @@ std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t h = 14695
 std::string hex(std::uint64_t h) {
     static const char* digits = "0123456789abcdef";
     std::string s(16, '0');
-    for (int i = 15; i >= 0; --i, h >>= 4) s[std::size_t(i)] = digits[h & 15];
+    for (int i = 15; i >= 0; --i, h >>= 4)
+        s[std::size_t(i)] = digits[h & 15];
     return s;
 }
 
 }  // namespace
 
-void set_content_key(GLuint texture, std::string key) { keys()[texture] = std::move(key); }
+void set_content_key(GLuint texture, std::string key) {
+    keys()[texture] = std::move(key);
+}
 std::string content_key(GLuint texture) {
     const auto it = keys().find(texture);
     return it == keys().end() ? std::string() : it->second;
 }
 
-std::string hash_hex(const void* data, std::size_t bytes) { return hex(fnv1a(data, bytes)); }
-std::string hash_hex(const std::string& s) { return hash_hex(s.data(), s.size()); }
+std::string hash_hex(const void* data, std::size_t bytes) {
+    return hex(fnv1a(data, bytes));
+}
+std::string hash_hex(const std::string& s) {
+    return hash_hex(s.data(), s.size());
+}
 
 std::string file_hash_hex(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -89,15 +96,16 @@ void CubeView::reset() {
 
 int mip_levels(int size) {
     int n = 1;
-    while ((size >> n) > 0) ++n;
+    while ((size >> n) > 0)
+        ++n;
     return n;
 }
 
 gl::Texture make_mipped_cube(const graph::TextureView& env, std::string_view label) {
     const int size = env.desc.width;
     gl::Texture cube(GL_TEXTURE_CUBE_MAP, label);
-    glTextureStorage2D(cube.id(), mip_levels(size), graph::gl_format(env.desc.format).internal_format,
-                       size, size);
+    glTextureStorage2D(cube.id(), mip_levels(size),
+                       graph::gl_format(env.desc.format).internal_format, size, size);
     glCopyImageSubData(env.texture, GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, cube.id(), GL_TEXTURE_CUBE_MAP,
                        0, 0, 0, 0, size, size, 6);
     glGenerateTextureMipmap(cube.id());
@@ -124,8 +132,8 @@ void CubePrefilterPass::bake(graph::PassContext& ctx, const graph::TextureView& 
 }
 
 graph::SlotDecl environment_cube_input() {
-    return sampled_input("environment", graph::SlotKind::Color, graph::SampleReq::Single, true,
-                                "", "the EnvironmentCubemap cube (6 layers)");
+    return sampled_input("environment", graph::SlotKind::Color, graph::SampleReq::Single, true, "",
+                         "the EnvironmentCubemap cube (6 layers)");
 }
 
 graph::SlotDecl persistent_cube_output(std::string name, std::string help, bool per_level) {
@@ -144,9 +152,10 @@ graph::SlotDecl persistent_cube_output(std::string name, std::string help, bool 
 }
 
 graph::ParamDecl param_no_cache() {
-    return param_bool("no_cache", false,
-                      "recompute even when the disk cache has this result (env FACET_NO_CACHE=1 too); "
-                      "the fresh result replaces the cache entry");
+    return param_bool(
+        "no_cache", false,
+        "recompute even when the disk cache has this result (env FACET_NO_CACHE=1 too); "
+        "the fresh result replaces the cache entry");
 }
 
 void IblBakePass::prepare(const graph::PrepareContext& ctx) {
@@ -187,7 +196,8 @@ void IblBakePass::execute(graph::PassContext& ctx) {
     // The recipe: pass type, output shape, source, params, upstream keys, and the text of every
     // shader file the bake reads (so an edited shader never meets a stale cache entry).
     std::string shaders;
-    for (const auto& file : watched_) shaders += file_hash_hex(file);
+    for (const auto& file : watched_)
+        shaders += file_hash_hex(file);
     std::string key = "facet-ibl-v2|" + ctx.pass().type_name + "|" + graph::describe(out->desc) +
                       "|" + source_key(ctx) + "|shaders:" + hash_hex(shaders);
     for (const auto& [name, value] : ctx.params().values())
@@ -197,7 +207,8 @@ void IblBakePass::execute(graph::PassContext& ctx) {
             key += "|" + name + "=" + graph::format_value(value);
     key += upstream;
 
-    const bool no_cache = !known || ctx.params().get_bool("no_cache") || ibl_cache_disabled_by_env();
+    const bool no_cache =
+        !known || ctx.params().get_bool("no_cache") || ibl_cache_disabled_by_env();
     bool hit = false;
     if (!no_cache) hit = ibl_cache_load(key, *out);
     if (!hit) {

@@ -42,8 +42,9 @@ std::string hash_hex(const std::string& s);
 std::string file_hash_hex(const std::filesystem::path& path);
 
 // A cube map (6 layers) or cube map array (6n layers) view of a 2D-array resource, with the mip
-// levels the TextureView covers, recreated when the resource's texture changes. Views keep the storage alive, so drop them (reset()) whenever
-// the plan changes: the pool may have reallocated the texture under the same name.
+// levels the TextureView covers, recreated when the resource's texture changes. Views keep the
+// storage alive, so drop them (reset()) whenever the plan changes: the pool may have reallocated
+// the texture under the same name.
 class CubeView {
 public:
     CubeView() = default;

@@ -12,9 +12,9 @@ namespace {
 const glm::mat4 kClipToTexture(0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1.0f);
 
 bool uses_texture(const std::vector<graph::TextureView>& views, GLuint texture) {
-    return texture != 0 && std::any_of(views.begin(), views.end(), [&](const graph::TextureView& v) {
-               return v.texture == texture;
-           });
+    return texture != 0 &&
+           std::any_of(views.begin(), views.end(),
+                       [&](const graph::TextureView& v) { return v.texture == texture; });
 }
 
 }  // namespace
@@ -22,8 +22,10 @@ bool uses_texture(const std::vector<graph::TextureView>& views, GLuint texture) 
 LightDataStd430 light_record(const Light& l, int scene_index) {
     LightDataStd430 d{};
     const glm::vec3 dir = glm::dot(l.direction, l.direction) > 0.0f ? glm::normalize(l.direction)
-                                                                     : glm::vec3(0, -1, 0);
-    const float kind = l.type == LightType::Directional ? 0.0f : l.type == LightType::Point ? 1.0f : 2.0f;
+                                                                    : glm::vec3(0, -1, 0);
+    const float kind = l.type == LightType::Directional ? 0.0f
+                       : l.type == LightType::Point     ? 1.0f
+                                                        : 2.0f;
     d.position_range = glm::vec4(l.position, std::max(l.range, 0.0f));
     d.direction_type = glm::vec4(dir, kind);
     d.radiance = glm::vec4(l.color * std::max(l.intensity, 0.0f), float(scene_index));
@@ -79,7 +81,7 @@ void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::
                                   const std::vector<graph::TextureView>& views) {
         for (const auto& c : sv.cascades)
             if (!c.map.texture || c.map.layer < 0 || !uses_texture(views, c.map.texture))
-                return; // stale: one map
+                return;  // stale: one map
         const int count = int(std::min<std::size_t>(sv.cascades.size(), 4));
         d.cascade = glm::vec4(float(count), float(cascade_records_.size()), 0.0f, 0.0f);
         for (int k = 0; k < count; ++k)
@@ -100,17 +102,18 @@ void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::
         const Light& l = frame.scene->lights[i];
         LightDataStd430 d = light_record(l, int(i));
         const graph::ShadowView* sv =
-            shadows_enabled && i < frame.shadows.size() && frame.shadows[i].valid ? &frame.shadows[i]
-                                                                                 : nullptr;
+            shadows_enabled && i < frame.shadows.size() && frame.shadows[i].valid
+                ? &frame.shadows[i]
+                : nullptr;
         const bool cube = l.type == LightType::Point;
         if (sv && sv->map.texture && sv->map.layer >= 0 &&
             uses_texture(cube ? cubes : maps, sv->map.texture) && sv->map.desc.cube == cube) {
             d.cone.z = float(cube ? sv->map.layer / 6 : sv->map.layer);
             d.cone.w = sv->near;
             d.shadow_matrix = kClipToTexture * sv->light_view_proj;
-            d.shadow_params = glm::vec4(sv->texel_world,
-                                        sv->depth_range > 0.0f ? 1.0f / sv->depth_range : 0.0f,
-                                        sv->bias_constant, sv->bias_normal);
+            d.shadow_params =
+                glm::vec4(sv->texel_world, sv->depth_range > 0.0f ? 1.0f / sv->depth_range : 0.0f,
+                          sv->bias_constant, sv->bias_normal);
             if (!cube && sv->cascades.size() > 1) add_cascades(d, *sv, maps);
             (cube ? with_cube : with_map).push_back(d);
         } else {
@@ -139,8 +142,8 @@ void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::
         create(label_, lights_.size() * 2);
     }
     if (!lights_.empty())
-        glNamedBufferSubData(light_buffer_.id(), 0, GLsizeiptr(lights_.size() * sizeof(LightDataStd430)),
-                             lights_.data());
+        glNamedBufferSubData(light_buffer_.id(), 0,
+                             GLsizeiptr(lights_.size() * sizeof(LightDataStd430)), lights_.data());
 }
 
 void LightBlock::bind() const {

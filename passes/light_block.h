@@ -32,14 +32,14 @@ struct LightDataStd430 {
     glm::vec4 cone;
     glm::mat4 shadow_matrix;
     glm::vec4 shadow_params;
-    glm::vec4 cascade;     // x: cascade count (0 or 1: one map), y: the record of cascade 1
-    glm::vec4 cascade_far; // the view depth where cascade k's slice ends
+    glm::vec4 cascade;      // x: cascade count (0 or 1: one map), y: the record of cascade 1
+    glm::vec4 cascade_far;  // the view depth where cascade k's slice ends
 };
 struct LightBlockStd140 {
     glm::ivec4 config;         // lights with a 2D map, with a cube map, without, total
     glm::ivec4 shadow_config;  // filter, radius, Poisson samples, most cascades of a light
     glm::vec4 ambient;
-    glm::vec4 view_depth; // view depth of p = dot(xyz, p) + w (picks a cascade)
+    glm::vec4 view_depth;  // view depth of p = dot(xyz, p) + w (picks a cascade)
 };
 static_assert(sizeof(LightDataStd430) == 176);
 static_assert(sizeof(LightBlockStd140) == 64);

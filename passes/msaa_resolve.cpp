@@ -7,7 +7,8 @@ namespace facet::passes {
 namespace {
 
 gl::ProgramDesc resolve_program(bool depth, bool single) {
-    gl::ProgramDesc d{std::string("MSAAResolve/") + (depth ? "depth" : "color") + (single ? "_1x" : ""),
+    gl::ProgramDesc d{std::string("MSAAResolve/") + (depth ? "depth" : "color") +
+                          (single ? "_1x" : ""),
                       {{GL_VERTEX_SHADER, "common/fullscreen.vert"},
                        {GL_FRAGMENT_SHADER, "msaa_resolve/resolve.frag"}},
                       {}};
@@ -22,7 +23,8 @@ public:
         watched_.clear();
         for (int depth = 0; depth < 2; ++depth)
             for (int single = 0; single < 2; ++single)
-                programs_[depth][single] = build_pass_program(ctx, resolve_program(depth, single), watched_);
+                programs_[depth][single] =
+                    build_pass_program(ctx, resolve_program(depth, single), watched_);
         if (!read_fbo_) read_fbo_ = gl::Framebuffer("MSAAResolve/read");
         if (!draw_fbo_) draw_fbo_ = gl::Framebuffer("MSAAResolve/draw");
         if (!vao_) vao_ = make_empty_vao("MSAAResolve/vao");
@@ -38,21 +40,26 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    void resolve(graph::PassContext& ctx, const graph::TextureView* src, const graph::TextureView* dst,
-                 bool depth) {
+    void resolve(graph::PassContext& ctx, const graph::TextureView* src,
+                 const graph::TextureView* dst, bool depth) {
         if (!src || !dst) return;
         const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
-        const bool same_size = src->desc.width == dst->desc.width && src->desc.height == dst->desc.height;
+        const bool same_size =
+            src->desc.width == dst->desc.width && src->desc.height == dst->desc.height;
         if (src->desc.format == dst->desc.format && same_size) {
             glNamedFramebufferTexture(read_fbo_.id(), attachment, src->texture, 0);
-            if (!depth) glNamedFramebufferReadBuffer(read_fbo_.id(), GL_COLOR_ATTACHMENT0);
-            else glNamedFramebufferReadBuffer(read_fbo_.id(), GL_NONE);
+            if (!depth)
+                glNamedFramebufferReadBuffer(read_fbo_.id(), GL_COLOR_ATTACHMENT0);
+            else
+                glNamedFramebufferReadBuffer(read_fbo_.id(), GL_NONE);
             // Into our own draw framebuffer holding only dst, so the blit touches nothing else.
             glNamedFramebufferTexture(draw_fbo_.id(), attachment, dst->texture, 0);
-            if (!depth) glNamedFramebufferDrawBuffer(draw_fbo_.id(), GL_COLOR_ATTACHMENT0);
-            else glNamedFramebufferDrawBuffer(draw_fbo_.id(), GL_NONE);
-            glBlitNamedFramebuffer(read_fbo_.id(), draw_fbo_.id(), 0, 0, src->desc.width, src->desc.height,
-                                   0, 0, dst->desc.width, dst->desc.height,
+            if (!depth)
+                glNamedFramebufferDrawBuffer(draw_fbo_.id(), GL_COLOR_ATTACHMENT0);
+            else
+                glNamedFramebufferDrawBuffer(draw_fbo_.id(), GL_NONE);
+            glBlitNamedFramebuffer(read_fbo_.id(), draw_fbo_.id(), 0, 0, src->desc.width,
+                                   src->desc.height, 0, 0, dst->desc.width, dst->desc.height,
                                    depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT, GL_NEAREST);
             glNamedFramebufferTexture(read_fbo_.id(), attachment, 0, 0);
             glNamedFramebufferTexture(draw_fbo_.id(), attachment, 0, 0);
@@ -98,7 +105,8 @@ graph::PassType declare_MSAAResolve() {
                                     "multisampled colour (a 1-sample source is copied)"));
     t.slots.push_back(sampled_input("depth_src", SlotKind::Depth, SampleReq::Any, false,
                                     "no depth resolved", "multisampled depth (optional)"));
-    SlotDecl dst = color_output("dst", OutputInit::Overwrite, "single-sample colour (mean of the samples)");
+    SlotDecl dst =
+        color_output("dst", OutputInit::Overwrite, "single-sample colour (mean of the samples)");
     dst.samples = SampleReq::Single;
     dst.default_desc = [](const ParamSet&) {
         ResourceDesc d;
@@ -106,7 +114,8 @@ graph::PassType declare_MSAAResolve() {
         return d;
     };
     t.slots.push_back(std::move(dst));
-    SlotDecl depth_dst = depth_output("depth_dst", OutputInit::Overwrite, "single-sample depth (optional)");
+    SlotDecl depth_dst =
+        depth_output("depth_dst", OutputInit::Overwrite, "single-sample depth (optional)");
     depth_dst.samples = SampleReq::Single;
     depth_dst.default_desc = [](const ParamSet&) {
         ResourceDesc d;
@@ -119,8 +128,8 @@ graph::PassType declare_MSAAResolve() {
 }
 
 std::vector<gl::ProgramDesc> programs_MSAAResolve() {
-    return {resolve_program(false, false), resolve_program(false, true), resolve_program(true, false),
-            resolve_program(true, true)};
+    return {resolve_program(false, false), resolve_program(false, true),
+            resolve_program(true, false), resolve_program(true, true)};
 }
 
 }  // namespace facet::passes

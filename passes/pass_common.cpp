@@ -34,13 +34,15 @@ int enum_index(const graph::ParamDecl& decl, const std::string& value) {
     return it == decl.choices.end() ? 0 : int(it - decl.choices.begin());
 }
 
-int enum_index(const graph::PassType& type, const graph::ParamSet& params, const std::string& name) {
+int enum_index(const graph::PassType& type, const graph::ParamSet& params,
+               const std::string& name) {
     const graph::ParamDecl* decl = type.find_param(name);
     if (!decl || !params.has(name)) return 0;
     return enum_index(*decl, params.get_enum(name));
 }
 
-graph::ParamDecl param_float(std::string name, float def, double min, double max, std::string help) {
+graph::ParamDecl param_float(std::string name, float def, double min, double max,
+                             std::string help) {
     graph::ParamDecl d;
     d.name = std::move(name);
     d.type = graph::ParamType::Float;
@@ -139,8 +141,12 @@ void reset_gl_state() {
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
 }
 
-gl::VertexArray make_empty_vao(std::string_view label) { return gl::VertexArray(label); }
+gl::VertexArray make_empty_vao(std::string_view label) {
+    return gl::VertexArray(label);
+}
 
-glm::vec3 camera_position(const glm::mat4& view) { return glm::vec3(glm::inverse(view)[3]); }
+glm::vec3 camera_position(const glm::mat4& view) {
+    return glm::vec3(glm::inverse(view)[3]);
+}
 
 }  // namespace facet::passes

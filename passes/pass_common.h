@@ -44,7 +44,9 @@ graph::SlotDecl sampled_input(std::string name, graph::SlotKind kind, graph::Sam
 void reset_gl_state();
 
 // The sample count of a texture view (1 for single-sample targets).
-inline int samples_of(const graph::TextureView& v) { return v.desc.samples < 1 ? 1 : v.desc.samples; }
+inline int samples_of(const graph::TextureView& v) {
+    return v.desc.samples < 1 ? 1 : v.desc.samples;
+}
 
 // An empty VAO for attribute-less draws (fullscreen triangle: glDrawArrays(GL_TRIANGLES, 0, 3)).
 gl::VertexArray make_empty_vao(std::string_view label);

@@ -35,7 +35,8 @@ constexpr GLint kLocCameraPos = 10;
 // maps (8, 9).
 constexpr GLuint kVisibilityUnit = 7;
 // The `ao` input's unit: above the IBL units (16-19).
-constexpr GLuint kAoUnit = 31;  // shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-30)
+constexpr GLuint kAoUnit =
+    31;  // shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-30)
 
 class PbrForwardPass final : public graph::Pass {
 public:
@@ -87,8 +88,8 @@ public:
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         const ShadowSettings shadows = shadow_settings(type, params);
-        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"), shadows,
-                       params.get_float("ambient"));
+        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"),
+                       shadows, params.get_float("ambient"));
         const graph::TextureView* visibility = ctx.input("visibility");
 
         // Image-based lighting when all three IBL inputs are there (else the constant ambient).
@@ -135,13 +136,15 @@ public:
             glBindTextureUnit(kIblIrradianceUnit, irradiance);
             glBindTextureUnit(kIblPrefilteredUnit, prefiltered);
             glBindTextureUnit(kIblBrdfLutUnit, lut_in->texture);
-            for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindSampler(u, 0);
+            for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit})
+                glBindSampler(u, 0);
         }
         if (sheen_cube) {
             glBindTextureUnit(kSheenCubeUnit, sheen_cube);
             glBindSampler(kSheenCubeUnit, 0);
         }
-        if (use_visibility_) glBindTextureUnit(kVisibilityUnit, visibility ? visibility->texture : 0);
+        if (use_visibility_)
+            glBindTextureUnit(kVisibilityUnit, visibility ? visibility->texture : 0);
         if (ao) {
             glBindTextureUnit(kAoUnit, ao->texture);
             glBindSampler(kAoUnit, 0);
@@ -174,16 +177,18 @@ public:
             if (item.alpha_mode == AlphaMode::Blend && !blending) {
                 // Straight alpha over what is behind; coverage accumulates in the alpha channel.
                 glEnable(GL_BLEND);
-                glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+                glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                    GL_ONE_MINUS_SRC_ALPHA);
                 glDepthMask(blend_depth_write ? GL_TRUE : GL_FALSE);
                 blending = true;
             }
             // A material with layered lobes draws with its variant (ForwardLayers); others with p.
-            const GLuint prog = layers_.program(item.material, variant, p, [&](const ForwardVariant& v) {
-                const GLuint id = programs_.get(forward_program_desc(v), where_, watched_).id();
-                set_uniforms(id, v);
-                return id;
-            });
+            const GLuint prog =
+                layers_.program(item.material, variant, p, [&](const ForwardVariant& v) {
+                    const GLuint id = programs_.get(forward_program_desc(v), where_, watched_).id();
+                    set_uniforms(id, v);
+                    return id;
+                });
             SceneDrawer::draw(*frame.gpu, item, prog);
         }
         layers_.end_frame();
@@ -196,7 +201,8 @@ public:
         if (use_visibility_) glBindTextureUnit(kVisibilityUnit, 0);
         if (ao) glBindTextureUnit(kAoUnit, 0);
         if (ibl)
-            for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit}) glBindTextureUnit(u, 0);
+            for (GLuint u : {kIblIrradianceUnit, kIblPrefilteredUnit, kIblBrdfLutUnit})
+                glBindTextureUnit(u, 0);
         if (sheen_cube) glBindTextureUnit(kSheenCubeUnit, 0);
         glUseProgram(0);
         reset_gl_state();
@@ -228,19 +234,23 @@ graph::PassType declare_PBRForward() {
     t.name = "PBRForward";
     t.help = "glTF 2.0 metallic-roughness shading of the scene under every light (directional, "
              "point, spot), with shadow maps, alpha mask/blend and double-sided materials";
-    SlotDecl maps = sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                  "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
+    SlotDecl maps = sampled_input(
+        "shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+        "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
     maps.array = true;
     t.slots.push_back(std::move(maps));
-    SlotDecl cubes = sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                   "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
+    SlotDecl cubes =
+        sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                      "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
     cubes.array = true;
     t.slots.push_back(std::move(cubes));
     // Exact visibility (ReferenceShadow, pipelines/reference.json) replaces the shadow maps.
-    t.slots.push_back(sampled_input("visibility", SlotKind::Color, SampleReq::Single, false, "the shadow maps",
-                                    "per-sample light visibility, the size of color (RGBA8 x 2 layers: light i in "
-                                    "channel i % 4 of layer i / 4); replaces shadow_maps"));
-    SlotDecl color = color_output("color", OutputInit::Clear, "linear HDR radiance (any sample count)");
+    t.slots.push_back(sampled_input(
+        "visibility", SlotKind::Color, SampleReq::Single, false, "the shadow maps",
+        "per-sample light visibility, the size of color (RGBA8 x 2 layers: light i in "
+        "channel i % 4 of layer i / 4); replaces shadow_maps"));
+    SlotDecl color =
+        color_output("color", OutputInit::Clear, "linear HDR radiance (any sample count)");
     color.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::RGBA16F;
@@ -260,7 +270,8 @@ graph::PassType declare_PBRForward() {
     t.slots.push_back(sampled_input("irradiance", SlotKind::Color, SampleReq::Single, false,
                                     "constant ambient", "DiffuseIrradiance cube (6 layers)"));
     t.slots.push_back(sampled_input("prefiltered", SlotKind::Color, SampleReq::Single, false,
-                                    "constant ambient", "SpecularPrefilter levels (6 layers a level)"));
+                                    "constant ambient",
+                                    "SpecularPrefilter levels (6 layers a level)"));
     t.slots.push_back(sampled_input("brdf_lut", SlotKind::Color, SampleReq::Single, false,
                                     "constant ambient", "BRDFLut split-sum table"));
     // KHR_materials_sheen's environment (SheenPrefilter): read by sheen draws with IBL only.
@@ -269,8 +280,9 @@ graph::PassType declare_PBRForward() {
                                     "SheenPrefilter levels (6 layers a level): the sheen's "
                                     "Charlie-filtered environment"));
     // Screen-space AO (SSAO → AOBlur): multiplies the ambient / IBL term only, never direct light.
-    t.slots.push_back(sampled_input("ao", SlotKind::Color, SampleReq::Single, false, "no AO",
-                                    "ambient visibility, one texel per pixel of color (R8: AOBlur's dst)"));
+    t.slots.push_back(
+        sampled_input("ao", SlotKind::Color, SampleReq::Single, false, "no AO",
+                      "ambient visibility, one texel per pixel of color (R8: AOBlur's dst)"));
     // KHR_materials_transmission: the opaque scene, rendered first (this pass type with draws =
     // "opaque") into a mip chain (GenerateMips), that transmissive draws refract.
     t.slots.push_back(sampled_input(
@@ -283,9 +295,12 @@ graph::PassType declare_PBRForward() {
                    "they refract; scene_color is not read)"));
     t.params.push_back(param_float("ambient", 0.03f, 0.0, 10.0,
                                    "constant ambient: ambient × albedo × AO (0 turns it off)"));
-    t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
-                                  "hard = one texel; pcf = (2r+1)² bilinear taps; poisson = rotated Poisson disk"));
-    t.params.push_back(param_int("pcf_radius", 1, 0, 8, "PCF kernel radius r in texels (also the Poisson disk radius, at least 1)"));
+    t.params.push_back(param_enum(
+        "shadow_filter", "pcf", {"hard", "pcf", "poisson"},
+        "hard = one texel; pcf = (2r+1)² bilinear taps; poisson = rotated Poisson disk"));
+    t.params.push_back(
+        param_int("pcf_radius", 1, 0, 8,
+                  "PCF kernel radius r in texels (also the Poisson disk radius, at least 1)"));
     t.params.push_back(param_int("poisson_samples", 16, 1, 64, "Poisson disk taps"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.03f), "background (linear HDR)"));
     t.params.push_back(param_float("clear_alpha", 1.0f, 0.0, 1.0,
@@ -297,8 +312,9 @@ graph::PassType declare_PBRForward() {
                                   "Renderer and three.js do so); false blends every layer"));
     t.params.push_back(param_float("ibl_intensity", 1.0f, 0.0, 1000.0,
                                    "image-based lighting multiplier (with the IBL inputs)"));
-    t.params.push_back(param_float("ibl_rotation", 0.0f, -360.0, 360.0,
-                                   "environment rotation about +Y in degrees (match Skybox's rotation)"));
+    t.params.push_back(
+        param_float("ibl_rotation", 0.0f, -360.0, 360.0,
+                    "environment rotation about +Y in degrees (match Skybox's rotation)"));
     t.create = [] { return std::make_unique<PbrForwardPass>(); };
     return t;
 }

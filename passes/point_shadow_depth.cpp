@@ -52,7 +52,8 @@ public:
         const float one = 1.0f;
         for (int face = 0; face < 6; ++face) {
             // The executor attached the cube's first face; each face is its own layer.
-            glNamedFramebufferTextureLayer(fbo, GL_DEPTH_ATTACHMENT, out->texture, 0, out->layer + face);
+            glNamedFramebufferTextureLayer(fbo, GL_DEPTH_ATTACHMENT, out->texture, 0,
+                                           out->layer + face);
             glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
             const glm::mat4 vp = cube_face_view_proj(l.position, face, fit.near, fit.far);
             glProgramUniformMatrix4fv(p, 0, 1, GL_FALSE, &vp[0][0]);
@@ -107,18 +108,24 @@ graph::PassType declare_PointShadowDepth() {
         param_enum("resolution_mode", "fixed", {"fixed", "auto"},
                    "fixed = `resolution`; auto = follows the output: the next power of two of half "
                    "max(width, height), clamped to 128..2048 (320x180 -> 256, 1280x720 -> 1024)"));
-    t.params.push_back(param_float("bias_constant", 1.0f, 0.0, 100.0,
-                                   "constant bias along the light ray, in texels at the receiver (applied by the receiver)"));
-    t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,
-                                   "slope-scaled bias added to the stored distance (× its screen-space slope)"));
-    t.params.push_back(param_float("bias_normal", 1.0f, 0.0, 100.0,
-                                   "normal-offset bias in texels at the receiver (× sinθ × filter reach)"));
-    t.params.push_back(param_enum("cull", "back", {"back", "front", "none"},
-                                  "faces culled while rendering (double-sided materials are never culled)"));
+    t.params.push_back(param_float(
+        "bias_constant", 1.0f, 0.0, 100.0,
+        "constant bias along the light ray, in texels at the receiver (applied by the receiver)"));
+    t.params.push_back(
+        param_float("bias_slope", 1.5f, 0.0, 100.0,
+                    "slope-scaled bias added to the stored distance (× its screen-space slope)"));
+    t.params.push_back(
+        param_float("bias_normal", 1.0f, 0.0, 100.0,
+                    "normal-offset bias in texels at the receiver (× sinθ × filter reach)"));
+    t.params.push_back(
+        param_enum("cull", "back", {"back", "front", "none"},
+                   "faces culled while rendering (double-sided materials are never culled)"));
     t.create = [] { return std::make_unique<PointShadowDepthPass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_PointShadowDepth() { return {shadow_depth_program(true)}; }
+std::vector<gl::ProgramDesc> programs_PointShadowDepth() {
+    return {shadow_depth_program(true)};
+}
 
 }  // namespace facet::passes

@@ -58,8 +58,19 @@ gl::ProgramDesc grade_program(unsigned features) {
 
 // Uniform locations in shaders/post_grade/grade.frag.
 enum Loc : GLint {
-    kBrightness = 10, kContrast, kSaturation, kLift, kGamma, kGain, kSharpenAmount,
-    kAberrationAmount, kVignetteAmount, kVignetteRadius, kVignetteSoftness, kGrainAmount, kFrame,
+    kBrightness = 10,
+    kContrast,
+    kSaturation,
+    kLift,
+    kGamma,
+    kGain,
+    kSharpenAmount,
+    kAberrationAmount,
+    kVignetteAmount,
+    kVignetteRadius,
+    kVignetteSoftness,
+    kGrainAmount,
+    kFrame,
 };
 
 class PostGradePass final : public graph::Pass {
@@ -86,7 +97,8 @@ public:
         glProgramUniform1f(prog, kBrightness, p.get_float("brightness"));
         glProgramUniform1f(prog, kContrast, p.get_float("contrast"));
         glProgramUniform1f(prog, kSaturation, p.get_float("saturation"));
-        const glm::vec3 lift = p.get_vec3("lift"), gamma = p.get_vec3("gamma"), gain = p.get_vec3("gain");
+        const glm::vec3 lift = p.get_vec3("lift"), gamma = p.get_vec3("gamma"),
+                        gain = p.get_vec3("gain");
         glProgramUniform3f(prog, kLift, lift.x, lift.y, lift.z);
         glProgramUniform3f(prog, kGamma, gamma.x, gamma.y, gamma.z);
         glProgramUniform3f(prog, kGain, gain.x, gain.y, gain.z);
@@ -108,7 +120,8 @@ private:
     gl::Sampler sampler_;
 };
 
-graph::ParamDecl param_vec3(std::string name, glm::vec3 def, double min, double max, std::string help) {
+graph::ParamDecl param_vec3(std::string name, glm::vec3 def, double min, double max,
+                            std::string help) {
     graph::ParamDecl d;
     d.name = std::move(name);
     d.type = graph::ParamType::Vec3;
@@ -138,10 +151,13 @@ graph::PassType declare_PostGrade() {
         return d;
     };
     t.slots.push_back(std::move(dst));
-    t.params.push_back(param_float("brightness", 0.0f, -1.0, 1.0, "added to every channel (0 = off)"));
-    t.params.push_back(param_float("contrast", 1.0f, 0.0, 3.0, "scale about mid-grey 0.5 (1 = off)"));
-    t.params.push_back(param_float("saturation", 1.0f, 0.0, 3.0,
-                                   "mix from Rec.709 luma grey (0) through the image (1 = off) and beyond"));
+    t.params.push_back(
+        param_float("brightness", 0.0f, -1.0, 1.0, "added to every channel (0 = off)"));
+    t.params.push_back(
+        param_float("contrast", 1.0f, 0.0, 3.0, "scale about mid-grey 0.5 (1 = off)"));
+    t.params.push_back(
+        param_float("saturation", 1.0f, 0.0, 3.0,
+                    "mix from Rec.709 luma grey (0) through the image (1 = off) and beyond"));
     t.params.push_back(param_vec3("lift", glm::vec3(0.0f), -1.0, 1.0,
                                   "shadows: c + lift (1 - c), per channel (0 = off)"));
     t.params.push_back(param_vec3("gamma", glm::vec3(1.0f), 0.1, 4.0,
@@ -153,10 +169,11 @@ graph::PassType declare_PostGrade() {
     t.params.push_back(param_float("chromatic_aberration", 0.0f, 0.0, 0.1,
                                    "red scaled out, blue in, by this fraction of the distance "
                                    "from the centre (0 = off)"));
-    t.params.push_back(param_float("vignette", 0.0f, 0.0, 1.0,
-                                   "darkening at the corners: 1 = black (0 = off)"));
-    t.params.push_back(param_float("vignette_radius", 0.5f, 0.0, 1.5,
-                                   "where the darkening starts, as a fraction of the half-diagonal"));
+    t.params.push_back(
+        param_float("vignette", 0.0f, 0.0, 1.0, "darkening at the corners: 1 = black (0 = off)"));
+    t.params.push_back(
+        param_float("vignette_radius", 0.5f, 0.0, 1.5,
+                    "where the darkening starts, as a fraction of the half-diagonal"));
     t.params.push_back(param_float("vignette_softness", 0.5f, 0.01, 2.0,
                                    "width of the falloff, as a fraction of the half-diagonal"));
     t.params.push_back(param_float("grain", 0.0f, 0.0, 0.5,

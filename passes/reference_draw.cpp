@@ -34,14 +34,16 @@ void declare_gbuffer_scratch(graph::PassType& type, const std::string& relative_
         s.help = help;
         type.scratch.push_back(std::move(s));
     };
-    add("position", graph::Format::RGBA32F, "G-buffer: world position of the nearest opaque surface (w = 1)");
+    add("position", graph::Format::RGBA32F,
+        "G-buffer: world position of the nearest opaque surface (w = 1)");
     add("normal", graph::Format::RGBA16F, "G-buffer: its geometric normal");
     add("depth", graph::Format::Depth32F, "G-buffer: its depth buffer");
 }
 
 gl::ProgramDesc gbuffer_program(const std::string& pass_type) {
     return {pass_type + "/gbuffer",
-            {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "reference_shadow/gbuffer.frag"}},
+            {{GL_VERTEX_SHADER, "common/scene.vert"},
+             {GL_FRAGMENT_SHADER, "reference_shadow/gbuffer.frag"}},
             {}};
 }
 

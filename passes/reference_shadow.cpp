@@ -37,10 +37,12 @@ public:
         if (ctx.scene) {
             rt::RaySceneOptions o;
             o.threads = std::max(1, ctx.pass.params.get_int("threads"));
-            o.alpha_mask = ctx.pass.params.get_enum("alpha_mask") == "ignore" ? rt::AlphaMaskPolicy::Ignore
-                                                                              : rt::AlphaMaskPolicy::Filter;
+            o.alpha_mask = ctx.pass.params.get_enum("alpha_mask") == "ignore"
+                               ? rt::AlphaMaskPolicy::Ignore
+                               : rt::AlphaMaskPolicy::Filter;
             rays_ = std::make_unique<rt::RayScene>(*ctx.scene, o);
-            offset_ = rt::shadow_ray_offset(ctx.scene->bounds) * ctx.pass.params.get_float("offset_scale");
+            offset_ = rt::shadow_ray_offset(ctx.scene->bounds) *
+                      ctx.pass.params.get_float("offset_scale");
         }
     }
 
@@ -61,20 +63,22 @@ public:
 
         // 2. Trace each shadow-casting light; the others stay lit.
         std::fill(packed_.begin(), packed_.end(), rt::kLit);
-        const int lights = int(std::min<std::size_t>(frame.scene->lights.size(), 4 * kVisibilityLayers));
+        const int lights =
+            int(std::min<std::size_t>(frame.scene->lights.size(), 4 * kVisibilityLayers));
         std::size_t traced = 0;
         for (int i = 0; i < lights; ++i) {
             const DirectionalLight& l = frame.scene->lights[std::size_t(i)];
             if (!l.casts_shadow) continue;
             const int threads = ctx.params().get_int("threads");
             traced += l.type == LightType::Directional
-                          ? rt::directional_visibility(*rays_, positions_, normals_, l.direction, offset_,
-                                                       light_vis_, scratch_, threads)
-                          : rt::position_visibility(*rays_, positions_, normals_, l.position, offset_,
-                                                    light_vis_, scratch_, threads);
+                          ? rt::directional_visibility(*rays_, positions_, normals_, l.direction,
+                                                       offset_, light_vis_, scratch_, threads)
+                          : rt::position_visibility(*rays_, positions_, normals_, l.position,
+                                                    offset_, light_vis_, scratch_, threads);
             const std::size_t layer = std::size_t(i / 4), channel = std::size_t(i % 4);
             std::uint8_t* dst = packed_.data() + layer * n * 4 + channel;
-            for (std::size_t k = 0; k < n; ++k) dst[k * 4] = light_vis_[k];
+            for (std::size_t k = 0; k < n; ++k)
+                dst[k * 4] = light_vis_[k];
         }
         rays_traced_ = traced;
 
@@ -104,28 +108,34 @@ graph::PassType declare_ReferenceShadow() {
     using namespace graph;
     PassType t;
     t.name = "ReferenceShadow";
-    t.help = "Exact visibility of each directional light: one Embree shadow ray per sample on the "
-             "CPU (seconds per frame) into PBRForward's `visibility` input (pipelines/reference.json)";
-    SlotDecl vis = color_output("visibility", OutputInit::Overwrite,
-                                "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "
-                                "or facing away); size it like PBRForward's target");
+    t.help =
+        "Exact visibility of each directional light: one Embree shadow ray per sample on the "
+        "CPU (seconds per frame) into PBRForward's `visibility` input (pipelines/reference.json)";
+    SlotDecl vis =
+        color_output("visibility", OutputInit::Overwrite,
+                     "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "
+                     "or facing away); size it like PBRForward's target");
     vis.samples = SampleReq::Single;
     vis.access = SlotAccess::Written;  // uploaded from the rays; the framebuffer holds the G-buffer
-    vis.desc_overridable = true;  // the file sizes it (e.g. {"scale": 4} for supersampling)
+    vis.desc_overridable = true;       // the file sizes it (e.g. {"scale": 4} for supersampling)
     vis.default_desc = [](const ParamSet&) { return visibility_desc(); };
     t.slots.push_back(std::move(vis));
     declare_gbuffer_scratch(t, "visibility");
-    t.params.push_back(param_float("offset_scale", 1.0f, 0.0, 1000.0,
-                                   "× the shadow-ray origin offset along the normal (1e-4 of the scene size, "
-                                   "at least ~16 float ulps of its coordinates)"));
+    t.params.push_back(
+        param_float("offset_scale", 1.0f, 0.0, 1000.0,
+                    "× the shadow-ray origin offset along the normal (1e-4 of the scene size, "
+                    "at least ~16 float ulps of its coordinates)"));
     t.params.push_back(param_int("threads", 2, 1, 64, "CPU threads tracing rays"));
-    t.params.push_back(param_enum("alpha_mask", "filter", {"filter", "ignore"},
-                                  "alpha-MASK materials: filter = cut-outs let light through (as ShadowDepth); "
-                                  "ignore = opaque"));
+    t.params.push_back(
+        param_enum("alpha_mask", "filter", {"filter", "ignore"},
+                   "alpha-MASK materials: filter = cut-outs let light through (as ShadowDepth); "
+                   "ignore = opaque"));
     t.create = [] { return std::make_unique<ReferenceShadowPass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_ReferenceShadow() { return {gbuffer_program("ReferenceShadow")}; }
+std::vector<gl::ProgramDesc> programs_ReferenceShadow() {
+    return {gbuffer_program("ReferenceShadow")};
+}
 
 }  // namespace facet::passes

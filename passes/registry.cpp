@@ -9,13 +9,37 @@
 
 namespace facet::passes {
 
-#define FACET_PASS_LIST(X) X(ShadowDepth) X(PointShadowDepth) X(PBRForward) X(MSAAResolve) X(Tonemap) X(DebugView) \
-    X(ReferenceShadow) X(ShadowMask) X(Downsample) \
-    X(EnvironmentCubemap) X(DiffuseIrradiance) X(SpecularPrefilter) X(SheenPrefilter) X(BRDFLut) X(Skybox) \
-    X(PostGrade) X(FXAA) X(DepthNormal) X(SSAO) X(AOBlur) X(ReferenceAO) X(Bloom) X(GenerateMips) X(TAA)
+// One line per pass type (a new type adds one line here).
+// clang-format off
+#define FACET_PASS_LIST(X) \
+    X(ShadowDepth) \
+    X(PointShadowDepth) \
+    X(PBRForward) \
+    X(MSAAResolve) \
+    X(Tonemap) \
+    X(DebugView) \
+    X(ReferenceShadow) \
+    X(ShadowMask) \
+    X(Downsample) \
+    X(EnvironmentCubemap) \
+    X(DiffuseIrradiance) \
+    X(SpecularPrefilter) \
+    X(SheenPrefilter) \
+    X(BRDFLut) \
+    X(Skybox) \
+    X(PostGrade) \
+    X(FXAA) \
+    X(DepthNormal) \
+    X(SSAO) \
+    X(AOBlur) \
+    X(ReferenceAO) \
+    X(Bloom) \
+    X(GenerateMips) \
+    X(TAA)
+// clang-format on
 
-#define FACET_DECLARE(Name)         \
-    graph::PassType declare_##Name(); \
+#define FACET_DECLARE(Name)                                                                        \
+    graph::PassType declare_##Name();                                                              \
     std::vector<gl::ProgramDesc> programs_##Name();
 FACET_PASS_LIST(FACET_DECLARE)
 #undef FACET_DECLARE
@@ -37,8 +61,9 @@ const graph::PassRegistry& builtin_registry() {
 
 std::vector<PassProgram> builtin_programs() {
     std::vector<PassProgram> all;
-#define FACET_PROGRAMS(Name)                                              \
-    for (auto& desc : programs_##Name()) all.push_back({#Name, std::move(desc)});
+#define FACET_PROGRAMS(Name)                                                                       \
+    for (auto& desc : programs_##Name())                                                           \
+        all.push_back({#Name, std::move(desc)});
     FACET_PASS_LIST(FACET_PROGRAMS)
 #undef FACET_PROGRAMS
     all.push_back({"(bench)", shading_floor_program()});
@@ -46,7 +71,10 @@ std::vector<PassProgram> builtin_programs() {
 }
 
 gl::ProgramDesc shading_floor_program() {
-    return {"bench/floor", {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "bench/floor.frag"}}, {}};
+    return {
+        "bench/floor",
+        {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "bench/floor.frag"}},
+        {}};
 }
 
 }  // namespace facet::passes

@@ -22,15 +22,19 @@ void SceneDrawer::sort(const GpuScene& gpu, const glm::mat4& view) {
     // Farthest first; ties keep the draw-list order (stable, so frames do not flicker).
     std::stable_sort(blend_.begin(), blend_.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [dist, i] : blend_) order_.push_back(i);
+    for (const auto& [dist, i] : blend_)
+        order_.push_back(i);
 }
 
-void SceneDrawer::draw(const GpuScene& gpu, const DrawItem& item, GLuint program, bool cull_backfaces) {
+void SceneDrawer::draw(const GpuScene& gpu, const DrawItem& item, GLuint program,
+                       bool cull_backfaces) {
     glProgramUniformMatrix4fv(program, kLocModel, 1, GL_FALSE, &item.model[0][0]);
     glProgramUniformMatrix3fv(program, kLocNormalMatrix, 1, GL_FALSE, &item.normal_matrix[0][0]);
     gpu.bind_material(item.material);
-    if (cull_backfaces && !item.double_sided) glEnable(GL_CULL_FACE);
-    else glDisable(GL_CULL_FACE);
+    if (cull_backfaces && !item.double_sided)
+        glEnable(GL_CULL_FACE);
+    else
+        glDisable(GL_CULL_FACE);
     gpu.draw(item);
 }
 

@@ -26,7 +26,8 @@ public:
 
     // Per-draw: model and normal matrices, material binding, face culling. `cull_backfaces`
     // false disables culling for everything (wireframe views).
-    static void draw(const GpuScene& gpu, const DrawItem& item, GLuint program, bool cull_backfaces = true);
+    static void draw(const GpuScene& gpu, const DrawItem& item, GLuint program,
+                     bool cull_backfaces = true);
 
 private:
     std::vector<int> order_;

@@ -28,12 +28,15 @@ ViewVolume frame_view(const graph::FrameData& frame) {
     return view_volume(frame.camera, aspect);
 }
 
-ShadowFit fit_for(const graph::FrameData& frame, const graph::ParamSet& params, const glm::vec3& dir, int res) {
-    if (params.get_enum("fit") == "scene") return fit_directional_shadow(frame.scene->bounds, dir, res);
+ShadowFit fit_for(const graph::FrameData& frame, const graph::ParamSet& params,
+                  const glm::vec3& dir, int res) {
+    if (params.get_enum("fit") == "scene")
+        return fit_directional_shadow(frame.scene->bounds, dir, res);
     const ViewVolume view = frame_view(frame);
     // One map: the first (and only) cascade of [znear, shadow_distance].
     const float distance = params.get_float("shadow_distance");
-    return fit_directional_shadow_to_view(frame.scene->bounds, dir, view, view.znear, distance, res);
+    return fit_directional_shadow_to_view(frame.scene->bounds, dir, view, view.znear, distance,
+                                          res);
 }
 
 class ShadowDepthPass final : public graph::Pass {
@@ -63,7 +66,7 @@ public:
         // Cascades: only of a directional light fitted to the view (the scene fit has one box).
         const int cascades = spot || params.get_enum("fit") == "scene" ? 1 : cascade_count(l);
         const int cascade = element_cascade(element);
-        if (cascade >= cascades) return; // a stale element (the plan follows the scene's lights)
+        if (cascade >= cascades) return;  // a stale element (the plan follows the scene's lights)
 
         graph::ShadowView& sv = frame.shadows[std::size_t(light)];
         if (cascade == 0) {
@@ -125,7 +128,8 @@ public:
             glProgramUniform3fv(program, 3, 1, &l.position[0]);
             glProgramUniform3fv(program, 4, 1, &sv.light_dir[0]);
         }
-        draw_shadow_casters(frame, program, ShadowCull(enum_index(*ctx.pass().type, params, "cull")));
+        draw_shadow_casters(frame, program,
+                            ShadowCull(enum_index(*ctx.pass().type, params, "cull")));
         reset_gl_state();
     }
 
@@ -147,7 +151,8 @@ graph::PassType declare_ShadowDepth() {
              "the scene bounds) or spot light (its cone's perspective) (use with \"repeat\": "
              "\"shadow_lights\"; "
              "the maps are the layers of one array)";
-    SlotDecl depth = depth_output("depth", OutputInit::Clear, "the light's depth map (depth32f, resolution²)");
+    SlotDecl depth =
+        depth_output("depth", OutputInit::Clear, "the light's depth map (depth32f, resolution²)");
     depth.samples = SampleReq::Single;
     depth.default_desc = [](const ParamSet& p) {
         ResourceDesc d;
@@ -172,27 +177,33 @@ graph::PassType declare_ShadowDepth() {
         param_enum("resolution_mode", "fixed", {"fixed", "auto"},
                    "fixed = `resolution`; auto = follows the output: the next power of two of "
                    "max(width, height), clamped to 256..4096 (320x180 -> 512, 1280x720 -> 2048)"));
-    t.params.push_back(param_enum("fit", "view", {"view", "scene"},
-                                  "directional light frustum: view = the receivers the camera sees up to "
-                                  "shadow_distance (and every caster towards the light), texel-snapped; scene = "
-                                  "the whole scene's bounds. A scene the view sees whole gets the same map either way"));
-    t.params.push_back(param_float("shadow_distance", 0.0f, 0.0, 1e9,
-                                   "fit view: receivers up to this view depth are in the map; beyond it they may fall "
-                                   "outside (lit). World units; 0, or anything not beyond the near plane, = the "
-                                   "camera's far plane"));
+    t.params.push_back(param_enum(
+        "fit", "view", {"view", "scene"},
+        "directional light frustum: view = the receivers the camera sees up to "
+        "shadow_distance (and every caster towards the light), texel-snapped; scene = "
+        "the whole scene's bounds. A scene the view sees whole gets the same map either way"));
+    t.params.push_back(param_float(
+        "shadow_distance", 0.0f, 0.0, 1e9,
+        "fit view: receivers up to this view depth are in the map; beyond it they may fall "
+        "outside (lit). World units; 0, or anything not beyond the near plane, = the "
+        "camera's far plane"));
     t.params.push_back(
         param_float("cascade_lambda", 0.75f, 0.0, 1.0,
                     "directional lights with cascades (Light::shadow_cascades, --shadow-cascades): "
                     "the practical split of [near, shadow_distance], 1 = logarithmic, 0 = uniform "
                     "(fit view only; fit scene renders one map)"));
-    t.params.push_back(param_float("bias_constant", 0.5f, 0.0, 100.0,
-                                   "constant depth bias along the light, in shadow texels (applied by the receiver)"));
-    t.params.push_back(param_float("bias_slope", 1.5f, 0.0, 100.0,
-                                   "slope-scaled depth bias (glPolygonOffset factor; spot maps add it in the shader)"));
-    t.params.push_back(param_float("bias_normal", 1.0f, 0.0, 100.0,
-                                   "normal-offset bias in shadow texels (× sinθ × filter reach; applied by the receiver)"));
-    t.params.push_back(param_enum("cull", "back", {"back", "front", "none"},
-                                  "faces culled while rendering the map (double-sided materials are never culled)"));
+    t.params.push_back(param_float(
+        "bias_constant", 0.5f, 0.0, 100.0,
+        "constant depth bias along the light, in shadow texels (applied by the receiver)"));
+    t.params.push_back(param_float(
+        "bias_slope", 1.5f, 0.0, 100.0,
+        "slope-scaled depth bias (glPolygonOffset factor; spot maps add it in the shader)"));
+    t.params.push_back(param_float(
+        "bias_normal", 1.0f, 0.0, 100.0,
+        "normal-offset bias in shadow texels (× sinθ × filter reach; applied by the receiver)"));
+    t.params.push_back(param_enum(
+        "cull", "back", {"back", "front", "none"},
+        "faces culled while rendering the map (double-sided materials are never culled)"));
     t.create = [] { return std::make_unique<ShadowDepthPass>(); };
     return t;
 }

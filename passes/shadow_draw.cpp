@@ -35,8 +35,10 @@ void draw_shadow_casters(const graph::FrameData& frame, GLuint program, ShadowCu
         // Blended surfaces (glass, decals) do not cast: a full shadow would be wrong and a
         // partial one needs a translucency map.
         if (item.alpha_mode == AlphaMode::Blend) continue;
-        if (cull == ShadowCull::None || item.double_sided) glDisable(GL_CULL_FACE);
-        else glEnable(GL_CULL_FACE);
+        if (cull == ShadowCull::None || item.double_sided)
+            glDisable(GL_CULL_FACE);
+        else
+            glEnable(GL_CULL_FACE);
         glProgramUniformMatrix4fv(program, 1, 1, GL_FALSE, &item.model[0][0]);
         frame.gpu->bind_material(item.material);  // the shader reads the alpha mode
         frame.gpu->draw(item);

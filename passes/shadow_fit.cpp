@@ -119,7 +119,8 @@ LightBox light_space_box(const Bounds& b, const glm::mat4& rot) {
 }  // namespace
 
 ShadowFit fit_directional_shadow_to_view(const Bounds& world_bounds, const glm::vec3& direction,
-                                         const ViewVolume& view, float near, float far, int resolution) {
+                                         const ViewVolume& view, float near, float far,
+                                         int resolution) {
     if (!world_bounds.valid()) return fit_directional_shadow(world_bounds, direction, resolution);
     glm::vec3 dir = direction;
     if (!(glm::dot(dir, dir) > 1e-20f)) dir = glm::vec3(0, -1, 0);
@@ -152,12 +153,14 @@ ShadowFit fit_directional_shadow_to_view(const Bounds& world_bounds, const glm::
         // The size comes from quantities fixed for the whole orbit (the sphere's radius, the
         // scene's box), never from the intersection, so the texel size never changes. One
         // texel more than the receivers need: snapping the origin down moves it by < 1 texel.
-        const float size = std::max(std::min(2.0f * sphere.radius, scene.hi[a] - scene.lo[a]), min_size);
+        const float size =
+            std::max(std::min(2.0f * sphere.radius, scene.hi[a] - scene.lo[a]), min_size);
         const float texel = size / float(res - 1);
         lo[a] = std::floor(r_lo / texel) * texel;
         hi[a] = lo[a] + texel * float(res);
     }
-    const float zpad = 0.01f * (scene.hi.z - scene.lo.z) + 1e-4f * std::max(world_bounds.radius(), 1e-3f);
+    const float zpad =
+        0.01f * (scene.hi.z - scene.lo.z) + 1e-4f * std::max(world_bounds.radius(), 1e-3f);
     lo.z = scene.lo.z - zpad;
     hi.z = scene.hi.z + zpad;
     fit.view = rot;
@@ -184,22 +187,24 @@ std::vector<float> cascade_splits(float near, float far, int count, float lambda
     return s;
 }
 
-CascadeFit fit_cascades(const Bounds& world_bounds, const glm::vec3& direction, const ViewVolume& view,
-                        float shadow_distance, int count, float lambda, int resolution) {
+CascadeFit fit_cascades(const Bounds& world_bounds, const glm::vec3& direction,
+                        const ViewVolume& view, float shadow_distance, int count, float lambda,
+                        int resolution) {
     const float zfar = view.zfar > view.znear ? view.zfar : view.znear * 1000.0f;
     const float f = shadow_distance > view.znear && shadow_distance < zfar ? shadow_distance : zfar;
     CascadeFit out;
     out.splits = cascade_splits(view.znear, f, count, lambda);
     for (std::size_t i = 0; i + 1 < out.splits.size(); ++i)
-        out.boxes.push_back(fit_directional_shadow_to_view(world_bounds, direction, view, out.splits[i],
-                                                           out.splits[i + 1], resolution));
+        out.boxes.push_back(fit_directional_shadow_to_view(
+            world_bounds, direction, view, out.splits[i], out.splits[i + 1], resolution));
     return out;
 }
 
 int auto_shadow_resolution(int width, int height, int lo, int hi) {
     const int m = std::max({width, height, 1});
     int p = 1;
-    while (p < m && p < (1 << 30)) p <<= 1;
+    while (p < m && p < (1 << 30))
+        p <<= 1;
     return std::clamp(p, lo, std::max(lo, hi));
 }
 

@@ -67,7 +67,8 @@ SliceSphere slice_bounding_sphere(const ViewVolume& v, float near, float far);
 // to frame (no shimmering edges). Depth: the scene's whole light-space range plus 1 %, so every
 // caster between the light and a receiver is in the map.
 ShadowFit fit_directional_shadow_to_view(const Bounds& world_bounds, const glm::vec3& direction,
-                                         const ViewVolume& view, float near, float far, int resolution);
+                                         const ViewVolume& view, float near, float far,
+                                         int resolution);
 
 // Cascaded maps: `count` (clamped to 1..4) slices of [view.znear, shadow_distance] (≤ 0 or
 // beyond zfar: zfar) by the practical split scheme (Zhang et al. 2006):
@@ -79,8 +80,9 @@ struct CascadeFit {
     std::vector<ShadowFit> boxes;
 };
 std::vector<float> cascade_splits(float near, float far, int count, float lambda);
-CascadeFit fit_cascades(const Bounds& world_bounds, const glm::vec3& direction, const ViewVolume& view,
-                        float shadow_distance, int count, float lambda, int resolution);
+CascadeFit fit_cascades(const Bounds& world_bounds, const glm::vec3& direction,
+                        const ViewVolume& view, float shadow_distance, int count, float lambda,
+                        int resolution);
 
 // A shadow map size that follows the output: the next power of two of max(width, height),
 // clamped to [lo, hi] (320×180 → 512, 1280×720 → 2048, 3840×2160 → 4096). ShadowDepth's

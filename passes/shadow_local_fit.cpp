@@ -59,8 +59,8 @@ LocalShadowFit fit_point_shadow(const Bounds& bounds, const Light& light, int re
 }
 
 glm::mat4 cube_face_view_proj(const glm::vec3& position, int face, float near, float far) {
-    static const glm::vec3 kForward[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
-                                          {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::vec3 kForward[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                          {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
     static const glm::vec3 kUp[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
                                      {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
     const int f = std::clamp(face, 0, 5);

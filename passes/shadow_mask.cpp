@@ -15,10 +15,10 @@ namespace {
 // The lights and the filter are compiled in (see passes/forward_variant.h: llvmpipe would
 // otherwise run every filter for every sampler at every pixel).
 gl::ProgramDesc mask_program(const ForwardVariant& v) {
-    gl::ProgramDesc d{"ShadowMask/mask[" + v.key() + "]",
-                      {{GL_VERTEX_SHADER, "common/scene.vert"},
-                       {GL_FRAGMENT_SHADER, "shadow_mask/mask.frag"}},
-                      {}};
+    gl::ProgramDesc d{
+        "ShadowMask/mask[" + v.key() + "]",
+        {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "shadow_mask/mask.frag"}},
+        {}};
     add_shadow_defines(v, d);
     return d;
 }
@@ -44,7 +44,8 @@ public:
         programs_.get(mask_program(guess), where_, watched_);
         lights_.create("ShadowMask/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         int w = 1, h = 1;
-        if (const graph::SlotBinding* out = ctx.pass.output("mask"); out && !out->resources.empty()) {
+        if (const graph::SlotBinding* out = ctx.pass.output("mask");
+            out && !out->resources.empty()) {
             const auto& d = ctx.graph.resources[std::size_t(out->resources[0])].desc;
             w = std::max(d.width, 1);
             h = std::max(d.height, 1);
@@ -62,8 +63,8 @@ public:
         if (!out || !frame.scene || !frame.gpu) return;
         if (attached_ != out->texture) {  // aliasing may hand us another texture after a recompile
             for (int layer = 0; layer < kVisibilityLayers; ++layer)
-                glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0 + GLenum(layer), out->texture, 0,
-                                               layer);
+                glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0 + GLenum(layer),
+                                               out->texture, 0, layer);
             const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
             glNamedFramebufferDrawBuffers(fbo_.id(), 2, bufs);
             attached_ = out->texture;
@@ -71,8 +72,8 @@ public:
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         const ShadowSettings shadows = mask_shadow_settings(type, params);
-        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"), shadows,
-                       0.0f);
+        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"),
+                       shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
 
@@ -112,17 +113,20 @@ graph::PassType declare_ShadowMask() {
     t.name = "ShadowMask";
     t.help = "The shadow-map visibility PBRForward applies, per light, as an image (for measuring "
              "it against ReferenceShadow); same filter params as PBRForward";
-    SlotDecl maps = sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                  "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
+    SlotDecl maps = sampled_input(
+        "shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+        "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
     maps.array = true;
     t.slots.push_back(std::move(maps));
-    SlotDecl cubes = sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                                   "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
+    SlotDecl cubes =
+        sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
+                      "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
     cubes.array = true;
     t.slots.push_back(std::move(cubes));
-    SlotDecl mask = color_output("mask", OutputInit::Overwrite,
-                                 "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "
-                                 "or facing away, fractions where filtered; background 1)");
+    SlotDecl mask =
+        color_output("mask", OutputInit::Overwrite,
+                     "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "
+                     "or facing away, fractions where filtered; background 1)");
     mask.samples = SampleReq::Single;
     mask.desc_overridable = true;  // the file sizes it (e.g. {"scale": 4} for supersampling)
     mask.default_desc = [](const ParamSet&) { return visibility_desc(); };

@@ -51,4 +51,4 @@ std::vector<graph::RepeatSet> shadow_repeat_sets() {
     };
 }
 
-} // namespace facet::passes
+}  // namespace facet::passes

@@ -18,7 +18,7 @@ namespace facet::passes {
 inline constexpr const char* kShadowLightsSet = "shadow_lights";
 inline constexpr const char* kPointShadowLightsSet = "point_shadow_lights";
 
-inline constexpr int kShadowCascadeShift = 16; // scene lights < 65536
+inline constexpr int kShadowCascadeShift = 16;  // scene lights < 65536
 inline constexpr int shadow_element(int light, int cascade) {
     return light | (cascade << kShadowCascadeShift);
 }
@@ -40,4 +40,4 @@ std::vector<int> cube_shadow_lights(const Scene* scene);
 
 std::vector<graph::RepeatSet> shadow_repeat_sets();
 
-} // namespace facet::passes
+}  // namespace facet::passes

@@ -7,7 +7,7 @@ namespace facet::passes::sheen {
 namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
-constexpr float kMinNdotV = 1e-4f; // BRDF_MIN_NDOTV
+constexpr float kMinNdotV = 1e-4f;  // BRDF_MIN_NDOTV
 
 float lambda_fit(float x, float alpha) {
     const float t = (1.0f - alpha) * (1.0f - alpha);
@@ -24,7 +24,7 @@ float lambda(float cos_theta, float alpha) {
                : std::exp(2.0f * lambda_fit(0.5f, alpha) - lambda_fit(1.0f - cos_theta, alpha));
 }
 
-} // namespace
+}  // namespace
 
 float D_charlie(float roughness, float NdotH) {
     float alpha = std::max(roughness, 1e-6f);
@@ -83,4 +83,4 @@ const std::vector<float>& albedo_table() {
     return table;
 }
 
-} // namespace facet::passes::sheen
+}  // namespace facet::passes::sheen

@@ -22,4 +22,4 @@ const std::vector<float>& albedo_table();
 // E(μ, roughness) integrated directly (the table's entries; tests use it off the grid).
 float albedo(float NdotV, float roughness);
 
-} // namespace facet::passes::sheen
+}  // namespace facet::passes::sheen

@@ -18,21 +18,26 @@ graph::PassType declare_SheenPrefilter() {
     t.help = "Charlie-prefiltered environment for KHR_materials_sheen, one sheen roughness per "
              "level (cube array, 6 layers a level), importance-sampled once and cached on disk";
     t.slots.push_back(environment_cube_input());
-    t.slots.push_back(persistent_cube_output(
-        "prefiltered", "sheen radiance: rgba16f, size × size × 6·levels layers; level l at "
-        "sheen roughness l/(levels−1)",
-        /*per_level=*/true));
+    t.slots.push_back(
+        persistent_cube_output("prefiltered",
+                               "sheen radiance: rgba16f, size × size × 6·levels layers; level l at "
+                               "sheen roughness l/(levels−1)",
+                               /*per_level=*/true));
     // The Charlie lobe is broad (its narrowest useful level, roughness 1/(levels−1), already
     // spans tens of degrees): 64² a face is what it resolves.
     t.params.push_back(param_int("size", 64, 4, 1024, "cube face edge of every level"));
-    t.params.push_back(param_int("levels", 6, 2, 16, "sheen roughness levels (0 … 1, evenly spaced)"));
-    t.params.push_back(param_int("samples", 256, 1, 65536,
-                                 "Charlie importance samples per texel (filtered importance sampling)"));
+    t.params.push_back(
+        param_int("levels", 6, 2, 16, "sheen roughness levels (0 … 1, evenly spaced)"));
+    t.params.push_back(
+        param_int("samples", 256, 1, 65536,
+                  "Charlie importance samples per texel (filtered importance sampling)"));
     t.params.push_back(param_no_cache());
     t.create = [] { return std::make_unique<CubePrefilterPass>(&charlie_prefilter_program_desc); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_SheenPrefilter() { return {charlie_prefilter_program_desc()}; }
+std::vector<gl::ProgramDesc> programs_SheenPrefilter() {
+    return {charlie_prefilter_program_desc()};
+}
 
 }  // namespace facet::passes

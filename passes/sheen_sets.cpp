@@ -10,8 +10,9 @@ std::vector<int> sheen_scene(const Scene* scene) {
 }
 
 graph::RepeatSet sheen_repeat_set() {
-    return {kSheenSceneSet, "one element when some material has a sheen (KHR_materials_sheen), else none",
+    return {kSheenSceneSet,
+            "one element when some material has a sheen (KHR_materials_sheen), else none",
             sheen_scene};
 }
 
-} // namespace facet::passes
+}  // namespace facet::passes

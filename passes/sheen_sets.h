@@ -18,4 +18,4 @@ std::vector<int> sheen_scene(const Scene* scene);
 
 graph::RepeatSet sheen_repeat_set();
 
-} // namespace facet::passes
+}  // namespace facet::passes

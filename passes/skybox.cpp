@@ -49,9 +49,12 @@ public:
         const float blur = params.get_float("blur");
         int mode = 2;
         if (background == 0) {
-            if (blur > 0.0f && pre) mode = 1;
-            else if (env) mode = 0;
-            else if (pre) mode = 1;  // only the prefiltered map: its sharpest level at blur 0
+            if (blur > 0.0f && pre)
+                mode = 1;
+            else if (env)
+                mode = 0;
+            else if (pre)
+                mode = 1;  // only the prefiltered map: its sharpest level at blur 0
         }
         graph::FrameData& frame = ctx.frame();
         const glm::mat4 inv_proj = glm::inverse(frame.projection);
@@ -119,29 +122,32 @@ graph::PassType declare_Skybox() {
     t.slots.push_back(sampled_input("prefiltered", SlotKind::Color, SampleReq::Single, false,
                                     "sharp environment (no blur)",
                                     "the SpecularPrefilter levels (for blur > 0)"));
-    t.slots.push_back(color_output("color", OutputInit::Preserve,
-                                   "the forward pass's HDR colour (drawn onto)"));
+    t.slots.push_back(
+        color_output("color", OutputInit::Preserve, "the forward pass's HDR colour (drawn onto)"));
     t.slots.push_back(depth_output("depth", OutputInit::Preserve,
                                    "the forward pass's depth (tested, not written)"));
     t.params.push_back(param_enum("background", "environment", {"environment", "color", "none"},
                                   "environment = the sky (see blur); color = `color`; none = "
                                   "leave the forward pass's clear colour"));
-    t.params.push_back(param_float("blur", 0.0f, 0.0, 1.0,
-                                   "0 = sharp; > 0 = the prefiltered environment at this roughness"));
+    t.params.push_back(param_float(
+        "blur", 0.0f, 0.0, 1.0, "0 = sharp; > 0 = the prefiltered environment at this roughness"));
     t.params.push_back(param_color("color", glm::vec3(0.03f), "solid background (linear HDR)"));
     t.params.push_back(param_float("intensity", 1.0f, 0.0, 1000.0,
                                    "radiance multiplier (match PBRForward's ibl_intensity)"));
     t.params.push_back(param_float("rotation", 0.0f, -360.0, 360.0,
                                    "environment rotation about +Y in degrees (match PBRForward's "
                                    "ibl_rotation)"));
-    t.params.push_back(param_bool("under", false,
-                                  "composite under the forward pass's colour by its alpha "
-                                  "(no depth test), so the sky shows through alpha-blended "
-                                  "surfaces; needs PBRForward's clear_color = 0 and clear_alpha = 0"));
+    t.params.push_back(
+        param_bool("under", false,
+                   "composite under the forward pass's colour by its alpha "
+                   "(no depth test), so the sky shows through alpha-blended "
+                   "surfaces; needs PBRForward's clear_color = 0 and clear_alpha = 0"));
     t.create = [] { return std::make_unique<SkyboxPass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_Skybox() { return {skybox_program()}; }
+std::vector<gl::ProgramDesc> programs_Skybox() {
+    return {skybox_program()};
+}
 
 }  // namespace facet::passes

@@ -21,19 +21,23 @@ graph::PassType declare_SpecularPrefilter() {
     t.help = "GGX-prefiltered environment, one roughness per level (cube array, 6 layers a "
              "level), importance-sampled once and cached on disk";
     t.slots.push_back(environment_cube_input());
-    t.slots.push_back(persistent_cube_output(
-        "prefiltered", "prefiltered radiance: rgba16f, size × size × 6·levels layers; "
-        "level l at roughness l/(levels−1)",
-        /*per_level=*/true));
+    t.slots.push_back(
+        persistent_cube_output("prefiltered",
+                               "prefiltered radiance: rgba16f, size × size × 6·levels layers; "
+                               "level l at roughness l/(levels−1)",
+                               /*per_level=*/true));
     t.params.push_back(param_int("size", 128, 4, 1024, "cube face edge of every level"));
     t.params.push_back(param_int("levels", 6, 2, 16, "roughness levels (0 … 1, evenly spaced)"));
-    t.params.push_back(param_int("samples", kDefaultPrefilterSamples, 1, 65536,
-                                 "GGX importance samples per texel (filtered importance sampling)"));
+    t.params.push_back(
+        param_int("samples", kDefaultPrefilterSamples, 1, 65536,
+                  "GGX importance samples per texel (filtered importance sampling)"));
     t.params.push_back(param_no_cache());
     t.create = [] { return std::make_unique<CubePrefilterPass>(&prefilter_program_desc); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_SpecularPrefilter() { return {prefilter_program_desc()}; }
+std::vector<gl::ProgramDesc> programs_SpecularPrefilter() {
+    return {prefilter_program_desc()};
+}
 
 }  // namespace facet::passes

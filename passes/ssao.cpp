@@ -21,7 +21,8 @@ gl::ProgramDesc gtao_program() {
 
 // Uniform locations in shaders/ssao/gtao.frag.
 constexpr GLint kLocInvProj = 10, kLocView = 14, kLocRadius = 20, kLocPxPerUnit = 21,
-                kLocDirections = 22, kLocSteps = 23, kLocIntensity = 24, kLocFalloff = 25, kLocOrtho = 26, kLocDepthToDistance = 27;
+                kLocDirections = 22, kLocSteps = 23, kLocIntensity = 24, kLocFalloff = 25,
+                kLocOrtho = 26, kLocDepthToDistance = 27;
 
 class SsaoPass final : public graph::Pass {
 public:
@@ -39,7 +40,8 @@ public:
         const graph::FrameData& frame = ctx.frame();
         const auto& p = ctx.params();
         const GLuint prog = draw_.id();
-        const float scale = frame.scene && frame.scene->bounds.valid() ? frame.scene->bounds.radius() : 1.0f;
+        const float scale =
+            frame.scene && frame.scene->bounds.valid() ? frame.scene->bounds.radius() : 1.0f;
         const glm::mat4 inv_proj = glm::inverse(frame.projection);
         const bool ortho = frame.projection[3][3] == 1.0f;
         // Pixels per world unit at view distance 1 (perspective) or anywhere (orthographic).
@@ -53,8 +55,8 @@ public:
         glProgramUniform1f(prog, kLocIntensity, p.get_float("intensity"));
         glProgramUniform1f(prog, kLocFalloff, p.get_float("falloff"));
         glProgramUniform1i(prog, kLocOrtho, ortho ? 1 : 0);
-        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2], inv_proj[2][3],
-                           inv_proj[3][3]);
+        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2],
+                           inv_proj[2][3], inv_proj[3][3]);
         draw_.draw({{depth->texture, sampler_.id()}, {normal->texture}});
     }
 
@@ -85,10 +87,12 @@ graph::PassType declare_SSAO() {
         return d;
     };
     t.slots.push_back(std::move(ao));
-    t.params.push_back(param_float("radius", 0.1f, 0.001, 2.0,
-                                   "occlusion distance, as a fraction of the scene's bounding radius"));
-    t.params.push_back(param_int("directions", 4, 1, 16,
-                                 "slices per pixel (screen directions; a 4×4 blur adds 16 rotations)"));
+    t.params.push_back(
+        param_float("radius", 0.1f, 0.001, 2.0,
+                    "occlusion distance, as a fraction of the scene's bounding radius"));
+    t.params.push_back(
+        param_int("directions", 4, 1, 16,
+                  "slices per pixel (screen directions; a 4×4 blur adds 16 rotations)"));
     t.params.push_back(param_int("steps", 6, 1, 32, "depth samples on each side of a slice"));
     t.params.push_back(param_float("intensity", 1.0f, 0.0, 8.0,
                                    "exponent on the visibility (1 = physical; > 1 darker)"));
@@ -99,6 +103,8 @@ graph::PassType declare_SSAO() {
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_SSAO() { return {gtao_program()}; }
+std::vector<gl::ProgramDesc> programs_SSAO() {
+    return {gtao_program()};
+}
 
 }  // namespace facet::passes

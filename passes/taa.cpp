@@ -69,7 +69,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }
 
 private:
-    static constexpr int kMany = 1 << 20; // the blend is at its 1 - feedback floor
+    static constexpr int kMany = 1 << 20;  // the blend is at its 1 - feedback floor
     FullscreenProgram draw_;
     gl::Sampler nearest_, linear_;
     glm::mat4 prev_view_proj_{1.0f};
@@ -77,7 +77,7 @@ private:
     int accumulated_ = 0;
 };
 
-} // namespace
+}  // namespace
 
 graph::PassType declare_TAA() {
     using namespace graph;
@@ -118,4 +118,4 @@ std::vector<gl::ProgramDesc> programs_TAA() {
     return {taa_program()};
 }
 
-} // namespace facet::passes
+}  // namespace facet::passes

@@ -13,7 +13,8 @@ constexpr GLuint kStatsBinding = 7;  // TonemapStats in shaders/tonemap/tonemap.
 
 gl::ProgramDesc tonemap_program() {
     return {"Tonemap/tonemap",
-            {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "tonemap/tonemap.frag"}},
+            {{GL_VERTEX_SHADER, "common/fullscreen.vert"},
+             {GL_FRAGMENT_SHADER, "tonemap/tonemap.frag"}},
             {}};
 }
 
@@ -100,7 +101,8 @@ graph::PassType declare_Tonemap() {
              "NaN/Inf input is counted and never spreads)";
     t.slots.push_back(sampled_input("hdr", SlotKind::Color, SampleReq::Single, true, "",
                                     "linear HDR colour (single-sample: resolve MSAA first)"));
-    SlotDecl ldr = color_output("ldr", OutputInit::Overwrite, "display-encoded colour (RGBA8 UNORM)");
+    SlotDecl ldr =
+        color_output("ldr", OutputInit::Overwrite, "display-encoded colour (RGBA8 UNORM)");
     ldr.samples = SampleReq::Single;
     ldr.default_desc = [](const ParamSet&) {
         ResourceDesc d;
@@ -108,19 +110,23 @@ graph::PassType declare_Tonemap() {
         return d;
     };
     t.slots.push_back(std::move(ldr));
-    t.params.push_back(param_enum("operator", "khronos_neutral",
-                                  {"none", "reinhard", "exposure", "aces", "aces_narkowicz",
-                                   "khronos_neutral"},
-                                  "none = clamp; reinhard x/(1+x); exposure 1-e^-x; aces = Hill's "
-                                  "RRT+ODT fit; aces_narkowicz; khronos_neutral = Khronos PBR Neutral"));
-    t.params.push_back(param_float("exposure", 1.0f, 0.0, 1000.0,
-                                   "linear multiplier applied before the operator (all operators)"));
-    t.params.push_back(param_enum("encoding", "srgb", {"srgb", "gamma", "linear"},
-                                  "srgb = exact piecewise sRGB curve; gamma = x^(1/2.2); linear = none"));
+    t.params.push_back(
+        param_enum("operator", "khronos_neutral",
+                   {"none", "reinhard", "exposure", "aces", "aces_narkowicz", "khronos_neutral"},
+                   "none = clamp; reinhard x/(1+x); exposure 1-e^-x; aces = Hill's "
+                   "RRT+ODT fit; aces_narkowicz; khronos_neutral = Khronos PBR Neutral"));
+    t.params.push_back(
+        param_float("exposure", 1.0f, 0.0, 1000.0,
+                    "linear multiplier applied before the operator (all operators)"));
+    t.params.push_back(
+        param_enum("encoding", "srgb", {"srgb", "gamma", "linear"},
+                   "srgb = exact piecewise sRGB curve; gamma = x^(1/2.2); linear = none"));
     t.create = [] { return std::make_unique<TonemapPass>(); };
     return t;
 }
 
-std::vector<gl::ProgramDesc> programs_Tonemap() { return {tonemap_program()}; }
+std::vector<gl::ProgramDesc> programs_Tonemap() {
+    return {tonemap_program()};
+}
 
 }  // namespace facet::passes

@@ -15,8 +15,8 @@ namespace facet::passes::reference {
 enum class ToneOperator { None, Reinhard, Exposure, Aces, AcesNarkowicz, KhronosNeutral };
 enum class Encoding { Srgb, Gamma, Linear };
 
-inline constexpr std::string_view kToneOperatorNames[] = {"none", "reinhard", "exposure",
-                                                          "aces", "aces_narkowicz", "khronos_neutral"};
+inline constexpr std::string_view kToneOperatorNames[] = {
+    "none", "reinhard", "exposure", "aces", "aces_narkowicz", "khronos_neutral"};
 inline constexpr std::string_view kEncodingNames[] = {"srgb", "gamma", "linear"};
 
 inline bool nonfinite(float x) {
@@ -25,8 +25,12 @@ inline bool nonfinite(float x) {
     return (bits & 0x7f800000u) == 0x7f800000u;
 }
 
-inline glm::vec3 tonemap_reinhard(const glm::vec3& x) { return x / (glm::vec3(1.0f) + x); }
-inline glm::vec3 tonemap_exposure(const glm::vec3& x) { return glm::vec3(1.0f) - glm::exp(-x); }
+inline glm::vec3 tonemap_reinhard(const glm::vec3& x) {
+    return x / (glm::vec3(1.0f) + x);
+}
+inline glm::vec3 tonemap_exposure(const glm::vec3& x) {
+    return glm::vec3(1.0f) - glm::exp(-x);
+}
 
 inline glm::vec3 tonemap_aces_narkowicz(const glm::vec3& x) {
     const float a = 2.51f, b = 0.03f, c = 2.43f, d = 0.59f, e = 0.14f;
@@ -65,12 +69,23 @@ inline glm::vec3 tonemap_khronos_neutral(glm::vec3 color) {
 inline glm::vec3 tonemap_apply(ToneOperator op, const glm::vec3& x) {
     glm::vec3 y = x;
     switch (op) {
-    case ToneOperator::None: break;
-    case ToneOperator::Reinhard: y = tonemap_reinhard(x); break;
-    case ToneOperator::Exposure: y = tonemap_exposure(x); break;
-    case ToneOperator::Aces: y = tonemap_aces_hill(x); break;
-    case ToneOperator::AcesNarkowicz: y = tonemap_aces_narkowicz(x); break;
-    case ToneOperator::KhronosNeutral: y = tonemap_khronos_neutral(x); break;
+    case ToneOperator::None:
+        break;
+    case ToneOperator::Reinhard:
+        y = tonemap_reinhard(x);
+        break;
+    case ToneOperator::Exposure:
+        y = tonemap_exposure(x);
+        break;
+    case ToneOperator::Aces:
+        y = tonemap_aces_hill(x);
+        break;
+    case ToneOperator::AcesNarkowicz:
+        y = tonemap_aces_narkowicz(x);
+        break;
+    case ToneOperator::KhronosNeutral:
+        y = tonemap_khronos_neutral(x);
+        break;
     }
     return glm::clamp(y, 0.0f, 1.0f);
 }
@@ -85,9 +100,12 @@ inline float decode_srgb(float x) {
 inline glm::vec3 encode(Encoding e, glm::vec3 c) {
     c = glm::clamp(c, 0.0f, 1.0f);
     switch (e) {
-    case Encoding::Srgb: return {encode_srgb(c.r), encode_srgb(c.g), encode_srgb(c.b)};
-    case Encoding::Gamma: return glm::pow(c, glm::vec3(1.0f / 2.2f));
-    case Encoding::Linear: return c;
+    case Encoding::Srgb:
+        return {encode_srgb(c.r), encode_srgb(c.g), encode_srgb(c.b)};
+    case Encoding::Gamma:
+        return glm::pow(c, glm::vec3(1.0f / 2.2f));
+    case Encoding::Linear:
+        return c;
     }
     return c;
 }

@@ -15,4 +15,4 @@ graph::RepeatSet transmission_repeat_set() {
             transmissive_scene};
 }
 
-} // namespace facet::passes
+}  // namespace facet::passes

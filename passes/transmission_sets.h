@@ -18,4 +18,4 @@ std::vector<int> transmissive_scene(const Scene* scene);
 
 graph::RepeatSet transmission_repeat_set();
 
-} // namespace facet::passes
+}  // namespace facet::passes

@@ -26,6 +26,7 @@ packages=(
   libembree-dev                            # exact-visibility reference
   libimgui-dev                             # viewer panel
   glslang-tools                            # offline shader validation
+  clang-format                             # the style check (scripts/check-format.sh)
   xvfb xauth                               # windowed smoke test
   python3-matplotlib                       # benchmark charts
 )

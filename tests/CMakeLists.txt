@@ -38,3 +38,7 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/fuzz_table.py --check)
   set_tests_properties(docs/fuzz_table_fresh PROPERTIES LABELS app TIMEOUT 60)
 endif()
+
+# The tree follows .clang-format (scripts/check-format.sh; --fix reformats).
+add_test(NAME style/clang-format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(style/clang-format PROPERTIES LABELS style TIMEOUT 300)

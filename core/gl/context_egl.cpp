@@ -56,7 +56,9 @@ public:
         eglDestroyContext(display_, context_);
         release_display(display_);
     }
-    void make_current() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_); }
+    void make_current() override {
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+    }
     void release_current() override {
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
@@ -70,7 +72,8 @@ private:
 EGLDisplay open_display(const std::string& platform, const char* client_ext) {
     if (platform == "surfaceless") {
         if (!has_extension(client_ext, "EGL_MESA_platform_surfaceless")) return EGL_NO_DISPLAY;
-        return eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        return eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                                        nullptr);
     }
     // EGL_EXT_platform_device: the first device that gives a display.
     if (!has_extension(client_ext, "EGL_EXT_platform_device") || !eglQueryDevicesEXT)
@@ -94,7 +97,8 @@ std::unique_ptr<Context> create_headless_context(const HeadlessOptions& options)
     pin_driver_for_leak_checks();
     // First load: client extensions and eglGetPlatformDisplayEXT need no display.
     if (!gladLoaderLoadEGL(EGL_NO_DISPLAY))
-        throw ContextError("no EGL: could not load libEGL (install libegl1 and Mesa: scripts/install-deps.sh)");
+        throw ContextError(
+            "no EGL: could not load libEGL (install libegl1 and Mesa: scripts/install-deps.sh)");
     const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
 
     const char* env = std::getenv("FACET_EGL_PLATFORM");
@@ -121,10 +125,15 @@ std::unique_ptr<Context> create_headless_context(const HeadlessOptions& options)
             release_display(display);
             continue;
         }
-        const EGLint attribs[] = {
-            EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-            EGL_CONTEXT_OPENGL_DEBUG, options.debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
+        const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                  4,
+                                  EGL_CONTEXT_MINOR_VERSION,
+                                  5,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                  EGL_CONTEXT_OPENGL_DEBUG,
+                                  options.debug ? EGL_TRUE : EGL_FALSE,
+                                  EGL_NONE};
         EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
         if (context == EGL_NO_CONTEXT) {
             last_error += " [" + platform + ": no OpenGL 4.5 core context]";

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/gl/gl.h" // glad first: GLFW must not pull in the system GL header
+#include "core/gl/gl.h"  // glad first: GLFW must not pull in the system GL header
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -30,7 +30,7 @@ bool env_set(const char* name) {
     return v && *v;
 }
 
-} // namespace
+}  // namespace
 
 WindowContext::WindowContext(const WindowOptions& options) {
     glfwSetErrorCallback(on_glfw_error);
@@ -111,4 +111,4 @@ void WindowContext::framebuffer_size(int& w, int& h) const {
     glfwGetFramebufferSize(window_, &w, &h);
 }
 
-} // namespace facet::gl
+}  // namespace facet::gl

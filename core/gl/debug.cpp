@@ -18,7 +18,7 @@ std::atomic<std::uint64_t> g_errors{0};
 std::mutex g_mutex;
 std::deque<DebugMessage> g_recent;
 std::function<void(const DebugMessage&)> g_sink;
-std::vector<std::string> g_scopes; // debug group stack (GL is single-threaded here)
+std::vector<std::string> g_scopes;  // debug group stack (GL is single-threaded here)
 const std::string kEmpty;
 bool g_debug_active = false;
 
@@ -78,7 +78,7 @@ void GLAPIENTRY on_message(GLenum source, GLenum type, GLuint id, GLenum severit
     if (g_sink) g_sink(m);
 }
 
-} // namespace
+}  // namespace
 
 void install_debug_callback() {
     if (!GLAD_GL_KHR_debug && !GLAD_GL_VERSION_4_3) return;
@@ -97,7 +97,7 @@ int drain_errors(std::string_view scope) {
     int n = 0;
     for (GLenum e = glGetError(); e != GL_NO_ERROR && n < 64; e = glGetError()) {
         ++n;
-        if (g_debug_active) continue; // the callback has already counted and logged it
+        if (g_debug_active) continue;  // the callback has already counted and logged it
         DebugMessage m;
         m.type = GL_DEBUG_TYPE_ERROR;
         m.severity = GL_DEBUG_SEVERITY_HIGH;
@@ -164,4 +164,4 @@ void fill_gl_strings(ContextInfo& info) {
     info.version = str(GL_VERSION);
 }
 
-} // namespace facet::gl
+}  // namespace facet::gl

@@ -11,8 +11,8 @@ namespace facet::gl {
 
 struct DebugMessage {
     unsigned type = 0, severity = 0, id = 0;
-    bool is_error = false; // GL_DEBUG_TYPE_ERROR (or a GL error found by glGetError)
-    std::string scope;     // the innermost debug group (a pass instance name) when it arrived
+    bool is_error = false;  // GL_DEBUG_TYPE_ERROR (or a GL error found by glGetError)
+    std::string scope;      // the innermost debug group (a pass instance name) when it arrived
     std::string text;
 };
 
@@ -49,4 +49,4 @@ const std::string& current_scope();
 // Object labels (glObjectLabel), no-ops when KHR_debug is missing.
 void label(unsigned identifier, unsigned name, std::string_view text);
 
-} // namespace facet::gl
+}  // namespace facet::gl

@@ -25,8 +25,7 @@ void on_destroy(Kind kind);
 }  // namespace detail
 
 // A GL name plus its deleter. `Kind` selects the create/delete calls.
-template <detail::Kind K>
-class Object {
+template <detail::Kind K> class Object {
 public:
     Object() = default;
     ~Object() { reset(); }

@@ -88,7 +88,7 @@ std::string define_line(const std::string& def) {
 class Preprocessor {
 public:
     PreprocessedSource out;
-    int stride = 0; // 0: plain #line numbers; kLineStride: the file index folded into the line
+    int stride = 0;  // 0: plain #line numbers; kLineStride: the file index folded into the line
 
     void run(const fs::path& top, const std::vector<std::string>& defines) {
         bool ok = false;
@@ -274,7 +274,7 @@ PreprocessedSource preprocess(const fs::path& path, const std::vector<std::strin
     return std::move(p.out);
 }
 
-} // namespace
+}  // namespace
 
 PreprocessedSource preprocess_shader(const fs::path& path,
                                      const std::vector<std::string>& defines) {
@@ -339,4 +339,4 @@ Program build_program(const ProgramDesc& desc, std::vector<fs::path>* files_read
     return program;
 }
 
-} // namespace facet::gl
+}  // namespace facet::gl

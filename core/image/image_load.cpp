@@ -4,8 +4,8 @@
 #include "third_party/stb/stb_image.h"  // patched copy, see core/image/stb_image_impl.cpp
 
 #include <cstring>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <memory>
 
 #include "core/image/image.h"
@@ -53,8 +53,7 @@ Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name,
         const char* why = stbi_failure_reason();
         throw ImageError(log::format("{}: not an image ({})", name, why ? why : "unknown format"));
     }
-    if (w <= 0 || h <= 0)
-        throw ImageError(log::format("{}: invalid image size {}x{}", name, w, h));
+    if (w <= 0 || h <= 0) throw ImageError(log::format("{}: invalid image size {}x{}", name, w, h));
     if (w > kMaxImageEdge || h > kMaxImageEdge)
         throw ImageError(log::format("{}: image is {}x{}, larger than the {} pixel limit", name, w,
                                      h, kMaxImageEdge));
@@ -67,7 +66,8 @@ Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name,
             stbi_loadf_from_memory(data, len, &w, &h, &channels_in_file, desired_channels));
         if (!px) {
             const char* why = stbi_failure_reason();
-            throw ImageError(log::format("{}: corrupt image ({})", name, why ? why : "decode failed"));
+            throw ImageError(
+                log::format("{}: corrupt image ({})", name, why ? why : "decode failed"));
         }
         img.is_float = true;
         img.channels = desired_channels ? desired_channels : channels_in_file;
@@ -79,7 +79,8 @@ Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name,
             stbi_load_from_memory(data, len, &w, &h, &channels_in_file, desired_channels));
         if (!px) {
             const char* why = stbi_failure_reason();
-            throw ImageError(log::format("{}: corrupt image ({})", name, why ? why : "decode failed"));
+            throw ImageError(
+                log::format("{}: corrupt image ({})", name, why ? why : "decode failed"));
         }
         img.channels = desired_channels ? desired_channels : channels_in_file;
         img.width = w;

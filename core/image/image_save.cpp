@@ -26,7 +26,7 @@ void check_shape(const std::filesystem::path& path, const Image& image) {
 }
 
 std::uint8_t quantize(float v) {
-    if (!(v > 0.0f)) return 0; // also NaN
+    if (!(v > 0.0f)) return 0;  // also NaN
     if (v >= 1.0f) return 255;
     return std::uint8_t(std::lround(v * 255.0f));
 }
@@ -108,7 +108,7 @@ std::string take_error(const char* err) {
     return s;
 }
 
-} // namespace
+}  // namespace
 
 void save_png(const std::filesystem::path& path, const Image& image) {
     check_shape(path, image);
@@ -132,7 +132,7 @@ void save_png16(const std::filesystem::path& path, int width, int height,
     std::vector<std::uint8_t> raw;
     raw.reserve(std::size_t(height) * (1 + 2 * std::size_t(width)));
     for (int y = 0; y < height; ++y) {
-        raw.push_back(0); // filter: none
+        raw.push_back(0);  // filter: none
         for (int x = 0; x < width; ++x) {
             const std::uint16_t v = gray[std::size_t(y) * std::size_t(width) + std::size_t(x)];
             raw.push_back(std::uint8_t(v >> 8));
@@ -144,7 +144,7 @@ void save_png16(const std::filesystem::path& path, int width, int height,
     put_u32(ihdr, std::uint32_t(width));
     put_u32(ihdr, std::uint32_t(height));
     ihdr.insert(ihdr.end(),
-                {16, 0, 0, 0, 0}); // 16 bit, grayscale, deflate, no filter set, no interlace
+                {16, 0, 0, 0, 0});  // 16 bit, grayscale, deflate, no filter set, no interlace
     put_chunk(png, "IHDR", ihdr);
     put_chunk(png, "IDAT", zlib_stored(raw));
     put_chunk(png, "IEND", {});
@@ -188,7 +188,7 @@ void save_exr(const std::filesystem::path& path, const Image& image) {
     header.num_channels = int(names.size());
     header.channels = infos.data();
     header.pixel_types = types.data();
-    header.requested_pixel_types = types.data(); // stored as 32-bit float: exact round trip
+    header.requested_pixel_types = types.data();  // stored as 32-bit float: exact round trip
     header.compression_type = TINYEXR_COMPRESSIONTYPE_ZIP;
 
     const char* err = nullptr;
@@ -272,4 +272,4 @@ void flip_vertical(Image& image) {
     }
 }
 
-} // namespace facet
+}  // namespace facet

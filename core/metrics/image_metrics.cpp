@@ -15,8 +15,9 @@ float value(const Image& img, std::size_t pixel, int channel) {
 void check_same(const Image& a, const Image& b, int min_channels, const char* what) {
     if (a.width != b.width || a.height != b.height)
         throw std::invalid_argument(std::string(what) + ": images of different sizes (" +
-                                    std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
-                                    std::to_string(b.width) + "x" + std::to_string(b.height) + ")");
+                                    std::to_string(a.width) + "x" + std::to_string(a.height) +
+                                    " and " + std::to_string(b.width) + "x" +
+                                    std::to_string(b.height) + ")");
     if (a.channels < min_channels || b.channels < min_channels)
         throw std::invalid_argument(std::string(what) + ": too few channels");
 }
@@ -72,12 +73,17 @@ double psnr_db(double rmse, double peak) {
     return 20.0 * std::log10(peak / rmse);
 }
 
-double psnr_display(const Image& a, const Image& b) { return psnr_db(rmse_rgb(a, b).rmse, 1.0); }
+double psnr_display(const Image& a, const Image& b) {
+    return psnr_db(rmse_rgb(a, b).rmse, 1.0);
+}
 
-bool lit(const Image& visibility, std::size_t pixel) { return value(visibility, pixel, 0) >= 0.5f; }
+bool lit(const Image& visibility, std::size_t pixel) {
+    return value(visibility, pixel, 0) >= 0.5f;
+}
 
 Mismatch shadow_mismatch(std::span<const Image> a, std::span<const Image> b) {
-    if (a.size() != b.size()) throw std::invalid_argument("shadow_mismatch: different light counts");
+    if (a.size() != b.size())
+        throw std::invalid_argument("shadow_mismatch: different light counts");
     Mismatch m;
     if (a.empty()) return m;
     for (std::size_t l = 0; l < a.size(); ++l) {
@@ -87,7 +93,8 @@ Mismatch shadow_mismatch(std::span<const Image> a, std::span<const Image> b) {
     m.pixels = a[0].pixel_count();
     for (std::size_t p = 0; p < m.pixels; ++p) {
         bool differs = false;
-        for (std::size_t l = 0; l < a.size() && !differs; ++l) differs = lit(a[l], p) != lit(b[l], p);
+        for (std::size_t l = 0; l < a.size() && !differs; ++l)
+            differs = lit(a[l], p) != lit(b[l], p);
         m.differing += differs ? 1 : 0;
     }
     m.percent = m.pixels ? 100.0 * double(m.differing) / double(m.pixels) : 0.0;

@@ -25,7 +25,8 @@ struct Rmse {
 // Values are clamped to [.., clamp_max] before differencing (max_abs is measured unclamped): the
 // benchmark uses 16, where the tone curve has saturated, so that one mirror highlight of radiance
 // 200 (sharp in the 1-sample shading, spread by 16 samples) does not outweigh every shadow.
-Rmse rmse_rgb(const Image& a, const Image& b, float clamp_max = std::numeric_limits<float>::infinity());
+Rmse rmse_rgb(const Image& a, const Image& b,
+              float clamp_max = std::numeric_limits<float>::infinity());
 // Relative RMSE: sqrt(mean over pixels and R,G,B of (a - b)² / (b² + eps)), b the reference —
 // the "relMSE" of the rendering literature, so a 10 % error weighs the same in a dark shadow
 // as on a lit wall, and no single bright pixel dominates. Non-finite pixels are left out.

@@ -38,14 +38,16 @@ void basis(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
 }  // namespace
 
 std::size_t ambient_occlusion(const RayScene& scene, std::span<const glm::vec4> positions,
-                              std::span<const glm::vec4> normals, float radius, float offset, int samples,
-                              std::span<float> out, OcclusionScratch& scratch, int threads) {
+                              std::span<const glm::vec4> normals, float radius, float offset,
+                              int samples, std::span<float> out, OcclusionScratch& scratch,
+                              int threads) {
     const std::size_t n = positions.size();
     if (normals.size() < n || out.size() < n)
         throw std::invalid_argument("ambient_occlusion: spans of different sizes");
     samples = std::max(samples, 1);
     // Rays go in chunks of whole samples, so a large image does not hold all its rays at once.
-    const std::size_t per_chunk = std::max<std::size_t>(1, (std::size_t(1) << 18) / std::size_t(samples));
+    const std::size_t per_chunk =
+        std::max<std::size_t>(1, (std::size_t(1) << 18) / std::size_t(samples));
     std::size_t traced = 0;
     std::vector<std::uint32_t> owner;  // sample of each ray in the chunk
     for (std::size_t begin = 0; begin < n; begin += per_chunk) {
@@ -62,7 +64,7 @@ std::size_t ambient_occlusion(const RayScene& scene, std::span<const glm::vec4> 
             basis(N, T, B);
             const glm::vec3 origin = glm::vec3(p) + N * offset;
             const std::uint32_t h = hash(std::uint32_t(i));
-            const float rot = float(h) * 2.3283064365386963e-10f;   // Cranley-Patterson shift
+            const float rot = float(h) * 2.3283064365386963e-10f;  // Cranley-Patterson shift
             const float rot2 = float(hash(h)) * 2.3283064365386963e-10f;
             for (int k = 0; k < samples; ++k) {
                 float u = (float(k) + 0.5f) / float(samples) + rot;

@@ -23,7 +23,8 @@ struct OcclusionScratch {
 // disk, lifted to the hemisphere — Malley's method — rotated per sample by a hash of i so that
 // neighbours do not share their error), that hit nothing within `radius`. Returns rays traced.
 std::size_t ambient_occlusion(const RayScene& scene, std::span<const glm::vec4> positions,
-                              std::span<const glm::vec4> normals, float radius, float offset, int samples,
-                              std::span<float> out, OcclusionScratch& scratch, int threads = 0);
+                              std::span<const glm::vec4> normals, float radius, float offset,
+                              int samples, std::span<float> out, OcclusionScratch& scratch,
+                              int threads = 0);
 
 }  // namespace facet::rt

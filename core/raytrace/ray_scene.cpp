@@ -29,7 +29,9 @@ float texel_alpha(const Image& img, int x, int y) {
     const int c = img.channels;
     const int a = c == 4 ? 3 : (c == 2 ? 1 : -1);
     if (a < 0) return 1.0f;
-    const std::size_t i = (std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * std::size_t(c) + std::size_t(a);
+    const std::size_t i =
+        (std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * std::size_t(c) +
+        std::size_t(a);
     return img.is_float ? img.f32[i] : float(img.u8[i]) / 255.0f;
 }
 
@@ -148,13 +150,16 @@ RayScene::RayScene(const Scene& scene, RaySceneOptions options)
         std::size_t tris = (mesh && !blend) ? mesh->indices.size() / 3 : 0;
         const std::size_t verts = (mesh && !blend) ? mesh->vertices.size() : 0;
 
-        auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), std::max<std::size_t>(verts, 1)));
-        auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), std::max<std::size_t>(tris, 1)));
+        auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               std::max<std::size_t>(verts, 1)));
+        auto* ib = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(unsigned), std::max<std::size_t>(tris, 1)));
         if (!vb || !ib) impl_->check("buffer allocation");
         for (std::size_t v = 0; v < verts; ++v) {
-            const glm::vec3 p = glm::vec3(mi.transform * glm::vec4(mesh->vertices[v].position, 1.0f));
+            const glm::vec3 p =
+                glm::vec3(mi.transform * glm::vec4(mesh->vertices[v].position, 1.0f));
             vb[3 * v] = p.x;
             vb[3 * v + 1] = p.y;
             vb[3 * v + 2] = p.z;
@@ -178,7 +183,8 @@ RayScene::RayScene(const Scene& scene, RaySceneOptions options)
         }
         triangles_ += kept;
 
-        if (mat && mat->alpha_mode == AlphaMode::Mask && options_.alpha_mask == AlphaMaskPolicy::Filter && tris) {
+        if (mat && mat->alpha_mode == AlphaMode::Mask &&
+            options_.alpha_mask == AlphaMaskPolicy::Filter && tris) {
             auto md = std::make_unique<MaskData>();
             md->factor_alpha = mat->base_color_factor.a;
             md->cutoff = mat->alpha_cutoff;
@@ -192,7 +198,8 @@ RayScene::RayScene(const Scene& scene, RaySceneOptions options)
             if (tex >= 0 && std::size_t(tex) < scene.textures.size()) {
                 int& slot = impl_->image_of_texture[std::size_t(tex)];
                 if (slot < 0) {
-                    impl_->images.push_back(std::make_unique<Image>(scene.textures[std::size_t(tex)].image));
+                    impl_->images.push_back(
+                        std::make_unique<Image>(scene.textures[std::size_t(tex)].image));
                     slot = int(impl_->images.size()) - 1;
                 }
                 md->image = impl_->images[std::size_t(slot)].get();
@@ -205,7 +212,8 @@ RayScene::RayScene(const Scene& scene, RaySceneOptions options)
         rtcCommitGeometry(geom);
         const unsigned id = rtcAttachGeometry(impl_->scene, geom);
         rtcReleaseGeometry(geom);
-        if (id != unsigned(inst)) throw std::logic_error("Embree: geometry ids must follow instances");
+        if (id != unsigned(inst))
+            throw std::logic_error("Embree: geometry ids must follow instances");
     }
     rtcCommitScene(impl_->scene);
     impl_->check("building the BVH");
@@ -241,8 +249,10 @@ std::optional<Hit> RayScene::intersect(const Ray& ray) const {
     return h;
 }
 
-void RayScene::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked, int threads) const {
-    if (blocked.size() < rays.size()) throw std::invalid_argument("RayScene::occluded: result span too small");
+void RayScene::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
+                        int threads) const {
+    if (blocked.size() < rays.size())
+        throw std::invalid_argument("RayScene::occluded: result span too small");
     const int n_threads = std::max(1, threads > 0 ? threads : options_.threads);
     const std::size_t count = rays.size();
     // Streams of this many rays per rtcOccluded1M call: large enough for Embree to regroup them
@@ -255,7 +265,8 @@ void RayScene::occluded(std::span<const Ray> rays, std::span<std::uint8_t> block
         RTCRay stream[kStream];
         for (std::size_t i = begin; i < end; i += kStream) {
             const std::size_t m = std::min(kStream, end - i);
-            for (std::size_t k = 0; k < m; ++k) stream[k] = to_rtc(rays[i + k]);
+            for (std::size_t k = 0; k < m; ++k)
+                stream[k] = to_rtc(rays[i + k]);
             rtcOccluded1M(impl_->scene, &ctx, stream, unsigned(m), sizeof(RTCRay));
             for (std::size_t k = 0; k < m; ++k)
                 blocked[i + k] = stream[k].tfar == -std::numeric_limits<float>::infinity() ? 1 : 0;
@@ -271,10 +282,12 @@ void RayScene::occluded(std::span<const Ray> rays, std::span<std::uint8_t> block
     pool.reserve(std::size_t(n_threads));
     for (int t = 0; t < n_threads; ++t)
         pool.emplace_back([&, t] {
-            for (std::size_t b = std::size_t(t) * chunk; b < count; b += std::size_t(n_threads) * chunk)
+            for (std::size_t b = std::size_t(t) * chunk; b < count;
+                 b += std::size_t(n_threads) * chunk)
                 work(b, std::min(count, b + chunk));
         });
-    for (auto& th : pool) th.join();
+    for (auto& th : pool)
+        th.join();
 }
 
 }  // namespace facet::rt

@@ -45,8 +45,8 @@ struct Ray {
 
 struct Hit {
     float t = 0.0f;
-    int instance = -1;    // index into Scene::instances
-    int primitive = -1;   // triangle index within the instance's mesh
+    int instance = -1;            // index into Scene::instances
+    int primitive = -1;           // triangle index within the instance's mesh
     glm::vec2 barycentric{0.0f};  // Embree's (u, v): p = (1-u-v) p0 + u p1 + v p2
     glm::vec3 geom_normal{0.0f};  // unit, world space, (p1-p0)×(p2-p0) orientation
 };
@@ -67,7 +67,8 @@ public:
     // Batched occlusion: blocked[i] = 1 when ray i hits something in [tnear, tfar], else 0.
     // Split over `threads` std::threads (≤ 0: the options' count), each tracing streams of rays
     // with rtcOccluded1M (coherent flag: shadow rays towards one directional light are parallel).
-    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked, int threads = 0) const;
+    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked,
+                  int threads = 0) const;
 
     std::size_t triangle_count() const { return triangles_; }
     int threads() const { return options_.threads; }

@@ -43,13 +43,15 @@ std::size_t directional_visibility(const RayScene& scene, std::span<const glm::v
     scratch.blocked.resize(n);
     scene.occluded(std::span<const Ray>(scratch.rays.data(), count),
                    std::span<std::uint8_t>(scratch.blocked.data(), count), threads);
-    for (std::size_t k = 0; k < count; ++k) out[scratch.sample[k]] = scratch.blocked[k] ? kShadowed : kLit;
+    for (std::size_t k = 0; k < count; ++k)
+        out[scratch.sample[k]] = scratch.blocked[k] ? kShadowed : kLit;
     return count;
 }
 
 std::size_t position_visibility(const RayScene& scene, std::span<const glm::vec4> positions,
-                                std::span<const glm::vec4> normals, glm::vec3 light_pos, float offset,
-                                std::span<std::uint8_t> out, VisibilityScratch& scratch, int threads) {
+                                std::span<const glm::vec4> normals, glm::vec3 light_pos,
+                                float offset, std::span<std::uint8_t> out,
+                                VisibilityScratch& scratch, int threads) {
     const std::size_t n = positions.size();
     if (normals.size() < n || out.size() < n)
         throw std::invalid_argument("position_visibility: spans of different sizes");
@@ -87,7 +89,8 @@ std::size_t position_visibility(const RayScene& scene, std::span<const glm::vec4
     scratch.blocked.resize(n);
     scene.occluded(std::span<const Ray>(scratch.rays.data(), count),
                    std::span<std::uint8_t>(scratch.blocked.data(), count), threads);
-    for (std::size_t k = 0; k < count; ++k) out[scratch.sample[k]] = scratch.blocked[k] ? kShadowed : kLit;
+    for (std::size_t k = 0; k < count; ++k)
+        out[scratch.sample[k]] = scratch.blocked[k] ? kShadowed : kLit;
     return count;
 }
 

@@ -39,7 +39,8 @@ std::size_t directional_visibility(const RayScene& scene, std::span<const glm::v
 // lit. The spot cone and range attenuate radiance; they are shading, not visibility, and are
 // not applied here.
 std::size_t position_visibility(const RayScene& scene, std::span<const glm::vec4> positions,
-                                std::span<const glm::vec4> normals, glm::vec3 light_pos, float offset,
-                                std::span<std::uint8_t> out, VisibilityScratch& scratch, int threads = 0);
+                                std::span<const glm::vec4> normals, glm::vec3 light_pos,
+                                float offset, std::span<std::uint8_t> out,
+                                VisibilityScratch& scratch, int threads = 0);
 
 }  // namespace facet::rt

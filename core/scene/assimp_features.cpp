@@ -50,12 +50,12 @@ const char* light_effect(aiLightSourceType t) {
     }
 }
 
-} // namespace
+}  // namespace
 
 std::vector<FileFeature> scan_assimp_features(const aiScene* ai) {
     std::vector<FileFeature> out;
     int bones = 0, morphs = 0, colors = 0;
-    std::map<unsigned, int> extra_uv; // uv set index ≥ 2 → meshes
+    std::map<unsigned, int> extra_uv;  // uv set index ≥ 2 → meshes
     for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
         const aiMesh* m = ai->mMeshes[i];
         bones += m->mNumBones > 0;
@@ -91,4 +91,4 @@ std::vector<FileFeature> scan_assimp_features(const aiScene* ai) {
     return out;
 }
 
-} // namespace facet
+}  // namespace facet

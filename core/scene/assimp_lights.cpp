@@ -14,17 +14,26 @@ constexpr float kHalfPi = 1.5707963268f;
 // inner < outer, and a file may give equal angles (a hard-edged spot).
 constexpr float kMinConeGap = 1e-3f;
 
-glm::vec3 vec(const aiVector3D& v) { return {v.x, v.y, v.z}; }
+glm::vec3 vec(const aiVector3D& v) {
+    return {v.x, v.y, v.z};
+}
 
 }  // namespace
 
 std::optional<Light> light_from_assimp(const aiLight& l, const glm::mat4& world) {
     Light out;
     switch (l.mType) {
-    case aiLightSource_DIRECTIONAL: out.type = LightType::Directional; break;
-    case aiLightSource_POINT: out.type = LightType::Point; break;
-    case aiLightSource_SPOT: out.type = LightType::Spot; break;
-    default: return std::nullopt;
+    case aiLightSource_DIRECTIONAL:
+        out.type = LightType::Directional;
+        break;
+    case aiLightSource_POINT:
+        out.type = LightType::Point;
+        break;
+    case aiLightSource_SPOT:
+        out.type = LightType::Spot;
+        break;
+    default:
+        return std::nullopt;
     }
     const glm::vec3 c(l.mColorDiffuse.r, l.mColorDiffuse.g, l.mColorDiffuse.b);
     const float peak = std::max({c.r, c.g, c.b});
@@ -41,7 +50,8 @@ std::optional<Light> light_from_assimp(const aiLight& l, const glm::mat4& world)
 
     out.range = 0.0f;  // attenuation coefficients only: see the header
     if (out.type == LightType::Spot) {
-        float outer = std::isfinite(l.mAngleOuterCone) ? 0.5f * l.mAngleOuterCone : Light{}.outer_cone_angle;
+        float outer =
+            std::isfinite(l.mAngleOuterCone) ? 0.5f * l.mAngleOuterCone : Light{}.outer_cone_angle;
         outer = std::clamp(outer, kMinConeGap, kHalfPi);
         float inner = std::isfinite(l.mAngleInnerCone) ? 0.5f * l.mAngleInnerCone : 0.0f;
         inner = std::clamp(inner, 0.0f, outer - kMinConeGap);

@@ -14,18 +14,21 @@ namespace facet::assimp_safe {
 
 namespace {
 
-bool is_blank(std::uint8_t c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_blank(std::uint8_t c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 // Calls f(first, end) for each line: first = index of its first non-blank byte, end = index of
 // its '\n' (or the size).
-template <class Text, class F>
-void for_each_line(Text& text, F&& f) {
+template <class Text, class F> void for_each_line(Text& text, F&& f) {
     std::size_t i = 0;
     while (i < text.size()) {
         std::size_t end = i;
-        while (end < text.size() && text[end] != '\n') ++end;
+        while (end < text.size() && text[end] != '\n')
+            ++end;
         std::size_t first = i;
-        while (first < end && is_blank(text[first])) ++first;
+        while (first < end && is_blank(text[first]))
+            ++first;
         if (!f(first, end)) return;
         i = end + 1;
     }
@@ -43,7 +46,8 @@ bool ends_with_mtl(const char* name) {
     const std::size_t n = std::strlen(name);
     if (n < 4) return false;
     std::string ext(name + n - 4);
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : ext)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
     return ext == ".mtl";
 }
 
@@ -104,10 +108,12 @@ std::string obj_face_index_error(std::span<const std::uint8_t> obj) {
         if (!starts_with_word(obj, first, end, "f")) return true;
         std::size_t i = first + 1;
         while (i < end) {
-            while (i < end && is_blank(obj[i])) ++i;
+            while (i < end && is_blank(obj[i]))
+                ++i;
             if (i == end || obj[i] == '#') break;
             std::size_t token_end = i;
-            while (token_end < end && !is_blank(obj[token_end])) ++token_end;
+            while (token_end < end && !is_blank(obj[token_end]))
+                ++token_end;
             long long index = 0;
             const char* b = reinterpret_cast<const char*>(&obj[i]);
             const char* e = reinterpret_cast<const char*>(obj.data()) + token_end;
@@ -115,8 +121,9 @@ std::string obj_face_index_error(std::span<const std::uint8_t> obj) {
             if (ec == std::errc() && (ptr == e || *ptr == '/') && index != 0) {
                 const long long resolved = index > 0 ? index - 1 : so_far + index;
                 if (resolved < 0 || resolved >= total) {
-                    error = "line " + std::to_string(line) + ": a face uses vertex " + std::to_string(index) +
-                            ", but the file defines " + std::to_string(total) + " vertices" +
+                    error = "line " + std::to_string(line) + ": a face uses vertex " +
+                            std::to_string(index) + ", but the file defines " +
+                            std::to_string(total) + " vertices" +
                             (index < 0 ? " (" + std::to_string(so_far) + " before this line)" : "");
                     return false;
                 }
@@ -135,7 +142,8 @@ void comment_out_mtllib(std::vector<std::uint8_t>& obj) {
     });
 }
 
-Assimp::IOSystem* new_io_system(const std::string& replaced, std::vector<std::uint8_t> replacement) {
+Assimp::IOSystem* new_io_system(const std::string& replaced,
+                                std::vector<std::uint8_t> replacement) {
     return new SafeIOSystem(replaced, std::move(replacement));
 }
 

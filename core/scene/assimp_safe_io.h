@@ -36,6 +36,7 @@ std::string obj_face_index_error(std::span<const std::uint8_t> obj);
 // A file system for Assimp (the importer owns it): like the default one, but every .mtl is
 // read whole and passed through comment_out_orphan_mtl_statements(), and the file named
 // `replaced` (if not empty) reads as `replacement` (the glTF copy of gltf_assimp_input.h).
-Assimp::IOSystem* new_io_system(const std::string& replaced = {}, std::vector<std::uint8_t> replacement = {});
+Assimp::IOSystem* new_io_system(const std::string& replaced = {},
+                                std::vector<std::uint8_t> replacement = {});
 
 }  // namespace facet::assimp_safe

@@ -88,7 +88,8 @@ Scene make_default_scene() {
         for (int i = 0; i < n; ++i) {
             Material mat;
             const float rough = float(i) / float(n - 1);
-            mat.name = std::string(row_name[row]) + "_r" + std::to_string(int(std::lround(rough * 100)));
+            mat.name =
+                std::string(row_name[row]) + "_r" + std::to_string(int(std::lround(rough * 100)));
             mat.base_color_factor = glm::vec4(row_color[row], 1.0f);
             mat.metallic_factor = row == 0 ? 0.0f : 1.0f;
             mat.roughness_factor = rough;
@@ -102,8 +103,8 @@ Scene make_default_scene() {
             MeshInstance inst;
             inst.mesh = int(scene.meshes.size()) - 1;
             const float x = (float(i) - float(n - 1) * 0.5f) * spacing;
-            inst.transform = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(x, r, row_z[row])),
-                                        glm::vec3(r));
+            inst.transform = glm::scale(
+                glm::translate(glm::mat4(1.0f), glm::vec3(x, r, row_z[row])), glm::vec3(r));
             inst.node_name = mat.name;
             scene.instances.push_back(inst);
         }

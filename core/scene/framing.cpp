@@ -27,7 +27,8 @@ Basis basis(float yaw_deg, float pitch_deg) {
     const float yaw = glm::radians(yaw_deg);
     const float pitch = glm::radians(std::clamp(pitch_deg, -89.0f, 89.0f));
     Basis b;
-    b.back = glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
+    b.back = glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                       std::cos(yaw) * std::cos(pitch));
     b.right = glm::normalize(glm::cross(-b.back, glm::vec3(0, 1, 0)));
     b.up = glm::cross(b.right, -b.back);
     return b;
@@ -44,8 +45,8 @@ float fit_distance(const std::vector<glm::vec3>& points, glm::vec3 target, const
     for (const auto& p : points) {
         const glm::vec3 q = p - target;
         const float z = glm::dot(q, b.back);
-        const float need = std::max(std::abs(glm::dot(q, b.right)) / tan_x,
-                                    std::abs(glm::dot(q, b.up)) / tan_y);
+        const float need =
+            std::max(std::abs(glm::dot(q, b.right)) / tan_x, std::abs(glm::dot(q, b.up)) / tan_y);
         d = std::max({d, z + need, z + min_gap});
     }
     return d;
@@ -58,7 +59,8 @@ glm::vec2 projected_centre(const std::vector<glm::vec3>& points, glm::vec3 targe
     for (const auto& p : points) {
         const glm::vec3 q = p - target;
         const float depth = dist - glm::dot(q, b.back);
-        const glm::vec2 s(glm::dot(q, b.right) / (depth * tan_x), glm::dot(q, b.up) / (depth * tan_y));
+        const glm::vec2 s(glm::dot(q, b.right) / (depth * tan_x),
+                          glm::dot(q, b.up) / (depth * tan_y));
         lo = glm::min(lo, s);
         hi = glm::max(hi, s);
     }
@@ -79,7 +81,8 @@ float framing_pitch(const Bounds& bounds) {
 std::vector<glm::vec3> framing_points(const Scene& scene) {
     std::vector<glm::vec3> points;
     points.reserve(scene.instances.size() * 8);
-    for (const auto& inst : scene.instances) add_corners(points, scene.instance_bounds(inst));
+    for (const auto& inst : scene.instances)
+        add_corners(points, scene.instance_bounds(inst));
     if (points.empty()) add_corners(points, scene.bounds);
     return points;
 }

@@ -29,8 +29,9 @@ struct GltfBuffers {
 std::int64_t json_int_or(const nlohmann::json& obj, const char* key, std::int64_t def);
 
 // `bytes` is the whole file. `base_dir` empty: external buffers cannot be resolved.
-GltfBuffers load_gltf_buffers(const nlohmann::json& doc, std::span<const std::uint8_t> bytes, bool is_glb,
-                              const std::filesystem::path& base_dir, const std::string& name);
+GltfBuffers load_gltf_buffers(const nlohmann::json& doc, std::span<const std::uint8_t> bytes,
+                              bool is_glb, const std::filesystem::path& base_dir,
+                              const std::string& name);
 
 // An accessor as floats, `components` per element (a MAT4 has 16, column-major as stored).
 struct FloatAccessor {

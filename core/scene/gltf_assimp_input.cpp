@@ -29,13 +29,16 @@ void drop_extension(json& doc, const char* list, const std::string& name) {
 void strip(json& doc, bool is_glb) {
     doc.erase("skins");
     doc.erase("animations");
-    for (const char* ext : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization",
-                            "EXT_mesh_gpu_instancing"}) {
+    for (const char* ext : {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
+                            "KHR_mesh_quantization", "EXT_mesh_gpu_instancing"}) {
         drop_extension(doc, "extensionsUsed", ext);
         drop_extension(doc, "extensionsRequired", ext);
     }
-    const json views = doc.contains("bufferViews") && doc["bufferViews"].is_array() ? doc["bufferViews"] : json::array();
-    const json buffers = doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"] : json::array();
+    const json views = doc.contains("bufferViews") && doc["bufferViews"].is_array()
+                           ? doc["bufferViews"]
+                           : json::array();
+    const json buffers =
+        doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"] : json::array();
     json new_views = json::array(), new_buffers = json::array();
     std::map<std::int64_t, std::int64_t> view_map, buffer_map;
     if (is_glb && !buffers.empty()) {
@@ -44,7 +47,9 @@ void strip(json& doc, bool is_glb) {
     }
     if (auto images = doc.find("images"); images != doc.end() && images->is_array())
         for (auto& im : *images) {
-            if (!im.is_object() || !im.contains("bufferView") || !im["bufferView"].is_number_integer()) continue;
+            if (!im.is_object() || !im.contains("bufferView") ||
+                !im["bufferView"].is_number_integer())
+                continue;
             const std::int64_t v = im["bufferView"].get<std::int64_t>();
             if (v < 0 || std::size_t(v) >= views.size()) continue;  // validated already; kept safe
             if (!view_map.count(v)) {
@@ -62,19 +67,25 @@ void strip(json& doc, bool is_glb) {
             im["bufferView"] = view_map[v];
         }
     // The dummy: 3 zero positions in a 36-byte data uri.
-    new_buffers.push_back({{"byteLength", 36}, {"uri", "data:application/octet-stream;base64,"
-                                                       "AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"}});
+    new_buffers.push_back({{"byteLength", 36},
+                           {"uri", "data:application/octet-stream;base64,"
+                                   "AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"}});
     new_views.push_back({{"buffer", new_buffers.size() - 1}, {"byteLength", 36}});
     doc["buffers"] = new_buffers;
     doc["bufferViews"] = new_views;
-    doc["accessors"] = json::array({{{"bufferView", new_views.size() - 1}, {"componentType", 5126}, {"count", 3},
-                                     {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {0, 0, 0}}}});
+    doc["accessors"] = json::array({{{"bufferView", new_views.size() - 1},
+                                     {"componentType", 5126},
+                                     {"count", 3},
+                                     {"type", "VEC3"},
+                                     {"min", {0, 0, 0}},
+                                     {"max", {0, 0, 0}}}});
     if (auto nodes = doc.find("nodes"); nodes != doc.end() && nodes->is_array())
         for (auto& n : *nodes)
             if (n.is_object()) {
                 n.erase("skin");
                 n.erase("weights");
-                if (auto e = n.find("extensions"); e != n.end() && e->is_object()) e->erase("EXT_mesh_gpu_instancing");
+                if (auto e = n.find("extensions"); e != n.end() && e->is_object())
+                    e->erase("EXT_mesh_gpu_instancing");
             }
     if (auto meshes = doc.find("meshes"); meshes != doc.end() && meshes->is_array())
         for (auto& m : *meshes) {
@@ -114,8 +125,10 @@ std::vector<std::uint8_t> gltf_for_assimp(std::span<const std::uint8_t> bytes, b
     json doc = json::parse(j, j + json_len);
     strip(doc, true);
     std::string text = doc.dump();
-    while (text.size() % 4) text.push_back(' ');  // chunks are 4-byte aligned, JSON padded with spaces
-    const std::size_t rest = 20 + std::size_t(json_len);  // the chunks after JSON, copied as they are
+    while (text.size() % 4)
+        text.push_back(' ');  // chunks are 4-byte aligned, JSON padded with spaces
+    const std::size_t rest =
+        20 + std::size_t(json_len);  // the chunks after JSON, copied as they are
     const std::size_t end = std::min<std::size_t>(length, bytes.size());
     std::vector<std::uint8_t> out;
     out.insert(out.end(), bytes.begin(), bytes.begin() + 8);  // magic, version
@@ -123,7 +136,9 @@ std::vector<std::uint8_t> gltf_for_assimp(std::span<const std::uint8_t> bytes, b
     put_u32(out, std::uint32_t(text.size()));
     put_u32(out, 0x4E4F534A);  // "JSON"
     out.insert(out.end(), text.begin(), text.end());
-    if (end > rest) out.insert(out.end(), bytes.begin() + std::ptrdiff_t(rest), bytes.begin() + std::ptrdiff_t(end));
+    if (end > rest)
+        out.insert(out.end(), bytes.begin() + std::ptrdiff_t(rest),
+                   bytes.begin() + std::ptrdiff_t(end));
     return out;
 }
 

@@ -12,7 +12,8 @@ void reorthonormalize(std::vector<Vertex>& vertices) {
         glm::vec3 t(v.tangent);
         t -= v.normal * glm::dot(v.normal, t);
         const float tl = glm::length(t);
-        if (tl > 1e-12f && std::isfinite(tl)) v.tangent = glm::vec4(t / tl, v.tangent.w < 0.0f ? -1.0f : 1.0f);
+        if (tl > 1e-12f && std::isfinite(tl))
+            v.tangent = glm::vec4(t / tl, v.tangent.w < 0.0f ? -1.0f : 1.0f);
     }
 }
 
@@ -51,7 +52,8 @@ void transform_vertices(MeshData& mesh, const std::vector<glm::mat4>& matrices) 
         v.tangent = glm::vec4(l * glm::vec3(v.tangent), det < 0.0f ? -v.tangent.w : v.tangent.w);
     }
     for (std::size_t f = 0; f + 2 < mesh.indices.size(); f += 3)
-        if (mesh.indices[f] < mirrored.size() && mirrored[mesh.indices[f]]) std::swap(mesh.indices[f + 1], mesh.indices[f + 2]);
+        if (mesh.indices[f] < mirrored.size() && mirrored[mesh.indices[f]])
+            std::swap(mesh.indices[f + 1], mesh.indices[f + 2]);
     reorthonormalize(mesh.vertices);
 }
 

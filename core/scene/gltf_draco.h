@@ -16,7 +16,7 @@ namespace facet {
 
 struct DracoPrimitive {
     std::map<std::string, FloatAccessor> attributes;  // by glTF name: "POSITION", "TEXCOORD_0", ...
-    std::vector<std::uint32_t> indices;              // triangles
+    std::vector<std::uint32_t> indices;               // triangles
 };
 
 // `payload` is the extension's bufferView; `attributes` the extension's attribute map. Throws

@@ -108,7 +108,8 @@ FileFeature attribute_feature(const std::string& attr) {
         // gltf_geometry.cpp puts the (at most two) sets a material uses into Facet's two uv
         // slots; a material using more is warned about by name there.
         f.support = Support::Supported;
-        f.effect = "used by the texture slots that name it (a material's sets go into two uv slots)";
+        f.effect =
+            "used by the texture slots that name it (a material's sets go into two uv slots)";
     } else if (attr == "COLOR_0") {
         f.support = Support::Supported;
         f.effect = "multiplies base colour and alpha";
@@ -139,7 +140,7 @@ const char* light_effect(const std::string& kind) {
     return "drawn: intensity in candela, range, inner and outer cone, shadow-casting";
 }
 
-} // namespace
+}  // namespace
 
 std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& name) {
     std::vector<FileFeature> out;
@@ -180,12 +181,15 @@ std::vector<FileFeature> scan_gltf_features(const json& doc, const std::string& 
         return it != doc.end() && it->is_array() ? int(it->size()) : 0;
     };
     if (int n = size_of("skins")) {
-        FileFeature f = counted("skin", "", n, "applied in the rest pose the nodes define (no animation)");
+        FileFeature f =
+            counted("skin", "", n, "applied in the rest pose the nodes define (no animation)");
         f.support = Support::Supported;
         out.push_back(f);
     }
     if (int n = size_of("animations"))
-        out.push_back(counted("animation", "", n, "the static rest pose is drawn (skins and morph weights as the file sets them)"));
+        out.push_back(counted(
+            "animation", "", n,
+            "the static rest pose is drawn (skins and morph weights as the file sets them)"));
 
     // Light kinds and orthographic cameras, counted per node that uses them (as they are drawn).
     const json* lights = nullptr;
@@ -245,4 +249,4 @@ void check_required_extensions(const std::vector<FileFeature>& features, const s
     }
 }
 
-} // namespace facet
+}  // namespace facet

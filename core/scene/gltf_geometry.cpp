@@ -6,8 +6,8 @@
 #include <cstring>
 #include <map>
 #include <set>
-#include <utility>
 #include <tuple>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -38,7 +38,6 @@ const json& array_of(const json& obj, const char* key) {
     return it != obj.end() && it->is_array() ? *it : empty;
 }
 
-
 json parse_doc(std::span<const std::uint8_t> bytes, bool is_glb) {
     if (!is_glb) return json::parse(bytes.begin(), bytes.end());
     std::uint32_t len = 0;
@@ -50,13 +49,15 @@ json parse_doc(std::span<const std::uint8_t> bytes, bool is_glb) {
 glm::mat4 local_matrix(const json& node) {
     if (auto m = node.find("matrix"); m != node.end() && m->is_array() && m->size() == 16) {
         float v[16];
-        for (std::size_t i = 0; i < 16; ++i) v[i] = (*m)[i].is_number() ? (*m)[i].get<float>() : 0.0f;
+        for (std::size_t i = 0; i < 16; ++i)
+            v[i] = (*m)[i].is_number() ? (*m)[i].get<float>() : 0.0f;
         return glm::make_mat4(v);
     }
     auto vec = [&](const char* key, std::size_t n, glm::vec4 def) {
         auto it = node.find(key);
         if (it == node.end() || !it->is_array() || it->size() != n) return def;
-        for (std::size_t i = 0; i < n; ++i) def[int(i)] = (*it)[i].is_number() ? (*it)[i].get<float>() : def[int(i)];
+        for (std::size_t i = 0; i < n; ++i)
+            def[int(i)] = (*it)[i].is_number() ? (*it)[i].get<float>() : def[int(i)];
         return def;
     };
     const glm::vec4 t = vec("translation", 3, glm::vec4(0.0f));
@@ -102,7 +103,8 @@ std::set<int> material_sets(const json& m) {
     if (auto e = m.find("extensions"); e != m.end() && e->is_object())
         for (const auto& [ext, keys] : kLayered)
             if (auto x = e->find(ext); x != e->end() && x->is_object())
-                for (const char* key : keys) add(*x, key);
+                for (const char* key : keys)
+                    add(*x, key);
     return out;
 }
 
@@ -118,7 +120,8 @@ int normal_set(const json& m) {
 
 class Builder {
 public:
-    Builder(const json& doc, const GltfAccessors& acc, const ImportOptions& opt, const std::string& name, GltfGeometry& out)
+    Builder(const json& doc, const GltfAccessors& acc, const ImportOptions& opt,
+            const std::string& name, GltfGeometry& out)
         : doc_(doc), acc_(acc), opt_(opt), name_(name), out_(out) {}
 
     void uv_slots();
@@ -128,9 +131,10 @@ public:
 private:
     // One glTF mesh as MeshData (one per primitive) under `weights`, skinned by `skin` (-1:
     // none) with `node` the skinned node (its world matrix is used for unskinned primitives).
-    std::vector<int> build_mesh(std::size_t mesh, const std::vector<float>& weights, std::int64_t skin, std::size_t node);
-    bool build_primitive(std::size_t mesh, std::size_t p, const std::vector<float>& weights, std::int64_t skin,
-                         std::size_t node, MeshData& out);
+    std::vector<int> build_mesh(std::size_t mesh, const std::vector<float>& weights,
+                                std::int64_t skin, std::size_t node);
+    bool build_primitive(std::size_t mesh, std::size_t p, const std::vector<float>& weights,
+                         std::int64_t skin, std::size_t node, MeshData& out);
     std::vector<glm::mat4> joint_matrices(std::int64_t skin);
 
     const json& doc_;
@@ -148,7 +152,8 @@ void Builder::uv_slots() {
     out_.uv_slot.resize(materials.size());
     out_.uv_source.assign(materials.size(), {0, 1});
     for (std::size_t i = 0; i < materials.size(); ++i) {
-        const std::set<int> sets = materials[i].is_object() ? material_sets(materials[i]) : std::set<int>{};
+        const std::set<int> sets =
+            materials[i].is_object() ? material_sets(materials[i]) : std::set<int>{};
         const int top = sets.empty() ? 1 : std::max(1, *sets.rbegin());
         auto& slots = out_.uv_slot[i];
         slots.assign(std::size_t(top) + 1, 0);
@@ -163,13 +168,17 @@ void Builder::uv_slots() {
         for (int set : sets) {
             if (slot < 2) out_.uv_source[i][std::size_t(slot)] = set;
             if (slot == 0) out_.uv_source[i][1] = set;  // a second slot, if any, overrides
-            if (slot < 2) slots[std::size_t(set)] = slot++;
-            else dropped += (dropped.empty() ? "" : ", ") + std::to_string(set);
+            if (slot < 2)
+                slots[std::size_t(set)] = slot++;
+            else
+                dropped += (dropped.empty() ? "" : ", ") + std::to_string(set);
         }
         if (!dropped.empty())
-            out_.warnings.push_back(log::format("{}: /materials/{}: uses {} texCoord sets; Facet has two uv slots, so "
-                                                "TEXCOORD_{} read{} TEXCOORD_{}", name_, i, sets.size(), dropped,
-                                                dropped.find(',') == std::string::npos ? "s" : "", *sets.begin()));
+            out_.warnings.push_back(
+                log::format("{}: /materials/{}: uses {} texCoord sets; Facet has two uv slots, so "
+                            "TEXCOORD_{} read{} TEXCOORD_{}",
+                            name_, i, sets.size(), dropped,
+                            dropped.find(',') == std::string::npos ? "s" : "", *sets.begin()));
     }
 }
 
@@ -178,17 +187,20 @@ void Builder::world_matrices() {
     std::vector<int> parent(nodes.size(), -1);
     for (std::size_t i = 0; i < nodes.size(); ++i)
         for (const auto& c : array_of(nodes[i], "children"))
-            if (c.is_number_integer() && c.get<std::int64_t>() >= 0 && std::size_t(c.get<std::int64_t>()) < nodes.size())
+            if (c.is_number_integer() && c.get<std::int64_t>() >= 0 &&
+                std::size_t(c.get<std::int64_t>()) < nodes.size())
                 parent[std::size_t(c.get<std::int64_t>())] = int(i);
     // The tree was validated (one parent each, no cycles, bounded depth): walk up from each node.
     world_.assign(nodes.size(), glm::mat4(1.0f));
     std::vector<char> done(nodes.size(), 0);
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         std::vector<std::size_t> chain;
-        for (int n = int(i); n >= 0 && !done[std::size_t(n)]; n = parent[std::size_t(n)]) chain.push_back(std::size_t(n));
+        for (int n = int(i); n >= 0 && !done[std::size_t(n)]; n = parent[std::size_t(n)])
+            chain.push_back(std::size_t(n));
         for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
             const int p = parent[*it];
-            world_[*it] = (p >= 0 ? world_[std::size_t(p)] : glm::mat4(1.0f)) * local_matrix(nodes[*it]);
+            world_[*it] =
+                (p >= 0 ? world_[std::size_t(p)] : glm::mat4(1.0f)) * local_matrix(nodes[*it]);
             done[*it] = 1;
         }
     }
@@ -204,7 +216,8 @@ std::vector<glm::mat4> Builder::joint_matrices(std::int64_t skin) {
     if (const auto a = json_int_or(s, "inverseBindMatrices", -1); a >= 0) {
         ibm = acc_.floats(a, "MAT4", sp + "/inverseBindMatrices");
         if (ibm.count < joints.size())
-            acc_.fail(sp + "/inverseBindMatrices", log::format("{} matrices for {} joints", ibm.count, joints.size()));
+            acc_.fail(sp + "/inverseBindMatrices",
+                      log::format("{} matrices for {} joints", ibm.count, joints.size()));
     }
     for (std::size_t j = 0; j < joints.size(); ++j) {
         const auto n = joints[j].is_number_integer() ? joints[j].get<std::int64_t>() : -1;
@@ -217,8 +230,8 @@ std::vector<glm::mat4> Builder::joint_matrices(std::int64_t skin) {
     return out;
 }
 
-bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<float>& weights, std::int64_t skin,
-                              std::size_t node, MeshData& mesh) {
+bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<float>& weights,
+                              std::int64_t skin, std::size_t node, MeshData& mesh) {
     const json& m = array_of(doc_, "meshes")[mi];
     const json& prim = array_of(m, "primitives")[p];
     const std::string pp = log::format("/meshes/{}/primitives/{}", mi, p);
@@ -233,24 +246,28 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
     // payload; the accessors only describe them.
     DracoPrimitive draco;
     bool compressed = false;
-    if (auto e = prim.find("extensions"); e != prim.end() && e->is_object() && e->contains("KHR_draco_mesh_compression")) {
+    if (auto e = prim.find("extensions");
+        e != prim.end() && e->is_object() && e->contains("KHR_draco_mesh_compression")) {
         const json& d = (*e)["KHR_draco_mesh_compression"];
         const std::string dp = pp + "/extensions/KHR_draco_mesh_compression";
         if (!d.is_object()) acc_.fail(dp, "expected an object");
         const auto view = json_int_or(d, "bufferView", -1);
         if (view < 0) acc_.fail(dp + "/bufferView", "expected a bufferView index");
-        draco = decode_draco(acc_.view(view, dp + "/bufferView"), d.contains("attributes") ? d["attributes"] : json::object(),
-                             name_, dp);
+        draco =
+            decode_draco(acc_.view(view, dp + "/bufferView"),
+                         d.contains("attributes") ? d["attributes"] : json::object(), name_, dp);
         compressed = true;
     }
     auto fetch = [&](const std::string& key, const char* type) -> FloatAccessor {
         if (compressed) {
             if (auto it = draco.attributes.find(key); it != draco.attributes.end()) {
-                static const std::map<std::string, int> kComponents = {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}};
+                static const std::map<std::string, int> kComponents = {
+                    {"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}};
                 const auto want = kComponents.find(type);
                 if (want != kComponents.end() && it->second.components != want->second)
                     acc_.fail(pp + "/extensions/KHR_draco_mesh_compression/attributes/" + key,
-                              log::format("{} components decoded, {} needs {}", it->second.components, type, want->second));
+                              log::format("{} components decoded, {} needs {}",
+                                          it->second.components, type, want->second));
                 return it->second;
             }
         }
@@ -262,7 +279,8 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
     if (!compressed || !draco.attributes.count("POSITION")) {
         const json& a = doc_["accessors"][std::size_t(attr("POSITION"))];
         if (!a.contains("bufferView") && !a.contains("sparse"))
-            acc_.fail(pp + "/attributes/POSITION", "the accessor has no data (no bufferView, no sparse, no compression)");
+            acc_.fail(pp + "/attributes/POSITION",
+                      "the accessor has no data (no bufferView, no sparse, no compression)");
     }
     const FloatAccessor pos = fetch("POSITION", "VEC3");
     const std::size_t n = pos.count;
@@ -270,13 +288,15 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         if (attr(key) < 0) return {};
         FloatAccessor f = fetch(key, type);
         if (f.count != n)
-            acc_.fail(pp + "/attributes/" + key, log::format("{} elements, POSITION has {}", f.count, n));
+            acc_.fail(pp + "/attributes/" + key,
+                      log::format("{} elements, POSITION has {}", f.count, n));
         return f;
     };
     const FloatAccessor normal = read("NORMAL", "VEC3");
     const FloatAccessor tangent = read("TANGENT", "VEC4");
 
-    mesh.name = m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : log::format("mesh {}", mi);
+    mesh.name = m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>()
+                                                            : log::format("mesh {}", mi);
     if (array_of(m, "primitives").size() > 1) mesh.name += "-" + std::to_string(p);
     const std::int64_t material = json_int_or(prim, "material", -1);
     mesh.material = int(material);
@@ -288,7 +308,8 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         src[1] = out_.uv_source[std::size_t(material)][1];
     }
     FloatAccessor uv[2];
-    for (int s = 0; s < 2; ++s) uv[s] = read(("TEXCOORD_" + std::to_string(src[s])).c_str(), "VEC2");
+    for (int s = 0; s < 2; ++s)
+        uv[s] = read(("TEXCOORD_" + std::to_string(src[s])).c_str(), "VEC2");
     if (!uv[1].count) uv[1] = uv[0];
 
     mesh.vertices.resize(n);
@@ -307,12 +328,15 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
     if (const auto c = attr("COLOR_0"); c >= 0) {
         const FloatAccessor col = fetch("COLOR_0", "");
         if (col.count != n || (col.components != 3 && col.components != 4))
-            acc_.fail(pp + "/attributes/COLOR_0", "expected a VEC3 or VEC4 accessor with one colour per vertex");
+            acc_.fail(pp + "/attributes/COLOR_0",
+                      "expected a VEC3 or VEC4 accessor with one colour per vertex");
         mesh.colors.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             glm::vec4 v(1.0f);
-            for (int k = 0; k < col.components; ++k) v[k] = col.at(i)[k];
-            for (int k = 0; k < 4; ++k) v[k] = std::isfinite(v[k]) ? std::max(v[k], 0.0f) : 1.0f;
+            for (int k = 0; k < col.components; ++k)
+                v[k] = col.at(i)[k];
+            for (int k = 0; k < 4; ++k)
+                v[k] = std::isfinite(v[k]) ? std::max(v[k], 0.0f) : 1.0f;
             mesh.colors[i] = v;
         }
     }
@@ -323,10 +347,13 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         idx = compressed ? std::move(draco.indices) : acc_.indices(ia, pp + "/indices");
         for (std::size_t k = 0; k < idx.size(); ++k)
             if (idx[k] >= n)
-                acc_.fail(pp + "/indices", log::format("index {} is {}, the primitive has {} vertices", k, idx[k], n));
+                acc_.fail(
+                    pp + "/indices",
+                    log::format("index {} is {}, the primitive has {} vertices", k, idx[k], n));
     } else {
         idx.resize(n);
-        for (std::size_t i = 0; i < n; ++i) idx[i] = std::uint32_t(i);
+        for (std::size_t i = 0; i < n; ++i)
+            idx[i] = std::uint32_t(i);
     }
     if (mode == 4) {
         idx.resize(idx.size() / 3 * 3);
@@ -334,7 +361,8 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
     } else {
         for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
             if (mode == 5) {  // strip: every other triangle reversed, so all face one way
-                mesh.indices.insert(mesh.indices.end(), {idx[i], idx[i + 1 + i % 2], idx[i + 2 - i % 2]});
+                mesh.indices.insert(mesh.indices.end(),
+                                    {idx[i], idx[i + 1 + i % 2], idx[i + 2 - i % 2]});
             } else {
                 mesh.indices.insert(mesh.indices.end(), {idx[i + 1], idx[i + 2], idx[0]});
             }
@@ -352,9 +380,12 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
                 const auto a = targets[t].is_object() ? json_int_or(targets[t], key, -1) : -1;
                 if (a < 0) return;
                 const FloatAccessor f = acc_.floats(a, "VEC3", tp + "/" + key);
-                if (f.count != n) acc_.fail(tp + "/" + key, log::format("{} elements, POSITION has {}", f.count, n));
+                if (f.count != n)
+                    acc_.fail(tp + "/" + key,
+                              log::format("{} elements, POSITION has {}", f.count, n));
                 dst.resize(n);
-                for (std::size_t i = 0; i < n; ++i) dst[i] = glm::make_vec3(f.at(i));
+                for (std::size_t i = 0; i < n; ++i)
+                    dst[i] = glm::make_vec3(f.at(i));
             };
             delta("POSITION", morph[t].position);
             if (normal.count) delta("NORMAL", morph[t].normal);
@@ -369,7 +400,8 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         std::vector<float> total(n, 0.0f);
         const std::vector<glm::mat4> jm = joint_matrices(skin);
         for (int set = 0;; ++set) {
-            const std::string jk = "JOINTS_" + std::to_string(set), wk = "WEIGHTS_" + std::to_string(set);
+            const std::string jk = "JOINTS_" + std::to_string(set),
+                              wk = "WEIGHTS_" + std::to_string(set);
             if (attr(jk) < 0 || attr(wk) < 0) break;
             const FloatAccessor j = read(jk.c_str(), "VEC4"), w = read(wk.c_str(), "VEC4");
             for (std::size_t i = 0; i < n; ++i)
@@ -378,7 +410,9 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
                     if (!(wt != 0.0f) || !std::isfinite(wt)) continue;
                     const auto joint = std::size_t(j.at(i)[k]);
                     if (joint >= jm.size())
-                        acc_.fail(pp + "/attributes/" + jk, log::format("vertex {} names joint {}, skin {} has {}", i, joint, skin, jm.size()));
+                        acc_.fail(pp + "/attributes/" + jk,
+                                  log::format("vertex {} names joint {}, skin {} has {}", i, joint,
+                                              skin, jm.size()));
                     per_vertex[i] += wt * jm[joint];
                     total[i] += wt;
                 }
@@ -394,13 +428,16 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         MeshData flat;
         flat.vertices.reserve(mesh.indices.size());
         for (std::size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
-            const Vertex* c[3] = {&mesh.vertices[mesh.indices[f]], &mesh.vertices[mesh.indices[f + 1]],
+            const Vertex* c[3] = {&mesh.vertices[mesh.indices[f]],
+                                  &mesh.vertices[mesh.indices[f + 1]],
                                   &mesh.vertices[mesh.indices[f + 2]]};
-            const glm::vec3 fn = glm::cross(c[1]->position - c[0]->position, c[2]->position - c[0]->position);
+            const glm::vec3 fn =
+                glm::cross(c[1]->position - c[0]->position, c[2]->position - c[0]->position);
             for (int k = 0; k < 3; ++k) {
                 flat.vertices.push_back(*c[k]);
                 flat.vertices.back().normal = fn;  // zero for degenerate faces: repaired below
-                if (!mesh.colors.empty()) flat.colors.push_back(mesh.colors[mesh.indices[f + std::size_t(k)]]);
+                if (!mesh.colors.empty())
+                    flat.colors.push_back(mesh.colors[mesh.indices[f + std::size_t(k)]]);
                 flat.indices.push_back(std::uint32_t(flat.vertices.size() - 1));
             }
         }
@@ -409,23 +446,28 @@ bool Builder::build_primitive(std::size_t mi, std::size_t p, const std::vector<f
         mesh.colors = std::move(flat.colors);
     }
     for (Vertex& v : mesh.vertices)
-        if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
+        if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) ||
+            !std::isfinite(v.position.z))
             v.position = glm::vec3(0.0f);
     repair_normals(mesh);
-    const bool file_tangents = tangent.count && normal.count && !opt_.generate_tangents && !opt_.flip_v;
+    const bool file_tangents =
+        tangent.count && normal.count && !opt_.generate_tangents && !opt_.flip_v;
     if (file_tangents) {
         repair_tangents(mesh);
     } else {
         // The frame follows the uv set the normal map reads.
         const json& mats = array_of(doc_, "materials");
-        const int set = material >= 0 && std::size_t(material) < mats.size() ? normal_set(mats[std::size_t(material)]) : 0;
+        const int set = material >= 0 && std::size_t(material) < mats.size()
+                            ? normal_set(mats[std::size_t(material)])
+                            : 0;
         generate_tangents(mesh, gltf_uv_slot(out_, int(material), set));
     }
     mesh.local_bounds = compute_bounds(mesh.vertices);
     return true;
 }
 
-std::vector<int> Builder::build_mesh(std::size_t mi, const std::vector<float>& weights, std::int64_t skin, std::size_t node) {
+std::vector<int> Builder::build_mesh(std::size_t mi, const std::vector<float>& weights,
+                                     std::int64_t skin, std::size_t node) {
     std::vector<int> out;
     const json& prims = array_of(array_of(doc_, "meshes")[mi], "primitives");
     for (std::size_t p = 0; p < prims.size(); ++p) {
@@ -440,7 +482,8 @@ std::vector<int> Builder::build_mesh(std::size_t mi, const std::vector<float>& w
 
 std::vector<float> weights_of(const json& obj) {
     std::vector<float> w;
-    for (const auto& x : array_of(obj, "weights")) w.push_back(x.is_number() ? x.get<float>() : 0.0f);
+    for (const auto& x : array_of(obj, "weights"))
+        w.push_back(x.is_number() ? x.get<float>() : 0.0f);
     return w;
 }
 
@@ -456,14 +499,16 @@ void Builder::instances() {
     // Depth first, the last child (and the last root) first: the order the Assimp path drew
     // instances in, which earlier tests and pictures were made with.
     std::vector<std::size_t> stack;
-    for (const auto& r : array_of(scenes[std::size_t(si)], "nodes")) stack.push_back(std::size_t(r.get<std::int64_t>()));
+    for (const auto& r : array_of(scenes[std::size_t(si)], "nodes"))
+        stack.push_back(std::size_t(r.get<std::int64_t>()));
     std::vector<std::size_t> order;
     while (!stack.empty()) {
         const std::size_t ni = stack.back();
         stack.pop_back();
         order.push_back(ni);
         const json& cs = array_of(nodes[ni], "children");
-        for (const auto& c : cs) stack.push_back(std::size_t(c.get<std::int64_t>()));
+        for (const auto& c : cs)
+            stack.push_back(std::size_t(c.get<std::int64_t>()));
     }
     for (std::size_t ni : order) {
         const json& n = nodes[ni];
@@ -473,16 +518,20 @@ void Builder::instances() {
         std::vector<float> weights = weights_of(n);
         if (weights.empty()) weights = weights_of(meshes[std::size_t(mi)]);
         bool has_targets = false;
-        for (const auto& p : array_of(meshes[std::size_t(mi)], "primitives")) has_targets |= !array_of(p, "targets").empty();
+        for (const auto& p : array_of(meshes[std::size_t(mi)], "primitives"))
+            has_targets |= !array_of(p, "targets").empty();
         if (!has_targets) weights.clear();
-        if (has_targets && std::any_of(weights.begin(), weights.end(), [](float w) { return w != 0.0f; }))
+        if (has_targets &&
+            std::any_of(weights.begin(), weights.end(), [](float w) { return w != 0.0f; }))
             morphed.insert(mi);
         auto key = std::make_tuple(mi, skin, weights);
         auto it = built.find(key);
-        if (it == built.end()) it = built.emplace(key, build_mesh(std::size_t(mi), weights, skin, ni)).first;
+        if (it == built.end())
+            it = built.emplace(key, build_mesh(std::size_t(mi), weights, skin, ni)).first;
         if (skin >= 0) ++out_.skinned_nodes;
-        const std::string node_name = n.contains("name") && n["name"].is_string() ? n["name"].get<std::string>()
-                                                                                  : log::format("node {}", ni);
+        const std::string node_name = n.contains("name") && n["name"].is_string()
+                                          ? n["name"].get<std::string>()
+                                          : log::format("node {}", ni);
         for (int m : it->second) {
             MeshInstance inst;
             inst.mesh = m;
@@ -494,24 +543,28 @@ void Builder::instances() {
     }
     out_.morphed_meshes = int(morphed.size());
     std::set<std::int64_t> drawn;
-    for (const auto& [key, list] : built) drawn.insert(std::get<0>(key));
+    for (const auto& [key, list] : built)
+        drawn.insert(std::get<0>(key));
     for (std::int64_t mi : drawn)  // std::set: file order
         for (const auto& p : array_of(meshes[std::size_t(mi)], "primitives")) {
             const int mat = int(json_int_or(p, "material", -1));
             const std::int64_t mode = json_int_or(p, "mode", 4);
             if (mode >= 4 && mode <= 6 &&
-                std::find(out_.material_order.begin(), out_.material_order.end(), mat) == out_.material_order.end())
+                std::find(out_.material_order.begin(), out_.material_order.end(), mat) ==
+                    out_.material_order.end())
                 out_.material_order.push_back(mat);
         }
     if (skipped_modes_)
-        out_.warnings.push_back(log::format("{}: {} primitive{} of points or lines not drawn (Facet draws triangles)",
-                                            name_, skipped_modes_, skipped_modes_ == 1 ? "" : "s"));
+        out_.warnings.push_back(
+            log::format("{}: {} primitive{} of points or lines not drawn (Facet draws triangles)",
+                        name_, skipped_modes_, skipped_modes_ == 1 ? "" : "s"));
 }
 
 }  // namespace
 
-GltfGeometry read_gltf_geometry(std::span<const std::uint8_t> bytes, bool is_glb, const std::filesystem::path& base_dir,
-                                const std::string& name, const ImportOptions& options) {
+GltfGeometry read_gltf_geometry(std::span<const std::uint8_t> bytes, bool is_glb,
+                                const std::filesystem::path& base_dir, const std::string& name,
+                                const ImportOptions& options) {
     const json doc = parse_doc(bytes, is_glb);
     const GltfBuffers buffers = load_gltf_buffers(doc, bytes, is_glb, base_dir, name);
     const GltfAccessors acc(doc, buffers, name);

@@ -34,8 +34,8 @@ struct GltfGeometry {
     // order Assimp gave them in and the scene's materials follow.
     std::vector<int> material_order;
     std::vector<std::string> warnings;
-    int morphed_meshes = 0;    // glTF meshes drawn with morph weights applied
-    int skinned_nodes = 0;     // nodes whose mesh was skinned
+    int morphed_meshes = 0;  // glTF meshes drawn with morph weights applied
+    int skinned_nodes = 0;   // nodes whose mesh was skinned
 };
 
 // The Facet uv slot of material `material`'s texCoord `set` (0 when out of range).

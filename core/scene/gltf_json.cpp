@@ -38,9 +38,7 @@ class Reader {
 public:
     Reader(std::string name) : name_(std::move(name)) {}
 
-    [[noreturn]] void fail(const std::string& what) const {
-        throw SceneError(name_ + ": " + what);
-    }
+    [[noreturn]] void fail(const std::string& what) const { throw SceneError(name_ + ": " + what); }
 
     const json& array(const json& obj, const char* key) const {
         static const json empty = json::array();
@@ -67,7 +65,8 @@ public:
                      const char* target) const {
         const auto v = index(obj, key, where);
         if (v >= 0 && std::size_t(v) >= count)
-            fail(log::format("{}: '{}' refers to {} {}, but the file has {}", where, key, target, v, count));
+            fail(log::format("{}: '{}' refers to {} {}, but the file has {}", where, key, target, v,
+                             count));
         return v;
     }
     double number(const json& obj, const char* key, double def, const std::string& where) const {
@@ -87,7 +86,8 @@ public:
             fail(log::format("{}: '{}' must be an array of {} numbers", where, key, N));
         glm::vec<N, float> out(0.0f);
         for (int i = 0; i < N; ++i) {
-            if (!(*it)[std::size_t(i)].is_number()) fail(log::format("{}: '{}' must hold numbers", where, key));
+            if (!(*it)[std::size_t(i)].is_number())
+                fail(log::format("{}: '{}' must hold numbers", where, key));
             out[i] = (*it)[std::size_t(i)].get<float>();
             if (!std::isfinite(out[i])) fail(log::format("{}: '{}' is not finite", where, key));
         }
@@ -103,8 +103,8 @@ std::size_t base64_decoded_size(std::string_view data, bool& ok) {
     std::size_t n = 0, pad = 0;
     ok = true;
     for (char c : data) {
-        if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' ||
-            c == '/' || c == '-' || c == '_') {
+        if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+            c == '+' || c == '/' || c == '-' || c == '_') {
             if (pad) ok = false;
             ++n;
         } else if (c == '=') {
@@ -119,10 +119,17 @@ std::size_t base64_decoded_size(std::string_view data, bool& ok) {
 
 std::size_t component_size(std::int64_t type) {
     switch (type) {
-    case 5120: case 5121: return 1;
-    case 5122: case 5123: return 2;
-    case 5125: case 5126: return 4;
-    default: return 0;
+    case 5120:
+    case 5121:
+        return 1;
+    case 5122:
+    case 5123:
+        return 2;
+    case 5125:
+    case 5126:
+        return 4;
+    default:
+        return 0;
     }
 }
 std::size_t component_count(const std::string& type) {
@@ -170,10 +177,15 @@ TextureSampler read_sampler(const Reader& r, const json& s, const std::string& w
     TextureSampler out;
     auto wrap = [&](const char* key, TextureWrap& w) {
         const auto v = r.index(s, key, where);
-        if (v < 0 || v == 10497) w = TextureWrap::Repeat;
-        else if (v == 33071) w = TextureWrap::ClampToEdge;
-        else if (v == 33648) w = TextureWrap::MirroredRepeat;
-        else warnings.push_back(log::format("{}: {} {} is not a glTF wrap mode; using REPEAT", where, key, v));
+        if (v < 0 || v == 10497)
+            w = TextureWrap::Repeat;
+        else if (v == 33071)
+            w = TextureWrap::ClampToEdge;
+        else if (v == 33648)
+            w = TextureWrap::MirroredRepeat;
+        else
+            warnings.push_back(
+                log::format("{}: {} {} is not a glTF wrap mode; using REPEAT", where, key, v));
     };
     auto filter = [&](const char* key, TextureFilter& f, bool min) {
         const auto v = r.index(s, key, where);
@@ -190,8 +202,8 @@ TextureSampler read_sampler(const Reader& r, const json& s, const std::string& w
                 f = value;
                 return;
             }
-        warnings.push_back(log::format("{}: {} {} is not a glTF {} filter; using the default", where, key, v,
-                                       min ? "minification" : "magnification"));
+        warnings.push_back(log::format("{}: {} {} is not a glTF {} filter; using the default",
+                                       where, key, v, min ? "minification" : "magnification"));
     };
     wrap("wrapS", out.wrap_s);
     wrap("wrapT", out.wrap_t);
@@ -258,12 +270,14 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
     if (const json* o = object("KHR_materials_clearcoat")) {
         const std::string w = base + "KHR_materials_clearcoat";
         out.clearcoat_factor = unit(*o, "KHR_materials_clearcoat", "clearcoatFactor", 0.0f);
-        out.clearcoat_roughness = unit(*o, "KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0.0f);
+        out.clearcoat_roughness =
+            unit(*o, "KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0.0f);
         tex(*o, "clearcoatTexture", out.clearcoat_texture);
         tex(*o, "clearcoatRoughnessTexture", out.clearcoat_roughness_texture);
         tex(*o, "clearcoatNormalTexture", out.clearcoat_normal_texture);
         if (auto n = o->find("clearcoatNormalTexture"); n != o->end())
-            out.clearcoat_normal_scale = float(r.number(*n, "scale", 1.0, w + "/clearcoatNormalTexture"));
+            out.clearcoat_normal_scale =
+                float(r.number(*n, "scale", 1.0, w + "/clearcoatNormalTexture"));
     }
     if (const json* o = object("KHR_materials_sheen")) {
         const std::string w = base + "KHR_materials_sheen";
@@ -305,7 +319,8 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
         // texture then runs from thick to thin).
         out.iridescence_ior = float(r.number(*o, "iridescenceIor", 1.3, w));
         if (!(out.iridescence_ior >= 1.0f))
-            r.fail(log::format("{}/iridescenceIor: must be at least 1 (is {})", w, out.iridescence_ior));
+            r.fail(log::format("{}/iridescenceIor: must be at least 1 (is {})", w,
+                               out.iridescence_ior));
         out.iridescence_thickness_min =
             float(r.number(*o, "iridescenceThicknessMinimum", 100.0, w));
         out.iridescence_thickness_max =
@@ -313,8 +328,7 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
         for (const auto& [key, v] :
              {std::pair{"iridescenceThicknessMinimum", out.iridescence_thickness_min},
               std::pair{"iridescenceThicknessMaximum", out.iridescence_thickness_max}})
-            if (!(v >= 0.0f))
-                r.fail(log::format("{}/{}: must not be negative (is {})", w, key, v));
+            if (!(v >= 0.0f)) r.fail(log::format("{}/{}: must not be negative (is {})", w, key, v));
         tex(*o, "iridescenceTexture", out.iridescence_texture);
         tex(*o, "iridescenceThicknessTexture", out.iridescence_thickness_texture);
     }
@@ -329,24 +343,28 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     std::size_t bin_size = 0, glb_bin_offset = 0;
     bool has_bin = false;
     if (is_glb) {
-        if (bytes.size() < 12) r.fail(log::format("truncated .glb: {} bytes, a header needs 12", bytes.size()));
+        if (bytes.size() < 12)
+            r.fail(log::format("truncated .glb: {} bytes, a header needs 12", bytes.size()));
         if (read_u32(bytes.data()) != kGlbMagic) r.fail("not a binary glTF file (no 'glTF' magic)");
         const std::uint32_t version = read_u32(bytes.data() + 4);
-        if (version != 2) r.fail(log::format("binary glTF version {} (only 2 is supported)", version));
+        if (version != 2)
+            r.fail(log::format("binary glTF version {} (only 2 is supported)", version));
         const std::uint32_t length = read_u32(bytes.data() + 8);
         if (length > bytes.size())
-            r.fail(log::format("truncated .glb: the header says {} bytes, the file has {}", length, bytes.size()));
+            r.fail(log::format("truncated .glb: the header says {} bytes, the file has {}", length,
+                               bytes.size()));
         std::size_t pos = 12;
         bool first = true;
         while (pos + 8 <= length) {
             const std::uint32_t clen = read_u32(bytes.data() + pos);
             const std::uint32_t ctype = read_u32(bytes.data() + pos + 4);
             if (std::uint64_t(pos) + 8 + clen > length)
-                r.fail(log::format("truncated .glb: chunk at byte {} needs {} bytes, {} remain", pos, clen,
-                                   length - pos - 8));
+                r.fail(log::format("truncated .glb: chunk at byte {} needs {} bytes, {} remain",
+                                   pos, clen, length - pos - 8));
             if (first) {
                 if (ctype != kChunkJson) r.fail("malformed .glb: the first chunk is not JSON");
-                json_text = std::string_view(reinterpret_cast<const char*>(bytes.data() + pos + 8), clen);
+                json_text =
+                    std::string_view(reinterpret_cast<const char*>(bytes.data() + pos + 8), clen);
             } else if (ctype == kChunkBin && !has_bin) {
                 has_bin = true;
                 bin_size = clen;
@@ -371,7 +389,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     if (!doc.is_object()) r.fail("malformed glTF JSON: the top level is not an object");
     {
         auto asset = doc.find("asset");
-        if (asset == doc.end() || !asset->is_object()) r.fail("not a glTF 2.0 file: no 'asset' object");
+        if (asset == doc.end() || !asset->is_object())
+            r.fail("not a glTF 2.0 file: no 'asset' object");
         auto ver = asset->find("version");
         if (ver == asset->end() || !ver->is_string() || ver->get<std::string>().rfind("2", 0) != 0)
             r.fail("not a glTF 2.0 file: asset.version must be \"2.x\"");
@@ -391,14 +410,16 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         if (declared < 0) r.fail(where + ": no byteLength");
         buffer_len[i] = std::uint64_t(declared);
         auto uri = b.find("uri");
-        info.buffer_uris.push_back(uri != b.end() && uri->is_string() ? uri->get<std::string>() : "");
+        info.buffer_uris.push_back(uri != b.end() && uri->is_string() ? uri->get<std::string>()
+                                                                      : "");
         if (uri == b.end()) {
             // EXT_meshopt_compression's fallback buffer has no bytes; reading it is an error
             // naming the extension (gltf_accessor.cpp).
             if (b.contains("extensions") && b["extensions"].is_object() &&
                 b["extensions"].contains("EXT_meshopt_compression"))
                 continue;
-            if (!is_glb || i != 0) r.fail(where + ": no uri (only a .glb's first buffer may omit it)");
+            if (!is_glb || i != 0)
+                r.fail(where + ": no uri (only a .glb's first buffer may omit it)");
             if (!has_bin) r.fail(where + ": the .glb has no BIN chunk");
             if (bin_size < buffer_len[i])
                 r.fail(log::format("truncated .glb: buffer 0 needs {} bytes, the BIN chunk has {}",
@@ -409,16 +430,20 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         const std::string u = uri->get<std::string>();
         if (u.rfind("data:", 0) == 0) {
             const auto comma = u.find(',');
-            if (comma == std::string::npos || u.find(";base64") == std::string::npos || u.find(";base64") > comma)
+            if (comma == std::string::npos || u.find(";base64") == std::string::npos ||
+                u.find(";base64") > comma)
                 r.fail(where + ": data uri is not base64");
             bool ok = true;
             const std::size_t n = base64_decoded_size(std::string_view(u).substr(comma + 1), ok);
             if (!ok) r.fail(where + ": data uri holds invalid base64");
             if (n < buffer_len[i])
-                r.fail(log::format("{}: data uri holds {} bytes, byteLength is {}", where, n, buffer_len[i]));
+                r.fail(log::format("{}: data uri holds {} bytes, byteLength is {}", where, n,
+                                   buffer_len[i]));
             continue;
         }
-        if (base_dir.empty()) r.fail(log::format("{}: external buffer '{}' cannot be resolved from memory", where, u));
+        if (base_dir.empty())
+            r.fail(
+                log::format("{}: external buffer '{}' cannot be resolved from memory", where, u));
         const std::filesystem::path p = base_dir / std::filesystem::u8path(u);
         std::error_code ec;
         if (!std::filesystem::is_regular_file(p, ec))
@@ -426,14 +451,15 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         const auto size = std::filesystem::file_size(p, ec);
         if (ec) r.fail(log::format("{}: cannot read buffer file '{}'", where, u));
         if (size < buffer_len[i])
-            r.fail(log::format("{}: buffer file '{}' is truncated: {} bytes, byteLength is {}", where, u,
-                               size, buffer_len[i]));
+            r.fail(log::format("{}: buffer file '{}' is truncated: {} bytes, byteLength is {}",
+                               where, u, size, buffer_len[i]));
     }
 
     const json& views = r.array(doc, "bufferViews");
     std::vector<std::uint64_t> view_len(views.size(), 0);
     std::vector<std::int64_t> view_stride(views.size(), 0);
-    std::vector<std::pair<int, std::uint64_t>> view_start(views.size());  // buffer, offset (for images)
+    std::vector<std::pair<int, std::uint64_t>> view_start(
+        views.size());  // buffer, offset (for images)
     for (std::size_t i = 0; i < views.size(); ++i) {
         const json& v = r.object_at(views, i, "bufferView");
         const std::string where = log::format("bufferView {}", i);
@@ -443,8 +469,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         const auto len = r.index(v, "byteLength", where);
         if (len < 0) r.fail(where + ": no byteLength");
         if (std::uint64_t(off) + std::uint64_t(len) > buffer_len[std::size_t(buf)])
-            r.fail(log::format("{}: bytes {}..{} lie outside buffer {} ({} bytes)", where, off, off + len, buf,
-                               buffer_len[std::size_t(buf)]));
+            r.fail(log::format("{}: bytes {}..{} lie outside buffer {} ({} bytes)", where, off,
+                               off + len, buf, buffer_len[std::size_t(buf)]));
         view_len[i] = std::uint64_t(len);
         view_start[i] = {int(buf), std::uint64_t(off)};
         view_stride[i] = std::max<std::int64_t>(0, r.index(v, "byteStride", where));
@@ -476,17 +502,19 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             continue;
         }
         if (count == 0) continue;
-        const std::uint64_t stride = view_stride[std::size_t(view)] ? std::uint64_t(view_stride[std::size_t(view)]) : elem;
+        const std::uint64_t stride =
+            view_stride[std::size_t(view)] ? std::uint64_t(view_stride[std::size_t(view)]) : elem;
         const std::uint64_t need = std::uint64_t(off) + stride * std::uint64_t(count - 1) + elem;
         if (need > view_len[std::size_t(view)])
-            r.fail(log::format("{}: {} elements need {} bytes, bufferView {} has {}", where, count, need, view,
-                               view_len[std::size_t(view)]));
+            r.fail(log::format("{}: {} elements need {} bytes, bufferView {} has {}", where, count,
+                               need, view, view_len[std::size_t(view)]));
     }
 
     const json& images = r.array(doc, "images");
     for (std::size_t i = 0; i < images.size(); ++i) {
         const json& im = r.object_at(images, i, "image");
-        const auto view = r.ref(im, "bufferView", views.size(), log::format("image {}", i), "bufferView");
+        const auto view =
+            r.ref(im, "bufferView", views.size(), log::format("image {}", i), "bufferView");
         GltfImage& out = info.images.emplace_back();
         if (view >= 0) {
             out.buffer = view_start[std::size_t(view)].first;
@@ -499,8 +527,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     const json& samplers = r.array(doc, "samplers");
     std::vector<TextureSampler> sampler_states(samplers.size());
     for (std::size_t i = 0; i < samplers.size(); ++i)
-        sampler_states[i] = read_sampler(r, r.object_at(samplers, i, "sampler"), log::format("sampler {}", i),
-                                         info.warnings);
+        sampler_states[i] = read_sampler(r, r.object_at(samplers, i, "sampler"),
+                                         log::format("sampler {}", i), info.warnings);
     const json& textures = r.array(doc, "textures");
     std::vector<TextureSampler> texture_samplers(textures.size());
     std::vector<int> texture_images(textures.size(), -1);
@@ -527,15 +555,17 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             ref.present = true;
             ref.image = texture_images[std::size_t(idx)];
             ref.sampler = texture_samplers[std::size_t(idx)];
-            ref.tex_coord = int(std::max<std::int64_t>(0, r.index(*it, "texCoord", where + "." + key)));
+            ref.tex_coord =
+                int(std::max<std::int64_t>(0, r.index(*it, "texCoord", where + "." + key)));
             auto ext = it->find("extensions");
             if (ext != it->end() && ext->is_object()) {
                 auto tt = ext->find("KHR_texture_transform");
                 if (tt != ext->end() && tt->is_object()) {
                     const std::string w = where + "." + key + ".KHR_texture_transform";
-                    ref.uv_transform = texture_transform_matrix(
-                        r.vec<2>(*tt, "offset", glm::vec2(0.0f), w), float(r.number(*tt, "rotation", 0.0, w)),
-                        r.vec<2>(*tt, "scale", glm::vec2(1.0f), w));
+                    ref.uv_transform =
+                        texture_transform_matrix(r.vec<2>(*tt, "offset", glm::vec2(0.0f), w),
+                                                 float(r.number(*tt, "rotation", 0.0, w)),
+                                                 r.vec<2>(*tt, "scale", glm::vec2(1.0f), w));
                     const auto tc = r.index(*tt, "texCoord", w);
                     if (tc >= 0) ref.tex_coord = int(tc);
                 }
@@ -560,19 +590,25 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         if (auto n = m.find("normalTexture"); n != m.end())
             out.normal_scale = float(r.number(*n, "scale", 1.0, where + ".normalTexture"));
         if (auto o = m.find("occlusionTexture"); o != m.end())
-            out.occlusion_strength = float(r.number(*o, "strength", 1.0, where + ".occlusionTexture"));
+            out.occlusion_strength =
+                float(r.number(*o, "strength", 1.0, where + ".occlusionTexture"));
         if (auto a = m.find("alphaMode"); a != m.end() && a->is_string())
-            out.alpha_mode = *a == "MASK" ? AlphaMode::Mask : *a == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+            out.alpha_mode = *a == "MASK"    ? AlphaMode::Mask
+                             : *a == "BLEND" ? AlphaMode::Blend
+                                             : AlphaMode::Opaque;
         out.alpha_cutoff = float(r.number(m, "alphaCutoff", 0.5, where));
-        if (auto d = m.find("doubleSided"); d != m.end() && d->is_boolean()) out.double_sided = d->get<bool>();
+        if (auto d = m.find("doubleSided"); d != m.end() && d->is_boolean())
+            out.double_sided = d->get<bool>();
         auto ext = m.find("extensions");
         if (ext != m.end() && ext->is_object()) {
             auto es = ext->find("KHR_materials_emissive_strength");
             if (es != ext->end() && es->is_object())
-                out.emissive_strength = std::max(0.0f, float(r.number(*es, "emissiveStrength", 1.0, where)));
+                out.emissive_strength =
+                    std::max(0.0f, float(r.number(*es, "emissiveStrength", 1.0, where)));
             auto ul = ext->find("KHR_materials_unlit");
             if (ul != ext->end()) {
-                if (!ul->is_object()) r.fail(where + ".extensions: 'KHR_materials_unlit' must be an object");
+                if (!ul->is_object())
+                    r.fail(where + ".extensions: 'KHR_materials_unlit' must be an object");
                 out.unlit = true;
             }
             auto sg = ext->find("KHR_materials_pbrSpecularGlossiness");
@@ -582,14 +618,18 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                 out.specular_glossiness = true;
                 // The extension's ranges: every component in [0, 1].
                 auto unit = [&](float v, const char* key) {
-                    if (v < 0.0f || v > 1.0f) r.fail(log::format("{}: '{}' must be in [0, 1] (is {})", w, key, v));
+                    if (v < 0.0f || v > 1.0f)
+                        r.fail(log::format("{}: '{}' must be in [0, 1] (is {})", w, key, v));
                     return v;
                 };
                 out.diffuse_factor = r.vec<4>(*sg, "diffuseFactor", glm::vec4(1.0f), w);
                 out.specular_factor = r.vec<3>(*sg, "specularFactor", glm::vec3(1.0f), w);
-                for (int c = 0; c < 4; ++c) unit(out.diffuse_factor[c], "diffuseFactor");
-                for (int c = 0; c < 3; ++c) unit(out.specular_factor[c], "specularFactor");
-                out.glossiness_factor = unit(float(r.number(*sg, "glossinessFactor", 1.0, w)), "glossinessFactor");
+                for (int c = 0; c < 4; ++c)
+                    unit(out.diffuse_factor[c], "diffuseFactor");
+                for (int c = 0; c < 3; ++c)
+                    unit(out.specular_factor[c], "specularFactor");
+                out.glossiness_factor =
+                    unit(float(r.number(*sg, "glossinessFactor", 1.0, w)), "glossinessFactor");
                 tex(*sg, "diffuseTexture", out.diffuse);
                 tex(*sg, "specularGlossinessTexture", out.specular_glossiness_texture);
             }
@@ -598,7 +638,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     }
 
     bool quantized = false;
-    for (const auto& f : info.features) quantized |= f.kind == "extension" && f.name == "KHR_mesh_quantization";
+    for (const auto& f : info.features)
+        quantized |= f.kind == "extension" && f.name == "KHR_mesh_quantization";
     const json& meshes = r.array(doc, "meshes");
     for (std::size_t i = 0; i < meshes.size(); ++i) {
         const json& m = r.object_at(meshes, i, "mesh");
@@ -611,19 +652,24 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             for (auto it = attrs->begin(); it != attrs->end(); ++it) {
                 if (!it.value().is_number_integer() || it.value().get<std::int64_t>() < 0 ||
                     std::size_t(it.value().get<std::int64_t>()) >= accessors.size())
-                    r.fail(log::format("{}: attribute {} refers to a missing accessor", where, it.key()));
+                    r.fail(log::format("{}: attribute {} refers to a missing accessor", where,
+                                       it.key()));
             }
             if (attrs->find("POSITION") == attrs->end()) r.fail(where + ": no POSITION attribute");
             const auto pos = attrs->at("POSITION").get<std::int64_t>();
             // KHR_mesh_quantization allows (normalized) 8- and 16-bit positions too.
             const auto pct = accessor_ctype[std::size_t(pos)];
-            if (accessor_type[std::size_t(pos)] != "VEC3" || (pct != 5126 && !(quantized && pct >= 5120 && pct <= 5123)))
-                r.fail(where + (quantized ? ": POSITION must be a VEC3 accessor of floats, bytes or shorts"
-                                          : ": POSITION must be a float VEC3 accessor (other types need KHR_mesh_quantization)"));
+            if (accessor_type[std::size_t(pos)] != "VEC3" ||
+                (pct != 5126 && !(quantized && pct >= 5120 && pct <= 5123)))
+                r.fail(where +
+                       (quantized ? ": POSITION must be a VEC3 accessor of floats, bytes or shorts"
+                                  : ": POSITION must be a float VEC3 accessor (other types need "
+                                    "KHR_mesh_quantization)"));
             const auto ind = r.ref(prim, "indices", accessors.size(), where, "accessor");
             if (ind >= 0) {
                 const auto ct = accessor_ctype[std::size_t(ind)];
-                if (accessor_type[std::size_t(ind)] != "SCALAR" || (ct != 5121 && ct != 5123 && ct != 5125))
+                if (accessor_type[std::size_t(ind)] != "SCALAR" ||
+                    (ct != 5121 && ct != 5123 && ct != 5125))
                     r.fail(where + ": indices must be an unsigned integer SCALAR accessor");
             }
             r.ref(prim, "material", materials.size(), where, "material");
@@ -647,17 +693,20 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         r.ref(n, "skin", r.array(doc, "skins").size(), where, "skin");
         const json& children = r.array(n, "children");
         for (const auto& c : children) {
-            if (!c.is_number_integer() || c.get<std::int64_t>() < 0 || std::size_t(c.get<std::int64_t>()) >= nodes.size())
+            if (!c.is_number_integer() || c.get<std::int64_t>() < 0 ||
+                std::size_t(c.get<std::int64_t>()) >= nodes.size())
                 r.fail(where + ": a child refers to a missing node");
             const auto ci = std::size_t(c.get<std::int64_t>());
             if (ci == i) r.fail(where + ": is its own child");
-            if (parent[ci] >= 0) r.fail(log::format("node {} has two parents ({} and {})", ci, parent[ci], i));
+            if (parent[ci] >= 0)
+                r.fail(log::format("node {} has two parents ({} and {})", ci, parent[ci], i));
             parent[ci] = int(i);
         }
         auto ext = n.find("extensions");
         if (ext != n.end() && ext->is_object()) {
             auto lp = ext->find("KHR_lights_punctual");
-            if (lp != ext->end() && lp->is_object()) r.ref(*lp, "light", light_count, where, "light");
+            if (lp != ext->end() && lp->is_object())
+                r.ref(*lp, "light", light_count, where, "light");
         }
     }
 
@@ -680,32 +729,40 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
     // shadow map and the i-th row of the panel, so it should read like the file.
     std::vector<std::pair<std::size_t, Light>> placed_lights;
     for (const auto& root : roots) {
-        if (!root.is_number_integer() || root.get<std::int64_t>() < 0 || std::size_t(root.get<std::int64_t>()) >= nodes.size())
+        if (!root.is_number_integer() || root.get<std::int64_t>() < 0 ||
+            std::size_t(root.get<std::int64_t>()) >= nodes.size())
             r.fail(log::format("scene {}: refers to a missing node", scene_index));
         stack.push_back({std::size_t(root.get<std::int64_t>()), glm::mat4(1.0f), 0});
     }
     while (!stack.empty()) {
         const Item item = stack.back();
         stack.pop_back();
-        if (seen[item.node]) r.fail(log::format("node {} is reached twice (a cycle, or a root that is also a child)", item.node));
+        if (seen[item.node])
+            r.fail(log::format("node {} is reached twice (a cycle, or a root that is also a child)",
+                               item.node));
         seen[item.node] = 1;
-        if (item.depth > kMaxNodeDepth) r.fail(log::format("the node tree is deeper than {}", kMaxNodeDepth));
+        if (item.depth > kMaxNodeDepth)
+            r.fail(log::format("the node tree is deeper than {}", kMaxNodeDepth));
         const json& n = nodes[item.node];
         const std::string where = log::format("node {}", item.node);
         const glm::mat4 world = item.parent_world * node_local_matrix(r, n, where);
-        const std::string node_name = n.contains("name") && n["name"].is_string() ? n["name"].get<std::string>() : where;
+        const std::string node_name =
+            n.contains("name") && n["name"].is_string() ? n["name"].get<std::string>() : where;
 
         if (const auto cam = r.index(n, "camera", where); cam >= 0) {
             const json& c = r.object_at(cameras, std::size_t(cam), "camera");
             const std::string cw = log::format("camera {}", cam);
             auto type = c.find("type");
-            const bool ortho = type != c.end() && type->is_string() && type->get<std::string>() == "orthographic";
+            const bool ortho =
+                type != c.end() && type->is_string() && type->get<std::string>() == "orthographic";
             if (!ortho) {  // orthographic ones are in the feature report
                 auto pit = c.find("perspective");
                 if (pit == c.end() || !pit->is_object()) r.fail(cw + ": no 'perspective' object");
                 GltfCameraInfo ci;
                 Camera& out = ci.camera;
-                out.name = c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : node_name;
+                out.name = c.contains("name") && c["name"].is_string()
+                               ? c["name"].get<std::string>()
+                               : node_name;
                 out.position = glm::vec3(world * glm::vec4(0, 0, 0, 1));
                 glm::vec3 fwd = glm::vec3(world * glm::vec4(0, 0, -1, 0));
                 glm::vec3 up = glm::vec3(world * glm::vec4(0, 1, 0, 0));
@@ -714,7 +771,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
                 out.target = out.position + fwd;
                 out.up = up;
                 out.yfov = float(r.number(*pit, "yfov", 0.8, cw));
-                if (!(out.yfov > 0.0f) || out.yfov >= 3.14159f) r.fail(cw + ": yfov must be in (0, pi)");
+                if (!(out.yfov > 0.0f) || out.yfov >= 3.14159f)
+                    r.fail(cw + ": yfov must be in (0, pi)");
                 out.znear = float(r.number(*pit, "znear", 0.01, cw));
                 if (!(out.znear > 0.0f)) r.fail(cw + ": znear must be > 0");
                 if (pit->contains("aspectRatio")) {
@@ -734,7 +792,9 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             if (lp != ext->end() && lp->is_object()) {
                 const auto li = r.index(*lp, "light", where);
                 if (li >= 0)
-                    placed_lights.push_back({item.node, place_gltf_light(light_defs[std::size_t(li)], world, node_name)});
+                    placed_lights.push_back(
+                        {item.node,
+                         place_gltf_light(light_defs[std::size_t(li)], world, node_name)});
             }
         }
         for (const auto& c : r.array(n, "children"))
@@ -743,19 +803,23 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
 
     std::stable_sort(placed_lights.begin(), placed_lights.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (auto& [node, light] : placed_lights) info.lights.push_back(std::move(light));
+    for (auto& [node, light] : placed_lights)
+        info.lights.push_back(std::move(light));
 
     // Replay Assimp's loading order (the tree is known to be valid and shallow by now).
     for (std::size_t i = 0; i < materials.size(); ++i) {
         const json& m = materials[i];
-        info.material_names.push_back(m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : "");
+        info.material_names.push_back(
+            m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : "");
     }
-    std::vector<char> mesh_seen(meshes.size(), 0), mat_seen(materials.size(), 0), node_seen(nodes.size(), 0);
+    std::vector<char> mesh_seen(meshes.size(), 0), mat_seen(materials.size(), 0),
+        node_seen(nodes.size(), 0);
     std::function<void(std::size_t)> visit = [&](std::size_t ni) {
         if (node_seen[ni]) return;
         node_seen[ni] = 1;
         const json& n = nodes[ni];
-        for (const auto& c : r.array(n, "children")) visit(std::size_t(c.get<std::int64_t>()));
+        for (const auto& c : r.array(n, "children"))
+            visit(std::size_t(c.get<std::int64_t>()));
         const auto mi = r.index(n, "mesh", "node");
         if (mi < 0 || mesh_seen[std::size_t(mi)]) return;
         mesh_seen[std::size_t(mi)] = 1;
@@ -766,7 +830,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             const json& attrs = prim["attributes"];
             const auto color = attrs.find("COLOR_0");
             info.assimp_mesh_color_vec3.push_back(
-                color != attrs.end() && accessor_type[std::size_t(color->get<std::int64_t>())] == "VEC3");
+                color != attrs.end() &&
+                accessor_type[std::size_t(color->get<std::int64_t>())] == "VEC3");
             const auto mat = r.index(prim, "material", "primitive");
             if (mat >= 0 && !mat_seen[std::size_t(mat)]) {
                 mat_seen[std::size_t(mat)] = 1;
@@ -774,7 +839,8 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
             }
         }
     };
-    for (const auto& root : roots) visit(std::size_t(root.get<std::int64_t>()));
+    for (const auto& root : roots)
+        visit(std::size_t(root.get<std::int64_t>()));
     read_gltf_variants(doc, name, info);
     return info;
 }

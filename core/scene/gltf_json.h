@@ -80,14 +80,14 @@ struct GltfImage {
 };
 
 struct GltfCameraInfo {
-    Camera camera;                // position, target (1 unit ahead), up, yfov, znear
-    std::optional<float> zfar;    // absent: infinite in glTF; the importer fits it to the bounds
+    Camera camera;              // position, target (1 unit ahead), up, yfov, znear
+    std::optional<float> zfar;  // absent: infinite in glTF; the importer fits it to the bounds
 };
 
 struct GltfInfo {
     std::vector<GltfMaterialInfo> materials;  // index = glTF material index
-    std::vector<Light> lights;                // world space, one per node that uses a light, node order
-    std::vector<GltfCameraInfo> cameras;      // one per node that uses a camera
+    std::vector<Light> lights;            // world space, one per node that uses a light, node order
+    std::vector<GltfCameraInfo> cameras;  // one per node that uses a camera
     std::vector<std::string> warnings;
     // Assimp numbers glTF materials in the order its lazy loader first meets them (depth first
     // from the scene, a node's children before its own mesh), not by their JSON index:
@@ -97,10 +97,10 @@ struct GltfInfo {
     // Per primitive in Assimp's mesh order (same replay as assimp_material_order, one aiMesh per
     // primitive): 1 where COLOR_0 is a VEC3 accessor. Assimp 5.2.5 leaves alpha 0 for those.
     std::vector<char> assimp_mesh_color_vec3;
-    std::vector<FileFeature> features;        // scan_gltf_features (core/scene/gltf_features.h)
-    std::vector<GltfImage> images;            // by JSON index
-    std::vector<std::string> buffer_uris;     // by JSON index; "" for a .glb's BIN chunk
-    std::uint64_t glb_bin_offset = 0;         // where the .glb's BIN chunk data starts in the file
+    std::vector<FileFeature> features;     // scan_gltf_features (core/scene/gltf_features.h)
+    std::vector<GltfImage> images;         // by JSON index
+    std::vector<std::string> buffer_uris;  // by JSON index; "" for a .glb's BIN chunk
+    std::uint64_t glb_bin_offset = 0;      // where the .glb's BIN chunk data starts in the file
     // Per primitive in Assimp's mesh order (the replay above): its JSON mesh and primitive index.
     std::vector<std::pair<int, int>> assimp_primitives;
     // KHR_materials_variants (core/scene/gltf_variants.h): the variant names, and per primitive in

@@ -20,10 +20,12 @@ constexpr double kAngleSlack = 1e-6;
 
 class LightReader {
 public:
-    LightReader(const std::string& file, std::string pointer) : file_(file), ptr_(std::move(pointer)) {}
+    LightReader(const std::string& file, std::string pointer)
+        : file_(file), ptr_(std::move(pointer)) {}
 
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw SceneError(log::format("{}: {}{}: {}", file_, ptr_, key.empty() ? "" : "/" + key, what));
+        throw SceneError(
+            log::format("{}: {}{}: {}", file_, ptr_, key.empty() ? "" : "/" + key, what));
     }
     // An optional finite number (`def` when absent).
     double number(const json& obj, const char* key, double def) const {
@@ -65,19 +67,25 @@ Light read_definition(const LightReader& r, const json& l, std::vector<std::stri
     if (!l.is_object()) r.fail("", "must be an object (a light)");
     Light out;
     auto type = l.find("type");
-    if (type == l.end()) r.fail("", "has no 'type' (expected \"directional\", \"point\" or \"spot\")");
+    if (type == l.end())
+        r.fail("", "has no 'type' (expected \"directional\", \"point\" or \"spot\")");
     const std::string t = type->is_string() ? type->get<std::string>() : type->dump();
-    if (t == "directional") out.type = LightType::Directional;
-    else if (t == "point") out.type = LightType::Point;
-    else if (t == "spot") out.type = LightType::Spot;
-    else r.fail("type", "expected \"directional\", \"point\" or \"spot\", got " + type->dump());
+    if (t == "directional")
+        out.type = LightType::Directional;
+    else if (t == "point")
+        out.type = LightType::Point;
+    else if (t == "spot")
+        out.type = LightType::Spot;
+    else
+        r.fail("type", "expected \"directional\", \"point\" or \"spot\", got " + type->dump());
 
     if (auto n = l.find("name"); n != l.end() && n->is_string()) out.name = n->get<std::string>();
     out.color = read_color(r, l);
     const double intensity = r.number(l, "intensity", 1.0);
     if (intensity < 0.0)
-        r.fail("intensity", log::format("must be >= 0 ({}), got {}",
-                                        out.type == LightType::Directional ? "lux" : "candela", intensity));
+        r.fail("intensity",
+               log::format("must be >= 0 ({}), got {}",
+                           out.type == LightType::Directional ? "lux" : "candela", intensity));
     out.intensity = float(intensity);
 
     if (l.contains("range")) {
@@ -92,16 +100,19 @@ Light read_definition(const LightReader& r, const json& l, std::vector<std::stri
 
     auto spot = l.find("spot");
     if (out.type == LightType::Spot) {
-        if (spot == l.end()) r.fail("", "is a spot light without a 'spot' object (its cone angles)");
+        if (spot == l.end())
+            r.fail("", "is a spot light without a 'spot' object (its cone angles)");
         if (!spot->is_object()) r.fail("spot", "must be an object, got " + spot->dump());
         const LightReader sr = r.child("spot");
         const double inner = sr.number(*spot, "innerConeAngle", 0.0);
         const double outer = sr.number(*spot, "outerConeAngle", kHalfPi / 2.0);
-        if (inner < 0.0) sr.fail("innerConeAngle", log::format("must be >= 0 (radians), got {}", inner));
+        if (inner < 0.0)
+            sr.fail("innerConeAngle", log::format("must be >= 0 (radians), got {}", inner));
         if (!(outer > 0.0) || outer > kHalfPi + kAngleSlack)
             sr.fail("outerConeAngle", log::format("must be in (0, pi/2] (radians), got {}", outer));
         if (!(inner < outer))
-            sr.fail("innerConeAngle", log::format("must be less than outerConeAngle ({}), got {}", outer, inner));
+            sr.fail("innerConeAngle",
+                    log::format("must be less than outerConeAngle ({}), got {}", outer, inner));
         out.inner_cone_angle = float(inner);
         out.outer_cone_angle = float(std::min(outer, kHalfPi));
     } else if (spot != l.end()) {
@@ -121,7 +132,8 @@ std::vector<Light> read_gltf_light_definitions(const json& doc, const std::strin
     if (lp == ext->end()) return out;
     const std::string base = "/extensions/KHR_lights_punctual";
     if (!lp->is_object())
-        throw SceneError(log::format("{}: {}: must be an object with a 'lights' array", file, base));
+        throw SceneError(
+            log::format("{}: {}: must be an object with a 'lights' array", file, base));
     auto lights = lp->find("lights");
     if (lights == lp->end()) return out;
     if (!lights->is_array())
@@ -133,7 +145,8 @@ std::vector<Light> read_gltf_light_definitions(const json& doc, const std::strin
     return out;
 }
 
-Light place_gltf_light(const Light& definition, const glm::mat4& world, const std::string& fallback_name) {
+Light place_gltf_light(const Light& definition, const glm::mat4& world,
+                       const std::string& fallback_name) {
     Light out = definition;
     if (out.name.empty()) out.name = fallback_name;
     out.position = glm::vec3(world * glm::vec4(0, 0, 0, 1));

@@ -24,7 +24,8 @@ int index_below(const json& v, std::size_t limit, const std::string& name, const
         throw SceneError(log::format("{}: {}: must be an integer ({} index)", name, ptr, what));
     const auto i = v.get<std::int64_t>();
     if (i < 0 || std::uint64_t(i) >= limit)
-        throw SceneError(log::format("{}: {}: {} {} does not exist (the file has {})", name, ptr, what, i, limit));
+        throw SceneError(log::format("{}: {}: {} {} does not exist (the file has {})", name, ptr,
+                                     what, i, limit));
     return int(i);
 }
 
@@ -34,16 +35,20 @@ void read_gltf_variants(const json& doc, const std::string& name, GltfInfo& info
     const std::string top = "/extensions/KHR_materials_variants";
     if (const json* ext = find_object(doc, "extensions")) {
         if (auto v = ext->find("KHR_materials_variants"); v != ext->end()) {
-            if (!v->is_object()) throw SceneError(log::format("{}: {}: must be an object", name, top));
+            if (!v->is_object())
+                throw SceneError(log::format("{}: {}: must be an object", name, top));
             auto list = v->find("variants");
             if (list == v->end() || !list->is_array())
-                throw SceneError(log::format("{}: {}/variants: must be an array of {{\"name\": ...}}", name, top));
+                throw SceneError(log::format(
+                    "{}: {}/variants: must be an array of {{\"name\": ...}}", name, top));
             for (std::size_t i = 0; i < list->size(); ++i) {
                 const json& e = (*list)[i];
                 auto n = e.is_object() ? e.find("name") : e.end();
-                if (!e.is_object() || n == e.end() || !n->is_string() || n->get<std::string>().empty())
+                if (!e.is_object() || n == e.end() || !n->is_string() ||
+                    n->get<std::string>().empty())
                     throw SceneError(
-                        log::format("{}: {}/variants/{}: must be an object with a non-empty 'name'", name, top, i));
+                        log::format("{}: {}/variants/{}: must be an object with a non-empty 'name'",
+                                    name, top, i));
                 info.variant_names.push_back(n->get<std::string>());
             }
         }
@@ -58,21 +63,26 @@ void read_gltf_variants(const json& doc, const std::string& name, GltfInfo& info
         const json* pext = find_object(prim, "extensions");
         const json* mv = pext ? find_object(*pext, "KHR_materials_variants") : nullptr;
         if (!mv) continue;
-        const std::string ptr = log::format("/meshes/{}/primitives/{}/extensions/KHR_materials_variants", mi, pi);
+        const std::string ptr =
+            log::format("/meshes/{}/primitives/{}/extensions/KHR_materials_variants", mi, pi);
         if (variants == 0)
-            throw SceneError(log::format("{}: {}: maps variants, but {} lists none", name, ptr, top + "/variants"));
+            throw SceneError(log::format("{}: {}: maps variants, but {} lists none", name, ptr,
+                                         top + "/variants"));
         auto maps = mv->find("mappings");
         if (maps == mv->end() || !maps->is_array())
             throw SceneError(log::format("{}: {}/mappings: must be an array", name, ptr));
         for (std::size_t k = 0; k < maps->size(); ++k) {
             const json& m = (*maps)[k];
             const std::string mp = log::format("{}/mappings/{}", ptr, k);
-            if (!m.is_object() || !m.contains("material") || !m.contains("variants") || !m["variants"].is_array())
-                throw SceneError(log::format("{}: {}: must have 'material' and a 'variants' array", name, mp));
-            const int mat = index_below(m["material"], materials, name, mp + "/material", "material");
+            if (!m.is_object() || !m.contains("material") || !m.contains("variants") ||
+                !m["variants"].is_array())
+                throw SceneError(
+                    log::format("{}: {}: must have 'material' and a 'variants' array", name, mp));
+            const int mat =
+                index_below(m["material"], materials, name, mp + "/material", "material");
             for (std::size_t j = 0; j < m["variants"].size(); ++j) {
-                const int v = index_below(m["variants"][j], variants, name, log::format("{}/variants/{}", mp, j),
-                                          "variant");
+                const int v = index_below(m["variants"][j], variants, name,
+                                          log::format("{}/variants/{}", mp, j), "variant");
                 out[std::size_t(v)] = mat;
             }
         }

@@ -19,8 +19,8 @@
 namespace facet {
 namespace {
 
-constexpr GLenum kMaxAnisotropy = 0x84FE;      // GL_TEXTURE_MAX_ANISOTROPY(_EXT)
-constexpr GLenum kMaxMaxAnisotropy = 0x84FF;   // GL_MAX_TEXTURE_MAX_ANISOTROPY(_EXT)
+constexpr GLenum kMaxAnisotropy = 0x84FE;     // GL_TEXTURE_MAX_ANISOTROPY(_EXT)
+constexpr GLenum kMaxMaxAnisotropy = 0x84FF;  // GL_MAX_TEXTURE_MAX_ANISOTROPY(_EXT)
 
 bool has_extension(const char* name) {
     GLint n = 0;
@@ -34,7 +34,8 @@ bool has_extension(const char* name) {
 
 int mip_levels(int w, int h) {
     int levels = 1;
-    for (int m = std::max(w, h); m > 1; m >>= 1) ++levels;
+    for (int m = std::max(w, h); m > 1; m >>= 1)
+        ++levels;
     return levels;
 }
 
@@ -46,11 +47,16 @@ void set_uv_xform(glm::vec4* xform, int slot, const TextureSlot& ts) {
 
 // The layer slots in unit order (kFirstLayerUnit + i; common/layers.glsl agrees).
 std::array<const TextureSlot*, kLayerUnitCount> layer_slots(const Material& m) {
-    return {&m.specular_texture,         &m.specular_color_texture,
-            &m.clearcoat_texture,        &m.clearcoat_roughness_texture,
-            &m.clearcoat_normal_texture, &m.sheen_color_texture,
-            &m.sheen_roughness_texture,  &m.transmission_texture,
-            &m.thickness_texture,        &m.iridescence_texture,
+    return {&m.specular_texture,
+            &m.specular_color_texture,
+            &m.clearcoat_texture,
+            &m.clearcoat_roughness_texture,
+            &m.clearcoat_normal_texture,
+            &m.sheen_color_texture,
+            &m.sheen_roughness_texture,
+            &m.transmission_texture,
+            &m.thickness_texture,
+            &m.iridescence_texture,
             &m.iridescence_thickness_texture};
 }
 
@@ -82,7 +88,8 @@ gl::Texture upload_texture(const TextureData& td, std::size_t index, float aniso
         expanded.resize(img.pixel_count() * std::size_t(out_c));
         for (std::size_t i = 0; i < img.pixel_count(); ++i) {
             const std::uint8_t g = img.u8[i * std::size_t(img.channels)];
-            expanded[i * std::size_t(out_c)] = expanded[i * std::size_t(out_c) + 1] = expanded[i * std::size_t(out_c) + 2] = g;
+            expanded[i * std::size_t(out_c)] = expanded[i * std::size_t(out_c) + 1] =
+                expanded[i * std::size_t(out_c) + 2] = g;
             if (out_c == 4) expanded[i * 4 + 3] = img.u8[i * 2 + 1];
         }
         internal = out_c == 3 ? GL_SRGB8 : GL_SRGB8_ALPHA8;
@@ -97,7 +104,8 @@ gl::Texture upload_texture(const TextureData& td, std::size_t index, float aniso
         pixels = img.u8.data();
         gray = img.channels <= 2;
     }
-    glTextureStorage2D(tex.id(), mip_levels(img.width, img.height), internal, img.width, img.height);
+    glTextureStorage2D(tex.id(), mip_levels(img.width, img.height), internal, img.width,
+                       img.height);
     GLint old_align = 4;
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &old_align);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -129,37 +137,51 @@ gl::Texture solid_texture(const char* label, const std::uint8_t rgba[4]) {
 
 struct SamplerKeyLess {
     static auto tie(const std::pair<int, TextureSampler>& k) {
-        return std::tuple{k.first, k.second.wrap_s, k.second.wrap_t, k.second.mag_filter, k.second.min_filter};
+        return std::tuple{k.first, k.second.wrap_s, k.second.wrap_t, k.second.mag_filter,
+                          k.second.min_filter};
     }
-    bool operator()(const std::pair<int, TextureSampler>& a, const std::pair<int, TextureSampler>& b) const {
+    bool operator()(const std::pair<int, TextureSampler>& a,
+                    const std::pair<int, TextureSampler>& b) const {
         return tie(a) < tie(b);
     }
 };
 
 GLenum gl_wrap(TextureWrap w) {
     switch (w) {
-    case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
-    case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
-    case TextureWrap::Repeat: break;
+    case TextureWrap::ClampToEdge:
+        return GL_CLAMP_TO_EDGE;
+    case TextureWrap::MirroredRepeat:
+        return GL_MIRRORED_REPEAT;
+    case TextureWrap::Repeat:
+        break;
     }
     return GL_REPEAT;
 }
 
 GLenum gl_filter(TextureFilter f, GLenum fallback) {
     switch (f) {
-    case TextureFilter::Nearest: return GL_NEAREST;
-    case TextureFilter::Linear: return GL_LINEAR;
-    case TextureFilter::NearestMipmapNearest: return GL_NEAREST_MIPMAP_NEAREST;
-    case TextureFilter::LinearMipmapNearest: return GL_LINEAR_MIPMAP_NEAREST;
-    case TextureFilter::NearestMipmapLinear: return GL_NEAREST_MIPMAP_LINEAR;
-    case TextureFilter::LinearMipmapLinear: return GL_LINEAR_MIPMAP_LINEAR;
-    case TextureFilter::Default: break;
+    case TextureFilter::Nearest:
+        return GL_NEAREST;
+    case TextureFilter::Linear:
+        return GL_LINEAR;
+    case TextureFilter::NearestMipmapNearest:
+        return GL_NEAREST_MIPMAP_NEAREST;
+    case TextureFilter::LinearMipmapNearest:
+        return GL_LINEAR_MIPMAP_NEAREST;
+    case TextureFilter::NearestMipmapLinear:
+        return GL_NEAREST_MIPMAP_LINEAR;
+    case TextureFilter::LinearMipmapLinear:
+        return GL_LINEAR_MIPMAP_LINEAR;
+    case TextureFilter::Default:
+        break;
     }
     return fallback;
 }
 
 const char* wrap_name(TextureWrap w) {
-    return w == TextureWrap::ClampToEdge ? "clamp" : w == TextureWrap::MirroredRepeat ? "mirror" : "repeat";
+    return w == TextureWrap::ClampToEdge      ? "clamp"
+           : w == TextureWrap::MirroredRepeat ? "mirror"
+                                              : "repeat";
 }
 
 std::string describe_sampler(const TextureSampler& s) {
@@ -173,17 +195,22 @@ void apply_sampler(GLuint tex, const TextureSampler& s, float anisotropy) {
     glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GLint(gl_wrap(s.wrap_s)));
     glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GLint(gl_wrap(s.wrap_t)));
     glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GLint(gl_filter(s.mag_filter, GL_LINEAR)));
-    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GLint(gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR)));
-    if (anisotropy > 1.0f) glTextureParameterf(tex, kMaxAnisotropy, sampler_anisotropy(s, anisotropy));
+    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER,
+                        GLint(gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR)));
+    if (anisotropy > 1.0f)
+        glTextureParameterf(tex, kMaxAnisotropy, sampler_anisotropy(s, anisotropy));
 }
 
-int alpha_rank(AlphaMode m) { return m == AlphaMode::Opaque ? 0 : m == AlphaMode::Mask ? 1 : 2; }
+int alpha_rank(AlphaMode m) {
+    return m == AlphaMode::Opaque ? 0 : m == AlphaMode::Mask ? 1 : 2;
+}
 
 // Texture unit 1 reads the packed metallic-roughness map, or the specular-glossiness map of a
 // specular-glossiness material (which has no metallic-roughness map): the units 0-6 stay as
 // they are, and unit 7 is PBRForward's (its visibility array).
 const TextureSlot& unit1_slot(const Material& m) {
-    return m.shading == ShadingModel::SpecularGlossiness ? m.specular_glossiness : m.metallic_roughness;
+    return m.shading == ShadingModel::SpecularGlossiness ? m.specular_glossiness
+                                                         : m.metallic_roughness;
 }
 
 void sort_draws(std::vector<DrawItem>& draws) {
@@ -203,7 +230,8 @@ float anisotropy_limit() {
     const float v = std::strtof(env, &end);
     if (end == env || *end != '\0' || !(v >= 1.0f && v <= 16.0f)) {
         static bool warned = false;
-        if (!warned) log::warn("FACET_MAX_ANISOTROPY={}: expected a number from 1 to 16; using 16", env);
+        if (!warned)
+            log::warn("FACET_MAX_ANISOTROPY={}: expected a number from 1 to 16; using 16", env);
         warned = true;
         return 16.0f;
     }
@@ -213,8 +241,9 @@ float anisotropy_limit() {
 float sampler_anisotropy(const TextureSampler& s, float max_anisotropy) {
     const GLenum mag = gl_filter(s.mag_filter, GL_LINEAR);
     const GLenum min = gl_filter(s.min_filter, GL_LINEAR_MIPMAP_LINEAR);
-    const bool footprint = mag == GL_LINEAR && (min == GL_LINEAR_MIPMAP_LINEAR || min == GL_NEAREST_MIPMAP_LINEAR ||
-                                                min == GL_LINEAR_MIPMAP_NEAREST);
+    const bool footprint =
+        mag == GL_LINEAR && (min == GL_LINEAR_MIPMAP_LINEAR || min == GL_NEAREST_MIPMAP_LINEAR ||
+                             min == GL_LINEAR_MIPMAP_NEAREST);
     return footprint ? std::max(max_anisotropy, 1.0f) : 1.0f;
 }
 
@@ -222,12 +251,13 @@ GpuMaterial make_gpu_material(const Material& m) {
     GpuMaterial g{};
     g.base_color_factor = m.base_color_factor;
     g.emissive = glm::vec4(m.emissive_factor * m.emissive_strength, m.emissive_strength);
-    g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.normal_scale, m.occlusion_strength);
-    g.alpha = glm::vec4(float(alpha_rank(m.alpha_mode)), m.alpha_cutoff, m.double_sided ? 1.0f : 0.0f,
-                        float(int(m.shading)));
+    g.params =
+        glm::vec4(m.metallic_factor, m.roughness_factor, m.normal_scale, m.occlusion_strength);
+    g.alpha = glm::vec4(float(alpha_rank(m.alpha_mode)), m.alpha_cutoff,
+                        m.double_sided ? 1.0f : 0.0f, float(int(m.shading)));
     g.specular_glossiness = glm::vec4(m.specular_factor, m.glossiness_factor);
     const TextureSlot* slots[7] = {&m.base_color, &unit1_slot(m), &m.metallic, &m.roughness,
-                                   &m.normal, &m.occlusion, &m.emissive};
+                                   &m.normal,     &m.occlusion,   &m.emissive};
     for (int i = 0; i < 7; ++i) {
         const int has = slots[i]->valid() ? 1 : 0;
         const float uv = float(std::clamp(slots[i]->uv_set, 0, 1));
@@ -240,9 +270,11 @@ GpuMaterial make_gpu_material(const Material& m) {
         }
         set_uv_xform(g.uv_xform, i, *slots[i]);
     }
-    g.channels = glm::ivec4(std::clamp(m.metallic_channel, 0, 3), std::clamp(m.roughness_channel, 0, 3), 0, 0);
+    g.channels = glm::ivec4(std::clamp(m.metallic_channel, 0, 3),
+                            std::clamp(m.roughness_channel, 0, 3), 0, 0);
     g.layer_specular = glm::vec4(m.specular_color, m.specular_strength);
-    g.layer_clearcoat = glm::vec4(m.clearcoat_factor, m.clearcoat_roughness, m.clearcoat_normal_scale, m.ior);
+    g.layer_clearcoat =
+        glm::vec4(m.clearcoat_factor, m.clearcoat_roughness, m.clearcoat_normal_scale, m.ior);
     g.layer_sheen = glm::vec4(m.sheen_color, m.sheen_roughness);
     const auto layers = layer_slots(m);
     for (int i = 0; i < int(layers.size()); ++i) {
@@ -284,9 +316,13 @@ std::vector<bool> cpu_textures(const Scene& scene) {
     return keep;
 }
 
-GpuScene::GpuScene(const Scene& scene) { upload(scene, nullptr); }
+GpuScene::GpuScene(const Scene& scene) {
+    upload(scene, nullptr);
+}
 
-GpuScene::GpuScene(Scene& scene, ReleasePixels) { upload(scene, &scene); }
+GpuScene::GpuScene(Scene& scene, ReleasePixels) {
+    upload(scene, &scene);
+}
 
 void GpuScene::upload(const Scene& scene, Scene* release) {
     gl::DebugGroup group("GpuScene upload");
@@ -312,23 +348,28 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         index_offset[i] = GLsizeiptr(ni * sizeof(std::uint32_t));
         ni += scene.meshes[i].indices.size();
     }
-    vertices_ = gl::Buffer("Scene/vertices", GLsizeiptr(std::max<std::size_t>(nv, 1) * sizeof(Vertex)), nullptr,
-                           GL_DYNAMIC_STORAGE_BIT);
+    vertices_ =
+        gl::Buffer("Scene/vertices", GLsizeiptr(std::max<std::size_t>(nv, 1) * sizeof(Vertex)),
+                   nullptr, GL_DYNAMIC_STORAGE_BIT);
     colors_ = gl::Buffer("Scene/vertex colors",
-                         GLsizeiptr(std::max<std::size_t>(colored_vertices, 1) * sizeof(glm::vec4)), nullptr,
-                         GL_DYNAMIC_STORAGE_BIT);
-    indices_ = gl::Buffer("Scene/indices", GLsizeiptr(std::max<std::size_t>(ni, 1) * sizeof(std::uint32_t)),
-                          nullptr, GL_DYNAMIC_STORAGE_BIT);
+                         GLsizeiptr(std::max<std::size_t>(colored_vertices, 1) * sizeof(glm::vec4)),
+                         nullptr, GL_DYNAMIC_STORAGE_BIT);
+    indices_ = gl::Buffer("Scene/indices",
+                          GLsizeiptr(std::max<std::size_t>(ni, 1) * sizeof(std::uint32_t)), nullptr,
+                          GL_DYNAMIC_STORAGE_BIT);
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const MeshData& m = scene.meshes[i];
         if (!m.vertices.empty())
-            glNamedBufferSubData(vertices_.id(), GLintptr(base_vertex[i]) * GLintptr(sizeof(Vertex)),
+            glNamedBufferSubData(vertices_.id(),
+                                 GLintptr(base_vertex[i]) * GLintptr(sizeof(Vertex)),
                                  GLsizeiptr(m.vertices.size() * sizeof(Vertex)), m.vertices.data());
         if (has_colors(i))
-            glNamedBufferSubData(colors_.id(), GLintptr(base_vertex[i]) * GLintptr(sizeof(glm::vec4)),
+            glNamedBufferSubData(colors_.id(),
+                                 GLintptr(base_vertex[i]) * GLintptr(sizeof(glm::vec4)),
                                  GLsizeiptr(m.colors.size() * sizeof(glm::vec4)), m.colors.data());
         if (!m.indices.empty())
-            glNamedBufferSubData(indices_.id(), index_offset[i], GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
+            glNamedBufferSubData(indices_.id(), index_offset[i],
+                                 GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
                                  m.indices.data());
     }
     vao_ = gl::VertexArray("Scene/vao");
@@ -340,8 +381,10 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         GLint size;
         std::size_t offset;
     };
-    const Attr attrs[] = {{0, 3, offsetof(Vertex, position)}, {1, 3, offsetof(Vertex, normal)},
-                          {2, 2, offsetof(Vertex, uv0)},      {3, 2, offsetof(Vertex, uv1)},
+    const Attr attrs[] = {{0, 3, offsetof(Vertex, position)},
+                          {1, 3, offsetof(Vertex, normal)},
+                          {2, 2, offsetof(Vertex, uv0)},
+                          {3, 2, offsetof(Vertex, uv1)},
                           {4, 4, offsetof(Vertex, tangent)}};
     for (const auto& a : attrs) {
         glEnableVertexArrayAttrib(vao, a.location);
@@ -355,7 +398,8 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
     glDisableVertexArrayAttrib(vao, kColorAttribLocation);
 
     // Textures.
-    if (has_extension("GL_ARB_texture_filter_anisotropic") || has_extension("GL_EXT_texture_filter_anisotropic")) {
+    if (has_extension("GL_ARB_texture_filter_anisotropic") ||
+        has_extension("GL_EXT_texture_filter_anisotropic")) {
         GLfloat max_aniso = 1.0f;
         glGetFloatv(kMaxMaxAnisotropy, &max_aniso);
         anisotropy_ = std::min(std::clamp(max_aniso, 1.0f, 16.0f), anisotropy_limit());
@@ -380,20 +424,24 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
     // Materials: one UBO, each at a multiple of the offset alignment.
     glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &ubo_align_);
     ubo_align_ = std::max<GLint>(ubo_align_, 16);
-    const GLint stride = GLint((sizeof(GpuMaterial) + std::size_t(ubo_align_) - 1) / std::size_t(ubo_align_)) * ubo_align_;
+    const GLint stride =
+        GLint((sizeof(GpuMaterial) + std::size_t(ubo_align_) - 1) / std::size_t(ubo_align_)) *
+        ubo_align_;
     ubo_align_ = stride;
     // A slot with its own sampler reads through a view of the texture with that state.
     std::map<std::pair<int, TextureSampler>, std::size_t, SamplerKeyLess> view_index;
     auto slot_texture = [&](const TextureSlot& ts, auto& index) -> GLuint {
-        if (ts.texture < 0 || std::size_t(ts.texture) >= textures_.size() || !textures_[std::size_t(ts.texture)])
+        if (ts.texture < 0 || std::size_t(ts.texture) >= textures_.size() ||
+            !textures_[std::size_t(ts.texture)])
             return 0;
         const gl::Texture& base = textures_[std::size_t(ts.texture)];
         if (ts.sampler.is_default()) return base.id();
         const auto key = std::pair{ts.texture, ts.sampler};
         auto it = index.find(key);
         if (it == index.end()) {
-            gl::Texture view = gl::Texture::view_of(
-                base, log::format("Scene/texture {} ({})", ts.texture, describe_sampler(ts.sampler)));
+            gl::Texture view =
+                gl::Texture::view_of(base, log::format("Scene/texture {} ({})", ts.texture,
+                                                       describe_sampler(ts.sampler)));
             apply_sampler(view.id(), ts.sampler, anisotropy_);
             it = index.emplace(key, sampler_views_.size()).first;
             sampler_views_.push_back(std::move(view));
@@ -425,13 +473,17 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
             units.push_back(slot_texture(*ts, view_index));
         std::vector<GLuint>& layer_units = layer_textures_.emplace_back();
         bool any_layer = false;
-        for (const TextureSlot* ts : layer_slots(cm)) any_layer = any_layer || ts->valid();
+        for (const TextureSlot* ts : layer_slots(cm))
+            any_layer = any_layer || ts->valid();
         if (any_layer)
-            for (const TextureSlot* ts : layer_slots(cm)) layer_units.push_back(slot_texture(*ts, view_index));
+            for (const TextureSlot* ts : layer_slots(cm))
+                layer_units.push_back(slot_texture(*ts, view_index));
     }
     // Dynamic storage: the panel edits factors in place (update_material).
-    material_ubo_ = gl::Buffer("Scene/materials", GLsizeiptr(ubo.size()), ubo.data(), GL_DYNAMIC_STORAGE_BIT);
-    for (const Material& m : mats) material_alpha_.emplace_back(m.alpha_mode, m.double_sided);
+    material_ubo_ =
+        gl::Buffer("Scene/materials", GLsizeiptr(ubo.size()), ubo.data(), GL_DYNAMIC_STORAGE_BIT);
+    for (const Material& m : mats)
+        material_alpha_.emplace_back(m.alpha_mode, m.double_sided);
     for (const MeshData& m : scene.meshes) {
         mesh_material_.push_back(std::clamp(m.material, 0, int(mats.size()) - 1));
         mesh_variant_materials_.push_back(m.variant_materials);
@@ -449,7 +501,9 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
         d.model = inst.transform;
         const glm::mat3 m3(inst.transform);
         const float det = glm::determinant(m3);
-        d.normal_matrix = std::abs(det) > 0.0f && std::isfinite(det) ? glm::transpose(glm::inverse(m3)) : glm::mat3(1.0f);
+        d.normal_matrix = std::abs(det) > 0.0f && std::isfinite(det)
+                              ? glm::transpose(glm::inverse(m3))
+                              : glm::mat3(1.0f);
         d.mirrored = det < 0.0f;
         d.vertex_colors = has_colors(std::size_t(inst.mesh));
         d.index_count = GLsizei(mesh.indices.size());
@@ -513,11 +567,13 @@ void GpuScene::update_material(int index, const Material& material) {
 void GpuScene::bind_material(int material) const {
     if (materials_.empty()) return;
     const std::size_t i = std::size_t(std::clamp(material, 0, int(materials_.size()) - 1));
-    glBindBufferRange(GL_UNIFORM_BUFFER, kMaterialUboBinding, material_ubo_.id(), GLintptr(i) * ubo_align_,
-                      sizeof(GpuMaterial));
+    glBindBufferRange(GL_UNIFORM_BUFFER, kMaterialUboBinding, material_ubo_.id(),
+                      GLintptr(i) * ubo_align_, sizeof(GpuMaterial));
     const auto& tex = material_textures_[i];
     for (GLuint unit = 0; unit < tex.size(); ++unit) {
-        const GLuint id = tex[unit] ? tex[unit] : unit == kUnitNormal ? flat_normal_.id() : white_.id();
+        const GLuint id = tex[unit]             ? tex[unit]
+                          : unit == kUnitNormal ? flat_normal_.id()
+                                                : white_.id();
         glBindTextureUnit(unit, id);
     }
     // Layer maps only where the material has some: the other draws' programs read none.
@@ -543,7 +599,8 @@ void GpuScene::draw(const DrawItem& item) const {
         glVertexAttrib4f(kColorAttribLocation, 1.0f, 1.0f, 1.0f, 1.0f);
     }
     glDrawElementsBaseVertex(GL_TRIANGLES, item.index_count, GL_UNSIGNED_INT,
-                             reinterpret_cast<const void*>(item.index_offset_bytes), item.base_vertex);
+                             reinterpret_cast<const void*>(item.index_offset_bytes),
+                             item.base_vertex);
 }
 
 }  // namespace facet

@@ -79,7 +79,7 @@ struct DrawItem {
     // GpuScene::draw sets glFrontFace from it (and so leaves GL_CW after a mirrored item).
     bool mirrored = false;
     bool vertex_colors = false;  // the mesh has MeshData::colors (attribute 5 reads them)
-    Bounds world_bounds;  // for culling and shadow fitting
+    Bounds world_bounds;         // for culling and shadow fitting
     // The mean of the positions the indices name (each index counted once per use), world space:
     // the point blended draws are sorted by, as the Khronos glTF Sample Renderer sorts them.
     glm::vec3 world_centroid{0.0f};
@@ -112,7 +112,7 @@ enum MaterialTextureUnit : GLuint {
     kUnitNormal = 4,
     kUnitOcclusion = 5,
     kUnitEmissive = 6,
-    kFirstFreeUnit = 8, // passes bind their own inputs from here
+    kFirstFreeUnit = 8,  // passes bind their own inputs from here
     // The layered extensions' maps (after the IBL units 16-19), bound only for materials with any:
     // specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen colour,
     // sheen roughness, transmission, thickness, iridescence, iridescence thickness (20-30).
@@ -171,7 +171,8 @@ private:
     std::vector<TextureSampler> sampler_view_samplers_;  // each view's sampler, for cap_anisotropy
     gl::Texture white_, flat_normal_;
     std::vector<GpuMaterial> materials_;
-    std::vector<std::vector<GLuint>> material_textures_;  // per material: GL texture per unit (0: fallback)
+    std::vector<std::vector<GLuint>>
+        material_textures_;  // per material: GL texture per unit (0: fallback)
     // Per material: GL texture per layer unit (kFirstLayerUnit + i), empty when it has none.
     std::vector<std::vector<GLuint>> layer_textures_;
     std::vector<DrawItem> draws_;

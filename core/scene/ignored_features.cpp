@@ -41,10 +41,10 @@ struct ExtensionRule {
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
 // KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
 // (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat,
-// _sheen, _transmission, _volume and _iridescence (gltf_json.cpp reads them, import_assimp.cpp binds their
-// textures from the JSON) and KHR_lights_punctual (every kind: core/scene/gltf_lights.h).
-// Assimp 5.2.5 decodes the others listed here into aiMaterial keys that Facet's glTF material path
-// does not read.
+// _sheen, _transmission, _volume and _iridescence (gltf_json.cpp reads them, import_assimp.cpp
+// binds their textures from the JSON) and KHR_lights_punctual (every kind:
+// core/scene/gltf_lights.h). Assimp 5.2.5 decodes the others listed here into aiMaterial keys that
+// Facet's glTF material path does not read.
 const std::map<std::string, ExtensionRule>& extension_rules() {
     static const std::map<std::string, ExtensionRule> rules = {
         {"KHR_texture_transform",
@@ -98,7 +98,7 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
     return rules;
 }
 
-} // namespace
+}  // namespace
 
 FileFeature gltf_extension_support(const std::string& name) {
     FileFeature f;
@@ -158,4 +158,4 @@ std::string ignored_suffix(const std::vector<FileFeature>& features) {
     return out;
 }
 
-} // namespace facet
+}  // namespace facet

@@ -10,12 +10,13 @@ namespace facet {
 enum class Support { Supported, Partial, Ignored };
 
 struct FileFeature {
-    std::string kind;    // "extension", "attribute", "light", "skin", "morph targets", "animation", "camera"
-    std::string name;    // "KHR_materials_sheen", "COLOR_0", "point", ...
-    int count = 0;       // how many `unit`s use it
-    std::string unit;    // "materials", "primitives", "lights", ...
+    std::string
+        kind;  // "extension", "attribute", "light", "skin", "morph targets", "animation", "camera"
+    std::string name;  // "KHR_materials_sheen", "COLOR_0", "point", ...
+    int count = 0;     // how many `unit`s use it
+    std::string unit;  // "materials", "primitives", "lights", ...
     Support support = Support::Ignored;
-    std::string effect;  // what Facet does instead: "rendered without sheen"
+    std::string effect;       // what Facet does instead: "rendered without sheen"
     int required_index = -1;  // glTF: index in extensionsRequired, -1 if not required
     // Listed by `facet info` but not warned about: another entry already says it (JOINTS_0 and
     // WEIGHTS_0 belong to the skins).

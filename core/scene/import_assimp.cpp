@@ -7,17 +7,17 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <span>
-#include <assimp/Importer.hpp>
 
 #include "core/log.h"
 #include "core/scene/assimp_lights.h"
 #include "core/scene/assimp_safe_io.h"
-#include "core/scene/gltf_assimp_input.h"
 #include "core/scene/framing.h"
+#include "core/scene/gltf_assimp_input.h"
 #include "core/scene/gltf_features.h"
 #include "core/scene/gltf_geometry.h"
 #include "core/scene/gltf_json.h"
@@ -35,7 +35,6 @@ constexpr unsigned kAssimpFlags = aiProcess_Triangulate | aiProcess_JoinIdentica
                                   aiProcess_SortByPType | aiProcess_GenSmoothNormals |
                                   aiProcess_ValidateDataStructure;
 
-
 glm::mat4 to_glm(const aiMatrix4x4& m) {
     // Assimp is row-major (a1..a4 is the first row); glm is column-major.
     return glm::mat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4,
@@ -50,8 +49,8 @@ bool finite(const glm::mat4& m) {
 }
 
 struct Context {
-    std::string name;               // for messages: the file path or "<memory>.ext"
-    std::filesystem::path dir;      // the model's folder (empty from memory)
+    std::string name;           // for messages: the file path or "<memory>.ext"
+    std::filesystem::path dir;  // the model's folder (empty from memory)
     bool gltf = false;
     const ImportOptions* options = nullptr;
     const aiScene* ai = nullptr;
@@ -59,8 +58,8 @@ struct Context {
     const GltfGeometry* gltf_geometry = nullptr;  // glTF: the meshes, read by Facet (not Assimp)
     Scene scene;
     TextureSet textures;
-    std::vector<int> material_remap;  // Assimp material → scene material (-1 unused)
-    std::vector<int> mesh_source;     // scene mesh → Assimp mesh index
+    std::vector<int> material_remap;           // Assimp material → scene material (-1 unused)
+    std::vector<int> mesh_source;              // scene mesh → Assimp mesh index
     std::span<const std::uint8_t> file_bytes;  // the .gltf / .glb itself (a .glb's BIN chunk)
 };
 
@@ -98,33 +97,51 @@ int texture_source(Context& cx, const aiString& ref) {
 
 bool slot_srgb(const Context& cx, MapSlot slot) {
     auto it = cx.options->color_spaces.find(slot);
-    if (it == cx.options->color_spaces.end() || it->second == ColorSpace::Auto) return map_slot_is_color(slot);
+    if (it == cx.options->color_spaces.end() || it->second == ColorSpace::Auto)
+        return map_slot_is_color(slot);
     return it->second == ColorSpace::Srgb;
 }
 
 TextureSlot Material::*slot_member(MapSlot slot) {
     switch (slot) {
-    case MapSlot::Albedo: return &Material::base_color;
-    case MapSlot::Normal: return &Material::normal;
-    case MapSlot::Metallic: return &Material::metallic;
-    case MapSlot::Roughness: return &Material::roughness;
-    case MapSlot::Ao: return &Material::occlusion;
-    case MapSlot::Emissive: return &Material::emissive;
-    case MapSlot::MetallicRoughness: return &Material::metallic_roughness;
-    case MapSlot::SpecularGlossiness: return &Material::specular_glossiness;
-    case MapSlot::Specular: return &Material::specular_texture;
-    case MapSlot::SpecularColor: return &Material::specular_color_texture;
-    case MapSlot::Clearcoat: return &Material::clearcoat_texture;
-    case MapSlot::ClearcoatRoughness: return &Material::clearcoat_roughness_texture;
-    case MapSlot::ClearcoatNormal: return &Material::clearcoat_normal_texture;
-    case MapSlot::SheenColor: return &Material::sheen_color_texture;
-    case MapSlot::SheenRoughness: return &Material::sheen_roughness_texture;
+    case MapSlot::Albedo:
+        return &Material::base_color;
+    case MapSlot::Normal:
+        return &Material::normal;
+    case MapSlot::Metallic:
+        return &Material::metallic;
+    case MapSlot::Roughness:
+        return &Material::roughness;
+    case MapSlot::Ao:
+        return &Material::occlusion;
+    case MapSlot::Emissive:
+        return &Material::emissive;
+    case MapSlot::MetallicRoughness:
+        return &Material::metallic_roughness;
+    case MapSlot::SpecularGlossiness:
+        return &Material::specular_glossiness;
+    case MapSlot::Specular:
+        return &Material::specular_texture;
+    case MapSlot::SpecularColor:
+        return &Material::specular_color_texture;
+    case MapSlot::Clearcoat:
+        return &Material::clearcoat_texture;
+    case MapSlot::ClearcoatRoughness:
+        return &Material::clearcoat_roughness_texture;
+    case MapSlot::ClearcoatNormal:
+        return &Material::clearcoat_normal_texture;
+    case MapSlot::SheenColor:
+        return &Material::sheen_color_texture;
+    case MapSlot::SheenRoughness:
+        return &Material::sheen_roughness_texture;
     case MapSlot::Transmission:
         return &Material::transmission_texture;
     case MapSlot::Thickness:
         return &Material::thickness_texture;
-    case MapSlot::Iridescence: return &Material::iridescence_texture;
-    case MapSlot::IridescenceThickness: return &Material::iridescence_thickness_texture;
+    case MapSlot::Iridescence:
+        return &Material::iridescence_texture;
+    case MapSlot::IridescenceThickness:
+        return &Material::iridescence_thickness_texture;
     }
     return &Material::base_color;
 }
@@ -144,8 +161,9 @@ void bind(Context& cx, int material, MapSlot slot, int source, int uv_set, const
     u.normal_from_bump = normal_from_bump;
     u.material_name = m.name;
     u.slot_name = map_slot_name(slot);
-    const std::string msg = log::format("material '{}': {} <- {} ({}, {})", m.name, u.slot_name,
-                                        cx.textures.source_name(source), u.srgb ? "sRGB" : "linear", why);
+    const std::string msg =
+        log::format("material '{}': {} <- {} ({}, {})", m.name, u.slot_name,
+                    cx.textures.source_name(source), u.srgb ? "sRGB" : "linear", why);
     if (cx.gltf)
         log::debug("{}", msg);
     else
@@ -157,7 +175,8 @@ void bind(Context& cx, int material, MapSlot slot, int source, int uv_set, const
 bool get_texture(const aiMaterial* am, aiTextureType type, aiString& path, int& uv) {
     if (am->GetTextureCount(type) == 0) return false;
     unsigned int uvindex = 0;
-    if (am->GetTexture(type, 0, &path, nullptr, &uvindex) != AI_SUCCESS || path.length == 0) return false;
+    if (am->GetTexture(type, 0, &path, nullptr, &uvindex) != AI_SUCCESS || path.length == 0)
+        return false;
     int src = int(uvindex);
     if (am->Get(AI_MATKEY_UVWSRC(type, 0), src) != AI_SUCCESS) src = int(uvindex);
     uv = src;
@@ -183,8 +202,10 @@ int gltf_json_material(Context& cx, const aiMaterial* am, int ai_index) {
     for (std::size_t j = 0; j < gi->material_names.size(); ++j)
         if (!name.empty() && gi->material_names[j] == name) found = found == -1 ? int(j) : -2;
     if (found >= 0) return found;
-    const std::string msg = log::format("{}: material '{}': cannot match it to the glTF JSON; emissive "
-                                        "strength and texture transforms ignored", cx.name, name);
+    const std::string msg =
+        log::format("{}: material '{}': cannot match it to the glTF JSON; emissive "
+                    "strength and texture transforms ignored",
+                    cx.name, name);
     log::warn("{}", msg);
     cx.scene.warnings.push_back(msg);
     return -1;
@@ -195,20 +216,24 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
 void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
     Material& m = cx.scene.materials[std::size_t(index)];
     aiColor4D c4;
-    if (am->Get(AI_MATKEY_BASE_COLOR, c4) == AI_SUCCESS || am->Get(AI_MATKEY_COLOR_DIFFUSE, c4) == AI_SUCCESS)
+    if (am->Get(AI_MATKEY_BASE_COLOR, c4) == AI_SUCCESS ||
+        am->Get(AI_MATKEY_COLOR_DIFFUSE, c4) == AI_SUCCESS)
         m.base_color_factor = glm::vec4(c4.r, c4.g, c4.b, c4.a);
     float f;
     if (am->Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS) m.metallic_factor = f;
     if (am->Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS) m.roughness_factor = f;
     aiColor3D c3;
-    if (am->Get(AI_MATKEY_COLOR_EMISSIVE, c3) == AI_SUCCESS) m.emissive_factor = glm::vec3(c3.r, c3.g, c3.b);
+    if (am->Get(AI_MATKEY_COLOR_EMISSIVE, c3) == AI_SUCCESS)
+        m.emissive_factor = glm::vec3(c3.r, c3.g, c3.b);
     if (am->Get(AI_MATKEY_EMISSIVE_INTENSITY, f) == AI_SUCCESS) m.emissive_strength = f;
     int two = 0;
     if (am->Get(AI_MATKEY_TWOSIDED, two) == AI_SUCCESS) m.double_sided = two != 0;
     aiString mode;
     if (am->Get(AI_MATKEY_GLTF_ALPHAMODE, mode) == AI_SUCCESS) {
         const std::string s = mode.C_Str();
-        m.alpha_mode = s == "MASK" ? AlphaMode::Mask : s == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+        m.alpha_mode = s == "MASK"    ? AlphaMode::Mask
+                       : s == "BLEND" ? AlphaMode::Blend
+                                      : AlphaMode::Opaque;
     }
     if (am->Get(AI_MATKEY_GLTF_ALPHACUTOFF, f) == AI_SUCCESS) m.alpha_cutoff = f;
 
@@ -241,7 +266,8 @@ void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
         m.metallic_factor = 0.0f;
         if (gi->diffuse.present) slot(aiTextureType_DIFFUSE, MapSlot::Albedo, &gi->diffuse);
         if (gi->specular_glossiness_texture.present)
-            slot(aiTextureType_SPECULAR, MapSlot::SpecularGlossiness, &gi->specular_glossiness_texture);
+            slot(aiTextureType_SPECULAR, MapSlot::SpecularGlossiness,
+                 &gi->specular_glossiness_texture);
     } else {
         if (gi && gi->unlit) m.shading = ShadingModel::Unlit;  // KHR_materials_unlit
         slot(aiTextureType_BASE_COLOR, MapSlot::Albedo, gi ? &gi->base_color : nullptr);
@@ -253,7 +279,8 @@ void gltf_material(Context& cx, int index, const aiMaterial* am, int ai_index) {
     slot(aiTextureType_NORMALS, MapSlot::Normal, gi ? &gi->normal : nullptr);
     slot(aiTextureType_LIGHTMAP, MapSlot::Ao, gi ? &gi->occlusion : nullptr);
     slot(aiTextureType_EMISSIVE, MapSlot::Emissive, gi ? &gi->emissive : nullptr);
-    if (am->Get(AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), f) == AI_SUCCESS) m.normal_scale = f;
+    if (am->Get(AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), f) == AI_SUCCESS)
+        m.normal_scale = f;
     if (am->Get(AI_MATKEY_GLTF_TEXTURE_STRENGTH(aiTextureType_LIGHTMAP, 0), f) == AI_SUCCESS)
         m.occlusion_strength = f;
     if (gi) layered_material(cx, index, *gi, json_index);
@@ -269,37 +296,52 @@ void legacy_material(Context& cx, int index, const aiMaterial* am, const Sibling
         const int src = texture_source(cx, path);
         bind(cx, index, s, src, uv, why, false, from_bump);
         // Remember the map for sibling matching (file sources only).
-        if (path.C_Str()[0] != '*' && !cx.dir.empty()) known.push_back(resolve_texture_path(cx.dir, path.C_Str()));
+        if (path.C_Str()[0] != '*' && !cx.dir.empty())
+            known.push_back(resolve_texture_path(cx.dir, path.C_Str()));
         return true;
     };
     // Slots are "valid" only after load(); track which were bound here.
     bool has[7] = {};
     auto mark = [&](MapSlot s, bool b) { has[int(s)] = has[int(s)] || b; };
     mark(MapSlot::Albedo, take(aiTextureType_BASE_COLOR, MapSlot::Albedo, "base colour map"));
-    if (!has[int(MapSlot::Albedo)]) mark(MapSlot::Albedo, take(aiTextureType_DIFFUSE, MapSlot::Albedo, "map_Kd / diffuse"));
+    if (!has[int(MapSlot::Albedo)])
+        mark(MapSlot::Albedo, take(aiTextureType_DIFFUSE, MapSlot::Albedo, "map_Kd / diffuse"));
     mark(MapSlot::Normal, take(aiTextureType_NORMAL_CAMERA, MapSlot::Normal, "normal map"));
-    if (!has[int(MapSlot::Normal)]) mark(MapSlot::Normal, take(aiTextureType_NORMALS, MapSlot::Normal, "norm / normal map"));
     if (!has[int(MapSlot::Normal)])
-        mark(MapSlot::Normal, take(aiTextureType_HEIGHT, MapSlot::Normal, "map_Bump as a normal map", true));
+        mark(MapSlot::Normal, take(aiTextureType_NORMALS, MapSlot::Normal, "norm / normal map"));
+    if (!has[int(MapSlot::Normal)])
+        mark(MapSlot::Normal,
+             take(aiTextureType_HEIGHT, MapSlot::Normal, "map_Bump as a normal map", true));
     mark(MapSlot::Metallic, take(aiTextureType_METALNESS, MapSlot::Metallic, "metalness map"));
     // Sketchfab's OBJ exports put metallic in map_Ks ("specular.jpg").
     if (!has[int(MapSlot::Metallic)])
-        mark(MapSlot::Metallic, take(aiTextureType_SPECULAR, MapSlot::Metallic, "map_Ks, which Sketchfab uses for metallic"));
-    mark(MapSlot::Roughness, take(aiTextureType_DIFFUSE_ROUGHNESS, MapSlot::Roughness, "roughness map"));
+        mark(MapSlot::Metallic, take(aiTextureType_SPECULAR, MapSlot::Metallic,
+                                     "map_Ks, which Sketchfab uses for metallic"));
+    mark(MapSlot::Roughness,
+         take(aiTextureType_DIFFUSE_ROUGHNESS, MapSlot::Roughness, "roughness map"));
     mark(MapSlot::Ao, take(aiTextureType_AMBIENT_OCCLUSION, MapSlot::Ao, "occlusion map"));
-    if (!has[int(MapSlot::Ao)]) mark(MapSlot::Ao, take(aiTextureType_LIGHTMAP, MapSlot::Ao, "lightmap as occlusion"));
+    if (!has[int(MapSlot::Ao)])
+        mark(MapSlot::Ao, take(aiTextureType_LIGHTMAP, MapSlot::Ao, "lightmap as occlusion"));
     mark(MapSlot::Emissive, take(aiTextureType_EMISSION_COLOR, MapSlot::Emissive, "emission map"));
-    if (!has[int(MapSlot::Emissive)]) mark(MapSlot::Emissive, take(aiTextureType_EMISSIVE, MapSlot::Emissive, "map_Ke / emissive"));
+    if (!has[int(MapSlot::Emissive)])
+        mark(MapSlot::Emissive,
+             take(aiTextureType_EMISSIVE, MapSlot::Emissive, "map_Ke / emissive"));
 
     if (siblings) {
-        const MapSlot order[] = {MapSlot::Albedo, MapSlot::Normal, MapSlot::MetallicRoughness, MapSlot::Metallic,
-                                 MapSlot::Roughness, MapSlot::Ao, MapSlot::Emissive};
+        const MapSlot order[] = {MapSlot::Albedo,   MapSlot::Normal,    MapSlot::MetallicRoughness,
+                                 MapSlot::Metallic, MapSlot::Roughness, MapSlot::Ao,
+                                 MapSlot::Emissive};
         for (MapSlot s : order) {
             if (has[int(s)]) continue;
-            if (s == MapSlot::MetallicRoughness && (has[int(MapSlot::Metallic)] || has[int(MapSlot::Roughness)])) continue;
-            if ((s == MapSlot::Metallic || s == MapSlot::Roughness) && has[int(MapSlot::MetallicRoughness)]) continue;
+            if (s == MapSlot::MetallicRoughness &&
+                (has[int(MapSlot::Metallic)] || has[int(MapSlot::Roughness)]))
+                continue;
+            if ((s == MapSlot::Metallic || s == MapSlot::Roughness) &&
+                has[int(MapSlot::MetallicRoughness)])
+                continue;
             if (auto f = siblings->find(s, known)) {
-                bind(cx, index, s, cx.textures.add_file(*f), 0, "found beside the model by its name");
+                bind(cx, index, s, cx.textures.add_file(*f), 0,
+                     "found beside the model by its name");
                 known.push_back(*f);
                 has[int(s)] = true;
             }
@@ -322,8 +364,10 @@ void legacy_material(Context& cx, int index, const aiMaterial* am, const Sibling
     }
     float f;
     const bool has_mr = has[int(MapSlot::MetallicRoughness)];
-    if (has[int(MapSlot::Metallic)] || has_mr) m.metallic_factor = 1.0f;
-    else m.metallic_factor = am->Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS ? f : 0.0f;
+    if (has[int(MapSlot::Metallic)] || has_mr)
+        m.metallic_factor = 1.0f;
+    else
+        m.metallic_factor = am->Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS ? f : 0.0f;
     if (has[int(MapSlot::Roughness)] || has_mr) {
         m.roughness_factor = 1.0f;
     } else if (am->Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS) {
@@ -333,14 +377,19 @@ void legacy_material(Context& cx, int index, const aiMaterial* am, const Sibling
     } else {
         m.roughness_factor = 1.0f;
     }
-    if (am->Get(AI_MATKEY_COLOR_EMISSIVE, c3) == AI_SUCCESS) m.emissive_factor = glm::vec3(c3.r, c3.g, c3.b);
-    if (has[int(MapSlot::Emissive)] && m.emissive_factor == glm::vec3(0.0f)) m.emissive_factor = glm::vec3(1.0f);
+    if (am->Get(AI_MATKEY_COLOR_EMISSIVE, c3) == AI_SUCCESS)
+        m.emissive_factor = glm::vec3(c3.r, c3.g, c3.b);
+    if (has[int(MapSlot::Emissive)] && m.emissive_factor == glm::vec3(0.0f))
+        m.emissive_factor = glm::vec3(1.0f);
     if (am->Get(AI_MATKEY_EMISSIVE_INTENSITY, f) == AI_SUCCESS && f > 0.0f) m.emissive_strength = f;
     int two = 0;
     if (am->Get(AI_MATKEY_TWOSIDED, two) == AI_SUCCESS) m.double_sided = two != 0;
-    if (opacity < 1.0f) m.alpha_mode = AlphaMode::Blend;
-    else if (am->GetTextureCount(aiTextureType_OPACITY) > 0) m.alpha_mode = AlphaMode::Mask;
-    for (auto& v : {&m.metallic_factor, &m.roughness_factor}) *v = std::isfinite(*v) ? std::clamp(*v, 0.0f, 1.0f) : 1.0f;
+    if (opacity < 1.0f)
+        m.alpha_mode = AlphaMode::Blend;
+    else if (am->GetTextureCount(aiTextureType_OPACITY) > 0)
+        m.alpha_mode = AlphaMode::Mask;
+    for (auto& v : {&m.metallic_factor, &m.roughness_factor})
+        *v = std::isfinite(*v) ? std::clamp(*v, 0.0f, 1.0f) : 1.0f;
 }
 
 void apply_overrides(Context& cx) {
@@ -348,21 +397,31 @@ void apply_overrides(Context& cx) {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(path, ec))
             throw SceneError(log::format("--map {}={}: {}", map_slot_name(slot), path.string(),
-                                         std::filesystem::exists(path, ec) ? "not a regular file" : "file not found"));
+                                         std::filesystem::exists(path, ec) ? "not a regular file"
+                                                                           : "file not found"));
         const int src = cx.textures.add_file(path);
         for (std::size_t i = 0; i < cx.scene.materials.size(); ++i) {
             Material& m = cx.scene.materials[i];
             // An override replaces the map and resets its factor to glTF's neutral value.
             switch (slot) {
-            case MapSlot::Albedo: m.base_color_factor = glm::vec4(1, 1, 1, m.base_color_factor.a); break;
-            case MapSlot::Metallic: m.metallic_factor = 1.0f; break;
-            case MapSlot::Roughness: m.roughness_factor = 1.0f; break;
+            case MapSlot::Albedo:
+                m.base_color_factor = glm::vec4(1, 1, 1, m.base_color_factor.a);
+                break;
+            case MapSlot::Metallic:
+                m.metallic_factor = 1.0f;
+                break;
+            case MapSlot::Roughness:
+                m.roughness_factor = 1.0f;
+                break;
             case MapSlot::MetallicRoughness:
                 m.metallic_factor = m.roughness_factor = 1.0f;
                 m.metallic = m.roughness = TextureSlot{};
                 break;
-            case MapSlot::Emissive: m.emissive_factor = glm::vec3(1.0f); break;
-            default: break;
+            case MapSlot::Emissive:
+                m.emissive_factor = glm::vec3(1.0f);
+                break;
+            default:
+                break;
             }
             (m.*slot_member(slot)) = TextureSlot{};
             bind(cx, int(i), slot, src, 0, "--map override", true);
@@ -379,13 +438,20 @@ std::vector<std::uint8_t> base64_decode(std::string_view in) {
     int bits = 0;
     for (char c : in) {
         int v;
-        if (c >= 'A' && c <= 'Z') v = c - 'A';
-        else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
-        else if (c >= '0' && c <= '9') v = c - '0' + 52;
-        else if (c == '+' || c == '-') v = 62;
-        else if (c == '/' || c == '_') v = 63;
-        else if (c == '=' || c == '\n' || c == '\r') continue;
-        else return {};
+        if (c >= 'A' && c <= 'Z')
+            v = c - 'A';
+        else if (c >= 'a' && c <= 'z')
+            v = c - 'a' + 26;
+        else if (c >= '0' && c <= '9')
+            v = c - '0' + 52;
+        else if (c == '+' || c == '-')
+            v = 62;
+        else if (c == '/' || c == '_')
+            v = 63;
+        else if (c == '=' || c == '\n' || c == '\r')
+            continue;
+        else
+            return {};
         acc = (acc << 6) | std::uint32_t(v);
         bits += 6;
         if (bits >= 8) {
@@ -411,7 +477,8 @@ int json_image_source(Context& cx, int image) {
     const GltfImage& im = gi.images[std::size_t(image)];
     const std::string key = log::format("<image {}>", image);
     if (!im.uri.empty()) {
-        if (im.uri.rfind("data:", 0) == 0) return cx.textures.add_encoded(key, data_uri_bytes(im.uri));
+        if (im.uri.rfind("data:", 0) == 0)
+            return cx.textures.add_encoded(key, data_uri_bytes(im.uri));
         if (cx.dir.empty()) return cx.textures.add_encoded(key + " (no folder to resolve it)", {});
         return cx.textures.add_file(resolve_texture_path(cx.dir, im.uri));
     }
@@ -431,7 +498,8 @@ int json_image_source(Context& cx, int image) {
         buffer.assign(std::istreambuf_iterator<char>(in), {});
         bytes = buffer;
     }
-    if (base + im.offset + im.length > bytes.size()) return cx.textures.add_encoded(key + " (buffer too short)", {});
+    if (base + im.offset + im.length > bytes.size())
+        return cx.textures.add_encoded(key + " (buffer too short)", {});
     const auto* p = bytes.data() + base + im.offset;
     return cx.textures.add_encoded(key, std::vector<std::uint8_t>(p, p + im.length));
 }
@@ -462,7 +530,8 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
     }
     auto slot = [&](const GltfTextureRef& ref, MapSlot s) {
         if (!ref.present || ref.image < 0) return;
-        const int uv = cx.gltf_geometry ? gltf_uv_slot(*cx.gltf_geometry, json_index, ref.tex_coord) : ref.tex_coord;
+        const int uv = cx.gltf_geometry ? gltf_uv_slot(*cx.gltf_geometry, json_index, ref.tex_coord)
+                                        : ref.tex_coord;
         bind(cx, index, s, json_image_source(cx, ref.image), uv, "glTF");
         TextureSlot& ts = cx.scene.materials[std::size_t(index)].*slot_member(s);
         ts.uv_transform = ref.uv_transform;
@@ -529,11 +598,14 @@ int json_material(Context& cx, int json_index) {
 void convert_variants(Context& cx) {
     const GltfInfo* gi = cx.gltf_info;
     if (!gi || gi->variant_names.empty()) return;
-    for (const auto& n : gi->variant_names) cx.scene.variants.push_back({n});
+    for (const auto& n : gi->variant_names)
+        cx.scene.variants.push_back({n});
     // JSON material → scene material, for those Assimp loaded.
     std::map<int, int> scene_of;
-    for (std::size_t k = 0; k < cx.material_remap.size() && k < gi->assimp_material_order.size(); ++k)
-        if (cx.material_remap[k] >= 0) scene_of[gi->assimp_material_order[k]] = cx.material_remap[k];
+    for (std::size_t k = 0; k < cx.material_remap.size() && k < gi->assimp_material_order.size();
+         ++k)
+        if (cx.material_remap[k] >= 0)
+            scene_of[gi->assimp_material_order[k]] = cx.material_remap[k];
     // A mesh's JSON material per variant → scene materials (built from the JSON when needed).
     auto set_variant_materials = [&](MeshData& mesh, const std::vector<int>& mapping) {
         std::vector<int> out(mapping.size(), -1);
@@ -541,7 +613,8 @@ void convert_variants(Context& cx) {
         for (std::size_t v = 0; v < mapping.size(); ++v) {
             if (mapping[v] < 0) continue;
             auto it = scene_of.find(mapping[v]);
-            if (it == scene_of.end()) it = scene_of.emplace(mapping[v], json_material(cx, mapping[v])).first;
+            if (it == scene_of.end())
+                it = scene_of.emplace(mapping[v], json_material(cx, mapping[v])).first;
             out[v] = it->second;
             any = true;
         }
@@ -550,7 +623,8 @@ void convert_variants(Context& cx) {
     // glTF geometry read by Facet (gltf_geometry.h): each scene mesh knows its primitive.
     if (cx.gltf_geometry) {
         std::map<std::pair<int, int>, std::size_t> entry;
-        for (std::size_t k = 0; k < gi->assimp_primitives.size(); ++k) entry.emplace(gi->assimp_primitives[k], k);
+        for (std::size_t k = 0; k < gi->assimp_primitives.size(); ++k)
+            entry.emplace(gi->assimp_primitives[k], k);
         const auto& prims = cx.gltf_geometry->primitive;
         for (std::size_t i = 0; i < cx.scene.meshes.size() && i < prims.size(); ++i) {
             const auto e = entry.find(prims[i]);
@@ -561,9 +635,10 @@ void convert_variants(Context& cx) {
         return;
     }
     if (gi->assimp_mesh_variants.size() != cx.ai->mNumMeshes) {
-        const std::string msg = log::format("{}: KHR_materials_variants: cannot match Assimp's {} meshes to the "
-                                            "file's {} primitives; only the default materials are shown",
-                                            cx.name, cx.ai->mNumMeshes, gi->assimp_mesh_variants.size());
+        const std::string msg =
+            log::format("{}: KHR_materials_variants: cannot match Assimp's {} meshes to the "
+                        "file's {} primitives; only the default materials are shown",
+                        cx.name, cx.ai->mNumMeshes, gi->assimp_mesh_variants.size());
         log::warn("{}", msg);
         cx.scene.warnings.push_back(msg);
         return;
@@ -599,10 +674,13 @@ MeshData convert_mesh(Context& cx, const aiMesh* am, unsigned ai_index) {
         Vertex& v = mesh.vertices[i];
         const aiVector3D& p = am->mVertices[i];
         v.position = glm::vec3(p.x, p.y, p.z);
-        if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
+        if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) ||
+            !std::isfinite(v.position.z))
             v.position = glm::vec3(0.0f);
-        if (normals) v.normal = glm::vec3(am->mNormals[i].x, am->mNormals[i].y, am->mNormals[i].z);
-        else v.normal = glm::vec3(0.0f);  // repaired below from the faces
+        if (normals)
+            v.normal = glm::vec3(am->mNormals[i].x, am->mNormals[i].y, am->mNormals[i].z);
+        else
+            v.normal = glm::vec3(0.0f);  // repaired below from the faces
         // Assimp's uv origin is bottom-left; Facet's (glTF's) is top-left.
         for (int set = 0; set < 2; ++set) {
             if (!am->HasTextureCoords(unsigned(set))) continue;
@@ -628,7 +706,8 @@ MeshData convert_mesh(Context& cx, const aiMesh* am, unsigned ai_index) {
         for (unsigned i = 0; i < am->mNumVertices; ++i) {
             const aiColor4D& c = am->mColors[0][i];
             glm::vec4 v(c.r, c.g, c.b, c.a);
-            for (int k = 0; k < 4; ++k) v[k] = std::isfinite(v[k]) ? std::max(v[k], 0.0f) : 1.0f;
+            for (int k = 0; k < 4; ++k)
+                v[k] = std::isfinite(v[k]) ? std::max(v[k], 0.0f) : 1.0f;
             if (opaque) v.a = 1.0f;
             mesh.colors[i] = v;
         }
@@ -640,7 +719,8 @@ MeshData convert_mesh(Context& cx, const aiMesh* am, unsigned ai_index) {
         if (face.mIndices[0] >= am->mNumVertices || face.mIndices[1] >= am->mNumVertices ||
             face.mIndices[2] >= am->mNumVertices)
             continue;
-        mesh.indices.insert(mesh.indices.end(), {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+        mesh.indices.insert(mesh.indices.end(),
+                            {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
     }
     repair_normals(mesh);
     if (file_tangents) {
@@ -656,7 +736,8 @@ MeshData convert_mesh(Context& cx, const aiMesh* am, unsigned ai_index) {
 // A world transform the scene can use: non-finite ones become the identity, with a warning.
 glm::mat4 checked_world(Context& cx, const glm::mat4& world, const std::string& node) {
     if (finite(world)) return world;
-    const std::string msg = log::format("{}: node '{}' has a non-finite transform; using identity", cx.name, node);
+    const std::string msg =
+        log::format("{}: node '{}' has a non-finite transform; using identity", cx.name, node);
     log::warn("{}", msg);
     cx.scene.warnings.push_back(msg);
     return glm::mat4(1.0f);
@@ -671,7 +752,8 @@ void convert_gltf_geometry(Context& cx) {
     cx.material_remap.assign(ai->mNumMaterials, -1);
     const auto& order = cx.gltf_info->assimp_material_order;
     std::map<int, unsigned> ai_of_json;
-    for (std::size_t k = 0; k < order.size(); ++k) ai_of_json.emplace(order[k], unsigned(k));
+    for (std::size_t k = 0; k < order.size(); ++k)
+        ai_of_json.emplace(order[k], unsigned(k));
     int fallback = -1;
     for (const auto& w : g.warnings) {
         log::warn("{}", w);
@@ -700,8 +782,10 @@ void convert_gltf_geometry(Context& cx) {
             if (fallback < 0) {
                 fallback = int(cx.scene.materials.size());
                 cx.scene.materials.push_back(Material{"default"});
-                const std::string msg = log::format("{}: material {} of mesh '{}' not found among Assimp's; drawn "
-                                                    "with glTF's default material", cx.name, mesh.material, mesh.name);
+                const std::string msg =
+                    log::format("{}: material {} of mesh '{}' not found among Assimp's; drawn "
+                                "with glTF's default material",
+                                cx.name, mesh.material, mesh.name);
                 log::warn("{}", msg);
                 cx.scene.warnings.push_back(msg);
             }
@@ -723,7 +807,8 @@ void convert_geometry(Context& cx) {
     // Meshes first (only triangle meshes), materials in order of first use.
     for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
         const aiMesh* am = ai->mMeshes[i];
-        if (!am || !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || am->mNumVertices == 0) continue;
+        if (!am || !(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || am->mNumVertices == 0)
+            continue;
         MeshData mesh = convert_mesh(cx, am, i);
         if (mesh.indices.empty()) continue;
         const unsigned mi = am->mMaterialIndex < ai->mNumMaterials ? am->mMaterialIndex : 0;
@@ -758,8 +843,9 @@ void convert_geometry(Context& cx) {
         if (it.depth > 1000) throw SceneError(cx.name + ": the node tree is deeper than 1000");
         glm::mat4 world = it.parent * to_glm(it.node->mTransformation);
         if (!finite(world)) {
-            const std::string msg = log::format("{}: node '{}' has a non-finite transform; using identity", cx.name,
-                                                it.node->mName.C_Str());
+            const std::string msg =
+                log::format("{}: node '{}' has a non-finite transform; using identity", cx.name,
+                            it.node->mName.C_Str());
             log::warn("{}", msg);
             cx.scene.warnings.push_back(msg);
             world = it.parent;
@@ -781,7 +867,8 @@ void convert_geometry(Context& cx) {
 glm::mat4 node_world(const aiScene* ai, const aiString& name) {
     const aiNode* n = ai->mRootNode ? ai->mRootNode->FindNode(name) : nullptr;
     glm::mat4 m(1.0f);
-    for (; n; n = n->mParent) m = to_glm(n->mTransformation) * m;
+    for (; n; n = n->mParent)
+        m = to_glm(n->mTransformation) * m;
     return m;
 }
 
@@ -803,24 +890,29 @@ void convert_lights_cameras(Context& cx) {
         // the other kinds are in the feature report.
         for (unsigned i = 0; i < cx.ai->mNumLights; ++i) {
             const aiLight* l = cx.ai->mLights[i];
-            if (auto out = light_from_assimp(*l, node_world(cx.ai, l->mName))) s.lights.push_back(*out);
+            if (auto out = light_from_assimp(*l, node_world(cx.ai, l->mName)))
+                s.lights.push_back(*out);
         }
         for (unsigned i = 0; i < cx.ai->mNumCameras; ++i) {
             const aiCamera* c = cx.ai->mCameras[i];
             const glm::mat4 w = node_world(cx.ai, c->mName);
             Camera cam;
             cam.name = c->mName.C_Str();
-            cam.position = glm::vec3(w * glm::vec4(c->mPosition.x, c->mPosition.y, c->mPosition.z, 1.0f));
-            const glm::vec3 look = glm::mat3(w) * glm::vec3(c->mLookAt.x, c->mLookAt.y, c->mLookAt.z);
+            cam.position =
+                glm::vec3(w * glm::vec4(c->mPosition.x, c->mPosition.y, c->mPosition.z, 1.0f));
+            const glm::vec3 look =
+                glm::mat3(w) * glm::vec3(c->mLookAt.x, c->mLookAt.y, c->mLookAt.z);
             cam.up = glm::mat3(w) * glm::vec3(c->mUp.x, c->mUp.y, c->mUp.z);
-            cam.target = cam.position + (glm::length(look) > 0.0f ? glm::normalize(look) : glm::vec3(0, 0, -1));
+            cam.target = cam.position +
+                         (glm::length(look) > 0.0f ? glm::normalize(look) : glm::vec3(0, 0, -1));
             const float aspect = c->mAspect > 0.0f ? c->mAspect : 1.0f;
             if (c->mAspect > 0.0f) cam.aspect = c->mAspect;
             if (c->mHorizontalFOV > 0.0f && c->mHorizontalFOV < 3.14f)
                 cam.yfov = 2.0f * std::atan(std::tan(c->mHorizontalFOV * 0.5f) / aspect);
             cam.znear = c->mClipPlaneNear > 0.0f ? c->mClipPlaneNear : 0.1f;
             s.cameras.push_back(cam);
-            zfar.push_back(c->mClipPlaneFar > cam.znear ? std::optional<float>(c->mClipPlaneFar) : std::nullopt);
+            zfar.push_back(c->mClipPlaneFar > cam.znear ? std::optional<float>(c->mClipPlaneFar)
+                                                        : std::nullopt);
         }
     }
     // A far plane the file leaves open is fitted to what is there.
@@ -829,7 +921,9 @@ void convert_lights_cameras(Context& cx) {
         if (i < zfar.size() && zfar[i]) {
             c.zfar = *zfar[i];
         } else if (s.bounds.valid()) {
-            c.zfar = std::max((glm::length(s.bounds.center() - c.position) + s.bounds.radius()) * 1.1f, c.znear * 2.0f);
+            c.zfar =
+                std::max((glm::length(s.bounds.center() - c.position) + s.bounds.radius()) * 1.1f,
+                         c.znear * 2.0f);
         }
         // Aim the target at the bounds' depth, so orbit controls pivot about the model.
         if (s.bounds.valid()) {
@@ -850,7 +944,9 @@ void convert_lights_cameras(Context& cx) {
 
 // ---- driver --------------------------------------------------------------------------------
 
-bool is_gltf_ext(const std::string& ext) { return ext == "gltf" || ext == "glb"; }
+bool is_gltf_ext(const std::string& ext) {
+    return ext == "gltf" || ext == "glb";
+}
 
 // Nothing dropped in silence: each ignored or partly supported feature warned about once.
 void report_features(Context& cx) {
@@ -868,7 +964,8 @@ Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
     if (!ai) {
         std::string why = importer.GetErrorString();
         if (why.empty()) why = "unknown error";
-        if (why.find("No meshes remaining") != std::string::npos || why.find("contains no faces") != std::string::npos)
+        if (why.find("No meshes remaining") != std::string::npos ||
+            why.find("contains no faces") != std::string::npos)
             throw SceneError(cx.name + ": the file contains no triangles (no faces to draw)");
         if (why.find("No suitable reader") != std::string::npos)
             throw SceneError(cx.name + ": not a model file that Facet can read (" + why + ")");
@@ -890,7 +987,8 @@ Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
         if (cx.gltf)
             gltf_material(cx, cx.material_remap[i], ai->mMaterials[i], int(i));
         else
-            legacy_material(cx, cx.material_remap[i], ai->mMaterials[i], siblings ? &*siblings : nullptr);
+            legacy_material(cx, cx.material_remap[i], ai->mMaterials[i],
+                            siblings ? &*siblings : nullptr);
     }
     convert_variants(cx);
     apply_overrides(cx);
@@ -900,18 +998,21 @@ Scene convert(Context& cx, Assimp::Importer& importer, const aiScene* ai) {
     if (!cx.scene.bounds.valid()) throw SceneError(cx.name + ": the geometry has no finite extent");
     convert_lights_cameras(cx);
     report_features(cx);
-    log::info("{}: {} meshes, {} instances, {} triangles, {} materials, {} textures, {} lights, {} cameras{}",
+    log::info("{}: {} meshes, {} instances, {} triangles, {} materials, {} textures, {} lights, {} "
+              "cameras{}",
               cx.name, cx.scene.meshes.size(), cx.scene.instances.size(), cx.scene.triangle_count(),
-              cx.scene.materials.size(), cx.scene.textures.size(), cx.scene.lights.size(), cx.scene.cameras.size(),
-              ignored_suffix(cx.scene.features));
+              cx.scene.materials.size(), cx.scene.textures.size(), cx.scene.lights.size(),
+              cx.scene.cameras.size(), ignored_suffix(cx.scene.features));
     return std::move(cx.scene);
 }
 
 // `replaced` / `replacement`: the model file as Assimp should read it (glTF: gltf_for_assimp).
-void configure(Assimp::Importer& importer, const std::string& replaced = {}, std::vector<std::uint8_t> replacement = {}) {
+void configure(Assimp::Importer& importer, const std::string& replaced = {},
+               std::vector<std::uint8_t> replacement = {}) {
     // .mtl files Assimp would crash on, and the glTF copy
     importer.SetIOHandler(assimp_safe::new_io_system(replaced, std::move(replacement)));
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
 }
 
@@ -934,9 +1035,12 @@ Scene import_scene(const std::filesystem::path& path, const ImportOptions& optio
     const std::string name = path.string();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw SceneError(name + ": file not found");
-    if (std::filesystem::is_directory(path, ec)) throw SceneError(name + ": is a directory, not a model file");
-    if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(name + ": not a regular file");
-    if (std::filesystem::file_size(path, ec) == 0) throw SceneError(name + ": empty file, not a model");
+    if (std::filesystem::is_directory(path, ec))
+        throw SceneError(name + ": is a directory, not a model file");
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw SceneError(name + ": not a regular file");
+    if (std::filesystem::file_size(path, ec) == 0)
+        throw SceneError(name + ": empty file, not a model");
 
     Context cx;
     cx.name = name;
@@ -987,7 +1091,8 @@ Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_
         const auto copy = gltf_for_assimp(bytes, ext == "glb");
         Assimp::Importer importer;
         configure(importer);
-        const aiScene* ai = importer.ReadFileFromMemory(copy.data(), copy.size(), kAssimpFlags, ext.c_str());
+        const aiScene* ai =
+            importer.ReadFileFromMemory(copy.data(), copy.size(), kAssimpFlags, ext.c_str());
         return convert(cx, importer, ai);
     }
     Assimp::Importer importer;
@@ -997,10 +1102,12 @@ Scene import_scene_from_memory(std::span<const std::uint8_t> bytes, std::string_
         // No `mtllib` from memory: see assimp_safe_io.h (Assimp would read the .obj as an .mtl).
         std::vector<std::uint8_t> obj(bytes.begin(), bytes.end());
         assimp_safe::comment_out_mtllib(obj);
-        const aiScene* ai = importer.ReadFileFromMemory(obj.data(), obj.size(), kAssimpFlags, "obj");
+        const aiScene* ai =
+            importer.ReadFileFromMemory(obj.data(), obj.size(), kAssimpFlags, "obj");
         return convert(cx, importer, ai);
     }
-    const aiScene* ai = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kAssimpFlags, ext.c_str());
+    const aiScene* ai =
+        importer.ReadFileFromMemory(bytes.data(), bytes.size(), kAssimpFlags, ext.c_str());
     return convert(cx, importer, ai);
 }
 

@@ -8,7 +8,6 @@
 namespace facet {
 namespace {
 
-
 // Words of a file stem: split at non-alphanumerics and lower→Upper steps ("baseColor").
 std::vector<std::string> words(std::string_view stem) {
     std::vector<std::string> out;
@@ -20,7 +19,8 @@ std::vector<std::string> words(std::string_view stem) {
             cur.clear();
             continue;
         }
-        if (!cur.empty() && std::isupper(c) && std::islower(static_cast<unsigned char>(cur.back()))) {
+        if (!cur.empty() && std::isupper(c) &&
+            std::islower(static_cast<unsigned char>(cur.back()))) {
             out.push_back(ascii_lower(cur));
             cur.clear();
         }
@@ -62,10 +62,18 @@ const Keyword kJoined[] = {
     {"diffuse", MapSlot::Albedo},
 };
 const Keyword kWords[] = {
-    {"orm", MapSlot::MetallicRoughness}, {"emit", MapSlot::Emissive},  {"glow", MapSlot::Emissive},
-    {"ao", MapSlot::Ao},                 {"nrm", MapSlot::Normal},     {"nor", MapSlot::Normal},
-    {"norm", MapSlot::Normal},           {"metal", MapSlot::Metallic}, {"rough", MapSlot::Roughness},
-    {"diff", MapSlot::Albedo},           {"color", MapSlot::Albedo},   {"colour", MapSlot::Albedo},
+    {"orm", MapSlot::MetallicRoughness},
+    {"emit", MapSlot::Emissive},
+    {"glow", MapSlot::Emissive},
+    {"ao", MapSlot::Ao},
+    {"nrm", MapSlot::Normal},
+    {"nor", MapSlot::Normal},
+    {"norm", MapSlot::Normal},
+    {"metal", MapSlot::Metallic},
+    {"rough", MapSlot::Roughness},
+    {"diff", MapSlot::Albedo},
+    {"color", MapSlot::Albedo},
+    {"colour", MapSlot::Albedo},
     {"col", MapSlot::Albedo},
 };
 
@@ -74,7 +82,8 @@ const Keyword kWords[] = {
 std::optional<MapSlot> classify_map_name(std::string_view file_stem) {
     const auto w = words(file_stem);
     std::string joined;
-    for (const auto& s : w) joined += s;
+    for (const auto& s : w)
+        joined += s;
     for (const auto& k : kJoined)
         if (joined.find(k.text) != std::string::npos) return k.slot;
     for (const auto& k : kWords)
@@ -83,11 +92,11 @@ std::optional<MapSlot> classify_map_name(std::string_view file_stem) {
 }
 
 std::string map_name_remainder(std::string_view file_stem) {
-    static const char* kSlotWords[] = {"occlusion", "roughness", "metallic", "metalness", "metal",
-                                       "rough", "emissive", "emission", "emit", "glow", "ambient",
-                                       "ao", "normal", "nrm", "nor", "norm", "base", "color",
-                                       "colour", "basecolor", "albedo", "diffuse", "diff", "col",
-                                       "orm", "map", "tex", "texture"};
+    static const char* kSlotWords[] = {
+        "occlusion", "roughness", "metallic", "metalness", "metal",  "rough",     "emissive",
+        "emission",  "emit",      "glow",     "ambient",   "ao",     "normal",    "nrm",
+        "nor",       "norm",      "base",     "color",     "colour", "basecolor", "albedo",
+        "diffuse",   "diff",      "col",      "orm",       "map",    "tex",       "texture"};
     std::string out;
     for (const auto& w : words(file_stem)) {
         if (std::find_if(std::begin(kSlotWords), std::end(kSlotWords),
@@ -105,7 +114,8 @@ SiblingMaps::SiblingMaps(const std::filesystem::path& dir) {
     for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
         if (!it->is_directory(ec)) continue;
         const std::string name = ascii_lower(it->path().filename().string());
-        if (name == "textures" || name == "texture" || name == "tex" || name == "maps") dirs.push_back(it->path());
+        if (name == "textures" || name == "texture" || name == "tex" || name == "maps")
+            dirs.push_back(it->path());
     }
     for (const auto& d : dirs)
         for (std::filesystem::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec))
@@ -114,8 +124,8 @@ SiblingMaps::SiblingMaps(const std::filesystem::path& dir) {
     std::sort(files_.begin(), files_.end());
 }
 
-std::optional<std::filesystem::path> SiblingMaps::find(
-    MapSlot slot, const std::vector<std::filesystem::path>& known) const {
+std::optional<std::filesystem::path>
+SiblingMaps::find(MapSlot slot, const std::vector<std::filesystem::path>& known) const {
     std::vector<std::filesystem::path> candidates;
     for (const auto& f : files_) {
         if (classify_map_name(f.stem().string()) != slot) continue;
@@ -127,7 +137,8 @@ std::optional<std::filesystem::path> SiblingMaps::find(
     if (candidates.empty()) return std::nullopt;
     std::set<std::string> remainders;
     for (const auto& k : known)
-        if (classify_map_name(k.stem().string())) remainders.insert(map_name_remainder(k.stem().string()));
+        if (classify_map_name(k.stem().string()))
+            remainders.insert(map_name_remainder(k.stem().string()));
     for (const auto& c : candidates)
         if (remainders.count(map_name_remainder(c.stem().string()))) return c;
     if (candidates.size() == 1) return candidates.front();
@@ -146,7 +157,8 @@ std::filesystem::path resolve_texture_path(const std::filesystem::path& model_di
     if (s.find('%') != std::string::npos) {
         std::string dec;
         for (std::size_t i = 0; i < s.size(); ++i) {
-            if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+            if (s[i] == '%' && i + 2 < s.size() &&
+                std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
                 std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
                 dec += char(std::stoi(s.substr(i + 1, 2), nullptr, 16));
                 i += 2;
@@ -172,8 +184,10 @@ std::filesystem::path resolve_texture_path(const std::filesystem::path& model_di
         const SiblingMaps listing(model_dir);
         for (const auto& f : listing.files())
             if (ascii_lower(f.filename().string()) == want) return f;
-        for (std::filesystem::directory_iterator it(model_dir, ec), end; !ec && it != end; it.increment(ec))
-            if (it->is_regular_file(ec) && ascii_lower(it->path().filename().string()) == want) return it->path();
+        for (std::filesystem::directory_iterator it(model_dir, ec), end; !ec && it != end;
+             it.increment(ec))
+            if (it->is_regular_file(ec) && ascii_lower(it->path().filename().string()) == want)
+                return it->path();
     }
     return tries.front();
 }

@@ -25,8 +25,8 @@ public:
     explicit SiblingMaps(const std::filesystem::path& dir);
     // The map for `slot` that belongs with a material whose textures are `known` (paths), if
     // one can be told: same name remainder as a known map, else the only candidate.
-    std::optional<std::filesystem::path> find(MapSlot slot,
-                                              const std::vector<std::filesystem::path>& known) const;
+    std::optional<std::filesystem::path>
+    find(MapSlot slot, const std::vector<std::filesystem::path>& known) const;
     const std::vector<std::filesystem::path>& files() const { return files_; }
 
 private:

@@ -10,7 +10,8 @@ namespace facet {
 
 Bounds compute_bounds(const std::vector<Vertex>& vertices) {
     Bounds b;
-    for (const auto& v : vertices) b.extend(v.position);
+    for (const auto& v : vertices)
+        b.extend(v.position);
     return b;
 }
 
@@ -42,7 +43,8 @@ Bounds transform_bounds(const Bounds& b, const glm::mat4& m) {
 Bounds Scene::instance_bounds(const MeshInstance& instance) const {
     if (instance.mesh < 0 || std::size_t(instance.mesh) >= meshes.size()) return {};
     const MeshData& mesh = meshes[std::size_t(instance.mesh)];
-    const Bounds local = mesh.local_bounds.valid() ? mesh.local_bounds : compute_bounds(mesh.vertices);
+    const Bounds local =
+        mesh.local_bounds.valid() ? mesh.local_bounds : compute_bounds(mesh.vertices);
     return transform_bounds(local, instance.transform);
 }
 
@@ -50,7 +52,8 @@ void Scene::update_bounds() {
     bounds = Bounds{};
     for (auto& mesh : meshes)
         if (!mesh.local_bounds.valid()) mesh.local_bounds = compute_bounds(mesh.vertices);
-    for (const auto& inst : instances) bounds.extend(instance_bounds(inst));
+    for (const auto& inst : instances)
+        bounds.extend(instance_bounds(inst));
 }
 
 std::size_t Scene::triangle_count() const {
@@ -63,9 +66,12 @@ std::size_t Scene::triangle_count() const {
 
 const char* light_type_name(LightType type) {
     switch (type) {
-    case LightType::Directional: return "directional";
-    case LightType::Point: return "point";
-    case LightType::Spot: return "spot";
+    case LightType::Directional:
+        return "directional";
+    case LightType::Point:
+        return "point";
+    case LightType::Spot:
+        return "spot";
     }
     return "?";
 }
@@ -81,7 +87,8 @@ bool Material::uses_clearcoat() const {
     return shading == ShadingModel::MetallicRoughness && clearcoat_factor > 0.0f;
 }
 bool Material::uses_sheen() const {
-    return shading == ShadingModel::MetallicRoughness && glm::any(glm::greaterThan(sheen_color, glm::vec3(0.0f)));
+    return shading == ShadingModel::MetallicRoughness &&
+           glm::any(glm::greaterThan(sheen_color, glm::vec3(0.0f)));
 }
 
 bool Material::uses_iridescence() const {
@@ -95,9 +102,12 @@ bool Material::uses_transmission() const {
 
 const char* shading_model_name(ShadingModel model) {
     switch (model) {
-    case ShadingModel::MetallicRoughness: return "metallic-roughness";
-    case ShadingModel::SpecularGlossiness: return "specular-glossiness";
-    case ShadingModel::Unlit: return "unlit";
+    case ShadingModel::MetallicRoughness:
+        return "metallic-roughness";
+    case ShadingModel::SpecularGlossiness:
+        return "specular-glossiness";
+    case ShadingModel::Unlit:
+        return "unlit";
     }
     return "?";
 }
@@ -132,7 +142,8 @@ DirectionalLight light_from_angles(float azimuth_deg, float elevation_deg, float
                                    glm::vec3 color) {
     const float az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
     // Unit vector from the scene towards the light; the light travels the other way.
-    const glm::vec3 to_light(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+    const glm::vec3 to_light(std::sin(az) * std::cos(el), std::sin(el),
+                             std::cos(az) * std::cos(el));
     DirectionalLight l;
     l.direction = -glm::normalize(to_light);
     l.color = color;
@@ -199,7 +210,8 @@ glm::mat4 Camera::view() const {
 }
 
 glm::mat4 Camera::projection(float viewport_aspect) const {
-    const float a = viewport_aspect > 0.0f && std::isfinite(viewport_aspect) ? viewport_aspect : 1.0f;
+    const float a =
+        viewport_aspect > 0.0f && std::isfinite(viewport_aspect) ? viewport_aspect : 1.0f;
     const float n = znear > 0.0f ? znear : 0.1f;
     const float f = zfar > n ? zfar : n * 1000.0f;
     return glm::perspective(yfov, a, n, f);

@@ -17,11 +17,21 @@ struct Bounds {
     glm::vec3 min{std::numeric_limits<float>::max()};
     glm::vec3 max{-std::numeric_limits<float>::max()};
     bool valid() const { return min.x <= max.x && min.y <= max.y && min.z <= max.z; }
-    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
-    void extend(const Bounds& b) { if (b.valid()) { extend(b.min); extend(b.max); } }
+    void extend(const glm::vec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+    void extend(const Bounds& b) {
+        if (b.valid()) {
+            extend(b.min);
+            extend(b.max);
+        }
+    }
     glm::vec3 center() const { return (min + max) * 0.5f; }
     glm::vec3 extent() const { return max - min; }
-    float radius() const { return glm::length(max - min) * 0.5f; }  // bounding sphere about center()
+    float radius() const {
+        return glm::length(max - min) * 0.5f;
+    }  // bounding sphere about center()
 };
 
 // Texture coordinates follow glTF: (0,0) is the first (top) row of the image, v grows downwards.
@@ -73,7 +83,8 @@ enum class AlphaMode { Opaque, Mask, Blend };
 // whose normal-incidence reflectance is the specular colour). Unlit: KHR_materials_unlit (base
 // colour × vertex colour × texture is the output; no lights, shadows, IBL or ambient).
 enum class ShadingModel : std::uint8_t { MetallicRoughness, SpecularGlossiness, Unlit };
-const char* shading_model_name(ShadingModel model);  // "metallic-roughness", "specular-glossiness", "unlit"
+const char*
+shading_model_name(ShadingModel model);  // "metallic-roughness", "specular-glossiness", "unlit"
 
 // How a slot samples its texture (glTF samplers). The default is what Facet uses when a file says
 // nothing: repeat, trilinear with mips and anisotropy.
@@ -165,13 +176,13 @@ struct Material {
     // KHR_materials_transmission: the fraction of light the dielectric lets through (the opaque
     // scene behind, refracted); 0 = opaque as without it.
     float transmission_factor = 0.0f;
-    TextureSlot transmission_texture; // linear, R
+    TextureSlot transmission_texture;  // linear, R
     // KHR_materials_volume: thickness 0 = thin-walled (no refraction offset, no absorption);
     // else the volume's thickness in the mesh's units (× the node's scale) and Beer–Lambert
     // absorption: colour = attenuation_color^(distance / attenuation_distance).
     float thickness_factor = 0.0f;
-    TextureSlot thickness_texture;                                       // linear, G
-    float attenuation_distance = std::numeric_limits<float>::infinity(); // inf = no absorption
+    TextureSlot thickness_texture;                                        // linear, G
+    float attenuation_distance = std::numeric_limits<float>::infinity();  // inf = no absorption
     glm::vec3 attenuation_color{1.0f};
     // KHR_materials_iridescence: a thin film (Belcour & Barla 2017) over the base whose
     // interference Fresnel replaces the specular lobes' F, weighted by iridescence_factor × texture
@@ -256,7 +267,7 @@ struct Scene {
     std::vector<Camera> cameras;
     std::vector<MaterialVariant> variants;  // KHR_materials_variants, in file order
     int variant = -1;  // the variant drawn (GpuScene applies it), -1 = the default materials
-    Bounds bounds;  // world space, over all instances
+    Bounds bounds;     // world space, over all instances
     // Non-fatal problems met while importing (missing textures, ignored lights...), each also
     // logged once as a warning.
     std::vector<std::string> warnings;
@@ -302,6 +313,6 @@ Camera orbit_camera(const Bounds& bounds, float yaw_deg, float pitch_deg, float 
 // A light from azimuth (degrees about +Y, 0 = arriving from +Z, 90 = from +X) and elevation
 // (degrees above the horizon), as `facet render --light` describes it.
 Light light_from_angles(float azimuth_deg, float elevation_deg, float lux,
-                                   glm::vec3 color = glm::vec3(1.0f));
+                        glm::vec3 color = glm::vec3(1.0f));
 
 }  // namespace facet

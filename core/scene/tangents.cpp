@@ -12,7 +12,9 @@ bool finite3(const glm::vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-glm::vec2 uv_of(const Vertex& v, int set) { return set == 1 ? v.uv1 : v.uv0; }
+glm::vec2 uv_of(const Vertex& v, int set) {
+    return set == 1 ? v.uv1 : v.uv0;
+}
 
 // Angle at corner p0 of triangle (p0, p1, p2).
 float corner_angle(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
@@ -46,9 +48,11 @@ std::size_t repair_normals(MeshData& mesh) {
     if (count) {
         std::vector<glm::vec3> acc(mesh.vertices.size(), glm::vec3(0.0f));
         for (std::size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
-            const std::uint32_t i0 = mesh.indices[f], i1 = mesh.indices[f + 1], i2 = mesh.indices[f + 2];
-            const glm::vec3 fn = glm::cross(mesh.vertices[i1].position - mesh.vertices[i0].position,
-                                            mesh.vertices[i2].position - mesh.vertices[i0].position);
+            const std::uint32_t i0 = mesh.indices[f], i1 = mesh.indices[f + 1],
+                                i2 = mesh.indices[f + 2];
+            const glm::vec3 fn =
+                glm::cross(mesh.vertices[i1].position - mesh.vertices[i0].position,
+                           mesh.vertices[i2].position - mesh.vertices[i0].position);
             if (!finite3(fn)) continue;
             for (std::uint32_t i : {i0, i1, i2})
                 if (bad[i]) acc[i] += fn;
@@ -56,10 +60,12 @@ std::size_t repair_normals(MeshData& mesh) {
         for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
             if (bad[i]) {
                 const float len = glm::length(acc[i]);
-                mesh.vertices[i].normal = len > 0.0f && std::isfinite(len) ? acc[i] / len : glm::vec3(0, 1, 0);
+                mesh.vertices[i].normal =
+                    len > 0.0f && std::isfinite(len) ? acc[i] / len : glm::vec3(0, 1, 0);
             }
     }
-    for (auto& v : mesh.vertices) v.normal = glm::normalize(v.normal);
+    for (auto& v : mesh.vertices)
+        v.normal = glm::normalize(v.normal);
     return count;
 }
 
@@ -75,7 +81,8 @@ std::size_t generate_tangents(MeshData& mesh, int uv_set) {
     std::vector<signed char> face_sign(nf, 0);  // +1 / -1, 0 = degenerate
 
     for (std::size_t f = 0; f < nf; ++f) {
-        const std::uint32_t idx[3] = {mesh.indices[3 * f], mesh.indices[3 * f + 1], mesh.indices[3 * f + 2]};
+        const std::uint32_t idx[3] = {mesh.indices[3 * f], mesh.indices[3 * f + 1],
+                                      mesh.indices[3 * f + 2]};
         const Vertex& v0 = mesh.vertices[idx[0]];
         const Vertex& v1 = mesh.vertices[idx[1]];
         const Vertex& v2 = mesh.vertices[idx[2]];
@@ -132,7 +139,8 @@ std::size_t generate_tangents(MeshData& mesh, int uv_set) {
             const std::uint32_t i = mesh.indices[3 * f + std::size_t(c)];
             if (i >= nv || split[i] < 0) continue;
             const bool positive = face_sign[f] > 0;
-            if (positive != keeps_positive(i)) mesh.indices[3 * f + std::size_t(c)] = std::uint32_t(split[i]);
+            if (positive != keeps_positive(i))
+                mesh.indices[3 * f + std::size_t(c)] = std::uint32_t(split[i]);
         }
     }
 
@@ -166,7 +174,8 @@ std::size_t generate_tangents(MeshData& mesh, int uv_set) {
         if (split[i] >= 0) {
             const bool keep_pos = keeps_positive(i);
             finish(v, keep_pos ? pos : neg, keep_pos ? 1.0f : -1.0f);
-            finish(mesh.vertices[std::size_t(split[i])], keep_pos ? neg : pos, keep_pos ? -1.0f : 1.0f);
+            finish(mesh.vertices[std::size_t(split[i])], keep_pos ? neg : pos,
+                   keep_pos ? -1.0f : 1.0f);
         } else if (pos.weight > 0.0f) {
             finish(v, pos, 1.0f);
         } else {

@@ -65,8 +65,10 @@ void TextureSet::load(Scene& scene, const std::string& model) {
         worker();
     } else {
         std::vector<std::thread> pool;
-        for (std::size_t i = 0; i < threads; ++i) pool.emplace_back(worker);
-        for (auto& t : pool) t.join();
+        for (std::size_t i = 0; i < threads; ++i)
+            pool.emplace_back(worker);
+        for (auto& t : pool)
+            t.join();
     }
 
     // Report each failed source once, naming the first material that wanted it.
@@ -82,10 +84,10 @@ void TextureSet::load(Scene& scene, const std::string& model) {
         const auto more = std::count_if(uses_.begin(), uses_.end(), [&](const Use& o) {
             return o.source == u.source && (o.material != u.material || o.slot != u.slot);
         });
-        std::string msg = log::format("{}: texture for material '{}' ({}{}): {}; using a neutral fallback",
-                                      model, u.material_name, u.slot_name,
-                                      more ? log::format(" and {} more uses", more) : std::string(),
-                                      s.error);
+        std::string msg =
+            log::format("{}: texture for material '{}' ({}{}): {}; using a neutral fallback", model,
+                        u.material_name, u.slot_name,
+                        more ? log::format(" and {} more uses", more) : std::string(), s.error);
         log::warn("{}", msg);
         scene.warnings.push_back(msg);
     }
@@ -96,8 +98,10 @@ void TextureSet::load(Scene& scene, const std::string& model) {
     std::map<int, int> variants_left;
     {
         std::map<std::pair<int, bool>, char> keys;
-        for (const auto& u : uses_) keys[{u.source, u.srgb}] = 1;
-        for (const auto& [k, _] : keys) ++variants_left[k.first];
+        for (const auto& u : uses_)
+            keys[{u.source, u.srgb}] = 1;
+        for (const auto& [k, _] : keys)
+            ++variants_left[k.first];
     }
     for (const auto& u : uses_) {
         Source& s = sources_[std::size_t(u.source)];
@@ -105,7 +109,8 @@ void TextureSet::load(Scene& scene, const std::string& model) {
         if (u.normal_from_bump && s.image->channels < 3) {
             const std::string msg = log::format(
                 "{}: material '{}': bump map '{}' has {} channel(s), so it is a height map, not a "
-                "normal map; ignored", model, u.material_name, s.name, s.image->channels);
+                "normal map; ignored",
+                model, u.material_name, s.name, s.image->channels);
             log::info("{}", msg);
             continue;
         }

@@ -28,7 +28,7 @@ public:
         int material = 0;
         TextureSlot Material::*slot = nullptr;
         bool srgb = false;
-        bool strict = false;          // failure throws SceneError instead of warning
+        bool strict = false;            // failure throws SceneError instead of warning
         bool normal_from_bump = false;  // drop (with a note) if the image has a single channel
         std::string material_name, slot_name;
     };

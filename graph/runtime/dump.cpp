@@ -66,7 +66,7 @@ int format_channels(Format f) {
     }
 }
 
-} // namespace
+}  // namespace
 
 DumpWriter::DumpWriter(const DumpOptions& options, const CompiledGraph& plan)
     : options_(options), plan_(plan) {
@@ -208,4 +208,4 @@ std::vector<fs::path> DumpWriter::finish(const FrameData& frame) {
     return files_;
 }
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -22,7 +22,7 @@ std::string sanitize_file_part(const std::string& s);
 
 struct DumpAttachment {
     const SlotBinding* binding = nullptr;
-    int element = 0; // index in binding->resources
+    int element = 0;  // index in binding->resources
     TextureView view;
 };
 
@@ -44,4 +44,4 @@ private:
     std::vector<std::filesystem::path> files_;
 };
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -29,18 +29,18 @@ double ms_since(Clock::time_point t) {
 }
 
 struct SlotViews {
-    std::string_view slot;                // into the plan or the pass type (both outlive this)
-    const SlotBinding* binding = nullptr; // null: a declared input the plan does not bind
+    std::string_view slot;                 // into the plan or the pass type (both outlive this)
+    const SlotBinding* binding = nullptr;  // null: a declared input the plan does not bind
     std::vector<TextureView> views;
     int first_unit = -1, units = 0;
 };
 
 struct Attachment {
-    GLenum point = 0;    // GL_COLOR_ATTACHMENTi / GL_DEPTH_ATTACHMENT; GL_COLOR / GL_DEPTH on FBO 0
-    int draw_buffer = 0; // colour: the index glClearNamedFramebufferfv takes
+    GLenum point = 0;  // GL_COLOR_ATTACHMENTi / GL_DEPTH_ATTACHMENT; GL_COLOR / GL_DEPTH on FBO 0
+    int draw_buffer = 0;  // colour: the index glClearNamedFramebufferfv takes
     bool depth = false;
     const SlotBinding* binding = nullptr;
-    TextureView view;    // what is attached
+    TextureView view;  // what is attached
 };
 
 // Each pass starts from the same state, whatever the pass before it left behind.
@@ -108,15 +108,16 @@ void merge_levels(std::vector<TextureView>& views, std::vector<int>* first_index
 class PassRuntime final : public PassContext {
 public:
     const CompiledGraph* plan = nullptr;
-    FrameData* const* current_frame = nullptr; // the executor's frame pointer (null between frames)
+    FrameData* const* current_frame =
+        nullptr;  // the executor's frame pointer (null between frames)
     int index = -1;
-    std::string name, type; // identity across plans
+    std::string name, type;  // identity across plans
     std::unique_ptr<Pass> object;
 
     std::vector<SlotViews> inputs, outputs, scratch_views;
     std::vector<Attachment> attachments;
     std::vector<DumpAttachment> dump_list;
-    std::vector<GLenum> attached_points; // currently attached to `fbo` (to detach on rebind)
+    std::vector<GLenum> attached_points;  // currently attached to `fbo` (to detach on rebind)
     std::vector<GLenum> load_invalidate, store_invalidate;
     std::vector<Poison> poison;
     std::vector<gl::Texture> level_views;  // inputs naming some levels of a chain
@@ -124,7 +125,7 @@ public:
     gl::Framebuffer level_fbo;  // target_level(): one level of an owned chain, made on first use
     GLuint fbo_id = 0;
     bool has_attachments = false, default_fb = false;
-    std::string broken; // why this pass cannot run ("" = fine)
+    std::string broken;  // why this pass cannot run ("" = fine)
     bool warned_broken = false;
     Extent size;
     int element_value = -1;
@@ -172,8 +173,7 @@ public:
                                    std::string(slot) + "' declared");
         if (!s->binding || s->binding->resources.size() != 1 || !history_valid_of) return false;
         const int r = s->binding->resources.front();
-        return plan->resources[std::size_t(r)].previous &&
-               (*history_valid_of)[std::size_t(r)] != 0;
+        return plan->resources[std::size_t(r)].previous && (*history_valid_of)[std::size_t(r)] != 0;
     }
 
     GLuint target_level(const TextureView& target, int level) override {
@@ -184,13 +184,16 @@ public:
                     if (v.texture != 0 && v.texture == target.texture) owned = &v;
         const CompiledPass& cp = pass();
         const std::string who = "pass '" + cp.name + "' (" + cp.type_name + "): target_level";
-        if (!owned) throw std::logic_error(who + ": the texture is not an output or scratch of this pass");
+        if (!owned)
+            throw std::logic_error(who + ": the texture is not an output or scratch of this pass");
         const int base = std::max(0, owned->level);
         if (level < base || level >= base + std::max(1, owned->levels))
-            throw std::logic_error(who + ": level " + std::to_string(level) + " is outside the chain");
+            throw std::logic_error(who + ": level " + std::to_string(level) +
+                                   " is outside the chain");
         if (!level_fbo) level_fbo = gl::Framebuffer(cp.name + "/level");
         if (owned->layer >= 0)
-            glNamedFramebufferTextureLayer(level_fbo.id(), GL_COLOR_ATTACHMENT0, target.texture, level, owned->layer);
+            glNamedFramebufferTextureLayer(level_fbo.id(), GL_COLOR_ATTACHMENT0, target.texture,
+                                           level, owned->layer);
         else
             glNamedFramebufferTexture(level_fbo.id(), GL_COLOR_ATTACHMENT0, target.texture, level);
         glNamedFramebufferDrawBuffer(level_fbo.id(), GL_COLOR_ATTACHMENT0);
@@ -218,13 +221,13 @@ FrameData& PassRuntime::frame() {
     return **current_frame;
 }
 
-} // namespace
+}  // namespace
 
 struct Executor::Impl {
     bool has_plan = false;
     CompiledGraph plan;
     const Scene* scene = nullptr;
-    std::vector<std::unique_ptr<PassRuntime>> passes; // stable addresses: each is a PassContext
+    std::vector<std::unique_ptr<PassRuntime>> passes;  // stable addresses: each is a PassContext
     ResourcePool pool;
     std::map<std::string, std::pair<GLuint, GLenum>, std::less<>> imports;
     bool bindings_dirty = false;
@@ -260,7 +263,7 @@ struct Executor::Impl {
                 v.texture = it->second.first;
                 v.target = it->second.second;
             } else {
-                v.target = GL_TEXTURE_2D; // texture 0: the default framebuffer
+                v.target = GL_TEXTURE_2D;  // texture 0: the default framebuffer
             }
         } else {
             v.texture = pool.texture(res.physical);
@@ -287,9 +290,11 @@ struct Executor::Impl {
                 continue;
             }
             auto it = cache.find(cp.repeat_set);
-            if (it == cache.end()) it = cache.emplace(cp.repeat_set, cp.repeat_set->elements(s)).first;
+            if (it == cache.end())
+                it = cache.emplace(cp.repeat_set, cp.repeat_set->elements(s)).first;
             const std::vector<int>& e = it->second;
-            if (std::size_t(cp.instance) < e.size()) rt->element_value = e[std::size_t(cp.instance)];
+            if (std::size_t(cp.instance) < e.size())
+                rt->element_value = e[std::size_t(cp.instance)];
             else if (s)
                 log::warn("pass '{}': instance {} of repeat \"{}\" has no element (the set has {})",
                           rt->name, cp.instance, cp.repeat, e.size());
@@ -397,7 +402,8 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         s.first_unit = unit;
         // The elements of a layered array share one texture: one unit for all of them.
         const bool one_texture =
-            !s.views.empty() && std::all_of(s.views.begin(), s.views.end(), [&](const TextureView& v) {
+            !s.views.empty() &&
+            std::all_of(s.views.begin(), s.views.end(), [&](const TextureView& v) {
                 return v.layer >= 0 && v.texture == s.views.front().texture;
             });
         s.units = one_texture ? 1 : std::max<int>(1, int(s.views.size()));
@@ -581,7 +587,7 @@ void Executor::Impl::run(FrameData& f) {
     } scope{this};
 
     const std::uint64_t frame_no = frames++;
-    const bool record = timing && !dump; // a dump frame's timings are not representative
+    const bool record = timing && !dump;  // a dump frame's timings are not representative
     if (timing)
         for (auto& rt : passes)
             rt->timer.collect(rt->gpu, false);
@@ -746,7 +752,7 @@ void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
         runtimes[i]->index = int(i);
         runtimes[i]->history_valid_of = &m.history_valid;
     }
-    m.passes = std::move(runtimes); // passes that did not survive are destroyed here
+    m.passes = std::move(runtimes);  // passes that did not survive are destroyed here
     m.plan = std::move(next);
     m.scene = scene;
     m.has_plan = true;
@@ -760,7 +766,7 @@ void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
     for (auto& rt : m.passes)
         if (m.timing && !rt->timer.created()) rt->timer.create(rt->name);
     m.reset_history();
-    m.bind_all(); // counts framebuffers into m.stats
+    m.bind_all();  // counts framebuffers into m.stats
     m.update_elements(scene);
     log::debug("executor: plan '{}': {} passes ({} kept), textures {} new / {} kept",
                m.plan.pipeline_name, m.passes.size(), stats.passes_kept, stats.textures_created,
@@ -871,4 +877,4 @@ std::vector<std::filesystem::path> Executor::watched_files() const {
     return files;
 }
 
-} // namespace facet::graph
+}  // namespace facet::graph

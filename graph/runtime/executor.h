@@ -44,16 +44,16 @@ namespace facet::graph {
 
 struct PassTiming {
     std::string pass;
-    double gpu_ms = 0.0; // median over the window
+    double gpu_ms = 0.0;  // median over the window
     double cpu_ms = 0.0;
-    std::string type;                     // pass type name
-    int gpu_samples = 0, cpu_samples = 0; // samples behind the medians
+    std::string type;                      // pass type name
+    int gpu_samples = 0, cpu_samples = 0;  // samples behind the medians
 };
 
 struct FrameReport {
-    int frames = 0; // frames in the median window
+    int frames = 0;  // frames in the median window
     double frame_cpu_ms = 0.0, frame_gpu_ms = 0.0;
-    double executor_overhead_ms = 0.0; // CPU time of execute() beyond the passes' own
+    double executor_overhead_ms = 0.0;  // CPU time of execute() beyond the passes' own
     // One per pass of the current plan that executed in the window, in plan order. GPU
     // results arrive a few frames late (never waited for); flush_timings() collects them all.
     // frame_gpu_ms is the sum of the passes' GPU medians.
@@ -63,7 +63,7 @@ struct FrameReport {
 
 struct DumpOptions {
     std::filesystem::path dir;
-    std::string only_pass; // "" = every pass; else a base or instance name
+    std::string only_pass;  // "" = every pass; else a base or instance name
 };
 
 // What the last set_plan() created and what it kept (tests: "rebuild only what changed").
@@ -81,7 +81,7 @@ public:
     // reallocates only textures whose physical description changed. Throws on a pass's
     // prepare() failure, leaving the previous plan in place (last good pipeline).
     void set_plan(const CompiledGraph& graph, const Scene* scene);
-    const CompiledGraph& plan() const; // throws std::logic_error before the first set_plan
+    const CompiledGraph& plan() const;  // throws std::logic_error before the first set_plan
     bool has_plan() const;
     RealizeStats realize_stats() const;
 
@@ -103,9 +103,9 @@ public:
     // layer of an array. Throws std::out_of_range for a bad index.
     Image read_back(int resource, int layer = 0) const;
 
-    FrameReport report() const;         // medians over the last `timing_window` frames
-    void set_timing_window(int frames); // default 60
-    void set_timing_enabled(bool on);   // default on
+    FrameReport report() const;          // medians over the last `timing_window` frames
+    void set_timing_window(int frames);  // default 60
+    void set_timing_enabled(bool on);    // default on
     // Waits for the GPU (glFinish) and collects every outstanding timer query: call before a
     // final report() (`facet render --stats`), never in a frame loop.
     void flush_timings();
@@ -120,4 +120,4 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -67,4 +67,4 @@ gl::Texture create_texture(const ResolvedDesc& d, std::string_view label) {
     return tex;
 }
 
-} // namespace facet::graph
+}  // namespace facet::graph

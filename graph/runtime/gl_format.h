@@ -9,9 +9,9 @@
 namespace facet::graph {
 
 struct GlFormat {
-    GLenum internal_format = 0; // GL_RGBA16F, GL_DEPTH_COMPONENT32F, ...
-    GLenum pixel_format = 0;    // GL_RGBA, GL_RG, GL_RED, GL_DEPTH_COMPONENT (readback/clear)
-    GLenum pixel_type = 0;      // GL_UNSIGNED_BYTE for 8-bit formats, GL_FLOAT otherwise
+    GLenum internal_format = 0;  // GL_RGBA16F, GL_DEPTH_COMPONENT32F, ...
+    GLenum pixel_format = 0;     // GL_RGBA, GL_RG, GL_RED, GL_DEPTH_COMPONENT (readback/clear)
+    GLenum pixel_type = 0;       // GL_UNSIGNED_BYTE for 8-bit formats, GL_FLOAT otherwise
     int channels = 4;
 };
 GlFormat gl_format(Format f);
@@ -23,4 +23,4 @@ GLenum texture_target(const ResolvedDesc& d);
 // with mips) and clamp-to-edge. Labelled `label`.
 gl::Texture create_texture(const ResolvedDesc& d, std::string_view label);
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -16,10 +16,10 @@ struct GlLimitError : std::runtime_error {
 };
 
 struct GlLimits {
-    int max_texture_size = 0;           // GL_MAX_TEXTURE_SIZE (width and height)
-    int max_array_layers = 0;           // GL_MAX_ARRAY_TEXTURE_LAYERS
-    int max_color_samples = 0;          // min(GL_MAX_SAMPLES, GL_MAX_COLOR_TEXTURE_SAMPLES)
-    int max_depth_samples = 0;          // min(GL_MAX_SAMPLES, GL_MAX_DEPTH_TEXTURE_SAMPLES)
+    int max_texture_size = 0;   // GL_MAX_TEXTURE_SIZE (width and height)
+    int max_array_layers = 0;   // GL_MAX_ARRAY_TEXTURE_LAYERS
+    int max_color_samples = 0;  // min(GL_MAX_SAMPLES, GL_MAX_COLOR_TEXTURE_SAMPLES)
+    int max_depth_samples = 0;  // min(GL_MAX_SAMPLES, GL_MAX_DEPTH_TEXTURE_SAMPLES)
 };
 
 // Queried from the current context once and cached (limits do not change within a process).
@@ -27,6 +27,7 @@ const GlLimits& gl_limits();
 
 // "" when a texture of `d` fits `limits`; otherwise why not, naming `label`, e.g.
 // "resource 'hdr' is 20000x720, larger than this GL's GL_MAX_TEXTURE_SIZE (16384)".
-std::string check_gl_limits(const ResolvedDesc& d, const std::string& label, const GlLimits& limits);
+std::string check_gl_limits(const ResolvedDesc& d, const std::string& label,
+                            const GlLimits& limits);
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -41,4 +41,4 @@ void apply_jitter(FrameData& frame, bool on) {
     }
 }
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -25,4 +25,4 @@ bool wants_jitter(const CompiledGraph& plan);
 // by jitter_offset(frame.frame_index) pixels of frame.screen (frame.jitter; zero when off).
 void apply_jitter(FrameData& frame, bool on);
 
-} // namespace facet::graph
+}  // namespace facet::graph

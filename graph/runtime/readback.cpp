@@ -63,7 +63,7 @@ gl::Texture resolve(const TextureView& view, int layer) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
 Image read_texture_raw(const TextureView& view, int layer) {
     const ResolvedDesc& d = view.desc;
@@ -75,7 +75,7 @@ Image read_texture_raw(const TextureView& view, int layer) {
     const bool depth = is_depth(d.format);
     const bool u8 = f.pixel_type == GL_UNSIGNED_BYTE;
 
-    if (view.texture == 0) { // the default framebuffer
+    if (view.texture == 0) {  // the default framebuffer
         Image img = make_image(d.width, d.height, 4, false);
         GLint read_fb = 0;
         glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fb);
@@ -114,7 +114,7 @@ Image to_float_rgba(const Image& raw) {
     Image out = make_image(raw.width, raw.height, 4, true);
     for (std::size_t i = 0; i < raw.pixel_count(); ++i) {
         float* o = &out.f32[i * 4];
-        if (raw.is_float) { // depth
+        if (raw.is_float) {  // depth
             const float v = raw.f32[i * std::size_t(raw.channels)];
             o[0] = o[1] = o[2] = v;
             o[3] = 1.0f;
@@ -128,4 +128,4 @@ Image to_float_rgba(const Image& raw) {
     return out;
 }
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -16,4 +16,4 @@ Image read_texture_raw(const TextureView& view, int layer);
 // read_texture_raw as float RGBA (8-bit values k/255, depth replicated to RGB, alpha 1).
 Image to_float_rgba(const Image& raw);
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -57,7 +57,7 @@ ResourcePool::Stats ResourcePool::realize(const CompiledGraph& plan) {
             log::debug("executor: texture '{}' {}", label, describe(p.desc));
         }
     }
-    return stats; // textures left in `old` are deleted here
+    return stats;  // textures left in `old` are deleted here
 }
 
-} // namespace facet::graph
+}  // namespace facet::graph

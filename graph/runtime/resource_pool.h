@@ -35,4 +35,4 @@ private:
 // "hdr / ldr": the label of a physical texture.
 std::string physical_label(const CompiledGraph& plan, int physical);
 
-} // namespace facet::graph
+}  // namespace facet::graph

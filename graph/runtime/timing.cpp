@@ -45,7 +45,7 @@ void QueryRing::create(std::string_view label) {
 
 void QueryRing::begin(std::uint64_t frame) {
     const auto slot = std::size_t(frame % kQueryRing);
-    if (pending_[slot]) ++dropped_; // still not available after kQueryRing frames: give it up
+    if (pending_[slot]) ++dropped_;  // still not available after kQueryRing frames: give it up
     glBeginQuery(GL_TIME_ELAPSED, queries_[slot].id());
     frame_[slot] = frame;
     pending_[slot] = true;
@@ -97,4 +97,4 @@ std::string FrameReport::to_json() const {
     return j.dump(2) + "\n";
 }
 
-} // namespace facet::graph
+}  // namespace facet::graph

@@ -37,7 +37,7 @@ private:
 // One pass's ring of timer queries.
 class QueryRing {
 public:
-    void create(std::string_view label); // kQueryRing query objects (allocates once)
+    void create(std::string_view label);  // kQueryRing query objects (allocates once)
     bool created() const { return bool(queries_[0]); }
     void begin(std::uint64_t frame);
     void end();
@@ -53,4 +53,4 @@ private:
     std::uint64_t dropped_ = 0;
 };
 
-} // namespace facet::graph
+}  // namespace facet::graph

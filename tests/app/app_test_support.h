@@ -54,6 +54,8 @@ inline void write_text(const std::filesystem::path& p, const std::string& text) 
     f << text;
 }
 
-inline std::filesystem::path source_root() { return FACET_SOURCE_ROOT; }
+inline std::filesystem::path source_root() {
+    return FACET_SOURCE_ROOT;
+}
 
 }  // namespace facet::test

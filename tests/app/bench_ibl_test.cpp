@@ -17,7 +17,8 @@ std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& p) {
         std::vector<std::string> cells;
         std::string cell;
         std::istringstream ls(line);
-        while (std::getline(ls, cell, ',')) cells.push_back(cell);
+        while (std::getline(ls, cell, ','))
+            cells.push_back(cell);
         rows.push_back(cells);
     }
     return rows;

@@ -15,7 +15,9 @@ Bounds unit_box() {
     b.extend(glm::vec3(1.0f));
     return b;
 }
-bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) { return glm::length(a - b) < eps; }
+bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) {
+    return glm::length(a - b) < eps;
+}
 }  // namespace
 
 TEST_CASE("an untouched controller returns exactly the camera it was reset to") {

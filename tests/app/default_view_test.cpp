@@ -24,8 +24,9 @@ fs::path write_box(const fs::path& dir, const std::string& name, glm::vec3 size)
     const glm::vec3 h = size * 0.5f;
     std::string obj;
     for (int i = 0; i < 8; ++i)
-        obj += "v " + std::to_string((i & 1) ? h.x : -h.x) + " " + std::to_string((i & 2) ? h.y : -h.y) +
-               " " + std::to_string((i & 4) ? h.z : -h.z) + "\n";
+        obj += "v " + std::to_string((i & 1) ? h.x : -h.x) + " " +
+               std::to_string((i & 2) ? h.y : -h.y) + " " + std::to_string((i & 4) ? h.z : -h.z) +
+               "\n";
     // Faces wound outwards (1-based corners: bit 0 = +x, bit 1 = +y, bit 2 = +z).
     obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
     const fs::path p = dir / (name + ".obj");
@@ -69,9 +70,11 @@ PixelBox model_pixels(const Image& img) {
     const std::uint8_t* bg = &img.u8[0];
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
-            const std::uint8_t* p = &img.u8[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * 3];
+            const std::uint8_t* p =
+                &img.u8[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * 3];
             bool differs = false;
-            for (int c = 0; c < 3; ++c) differs = differs || std::abs(int(p[c]) - int(bg[c])) > 24;
+            for (int c = 0; c < 3; ++c)
+                differs = differs || std::abs(int(p[c]) - int(bg[c])) > 24;
             if (!differs) continue;
             b.x0 = std::min(b.x0, x);
             b.x1 = std::max(b.x1, x);
@@ -93,7 +96,8 @@ TEST_CASE("default view: a file without a camera is framed for the output's aspe
         for (float aspect : {16.0f / 9.0f, 1.0f, 9.0f / 16.0f}) {
             CAPTURE(model.string());
             CAPTURE(aspect);
-            const glm::vec2 m = reach(scene, app::choose_camera(scene, setup_for(model), aspect), aspect);
+            const glm::vec2 m =
+                reach(scene, app::choose_camera(scene, setup_for(model), aspect), aspect);
             CHECK(m.x <= 0.85f + 1e-5f);
             CHECK(m.y <= 0.85f + 1e-5f);
             CHECK_ABS(std::max(m.x, m.y), 0.85, 1e-5);
@@ -129,8 +133,9 @@ TEST_CASE("default view: the rod fills the rendered width to the margin at 16:9 
     for (const auto& [w, h] : {std::pair{160, 90}, std::pair{96, 96}}) {
         CAPTURE(w);
         const fs::path out = dir / ("rod" + std::to_string(w) + ".png");
-        const auto r = test::run_facet({"render", "--scene", rod.string(), "--env", "none", "--size",
-                                        std::to_string(w) + "x" + std::to_string(h), "--out", out.string()});
+        const auto r =
+            test::run_facet({"render", "--scene", rod.string(), "--env", "none", "--size",
+                             std::to_string(w) + "x" + std::to_string(h), "--out", out.string()});
         REQUIRE_MESSAGE(r.code == 0, r.err);
         const PixelBox b = model_pixels(load_image(out, 3));
         // The corners reach 0.85 of the half-width: pixels 0.075 w .. 0.925 w, within a pixel
@@ -144,7 +149,8 @@ TEST_CASE("default view: the rod fills the rendered width to the margin at 16:9 
     }
 }
 
-TEST_CASE("default lighting: the neutral environment unless --env, --pipeline or --light says otherwise") {
+TEST_CASE("default lighting: the neutral environment unless --env, --pipeline or --light says "
+          "otherwise") {
     const fs::path dir = test::temp_dir("default-light");
     const fs::path box = write_box(dir, "box", {1.0f, 1.0f, 1.0f});
     const Scene scene = app::load_scene(setup_for(box));
@@ -190,8 +196,8 @@ TEST_CASE("default lighting: rendered, the studio shows behind the model and lig
     const fs::path dir = test::temp_dir("default-light-render");
     const fs::path box = write_box(dir, "box", {1.0f, 1.0f, 1.0f});
     const auto render = [&](const std::string& name, std::vector<std::string> extra) {
-        std::vector<std::string> args = {"render", "--scene", box.string(), "--size", "64x36", "--out",
-                                         (dir / name).string()};
+        std::vector<std::string> args = {"render", "--scene", box.string(),         "--size",
+                                         "64x36",  "--out",   (dir / name).string()};
         args.insert(args.end(), extra.begin(), extra.end());
         const auto r = test::run_facet(args);
         REQUIRE_MESSAGE(r.code == 0, r.err);
@@ -216,7 +222,8 @@ TEST_CASE("default lighting: rendered, the studio shows behind the model and lig
 
 TEST_CASE("default lighting: the neutral environment's small bake sizes come and go with it") {
     std::vector<graph::Diagnostic> diags;
-    auto desc = graph::load_pipeline((test::source_root() / "pipelines/forward_ibl.json").string(), diags);
+    auto desc =
+        graph::load_pipeline((test::source_root() / "pipelines/forward_ibl.json").string(), diags);
     REQUIRE(desc);
     const auto param = [&](const char* type, const char* name) -> nlohmann::json {
         const int i = app::find_pass_of_type(*desc, type);

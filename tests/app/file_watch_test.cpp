@@ -21,7 +21,8 @@ TEST_CASE("FileWatcher reports changed, created and removed files once") {
     CHECK(w.poll().empty());
 
     test::write_text(a, "33");  // same size: the mtime tells
-    std::filesystem::last_write_time(a, std::filesystem::last_write_time(a) + std::chrono::seconds(2));
+    std::filesystem::last_write_time(a,
+                                     std::filesystem::last_write_time(a) + std::chrono::seconds(2));
     CHECK(w.poll() == std::vector<std::filesystem::path>{a});
 
     test::write_text(b, "void main(){}");

@@ -24,7 +24,8 @@ void rewrite(const std::filesystem::path& p, const std::string& text) {
 }
 
 nlohmann::json forward_json() {
-    return nlohmann::json::parse(test::read_text(test::source_root() / "pipelines" / "forward.json"));
+    return nlohmann::json::parse(
+        test::read_text(test::source_root() / "pipelines" / "forward.json"));
 }
 
 void set_exposure(nlohmann::json& j, double exposure) {
@@ -184,7 +185,8 @@ TEST_CASE("hot reload of shaders: a shader edit is used, a broken shader keeps t
     inverted += "\nvoid main() { main_original(); o_color.rgb = vec3(1.0) - o_color.rgb; }\n";
     rewrite(frag, inverted);
     CHECK(host.reload_if_changed());
-    CHECK_MESSAGE(host.errors().empty(), (host.errors().empty() ? "" : host.errors().front().message));
+    CHECK_MESSAGE(host.errors().empty(),
+                  (host.errors().empty() ? "" : host.errors().front().message));
     host.render_frame();
     const Image negative = host.output_image();
     REQUIRE(negative.u8.size() == original.u8.size());

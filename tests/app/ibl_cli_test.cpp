@@ -18,13 +18,15 @@ using test::run_facet;
 namespace {
 
 // Tiny IBL products so a render stays well under a second on llvmpipe.
-const std::vector<std::string> kSmallIbl = {
-    "--size", "48x32",
-    "--set", "environment.size=16",
-    "--set", "irradiance.size=8",
-    "--set", "prefilter.size=16", "--set", "prefilter.levels=4", "--set", "prefilter.samples=32",
-    "--set", "brdf_lut.size=16", "--set", "brdf_lut.samples=32",
-    "--set", "shadow.resolution=256"};
+const std::vector<std::string> kSmallIbl = {"--size", "48x32",
+                                            "--set",  "environment.size=16",
+                                            "--set",  "irradiance.size=8",
+                                            "--set",  "prefilter.size=16",
+                                            "--set",  "prefilter.levels=4",
+                                            "--set",  "prefilter.samples=32",
+                                            "--set",  "brdf_lut.size=16",
+                                            "--set",  "brdf_lut.samples=32",
+                                            "--set",  "shadow.resolution=256"};
 
 std::filesystem::path use_temp_cache(const std::string& name) {
     const auto dir = test::temp_dir(name);
@@ -36,7 +38,7 @@ std::filesystem::path use_temp_cache(const std::string& name) {
 struct IblRun {
     test::CliRun cli;
     std::vector<passes::IblBakeRecord> records;  // what this render baked or loaded
-    std::string summary;                          // the log line about it
+    std::string summary;                         // the log line about it
     Image image;
 };
 
@@ -62,7 +64,8 @@ std::size_t hits(const IblRun& r) {
 
 }  // namespace
 
-TEST_CASE("render --env sky: forward_ibl.json, then a cache hit with the same frame, --no-cache bakes") {
+TEST_CASE(
+    "render --env sky: forward_ibl.json, then a cache hit with the same frame, --no-cache bakes") {
     test::GlErrorGuard guard;
     const auto cache = use_temp_cache("app-ibl-cache");
     const auto dir = test::temp_dir("app-ibl-sky");
@@ -73,7 +76,8 @@ TEST_CASE("render --env sky: forward_ibl.json, then a cache hit with the same fr
     // The four producers of forward_ibl.json ran (the default pipeline has none) and baked.
     REQUIRE(first.records.size() == 4);
     std::vector<std::string> types;
-    for (const auto& r : first.records) types.push_back(r.type);
+    for (const auto& r : first.records)
+        types.push_back(r.type);
     std::sort(types.begin(), types.end());
     CHECK(types == std::vector<std::string>{"BRDFLut", "DiffuseIrradiance", "EnvironmentCubemap",
                                             "SpecularPrefilter"});
@@ -81,7 +85,8 @@ TEST_CASE("render --env sky: forward_ibl.json, then a cache hit with the same fr
     CHECK(first.summary.find("4 of 4 products computed, 0 loaded from the disk cache") !=
           std::string::npos);
     for (const auto& r : first.records)
-        if (r.type == "EnvironmentCubemap") CHECK(r.key.find("procedural:sky") != std::string::npos);
+        if (r.type == "EnvironmentCubemap")
+            CHECK(r.key.find("procedural:sky") != std::string::npos);
     int entries = 0;
     for (const auto& e : std::filesystem::directory_iterator(cache / "facet" / "ibl"))
         entries += e.path().extension() == ".bin";
@@ -156,7 +161,8 @@ TEST_CASE("bad --env values exit 2 with a message naming the flag, before any GL
 
     r = run_facet({"render", "--env", dir.string()});
     CHECK(r.code == 2);
-    CHECK(r.err == "facet render: --env " + dir.string() + ": is a folder, not a Radiance .hdr file\n");
+    CHECK(r.err ==
+          "facet render: --env " + dir.string() + ": is a folder, not a Radiance .hdr file\n");
 
     r = run_facet({"render", "--env="});
     CHECK(r.code == 2);
@@ -176,7 +182,8 @@ TEST_CASE("facet graph pipelines/forward_ibl.json: the IBL products are persiste
     REQUIRE_MESSAGE(r.code == 0, r.err);
     const auto plan = nlohmann::json::parse(r.out);
     std::map<std::string, nlohmann::json> resources;
-    for (const auto& res : plan["resources"]) resources[res["name"].get<std::string>()] = res;
+    for (const auto& res : plan["resources"])
+        resources[res["name"].get<std::string>()] = res;
     for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube", "brdf_lut"}) {
         INFO(name);
         REQUIRE(resources.count(name) == 1);
@@ -212,8 +219,9 @@ TEST_CASE("the sky stays behind alpha-blended surfaces (they write no depth)") {
     const auto dir = test::temp_dir("app-ibl-blend-out");
     // A dim sky (the lighting stays uniform white): a pixel the sky painted over has its exact
     // colour, the lit white fur is far brighter.
-    const std::vector<std::string> view = {"--scene", cat.string(), "--orbit", "30,10", "--env",
-                                           "uniform", "--set", "skybox.intensity=0.2"};
+    const std::vector<std::string> view = {
+        "--scene", cat.string(), "--orbit", "30,10",
+        "--env",   "uniform",    "--set",   "skybox.intensity=0.2"};
     auto none_args = view;
     none_args.insert(none_args.end(), {"--set", "skybox.background=none"});
     const IblRun none = render_env(dir / "none.png", none_args);
@@ -229,9 +237,11 @@ TEST_CASE("the sky stays behind alpha-blended surfaces (they write no depth)") {
         if (a[0] + a[1] + a[2] < 30) continue;  // background (black without a sky)
         ++model;
         if (std::abs(int(b[0]) - int(s0[0])) + std::abs(int(b[1]) - int(s0[1])) +
-                std::abs(int(b[2]) - int(s0[2])) <= 6)
+                std::abs(int(b[2]) - int(s0[2])) <=
+            6)
             ++sky_coloured;
     }
     CHECK(model > none.image.pixel_count() / 20);
-    CHECK_MESSAGE(sky_coloured < model / 10, sky_coloured << " of " << model << " model pixels show the sky");
+    CHECK_MESSAGE(sky_coloured < model / 10,
+                  sky_coloured << " of " << model << " model pixels show the sky");
 }

@@ -80,7 +80,8 @@ TEST_CASE("a glTF requiring an unsupported extension exits 2 unless --allow-unsu
     // info lists it as required instead of refusing it.
     const auto info = test::run_facet({"info", p.string()});
     CHECK(info.code == 0);
-    CHECK(info.out.find("extension KHR_materials_dispersion [required]: ignored: ") != std::string::npos);
+    CHECK(info.out.find("extension KHR_materials_dispersion [required]: ignored: ") !=
+          std::string::npos);
 }
 
 TEST_CASE("facet info: bad input exits 2 with the JSON pointer") {
@@ -101,7 +102,8 @@ TEST_CASE("a bad KHR_materials_iridescence value exits 2 with the file and JSON 
     test::use_test_context();
     const fs::path dir = test::temp_dir("iridescence_bad_cli");
     const fs::path p = dir / "bad_film.gltf";
-    std::ofstream(p) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_iridescence"],
+    std::ofstream(p)
+        << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_iridescence"],
 "scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
 "materials":[{"extensions":{"KHR_materials_iridescence":{"iridescenceFactor":1,"iridescenceIor":0.5}}}],
 "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],

@@ -41,7 +41,7 @@ TEST_CASE("new_light: each kind lights the bounds' centre with 2 lux") {
         }
         const glm::vec3 to_center = b.center() - l.position;
         const double d = glm::length(to_center);
-        CHECK_REL(d, 1.8027756 * b.radius(), 1e-6);  // |(0, 1.5, 1)| radii
+        CHECK_REL(d, 1.8027756 * b.radius(), 1e-6);   // |(0, 1.5, 1)| radii
         CHECK_REL(l.intensity / (d * d), 2.0, 1e-5);  // E = I / d²
         // Aimed at the centre (the point light's direction is unused but kept meaningful).
         CHECK_ABS(glm::dot(l.direction, glm::normalize(to_center)), 1.0, 1e-6);
@@ -73,7 +73,7 @@ TEST_CASE("light edits keep a light valid: cone order, range, aim, kind changes"
     CHECK_FALSE(aim_light(l, {0, 5, 0}));  // no direction: unchanged
     CHECK(l.direction == glm::vec3(0, 0, -1));
     const glm::vec3 t = light_target(l, unit_box_at({0, 5, -10}, 1.0f));
-    CHECK_ABS(t.z, -10.0, 1e-6);  // as far ahead as the centre
+    CHECK_ABS(t.z, -10.0, 1e-6);                                       // as far ahead as the centre
     CHECK(light_target(l, unit_box_at({0, 5, 10}, 1.0f)).z == -1.0f);  // behind: 1 unit ahead
 
     // Spot -> point keeps position, intensity and range; point -> spot aims at the centre;
@@ -163,10 +163,12 @@ TEST_CASE("the Host recompiles when the light count, kinds or shadow casters cha
 TEST_CASE("facet info lists every light with kind, intensity and range; bad lights exit 2") {
     const fs::path dir = test::temp_dir("info-lights");
     const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    std::ofstream(dir / "tri.bin", std::ios::binary).write(reinterpret_cast<const char*>(v), sizeof v);
+    std::ofstream(dir / "tri.bin", std::ios::binary)
+        .write(reinterpret_cast<const char*>(v), sizeof v);
     auto gltf = [](const std::string& lights) {
         return R"({"asset":{"version":"2.0"},
- "extensions":{"KHR_lights_punctual":{"lights":)" + lights + R"(}},
+ "extensions":{"KHR_lights_punctual":{"lights":)" +
+               lights + R"(}},
  "scene":0,"scenes":[{"nodes":[0,1,2]}],
  "nodes":[{"mesh":0},{"name":"n1","translation":[0,3,0],"extensions":{"KHR_lights_punctual":{"light":0}}},
           {"name":"n2","extensions":{"KHR_lights_punctual":{"light":1}}}],
@@ -183,7 +185,8 @@ TEST_CASE("facet info lists every light with kind, intensity and range; bad ligh
     REQUIRE(r.code == 0);
     CHECK(r.out.find("  lights: 2\n"
                      "    0 'lamp': spot, 80 cd, range 7.5 m, cone 15-25 deg, casts shadow\n"
-                     "    1 'n2': point, 15 cd, range unlimited, casts shadow\n") != std::string::npos);
+                     "    1 'n2': point, 15 cd, range unlimited, casts shadow\n") !=
+          std::string::npos);
     CHECK(r.out.find("  ignored: nothing\n") != std::string::npos);
 
     const auto j = test::run_facet({"info", (dir / "lit.gltf").string(), "--json"});
@@ -203,16 +206,19 @@ TEST_CASE("facet info lists every light with kind, intensity and range; bad ligh
     CHECK_FALSE(doc["lights"][1].contains("direction"));
     CHECK(doc["default_lights"] == false);
 
-    test::write_text(dir / "bad.gltf", gltf(R"([{"type":"spot","spot":{"innerConeAngle":1}}, {"type":"point"}])"));
+    test::write_text(dir / "bad.gltf",
+                     gltf(R"([{"type":"spot","spot":{"innerConeAngle":1}}, {"type":"point"}])"));
     const auto bad = test::run_facet({"info", (dir / "bad.gltf").string()});
     CHECK(bad.code == 2);
-    CHECK(bad.err == "facet info: cannot load scene: " + (dir / "bad.gltf").string() +
-                         ": /extensions/KHR_lights_punctual/lights/0/spot/innerConeAngle: must be less "
-                         "than outerConeAngle (0.785398), got 1\n");
+    CHECK(bad.err ==
+          "facet info: cannot load scene: " + (dir / "bad.gltf").string() +
+              ": /extensions/KHR_lights_punctual/lights/0/spot/innerConeAngle: must be less "
+              "than outerConeAngle (0.785398), got 1\n");
     // And render refuses it the same way, before any GL work.
-    const auto render = test::run_facet({"render", "--scene", (dir / "bad.gltf").string(), "--size", "8x8",
-                                         "--out", (dir / "x.png").string()});
+    const auto render = test::run_facet({"render", "--scene", (dir / "bad.gltf").string(), "--size",
+                                         "8x8", "--out", (dir / "x.png").string()});
     CHECK(render.code == 2);
-    CHECK(render.err.find("/extensions/KHR_lights_punctual/lights/0/spot/innerConeAngle") != std::string::npos);
+    CHECK(render.err.find("/extensions/KHR_lights_punctual/lights/0/spot/innerConeAngle") !=
+          std::string::npos);
     CHECK_FALSE(fs::exists(dir / "x.png"));
 }

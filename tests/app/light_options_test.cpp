@@ -67,8 +67,8 @@ TEST_CASE("--spot-light: position, target, candela, range, cone angles in degree
 }
 
 TEST_CASE("command-line point and spot lights replace the scene's lights, as --light does") {
-    const SceneSetup setup = setup_of({"--spot-light", "0,3,0,0,0,0", "--point-light", "1,1,1",
-                                       "--light", "0,45,2"});
+    const SceneSetup setup =
+        setup_of({"--spot-light", "0,3,0,0,0,0", "--point-light", "1,1,1", "--light", "0,45,2"});
     CHECK(setup.replaces_lights());
     const Scene s = load_scene(setup);  // the built-in scene: no file, no GPU
     REQUIRE(s.lights.size() == 3);
@@ -86,11 +86,13 @@ TEST_CASE("command-line point and spot lights replace the scene's lights, as --l
 }
 
 TEST_CASE("bad --point-light / --spot-light values: exit 2 naming the option and the part") {
-    const std::string p = "--point-light: expected X,Y,Z[,CANDELA[,RANGE]][:R,G,B] (metres, candela, "
-                          "metres or inf, colour), got ";
-    const std::string s = "--spot-light: expected X,Y,Z,TX,TY,TZ[,CANDELA[,RANGE[,INNER,OUTER]]][:R,G,B] "
-                          "(position and target in metres, candela, metres or inf, cone angles in "
-                          "degrees, colour), got ";
+    const std::string p =
+        "--point-light: expected X,Y,Z[,CANDELA[,RANGE]][:R,G,B] (metres, candela, "
+        "metres or inf, colour), got ";
+    const std::string s =
+        "--spot-light: expected X,Y,Z,TX,TY,TZ[,CANDELA[,RANGE[,INNER,OUTER]]][:R,G,B] "
+        "(position and target in metres, candela, metres or inf, cone angles in "
+        "degrees, colour), got ";
     struct Case {
         const char* flag;
         const char* value;
@@ -101,30 +103,50 @@ TEST_CASE("bad --point-light / --spot-light values: exit 2 naming the option and
         {"--point-light", "1,2", p + "'1,2' (2 numbers before the colour)"},
         {"--point-light", "1,2,3,4,5,6", p + "'1,2,3,4,5,6' (6 numbers before the colour)"},
         {"--spot-light", "0,1,0,0,0", s + "'0,1,0,0,0' (5 numbers before the colour)"},
-        {"--spot-light", "0,1,0,0,0,0,5,inf,10", s + "'0,1,0,0,0,0,5,inf,10' (INNER without OUTER: give both cone angles)"},
-        {"--spot-light", "0,1,0,0,0,0,5,inf,10,20,30", s + "'0,1,0,0,0,0,5,inf,10,20,30' (11 numbers before the colour)"},
-        {"--point-light", "0,1,0:1,1", p + "'0,1,0:1,1' (the colour after ':' needs 3 numbers R,G,B, got 2)"},
+        {"--spot-light", "0,1,0,0,0,0,5,inf,10",
+         s + "'0,1,0,0,0,0,5,inf,10' (INNER without OUTER: give both cone angles)"},
+        {"--spot-light", "0,1,0,0,0,0,5,inf,10,20,30",
+         s + "'0,1,0,0,0,0,5,inf,10,20,30' (11 numbers before the colour)"},
+        {"--point-light", "0,1,0:1,1",
+         p + "'0,1,0:1,1' (the colour after ':' needs 3 numbers R,G,B, got 2)"},
         {"--point-light", "0,1,0:1,1,1:2", p + "'0,1,0:1,1,1:2' (more than one ':')"},
         // not numbers
         {"--point-light", "0,up,0", p + "'0,up,0' (X,Y,Z 'up' is not a number)"},
         {"--point-light", "0,1,0,lots", p + "'0,1,0,lots' (CANDELA 'lots' is not a number)"},
         {"--point-light", "0,1,0,5,far", p + "'0,1,0,5,far' (RANGE 'far' is not a number)"},
         {"--point-light", "0,1,0,", p + "'0,1,0,' (CANDELA '' is not a number)"},
-        {"--point-light", "0,1,0:1,x,1", p + "'0,1,0:1,x,1' (colour component 'x' is not a number)"},
+        {"--point-light", "0,1,0:1,x,1",
+         p + "'0,1,0:1,x,1' (colour component 'x' is not a number)"},
         {"--spot-light", "0,1,0,0,nan,0", s + "'0,1,0,0,nan,0' (TX,TY,TZ 'nan' is not a number)"},
-        {"--spot-light", "0,1,0,0,0,0,5,inf,a,20", s + "'0,1,0,0,0,0,5,inf,a,20' (INNER 'a' is not a number)"},
+        {"--spot-light", "0,1,0,0,0,0,5,inf,a,20",
+         s + "'0,1,0,0,0,0,5,inf,a,20' (INNER 'a' is not a number)"},
         // values out of range
-        {"--point-light", "0,1,0,-5", "--point-light 0,1,0,-5: intensity -5 must not be negative (candela)"},
-        {"--spot-light", "0,1,0,0,0,0,-1", "--spot-light 0,1,0,0,0,0,-1: intensity -1 must not be negative (candela)"},
-        {"--point-light", "0,1,0,5,0", "--point-light 0,1,0,5,0: range 0 must be positive (metres), or inf for unlimited"},
-        {"--point-light", "0,1,0,5,-2", "--point-light 0,1,0,5,-2: range -2 must be positive (metres), or inf for unlimited"},
-        {"--spot-light", "0,1,0,0,0,0,5,0", "--spot-light 0,1,0,0,0,0,5,0: range 0 must be positive (metres), or inf for unlimited"},
-        {"--point-light", "0,1,0:1,-1,1", "--point-light 0,1,0:1,-1,1: colour component -1 must not be negative"},
-        {"--spot-light", "0,1,0,0,0,0,5,inf,30,30", "--spot-light 0,1,0,0,0,0,5,inf,30,30: inner cone angle 30 must be less than the outer 30 (degrees)"},
-        {"--spot-light", "0,1,0,0,0,0,5,inf,40,20", "--spot-light 0,1,0,0,0,0,5,inf,40,20: inner cone angle 40 must be less than the outer 20 (degrees)"},
-        {"--spot-light", "0,1,0,0,0,0,5,inf,10,95", "--spot-light 0,1,0,0,0,0,5,inf,10,95: outer cone angle 95 must be at most 90 degrees"},
-        {"--spot-light", "0,1,0,0,0,0,5,inf,-5,20", "--spot-light 0,1,0,0,0,0,5,inf,-5,20: inner cone angle -5 must not be negative (degrees)"},
-        {"--spot-light", "1,2,3,1,2,3", "--spot-light 1,2,3,1,2,3: the target must differ from the position (it gives the spot's direction)"},
+        {"--point-light", "0,1,0,-5",
+         "--point-light 0,1,0,-5: intensity -5 must not be negative (candela)"},
+        {"--spot-light", "0,1,0,0,0,0,-1",
+         "--spot-light 0,1,0,0,0,0,-1: intensity -1 must not be negative (candela)"},
+        {"--point-light", "0,1,0,5,0",
+         "--point-light 0,1,0,5,0: range 0 must be positive (metres), or inf for unlimited"},
+        {"--point-light", "0,1,0,5,-2",
+         "--point-light 0,1,0,5,-2: range -2 must be positive (metres), or inf for unlimited"},
+        {"--spot-light", "0,1,0,0,0,0,5,0",
+         "--spot-light 0,1,0,0,0,0,5,0: range 0 must be positive (metres), or inf for unlimited"},
+        {"--point-light", "0,1,0:1,-1,1",
+         "--point-light 0,1,0:1,-1,1: colour component -1 must not be negative"},
+        {"--spot-light", "0,1,0,0,0,0,5,inf,30,30",
+         "--spot-light 0,1,0,0,0,0,5,inf,30,30: inner cone angle 30 must be less than the outer 30 "
+         "(degrees)"},
+        {"--spot-light", "0,1,0,0,0,0,5,inf,40,20",
+         "--spot-light 0,1,0,0,0,0,5,inf,40,20: inner cone angle 40 must be less than the outer 20 "
+         "(degrees)"},
+        {"--spot-light", "0,1,0,0,0,0,5,inf,10,95",
+         "--spot-light 0,1,0,0,0,0,5,inf,10,95: outer cone angle 95 must be at most 90 degrees"},
+        {"--spot-light", "0,1,0,0,0,0,5,inf,-5,20",
+         "--spot-light 0,1,0,0,0,0,5,inf,-5,20: inner cone angle -5 must not be negative "
+         "(degrees)"},
+        {"--spot-light", "1,2,3,1,2,3",
+         "--spot-light 1,2,3,1,2,3: the target must differ from the position (it gives the spot's "
+         "direction)"},
     };
     for (const auto& c : cases) {
         for (const char* command : {"render", "view"}) {
@@ -141,7 +163,7 @@ TEST_CASE("--shadow-cascades: every directional light's cascade count, 1..4; bad
         setup_of({"--shadow-cascades", "3", "--light", "30,40,3", "--spot-light", "0,3,0,0,0,0"}));
     REQUIRE(s.lights.size() == 2);
     CHECK(s.lights[0].shadow_cascades == 3);
-    CHECK(load_scene(setup_of({})).lights.front().shadow_cascades == 1); // the default: one map
+    CHECK(load_scene(setup_of({})).lights.front().shadow_cascades == 1);  // the default: one map
     CHECK(load_scene(setup_of({"--shadow-cascades", "4"})).lights.front().shadow_cascades == 4);
     for (const char* bad : {"0", "5", "-1", "two", "2.5", ""}) {
         const auto r = test::run_facet({"render", "--shadow-cascades", bad});

@@ -23,8 +23,9 @@ fs::path render(const fs::path& scene, const fs::path& out) {
     // radii) and the lights alone. With today's defaults the formats differ by up to 28/255 on
     // 2 pixels (measured, the lights alone; the cause was not traced: the framing follows each
     // file's instance boxes) and 10/255 on 1 pixel with the neutral environment too.
-    const auto r = test::run_facet({"render", "--scene", scene.string(), "--size", "96x96", "--orbit",
-                                    "0,10,2.8745", "--env", "none", "--out", out.string()});
+    const auto r =
+        test::run_facet({"render", "--scene", scene.string(), "--size", "96x96", "--orbit",
+                         "0,10,2.8745", "--env", "none", "--out", out.string()});
     INFO(r.err);
     REQUIRE(r.code == 0);
     return out;
@@ -56,11 +57,12 @@ TEST_CASE("DamagedHelmet renders alike from glTF, OBJ + loose maps, and FBX") {
         CHECK_MESSAGE(same.code == 0, same.out << same.err);
     }
     // The comparison can fail: with the albedo map replaced by the normal map, it does.
-    const auto swapped = test::run_facet({"render", "--scene", obj.string(), "--size", "96x96", "--orbit",
-                                          "0,10,2.8745", "--env", "none", "--map",
-                                          "albedo=" + (obj.parent_path() / "normal.png").string(), "--out",
-                                          (dir / "swapped.png").string()});
+    const auto swapped = test::run_facet({"render", "--scene", obj.string(), "--size", "96x96",
+                                          "--orbit", "0,10,2.8745", "--env", "none", "--map",
+                                          "albedo=" + (obj.parent_path() / "normal.png").string(),
+                                          "--out", (dir / "swapped.png").string()});
     REQUIRE(swapped.code == 0);
-    const auto differs = test::run_facet({"compare", a.string(), (dir / "swapped.png").string(), "--tolerance", "8"});
+    const auto differs = test::run_facet(
+        {"compare", a.string(), (dir / "swapped.png").string(), "--tolerance", "8"});
     CHECK(differs.code == 1);
 }

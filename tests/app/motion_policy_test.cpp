@@ -35,7 +35,7 @@ TEST_CASE("motion policy: moving lowers the resolution to the target, resting re
     MotionPolicy p;
     p.target_ms = 66.0;
     MotionGovernor g(p);
-    CHECK_FALSE(g.update(at(0.0f), 0.0, 0.0).reduced);  // first frame: nothing measured yet
+    CHECK_FALSE(g.update(at(0.0f), 0.0, 0.0).reduced);     // first frame: nothing measured yet
     CHECK_FALSE(g.update(at(0.0f), 1.0, 1000.0).reduced);  // full frames of 1 s, still camera
     // The camera moves: 1000 ms × 0.25² = 62.5 ms is the first step under 66 ms.
     MotionState s = g.update(at(1.0f), 2.0, 1000.0);
@@ -68,7 +68,8 @@ TEST_CASE("motion policy: never below min_scale, never for cheap frames, never w
     g.update(at(0.0f), 0.1, 5000.0);
     MotionState s = g.update(at(1.0f), 0.2, 5000.0);
     CHECK(s.scale == 0.25f);  // 5000 × 0.25² is still far over 10 ms: the floor holds
-    for (int i = 0; i < 5; ++i) s = g.update(at(2.0f + float(i)), 0.3 + 0.1 * i, 900.0);
+    for (int i = 0; i < 5; ++i)
+        s = g.update(at(2.0f + float(i)), 0.3 + 0.1 * i, 900.0);
     CHECK(s.scale == 0.25f);
 
     MotionGovernor cheap;  // a 30 ms full frame is under the 66 ms target already
@@ -97,7 +98,8 @@ TEST_CASE("Host: a reduced motion state renders fewer pixels without the listed 
     REQUIRE(host.set_motion_state({true, 0.5f}, {"shadow"}));
     CHECK(host.render_screen() == graph::Extent{24, 16});
     CHECK(host.plan().find_pass("forward") >= 0);
-    for (const auto& p : host.plan().passes) CHECK(p.name.rfind("shadow", 0) != 0);
+    for (const auto& p : host.plan().passes)
+        CHECK(p.name.rfind("shadow", 0) != 0);
     CHECK(host.plan().passes.size() < full_passes);
     host.render_frame();
     const Image moving = host.output_image();

@@ -37,7 +37,8 @@ std::string error_of(const std::function<void()>& f) {
 
 TEST_CASE("parse_args: values, switches, repeats, = syntax and positionals") {
     const auto spec = demo_spec();
-    auto a = parse_args(spec, {"in.json", "--size", "64x48", "--set=a.b=1", "--set", "c.d=2", "--flip"});
+    auto a =
+        parse_args(spec, {"in.json", "--size", "64x48", "--set=a.b=1", "--set", "c.d=2", "--flip"});
     CHECK(a.positionals == std::vector<std::string>{"in.json"});
     CHECK(a.get("--size") == "64x48");
     CHECK(a.all("--set") == std::vector<std::string>{"a.b=1", "c.d=2"});
@@ -49,15 +50,23 @@ TEST_CASE("parse_args: values, switches, repeats, = syntax and positionals") {
 
 TEST_CASE("parse_args: every misuse is exit 2 with a message that names it") {
     const auto spec = demo_spec();
-    CHECK(error_of([&] { parse_args(spec, {"f", "--sise", "1x1"}); }) ==
-          "unknown option '--sise' (did you mean '--size'?); see 'facet demo --help'");
-    CHECK(error_of([&] { parse_args(spec, {"f", "--size"}); }) == "--size needs a value: --size WxH");
-    CHECK(error_of([&] { parse_args(spec, {"f", "--flip=yes"}); }) == "--flip takes no value (got 'yes')");
-    CHECK(error_of([&] { parse_args(spec, {"f", "--size", "1x1", "--size", "2x2"}); }) ==
-          "--size given more than once");
-    CHECK(error_of([&] { parse_args(spec, {}); }) == "missing FILE; usage: facet demo FILE [--size WxH]");
-    CHECK(error_of([&] { parse_args(spec, {"a", "b"}); }) ==
-          "unexpected argument 'b'; see 'facet demo --help'");
+    CHECK(error_of([&] {
+              parse_args(spec, {"f", "--sise", "1x1"});
+          }) == "unknown option '--sise' (did you mean '--size'?); see 'facet demo --help'");
+    CHECK(error_of([&] {
+              parse_args(spec, {"f", "--size"});
+          }) == "--size needs a value: --size WxH");
+    CHECK(error_of([&] {
+              parse_args(spec, {"f", "--flip=yes"});
+          }) == "--flip takes no value (got 'yes')");
+    CHECK(error_of([&] {
+              parse_args(spec, {"f", "--size", "1x1", "--size", "2x2"});
+          }) == "--size given more than once");
+    CHECK(error_of([&] { parse_args(spec, {}); }) ==
+          "missing FILE; usage: facet demo FILE [--size WxH]");
+    CHECK(error_of([&] {
+              parse_args(spec, {"a", "b"});
+          }) == "unexpected argument 'b'; see 'facet demo --help'");
     CHECK(error_of([&] { parse_args(spec, {"f", "-x"}); }).find("unknown option '-x'") == 0);
 }
 
@@ -76,7 +85,8 @@ TEST_CASE("parse_size accepts WxH within 1..16384 and refuses the rest clearly")
           "--size 0x720: width and height must each be between 1 and 16384 pixels");
     CHECK(error_of([] { parse_size("16385x10", "--size"); }) ==
           "--size 16385x10: width and height must each be between 1 and 16384 pixels");
-    for (const char* bad : {"0", "abc", "64x", "x48", "64x48x2", "6.5x4", "-1x4", "1e3x4", " 64x48"})
+    for (const char* bad :
+         {"0", "abc", "64x", "x48", "64x48x2", "6.5x4", "-1x4", "1e3x4", " 64x48"})
         CHECK_MESSAGE(error_of([&] { parse_size(bad, "--size"); }) ==
                           "--size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), got '" +
                               std::string(bad) + "'",
@@ -85,7 +95,8 @@ TEST_CASE("parse_size accepts WxH within 1..16384 and refuses the rest clearly")
 
 TEST_CASE("numbers, orbit and light values") {
     CHECK(parse_int("12", "--frames", 1, 100) == 12);
-    CHECK(error_of([] { parse_int("0", "--frames", 1, 100); }) == "--frames 0: must be between 1 and 100");
+    CHECK(error_of([] { parse_int("0", "--frames", 1, 100); }) ==
+          "--frames 0: must be between 1 and 100");
     CHECK(error_of([] { parse_int("2.5", "--frames", 1, 100); }) ==
           "--frames: expected a whole number, got '2.5'");
     CHECK(error_of([] { parse_float("nan", "--x"); }) == "--x: expected a number, got 'nan'");
@@ -95,9 +106,11 @@ TEST_CASE("numbers, orbit and light values") {
     CHECK(o.pitch_deg == -15.0f);
     CHECK_FALSE(o.distance_radii.has_value());
     CHECK(parse_orbit("0,0,3", "--orbit").distance_radii == 3.0f);
-    CHECK(error_of([] { parse_orbit("30", "--orbit"); }).find("got 1 number in '30'") != std::string::npos);
-    CHECK(error_of([] { parse_orbit("0,95", "--orbit"); }).find("pitch must lie strictly between") !=
+    CHECK(error_of([] { parse_orbit("30", "--orbit"); }).find("got 1 number in '30'") !=
           std::string::npos);
+    CHECK(error_of([] {
+              parse_orbit("0,95", "--orbit");
+          }).find("pitch must lie strictly between") != std::string::npos);
     CHECK(error_of([] { parse_orbit("0,0,-1", "--orbit"); }).find("distance must be positive") !=
           std::string::npos);
 
@@ -107,11 +120,13 @@ TEST_CASE("numbers, orbit and light values") {
     CHECK(l.lux == 3.0f);
     CHECK(l.color == glm::vec3(1.0f, 0.5f, 0.25f));
     CHECK(parse_light("0,30,2", "--light").color == glm::vec3(1.0f));
-    CHECK(error_of([] { parse_light("0,30,2,1", "--light"); }).find("AZIMUTH,ELEVATION,LUX,R,G,B") !=
-          std::string::npos);
+    CHECK(error_of([] {
+              parse_light("0,30,2,1", "--light");
+          }).find("AZIMUTH,ELEVATION,LUX,R,G,B") != std::string::npos);
     CHECK(error_of([] { parse_light("0,30,-2", "--light"); }).find("must not be negative") !=
           std::string::npos);
-    CHECK(error_of([] { parse_light("0,x,2", "--light"); }).find("'x' is not a number") != std::string::npos);
+    CHECK(error_of([] { parse_light("0,x,2", "--light"); }).find("'x' is not a number") !=
+          std::string::npos);
 }
 
 TEST_CASE("scene options: --map slots, --camera with --orbit, colour spaces") {
@@ -119,19 +134,24 @@ TEST_CASE("scene options: --map slots, --camera with --orbit, colour spaces") {
     s.name = "t";
     s.synopsis = {"t"};
     add_scene_options(s.options);
-    auto setup = scene_setup_from(parse_args(s, {"--map", "albedo=a.png", "--map", "ao=b.png", "--flip-v"}));
+    auto setup =
+        scene_setup_from(parse_args(s, {"--map", "albedo=a.png", "--map", "ao=b.png", "--flip-v"}));
     REQUIRE(setup.maps.size() == 2);
     CHECK(setup.maps[1].slot == "ao");
     CHECK(setup.maps[1].path == "b.png");
     CHECK(setup.flip_v);
-    CHECK(error_of([&] { scene_setup_from(parse_args(s, {"--map", "albdo=a.png"})); })
-              .find("--map albdo=a.png: unknown map slot 'albdo' (did you mean 'albedo'?)") == 0);
-    CHECK(error_of([&] { scene_setup_from(parse_args(s, {"--map", "albedo"})); }) ==
-          "--map: expected SLOT=PATH (e.g. --map albedo=wood.png), got 'albedo'");
-    CHECK(error_of([&] { scene_setup_from(parse_args(s, {"--camera", "0", "--orbit", "0,0"})); }) ==
-          "--camera and --orbit both choose the camera: give one of them");
-    CHECK(error_of([&] { scene_setup_from(parse_args(s, {"--color-space", "albedo=gamma"})); }) ==
-          "--color-space albedo=gamma: expected auto, linear or srgb, got 'gamma'");
+    CHECK(error_of([&] {
+              scene_setup_from(parse_args(s, {"--map", "albdo=a.png"}));
+          }).find("--map albdo=a.png: unknown map slot 'albdo' (did you mean 'albedo'?)") == 0);
+    CHECK(error_of([&] {
+              scene_setup_from(parse_args(s, {"--map", "albedo"}));
+          }) == "--map: expected SLOT=PATH (e.g. --map albedo=wood.png), got 'albedo'");
+    CHECK(error_of([&] {
+              scene_setup_from(parse_args(s, {"--camera", "0", "--orbit", "0,0"}));
+          }) == "--camera and --orbit both choose the camera: give one of them");
+    CHECK(error_of([&] {
+              scene_setup_from(parse_args(s, {"--color-space", "albedo=gamma"}));
+          }) == "--color-space albedo=gamma: expected auto, linear or srgb, got 'gamma'");
     CHECK(scene_setup_from(parse_args(s, {"--color-space", "normal=srgb"})).color_spaces ==
           std::vector<std::string>{"normal=srgb"});
 }

@@ -40,7 +40,7 @@ std::string message_of(const std::function<void()>& f) {
     return "(no error)";
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("the --out rule: one model a file, several a folder or a pattern") {
     using app::BatchEntry;
@@ -137,7 +137,7 @@ TEST_CASE("a batch writes the same images as separate renders, one line per file
                                                         {"single/red.png", "batch/3_red.png"}};
     for (const auto& [a, c] : same) {
         INFO(a << " vs " << c);
-        CHECK(test::read_text(dir / a) == test::read_text(dir / c)); // byte for byte
+        CHECK(test::read_text(dir / a) == test::read_text(dir / c));  // byte for byte
     }
     // The triangles really differ (the check above is not comparing two blank frames).
     const Image red = load_image(dir / "batch" / "1_red.png", 3),

@@ -86,7 +86,7 @@ TEST_CASE("bad --set and --disable: exit 2 with the compiler's message") {
     };
     const std::vector<Case> cases = {
         {"nosuchpass.exposure=1", {"E031", "nosuchpass"}},
-        {"tonemap.exposre=1", {"exposre", "exposure"}},      // unknown param, did you mean
+        {"tonemap.exposre=1", {"exposre", "exposure"}},       // unknown param, did you mean
         {"tonemap.exposure=bright", {"exposure", "bright"}},  // wrong type
         {"tonemap.exposure=-5", {"exposure", "-5"}},          // out of range
         {"tonemap.operator=sepia", {"operator", "sepia"}},    // not an enum choice
@@ -98,7 +98,8 @@ TEST_CASE("bad --set and --disable: exit 2 with the compiler's message") {
         CHECK_MESSAGE(r.code == 2, c.set << "\n" << r.err);
         CHECK(r.out.empty());
         CHECK(r.err.find("facet render: cannot use pipeline") == 0);
-        for (const auto& e : c.expect) CHECK_MESSAGE(r.err.find(e) != std::string::npos, c.set << ": " << r.err);
+        for (const auto& e : c.expect)
+            CHECK_MESSAGE(r.err.find(e) != std::string::npos, c.set << ": " << r.err);
     }
     auto d = run_facet({"render", "--size", "8x8", "--disable", "shadw"});
     CHECK(d.code == 2);
@@ -108,14 +109,16 @@ TEST_CASE("bad --set and --disable: exit 2 with the compiler's message") {
 
 TEST_CASE("a pipeline with several errors: exit 2 and every diagnostic on stderr") {
     const auto dir = test::temp_dir("app-badpipe");
-    auto j = nlohmann::json::parse(test::read_text(test::source_root() / "pipelines" / "forward.json"));
-    j["passes"][0]["type"] = "ShadowDeph";        // unknown type
+    auto j =
+        nlohmann::json::parse(test::read_text(test::source_root() / "pipelines" / "forward.json"));
+    j["passes"][0]["type"] = "ShadowDeph";            // unknown type
     j["passes"][1]["name"] = j["passes"][2]["name"];  // duplicate name
     const auto file = dir / "bad.json";
     test::write_text(file, j.dump(2));
     for (const char* command : {"render", "graph"}) {
-        auto r = command == std::string("render") ? run_facet({"render", "--pipeline", file.string()})
-                                                  : run_facet({"graph", file.string()});
+        auto r = command == std::string("render")
+                     ? run_facet({"render", "--pipeline", file.string()})
+                     : run_facet({"graph", file.string()});
         CHECK(r.code == 2);
         CHECK(r.err.find("pipeline '" + file.string() + "' does not compile") != std::string::npos);
         CHECK(r.err.find("E010") != std::string::npos);
@@ -133,8 +136,9 @@ TEST_CASE("--stats writes the timing report; --dump writes the attachments and a
     test::GlErrorGuard guard;
     const auto dir = test::temp_dir("app-stats");
     test::use_test_context();
-    auto r = run_facet({"render", "--size", "32x24", "--frames", "3", "--out", (dir / "f.png").string(),
-                        "--stats", (dir / "stats.json").string(), "--dump", (dir / "dump").string()});
+    auto r =
+        run_facet({"render", "--size", "32x24", "--frames", "3", "--out", (dir / "f.png").string(),
+                   "--stats", (dir / "stats.json").string(), "--dump", (dir / "dump").string()});
     REQUIRE_MESSAGE(r.code == 0, r.err);
     CHECK(r.out.find("wrote " + (dir / "stats.json").string()) != std::string::npos);
     auto stats = nlohmann::json::parse(test::read_text(dir / "stats.json"));
@@ -152,7 +156,8 @@ TEST_CASE("--stats writes the timing report; --dump writes the attachments and a
     }
     CHECK(files >= 4);
 
-    auto unknown = run_facet({"render", "--size", "8x8", "--dump", (dir / "d2").string(), "--dump-pass", "tonemapp"});
+    auto unknown = run_facet(
+        {"render", "--size", "8x8", "--dump", (dir / "d2").string(), "--dump-pass", "tonemapp"});
     CHECK(unknown.code == 2);
     CHECK(unknown.err.find("did you mean 'tonemap'") != std::string::npos);
 }

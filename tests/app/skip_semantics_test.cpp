@@ -27,7 +27,8 @@ Run run_shell(const std::string& command) {
     FILE* pipe = popen((command + " 2>&1").c_str(), "r");
     REQUIRE(pipe != nullptr);
     std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), int(buf.size()), pipe)) r.out += buf.data();
+    while (std::fgets(buf.data(), int(buf.size()), pipe))
+        r.out += buf.data();
     const int status = pclose(pipe);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
@@ -42,7 +43,8 @@ std::string asset_test_command(const fs::path& assets, bool require) {
 
 }  // namespace
 
-TEST_CASE("a missing shared asset makes its test case skip (exit 77), or fail when assets are required") {
+TEST_CASE(
+    "a missing shared asset makes its test case skip (exit 77), or fail when assets are required") {
     const fs::path empty = facet::test::temp_dir("empty-assets");
     const fs::path binary = fs::path(FACET_TEST_BIN_DIR) / "test_core";
     REQUIRE_MESSAGE(fs::exists(binary), binary.string() << " is not built");
@@ -50,12 +52,15 @@ TEST_CASE("a missing shared asset makes its test case skip (exit 77), or fail wh
     const Run skipped = run_shell(asset_test_command(empty, false));
     INFO(skipped.out);
     CHECK(skipped.code == 77);
-    CHECK(skipped.out.find("SKIPPED: shared asset 'damaged_helmet/glTF/DamagedHelmet.gltf' not found") !=
+    CHECK(skipped.out.find(
+              "SKIPPED: shared asset 'damaged_helmet/glTF/DamagedHelmet.gltf' not found") !=
           std::string::npos);
     // Both forms of the helmet are looked for (the loop goes on past the first missing one).
-    CHECK(skipped.out.find("'damaged_helmet/glTF-Binary/DamagedHelmet.glb' not found") != std::string::npos);
+    CHECK(skipped.out.find("'damaged_helmet/glTF-Binary/DamagedHelmet.glb' not found") !=
+          std::string::npos);
     CHECK(skipped.out.find("1 test case(s) SKIPPED (not passed)") != std::string::npos);
-    CHECK(skipped.out.find("import DamagedHelmet (.gltf and .glb): full glTF PBR set") != std::string::npos);
+    CHECK(skipped.out.find("import DamagedHelmet (.gltf and .glb): full glTF PBR set") !=
+          std::string::npos);
 
     const Run required = run_shell(asset_test_command(empty, true));
     INFO(required.out);

@@ -21,7 +21,8 @@ const char* kShoe = "gltf_khronos_more/MaterialsVariantsShoe/MaterialsVariantsSh
 double mean_difference(const Image& a, const Image& b) {
     REQUIRE(a.u8.size() == b.u8.size());
     double sum = 0.0;
-    for (std::size_t i = 0; i < a.u8.size(); ++i) sum += std::abs(int(a.u8[i]) - int(b.u8[i]));
+    for (std::size_t i = 0; i < a.u8.size(); ++i)
+        sum += std::abs(int(a.u8[i]) - int(b.u8[i]));
     return sum / double(a.u8.size());
 }
 
@@ -33,9 +34,17 @@ TEST_CASE("facet render --variant: each variant draws its own materials, unknown
     test::use_test_context();
     const fs::path dir = test::temp_dir("variant_cli");
     auto render = [&](const std::string& variant) {
-        std::vector<std::string> args = {"render", "--scene", p.string(), "--size", "64x64",
-                                         "--set", "forward.ambient=0.3", "--out", (dir / (variant + ".png")).string()};
-        if (!variant.empty() && variant != "default") args.insert(args.end(), {"--variant", variant});
+        std::vector<std::string> args = {"render",
+                                         "--scene",
+                                         p.string(),
+                                         "--size",
+                                         "64x64",
+                                         "--set",
+                                         "forward.ambient=0.3",
+                                         "--out",
+                                         (dir / (variant + ".png")).string()};
+        if (!variant.empty() && variant != "default")
+            args.insert(args.end(), {"--variant", variant});
         const auto r = test::run_facet(args);
         INFO(r.err);
         REQUIRE(r.code == 0);
@@ -48,16 +57,18 @@ TEST_CASE("facet render --variant: each variant draws its own materials, unknown
     // The others recolour the shoe (a clear change over the whole frame, shoe ~ a third of it).
     const double db = mean_difference(midnight, beach), ds = mean_difference(midnight, street),
                  dbs = mean_difference(beach, street);
-    MESSAGE("mean |difference| midnight-beach " << db << ", midnight-street " << ds << ", beach-street " << dbs);
+    MESSAGE("mean |difference| midnight-beach " << db << ", midnight-street " << ds
+                                                << ", beach-street " << dbs);
     CHECK(db > 2.0);
     CHECK(ds > 2.0);
     CHECK(dbs > 2.0);
 
-    const auto bad = test::run_facet({"render", "--scene", p.string(), "--size", "32x32", "--variant", "night",
-                                      "--out", (dir / "bad.png").string()});
+    const auto bad = test::run_facet({"render", "--scene", p.string(), "--size", "32x32",
+                                      "--variant", "night", "--out", (dir / "bad.png").string()});
     CHECK(bad.code == 2);
     CHECK(bad.err.find("--variant night: " + p.string() +
-                       " has no variant 'night'; its variants: midnight, beach, street") != std::string::npos);
+                       " has no variant 'night'; its variants: midnight, beach, street") !=
+          std::string::npos);
     CHECK(!fs::exists(dir / "bad.png"));
 }
 
@@ -75,9 +86,9 @@ TEST_CASE("facet info lists the material variants (text and JSON); a file withou
 
     test::use_test_context();
     const fs::path dir = test::temp_dir("variant_cli_none");
-    const auto none = test::run_facet({"render", "--size", "32x32", "--variant", "beach", "--out",
-                                       (dir / "none.png").string()});
+    const auto none = test::run_facet(
+        {"render", "--size", "32x32", "--variant", "beach", "--out", (dir / "none.png").string()});
     CHECK(none.code == 2);
-    CHECK(none.err.find("--variant beach: the built-in scene has no material variants (KHR_materials_variants)") !=
-          std::string::npos);
+    CHECK(none.err.find("--variant beach: the built-in scene has no material variants "
+                        "(KHR_materials_variants)") != std::string::npos);
 }

@@ -26,7 +26,8 @@ TEST_CASE("headless context is GL 4.5 core and clears a texture to exact values"
     float pixels[16 * 4];
     glGetTextureImage(tex.id(), 0, GL_RGBA, GL_FLOAT, sizeof(pixels), pixels);
     for (int i = 0; i < 16; ++i)
-        for (int c = 0; c < 4; ++c) CHECK(pixels[i * 4 + c] == value[c]);
+        for (int c = 0; c < 4; ++c)
+            CHECK(pixels[i * 4 + c] == value[c]);
 }
 
 TEST_CASE("a GL error is counted and tagged with the debug group") {

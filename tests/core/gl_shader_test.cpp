@@ -41,7 +41,7 @@ struct RootOverride {
     }
 };
 
-} // namespace
+}  // namespace
 
 TEST_CASE("preprocess: includes are expanded once per #pragma once, defines follow #version") {
     const fs::path root = test::temp_dir("shader-pre");
@@ -110,7 +110,7 @@ TEST_CASE("an error in the top file after an include and defines still names the
     } catch (const gl::ShaderError& e) {
         CHECK(std::string(e.what()).find("shaders/f.frag:5") != std::string::npos);
     }
-    CHECK(read.size() == 3); // v.vert, f.frag, inc.glsl
+    CHECK(read.size() == 3);  // v.vert, f.frag, inc.glsl
 }
 
 TEST_CASE("a program builds from absolute paths, defines reach the code, and it is labelled") {

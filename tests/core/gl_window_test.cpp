@@ -23,7 +23,7 @@ struct EnvUnset {
         if (had) setenv(name.c_str(), saved.c_str(), 1);
     }
 };
-} // namespace
+}  // namespace
 
 TEST_CASE("WindowContext without a display throws a ContextError suggesting `facet render`") {
     EnvUnset display("DISPLAY"), wayland("WAYLAND_DISPLAY");
@@ -38,6 +38,6 @@ TEST_CASE("WindowContext without a display throws a ContextError suggesting `fac
         const std::string what = e.what();
         CHECK(what.find("facet render") != std::string::npos);
         CHECK(what.find("display") != std::string::npos);
-        CHECK(what.find('\n') == std::string::npos); // one line for the user
+        CHECK(what.find('\n') == std::string::npos);  // one line for the user
     }
 }

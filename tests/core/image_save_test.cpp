@@ -24,7 +24,7 @@ Image float_image(int w, int h, int c) {
         img.f32[i] = float(i) * 0.37f - 3.0f;
     return img;
 }
-} // namespace
+}  // namespace
 
 TEST_CASE("EXR round trip is exact for 1 to 4 channels") {
     const fs::path dir = test::temp_dir("image-exr");
@@ -99,7 +99,7 @@ TEST_CASE("save_png writes 8-bit data exactly and quantizes floats with clamping
 
 TEST_CASE("save_png16 writes a 16-bit grayscale PNG that stb reads back exactly") {
     const fs::path p = test::temp_dir("image-png16") / "g.png";
-    const int w = 300, h = 250; // > 64 KiB of pixel data: several stored deflate blocks
+    const int w = 300, h = 250;  // > 64 KiB of pixel data: several stored deflate blocks
     std::vector<std::uint16_t> gray(std::size_t(w * h));
     for (std::size_t i = 0; i < gray.size(); ++i)
         gray[i] = std::uint16_t((i * 2654435761u) >> 16);

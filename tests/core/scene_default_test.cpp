@@ -71,7 +71,7 @@ TEST_CASE("default scene: both lights cast their sphere shadows onto the ground,
     }
     // The two shadows of one sphere do not coincide (they fall to different sides).
     CHECK(glm::length(hits[0] - hits[1]) > 0.3f);
-    CHECK(s.lights[0].intensity == 3.0f); // set, not computed
+    CHECK(s.lights[0].intensity == 3.0f);  // set, not computed
     CHECK(s.lights[1].intensity == 1.0f);
     CHECK(s.lights[0].name == "key");
     CHECK(s.lights[1].name == "fill");
@@ -125,13 +125,15 @@ TEST_CASE("orbit_camera frames the bounds and fits near/far to them") {
     down.target = {0, 0, 0};
     const glm::mat4 v = down.view();
     for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) CHECK(std::isfinite(v[i][j]));
+        for (int j = 0; j < 4; ++j)
+            CHECK(std::isfinite(v[i][j]));
 }
 
 TEST_CASE("generated tangents match the sphere's analytic frame") {
     MeshData analytic = make_uv_sphere(1.0f, 32, 16);
     MeshData gen = analytic;
-    for (auto& v : gen.vertices) v.tangent = glm::vec4(0);
+    for (auto& v : gen.vertices)
+        v.tangent = glm::vec4(0);
     const std::size_t fallbacks = generate_tangents(gen);
     CHECK(fallbacks == 2);  // the two pole vertices no triangle uses (first column of each pole)
     REQUIRE(gen.vertices.size() == analytic.vertices.size());  // no handedness splits
@@ -140,7 +142,8 @@ TEST_CASE("generated tangents match the sphere's analytic frame") {
         const float y = analytic.vertices[i].position.y;
         if (std::abs(y) > 0.95f) continue;  // poles: the analytic frame is singular-ish
         CHECK(gen.vertices[i].tangent.w == analytic.vertices[i].tangent.w);
-        CHECK(glm::dot(glm::vec3(gen.vertices[i].tangent), glm::vec3(analytic.vertices[i].tangent)) > 0.98f);
+        CHECK(glm::dot(glm::vec3(gen.vertices[i].tangent),
+                       glm::vec3(analytic.vertices[i].tangent)) > 0.98f);
         ++checked;
     }
     CHECK(checked > 300);
@@ -181,8 +184,10 @@ TEST_CASE("tangents: mirrored uvs get opposite handedness, shared vertices are s
     CHECK_REL(right.tangent.x, -1.0, 1e-6);
     for (std::size_t f = 0; f < 4; ++f) {
         const float w = m.vertices[m.indices[3 * f]].tangent.w;
-        for (int c = 1; c < 3; ++c) CHECK(m.vertices[m.indices[3 * f + std::size_t(c)]].tangent.w == w);
-        const glm::vec3 b = w * glm::cross(m.vertices[m.indices[3 * f]].normal, glm::vec3(m.vertices[m.indices[3 * f]].tangent));
+        for (int c = 1; c < 3; ++c)
+            CHECK(m.vertices[m.indices[3 * f + std::size_t(c)]].tangent.w == w);
+        const glm::vec3 b = w * glm::cross(m.vertices[m.indices[3 * f]].normal,
+                                           glm::vec3(m.vertices[m.indices[3 * f]].tangent));
         CHECK_REL(b.y, 1.0, 1e-6);
     }
 }

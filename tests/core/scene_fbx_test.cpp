@@ -1,7 +1,8 @@
 // FBX import. No FBX file ships with the shared assets, so the test makes one: Assimp's own FBX
-// exporter writes helmet_obj (the OBJ + loose maps layout) as an ASCII .fbx (its binary writer makes files its own reader rejects: "block offset is out of range") next to links to
-// the maps, and Facet imports that through Assimp's FBX reader. The FBX path must give the same
-// geometry and the same six maps in the same slots and colour spaces as the OBJ.
+// exporter writes helmet_obj (the OBJ + loose maps layout) as an ASCII .fbx (its binary writer
+// makes files its own reader rejects: "block offset is out of range") next to links to the maps,
+// and Facet imports that through Assimp's FBX reader. The FBX path must give the same geometry and
+// the same six maps in the same slots and colour spaces as the OBJ.
 #include <doctest/doctest.h>
 
 #include <assimp/Exporter.hpp>
@@ -62,8 +63,10 @@ TEST_CASE("import FBX: helmet_obj written as ASCII FBX keeps its geometry and al
     REQUIRE(!s.meshes.empty());
     REQUIRE(!from_obj.meshes.empty());
     double uv_sum_fbx = 0.0, uv_sum_obj = 0.0;
-    for (const auto& v : s.meshes[0].vertices) uv_sum_fbx += double(v.uv0.x) + v.uv0.y;
-    for (const auto& v : from_obj.meshes[0].vertices) uv_sum_obj += double(v.uv0.x) + v.uv0.y;
+    for (const auto& v : s.meshes[0].vertices)
+        uv_sum_fbx += double(v.uv0.x) + v.uv0.y;
+    for (const auto& v : from_obj.meshes[0].vertices)
+        uv_sum_obj += double(v.uv0.x) + v.uv0.y;
     // The mean of u + v over the vertices (~1): the same uvs give the same mean up to float
     // rounding. 1e-5 absolute (was epsilon(1e-2), ±0.02: a shift of 1 % of the texture).
     CHECK_ABS(uv_sum_fbx / double(s.meshes[0].vertices.size()),

@@ -22,7 +22,8 @@ Scene box_scene(glm::vec3 size, const std::vector<glm::mat4>& transforms = {glm:
     m.local_bounds.extend(-size * 0.5f);
     m.local_bounds.extend(size * 0.5f);
     s.meshes.push_back(m);
-    for (const auto& t : transforms) s.instances.push_back({0, t, ""});
+    for (const auto& t : transforms)
+        s.instances.push_back({0, t, ""});
     s.update_bounds();
     return s;
 }
@@ -123,9 +124,10 @@ TEST_CASE("framing: instance boxes, not the scene's box; a lopsided model is re-
     // An L: a long bar with a tall post at one end. Aimed at the box centre the post's side
     // would hit the margin while the other side stays empty; re-aimed, both sides reach
     // about the same distance from the centre.
-    const Scene ell = box_scene({1, 1, 1}, {glm::scale(glm::mat4(1.0f), glm::vec3(6, 0.5f, 0.5f)),
-                                            glm::translate(glm::mat4(1.0f), glm::vec3(3, 2.5f, 0)) *
-                                                glm::scale(glm::mat4(1.0f), glm::vec3(0.5f, 5, 0.5f))});
+    const Scene ell =
+        box_scene({1, 1, 1}, {glm::scale(glm::mat4(1.0f), glm::vec3(6, 0.5f, 0.5f)),
+                              glm::translate(glm::mat4(1.0f), glm::vec3(3, 2.5f, 0)) *
+                                  glm::scale(glm::mat4(1.0f), glm::vec3(0.5f, 5, 0.5f))});
     check_fit(ell, 1.0f);
     const Camera cam = framing_camera(ell, 1.0f);
     const glm::mat4 vp = cam.projection(1.0f) * cam.view();

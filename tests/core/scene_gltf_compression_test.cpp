@@ -37,7 +37,8 @@ std::vector<std::uint8_t> draco_payload(int ids[3]) {
     const int pos = b.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
     const int nrm = b.AddAttribute(draco::GeometryAttribute::NORMAL, 3, draco::DT_FLOAT32);
     const int uv = b.AddAttribute(draco::GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32);
-    const float p[3][3] = {{0, 0, 0}, {2, 0, 0}, {0, 3, 0}}, n[3] = {0, 0, 1}, t[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+    const float p[3][3] = {{0, 0, 0}, {2, 0, 0}, {0, 3, 0}}, n[3] = {0, 0, 1},
+                t[3][2] = {{0, 0}, {1, 0}, {0, 1}};
     b.SetAttributeValuesForFace(pos, draco::FaceIndex(0), p[0], p[1], p[2]);
     b.SetAttributeValuesForFace(nrm, draco::FaceIndex(0), n, n, n);
     b.SetAttributeValuesForFace(uv, draco::FaceIndex(0), t[0], t[1], t[2]);
@@ -56,15 +57,20 @@ std::vector<std::uint8_t> draco_payload(int ids[3]) {
 test::GltfWriter draco_triangle(const std::vector<std::uint8_t>& payload, const int ids[3]) {
     test::GltfWriter w;
     const int view = w.view(payload);
-    const int p = w.accessor(-1, 5126, "VEC3", 3), n = w.accessor(-1, 5126, "VEC3", 3), t = w.accessor(-1, 5126, "VEC2", 3);
+    const int p = w.accessor(-1, 5126, "VEC3", 3), n = w.accessor(-1, 5126, "VEC3", 3),
+              t = w.accessor(-1, 5126, "VEC2", 3);
     const int idx = w.accessor(-1, 5123, "SCALAR", 3);
     w.doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
     w.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-    w.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", p}, {"NORMAL", n}, {"TEXCOORD_0", t}}},
-                                         {"indices", idx},
-                                         {"extensions", {{"KHR_draco_mesh_compression",
-                                                          {{"bufferView", view},
-                                                           {"attributes", {{"POSITION", ids[0]}, {"NORMAL", ids[1]}, {"TEXCOORD_0", ids[2]}}}}}}}}}}}};
+    w.doc["meshes"] = {
+        {{"primitives",
+          {{{"attributes", {{"POSITION", p}, {"NORMAL", n}, {"TEXCOORD_0", t}}},
+            {"indices", idx},
+            {"extensions",
+             {{"KHR_draco_mesh_compression",
+               {{"bufferView", view},
+                {"attributes",
+                 {{"POSITION", ids[0]}, {"NORMAL", ids[1]}, {"TEXCOORD_0", ids[2]}}}}}}}}}}}};
     w.doc["nodes"] = {{{"mesh", 0}}};
     return w;
 }
@@ -77,16 +83,23 @@ test::GltfWriter meshopt_triangle(std::vector<std::uint8_t> vertex_data) {
     const std::vector<std::uint16_t> idx = {0, 1, 2};
     if (vertex_data.empty()) {
         vertex_data.resize(meshopt_encodeVertexBufferBound(3, 12));
-        vertex_data.resize(meshopt_encodeVertexBuffer(vertex_data.data(), vertex_data.size(), pos.data(), 3, 12));
+        vertex_data.resize(
+            meshopt_encodeVertexBuffer(vertex_data.data(), vertex_data.size(), pos.data(), 3, 12));
     }
     std::vector<std::uint8_t> index_data(meshopt_encodeIndexBufferBound(3, 3));
-    index_data.resize(meshopt_encodeIndexBuffer(index_data.data(), index_data.size(), idx.data(), 3));
+    index_data.resize(
+        meshopt_encodeIndexBuffer(index_data.data(), index_data.size(), idx.data(), 3));
     const int pv = w.view(vertex_data), iv = w.view(index_data);
-    auto compress = [&](int v, std::size_t fallback_offset, std::size_t length, int stride, const char* mode) {
+    auto compress = [&](int v, std::size_t fallback_offset, std::size_t length, int stride,
+                        const char* mode) {
         json& view = w.doc["bufferViews"][std::size_t(v)];
         view["extensions"] = {{"EXT_meshopt_compression",
-                               {{"buffer", 0}, {"byteOffset", view["byteOffset"]}, {"byteLength", view["byteLength"]},
-                                {"byteStride", stride}, {"count", 3}, {"mode", mode}}}};
+                               {{"buffer", 0},
+                                {"byteOffset", view["byteOffset"]},
+                                {"byteLength", view["byteLength"]},
+                                {"byteStride", stride},
+                                {"count", 3},
+                                {"mode", mode}}}};
         view["buffer"] = 1;
         view["byteOffset"] = fallback_offset;
         view["byteLength"] = length;
@@ -102,9 +115,11 @@ test::GltfWriter meshopt_triangle(std::vector<std::uint8_t> vertex_data) {
     return w;
 }
 
-std::filesystem::path write_meshopt(test::GltfWriter& w, const std::filesystem::path& dir, const std::string& name) {
+std::filesystem::path write_meshopt(test::GltfWriter& w, const std::filesystem::path& dir,
+                                    const std::string& name) {
     json d = json::parse(w.text());
-    d["buffers"].push_back({{"byteLength", 44}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+    d["buffers"].push_back(
+        {{"byteLength", 44}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
     const auto p = dir / name;
     test::write_text(p, d.dump());
     return p;
@@ -123,24 +138,30 @@ TEST_CASE("KHR_draco_mesh_compression: decoded; a payload that does not decode n
     REQUIRE(m.indices.size() == 3);
     // Draco may reorder the points: each corner is found by its uv, which names it.
     for (const auto& v : m.vertices) {
-        const glm::vec3 expected = v.uv0 == glm::vec2(1, 0) ? glm::vec3(2, 0, 0) : v.uv0 == glm::vec2(0, 1) ? glm::vec3(0, 3, 0) : glm::vec3(0);
-        for (int k = 0; k < 3; ++k) CHECK_ABS(v.position[k], expected[k], 0);
+        const glm::vec3 expected = v.uv0 == glm::vec2(1, 0)   ? glm::vec3(2, 0, 0)
+                                   : v.uv0 == glm::vec2(0, 1) ? glm::vec3(0, 3, 0)
+                                                              : glm::vec3(0);
+        for (int k = 0; k < 3; ++k)
+            CHECK_ABS(v.position[k], expected[k], 0);
         CHECK(v.normal == glm::vec3(0, 0, 1));
     }
     CHECK(glm::cross(m.vertices[m.indices[1]].position - m.vertices[m.indices[0]].position,
-                     m.vertices[m.indices[2]].position - m.vertices[m.indices[0]].position).z > 0.0f);
+                     m.vertices[m.indices[2]].position - m.vertices[m.indices[0]].position)
+              .z > 0.0f);
     CHECK(s.warnings.empty());  // supported: nothing to say
 
     auto bad = draco_triangle(std::vector<std::uint8_t>(16, 0xAB), ids);
     std::string e = import_error(bad.write(dir, "bad.gltf"));
     CHECK(e == (dir / "bad.gltf").string() +
-                   ": /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: the KHR_draco_mesh_compression "
+                   ": /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: the "
+                   "KHR_draco_mesh_compression "
                    "payload is not a Draco triangle mesh");
     const int wrong[3] = {ids[0], 7, ids[2]};
     auto missing = draco_triangle(payload, wrong);
     e = import_error(missing.write(dir, "missing.gltf"));
     CHECK(e == (dir / "missing.gltf").string() +
-                   ": /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: attributes/NORMAL: the payload "
+                   ": /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: "
+                   "attributes/NORMAL: the payload "
                    "has no attribute 7");
 }
 
@@ -158,6 +179,7 @@ TEST_CASE("EXT_meshopt_compression: vertex and index views decoded; bad data nam
 
     auto bad = meshopt_triangle(std::vector<std::uint8_t>(16, 0xAB));
     const std::string e = import_error(write_meshopt(bad, dir, "bad.gltf"));
-    CHECK(e.find((dir / "bad.gltf").string() + ": /bufferViews/0/extensions/EXT_meshopt_compression: the ATTRIBUTES "
+    CHECK(e.find((dir / "bad.gltf").string() +
+                 ": /bufferViews/0/extensions/EXT_meshopt_compression: the ATTRIBUTES "
                  "data does not decode (libmeshoptimizer returned ") == 0);
 }

@@ -37,7 +37,8 @@ const Vertex& nearest(const MeshData& m, glm::vec3 p, float& dist) {
 }
 
 void check_vec(glm::vec3 a, glm::vec3 b, double tol) {
-    for (int k = 0; k < 3; ++k) CHECK_ABS(a[k], b[k], tol);
+    for (int k = 0; k < 3; ++k)
+        CHECK_ABS(a[k], b[k], tol);
 }
 
 const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
@@ -49,15 +50,19 @@ TEST_CASE("glTF morph targets: default weights applied, node weights override, f
     const int pos = w.floats(kTriangle, "VEC3", 3);
     const int nrm = w.floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3", 3);
     const int tan = w.floats({1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}, "VEC4", 4);
-    const int d0 = w.floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3", 3);   // lift every vertex
-    const int n0 = w.floats({1, 0, 0, 1, 0, 0, 1, 0, 0}, "VEC3", 3);   // tilt the normals
-    const int d1 = w.floats({0, 0, 0, 2, 0, 0, 0, 0, 0}, "VEC3", 3);   // stretch vertex 1
-    w.doc["meshes"] = {{{"weights", {0.5, 0.25}},
-                        {"primitives",
-                         {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TANGENT", tan}}},
-                           {"targets", {{{"POSITION", d0}, {"NORMAL", n0}}, {{"POSITION", d1}}}}}}}}};
+    const int d0 = w.floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3", 3);  // lift every vertex
+    const int n0 = w.floats({1, 0, 0, 1, 0, 0, 1, 0, 0}, "VEC3", 3);  // tilt the normals
+    const int d1 = w.floats({0, 0, 0, 2, 0, 0, 0, 0, 0}, "VEC3", 3);  // stretch vertex 1
+    w.doc["meshes"] = {
+        {{"weights", {0.5, 0.25}},
+         {"primitives",
+          {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TANGENT", tan}}},
+            {"targets", {{{"POSITION", d0}, {"NORMAL", n0}}, {{"POSITION", d1}}}}}}}}};
     w.doc["nodes"] = {{{"name", "mesh weights"}, {"mesh", 0}},
-                      {{"name", "node weights"}, {"mesh", 0}, {"weights", {0.0, 1.0}}, {"translation", {5, 0, 0}}}};
+                      {{"name", "node weights"},
+                       {"mesh", 0},
+                       {"weights", {0.0, 1.0}},
+                       {"translation", {5, 0, 0}}}};
     w.doc["scenes"] = {{{"nodes", {0, 1}}}};
     const auto path = w.write(test::temp_dir("gltf_morph"), "morph.gltf");
     const Scene s = import_scene(path);
@@ -92,7 +97,8 @@ TEST_CASE("glTF morph targets: default weights applied, node weights override, f
     CHECK(s.warnings.empty());
 }
 
-TEST_CASE("glTF skins: vertices under world(joint) * inverseBind, blended; the node's transform ignored") {
+TEST_CASE("glTF skins: vertices under world(joint) * inverseBind, blended; the node's transform "
+          "ignored") {
     test::GltfWriter w;
     const int pos = w.floats(kTriangle, "VEC3", 3);
     const int nrm = w.floats({1, 0, 0, 1, 0, 0, 1, 0, 0}, "VEC3", 3);
@@ -100,11 +106,14 @@ TEST_CASE("glTF skins: vertices under world(joint) * inverseBind, blended; the n
     const int jnt = w.accessor(w.view(joints), 5121, "VEC4", 3);
     const int wts = w.floats({1, 0, 0, 0, 1, 0, 0, 0, 0.5f, 0.5f, 0, 0}, "VEC4", 4);
     // Bind pose: joint 0 at (0, 1, 0), joint 1 at (1, 1, 0), neither rotated.
-    const int ibm = w.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1,    //
+    const int ibm = w.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  -1, 0, 1,   //
                               1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1},  //
                              "MAT4", 16);
     const float h = std::sqrt(0.5f);
-    w.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"JOINTS_0", jnt}, {"WEIGHTS_0", wts}}}}}}}};
+    w.doc["meshes"] = {
+        {{"primitives",
+          {{{"attributes",
+             {{"POSITION", pos}, {"NORMAL", nrm}, {"JOINTS_0", jnt}, {"WEIGHTS_0", wts}}}}}}}};
     // Rest pose: joint 1 turned 90 degrees about +Z around its bind position.
     w.doc["nodes"] = {{{"name", "skinned"}, {"mesh", 0}, {"skin", 0}, {"translation", {10, 0, 0}}},
                       {{"name", "j0"}, {"translation", {0, 1, 0}}, {"children", {2}}},
@@ -139,7 +148,11 @@ TEST_CASE("glTF skins: a joint that mirrors keeps the triangles facing out") {
     const int jnt = w.accessor(w.view(std::vector<std::uint8_t>(12, 0)), 5121, "VEC4", 3);
     const int wts = w.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4", 4);
     const int idx = w.indices({0, 1, 2});
-    w.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"JOINTS_0", jnt}, {"WEIGHTS_0", wts}}}, {"indices", idx}}}}}};
+    w.doc["meshes"] = {
+        {{"primitives",
+          {{{"attributes",
+             {{"POSITION", pos}, {"NORMAL", nrm}, {"JOINTS_0", jnt}, {"WEIGHTS_0", wts}}},
+            {"indices", idx}}}}}};
     w.doc["nodes"] = {{{"mesh", 0}, {"skin", 0}}, {{"name", "mirror"}, {"scale", {1, 1, -1}}}};
     w.doc["skins"] = {{{"joints", {1}}}};
     w.doc["scenes"] = {{{"nodes", {0, 1}}}};
@@ -162,11 +175,19 @@ TEST_CASE("shared models: the rest pose bounds match an independent decode") {
     };
     // From the python reference decode (struct; morph weights, skins, node transforms).
     const Case cases[] = {
-        {"gltf_khronos_more/MorphPrimitivesTest/MorphPrimitivesTest.gltf", {-0.5f, 0.0f, -0.5f}, {0.5f, 0.1f, 0.5f}},
-        {"gltf_khronos_more/RiggedSimple/RiggedSimple.gltf", {-1.0f, -4.575077f, -1.0f}, {1.0f, 4.575078f, 1.0f}},
+        {"gltf_khronos_more/MorphPrimitivesTest/MorphPrimitivesTest.gltf",
+         {-0.5f, 0.0f, -0.5f},
+         {0.5f, 0.1f, 0.5f}},
+        {"gltf_khronos_more/RiggedSimple/RiggedSimple.gltf",
+         {-1.0f, -4.575077f, -1.0f},
+         {1.0f, 4.575078f, 1.0f}},
         {"gltf_khronos_more/SimpleSkin/SimpleSkin.gltf", {-0.5f, 0.0f, 0.0f}, {0.5f, 2.0f, 0.0f}},
-        {"gltf_khronos_more/CesiumMan/CesiumMan.gltf", {-0.569137f, 0.0f, -0.131f}, {0.569137f, 1.50655f, 0.180954f}},
-        {"gltf_khronos_more/Fox/Fox.gltf", {-12.592719f, -0.121744f, -88.095006f}, {12.592717f, 78.907198f, 66.62486f}},
+        {"gltf_khronos_more/CesiumMan/CesiumMan.gltf",
+         {-0.569137f, 0.0f, -0.131f},
+         {0.569137f, 1.50655f, 0.180954f}},
+        {"gltf_khronos_more/Fox/Fox.gltf",
+         {-12.592719f, -0.121744f, -88.095006f},
+         {12.592717f, 78.907198f, 66.62486f}},
     };
     for (const auto& c : cases) {
         CAPTURE(c.rel);

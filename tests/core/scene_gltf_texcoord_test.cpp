@@ -20,7 +20,8 @@ TEST_CASE("texCoord sets beyond 1 are remapped into the two uv slots") {
     const int t0 = w.floats({0, 0, 0, 0, 0, 0}, "VEC2", 2);
     const int t1 = w.floats({1, 0, 1, 0, 1, 0}, "VEC2", 2);
     const int t2 = w.floats({2, 0, 2, 0, 2, 0}, "VEC2", 2);
-    const json attrs = {{"POSITION", p}, {"TEXCOORD_0", t0}, {"TEXCOORD_1", t1}, {"TEXCOORD_2", t2}};
+    const json attrs = {
+        {"POSITION", p}, {"TEXCOORD_0", t0}, {"TEXCOORD_1", t1}, {"TEXCOORD_2", t2}};
     w.doc["images"] = {{{"uri", test::kWhitePng}}};
     w.doc["textures"] = {{{"source", 0}}};
     w.doc["materials"] = {
@@ -28,8 +29,9 @@ TEST_CASE("texCoord sets beyond 1 are remapped into the two uv slots") {
          {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 2}}}}},
          {"normalTexture", {{"index", 0}}}},
         {{"name", "sets 0, 1 and 2"},
-         {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 2}}},
-                                   {"metallicRoughnessTexture", {{"index", 0}, {"texCoord", 1}}}}},
+         {"pbrMetallicRoughness",
+          {{"baseColorTexture", {{"index", 0}, {"texCoord", 2}}},
+           {"metallicRoughnessTexture", {{"index", 0}, {"texCoord", 1}}}}},
          {"occlusionTexture", {{"index", 0}}}},
         {{"name", "set 1 only"}, {"emissiveTexture", {{"index", 0}, {"texCoord", 1}}}}};
     w.doc["meshes"] = {{{"primitives", {{{"attributes", attrs}, {"material", 0}}}}},
@@ -61,8 +63,10 @@ TEST_CASE("texCoord sets beyond 1 are remapped into the two uv slots") {
     CHECK(b->base_color.uv_set == 0);
     CHECK(mesh_of(b).vertices[0].uv1.x == 1.0f);
     REQUIRE(s.warnings.size() == 1);
-    CHECK(s.warnings[0].find("sets.gltf: /materials/1: uses 3 texCoord sets; Facet has two uv slots, so TEXCOORD_2 "
-                             "reads TEXCOORD_0") != std::string::npos);
+    CHECK(
+        s.warnings[0].find(
+            "sets.gltf: /materials/1: uses 3 texCoord sets; Facet has two uv slots, so TEXCOORD_2 "
+            "reads TEXCOORD_0") != std::string::npos);
 
     // One set: identity (set 1 stays in slot 1).
     const Material* c = material_named(s, "set 1 only");

@@ -28,7 +28,7 @@ std::vector<std::uint8_t> level0(GLuint tex) {
     return px;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("ReleasePixels frees uploaded maps but the ones the CPU reads, with the same texels on "
           "the GPU") {
@@ -45,14 +45,14 @@ TEST_CASE("ReleasePixels frees uploaded maps but the ones the CPU reads, with th
     const GpuScene keep(kept_copy);
     const GpuScene released(scene, GpuScene::ReleasePixels{});
     CHECK(scene.textures[0].image.u8.empty());
-    CHECK(scene.textures[0].image.u8.capacity() == 0); // the memory is returned, not just cleared
-    CHECK(scene.textures[0].image.width == 4);         // what the map was stays known
+    CHECK(scene.textures[0].image.u8.capacity() == 0);  // the memory is returned, not just cleared
+    CHECK(scene.textures[0].image.width == 4);          // what the map was stays known
     CHECK(scene.textures[1].image.u8 == kept_copy.textures[1].image.u8);
     for (std::size_t i = 0; i < 2; ++i) {
         INFO("texture " << i);
         const auto a = level0(keep.texture(i)), b = level0(released.texture(i));
         CHECK(a == b);
-        CHECK(int(a[0]) + int(a[4]) > 0); // not an empty texture on both sides
+        CHECK(int(a[0]) + int(a[4]) > 0);  // not an empty texture on both sides
     }
 
     // Uploading the released scene again is refused per map (absent), not a read past the end.

@@ -38,7 +38,8 @@ GLuint compile(GLenum stage, const std::string& src) {
     return s;
 }
 
-// Output: 0 = base colour, 1 = world normal * 0.5 + 0.5 (w = |n|), 2 = (metallic, roughness, occlusion, alpha).
+// Output: 0 = base colour, 1 = world normal * 0.5 + 0.5 (w = |n|), 2 = (metallic, roughness,
+// occlusion, alpha).
 gl::Program material_program() {
     const std::string lib = material_glsl();
     const std::string vs = "#version 450 core\n#define FACET_MATERIAL_ATTRIBUTES_ONLY\n" + lib + R"(
@@ -82,7 +83,8 @@ void main() {
 }
 
 // Renders every draw with `output` into a size x size RGBA32F target; returns the pixels.
-std::vector<float> render(const Scene& scene, const GpuScene& gpu, const gl::Program& prog, int output, int size) {
+std::vector<float> render(const Scene& scene, const GpuScene& gpu, const gl::Program& prog,
+                          int output, int size) {
     gl::Texture color(GL_TEXTURE_2D, "test/scene color");
     glTextureStorage2D(color.id(), 1, GL_RGBA32F, size, size);
     gl::Texture depth(GL_TEXTURE_2D, "test/scene depth");
@@ -113,7 +115,8 @@ std::vector<float> render(const Scene& scene, const GpuScene& gpu, const gl::Pro
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDisable(GL_DEPTH_TEST);
     std::vector<float> px(std::size_t(size * size * 4));
-    glGetTextureImage(color.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+    glGetTextureImage(color.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
+                      px.data());
     return px;
 }
 }  // namespace
@@ -142,15 +145,22 @@ TEST_CASE("GpuScene: the default scene uploads, sorts and shades with material.g
     const auto base = render(scene, gpu, prog, 0, size);
     int ground = 0, red = 0, gold = 0, other = 0, empty = 0;
     for (int i = 0; i < size * size; ++i) {
-        const glm::vec3 c(base[std::size_t(4 * i)], base[std::size_t(4 * i + 1)], base[std::size_t(4 * i + 2)]);
+        const glm::vec3 c(base[std::size_t(4 * i)], base[std::size_t(4 * i + 1)],
+                          base[std::size_t(4 * i + 2)]);
         auto is = [&](glm::vec3 want) { return glm::length(c - want) < 1e-3f; };
-        if (c.x < 0) ++empty;
-        else if (is(glm::vec3(0.55f))) ++ground;
-        else if (is({0.8f, 0.18f, 0.12f})) ++red;
-        else if (is({0.95f, 0.78f, 0.45f})) ++gold;
-        else ++other;
+        if (c.x < 0)
+            ++empty;
+        else if (is(glm::vec3(0.55f)))
+            ++ground;
+        else if (is({0.8f, 0.18f, 0.12f}))
+            ++red;
+        else if (is({0.95f, 0.78f, 0.45f}))
+            ++gold;
+        else
+            ++other;
     }
-    MESSAGE("ground " << ground << ", dielectric " << red << ", metal " << gold << ", empty " << empty);
+    MESSAGE("ground " << ground << ", dielectric " << red << ", metal " << gold << ", empty "
+                      << empty);
     CHECK(other == 0);  // factors arrive exactly (no texture: no fallback tint)
     CHECK(ground > size * size / 4);
     CHECK(red > 100);
@@ -192,9 +202,10 @@ TEST_CASE("GpuScene: DamagedHelmet gets sRGB colour maps, mip chains and unit no
     for (int i = 0; i < size * size; ++i) {
         if (nrm[std::size_t(4 * i + 3)] < 0) continue;
         ++covered;
-        CHECK_ABS(nrm[std::size_t(4 * i + 3)], 1.0, 1e-5); // as above (was epsilon(1e-3))
+        CHECK_ABS(nrm[std::size_t(4 * i + 3)], 1.0, 1e-5);  // as above (was epsilon(1e-3))
 
-        for (int c = 0; c < 3; ++c) CHECK(std::isfinite(base[std::size_t(4 * i + c)]));
+        for (int c = 0; c < 3; ++c)
+            CHECK(std::isfinite(base[std::size_t(4 * i + c)]));
     }
     CHECK(covered > size * size / 10);  // the orbit camera frames the helmet (its bounding sphere)
 }

@@ -48,9 +48,10 @@ std::string triangle_gltf(const std::string& extra) {
 "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
 }
 
-} // namespace
+}  // namespace
 
-TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and its variants as supported") {
+TEST_CASE(
+    "ignored features: SheenChair reports KHR_materials_sheen and its variants as supported") {
     const auto p = test::asset_or_skip(kMore + "SheenChair/SheenChair.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
@@ -69,17 +70,20 @@ TEST_CASE("ignored features: SheenChair reports KHR_materials_sheen and its vari
     CHECK(ignored_suffix(s.features).empty());
     // The velvet is read: sheen colour and roughness of the fabric.
     bool sheen = false;
-    for (const Material& m : s.materials) sheen = sheen || m.uses_sheen();
+    for (const Material& m : s.materials)
+        sheen = sheen || m.uses_sheen();
     CHECK(sheen);
 }
 
-TEST_CASE("ignored features: IridescenceLamp's iridescence, transmission and volume are supported") {
+TEST_CASE(
+    "ignored features: IridescenceLamp's iridescence, transmission and volume are supported") {
     const auto p = test::asset_or_skip(kMore + "IridescenceLamp/IridescenceLamp.gltf");
     if (p.empty()) return;
     const Scene s = load(p);
     CHECK(ignored_suffix(s.features).empty());
     bool film = false;
-    for (const Material& m : s.materials) film = film || m.uses_iridescence();
+    for (const Material& m : s.materials)
+        film = film || m.uses_iridescence();
     CHECK(film);
     for (const char* ext :
          {"KHR_materials_iridescence", "KHR_materials_transmission", "KHR_materials_volume"}) {
@@ -115,7 +119,7 @@ TEST_CASE("ignored features: LightsPunctualLamp's point lights are supported, no
     CHECK(warned(s, "point light") == 0);
     MESSAGE("LightsPunctualLamp: " << ignored_suffix(s.features));
     CHECK(find(s, "extension", "KHR_lights_punctual")->support == Support::Supported);
-    CHECK(ignored_suffix(s.features).empty()); // its transmissive shade is supported too
+    CHECK(ignored_suffix(s.features).empty());  // its transmissive shade is supported too
 }
 
 TEST_CASE("ignored features: SpecGlossVsMetalRough requires a supported extension: it loads") {
@@ -179,7 +183,7 @@ TEST_CASE("ignored features: synthetic extensionsRequired / extensionsUsed") {
     const fs::path dir = test::temp_dir("ignored_features");
     struct Case {
         const char* extra;
-        const char* error; // "" = loads
+        const char* error;  // "" = loads
     };
     const Case cases[] = {
         {R"("extensionsRequired":"KHR_materials_unlit",)",
@@ -220,7 +224,8 @@ TEST_CASE("ignored features: synthetic extensionsRequired / extensionsUsed") {
     CHECK(ignored_suffix(s.features) == "; ignored: EXT_made_up");
 }
 
-TEST_CASE("ignored features: vertex colours (COLOR_0, an OBJ's first set) are supported, not reported") {
+TEST_CASE(
+    "ignored features: vertex colours (COLOR_0, an OBJ's first set) are supported, not reported") {
     const fs::path dir = test::temp_dir("ignored_features_obj");
     test::write_text(dir / "tri.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n");
     const Scene obj = load(dir / "tri.obj");

@@ -27,8 +27,9 @@ void check_common(const Scene& s) {
     CHECK(test::bad_frames(s) == 0);
     for (const auto& m : s.meshes) {
         CHECK(m.indices.size() % 3 == 0);
-        const auto out_of_range = std::count_if(m.indices.begin(), m.indices.end(),
-                                                [&](std::uint32_t i) { return i >= m.vertices.size(); });
+        const auto out_of_range =
+            std::count_if(m.indices.begin(), m.indices.end(),
+                          [&](std::uint32_t i) { return i >= m.vertices.size(); });
         CHECK(out_of_range == 0);
         CHECK(m.material >= 0);
         CHECK(std::size_t(m.material) < s.materials.size());
@@ -42,7 +43,8 @@ void check_common(const Scene& s) {
 }  // namespace
 
 TEST_CASE("import DamagedHelmet (.gltf and .glb): full glTF PBR set") {
-    for (const char* rel : {"damaged_helmet/glTF/DamagedHelmet.gltf", "damaged_helmet/glTF-Binary/DamagedHelmet.glb"}) {
+    for (const char* rel : {"damaged_helmet/glTF/DamagedHelmet.gltf",
+                            "damaged_helmet/glTF-Binary/DamagedHelmet.glb"}) {
         const auto path = test::asset_or_skip(rel);
         if (path.empty()) continue;  // the other form may still be there
         const Scene s = import_scene(path);
@@ -99,7 +101,8 @@ TEST_CASE("import helmet_obj: all six maps in the right slots and colour spaces"
     CHECK(!m.metallic_roughness.valid());
     CHECK(tex(s, m.base_color)->srgb);
     CHECK(tex(s, m.emissive)->srgb);
-    for (const TextureSlot* t : {&m.normal, &m.metallic, &m.roughness, &m.occlusion}) CHECK(!tex(s, *t)->srgb);
+    for (const TextureSlot* t : {&m.normal, &m.metallic, &m.roughness, &m.occlusion})
+        CHECK(!tex(s, *t)->srgb);
     // Factors as glTF's DamagedHelmet has them (the .mtl's Kd 0.8 / Ke 0 give way to the maps).
     CHECK(m.base_color_factor == glm::vec4(1.0f));
     CHECK(m.metallic_factor == 1.0f);
@@ -123,12 +126,14 @@ TEST_CASE("import helmet_obj: all six maps in the right slots and colour spaces"
     // Same uvs: the set of uv0 values (rounded) agrees.
     auto uvs = [](const Scene& sc) {
         std::set<std::pair<int, int>> out;
-        for (const auto& v : sc.meshes[0].vertices) out.insert({int(std::lround(v.uv0.x * 4096)), int(std::lround(v.uv0.y * 4096))});
+        for (const auto& v : sc.meshes[0].vertices)
+            out.insert({int(std::lround(v.uv0.x * 4096)), int(std::lround(v.uv0.y * 4096))});
         return out;
     };
     const auto su = uvs(s), gu = uvs(g);
     std::size_t common = 0;
-    for (const auto& p : su) common += gu.count(p);
+    for (const auto& p : su)
+        common += gu.count(p);
     CHECK(double(common) / double(su.size()) > 0.99);
 }
 
@@ -146,12 +151,17 @@ TEST_CASE("map overrides and forced colour spaces") {
     CHECK(!tex(s, m.base_color)->srgb);
     CHECK(!m.roughness.valid());  // no sibling pickup
     CHECK(!m.occlusion.valid());
-    CHECK_THROWS_WITH_AS(add_map_override(o, "glossiness=x.png"), doctest::Contains("unknown map slot 'glossiness'"), SceneError);
-    CHECK_THROWS_WITH_AS(add_map_override(o, "albedo"), doctest::Contains("expected SLOT=VALUE"), SceneError);
-    CHECK_THROWS_WITH_AS(add_color_space(o, "ao=gamma"), doctest::Contains("expected srgb, linear or auto"), SceneError);
+    CHECK_THROWS_WITH_AS(add_map_override(o, "glossiness=x.png"),
+                         doctest::Contains("unknown map slot 'glossiness'"), SceneError);
+    CHECK_THROWS_WITH_AS(add_map_override(o, "albedo"), doctest::Contains("expected SLOT=VALUE"),
+                         SceneError);
+    CHECK_THROWS_WITH_AS(add_color_space(o, "ao=gamma"),
+                         doctest::Contains("expected srgb, linear or auto"), SceneError);
     ImportOptions bad;
     add_map_override(bad, "roughness=/nonexistent/rough.png");
-    CHECK_THROWS_WITH_AS(import_scene(path, bad), doctest::Contains("--map roughness=/nonexistent/rough.png: file not found"), SceneError);
+    CHECK_THROWS_WITH_AS(
+        import_scene(path, bad),
+        doctest::Contains("--map roughness=/nonexistent/rough.png: file not found"), SceneError);
 }
 
 TEST_CASE("map names: sibling classification") {
@@ -171,14 +181,17 @@ TEST_CASE("map names: sibling classification") {
     CHECK(map_name_remainder("lambert2_baseColor") == "lambert2");
 }
 
-TEST_CASE("import NormalTangentMirrorTest: file tangents keep both handednesses, generated ones agree") {
-    const auto path = test::asset_or_skip("gltf_tests/NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf");
+TEST_CASE(
+    "import NormalTangentMirrorTest: file tangents keep both handednesses, generated ones agree") {
+    const auto path =
+        test::asset_or_skip("gltf_tests/NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf");
     if (path.empty()) return;
     const Scene file = import_scene(path);
     check_common(file);
     REQUIRE(file.meshes.size() == 1);
     std::size_t pos = 0, neg = 0;
-    for (const auto& v : file.meshes[0].vertices) (v.tangent.w > 0 ? pos : neg)++;
+    for (const auto& v : file.meshes[0].vertices)
+        (v.tangent.w > 0 ? pos : neg)++;
     MESSAGE("file tangents: " << pos << " w=+1, " << neg << " w=-1");
     CHECK(pos > 100);
     CHECK(neg > 50);  // the mirrored half
@@ -190,11 +203,13 @@ TEST_CASE("import NormalTangentMirrorTest: file tangents keep both handednesses,
     // Compare per position + uv (generation may split vertices).
     std::map<std::tuple<int, int, int, int, int>, glm::vec4> by_key;
     auto key = [](const Vertex& v) {
-        return std::make_tuple(int(std::lround(v.position.x * 1e4)), int(std::lround(v.position.y * 1e4)),
-                               int(std::lround(v.position.z * 1e4)), int(std::lround(v.uv0.x * 1e4)),
-                               int(std::lround(v.uv0.y * 1e4)));
+        return std::make_tuple(int(std::lround(v.position.x * 1e4)),
+                               int(std::lround(v.position.y * 1e4)),
+                               int(std::lround(v.position.z * 1e4)),
+                               int(std::lround(v.uv0.x * 1e4)), int(std::lround(v.uv0.y * 1e4)));
     };
-    for (const auto& v : file.meshes[0].vertices) by_key[key(v)] = v.tangent;
+    for (const auto& v : file.meshes[0].vertices)
+        by_key[key(v)] = v.tangent;
     std::size_t same_w = 0, close = 0, total = 0;
     for (const auto& v : gen.meshes[0].vertices) {
         auto it = by_key.find(key(v));
@@ -203,7 +218,8 @@ TEST_CASE("import NormalTangentMirrorTest: file tangents keep both handednesses,
         same_w += (it->second.w == v.tangent.w);
         close += glm::dot(glm::vec3(it->second), glm::vec3(v.tangent)) > 0.9f;
     }
-    MESSAGE("generated vs file: " << same_w << "/" << total << " same handedness, " << close << " within 25 degrees");
+    MESSAGE("generated vs file: " << same_w << "/" << total << " same handedness, " << close
+                                  << " within 25 degrees");
     CHECK(total > 1000);
     CHECK(double(same_w) / double(total) > 0.98);
     CHECK(double(close) / double(total) > 0.9);
@@ -218,18 +234,27 @@ TEST_CASE("import every shared glTF test model: counts, slots, colour spaces, no
     const Case cases[] = {
         {"gltf_tests/BoxTextured/glTF/BoxTextured.gltf", 1, true, false, false, false, false},
         {"gltf_tests/BoxTextured/glTF-Binary/BoxTextured.glb", 1, true, false, false, false, false},
-        {"gltf_tests/BoxTexturedNonPowerOfTwo/glTF/BoxTexturedNonPowerOfTwo.gltf", 1, true, false, false, false, false},
+        {"gltf_tests/BoxTexturedNonPowerOfTwo/glTF/BoxTexturedNonPowerOfTwo.gltf", 1, true, false,
+         false, false, false},
         {"gltf_tests/Avocado/glTF/Avocado.gltf", 1, true, true, true, false, false},
         {"gltf_tests/WaterBottle/glTF/WaterBottle.gltf", 1, true, true, true, true, true},
         {"gltf_tests/Suzanne/glTF/Suzanne.gltf", 1, true, true, false, false, false},
-        {"gltf_tests/NormalTangentTest/glTF/NormalTangentTest.gltf", 1, true, true, true, true, false},
-        {"gltf_tests/MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf", 0, false, false, false, false, false},
-        {"gltf_tests/OrientationTest/glTF/OrientationTest.gltf", 0, false, false, false, false, false},
-        {"gltf_tests/TextureCoordinateTest/glTF/TextureCoordinateTest.gltf", 0, true, false, false, false, false},
-        {"gltf_tests/TextureSettingsTest/glTF/TextureSettingsTest.gltf", 0, true, false, false, false, false},
-        {"gltf_tests/TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf", 0, true, false, false, false, false},
-        {"gltf_tests/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb", 6, true, false, false, false, false},
-        {"sketchfab_cat/scene.gltf", 2, true, true, true, true, false},  // lambert2 uses its MR map as occlusion
+        {"gltf_tests/NormalTangentTest/glTF/NormalTangentTest.gltf", 1, true, true, true, true,
+         false},
+        {"gltf_tests/MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf", 0, false,
+         false, false, false, false},
+        {"gltf_tests/OrientationTest/glTF/OrientationTest.gltf", 0, false, false, false, false,
+         false},
+        {"gltf_tests/TextureCoordinateTest/glTF/TextureCoordinateTest.gltf", 0, true, false, false,
+         false, false},
+        {"gltf_tests/TextureSettingsTest/glTF/TextureSettingsTest.gltf", 0, true, false, false,
+         false, false},
+        {"gltf_tests/TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf", 0, true, false,
+         false, false, false},
+        {"gltf_tests/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb", 6, true, false, false,
+         false, false},
+        {"sketchfab_cat/scene.gltf", 2, true, true, true, true,
+         false},  // lambert2 uses its MR map as occlusion
         {"sketchfab_sci_fi_case/sci_fi_case.glb", 1, true, true, true, true, true},
     };
     for (const auto& c : cases) {
@@ -239,13 +264,15 @@ TEST_CASE("import every shared glTF test model: counts, slots, colour spaces, no
         if (path.empty()) continue;
         const Scene s = import_scene(path);
         check_common(s);
-        MESSAGE(c.rel << ": " << s.meshes.size() << " meshes, " << s.instances.size() << " instances, "
-                      << s.materials.size() << " materials, " << s.textures.size() << " textures, "
-                      << s.triangle_count() << " triangles, " << s.warnings.size() << " warnings");
+        MESSAGE(c.rel << ": " << s.meshes.size() << " meshes, " << s.instances.size()
+                      << " instances, " << s.materials.size() << " materials, " << s.textures.size()
+                      << " textures, " << s.triangle_count() << " triangles, " << s.warnings.size()
+                      << " warnings");
         // No warning beyond the feature report (issue 16: TextureTransformMultiTest also uses
         // KHR_materials_unlit and KHR_materials_clearcoat, which Facet shades now).
         std::size_t reported = 0;
-        for (const auto& f : s.features) reported += f.support != Support::Supported && !f.quiet;
+        for (const auto& f : s.features)
+            reported += f.support != Support::Supported && !f.quiet;
         CHECK(s.warnings.size() == reported);
         if (c.materials) CHECK(s.materials.size() == c.materials);
         const Material* m = nullptr;
@@ -270,20 +297,26 @@ TEST_CASE("import every shared glTF test model: counts, slots, colour spaces, no
 }
 
 TEST_CASE("glTF extras: emissive strength, texture transforms, alpha modes, texCoord sets") {
-    if (auto p = test::asset_or_skip("gltf_tests/EmissiveStrengthTest/glTF/EmissiveStrengthTest.gltf"); !p.empty()) {
+    if (auto p =
+            test::asset_or_skip("gltf_tests/EmissiveStrengthTest/glTF/EmissiveStrengthTest.gltf");
+        !p.empty()) {
         const Scene s = import_scene(p);
         std::map<std::string, float> strength;
-        for (const auto& m : s.materials) strength[m.name] = m.emissive_strength;
+        for (const auto& m : s.materials)
+            strength[m.name] = m.emissive_strength;
         CHECK(strength["Emit1"] == 1.0f);
         CHECK(strength["Emit2"] == 2.0f);
         CHECK(strength["Emit4"] == 4.0f);
         CHECK(strength["Emit8"] == 8.0f);
         CHECK(strength["Emit16"] == 16.0f);
     }
-    if (auto p = test::asset_or_skip("gltf_tests/TextureTransformTest/glTF/TextureTransformTest.gltf"); !p.empty()) {
+    if (auto p =
+            test::asset_or_skip("gltf_tests/TextureTransformTest/glTF/TextureTransformTest.gltf");
+        !p.empty()) {
         const Scene s = import_scene(p);
         std::map<std::string, glm::mat3> xf;
-        for (const auto& m : s.materials) xf[m.name] = m.base_color.uv_transform;
+        for (const auto& m : s.materials)
+            xf[m.name] = m.base_color.uv_transform;
         const glm::vec3 uv(0.25f, 0.25f, 1.0f);
         CHECK(glm::vec2(xf["Offset U"] * uv) == glm::vec2(0.75f, 0.25f));
         CHECK(glm::vec2(xf["Offset V"] * uv) == glm::vec2(0.25f, 0.75f));
@@ -296,10 +329,13 @@ TEST_CASE("glTF extras: emissive strength, texture transforms, alpha modes, texC
         CHECK_REL(r.x, std::cos(0.3926991), 1e-6);
         CHECK_REL(r.y, -std::sin(0.3926991), 1e-6);
     }
-    if (auto p = test::asset_or_skip("gltf_tests/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb"); !p.empty()) {
+    if (auto p =
+            test::asset_or_skip("gltf_tests/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb");
+        !p.empty()) {
         const Scene s = import_scene(p);
         std::map<std::string, const Material*> by;
-        for (const auto& m : s.materials) by[m.name] = &m;
+        for (const auto& m : s.materials)
+            by[m.name] = &m;
         REQUIRE(by.count("MatBlend"));
         CHECK(by["MatBlend"]->alpha_mode == AlphaMode::Blend);
         CHECK(by["MatOpaque"]->alpha_mode == AlphaMode::Opaque);
@@ -312,7 +348,8 @@ TEST_CASE("glTF extras: emissive strength, texture transforms, alpha modes, texC
         CHECK(by["MatOpaque"]->double_sided);
         // The same embedded image used by five materials loads once.
         std::set<int> base;
-        for (const auto& n : {"MatBlend", "MatOpaque", "MatCutoff75", "MatCutoff25", "MatCutoffDefault"})
+        for (const auto& n :
+             {"MatBlend", "MatOpaque", "MatCutoff75", "MatCutoff25", "MatCutoffDefault"})
             base.insert(by[n]->base_color.texture);
         CHECK(base.size() == 1);
         CHECK(s.textures[std::size_t(*base.begin())].source.find("<embedded") == 0);

@@ -75,7 +75,8 @@ TEST_CASE("iridescence: factor, ior, thickness range and textures import; defaul
             CHECK(f.support == Support::Supported);
         }
     CHECK(found);
-    for (const auto& warning : s.warnings) CHECK(warning.find("iridescence") == std::string::npos);
+    for (const auto& warning : s.warnings)
+        CHECK(warning.find("iridescence") == std::string::npos);
 }
 
 TEST_CASE("iridescence: values outside the schema exit with file and JSON pointer") {

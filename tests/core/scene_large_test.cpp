@@ -3,8 +3,8 @@
 // 4; the test allows 8 (timing noise on a shared machine) where a quadratic step would give 16.
 #include <doctest/doctest.h>
 
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 
 #include "core/image/image.h"
@@ -23,7 +23,8 @@ fs::path write_grid(const fs::path& dir, int n, int texture_size) {
     img.width = img.height = texture_size;
     img.channels = 3;
     img.u8.resize(std::size_t(texture_size) * std::size_t(texture_size) * 3);
-    for (std::size_t i = 0; i < img.u8.size(); ++i) img.u8[i] = std::uint8_t((i * 2654435761u) >> 24);
+    for (std::size_t i = 0; i < img.u8.size(); ++i)
+        img.u8[i] = std::uint8_t((i * 2654435761u) >> 24);
     save_png(dir / "albedo.png", img);
     std::ofstream mtl(dir / "grid.mtl");
     mtl << "newmtl grid\nKd 1 1 1\nmap_Kd albedo.png\n";
@@ -32,14 +33,16 @@ fs::path write_grid(const fs::path& dir, int n, int texture_size) {
     char line[96];
     for (int y = 0; y <= n; ++y)
         for (int x = 0; x <= n; ++x) {
-            std::snprintf(line, sizeof(line), "v %d %d 0\nvt %.6f %.6f\n", x, y, double(x) / n, double(y) / n);
+            std::snprintf(line, sizeof(line), "v %d %d 0\nvt %.6f %.6f\n", x, y, double(x) / n,
+                          double(y) / n);
             obj << line;
         }
     obj << "vn 0 0 1\n";
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
             const int a = y * (n + 1) + x + 1, b = a + 1, c = a + n + 2, d = a + n + 1;
-            std::snprintf(line, sizeof(line), "f %d/%d/1 %d/%d/1 %d/%d/1 %d/%d/1\n", a, a, b, b, c, c, d, d);
+            std::snprintf(line, sizeof(line), "f %d/%d/1 %d/%d/1 %d/%d/1 %d/%d/1\n", a, a, b, b, c,
+                          c, d, d);
             obj << line;
         }
     return dir / "grid.obj";
@@ -73,8 +76,9 @@ TEST_CASE("large inputs: a 1M-triangle mesh and a 4k texture import in linear ti
     const fs::path large = write_grid(dir / "large", 708, 4096);  // 1 002 528 triangles
     const double t_small = import_seconds(small, 2u * 354u * 354u);
     const double t_large = import_seconds(large, 2u * 708u * 708u);
-    MESSAGE("import 250k triangles + 2k² texture: " << t_small << " s CPU; 1M triangles + 4k² texture: "
-                                                      << t_large << " s CPU (ratio " << t_large / t_small << ")");
+    MESSAGE("import 250k triangles + 2k² texture: "
+            << t_small << " s CPU; 1M triangles + 4k² texture: " << t_large << " s CPU (ratio "
+            << t_large / t_small << ")");
     CHECK(t_large < 8.0 * t_small);
     CHECK(t_large < 120.0);
     fs::remove_all(dir);

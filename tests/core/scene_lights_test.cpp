@@ -33,19 +33,25 @@ fs::path lit_gltf(const std::string& test, const std::string& lights, const std:
     const fs::path dir = test::temp_dir(test);
     nlohmann::json extra = nlohmann::json::parse("[" + nodes + "]");
     if (roots_after_mesh.empty())
-        for (std::size_t i = 0; i < extra.size(); ++i) roots_after_mesh.push_back(int(i + 1));
+        for (std::size_t i = 0; i < extra.size(); ++i)
+            roots_after_mesh.push_back(int(i + 1));
     nlohmann::json roots = nlohmann::json::array({0});
-    for (int r : roots_after_mesh) roots.push_back(r);
+    for (int r : roots_after_mesh)
+        roots.push_back(r);
     const std::string gltf = R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_lights_punctual"],
- "extensions":{"KHR_lights_punctual":{"lights":)" + lights + R"(}},
- "scene":0,"scenes":[{"nodes":)" + roots.dump() + R"(}],
- "nodes":[{"mesh":0,"name":"tri"})" + (nodes.empty() ? "" : "," + nodes) + R"(],
+ "extensions":{"KHR_lights_punctual":{"lights":)" +
+                             lights + R"(}},
+ "scene":0,"scenes":[{"nodes":)" +
+                             roots.dump() + R"(}],
+ "nodes":[{"mesh":0,"name":"tri"})" +
+                             (nodes.empty() ? "" : "," + nodes) + R"(],
  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
  "buffers":[{"byteLength":36,"uri":"tri.bin"}],"bufferViews":[{"buffer":0,"byteLength":36}],
  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
     test::write_text(dir / "lit.gltf", gltf);
     const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    std::ofstream(dir / "tri.bin", std::ios::binary).write(reinterpret_cast<const char*>(v), sizeof v);
+    std::ofstream(dir / "tri.bin", std::ios::binary)
+        .write(reinterpret_cast<const char*>(v), sizeof v);
     return dir / "lit.gltf";
 }
 
@@ -64,7 +70,8 @@ std::string error_of(const fs::path& p) {
 }
 
 void check_vec(const glm::vec3& got, const glm::vec3& want, double tol) {
-    for (int i = 0; i < 3; ++i) CHECK_ABS(got[i], want[i], tol);
+    for (int i = 0; i < 3; ++i)
+        CHECK_ABS(got[i], want[i], tol);
 }
 
 }  // namespace
@@ -73,7 +80,8 @@ TEST_CASE("glTF point and spot lights: world position, -Z direction, values and 
     // Parent at (1, 2, 3) turned +90 degrees about +Y (its -Z becomes -X); the spot sits 2 units
     // along the parent's -Z, so at (-1, 2, 3), shining along -X. The point light's node only
     // translates. A second spot takes every default but the cone it must have.
-    const auto p = lit_gltf("lights-placed",
+    const auto p = lit_gltf(
+        "lights-placed",
         R"([{"type":"point","name":"bulb","color":[1,0.5,0.25],"intensity":40,"range":7.5},
             {"type":"spot","intensity":200,"spot":{"innerConeAngle":0.3,"outerConeAngle":0.6}},
             {"type":"spot","spot":{}}])",
@@ -132,7 +140,8 @@ TEST_CASE("glTF point and spot lights: world position, -Z direction, values and 
 }
 
 TEST_CASE("glTF lights: a float-written 90-degree cone loads; unused fields are warned about") {
-    const auto p = lit_gltf("lights-edges",
+    const auto p = lit_gltf(
+        "lights-edges",
         R"([{"type":"spot","spot":{"innerConeAngle":0,"outerConeAngle":1.5707963705062866}},
             {"type":"directional","range":3,"spot":{"outerConeAngle":0.5}}])",
         R"({"name":"a","extensions":{"KHR_lights_punctual":{"light":0}}},
@@ -159,41 +168,52 @@ TEST_CASE("glTF lights: every value the extension forbids is an error naming fil
         {R"({"type":3})", R"(/type: expected "directional", "point" or "spot", got 3)"},
         {R"({"type":"point","intensity":-1})", "/intensity: must be >= 0 (candela), got -1"},
         {R"({"type":"directional","intensity":-2.5})", "/intensity: must be >= 0 (lux), got -2.5"},
-        {R"({"type":"point","intensity":"bright"})", R"(/intensity: must be a number, got "bright")"},
+        {R"({"type":"point","intensity":"bright"})",
+         R"(/intensity: must be a number, got "bright")"},
         {R"({"type":"point","range":0})", "/range: must be > 0 (metres), got 0"},
         {R"({"type":"point","range":-3})", "/range: must be > 0 (metres), got -3"},
         {R"({"type":"spot"})", ": is a spot light without a 'spot' object (its cone angles)"},
         {R"({"type":"spot","spot":1})", "/spot: must be an object, got 1"},
-        {R"({"type":"spot","spot":{"innerConeAngle":-0.1}})", "/spot/innerConeAngle: must be >= 0 (radians), got -0.1"},
+        {R"({"type":"spot","spot":{"innerConeAngle":-0.1}})",
+         "/spot/innerConeAngle: must be >= 0 (radians), got -0.1"},
         {R"({"type":"spot","spot":{"innerConeAngle":0.5,"outerConeAngle":0.5}})",
          "/spot/innerConeAngle: must be less than outerConeAngle (0.5), got 0.5"},
         {R"({"type":"spot","spot":{"innerConeAngle":0.9}})",
          "/spot/innerConeAngle: must be less than outerConeAngle (0.785398), got 0.9"},
-        {R"({"type":"spot","spot":{"outerConeAngle":1.6}})", "/spot/outerConeAngle: must be in (0, pi/2] (radians), got 1.6"},
-        {R"({"type":"spot","spot":{"outerConeAngle":"wide"}})", R"(/spot/outerConeAngle: must be a number, got "wide")"},
-        {R"({"type":"spot","spot":{"outerConeAngle":0}})", "/spot/outerConeAngle: must be in (0, pi/2] (radians), got 0"},
-        {R"({"type":"point","color":[1,1]})", "/color: must be an array of 3 numbers in [0, 1] (linear RGB), got [1,1]"},
+        {R"({"type":"spot","spot":{"outerConeAngle":1.6}})",
+         "/spot/outerConeAngle: must be in (0, pi/2] (radians), got 1.6"},
+        {R"({"type":"spot","spot":{"outerConeAngle":"wide"}})",
+         R"(/spot/outerConeAngle: must be a number, got "wide")"},
+        {R"({"type":"spot","spot":{"outerConeAngle":0}})",
+         "/spot/outerConeAngle: must be in (0, pi/2] (radians), got 0"},
+        {R"({"type":"point","color":[1,1]})",
+         "/color: must be an array of 3 numbers in [0, 1] (linear RGB), got [1,1]"},
         {R"({"type":"point","color":[1,2,0]})", "/color/1: must be a number in [0, 1], got 2"},
-        {R"({"type":"point","color":[1,0,-0.5]})", "/color/2: must be a number in [0, 1], got -0.5"},
+        {R"({"type":"point","color":[1,0,-0.5]})",
+         "/color/2: must be a number in [0, 1], got -0.5"},
         {R"("point")", R"(: must be an object (a light))"},
     };
     for (const auto& c : cases) {
         const auto p = lit_gltf("lights-bad", std::string("[") + c.light + "]",
                                 R"({"extensions":{"KHR_lights_punctual":{"light":0}}})");
-        CHECK_MESSAGE(error_of(p) == p.string() + ": /extensions/KHR_lights_punctual/lights/0" + c.message,
+        CHECK_MESSAGE(error_of(p) ==
+                          p.string() + ": /extensions/KHR_lights_punctual/lights/0" + c.message,
                       c.light);
     }
     // A definition no node uses is still checked: the file is wrong either way.
-    const auto unused = lit_gltf("lights-unused", R"([{"type":"point"},{"type":"point","range":0}])", "");
+    const auto unused =
+        lit_gltf("lights-unused", R"([{"type":"point"},{"type":"point","range":0}])", "");
     CHECK(error_of(unused) == unused.string() + ": /extensions/KHR_lights_punctual/lights/1/range: "
                                                 "must be > 0 (metres), got 0");
     const auto not_array = lit_gltf("lights-not-array", R"({"type":"point"})", "");
-    CHECK(error_of(not_array) == not_array.string() + ": /extensions/KHR_lights_punctual/lights: must be "
-                                                      "an array of lights");
+    CHECK(error_of(not_array) == not_array.string() +
+                                     ": /extensions/KHR_lights_punctual/lights: must be "
+                                     "an array of lights");
 }
 
 TEST_CASE("LightsPunctualLamp: its five point lights import with the file's positions and values") {
-    const auto p = test::asset_or_skip("gltf_khronos_more/LightsPunctualLamp/LightsPunctualLamp.gltf");
+    const auto p =
+        test::asset_or_skip("gltf_khronos_more/LightsPunctualLamp/LightsPunctualLamp.gltf");
     if (p.empty()) return;
     // The expected values straight from the JSON: every light node is a root with a matrix.
     const auto doc = nlohmann::json::parse(read_text(p));
@@ -211,10 +231,12 @@ TEST_CASE("LightsPunctualLamp: its five point lights import with the file's posi
         Expected e;
         e.name = d["name"].get<std::string>();
         e.position = {m[12].get<float>(), m[13].get<float>(), m[14].get<float>()};
-        e.direction = -glm::normalize(glm::vec3(m[8].get<float>(), m[9].get<float>(), m[10].get<float>()));
-        e.color = d.contains("color") ? glm::vec3(d["color"][0].get<float>(), d["color"][1].get<float>(),
-                                                  d["color"][2].get<float>())
-                                      : glm::vec3(1.0f);
+        e.direction =
+            -glm::normalize(glm::vec3(m[8].get<float>(), m[9].get<float>(), m[10].get<float>()));
+        e.color = d.contains("color")
+                      ? glm::vec3(d["color"][0].get<float>(), d["color"][1].get<float>(),
+                                  d["color"][2].get<float>())
+                      : glm::vec3(1.0f);
         e.intensity = d["intensity"].get<float>();
         want.push_back(e);
     }
@@ -236,7 +258,8 @@ TEST_CASE("LightsPunctualLamp: its five point lights import with the file's posi
         CHECK(got->casts_shadow);
     }
     // One of them, by hand, so the test is not only the same arithmetic twice.
-    const auto it = std::find_if(s.lights.begin(), s.lights.end(), [](const Light& l) { return l.name == "Point.004"; });
+    const auto it = std::find_if(s.lights.begin(), s.lights.end(),
+                                 [](const Light& l) { return l.name == "Point.004"; });
     REQUIRE(it != s.lights.end());
     CHECK_REL(it->intensity, 180.0, 1e-7);
     CHECK_ABS(it->position.z, 1.5589159727096558, 1e-6);
@@ -337,7 +360,8 @@ TEST_CASE("Assimp import (Collada): point and spot lights are drawn and reported
     REQUIRE(s.lights.size() == 2);  // the file's, not the default key + fill
     const Light* bulb = nullptr;
     const Light* lamp = nullptr;
-    for (const auto& l : s.lights) (l.type == LightType::Point ? bulb : lamp) = &l;
+    for (const auto& l : s.lights)
+        (l.type == LightType::Point ? bulb : lamp) = &l;
     REQUIRE(bulb);
     REQUIRE(lamp);
     check_vec(bulb->position, {1, 2, 3}, 1e-6);
@@ -350,7 +374,8 @@ TEST_CASE("Assimp import (Collada): point and spot lights are drawn and reported
     CHECK(lamp->intensity == 3.0f);
     // Collada's falloff_angle is the cone's width: 60 degrees wide = 30 from the axis.
     CHECK_REL(lamp->inner_cone_angle, kPi / 6.0, 1e-6);
-    CHECK(lamp->inner_cone_angle == std::min(0.5f * ai_spot->mAngleInnerCone, lamp->outer_cone_angle));
+    CHECK(lamp->inner_cone_angle ==
+          std::min(0.5f * ai_spot->mAngleInnerCone, lamp->outer_cone_angle));
     CHECK(lamp->outer_cone_angle == std::min(0.5f * ai_spot->mAngleOuterCone, 1.5707963268f));
 
     int partial = 0;

@@ -20,7 +20,8 @@ const std::string kMore = "gltf_khronos_more/";
 
 std::map<std::string, const Material*> by_name(const Scene& s) {
     std::map<std::string, const Material*> out;
-    for (const auto& m : s.materials) out[m.name] = &m;
+    for (const auto& m : s.materials)
+        out[m.name] = &m;
     return out;
 }
 
@@ -30,7 +31,8 @@ std::string triangle_gltf(const std::string& materials, const std::string& extra
                           const std::string& prim_ext = "") {
     return R"({"asset":{"version":"2.0"},)" + extra + R"("scene":0,"scenes":[{"nodes":[0]}],
 "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0)" +
-           (prim_ext.empty() ? "" : R"(,"extensions":)" + prim_ext) + R"(}]}],"materials":)" + materials + R"(,
+           (prim_ext.empty() ? "" : R"(,"extensions":)" + prim_ext) + R"(}]}],"materials":)" +
+           materials + R"(,
 "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
 "bufferViews":[{"buffer":0,"byteLength":36}],
 "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
@@ -66,7 +68,8 @@ TEST_CASE("import SpecGlossVsMetalRough: specular-glossiness loads (required, no
     CHECK(sg.base_color_factor == glm::vec4(1.0f));
     CHECK(test::texture_name(s, sg.normal) == "WaterBottle_normal.png");
     CHECK(m["BottleMat_MR"]->shading == ShadingModel::MetallicRoughness);
-    CHECK(test::texture_name(s, m["BottleMat_MR"]->metallic_roughness) == "WaterBottle_roughnessMetallic.png");
+    CHECK(test::texture_name(s, m["BottleMat_MR"]->metallic_roughness) ==
+          "WaterBottle_roughnessMetallic.png");
     // The label: specularFactor [0, 0, 0], glossinessFactor 0, the diffuse texture.
     REQUIRE(m.count("Label Material SpecGloss"));
     const Material& label = *m["Label Material SpecGloss"];
@@ -100,21 +103,24 @@ TEST_CASE("import UnlitTest: both materials unlit with their base colours") {
 TEST_CASE("glTF specular-glossiness and unlit from JSON: factors exact, bad values named") {
     const fs::path dir = test::temp_dir("scene_materials");
     const fs::path p = dir / "sg.gltf";
-    test::write_text(p, triangle_gltf(R"([{"name":"sg","pbrMetallicRoughness":{"baseColorFactor":[0,1,0,1]},
+    test::write_text(
+        p, triangle_gltf(R"([{"name":"sg","pbrMetallicRoughness":{"baseColorFactor":[0,1,0,1]},
         "extensions":{"KHR_materials_pbrSpecularGlossiness":{"diffuseFactor":[0.5,0.25,0.125,0.75],
         "specularFactor":[0.9,0.6,0.2],"glossinessFactor":0.3}}}])",
-                                      R"("extensionsUsed":["KHR_materials_pbrSpecularGlossiness"],
+                         R"("extensionsUsed":["KHR_materials_pbrSpecularGlossiness"],
         "extensionsRequired":["KHR_materials_pbrSpecularGlossiness"],)"));
     const Scene s = import_scene(p);
     REQUIRE(s.materials.size() == 1);
     const Material& m = s.materials[0];
     CHECK(m.shading == ShadingModel::SpecularGlossiness);
-    CHECK(m.base_color_factor == glm::vec4(0.5f, 0.25f, 0.125f, 0.75f));  // diffuseFactor, not the fallback
+    CHECK(m.base_color_factor ==
+          glm::vec4(0.5f, 0.25f, 0.125f, 0.75f));  // diffuseFactor, not the fallback
     CHECK(m.specular_factor == glm::vec3(0.9f, 0.6f, 0.2f));
     CHECK(m.glossiness_factor == 0.3f);
 
     const fs::path u = dir / "unlit.gltf";
-    test::write_text(u, triangle_gltf(R"([{"pbrMetallicRoughness":{"baseColorFactor":[0.2,0.4,0.6,0.5]},
+    test::write_text(
+        u, triangle_gltf(R"([{"pbrMetallicRoughness":{"baseColorFactor":[0.2,0.4,0.6,0.5]},
         "alphaMode":"BLEND","extensions":{"KHR_materials_unlit":{}}}])"));
     const Scene su = import_scene(u);
     CHECK(su.materials[0].shading == ShadingModel::Unlit);
@@ -126,9 +132,11 @@ TEST_CASE("glTF specular-glossiness and unlit from JSON: factors exact, bad valu
     };
     const Bad bad[] = {
         {R"([{"extensions":{"KHR_materials_pbrSpecularGlossiness":{"glossinessFactor":1.5}}}])",
-         ": material 0.KHR_materials_pbrSpecularGlossiness: 'glossinessFactor' must be in [0, 1] (is 1.5)"},
+         ": material 0.KHR_materials_pbrSpecularGlossiness: 'glossinessFactor' must be in [0, 1] "
+         "(is 1.5)"},
         {R"([{"extensions":{"KHR_materials_pbrSpecularGlossiness":{"specularFactor":[1,1]}}}])",
-         ": material 0.KHR_materials_pbrSpecularGlossiness: 'specularFactor' must be an array of 3 numbers"},
+         ": material 0.KHR_materials_pbrSpecularGlossiness: 'specularFactor' must be an array of 3 "
+         "numbers"},
         {R"([{"extensions":{"KHR_materials_pbrSpecularGlossiness":[]}}])",
          ": material 0.KHR_materials_pbrSpecularGlossiness must be an object"},
         {R"([{"extensions":{"KHR_materials_unlit":true}}])",
@@ -183,14 +191,22 @@ TEST_CASE("glTF KHR_materials_variants from JSON: data-uri images, unmapped vari
     const fs::path dir = test::temp_dir("scene_variants");
     // A 1x1 PNG (red) as a data: uri, used only by variant "b"'s material.
     const std::string png =
-        "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAIAAACQd1PeAAAADElEQVR4nGP4z8AAAAMBAQDJ/pLvAAAAAElFTkSuQmCC";
-    const std::string materials = R"([{"name":"plain"},{"name":"red","pbrMetallicRoughness":{"baseColorTexture":{"index":0},
+        "data:image/"
+        "png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAIAAACQd1PeAAAADElEQVR4nGP4z8AAAAMBAQDJ/"
+        "pLvAAAAAElFTkSuQmCC";
+    const std::string materials =
+        R"([{"name":"plain"},{"name":"red","pbrMetallicRoughness":{"baseColorTexture":{"index":0},
         "metallicFactor":0.25,"roughnessFactor":0.5},"doubleSided":true,"alphaMode":"MASK","alphaCutoff":0.3}])";
     const std::string images = R"("images":[{"uri":")" + png + R"("}],"textures":[{"source":0}],)";
-    const std::string top = R"("extensionsUsed":["KHR_materials_variants"],"extensions":{"KHR_materials_variants":
-        {"variants":[{"name":"a"},{"name":"b"}]}},)" + images;
+    const std::string top =
+        R"("extensionsUsed":["KHR_materials_variants"],"extensions":{"KHR_materials_variants":
+        {"variants":[{"name":"a"},{"name":"b"}]}},)" +
+        images;
     const fs::path p = dir / "v.gltf";
-    test::write_text(p, triangle_gltf(materials, top, R"({"KHR_materials_variants":{"mappings":[{"material":1,"variants":[1]}]}})"));
+    test::write_text(
+        p, triangle_gltf(
+               materials, top,
+               R"({"KHR_materials_variants":{"mappings":[{"material":1,"variants":[1]}]}})"));
     const Scene s = import_scene(p);
     REQUIRE(s.variants.size() == 2);
     REQUIRE(s.meshes[0].variant_materials.size() == 2);
@@ -222,7 +238,8 @@ TEST_CASE("glTF KHR_materials_variants from JSON: data-uri images, unmapped vari
         {images, R"({"KHR_materials_variants":{"mappings":[]}})",
          ptr + ": maps variants, but /extensions/KHR_materials_variants/variants lists none"},
         {R"("extensions":{"KHR_materials_variants":{"variants":[{"name":""}]}},)" + images, "",
-         ": /extensions/KHR_materials_variants/variants/0: must be an object with a non-empty 'name'"},
+         ": /extensions/KHR_materials_variants/variants/0: must be an object with a non-empty "
+         "'name'"},
     };
     for (const auto& b : bad) {
         CAPTURE(b.error);

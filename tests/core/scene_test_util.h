@@ -10,9 +10,9 @@
 namespace facet::test {
 
 inline bool finite_vertex(const Vertex& v) {
-    const float f[] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
-                       v.uv0.x, v.uv0.y, v.uv1.x, v.uv1.y, v.tangent.x, v.tangent.y, v.tangent.z,
-                       v.tangent.w};
+    const float f[] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y,
+                       v.normal.z,   v.uv0.x,      v.uv0.y,      v.uv1.x,    v.uv1.y,
+                       v.tangent.x,  v.tangent.y,  v.tangent.z,  v.tangent.w};
     for (float x : f)
         if (!std::isfinite(x)) return false;
     return true;
@@ -26,7 +26,8 @@ inline std::size_t bad_frames(const Scene& s) {
         for (const auto& v : m.vertices) {
             const glm::vec3 t(v.tangent);
             if (!finite_vertex(v) || std::abs(glm::length(v.normal) - 1.0f) > 1e-3f ||
-                std::abs(glm::length(t) - 1.0f) > 1e-3f || std::abs(glm::dot(t, v.normal)) > 1e-3f ||
+                std::abs(glm::length(t) - 1.0f) > 1e-3f ||
+                std::abs(glm::dot(t, v.normal)) > 1e-3f ||
                 std::abs(std::abs(v.tangent.w) - 1.0f) > 0.0f)
                 ++bad;
         }

@@ -17,7 +17,9 @@ using nlohmann::json;
 namespace {
 
 // One triangle per material (in order), two uv sets, one white texture.
-test::GltfWriter writer(const json& materials) { return test::one_triangle_per_material(materials); }
+test::GltfWriter writer(const json& materials) {
+    return test::one_triangle_per_material(materials);
+}
 
 std::string import_error(const json& materials, const std::string& name) {
     return test::material_import_error(materials, "transmission_bad", name);

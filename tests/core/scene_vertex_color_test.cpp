@@ -37,7 +37,7 @@ void check_color(const MeshData& m, glm::vec3 p, glm::vec4 expected) {
         CHECK_ABS((*c)[k], expected[k], 1e-6);
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("BoxVertexColors: float VEC3 COLOR_0 is imported per vertex with alpha 1") {
     const auto path = test::asset_or_skip("gltf_khronos_more/BoxVertexColors/BoxVertexColors.gltf");
@@ -85,7 +85,7 @@ template <typename T> void append(std::vector<std::uint8_t>& out, const T& v) {
     out.insert(out.end(), b, b + sizeof(T));
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("normalized UNSIGNED_BYTE VEC3 and UNSIGNED_SHORT VEC4 colours are scaled to 0..1") {
     const auto dir = test::temp_dir("vertex-colors");

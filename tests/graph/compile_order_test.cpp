@@ -73,8 +73,7 @@ TEST_CASE("repeat: one instance per shadow light, for 0, 1 and 3 lights") {
         if (lights == 0) {
             REQUIRE(g.culled.size() == 2);
             CHECK(g.culled[0].name == "shadow");
-            CHECK(g.culled[0].reason ==
-                  "repeat \"shadow_lights\": the set is empty");
+            CHECK(g.culled[0].reason == "repeat \"shadow_lights\": the set is empty");
             CHECK(g.find_resource("shadow_map[0]") == -1);
         }
     }

@@ -39,7 +39,7 @@ std::string first_error(const std::string& json) {
     return out.diagnostics.front().format();
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("history: x.prev is a second texture holding last frame's x, never aliased") {
     const CompiledGraph g = compile_ok(temporal(R"("taa": {"history": true})"));
@@ -66,7 +66,7 @@ TEST_CASE("history: x.prev is a second texture holding last frame's x, never ali
         const PhysicalTexture& t = g.physical[std::size_t(phys)];
         CHECK(t.history);
         CHECK(t.persistent);
-        CHECK(t.resources.size() == 1); // nothing shares a history texture
+        CHECK(t.resources.size() == 1);  // nothing shares a history texture
     }
     const std::uint64_t one = 1280ull * 720 * 8;
     CHECK(g.bytes_history == 2 * one);

@@ -190,7 +190,8 @@ TEST_CASE("load/store: a preserving writer without an earlier write clears") {
     CHECK(pass(g, "o").output("dst")->store == StoreOp::Store);
 }
 
-TEST_CASE("arrays: a repeated pass's x[] elements are the layers of one texture, in instance order") {
+TEST_CASE(
+    "arrays: a repeated pass's x[] elements are the layers of one texture, in instance order") {
     const CompiledGraph g = compile_ok(kExamplePipeline, options_with(3));
     const CompiledResource& m0 = res(g, "shadow_map[0]");
     const CompiledResource& m2 = res(g, "shadow_map[2]");
@@ -204,7 +205,8 @@ TEST_CASE("arrays: a repeated pass's x[] elements are the layers of one texture,
     CHECK(t.desc.layers == 3);
     CHECK(t.desc.array);
     CHECK(t.desc.width == 2048);
-    CHECK(t.resources == std::vector<int>{g.find_resource("shadow_map[0]"), g.find_resource("shadow_map[1]"),
+    CHECK(t.resources == std::vector<int>{g.find_resource("shadow_map[0]"),
+                                          g.find_resource("shadow_map[1]"),
                                           g.find_resource("shadow_map[2]")});
     CHECK(describe(t.desc) == "2048x2048 depth32f [3 layers]");
     // One light still gets an array texture (the shader's sampler type does not follow the count).
@@ -230,8 +232,10 @@ TEST_CASE("repeat sets: names and counts come from the host; an unknown one list
     CHECK(out.graph->culled.size() == 4);
     const Outcome bad = compile_text(R"({"passes": [
     {"name": "s", "type": "ShadowDepth", "repeat": "cascade", "outputs": {"depth": "m[]"}},
-    {"name": "h", "type": "Blend", "outputs": {"out": "hdr"}}], "output": "hdr"})", o);
+    {"name": "h", "type": "Blend", "outputs": {"out": "hdr"}}], "output": "hdr"})",
+                                     o);
     REQUIRE_FALSE(bad.graph.has_value());
-    CHECK(bad.errors().find("unknown repeat 'cascade'; the host's sets are \"cascades\", \"shadow_lights\" "
-                        "(did you mean 'cascades'?)") != std::string::npos);
+    CHECK(bad.errors().find(
+              "unknown repeat 'cascade'; the host's sets are \"cascades\", \"shadow_lights\" "
+              "(did you mean 'cascades'?)") != std::string::npos);
 }

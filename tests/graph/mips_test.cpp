@@ -59,7 +59,7 @@ std::string explicit_chain(const std::string& mips, const std::string& reader_le
 })";
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("a downsample chain: each level is its own resource, ordered by the levels") {
     const CompiledGraph g = compile_ok(kChain);

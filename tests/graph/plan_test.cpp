@@ -36,9 +36,9 @@ TEST_CASE("plan_to_text: order, culled passes, lifetimes, physical slots, bytes"
     CHECK(t.find("culled (1):\n  debug  disabled\n") != std::string::npos);
     CHECK(t.find("  hdr_ms         [2, 3]    #0          1280x720 rgba16f x4   29491200\n") !=
           std::string::npos);
-    CHECK(
-        t.find("  ldr            [4, 4]    #3          1280x720 rgba8        3686400  (output)\n") !=
-        std::string::npos);
+    CHECK(t.find(
+              "  ldr            [4, 4]    #3          1280x720 rgba8        3686400  (output)\n") !=
+          std::string::npos);
     // The shadow maps are the two layers of one texture.
     CHECK(t.find("  shadow_map[1]  [1, 2]    #4 layer 1  2048x2048 depth32f    16777216\n") !=
           std::string::npos);

@@ -188,8 +188,10 @@ TEST_CASE("a 1000-pass pipeline compiles") {
             const CompiledResource& prev = g.resources[std::size_t(t.resources[a - 1])];
             const CompiledResource& next = g.resources[std::size_t(t.resources[a])];
             // An array's elements are its layers (alive together); aliases never overlap.
-            if (t.desc.array) CHECK(next.layer > prev.layer);
-            else CHECK(prev.last < next.first);
+            if (t.desc.array)
+                CHECK(next.layer > prev.layer);
+            else
+                CHECK(prev.last < next.first);
         }
 }
 

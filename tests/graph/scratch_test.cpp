@@ -20,14 +20,14 @@ const char* kTwoBlurs = R"({
   ],
   "output": "ldr"
 })";
-} // namespace
+}  // namespace
 
 TEST_CASE("scratch: a transient per pass, sized after its slot, living during that pass") {
     const CompiledGraph g = compile_ok(kTwoBlurs);
     const CompiledResource& t1 = res(g, "b1/tmp");
     const CompiledResource& t2 = res(g, "b2/tmp");
     CHECK(t1.scratch);
-    CHECK(t1.desc.width == 640); // half of dst (the screen, 1280x720)
+    CHECK(t1.desc.width == 640);  // half of dst (the screen, 1280x720)
     CHECK(t1.desc.height == 360);
     CHECK(t1.desc.format == Format::RGBA16F);
     CHECK(t1.first == g.find_pass("b1"));
@@ -41,7 +41,7 @@ TEST_CASE("scratch: a transient per pass, sized after its slot, living during th
     const CompiledPass& b1 = pass(g, "b1");
     REQUIRE(b1.scratch.size() == 2);
     CHECK(b1.scratch[0].slot == "tmp");
-    CHECK(b1.scratch[1].load == LoadOp::Clear); // attached: cleared
+    CHECK(b1.scratch[1].load == LoadOp::Clear);  // attached: cleared
     CHECK(pass(g, "b2").scratch.size() == 1);
     // The memory report counts them like any transient.
     std::uint64_t created = 0;

@@ -238,12 +238,15 @@ inline PassRegistry make_test_registry() {
         t.name = "Pyramid";
         t.help = "level 0 of a half-screen chain";
         t.slots.push_back(in_slot("src", SlotKind::Color, SampleReq::Any, false, "black"));
-        t.slots.push_back(
-            out_slot("dst", SlotKind::Color, OutputInit::Overwrite, [](const ParamSet&) {
-                ResourceDesc d = desc_of(Format::RGBA16F, SizeSpec{SizeSpec::Kind::Scale, 0, 0, 0.5});
+        t.slots.push_back(out_slot(
+            "dst", SlotKind::Color, OutputInit::Overwrite,
+            [](const ParamSet&) {
+                ResourceDesc d =
+                    desc_of(Format::RGBA16F, SizeSpec{SizeSpec::Kind::Scale, 0, 0, 0.5});
                 d.mips = kFullMipChain;
                 return d;
-            }, SampleReq::Single));
+            },
+            SampleReq::Single));
         r.add(std::move(t));
     }
     return r;

@@ -20,8 +20,10 @@ std::vector<float> spot_image(int w, float value) {
     std::vector<float> v(std::size_t(w) * std::size_t(w) * 4, 0.0f);
     for (int y = w / 2 - 1; y <= w / 2; ++y)
         for (int x = w / 2 - 1; x <= w / 2; ++x)
-            for (int c = 0; c < 3; ++c) v[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4 + std::size_t(c)] = value;
-    for (std::size_t i = 3; i < v.size(); i += 4) v[i] = 1.0f;
+            for (int c = 0; c < 3; ++c)
+                v[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4 + std::size_t(c)] = value;
+    for (std::size_t i = 3; i < v.size(); i += 4)
+        v[i] = 1.0f;
     return v;
 }
 
@@ -29,7 +31,8 @@ struct Bloomed {
     std::vector<float> in, out;
 };
 
-Bloomed bloom(int w, int h, const std::vector<float>& image, float threshold, float intensity, int levels) {
+Bloomed bloom(int w, int h, const std::vector<float>& image, float threshold, float intensity,
+              int levels) {
     auto src = test::make_float_texture(w, h, image, graph::Format::RGBA32F);
     test::PassHarness p("Bloom");
     p.set("threshold", threshold);
@@ -44,7 +47,8 @@ Bloomed bloom(int w, int h, const std::vector<float>& image, float threshold, fl
 
 double channel_sum(const std::vector<float>& px, int c) {
     double s = 0.0;
-    for (std::size_t i = std::size_t(c); i < px.size(); i += 4) s += px[i];
+    for (std::size_t i = std::size_t(c); i < px.size(); i += 4)
+        s += px[i];
     return s;
 }
 
@@ -60,7 +64,8 @@ TEST_CASE("Bloom with threshold 0: a bright spot's energy is kept and it spreads
     const auto r = bloom(w, w, spot_image(w, 100.0f), 0.0f, 1.0f, 4);
     // intensity 1, threshold 0: the output is the blur alone. Its sum is the spot's (400 per
     // channel) to 0.5 %: the filters are normalized and the glow stays clear of the borders.
-    for (int c = 0; c < 3; ++c) CHECK(channel_sum(r.out, c) == doctest::Approx(400.0).epsilon(0.005));
+    for (int c = 0; c < 3; ++c)
+        CHECK(channel_sum(r.out, c) == doctest::Approx(400.0).epsilon(0.005));
     // Spread: the spot's own texels lose most of their light, pixels 10 and 30 away get some.
     CHECK(red_at(r.out, w, w / 2, w / 2) < 20.0f);
     CHECK(red_at(r.out, w, w / 2 + 10, w / 2) > 0.01f);
@@ -80,23 +85,28 @@ TEST_CASE("Bloom with threshold 0: a bright spot's energy is kept and it spreads
         }
     CHECK(checked > 600);
     // The glow falls off monotonically along a row from the spot.
-    for (int d = 1; d < 60; ++d) CHECK(red_at(r.out, w, w / 2 + d, w / 2) <= red_at(r.out, w, w / 2 + d - 1, w / 2));
+    for (int d = 1; d < 60; ++d)
+        CHECK(red_at(r.out, w, w / 2 + d, w / 2) <= red_at(r.out, w, w / 2 + d - 1, w / 2));
 }
 
 TEST_CASE("Bloom: below the threshold, and at intensity 0, the image is copied bit-exactly") {
     test::GlErrorGuard guard;
     const int w = 64, h = 40;
     std::vector<float> image(std::size_t(w) * h * 4);
-    for (std::size_t i = 0; i < image.size(); ++i) image[i] = (i % 4 == 3) ? 1.0f : float((i * 37) % 101) / 200.0f;  // < 0.5
-    const auto below = bloom(w, h, image, 1.0f, 1.0f, 6);  // the knee starts at 0.5: nothing scatters
+    for (std::size_t i = 0; i < image.size(); ++i)
+        image[i] = (i % 4 == 3) ? 1.0f : float((i * 37) % 101) / 200.0f;  // < 0.5
+    const auto below =
+        bloom(w, h, image, 1.0f, 1.0f, 6);  // the knee starts at 0.5: nothing scatters
     CHECK(below.out == image);
     auto bright = image;
-    for (std::size_t i = 0; i < bright.size(); i += 4) bright[i] *= 40.0f;
+    for (std::size_t i = 0; i < bright.size(); i += 4)
+        bright[i] *= 40.0f;
     const auto off = bloom(w, h, bright, 1.0f, 0.0f, 6);
     CHECK(off.out == bright);
 }
 
-TEST_CASE("Bloom above a threshold: the glow reaches past the spot and the image keeps its energy") {
+TEST_CASE(
+    "Bloom above a threshold: the glow reaches past the spot and the image keeps its energy") {
     test::GlErrorGuard guard;
     const int w = 256;
     auto image = spot_image(w, 50.0f);
@@ -104,9 +114,10 @@ TEST_CASE("Bloom above a threshold: the glow reaches past the spot and the image
     for (std::size_t i = 0; i < image.size(); i += 4)
         if (image[i] == 0.0f) image[i] = image[i + 1] = image[i + 2] = 0.2f;
     const auto r = bloom(w, w, image, 1.0f, 0.3f, 5);
-    CHECK(red_at(r.out, w, w / 2 + 8, w / 2) > 0.2f + 1e-3f);   // glow on the floor
-    CHECK(red_at(r.out, w, 5, 5) == doctest::Approx(0.2f).epsilon(1e-4));  // far corner: the floor only
-    CHECK(red_at(r.out, w, w / 2, w / 2) < 50.0f);               // the spot gave light away
+    CHECK(red_at(r.out, w, w / 2 + 8, w / 2) > 0.2f + 1e-3f);  // glow on the floor
+    CHECK(red_at(r.out, w, 5, 5) ==
+          doctest::Approx(0.2f).epsilon(1e-4));     // far corner: the floor only
+    CHECK(red_at(r.out, w, w / 2, w / 2) < 50.0f);  // the spot gave light away
     // Energy: 30 % of the scattered light moved, none created; the threshold is applied to
     // bilinear taps in the chain and to texels here, so the sum is kept to 1 %.
     CHECK(channel_sum(r.out, 0) == doctest::Approx(channel_sum(image, 0)).epsilon(0.01));

@@ -44,7 +44,8 @@ double furnace(float metallic, float roughness, float view_theta, int n = 8192) 
                 L = {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - u1))};
             } else {
                 const float ct = std::sqrt((1.0f - u1) / (1.0f + (a * a - 1.0f) * u1));
-                const glm::vec3 H = dir_from_angles(std::acos(std::min(ct, 1.0f)), 2.0f * ref::kPi * u2);
+                const glm::vec3 H =
+                    dir_from_angles(std::acos(std::min(ct, 1.0f)), 2.0f * ref::kPi * u2);
                 L = 2.0f * glm::dot(V, H) * H - V;
                 if (L.z <= 0.0f) continue;
                 L = glm::normalize(L);
@@ -70,7 +71,7 @@ TEST_CASE("BRDF reference: hand-computed values") {
     const ref::BrdfInput m{glm::vec3(0.8f, 0.5f, 0.2f), 0.0f, r};
     const glm::vec3 got = ref::brdf_eval_cos(m, N, N, N);
     const double D = 1.0 / (3.14159265358979323846 * a * a);
-    const double Vis = 0.25; // N·L = N·V = 1: 0.5 / (1 + 1)
+    const double Vis = 0.25;  // N·L = N·V = 1: 0.5 / (1 + 1)
     for (int c = 0; c < 3; ++c) {
         const double expect =
             (1.0 - 0.04) * m.base_color[c] / 3.14159265358979323846 + 0.04 * D * Vis;
@@ -142,8 +143,10 @@ TEST_CASE("BRDF reference: glTF 2.0 Appendix B at published-formula sample point
 }
 
 TEST_CASE("BRDF reference: finite and non-negative over roughness × angles, incl. 0 and grazing") {
-    const std::vector<float> roughness = {0.0f, 1e-6f, 1e-3f, 0.02f, 0.045f, 0.1f, 0.3f, 0.6f, 1.0f};
-    const std::vector<float> thetas = {0.0f, 0.3f, 1.0f, 1.4f, 1.5607f, 1.5707f, 1.5707963f, 1.58f, 2.0f, 3.1415926f};
+    const std::vector<float> roughness = {0.0f, 1e-6f, 1e-3f, 0.02f, 0.045f,
+                                          0.1f, 0.3f,  0.6f,  1.0f};
+    const std::vector<float> thetas = {0.0f,    0.3f,       1.0f,  1.4f, 1.5607f,
+                                       1.5707f, 1.5707963f, 1.58f, 2.0f, 3.1415926f};
     const glm::vec3 N(0, 0, 1);
     int evaluated = 0;
     for (float metallic : {0.0f, 0.5f, 1.0f})
@@ -153,7 +156,8 @@ TEST_CASE("BRDF reference: finite and non-negative over roughness × angles, inc
                     for (float phi : {0.0f, 1.0f, 3.1415926f}) {
                         const glm::vec3 V = dir_from_angles(tv, 0.0f);
                         const glm::vec3 L = dir_from_angles(tl, phi);
-                        const glm::vec3 f = ref::brdf_eval_cos({glm::vec3(1.0f), metallic, r}, N, V, L);
+                        const glm::vec3 f =
+                            ref::brdf_eval_cos({glm::vec3(1.0f), metallic, r}, N, V, L);
                         for (int c = 0; c < 3; ++c) {
                             REQUIRE(std::isfinite(f[c]));
                             REQUIRE(f[c] >= 0.0f);
@@ -163,7 +167,9 @@ TEST_CASE("BRDF reference: finite and non-negative over roughness × angles, inc
     // V exactly opposite L (degenerate half vector) and V = L at grazing.
     const glm::vec3 L = glm::normalize(glm::vec3(0.3f, 0.0f, 1.0f));
     CHECK(std::isfinite(ref::brdf_eval_cos({glm::vec3(1.0f), 0.0f, 0.0f}, N, -L, L).r));
-    CHECK(std::isfinite(ref::brdf_eval_cos({glm::vec3(1.0f), 1.0f, 0.0f}, N, glm::vec3(1, 0, 0), glm::vec3(1, 0, 0)).r));
+    CHECK(std::isfinite(
+        ref::brdf_eval_cos({glm::vec3(1.0f), 1.0f, 0.0f}, N, glm::vec3(1, 0, 0), glm::vec3(1, 0, 0))
+            .r));
     CHECK(evaluated > 5000);
 }
 
@@ -201,16 +207,19 @@ TEST_CASE("BRDF reference: partly metallic is the layered mix, not a lerped F0 (
     // the papers' forms as above): the layered value, and what the lerped-F0 shortcut gives, which
     // must be far off in red (its diffuse is weighted by 1 − F with F0 = 0.47 instead of 0.04).
     const float deg = ref::kPi / 180.0f;
-    const glm::vec3 N(0, 0, 1), V = dir_from_angles(40.0f * deg, 0.0f), L = dir_from_angles(35.0f * deg, 120.0f * deg);
+    const glm::vec3 N(0, 0, 1), V = dir_from_angles(40.0f * deg, 0.0f),
+                                L = dir_from_angles(35.0f * deg, 120.0f * deg);
     const glm::vec3 got = ref::brdf_eval_cos({{0.9f, 0.4f, 0.1f}, 0.5f, 0.4f}, N, V, L);
     const glm::vec3 layered(0.166551942f, 0.0753024874f, 0.0205528147f);
     const glm::vec3 shortcut(0.116101841f, 0.0659164221f, 0.0201617287f);
-    for (int c = 0; c < 3; ++c) CHECK_REL(got[c], layered[c], 1e-5);
+    for (int c = 0; c < 3; ++c)
+        CHECK_REL(got[c], layered[c], 1e-5);
     CHECK(std::abs(got.r - shortcut.r) > 0.04f);
     // The mix is linear in metallic: halfway between the dielectric and the metal.
     const glm::vec3 d = ref::brdf_eval_cos({{0.9f, 0.4f, 0.1f}, 0.0f, 0.4f}, N, V, L);
     const glm::vec3 m = ref::brdf_eval_cos({{0.9f, 0.4f, 0.1f}, 1.0f, 0.4f}, N, V, L);
-    for (int c = 0; c < 3; ++c) CHECK_REL(got[c], 0.5f * (d[c] + m[c]), 1e-6);
+    for (int c = 0; c < 3; ++c)
+        CHECK_REL(got[c], 0.5f * (d[c] + m[c]), 1e-6);
 }
 
 TEST_CASE("BRDF reference: specular-glossiness is a dielectric with F0 = the specular colour") {
@@ -218,10 +227,12 @@ TEST_CASE("BRDF reference: specular-glossiness is a dielectric with F0 = the spe
     // (0.5, 0.3, 0.2) as albedo, F0 = specular (0.9, 0.6, 0.2), roughness 1 − glossiness = 0.3;
     // view 20°, light 40° at φ 150° (python3, double).
     const float deg = ref::kPi / 180.0f;
-    const glm::vec3 N(0, 0, 1), V = dir_from_angles(20.0f * deg, 0.0f), L = dir_from_angles(40.0f * deg, 150.0f * deg);
+    const glm::vec3 N(0, 0, 1), V = dir_from_angles(20.0f * deg, 0.0f),
+                                L = dir_from_angles(40.0f * deg, 150.0f * deg);
     ref::BrdfInput sg{{0.5f, 0.3f, 0.2f}, 0.0f, 0.3f};
     sg.f0_dielectric = {0.9f, 0.6f, 0.2f};
     const glm::vec3 got = ref::brdf_eval_cos(sg, N, V, L);
     const glm::vec3 expect(0.20501564798f, 0.15781142330f, 0.08186808779f);
-    for (int c = 0; c < 3; ++c) CHECK_REL(got[c], expect[c], 1e-5);
+    for (int c = 0; c < 3; ++c)
+        CHECK_REL(got[c], expect[c], 1e-5);
 }

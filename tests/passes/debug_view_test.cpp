@@ -38,8 +38,8 @@ int add_texture(Scene& s, std::uint8_t r, std::uint8_t g, std::uint8_t b, bool s
 // A quad facing the camera (normal +Z) 3 units away; near 1, far 11.
 std::unique_ptr<test::TestFrame> quad_scene(Scene s, const Material& m) {
     test::add_object(s, test::make_quad(2.0f, 2.0f), m, glm::mat4(1.0f));
-    return test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 11.0f, 45.0f),
-                            {kSize, kSize});
+    return test::make_frame(
+        std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 11.0f, 45.0f), {kSize, kSize});
 }
 
 // Runs DebugView with `view` and returns its RGBA8 output as floats (rows bottom-up).
@@ -51,7 +51,8 @@ struct DebugRun {
     }
 };
 DebugRun run_debug(test::TestFrame& tf, const std::string& view, int light = 0,
-                   std::vector<graph::TextureView> maps = {}, const graph::TextureView* hdr = nullptr) {
+                   std::vector<graph::TextureView> maps = {},
+                   const graph::TextureView* hdr = nullptr) {
     test::PassHarness h("DebugView", "debug");
     h.set("view", view);
     h.set("light", light);
@@ -70,7 +71,9 @@ void check_rgb(glm::vec3 got, glm::vec3 expect, float tol = 1.0f) {
     }
 }
 
-glm::vec3 srgb(glm::vec3 c) { return ref::encode(ref::Encoding::Srgb, c); }
+glm::vec3 srgb(glm::vec3 c) {
+    return ref::encode(ref::Encoding::Srgb, c);
+}
 
 }  // namespace
 
@@ -98,16 +101,18 @@ TEST_CASE("DebugView: every material view returns the expected channel of a flat
     // Linear view depth 3 between near 1 and far 11.
     check_rgb(run_debug(*tf, "depth").at(c, c), glm::vec3(0.2f));
     // Off the quad: the background.
-    for (const char* v : {"albedo", "normal", "depth"}) check_rgb(run_debug(*tf, v).at(1, 1), bg);
+    for (const char* v : {"albedo", "normal", "depth"})
+        check_rgb(run_debug(*tf, v).at(1, 1), bg);
 
     // Lighting only: white albedo, the material's metallic/roughness, AO on the ambient.
     const DebugRun lit = run_debug(*tf, "lighting");
     const ref::BrdfInput white{glm::vec3(1.0f), 0.3f, 0.7f};
     const auto ray = test::pixel_ray(*tf, c, c);
     const glm::vec3 p = ray.origin + ray.dir * (-ray.origin.z / ray.dir.z);
-    glm::vec3 e = ref::ambient(0.03f, glm::vec3(1.0f), 0.8f) +
-                  ref::directional_radiance(white, {0, 0, 1}, glm::normalize(glm::vec3(0, 0, 3) - p), l.direction,
-                                            l.color, l.intensity);
+    glm::vec3 e =
+        ref::ambient(0.03f, glm::vec3(1.0f), 0.8f) +
+        ref::directional_radiance(white, {0, 0, 1}, glm::normalize(glm::vec3(0, 0, 3) - p),
+                                  l.direction, l.color, l.intensity);
     check_rgb(lit.at(c, c), srgb(e));
 
     // Wireframe: the quad's edges (and its diagonal) in the wire colour over the background,
@@ -117,8 +122,10 @@ TEST_CASE("DebugView: every material view returns the expected channel of a flat
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
             const glm::vec3 v = wire.at(x, y);
-            if (std::abs(v.r - 0.9f) < 0.01f) ++wire_px;
-            else if (v.r > 0.01f) ++other;
+            if (std::abs(v.r - 0.9f) < 0.01f)
+                ++wire_px;
+            else if (v.r > 0.01f)
+                ++other;
         }
     CHECK(wire_px > 3 * 20);
     CHECK(wire_px < kSize * kSize / 5);
@@ -146,7 +153,8 @@ TEST_CASE("DebugView: the layered materials' views (clearcoat, sheen, specular, 
     check_rgb(run_debug(*tf, "sheen_roughness").at(c, c), glm::vec3(0.4f));
     // F0 at ior 2 is 1/9, × the colour (clamped to 1), × the weight 0.5.
     const float f0 = 1.0f / 9.0f;
-    check_rgb(run_debug(*tf, "specular").at(c, c), srgb(glm::vec3(f0, 2.0f * f0, 0.5f * f0) * 0.5f));
+    check_rgb(run_debug(*tf, "specular").at(c, c),
+              srgb(glm::vec3(f0, 2.0f * f0, 0.5f * f0) * 0.5f));
     check_rgb(run_debug(*tf, "ior").at(c, c), glm::vec3(0.5f));
     // A plain material reads the extensions' defaults: no coat, no sheen, F0 0.04, ior 1.5.
     auto plain = quad_scene(Scene{}, test::flat_material({0.2f, 0.4f, 0.6f}, 0.0f, 0.7f));
@@ -156,7 +164,8 @@ TEST_CASE("DebugView: the layered materials' views (clearcoat, sheen, specular, 
     check_rgb(run_debug(*plain, "ior").at(c, c), glm::vec3(0.25f));
 }
 
-TEST_CASE("DebugView: an sRGB texture of 0.5 shows 0.5 in the albedo view; linear maps are not decoded") {
+TEST_CASE(
+    "DebugView: an sRGB texture of 0.5 shows 0.5 in the albedo view; linear maps are not decoded") {
     test::GlErrorGuard guard;
     Scene s;
     Material m = test::flat_material(glm::vec3(1.0f), 1.0f, 1.0f);
@@ -174,9 +183,10 @@ TEST_CASE("DebugView: shadow map and shadow mask of light N") {
     test::GlErrorGuard guard;
     const DirectionalLight a = light_from_angles(0.0f, 45.0f, 3.0f);   // box shadow towards -z
     const DirectionalLight b = light_from_angles(90.0f, 45.0f, 2.0f);  // towards -x
-    auto tf = test::make_frame(test::plane_and_box_scene({a, b}),
-                               test::look_camera({2.0f, 9.0f, 2.5f}, {0.0f, 0.0f, -0.3f}, 1.0f, 30.0f, 50.0f),
-                               {kSize, kSize});
+    auto tf = test::make_frame(
+        test::plane_and_box_scene({a, b}),
+        test::look_camera({2.0f, 9.0f, 2.5f}, {0.0f, 0.0f, -0.3f}, 1.0f, 30.0f, 50.0f),
+        {kSize, kSize});
     test::ForwardOptions opt;
     opt.shadow_params = {{"resolution", kSize}};  // one map texel per view pixel
     test::ForwardRun run(*tf, opt);
@@ -200,11 +210,13 @@ TEST_CASE("DebugView: shadow map and shadow mask of light N") {
     test::ForwardRun sharp(*tf, {});
     const auto hires = sharp.shadow_maps();
     const glm::vec3 pa(0.0f, 0.0f, -1.0f), pb(-1.0f, 0.0f, 0.0f);
-    const auto sa = test::project(*tf, pa), sb = test::project(*tf, pb), sl = test::project(*tf, {2.5f, 0, 2.0f});
+    const auto sa = test::project(*tf, pa), sb = test::project(*tf, pb),
+               sl = test::project(*tf, {2.5f, 0, 2.0f});
     REQUIRE(sa);
     REQUIRE(sb);
     REQUIRE(sl);
-    const DebugRun mask0 = run_debug(*tf, "shadow_mask", 0, hires), mask1 = run_debug(*tf, "shadow_mask", 1, hires);
+    const DebugRun mask0 = run_debug(*tf, "shadow_mask", 0, hires),
+                   mask1 = run_debug(*tf, "shadow_mask", 1, hires);
     check_rgb(mask0.at(sa->x, sa->y), glm::vec3(0.0f));
     check_rgb(mask0.at(sb->x, sb->y), glm::vec3(1.0f));
     check_rgb(mask1.at(sa->x, sa->y), glm::vec3(1.0f));
@@ -216,17 +228,20 @@ TEST_CASE("DebugView: shadow map and shadow mask of light N") {
 
 TEST_CASE("DebugView: the NaN/Inf finder marks exactly the non-finite pixels") {
     test::GlErrorGuard guard;
-    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN(),
+                inf = std::numeric_limits<float>::infinity();
     std::vector<float> rgba(std::size_t(kSize * kSize * 4), 0.5f);
     auto put = [&](int x, int y, glm::vec4 v) {
-        for (int k = 0; k < 4; ++k) rgba[std::size_t((y * kSize + x) * 4 + k)] = v[k];
+        for (int k = 0; k < 4; ++k)
+            rgba[std::size_t((y * kSize + x) * 4 + k)] = v[k];
     };
     put(3, 4, {nan, 0, 0, 1});
     put(10, 4, {0, inf, 0, 1});
     put(20, 30, {0, 0, -inf, 1});
     auto hdr = test::make_float_texture(kSize, kSize, rgba);
     Scene s;
-    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}), {kSize, kSize});
+    auto tf =
+        test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}), {kSize, kSize});
     const DebugRun v = run_debug(*tf, "nonfinite", 0, {}, &hdr.view);
     check_rgb(v.at(3, 4), {1, 0, 1});
     check_rgb(v.at(10, 4), {1, 1, 0});
@@ -238,7 +253,8 @@ TEST_CASE("DebugView: the NaN/Inf finder marks exactly the non-finite pixels") {
         for (int x = 0; x < kSize; ++x) {
             if ((x == 3 && yy == 4) || (x == 10 && yy == 4) || (x == 20 && yy == 30)) continue;
             const glm::vec3 got = v.at(x, yy);
-            finite_ok += std::abs(got.r - grey.r) * 255.0f <= 1.0f && std::abs(got.g - grey.g) * 255.0f <= 1.0f;
+            finite_ok += std::abs(got.r - grey.r) * 255.0f <= 1.0f &&
+                         std::abs(got.g - grey.g) * 255.0f <= 1.0f;
         }
     CHECK(finite_ok == kSize * kSize - 3);
 }

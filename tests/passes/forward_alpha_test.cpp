@@ -39,7 +39,9 @@ void check_rgb(glm::vec4 got, glm::vec3 expect) {
     }
 }
 
-glm::mat4 at_z(float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, z)); }
+glm::mat4 at_z(float z) {
+    return glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, z));
+}
 
 }  // namespace
 
@@ -57,7 +59,8 @@ TEST_CASE("PBRForward: alpha MASK discards below the cutoff") {
     Material m = emissive({0.5f, 0.5f, 0.5f}, 1.0f, AlphaMode::Mask);
     m.base_color.texture = 0;
     test::add_object(s, test::make_quad(2.0f, 2.0f), m, glm::mat4(1.0f));
-    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f), {kSize, kSize});
+    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f),
+                               {kSize, kSize});
     test::ForwardRun run(*tf, unlit());
     const auto left = test::project(*tf, {-0.8f, 0, 0}), right = test::project(*tf, {0.8f, 0, 0});
     REQUIRE(left);
@@ -70,10 +73,13 @@ TEST_CASE("PBRForward: BLEND composites after opaque, back to front") {
     test::GlErrorGuard guard;
     Scene s;
     // Scene order: nearest blended quad first, so only sorting gets the order right.
-    test::add_object(s, test::make_quad(1.0f, 1.0f), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend), at_z(0.5f));
-    test::add_object(s, test::make_quad(1.5f, 1.5f), emissive({1, 0, 0}, 0.5f, AlphaMode::Blend), at_z(0.0f));
+    test::add_object(s, test::make_quad(1.0f, 1.0f), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend),
+                     at_z(0.5f));
+    test::add_object(s, test::make_quad(1.5f, 1.5f), emissive({1, 0, 0}, 0.5f, AlphaMode::Blend),
+                     at_z(0.0f));
     test::add_object(s, test::make_quad(3.0f, 3.0f), emissive({0, 0, 0.5f}), at_z(-1.0f));
-    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f), {kSize, kSize});
+    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f),
+                               {kSize, kSize});
     test::ForwardRun run(*tf, unlit());
     const int c = kSize / 2;
     // blue, then red at 50 %, then green at 50 %.
@@ -97,12 +103,14 @@ TEST_CASE("PBRForward: single-sided back faces are culled, double-sided ones are
         l.casts_shadow = false;
         s.lights = {l};
         // Seen from behind.
-        auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, -3}, {0, 0, 0}, 1.0f, 10.0f),
-                                   {kSize, kSize});
+        auto tf = test::make_frame(
+            std::move(s), test::look_camera({0, 0, -3}, {0, 0, 0}, 1.0f, 10.0f), {kSize, kSize});
         test::ForwardRun run(*tf, unlit());
         const glm::vec4 px = run.pixel(kSize / 2, kSize / 2);
-        if (double_sided) CHECK(px.r > 0.1f);  // lit: the normal turned to the viewer and the light
-        else CHECK(px.r == 0.0f);              // culled: the background
+        if (double_sided)
+            CHECK(px.r > 0.1f);  // lit: the normal turned to the viewer and the light
+        else
+            CHECK(px.r == 0.0f);  // culled: the background
     }
 }
 
@@ -111,10 +119,12 @@ namespace {
 // (z = 0, red) second: only depth writes inside the blended mesh can tell them apart.
 MeshData near_then_far() {
     MeshData near = test::make_quad(1.0f, 1.0f), far = test::make_quad(1.5f, 1.5f);
-    for (auto& v : near.vertices) v.position.z += 0.5f;
+    for (auto& v : near.vertices)
+        v.position.z += 0.5f;
     const auto base = std::uint32_t(near.vertices.size());
     near.vertices.insert(near.vertices.end(), far.vertices.begin(), far.vertices.end());
-    for (std::uint32_t i : far.indices) near.indices.push_back(base + i);
+    for (std::uint32_t i : far.indices)
+        near.indices.push_back(base + i);
     near.local_bounds = compute_bounds(near.vertices);
     return near;
 }
@@ -127,18 +137,21 @@ TEST_CASE("PBRForward: a blended mesh writes depth (blend_depth_write), or blend
         Scene s;
         // Vertex order decides the colour within one mesh, so both quads share one material:
         // the near layer is told apart by coverage (the far quad is larger).
-        test::add_object(s, near_then_far(), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend), glm::mat4(1.0f));
+        test::add_object(s, near_then_far(), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend),
+                         glm::mat4(1.0f));
         test::add_object(s, test::make_quad(3.0f, 3.0f), emissive({0, 0, 0.5f}), at_z(-1.0f));
-        auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f),
-                                   {kSize, kSize});
+        auto tf = test::make_frame(
+            std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f), {kSize, kSize});
         auto opts = unlit();
         opts.forward_params.emplace_back("blend_depth_write", depth_write);
         test::ForwardRun run(*tf, opts);
         const int c = kSize / 2;
         // Blue background; the near layer at 50 % over it, then (without depth writes) the far
         // layer at 50 % over that; with depth writes the far fragment fails the depth test.
-        if (depth_write) check_rgb(run.pixel(c, c), {0.0f, 0.5f, 0.25f});
-        else check_rgb(run.pixel(c, c), {0.0f, 0.75f, 0.125f});
+        if (depth_write)
+            check_rgb(run.pixel(c, c), {0.0f, 0.5f, 0.25f});
+        else
+            check_rgb(run.pixel(c, c), {0.0f, 0.75f, 0.125f});
         // Where only the far layer covers: 50 % over blue either way.
         const auto far_only = test::project(*tf, {0.65f, 0.0f, 0.0f});
         REQUIRE(far_only);
@@ -162,18 +175,22 @@ TEST_CASE("PBRForward: blended draws are ordered by the view depth of their cent
             v.normal = glm::vec3(0, 0, 1);
             strip.vertices.push_back(v);
         }
-        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) strip.indices.push_back(b + i);
+        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
+            strip.indices.push_back(b + i);
     };
-    for (int k = 0; k < 6; ++k) quad_at(-2.0f, -2.0f);  // six coincident far quads: the weight
-    quad_at(1.6f, 1.6f);                               // one near quad, off to the side below
+    for (int k = 0; k < 6; ++k)
+        quad_at(-2.0f, -2.0f);  // six coincident far quads: the weight
+    quad_at(1.6f, 1.6f);        // one near quad, off to the side below
     for (std::size_t i = strip.vertices.size() - 4; i < strip.vertices.size(); ++i)
         strip.vertices[i].position += glm::vec3(0.0f, -3.0f, 0.0f);
     strip.local_bounds = compute_bounds(strip.vertices);
     CHECK(mesh_centroid(strip).z == doctest::Approx((6 * -2.0 + 1.6) / 7));
     CHECK(strip.local_bounds.center().z == doctest::Approx(-0.2));
     Scene s;
-    test::add_object(s, test::make_quad(0.5f, 0.5f), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend), at_z(-0.6f));
-    test::add_object(s, std::move(strip), emissive({1, 0, 0}, 0.5f, AlphaMode::Blend), glm::mat4(1.0f));
+    test::add_object(s, test::make_quad(0.5f, 0.5f), emissive({0, 1, 0}, 0.5f, AlphaMode::Blend),
+                     at_z(-0.6f));
+    test::add_object(s, std::move(strip), emissive({1, 0, 0}, 0.5f, AlphaMode::Blend),
+                     glm::mat4(1.0f));
     auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 20.0f),
                                {kSize, kSize});
     test::ForwardRun run(*tf, unlit());

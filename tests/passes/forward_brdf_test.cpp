@@ -50,12 +50,14 @@ std::optional<Hit> intersect(const MeshData& mesh, const glm::mat4& model, const
     return hit;
 }
 
-Scene sphere_scene(const Material& m, const std::vector<DirectionalLight>& lights, int segments = 96) {
+Scene sphere_scene(const Material& m, const std::vector<DirectionalLight>& lights,
+                   int segments = 96) {
     Scene s;
     s.source = "<test sphere>";
     test::add_object(s, make_uv_sphere(1.0f, segments, segments / 2), m, glm::mat4(1.0f));
     s.lights = lights;
-    for (auto& l : s.lights) l.casts_shadow = false;
+    for (auto& l : s.lights)
+        l.casts_shadow = false;
     return s;
 }
 
@@ -67,8 +69,10 @@ TEST_CASE("PBRForward: a flat-lit sphere matches the CPU BRDF within 1e-4") {
         glm::vec3 base;
         float metallic, roughness;
     };
-    const Case cases[] = {{{0.8f, 0.3f, 0.2f}, 0.0f, 0.5f}, {{0.9f, 0.7f, 0.4f}, 1.0f, 0.35f},
-                          {{0.2f, 0.5f, 0.9f}, 0.0f, 1.0f}, {{0.6f, 0.6f, 0.6f}, 0.5f, 0.7f},
+    const Case cases[] = {{{0.8f, 0.3f, 0.2f}, 0.0f, 0.5f},
+                          {{0.9f, 0.7f, 0.4f}, 1.0f, 0.35f},
+                          {{0.2f, 0.5f, 0.9f}, 0.0f, 1.0f},
+                          {{0.6f, 0.6f, 0.6f}, 0.5f, 0.7f},
                           {{1.0f, 1.0f, 1.0f}, 0.0f, 0.25f}};
     DirectionalLight key;
     key.direction = glm::normalize(glm::vec3(-0.4f, -0.5f, -0.75f));
@@ -101,7 +105,8 @@ TEST_CASE("PBRForward: a flat-lit sphere matches the CPU BRDF within 1e-4") {
                 const ref::BrdfInput m{c.base, c.metallic, c.roughness};
                 glm::vec3 expect = ref::ambient(ambient, c.base, 1.0f);
                 for (const auto& l : tf->scene.lights)
-                    expect += ref::directional_radiance(m, hit->normal, V, l.direction, l.color, l.intensity);
+                    expect += ref::directional_radiance(m, hit->normal, V, l.direction, l.color,
+                                                        l.intensity);
                 for (int k = 0; k < 3; ++k) {
                     // RGBA32F target: the GPU and the CPU differ by float rounding and the
                     // interpolated normal, 1.4e-5 at worst on llvmpipe. Was 1/255 (an 8-bit
@@ -124,17 +129,19 @@ TEST_CASE("PBRForward: no NaN or Inf over roughness x metallic x grazing lights"
     test::GlErrorGuard guard;
     const Camera cam = test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f);
     std::vector<DirectionalLight> lights(3);
-    lights[0].direction = glm::vec3(-1, 0, 0);               // perpendicular to the view: grazing terminator
-    lights[1].direction = glm::normalize(glm::vec3(0, 0, 1));  // from behind the sphere: rim at grazing V
-    lights[2].direction = glm::vec3(0, 0, -1);               // from the camera: mirror highlight at N = V
-    for (auto& l : lights) l.intensity = 20.0f;
+    lights[0].direction = glm::vec3(-1, 0, 0);  // perpendicular to the view: grazing terminator
+    lights[1].direction =
+        glm::normalize(glm::vec3(0, 0, 1));     // from behind the sphere: rim at grazing V
+    lights[2].direction = glm::vec3(0, 0, -1);  // from the camera: mirror highlight at N = V
+    for (auto& l : lights)
+        l.intensity = 20.0f;
     for (float metallic : {0.0f, 1.0f})
         for (float roughness : {0.0f, 0.001f, 0.045f, 0.2f, 0.6f, 1.0f}) {
             CAPTURE(metallic);
             CAPTURE(roughness);
-            auto tf = test::make_frame(sphere_scene(test::flat_material(glm::vec3(1.0f), metallic, roughness),
-                                                    lights, 64),
-                                       cam, {64, 64});
+            auto tf = test::make_frame(
+                sphere_scene(test::flat_material(glm::vec3(1.0f), metallic, roughness), lights, 64),
+                cam, {64, 64});
             test::ForwardOptions opt;
             opt.shadows = false;
             opt.format = graph::Format::RGBA16F;  // the default target format: must not overflow
@@ -179,4 +186,3 @@ TEST_CASE("PBRForward: a roughness-0 mirror sphere under a directional light sho
     CHECK(bright >= 1);  // the highlight is there (at the pixel nearest the mirror direction)
     CHECK(bright <= 8);
 }
-

@@ -21,25 +21,29 @@ namespace {
 
 // ---- The CPU twin of common/iridescence.glsl (float, as the shader) ----
 constexpr float kPi = 3.14159265358979323846f;
-float sq(float x) { return x * x; }
-float schlick(float f0, float c) { return f0 + (1.0f - f0) * std::pow(std::clamp(1.0f - c, 0.0f, 1.0f), 5.0f); }
+float sq(float x) {
+    return x * x;
+}
+float schlick(float f0, float c) {
+    return f0 + (1.0f - f0) * std::pow(std::clamp(1.0f - c, 0.0f, 1.0f), 5.0f);
+}
 float smoothstep01(float e0, float e1, float x) {
     const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
     return t * t * (3.0f - 2.0f * t);
 }
 glm::vec3 sensitivity(float opd, glm::vec3 shift) {
     const float phase = 2.0f * kPi * opd * 1.0e-9f;
-    const glm::vec3 val(5.4856e-13f, 4.4201e-13f, 5.2481e-13f), pos(1.6810e+06f, 1.7953e+06f, 2.2084e+06f),
-        var(4.3278e+09f, 9.3046e+09f, 6.6121e+09f);
+    const glm::vec3 val(5.4856e-13f, 4.4201e-13f, 5.2481e-13f),
+        pos(1.6810e+06f, 1.7953e+06f, 2.2084e+06f), var(4.3278e+09f, 9.3046e+09f, 6.6121e+09f);
     glm::vec3 xyz;
     for (int c = 0; c < 3; ++c)
         xyz[c] = val[c] * std::sqrt(2.0f * kPi * var[c]) * std::cos(pos[c] * phase + shift[c]) *
                  std::exp(-phase * phase * var[c]);
-    xyz.x += 9.7470e-14f * std::sqrt(2.0f * kPi * 4.5282e+09f) * std::cos(2.2399e+06f * phase + shift[0]) *
-             std::exp(-4.5282e+09f * phase * phase);
+    xyz.x += 9.7470e-14f * std::sqrt(2.0f * kPi * 4.5282e+09f) *
+             std::cos(2.2399e+06f * phase + shift[0]) * std::exp(-4.5282e+09f * phase * phase);
     xyz /= 1.0685e-7f;
-    const glm::mat3 to_rec709(3.2404542f, -0.9692660f, 0.0556434f, -1.5371385f, 1.8760108f, -0.2040259f,
-                              -0.4985314f, 0.0415560f, 1.0572252f);
+    const glm::mat3 to_rec709(3.2404542f, -0.9692660f, 0.0556434f, -1.5371385f, 1.8760108f,
+                              -0.2040259f, -0.4985314f, 0.0415560f, 1.0572252f);
     return to_rec709 * xyz;
 }
 glm::vec3 film_fresnel(float outside, float film, float cos1, float thickness, glm::vec3 base_f0) {
@@ -85,7 +89,8 @@ struct Sphere {
     bool finite = true;
 };
 
-Sphere render(const test::IblChain& chain, const Material& mat, const std::vector<DirectionalLight>& lights = {}) {
+Sphere render(const test::IblChain& chain, const Material& mat,
+              const std::vector<DirectionalLight>& lights = {}) {
     const Camera cam = test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f);
     const graph::Extent size{48, 48};
     Scene scene;
@@ -97,7 +102,8 @@ Sphere render(const test::IblChain& chain, const Material& mat, const std::vecto
     forward.input("irradiance", chain.irradiance_view);
     forward.input("prefiltered", chain.prefiltered_view);
     forward.input("brdf_lut", chain.lut_view);
-    const auto& color = forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
+    const auto& color =
+        forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
     forward.output("depth", {graph::Format::Depth32F, size.width, size.height, 1, 1});
     forward.run(frame->frame);
     const std::vector<float> px = test::read_rgba(color);
@@ -129,10 +135,11 @@ Material film(glm::vec3 base, float metallic, float thickness) {
     return m;
 }
 
-} // namespace
+}  // namespace
 
-TEST_CASE("Iridescence: under a uniform sky the sphere reflects the film's Fresnel (per channel, as "
-          "the formula predicts)") {
+TEST_CASE(
+    "Iridescence: under a uniform sky the sphere reflects the film's Fresnel (per channel, as "
+    "the formula predicts)") {
     test::GlErrorGuard guard;
     test::use_temp_cache("iridescence-furnace");
     test::IblChain chain("", "uniform", {});
@@ -145,9 +152,10 @@ TEST_CASE("Iridescence: under a uniform sky the sphere reflects the film's Fresn
         glm::vec3 base;
         float metallic, thickness;
     };
-    for (const Case& c : {Case{"black dielectric, 300 nm", glm::vec3(0.0f), 0.0f, 300.0f},
-                          Case{"black dielectric, 550 nm", glm::vec3(0.0f), 0.0f, 550.0f},
-                          Case{"gold-ish metal, 400 nm", glm::vec3(0.9f, 0.6f, 0.2f), 1.0f, 400.0f}}) {
+    for (const Case& c :
+         {Case{"black dielectric, 300 nm", glm::vec3(0.0f), 0.0f, 300.0f},
+          Case{"black dielectric, 550 nm", glm::vec3(0.0f), 0.0f, 550.0f},
+          Case{"gold-ish metal, 400 nm", glm::vec3(0.9f, 0.6f, 0.2f), 1.0f, 400.0f}}) {
         CAPTURE(c.what);
         const Sphere s = render(chain, film(c.base, c.metallic, c.thickness));
         CHECK(s.finite);
@@ -158,8 +166,10 @@ TEST_CASE("Iridescence: under a uniform sky the sphere reflects the film's Fresn
         float best_ndotv = 0.0f;
         for (std::size_t i = 0; i < s.rgb.size(); ++i) {
             if (s.ndotv[i] < 0.3f) continue;  // the interpolated normals' error grows at the rim
-            const glm::vec3 want = sky * film_fresnel(1.0f, 1.3f, std::min(s.ndotv[i], 1.0f), c.thickness, f0);
-            for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(s.rgb[i][ch] - want[ch]));
+            const glm::vec3 want =
+                sky * film_fresnel(1.0f, 1.3f, std::min(s.ndotv[i], 1.0f), c.thickness, f0);
+            for (int ch = 0; ch < 3; ++ch)
+                worst = std::max(worst, std::abs(s.rgb[i][ch] - want[ch]));
             if (s.ndotv[i] > best_ndotv) {
                 best_ndotv = s.ndotv[i];
                 centre_got = s.rgb[i];
@@ -167,10 +177,11 @@ TEST_CASE("Iridescence: under a uniform sky the sphere reflects the film's Fresn
             }
             ++pixels;
         }
-        std::printf("iridescence %s: %d px, worst |got - formula| %.4f; head-on got (%.4f %.4f %.4f), "
-                    "formula (%.4f %.4f %.4f)\n",
-                    c.what, pixels, worst, centre_got.r, centre_got.g, centre_got.b, centre_want.r,
-                    centre_want.g, centre_want.b);
+        std::printf(
+            "iridescence %s: %d px, worst |got - formula| %.4f; head-on got (%.4f %.4f %.4f), "
+            "formula (%.4f %.4f %.4f)\n",
+            c.what, pixels, worst, centre_got.r, centre_got.g, centre_got.b, centre_want.r,
+            centre_want.g, centre_want.b);
         CHECK(pixels > 300);
         CHECK(worst <= 0.01f);
         // The hue: the channel the formula makes strongest is the strongest.
@@ -181,13 +192,16 @@ TEST_CASE("Iridescence: under a uniform sky the sphere reflects the film's Fresn
     // a 1.5 dielectric at normal incidence is not grey, and 0 nm is the plain Fresnel's 4 %.
     const glm::vec3 f300 = film_fresnel(1.0f, 1.3f, 1.0f, 300.0f, glm::vec3(0.04f));
     const glm::vec3 f0nm = film_fresnel(1.0f, 1.3f, 1.0f, 0.0f, glm::vec3(0.04f));
-    std::printf("film Fresnel at normal incidence: 300 nm (%.4f %.4f %.4f), 0 nm (%.4f %.4f %.4f)\n",
-                f300.r, f300.g, f300.b, f0nm.r, f0nm.g, f0nm.b);
+    std::printf(
+        "film Fresnel at normal incidence: 300 nm (%.4f %.4f %.4f), 0 nm (%.4f %.4f %.4f)\n",
+        f300.r, f300.g, f300.b, f0nm.r, f0nm.g, f0nm.b);
     CHECK(std::max({f300.r, f300.g, f300.b}) - std::min({f300.r, f300.g, f300.b}) > 0.01f);
-    for (int ch = 0; ch < 3; ++ch) CHECK(f0nm[ch] == doctest::Approx(0.04f).epsilon(0.05));
+    for (int ch = 0; ch < 3; ++ch)
+        CHECK(f0nm[ch] == doctest::Approx(0.04f).epsilon(0.05));
 }
 
-TEST_CASE("Iridescence: factor 0 is the plain material; a film of no thickness shades as without it") {
+TEST_CASE(
+    "Iridescence: factor 0 is the plain material; a film of no thickness shades as without it") {
     test::GlErrorGuard guard;
     test::use_temp_cache("iridescence-off");
     test::IblChain chain("", "sky", {});
@@ -213,7 +227,8 @@ TEST_CASE("Iridescence: factor 0 is the plain material; a film of no thickness s
             diff_c = std::max(diff_c, std::abs(a.rgb[i][ch] - c.rgb[i][ch]));
             lit = std::max(lit, a.rgb[i][ch]);
         }
-    std::printf("iridescence off: factor 0 max diff %g, 0 nm max diff %g (max radiance %.3f)\n", diff_b, diff_c, lit);
+    std::printf("iridescence off: factor 0 max diff %g, 0 nm max diff %g (max radiance %.3f)\n",
+                diff_b, diff_c, lit);
     CHECK(lit > 0.1f);
     CHECK(diff_b == 0.0f);
     CHECK(diff_c <= 1e-5f * std::max(lit, 1.0f));

@@ -138,7 +138,7 @@ glm::vec4 head_on(const Material& mat) {
     return run.pixel(kSize / 2, kSize / 2);
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("PBRForward layers: ior and specular set the dielectric's F0 and weight (per pixel, CPU "
           "reference)") {
@@ -179,7 +179,7 @@ TEST_CASE("PBRForward layers: ior 1 reflects nothing at normal incidence; specul
     for (int k = 0; k < 3; ++k) {
         // F0 = 0: only Schlick's (1 − V·H)^5 is left, V·H ≈ 1 − 1e-4 off the centre of the view.
         CHECK(ior1[k] < 1e-6f);
-        CHECK(spec0[k] == 0.0f); // the weight is exactly 0
+        CHECK(spec0[k] == 0.0f);  // the weight is exactly 0
     }
     // F0 0.25 against 0.04: 6.25 times the highlight (the diffuse is black).
     CHECK_REL(ior3.r, plain.r * 6.25f, 1e-3);
@@ -195,7 +195,7 @@ TEST_CASE(
     CHECK(compare_quad(coated, 1e-3f) > 30);
     coated.clearcoat_factor = 0.5f;
     coated.clearcoat_roughness = 0.4f;
-    coated.ior = 2.0f; // the coat's F0 follows the ior
+    coated.ior = 2.0f;  // the coat's F0 follows the ior
     CHECK(compare_quad(coated, 1e-3f) > 30);
 
     coated.clearcoat_factor = 1.0f;
@@ -203,7 +203,7 @@ TEST_CASE(
     coated.ior = 1.5f;
     const glm::vec4 rough = head_on(base), coat = head_on(coated);
     MESSAGE("head-on: rough base " << rough.r << ", with a coat " << coat.r);
-    CHECK(coat.g > 10.0f * rough.g); // the coat's highlight (green: the base reflects little)
+    CHECK(coat.g > 10.0f * rough.g);  // the coat's highlight (green: the base reflects little)
     // Away from the highlight the coat only takes its Fresnel share of the base.
     Material side_base = base, side_coat = coated;
     auto off_axis = [](const Material& m) {
@@ -279,7 +279,7 @@ TEST_CASE(
     for (int y = 4; y < kSize - 4; ++y)
         for (int x = 2; x < kSize - 2; ++x) {
             const std::size_t i = std::size_t(y * kSize + x);
-            if (a[i].r <= 0.0f) continue; // background (the quads cover x 6..33, y 6..33)
+            if (a[i].r <= 0.0f) continue;  // background (the quads cover x 6..33, y 6..33)
             if (x < kSize / 2 - 2) {
                 ++left;
                 same_left += a[i] == b[i];
@@ -290,6 +290,6 @@ TEST_CASE(
         }
     CHECK(left > 100);
     CHECK(right > 100);
-    CHECK(same_left == left); // bit-identical
+    CHECK(same_left == left);  // bit-identical
     CHECK(differ_right == right);
 }

@@ -31,8 +31,9 @@ DirectionalLight light(glm::vec3 travel, glm::vec3 color, float lux) {
     return l;
 }
 
-const std::vector<DirectionalLight> kLights = {light({-0.3f, -0.4f, -0.85f}, {1.0f, 0.95f, 0.9f}, 3.0f),
-                                               light({0.6f, 0.1f, -0.8f}, {0.8f, 0.9f, 1.0f}, 1.0f)};
+const std::vector<DirectionalLight> kLights = {
+    light({-0.3f, -0.4f, -0.85f}, {1.0f, 0.95f, 0.9f}, 3.0f),
+    light({0.6f, 0.1f, -0.8f}, {0.8f, 0.9f, 1.0f}, 1.0f)};
 
 test::ForwardOptions options(float ambient = kAmbient) {
     test::ForwardOptions o;
@@ -41,7 +42,9 @@ test::ForwardOptions options(float ambient = kAmbient) {
     return o;
 }
 
-Camera camera() { return test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f); }
+Camera camera() {
+    return test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f);
+}
 
 // A uniform 2 × 2 RGBA8 texture (every texel the same: any filter reads it exactly).
 int add_texture(Scene& s, glm::u8vec4 rgba, bool srgb) {
@@ -52,7 +55,8 @@ int add_texture(Scene& s, glm::u8vec4 rgba, bool srgb) {
     t.image.height = 2;
     t.image.channels = 4;
     for (int i = 0; i < 4; ++i)
-        for (int c = 0; c < 4; ++c) t.image.u8.push_back(rgba[c]);
+        for (int c = 0; c < 4; ++c)
+            t.image.u8.push_back(rgba[c]);
     s.textures.push_back(std::move(t));
     return int(s.textures.size()) - 1;
 }
@@ -83,7 +87,8 @@ int compare_quad(const test::TestFrame& tf, const test::ForwardRun& run, const r
             const glm::vec4 got = run.pixel(x, y);
             CAPTURE(x);
             CAPTURE(y);
-            for (int k = 0; k < 3; ++k) CHECK_ABS(got[k], expect[k], rel * std::max(1.0f, expect[k]));
+            for (int k = 0; k < 3; ++k)
+                CHECK_ABS(got[k], expect[k], rel * std::max(1.0f, expect[k]));
             ++compared;
         }
     return compared;
@@ -91,7 +96,8 @@ int compare_quad(const test::TestFrame& tf, const test::ForwardRun& run, const r
 
 }  // namespace
 
-TEST_CASE("PBRForward: specular-glossiness factors shade as F0 = specular, roughness = 1 - glossiness") {
+TEST_CASE(
+    "PBRForward: specular-glossiness factors shade as F0 = specular, roughness = 1 - glossiness") {
     test::GlErrorGuard guard;
     Material mat;
     mat.shading = ShadingModel::SpecularGlossiness;
@@ -113,12 +119,15 @@ TEST_CASE("PBRForward: specular-glossiness factors shade as F0 = specular, rough
     const ref::BrdfInput plain{{0.5f, 0.3f, 0.2f}, 0.0f, 0.3f};
     const glm::vec3 V(0, 0, 1), N(0, 0, 1);
     glm::vec3 as_mr = ref::ambient(kAmbient, plain.base_color, 1.0f);
-    for (const auto& l : kLights) as_mr += ref::directional_radiance(plain, N, V, l.direction, l.color, l.intensity);
-    MESSAGE("centre red: specular-glossiness " << centre.r << ", read as metallic-roughness " << as_mr.r);
+    for (const auto& l : kLights)
+        as_mr += ref::directional_radiance(plain, N, V, l.direction, l.color, l.intensity);
+    MESSAGE("centre red: specular-glossiness " << centre.r << ", read as metallic-roughness "
+                                               << as_mr.r);
     CHECK(std::abs(centre.r - as_mr.r) > 0.05f);
 }
 
-TEST_CASE("PBRForward: specular-glossiness textures (sRGB specular, linear glossiness) and diffuse alpha") {
+TEST_CASE("PBRForward: specular-glossiness textures (sRGB specular, linear glossiness) and diffuse "
+          "alpha") {
     test::GlErrorGuard guard;
     Scene s;
     Material mat;
@@ -126,8 +135,9 @@ TEST_CASE("PBRForward: specular-glossiness textures (sRGB specular, linear gloss
     mat.base_color_factor = {0.8f, 1.0f, 0.9f, 1.0f};
     mat.specular_factor = {1.0f, 0.5f, 1.0f};
     mat.glossiness_factor = 0.9f;
-    mat.base_color.texture = add_texture(s, {200, 100, 50, 255}, true);           // diffuseTexture
-    mat.specular_glossiness.texture = add_texture(s, {180, 120, 60, 153}, true);  // rgb sRGB, a linear
+    mat.base_color.texture = add_texture(s, {200, 100, 50, 255}, true);  // diffuseTexture
+    mat.specular_glossiness.texture =
+        add_texture(s, {180, 120, 60, 153}, true);  // rgb sRGB, a linear
     test::add_object(s, test::make_quad(2.0f, 2.0f), mat, glm::mat4(1.0f));
     s.lights = kLights;
     auto tf = test::make_frame(std::move(s), camera(), {kSize, kSize});
@@ -146,19 +156,23 @@ TEST_CASE("PBRForward: specular-glossiness textures (sRGB specular, linear gloss
     low.base_color_factor.a = 0.3f;
     high.base_color_factor.a = 0.8f;
     masked.textures = tf->scene.textures;
-    test::add_object(masked, test::make_quad(1.0f, 1.0f), low, glm::translate(glm::mat4(1.0f), {-0.75f, 0, 0}));
-    test::add_object(masked, test::make_quad(1.0f, 1.0f), high, glm::translate(glm::mat4(1.0f), {0.75f, 0, 0}));
+    test::add_object(masked, test::make_quad(1.0f, 1.0f), low,
+                     glm::translate(glm::mat4(1.0f), {-0.75f, 0, 0}));
+    test::add_object(masked, test::make_quad(1.0f, 1.0f), high,
+                     glm::translate(glm::mat4(1.0f), {0.75f, 0, 0}));
     masked.lights = kLights;
     auto tm = test::make_frame(std::move(masked), camera(), {kSize, kSize});
     test::ForwardRun mrun(*tm, options());
     const auto l = test::project(*tm, {-0.75f, 0, 0}), h = test::project(*tm, {0.75f, 0, 0});
     REQUIRE(l);
     REQUIRE(h);
-    for (int k = 0; k < 3; ++k) CHECK(mrun.pixel(l->x, l->y)[k] == 0.0f);
+    for (int k = 0; k < 3; ++k)
+        CHECK(mrun.pixel(l->x, l->y)[k] == 0.0f);
     CHECK(mrun.pixel(h->x, h->y).r > 0.1f);
 }
 
-TEST_CASE("PBRForward: unlit is base colour x vertex colour x texture, whatever the lights and ambient") {
+TEST_CASE(
+    "PBRForward: unlit is base colour x vertex colour x texture, whatever the lights and ambient") {
     test::GlErrorGuard guard;
     auto render = [](float lux, float ambient, AlphaMode mode, float alpha) {
         Scene s;
@@ -180,16 +194,19 @@ TEST_CASE("PBRForward: unlit is base colour x vertex colour x texture, whatever 
     };
     const glm::vec4 expect(1.0f * srgb_decode(255) * 0.5f, 0.217637641f * srgb_decode(128) * 1.0f,
                            0.5f * srgb_decode(200) * 0.8f, 1.0f);
-    for (const auto& [lux, ambient] : {std::pair{0.0f, 0.0f}, std::pair{3.0f, 0.03f}, std::pair{50.0f, 1.0f}}) {
+    for (const auto& [lux, ambient] :
+         {std::pair{0.0f, 0.0f}, std::pair{3.0f, 0.03f}, std::pair{50.0f, 1.0f}}) {
         CAPTURE(lux);
         const glm::vec4 got = render(lux, ambient, AlphaMode::Opaque, 1.0f);
         // Unlit is the product exactly but for llvmpipe's 8-bit sRGB decode (0.4 % here).
-        for (int k = 0; k < 3; ++k) CHECK_REL(got[k], expect[k], 5e-3);
+        for (int k = 0; k < 3; ++k)
+            CHECK_REL(got[k], expect[k], 5e-3);
         CHECK(got.a == 1.0f);
     }
     // Alpha modes still apply: MASK below the cutoff is discarded.
     const glm::vec4 cut = render(3.0f, 0.03f, AlphaMode::Mask, 0.25f);
-    for (int k = 0; k < 3; ++k) CHECK(cut[k] == 0.0f);
+    for (int k = 0; k < 3; ++k)
+        CHECK(cut[k] == 0.0f);
     const glm::vec4 kept = render(3.0f, 0.03f, AlphaMode::Mask, 0.75f);
     CHECK_REL(kept.r, expect.r, 5e-3);
 }
@@ -197,8 +214,8 @@ TEST_CASE("PBRForward: unlit is base colour x vertex colour x texture, whatever 
 TEST_CASE("PBRForward: metallic 0.5 is the layered mix of the dielectric and the metal") {
     test::GlErrorGuard guard;
     Scene s;
-    test::add_object(s, test::make_quad(2.0f, 2.0f), test::flat_material({0.9f, 0.4f, 0.1f}, 0.5f, 0.4f),
-                     glm::mat4(1.0f));
+    test::add_object(s, test::make_quad(2.0f, 2.0f),
+                     test::flat_material({0.9f, 0.4f, 0.1f}, 0.5f, 0.4f), glm::mat4(1.0f));
     s.lights = kLights;
     auto tf = test::make_frame(std::move(s), camera(), {kSize, kSize});
     test::ForwardRun run(*tf, options());
@@ -210,8 +227,10 @@ TEST_CASE("PBRForward: metallic 0.5 is the layered mix of the dielectric and the
         const float NdotL = std::max(glm::dot(N, L), 0.0f);
         const glm::vec3 H = glm::normalize(V + L);
         const float a = ref::alpha_from_roughness(b.roughness);
-        const glm::vec3 F = ref::F_Schlick(glm::mix(glm::vec3(0.04f), b.base_color, b.metallic), glm::dot(V, H));
-        const float spec = ref::D_GGX(glm::dot(N, H), a) * ref::V_SmithGGXCorrelated(NdotL, glm::dot(N, V), a);
+        const glm::vec3 F =
+            ref::F_Schlick(glm::mix(glm::vec3(0.04f), b.base_color, b.metallic), glm::dot(V, H));
+        const float spec =
+            ref::D_GGX(glm::dot(N, H), a) * ref::V_SmithGGXCorrelated(NdotL, glm::dot(N, V), a);
         return ((1.0f - F) * b.base_color * (1.0f - b.metallic) / ref::kPi + F * spec) * NdotL;
     };
     const ref::BrdfInput b{{0.9f, 0.4f, 0.1f}, 0.5f, 0.4f};
@@ -219,7 +238,8 @@ TEST_CASE("PBRForward: metallic 0.5 is the layered mix of the dielectric and the
     const test::Ray ray = test::pixel_ray(*tf, kSize / 2, kSize / 2);
     const glm::vec3 V = glm::normalize(-ray.dir);
     float lerped = kAmbient * 0.9f;
-    for (const auto& l : kLights) lerped += shortcut(b, N, V, -l.direction).r * l.color.r * l.intensity;
+    for (const auto& l : kLights)
+        lerped += shortcut(b, N, V, -l.direction).r * l.color.r * l.intensity;
     const float got = run.pixel(kSize / 2, kSize / 2).r;
     MESSAGE("metallic 0.5, centre red: layered " << got << ", lerped-F0 shortcut " << lerped);
     CHECK(got - lerped > 0.1f);

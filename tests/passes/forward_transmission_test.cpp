@@ -58,8 +58,8 @@ Material unlit(glm::vec3 c) {
 
 struct Slab {
     Material material;
-    float tilt_deg = 0.0f; // about +Y
-    float scale = 1.0f;    // uniform node scale
+    float tilt_deg = 0.0f;  // about +Y
+    float scale = 1.0f;     // uniform node scale
 };
 
 // Background: left half `left`, right half `right` (an edge at x = 0), 2 units behind the slab.
@@ -145,7 +145,7 @@ float edge_position(const Image& img, int y) {
     return -1.0f;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("transmission: a thin slab shows the background behind it, tinted by its base colour") {
     test::GlErrorGuard guard;
@@ -205,7 +205,7 @@ TEST_CASE("transmission: attenuation darkens as attenuationColor^(t / d) per cha
             const glm::vec3 got =
                 px(render({m, 0.0f, scale}, glm::vec3(1.0f), glm::vec3(1.0f)), 32, 32);
             for (int c = 0; c < 3; ++c) {
-                const float expect = std::exp(std::log(color[c]) * t * scale / d); // = c^(t s / d)
+                const float expect = std::exp(std::log(color[c]) * t * scale / d);  // = c^(t s / d)
                 CHECK(got[c] / ref[c] == doctest::Approx(expect).epsilon(0.01));
             }
         }
@@ -235,7 +235,7 @@ TEST_CASE("transmission: furnace (a white background stays ≤ 1 + 2 %), zero th
     front.intensity = 2.0f;
     front.casts_shadow = false;
     DirectionalLight behind = front;
-    behind.direction = glm::vec3(0.0f, 0.0f, 1.0f); // from behind the slab, towards the camera
+    behind.direction = glm::vec3(0.0f, 0.0f, 1.0f);  // from behind the slab, towards the camera
     float worst = 0.0f;
     int nonfinite = 0;
     for (float roughness : {0.0f, 0.5f, 1.0f})
@@ -275,7 +275,8 @@ TEST_CASE("transmission: without a transmissive material the shipped pipelines c
             opt.screen = {320, 240};
             opt.with_set("shadow_lights", 1)
                 .with_set("point_shadow_lights", 0)
-                .with_set("transmissive_scene", transmissive).with_set("sheen_scene", 0);
+                .with_set("transmissive_scene", transmissive)
+                .with_set("sheen_scene", 0);
             auto result = graph::compile(*desc, passes::builtin_registry(), opt);
             REQUIRE_MESSAGE(result.ok(), graph::format_all(result.diagnostics));
             const graph::CompiledGraph& g = *result.graph;

@@ -25,9 +25,13 @@ Image render_ibl(int lights, const std::string& filter) {
         graph::load_pipeline(std::string(FACET_SOURCE_ROOT) + "/pipelines/forward_ibl.json", diags);
     REQUIRE(desc);
     const auto& registry = passes::builtin_registry();
-    const std::vector<std::string> sets = {
-        "environment.size=16", "prefilter.size=16", "prefilter.samples=16", "brdf_lut.size=16",
-        "brdf_lut.samples=16", "shadow.resolution=128", "forward.shadow_filter=" + filter};
+    const std::vector<std::string> sets = {"environment.size=16",
+                                           "prefilter.size=16",
+                                           "prefilter.samples=16",
+                                           "brdf_lut.size=16",
+                                           "brdf_lut.samples=16",
+                                           "shadow.resolution=128",
+                                           "forward.shadow_filter=" + filter};
     for (const std::string& set : sets) {
         const auto d = graph::apply_set(*desc, registry, set);
         CHECK_MESSAGE(d.empty(), set);
@@ -40,7 +44,8 @@ Image render_ibl(int lights, const std::string& filter) {
     options.screen = {48, 32};
     options.repeat_sets = passes::builtin_registry().set_sizes(&scene);
     const auto result = graph::compile(*desc, registry, options);
-    for (const auto& d : result.diagnostics) MESSAGE(d.message);
+    for (const auto& d : result.diagnostics)
+        MESSAGE(d.message);
     REQUIRE(result.ok());
     const Camera cam = test::look_camera({2.0f, 6.0f, 4.0f}, {0.0f, 0.0f, 0.0f});
     auto frame = test::make_frame(std::move(scene), cam, options.screen);
@@ -62,7 +67,8 @@ TEST_CASE("forward variants: the IBL variant with 1, 2 and 8 shadowed lights ren
             const Image out = render_ibl(lights, filter);
             REQUIRE(out.f32.size() == std::size_t(48 * 32 * 4));
             int nonfinite = 0;
-            for (float v : out.f32) nonfinite += !std::isfinite(v);
+            for (float v : out.f32)
+                nonfinite += !std::isfinite(v);
             CHECK(nonfinite == 0);
         }
 }

@@ -29,7 +29,8 @@ TEST_CASE("FXAA: a flat image is unchanged, for every preset") {
     test::GlErrorGuard guard;
     const int w = 24, h = 16;
     std::vector<std::uint8_t> bytes;
-    for (int i = 0; i < w * h; ++i) bytes.insert(bytes.end(), {200, 90, 30, 255});
+    for (int i = 0; i < w * h; ++i)
+        bytes.insert(bytes.end(), {200, 90, 30, 255});
     auto src = make_rgba8(w, h, bytes);
     const auto* type = test::PassHarness("FXAA").pass().type;
     REQUIRE(type);
@@ -68,8 +69,9 @@ TEST_CASE("FXAA: a hard diagonal edge gets intermediate values along the edge on
         for (int x = 0; x < w; ++x) {
             const std::size_t i = (std::size_t(y) * w + std::size_t(x)) * 4;
             const bool c = inside(x, y);
-            const bool uniform = inside(std::max(x - 1, 0), y) == c && inside(std::min(x + 1, w - 1), y) == c &&
-                                 inside(x, std::max(y - 1, 0)) == c && inside(x, std::min(y + 1, h - 1)) == c;
+            const bool uniform =
+                inside(std::max(x - 1, 0), y) == c && inside(std::min(x + 1, w - 1), y) == c &&
+                inside(x, std::max(y - 1, 0)) == c && inside(x, std::min(y + 1, h - 1)) == c;
             CAPTURE(x);
             CAPTURE(y);
             if (uniform) {

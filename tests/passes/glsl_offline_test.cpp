@@ -29,22 +29,32 @@ RunResult run_command(const std::string& cmd) {
     FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
     if (!p) return r;
     std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
+    while (std::fgets(buf.data(), int(buf.size()), p))
+        r.output += buf.data();
     r.status = ::pclose(p);
     return r;
 }
 
-bool have_glslang() { return run_command("glslangValidator --version").status == 0; }
+bool have_glslang() {
+    return run_command("glslangValidator --version").status == 0;
+}
 
 const char* stage_extension(GLenum stage) {
     switch (stage) {
-    case GL_VERTEX_SHADER: return "vert";
-    case GL_FRAGMENT_SHADER: return "frag";
-    case GL_GEOMETRY_SHADER: return "geom";
-    case GL_COMPUTE_SHADER: return "comp";
-    case GL_TESS_CONTROL_SHADER: return "tesc";
-    case GL_TESS_EVALUATION_SHADER: return "tese";
-    default: return "glsl";
+    case GL_VERTEX_SHADER:
+        return "vert";
+    case GL_FRAGMENT_SHADER:
+        return "frag";
+    case GL_GEOMETRY_SHADER:
+        return "geom";
+    case GL_COMPUTE_SHADER:
+        return "comp";
+    case GL_TESS_CONTROL_SHADER:
+        return "tesc";
+    case GL_TESS_EVALUATION_SHADER:
+        return "tese";
+    default:
+        return "glsl";
     }
 }
 
@@ -64,7 +74,8 @@ std::string map_glslang_log(const std::string& log, const std::vector<fs::path>&
     while (std::regex_search(rest, m, re)) {
         out += m.prefix().str();
         const auto idx = std::size_t(std::stoul(m[2].str()));
-        const std::string name = idx < files.size() ? files[idx].string() : "<source " + m[2].str() + ">";
+        const std::string name =
+            idx < files.size() ? files[idx].string() : "<source " + m[2].str() + ">";
         // The loader numbers file i's line n as i * 100000 + n (core/gl/shader.h).
         const long line = std::stol(m[3].str()) % 100000;
         out += m[1].str() + ": " + name + ":" + std::to_string(line) + ":";
@@ -76,8 +87,9 @@ std::string map_glslang_log(const std::string& log, const std::vector<fs::path>&
 }  // namespace
 
 TEST_CASE("glslangValidator accepts every program of every built-in pass") {
-    REQUIRE_MESSAGE(have_glslang(), "glslangValidator not found (Debian: apt-get install glslang-tools; "
-                                    "scripts/install-deps.sh installs it)");
+    REQUIRE_MESSAGE(have_glslang(),
+                    "glslangValidator not found (Debian: apt-get install glslang-tools; "
+                    "scripts/install-deps.sh installs it)");
     const auto programs = passes::builtin_programs();
     REQUIRE(!programs.empty());
     const fs::path dir = test::temp_dir("glslang");
@@ -96,18 +108,21 @@ TEST_CASE("glslangValidator accepts every program of every built-in pass") {
                 stages_ok = false;
                 continue;
             }
-            const fs::path out = dir / (sanitize(prog.desc.label) + "." + stage_extension(stage.stage));
+            const fs::path out =
+                dir / (sanitize(prog.desc.label) + "." + stage_extension(stage.stage));
             std::ofstream(out) << src.text;
             link_cmd += " '" + out.string() + "'";
             const RunResult r = run_command("glslangValidator '" + out.string() + "'");
-            CHECK_MESSAGE(r.status == 0, "glslangValidator: " << stage.path.string() << " in "
-                                             << prog.desc.label << ":\n"
-                                             << map_glslang_log(r.output, src.files));
+            CHECK_MESSAGE(r.status == 0,
+                          "glslangValidator: " << stage.path.string() << " in " << prog.desc.label
+                                               << ":\n"
+                                               << map_glslang_log(r.output, src.files));
             stages_ok = stages_ok && r.status == 0;
         }
         if (stages_ok) {
             const RunResult r = run_command(link_cmd);
-            CHECK_MESSAGE(r.status == 0, "glslangValidator link of " << prog.desc.label << ":\n" << r.output);
+            CHECK_MESSAGE(r.status == 0, "glslangValidator link of " << prog.desc.label << ":\n"
+                                                                     << r.output);
         }
         ++checked;
     }
@@ -131,7 +146,8 @@ TEST_CASE("every file under shaders/ belongs to some program") {
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
         if (!entry.is_regular_file()) continue;
         const auto ext = entry.path().extension().string();
-        if (ext != ".glsl" && ext != ".vert" && ext != ".frag" && ext != ".geom" && ext != ".comp") continue;
+        if (ext != ".glsl" && ext != ".vert" && ext != ".frag" && ext != ".geom" && ext != ".comp")
+            continue;
         ++files;
         CHECK_MESSAGE(reached.count(fs::weakly_canonical(entry.path())) == 1,
                       fs::relative(entry.path(), root).string() << " is used by no program");
@@ -143,8 +159,9 @@ TEST_CASE("the offline check catches a broken shader and names its file and line
     REQUIRE(have_glslang());
     const fs::path dir = test::temp_dir("glslang-broken");
     std::ofstream(dir / "inc.glsl") << "// line 1\nfloat broken() { return undefined_thing; }\n";
-    std::ofstream(dir / "main.frag") << "#version 450 core\n#include \"inc.glsl\"\n"
-                                        "layout(location = 0) out vec4 o;\nvoid main() { o = vec4(broken()); }\n";
+    std::ofstream(dir / "main.frag")
+        << "#version 450 core\n#include \"inc.glsl\"\n"
+           "layout(location = 0) out vec4 o;\nvoid main() { o = vec4(broken()); }\n";
     const auto src = gl::preprocess_shader(dir / "main.frag", {});
     const fs::path out = dir / "pre.frag";
     std::ofstream(out) << src.text;

@@ -25,7 +25,8 @@ test::IblSizes tiny() {
 std::vector<std::pair<std::string, bool>> since(std::size_t from) {
     std::vector<std::pair<std::string, bool>> r;
     const auto& log = passes::ibl_bake_log();
-    for (std::size_t i = from; i < log.size(); ++i) r.emplace_back(log[i].type, log[i].cache_hit);
+    for (std::size_t i = from; i < log.size(); ++i)
+        r.emplace_back(log[i].type, log[i].cache_hit);
     return r;
 }
 }  // namespace
@@ -60,8 +61,10 @@ TEST_CASE("IBL cache: the second precompute is a hit and identical; no_cache for
         CHECK(hit);
     }
     CHECK(test::read_half_bits(second.env_view) == test::read_half_bits(first.env_view));
-    CHECK(test::read_half_bits(second.irradiance_view) == test::read_half_bits(first.irradiance_view));
-    CHECK(test::read_half_bits(second.prefiltered_view) == test::read_half_bits(first.prefiltered_view));
+    CHECK(test::read_half_bits(second.irradiance_view) ==
+          test::read_half_bits(first.irradiance_view));
+    CHECK(test::read_half_bits(second.prefiltered_view) ==
+          test::read_half_bits(first.prefiltered_view));
     CHECK(test::read_half_bits(second.lut_view) == test::read_half_bits(first.lut_view));
     CHECK(passes::content_key(second.prefiltered_view.texture) ==
           passes::content_key(first.prefiltered_view.texture));

@@ -49,9 +49,10 @@ double specular_albedo(double ndotv, float roughness, float f0) {
     return sum / (double(n) * n);
 }
 
-} // namespace
+}  // namespace
 
-TEST_CASE("IBL white furnace: the glTF Sample Renderer's split sum with multiple scattering, within 2 %") {
+TEST_CASE("IBL white furnace: the glTF Sample Renderer's split sum with multiple scattering, "
+          "within 2 %") {
     test::GlErrorGuard guard;
     test::use_temp_cache("ibl-furnace");
     test::IblChain chain("", "uniform", {});
@@ -84,7 +85,7 @@ TEST_CASE("IBL white furnace: the glTF Sample Renderer's split sum with multiple
                                  glm::mat4(1.0f));
                 auto frame = test::make_frame(std::move(scene), cam, size);
                 test::PassHarness forward("PBRForward");
-                forward.set("ambient", 0.5f); // must be ignored: IBL replaces it
+                forward.set("ambient", 0.5f);  // must be ignored: IBL replaces it
                 forward.input("irradiance", chain.irradiance_view);
                 forward.input("prefiltered", chain.prefiltered_view);
                 forward.input("brdf_lut", chain.lut_view);

@@ -2,9 +2,9 @@
 // pipeline pipelines/forward_ibl.json compiles (the four products persistent, never aliased),
 // runs, and precomputes only in its first frame.
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <doctest/doctest.h>
 
@@ -51,13 +51,17 @@ TEST_CASE("IBL: an HDR from the shared assets lights a sphere without NaN") {
         forward.input("prefiltered", chain.prefiltered_view);
         forward.input("brdf_lut", chain.lut_view);
         forward.set("ibl_rotation", 90.0f);
-        const auto& color = forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
+        const auto& color =
+            forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
         forward.output("depth", {graph::Format::Depth32F, size.width, size.height, 1, 1});
         forward.run(frame->frame);
         const std::vector<float> px = test::read_rgba(color);
-        const std::size_t centre = (std::size_t(size.height / 2) * std::size_t(size.width) + std::size_t(size.width / 2)) * 4;
+        const std::size_t centre =
+            (std::size_t(size.height / 2) * std::size_t(size.width) + std::size_t(size.width / 2)) *
+            4;
         int nonfinite = 0;
-        for (float v : px) nonfinite += !std::isfinite(v);
+        for (float v : px)
+            nonfinite += !std::isfinite(v);
         CHECK(nonfinite == 0);
         INFO("metallic " << metallic);
         CHECK(px[centre] > 0.01f);
@@ -69,7 +73,8 @@ TEST_CASE("IBL: forward_ibl.json compiles, keeps the products persistent, precom
     test::GlErrorGuard guard;
     test::use_temp_cache("ibl-pipeline");
     std::vector<graph::Diagnostic> diags;
-    auto desc = graph::load_pipeline(std::string(FACET_SOURCE_ROOT) + "/pipelines/forward_ibl.json", diags);
+    auto desc =
+        graph::load_pipeline(std::string(FACET_SOURCE_ROOT) + "/pipelines/forward_ibl.json", diags);
     REQUIRE(desc);
     const auto& registry = passes::builtin_registry();
     for (const char* set : {"environment.size=32", "prefilter.size=16", "prefilter.samples=32",
@@ -82,7 +87,8 @@ TEST_CASE("IBL: forward_ibl.json compiles, keeps the products persistent, precom
     options.screen = {64, 48};
     options.repeat_sets = passes::builtin_registry().set_sizes(&scene);
     const auto result = graph::compile(*desc, registry, options);
-    for (const auto& d : result.diagnostics) MESSAGE(d.message);
+    for (const auto& d : result.diagnostics)
+        MESSAGE(d.message);
     REQUIRE(result.ok());
     const graph::CompiledGraph& plan = *result.graph;
     for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube", "brdf_lut"}) {
@@ -110,8 +116,10 @@ TEST_CASE("IBL: forward_ibl.json compiles, keeps the products persistent, precom
     REQUIRE(out.f32.size() == std::size_t(64 * 48 * 4));
     int nonfinite = 0;
     double top = 0.0;  // the top row is sky (the skybox), not the clear colour (0.03 → sRGB 0.19)
-    for (float v : out.f32) nonfinite += !std::isfinite(v);
-    for (int x = 0; x < 64; ++x) top += out.f32[std::size_t(x) * 4 + 2];
+    for (float v : out.f32)
+        nonfinite += !std::isfinite(v);
+    for (int x = 0; x < 64; ++x)
+        top += out.f32[std::size_t(x) * 4 + 2];
     CHECK(nonfinite == 0);
     CHECK(top / 64.0 > 0.5);
 }
@@ -145,11 +153,14 @@ TEST_CASE("IBL: precompute cost of a 1k HDR at the default sizes") {
         chain.run();
         glFinish();
         const double total =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("IBL precompute, %s (%s):\n", cached ? "second run, from the disk cache" : "first run, baked",
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        std::printf("IBL precompute, %s (%s):\n",
+                    cached ? "second run, from the disk cache" : "first run, baked",
                     hdr.filename().string().c_str());
         const auto& log = passes::ibl_bake_log();
-        CHECK(log.size() - mark == 4);  // EnvironmentCubemap, DiffuseIrradiance, SpecularPrefilter, BRDFLut
+        CHECK(log.size() - mark ==
+              4);  // EnvironmentCubemap, DiffuseIrradiance, SpecularPrefilter, BRDFLut
         for (std::size_t i = mark; i < log.size(); ++i) {
             std::printf("  %-20s %9.1f ms%s\n", log[i].type.c_str(), log[i].ms,
                         log[i].cache_hit ? " (cache hit)" : "");

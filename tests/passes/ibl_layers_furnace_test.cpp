@@ -23,7 +23,7 @@ struct Stats {
     float max = 0.0f;
     int pixels = 0;
     bool finite = true;
-    std::vector<float> px; // r per pixel, -1 off the sphere
+    std::vector<float> px;  // r per pixel, -1 off the sphere
 };
 
 Stats furnace(const test::IblChain& chain, const Material& mat) {
@@ -67,7 +67,7 @@ Stats furnace(const test::IblChain& chain, const Material& mat) {
     return s;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("IBL white furnace: clearcoat and sheen add no energy (<= 1 + 2 % over a base <= 1)") {
     test::GlErrorGuard guard;

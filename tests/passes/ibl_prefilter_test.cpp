@@ -30,7 +30,8 @@ TEST_CASE("IBL prefilter: the error falls with N and the default N is within 1 %
                     p.max_level_error * 100.0, p.bake_ms);
     CHECK(series.back().max_level_error < series.front().max_level_error);
     CHECK(series.back().max_level_error < 0.01);
-    for (std::size_t i = 1; i < series.size(); ++i) CHECK(series[i].rms_relative < series[i - 1].rms_relative * 1.1);
+    for (std::size_t i = 1; i < series.size(); ++i)
+        CHECK(series[i].rms_relative < series[i - 1].rms_relative * 1.1);
 
     const int picked = passes::pick_samples(series, 0.01);
     const auto* type = passes::builtin_registry().find("SpecularPrefilter");

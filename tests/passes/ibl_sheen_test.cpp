@@ -37,8 +37,8 @@ SheenCube sheen_cube(const test::IblChain& chain, int samples = 64) {
     c.pass->set("samples", samples);
     c.pass->set("no_cache", true);
     c.pass->input("environment", chain.env_view);
-    c.view = c.pass->output("prefiltered", {graph::Format::RGBA16F, kSheenSize, kSheenSize, 1,
-                                            6 * kSheenLevels});
+    c.view = c.pass->output("prefiltered",
+                            {graph::Format::RGBA16F, kSheenSize, kSheenSize, 1, 6 * kSheenLevels});
     graph::FrameData frame;
     c.pass->run(frame);
     return c;
@@ -89,7 +89,7 @@ Sphere render(const test::IblChain& chain, const graph::TextureView* sheen, cons
     return s;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("SheenPrefilter: a constant environment gives that constant at every sheen roughness") {
     test::GlErrorGuard guard;
@@ -178,7 +178,8 @@ TEST_CASE("Sheen IBL: the draw reads the Charlie cube (a sky differs from the GG
         float worst = 0.0f;
         for (std::size_t i = 0; i < a.r.size(); ++i)
             if (a.r[i] >= 0.0f) worst = std::max(worst, std::abs(a.r[i] - b.r[i]));
-        std::printf("sheen IBL, %s sky: Charlie cube vs GGX stand-in, max |diff| %.4f\n", env, worst);
+        std::printf("sheen IBL, %s sky: Charlie cube vs GGX stand-in, max |diff| %.4f\n", env,
+                    worst);
         if (std::string(env) == "uniform")
             CHECK(worst <= 2e-3f);
         else

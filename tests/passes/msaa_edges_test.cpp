@@ -17,7 +17,8 @@ namespace {
 std::map<float, int> histogram(const test::ForwardRun& run) {
     std::map<float, int> h;
     const auto& px = run.pixels();
-    for (std::size_t i = 0; i < px.size(); i += 4) ++h[px[i]];
+    for (std::size_t i = 0; i < px.size(); i += 4)
+        ++h[px[i]];
     return h;
 }
 
@@ -28,7 +29,8 @@ std::unique_ptr<test::TestFrame> quad_frame() {
     // Rotated so that its edges cross pixels at every coverage.
     test::add_object(s, test::make_quad(1.6f, 1.6f), m,
                      glm::rotate(glm::mat4(1.0f), glm::radians(17.0f), glm::vec3(0, 0, 1)));
-    return test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f, 45.0f), {48, 48});
+    return test::make_frame(std::move(s),
+                            test::look_camera({0, 0, 3}, {0, 0, 0}, 1.0f, 10.0f, 45.0f), {48, 48});
 }
 
 test::ForwardOptions unlit(int samples) {

@@ -75,7 +75,8 @@ TEST_CASE("MSAAResolve averages the samples (blit and shader paths) and resolves
     gl::Framebuffer fbo("test/ms_fbo");
     glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, ms.view.texture, 0);
     glNamedFramebufferTexture(fbo.id(), GL_DEPTH_ATTACHMENT, ms_depth.view.texture, 0);
-    REQUIRE(glCheckNamedFramebufferStatus(fbo.id(), GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+    REQUIRE(glCheckNamedFramebufferStatus(fbo.id(), GL_DRAW_FRAMEBUFFER) ==
+            GL_FRAMEBUFFER_COMPLETE);
     fill_samples(fbo.id(), 0b0011, {1.0f, 0.0f, 0.5f, 1.0f}, 0.25f, w, h);
     fill_samples(fbo.id(), 0b1100, {0.0f, 1.0f, 0.5f, 1.0f}, 0.75f, w, h);
 
@@ -108,7 +109,8 @@ TEST_CASE("MSAAResolve copies a single-sample source") {
     test::GlErrorGuard guard;
     const int w = 4, h = 2;
     std::vector<float> rgba;
-    for (int i = 0; i < w * h; ++i) rgba.insert(rgba.end(), {float(i) / 8.0f, 0.5f, 2.0f, 1.0f});
+    for (int i = 0; i < w * h; ++i)
+        rgba.insert(rgba.end(), {float(i) / 8.0f, 0.5f, 2.0f, 1.0f});
     auto src = test::make_float_texture(w, h, rgba, graph::Format::RGBA16F);
     test::PassHarness hr("MSAAResolve");
     hr.input("src", src.view);

@@ -19,7 +19,8 @@ TestTexture make_texture(const graph::ResolvedDesc& desc, const std::string& lab
     return t;
 }
 
-TestTexture make_float_texture(int width, int height, const std::vector<float>& rgba, graph::Format format) {
+TestTexture make_float_texture(int width, int height, const std::vector<float>& rgba,
+                               graph::Format format) {
     graph::ResolvedDesc d{format, width, height, 1, 1};
     TestTexture t = make_texture(d, "test/input");
     glTextureSubImage2D(t.texture.id(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
@@ -28,7 +29,8 @@ TestTexture make_float_texture(int width, int height, const std::vector<float>& 
 
 std::vector<float> read_rgba(const graph::TextureView& v) {
     std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height) * 4);
-    glGetTextureImage(v.texture, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+    glGetTextureImage(v.texture, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
+                      px.data());
     return px;
 }
 
@@ -36,7 +38,8 @@ std::vector<float> read_depth(const graph::TextureView& v) {
     std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height));
     // An array element (v.layer >= 0): its first layer only.
     glGetTextureSubImage(v.texture, 0, 0, 0, std::max(v.layer, 0), v.desc.width, v.desc.height, 1,
-                         GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+                         GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
+                         px.data());
     return px;
 }
 
@@ -47,7 +50,8 @@ PassHarness::PassHarness(const std::string& type_name, const std::string& instan
     pass_.base_name = pass_.name;
     pass_.type_name = type_name;
     pass_.type = type_;
-    for (const auto& p : type_->params) pass_.params.set(p.name, p.default_value);
+    for (const auto& p : type_->params)
+        pass_.params.set(p.name, p.default_value);
     fbo_ = gl::Framebuffer("test/" + pass_.name);
 }
 
@@ -58,19 +62,23 @@ void PassHarness::set(const std::string& param, graph::ParamValue value) {
     pass_.params.set(param, std::move(value));
 }
 
-void PassHarness::input(const std::string& slot, const graph::TextureView& view) { inputs_[slot] = view; }
+void PassHarness::input(const std::string& slot, const graph::TextureView& view) {
+    inputs_[slot] = view;
+}
 
 void PassHarness::input_array(const std::string& slot, std::vector<graph::TextureView> views) {
     arrays_[slot] = std::move(views);
 }
 
-const graph::TextureView& PassHarness::output(const std::string& slot, const graph::ResolvedDesc& desc) {
+const graph::TextureView& PassHarness::output(const std::string& slot,
+                                              const graph::ResolvedDesc& desc) {
     const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
     if (!decl) throw std::runtime_error("no output slot " + slot);
     TestTexture t = make_texture(desc, "test/" + pass_.name + "/" + slot);
     // As the executor: a Written output (the pass uploads it) is not attached.
     if (decl->access != graph::SlotAccess::Written) {
-        const GLenum attachment = graph::is_depth(desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+        const GLenum attachment =
+            graph::is_depth(desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
         glNamedFramebufferTexture(fbo_.id(), attachment, t.texture.id(), 0);
     }
     auto& stored = outputs_[slot] = std::move(t);
@@ -78,9 +86,12 @@ const graph::TextureView& PassHarness::output(const std::string& slot, const gra
     return stored.view;
 }
 
-const graph::TextureView& PassHarness::output_layer(const std::string& slot, const graph::TextureView& view) {
-    if (!type_->find_slot(slot, graph::SlotDir::Output)) throw std::runtime_error("no output slot " + slot);
-    const GLenum attachment = graph::is_depth(view.desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+const graph::TextureView& PassHarness::output_layer(const std::string& slot,
+                                                    const graph::TextureView& view) {
+    if (!type_->find_slot(slot, graph::SlotDir::Output))
+        throw std::runtime_error("no output slot " + slot);
+    const GLenum attachment =
+        graph::is_depth(view.desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
     glNamedFramebufferTextureLayer(fbo_.id(), attachment, view.texture, 0, std::max(view.layer, 0));
     TestTexture t;
     t.view = view;
@@ -111,7 +122,8 @@ void PassHarness::rebuild_plan() {
 // on: the harness's colour output, if any, is attachment 0).
 void PassHarness::allocate_scratch(int width, int height) {
     for (const auto& [name, tex] : scratch_)
-        if (tex.attach_point != GL_NONE) glNamedFramebufferTexture(fbo_.id(), tex.attach_point, 0, 0);
+        if (tex.attach_point != GL_NONE)
+            glNamedFramebufferTexture(fbo_.id(), tex.attach_point, 0, 0);
     scratch_.clear();
     GLenum next_color = GL_COLOR_ATTACHMENT1;
     for (const graph::ScratchDecl& d : type_->scratch) {
@@ -124,10 +136,11 @@ void PassHarness::allocate_scratch(int width, int height) {
             h = rel->desc.height;
         }
         auto scaled = [&](int v) { return std::max(1, int(double(v) * d.scale + 0.5)); };
-        graph::ResolvedDesc desc{d.format, d.width > 0 ? d.width : scaled(w), d.height > 0 ? d.height : scaled(h), 1,
-                                 1};
+        graph::ResolvedDesc desc{d.format, d.width > 0 ? d.width : scaled(w),
+                                 d.height > 0 ? d.height : scaled(h), 1, 1};
         int full = 1;  // the compiler's clamp: no more levels than the size has
-        while ((std::max(desc.width, desc.height) >> full) > 0) ++full;
+        while ((std::max(desc.width, desc.height) >> full) > 0)
+            ++full;
         desc.mips = std::clamp(d.mips, 1, full);
         Scratch s;
         s.tex = make_texture(desc, "test/" + pass_.name + "/" + d.name);
@@ -141,7 +154,8 @@ void PassHarness::allocate_scratch(int width, int height) {
 
 const graph::TextureView* PassHarness::scratch(std::string_view name) const {
     if (!type_->find_scratch(name))
-        throw std::logic_error("pass type " + type_->name + " declares no scratch '" + std::string(name) + "'");
+        throw std::logic_error("pass type " + type_->name + " declares no scratch '" +
+                               std::string(name) + "'");
     const auto it = scratch_.find(name);
     return it == scratch_.end() ? nullptr : &it->second.tex.view;
 }
@@ -153,12 +167,14 @@ GLuint PassHarness::target_level(const graph::TextureView& target, int level) {
     for (const auto& [name, s] : scratch_)
         if (s.tex.view.texture == target.texture) owned = &s.tex.view;
     if (!owned) throw std::logic_error("target_level: not an output or scratch of " + pass_.name);
-    if (level < 0 || level >= std::max(1, owned->levels)) throw std::logic_error("target_level: no level " + std::to_string(level));
+    if (level < 0 || level >= std::max(1, owned->levels))
+        throw std::logic_error("target_level: no level " + std::to_string(level));
     if (!level_fbo_) level_fbo_ = gl::Framebuffer("test/" + pass_.name + "/level");
     glNamedFramebufferTexture(level_fbo_.id(), GL_COLOR_ATTACHMENT0, target.texture, level);
     glNamedFramebufferDrawBuffer(level_fbo_.id(), GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, level_fbo_.id());
-    glViewport(0, 0, std::max(1, owned->desc.width >> level), std::max(1, owned->desc.height >> level));
+    glViewport(0, 0, std::max(1, owned->desc.width >> level),
+               std::max(1, owned->desc.height >> level));
     return level_fbo_.id();
 }
 
@@ -188,7 +204,8 @@ void PassHarness::run(graph::FrameData& frame) {
     std::vector<GLenum> draw;
     if (has_color) draw.push_back(GL_COLOR_ATTACHMENT0);
     for (const auto& [name, s] : scratch_)
-        if (s.attach_point != GL_NONE && s.attach_point != GL_DEPTH_ATTACHMENT) draw.push_back(s.attach_point);
+        if (s.attach_point != GL_NONE && s.attach_point != GL_DEPTH_ATTACHMENT)
+            draw.push_back(s.attach_point);
     std::sort(draw.begin(), draw.end());
     if (draw.empty())
         glNamedFramebufferDrawBuffer(fbo_.id(), GL_NONE);
@@ -196,7 +213,8 @@ void PassHarness::run(graph::FrameData& frame) {
         glNamedFramebufferDrawBuffers(fbo_.id(), GLsizei(draw.size()), draw.data());
     if (!outputs_.empty()) {
         const GLenum status = glCheckNamedFramebufferStatus(fbo_.id(), GL_DRAW_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("test framebuffer incomplete");
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("test framebuffer incomplete");
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, outputs_.empty() ? 0 : fbo_.id());
     glViewport(0, 0, w, h);
@@ -208,13 +226,16 @@ void PassHarness::run(graph::FrameData& frame) {
             glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
         } else {
             const float zero[4] = {0, 0, 0, 0};
-            const auto index = GLint(std::find(draw.begin(), draw.end(), s.attach_point) - draw.begin());
+            const auto index =
+                GLint(std::find(draw.begin(), draw.end(), s.attach_point) - draw.begin());
             glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, index, zero);
         }
     }
     for (auto& [slot, tex] : outputs_) {
         const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
-        if (decl->init == graph::OutputInit::Overwrite || decl->access == graph::SlotAccess::Written) continue;
+        if (decl->init == graph::OutputInit::Overwrite ||
+            decl->access == graph::SlotAccess::Written)
+            continue;
         if (graph::is_depth(tex.view.desc.format)) {
             const float one = 1.0f;
             glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);

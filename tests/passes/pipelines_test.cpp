@@ -88,7 +88,8 @@ std::optional<graph::CompiledGraph> compile_desc(const graph::PipelineDesc& desc
     opt.screen = size;
     opt.with_set("shadow_lights", lights)
         .with_set("point_shadow_lights", 0)
-        .with_set("transmissive_scene", 0).with_set("sheen_scene", 0);
+        .with_set("transmissive_scene", 0)
+        .with_set("sheen_scene", 0);
     auto result = graph::compile(desc, passes::builtin_registry(), opt);
     if (!result.ok()) {
         FAIL_CHECK(graph::format_all(result.diagnostics));
@@ -160,11 +161,11 @@ Image to_rgb8(const Image& img) {
 }
 
 struct ImageDiff {
-    int max = 0;                  // largest channel difference, in steps of 1/255
-    double mean = 0.0;            // mean absolute channel difference, in steps
-    int off = 0;                  // pixels with a channel more than kPixelSlack steps off
-    int worst_x = 0, worst_y = 0; // a pixel with the largest difference (x right, y down)
-    Image heat; // the image dimmed where equal; blue: within the slack; red: off (brighter = more)
+    int max = 0;                   // largest channel difference, in steps of 1/255
+    double mean = 0.0;             // mean absolute channel difference, in steps
+    int off = 0;                   // pixels with a channel more than kPixelSlack steps off
+    int worst_x = 0, worst_y = 0;  // a pixel with the largest difference (x right, y down)
+    Image heat;  // the image dimmed where equal; blue: within the slack; red: off (brighter = more)
     bool within_tolerance() const { return off <= kMaxOffPixels && mean <= kMaxMeanDiff; }
 };
 
@@ -284,7 +285,7 @@ int count_passes(const graph::CompiledGraph& g, std::string_view type) {
                              [&](const auto& p) { return p.type_name == type; }));
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("every pipeline renders the default scene with 0, 1 and 2 lights like its reference "
           "image") {
@@ -344,7 +345,7 @@ TEST_CASE("the forward_ibl.json pipeline renders the same image from a cold and 
     CHECK(entries == 4);
     const auto warm = render(file, 1);
     REQUIRE(warm);
-    CHECK(cold->f32 == warm->f32); // bit-identical: the cache stores the bake's own bits
+    CHECK(cold->f32 == warm->f32);  // bit-identical: the cache stores the bake's own bits
 }
 
 // No name-based exemptions: what a file declares decides which shadow passes it runs. A
@@ -403,7 +404,8 @@ TEST_CASE("forward.json is ShadowDepth x N -> PBRForward at 4x MSAA -> MSAAResol
     CHECK(out.samples == 1);
 }
 
-TEST_CASE("reference.json: ReferenceShadow's G-buffer is plan scratch, sized like its visibility and aliased") {
+TEST_CASE("reference.json: ReferenceShadow's G-buffer is plan scratch, sized like its visibility "
+          "and aliased") {
     // The G-buffer (position rgba32f, normal rgba16f, depth) lives only during exact_shadow, so
     // the plan can give its normal and depth the memory of the later hdr_ss / depth_ss (the same
     // format and 4x size); the visibility output is Written (uploaded), so not attached.
@@ -435,7 +437,8 @@ TEST_CASE("reference.json: ReferenceShadow's G-buffer is plan scratch, sized lik
     CHECK(g->bytes_unaliased - g->bytes_aliased == 256u * 192u * (8u + 4u));
 }
 
-TEST_CASE("forward_ibl.json: the sky shows through an alpha-blended surface (Skybox under, blended depth writes)") {
+TEST_CASE("forward_ibl.json: the sky shows through an alpha-blended surface (Skybox under, blended "
+          "depth writes)") {
     // A black, unlit, 50 % blended quad filling the middle of the view in front of a solid sky:
     // the output behind it is half the sky, elsewhere the whole sky. Blended surfaces write depth,
     // so a Skybox that tested depth would leave black behind the quad.
@@ -443,8 +446,9 @@ TEST_CASE("forward_ibl.json: the sky shows through an alpha-blended surface (Sky
     auto desc = load_file(pipelines_dir() / "forward_ibl.json");
     REQUIRE(desc);
     use_test_bake_sizes(*desc);
-    for (const char* set : {"skybox.background=color", "skybox.color=0.5,0.5,0.5", "forward.ambient=0",
-                            "forward.ibl_intensity=0", "tonemap.operator=none", "tonemap.encoding=linear"}) {
+    for (const char* set :
+         {"skybox.background=color", "skybox.color=0.5,0.5,0.5", "forward.ambient=0",
+          "forward.ibl_intensity=0", "tonemap.operator=none", "tonemap.encoding=linear"}) {
         const auto diags = graph::apply_set(*desc, passes::builtin_registry(), set);
         REQUIRE_MESSAGE(diags.empty(), graph::format_all(diags));
     }
@@ -455,12 +459,16 @@ TEST_CASE("forward_ibl.json: the sky shows through an alpha-blended surface (Sky
     glass.base_color_factor.a = 0.5f;
     glass.alpha_mode = AlphaMode::Blend;
     test::add_object(s, test::make_quad(1.0f, 1.0f), glass, glm::mat4(1.0f));
-    auto tf = test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 0.1f, 10.0f), kSize);
+    auto tf =
+        test::make_frame(std::move(s), test::look_camera({0, 0, 3}, {0, 0, 0}, 0.1f, 10.0f), kSize);
     graph::Executor ex;
     ex.set_plan(*g, &tf->scene);
     ex.execute(tf->frame);
     const Image img = ex.read_back(g->output);
-    const auto at = [&](int x, int y) { return img.f32[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * std::size_t(img.channels)]; };
+    const auto at = [&](int x, int y) {
+        return img.f32[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) *
+                       std::size_t(img.channels)];
+    };
     // The quad spans about ±0.5 of the view's ±1.24 at this distance: the centre is covered, the
     // corner is sky. 8-bit output: within 1/255.
     CHECK_ABS(at(kSize.width / 2, kSize.height / 2), 0.25, 1.0 / 255);

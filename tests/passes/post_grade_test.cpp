@@ -31,13 +31,15 @@ std::vector<std::uint8_t> read_bytes(const graph::TextureView& v) {
 std::vector<std::uint8_t> random_bytes(int w, int h, unsigned seed) {
     std::mt19937 rng(seed);
     std::vector<std::uint8_t> b(std::size_t(w) * std::size_t(h) * 4);
-    for (auto& x : b) x = std::uint8_t(rng() & 0xffu);
+    for (auto& x : b)
+        x = std::uint8_t(rng() & 0xffu);
     return b;
 }
 
 std::vector<float> flat(int w, int h, glm::vec3 c) {
     std::vector<float> v;
-    for (int i = 0; i < w * h; ++i) v.insert(v.end(), {c.r, c.g, c.b, 1.0f});
+    for (int i = 0; i < w * h; ++i)
+        v.insert(v.end(), {c.r, c.g, c.b, 1.0f});
     return v;
 }
 
@@ -83,10 +85,12 @@ TEST_CASE("PostGrade: saturation 0 gives grey with Rec.709 luma") {
     p.run(frame);
     const auto px = test::read_rgba(dst);
     for (int i = 0; i < w * h; ++i) {
-        const double r = bytes[std::size_t(i) * 4] / 255.0, g = bytes[std::size_t(i) * 4 + 1] / 255.0,
+        const double r = bytes[std::size_t(i) * 4] / 255.0,
+                     g = bytes[std::size_t(i) * 4 + 1] / 255.0,
                      b = bytes[std::size_t(i) * 4 + 2] / 255.0;
         const double luma = 0.2126 * r + 0.7152 * g + 0.0722 * b;
-        for (int c = 0; c < 3; ++c) CHECK_ABS(px[std::size_t(i) * 4 + std::size_t(c)], luma, 1e-6);
+        for (int c = 0; c < 3; ++c)
+            CHECK_ABS(px[std::size_t(i) * 4 + std::size_t(c)], luma, 1e-6);
         // Alpha passes through.
         CHECK_ABS(px[std::size_t(i) * 4 + 3], bytes[std::size_t(i) * 4 + 3] / 255.0, 1e-6);
     }
@@ -162,8 +166,8 @@ TEST_CASE("PostGrade: the vignette is radially symmetric and darkens outwards") 
             if (i + 1 < w / 2) CHECK(at(px, w, x + 1, y, 0) <= v);
             CHECK(v >= 0.2f - 1e-6f);
         }
-    CHECK(at(px, w, w / 2, h / 2, 0) == 1.0f);          // inside the radius: untouched
-    CHECK(at(px, w, w - 1, h - 1, 0) < 0.3f);          // the corner: nearly the full 0.8
+    CHECK(at(px, w, w / 2, h / 2, 0) == 1.0f);  // inside the radius: untouched
+    CHECK(at(px, w, w - 1, h - 1, 0) < 0.3f);   // the corner: nearly the full 0.8
 }
 
 TEST_CASE("PostGrade: grain has mean 0 and the stated deviation, and changes per frame") {
@@ -213,7 +217,8 @@ TEST_CASE("PostGrade: grain has mean 0 and the stated deviation, and changes per
 TEST_CASE("PostGrade: sharpening a flat image leaves it flat; an edge gets steeper") {
     test::GlErrorGuard guard;
     const int w = 16, h = 8;
-    auto src = test::make_float_texture(w, h, flat(w, h, glm::vec3(0.3f, 0.6f, 0.1f)), graph::Format::RGBA16F);
+    auto src = test::make_float_texture(w, h, flat(w, h, glm::vec3(0.3f, 0.6f, 0.1f)),
+                                        graph::Format::RGBA16F);
     test::PassHarness p("PostGrade");
     p.input("src", src.view);
     const auto& dst = p.output("dst", {graph::Format::RGBA32F, w, h, 1, 1});

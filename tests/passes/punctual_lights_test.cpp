@@ -46,7 +46,8 @@ Light directional_towards(glm::vec3 p, glm::vec3 light_pos, float lux) {
     return l;
 }
 
-const Camera kTopCamera = test::look_camera({0.0f, 8.0f, 0.01f}, {0.0f, 0.0f, 0.0f}, 1.0f, 20.0f, 60.0f);
+const Camera kTopCamera =
+    test::look_camera({0.0f, 8.0f, 0.01f}, {0.0f, 0.0f, 0.0f}, 1.0f, 20.0f, 60.0f);
 
 // Green of the HDR pixel where world point p lands (no ambient).
 struct Shot {
@@ -65,8 +66,8 @@ struct Shot {
         return r.origin - r.dir * (r.origin.y / r.dir.y);
     }
 };
-Shot shoot(const std::vector<Light>& lights, bool box = false, bool shadows = true, Camera cam = kTopCamera,
-           int map_resolution = 256) {
+Shot shoot(const std::vector<Light>& lights, bool box = false, bool shadows = true,
+           Camera cam = kTopCamera, int map_resolution = 256) {
     Shot s;
     s.tf = test::make_frame(test::plane_and_box_scene(lights, box), cam, kSize);
     test::ForwardOptions o;
@@ -102,7 +103,8 @@ TEST_CASE("point light: inverse-square falloff and the range window of KHR_light
     CHECK_REL(huge.at({0.0f, 0.0f, 0.0f}), unlimited.at({0.0f, 0.0f, 0.0f}), 1e-3);
 }
 
-TEST_CASE("spot light: full inside the inner cone, saturate(cos·scale + offset)² between, 0 outside") {
+TEST_CASE(
+    "spot light: full inside the inner cone, saturate(cos·scale + offset)² between, 0 outside") {
     test::GlErrorGuard guard;
     const glm::vec3 light(0.0f, 2.0f, 0.0f);
     const float inner = 20.0f, outer = 40.0f;
@@ -114,11 +116,13 @@ TEST_CASE("spot light: full inside the inner cone, saturate(cos·scale + offset)
         REQUIRE(px);
         const test::Ray r = test::pixel_ray(*spot.tf, px->x, px->y);
         const glm::vec3 p = r.origin - r.dir * (r.origin.y / r.dir.y);
-        const float cos_inner = std::cos(glm::radians(inner)), cos_outer = std::cos(glm::radians(outer));
+        const float cos_inner = std::cos(glm::radians(inner)),
+                    cos_outer = std::cos(glm::radians(outer));
         const float scale = 1.0f / (cos_inner - cos_outer);
         const float cos_p = glm::dot(glm::normalize(p - light), glm::vec3(0, -1, 0));
         const float a = std::clamp(cos_p * scale - cos_outer * scale, 0.0f, 1.0f);
-        MESSAGE(deg << "°: spot " << spot.at(p) << ", point " << point.at(p) << ", expected factor " << a * a);
+        MESSAGE(deg << "°: spot " << spot.at(p) << ", point " << point.at(p) << ", expected factor "
+                    << a * a);
         CHECK_ABS(spot.at(p), point.at(p) * a * a, 2e-3 * point.at(p) + 1e-6);
     }
 }
@@ -129,17 +133,21 @@ TEST_CASE("32 lights: every one is shaded (32 × 1/32 of the light gives the ima
     std::vector<Light> many(32, point_light(light, 9.0f / 32.0f));
     const Shot all = shoot(many, true, false);
     const Shot one = shoot({point_light(light, 9.0f)}, true, false);
-    for (const glm::vec3 p : {glm::vec3(0.0f, 0.0f, 2.0f), glm::vec3(-2.0f, 0.0f, -2.0f), glm::vec3(0.0f, 1.0f, 0.0f)})
+    for (const glm::vec3 p :
+         {glm::vec3(0.0f, 0.0f, 2.0f), glm::vec3(-2.0f, 0.0f, -2.0f), glm::vec3(0.0f, 1.0f, 0.0f)})
         CHECK_REL(all.at(p), one.at(p), 1e-3);
     // And 32 shadow-casting spot lights: 32 layers of one map array, each shadowing.
-    std::vector<Light> casters(32, spot_light({2.0f, 3.0f, 0.0f}, {-2.0f, -3.0f, 0.0f}, 9.0f / 32.0f, 30.0f, 60.0f, true));
+    std::vector<Light> casters(
+        32, spot_light({2.0f, 3.0f, 0.0f}, {-2.0f, -3.0f, 0.0f}, 9.0f / 32.0f, 30.0f, 60.0f, true));
     const Shot shadowed = shoot(casters, true, true, kTopCamera, 64);
     REQUIRE(shadowed.run->shadow_maps().size() == 32);
-    const Shot single = shoot({spot_light({2.0f, 3.0f, 0.0f}, {-2.0f, -3.0f, 0.0f}, 9.0f, 30.0f, 60.0f, true)}, true,
-                              true, kTopCamera, 64);
+    const Shot single =
+        shoot({spot_light({2.0f, 3.0f, 0.0f}, {-2.0f, -3.0f, 0.0f}, 9.0f, 30.0f, 60.0f, true)},
+              true, true, kTopCamera, 64);
     const Shot open = shoot(casters, true, false, kTopCamera, 64);
     const glm::vec3 behind(-0.8f, 0.0f, 0.0f);  // on the ground in the box's shadow
-    MESSAGE("behind the box: " << shadowed.at(behind) << " shadowed, " << open.at(behind) << " open");
+    MESSAGE("behind the box: " << shadowed.at(behind) << " shadowed, " << open.at(behind)
+                               << " open");
     CHECK(open.at(behind) > 0.02f);
     CHECK(shadowed.at(behind) < 0.05f * open.at(behind));
     CHECK_REL(shadowed.at(behind), single.at(behind), 1e-3);
@@ -161,16 +169,19 @@ template <typename F> void for_ground_pixels(const Shot& s, F f) {
 
 TEST_CASE("spot light shadow: the box shadows the ground behind it, the open ground has no acne") {
     test::GlErrorGuard guard;
-    const Light spot = spot_light({2.0f, 3.0f, 0.0f}, {-2.0f, -3.0f, 0.0f}, 9.0f, 40.0f, 70.0f, true);
+    const Light spot =
+        spot_light({2.0f, 3.0f, 0.0f}, {-2.0f, -3.0f, 0.0f}, 9.0f, 40.0f, 70.0f, true);
     const Shot lit = shoot({spot}, true, true);
     const Shot open = shoot({spot}, true, false);
     const glm::vec3 behind(-0.8f, 0.0f, 0.0f);
     CHECK(lit.at(behind) < 0.05f * open.at(behind));
     // Open ground in front of and beside the box: as without shadows (no acne, no light leaks).
-    for (const glm::vec3 p : {glm::vec3(1.5f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1.5f), glm::vec3(-1.0f, 0.0f, -2.0f)})
+    for (const glm::vec3 p :
+         {glm::vec3(1.5f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1.5f), glm::vec3(-1.0f, 0.0f, -2.0f)})
         CHECK_REL(lit.at(p), open.at(p), 0.02);
     // A grazing spot (5° above the ground): still no acne on the open ground.
-    const Light grazing = spot_light({3.5f, 0.35f, 0.0f}, {-1.0f, -0.0875f, 0.0f}, 20.0f, 20.0f, 30.0f, true);
+    const Light grazing =
+        spot_light({3.5f, 0.35f, 0.0f}, {-1.0f, -0.0875f, 0.0f}, 20.0f, 20.0f, 30.0f, true);
     const Shot g_lit = shoot({grazing}, false, true);
     const Shot g_open = shoot({grazing}, false, false);
     int checked = 0, acne = 0;
@@ -207,12 +218,14 @@ TEST_CASE("point light shadow: a cube map without seams, shadow behind the box")
         ++checked;
         if (std::abs(a_lit.run->pixel(x, y).g - o) > 0.02f * o) ++bad;
     });
-    MESSAGE("point light over a plane: " << bad << " of " << checked << " ground pixels differ by > 2 %");
+    MESSAGE("point light over a plane: " << bad << " of " << checked
+                                         << " ground pixels differ by > 2 %");
     CHECK(checked > 1000);
     CHECK(bad == 0);
 }
 
-TEST_CASE("point light inside a closed room: every wall lit as without shadows, nothing leaks out") {
+TEST_CASE(
+    "point light inside a closed room: every wall lit as without shadows, nothing leaks out") {
     // Six single-sided walls facing inwards (a 4 m cube) and a ground outside, below the floor.
     // From inside, each of the cube map's six faces holds a wall close to the light at every
     // angle, corners included: acne or a seam would darken the walls. From outside, the walls
@@ -224,12 +237,12 @@ TEST_CASE("point light inside a closed room: every wall lit as without shadows, 
         const Material wall = test::flat_material(glm::vec3(0.8f), 0.0f, 0.6f);
         const glm::mat4 I(1.0f);
         const glm::vec3 X(1, 0, 0), Y(0, 1, 0);
-        for (const glm::mat4& m :
-             {glm::translate(I, {0, 0, -2}), glm::rotate(glm::translate(I, {0, 0, 2}), radians(180.0f), Y),
-              glm::rotate(glm::translate(I, {-2, 0, 0}), radians(90.0f), Y),
-              glm::rotate(glm::translate(I, {2, 0, 0}), radians(-90.0f), Y),
-              glm::rotate(glm::translate(I, {0, -2, 0}), radians(-90.0f), X),
-              glm::rotate(glm::translate(I, {0, 2, 0}), radians(90.0f), X)})
+        for (const glm::mat4& m : {glm::translate(I, {0, 0, -2}),
+                                   glm::rotate(glm::translate(I, {0, 0, 2}), radians(180.0f), Y),
+                                   glm::rotate(glm::translate(I, {-2, 0, 0}), radians(90.0f), Y),
+                                   glm::rotate(glm::translate(I, {2, 0, 0}), radians(-90.0f), Y),
+                                   glm::rotate(glm::translate(I, {0, -2, 0}), radians(-90.0f), X),
+                                   glm::rotate(glm::translate(I, {0, 2, 0}), radians(90.0f), X)})
             test::add_object(s, test::make_quad(4.0f, 4.0f), wall, m);
         test::add_object(s, test::make_quad(30.0f, 30.0f), wall,
                          glm::rotate(glm::translate(I, {0, -2.5f, 0}), radians(-90.0f), X));
@@ -243,7 +256,8 @@ TEST_CASE("point light inside a closed room: every wall lit as without shadows, 
         shot.run = std::make_unique<test::ForwardRun>(*shot.tf, o);
         return shot;
     };
-    const Camera inside = test::look_camera({1.4f, 1.2f, 1.5f}, {-2.0f, -2.0f, -2.0f}, 0.05f, 20.0f, 100.0f);
+    const Camera inside =
+        test::look_camera({1.4f, 1.2f, 1.5f}, {-2.0f, -2.0f, -2.0f}, 0.05f, 20.0f, 100.0f);
     const Shot lit = room(true, inside), open = room(false, inside);
     int checked = 0, bad = 0;
     for (int y = 0; y < kSize.height; ++y)
@@ -257,7 +271,8 @@ TEST_CASE("point light inside a closed room: every wall lit as without shadows, 
     CHECK(checked == kSize.width * kSize.height);  // a closed room: walls everywhere, all lit
     CHECK(bad == 0);
     // Outside, looking down at the ground next to the room (the camera sees no wall's front).
-    const Camera outside = test::look_camera({7.0f, 2.0f, 7.0f}, {3.0f, -2.5f, 3.0f}, 0.1f, 40.0f, 40.0f);
+    const Camera outside =
+        test::look_camera({7.0f, 2.0f, 7.0f}, {3.0f, -2.5f, 3.0f}, 0.1f, 40.0f, 40.0f);
     const Shot out_lit = room(true, outside), out_open = room(false, outside);
     for (const glm::vec3 p : {glm::vec3(3.0f, -2.5f, 3.0f), glm::vec3(4.0f, -2.5f, 2.5f)}) {
         CAPTURE(p);
@@ -266,7 +281,8 @@ TEST_CASE("point light inside a closed room: every wall lit as without shadows, 
     }
 }
 
-TEST_CASE("shadowed point and spot lights at ranges near zero and huge: finite, dark or as unlimited") {
+TEST_CASE(
+    "shadowed point and spot lights at ranges near zero and huge: finite, dark or as unlimited") {
     // The cube and the cone map take their far plane from the range: a range of 1e-4 (the light
     // reaches nothing) must give exactly black ground and no NaN from a degenerate projection; a
     // range of 1e7 must shadow as an unlimited light does (the depth precision of the far plane
@@ -277,7 +293,8 @@ TEST_CASE("shadowed point and spot lights at ranges near zero and huge: finite, 
     for (const bool spot : {false, true}) {
         CAPTURE(spot);
         auto make = [&](float range) {
-            Light l = spot ? spot_light(pos, -pos, 12.0f, 30.0f, 60.0f, true) : point_light(pos, 12.0f, 0.0f, true);
+            Light l = spot ? spot_light(pos, -pos, 12.0f, 30.0f, 60.0f, true)
+                           : point_light(pos, 12.0f, 0.0f, true);
             l.range = range;
             return l;
         };

@@ -2,8 +2,8 @@
 // instance, its type, the file and the line.
 #include <algorithm>
 #include <cstdlib>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 
 #include <doctest/doctest.h>
 
@@ -18,7 +18,8 @@ TEST_CASE("a shader compile error names the pass, the file and the line") {
     test::gl_context();
     // A copy of shaders/ with one error in common/tonemap.glsl (included by the Tonemap shader).
     const fs::path root = test::temp_dir("broken-shaders");
-    fs::copy(fs::path(FACET_SOURCE_ROOT) / "shaders", root / "shaders", fs::copy_options::recursive);
+    fs::copy(fs::path(FACET_SOURCE_ROOT) / "shaders", root / "shaders",
+             fs::copy_options::recursive);
     const fs::path broken = root / "shaders" / "common" / "tonemap.glsl";
     std::string text;
     {
@@ -29,7 +30,8 @@ TEST_CASE("a shader compile error names the pass, the file and the line") {
     const auto pos = text.find(anchor);
     REQUIRE(pos != std::string::npos);
     const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(pos), '\n'));
-    text.replace(pos, anchor.size(), "vec3 tonemap_reinhard(vec3 x) { return x / (vec3(1.0) + undefined_y); }");
+    text.replace(pos, anchor.size(),
+                 "vec3 tonemap_reinhard(vec3 x) { return x / (vec3(1.0) + undefined_y); }");
     std::ofstream(broken) << text;
 
     const char* old = std::getenv("FACET_ROOT");
@@ -46,8 +48,10 @@ TEST_CASE("a shader compile error names the pass, the file and the line") {
     } catch (const gl::ShaderError& e) {
         message = e.what();
     }
-    if (old) ::setenv("FACET_ROOT", saved.c_str(), 1);
-    else ::unsetenv("FACET_ROOT");
+    if (old)
+        ::setenv("FACET_ROOT", saved.c_str(), 1);
+    else
+        ::unsetenv("FACET_ROOT");
     INFO(message);
     REQUIRE(!message.empty());
     CHECK(message.find("my_tonemap") != std::string::npos);

@@ -14,7 +14,7 @@ using namespace facet;
 namespace {
 
 struct Compiled {
-    int map = 0, cube = 0; // shadow_map[0] and point_shadow_map[0] sides
+    int map = 0, cube = 0;  // shadow_map[0] and point_shadow_map[0] sides
     std::uint64_t bytes = 0;
 };
 
@@ -27,7 +27,7 @@ Compiled compile_at(graph::Extent screen, bool automatic) {
     if (automatic)
         for (const char* set : {"shadow.resolution_mode=auto", "point_shadow.resolution_mode=auto"})
             REQUIRE(graph::apply_set(*desc, registry, set).empty());
-    Scene scene = make_default_scene(); // two shadowed directional lights
+    Scene scene = make_default_scene();  // two shadowed directional lights
     Light point;
     point.type = LightType::Point;
     point.position = {0.0f, 2.0f, 0.0f};
@@ -51,7 +51,7 @@ Compiled compile_at(graph::Extent screen, bool automatic) {
     return c;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("shadow resolution auto: 320x180 gets 512² maps and 256² cube faces, 1280x720 2048² and "
           "1024²") {

@@ -50,20 +50,20 @@ int pick_cascade(const std::vector<float>& splits, float depth) {
     return k;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("shadow cascades: the shadow_lights set has a directional caster once per cascade, after "
           "its light") {
     Scene s;
-    Light a; // no shadow
+    Light a;  // no shadow
     a.casts_shadow = false;
     a.shadow_cascades = 3;
-    Light b; // directional, 3 cascades
+    Light b;  // directional, 3 cascades
     b.shadow_cascades = 3;
     Light spot;
     spot.type = LightType::Spot;
-    spot.shadow_cascades = 3; // ignored: a spot light has one perspective map
-    Light c;                  // directional, out of range: clamped to 4
+    spot.shadow_cascades = 3;  // ignored: a spot light has one perspective map
+    Light c;                   // directional, out of range: clamped to 4
     c.shadow_cascades = 9;
     s.lights = {a, b, spot, c};
     const std::vector<int> e = passes::map_shadow_lights(&s);

@@ -25,8 +25,9 @@ TEST_CASE("shadow fit: every bounds corner inside the light box, and the box is 
     b.min = {-5.0f, -0.1f, -3.5f};
     b.max = {5.0f, 2.0f, 3.5f};
     const int res = 1024;
-    const glm::vec3 dirs[] = {{0, -1, 0},  {0, 1, 0},       {1e-7f, -1, 0}, {0.3f, -1, 0.2f}, {1, 0, 0},
-                              {0, 0, -1},  {-0.5f, -0.2f, 0.8f}, {0.01f, -1, 0.01f}, {0.2f, -0.98f, 0}};
+    const glm::vec3 dirs[] = {{0, -1, 0},           {0, 1, 0},          {1e-7f, -1, 0},
+                              {0.3f, -1, 0.2f},     {1, 0, 0},          {0, 0, -1},
+                              {-0.5f, -0.2f, 0.8f}, {0.01f, -1, 0.01f}, {0.2f, -0.98f, 0}};
     for (const auto& d : dirs) {
         CAPTURE(d.x);
         CAPTURE(d.y);
@@ -35,7 +36,8 @@ TEST_CASE("shadow fit: every bounds corner inside the light box, and the box is 
         REQUIRE(finite(fit.view_proj));
         glm::vec3 lo(1e9f), hi(-1e9f);
         for (int i = 0; i < 8; ++i) {
-            const glm::vec3 c((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+            const glm::vec3 c((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                              (i & 4) ? b.max.z : b.min.z);
             const glm::vec4 p = fit.view_proj * glm::vec4(c, 1.0f);
             const glm::vec3 ndc = glm::vec3(p) / p.w;
             lo = glm::min(lo, ndc);
@@ -72,7 +74,7 @@ TEST_CASE("shadow fit: the depth range comes from the bounds, not a fixed far pl
     // it + 1e-4 · radius), and one texel of margin per side in x/y, 2 · 512/510. Float
     // rounding only: 1e-5 relative. (Was epsilon(0.05) on depth, ±0.1 on 1, and epsilon(0.01),
     // ±0.03 on 2, wide enough to hide a 5 % fixed far-plane error.)
-    const double r = 1.5; // half the diagonal of [-1, 1] × [0, 1] × [-1, 1]
+    const double r = 1.5;  // half the diagonal of [-1, 1] × [0, 1] × [-1, 1]
     CHECK_REL(straight_down.depth_range, 1.0 + 2.0 * (0.01 * 1.0 + 1e-4 * r), 1e-5);
     CHECK_REL(straight_down.extent.x, 2.0 * 512.0 / 510.0, 1e-5);
     CHECK_REL(straight_down.extent.y, 2.0 * 512.0 / 510.0, 1e-5);
@@ -110,7 +112,8 @@ Bounds box(glm::vec3 lo, glm::vec3 hi) {
 }
 
 // A camera at `distance` from `target`, `yaw` degrees around +y, 25° above the horizon.
-passes::ViewVolume orbit(glm::vec3 target, float distance, float yaw_deg, float aspect = 16.0f / 9.0f) {
+passes::ViewVolume orbit(glm::vec3 target, float distance, float yaw_deg,
+                         float aspect = 16.0f / 9.0f) {
     const float yaw = glm::radians(yaw_deg), pitch = glm::radians(25.0f);
     passes::ViewVolume v;
     v.position = target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
@@ -132,7 +135,8 @@ std::vector<glm::vec3> slice_corners(const passes::ViewVolume& v, float n, float
     for (float d : {n, f})
         for (float sx : {-1.0f, 1.0f})
             for (float sy : {-1.0f, 1.0f})
-                out.push_back(v.position + fwd * d + right * (sx * d * v.tan_half_fov_y * v.aspect) +
+                out.push_back(v.position + fwd * d +
+                              right * (sx * d * v.tan_half_fov_y * v.aspect) +
                               up * (sy * d * v.tan_half_fov_y));
     return out;
 }
@@ -148,7 +152,8 @@ const glm::vec3 kSun = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.3f));
 
 }  // namespace
 
-TEST_CASE("shadow fit view: the slice's bounding sphere holds its corners and does not depend on the orientation") {
+TEST_CASE("shadow fit view: the slice's bounding sphere holds its corners and does not depend on "
+          "the orientation") {
     passes::ViewVolume v = orbit({0, 0, 0}, 4.0f, 0.0f);
     const float n = 0.05f, f = 6.0f;
     const passes::SliceSphere s0 = passes::slice_bounding_sphere(v, n, f);
@@ -157,7 +162,8 @@ TEST_CASE("shadow fit view: the slice's bounding sphere holds its corners and do
         const passes::ViewVolume w = orbit({0, 0, 0}, 4.0f, yaw);
         const passes::SliceSphere s = passes::slice_bounding_sphere(w, n, f);
         CHECK(s.radius == s0.radius);  // bit for bit: the texel size must not flicker
-        for (const glm::vec3& c : slice_corners(w, n, f)) CHECK(glm::length(c - s.center) <= s.radius * (1 + 1e-5f));
+        for (const glm::vec3& c : slice_corners(w, n, f))
+            CHECK(glm::length(c - s.center) <= s.radius * (1 + 1e-5f));
     }
     // Narrow frustum: the centre equalises the near and far corners. tan 22.5° = 0.41421,
     // aspect 16/9: k² = 0.41421² (1 + (16/9)²) = 0.71380; z = (f + n)(1 + k²)/2 = 5.18425,
@@ -172,14 +178,17 @@ TEST_CASE("shadow fit view: the slice's bounding sphere holds its corners and do
     CHECK_REL(glm::length(wide.center - v.position), 2.0, 1e-6);
 }
 
-TEST_CASE("shadow fit view: a scene the view holds whole gets exactly the scene fit (cascade 1 = today)") {
+TEST_CASE("shadow fit view: a scene the view holds whole gets exactly the scene fit (cascade 1 = "
+          "today)") {
     const Bounds small = box({-3.0f, 0.0f, -2.0f}, {3.0f, 1.0f, 2.0f});
     for (float yaw : {0.0f, 45.0f, 170.0f}) {
         const passes::ViewVolume v = orbit({0, 0.5f, 0}, 9.0f, yaw);
         const passes::ShadowFit scene = passes::fit_directional_shadow(small, kSun, 2048);
-        const passes::ShadowFit view = passes::fit_directional_shadow_to_view(small, kSun, v, v.znear, 0.0f, 2048);
+        const passes::ShadowFit view =
+            passes::fit_directional_shadow_to_view(small, kSun, v, v.znear, 0.0f, 2048);
         for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) CHECK(view.view_proj[c][r] == scene.view_proj[c][r]);
+            for (int r = 0; r < 4; ++r)
+                CHECK(view.view_proj[c][r] == scene.view_proj[c][r]);
         CHECK(view.texel_world == scene.texel_world);
         const passes::CascadeFit one = passes::fit_cascades(small, kSun, v, 0.0f, 1, 0.5f, 2048);
         REQUIRE(one.boxes.size() == 1);
@@ -187,13 +196,15 @@ TEST_CASE("shadow fit view: a scene the view holds whole gets exactly the scene 
     }
 }
 
-TEST_CASE("shadow fit view: on a large ground the map covers the visible receivers and every caster, with smaller texels") {
+TEST_CASE("shadow fit view: on a large ground the map covers the visible receivers and every "
+          "caster, with smaller texels") {
     const float distance = 6.0f;  // shadow distance: the model and its surroundings
     const passes::ShadowFit scene = passes::fit_directional_shadow(kLargeGround, kSun, 2048);
     for (float yaw : {0.0f, 30.0f, 123.0f, 250.0f}) {
         CAPTURE(yaw);
         const passes::ViewVolume v = orbit({0, 0.5f, 0}, 3.0f, yaw);
-        const passes::ShadowFit fit = passes::fit_directional_shadow_to_view(kLargeGround, kSun, v, v.znear, distance, 2048);
+        const passes::ShadowFit fit =
+            passes::fit_directional_shadow_to_view(kLargeGround, kSun, v, v.znear, distance, 2048);
         // The sphere's diameter (≈ 10.4 for [0.05, 6]) against the ground's ~55-unit light-space
         // extent: texels about 5× smaller.
         CHECK(fit.texel_world < scene.texel_world / 4.5f);
@@ -204,10 +215,14 @@ TEST_CASE("shadow fit view: on a large ground the map covers the visible receive
             for (int j = 0; j <= 8; ++j)
                 for (int k = 0; k <= 8; ++k) {
                     const float a = float(i) / 8, b = float(j) / 8, t = float(k) / 8;
-                    const glm::vec3 nearp = glm::mix(glm::mix(corners[0], corners[1], b), glm::mix(corners[2], corners[3], b), a);
-                    const glm::vec3 farp = glm::mix(glm::mix(corners[4], corners[5], b), glm::mix(corners[6], corners[7], b), a);
+                    const glm::vec3 nearp = glm::mix(glm::mix(corners[0], corners[1], b),
+                                                     glm::mix(corners[2], corners[3], b), a);
+                    const glm::vec3 farp = glm::mix(glm::mix(corners[4], corners[5], b),
+                                                    glm::mix(corners[6], corners[7], b), a);
                     const glm::vec3 p = glm::mix(nearp, farp, t);
-                    if (glm::any(glm::lessThan(p, kLargeGround.min)) || glm::any(glm::greaterThan(p, kLargeGround.max))) continue;
+                    if (glm::any(glm::lessThan(p, kLargeGround.min)) ||
+                        glm::any(glm::greaterThan(p, kLargeGround.max)))
+                        continue;
                     ++inside;
                     const glm::vec3 q = ndc(fit, p);
                     CHECK(std::abs(q.x) <= 1.0f);
@@ -216,14 +231,16 @@ TEST_CASE("shadow fit view: on a large ground the map covers the visible receive
         CHECK(inside > 100);
         // Casters: the whole scene's depth range is in the map (every corner of the bounds).
         for (int i = 0; i < 8; ++i) {
-            const glm::vec3 c((i & 1) ? kLargeGround.max.x : kLargeGround.min.x, (i & 2) ? kLargeGround.max.y : kLargeGround.min.y,
+            const glm::vec3 c((i & 1) ? kLargeGround.max.x : kLargeGround.min.x,
+                              (i & 2) ? kLargeGround.max.y : kLargeGround.min.y,
                               (i & 4) ? kLargeGround.max.z : kLargeGround.min.z);
             CHECK(std::abs(ndc(fit, c).z) < 1.0f);
         }
     }
 }
 
-TEST_CASE("shadow fit view: orbiting in small steps, a fixed world point keeps its place in the texel grid") {
+TEST_CASE("shadow fit view: orbiting in small steps, a fixed world point keeps its place in the "
+          "texel grid") {
     // A point on the model's shadow edge on the ground, the camera orbiting by 0.25° a frame
     // (and dollying a little: the position changes too). The box moves, but only by whole
     // texels, so the point's map coordinate (in texels) keeps its fractional part: a shadow
@@ -235,14 +252,17 @@ TEST_CASE("shadow fit view: orbiting in small steps, a fixed world point keeps i
         return (glm::vec2(q) * 0.5f + 0.5f) * float(res);
     };
     const passes::ViewVolume v0 = orbit({0, 0.5f, 0}, 3.0f, 0.0f);
-    const passes::ShadowFit f0 = passes::fit_directional_shadow_to_view(kLargeGround, kSun, v0, v0.znear, 6.0f, res);
+    const passes::ShadowFit f0 =
+        passes::fit_directional_shadow_to_view(kLargeGround, kSun, v0, v0.znear, 6.0f, res);
     const glm::vec2 t0 = map_texel(f0);
     int moved = 0;
     glm::vec2 prev = t0;
     for (int frame = 1; frame <= 240; ++frame) {
         CAPTURE(frame);
-        const passes::ViewVolume v = orbit({0, 0.5f, 0}, 3.0f + 0.002f * float(frame), 0.25f * float(frame));
-        const passes::ShadowFit fit = passes::fit_directional_shadow_to_view(kLargeGround, kSun, v, v.znear, 6.0f, res);
+        const passes::ViewVolume v =
+            orbit({0, 0.5f, 0}, 3.0f + 0.002f * float(frame), 0.25f * float(frame));
+        const passes::ShadowFit fit =
+            passes::fit_directional_shadow_to_view(kLargeGround, kSun, v, v.znear, 6.0f, res);
         CHECK(fit.texel_world == f0.texel_world);
         const glm::vec2 t = map_texel(fit);
         // The shift since frame 0 is a whole number of texels (float rounding: 0.01 texel).
@@ -282,11 +302,13 @@ TEST_CASE("shadow fit cascades: practical split scheme, one box per slice, neare
         CHECK(c.splits[i] < c.splits[i + 1]);
         CHECK(c.boxes[i].texel_world < c.boxes[i + 1].texel_world);
         // Each box is exactly the single-slice view fit of its split range.
-        const passes::ShadowFit one = passes::fit_directional_shadow_to_view(kLargeGround, kSun, v, c.splits[i], c.splits[i + 1], 1024);
+        const passes::ShadowFit one = passes::fit_directional_shadow_to_view(
+            kLargeGround, kSun, v, c.splits[i], c.splits[i + 1], 1024);
         CHECK(one.texel_world == c.boxes[i].texel_world);
     }
     // The last cascade is capped by the scene: never coarser than the whole-scene fit.
-    CHECK(c.boxes.back().texel_world <= passes::fit_directional_shadow(kLargeGround, kSun, 1024).texel_world * 1.001f);
+    CHECK(c.boxes.back().texel_world <=
+          passes::fit_directional_shadow(kLargeGround, kSun, 1024).texel_world * 1.001f);
     // A shadow distance of 0 (or past the far plane) means the far plane.
     CHECK(passes::fit_cascades(kLargeGround, kSun, v, 0.0f, 2, 0.5f, 1024).splits.back() == v.zfar);
 }

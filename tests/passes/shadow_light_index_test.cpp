@@ -13,7 +13,8 @@ TEST_CASE("shadows: the first light casts no shadow, the second does: its map is
     DirectionalLight a = light_from_angles(90.0f, 45.0f, 2.0f);  // would shadow towards -x
     a.casts_shadow = false;
     const DirectionalLight b = light_from_angles(0.0f, 45.0f, 3.0f);  // shadows towards -z
-    const Camera cam = test::look_camera({2.0f, 9.0f, 2.5f}, {0.0f, 0.0f, -0.3f}, 1.0f, 30.0f, 50.0f);
+    const Camera cam =
+        test::look_camera({2.0f, 9.0f, 2.5f}, {0.0f, 0.0f, -0.3f}, 1.0f, 30.0f, 50.0f);
     auto tf = test::make_frame(test::plane_and_box_scene({a, b}), cam, {96, 96});
     REQUIRE(tf->scene.shadow_light_indices() == std::vector<int>{1});
 

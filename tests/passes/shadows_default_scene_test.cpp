@@ -104,13 +104,15 @@ Tally check_scene(test::TestFrame& tf, float tolerance) {
                 for (const auto& s : spheres) {
                     const glm::vec3 oc = s.c - ray.origin;
                     const float tc = glm::dot(oc, ray.dir);
-                    if (glm::length(oc - tc * ray.dir) < s.r * 1.08f && tc > 0.0f) near_outline = true;
+                    if (glm::length(oc - tc * ray.dir) < s.r * 1.08f && tc > 0.0f)
+                        near_outline = true;
                 }
                 if (near_outline) continue;
                 n = {0, 1, 0};
                 mat = &ground;
             }
-            const ref::BrdfInput m{glm::vec3(mat->base_color_factor), mat->metallic_factor, mat->roughness_factor};
+            const ref::BrdfInput m{glm::vec3(mat->base_color_factor), mat->metallic_factor,
+                                   mat->roughness_factor};
             glm::vec3 expect = ref::ambient(0.03f, m.base_color, 1.0f);
             bool certain = true, any_shadow = false;
             for (const auto& l : tf.scene.lights) {
@@ -130,7 +132,8 @@ Tally check_scene(test::TestFrame& tf, float tolerance) {
                     any_shadow = true;
                     continue;
                 }
-                expect += ref::directional_radiance(m, n, glm::normalize(eye - p), l.direction, l.color, l.intensity);
+                expect += ref::directional_radiance(m, n, glm::normalize(eye - p), l.direction,
+                                                    l.color, l.intensity);
             }
             if (!certain) continue;
             const glm::vec3 got(run.pixel(x, y));
@@ -143,10 +146,12 @@ Tally check_scene(test::TestFrame& tf, float tolerance) {
             if (err > tolerance) {
                 ++t.wrong;
                 if (t.wrong <= 5)
-                    MESSAGE("pixel " << x << "," << y << (hit_sphere >= 0 ? " sphere" : " ground") << " rough "
-                                     << mat->roughness_factor << " metal " << mat->metallic_factor << " shadowed "
-                                     << any_shadow << ": got " << got.r << "," << got.g << "," << got.b << " expected "
-                                     << expect.r << "," << expect.g << "," << expect.b);
+                    MESSAGE("pixel " << x << "," << y << (hit_sphere >= 0 ? " sphere" : " ground")
+                                     << " rough " << mat->roughness_factor << " metal "
+                                     << mat->metallic_factor << " shadowed " << any_shadow
+                                     << ": got " << got.r << "," << got.g << "," << got.b
+                                     << " expected " << expect.r << "," << expect.g << ","
+                                     << expect.b);
             }
         }
     return t;
@@ -162,8 +167,8 @@ TEST_CASE("default scene, default params: no acne, no peter-panning") {
     // Relative error; the spheres' analytic normals differ from the 48-segment mesh's by a
     // little, acne or a leak by an order of magnitude more.
     const Tally t = check_scene(*tf, 0.06f);
-    MESSAGE("checked " << t.checked << " pixels (" << t.shadowed << " in a sphere's shadow), worst relative error "
-                       << t.worst);
+    MESSAGE("checked " << t.checked << " pixels (" << t.shadowed
+                       << " in a sphere's shadow), worst relative error " << t.worst);
     CHECK(t.checked > 5000);
     CHECK(t.shadowed > 100);
     CHECK(t.wrong == 0);

@@ -47,13 +47,15 @@ int box_shadow(glm::vec3 p, glm::vec3 light_dir, float margin) {
 }
 
 // Radiance of the unshadowed ground at p seen from eye, lights in `lit` (mask per light).
-glm::vec3 ground_radiance(const Scene& s, glm::vec3 p, glm::vec3 eye, const std::vector<bool>& lit) {
+glm::vec3 ground_radiance(const Scene& s, glm::vec3 p, glm::vec3 eye,
+                          const std::vector<bool>& lit) {
     const ref::BrdfInput m{kGroundColor, 0.0f, kGroundRoughness};
     glm::vec3 c = ref::ambient(kAmbient, kGroundColor, 1.0f);
     for (std::size_t i = 0; i < s.lights.size(); ++i)
         if (lit[i])
-            c += ref::directional_radiance(m, {0, 1, 0}, glm::normalize(eye - p), s.lights[i].direction,
-                                           s.lights[i].color, s.lights[i].intensity);
+            c += ref::directional_radiance(m, {0, 1, 0}, glm::normalize(eye - p),
+                                           s.lights[i].direction, s.lights[i].color,
+                                           s.lights[i].intensity);
     return c;
 }
 
@@ -68,13 +70,16 @@ std::optional<glm::vec3> ground_point(const test::TestFrame& tf, int x, int y) {
     return p;
 }
 
-glm::vec3 rgb(glm::vec4 v) { return glm::vec3(v); }
+glm::vec3 rgb(glm::vec4 v) {
+    return glm::vec3(v);
+}
 
 const Camera kCam = test::look_camera({2.0f, 9.0f, 2.5f}, {0.0f, 0.0f, -0.3f}, 1.0f, 30.0f, 50.0f);
 
 }  // namespace
 
-TEST_CASE("shadows: the box's shadow is the ambient term alone, and disabling ShadowDepth removes it") {
+TEST_CASE(
+    "shadows: the box's shadow is the ambient term alone, and disabling ShadowDepth removes it") {
     test::GlErrorGuard guard;
     const DirectionalLight light = light_from_angles(0.0f, 45.0f, 3.0f);  // shadow falls towards -z
     auto tf = test::make_frame(test::plane_and_box_scene({light}), kCam, {96, 96});
@@ -89,7 +94,8 @@ TEST_CASE("shadows: the box's shadow is the ambient term alone, and disabling Sh
     const glm::vec3 shadowed = rgb(with.pixel(ps->x, ps->y)), lit = rgb(with.pixel(pl->x, pl->y));
     const glm::vec3 expect_lit = ground_radiance(tf->scene, in_light, kCam.position, {true});
     const glm::vec3 expect_dark = ref::ambient(kAmbient, kGroundColor, 1.0f);
-    const glm::vec3 expect_unshadowed = ground_radiance(tf->scene, in_shadow, kCam.position, {true});
+    const glm::vec3 expect_unshadowed =
+        ground_radiance(tf->scene, in_shadow, kCam.position, {true});
     // The expected ratio: ambient / (ambient + direct light).
     const float ratio = shadowed.g / lit.g;
     const float expect_ratio = expect_dark.g / expect_lit.g;

@@ -21,9 +21,11 @@ namespace {
 // DepthNormal → SSAO → AOBlur on a frame, with the outputs kept.
 struct AoChain {
     test::PassHarness prepass{"DepthNormal"}, ssao{"SSAO"}, blur{"AOBlur"};
-    const graph::TextureView *normal = nullptr, *depth = nullptr, *raw = nullptr, *blurred = nullptr;
+    const graph::TextureView *normal = nullptr, *depth = nullptr, *raw = nullptr,
+                             *blurred = nullptr;
 
-    AoChain(test::TestFrame& f, const std::vector<std::pair<std::string, graph::ParamValue>>& params = {}) {
+    AoChain(test::TestFrame& f,
+            const std::vector<std::pair<std::string, graph::ParamValue>>& params = {}) {
         const int w = f.size.width, h = f.size.height;
         normal = &prepass.output("normal", {graph::Format::RGBA16F, w, h, 1, 1});
         depth = &prepass.output("depth", {graph::Format::Depth32F, w, h, 1, 1});
@@ -33,7 +35,8 @@ struct AoChain {
         blur.input("ao", *raw);
         blur.input("depth", *depth);
         blurred = &blur.output("dst", {graph::Format::R8, w, h, 1, 1});
-        for (const auto& [k, v] : params) ssao.set(k, v);
+        for (const auto& [k, v] : params)
+            ssao.set(k, v);
     }
     void run(graph::FrameData& frame) {
         prepass.run(frame);
@@ -45,14 +48,15 @@ struct AoChain {
 std::vector<float> red(const graph::TextureView& v) {
     const auto rgba = test::read_rgba(v);
     std::vector<float> r(rgba.size() / 4);
-    for (std::size_t i = 0; i < r.size(); ++i) r[i] = rgba[i * 4];
+    for (std::size_t i = 0; i < r.size(); ++i)
+        r[i] = rgba[i * 4];
     return r;
 }
 
 Scene plane_only() {
     Scene s;
-    test::add_object(s, make_ground_plane(40.0f, 40.0f, 1.0f), test::flat_material(glm::vec3(0.5f), 0.0f, 0.5f),
-                     glm::mat4(1.0f));
+    test::add_object(s, make_ground_plane(40.0f, 40.0f, 1.0f),
+                     test::flat_material(glm::vec3(0.5f), 0.0f, 0.5f), glm::mat4(1.0f));
     return s;
 }
 
@@ -68,8 +72,8 @@ TEST_CASE("SSAO: a flat plane is open (AO 1), seen at any angle") {
         int directions;
         double bound;
     };
-    for (const View v : {View{80.0f, 4, 2.0 / 255.0}, View{45.0f, 4, 2.0 / 255.0}, View{20.0f, 4, 0.04},
-                         View{20.0f, 16, 2.0 / 255.0}}) {
+    for (const View v : {View{80.0f, 4, 2.0 / 255.0}, View{45.0f, 4, 2.0 / 255.0},
+                         View{20.0f, 4, 0.04}, View{20.0f, 16, 2.0 / 255.0}}) {
         const float pitch_deg = v.pitch_deg;
         CAPTURE(pitch_deg);
         CAPTURE(v.directions);
@@ -95,15 +99,16 @@ TEST_CASE("SSAO: a flat plane is open (AO 1), seen at any angle") {
             // centres off the slice's line: excluded here, stated in shaders/ssao/gtao.frag.
             bool edge = false;
             for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) edge = edge || background(x + dx, y + dy);
+                for (int dx = -1; dx <= 1; ++dx)
+                    edge = edge || background(x + dx, y + dy);
             if (edge) continue;
             ++surface;
             worst_raw = std::min(worst_raw, double(raw[i]));
             worst = std::min(worst, double(blurred[i]));
         }
         REQUIRE(surface > 1000);
-        MESSAGE("pitch " << pitch_deg << "°, " << v.directions << " slices: lowest raw AO " << worst_raw
-                          << ", blurred " << worst);
+        MESSAGE("pitch " << pitch_deg << "°, " << v.directions << " slices: lowest raw AO "
+                         << worst_raw << ", blurred " << worst);
         // Depth is interpolated exactly on the plane (shaders/ssao/gtao.frag), so what is
         // left is the slice quadrature.
         CHECK(worst_raw >= 1.0 - v.bound);
@@ -116,7 +121,8 @@ TEST_CASE("SSAO: the ground beside a box darkens monotonically towards the creas
     Scene scene = test::plane_and_box_scene({}, true);
     // Looking at the box's +Z face from the front and above: the ground in front of it runs
     // from open (far) to the crease at z = 0.5.
-    auto f = test::make_frame(std::move(scene), test::look_camera({0.0f, 3.0f, 5.0f}, {0.0f, 0.3f, 0.5f}), {128, 96});
+    auto f = test::make_frame(std::move(scene),
+                              test::look_camera({0.0f, 3.0f, 5.0f}, {0.0f, 0.3f, 0.5f}), {128, 96});
     // The scene's bounding radius is ~7 (10 × 10 plane): 0.1 of it ≈ 0.7 world units.
     AoChain chain(*f, {{"radius", 0.1f}, {"directions", 8}, {"steps", 12}});
     chain.run(f->frame);
@@ -129,7 +135,8 @@ TEST_CASE("SSAO: the ground beside a box darkens monotonically towards the creas
         profile.push_back(ao[std::size_t(px->y) * std::size_t(f->size.width) + std::size_t(px->x)]);
     }
     std::string text;
-    for (float v : profile) text += std::to_string(v).substr(0, 5) + " ";
+    for (float v : profile)
+        text += std::to_string(v).substr(0, 5) + " ";
     MESSAGE("AO from 1.5 radii out to the crease: " << text);
     // Non-increasing towards the edge, up to one 8-bit code of noise per step.
     for (std::size_t i = 1; i < profile.size(); ++i) {
@@ -163,7 +170,8 @@ TEST_CASE("AOBlur: a depth edge stays sharp; a continuous surface is averaged") 
             ao.push_back(left ? 0.2f + (((x + y) & 1) ? 0.1f : -0.1f) : 1.0f);
         }
     auto dtex = test::make_texture({graph::Format::Depth32F, w, h, 1, 1}, "test/depth");
-    glTextureSubImage2D(dtex.texture.id(), 0, 0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    glTextureSubImage2D(dtex.texture.id(), 0, 0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT,
+                        depth.data());
     auto atex = test::make_texture({graph::Format::R32F, w, h, 1, 1}, "test/ao");
     glTextureSubImage2D(atex.texture.id(), 0, 0, 0, w, h, GL_RED, GL_FLOAT, ao.data());
     test::PassHarness blur("AOBlur");
@@ -182,7 +190,8 @@ TEST_CASE("AOBlur: a depth edge stays sharp; a continuous surface is averaged") 
             // The near side: far pixels' weight e^-(50 × 0.8); the checker averages to 0.2
             // within 0.1 / 15 (at least 3 × 5 near taps, at most one more of one sign), away
             // from the clamped image border.
-            else if (x >= 2) CHECK_ABS(v, 0.2, 0.1 / 15.0 * 1.01 + 1e-6);
+            else if (x >= 2)
+                CHECK_ABS(v, 0.2, 0.1 / 15.0 * 1.01 + 1e-6);
         }
 }
 
@@ -204,7 +213,8 @@ TEST_CASE("SSAO against ray-traced AO (ReferenceAO) on the default scene at 128 
     };
     // Bounds: the measured error (llvmpipe: 0.032, 0.022, 0.021; printed) with ~40 % headroom.
     // Most of it is at contacts and silhouettes, where the depth buffer hides what the rays see.
-    const Quality qualities[] = {{"low 2x4", 2, 4, 0.045}, {"medium 4x6", 4, 6, 0.031}, {"high 8x12", 8, 12, 0.03}};
+    const Quality qualities[] = {
+        {"low 2x4", 2, 4, 0.045}, {"medium 4x6", 4, 6, 0.031}, {"high 8x12", 8, 12, 0.03}};
     for (const auto& q : qualities) {
         AoChain chain(*f, {{"directions", q.directions}, {"steps", q.steps}, {"falloff", 0.0f}});
         chain.run(f->frame);
@@ -221,8 +231,8 @@ TEST_CASE("SSAO against ray-traced AO (ReferenceAO) on the default scene at 128 
         }
         REQUIRE(count > 0);
         const double mean = sum / count;
-        MESSAGE(std::string(q.name) << ": mean |SSAO - ray traced| " << mean << ", worst " << worst << " over " << count
-                       << " pixels");
+        MESSAGE(std::string(q.name) << ": mean |SSAO - ray traced| " << mean << ", worst " << worst
+                                    << " over " << count << " pixels");
         CHECK(mean <= q.bound);
     }
 }
@@ -256,7 +266,8 @@ static void check_ao_darkens_ambient_only(bool layered) {
                 m.specular_texture.texture = int(scene.textures.size()) - 1;
             }
         }
-        auto f = test::make_frame(std::move(scene), test::look_camera({2.0f, 3.0f, 4.0f}, {0.0f, 0.3f, 0.0f}), {w, h});
+        auto f = test::make_frame(
+            std::move(scene), test::look_camera({2.0f, 3.0f, 4.0f}, {0.0f, 0.3f, 0.0f}), {w, h});
         test::PassHarness fwd("PBRForward");
         fwd.set("ambient", lit ? 0.0f : 0.5f);
         if (with_ao) fwd.input("ao", ao.view);
@@ -298,19 +309,22 @@ TEST_CASE("ReferenceAO: a plane is open, the foot of a wall is half closed") {
     // cosine-weighted visibility of the other half is 1/2.
     test::GlErrorGuard guard;
     {
-        auto f = test::make_frame(plane_only(), test::look_camera({0.0f, 4.0f, 4.0f}, glm::vec3(0.0f)), {64, 48});
+        auto f = test::make_frame(plane_only(),
+                                  test::look_camera({0.0f, 4.0f, 4.0f}, glm::vec3(0.0f)), {64, 48});
         test::PassHarness ref("ReferenceAO");
         const auto& ao = ref.output("ao", {graph::Format::R8, 64, 48, 1, 1});
         ref.set("samples", 64);
         ref.run(f->frame);
-        for (float v : red(ao)) CHECK(v == 1.0f);
+        for (float v : red(ao))
+            CHECK(v == 1.0f);
     }
     {
         // The box's +Z face (1 × 1) seen from the front; the ray length (0.1 of the scene's
         // bounding radius, ~0.7) is shorter than the face, so the wall is as good as infinite
         // for a point at the middle of its foot.
-        auto f = test::make_frame(test::plane_and_box_scene({}, true),
-                                  test::look_camera({0.0f, 3.0f, 5.0f}, {0.0f, 0.3f, 0.5f}), {128, 96});
+        auto f =
+            test::make_frame(test::plane_and_box_scene({}, true),
+                             test::look_camera({0.0f, 3.0f, 5.0f}, {0.0f, 0.3f, 0.5f}), {128, 96});
         test::PassHarness ref("ReferenceAO");
         const auto& ao = ref.output("ao", {graph::Format::R8, 128, 96, 1, 1});
         ref.set("samples", 1024);
@@ -341,8 +355,8 @@ TEST_CASE("ReferenceAO: a plane is open, the foot of a wall is half closed") {
                          glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 2.0f, 0.0f)));
         scene.update_bounds();
         const float L = 0.1f * scene.bounds.radius();
-        auto f = test::make_frame(std::move(scene), test::look_camera({0.0f, 2.0f, 4.0f}, {0.0f, 0.0f, 0.5f}),
-                                  {128, 96});
+        auto f = test::make_frame(
+            std::move(scene), test::look_camera({0.0f, 2.0f, 4.0f}, {0.0f, 0.0f, 0.5f}), {128, 96});
         test::PassHarness ref("ReferenceAO");
         const auto& ao = ref.output("ao", {graph::Format::R8, 128, 96, 1, 1});
         ref.set("samples", 1024);

@@ -26,7 +26,7 @@ constexpr int kW = 24, kH = 16;
 
 std::vector<float> random_rgba(unsigned seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> u(0.0f, 4.0f); // HDR values
+    std::uniform_real_distribution<float> u(0.0f, 4.0f);  // HDR values
     std::vector<float> v(std::size_t(kW) * kH * 4);
     for (std::size_t i = 0; i < v.size(); ++i)
         v[i] = (i % 4 == 3) ? 1.0f : u(rng);
@@ -55,7 +55,7 @@ std::vector<float> as_half(const std::vector<float>& v) {
     return test::read_rgba(t.view);
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("TAA: the first frame (history invalid or missing) is the current input exactly") {
     test::GlErrorGuard guard;
@@ -68,7 +68,7 @@ TEST_CASE("TAA: the first frame (history invalid or missing) is the current inpu
         test::PassHarness p("TAA");
         p.input("color", color.view);
         p.input("depth", depth.view);
-        if (bound) p.input("history", history.view); // bound but invalid: ignored
+        if (bound) p.input("history", history.view);  // bound but invalid: ignored
         const auto& out = p.output("color", {graph::Format::RGBA16F, kW, kH, 1, 1});
         graph::FrameData frame = still_frame();
         p.run(frame);
@@ -78,7 +78,7 @@ TEST_CASE("TAA: the first frame (history invalid or missing) is the current inpu
 
 TEST_CASE("TAA: a still, unjittered constant input stays exactly constant") {
     test::GlErrorGuard guard;
-    const auto input = as_half(random_rgba(3)); // constant in time, not in space
+    const auto input = as_half(random_rgba(3));  // constant in time, not in space
     auto color = test::make_float_texture(kW, kH, input, graph::Format::RGBA16F);
     auto depth = depth_texture(0.7f);
     test::TestTexture ping = test::make_float_texture(kW, kH, input, graph::Format::RGBA16F);
@@ -165,7 +165,7 @@ double rmse(const std::vector<float>& a, const std::vector<float>& b) {
     return std::sqrt(sum / double(n));
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("TAA: a still camera converges to the 16x supersampled image, far below 1x") {
     test::GlErrorGuard guard;
@@ -195,13 +195,13 @@ TEST_CASE("TAA: a still camera converges to the 16x supersampled image, far belo
     MESSAGE("RMSE against 16x: 1x " << e1 << "; TAA after 1, 4, 16, 32 frames " << e[0] << " "
                                     << e[1] << " " << e[2] << " " << e[3]);
     // Measured (llvmpipe): 1x 0.044; TAA 0.049, 0.023, 0.0094, 0.0066 (linear RGB RMSE).
-    CHECK(e1 > 0.01); // the edges alias at 1x
+    CHECK(e1 > 0.01);  // the edges alias at 1x
     // Frame 1 has no history: one 1x frame, jittered (worse or better than the centred one).
     CHECK(e[0] > 0.5 * e1);
     CHECK(e[0] < 1.5 * e1);
     CHECK(e[1] < 0.6 * e1);
     CHECK(e[2] < e[1]);
-    CHECK(e[3] < e[2]); // still converging at 32 frames
+    CHECK(e[3] < e[2]);  // still converging at 32 frames
     CHECK(e[3] < 0.2 * e1);
-    CHECK(e[3] < 0.01); // the stated error after 32 frames
+    CHECK(e[3] < 0.01);  // the stated error after 32 frames
 }

@@ -29,7 +29,8 @@ MeshData make_box(glm::vec3 h) {
             m.vertices.push_back(vx);
         }
         // u × v = n, so (0,1,2) is counter-clockwise seen from outside.
-        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
+            m.indices.push_back(base + i);
     }
     m.local_bounds = compute_bounds(m.vertices);
     return m;
@@ -80,7 +81,8 @@ Scene plane_and_box_scene(const std::vector<DirectionalLight>& lights, bool with
     add_object(s, make_ground_plane(10.0f, 10.0f, 1.0f), flat_material(glm::vec3(0.7f), 0.0f, 0.8f),
                glm::mat4(1.0f));
     if (with_box)
-        add_object(s, make_box(glm::vec3(0.5f)), flat_material(glm::vec3(0.5f, 0.4f, 0.3f), 0.0f, 0.6f),
+        add_object(s, make_box(glm::vec3(0.5f)),
+                   flat_material(glm::vec3(0.5f, 0.4f, 0.3f), 0.0f, 0.6f),
                    glm::translate(glm::mat4(1.0f), glm::vec3(0, 0.5f, 0)));
     s.lights = lights;
     s.update_bounds();
@@ -146,14 +148,17 @@ ForwardRun::ForwardRun(TestFrame& tf, const ForwardOptions& o) {
             if (lights.empty()) return;
             std::vector<std::unique_ptr<PassHarness>> hs;
             for (std::size_t i = 0; i < lights.size(); ++i) {
-                auto h = std::make_unique<PassHarness>(type, std::string(type) + "[" + std::to_string(i) + "]");
-                for (const auto& [k, v] : (cube ? o.point_shadow_params : o.shadow_params)) h->set(k, v);
+                auto h = std::make_unique<PassHarness>(type, std::string(type) + "[" +
+                                                                 std::to_string(i) + "]");
+                for (const auto& [k, v] : (cube ? o.point_shadow_params : o.shadow_params))
+                    h->set(k, v);
                 h->set_light(lights[i], int(i));
                 hs.push_back(std::move(h));
             }
             const int res = hs.front()->pass().params.get_int("resolution");
             const int per = cube ? 6 : 1;
-            graph::ResolvedDesc d{graph::Format::Depth32F, res, res, 1, per * int(lights.size()), cube, true};
+            graph::ResolvedDesc d{graph::Format::Depth32F,  res,  res, 1,
+                                  per * int(lights.size()), cube, true};
             arrays_.push_back(make_texture(d, std::string("test/") + type));
             for (std::size_t i = 0; i < lights.size(); ++i) {
                 graph::TextureView v = arrays_.back().view;
@@ -169,7 +174,8 @@ ForwardRun::ForwardRun(TestFrame& tf, const ForwardOptions& o) {
         run_set(passes::cube_shadow_lights(&tf.scene), "PointShadowDepth", true, cubes);
     }
     auto fw = std::make_unique<PassHarness>("PBRForward", "forward");
-    for (const auto& [k, v] : o.forward_params) fw->set(k, v);
+    for (const auto& [k, v] : o.forward_params)
+        fw->set(k, v);
     fw->input_array("shadow_maps", maps);
     fw->input_array("shadow_cubes", cubes);
     const int w = tf.size.width, h = tf.size.height;
@@ -196,12 +202,14 @@ glm::vec4 ForwardRun::pixel(int x, int y) const {
 }
 
 const graph::TextureView& ForwardRun::hdr() const {
-    return resolve_.empty() ? *forward_[0]->output(std::string_view("color")) : *resolve_[0]->output(std::string_view("dst"));
+    return resolve_.empty() ? *forward_[0]->output(std::string_view("color"))
+                            : *resolve_[0]->output(std::string_view("dst"));
 }
 
 std::vector<graph::TextureView> ForwardRun::shadow_maps() const {
     std::vector<graph::TextureView> v;
-    for (const auto& s : shadow_) v.push_back(*s->output(std::string_view("depth")));
+    for (const auto& s : shadow_)
+        v.push_back(*s->output(std::string_view("depth")));
     return v;
 }
 

@@ -72,7 +72,7 @@ float stripe_contrast(TextureFilter min_filter, float anisotropy_cap = 16.0f) {
         const float t = -ray.origin.y / ray.dir.y;
         const glm::vec3 hit = ray.origin + ray.dir * t;
         if (std::abs(hit.x) > 0.9f || std::abs(hit.z) > 3.9f)
-            continue; // off the floor or at its edge
+            continue;  // off the floor or at its edge
         const float r = px[(std::size_t(y) * kSize + std::size_t(x)) * 4];
         lo = std::min(lo, r);
         hi = std::max(hi, r);
@@ -80,16 +80,16 @@ float stripe_contrast(TextureFilter min_filter, float anisotropy_cap = 16.0f) {
     }
     MESSAGE("min filter " << int(min_filter) << ": " << covered << " floor pixels, red " << lo
                           << " .. " << hi);
-    REQUIRE(covered > 12); // the row crosses the floor
+    REQUIRE(covered > 12);  // the row crosses the floor
     return hi - lo;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("sampler_anisotropy: linear mip filters get the driver's anisotropy, NEAREST and "
           "unmipped ones none") {
     TextureSampler s;
-    CHECK(sampler_anisotropy(s, 16.0f) == 16.0f); // no sampler: LINEAR / LINEAR_MIPMAP_LINEAR
+    CHECK(sampler_anisotropy(s, 16.0f) == 16.0f);  // no sampler: LINEAR / LINEAR_MIPMAP_LINEAR
     for (TextureFilter f : {TextureFilter::LinearMipmapLinear, TextureFilter::NearestMipmapLinear,
                             TextureFilter::LinearMipmapNearest}) {
         CAPTURE(int(f));
@@ -97,7 +97,7 @@ TEST_CASE("sampler_anisotropy: linear mip filters get the driver's anisotropy, N
         s.mag_filter = TextureFilter::Linear;
         CHECK(sampler_anisotropy(s, 16.0f) == 16.0f);
         CHECK(sampler_anisotropy(s, 4.0f) == 4.0f);
-        s.mag_filter = TextureFilter::Nearest; // the file wants texels
+        s.mag_filter = TextureFilter::Nearest;  // the file wants texels
         CHECK(sampler_anisotropy(s, 16.0f) == 1.0f);
     }
     s.mag_filter = TextureFilter::Linear;
@@ -113,7 +113,7 @@ TEST_CASE("Anisotropic filtering: NEAREST_MIPMAP_LINEAR keeps stripes at a grazi
           "NEAREST_MIPMAP_NEAREST greys") {
     test::GlErrorGuard guard;
     GLfloat max_aniso = 1.0f;
-    glGetFloatv(0x84FF, &max_aniso); // GL_MAX_TEXTURE_MAX_ANISOTROPY
+    glGetFloatv(0x84FF, &max_aniso);  // GL_MAX_TEXTURE_MAX_ANISOTROPY
     if (max_aniso < 8.0f) {
         MESSAGE("driver offers anisotropy " << max_aniso << ": skipped");
         return;
@@ -121,7 +121,7 @@ TEST_CASE("Anisotropic filtering: NEAREST_MIPMAP_LINEAR keeps stripes at a grazi
     const float isotropic = stripe_contrast(TextureFilter::NearestMipmapNearest);
     const float aniso = stripe_contrast(TextureFilter::NearestMipmapLinear);
     const float trilinear = stripe_contrast(TextureFilter::LinearMipmapLinear);
-    CHECK(isotropic < 0.35f); // a coarse mip: the stripes are (nearly) grey
+    CHECK(isotropic < 0.35f);  // a coarse mip: the stripes are (nearly) grey
     CHECK(aniso > 0.6f);
     CHECK(trilinear > 0.6f);
 }
@@ -130,7 +130,7 @@ TEST_CASE("GpuScene::cap_anisotropy: capped at 1 the stripes grey as isotropic f
           "the cap lifted, they come back") {
     test::GlErrorGuard guard;
     GLfloat max_aniso = 1.0f;
-    glGetFloatv(0x84FF, &max_aniso); // GL_MAX_TEXTURE_MAX_ANISOTROPY
+    glGetFloatv(0x84FF, &max_aniso);  // GL_MAX_TEXTURE_MAX_ANISOTROPY
     if (max_aniso < 8.0f) {
         MESSAGE("driver offers anisotropy " << max_aniso << ": skipped");
         return;
@@ -149,7 +149,7 @@ TEST_CASE("GpuScene::cap_anisotropy: capped at 1 the stripes grey as isotropic f
     GpuScene gpu(s);
     auto aniso_of = [](GLuint tex) {
         GLfloat v = 0.0f;
-        glGetTextureParameterfv(tex, 0x84FE, &v); // GL_TEXTURE_MAX_ANISOTROPY
+        glGetTextureParameterfv(tex, 0x84FE, &v);  // GL_TEXTURE_MAX_ANISOTROPY
         return v;
     };
     CHECK(aniso_of(gpu.texture(0)) == gpu.max_anisotropy());

@@ -43,7 +43,8 @@ TEST_CASE("Tonemap: every operator and encoding matches the formula within 1/255
     const auto samples = hdr_samples();
     const int w = int(samples.size());
     std::vector<float> rgba;
-    for (const auto& c : samples) rgba.insert(rgba.end(), {c.r, c.g, c.b, 1.0f});
+    for (const auto& c : samples)
+        rgba.insert(rgba.end(), {c.r, c.g, c.b, 1.0f});
     auto hdr = test::make_float_texture(w, 1, rgba);
 
     const auto* type = passes::builtin_registry().find("Tonemap");
@@ -68,8 +69,8 @@ TEST_CASE("Tonemap: every operator and encoding matches the formula within 1/255
                 h.run(frame);
                 const auto px = test::read_rgba(ldr);
                 for (int i = 0; i < w; ++i) {
-                    const glm::vec3 expect = ref::tonemap_pixel(ref::ToneOperator(o), ref::Encoding(e),
-                                                                exposure, samples[std::size_t(i)]);
+                    const glm::vec3 expect = ref::tonemap_pixel(
+                        ref::ToneOperator(o), ref::Encoding(e), exposure, samples[std::size_t(i)]);
                     for (int c = 0; c < 3; ++c) {
                         const float got = px[std::size_t(i) * 4 + std::size_t(c)];
                         CAPTURE(ops[o]);
@@ -139,17 +140,17 @@ struct EncodePoint {
     float in, out;
 };
 const EncodePoint kEncodePoints[] = {
-    {ref::Encoding::Srgb, 0.001f, 0.01292f},         // linear segment
-    {ref::Encoding::Srgb, 0.0031308f, 0.040449936f}, // the breakpoint (both segments agree)
+    {ref::Encoding::Srgb, 0.001f, 0.01292f},          // linear segment
+    {ref::Encoding::Srgb, 0.0031308f, 0.040449936f},  // the breakpoint (both segments agree)
     {ref::Encoding::Srgb, 0.18f, 0.461356130f},
-    {ref::Encoding::Srgb, 0.214041140f, 0.5f}, // decode(0.5)
+    {ref::Encoding::Srgb, 0.214041140f, 0.5f},  // decode(0.5)
     {ref::Encoding::Srgb, 0.5f, 0.735356983f},
     {ref::Encoding::Srgb, 1.0f, 1.0f},
     {ref::Encoding::Gamma, 0.18f, 0.458656447f},
     {ref::Encoding::Gamma, 0.5f, 0.729740053f},
 };
 
-} // namespace
+}  // namespace
 
 TEST_CASE("Tonemap: the CPU formulas give the published values") {
     // Float arithmetic over a few dozen operations against double-precision literals: 2e-6
@@ -267,7 +268,8 @@ TEST_CASE("Tonemap: NaN and Inf are counted and do not spread") {
     const int w = 8, h = 4;
     std::vector<float> rgba(std::size_t(w * h * 4), 0.25f);
     auto put = [&](int x, int y, glm::vec4 c) {
-        for (int k = 0; k < 4; ++k) rgba[std::size_t((y * w + x) * 4 + k)] = c[k];
+        for (int k = 0; k < 4; ++k)
+            rgba[std::size_t((y * w + x) * 4 + k)] = c[k];
     };
     put(1, 1, {nan, 0.25f, 0.25f, 1});
     put(5, 2, {inf, inf, inf, 1});
@@ -280,8 +282,9 @@ TEST_CASE("Tonemap: NaN and Inf are counted and do not spread") {
     graph::FrameData frame;
     ht.run(frame);
     const auto px = test::read_rgba(ldr);
-    const float normal = ref::tonemap_pixel(ref::ToneOperator::Reinhard, ref::Encoding::Srgb, 1.0f,
-                                            glm::vec3(0.25f)).x;
+    const float normal =
+        ref::tonemap_pixel(ref::ToneOperator::Reinhard, ref::Encoding::Srgb, 1.0f, glm::vec3(0.25f))
+            .x;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const bool special = (x == 1 && y == 1) || (x == 5 && y == 2) || (x == 6 && y == 3);

@@ -33,7 +33,7 @@ test::ForwardOptions ambient_only() {
     return o;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("PBRForward: a vertex colour multiplies the base colour, a mesh without reads white") {
     test::GlErrorGuard guard;
@@ -55,7 +55,7 @@ TEST_CASE("PBRForward: a vertex colour multiplies the base colour, a mesh withou
     REQUIRE(plain2);
     const glm::vec4 c = run.pixel(colored->x, colored->y), p = run.pixel(plain->x, plain->y),
                     p2 = run.pixel(plain2->x, plain2->y);
-    REQUIRE(p.r > 0.5f); // the plain quad is drawn and lit by the ambient term
+    REQUIRE(p.r > 0.5f);  // the plain quad is drawn and lit by the ambient term
     // Same surface, same light: the ratio is the vertex colour (1e-6: float rounding only).
     CHECK_ABS(c.r, 0.5f * p.r, 1e-6);
     CHECK_ABS(c.g, 0.25f * p.g, 1e-6);
@@ -81,7 +81,7 @@ TEST_CASE("PBRForward: alpha MASK discards where the vertex alpha is below the c
     REQUIRE(above);
     const glm::vec4 b = run.pixel(below->x, below->y), a = run.pixel(above->x, above->y);
     for (int k = 0; k < 3; ++k)
-        CHECK(b[k] == 0.0f); // discarded: the clear colour
+        CHECK(b[k] == 0.0f);  // discarded: the clear colour
     CHECK(a.r > 0.5f);
 }
 
@@ -110,6 +110,6 @@ TEST_CASE("ShadowDepth: a MASK quad whose vertex alpha is below the cutoff casts
         return run.pixel(px->x, px->y).r;
     };
     const float cut = shade_under(0.25f), solid = shade_under(0.75f);
-    CHECK(solid < 0.05f * cut); // the opaque roof shadows the ground
-    CHECK(cut > 0.1f);          // the cut-out one lets the sun through
+    CHECK(solid < 0.05f * cut);  // the opaque roof shadows the ground
+    CHECK(cut > 0.1f);           // the cut-out one lets the sun through
 }

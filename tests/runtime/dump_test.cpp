@@ -73,7 +73,7 @@ std::uint8_t to_byte(float v) {
     return std::uint8_t(std::lround(v * 255.0f));
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("dump round trip: every attachment's file equals a direct readback of its texture") {
     test::GlErrorGuard guard;
@@ -165,8 +165,8 @@ TEST_CASE("dump round trip: every attachment's file equals a direct readback of 
         REQUIRE(raw.channels == 1);
         for (std::size_t i = 0; i < raw.pixel_count(); ++i)
             REQUIRE(raw.f32[i] == rb.f32[i * 4]);
-        CHECK(raw.f32[0] == 0.0625f); // (0 + 0.5) / 8
-        CHECK(raw.f32[7] == 1.0f);    // right half: cleared
+        CHECK(raw.f32[0] == 0.0625f);  // (0 + 0.5) / 8
+        CHECK(raw.f32[7] == 1.0f);     // right half: cleared
 
         int w, h, n;
         stbi_us* p16 =
@@ -176,7 +176,7 @@ TEST_CASE("dump round trip: every attachment's file equals a direct readback of 
         // Per-light pass: raw depth, min..max of the written values → 0..65535; cleared white.
         CHECK(p16[0] == 0);
         CHECK(p16[3] == 65535);
-        CHECK(p16[1] == 21845); // (3/16 - 1/16) / (7/16 - 1/16) = 1/3
+        CHECK(p16[1] == 21845);  // (3/16 - 1/16) / (7/16 - 1/16) = 1/3
         CHECK(p16[7] == 65535);
         stbi_image_free(p16);
 
@@ -244,7 +244,7 @@ TEST_CASE(
     const auto r = exr_rgba(dir / "00_make_red.out.exr", w, h);
     CHECK(r[0] == 1.0f);
     CHECK(r[2] == 0.0f);
-    const Image now = ex.read_back(red); // the shared texture now holds "blue"
+    const Image now = ex.read_back(red);  // the shared texture now holds "blue"
     CHECK(now.f32[2] == 1.0f);
     const auto s = exr_rgba(dir / "03_sum.out.exr", w, h);
     CHECK(s[0] == 1.0f);

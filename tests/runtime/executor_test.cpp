@@ -27,7 +27,7 @@ const float* px(const Image& img, int x, int y) {
     return &img.f32[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * 4];
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("a Fill pipeline reads back exact values in every colour format") {
     test::GlErrorGuard guard;
@@ -134,14 +134,14 @@ TEST_CASE(
     b.output(b.pass("fx", fill_type(), fill_params({1, 2, 3}, 4)), "out", {x});
     b.output(b.pass("fy", fill_type(), fill_params({0.5f, 0.25f, 0.125f}, 1)), "out", {y});
     const int add = b.pass("add", add_type());
-    b.input(add, "a", {x}); // bound before "b", declared after it
+    b.input(add, "a", {x});  // bound before "b", declared after it
     b.input(add, "b", {y});
     b.output(add, "out", {s1});
     const int add2 = b.pass("add_fallback", add_type());
     b.input(add2, "a", {x});
     b.fallback(add2, "b");
     b.output(add2, "out", {s2});
-    const int add3 = b.pass("add_unbound", add_type()); // "b" not in the plan at all
+    const int add3 = b.pass("add_unbound", add_type());  // "b" not in the plan at all
     b.input(add3, "a", {y});
     const int s3 = b.resource("only_y", Format::RGBA32F);
     b.output(add3, "out", {s3});
@@ -233,7 +233,7 @@ TEST_CASE("imported resources: a host texture is written and read in place") {
     ex.import_texture("history", host.id());
     CHECK(ex.view(hist).texture == host.id());
     FrameData frame;
-    ex.execute(frame); // passes see the import from this frame on
+    ex.execute(frame);  // passes see the import from this frame on
     float texel[4] = {};
     glGetTextureSubImage(host.id(), 0, 1, 1, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof texel, texel);
     CHECK(texel[1] == 1.5f);
@@ -258,10 +258,10 @@ TEST_CASE("persistent textures keep their contents across frames and recompiles"
     ex.set_plan(g, nullptr);
     FrameData frame;
     ex.execute(frame);
-    ex.execute(frame); // "bake" does not run again: the lut must still hold its value
+    ex.execute(frame);  // "bake" does not run again: the lut must still hold its value
     CHECK(px(ex.read_back(lut), 1, 1)[0] == 0.75f);
     const GLuint before = ex.view(lut).texture;
-    ex.set_plan(g, nullptr); // same plan again: the texture and the pass object survive
+    ex.set_plan(g, nullptr);  // same plan again: the texture and the pass object survive
     CHECK(ex.view(lut).texture == before);
     CHECK(ex.realize_stats().textures_created == 0);
     ex.execute(frame);
@@ -298,7 +298,7 @@ TEST_CASE("repeated per-light passes see the scene light they render, FrameData:
     test::GlErrorGuard guard;
     Scene scene;
     scene.lights.resize(3);
-    scene.lights[1].casts_shadow = false; // shadow lights: 0 and 2
+    scene.lights[1].casts_shadow = false;  // shadow lights: 0 and 2
     REQUIRE(scene.shadow_light_indices() == std::vector<int>{0, 2});
 
     PlanBuilder b("lights", {4, 4});
@@ -316,7 +316,7 @@ TEST_CASE("repeated per-light passes see the scene light they render, FrameData:
     FrameData frame;
     frame.scene = &scene;
     frame.shadows.resize(7);
-    frame.shadows[1].valid = true; // stale: reset every frame
+    frame.shadows[1].valid = true;  // stale: reset every frame
     ex.execute(frame);
     CHECK(counters().lights_seen == std::vector<int>{0, 2, -1});
     CHECK(counters().shadow_sizes == std::vector<std::size_t>{3, 3, 3});

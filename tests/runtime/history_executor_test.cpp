@@ -16,9 +16,9 @@ using namespace facet::graph;
 namespace {
 
 struct StepSeen {
-    std::vector<bool> valid;    // history_valid("prev") per frame
-    std::vector<float> read;    // prev's first texel (red) per frame
-    bool threw_unknown = false; // history_valid of an undeclared slot
+    std::vector<bool> valid;     // history_valid("prev") per frame
+    std::vector<float> read;     // prev's first texel (red) per frame
+    bool threw_unknown = false;  // history_valid of an undeclared slot
 };
 StepSeen& step_seen() {
     static StepSeen s;
@@ -95,7 +95,7 @@ CompiledGraph compile_at(Extent screen) {
     return std::move(*r.graph);
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("history: frame N's value is read in frame N+1; first frame, resize and recompile "
           "give the fallback") {
@@ -114,7 +114,7 @@ TEST_CASE("history: frame N's value is read in frame N+1; first frame, resize an
     // The output after four frames is 4: each frame added one to the last.
     CHECK(ex.read_back(g.output).f32[(1 * 4 + 3) * 4] == 4.0f);
     CHECK(step_seen().valid == std::vector<bool>{false, true, true, true});
-    CHECK(step_seen().read == std::vector<float>{0.0f, 1.0f, 2.0f, 3.0f}); // black first
+    CHECK(step_seen().read == std::vector<float>{0.0f, 1.0f, 2.0f, 3.0f});  // black first
     CHECK(step_seen().threw_unknown);
 
     // A resize: a new plan, new textures; the history starts over.

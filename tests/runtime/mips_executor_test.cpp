@@ -56,7 +56,7 @@ void check_level(const Image& img, int k) {
         }
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE("a downsample chain renders every level into one texture with the whole chain") {
     test::GlErrorGuard guard;

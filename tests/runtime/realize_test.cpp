@@ -24,7 +24,7 @@ PlanBuilder chain(Extent screen = {16, 12}) {
     const int c = b.resource("c", Format::RGBA16F);
     const int d = b.resource("d", Format::RGBA16F);
     const int e = b.resource("e", Format::RGBA16F);
-    const int small = b.resource("small", Format::RGBA8, 4, 4); // fixed size: survives a resize
+    const int small = b.resource("small", Format::RGBA8, 4, 4);  // fixed size: survives a resize
     const int out = b.resource("out", Format::RGBA16F);
 
     ParamSet scale;
@@ -53,7 +53,7 @@ PlanBuilder chain(Extent screen = {16, 12}) {
     return b;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE(
     "aliasing on and off give bit-identical output, and aliased resources share one texture") {
@@ -70,7 +70,7 @@ TEST_CASE(
         Executor ex;
         ex.set_plan(aliased, nullptr);
         ex.execute(frame);
-        ex.execute(frame); // a second frame: aliased textures hold the last user's data
+        ex.execute(frame);  // a second frame: aliased textures hold the last user's data
         with = ex.read_back(aliased.output);
         // Resources sharing a physical texture get the same GL texture.
         for (const auto& ph : aliased.physical)
@@ -102,7 +102,7 @@ TEST_CASE("a steady-state frame allocates no GL object (100 frames)") {
     ex.set_plan(g, nullptr);
     FrameData frame;
     for (int i = 0; i < 5; ++i)
-        ex.execute(frame); // warm up the timer ring
+        ex.execute(frame);  // warm up the timer ring
     const gl::LiveCounts before = gl::live_counts();
     for (int i = 0; i < 100; ++i) {
         frame.frame_index = std::uint64_t(i);
@@ -163,7 +163,7 @@ TEST_CASE("set_plan() keeps what survives: same plan, resize, recompile") {
         const int out = b.resource("out", Format::RGBA16F);
         ParamSet scale;
         scale.set("scale", 3.0f);
-        b.output(b.pass("gradient", gradient_type(), scale), "out", {a}); // survives
+        b.output(b.pass("gradient", gradient_type(), scale), "out", {a});  // survives
         const int p = b.pass("new_pass", add_type());
         b.input(p, "a", {a});
         b.fallback(p, "b");
@@ -173,7 +173,7 @@ TEST_CASE("set_plan() keeps what survives: same plan, resize, recompile") {
         const RealizeStats s = ex.realize_stats();
         CHECK(s.passes_kept == 1);
         CHECK(s.passes_created == 1);
-        CHECK(s.textures_created == 0); // two rgba16f screen textures were there already
+        CHECK(s.textures_created == 0);  // two rgba16f screen textures were there already
         ex.execute(frame);
         CHECK(ex.read_back(out).f32[3] == 1.0f);
     }

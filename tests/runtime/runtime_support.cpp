@@ -362,7 +362,7 @@ class BadGlPass final : public Counted {
 public:
     void execute(PassContext&) override {
         ++counters().executes;
-        glEnable(0xFFFF); // GL_INVALID_ENUM, on purpose
+        glEnable(0xFFFF);  // GL_INVALID_ENUM, on purpose
     }
 };
 
@@ -427,7 +427,7 @@ template <typename P> PassType make_type(const std::string& name, std::vector<Sl
     return t;
 }
 
-} // namespace
+}  // namespace
 
 const PassType& fill_type() {
     static const PassType t = make_type<FillPass>("Fill", {out_slot("out")});
@@ -474,4 +474,4 @@ const PassType& once_type() {
     return t;
 }
 
-} // namespace facet::test::rt
+}  // namespace facet::test::rt

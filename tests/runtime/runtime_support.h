@@ -23,7 +23,7 @@ public:
 
     int resource(const std::string& name, Format format, int width = 0, int height = 0,
                  int samples = 1,
-                 int layers = 1); // width 0 = screen size
+                 int layers = 1);  // width 0 = screen size
     int persistent(const std::string& name, Format format, int width = 0, int height = 0);
     int imported(const std::string& name, Format format, int width = 0, int height = 0);
 
@@ -34,7 +34,7 @@ public:
                  graph::ParamSet params = {});
 
     void input(int pass, const std::string& slot, std::vector<int> resources);
-    void fallback(int pass, const std::string& slot); // optional input with no producer
+    void fallback(int pass, const std::string& slot);  // optional input with no producer
     graph::SlotBinding& output(int pass, const std::string& slot, std::vector<int> resources,
                                graph::LoadOp load = graph::LoadOp::DontCare);
     void culled(const std::string& name, const std::string& reason);
@@ -78,7 +78,7 @@ struct Counters {
     int prepares = 0, executes = 0, creates = 0;
     std::vector<int> lights_seen;
     std::vector<std::size_t> shadow_sizes;
-    std::vector<std::pair<int, int>> add_units; // Add passes: (input_unit("a"), input_unit("b"))
+    std::vector<std::pair<int, int>> add_units;  // Add passes: (input_unit("a"), input_unit("b"))
 };
 Counters& counters();
 
@@ -87,4 +87,4 @@ graph::ParamSet fill_params(glm::vec3 color, float alpha = 1.0f);
 // Bytes of two float images compare equal (bit-identical, NaN included).
 bool bit_identical(const Image& a, const Image& b);
 
-} // namespace facet::test::rt
+}  // namespace facet::test::rt

@@ -45,7 +45,7 @@ public:
         glGetNamedFramebufferAttachmentParameteriv(ctx.framebuffer(), GL_DEPTH_ATTACHMENT,
                                                    GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
         seen().attached_depth = GLuint(name);
-        if (depth) // cleared to 1 before execute()
+        if (depth)  // cleared to 1 before execute()
             glGetTextureSubImage(depth->texture, 0, 0, 0, 0, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT,
                                  sizeof(float), &seen().depth_value);
         try {
@@ -61,7 +61,8 @@ public:
             seen().viewport_w = vp[2];
             GLint attached = 0;
             glGetNamedFramebufferAttachmentParameteriv(seen().level_fbo, GL_COLOR_ATTACHMENT0,
-                                                       GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &attached);
+                                                       GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+                                                       &attached);
             seen().level_attached = GLuint(attached);
             try {
                 ctx.target_level(*tmp, tmp->levels);  // one past the last level
@@ -150,9 +151,10 @@ std::uint64_t gl_bytes(GLuint tex, const ResolvedDesc& d) {
     return total;
 }
 
-} // namespace
+}  // namespace
 
-TEST_CASE("scratch textures: given to the pass, attached and cleared, undeclared names refused; target_level") {
+TEST_CASE("scratch textures: given to the pass, attached and cleared, undeclared names refused; "
+          "target_level") {
     test::GlErrorGuard guard;
     const CompiledGraph g = compile_with(R"({
   "resources": {"out": {"format": "rgba8"}},

@@ -29,7 +29,7 @@ CompiledGraph three_passes() {
     b.set_output(o);
     return b.build();
 }
-} // namespace
+}  // namespace
 
 TEST_CASE("the timing report has one entry per executed pass and none for culled ones") {
     test::GlErrorGuard guard;
@@ -111,7 +111,7 @@ TEST_CASE("SampleWindow medians") {
     w.reset(4);
     CHECK(w.median(0) == 0.0);
     for (int i = 1; i <= 6; ++i)
-        w.push(std::uint64_t(i), double(i * 10)); // keeps 30, 40, 50, 60
+        w.push(std::uint64_t(i), double(i * 10));  // keeps 30, 40, 50, 60
     int n = 0;
     CHECK(w.median(0, &n) == 45.0);
     CHECK(n == 4);

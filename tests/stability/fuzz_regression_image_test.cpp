@@ -72,8 +72,8 @@ TEST_CASE("fuzz regression (patch 1): a JPEG huffman table with more than 256 co
         "\xff\xd8\xff\xc4\x00\x13\x00\xff\xff\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00"
         "\x00");
     for (const auto file : {file_part(found), std::span<const std::uint8_t>(minimal)}) {
-        CHECK_THROWS_WITH_AS(decode_image(file, "t.jpg"), "t.jpg: not an image (unknown image type)",
-                             ImageError);
+        CHECK_THROWS_WITH_AS(decode_image(file, "t.jpg"),
+                             "t.jpg: not an image (unknown image type)", ImageError);
         // The JPEG loader itself names the reason (the unpatched one overruns and says nothing).
         CHECK(stb_reason_of_jpeg_load(file) == "bad DHT header");
     }
@@ -86,14 +86,16 @@ TEST_CASE("fuzz regression (patch 2): a truncated RLE .hdr is refused instead of
         "\x62\x69\x74\x5f\x72\x6c\x65\x5f\x72\x67\x62\x65\x0a\x0a\x2d\x59\x20\x33\x20\x2b\x58\x20"
         "\x31\x30\x0a\x02\x02\x00\x0a\x85\x64\x05\x00\x09\x12\x1b\x24\x85\x78\x05\x01\x0a\x13\x50"
         "\x36\x0a\x8c\x02\x0b\x14\x1d\x26\x8a\x82");
-    const auto truncated = FACET_BYTES("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n\x02\x02\x00\x08");
+    const auto truncated =
+        FACET_BYTES("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n\x02\x02\x00\x08");
     // A zero-length dump in the middle of a complete file makes no progress either.
     const auto zero_dump = FACET_BYTES(
         "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n\x02\x02\x00\x08\x00\x88\x01\x88\x02"
         "\x88\x03\x88\x80");
     for (const auto file : {file_part(found), std::span<const std::uint8_t>(truncated),
                             std::span<const std::uint8_t>(zero_dump)}) {
-        CHECK_THROWS_WITH_AS(decode_image(file, "t.hdr"), "t.hdr: corrupt image (corrupt)", ImageError);
+        CHECK_THROWS_WITH_AS(decode_image(file, "t.hdr"), "t.hdr: corrupt image (corrupt)",
+                             ImageError);
     }
     // The same file, complete, decodes: the fix refuses only what makes no progress.
     const auto complete = FACET_BYTES(
@@ -103,12 +105,13 @@ TEST_CASE("fuzz regression (patch 2): a truncated RLE .hdr is refused instead of
     REQUIRE(img.is_float);
     REQUIRE(img.width == 8);
     // RGBE of powers of two decodes exactly (was the default Approx).
-    CHECK(img.f32[0] == 1.0f); // 128 * 2^(129-136)
+    CHECK(img.f32[0] == 1.0f);  // 128 * 2^(129-136)
     CHECK(img.f32[1] == 0.5f);
     CHECK(img.f32[2] == 0.25f);
 }
 
-TEST_CASE("fuzz regression (patches 3, 4, 9): 16-bit PNM channel conversion and byte order, truncated PNM") {
+TEST_CASE("fuzz regression (patches 3, 4, 9): 16-bit PNM channel conversion and byte order, "
+          "truncated PNM") {
     // Found: a P6 with maxval 2552 (16-bit samples), 4 channels requested, and fewer bytes than
     // the 4x2 pixels need. Unpatched: a heap overrun in the 16->8 step (3), and pixels read
     // from uninitialized memory (4). Now refused as truncated.
@@ -142,7 +145,8 @@ TEST_CASE("fuzz regression (patches 3, 4, 9): 16-bit PNM channel conversion and 
     CHECK(rgba.u8 == std::vector<std::uint8_t>{0x10, 0x80, 0xff, 0xff});
 }
 
-TEST_CASE("fuzz regression (patch 5): a PIC whose packets fail to decode is refused, not converted") {
+TEST_CASE(
+    "fuzz regression (patch 5): a PIC whose packets fail to decode is refused, not converted") {
     // Found: the pic seed with its packet data cut short, decoded with 1 channel requested.
     // Unpatched: the failed decode's null buffer went on to the channel conversion (SEGV).
     const auto found = FACET_BYTES(
@@ -158,12 +162,15 @@ TEST_CASE("fuzz regression (patch 5): a PIC whose packets fail to decode is refu
     // Minimal: a 1x1 PIC header with one uncompressed RGB packet and one byte of its 3.
     std::string minimal("\x53\x80\xf6\x34", 4);
     minimal += std::string(84, '\0') + "PICT";
-    minimal += std::string("\x00\x01\x00\x01\x3f\x80\x00\x00\x00\x03\x00\x00\x00\x08\x00\xe0\x10", 17);
+    minimal +=
+        std::string("\x00\x01\x00\x01\x3f\x80\x00\x00\x00\x03\x00\x00\x00\x08\x00\xe0\x10", 17);
     const auto file = bytes(minimal.data(), minimal.size());
-    CHECK_THROWS_WITH_AS(decode_image(file, "m.pic", 3), "m.pic: corrupt image (bad file)", ImageError);
+    CHECK_THROWS_WITH_AS(decode_image(file, "m.pic", 3), "m.pic: corrupt image (bad file)",
+                         ImageError);
 }
 
-TEST_CASE("fuzz regression (patch 6): a PNG chunk longer than the file is refused before allocating") {
+TEST_CASE(
+    "fuzz regression (patch 6): a PNG chunk longer than the file is refused before allocating") {
     // Found: the RGBA seed with its IDAT length changed to 644808787 bytes (the file has 141).
     // Unpatched: the decoder grew its buffer to 644 MB, then noticed the data was missing.
     const auto found = FACET_BYTES(
@@ -181,9 +188,11 @@ TEST_CASE("fuzz regression (patch 6): a PNG chunk longer than the file is refuse
     const std::size_t idat = 8 + 25;  // signature, IHDR chunk
     REQUIRE(std::memcmp(png.data() + idat + 4, "IDAT", 4) == 0);
     png[idat] = 0x3f;  // length 0x3f0000xx: under the 2^30 limit, far past the end
-    CHECK_THROWS_WITH_AS(decode_image(png, "m.png"), "m.png: corrupt image (IDAT past end)", ImageError);
+    CHECK_THROWS_WITH_AS(decode_image(png, "m.png"), "m.png: corrupt image (IDAT past end)",
+                         ImageError);
     png[idat] = 0x7f;  // over 2^30: refused whatever the source
-    CHECK_THROWS_WITH_AS(decode_image(png, "m.png"), "m.png: corrupt image (IDAT size limit)", ImageError);
+    CHECK_THROWS_WITH_AS(decode_image(png, "m.png"), "m.png: corrupt image (IDAT size limit)",
+                         ImageError);
 }
 
 TEST_CASE("fuzz regression (patch 7): numbers that overflow int in a PNM header are refused") {

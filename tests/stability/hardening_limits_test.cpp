@@ -32,11 +32,13 @@ TEST_CASE("limits: a texture over 16384 pixels on a side is refused from its hea
         (void)decode_image(too_wide, "wide.png");
         FAIL("a 16385-pixel-wide image was decoded");
     } catch (const ImageError& e) {
-        CHECK(std::string(e.what()) == "wide.png: image is 16385x1, larger than the 16384 pixel limit");
+        CHECK(std::string(e.what()) ==
+              "wide.png: image is 16385x1, larger than the 16384 pixel limit");
     }
     const auto too_tall = test::png_gray(1, 16385);
     CHECK_THROWS_WITH_AS(decode_image(too_tall, "tall.png"),
-                         "tall.png: image is 1x16385, larger than the 16384 pixel limit", ImageError);
+                         "tall.png: image is 1x16385, larger than the 16384 pixel limit",
+                         ImageError);
     // The limit itself is accepted.
     const Image ok = decode_image(test::png_gray(16384, 1), "edge.png");
     CHECK(ok.width == 16384);
@@ -119,7 +121,9 @@ TEST_CASE("limits: repeat may not expand a pipeline past 10000 pass instances") 
     const auto desc = graph::parse_pipeline(json, "rep.json", diags);
     REQUIRE_MESSAGE(desc.has_value(), graph::format_all(diags));
     graph::CompileOptions options;
-    options.with_set("shadow_lights", 4).with_set("transmissive_scene", 0).with_set("sheen_scene", 0);
+    options.with_set("shadow_lights", 4)
+        .with_set("transmissive_scene", 0)
+        .with_set("sheen_scene", 0);
     const auto result = graph::compile(*desc, passes::builtin_registry(), options);
     CHECK_FALSE(result.ok());
     REQUIRE_FALSE(result.diagnostics.empty());
@@ -130,7 +134,8 @@ TEST_CASE("limits: repeat may not expand a pipeline past 10000 pass instances") 
 
 TEST_CASE("limits: a screen size outside 1..16384 is refused by the compiler") {
     std::vector<graph::Diagnostic> diags;
-    const auto desc = graph::load_pipeline((test::source_root() / "pipelines/forward_noshadow.json").string(), diags);
+    const auto desc = graph::load_pipeline(
+        (test::source_root() / "pipelines/forward_noshadow.json").string(), diags);
     REQUIRE_MESSAGE(desc.has_value(), graph::format_all(diags));
     for (const graph::Extent bad : {graph::Extent{0, 720}, graph::Extent{100000, 100000},
                                     graph::Extent{1280, -1}, graph::Extent{16385, 1}}) {
@@ -139,13 +144,14 @@ TEST_CASE("limits: a screen size outside 1..16384 is refused by the compiler") {
         const auto result = graph::compile(*desc, passes::builtin_registry(), options);
         CHECK_FALSE(result.ok());
         REQUIRE(result.diagnostics.size() == 1);
-        CHECK(result.diagnostics[0].message ==
-              "screen size " + std::to_string(bad.width) + "x" + std::to_string(bad.height) +
-                  " is outside 1..16384");
+        CHECK(result.diagnostics[0].message == "screen size " + std::to_string(bad.width) + "x" +
+                                                   std::to_string(bad.height) +
+                                                   " is outside 1..16384");
     }
     graph::CompileOptions edge;
     edge.screen = {16384, 1};
-    edge.with_set("transmissive_scene", 0).with_set("sheen_scene", 0); // its opaque passes repeat over it
+    edge.with_set("transmissive_scene", 0)
+        .with_set("sheen_scene", 0);  // its opaque passes repeat over it
     CHECK(graph::compile(*desc, passes::builtin_registry(), edge).ok());
 }
 
@@ -153,9 +159,10 @@ TEST_CASE("limits: --size 0 or 100000 is refused before any work") {
     CHECK_THROWS_WITH_AS(app::parse_size("0x720", "--size"),
                          "--size 0x720: width and height must each be between 1 and 16384 pixels",
                          app::CliError);
-    CHECK_THROWS_WITH_AS(app::parse_size("100000x100000", "--size"),
-                         "--size 100000x100000: width and height must each be between 1 and 16384 pixels",
-                         app::CliError);
+    CHECK_THROWS_WITH_AS(
+        app::parse_size("100000x100000", "--size"),
+        "--size 100000x100000: width and height must each be between 1 and 16384 pixels",
+        app::CliError);
     CHECK_THROWS_WITH_AS(app::parse_size("0", "--size"),
                          "--size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), got '0'",
                          app::CliError);
@@ -206,8 +213,9 @@ TEST_CASE("limits: a texture over the GL's limits is refused by name, before any
           "(256)");
     CHECK(graph::check_gl_limits(desc(64, 64, 8, 1, F::RGBA16F), "hdr_ms", small) ==
           "resource 'hdr_ms' has 8 samples, more than this GL's GL_MAX_COLOR_TEXTURE_SAMPLES (4)");
-    CHECK(graph::check_gl_limits(desc(64, 64, 4, 1, F::Depth32F), "depth_ms", small) ==
-          "resource 'depth_ms' has 4 samples, more than this GL's GL_MAX_DEPTH_TEXTURE_SAMPLES (2)");
+    CHECK(
+        graph::check_gl_limits(desc(64, 64, 4, 1, F::Depth32F), "depth_ms", small) ==
+        "resource 'depth_ms' has 4 samples, more than this GL's GL_MAX_DEPTH_TEXTURE_SAMPLES (2)");
 
     // The real limits: what the compiler allows (16384, 2048 layers) must be checked against.
     test::GlErrorGuard guard;
@@ -215,9 +223,9 @@ TEST_CASE("limits: a texture over the GL's limits is refused by name, before any
     CHECK(gl.max_texture_size >= 1024);  // GL 4.5 minimums
     CHECK(gl.max_array_layers >= 256);
     CHECK(gl.max_color_samples >= 1);
-    MESSAGE("this GL: GL_MAX_TEXTURE_SIZE " << gl.max_texture_size << ", layers "
-            << gl.max_array_layers << ", colour samples " << gl.max_color_samples
-            << ", depth samples " << gl.max_depth_samples);
+    MESSAGE("this GL: GL_MAX_TEXTURE_SIZE "
+            << gl.max_texture_size << ", layers " << gl.max_array_layers << ", colour samples "
+            << gl.max_color_samples << ", depth samples " << gl.max_depth_samples);
 }
 
 TEST_CASE("limits: a pipeline asking for more MSAA samples than the GL has exits 2 with the name") {
@@ -239,8 +247,8 @@ TEST_CASE("limits: a pipeline asking for more MSAA samples than the GL has exits
     const auto pipeline = dir / "forward8.json";
     std::ofstream(pipeline) << json;
     const auto out = dir / "frame.png";
-    const auto r = test::run_facet({"render", "--size", "64x64", "--pipeline", pipeline.string(),
-                                    "--out", out.string()});
+    const auto r = test::run_facet(
+        {"render", "--size", "64x64", "--pipeline", pipeline.string(), "--out", out.string()});
     CHECK(r.code == 2);
     CHECK_MESSAGE(r.err.find("resource 'hdr_ms' has 8 samples, more than this GL's "
                              "GL_MAX_COLOR_TEXTURE_SAMPLES (" +

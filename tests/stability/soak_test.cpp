@@ -60,7 +60,9 @@ public:
     explicit SampleLog(const std::string& what) {
         if (const char* path = std::getenv("FACET_SOAK_LOG")) {
             file_.open(path, std::ios::app);
-            if (file_) file_ << "# " << what << "\nstep,rss_mib,gl_total,textures,framebuffers,buffers,programs,queries\n";
+            if (file_)
+                file_ << "# " << what
+                      << "\nstep,rss_mib,gl_total,textures,framebuffers,buffers,programs,queries\n";
         }
     }
     void add(const Sample& s) {
@@ -86,8 +88,9 @@ void check_flat(const std::vector<Sample>& samples, std::size_t warm, double bud
     double peak = base.rss;
     for (std::size_t i = warm; i < samples.size(); ++i) {
         INFO(what << ": step " << samples[i].step << " vs warm-up step " << base.step);
-        CHECK_MESSAGE(samples[i].gl == base.gl,
-                      "GL objects changed: " << samples[i].gl.text() << " (was " << base.gl.text() << ")");
+        CHECK_MESSAGE(samples[i].gl == base.gl, "GL objects changed: " << samples[i].gl.text()
+                                                                       << " (was " << base.gl.text()
+                                                                       << ")");
         peak = std::max(peak, samples[i].rss);
     }
     const Sample& last = samples.back();
@@ -98,8 +101,10 @@ void check_flat(const std::vector<Sample>& samples, std::size_t warm, double bud
     // A leak grows steadily, so the end must stay within the budget of the warm-up; transient
     // peaks (allocator and llvmpipe thread-pool churn on a loaded machine) get four times that.
     if (!kAsan) {
-        CHECK_MESSAGE(last.rss - base.rss < budget_mib, what << ": RSS grew " << last.rss - base.rss << " MiB");
-        CHECK_MESSAGE(peak - base.rss < 4 * budget_mib, what << ": RSS peaked " << peak - base.rss << " MiB above warm-up");
+        CHECK_MESSAGE(last.rss - base.rss < budget_mib,
+                      what << ": RSS grew " << last.rss - base.rss << " MiB");
+        CHECK_MESSAGE(peak - base.rss < 4 * budget_mib,
+                      what << ": RSS peaked " << peak - base.rss << " MiB above warm-up");
     }
 }
 
@@ -177,7 +182,8 @@ TEST_CASE("soak: hot reload, half into a broken pipeline, keeps rendering and st
         const bool ok = host.reload();
         if (is_good) {
             good_ok += ok ? 1 : 0;
-            CHECK_MESSAGE(ok, "reload " << r << ": " << app::error_lines(host.errors()).size() << " errors");
+            CHECK_MESSAGE(ok, "reload " << r << ": " << app::error_lines(host.errors()).size()
+                                        << " errors");
             CHECK(host.errors().empty());
         } else {
             broken_refused += ok ? 0 : 1;

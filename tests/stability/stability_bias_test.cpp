@@ -14,8 +14,9 @@ TEST_CASE("bias: the default has no acne at elevations ≥ 5° and leaks ≤ 2 t
     for (float e : {5.0f, 10.0f, 20.0f, 45.0f, 70.0f, 89.0f}) {
         CAPTURE(e);
         const AcneLeak a = measure_acne_leak(e, default_bias(), 160, 1024);
-        MESSAGE("elevation " << e << "°: acne " << a.acne_pixels << "/" << a.patch_pixels << ", leak "
-                             << a.leak_texels << " texels (texel " << a.texel_world << ")");
+        MESSAGE("elevation " << e << "°: acne " << a.acne_pixels << "/" << a.patch_pixels
+                             << ", leak " << a.leak_texels << " texels (texel " << a.texel_world
+                             << ")");
         REQUIRE(a.patch_pixels > 160 * 160 * 9 / 10);
         CHECK(a.acne_pixels == 0);
         CHECK(a.leak_texels <= 2.0);

@@ -68,8 +68,10 @@ std::string read_text(const std::filesystem::path& p) {
 }
 
 // Runs the cases; explicit cases give one vec3 each, furnace cases kPhi × kMu.
-std::vector<glm::vec4> run(const std::vector<glm::vec4>& cases, const std::vector<glm::vec4>& ls, int per_case) {
-    const std::string src = "#version 450 core\n" + read_text(gl::shader_root() / "common" / "brdf.glsl") + kMain;
+std::vector<glm::vec4> run(const std::vector<glm::vec4>& cases, const std::vector<glm::vec4>& ls,
+                           int per_case) {
+    const std::string src =
+        "#version 450 core\n" + read_text(gl::shader_root() / "common" / "brdf.glsl") + kMain;
     const char* text = src.c_str();
     const GLuint prog = glCreateShaderProgramv(GL_COMPUTE_SHADER, 1, &text);
     GLint ok = 0;
@@ -85,8 +87,10 @@ std::vector<glm::vec4> run(const std::vector<glm::vec4>& cases, const std::vecto
     glNamedBufferStorage(bufs[0], GLsizeiptr(cases.size() * sizeof(glm::vec4)), cases.data(), 0);
     glNamedBufferStorage(bufs[1], GLsizeiptr(ls.size() * sizeof(glm::vec4)), ls.data(), 0);
     std::vector<glm::vec4> out(std::size_t(count), glm::vec4(-7.0f));
-    glNamedBufferStorage(bufs[2], GLsizeiptr(out.size() * sizeof(glm::vec4)), out.data(), GL_DYNAMIC_STORAGE_BIT);
-    for (GLuint i = 0; i < 3; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, bufs[i]);
+    glNamedBufferStorage(bufs[2], GLsizeiptr(out.size() * sizeof(glm::vec4)), out.data(),
+                         GL_DYNAMIC_STORAGE_BIT);
+    for (GLuint i = 0; i < 3; ++i)
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, bufs[i]);
     glUseProgram(prog);
     glProgramUniform1i(prog, 0, count);
     glProgramUniform1i(prog, 1, per_case == 1 ? 1 : kPhi);
@@ -95,7 +99,8 @@ std::vector<glm::vec4> run(const std::vector<glm::vec4>& cases, const std::vecto
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glGetNamedBufferSubData(bufs[2], 0, GLsizeiptr(out.size() * sizeof(glm::vec4)), out.data());
     glUseProgram(0);
-    for (GLuint i = 0; i < 3; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, 0);
+    for (GLuint i = 0; i < 3; ++i)
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, 0);
     glDeleteBuffers(3, bufs);
     glDeleteProgram(prog);
     return out;
@@ -142,7 +147,8 @@ TEST_CASE("GLSL BRDF: white furnace ≤ 1 over roughness, metallic and view angl
     std::vector<glm::vec4> cases;
     for (float rough : {0.25f, 0.5f, 0.75f, 1.0f})
         for (float metal : {0.0f, 1.0f})
-            for (float nv : {1.0f, 0.7f, 0.3f, 0.1f}) cases.push_back({rough, metal, nv, 1.0f});
+            for (float nv : {1.0f, 0.7f, 0.3f, 0.1f})
+                cases.push_back({rough, metal, nv, 1.0f});
     const auto out = run(cases, std::vector<glm::vec4>(cases.size()), kPhi * kMu);
     const double d_omega = (2.0 * M_PI / kPhi) * (1.0 / kMu);
     for (std::size_t c = 0; c < cases.size(); ++c) {

@@ -10,7 +10,8 @@
 using namespace facet;
 using namespace facet::app::bench;
 
-TEST_CASE("DamagedHelmet, default shadow settings: the mask matches exact visibility but for edges") {
+TEST_CASE(
+    "DamagedHelmet, default shadow settings: the mask matches exact visibility but for edges") {
     const auto path = test::asset_or_skip("damaged_helmet/glTF/DamagedHelmet.gltf");
     if (path.empty()) return;
     test::GlErrorGuard guard;
@@ -25,14 +26,15 @@ TEST_CASE("DamagedHelmet, default shadow settings: the mask matches exact visibi
     REQUIRE(ref.size() == 2);
     int shadowed = 0;
     for (const auto& v : ref)
-        for (std::size_t i = 0; i < v.pixel_count(); ++i) shadowed += metrics::lit(v, i) ? 0 : 1;
+        for (std::size_t i = 0; i < v.pixel_count(); ++i)
+            shadowed += metrics::lit(v, i) ? 0 : 1;
     CHECK(shadowed > 200);  // the helmet shadows itself: there is something to get right
     SweepPoint p = default_point();
     p.msaa = 1;
     const auto m = mask_mismatch(r, p, size, ref);
     const auto coarse = mask_mismatch(r, {128, "hard", 1}, size, ref);
-    MESSAGE("DamagedHelmet mask mismatch at the defaults: " << m.percent << " % (128² hard: " << coarse.percent
-                                                            << " %)");
+    MESSAGE("DamagedHelmet mask mismatch at the defaults: " << m.percent << " % (128² hard: "
+                                                            << coarse.percent << " %)");
     CHECK(m.percent < 2.0);
     CHECK(coarse.percent > m.percent);
 }

@@ -25,7 +25,7 @@ using namespace facet;
 
 namespace {
 
-constexpr int kPhi = 512, kMu = 256; // furnace grid: φ × cos θ (dω = dφ dμ)
+constexpr int kPhi = 512, kMu = 256;  // furnace grid: φ × cos θ (dω = dφ dμ)
 
 // One case: the base, the lobes, the view, and an explicit L (explicit mode) or the furnace grid.
 struct Case {
@@ -160,7 +160,7 @@ std::vector<double> furnace(const std::vector<Case>& cases, bool& sane) {
     return e;
 }
 
-} // namespace
+}  // namespace
 
 TEST_CASE(
     "GLSL layers: roughness 0 and 1, ior 1 and 3, grazing and opposite directions: finite, >= 0") {
@@ -207,7 +207,7 @@ TEST_CASE("GLSL layers: white furnace <= 1 + 2 % per lobe and per combination") 
     std::vector<Case> cases;
     struct Expect {
         enum Kind { AtMostOne, NoGain, SheenTable } kind;
-        int reference = -1; // NoGain: the case without the lobe
+        int reference = -1;  // NoGain: the case without the lobe
     };
     std::vector<Expect> expect;
     auto add = [&](Case c, Expect e) {

@@ -25,7 +25,8 @@ TEST_CASE("light straight down (parallel to world up): finite, shadows under the
     // the set-up, so the mismatch above compares real shadows).
     const auto ref = reference_visibility(r, size);
     int shadowed = 0;
-    for (std::size_t i = 0; i < ref[0].pixel_count(); ++i) shadowed += metrics::lit(ref[0], i) ? 0 : 1;
+    for (std::size_t i = 0; i < ref[0].pixel_count(); ++i)
+        shadowed += metrics::lit(ref[0], i) ? 0 : 1;
     CHECK(shadowed > 200);
 }
 
@@ -36,7 +37,8 @@ TEST_CASE("light from straight below: finite, the scene above the ground stays d
     const graph::Extent size{160, 90};
     auto mean_green = [](const Image& img) {
         double sum = 0.0;
-        for (std::size_t i = 0; i < img.pixel_count(); ++i) sum += img.f32[i * 4 + 1];
+        for (std::size_t i = 0; i < img.pixel_count(); ++i)
+            sum += img.f32[i * 4 + 1];
         return sum / double(img.pixel_count());
     };
     Renderer r(bs.scene, bs.camera);

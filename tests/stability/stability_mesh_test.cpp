@@ -20,7 +20,8 @@ Scene bad_mesh_scene() {
     for (int z = 0; z < 3; ++z)
         for (int x = 0; x < 3; ++x) {
             Vertex v;
-            v.position = glm::vec3(float(x) * 0.5f - 0.5f, 1.2f + 0.1f * float(x * z), float(z) * 0.5f - 0.5f);
+            v.position = glm::vec3(float(x) * 0.5f - 0.5f, 1.2f + 0.1f * float(x * z),
+                                   float(z) * 0.5f - 0.5f);
             v.normal = (x + z) % 2 ? glm::vec3(0.0f) : glm::vec3(0, 1, 0);
             v.tangent = (x + z) % 2 ? glm::vec4(0.0f) : glm::vec4(1, 0, 0, 1);
             v.uv0 = v.uv1 = glm::vec2(0.25f);

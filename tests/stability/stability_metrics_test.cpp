@@ -108,10 +108,13 @@ TEST_CASE("bench: the scene set's front judges one default on every scene at onc
                      twin{def.shadow_res, def.filter, 2}, only_a{512, "pcf5", 1};
     // Scene A: the default is on its front. Scene B: `fine` is faster and more accurate than
     // the default. Every mismatch is equal, so on that front only the fastest point survives.
-    const std::vector<ScenePoint> a = {{def, 4, 100, 1.0, 1}, {fast, 1, 50, 2.0, 1}, {fine, 4, 150, 0.5, 1},
-                                       {twin, 4, 99, 1.0, 1}, {only_a, 1, 10, 9.0, 1}};
-    const std::vector<ScenePoint> b = {{def, 4, 10, 0.1, 1}, {fast, 1, 5, 0.2, 1}, {fine, 4, 9, 0.09, 1},
-                                       {twin, 4, 10.5, 0.1, 1}};
+    const std::vector<ScenePoint> a = {{def, 4, 100, 1.0, 1},
+                                       {fast, 1, 50, 2.0, 1},
+                                       {fine, 4, 150, 0.5, 1},
+                                       {twin, 4, 99, 1.0, 1},
+                                       {only_a, 1, 10, 9.0, 1}};
+    const std::vector<ScenePoint> b = {
+        {def, 4, 10, 0.1, 1}, {fast, 1, 5, 0.2, 1}, {fine, 4, 9, 0.09, 1}, {twin, 4, 10.5, 0.1, 1}};
     const auto all = all_scenes_front({a, b});
     REQUIRE(all.size() == 4);  // only_a was not measured in B
     auto get = [&](const SweepPoint& p) {
@@ -139,12 +142,14 @@ TEST_CASE("bench: the scene set's front judges one default on every scene at onc
     const auto dir = test::temp_dir("bench-front");
     const std::string verdict = write_all_scenes(dir, {"a", "b"}, all);
     CHECK(verdict.find("all 2 scenes (a, b, ") == 0);
-    CHECK(verdict.find("is on the Pareto front (frame time vs RMSE [0,1]); not on the front of frame time vs "
-                       "shadow mismatch") != std::string::npos);
+    CHECK(
+        verdict.find(
+            "is on the Pareto front (frame time vs RMSE [0,1]); not on the front of frame time vs "
+            "shadow mismatch") != std::string::npos);
     const std::string csv = test::read_text(dir / "front_all_scenes.csv");
     CHECK(csv.find("4096,hard,4,4,0,1.1619,0.6708,1.0000,1,0,2\n") != std::string::npos);
-    CHECK(test::read_text(dir / "summary_all_scenes.md").find("| 2048 pcf3 4x **(default)** | 1.000× | 1.0000× |") !=
-          std::string::npos);
+    CHECK(test::read_text(dir / "summary_all_scenes.md")
+              .find("| 2048 pcf3 4x **(default)** | 1.000× | 1.0000× |") != std::string::npos);
 }
 
 TEST_CASE("bench: sweep points and their edits") {
@@ -152,13 +157,14 @@ TEST_CASE("bench: sweep points and their edits") {
     CHECK(full_sweep().size() == 48);
     CHECK(quick_sweep().size() == 4);
     CHECK(quick_sweep()[0] == default_point());
-    CHECK(point_sets({1024, "pcf5", 2}) ==
-          std::vector<std::string>{"shadow.resolution=1024", "forward.shadow_filter=pcf", "forward.pcf_radius=2"});
+    CHECK(point_sets({1024, "pcf5", 2}) == std::vector<std::string>{"shadow.resolution=1024",
+                                                                    "forward.shadow_filter=pcf",
+                                                                    "forward.pcf_radius=2"});
     CHECK(point_sets({512, "poisson16", 1}).back() == "forward.poisson_samples=16");
     // The triangle series hits its targets within 10%.
     for (std::size_t target : {10000u, 100000u, 2000000u}) {
         const auto tris = double(triangles_scene(target).triangle_count());
-        CHECK_REL(tris, double(target), 0.1); // as the claim: 10 % relative (unchanged)
+        CHECK_REL(tris, double(target), 0.1);  // as the claim: 10 % relative (unchanged)
     }
     CHECK(lights_scene(8).shadow_light_count() == 8);
     CHECK(lights_scene(0).lights.empty());
@@ -169,9 +175,10 @@ TEST_CASE("facet bench --help describes every option; --frames below 20 is refus
     CHECK(app::cmd_bench({"--help"}, out, err) == 0);
     const std::string help = out.str();
     CHECK(help.find("usage: facet bench") == 0);
-    for (const char* o : {"--quick", "--out DIR", "--size WxH", "--frames N", "--warmup N", "--scaling-frames N",
-                          "--scene NAME", "--asset-quick", "--no-sweep", "--no-scaling", "--no-graph-cost",
-                          "--no-stability", "--no-assets", "--no-plot", "FACET_BENCH_DUMP"})
+    for (const char* o :
+         {"--quick", "--out DIR", "--size WxH", "--frames N", "--warmup N", "--scaling-frames N",
+          "--scene NAME", "--asset-quick", "--no-sweep", "--no-scaling", "--no-graph-cost",
+          "--no-stability", "--no-assets", "--no-plot", "FACET_BENCH_DUMP"})
         CHECK_MESSAGE(help.find(o) != std::string::npos, o);
     CHECK_THROWS(app::cmd_bench({"--frames", "5"}, out, err));
 }

@@ -6,10 +6,10 @@
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/bench_measure.h"
 #include "core/raytrace/ray_scene.h"
 #include "core/raytrace/visibility.h"
 #include "core/scene/default_scene.h"
-#include "app/bench_measure.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet;
@@ -32,8 +32,8 @@ Scene occluder_scene(const std::vector<glm::vec3>& quads) {
     return s;
 }
 
-std::vector<std::uint8_t> trace(const rt::RayScene& rs, const std::vector<glm::vec3>& points, glm::vec3 normal,
-                                glm::vec3 light) {
+std::vector<std::uint8_t> trace(const rt::RayScene& rs, const std::vector<glm::vec3>& points,
+                                glm::vec3 normal, glm::vec3 light) {
     std::vector<glm::vec4> pos, nrm;
     for (const glm::vec3& p : points) {
         pos.emplace_back(p, 1.0f);
@@ -47,21 +47,24 @@ std::vector<std::uint8_t> trace(const rt::RayScene& rs, const std::vector<glm::v
 
 }  // namespace
 
-TEST_CASE("position visibility: an occluder between the point and the light shadows it, one beside does not") {
+TEST_CASE("position visibility: an occluder between the point and the light shadows it, one beside "
+          "does not") {
     // The occluder at y = 1 over x in [-0.5, 0.5]; the light at (0, 2, 0); receivers at y = 0.
     const rt::RayScene rs(occluder_scene({{0.0f, 1.0f, 0.0f}}));
     const glm::vec3 light(0.0f, 2.0f, 0.0f);
     // Directly below (segment through the quad's centre), and x = 0.9: the segment from
     // (0.9, 0) to (0, 2) crosses y = 1 at x = 0.45, still on the quad. x = 1.1 crosses at 0.55,
     // past its edge: lit. x = 3 (far beside): lit.
-    const auto v = trace(rs, {{0, 0, 0}, {0.9f, 0, 0}, {1.1f, 0, 0}, {3.0f, 0, 0}}, {0, 1, 0}, light);
+    const auto v =
+        trace(rs, {{0, 0, 0}, {0.9f, 0, 0}, {1.1f, 0, 0}, {3.0f, 0, 0}}, {0, 1, 0}, light);
     CHECK(v[0] == rt::kShadowed);
     CHECK(v[1] == rt::kShadowed);
     CHECK(v[2] == rt::kLit);
     CHECK(v[3] == rt::kLit);
 }
 
-TEST_CASE("position visibility: the ray stops at the light, so an occluder beyond it casts nothing") {
+TEST_CASE(
+    "position visibility: the ray stops at the light, so an occluder beyond it casts nothing") {
     // The light below the quad (y = 0.5 < 1): a receiver at y = 0 sees it; a directional light
     // from the same direction would be blocked by the quad.
     const rt::RayScene rs(occluder_scene({{0.0f, 1.0f, 0.0f}}));
@@ -81,7 +84,8 @@ TEST_CASE("position visibility: facing away, background and a sample at the ligh
     std::vector<glm::vec4> nrm{{0, -1, 0, 0}, {0, 1, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}};
     std::vector<std::uint8_t> out(pos.size(), 7);
     rt::VisibilityScratch scratch;
-    const std::size_t traced = rt::position_visibility(rs, pos, nrm, {0, 2, 0}, 1e-4f, out, scratch, 1);
+    const std::size_t traced =
+        rt::position_visibility(rs, pos, nrm, {0, 2, 0}, 1e-4f, out, scratch, 1);
     CHECK(out[0] == rt::kShadowed);  // normal points away from the light: no direct light
     CHECK(out[1] == rt::kLit);       // background
     CHECK(out[2] == rt::kLit);       // at the light itself
@@ -92,7 +96,8 @@ TEST_CASE("position visibility: facing away, background and a sample at the ligh
                     std::invalid_argument);
 }
 
-TEST_CASE("ReferenceShadow: a point light's exact shadow is the occluder projected from the light's position") {
+TEST_CASE("ReferenceShadow: a point light's exact shadow is the occluder projected from the "
+          "light's position") {
     // A 1 × 1 quad at y = 1 over an 8 × 8 ground, a point light at (0, 2, 0): its exact shadow on
     // the ground is the quad scaled 2× about the light's foot, |x|, |z| < 1 (a directional light
     // straight down would give |x|, |z| < 0.5). A camera straight above sees the ground at
@@ -129,12 +134,14 @@ TEST_CASE("ReferenceShadow: a point light's exact shadow is the occluder project
         const int y = int((0.5f - c.y / c.w * 0.5f) * float(size));  // rows top to bottom
         return vis[0].f32[std::size_t(y) * std::size_t(size) + std::size_t(x)];
     };
-    for (const glm::vec3 p : {glm::vec3(0.75f, 0, 0), glm::vec3(-0.75f, 0, 0), glm::vec3(0, 0, 0.8f), glm::vec3(0.7f, 0, -0.7f)}) {
+    for (const glm::vec3 p : {glm::vec3(0.75f, 0, 0), glm::vec3(-0.75f, 0, 0),
+                              glm::vec3(0, 0, 0.8f), glm::vec3(0.7f, 0, -0.7f)}) {
         CAPTURE(p.x);
         CAPTURE(p.z);
         CHECK(at(p) == 0.0f);
     }
-    for (const glm::vec3 p : {glm::vec3(1.25f, 0, 0), glm::vec3(0, 0, -1.3f), glm::vec3(2.5f, 0, 2.5f)}) {
+    for (const glm::vec3 p :
+         {glm::vec3(1.25f, 0, 0), glm::vec3(0, 0, -1.3f), glm::vec3(2.5f, 0, 2.5f)}) {
         CAPTURE(p.x);
         CAPTURE(p.z);
         CHECK(at(p) == 1.0f);

@@ -15,7 +15,9 @@
 using namespace facet;
 
 namespace {
-float sphere_x(int i) { return (float(i) - float(kDefaultSceneSpheresPerRow - 1) * 0.5f) * 1.0f; }
+float sphere_x(int i) {
+    return (float(i) - float(kDefaultSceneSpheresPerRow - 1) * 0.5f) * 1.0f;
+}
 constexpr float kRowZ[2] = {0.7f, -0.7f};
 constexpr int kGround = 2 * kDefaultSceneSpheresPerRow;
 
@@ -67,7 +69,7 @@ TEST_CASE("raytrace: vertical rays hit the spheres' poles and the ground at exac
     auto ground = rs.intersect({{0.0f, 5.0f, 0.0f}, {0, -1, 0}});
     REQUIRE(ground);
     CHECK(ground->instance == kGround);
-    CHECK_REL(ground->t, 5.0, 1e-7); // one ulp at 5 (was epsilon(1e-7): 6e-7 absolute)
+    CHECK_REL(ground->t, 5.0, 1e-7);  // one ulp at 5 (was epsilon(1e-7): 6e-7 absolute)
     // Off the 10 x 7 plane: nothing.
     CHECK_FALSE(rs.intersect({{0.0f, 5.0f, 3.6f}, {0, -1, 0}}));
     CHECK_FALSE(rs.intersect({{0.0f, -1.0f, 0.0f}, {0, -1, 0}}));
@@ -79,7 +81,7 @@ TEST_CASE("raytrace: a horizontal ray meets sphere 0 at its equator vertex") {
     auto hit = rs.intersect({{-10.0f, 0.4f, kRowZ[0]}, {1, 0, 0}});
     REQUIRE(hit);
     CHECK(hit->instance == 0);
-    CHECK_REL(hit->t, 10.0f + sphere_x(0) - 0.4f, 1e-6); // was epsilon(1e-6): ~1.1e-6 relative
+    CHECK_REL(hit->t, 10.0f + sphere_x(0) - 0.4f, 1e-6);  // was epsilon(1e-6): ~1.1e-6 relative
 }
 
 TEST_CASE("raytrace: batched occlusion equals single rays and the analytic footprint") {
@@ -117,18 +119,19 @@ TEST_CASE("raytrace: directional visibility of ground samples under the spheres"
     rt::RayScene rs(scene);
     // Light straight down: the ground under each sphere centre is shadowed, between them lit;
     // a background sample is lit; a surface facing away from the light is shadowed.
-    std::vector<glm::vec4> pos = {{sphere_x(2), 0, kRowZ[0], 1}, {sphere_x(2) + 0.5f, 0, 0, 1},
-                                  {0, 0, 0, 0}, {0, 3, 0, 1}};
+    std::vector<glm::vec4> pos = {
+        {sphere_x(2), 0, kRowZ[0], 1}, {sphere_x(2) + 0.5f, 0, 0, 1}, {0, 0, 0, 0}, {0, 3, 0, 1}};
     std::vector<glm::vec4> nrm = {{0, 1, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}, {0, -1, 0, 0}};
     std::vector<std::uint8_t> out(pos.size(), 9);
     rt::VisibilityScratch scratch;
-    const auto traced = rt::directional_visibility(rs, pos, nrm, {0, -1, 0},
-                                                   rt::shadow_ray_offset(scene.bounds), out, scratch);
+    const auto traced = rt::directional_visibility(
+        rs, pos, nrm, {0, -1, 0}, rt::shadow_ray_offset(scene.bounds), out, scratch);
     CHECK(traced == 2);
     CHECK(out == std::vector<std::uint8_t>{rt::kShadowed, rt::kLit, rt::kLit, rt::kShadowed});
 }
 
-TEST_CASE("raytrace: alpha MASK cut-outs pass light, Ignore treats them as opaque, BLEND never casts") {
+TEST_CASE(
+    "raytrace: alpha MASK cut-outs pass light, Ignore treats them as opaque, BLEND never casts") {
     const rt::Ray left{{-0.5f, 0.0f, 0.0f}, {0, 1, 0}}, right{{0.5f, 0.0f, 0.0f}, {0, 1, 0}};
     {
         rt::RayScene rs(quad_scene(AlphaMode::Mask, true));

@@ -24,7 +24,8 @@ TEST_CASE("Downsample: each output pixel is the mean of its 4x4 block") {
     r.use(desc, {8, 4});
     std::vector<float> texels(8 * 4 * 4);
     for (int i = 0; i < 8 * 4; ++i)
-        for (int c = 0; c < 4; ++c) texels[std::size_t(i * 4 + c)] = float(i) + 100.0f * float(c);
+        for (int c = 0; c < 4; ++c)
+            texels[std::size_t(i * 4 + c)] = float(i) + 100.0f * float(c);
     GLuint tex = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &tex);
     glTextureStorage2D(tex, 1, GL_RGBA32F, 8, 4);
@@ -54,7 +55,8 @@ TEST_CASE("ShadowMask against ReferenceShadow on the built-in scene: shadow edge
     // Both lights cast visible shadows, and the exact mask has lit and shadowed pixels.
     for (const auto& v : ref) {
         int shadowed = 0;
-        for (std::size_t i = 0; i < v.pixel_count(); ++i) shadowed += metrics::lit(v, i) ? 0 : 1;
+        for (std::size_t i = 0; i < v.pixel_count(); ++i)
+            shadowed += metrics::lit(v, i) ? 0 : 1;
         CHECK(shadowed > int(v.pixel_count() / 50));
         CHECK(shadowed < int(v.pixel_count() * 9 / 10));
     }
@@ -99,10 +101,15 @@ TEST_CASE("reference pipeline: 16 spp with exact visibility darkens exactly the 
     r.use(point_desc(default_point()), size);
     r.render();
     const auto e = metrics::rmse_rgb(r.read("hdr"), ref.hdr);
-    const auto zero = metrics::rmse_rgb(Image{ref.hdr.width, ref.hdr.height, 4, true, {},
+    const auto zero = metrics::rmse_rgb(Image{ref.hdr.width,
+                                              ref.hdr.height,
+                                              4,
+                                              true,
+                                              {},
                                               std::vector<float>(ref.hdr.f32.size(), 0.0f)},
                                         ref.hdr);
-    MESSAGE("RMSE default vs reference at 96x54: " << e.rmse << " (RMS of the reference " << zero.rmse << ")");
+    MESSAGE("RMSE default vs reference at 96x54: " << e.rmse << " (RMS of the reference "
+                                                   << zero.rmse << ")");
     // At this size edges dominate (4x MSAA against 16 spp); the error is still a small part of
     // the signal.
     CHECK(e.rmse < 0.4 * zero.rmse);

@@ -14,7 +14,8 @@ using namespace facet::app::bench;
 namespace {
 BenchScene transformed(const glm::mat4& m, float scale) {
     BenchScene bs = builtin_scene();
-    for (auto& inst : bs.scene.instances) inst.transform = m * inst.transform;
+    for (auto& inst : bs.scene.instances)
+        inst.transform = m * inst.transform;
     bs.scene.update_bounds();
     bs.camera.position = glm::vec3(m * glm::vec4(bs.camera.position, 1.0f));
     bs.camera.target = glm::vec3(m * glm::vec4(bs.camera.target, 1.0f));
@@ -42,7 +43,8 @@ TEST_CASE("scene scale 1e-3, 1e3 and 1e4 units from the origin: shadows as right
     } cases[] = {
         {"scale 1e-3", glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f)), 1e-3f},
         {"scale 1e3", glm::scale(glm::mat4(1.0f), glm::vec3(1e3f)), 1e3f},
-        {"1e4 from the origin", glm::translate(glm::mat4(1.0f), glm::vec3(1e4f, 0.0f, -1e4f)), 1.0f},
+        {"1e4 from the origin", glm::translate(glm::mat4(1.0f), glm::vec3(1e4f, 0.0f, -1e4f)),
+         1.0f},
     };
     for (const auto& c : cases) {
         CAPTURE(c.name);

@@ -12,7 +12,8 @@ using namespace facet::app::bench;
 namespace {
 double mean_red(const Image& img) {
     double s = 0.0;
-    for (std::size_t p = 0; p < img.pixel_count(); ++p) s += img.f32[p * std::size_t(img.channels)];
+    for (std::size_t p = 0; p < img.pixel_count(); ++p)
+        s += img.f32[p * std::size_t(img.channels)];
     return s / double(img.pixel_count());
 }
 }  // namespace

@@ -15,14 +15,16 @@
 using namespace facet;
 using namespace facet::app::bench;
 
-TEST_CASE("shadow fit, model on a large ground: the view fit is within 2x of the small scene, the scene fit is not") {
+TEST_CASE("shadow fit, model on a large ground: the view fit is within 2x of the small scene, the "
+          "scene fit is not") {
     test::GlErrorGuard guard;
     const graph::Extent size{320, 180};
     const FitResult small = measure_fit({1.0f, "scene", 0.0f}, size, 2048);
     const FitResult large_scene = measure_fit({50.0f, "scene", 0.0f}, size, 2048);
     const FitResult large_view = measure_fit({50.0f, "view", 10.0f}, size, 2048);
-    MESSAGE("mismatch: small " << small.mismatch_pct << "%, large ground fit scene " << large_scene.mismatch_pct
-                               << "%, fit view (distance 10) " << large_view.mismatch_pct << "%");
+    MESSAGE("mismatch: small " << small.mismatch_pct << "%, large ground fit scene "
+                               << large_scene.mismatch_pct << "%, fit view (distance 10) "
+                               << large_view.mismatch_pct << "%");
     // The maps' texels: the large ground's whole-scene map is 50× coarser; the view fit's is
     // within 1.5× of the small scene's (shadow_fit_test.cpp checks the fit itself).
     CHECK(large_scene.texel_world > 40.0 * small.texel_world);
@@ -34,7 +36,8 @@ TEST_CASE("shadow fit, model on a large ground: the view fit is within 2x of the
     CHECK(large_view.mismatch_pct <= 2.0 * small.mismatch_pct);
 }
 
-TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is the last one moved by whole texels") {
+TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is the last one moved "
+          "by whole texels") {
     // End to end through ShadowDepth: the camera orbits the spheres by 0.5° a frame. The map
     // moves (the view fit follows the camera) but, being texel-snapped, frame k's depth map is
     // frame k-1's shifted by a whole number of texels, value for value: shadow edges stay put.
@@ -59,7 +62,8 @@ TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is th
     const glm::vec3 dir = sc.lights[std::size_t(sc.shadow_light_indices().front())].direction;
     auto origin_texel = [&](const Camera& c) {
         const passes::ViewVolume v = passes::view_volume(c, 160.0f / 90.0f);
-        const passes::ShadowFit fit = passes::fit_directional_shadow_to_view(sc.bounds, dir, v, v.znear, 10.0f, res);
+        const passes::ShadowFit fit =
+            passes::fit_directional_shadow_to_view(sc.bounds, dir, v, v.znear, 10.0f, res);
         const glm::vec4 p = fit.view_proj * glm::vec4(0, 0, 0, 1);
         return (glm::vec2(p) * 0.5f + 0.5f) * float(res);
     };
@@ -89,13 +93,15 @@ TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is th
         for (int y = m; y < res - m; ++y)
             for (int x = m; x < res - m; ++x) {
                 ++n;
-                const float d = std::abs(cur.f32[(std::size_t(y) * res + std::size_t(x)) * ch] -
-                                         prev.f32[(std::size_t(y + sy) * res + std::size_t(x - sx)) * ch]);
+                const float d =
+                    std::abs(cur.f32[(std::size_t(y) * res + std::size_t(x)) * ch] -
+                             prev.f32[(std::size_t(y + sy) * res + std::size_t(x - sx)) * ch]);
                 worst = std::max(worst, d);
                 diff += d > tol;
             }
-        MESSAGE("frame " << frame << ": map moved (" << sx << ", " << sy << ") texels; against the last map moved so, "
-                         << diff << " of " << n << " texels differ by more than " << tol << " (largest " << worst << ")");
+        MESSAGE("frame " << frame << ": map moved (" << sx << ", " << sy
+                         << ") texels; against the last map moved so, " << diff << " of " << n
+                         << " texels differ by more than " << tol << " (largest " << worst << ")");
         // Rasterizing the same triangles a whole texel over may cover a few edge texels
         // differently (a sphere's silhouette): at most 0.1 %.
         CHECK(double(diff) <= 1e-3 * double(n));
@@ -105,7 +111,8 @@ TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is th
             // spheres and wherever the ground's light depth changes across a texel (measured:
             // ~6.6k texels for a 1-texel move along x), aligned at none.
             std::size_t in_place = 0;
-            for (std::size_t i = 0; i < cur.pixel_count(); ++i) in_place += std::abs(cur.f32[i * ch] - prev.f32[i * ch]) > tol;
+            for (std::size_t i = 0; i < cur.pixel_count(); ++i)
+                in_place += std::abs(cur.f32[i * ch] - prev.f32[i * ch]) > tol;
             CHECK(in_place > 1000);
             CHECK(in_place > 50 * diff);
         }
@@ -115,7 +122,8 @@ TEST_CASE("shadow fit, model on a large ground: orbiting, each frame's map is th
     CHECK(moved >= 3);
 }
 
-TEST_CASE("shadow fit: the bench scenes seen from their own cameras keep exactly the whole-scene map") {
+TEST_CASE(
+    "shadow fit: the bench scenes seen from their own cameras keep exactly the whole-scene map") {
     // ShadowDepth's new default (fit view, shadow_distance 0) changes nothing where the view holds
     // the whole scene: the built-in scene, DamagedHelmet and the sci-fi case from the cameras
     // `facet render` and `facet bench` use, at 16:9 and 1:1. So their figures stand as recorded.
@@ -128,10 +136,12 @@ TEST_CASE("shadow fit: the bench scenes seen from their own cameras keep exactly
         CAPTURE(s.name);
         for (int light : s.scene.shadow_light_indices()) {
             const glm::vec3 dir = s.scene.lights[std::size_t(light)].direction;
-            const passes::ShadowFit whole = passes::fit_directional_shadow(s.scene.bounds, dir, 2048);
+            const passes::ShadowFit whole =
+                passes::fit_directional_shadow(s.scene.bounds, dir, 2048);
             for (float aspect : {16.0f / 9.0f, 1.0f}) {
                 const passes::ViewVolume v = passes::view_volume(s.camera, aspect);
-                const passes::ShadowFit view = passes::fit_directional_shadow_to_view(s.scene.bounds, dir, v, v.znear, 0.0f, 2048);
+                const passes::ShadowFit view = passes::fit_directional_shadow_to_view(
+                    s.scene.bounds, dir, v, v.znear, 0.0f, 2048);
                 CHECK(view.view_proj == whole.view_proj);
             }
         }

@@ -14,16 +14,19 @@ inline std::uint32_t crc32(const std::uint8_t* p, std::size_t n) {
     std::uint32_t c = 0xFFFFFFFFu;
     for (std::size_t i = 0; i < n; ++i) {
         c ^= p[i];
-        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+        for (int k = 0; k < 8; ++k)
+            c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
     }
     return c ^ 0xFFFFFFFFu;
 }
 
 inline void put_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-    for (int s = 24; s >= 0; s -= 8) out.push_back(std::uint8_t(v >> s));
+    for (int s = 24; s >= 0; s -= 8)
+        out.push_back(std::uint8_t(v >> s));
 }
 inline void put_le32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-    for (int s = 0; s < 32; s += 8) out.push_back(std::uint8_t(v >> s));
+    for (int s = 0; s < 32; s += 8)
+        out.push_back(std::uint8_t(v >> s));
 }
 
 inline void png_chunk(std::vector<std::uint8_t>& out, const char* type,
@@ -85,7 +88,8 @@ inline std::vector<std::uint8_t> glb_quad_with_png(const std::vector<std::uint8_
     std::memcpy(bin.data() + sizeof pos, uv, sizeof uv);
     const std::size_t image_offset = bin.size();
     bin.insert(bin.end(), image.begin(), image.end());
-    while (bin.size() % 4) bin.push_back(0);
+    while (bin.size() % 4)
+        bin.push_back(0);
     const std::string json =
         R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"material":0}]}],)"
@@ -98,7 +102,8 @@ inline std::vector<std::uint8_t> glb_quad_with_png(const std::vector<std::uint8_
         std::to_string(image_offset) + R"(,"byteLength":)" + std::to_string(image.size()) +
         R"(}],"buffers":[{"byteLength":)" + std::to_string(bin.size()) + "}]}";
     std::string padded = json;
-    while (padded.size() % 4) padded += ' ';
+    while (padded.size() % 4)
+        padded += ' ';
 
     std::vector<std::uint8_t> glb = {'g', 'l', 'T', 'F'};
     put_le32(glb, 2);

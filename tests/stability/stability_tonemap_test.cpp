@@ -17,16 +17,19 @@ TEST_CASE("Tonemap: 0, 1e6, +Inf, -Inf, NaN and -1 give finite, documented outpu
     test::GlErrorGuard guard;
     BenchScene bs = builtin_scene();
     Renderer r(bs.scene, bs.camera);
-    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity(),
+                nan = std::numeric_limits<float>::quiet_NaN();
     const float in[6] = {0.0f, 1e6f, inf, -inf, nan, -1.0f};
     const float expect[6] = {0.0f, 1.0f, 1.0f, 0.0f, 0.0f, 0.0f};
     std::vector<float> texels;
-    for (float v : in) texels.insert(texels.end(), {v, v, v, 1.0f});
+    for (float v : in)
+        texels.insert(texels.end(), {v, v, v, 1.0f});
     GLuint tex = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &tex);
     glTextureStorage2D(tex, 1, GL_RGBA32F, 6, 1);
     glTextureSubImage2D(tex, 0, 0, 0, 6, 1, GL_RGBA, GL_FLOAT, texels.data());
-    for (const char* op : {"none", "reinhard", "exposure", "aces", "aces_narkowicz", "khronos_neutral"})
+    for (const char* op :
+         {"none", "reinhard", "exposure", "aces", "aces_narkowicz", "khronos_neutral"})
         for (const char* enc : {"srgb", "linear"}) {
             CAPTURE(op);
             CAPTURE(enc);

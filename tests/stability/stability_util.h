@@ -27,7 +27,8 @@ inline metrics::Mismatch realtime_vs_exact(app::bench::Renderer& r, graph::Exten
 }
 
 // An image of one pipeline resource after one frame of the default pipeline (forward.json).
-inline Image render_default(app::bench::Renderer& r, graph::Extent size, const std::string& resource = "hdr") {
+inline Image render_default(app::bench::Renderer& r, graph::Extent size,
+                            const std::string& resource = "hdr") {
     r.use(app::bench::point_desc(app::bench::default_point()), size);
     r.render();
     return r.read(resource);

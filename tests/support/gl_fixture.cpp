@@ -11,7 +11,6 @@
 
 namespace facet::test {
 
-
 namespace {
 std::unique_ptr<gl::Context>& shared_context() {
     static std::unique_ptr<gl::Context> context;
@@ -19,7 +18,9 @@ std::unique_ptr<gl::Context>& shared_context() {
 }
 }  // namespace
 
-void release_gl_context() { shared_context().reset(); }
+void release_gl_context() {
+    shared_context().reset();
+}
 
 gl::Context& gl_context() {
     auto& context = shared_context();
@@ -63,7 +64,9 @@ std::vector<std::string>& skipped_list() {
 }
 }  // namespace
 
-const std::vector<std::string>& skipped_cases() { return skipped_list(); }
+const std::vector<std::string>& skipped_cases() {
+    return skipped_list();
+}
 
 void skip(const std::string& why) {
     const std::string name = doctest::getContextOptions()->currentTest
@@ -77,11 +80,13 @@ void skip(const std::string& why) {
 std::filesystem::path asset_or_skip(const std::string& relative) {
     const auto dir = assets_dir();
     if (dir.empty() || !std::filesystem::exists(dir / relative)) {
-        const std::string where = dir.empty() ? std::string("no assets folder (../shared/assets or $FACET_ASSETS)")
-                                              : "not in " + dir.string();
+        const std::string where =
+            dir.empty() ? std::string("no assets folder (../shared/assets or $FACET_ASSETS)")
+                        : "not in " + dir.string();
         const char* required = std::getenv("FACET_REQUIRE_ASSETS");
         if (required && std::string(required) == "1") {
-            FAIL_CHECK("shared asset '" << relative << "' is required (FACET_REQUIRE_ASSETS=1) but " << where);
+            FAIL_CHECK("shared asset '" << relative << "' is required (FACET_REQUIRE_ASSETS=1) but "
+                                        << where);
         } else {
             skip("shared asset '" + relative + "' not found: " + where);
         }

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     const auto& skipped = facet::test::skipped_cases();
     if (context.shouldExit() || skipped.empty()) return rc;
     std::printf("[facet] %zu test case(s) SKIPPED (not passed):\n", skipped.size());
-    for (const auto& name : skipped) std::printf("[facet]   %s\n", name.c_str());
+    for (const auto& name : skipped)
+        std::printf("[facet]   %s\n", name.c_str());
     return rc != 0 ? rc : kSkipExitCode;
 }

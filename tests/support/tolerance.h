@@ -25,7 +25,7 @@
 namespace facet::test {
 
 inline bool within_abs(double actual, double expected, double tol) {
-    return std::abs(actual - expected) <= tol; // false for NaN
+    return std::abs(actual - expected) <= tol;  // false for NaN
 }
 inline bool within_rel(double actual, double expected, double tol) {
     return std::abs(actual - expected) <= tol * std::abs(expected);
@@ -44,7 +44,7 @@ inline std::string tolerance_message(const char* expr, double actual, double exp
     return s.str();
 }
 
-} // namespace facet::test
+}  // namespace facet::test
 
 // The failure line reads "CHECK( facet_diff <= facet_allowed )" with both numbers, then the
 // message with the expression, its value, the expected value and the tolerance.
