@@ -10,7 +10,8 @@ std::uint8_t ForwardLayers::lobe_bits(const Material& m, bool transmission) {
     return std::uint8_t((m.uses_specular_ext() ? kSpecular : 0) |
                         (m.uses_clearcoat() ? kClearcoat : 0) | (m.uses_sheen() ? kSheen : 0) |
                         (transmission && m.uses_transmission() ? kTransmission : 0) |
-                        (m.uses_iridescence() ? kIridescence : 0));
+                        (m.uses_iridescence() ? kIridescence : 0) |
+                        (m.uses_anisotropy() ? kAnisotropy : 0));
 }
 
 ForwardVariant ForwardLayers::with_lobes(ForwardVariant v, std::uint8_t bits) {
@@ -19,6 +20,7 @@ ForwardVariant ForwardLayers::with_lobes(ForwardVariant v, std::uint8_t bits) {
     v.sheen = (bits & kSheen) != 0;
     v.transmission = (bits & kTransmission) != 0;
     v.iridescence = (bits & kIridescence) != 0;
+    v.anisotropy = (bits & kAnisotropy) != 0;
     return v;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // PBRForward's per-draw choice of the layered glTF lobes (KHR_materials_ior / _specular,
-// _clearcoat, _sheen, _transmission, _iridescence: passes/forward_variant.h). A frame whose materials use none of them draws
+// _clearcoat, _sheen, _transmission, _iridescence, _anisotropy: passes/forward_variant.h). A frame whose materials use none of them draws
 // everything with the frame's program, exactly as before; a draw whose material uses some takes
 // the variant with those lobes, built once (ProgramCache) and set up once per frame.
 #include <cstdint>
@@ -12,7 +12,7 @@
 
 namespace facet::passes {
 
-// The units after the layer maps (20-30) and PBRForward's ao (31); a binding may go up to
+// The units after the layer maps (20-31) and PBRForward's ao (35); a binding may go up to
 // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (≥ 80 in GL 4.5), and no variant samples more than
 // GL_MAX_TEXTURE_IMAGE_UNITS of them at once.
 // The sheen table (common/sheen.glsl).
@@ -67,7 +67,7 @@ public:
 
 private:
     static constexpr std::uint8_t kSpecular = 1, kClearcoat = 2, kSheen = 4, kTransmission = 8,
-                                  kIridescence = 16;
+                                  kIridescence = 16, kAnisotropy = 32;
     static std::uint8_t lobe_bits(const Material& m, bool transmission);
     static ForwardVariant with_lobes(ForwardVariant v, std::uint8_t bits);
     void bind_sheen_lut();

@@ -51,6 +51,7 @@ std::string ForwardVariant::key() const {
     if (v.sheen_cube) k += " sheencube";
     if (v.transmission) k += " transmission";
     if (v.iridescence) k += " iridescence";
+    if (v.anisotropy) k += " anisotropy";
     return k;
 }
 
@@ -102,6 +103,7 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     if (v.sheen_cube) d.defines.push_back("FACET_SHEEN_CUBE");
     if (v.transmission) d.defines.push_back("FACET_TRANSMISSION");
     if (v.iridescence) d.defines.push_back("FACET_IRIDESCENCE");
+    if (v.anisotropy) d.defines.push_back("FACET_ANISOTROPY");
     add_shadow_defines(v, d);
     return d;
 }

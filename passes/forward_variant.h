@@ -32,6 +32,7 @@ struct ForwardVariant {
     bool sheen = false;        // FACET_SHEEN
     bool transmission = false; // FACET_TRANSMISSION: KHR_materials_transmission / _volume
     bool iridescence = false;  // FACET_IRIDESCENCE: KHR_materials_iridescence
+    bool anisotropy = false;   // FACET_ANISOTROPY: KHR_materials_anisotropy
     // FACET_SHEEN_CUBE: the sheen's environment term reads SheenPrefilter's Charlie cube (the
     // `sheen_prefiltered` input); only with sheen and ibl (else the key drops it).
     bool sheen_cube = false;

@@ -35,7 +35,9 @@ constexpr GLint kLocCameraPos = 10;
 // maps (8, 9).
 constexpr GLuint kVisibilityUnit = 7;
 // The `ao` input's unit: above the IBL units (16-19).
-constexpr GLuint kAoUnit = 31;  // shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-30)
+// shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-31) and of the sheen and
+// transmission units (32-34).
+constexpr GLuint kAoUnit = 35;
 
 class PbrForwardPass final : public graph::Pass {
 public:
@@ -348,9 +350,10 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
         v.sheen = v.sheen_cube = true;
         all.push_back(forward_program_desc(v));
     }
-    // KHR_materials_iridescence and KHR_materials_transmission / _volume, each alone and with
+    // KHR_materials_iridescence, _transmission / _volume and _anisotropy, each alone and with
     // the ior / specular lobe, with and without IBL.
-    for (bool ForwardVariant::*lobe : {&ForwardVariant::iridescence, &ForwardVariant::transmission})
+    for (bool ForwardVariant::*lobe :
+         {&ForwardVariant::iridescence, &ForwardVariant::transmission, &ForwardVariant::anisotropy})
         for (bool ibl : {false, true})
             for (bool spec : {false, true}) {
                 ForwardVariant v;

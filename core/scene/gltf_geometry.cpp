@@ -98,7 +98,8 @@ std::set<int> material_sets(const json& m) {
         {"KHR_materials_sheen", {"sheenColorTexture", "sheenRoughnessTexture"}},
         {"KHR_materials_transmission", {"transmissionTexture"}},
         {"KHR_materials_volume", {"thicknessTexture"}},
-        {"KHR_materials_iridescence", {"iridescenceTexture", "iridescenceThicknessTexture"}}};
+        {"KHR_materials_iridescence", {"iridescenceTexture", "iridescenceThicknessTexture"}},
+        {"KHR_materials_anisotropy", {"anisotropyTexture"}}};
     if (auto e = m.find("extensions"); e != m.end() && e->is_object())
         for (const auto& [ext, keys] : kLayered)
             if (auto x = e->find(ext); x != e->end() && x->is_object())

@@ -214,8 +214,8 @@ glm::mat3 texture_transform_matrix(glm::vec2 offset, float rotation, glm::vec2 s
 
 namespace {
 
-// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume and _iridescence of
-// material `index`.
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume, _iridescence and
+// _anisotropy of material `index`.
 // A value outside the extension's range is an error naming its JSON pointer (the schema's bounds:
 // Facet would otherwise shade something the file cannot mean, e.g. a negative coat).
 template <class Tex>
@@ -317,6 +317,16 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
                 r.fail(log::format("{}/{}: must not be negative (is {})", w, key, v));
         tex(*o, "iridescenceTexture", out.iridescence_texture);
         tex(*o, "iridescenceThicknessTexture", out.iridescence_thickness_texture);
+    }
+    if (const json* o = object("KHR_materials_anisotropy")) {
+        const std::string w = base + "KHR_materials_anisotropy";
+        // The schema: strength in [0, 1]; the rotation is any angle (radians), but a number.
+        out.anisotropy_strength =
+            unit(*o, "KHR_materials_anisotropy", "anisotropyStrength", 0.0f);
+        out.anisotropy_rotation = float(r.number(*o, "anisotropyRotation", 0.0, w));
+        if (!std::isfinite(out.anisotropy_rotation))
+            r.fail(log::format("{}/anisotropyRotation: must be a finite angle in radians", w));
+        tex(*o, "anisotropyTexture", out.anisotropy_texture);
     }
 }
 

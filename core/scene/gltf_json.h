@@ -58,6 +58,9 @@ struct GltfMaterialInfo {
     float iridescence_factor = 0.0f, iridescence_ior = 1.3f;
     float iridescence_thickness_min = 100.0f, iridescence_thickness_max = 400.0f;
     GltfTextureRef iridescence_texture, iridescence_thickness_texture;
+    // KHR_materials_anisotropy (rotation in radians, counter-clockwise from the tangent).
+    float anisotropy_strength = 0.0f, anisotropy_rotation = 0.0f;
+    GltfTextureRef anisotropy_texture;
     // The core properties as the JSON has them: Assimp loads only the materials some primitive
     // uses by default, so one that only a KHR_materials_variants mapping names is built from
     // these (import_assimp.cpp json_material).

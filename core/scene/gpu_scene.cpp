@@ -51,7 +51,7 @@ std::array<const TextureSlot*, kLayerUnitCount> layer_slots(const Material& m) {
             &m.clearcoat_normal_texture, &m.sheen_color_texture,
             &m.sheen_roughness_texture,  &m.transmission_texture,
             &m.thickness_texture,        &m.iridescence_texture,
-            &m.iridescence_thickness_texture};
+            &m.iridescence_thickness_texture, &m.anisotropy_texture};
 }
 
 gl::Texture upload_texture(const TextureData& td, std::size_t index, float anisotropy) {
@@ -258,8 +258,8 @@ GpuMaterial make_gpu_material(const Material& m) {
             g.has4[i - 8] = has;
             g.uv_sets4[i - 8] = uv;
         }
-        // Slots 7 (transmission), 8 (thickness), 9 and 10 (iridescence) continue in
-        // layer_uv_xform2.
+        // Slots 7 (transmission), 8 (thickness), 9 and 10 (iridescence) and 11 (anisotropy)
+        // continue in layer_uv_xform2.
         if (i < 7)
             set_uv_xform(g.layer_uv_xform, i, *layers[std::size_t(i)]);
         else
@@ -272,6 +272,8 @@ GpuMaterial make_gpu_material(const Material& m) {
     g.layer_attenuation = glm::vec4(m.attenuation_color, 0.0f);
     g.layer_iridescence = glm::vec4(m.iridescence_factor, m.iridescence_ior,
                                     m.iridescence_thickness_min, m.iridescence_thickness_max);
+    g.layer_anisotropy = glm::vec4(m.anisotropy_strength, std::cos(m.anisotropy_rotation),
+                                   std::sin(m.anisotropy_rotation), 0.0f);
     return g;
 }
 
@@ -413,7 +415,7 @@ void GpuScene::upload(const Scene& scene, Scene* release) {
               &m.specular_color_texture, &m.clearcoat_texture, &m.clearcoat_roughness_texture,
               &m.clearcoat_normal_texture, &m.sheen_color_texture, &m.sheen_roughness_texture,
               &m.transmission_texture, &m.thickness_texture, &m.iridescence_texture,
-              &m.iridescence_thickness_texture})
+              &m.iridescence_thickness_texture, &m.anisotropy_texture})
             if (ts->texture >= int(textures_.size())) ts->texture = -1;
         const GpuMaterial g = make_gpu_material(m);
         materials_.push_back(g);

@@ -45,15 +45,18 @@ struct GpuMaterial {
     glm::vec4 layer_transmission;
     glm::vec4 layer_attenuation;
     // x thickness map (the transmission map is has3.w), y iridescence map, z iridescence
-    // thickness map.
+    // thickness map, w anisotropy map.
     glm::ivec4 has4;
     glm::vec4 uv_sets4;
-    // The transmission, thickness, iridescence and iridescence thickness maps, as uv_xform.
-    glm::vec4 layer_uv_xform2[8];
+    // The transmission, thickness, iridescence, iridescence thickness and anisotropy maps, as
+    // uv_xform.
+    glm::vec4 layer_uv_xform2[10];
     // KHR_materials_iridescence: x factor, y film ior, z thickness minimum, w maximum (nm).
     glm::vec4 layer_iridescence;
+    // KHR_materials_anisotropy: x strength, y cos and z sin of the rotation, w -.
+    glm::vec4 layer_anisotropy;
 };
-static_assert(sizeof(GpuMaterial) == 58 * 16, "GpuMaterial must match std140 FacetMaterial");
+static_assert(sizeof(GpuMaterial) == 61 * 16, "GpuMaterial must match std140 FacetMaterial");
 
 // Binding point of the FacetMaterial uniform block (bind_material() binds one material's range).
 inline constexpr GLuint kMaterialUboBinding = 1;
@@ -115,9 +118,10 @@ enum MaterialTextureUnit : GLuint {
     kFirstFreeUnit = 8, // passes bind their own inputs from here
     // The layered extensions' maps (after the IBL units 16-19), bound only for materials with any:
     // specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen colour,
-    // sheen roughness, transmission, thickness, iridescence, iridescence thickness (20-30).
+    // sheen roughness, transmission, thickness, iridescence, iridescence thickness, anisotropy
+    // (20-31).
     kFirstLayerUnit = 20,
-    kLayerUnitCount = 11,
+    kLayerUnitCount = 12,
 };
 
 class GpuScene {

@@ -41,7 +41,7 @@ struct ExtensionRule {
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
 // KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
 // (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat,
-// _sheen, _transmission, _volume and _iridescence (gltf_json.cpp reads them, import_assimp.cpp binds their
+// _sheen, _transmission, _volume, _iridescence and _anisotropy (gltf_json.cpp reads them, import_assimp.cpp binds their
 // textures from the JSON) and KHR_lights_punctual (every kind: core/scene/gltf_lights.h).
 // Assimp 5.2.5 decodes the others listed here into aiMaterial keys that Facet's glTF material path
 // does not read.
@@ -80,7 +80,9 @@ const std::map<std::string, ExtensionRule>& extension_rules() {
         {"KHR_materials_iridescence",
          {Support::Supported, "iridescence factor, film ior and thickness range (factors and "
                               "textures): the thin-film Fresnel of the specular lobes"}},
-        {"KHR_materials_anisotropy", {Support::Ignored, "rendered isotropic"}},
+        {"KHR_materials_anisotropy",
+         {Support::Supported, "anisotropy strength, rotation and texture: anisotropic GGX for "
+                              "punctual lights, the bent normal for the environment"}},
         {"KHR_materials_dispersion", {Support::Ignored, "rendered without dispersion"}},
         {"KHR_materials_variants",
          {Support::Supported,

@@ -41,7 +41,8 @@ enum class MapSlot {
     Transmission,
     Thickness,
     Iridescence,
-    IridescenceThickness
+    IridescenceThickness,
+    Anisotropy
 };
 // "albedo" (also basecolor, base_color, diffuse), "normal", "metallic", "roughness",
 // "ao" (also occlusion), "emissive", "metallic_roughness" (glTF packed: G rough, B metal).

@@ -125,6 +125,7 @@ TextureSlot Material::*slot_member(MapSlot slot) {
         return &Material::thickness_texture;
     case MapSlot::Iridescence: return &Material::iridescence_texture;
     case MapSlot::IridescenceThickness: return &Material::iridescence_thickness_texture;
+    case MapSlot::Anisotropy: return &Material::anisotropy_texture;
     }
     return &Material::base_color;
 }
@@ -436,7 +437,7 @@ int json_image_source(Context& cx, int image) {
     return cx.textures.add_encoded(key, std::vector<std::uint8_t>(p, p + im.length));
 }
 
-// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume and _iridescence:
+// KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume, _iridescence, _anisotropy:
 // factors and textures
 // from the JSON (Assimp 5.2.5 reads only part of them, and files no texture transform or sampler
 // with them).
@@ -459,6 +460,8 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
         m.iridescence_ior = gi.iridescence_ior;
         m.iridescence_thickness_min = gi.iridescence_thickness_min;
         m.iridescence_thickness_max = gi.iridescence_thickness_max;
+        m.anisotropy_strength = gi.anisotropy_strength;
+        m.anisotropy_rotation = gi.anisotropy_rotation;
     }
     auto slot = [&](const GltfTextureRef& ref, MapSlot s) {
         if (!ref.present || ref.image < 0) return;
@@ -479,6 +482,7 @@ void layered_material(Context& cx, int index, const GltfMaterialInfo& gi, int js
     slot(gi.thickness_texture, MapSlot::Thickness);
     slot(gi.iridescence_texture, MapSlot::Iridescence);
     slot(gi.iridescence_thickness_texture, MapSlot::IridescenceThickness);
+    slot(gi.anisotropy_texture, MapSlot::Anisotropy);
 }
 
 // A scene material built from the JSON alone, for a glTF material only a variant names.

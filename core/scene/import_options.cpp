@@ -52,6 +52,7 @@ const char* map_slot_name(MapSlot slot) {
         return "thickness";
     case MapSlot::Iridescence: return "iridescence";
     case MapSlot::IridescenceThickness: return "iridescence_thickness";
+    case MapSlot::Anisotropy: return "anisotropy";
     }
     return "?";
 }

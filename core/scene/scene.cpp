@@ -88,6 +88,10 @@ bool Material::uses_iridescence() const {
     return shading == ShadingModel::MetallicRoughness && iridescence_factor > 0.0f;
 }
 
+bool Material::uses_anisotropy() const {
+    return shading == ShadingModel::MetallicRoughness && anisotropy_strength > 0.0f;
+}
+
 bool Material::uses_transmission() const {
     return shading == ShadingModel::MetallicRoughness &&
            (transmission_factor > 0.0f || transmission_texture.valid());

@@ -183,12 +183,19 @@ struct Material {
     float iridescence_thickness_max = 400.0f;
     TextureSlot iridescence_texture;            // linear, R
     TextureSlot iridescence_thickness_texture;  // linear, G
+    // KHR_materials_anisotropy: the specular lobe's roughness stretched along a direction of the
+    // tangent plane (the tangent turned by anisotropy_rotation radians, counter-clockwise towards
+    // the bitangent, then by the texture's rg) by anisotropy_strength × texture B (0 = isotropic).
+    float anisotropy_strength = 0.0f;
+    float anisotropy_rotation = 0.0f;
+    TextureSlot anisotropy_texture;  // linear: rg direction (in [-1, 1] as 2x - 1), b strength
 
     // Whether the lobes differ from plain metallic-roughness (so the draw needs their variant).
     bool uses_specular_ext() const;
     bool uses_clearcoat() const;
     bool uses_sheen() const;
     bool uses_iridescence() const;
+    bool uses_anisotropy() const;
     // Whether the draw refracts the opaque scene (transmission factor or map; the panel's edits
     // of a material with the extension keep it in the transmissive set).
     bool uses_transmission() const;

@@ -80,6 +80,32 @@ vec3 brdf_iridescent_metal(vec3 metal, vec3 specular) {
 }
 #endif
 
+#ifdef FACET_ANISOTROPY
+// KHR_materials_anisotropy, set per fragment by common/anisotropy.glsl: the strength and the
+// world-space frame of the stretch (T along the direction, B = N × T, both ⊥ the shaded normal).
+float brdf_anisotropy = 0.0;
+vec3 brdf_anisotropy_T = vec3(1.0, 0.0, 0.0);
+vec3 brdf_anisotropy_B = vec3(0.0, 1.0, 0.0);
+
+// D × V of anisotropic GGX (Burley 2012; Heitz 2014's height-correlated Smith), with the
+// extension's roughnesses: α_t = mix(α, 1, strength²) along T, α_b = α across, as the Khronos
+// renderer's BRDF_specularGGXAnisotropy. strength 0 gives the isotropic D × V.
+float brdf_spec_anisotropic(float alpha, vec3 N, vec3 V, vec3 L, vec3 H, float NdotL, float NdotV, float NdotH) {
+    vec3 T = brdf_anisotropy_T, B = brdf_anisotropy_B;
+    float at = mix(alpha, 1.0, brdf_anisotropy * brdf_anisotropy);
+    float ab = alpha;
+    float a2 = at * ab;
+    vec3 f = vec3(ab * dot(T, H), at * dot(B, H), a2 * NdotH);
+    float w2 = a2 / max(dot(f, f), 1e-30);
+    float D = a2 * w2 * w2 / BRDF_PI;
+    float ggxv = NdotL * length(vec3(at * dot(T, V), ab * dot(B, V), NdotV));
+    float ggxl = NdotV * length(vec3(at * dot(T, L), ab * dot(B, L), NdotL));
+    float ggx = ggxv + ggxl;
+    float Vis = ggx > 0.0 ? 0.5 / ggx : 0.0;
+    return D * Vis;
+}
+#endif
+
 float brdf_alpha(float roughness) {
     float r = clamp(roughness, BRDF_MIN_ROUGHNESS, 1.0);
     return r * r;
@@ -105,6 +131,9 @@ vec3 brdf_eval_cos(BrdfInput m, vec3 N, vec3 V, vec3 L) {
     float alpha = brdf_alpha(m.roughness);
     float metallic = clamp(m.metallic, 0.0, 1.0);
     float spec = brdf_D_GGX(NdotH, alpha) * brdf_V_SmithGGXCorrelated(NdotL, NdotV, alpha);
+#ifdef FACET_ANISOTROPY
+    spec = brdf_spec_anisotropic(alpha, N, V, L, H, NdotL, NdotV, NdotH);
+#endif
 
     vec3 F_dielectric = brdf_specular_weight * brdf_F_Schlick(brdf_f0_dielectric, VdotH);
     vec3 F_metal = brdf_F_Schlick(m.base_color, VdotH);

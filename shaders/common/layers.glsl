@@ -5,6 +5,7 @@
 //   FACET_SHEEN         KHR_materials_sheen (common/sheen.glsl)
 //   FACET_TRANSMISSION  KHR_materials_transmission + _volume (common/transmission.glsl)
 //   FACET_IRIDESCENCE   KHR_materials_iridescence (common/iridescence.glsl)
+//   FACET_ANISOTROPY    KHR_materials_anisotropy (common/anisotropy.glsl; brdf.glsl's GGX)
 // Without any of them SHADE_LIGHT / SHADE_IBL are the plain BRDF and split-sum calls, so a scene
 // without layered materials compiles the program it always did.
 //
@@ -17,7 +18,7 @@
 #define FACET_LAYERS_GLSL
 
 #if defined(FACET_SPECULAR_EXT) || defined(FACET_CLEARCOAT) || defined(FACET_SHEEN) || defined(FACET_TRANSMISSION) || \
-    defined(FACET_IRIDESCENCE)
+    defined(FACET_IRIDESCENCE) || defined(FACET_ANISOTROPY)
 #define FACET_LAYERS
 
 layout(binding = 20) uniform sampler2D u_layer_specular_map;        // A: specular strength
@@ -31,10 +32,11 @@ layout(binding = 27) uniform sampler2D u_layer_transmission_map;    // R
 layout(binding = 28) uniform sampler2D u_layer_thickness_map;       // G
 layout(binding = 29) uniform sampler2D u_layer_iridescence_map;     // R
 layout(binding = 30) uniform sampler2D u_layer_iridescence_thickness_map;  // G
+layout(binding = 31) uniform sampler2D u_layer_anisotropy_map;      // rg direction, b strength
 
 // uv of layer slot s (0 specular, 1 specular colour, 2 clearcoat, 3 clearcoat roughness,
 // 4 clearcoat normal, 5 sheen colour, 6 sheen roughness, 7 transmission, 8 thickness,
-// 9 iridescence, 10 iridescence thickness).
+// 9 iridescence, 10 iridescence thickness, 11 anisotropy).
 vec2 layer_uv(int s, vec2 uv0, vec2 uv1) {
     float set = s < 4 ? u_material.uv_sets2[s] : s < 8 ? u_material.uv_sets3[s - 4] : u_material.uv_sets4[s - 8];
     vec3 uv = vec3(set > 0.5 ? uv1 : uv0, 1.0);
@@ -178,6 +180,9 @@ Layers layers_evaluate(Surface s, vec2 uv0, vec2 uv1, vec3 world_normal, vec4 wo
 #endif
 #ifdef FACET_IRIDESCENCE
 #include "common/iridescence.glsl"
+#endif
+#ifdef FACET_ANISOTROPY
+#include "common/anisotropy.glsl"
 #endif
 
 // The fragment's layers (forward.frag sets them once, before the lights).

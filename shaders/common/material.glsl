@@ -81,11 +81,13 @@ layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
     // (0 = infinite), w -; rgb attenuation colour.
     vec4 layer_transmission;
     vec4 layer_attenuation;
-    ivec4 has4;              // x thickness, y iridescence, z iridescence thickness
+    ivec4 has4;              // x thickness, y iridescence, z iridescence thickness, w anisotropy
     vec4 uv_sets4;           // order as has4
-    vec4 layer_uv_xform2[8]; // layer slots 7 (transmission), 8 (thickness), 9, 10 (iridescence)
+    vec4 layer_uv_xform2[10]; // layer slots 7 (transmission), 8 (thickness), 9, 10 (iridescence), 11 (anisotropy)
     // KHR_materials_iridescence: x factor, y film ior, z thickness minimum, w maximum (nm).
     vec4 layer_iridescence;
+    // KHR_materials_anisotropy: x strength, y cos and z sin of the rotation, w -.
+    vec4 layer_anisotropy;
 } u_material;
 
 layout(binding = FACET_UNIT_BASE_COLOR) uniform sampler2D u_base_color_map;

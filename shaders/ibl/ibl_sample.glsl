@@ -72,12 +72,31 @@ struct IblTerms {
     float metallic;
 };
 
+#ifdef FACET_ANISOTROPY
+// KHR_materials_anisotropy's environment: the split sum looked up along the reflection of a normal
+// bent towards the one ⊥ the direction T that faces V (the Khronos renderer's
+// getIBLRadianceAnisotropy, after Revie 2011), the more so the stronger and the smoother.
+vec3 ibl_anisotropic_normal(vec3 N, vec3 V, float roughness) {
+    vec3 T = brdf_anisotropy_T;
+    vec3 at = cross(T, V);
+    vec3 an = cross(at, T);
+    float bend = 1.0 - brdf_anisotropy * (1.0 - roughness);
+    float bend4 = bend * bend * bend * bend;
+    vec3 bent = mix(an, N, bend4);
+    float l = length(bent);
+    return l > 1e-6 ? bent / l : N;
+}
+#endif
+
 IblTerms ibl_terms(BrdfInput m, vec3 N, vec3 V, float ao) {
     float ndotv = clamp(abs(dot(N, V)), BRDF_MIN_NDOTV, 1.0);
     float roughness = clamp(m.roughness, 0.0, 1.0);
     IblTerms t;
     t.metallic = clamp(m.metallic, 0.0, 1.0);
     vec3 R = reflect(-V, N);
+#ifdef FACET_ANISOTROPY
+    R = reflect(-V, ibl_anisotropic_normal(N, V, roughness));
+#endif
     t.irradiance = textureLod(u_ibl_irradiance, ibl_rotate(N), 0.0).rgb;
     vec3 prefiltered = ibl_prefiltered(ibl_rotate(R), roughness);
     vec2 ab = ibl_brdf_lut(ndotv, roughness);

@@ -32,7 +32,7 @@ layout(binding = 7) uniform sampler2DArray u_visibility;
 #endif
 #ifdef FACET_AO
 // Screen-space ambient occlusion (SSAO → AOBlur), one texel per pixel of this target.
-layout(binding = 31) uniform sampler2D u_ao;  // after the layer maps (20-30), before the sheen table (32)
+layout(binding = 35) uniform sampler2D u_ao;  // after the layer maps (20-31) and the units 32-34
 #endif
 
 #ifdef USE_VISIBILITY
@@ -61,6 +61,9 @@ void main() {
 #endif
 #ifdef FACET_IRIDESCENCE
     iridescence_prepare(g_layers, m, s.normal, V);
+#endif
+#ifdef FACET_ANISOTROPY
+    anisotropy_prepare(s, v_uv0, v_uv1, v_tangent, gl_FrontFacing);
 #endif
 
 #ifdef FACET_AO
