@@ -1,5 +1,6 @@
 // The panel's material editor (under Model): the layered glTF extensions' factors of each material
-// (KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume, _iridescence), edited
+// (KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume, _iridescence,
+// _anisotropy), edited
 // in place. A
 // change re-uploads the material (Host::material_changed); PBRForward picks the draw's lobes from
 // the factors every frame, so raising a clearcoat from 0 switches that draw to the coated variant
@@ -28,6 +29,7 @@ void Panel::draw_materials() {
         if (m.uses_specular_ext()) title += " [specular]";
         if (m.uses_transmission()) title += " [transmission]";
         if (m.uses_iridescence()) title += " [iridescence]";
+        if (m.uses_anisotropy()) title += " [anisotropy]";
         if (ImGui::TreeNode("##material", "%s", title.c_str())) {
             bool changed = false;
             // The extensions' ranges (core/scene/gltf_json.cpp refuses values outside them).
@@ -75,6 +77,10 @@ void Panel::draw_materials() {
                                           0.0f, 1200.0f, "%.0f nm");
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("the film's thickness without a thickness texture");
+            changed |= ImGui::SliderFloat("anisotropy", &m.anisotropy_strength, 0.0f, 1.0f);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("KHR_materials_anisotropy: the highlight's stretch (0 = isotropic)");
+            changed |= ImGui::SliderAngle("anisotropy rotation", &m.anisotropy_rotation, -180.0f, 180.0f);
             if (changed) host_.material_changed(int(i));
             ImGui::TreePop();
         }

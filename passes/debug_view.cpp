@@ -12,16 +12,17 @@ namespace {
 enum View {
     Albedo, Metallic, Roughness, Normal, Ao, Emissive, Depth, Wireframe, ShadowMap, ShadowMask,
     Lighting, Nonfinite, Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, Ior,
-    Transmission, Thickness, Iridescence, IridescenceThickness
+    Transmission, Thickness, Iridescence, IridescenceThickness, Anisotropy, AnisotropyDirection
 };
 const std::vector<std::string> kViewNames = {"albedo", "metallic", "roughness", "normal", "ao", "emissive",
                                              "depth", "wireframe", "shadow_map", "shadow_mask", "lighting",
                                              "nonfinite", "clearcoat", "clearcoat_roughness", "sheen_color",
                                              "sheen_roughness", "specular", "ior", "transmission",
-                                             "thickness", "iridescence", "iridescence_thickness"};
+                                             "thickness", "iridescence", "iridescence_thickness",
+                                             "anisotropy", "anisotropy_direction"};
 
 // The layered materials' views (KHR_materials_clearcoat, _sheen, _specular, _ior, _transmission,
-// _volume, _iridescence) sample the
+// _volume, _iridescence, _anisotropy) sample the
 // layer maps: a program of their own, so the other views run the program they always did.
 gl::ProgramDesc scene_program(bool layers = false) {
     gl::ProgramDesc d{layers ? "DebugView/scene layers" : "DebugView/scene",
@@ -29,7 +30,7 @@ gl::ProgramDesc scene_program(bool layers = false) {
                       {}};
     if (layers)
         d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN", "FACET_TRANSMISSION",
-                     "FACET_IRIDESCENCE"};
+                     "FACET_IRIDESCENCE", "FACET_ANISOTROPY"};
     return d;
 }
 gl::ProgramDesc fullscreen_program() {
@@ -225,7 +226,8 @@ graph::PassType declare_DebugView() {
                                   "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2), "
                                   "transmission, thickness (t / (t + 1): thin-walled black), iridescence "
                                   "(the film's weight), iridescence_thickness (nm / 1200, as the "
-                                  "Khronos renderer shows it)"));
+                                  "Khronos renderer shows it), anisotropy (strength, grey), "
+                                  "anisotropy_direction (the world direction of the stretch, x 0.5 + 0.5)"));
     t.params.push_back(param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
     t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0, "1 replaces the image; less blends the view over it"));
     t.params.push_back(param_color("clear_color", glm::vec3(0.0f), "background of the replaced image (display values)"));

@@ -30,7 +30,7 @@ FACET_EXTENSIONS = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "K
                     "KHR_materials_variants", "KHR_materials_unlit", "KHR_materials_pbrSpecularGlossiness",
                     "KHR_mesh_quantization", "KHR_materials_ior", "KHR_materials_specular",
                     "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_transmission",
-                    "KHR_materials_volume", "KHR_materials_iridescence"}
+                    "KHR_materials_volume", "KHR_materials_iridescence", "KHR_materials_anisotropy"}
 CLEAR_LINEAR = 0.2  # background, linear; both write it x^(1/2.2)-encoded: 123
 CLEAR_8BIT = round(255 * CLEAR_LINEAR ** (1 / 2.2))
 # The Khronos renderer clears its transmission framebuffer (linear HDR, what transmissive

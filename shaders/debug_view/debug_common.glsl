@@ -25,5 +25,7 @@ const int DEBUG_TRANSMISSION = 18;         // transmission factor × texture, gr
 const int DEBUG_THICKNESS = 19;            // t / (t + 1) as grey, t = thickness × texture: thin-walled → black
 const int DEBUG_IRIDESCENCE = 20;          // iridescence factor × texture, grey (0 where the film has no thickness)
 const int DEBUG_IRIDESCENCE_THICKNESS = 21;  // film thickness / 1200 nm, grey
+const int DEBUG_ANISOTROPY = 22;           // anisotropy strength × texture b, grey
+const int DEBUG_ANISOTROPY_DIRECTION = 23; // the stretch's world direction × 0.5 + 0.5
 
 #endif

@@ -72,6 +72,12 @@ void main() {
         else if (u_view == DEBUG_THICKNESS) c = vec3(ly.thickness / (ly.thickness + 1.0));
         else if (u_view == DEBUG_IRIDESCENCE) c = vec3(ly.iridescence);
         else if (u_view == DEBUG_IRIDESCENCE_THICKNESS) c = vec3(clamp(ly.iridescence_thickness / 1200.0, 0.0, 1.0));
+#ifdef FACET_ANISOTROPY
+        else if (u_view == DEBUG_ANISOTROPY || u_view == DEBUG_ANISOTROPY_DIRECTION) {
+            anisotropy_prepare(s, v_uv0, v_uv1, v_tangent, gl_FrontFacing);
+            c = u_view == DEBUG_ANISOTROPY ? vec3(brdf_anisotropy) : brdf_anisotropy_T * 0.5 + 0.5;
+        }
+#endif
     }
 #endif
     o_color = vec4(c, u_opacity);
