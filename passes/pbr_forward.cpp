@@ -363,6 +363,14 @@ std::vector<gl::ProgramDesc> programs_PBRForward() {
                 v.*lobe = true;
                 all.push_back(forward_program_desc(v));
             }
+    // Anisotropy over transmission (its reflection lobe is stretched too).
+    for (bool ibl : {false, true}) {
+        ForwardVariant v;
+        v.ibl = ibl;
+        v.map_lights = v.cube_lights = v.plain_lights = true;
+        v.transmission = v.anisotropy = true;
+        all.push_back(forward_program_desc(v));
+    }
     return all;
 }
 

@@ -92,6 +92,11 @@ vec3 transmission_eval_cos(BrdfInput m, vec3 N, vec3 V, vec3 L, float t, float i
     float alpha = brdf_alpha(m.roughness);
     float metallic = clamp(m.metallic, 0.0, 1.0);
     float spec = NdotL > 0.0 ? brdf_D_GGX(NdotH, alpha) * brdf_V_SmithGGXCorrelated(NdotL, NdotV, alpha) : 0.0;
+#ifdef FACET_ANISOTROPY
+    // The reflection lobe stretched as brdf_eval_cos's (the transmitted lobe stays isotropic, as
+    // in the Khronos renderer).
+    if (NdotL > 0.0) spec = brdf_spec_anisotropic(alpha, N, V, L, H, NdotL, NdotV, NdotH);
+#endif
     vec3 F_dielectric = brdf_specular_weight * brdf_F_Schlick(brdf_f0_dielectric, VdotH);
     vec3 F_metal = brdf_F_Schlick(m.base_color, VdotH);
 
