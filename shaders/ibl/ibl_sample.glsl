@@ -74,12 +74,14 @@ struct IblTerms {
 
 #ifdef FACET_ANISOTROPY
 // KHR_materials_anisotropy's environment: the split sum looked up along the reflection of a normal
-// bent towards the one ⊥ the direction T that faces V (the Khronos renderer's
-// getIBLRadianceAnisotropy, after Revie 2011), the more so the stronger and the smoother.
+// bent, the more so the stronger and the smoother, towards the one that faces V in the plane ⊥ B
+// (the bitangent of the stretch: the Khronos renderer passes anisotropicB to
+// getIBLRadianceAnisotropy, as Filament and three.js do; with T the reflection smears across the
+// direction, AnisotropyRotationTest's IBL row 20.7 dB).
 vec3 ibl_anisotropic_normal(vec3 N, vec3 V, float roughness) {
-    vec3 T = brdf_anisotropy_T;
-    vec3 at = cross(T, V);
-    vec3 an = cross(at, T);
+    vec3 B = brdf_anisotropy_B;
+    vec3 at = cross(B, V);
+    vec3 an = cross(at, B);
     float bend = 1.0 - brdf_anisotropy * (1.0 - roughness);
     float bend4 = bend * bend * bend * bend;
     vec3 bent = mix(an, N, bend4);
