@@ -1,11 +1,9 @@
 // The panel's material editor (under Model): the layered glTF extensions' factors of each material
 // (KHR_materials_ior, _specular, _clearcoat, _sheen, _transmission, _volume, _iridescence,
-// _anisotropy), edited
-// in place. A
-// change re-uploads the material (Host::material_changed); PBRForward picks the draw's lobes from
-// the factors every frame, so raising a clearcoat from 0 switches that draw to the coated variant
-// (and the first transmission or sheen raised from 0 recompiles: the opaque scene-colour passes,
-// or SheenPrefilter, join).
+// _anisotropy), edited in place. A change re-uploads the material (Host::material_changed);
+// PBRForward picks the draw's lobes from the factors every frame, so raising a clearcoat from 0
+// switches that draw to the coated variant (and the first transmission or sheen raised from 0
+// recompiles: the opaque scene-colour passes, or SheenPrefilter, join).
 #include <cmath>
 #include <limits>
 #include <string>
@@ -79,8 +77,10 @@ void Panel::draw_materials() {
                 ImGui::SetTooltip("the film's thickness without a thickness texture");
             changed |= ImGui::SliderFloat("anisotropy", &m.anisotropy_strength, 0.0f, 1.0f);
             if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("KHR_materials_anisotropy: the highlight's stretch (0 = isotropic)");
-            changed |= ImGui::SliderAngle("anisotropy rotation", &m.anisotropy_rotation, -180.0f, 180.0f);
+                ImGui::SetTooltip(
+                    "KHR_materials_anisotropy: the highlight's stretch (0 = isotropic)");
+            changed |=
+                ImGui::SliderAngle("anisotropy rotation", &m.anisotropy_rotation, -180.0f, 180.0f);
             if (changed) host_.material_changed(int(i));
             ImGui::TreePop();
         }

@@ -1,8 +1,9 @@
 #pragma once
 // PBRForward's per-draw choice of the layered glTF lobes (KHR_materials_ior / _specular,
-// _clearcoat, _sheen, _transmission, _iridescence, _anisotropy: passes/forward_variant.h). A frame whose materials use none of them draws
-// everything with the frame's program, exactly as before; a draw whose material uses some takes
-// the variant with those lobes, built once (ProgramCache) and set up once per frame.
+// _clearcoat, _sheen, _transmission, _iridescence, _anisotropy: passes/forward_variant.h). A frame
+// whose materials use none of them draws everything with the frame's program, exactly as before; a
+// draw whose material uses some takes the variant with those lobes, built once (ProgramCache) and
+// set up once per frame.
 #include <cstdint>
 #include <vector>
 

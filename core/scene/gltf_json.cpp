@@ -321,8 +321,7 @@ void read_layered_extensions(const Reader& r, const json& ext, std::size_t index
     if (const json* o = object("KHR_materials_anisotropy")) {
         const std::string w = base + "KHR_materials_anisotropy";
         // The schema: strength in [0, 1]; the rotation is any angle (radians), but a number.
-        out.anisotropy_strength =
-            unit(*o, "KHR_materials_anisotropy", "anisotropyStrength", 0.0f);
+        out.anisotropy_strength = unit(*o, "KHR_materials_anisotropy", "anisotropyStrength", 0.0f);
         out.anisotropy_rotation = float(r.number(*o, "anisotropyRotation", 0.0, w));
         if (!std::isfinite(out.anisotropy_rotation))
             r.fail(log::format("{}/anisotropyRotation: must be a finite angle in radians", w));

@@ -41,10 +41,10 @@ struct ExtensionRule {
 // Checked against the code: gltf_json.cpp reads KHR_texture_transform (every slot),
 // KHR_materials_emissive_strength, KHR_materials_unlit, KHR_materials_pbrSpecularGlossiness
 // (import_assimp.cpp gltf_material binds its textures), KHR_materials_ior, _specular, _clearcoat,
-// _sheen, _transmission, _volume, _iridescence and _anisotropy (gltf_json.cpp reads them, import_assimp.cpp binds their
-// textures from the JSON) and KHR_lights_punctual (every kind: core/scene/gltf_lights.h).
-// Assimp 5.2.5 decodes the others listed here into aiMaterial keys that Facet's glTF material path
-// does not read.
+// _sheen, _transmission, _volume, _iridescence and _anisotropy (gltf_json.cpp reads them,
+// import_assimp.cpp binds their textures from the JSON) and KHR_lights_punctual (every kind:
+// core/scene/gltf_lights.h). Assimp 5.2.5 decodes the others listed here into aiMaterial keys that
+// Facet's glTF material path does not read.
 const std::map<std::string, ExtensionRule>& extension_rules() {
     static const std::map<std::string, ExtensionRule> rules = {
         {"KHR_texture_transform",

@@ -188,7 +188,7 @@ struct Material {
     // the bitangent, then by the texture's rg) by anisotropy_strength × texture B (0 = isotropic).
     float anisotropy_strength = 0.0f;
     float anisotropy_rotation = 0.0f;
-    TextureSlot anisotropy_texture;  // linear: rg direction (in [-1, 1] as 2x - 1), b strength
+    TextureSlot anisotropy_texture; // linear: rg direction (in [-1, 1] as 2x - 1), b strength
 
     // Whether the lobes differ from plain metallic-roughness (so the draw needs their variant).
     bool uses_specular_ext() const;

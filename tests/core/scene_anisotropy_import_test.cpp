@@ -22,7 +22,9 @@ TEST_CASE("anisotropy: strength, rotation and texture import; defaults") {
         {{"name", "brushed"},
          {"extensions",
           {{"KHR_materials_anisotropy",
-            {{"anisotropyStrength", 0.6}, {"anisotropyRotation", 1.25}, {"anisotropyTexture", moved}}}}}},
+            {{"anisotropyStrength", 0.6},
+             {"anisotropyRotation", 1.25},
+             {"anisotropyTexture", moved}}}}}},
         {{"name", "empty"}, {"extensions", {{"KHR_materials_anisotropy", json::object()}}}}};
     test::GltfWriter w = test::one_triangle_per_material(materials);
     w.doc["extensionsUsed"] = {"KHR_materials_anisotropy", "KHR_texture_transform"};
@@ -61,7 +63,8 @@ TEST_CASE("anisotropy: strength, rotation and texture import; defaults") {
             CHECK(f.support == Support::Supported);
         }
     CHECK(found);
-    for (const auto& warning : s.warnings) CHECK(warning.find("anisotropy") == std::string::npos);
+    for (const auto& warning : s.warnings)
+        CHECK(warning.find("anisotropy") == std::string::npos);
 }
 
 TEST_CASE("anisotropy: values outside the schema exit with file and JSON pointer") {

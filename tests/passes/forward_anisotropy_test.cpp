@@ -34,7 +34,8 @@ struct Shot {
 };
 
 // The unit sphere seen from +z at distance 4; `chain` null: no IBL (constant ambient).
-Shot render(const test::IblChain* chain, const Material& mat, const std::vector<DirectionalLight>& lights) {
+Shot render(const test::IblChain* chain, const Material& mat,
+            const std::vector<DirectionalLight>& lights) {
     const Camera cam = test::look_camera({0, 0, 4}, {0, 0, 0}, 1.0f, 10.0f, 40.0f);
     const graph::Extent size{kSize, kSize};
     Scene scene;
@@ -48,7 +49,8 @@ Shot render(const test::IblChain* chain, const Material& mat, const std::vector<
         forward.input("prefiltered", chain->prefiltered_view);
         forward.input("brdf_lut", chain->lut_view);
     }
-    const auto& color = forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
+    const auto& color =
+        forward.output("color", {graph::Format::RGBA32F, size.width, size.height, 1, 1});
     forward.output("depth", {graph::Format::Depth32F, size.width, size.height, 1, 1});
     forward.run(frame->frame);
     const std::vector<float> px = test::read_rgba(color);
@@ -69,7 +71,8 @@ struct Extent {
 };
 Extent highlight(const Shot& im) {
     Extent e;
-    for (const glm::vec3& c : im.rgb) e.peak = std::max(e.peak, c.g);
+    for (const glm::vec3& c : im.rgb)
+        e.peak = std::max(e.peak, c.g);
     int x0 = kSize, x1 = -1, y0 = kSize, y1 = -1;
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x)
@@ -123,9 +126,10 @@ TEST_CASE("Anisotropy: a strong anisotropy stretches the highlight along its dir
     const Extent iso = highlight(render(nullptr, brushed(0.0f, 0.0f, 0.3f), kHeadOn));
     const Extent along = highlight(render(nullptr, brushed(0.8f, 0.0f, 0.3f), kHeadOn));
     const Extent turned = highlight(render(nullptr, brushed(0.8f, 1.5707963f, 0.3f), kHeadOn));
-    std::printf("anisotropy highlight extent (px, x by y): isotropic %d x %d, strength 0.8 %d x %d, "
-                "rotated 90 deg %d x %d\n",
-                iso.x, iso.y, along.x, along.y, turned.x, turned.y);
+    std::printf(
+        "anisotropy highlight extent (px, x by y): isotropic %d x %d, strength 0.8 %d x %d, "
+        "rotated 90 deg %d x %d\n",
+        iso.x, iso.y, along.x, along.y, turned.x, turned.y);
     // Isotropic: round (within a pixel).
     CHECK(std::abs(iso.x - iso.y) <= 1);
     // Along the tangent (screen x at the centre): at least twice as long as across, and longer
@@ -154,8 +158,10 @@ TEST_CASE("Anisotropy: a white metal under a uniform sky stays within 1 + 2 % of
             const Shot im = render(&chain, m, {});
             CHECK(im.finite);
             float top = 0.0f;
-            for (const glm::vec3& c : im.rgb) top = std::max({top, c.r, c.g, c.b});
-            std::printf("anisotropy furnace roughness %.1f strength %.1f: max %.4f of the sky\n", r, a, top / sky);
+            for (const glm::vec3& c : im.rgb)
+                top = std::max({top, c.r, c.g, c.b});
+            std::printf("anisotropy furnace roughness %.1f strength %.1f: max %.4f of the sky\n", r,
+                        a, top / sky);
             CHECK(top <= 1.02f * sky);
             CHECK(top >= 0.9f * sky);
         }
