@@ -31,7 +31,9 @@ enum View {
     Transmission,
     Thickness,
     Iridescence,
-    IridescenceThickness
+    IridescenceThickness,
+    Anisotropy,
+    AnisotropyDirection
 };
 const std::vector<std::string> kViewNames = {"albedo",       "metallic",
                                              "roughness",    "normal",
@@ -43,10 +45,11 @@ const std::vector<std::string> kViewNames = {"albedo",       "metallic",
                                              "sheen_color",  "sheen_roughness",
                                              "specular",     "ior",
                                              "transmission", "thickness",
-                                             "iridescence",  "iridescence_thickness"};
+                                             "iridescence",  "iridescence_thickness",
+                                             "anisotropy",   "anisotropy_direction"};
 
 // The layered materials' views (KHR_materials_clearcoat, _sheen, _specular, _ior, _transmission,
-// _volume, _iridescence) sample the
+// _volume, _iridescence, _anisotropy) sample the
 // layer maps: a program of their own, so the other views run the program they always did.
 gl::ProgramDesc scene_program(bool layers = false) {
     gl::ProgramDesc d{
@@ -54,8 +57,8 @@ gl::ProgramDesc scene_program(bool layers = false) {
         {{GL_VERTEX_SHADER, "common/scene.vert"}, {GL_FRAGMENT_SHADER, "debug_view/scene.frag"}},
         {}};
     if (layers)
-        d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN", "FACET_TRANSMISSION",
-                     "FACET_IRIDESCENCE"};
+        d.defines = {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT",   "FACET_SHEEN",
+                     "FACET_TRANSMISSION", "FACET_IRIDESCENCE", "FACET_ANISOTROPY"};
     return d;
 }
 gl::ProgramDesc fullscreen_program() {
@@ -264,7 +267,8 @@ graph::PassType declare_DebugView() {
                    "dielectric's F0 x specular weight as shaded, sRGB), ior ((ior - 1) / 2), "
                    "transmission, thickness (t / (t + 1): thin-walled black), iridescence "
                    "(the film's weight), iridescence_thickness (nm / 1200, as the "
-                   "Khronos renderer shows it)"));
+                   "Khronos renderer shows it), anisotropy (strength, grey), "
+                   "anisotropy_direction (the world direction of the stretch, x 0.5 + 0.5)"));
     t.params.push_back(
         param_int("light", 0, 0, 1023, "scene light for shadow_map and shadow_mask"));
     t.params.push_back(param_float("opacity", 1.0f, 0.0, 1.0,

@@ -73,6 +73,8 @@ const char* map_slot_name(MapSlot slot) {
         return "iridescence";
     case MapSlot::IridescenceThickness:
         return "iridescence_thickness";
+    case MapSlot::Anisotropy:
+        return "anisotropy";
     }
     return "?";
 }
