@@ -54,22 +54,6 @@ std::uint32_t le32(const std::uint8_t* p) {
     return v;
 }
 
-std::size_t component_bytes(std::int64_t type) {
-    switch (type) {
-    case 5120:
-    case 5121:
-        return 1;
-    case 5122:
-    case 5123:
-        return 2;
-    case 5125:
-    case 5126:
-        return 4;
-    default:
-        return 0;
-    }
-}
-
 int type_components(const std::string& type) {
     if (type == "SCALAR") return 1;
     if (type == "VEC2") return 2;
@@ -127,6 +111,22 @@ std::uint32_t read_index(const std::uint8_t* p, std::int64_t type) {
 }
 
 }  // namespace
+
+std::size_t gltf_component_bytes(std::int64_t type) {
+    switch (type) {
+    case 5120:
+    case 5121:
+        return 1;
+    case 5122:
+    case 5123:
+        return 2;
+    case 5125:
+    case 5126:
+        return 4;
+    default:
+        return 0;
+    }
+}
 
 std::int64_t json_int_or(const nlohmann::json& obj, const char* key, std::int64_t def) {
     auto it = obj.find(key);
@@ -271,7 +271,7 @@ FloatAccessor GltfAccessors::floats(std::int64_t index, const char* expect_type,
         fail(ap + "/type",
              log::format("{} needs a {} accessor, this one is '{}'", use, expect_type, type));
     const std::int64_t ctype = json_int_or(a, "componentType", 0);
-    const std::size_t csize = component_bytes(ctype);
+    const std::size_t csize = gltf_component_bytes(ctype);
     const int ncomp = type_components(type);
     if (!csize || !ncomp) fail(ap, "expected a valid componentType and type");
     const bool normalized =
@@ -334,7 +334,7 @@ FloatAccessor GltfAccessors::floats(std::int64_t index, const char* expect_type,
             std::size_t(std::max<std::int64_t>(0, json_int_or(*ind, "byteOffset", 0)));
         const std::size_t voff =
             std::size_t(std::max<std::int64_t>(0, json_int_or(*val, "byteOffset", 0)));
-        const std::size_t isize = component_bytes(itype);
+        const std::size_t isize = gltf_component_bytes(itype);
         if (ioff + isize * std::size_t(n) > ib.size)
             fail(spp + "/indices", "the indices lie outside their bufferView");
         if (voff + elem * std::size_t(n) > vb.size)

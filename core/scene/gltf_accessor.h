@@ -25,6 +25,8 @@ struct GltfBuffers {
     mutable std::map<std::int64_t, std::vector<std::uint8_t>> decoded_views;
 };
 
+// Bytes of one component of glTF componentType `type` (5120-5126), 0 for an unknown type.
+std::size_t gltf_component_bytes(std::int64_t type);
 // obj[key] as an integer, or `def` when it is absent or not an integer (validation reports that).
 std::int64_t json_int_or(const nlohmann::json& obj, const char* key, std::int64_t def);
 

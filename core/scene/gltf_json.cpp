@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/log.h"
+#include "core/scene/gltf_accessor.h"
 #include "core/scene/gltf_features.h"
 #include "core/scene/gltf_lights.h"
 #include "core/scene/gltf_variants.h"
@@ -117,21 +118,6 @@ std::size_t base64_decoded_size(std::string_view data, bool& ok) {
     return n * 3 / 4;
 }
 
-std::size_t component_size(std::int64_t type) {
-    switch (type) {
-    case 5120:
-    case 5121:
-        return 1;
-    case 5122:
-    case 5123:
-        return 2;
-    case 5125:
-    case 5126:
-        return 4;
-    default:
-        return 0;
-    }
-}
 std::size_t component_count(const std::string& type) {
     if (type == "SCALAR") return 1;
     if (type == "VEC2") return 2;
@@ -492,7 +478,7 @@ GltfInfo read_gltf_info(std::span<const std::uint8_t> bytes, bool is_glb,
         const json& a = r.object_at(accessors, i, "accessor");
         const std::string where = log::format("accessor {}", i);
         const auto ctype = r.index(a, "componentType", where);
-        const std::size_t csize = component_size(ctype);
+        const std::size_t csize = gltf_component_bytes(ctype);
         if (!csize) r.fail(log::format("{}: invalid componentType {}", where, ctype));
         auto t = a.find("type");
         if (t == a.end() || !t->is_string()) r.fail(where + ": no type");
