@@ -1,6 +1,7 @@
 #include "graph/pass_registry.h"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 namespace facet::graph {
@@ -27,6 +28,19 @@ const SlotDecl* PassType::find_slot(std::string_view slot_name) const {
         if (s.name == slot_name) return &s;
     return nullptr;
 }
+const SlotDecl& PassType::declared_slot(std::string_view slot_name, SlotDir dir,
+                                        std::string_view pass_name) const {
+    if (const SlotDecl* s = find_slot(slot_name, dir)) return *s;
+    std::string declared;
+    for (const auto& s : slots)
+        if (s.dir == dir) declared += (declared.empty() ? "" : ", ") + s.name;
+    const char* kind = dir == SlotDir::Input ? "input" : "output";
+    throw std::logic_error("pass '" + std::string(pass_name) + "' (" + name + ") asked for " +
+                           kind + " slot '" + std::string(slot_name) + "', which " + name +
+                           " does not declare (its " + kind +
+                           "s: " + (declared.empty() ? "none" : declared) + ")");
+}
+
 const ScratchDecl* PassType::find_scratch(std::string_view scratch_name) const {
     for (const auto& s : scratch)
         if (s.name == scratch_name) return &s;
@@ -39,8 +53,83 @@ const ParamDecl* PassType::find_param(std::string_view param_name) const {
     return nullptr;
 }
 
+namespace {
+
+// Names a pipeline file, --set and the panel spell: lower-case identifiers.
+bool identifier(std::string_view n) {
+    if (n.empty() || !(std::islower(static_cast<unsigned char>(n[0])) || n[0] == '_')) return false;
+    return std::all_of(n.begin(), n.end(), [](char c) {
+        return std::islower(static_cast<unsigned char>(c)) ||
+               std::isdigit(static_cast<unsigned char>(c)) || c == '_';
+    });
+}
+
+bool default_fits(const ParamDecl& p) {
+    const ParamValue& v = p.default_value;
+    auto in_range = [&](double x) { return (!p.min || x >= *p.min) && (!p.max || x <= *p.max); };
+    switch (p.type) {
+    case ParamType::Bool:
+        return std::holds_alternative<bool>(v);
+    case ParamType::Int:
+        return std::holds_alternative<int>(v) && in_range(std::get<int>(v));
+    case ParamType::Float:
+        return std::holds_alternative<float>(v) && in_range(std::get<float>(v));
+    case ParamType::Enum:
+        return std::holds_alternative<std::string>(v) && !p.choices.empty() &&
+               std::find(p.choices.begin(), p.choices.end(), std::get<std::string>(v)) !=
+                   p.choices.end();
+    case ParamType::String:
+        return std::holds_alternative<std::string>(v);
+    case ParamType::Vec3:
+    case ParamType::Color:
+        if (!std::holds_alternative<glm::vec3>(v)) return false;
+        {
+            const glm::vec3 c = std::get<glm::vec3>(v);
+            return in_range(c.x) && in_range(c.y) && in_range(c.z);
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+std::string declaration_problem(const PassType& t) {
+    auto bad = [&](const std::string& what) { return "pass type " + t.name + ": " + what; };
+    if (t.name.empty()) return "a pass type without a name";
+    std::vector<std::string> seen;  // slots of one direction, scratch and params share names
+    auto claim = [&](const std::string& kind, const std::string& n) -> std::string {
+        if (!identifier(n)) return bad(kind + " '" + n + "' is not a lower-case identifier");
+        if (std::find(seen.begin(), seen.end(), kind + ":" + n) != seen.end())
+            return bad(kind + " '" + n + "' declared twice");
+        seen.push_back(kind + ":" + n);
+        return "";
+    };
+    for (const auto& s : t.slots) {
+        std::string p = claim(s.dir == SlotDir::Input ? "input" : "output", s.name);
+        if (!p.empty()) return p;
+    }
+    for (const auto& s : t.scratch) {
+        if (std::string p = claim("scratch", s.name); !p.empty()) return p;
+        if (!s.relative_to.empty() && !t.find_slot(s.relative_to))
+            return bad("scratch '" + s.name + "' is sized relative to '" + s.relative_to +
+                       "', which is not a slot");
+        if (!s.unless_bound.empty() && !t.find_slot(s.unless_bound, SlotDir::Output))
+            return bad("scratch '" + s.name + "' names '" + s.unless_bound +
+                       "' as its output, which is not an output slot");
+    }
+    for (const auto& p : t.params) {
+        if (std::string q = claim("param", p.name); !q.empty()) return q;
+        if (!default_fits(p))
+            return bad("param '" + p.name + "' (" + std::string(param_type_name(p.type)) +
+                       "): default " + format_value(p.default_value) +
+                       " is outside its type, range or choices");
+    }
+    return "";
+}
+
 void PassRegistry::add(PassType type) {
     if (find(type.name)) throw std::logic_error("pass type registered twice: " + type.name);
+    if (std::string p = declaration_problem(type); !p.empty()) throw std::logic_error(p);
     types_.push_back(std::move(type));
 }
 const PassType* PassRegistry::find(std::string_view name) const {

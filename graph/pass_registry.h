@@ -109,11 +109,22 @@ struct PassType {
     const SlotDecl* find_slot(std::string_view slot_name) const;
     const ParamDecl* find_param(std::string_view param_name) const;
     const ScratchDecl* find_scratch(std::string_view scratch_name) const;
+    // What a pass's lookups go through (PassContext::input, output, …): the declaration of a
+    // slot, or std::logic_error naming the pass, the slot and the declared ones — a misspelt
+    // slot name is a bug in the pass, never a silent fallback.
+    const SlotDecl& declared_slot(std::string_view slot_name, SlotDir dir,
+                                  std::string_view pass_name) const;
 };
+
+// What is wrong with a declaration, "" when nothing: names that are not lower-case identifiers,
+// a slot (of one direction), scratch or param declared twice, a scratch sized relative to a slot
+// that does not exist, a param default of the wrong type or outside its range or choices.
+std::string declaration_problem(const PassType& type);
 
 class PassRegistry {
 public:
-    // Throws std::logic_error on a duplicate name (a programming error, not user input).
+    // Throws std::logic_error on a duplicate name or a declaration_problem() (a programming
+    // error, not user input): a pass's slot and param names are checked once, at registration.
     void add(PassType type);
     const PassType* find(std::string_view name) const;
     std::vector<std::string> names() const;  // sorted

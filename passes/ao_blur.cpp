@@ -30,7 +30,7 @@ public:
                            inv_proj[2][3], inv_proj[3][3]);
         glProgramUniform1i(prog, kLocRadius, p.get_int("radius"));
         glProgramUniform1f(prog, kLocSharpness, p.get_float("sharpness"));
-        draw_.draw({{ao->texture}, {depth->texture}});
+        draw_.draw({{"u_ao", ao->texture}, {"u_depth", depth->texture}});
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }

@@ -73,13 +73,13 @@ public:
                 const glm::vec2 t = texel_of(hdr->desc.width, hdr->desc.height);
                 glProgramUniform2f(dp, kLocTexel, t.x, t.y);
                 glProgramUniform1i(dp, kLocPrefilter, 1);
-                down_.draw({{hdr->texture, sampler_.id()}});
+                down_.draw({{"u_src", hdr->texture, sampler_.id()}});
             } else {
                 read_level(level - 1);
                 const glm::vec2 t = level_texel(level - 1);
                 glProgramUniform2f(dp, kLocTexel, t.x, t.y);
                 glProgramUniform1i(dp, kLocPrefilter, 0);
-                down_.draw({{tex, sampler_.id()}});
+                down_.draw({{"u_src", tex, sampler_.id()}});
             }
         }
         // 3. Each level's tent blur added onto the level above, smallest first.
@@ -90,7 +90,7 @@ public:
             read_level(level);
             const glm::vec2 t = level_texel(level);
             glProgramUniform2f(upg, kLocTexel, t.x, t.y);
-            up_.draw({{tex, sampler_.id()}}, FullscreenBlend::Add);
+            up_.draw({{"u_src", tex, sampler_.id()}}, FullscreenBlend::Add);
         }
         // 4. Composite into the output at full size.
         read_level(0);
@@ -105,7 +105,7 @@ public:
         glProgramUniform1f(cp, kLocCKnee, knee);
         glProgramUniform1f(cp, kLocIntensity, p.get_float("intensity"));
         glProgramUniform1f(cp, kLocInvLevels, 1.0f / float(levels));
-        composite_.draw({{hdr->texture}, {tex, sampler_.id()}});
+        composite_.draw({{"u_hdr", hdr->texture}, {"u_chain", tex, sampler_.id()}});
         glTextureParameteri(tex, GL_TEXTURE_BASE_LEVEL, 0);
         glTextureParameteri(tex, GL_TEXTURE_MAX_LEVEL, 1000);
     }

@@ -24,7 +24,7 @@ public:
         const graph::TextureView* src = ctx.input("src");
         if (!src || !ctx.output("dst")) return;
         glProgramUniform1i(draw_.id(), kLocFactor, ctx.params().get_int("factor"));
-        draw_.draw({{src->texture}});
+        draw_.draw({{"u_src", src->texture}});
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }

@@ -1,7 +1,7 @@
 #pragma once
-// The shared half of every fullscreen pass (FXAA, SSAO, AOBlur, PostGrade, Downsample, Bloom):
-// one program, an attribute-less VAO, and a draw that binds the pass's textures from the
-// executor's first input unit, draws the fullscreen triangle (common/fullscreen.vert) and
+// The shared half of every fullscreen pass (FXAA, SSAO, AOBlur, PostGrade, Downsample, Bloom,
+// TAA): one program, an attribute-less VAO, and a draw that binds the pass's textures to the
+// samplers its shaders name, draws the fullscreen triangle (common/fullscreen.vert) and
 // unbinds everything it bound. The pass keeps only its uniforms and its declarations.
 #include <filesystem>
 #include <initializer_list>
@@ -10,17 +10,21 @@
 #include <vector>
 
 #include "core/gl/objects.h"
+#include "core/gl/program_reflect.h"
 #include "core/gl/shader.h"
 #include "graph/pass.h"
 
 namespace facet::passes {
 
-// One texture a fullscreen draw reads: texture unit kFirstInputUnit + its index in the list.
-// sampler 0 reads the texture's own sampling state (texelFetch-only inputs need nothing else).
+// One texture a fullscreen draw reads, bound to the shaders' sampler uniform `name` (by name:
+// the draw sets that uniform to unit kFirstInputUnit + the input's index in the list, so the
+// shaders carry no binding numbers). sampler 0 reads the texture's own sampling state
+// (texelFetch-only inputs need nothing else).
 // How the draw writes: replace, or add to what the target holds (GL blending ONE, ONE).
 enum class FullscreenBlend { None, Add };
 
 struct FullscreenInput {
+    const char* name = "";  // the sampler uniform: "u_src"
     GLuint texture = 0;
     GLuint sampler = 0;
 };
@@ -36,13 +40,19 @@ public:
     const std::vector<std::filesystem::path>& watched() const { return watched_; }
 
     // The pass entry state (reset_gl_state), then bind → draw → unbind. Set the uniforms first
-    // (glProgramUniform*: they do not depend on the bound program).
+    // (glProgramUniform*: they do not depend on the bound program). Throws std::logic_error,
+    // before it binds anything, for an input the shaders have no active sampler of that name
+    // for, and for an active sampler no input names: both are bugs in the pass.
     void draw(std::initializer_list<FullscreenInput> inputs,
               FullscreenBlend blend = FullscreenBlend::None) const;
 
 private:
+    void reflect(const std::string& label);
+
     gl::Program program_;
     gl::VertexArray vao_;
+    std::string label_;
+    std::vector<gl::SamplerUniform> samplers_;  // the program's active samplers
     std::vector<std::filesystem::path> watched_;
 };
 

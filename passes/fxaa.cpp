@@ -38,7 +38,7 @@ public:
         glProgramUniform1f(prog, kLocThreshold, p.get_float("edge_threshold"));
         glProgramUniform1f(prog, kLocThresholdMin, p.get_float("edge_threshold_min"));
         glProgramUniform1f(prog, kLocSubpix, p.get_float("subpix"));
-        draw_.draw({{src->texture, sampler_.id()}});
+        draw_.draw({{"u_src", src->texture, sampler_.id()}});
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }

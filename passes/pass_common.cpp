@@ -1,5 +1,7 @@
 #include "passes/pass_common.h"
 
+#include "core/gl/pass_state.h"
+
 #include <algorithm>
 
 namespace facet::passes {
@@ -127,18 +129,7 @@ graph::SlotDecl sampled_input(std::string name, graph::SlotKind kind, graph::Sam
 }
 
 void reset_gl_state() {
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(0.0f, 0.0f);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    gl::restore_pass_state();
 }
 
 gl::VertexArray make_empty_vao(std::string_view label) {

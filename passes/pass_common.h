@@ -39,8 +39,8 @@ graph::SlotDecl depth_output(std::string name, graph::OutputInit init, std::stri
 graph::SlotDecl sampled_input(std::string name, graph::SlotKind kind, graph::SampleReq samples,
                               bool required, std::string fallback, std::string help);
 
-// The state every pass may assume on entry and restores on exit: depth test off, depth writes
-// on, no blending, no culling, filled polygons, no polygon offset, colour writes on.
+// The state every pass may assume on entry and restores on exit: the one contract of
+// core/gl/pass_state.h (gl::restore_pass_state), which the executor checks after each pass.
 void reset_gl_state();
 
 // The sample count of a texture view (1 for single-sample targets).

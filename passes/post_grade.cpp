@@ -109,7 +109,7 @@ public:
         glProgramUniform1f(prog, kVignetteSoftness, p.get_float("vignette_softness"));
         glProgramUniform1f(prog, kGrainAmount, p.get_float("grain"));
         glProgramUniform1ui(prog, kFrame, GLuint(ctx.frame().frame_index));
-        draw_.draw({{src->texture, sampler_.id()}});
+        draw_.draw({{"u_src", src->texture, sampler_.id()}});
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }

@@ -57,7 +57,7 @@ public:
         glProgramUniform1i(prog, kLocOrtho, ortho ? 1 : 0);
         glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2],
                            inv_proj[2][3], inv_proj[3][3]);
-        draw_.draw({{depth->texture, sampler_.id()}, {normal->texture}});
+        draw_.draw({{"u_depth", depth->texture, sampler_.id()}, {"u_normal", normal->texture}});
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return draw_.watched(); }

@@ -59,9 +59,9 @@ public:
         glProgramUniform1f(prog, kLocAlpha, mode == kModeInvalid ? 1.0f : alpha);
         glProgramUniform1i(prog, kLocClamp, p.get_bool("clamp") ? 1 : 0);
         glProgramUniform1i(prog, kLocMode, mode);
-        draw_.draw({{color->texture, nearest_.id()},
-                    {depth->texture, nearest_.id()},
-                    {history ? history->texture : 0, linear_.id()}});
+        draw_.draw({{"u_color", color->texture, nearest_.id()},
+                    {"u_depth", depth->texture, nearest_.id()},
+                    {"u_history", history ? history->texture : 0, linear_.id()}});
         prev_view_proj_ = view_proj;
         have_prev_ = true;
     }

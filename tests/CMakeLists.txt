@@ -20,8 +20,11 @@ function(facet_add_test_folder folder)
   add_executable(test_${folder} ${_srcs})
   facet_target_defaults(test_${folder})
   target_link_libraries(test_${folder} PRIVATE facet_test_support ${ARGN})
+  # FACET_CHECK_GL_STATE: the executor checks the pass state contract (core/gl/pass_state.h)
+  # after every pass, in the test binaries and the facet processes they start.
   doctest_discover_tests(test_${folder} TEST_PREFIX "${folder}/"
-                         PROPERTIES TIMEOUT 300 LABELS ${folder} SKIP_RETURN_CODE 77)
+                         PROPERTIES TIMEOUT 300 LABELS ${folder} SKIP_RETURN_CODE 77
+                                    ENVIRONMENT FACET_CHECK_GL_STATE=1)
 endfunction()
 
 facet_add_test_folder(graph facet_graph_compiler)

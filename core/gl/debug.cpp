@@ -93,28 +93,29 @@ bool debug_output_active() {
     return g_debug_active;
 }
 
+void report_error(std::string_view scope, std::string text) {
+    DebugMessage m;
+    m.type = GL_DEBUG_TYPE_ERROR;
+    m.severity = GL_DEBUG_SEVERITY_HIGH;
+    m.is_error = true;
+    m.scope = scope.empty() ? current_scope() : std::string(scope);
+    m.text = std::move(text);
+    ++g_errors;
+    log::error("GL error{}: {}", m.scope.empty() ? "" : " in pass '" + m.scope + "'", m.text);
+    std::lock_guard lock(g_mutex);
+    g_recent.push_back(m);
+    if (g_recent.size() > 32) g_recent.pop_front();
+    if (g_sink) g_sink(m);
+}
+
 int drain_errors(std::string_view scope) {
     int n = 0;
     for (GLenum e = glGetError(); e != GL_NO_ERROR && n < 64; e = glGetError()) {
         ++n;
         if (g_debug_active) continue;  // the callback has already counted and logged it
-        DebugMessage m;
-        m.type = GL_DEBUG_TYPE_ERROR;
-        m.severity = GL_DEBUG_SEVERITY_HIGH;
-        m.id = e;
-        m.is_error = true;
-        m.scope = scope.empty() ? current_scope() : std::string(scope);
-        m.text = log::format("glGetError() = 0x{}", [e] {
-            char buf[16];
-            std::snprintf(buf, sizeof buf, "%04X", unsigned(e));
-            return std::string(buf);
-        }());
-        ++g_errors;
-        log::error("GL error{}: {}", m.scope.empty() ? "" : " in pass '" + m.scope + "'", m.text);
-        std::lock_guard lock(g_mutex);
-        g_recent.push_back(m);
-        if (g_recent.size() > 32) g_recent.pop_front();
-        if (g_sink) g_sink(m);
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%04X", unsigned(e));
+        report_error(scope, log::format("glGetError() = 0x{}", std::string(buf)));
     }
     return n;
 }

@@ -28,6 +28,9 @@ std::vector<DebugMessage> recent_errors();
 // or a context made without debug output) are counted, logged and recorded with `scope`.
 // Returns the number of error flags drained.
 int drain_errors(std::string_view scope);
+// Counts, logs and records an error Facet found itself (a broken state contract, say) like a GL
+// error, so that tests fail on it; `scope` names the pass.
+void report_error(std::string_view scope, std::string text);
 // True once install_debug_callback() enabled KHR_debug output on the current context.
 bool debug_output_active();
 

@@ -12,6 +12,7 @@
 
 #include "core/gl/debug.h"
 #include "core/gl/objects.h"
+#include "core/gl/pass_state.h"
 #include "core/log.h"
 #include "graph/runtime/dump.h"
 #include "graph/runtime/gl_format.h"
@@ -43,23 +44,13 @@ struct Attachment {
     TextureView view;  // what is attached
 };
 
-// Each pass starts from the same state, whatever the pass before it left behind.
-void reset_pass_state(GLuint vao) {
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glDisable(GL_DEPTH_CLAMP);
-    glDisable(GL_RASTERIZER_DISCARD);
-    glDepthMask(GL_TRUE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthFunc(GL_LESS);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);  // GpuScene::draw sets it per item (mirrored transforms wind clockwise)
-    glUseProgram(0);
-    glBindVertexArray(vao);
+// A pass that returned with the GL state changed broke the contract of core/gl/pass_state.h;
+// each difference is a GL error (tests fail on it) naming the pass. The next pass starts from
+// the contract's state anyway.
+void report_state_violations(const CompiledPass& cp) {
+    for (const std::string& d : gl::pass_state_differences())
+        gl::report_error(cp.name, "pass '" + cp.name + "' (" + cp.type_name +
+                                      ") returned with the GL state changed: " + d);
 }
 
 // The levels of a texture a pass is the first to use (a level of a chain: that level only).
@@ -135,15 +126,23 @@ public:
     SampleWindow cpu, gpu;
 
     const CompiledPass& pass() const override;
+    // A slot the pass type does not declare is a bug in the pass: std::logic_error.
+    void require_declared(std::string_view slot, SlotDir dir) const {
+        const CompiledPass& cp = pass();
+        if (cp.type) (void)cp.type->declared_slot(slot, dir, cp.name);
+    }
     const TextureView* input(std::string_view slot) const override {
+        require_declared(slot, SlotDir::Input);
         const SlotViews* s = find(inputs, slot);
         return s && !s->views.empty() && s->views[0].texture ? &s->views[0] : nullptr;
     }
     std::vector<TextureView> input_array(std::string_view slot) const override {
+        require_declared(slot, SlotDir::Input);
         const SlotViews* s = find(inputs, slot);
         return s ? s->views : std::vector<TextureView>{};
     }
     const TextureView* output(std::string_view slot) const override {
+        require_declared(slot, SlotDir::Output);
         const SlotViews* s = find(outputs, slot);
         return s && !s->views.empty() ? &s->views[0] : nullptr;
     }
@@ -151,6 +150,7 @@ public:
     FrameData& frame() override;
     int element() const override { return element_value; }
     int input_unit(std::string_view slot) const override {
+        require_declared(slot, SlotDir::Input);
         const SlotViews* s = find(inputs, slot);
         return s ? s->first_unit : -1;
     }
@@ -593,6 +593,7 @@ void Executor::Impl::run(FrameData& f) {
             rt->timer.collect(rt->gpu, false);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 
+    const bool check_state = gl::pass_state_check_enabled();
     double pass_cpu = 0.0;
     std::vector<char> ran(passes.size(), 0);  // by plan index, for keep_history
     for (auto& rtp : passes) {
@@ -606,7 +607,8 @@ void Executor::Impl::run(FrameData& f) {
         if (!rt.object->needs_execute(rt)) continue;
         gl::DebugGroup group(cp.name);
         const auto tp = Clock::now();
-        reset_pass_state(empty_vao.id());
+        // The one state contract (core/gl/pass_state.h): whatever the pass before left.
+        gl::establish_pass_state(empty_vao.id());
         if (poison)
             for (const Poison& p : rt.poison)
                 poison_texture(p);
@@ -651,6 +653,7 @@ void Executor::Impl::run(FrameData& f) {
         if (record) rt.timer.end();
         ran[std::size_t(rt.index)] = 1;
         if (!gl::debug_output_active()) gl::drain_errors(cp.name);
+        if (check_state) report_state_violations(cp);
         const double cpu = ms_since(tp);
         pass_cpu += cpu;
         if (record) rt.cpu.push(frame_no, cpu);

@@ -10,11 +10,18 @@
 //    GL_COLOR_ATTACHMENT0.. in the order of CompiledPass::outputs, depth is the depth
 //    attachment; draw buffers are set. An output on an imported resource without a host
 //    texture is the default framebuffer (framebuffer() == 0).
-//  - State at entry: blend, depth test, cull, scissor, stencil, polygon offset, depth clamp
-//    off; depth func LESS; depth and colour writes on; program 0; an empty VAO bound (a
-//    fullscreen triangle from gl_VertexID needs nothing else). GL_FRAMEBUFFER_SRGB is on for
-//    executor-owned attachments (srgba8 targets store the encoding of the linear values a
-//    shader writes) and off for the default framebuffer. A pass may change any state.
+//  - State at entry: the pass state of core/gl/pass_state.h (blend, depth test, cull, scissor,
+//    stencil, polygon offset, depth clamp off; depth func LESS; depth and colour writes on),
+//    program 0 and an empty VAO bound (a fullscreen triangle from gl_VertexID needs nothing
+//    else). GL_FRAMEBUFFER_SRGB is on for executor-owned attachments (srgba8 targets store the
+//    encoding of the linear values a shader writes) and off for the default framebuffer.
+//  - State at exit: a pass may change that state while it runs and restores it before it
+//    returns (gl::restore_pass_state(), passes' reset_gl_state()). The executor checks it
+//    after every pass in debug builds, with FACET_CHECK_GL_STATE=1 and in every test, and
+//    reports each difference as a GL error naming the pass.
+//  - Slot lookups: input(), input_array(), output(), input_unit() and scratch() of a name the
+//    pass type does not declare throw std::logic_error (PassType::declared_slot); a declared
+//    but unbound slot is the fallback (null / empty).
 //  - Inputs are bound: slot k of the pass type's declared inputs sits on ctx.input_unit(slot)
 //    (from PassContext::kFirstInputUnit), sampler 0. ctx.input(slot) is null for a fallback
 //    (SlotBinding::fallback, nothing bound on its unit): implement the declared fallback.

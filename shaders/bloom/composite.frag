@@ -10,8 +10,8 @@
 layout(location = 0) out vec4 o_color;
 layout(location = 0) in vec2 v_uv;
 
-layout(binding = 8) uniform sampler2D u_hdr;    // the image, full size
-layout(binding = 9) uniform sampler2D u_chain;  // level 0 of the chain (half size)
+uniform sampler2D u_hdr;    // the image, full size
+uniform sampler2D u_chain;  // level 0 of the chain (half size)
 layout(location = 10) uniform vec2 u_texel;     // 1 / chain level 0 size
 layout(location = 11) uniform float u_radius;
 layout(location = 12) uniform float u_threshold;

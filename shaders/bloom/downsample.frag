@@ -10,7 +10,7 @@
 layout(location = 0) out vec4 o_color;
 layout(location = 0) in vec2 v_uv;
 
-layout(binding = 8) uniform sampler2D u_src;  // bilinear, clamped; its base level is the source
+uniform sampler2D u_src;  // bilinear, clamped; its base level is the source
 layout(location = 10) uniform vec2 u_texel;   // 1 / source size
 layout(location = 11) uniform int u_prefilter;
 layout(location = 12) uniform float u_threshold;

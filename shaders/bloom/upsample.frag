@@ -6,7 +6,7 @@
 layout(location = 0) out vec4 o_color;
 layout(location = 0) in vec2 v_uv;
 
-layout(binding = 8) uniform sampler2D u_src;  // base level = the smaller level
+uniform sampler2D u_src;  // base level = the smaller level
 layout(location = 10) uniform vec2 u_texel;   // 1 / source size
 layout(location = 11) uniform float u_radius;
 

@@ -4,7 +4,7 @@
 // what the shading produced.
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 8) uniform sampler2D u_src;
+uniform sampler2D u_src;
 layout(location = 10) uniform int u_factor;
 
 void main() {

@@ -7,7 +7,7 @@
 // sub-pixel offset for single-pixel features; one bilinear fetch at the offset position.
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 8) uniform sampler2D u_src;
+uniform sampler2D u_src;
 layout(location = 10) uniform float u_edge_threshold;
 layout(location = 11) uniform float u_edge_threshold_min;
 layout(location = 12) uniform float u_subpix;

@@ -6,7 +6,7 @@
 // the values the viewer sees; luma is Rec.709 on those encoded values (Y').
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 8) uniform sampler2D u_src;
+uniform sampler2D u_src;
 layout(location = 10) uniform float u_brightness;
 layout(location = 11) uniform float u_contrast;
 layout(location = 12) uniform float u_saturation;

@@ -5,8 +5,8 @@
 // pattern) averages out on continuous surfaces.
 layout(location = 0) out vec4 o_ao;
 
-layout(binding = 8) uniform sampler2D u_ao;
-layout(binding = 9) uniform sampler2D u_depth;
+uniform sampler2D u_ao;
+uniform sampler2D u_depth;
 // View distance from window depth d: -(z / w) of inverse(projection) × (0, 0, 2d − 1, 1),
 // i.e. (x·n + y) / (z·n + w) with n = 2d − 1 (AOBlur computes the four from the projection).
 layout(location = 10) uniform vec4 u_depth_to_distance;

@@ -8,8 +8,8 @@
 // quantity the ray-traced reference (ReferenceAO) estimates with rays of length u_radius.
 layout(location = 0) out vec4 o_ao;
 
-layout(binding = 8) uniform sampler2D u_depth;
-layout(binding = 9) uniform sampler2D u_normal;
+uniform sampler2D u_depth;
+uniform sampler2D u_normal;
 layout(location = 10) uniform mat4 u_inv_proj;
 layout(location = 14) uniform mat4 u_view;
 layout(location = 20) uniform float u_radius;       // world units

@@ -3,9 +3,9 @@
 // neighbourhood-clamped history, in linear HDR. Every pixel is written.
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 8) uniform sampler2D u_color;    // texelFetch
-layout(binding = 9) uniform sampler2D u_depth;    // texelFetch
-layout(binding = 10) uniform sampler2D u_history;  // bilinear, clamped
+uniform sampler2D u_color;    // texelFetch
+uniform sampler2D u_depth;    // texelFetch
+uniform sampler2D u_history;  // bilinear, clamped
 layout(location = 10) uniform mat4 u_reproject;    // this frame's NDC → last frame's NDC
 layout(location = 11) uniform float u_alpha;       // weight of this frame
 layout(location = 12) uniform int u_clamp;

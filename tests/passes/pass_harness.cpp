@@ -129,8 +129,11 @@ void PassHarness::allocate_scratch(int width, int height) {
     for (const graph::ScratchDecl& d : type_->scratch) {
         if (!d.unless_bound.empty() && outputs_.count(d.unless_bound)) continue;
         int w = width, h = height;
-        const graph::TextureView* rel = d.relative_to.empty() ? nullptr : input(d.relative_to);
-        if (!rel && !d.relative_to.empty()) rel = output(d.relative_to);
+        // relative_to names an input or an output of the type (checked at registration).
+        const graph::TextureView* rel = nullptr;
+        if (type_->find_slot(d.relative_to, graph::SlotDir::Input)) rel = input(d.relative_to);
+        if (!rel && type_->find_slot(d.relative_to, graph::SlotDir::Output))
+            rel = output(d.relative_to);
         if (rel) {
             w = rel->desc.width;
             h = rel->desc.height;
@@ -251,16 +254,19 @@ void PassHarness::run(graph::FrameData& frame) {
 }
 
 const graph::TextureView* PassHarness::input(std::string_view slot) const {
+    (void)type_->declared_slot(slot, graph::SlotDir::Input, pass_.name);
     const auto it = inputs_.find(slot);
     return it == inputs_.end() ? nullptr : &it->second;
 }
 
 std::vector<graph::TextureView> PassHarness::input_array(std::string_view slot) const {
+    (void)type_->declared_slot(slot, graph::SlotDir::Input, pass_.name);
     const auto it = arrays_.find(slot);
     return it == arrays_.end() ? std::vector<graph::TextureView>{} : it->second;
 }
 
 const graph::TextureView* PassHarness::output(std::string_view slot) const {
+    (void)type_->declared_slot(slot, graph::SlotDir::Output, pass_.name);
     const auto it = outputs_.find(slot);
     return it == outputs_.end() ? nullptr : &it->second.view;
 }

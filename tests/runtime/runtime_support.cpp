@@ -1,5 +1,7 @@
 #include "tests/runtime/runtime_support.h"
 
+#include "core/gl/pass_state.h"
+
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -347,6 +349,7 @@ public:
         glUniform2f(glGetUniformLocation(program_.id(), "u_size"), float(size.width),
                     float(size.height));
         glDrawArrays(GL_TRIANGLES, 0, 3);
+        gl::restore_pass_state();  // the contract (core/gl/pass_state.h)
     }
 
 private:
