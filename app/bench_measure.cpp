@@ -43,6 +43,9 @@ graph::PipelineDesc with_mask(graph::PipelineDesc d, const SweepPoint& p) {
     maps.array = true;
     out.resource = "bench_mask";
     mask.inputs["shadow_maps"] = maps;
+    graph::SlotRef views = maps;  // the records that go with the maps (passes/shadow_view.h)
+    views.resource = "shadow_view";
+    mask.inputs["shadow_views"] = views;
     // Point lights' cubes too, when the pipeline renders them (without, a point light's mask
     // was "unshadowed": its whole shadow counted as mismatch).
     if (std::any_of(d.passes.begin(), d.passes.end(),
@@ -51,6 +54,9 @@ graph::PipelineDesc with_mask(graph::PipelineDesc d, const SweepPoint& p) {
         cubes.resource = "shadow_cube";
         cubes.array = true;
         mask.inputs["shadow_cubes"] = cubes;
+        graph::SlotRef cube_views = cubes;
+        cube_views.resource = "shadow_cube_view";
+        mask.inputs["shadow_cube_views"] = cube_views;
     }
     mask.outputs["mask"] = out;
     d.passes.push_back(mask);

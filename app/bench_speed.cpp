@@ -330,8 +330,8 @@ void run_graph_cost(const BenchOptions& o, std::ostream& out) {
         pipelines.emplace_back(file, load_desc(pipeline_path(file)));
     pipelines.emplace_back("post_chain", parse_desc(R"({"pipeline": "post_chain",
         "passes": [
-          {"name": "shadow", "type": "ShadowDepth", "repeat": "shadow_lights", "outputs": {"depth": "shadow_map[]"}},
-          {"name": "forward", "type": "PBRForward", "inputs": {"shadow_maps": "shadow_map[]"},
+          {"name": "shadow", "type": "ShadowDepth", "repeat": "shadow_lights", "outputs": {"depth": "shadow_map[]", "view": "shadow_view[]"}},
+          {"name": "forward", "type": "PBRForward", "inputs": {"shadow_maps": "shadow_map[]", "shadow_views": "shadow_view[]"},
            "outputs": {"color": "hdr0", "depth": "depth"}},
           {"name": "post1", "type": "Downsample", "inputs": {"src": "hdr0"}, "outputs": {"dst": "hdr1"}, "params": {"factor": 1}},
           {"name": "post2", "type": "Downsample", "inputs": {"src": "hdr1"}, "outputs": {"dst": "hdr2"}, "params": {"factor": 1}},

@@ -1,6 +1,7 @@
 #include "app/desc_edit.h"
 
 #include "graph/param_value.h"
+#include "passes/registry.h"
 
 namespace facet::app {
 
@@ -53,9 +54,17 @@ void append_wired_pass(graph::PipelineDesc& desc, const graph::PassType& type,
             pointer + (slot.dir == graph::SlotDir::Input ? "/inputs/" : "/outputs/") + slot.name;
         if (slot.dir == graph::SlotDir::Input) {
             if (slot.array) {
-                for (const auto& p : desc.passes)
-                    for (const auto& [s, r] : p.outputs)
-                        if (r.array && ref.resource.empty()) ref = r;
+                // The first array a pass writes through a slot of the same kind (a buffer
+                // input takes `shadow_view[]`, not the maps next to it).
+                for (const auto& p : desc.passes) {
+                    const graph::PassType* t = passes::builtin_registry().find(p.type);
+                    for (const auto& [s, r] : p.outputs) {
+                        const graph::SlotDecl* out =
+                            t ? t->find_slot(s, graph::SlotDir::Output) : nullptr;
+                        if (r.array && ref.resource.empty() && (!out || out->kind == slot.kind))
+                            ref = r;
+                    }
+                }
                 ref.array = true;
             } else if (written(slot.name, false)) {
                 ref.resource = slot.name;

@@ -16,7 +16,9 @@ std::string number(double v) {
 }
 
 std::string describe_slot(const graph::SlotDecl& s) {
-    std::string d = s.kind == graph::SlotKind::Depth ? "depth" : "color";
+    std::string d = s.kind == graph::SlotKind::Depth    ? "depth"
+                    : s.kind == graph::SlotKind::Buffer ? "buffer"
+                                                        : "color";
     d += " ";
     d += graph::slot_access_name(s.access);
     if (s.samples == graph::SampleReq::Single) d += ", single-sampled";

@@ -89,10 +89,10 @@ std::string real_synthetic_pipeline(int passes, unsigned seed = 1) {
                     R"(": {"format": "rgba16f", "size": {"scale": 0.5}})";
     j += half + "},\n\"passes\": [\n";
     j +=
-        R"({"name": "shadow", "type": "ShadowDepth", "repeat": "shadow_lights", "outputs": {"depth": "shadow_map[]"}, "params": {"resolution": 1024}},)"
+        R"({"name": "shadow", "type": "ShadowDepth", "repeat": "shadow_lights", "outputs": {"depth": "shadow_map[]", "view": "shadow_view[]"}, "params": {"resolution": 1024}},)"
         "\n";
     j +=
-        R"({"name": "forward", "type": "PBRForward", "inputs": {"shadow_maps": "shadow_map[]"}, "outputs": {"color": "hdr_ms", "depth": "depth_ms"}},)"
+        R"({"name": "forward", "type": "PBRForward", "inputs": {"shadow_maps": "shadow_map[]", "shadow_views": "shadow_view[]"}, "outputs": {"color": "hdr_ms", "depth": "depth_ms"}},)"
         "\n";
     j +=
         R"({"name": "resolve", "type": "MSAAResolve", "inputs": {"src": "hdr_ms", "depth_src": "depth_ms"}, "outputs": {"dst": "r2", "depth_dst": "d2"}})";

@@ -291,7 +291,7 @@ bool check_limits(CompileState& s) {
     for (const auto& [name, count] : o.repeat_sets) {
         if (count > kMaxSetElements) {
             s.sink.add(
-                Msg::TooManyLights, "", 0, 0,
+                Msg::TooManyElements, "", 0, 0,
                 {cat("\"", name, "\""), std::to_string(count), std::to_string(kMaxSetElements)});
             return false;
         }

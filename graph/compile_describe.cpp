@@ -59,6 +59,44 @@ struct Produced {
     bool strict;  // format, size and layers are requirements
 };
 
+// A buffer: its bytes from the file's "bytes" or the writing slots, which must agree. A texture
+// slot writing it is reported by check_binding (E034).
+void describe_buffer(CompileState& s, Logical& l, const Vec<Produced>& produced,
+                     const Access* first_write) {
+    const ResourceDecl* decl = l.decl;
+    const SourceLoc loc = decl          ? decl->loc
+                          : first_write ? s.instances[std::size_t(first_write->inst)]
+                                              .outputs[std::size_t(first_write->bind)]
+                                              .ref->loc
+                                        : SourceLoc{};
+    const Produced* base = nullptr;
+    for (const auto& p : produced)
+        if (p.desc.buffer) {
+            if (!base) base = &p;
+            const std::uint64_t want = decl && decl->bytes ? *decl->bytes : base->desc.buffer_bytes;
+            if (p.desc.buffer_bytes == want) continue;
+            if (decl && decl->bytes)
+                s.sink.add(Msg::DescConflict, decl->loc,
+                           {l.display, "bytes", std::to_string(want), p.slot->name,
+                            s.label_of(p.inst), std::to_string(p.desc.buffer_bytes)});
+            else
+                s.sink.add(Msg::WriterConflict, loc,
+                           {l.display, "bytes", std::to_string(p.desc.buffer_bytes), p.slot->name,
+                            s.label_of(p.inst), std::to_string(want), base->slot->name,
+                            s.label_of(base->inst)});
+        }
+    const std::uint64_t bytes =
+        decl && decl->bytes ? *decl->bytes : (base ? base->desc.buffer_bytes : 0);
+    if (bytes < 1 || bytes > kMaxBufferBytes) {
+        // Only a pass type's default_desc gets here (the parser checks the file's "bytes").
+        s.sink.add(Msg::BadBufferBytes, loc,
+                   {l.display, std::to_string(bytes), std::to_string(kMaxBufferBytes)});
+        return;
+    }
+    l.desc = buffer_desc(bytes);
+    l.described = true;
+}
+
 // `produced` is scratch space, reused across resources.
 void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
     const Extent screen = s.options.screen;
@@ -82,6 +120,11 @@ void describe(CompileState& s, Logical& l, Vec<Produced>& produced) {
         } catch (const std::exception&) {
             // A pass type's bug (its params were checked): treat the slot as describing nothing.
         }
+    }
+    if ((decl && decl->bytes) || std::any_of(produced.begin(), produced.end(),
+                                             [](const Produced& p) { return p.desc.buffer; })) {
+        describe_buffer(s, l, produced, first_write);
+        return;
     }
     // Samples are never compared here: SampleReq governs them (E020).
     Fields explicit_fields{decl && decl->format, decl && decl->size, false, decl && decl->layers,
@@ -216,6 +259,18 @@ void check_binding(CompileState& s, int inst_index, const Bind& b) {
     for (const int li : s.logicals_of(b)) {
         const Logical& l = s.logicals[std::size_t(li)];
         if (!l.described || !b.ref) continue;
+        const bool want_buffer = b.slot->kind == SlotKind::Buffer;
+        if (l.desc.buffer != want_buffer) {
+            s.sink.add(Msg::BufferMismatch, b.ref->loc,
+                       {b.slot->name, s.label_of(inst_index), want_buffer ? "buffer" : "texture",
+                        l.display,
+                        l.desc.buffer
+                            ? cat("a buffer (", std::to_string(l.desc.buffer_bytes), " bytes)")
+                            : cat("a texture (", kind_text(l.desc.format), ")")},
+                       want_buffer ? "" : "a buffer is read with PassContext::input_buffer");
+            continue;
+        }
+        if (want_buffer) continue;
         const bool want_depth = b.slot->kind == SlotKind::Depth;
         if (is_depth(l.desc.format) != want_depth) {
             s.sink.add(Msg::WrongKind, b.ref->loc,
@@ -238,7 +293,9 @@ void check_attachments(CompileState& s, int inst_index) {
     const Instance& inst = s.instances[std::size_t(inst_index)];
     auto attachments = [&](auto&& visit) {
         for (const Bind& b : inst.outputs) {
-            if (b.slot->access != SlotAccess::Attachment || b.count < 1) continue;
+            if (b.slot->access != SlotAccess::Attachment || b.slot->kind == SlotKind::Buffer ||
+                b.count < 1)
+                continue;
             const Logical& l = s.logicals[std::size_t(s.elem_logical[std::size_t(b.first)])];
             if (!l.described) continue;
             const ResolvedDesc r = resolve(l.desc, s.options.screen);

@@ -42,7 +42,9 @@ void check_history(CompileState& s) {
 void describe_history(CompileState& s) {
     for (Logical& l : s.logicals) {
         if (l.history && l.described && l.decl) {
-            if (l.desc.samples > 1)
+            if (l.desc.buffer)  // a slot's buffer (a file's "bytes" with history is E026)
+                s.sink.add(Msg::HistoryShape, history_loc(*l.decl), {l.display, "a buffer"});
+            else if (l.desc.samples > 1)
                 s.sink.add(Msg::HistoryMultisample, history_loc(*l.decl),
                            {l.display, std::to_string(l.desc.samples)},
                            "insert an MSAAResolve pass and make its output the history");

@@ -39,6 +39,12 @@ void assign_load_store(CompiledGraph& g) {
                 ++slot_it;
             const SlotDecl* slot = &*slot_it;
             if (b.resources.empty()) continue;
+            if (slot->kind == SlotKind::Buffer) {
+                // Filled by the pass and kept: no attachment, nothing to load, clear or drop.
+                b.load = LoadOp::DontCare;
+                b.store = StoreOp::Store;
+                continue;
+            }
             const int r = b.resources.front();
             const CompiledResource& res = g.resources[std::size_t(r)];
             const bool earlier_writer = !res.writers.empty() && res.writers.front() < k;
@@ -88,7 +94,7 @@ std::vector<std::vector<int>> array_groups(const CompiledGraph& g) {
                 const CompiledResource& res = g.resources[std::size_t(r)];
                 const std::size_t bracket = res.name.find('[');
                 if (res.persistent || res.imported || res.first < 0 || res.level >= 0 ||
-                    bracket == std::string::npos)
+                    res.desc.buffer || bracket == std::string::npos)
                     continue;
                 by_array[res.name.substr(0, bracket)].push_back({p.instance, r});
             }
@@ -144,7 +150,20 @@ void allocate(CompiledGraph& g, bool alias, const std::vector<ResolvedDesc>& who
     };
     std::vector<Unit> transient;
     for (int r = 0; r < int(g.resources.size()); ++r) {
-        const auto& res = g.resources[std::size_t(r)];
+        auto& res = g.resources[std::size_t(r)];
+        if (res.desc.buffer) {
+            // A GL buffer of its own, persistent or not: buffers are a few hundred bytes, not
+            // worth aliasing, and a texture never shares their memory.
+            if (res.imported || (res.first < 0 && !res.persistent)) continue;
+            PhysicalTexture t;
+            t.desc = res.desc;
+            t.persistent = res.persistent;
+            t.resources.push_back(r);
+            res.physical = int(g.physical.size());
+            g.physical.push_back(std::move(t));
+            g.bytes_buffers += res.desc.bytes();
+            continue;
+        }
         if (!res.persistent && !res.imported && res.first >= 0 && !grouped[std::size_t(r)] &&
             res.level < 0)
             transient.push_back({r, res.first, res.last});
@@ -227,7 +246,7 @@ void allocate(CompiledGraph& g, bool alias, const std::vector<ResolvedDesc>& who
     }
     for (int r = 0; r < int(g.resources.size()); ++r) {
         CompiledResource& res = g.resources[std::size_t(r)];
-        if (!res.persistent || res.imported || res.level >= 0) continue;
+        if (!res.persistent || res.imported || res.level >= 0 || res.desc.buffer) continue;
         PhysicalTexture t;
         t.desc = res.desc;
         t.persistent = true;

@@ -7,7 +7,7 @@
 //   compile_memory.cpp    the CompiledGraph: bindings, lifetimes, load/store, aliasing, bytes
 // Indices: desc pass = position in the file; instance = expanded pass in file order (a repeated
 // pass contributes its instances at its own position); logical = a named resource ("hdr",
-// "shadow_map[1]"); version = a logical split where a pass reads and writes it ("ldr", "ldr@2").
+// "probe_map[1]"); version = a logical split where a pass reads and writes it ("ldr", "ldr@2").
 // Compile runs on every edit, so the state is kept in a few flat arrays (elements, accesses,
 // edges) rather than many small vectors, all allocated from one arena (compiler.cpp) that is
 // dropped as a whole: allocation dominated the first version's time.
@@ -49,7 +49,7 @@ struct Instance {
     explicit Instance(Arena* a) : inputs(a), outputs(a) {}
     int desc = 0;
     int instance = -1;  // index within a repeat
-    std::string name;   // "shadow[1]"
+    std::string name;   // "probe[1]"
     const PassType* type = nullptr;
     bool side_effect = false;
     Vec<Bind> inputs, outputs;  // one per declared slot, in declaration order
@@ -75,8 +75,8 @@ struct Access {
 };
 
 struct Logical {
-    std::string name;     // "hdr", "shadow_map[1]"
-    std::string display;  // for messages: "hdr", "shadow_map[]"
+    std::string name;     // "hdr", "probe_map[1]"
+    std::string display;  // for messages: "hdr", "probe_map[]"
     const ResourceDecl* decl = nullptr;
     // A mip level of a resource with several ("bloom.mip[2]": level 2 of "bloom"); -1 otherwise.
     // Each level is versioned and ordered on its own; they share one texture.
@@ -220,7 +220,7 @@ Vec<int> order_instances(CompileState& s, const Vec<char>* keep, bool report);
 Vec<char> cull(CompileState& s);
 CompiledGraph build_graph(CompileState& s, const Vec<int>& order);
 
-std::string slot_ref_text(const SlotRef& r);               // "hdr", "shadow_map[]"
+std::string slot_ref_text(const SlotRef& r);               // "hdr", "probe_map[]"
 std::string level_name(std::string_view base, int level);  // "bloom.mip[2]"
 
 }  // namespace facet::graph::detail

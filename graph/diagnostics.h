@@ -29,11 +29,12 @@ enum class ErrorCode {
     BadResource,       // E026 bad-resource (format, size, samples)
     UnknownResource,   // E027 unknown-resource
     LimitExceeded,     // E028 limit (too many passes, too large...)
-    ArrayMismatch,  // E029 array-mismatch (name[] where one resource is expected, or the reverse)
-    BadOverride,    // E030 bad-override (--set / --disable)
-    UnknownPass,    // E031 unknown-pass (--set / --disable naming no pass)
-    BadLevel,       // E032 bad-level (a mip level the resource lacks, a level read and written)
-    BadHistory,     // E033 bad-history (history nobody writes, .prev of a non-history, ...)
+    ArrayMismatch,   // E029 array-mismatch (name[] where one resource is expected, or the reverse)
+    BadOverride,     // E030 bad-override (--set / --disable)
+    UnknownPass,     // E031 unknown-pass (--set / --disable naming no pass)
+    BadLevel,        // E032 bad-level (a mip level the resource lacks, a level read and written)
+    BadHistory,      // E033 bad-history (history nobody writes, .prev of a non-history, ...)
+    BufferMismatch,  // E034 buffer-mismatch (a buffer bound to a texture slot, or the reverse)
 };
 
 struct Diagnostic {

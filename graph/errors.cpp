@@ -67,6 +67,8 @@ constexpr std::array kCodes = {
             "a pass names a mip level its resource does not have, or reads and writes one level"},
     CodeRow{ErrorCode::BadHistory, "E033", "bad-history",
             "a history resource nobody writes or of an unsupported kind, or a bad '.prev' read"},
+    CodeRow{ErrorCode::BufferMismatch, "E034", "buffer-mismatch",
+            "a buffer is bound to a texture slot, or a texture to a buffer slot"},
 };
 
 struct MsgRow {
@@ -153,7 +155,7 @@ constexpr std::array kMessages = {
     MsgRow{Msg::TooDeep, ErrorCode::LimitExceeded, "JSON nested deeper than {0} levels"},
     MsgRow{Msg::TooManyErrors, ErrorCode::LimitExceeded, "too many errors; stopping after {0}"},
     MsgRow{Msg::BadScreen, ErrorCode::LimitExceeded, "screen size {0} is outside 1..16384"},
-    MsgRow{Msg::TooManyLights, ErrorCode::LimitExceeded,
+    MsgRow{Msg::TooManyElements, ErrorCode::LimitExceeded,
            "repeat set {0} has {1} elements, more than the limit of {2}"},
     MsgRow{Msg::ArrayInputNeedsArray, ErrorCode::ArrayMismatch,
            "slot '{0}' of pass {1} takes an array: write '{2}[]'"},
@@ -196,6 +198,13 @@ constexpr std::array kMessages = {
            "history resource '{0}' has {1} samples; history is single-sampled (resolve first)"},
     MsgRow{Msg::HistoryShape, ErrorCode::BadHistory,
            "history resource '{0}' cannot be {1}; history is one single-level 2D texture"},
+    MsgRow{Msg::BufferMismatch, ErrorCode::BufferMismatch,
+           "slot '{0}' of pass {1} takes a {2}, but '{3}' is {4}"},
+    MsgRow{Msg::BadBufferBytes, ErrorCode::BadResource,
+           "buffer '{0}' has {1} bytes, expected a whole number in 1..{2}"},
+    MsgRow{Msg::BufferField, ErrorCode::BadResource,
+           "resource '{0}' is a buffer (\"bytes\") and cannot have '{1}'; a buffer has only a "
+           "size in bytes"},
 };
 
 const CodeRow& code_row(ErrorCode c) {

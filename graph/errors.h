@@ -23,7 +23,7 @@ enum class Msg {
     UnknownField,
     DuplicateKey,
     BadName,
-    // E010 .. E032
+    // E010 .. E034
     UnknownPassType,
     DuplicatePassName,
     UnknownSlot,
@@ -64,7 +64,7 @@ enum class Msg {
     TooDeep,
     TooManyErrors,
     BadScreen,
-    TooManyLights,
+    TooManyElements,
     ArrayInputNeedsArray,
     ArrayInputNotArray,
     ArrayOutputNoRepeat,
@@ -86,6 +86,9 @@ enum class Msg {
     PrevOfPart,
     HistoryMultisample,
     HistoryShape,
+    BufferMismatch,
+    BadBufferBytes,
+    BufferField,
 };
 
 // The catalogue row of one message: which code it reports and its template ("{0}", "{1}", ...).

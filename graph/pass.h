@@ -1,6 +1,8 @@
 #pragma once
 // The runtime side of a pass type: an object the executor creates once per pass instance
 // (via PassType::create), prepares once (shaders, static buffers) and executes every frame.
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -37,37 +39,23 @@ struct TextureView {
     int levels = 1;
 };
 
-// What a shadow pass leaves for the passes after it, per scene light.
-struct ShadowView {
-    bool valid = false;
-    // World → light clip space ([-1,1]^3): orthographic (directional), perspective (spot); unused
-    // for a point light's cube.
-    glm::mat4 light_view_proj{1.0f};
-    glm::vec3 light_dir{0, -1, 0};  // direction the light travels
-    // World size of one texel; for spot and point maps (`perspective`) at unit distance from
-    // the light (the receiver scales it by its distance).
-    float texel_world = 0.0f;
-    float depth_range = 1.0f;  // far - near of the light frustum (world units)
-    // Spot and point maps store linear depth: along the axis from `near` (spot), or the
-    // distance to the light (point, near 0), over depth_range.
-    bool perspective = false;
-    float near = 0.0f;
-    float bias_constant = 0.0f, bias_slope = 0.0f, bias_normal = 0.0f;
-    TextureView map;  // a layer of the 2D shadow array, or a cube of the cube array
-    // Cascaded maps: the light's maps over consecutive slices of the view's depth, [0] being the
-    // one above; each ends at view depth `split_far` (a receiver uses the first whose slice
-    // holds it). Empty: one map. What a cascade means is the shadow pass's; the graph only
-    // carries it from the pass that writes it to the passes that read it.
-    struct Cascade {
-        glm::mat4 light_view_proj{1.0f};
-        float texel_world = 0.0f;
-        float split_far = 0.0f;
-        TextureView map;
-    };
-    std::vector<Cascade> cascades;
+// A realized buffer resource as a pass sees it: a GL buffer mapped for the CPU persistently and
+// coherently (read and write), so a writer stores its record with plain memory writes and a
+// reader reads it back without a copy or a wait; `buffer` binds it as a UBO/SSBO as well.
+// Created zero-filled with the plan; it keeps what its last writer stored.
+struct BufferView {
+    GLuint buffer = 0;
+    std::byte* data = nullptr;
+    std::uint64_t bytes = 0;
+    int resource = -1;  // index into CompiledGraph::resources
+    // The buffer's contents as a T (a trivially copyable record); nullptr when it is smaller.
+    template <typename T> T* as() const {
+        return data && bytes >= sizeof(T) ? reinterpret_cast<T*>(data) : nullptr;
+    }
 };
 
-// Per-frame data every pass can read (and shadow passes write into `shadows`).
+// Per-frame data every pass can read: what the host owns (scene, camera, time). What passes
+// give each other goes through the graph (textures, buffers).
 struct FrameData {
     const Scene* scene = nullptr;
     const GpuScene* gpu = nullptr;
@@ -80,7 +68,6 @@ struct FrameData {
     // (what reprojection between frames uses). Without jitter both are the same.
     glm::vec2 jitter{0.0f};
     glm::mat4 unjittered_projection{1.0f};
-    std::vector<ShadowView> shadows;  // indexed by scene light index (size = scene lights)
 };
 
 class PassContext {
@@ -90,7 +77,7 @@ public:
     const ParamSet& params() const { return pass().params; }
     // The single texture bound to an input slot; nullptr when the slot's fallback applies.
     virtual const TextureView* input(std::string_view slot) const = 0;
-    // All textures of an array input (e.g. shadow_maps), in instance order. Empty = fallback.
+    // All textures of an array input (`x[]`), in instance order. Empty = fallback.
     virtual std::vector<TextureView> input_array(std::string_view slot) const = 0;
     virtual const TextureView* output(std::string_view slot) const = 0;
     // The framebuffer holding this pass's attachment outputs, bound as GL_DRAW_FRAMEBUFFER with
@@ -102,8 +89,8 @@ public:
 
     // --- Added by the executor (defaults keep hand-written test contexts compiling) ---
     // A repeated instance's element of its set (RepeatSet::elements for the frame's scene, at
-    // pass().instance): e.g. for "shadow_lights" the scene light it renders (an index into
-    // Scene::lights and FrameData::shadows). -1 for passes that are not repeated, or when the
+    // pass().instance): what it means is the host's (the set's registration). -1 for passes
+    // that are not repeated, or when the
     // set has fewer elements than the plan has instances (a warning is logged).
     virtual int element() const { return -1; }
     // The texture unit the executor bound an input slot to before execute(): input slots take
@@ -111,6 +98,18 @@ public:
     // per element (at least one). -1 for an unknown slot. A fallback slot keeps its unit, with
     // no texture bound to it.
     virtual int input_unit(std::string_view /*slot*/) const { return -1; }
+    // Buffer slots (SlotKind::Buffer): the buffer bound to an input (nullptr: fallback), all
+    // buffers of an array input in instance order (empty: fallback), and an output's buffer.
+    // Buffer inputs take no texture unit.
+    virtual const BufferView* input_buffer(std::string_view /*slot*/) const { return nullptr; }
+    virtual std::vector<BufferView> input_buffers(std::string_view /*slot*/) const { return {}; }
+    virtual const BufferView* output_buffer(std::string_view /*slot*/) const { return nullptr; }
+    // A content tag per resource, kept by the executor for the plan: a writer says what it
+    // stored in an output slot's resources (a precompute's recipe key), a reader asks for the
+    // tag of an input slot's (first) resource, so a pass can tell whether what it derived from
+    // its inputs is current. "" until a writer sets one; a new plan starts with none.
+    virtual void set_content_tag(std::string_view /*output_slot*/, std::string /*tag*/) {}
+    virtual std::string content_tag(std::string_view /*slot*/) const { return {}; }
     // Size of the attachments (the viewport the executor set); {0,0} without attachments.
     virtual Extent viewport() const { return {}; }
     // A scratch texture the type declares (PassType::scratch), allocated by the plan for this

@@ -20,20 +20,23 @@ namespace facet::graph {
 class Pass;  // graph/pass.h (runtime)
 
 // A set that a pass may `"repeat"` over, registered by the host (passes/registry.cpp): the graph
-// knows its name and, per scene, its elements; what an element means (a scene light, a cascade)
-// is the host's. Instance k of a repeated pass reads its element with PassContext::element().
+// knows its name and, per scene, its elements; what an element means (a scene object, a cascade, a
+// mip level) is the host's. Instance k of a repeated pass reads its element with
+// PassContext::element().
 struct RepeatSet {
-    std::string name;  // "shadow_lights"
+    std::string name;  // "probes"
     std::string help;  // one line for docs and `facet graph --params`
     // The elements for a scene (nullptr: no scene), in instance order.
     std::function<std::vector<int>(const Scene*)> elements;
 };
 
 enum class SlotDir { Input, Output };
-enum class SlotKind { Color, Depth };
+// Buffer: a buffer resource (ResourceDesc::buffer), never a texture. A buffer output is filled
+// by the pass (SlotAccess::Written); a buffer input takes no texture unit.
+enum class SlotKind { Color, Depth, Buffer };
 // Input: Sampled (read as a texture). Output: Attachment (render target), or Written: the pass
 // fills it itself (a CPU upload, a compute dispatch) and the executor does not attach it, so the
-// pass's framebuffer holds only its attached scratch (ReferenceShadow's G-buffer).
+// pass's framebuffer holds only its attached scratch (a G-buffer of its own).
 enum class SlotAccess { Sampled, Attachment, Written };
 std::string_view slot_access_name(SlotAccess a);  // "sampled", "attachment", "written"
 enum class SampleReq { Any, Single, Multi };
@@ -53,11 +56,11 @@ struct SlotDecl {
     // element per instance (outputs of a repeated pass).
     bool array = false;
     // What an optional input gets when nothing produces it (documentation + behaviour the pass
-    // implements when PassContext::input() is null): e.g. "no shadow", "black".
+    // implements when PassContext::input() is null): e.g. "none", "black".
     std::string fallback;
     OutputInit init = OutputInit::Clear;
     // Outputs: the description of a resource the file does not describe (may follow params:
-    // ShadowDepth's size is its `resolution`). Null = must be described in `resources`.
+    // a depth map's size may be its `resolution` param). Null = must be described in `resources`.
     std::function<ResourceDesc(const ParamSet&)> default_desc;
     // How the file's "resources" entry may differ from default_desc. By default its format, size
     // and layers are what the slot produces (a different explicit value is E021 desc-conflict),

@@ -106,7 +106,7 @@ bool valid_name(std::string_view s) {
     return true;
 }
 
-// "hdr" or "shadow_map[]".
+// "hdr" or "probe_map[]".
 bool valid_resource_ref(std::string_view s) {
     if (s.size() > 2 && s.substr(s.size() - 2) == "[]") s.remove_suffix(2);
     return valid_name(s);
@@ -284,9 +284,9 @@ public:
             wrong_type(pointer, "resource '" + name + "'", "an object", v);
             return;
         }
-        check_keys(
-            v, pointer, "resource '" + name + "'",
-            {"format", "size", "samples", "layers", "mips", "persistent", "imported", "history"});
+        check_keys(v, pointer, "resource '" + name + "'",
+                   {"format", "size", "samples", "layers", "mips", "bytes", "persistent",
+                    "imported", "history"});
         ResourceDecl r;
         r.name = name;
         r.loc = loc(pointer);
@@ -318,6 +318,23 @@ public:
         get_bool(v, "persistent", pointer, r.persistent);
         get_bool(v, "imported", pointer, r.imported);
         get_bool(v, "history", pointer, r.history);
+        if (const auto it = v.find("bytes"); it != v.end()) {
+            const std::string p = pointer_append(pointer, "bytes");
+            const auto n = number_of(*it);
+            if (!n) {
+                wrong_type(p, "'bytes'", "a whole number", *it);
+            } else if (!(std::isfinite(*n) && *n == std::floor(*n) && *n >= 1 &&
+                         *n <= double(kMaxBufferBytes))) {
+                sink_.add(Msg::BadBufferBytes, loc(p),
+                          {name, number_text(*it), std::to_string(kMaxBufferBytes)});
+            } else {
+                r.bytes = std::uint64_t(*n);
+            }
+            // A buffer has no texture fields: each one the file gives is reported by name.
+            for (const char* field : {"format", "size", "samples", "layers", "mips", "history"})
+                if (v.contains(field))
+                    sink_.add(Msg::BufferField, loc(pointer_append(pointer, field)), {name, field});
+        }
         out.resources.push_back(std::move(r));
     }
 
@@ -557,6 +574,7 @@ ojson ordered(const PipelineDesc& desc) {
             if (r.samples) o["samples"] = *r.samples;
             if (r.layers) o["layers"] = *r.layers;
             if (r.mips) o["mips"] = *r.mips == kFullMipChain ? ojson("full") : ojson(*r.mips);
+            if (r.bytes) o["bytes"] = *r.bytes;
             if (r.persistent) o["persistent"] = true;
             if (r.imported) o["imported"] = true;
             if (r.history) o["history"] = true;

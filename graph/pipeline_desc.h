@@ -27,6 +27,9 @@ struct ResourceDecl {
     std::optional<int> samples;
     std::optional<int> layers;
     std::optional<int> mips;  // "mips": n, or "full" (kFullMipChain)
+    // "bytes": n — a buffer of n bytes, not a texture (no format, size, samples, layers, mips
+    // or history). Usually left to the slot that writes it (a pass type knows its record size).
+    std::optional<std::uint64_t> bytes;
     bool persistent = false;  // kept across frames, never aliased
     bool imported = false;    // provided by the host (e.g. "backbuffer"), never allocated
     // "history": true — what the passes wrote last frame stays readable this frame as
@@ -37,7 +40,7 @@ struct ResourceDecl {
 };
 
 struct SlotRef {
-    // The name without brackets: the file's "shadow_map[]" is resource "shadow_map", array true.
+    // The name without brackets: the file's "probe_map[]" is resource "probe_map", array true.
     std::string resource;
     bool array = false;  // written with a trailing []
     SourceLoc loc;
@@ -60,7 +63,7 @@ struct PassDesc {
     std::string type;
     bool enabled = true;
     bool side_effect = false;
-    std::string repeat;                              // "" or "shadow_lights"
+    std::string repeat;                              // "" or a set the host registers ("probes")
     std::map<std::string, SlotRef> inputs, outputs;  // slot → resource
     std::map<std::string, ParamEntry> params;
     SourceLoc loc, type_loc, name_loc, repeat_loc;

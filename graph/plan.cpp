@@ -90,6 +90,11 @@ bool is_depth_slot(const CompiledPass& p, const std::string& slot) {
     return d && d->kind == SlotKind::Depth;
 }
 
+bool is_buffer_slot(const CompiledPass& p, const std::string& slot) {
+    const SlotDecl* d = p.type ? p.type->find_slot(slot, SlotDir::Output) : nullptr;
+    return d && d->kind == SlotKind::Buffer;
+}
+
 std::string load_text(const CompiledPass& p, const SlotBinding& b) {
     if (b.load != LoadOp::Clear) return load_name(b.load);
     return is_depth_slot(p, b.slot) ? cat("clear(", format_float(b.clear_depth), ")")
@@ -119,7 +124,7 @@ std::string physical_text(const CompiledGraph& g, const CompiledResource& r) {
 
 }  // namespace
 
-// "shadow_lights 2, point_shadow_lights 0" (or "none").
+// "probes 2, cascades 0" (or "none").
 std::string sets_text(const CompileOptions& o) {
     std::string s;
     for (const auto& [name, count] : o.repeat_sets)
@@ -165,6 +170,8 @@ std::string plan_to_text(const CompiledGraph& g) {
             s += cat("        out ", b.slot, ": ");
             if (b.resources.empty())
                 s += "(unbound)\n";
+            else if (is_buffer_slot(p, b.slot))
+                s += cat(names_of(g, b.resources), "  (buffer)\n");
             else
                 s += cat(names_of(g, b.resources), "  load=", load_text(p, b),
                          " store=", store_name(b.store), "\n");
@@ -197,9 +204,11 @@ std::string plan_to_text(const CompiledGraph& g) {
                  std::to_string(r.desc.bytes()), int(i) == g.output ? "  (output)" : "", "\n");
     }
 
-    std::size_t transient_textures = 0, transient_resources = 0;
+    std::size_t transient_textures = 0, transient_resources = 0, buffers = 0;
     for (const auto& t : g.physical)
-        if (!t.persistent) {
+        if (t.desc.buffer)
+            ++buffers;
+        else if (!t.persistent) {
             ++transient_textures;
             transient_resources += t.resources.size();
         }
@@ -213,6 +222,9 @@ std::string plan_to_text(const CompiledGraph& g) {
              g.bytes_history ? cat(", of which history ", std::to_string(g.bytes_history),
                                    " bytes (", mib(g.bytes_history), ")")
                              : "",
+             buffers ? cat("; ", std::to_string(buffers), " buffers ",
+                           std::to_string(g.bytes_buffers), " bytes")
+                     : "",
              "\n");
     return s;
 }
@@ -255,6 +267,13 @@ std::string plan_to_dot(const CompiledGraph& g) {
     for (std::size_t i = 0; i < g.resources.size(); ++i) {
         const auto& r = g.resources[i];
         const bool out = int(i) == g.output;
+        if (r.desc.buffer) {
+            s += cat("  ", res_id(r.name),
+                     " [shape=note, style=filled, fillcolor=\"#e8f0d8\", label=\"",
+                     dot_escape(r.name), "\\n", describe(r.desc), "\\n", lifetime_text(r), " ",
+                     physical_text(g, r), "\"];\n");
+            continue;
+        }
         s += cat("  ", res_id(r.name), " [shape=", r.imported ? "box3d" : "ellipse",
                  out ? ", peripheries=2" : "", ", label=\"", dot_escape(r.name), "\\n",
                  std::to_string(r.desc.width), "x", std::to_string(r.desc.height), " ",
@@ -335,6 +354,11 @@ std::string plan_to_json(const CompiledGraph& g) {
         return a;
     };
     auto desc_json = [](ojson& o, const ResolvedDesc& d) {
+        if (d.buffer) {
+            o["kind"] = "buffer";
+            o["bytes"] = d.bytes();
+            return;
+        }
         o["format"] = std::string(format_name(d.format));
         o["width"] = d.width;
         o["height"] = d.height;
@@ -446,7 +470,8 @@ std::string plan_to_json(const CompiledGraph& g) {
     j["memory"] = ojson{{"bytes_aliased", g.bytes_aliased},
                         {"bytes_unaliased", g.bytes_unaliased},
                         {"bytes_persistent", g.bytes_persistent},
-                        {"bytes_history", g.bytes_history}};
+                        {"bytes_history", g.bytes_history},
+                        {"bytes_buffers", g.bytes_buffers}};
     return j.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 

@@ -31,9 +31,9 @@ struct SlotBinding {
 };
 
 struct CompiledPass {
-    std::string name;       // instance name: "shadow[1]" or "forward"
-    std::string base_name;  // "shadow"
-    std::string type_name;  // "ShadowDepth"
+    std::string name;       // instance name: "probe[1]" or "forward"
+    std::string base_name;  // "probe"
+    std::string type_name;  // "ProbeDepth"
     const PassType* type = nullptr;
     int instance = -1;   // index within a repeat, -1 if not repeated
     std::string repeat;  // the set a repeated pass runs over ("" if not repeated); the host's
@@ -53,7 +53,7 @@ struct CompiledPass {
 };
 
 struct CompiledResource {
-    std::string name;  // "hdr", "shadow_map[0]"
+    std::string name;  // "hdr", "probe_map[0]"
     ResolvedDesc desc;
     bool persistent = false;
     bool imported = false;
@@ -75,6 +75,8 @@ struct CompiledResource {
     std::vector<int> writers, readers;  // pass indices, in order
 };
 
+// A GL texture, or a GL buffer when desc.buffer (one per buffer resource: buffers are small and
+// never aliased, with textures or with each other).
 struct PhysicalTexture {
     ResolvedDesc desc;  // with every mip level
     // Resources sharing it: disjoint lifetimes, or the levels of one resource (at once).
@@ -88,15 +90,15 @@ struct CulledPass {
     std::string reason;  // "disabled", "nothing it writes (x) reaches the output 'ldr'", ...
     std::string type_name;
     int file_index = -1;  // position of its pass in the file
-    // What it would have read and written (resource names as bound: "hdr", "shadow_map[]",
-    // "shadow_map[1]"), for the exports. Culled resources appear only here.
+    // What it would have read and written (resource names as bound: "hdr", "probe_map[]",
+    // "probe_map[1]"), for the exports. Culled resources appear only here.
     std::vector<std::string> reads, writes;
 };
 
 struct CompileOptions {
     Extent screen{1280, 720};
     // The sets a pass may `"repeat"` over, by name, with their element counts: the host
-    // registers them (e.g. the scene's shadow-casting lights of a kind); the graph knows only
+    // registers them (e.g. the scene objects of some kind); the graph knows only
     // names and counts.
     std::map<std::string, int, std::less<>> repeat_sets;
     CompileOptions& with_set(std::string name, int count) {
@@ -120,6 +122,7 @@ struct CompiledGraph {
     std::uint64_t bytes_unaliased = 0;  // transient bytes if each resource had its own texture
     std::uint64_t bytes_persistent = 0;
     std::uint64_t bytes_history = 0;  // of bytes_persistent: history textures (two per history)
+    std::uint64_t bytes_buffers = 0;  // every buffer resource's GL buffer (in none of the above)
 
     // -1 if none; a resource with mip levels ("bloom") gives its level 0 ("bloom.mip[0]").
     int find_resource(std::string_view name) const;

@@ -90,8 +90,13 @@ std::string registry_to_markdown(const PassRegistry& registry) {
                 else
                     extra = cat(init_name(sl.init), sl.persistent ? ", persistent" : "");
                 s += cat("| ", code(sl.name), " | ", in ? "input" : "output", " | ",
-                         sl.kind == SlotKind::Depth ? "depth" : "colour", " | ",
-                         slot_access_name(sl.access), " | ", samples_name(sl.samples), " | ",
+                         sl.kind == SlotKind::Depth    ? "depth"
+                         : sl.kind == SlotKind::Buffer ? "buffer"
+                                                       : "colour",
+                         " | ",
+                         // A buffer is read or written whole: no sampling, no sample count.
+                         sl.kind == SlotKind::Buffer && in ? "read" : slot_access_name(sl.access),
+                         " | ", sl.kind == SlotKind::Buffer ? "-" : samples_name(sl.samples), " | ",
                          sl.required ? "yes" : "no", " | ", sl.array ? "yes" : "no", " | ",
                          cell(extra), " | ", cell(sl.help), " |\n");
             }
@@ -178,6 +183,31 @@ levels, and a pass writing `x.prev`.
   {"name": "taa", "type": "TAA", "inputs": {"color": "hdr", "depth": "depth", "history": "taa.prev"},
    "outputs": {"color": "taa"}},
   {"name": "tonemap", "type": "Tonemap", "inputs": {"hdr": "taa"}, "outputs": {"ldr": "ldr"}}
+]
+```
+
+### Buffers
+
+A slot of kind `buffer` writes or reads a buffer resource instead of a texture: a few bytes of
+data one pass leaves for the passes after it (a view matrix, a record of parameters, a counter;
+the shipped types' buffer slots are in their tables above). Its size in bytes comes from the
+writing slot; the file may describe it with `"bytes": n` (1..67108864) and nothing else. A
+repeated pass writes `x[]`, one buffer per instance, so an array of records can go next to an
+array of maps (element k with element k). Buffers have lifetimes like textures, each its own GL
+buffer (mapped for the CPU, persistent and coherent; never aliased, with textures or each
+other), counted as `buffers` in the memory report and listed with their bytes by `facet graph`
+(text, `--dot`, `--json`). A buffer input takes no texture unit; the pass reads it with
+`PassContext::input_buffer` / `input_buffers`. Errors: a buffer bound to a texture slot or a
+texture to a buffer slot (E034), a buffer read nobody writes (E017), a bad `"bytes"`, or
+`"bytes"` with a texture field (E026), mip levels of a buffer (E032).
+
+```json
+"resources": {"probe_view[]": {"bytes": 144}},
+"passes": [
+  {"name": "probe", "type": "...", "repeat": "probes",
+   "outputs": {"depth": "probe_map[]", "view": "probe_view[]"}},
+  {"name": "use", "type": "...",
+   "inputs": {"maps": "probe_map[]", "views": "probe_view[]"}, "outputs": {"color": "hdr"}}
 ]
 ```
 

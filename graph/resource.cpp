@@ -63,7 +63,15 @@ int full_mip_count(int width, int height) {
     return n;
 }
 
+ResourceDesc buffer_desc(std::uint64_t bytes) {
+    ResourceDesc d;
+    d.buffer = true;
+    d.buffer_bytes = bytes;
+    return d;
+}
+
 std::uint64_t ResolvedDesc::bytes() const {
+    if (buffer) return buffer_bytes;
     std::uint64_t texels = 0;
     for (int l = 0; l < std::max(1, mips); ++l) {
         const ResolvedDesc d = level_desc(*this, l);
@@ -83,6 +91,11 @@ ResolvedDesc level_desc(const ResolvedDesc& d, int level) {
 
 ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
     ResolvedDesc r{desc.format, 0, 0, desc.samples, desc.layers, desc.cube, false, 1};
+    if (desc.buffer) {
+        r.buffer = true;
+        r.buffer_bytes = desc.buffer_bytes;
+        return r;
+    }
     switch (desc.size.kind) {
     case SizeSpec::Kind::Screen:
         r.width = screen.width;
@@ -121,6 +134,7 @@ ResolvedDesc resolve(const ResourceDesc& desc, Extent screen) {
 }
 
 std::string describe(const ResolvedDesc& d) {
+    if (d.buffer) return "buffer " + std::to_string(d.buffer_bytes) + " B";
     std::string s = std::to_string(d.width) + "x" + std::to_string(d.height) + " " +
                     std::string(format_name(d.format));
     if (d.samples > 1) s += " x" + std::to_string(d.samples);

@@ -76,6 +76,7 @@ constexpr GLint kLocCameraPos = 10, kLocView = 11, kLocLight = 12, kLocNearFar =
 class DebugViewPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
+        warn_unpaired_shadow_inputs(ctx.pass);
         watched_.clear();
         scene_ = build_pass_program(ctx, scene_program(), watched_);
         scene_layers_ = build_pass_program(ctx, scene_program(true), watched_);
@@ -135,8 +136,7 @@ private:
         glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
         ShadowSettings
             shadows;  // the default filter: the mask shows what PBRForward sees by default
-        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"),
-                       shadows, view == Lighting ? 0.03f : 0.0f);
+        lights_.update(frame, ShadowInputs::of(ctx), shadows, view == Lighting ? 0.03f : 0.0f);
         const GLuint p = view >= Clearcoat ? scene_layers_.id() : scene_.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
@@ -171,15 +171,18 @@ private:
         int layer = 0;
         if (view == Nonfinite) {
             if (const graph::TextureView* hdr = ctx.input("hdr")) texture = hdr->texture;
-        } else if (light >= 0 && std::size_t(light) < frame.shadows.size()) {
+        } else if (light >= 0 && frame.scene) {
             // The 2D map of scene light `light`, if this frame's ShadowDepth passes made one (a
             // point light's cube is not shown).
-            const graph::ShadowView& sv = frame.shadows[std::size_t(light)];
-            for (const auto& m : ctx.input_array("shadow_maps"))
-                if (sv.valid && m.texture == sv.map.texture && !sv.map.desc.cube) {
-                    shadow_array = m.texture;
+            gather_shadow_views(ShadowInputs::of(ctx), frame.scene->lights.size(),
+                                frame.frame_index, shadow_views_);
+            if (std::size_t(light) < shadow_views_.size()) {
+                const ShadowView& sv = shadow_views_[std::size_t(light)];
+                if (sv.valid && !sv.map.desc.cube) {
+                    shadow_array = sv.map.texture;
                     layer = std::max(sv.map.layer, 0);
                 }
+            }
         }
         const GLuint p = fullscreen_.id();
         glProgramUniform1i(p, kLocView, view);
@@ -204,6 +207,7 @@ private:
 
     gl::Program scene_, scene_layers_, fullscreen_;
     LightBlock lights_;
+    std::vector<ShadowView> shadow_views_;  // the shadow_map view's, rebuilt per frame
     SceneDrawer drawer_;
     gl::VertexArray vao_;
     gl::Sampler raw_sampler_;
@@ -231,6 +235,8 @@ graph::PassType declare_DebugView() {
                       "the PointShadowDepth cubes (shadow_mask and lighting views)");
     cubes.array = true;
     t.slots.push_back(std::move(cubes));
+    for (SlotDecl& v : shadow_view_inputs())  // the records that go with the maps
+        t.slots.push_back(std::move(v));
     SlotDecl ldr = color_output("ldr", OutputInit::Preserve,
                                 "the display image to replace or draw over (RGBA8)");
     ldr.samples = SampleReq::Single;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <map>
 #include <stdexcept>
 
 #include "core/gl/debug.h"
@@ -14,11 +13,6 @@
 
 namespace facet::passes {
 namespace {
-
-std::map<GLuint, std::string>& keys() {
-    static std::map<GLuint, std::string> m;
-    return m;
-}
 
 std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t h = 1469598103934665603ull) {
     const auto* p = static_cast<const unsigned char*>(data);
@@ -38,14 +32,6 @@ std::string hex(std::uint64_t h) {
 }
 
 }  // namespace
-
-void set_content_key(GLuint texture, std::string key) {
-    keys()[texture] = std::move(key);
-}
-std::string content_key(GLuint texture) {
-    const auto it = keys().find(texture);
-    return it == keys().end() ? std::string() : it->second;
-}
 
 std::string hash_hex(const void* data, std::size_t bytes) {
     return hex(fnv1a(data, bytes));
@@ -168,8 +154,9 @@ void IblBakePass::prepare(const graph::PrepareContext& ctx) {
 std::string IblBakePass::upstream_keys(const graph::PassContext& ctx, bool* known) const {
     std::string s;
     for (const auto& slot : input_slots_) {
+        // The recipe key the producer tagged its output with (PassContext::content_tag).
         const graph::TextureView* in = ctx.input(slot);
-        std::string k = in ? content_key(in->texture) : std::string("none");
+        std::string k = in ? ctx.content_tag(slot) : std::string("none");
         if (k.empty()) {
             // Not from an IBL producer: unknown contents, never cached.
             if (known) *known = false;
@@ -224,7 +211,7 @@ void IblBakePass::execute(graph::PassContext& ctx) {
     log::info("IBL {} '{}': {} in {} ms", ctx.pass().type_name, ctx.pass().name,
               hit ? "loaded from cache" : "baked", std::round(ms * 10.0) / 10.0);
     ibl_bake_log().push_back({ctx.pass().name, ctx.pass().type_name, key, hit, ms});
-    set_content_key(out->texture, key);
+    ctx.set_content_tag(output_slot_, key);
     done_ = true;
     baked_texture_ = out->texture;
     baked_upstream_ = upstream;

@@ -31,10 +31,6 @@ inline constexpr GLuint kIblPrefilteredUnit = 17;
 inline constexpr GLuint kIblBrdfLutUnit = 18;
 inline constexpr GLuint kIblEnvironmentUnit = 19;
 
-// Content keys of textures written by the IBL producers (keyed by GL texture name).
-void set_content_key(GLuint texture, std::string key);
-std::string content_key(GLuint texture);  // "" when unknown (not produced by an IBL pass)
-
 // 64-bit FNV-1a, as 16 hex digits.
 std::string hash_hex(const void* data, std::size_t bytes);
 std::string hash_hex(const std::string& s);

@@ -66,9 +66,12 @@ void LightBlock::create(std::string_view label, std::size_t lights) {
     }
 }
 
-void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::TextureView>& maps,
-                        const std::vector<graph::TextureView>& cubes, const ShadowSettings& shadows,
-                        float ambient, bool shadows_enabled) {
+void LightBlock::update(const graph::FrameData& frame, const ShadowInputs& in,
+                        const ShadowSettings& shadows, float ambient, bool shadows_enabled) {
+    const std::vector<graph::TextureView>& maps = in.maps;
+    const std::vector<graph::TextureView>& cubes = in.cubes;
+    gather_shadow_views(in, frame.scene ? frame.scene->lights.size() : 0, frame.frame_index,
+                        shadows_);
     lights_.clear();
     map_texture_ = maps.empty() ? 0 : maps.front().texture;
     cube_texture_ = cubes.empty() ? 0 : cubes.front().texture;
@@ -77,7 +80,7 @@ void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::
     int most_cascades = 1;
     // Cascades 1.. of `d`'s light as records of their own (cascade.y, their first index, is
     // relative to cascade_records_ until the groups are laid out below).
-    const auto add_cascades = [&](LightDataStd430& d, const graph::ShadowView& sv,
+    const auto add_cascades = [&](LightDataStd430& d, const ShadowView& sv,
                                   const std::vector<graph::TextureView>& views) {
         for (const auto& c : sv.cascades)
             if (!c.map.texture || c.map.layer < 0 || !uses_texture(views, c.map.texture))
@@ -101,10 +104,8 @@ void LightBlock::update(const graph::FrameData& frame, const std::vector<graph::
     for (std::size_t i = 0; i < count; ++i) {
         const Light& l = frame.scene->lights[i];
         LightDataStd430 d = light_record(l, int(i));
-        const graph::ShadowView* sv =
-            shadows_enabled && i < frame.shadows.size() && frame.shadows[i].valid
-                ? &frame.shadows[i]
-                : nullptr;
+        const ShadowView* sv =
+            shadows_enabled && i < shadows_.size() && shadows_[i].valid ? &shadows_[i] : nullptr;
         const bool cube = l.type == LightType::Point;
         if (sv && sv->map.texture && sv->map.layer >= 0 &&
             uses_texture(cube ? cubes : maps, sv->map.texture) && sv->map.desc.cube == cube) {

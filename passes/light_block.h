@@ -15,6 +15,7 @@
 
 #include "core/gl/objects.h"
 #include "graph/pass.h"
+#include "passes/shadow_view.h"
 
 namespace facet::passes {
 
@@ -57,12 +58,13 @@ class LightBlock {
 public:
     // GL objects (block, buffer for `lights` lights, comparison sampler). Call from prepare().
     void create(std::string_view label, std::size_t lights);
-    // Fills both from the scene's lights and the frame's shadow views. A light uses its shadow
-    // map only when the map's texture is the pass's `shadow_maps` (2D) or `shadow_cubes` input:
-    // a disabled or culled shadow pass leaves stale ShadowViews behind that must not be used.
-    void update(const graph::FrameData& frame, const std::vector<graph::TextureView>& maps,
-                const std::vector<graph::TextureView>& cubes, const ShadowSettings& shadows,
-                float ambient, bool shadows_enabled = true);
+    // Fills both from the scene's lights and the shadow views of the pass's inputs (this
+    // frame's records of `shadow_views` / `shadow_cube_views`, each with the element of
+    // `shadow_maps` / `shadow_cubes` it describes).
+    void update(const graph::FrameData& frame, const ShadowInputs& in,
+                const ShadowSettings& shadows, float ambient, bool shadows_enabled = true);
+    // Per scene light, what the last update() read (valid: the light has a map).
+    const std::vector<ShadowView>& shadow_views() const { return shadows_; }
     // Binds the block, the buffer and the shadow textures (with the comparison sampler).
     void bind() const;
     void unbind() const;
@@ -85,6 +87,7 @@ private:
     LightBlockStd140 block_{};
     std::vector<LightDataStd430> lights_;
     std::vector<LightDataStd430> cascade_records_;
+    std::vector<ShadowView> shadows_;
     GLuint map_texture_ = 0, cube_texture_ = 0;
 };
 

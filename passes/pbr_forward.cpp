@@ -42,6 +42,7 @@ constexpr GLuint kAoUnit = 35;
 class PbrForwardPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
+        warn_unpaired_shadow_inputs(ctx.pass);
         watched_.clear();
         programs_.clear();  // a reload: the shaders may have changed
         where_ = pass_label(ctx.pass);
@@ -89,8 +90,7 @@ public:
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         const ShadowSettings shadows = shadow_settings(type, params);
-        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"),
-                       shadows, params.get_float("ambient"));
+        lights_.update(frame, ShadowInputs::of(ctx), shadows, params.get_float("ambient"));
         const graph::TextureView* visibility = ctx.input("visibility");
 
         // Image-based lighting when all three IBL inputs are there (else the constant ambient).
@@ -245,6 +245,8 @@ graph::PassType declare_PBRForward() {
                       "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
     cubes.array = true;
     t.slots.push_back(std::move(cubes));
+    for (SlotDecl& v : shadow_view_inputs())  // the records that go with the maps
+        t.slots.push_back(std::move(v));
     // Exact visibility (ReferenceShadow, pipelines/reference.json) replaces the shadow maps.
     t.slots.push_back(sampled_input(
         "visibility", SlotKind::Color, SampleReq::Single, false, "the shadow maps",

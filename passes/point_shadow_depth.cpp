@@ -2,12 +2,14 @@
 // "point_shadow_lights"`). Renders the six faces of the light's cube in the `cube[]` array
 // (layers 6k..6k+5 of one cube-map array), each a 90° perspective view from the light, storing
 // the distance to the light over the fitted range (linear, so the receiver compares distances
-// and the kernel of a lookup near a cube edge reads the neighbouring face: no seams).
+// and the kernel of a lookup near a cube edge reads the neighbouring face: no seams). Writes
+// what a receiver needs into its `view` buffer (`shadow_cube_view[]`, passes/shadow_view.h).
 #include <algorithm>
 
 #include "passes/pass_common.h"
 #include "passes/shadow_draw.h"
 #include "passes/shadow_local_fit.h"
+#include "passes/shadow_view.h"
 
 namespace facet::passes {
 namespace {
@@ -22,30 +24,32 @@ public:
     void execute(graph::PassContext& ctx) override {
         graph::FrameData& frame = ctx.frame();
         const graph::TextureView* out = ctx.output("depth");
+        const graph::BufferView* view_buffer = ctx.output_buffer("view");
+        ShadowViewRecord* record = view_buffer ? view_buffer->as<ShadowViewRecord>() : nullptr;
+        if (record) *record = ShadowViewRecord{};  // invalid unless this frame renders a cube
         const int light = ctx.element();
         if (!out || !frame.scene || light < 0 || light >= int(frame.scene->lights.size())) return;
-        if (int(frame.shadows.size()) < int(frame.scene->lights.size()))
-            frame.shadows.resize(frame.scene->lights.size());
         const Light& l = frame.scene->lights[std::size_t(light)];
         const auto& params = ctx.params();
         const LocalShadowFit fit = fit_point_shadow(frame.scene->bounds, l, out->desc.width);
 
-        graph::ShadowView& sv = frame.shadows[std::size_t(light)];
-        sv = graph::ShadowView{};
-        sv.valid = true;
-        sv.perspective = true;
-        sv.near = 0.0f;  // distance to the light
-        sv.depth_range = fit.far;
-        sv.texel_world = fit.texel_per_distance;
-        sv.bias_constant = params.get_float("bias_constant");
-        sv.bias_slope = params.get_float("bias_slope");
-        sv.bias_normal = params.get_float("bias_normal");
-        sv.map = *out;
+        ShadowViewRecord rec;
+        rec.valid = 1;
+        rec.light = light;
+        rec.frame = frame.frame_index;
+        rec.perspective = 1;
+        rec.near = 0.0f;  // distance to the light
+        rec.depth_range = fit.far;
+        rec.texel_world = fit.texel_per_distance;
+        rec.bias_constant = params.get_float("bias_constant");
+        rec.bias_slope = params.get_float("bias_slope");
+        rec.bias_normal = params.get_float("bias_normal");
+        if (record) *record = rec;
         if (!frame.gpu || !out->texture || out->layer < 0) return;
 
         const GLuint p = program_.id();
         begin_shadow_depth(0.0f);
-        glProgramUniform4f(p, 2, 2.0f, 0.0f, 1.0f / fit.far, sv.bias_slope);
+        glProgramUniform4f(p, 2, 2.0f, 0.0f, 1.0f / fit.far, rec.bias_slope);
         glProgramUniform3fv(p, 3, 1, &l.position[0]);
         const ShadowCull cull = ShadowCull(enum_index(*ctx.pass().type, params, "cull"));
         const GLuint fbo = ctx.framebuffer();
@@ -101,6 +105,7 @@ graph::PassType declare_PointShadowDepth() {
         return d;
     };
     t.slots.push_back(std::move(depth));
+    t.slots.push_back(shadow_view_output());
     t.params.push_back(
         param_int("resolution", 512, 16, 8192,
                   "width and height of each cube face (texels; resolution_mode fixed)"));

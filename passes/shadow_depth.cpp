@@ -5,7 +5,8 @@
 // receivers in the view up to `shadow_distance`, every caster towards the light, texel-snapped;
 // with cascades, the cascade's slice of that depth by the practical split `cascade_lambda`) or
 // to the whole scene's bounds ("scene"); the cone's perspective frustum for a spot light (linear
-// depth along its axis). Records in FrameData::shadows[light] what a receiver needs.
+// depth along its axis). Writes what a receiver needs into its `view` buffer (ShadowViewRecord,
+// passes/shadow_view.h; the file binds `shadow_view[]`).
 #include <algorithm>
 
 #include "passes/pass_common.h"
@@ -13,6 +14,7 @@
 #include "passes/shadow_fit.h"
 #include "passes/shadow_local_fit.h"
 #include "passes/shadow_sets.h"
+#include "passes/shadow_view.h"
 
 namespace facet::passes {
 namespace {
@@ -50,13 +52,14 @@ public:
     void execute(graph::PassContext& ctx) override {
         graph::FrameData& frame = ctx.frame();
         const graph::TextureView* out = ctx.output("depth");
+        const graph::BufferView* view_buffer = ctx.output_buffer("view");
+        ShadowViewRecord* record = view_buffer ? view_buffer->as<ShadowViewRecord>() : nullptr;
+        if (record) *record = ShadowViewRecord{};  // invalid unless this frame renders a map
         // The scene light this instance stands for, not the instance number: with lights
         // [A casting no shadow, B casting] instance 0 renders B.
         const int element = ctx.element();
         const int light = element < 0 ? -1 : element_light(element);
         if (!out || !frame.scene || light < 0 || light >= int(frame.scene->lights.size())) return;
-        if (int(frame.shadows.size()) < int(frame.scene->lights.size()))
-            frame.shadows.resize(frame.scene->lights.size());
 
         const auto& params = ctx.params();
         const Light& l = frame.scene->lights[std::size_t(light)];
@@ -68,36 +71,30 @@ public:
         const int cascade = element_cascade(element);
         if (cascade >= cascades) return;  // a stale element (the plan follows the scene's lights)
 
-        graph::ShadowView& sv = frame.shadows[std::size_t(light)];
-        if (cascade == 0) {
-            // Cascade 0 (or the only map) owns the record; later cascades only add theirs.
-            std::vector<graph::ShadowView::Cascade> kept = std::move(sv.cascades);
-            sv = graph::ShadowView{};
-            if (cascades > 1) sv.cascades = std::move(kept);
-        }
-        sv.cascades.resize(cascades > 1 ? std::size_t(cascades) : 0);
-        glm::mat4 view_proj;
-        if (cascade == 0) {
-            sv.valid = true;
-            sv.light_dir = glm::normalize(
-                glm::dot(l.direction, l.direction) > 0.0f ? l.direction : glm::vec3(0, -1, 0));
-            sv.bias_constant = params.get_float("bias_constant");
-            sv.bias_slope = params.get_float("bias_slope");
-            sv.bias_normal = params.get_float("bias_normal");
-            sv.map = *out;
-        }
+        ShadowViewRecord rec;
+        rec.light = light;
+        rec.cascade = cascade;
+        rec.cascades = cascades;
+        rec.frame = frame.frame_index;
+        rec.light_dir = glm::vec4(glm::normalize(glm::dot(l.direction, l.direction) > 0.0f
+                                                     ? l.direction
+                                                     : glm::vec3(0, -1, 0)),
+                                  0.0f);
+        rec.bias_constant = params.get_float("bias_constant");
+        rec.bias_slope = params.get_float("bias_slope");
+        rec.bias_normal = params.get_float("bias_normal");
         if (spot) {
             const LocalShadowFit fit = fit_spot_shadow(frame.scene->bounds, l, res);
-            sv.light_view_proj = view_proj = fit.view_proj;
-            sv.perspective = true;
-            sv.near = fit.near;
-            sv.depth_range = fit.far - fit.near;
-            sv.texel_world = fit.texel_per_distance;
+            rec.light_view_proj = fit.view_proj;
+            rec.perspective = 1;
+            rec.near = fit.near;
+            rec.depth_range = fit.far - fit.near;
+            rec.texel_world = fit.texel_per_distance;
         } else if (cascades == 1) {
             const ShadowFit fit = fit_for(frame, params, l.direction, res);
-            sv.light_view_proj = view_proj = fit.view_proj;
-            sv.texel_world = texel_of(fit, *out);
-            sv.depth_range = fit.depth_range;
+            rec.light_view_proj = fit.view_proj;
+            rec.texel_world = texel_of(fit, *out);
+            rec.depth_range = fit.depth_range;
         } else {
             // Every cascade computes the same splits (a pure function of the view and params)
             // and renders its own slice; the depth range is the scene's for every slice.
@@ -106,27 +103,24 @@ public:
                                                  params.get_float("shadow_distance"), cascades,
                                                  params.get_float("cascade_lambda"), res);
             const ShadowFit& fit = fits.boxes[std::size_t(cascade)];
-            graph::ShadowView::Cascade& c = sv.cascades[std::size_t(cascade)];
-            c.light_view_proj = view_proj = fit.view_proj;
-            c.texel_world = texel_of(fit, *out);
-            c.split_far = fits.splits[std::size_t(cascade) + 1];
-            c.map = *out;
-            if (cascade == 0) {
-                sv.light_view_proj = c.light_view_proj;
-                sv.texel_world = c.texel_world;
-                sv.depth_range = fit.depth_range;
-            }
+            rec.light_view_proj = fit.view_proj;
+            rec.texel_world = texel_of(fit, *out);
+            rec.split_far = fits.splits[std::size_t(cascade) + 1];
+            rec.depth_range = fit.depth_range;
         }
+        rec.valid = 1;
+        if (record) *record = rec;
         if (!frame.gpu) return;
 
         const GLuint program = spot ? linear_.id() : ortho_.id();
         // Spot maps write linear depth from the shader: their slope bias is added there.
-        begin_shadow_depth(spot ? 0.0f : sv.bias_slope);
-        glProgramUniformMatrix4fv(program, 0, 1, GL_FALSE, &view_proj[0][0]);
+        begin_shadow_depth(spot ? 0.0f : rec.bias_slope);
+        glProgramUniformMatrix4fv(program, 0, 1, GL_FALSE, &rec.light_view_proj[0][0]);
         if (spot) {
-            glProgramUniform4f(program, 2, 1.0f, sv.near, 1.0f / sv.depth_range, sv.bias_slope);
+            const glm::vec3 dir(rec.light_dir);
+            glProgramUniform4f(program, 2, 1.0f, rec.near, 1.0f / rec.depth_range, rec.bias_slope);
             glProgramUniform3fv(program, 3, 1, &l.position[0]);
-            glProgramUniform3fv(program, 4, 1, &sv.light_dir[0]);
+            glProgramUniform3fv(program, 4, 1, &dir[0]);
         }
         draw_shadow_casters(frame, program,
                             ShadowCull(enum_index(*ctx.pass().type, params, "cull")));
@@ -171,6 +165,7 @@ graph::PassType declare_ShadowDepth() {
         return d;
     };
     t.slots.push_back(std::move(depth));
+    t.slots.push_back(shadow_view_output());
     t.params.push_back(param_int("resolution", 2048, 16, 16384,
                                  "shadow map width and height (texels; resolution_mode fixed)"));
     t.params.push_back(

@@ -34,6 +34,7 @@ ShadowSettings mask_shadow_settings(const graph::PassType& type, const graph::Pa
 class ShadowMaskPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
+        warn_unpaired_shadow_inputs(ctx.pass);
         watched_.clear();
         programs_.clear();  // a reload: the shaders may have changed
         where_ = pass_label(ctx.pass);
@@ -72,8 +73,7 @@ public:
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         const ShadowSettings shadows = mask_shadow_settings(type, params);
-        lights_.update(frame, ctx.input_array("shadow_maps"), ctx.input_array("shadow_cubes"),
-                       shadows, 0.0f);
+        lights_.update(frame, ShadowInputs::of(ctx), shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
 
@@ -123,6 +123,8 @@ graph::PassType declare_ShadowMask() {
                       "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
     cubes.array = true;
     t.slots.push_back(std::move(cubes));
+    for (SlotDecl& v : shadow_view_inputs())  // the records that go with the maps
+        t.slots.push_back(std::move(v));
     SlotDecl mask =
         color_output("mask", OutputInit::Overwrite,
                      "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "

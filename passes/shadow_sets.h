@@ -4,7 +4,7 @@
 //                          once per cascade (Light::shadow_cascades) (ShadowDepth, 2D maps in
 //                          one array texture, one layer each)
 //   "point_shadow_lights"  point lights that cast shadows (PointShadowDepth, one cube each)
-// An element is the scene light's index (Scene::lights, FrameData::shadows), with the cascade
+// An element is the scene light's index (Scene::lights; ShadowViewRecord::light), with the cascade
 // in the bits above kShadowCascadeShift: cascade 0 is the light index itself, so a scene
 // without cascades has exactly the elements it always had. A light's cascades are consecutive
 // elements, hence consecutive layers of the array (PBRForward adds the cascade to the layer).

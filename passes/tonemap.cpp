@@ -1,8 +1,6 @@
-// Tonemap: linear HDR → display colour (operator, exposure, encoding) in an RGBA8 target.
+// Tonemap: linear HDR → display colour (operator, exposure, encoding) in an RGBA8 target, and
+// optionally the count of non-finite input pixels into its `stats` buffer output.
 #include "passes/tonemap.h"
-
-#include <map>
-#include <string>
 
 #include "passes/pass_common.h"
 
@@ -11,87 +9,62 @@ namespace {
 
 constexpr GLuint kStatsBinding = 7;  // TonemapStats in shaders/tonemap/tonemap.frag
 
-gl::ProgramDesc tonemap_program() {
-    return {"Tonemap/tonemap",
-            {{GL_VERTEX_SHADER, "common/fullscreen.vert"},
-             {GL_FRAGMENT_SHADER, "tonemap/tonemap.frag"}},
-            {}};
-}
-
-class TonemapPass;
-std::map<std::string, const TonemapPass*, std::less<>>& live_passes() {
-    static std::map<std::string, const TonemapPass*, std::less<>> m;
-    return m;
+// With `stats` bound the shader counts non-finite pixels into it (FACET_TONEMAP_STATS).
+gl::ProgramDesc tonemap_program(bool stats) {
+    gl::ProgramDesc d{stats ? "Tonemap/tonemap+stats" : "Tonemap/tonemap",
+                      {{GL_VERTEX_SHADER, "common/fullscreen.vert"},
+                       {GL_FRAGMENT_SHADER, "tonemap/tonemap.frag"}},
+                      {}};
+    if (stats) d.defines.push_back("FACET_TONEMAP_STATS");
+    return d;
 }
 
 class TonemapPass final : public graph::Pass {
 public:
-    ~TonemapPass() override { unregister(); }
-
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, tonemap_program(), watched_);
+        // Both variants: whether `stats` has a buffer is known per frame (ctx.output_buffer).
+        gl::Program plain = build_pass_program(ctx, tonemap_program(false), watched_);
+        gl::Program stats = build_pass_program(ctx, tonemap_program(true), watched_);
+        program_ = std::move(plain);
+        stats_program_ = std::move(stats);
         if (!vao_) vao_ = make_empty_vao("Tonemap/vao");
-        if (!stats_) {
-            const std::uint32_t zero = 0;
-            stats_ = gl::Buffer("Tonemap/nonfinite", sizeof zero, &zero, GL_DYNAMIC_STORAGE_BIT);
-        }
-        unregister();
-        name_ = ctx.pass.name;
-        live_passes()[name_] = this;
     }
 
     void execute(graph::PassContext& ctx) override {
         const graph::TextureView* hdr = ctx.input("hdr");
+        const graph::BufferView* stats = ctx.output_buffer("stats");
+        TonemapStats* counts = stats ? stats->as<TonemapStats>() : nullptr;
+        const GLuint program = counts ? stats_program_.id() : program_.id();
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         reset_gl_state();
-        glUseProgram(program_.id());
-        glProgramUniform1i(program_.id(), 10, enum_index(type, params, "operator"));
-        glProgramUniform1i(program_.id(), 11, enum_index(type, params, "encoding"));
-        glProgramUniform1f(program_.id(), 12, params.get_float("exposure"));
+        glUseProgram(program);
+        glProgramUniform1i(program, 10, enum_index(type, params, "operator"));
+        glProgramUniform1i(program, 11, enum_index(type, params, "encoding"));
+        glProgramUniform1f(program, 12, params.get_float("exposure"));
         glBindTextureUnit(graph::PassContext::kFirstInputUnit, hdr ? hdr->texture : 0);
         glBindSampler(graph::PassContext::kFirstInputUnit, 0);
-        const std::uint32_t zero = 0;
-        glNamedBufferSubData(stats_.id(), 0, sizeof zero, &zero);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStatsBinding, stats_.id());
+        if (counts) {
+            *counts = TonemapStats{};  // a coherent mapping: the draw below sees the zero
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStatsBinding, stats->buffer);
+        }
         glBindVertexArray(vao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glBindVertexArray(0);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStatsBinding, 0);
+        if (counts) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStatsBinding, 0);
         glUseProgram(0);
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
-    std::uint32_t nonfinite_pixels() const {
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        std::uint32_t n = 0;
-        glGetNamedBufferSubData(stats_.id(), 0, sizeof n, &n);
-        return n;
-    }
-
 private:
-    void unregister() {
-        auto& m = live_passes();
-        if (auto it = m.find(name_); it != m.end() && it->second == this) m.erase(it);
-    }
-
-    gl::Program program_;
+    gl::Program program_, stats_program_;
     gl::VertexArray vao_;
-    gl::Buffer stats_;
-    std::string name_;
     std::vector<std::filesystem::path> watched_;
 };
 
 }  // namespace
-
-std::optional<std::uint32_t> tonemap_nonfinite_pixels(std::string_view pass_name) {
-    auto& m = live_passes();
-    const auto it = m.find(pass_name);
-    if (it == m.end()) return std::nullopt;
-    return it->second->nonfinite_pixels();
-}
 
 graph::PassType declare_Tonemap() {
     using namespace graph;
@@ -110,6 +83,18 @@ graph::PassType declare_Tonemap() {
         return d;
     };
     t.slots.push_back(std::move(ldr));
+    SlotDecl stats;
+    stats.name = "stats";
+    stats.dir = SlotDir::Output;
+    stats.kind = SlotKind::Buffer;
+    stats.access = SlotAccess::Written;
+    stats.init = OutputInit::Overwrite;
+    stats.default_desc = [](const ParamSet&) { return buffer_desc(sizeof(TonemapStats)); };
+    stats.required = false;
+    stats.help = "optional: the frame's count of HDR pixels with a NaN or Inf channel (a "
+                 "buffer holding TonemapStats, passes/tonemap.h; the GPU writes it, so wait for "
+                 "the frame before reading it on the CPU)";
+    t.slots.push_back(std::move(stats));
     t.params.push_back(
         param_enum("operator", "khronos_neutral",
                    {"none", "reinhard", "exposure", "aces", "aces_narkowicz", "khronos_neutral"},
@@ -126,7 +111,7 @@ graph::PassType declare_Tonemap() {
 }
 
 std::vector<gl::ProgramDesc> programs_Tonemap() {
-    return {tonemap_program()};
+    return {tonemap_program(false), tonemap_program(true)};
 }
 
 }  // namespace facet::passes

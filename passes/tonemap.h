@@ -1,14 +1,12 @@
 #pragma once
-// Tonemap's one query beyond the frame: how many HDR pixels it met with a NaN or Inf channel.
+// What Tonemap's optional `stats` buffer output holds (std430, written by the shader).
 #include <cstdint>
-#include <optional>
-#include <string_view>
 
 namespace facet::passes {
 
-// Non-finite pixels in the most recent frame of the live Tonemap pass instance `pass_name`
-// (reads a 4-byte GPU counter: call it when needed, not every frame). nullopt if no Tonemap
-// instance of that name exists.
-std::optional<std::uint32_t> tonemap_nonfinite_pixels(std::string_view pass_name);
+struct TonemapStats {
+    std::uint32_t nonfinite_pixels = 0;  // HDR pixels of the frame with a NaN or Inf channel
+};
+static_assert(sizeof(TonemapStats) == 4);
 
 }  // namespace facet::passes

@@ -39,6 +39,11 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(docs/fuzz_table_fresh PROPERTIES LABELS app TIMEOUT 60)
 endif()
 
+# The graph core knows no domain words: the host registers sets, passes give data (issue 17).
+add_test(NAME style/graph-domain-words
+         COMMAND bash -c "cd '${CMAKE_SOURCE_DIR}' && ! grep -rniE 'shadow|light' graph/")
+set_tests_properties(style/graph-domain-words PROPERTIES LABELS style TIMEOUT 60)
+
 # The tree follows .clang-format (scripts/check-format.sh; --fix reformats).
 add_test(NAME style/clang-format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(style/clang-format PROPERTIES LABELS style TIMEOUT 300)

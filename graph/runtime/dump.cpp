@@ -144,8 +144,8 @@ void DumpWriter::write_pass(int index, const CompiledPass& pass,
                 files.push_back(exr.filename().string());
                 files_.push_back(exr);
 
-                // Preview: linear view depth for camera passes, raw for per-light (orthographic)
-                // ones.
+                // Preview: linear view depth for camera passes, raw for repeated passes
+                // (orthographic) ones.
                 const float cleared = b.load == LoadOp::Clear ? b.clear_depth : 1.0f;
                 const float n = frame.camera.znear, f = frame.camera.zfar;
                 const bool linearize = pass.repeat.empty() && n > 0.0f && f > n;

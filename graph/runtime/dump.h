@@ -3,9 +3,9 @@
 // can reuse its texture), as NN_pass.slot.ext plus manifest.json:
 //   8-bit / sRGB colour → PNG; float colour → EXR (32-bit float, exact);
 //   depth → EXR of the raw values plus NN_pass.slot.preview.png (16-bit, linearized view depth
-//   for camera passes, raw for per-light passes; normalized to min..max of the non-cleared
-//   values, cleared pixels white); multisampled → a resolved copy (resolved_from_samples);
-//   layered → one file per layer (.layerK).
+//   for camera passes, raw for repeated passes (orthographic views of their own); normalized to
+//   min..max of the non-cleared values, cleared pixels white); multisampled → a resolved copy
+//   (resolved_from_samples); layered → one file per layer (.layerK).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,7 +17,7 @@
 
 namespace facet::graph {
 
-// "shadow[1]" → "shadow_1"; anything but [A-Za-z0-9_.-] becomes '_'.
+// "probe[1]" → "probe_1"; anything but [A-Za-z0-9_.-] becomes '_'.
 std::string sanitize_file_part(const std::string& s);
 
 struct DumpAttachment {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -32,6 +33,7 @@ struct SlotViews {
     std::string_view slot;                 // into the plan or the pass type (both outlive this)
     const SlotBinding* binding = nullptr;  // null: a declared input the plan does not bind
     std::vector<TextureView> views;
+    std::vector<BufferView> buffers;  // a buffer slot (SlotKind::Buffer) instead of views
     int first_unit = -1, units = 0;
 };
 
@@ -120,7 +122,8 @@ public:
     std::vector<GLenum> attached_points;  // currently attached to `fbo` (to detach on rebind)
     std::vector<GLenum> load_invalidate, store_invalidate;
     std::vector<Poison> poison;
-    std::vector<gl::Texture> level_views;  // inputs naming some levels of a chain
+    std::vector<BufferView> poison_buffers;  // buffers this pass is the first to use
+    std::vector<gl::Texture> level_views;    // inputs naming some levels of a chain
     gl::Framebuffer fbo;
     gl::Framebuffer level_fbo;  // target_level(): one level of an owned chain, made on first use
     GLuint fbo_id = 0;
@@ -130,6 +133,7 @@ public:
     Extent size;
     int element_value = -1;
     const std::vector<char>* history_valid_of = nullptr;  // the executor's, by resource
+    std::vector<std::string>* content_tags = nullptr;     // the executor's, by resource
 
     QueryRing timer;
     SampleWindow cpu, gpu;
@@ -147,6 +151,18 @@ public:
         const SlotViews* s = find(outputs, slot);
         return s && !s->views.empty() ? &s->views[0] : nullptr;
     }
+    const BufferView* input_buffer(std::string_view slot) const override {
+        const SlotViews* s = find(inputs, slot);
+        return s && !s->buffers.empty() ? &s->buffers[0] : nullptr;
+    }
+    std::vector<BufferView> input_buffers(std::string_view slot) const override {
+        const SlotViews* s = find(inputs, slot);
+        return s ? s->buffers : std::vector<BufferView>{};
+    }
+    const BufferView* output_buffer(std::string_view slot) const override {
+        const SlotViews* s = find(outputs, slot);
+        return s && !s->buffers.empty() ? &s->buffers[0] : nullptr;
+    }
     GLuint framebuffer() const override { return fbo_id; }
     FrameData& frame() override;
     int element() const override { return element_value; }
@@ -163,6 +179,21 @@ public:
             throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name + "): no scratch '" +
                                    std::string(slot) + "' declared");
         return nullptr;  // declared, not allocated (its `unless_bound` output is bound)
+    }
+
+    void set_content_tag(std::string_view slot, std::string tag) override {
+        const SlotBinding* b = pass().output(slot);
+        if (!b)
+            throw std::logic_error("pass '" + pass().name + "': set_content_tag: no output '" +
+                                   std::string(slot) + "' bound");
+        for (const int r : b->resources)
+            (*content_tags)[std::size_t(r)] = tag;
+    }
+    std::string content_tag(std::string_view slot) const override {
+        const SlotBinding* b = pass().input(slot);
+        if (!b) b = pass().output(slot);
+        if (!b || b->resources.empty() || !content_tags) return {};
+        return (*content_tags)[std::size_t(b->resources.front())];
     }
 
     bool history_valid(std::string_view slot) const override {
@@ -240,6 +271,8 @@ struct Executor::Impl {
 
     // Per resource: a previous frame ("x.prev") holding x's value at the end of the last frame.
     std::vector<char> history_valid;
+    // Per resource: what its writer says it holds (PassContext::set_content_tag).
+    std::vector<std::string> content_tags;
 
     bool timing = true;
     int window = 60;
@@ -258,6 +291,7 @@ struct Executor::Impl {
         TextureView v;
         v.desc = res.desc;
         v.resource = r;
+        if (res.desc.buffer) return v;  // no texture: Executor::buffer()
         if (res.imported || res.physical < 0) {
             if (auto it = imports.find(res.name); it != imports.end()) {
                 v.texture = it->second.first;
@@ -275,6 +309,17 @@ struct Executor::Impl {
                 v.levels = std::max(1, res.desc.mips);  // the whole chain
         }
         return v;
+    }
+
+    BufferView buffer_view(int r) const {
+        const CompiledResource& res = plan.resources[std::size_t(r)];
+        BufferView b;
+        b.resource = r;
+        if (res.physical < 0) return b;
+        b.buffer = pool.buffer(res.physical);
+        b.data = pool.mapped(res.physical);
+        b.bytes = res.desc.buffer_bytes;
+        return b;
     }
 
     // Each repeated instance's element for scene `s` (the registered set's elements).
@@ -346,6 +391,7 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
     rt.load_invalidate.clear();
     rt.store_invalidate.clear();
     rt.poison.clear();
+    rt.poison_buffers.clear();
     rt.level_views.clear();
     rt.broken.clear();
     rt.warned_broken = false;
@@ -374,6 +420,15 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         SlotViews s;
         s.slot = in.name;
         s.binding = in.binding;
+        const SlotDecl* decl = cp.type ? cp.type->find_slot(in.name, SlotDir::Input) : nullptr;
+        if (decl && decl->kind == SlotKind::Buffer) {
+            // Read on the CPU through the mapping, or bound by the pass: no texture unit.
+            if (in.binding)
+                for (int r : in.binding->resources)
+                    s.buffers.push_back(buffer_view(r));
+            rt.inputs.push_back(std::move(s));
+            continue;
+        }
         if (in.binding)
             for (int r : in.binding->resources)
                 s.views.push_back(view(r));
@@ -419,12 +474,18 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         SlotViews s;
         s.slot = b.slot;
         s.binding = &b;
+        const SlotDecl* decl = cp.type ? cp.type->find_slot(b.slot, SlotDir::Output) : nullptr;
+        if (decl && decl->kind == SlotKind::Buffer) {
+            for (const int r : b.resources)
+                s.buffers.push_back(buffer_view(r));
+            rt.outputs.push_back(std::move(s));
+            continue;
+        }
         for (const int r : b.resources)
             s.views.push_back(view(r));
         std::vector<int> first_index;
         merge_levels(s.views, &first_index);
         // A Written output is filled by the pass itself (upload, compute): never attached.
-        const SlotDecl* decl = cp.type ? cp.type->find_slot(b.slot, SlotDir::Output) : nullptr;
         const bool attach = !decl || decl->access != SlotAccess::Written;
         for (std::size_t k = 0; k < s.views.size(); ++k) {
             const TextureView& v = s.views[k];
@@ -546,6 +607,10 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         if (res.first != rt.index || res.imported || res.physical < 0 || res.persistent ||
             plan.physical[std::size_t(res.physical)].persistent)
             return;
+        if (res.desc.buffer) {
+            rt.poison_buffers.push_back(buffer_view(r));
+            return;
+        }
         const GLuint tex = pool.texture(res.physical);
         const int level = std::max(0, res.level);
         const int levels = res.level >= 0 ? 1 : plan.physical[std::size_t(res.physical)].desc.mips;
@@ -569,10 +634,6 @@ void Executor::Impl::run(FrameData& f) {
     if (bindings_dirty) bind_all();
     const Scene* s = f.scene ? f.scene : scene;
     if (s != element_scene) update_elements(s);
-    const std::size_t lights = s ? s->lights.size() : 0;
-    if (f.shadows.size() != lights) f.shadows.resize(lights);
-    for (auto& sv : f.shadows)
-        sv = ShadowView{};
 
     frame = &f;
     struct FrameScope {
@@ -610,6 +671,9 @@ void Executor::Impl::run(FrameData& f) {
         if (poison)
             for (const Poison& p : rt.poison)
                 poison_texture(p);
+        if (poison)
+            for (const BufferView& b : rt.poison_buffers)
+                if (b.data) std::memset(b.data, 0xff, std::size_t(b.bytes));  // NaN floats
 
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, rt.fbo_id);
         if (rt.has_attachments) glViewport(0, 0, rt.size.width, rt.size.height);
@@ -751,6 +815,7 @@ void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
         runtimes[i]->current_frame = &m.frame;
         runtimes[i]->index = int(i);
         runtimes[i]->history_valid_of = &m.history_valid;
+        runtimes[i]->content_tags = &m.content_tags;
     }
     m.passes = std::move(runtimes);  // passes that did not survive are destroyed here
     m.plan = std::move(next);
@@ -766,6 +831,7 @@ void Executor::set_plan(const CompiledGraph& graph, const Scene* scene) {
     for (auto& rt : m.passes)
         if (m.timing && !rt->timer.created()) rt->timer.create(rt->name);
     m.reset_history();
+    m.content_tags.assign(m.plan.resources.size(), std::string());
     m.bind_all();  // counts framebuffers into m.stats
     m.update_elements(scene);
     log::debug("executor: plan '{}': {} passes ({} kept), textures {} new / {} kept",
@@ -814,6 +880,13 @@ std::vector<std::filesystem::path> Executor::execute_with_dump(FrameData& frame,
 
 TextureView Executor::view(int resource) const {
     return impl_->view(resource);
+}
+
+BufferView Executor::buffer(int resource) const {
+    if (resource < 0 || std::size_t(resource) >= impl_->plan.resources.size() ||
+        !impl_->plan.resources[std::size_t(resource)].desc.buffer)
+        throw std::out_of_range("executor: no buffer resource " + std::to_string(resource));
+    return impl_->buffer_view(resource);
 }
 
 Image Executor::read_back(int resource, int layer) const {

@@ -20,10 +20,12 @@
 //    (SlotBinding::fallback, nothing bound on its unit): implement the declared fallback.
 //    Textures have one level, linear filtering and clamp-to-edge; use a sampler object for
 //    anything else (never change an input's texture parameters: aliasing shares them).
+//  - Buffers: ctx.output_buffer(slot) / input_buffer(slot) / input_buffers(slot) are mapped
+//    GL buffers (BufferView) created zero-filled with the plan (poisoned with 0xff bytes on
+//    first use when poisoning is on); a writer stores its whole record every frame.
 //  - Repeated instances: ctx.element() is the instance's element of its set (the registry's
-//    RepeatSet::elements for the frame's scene; for "shadow_lights" a scene light index);
-//    CompiledPass::instance is the instance index. FrameData::shadows has one entry per scene
-//    light, reset to invalid at the start of every frame.
+//    RepeatSet::elements for the frame's scene: what an element means is the host's);
+//    CompiledPass::instance is the instance index.
 //  - History: an input bound to "x.prev" holds x as the last frame left it (the executor copies
 //    x into it after each frame). ctx.history_valid(slot) is false on the first frame of a plan
 //    (first frame, resize, recompile), when the texture is black: implement the fallback.
@@ -90,13 +92,15 @@ public:
     // texture 0 removes the import. view() reflects it at once, passes from the next execute().
     void import_texture(const std::string& resource, GLuint texture, GLenum target = GL_TEXTURE_2D);
 
-    // Runs one frame. FrameData::shadows is resized to the scene's lights.
+    // Runs one frame.
     void execute(FrameData& frame);
     // Executes one frame with dumps after each pass (or the one named). Returns files written.
     std::vector<std::filesystem::path> execute_with_dump(FrameData& frame, const DumpOptions& dump);
 
     // The texture of a resource (after realize); the output is find_resource(plan().output).
     TextureView view(int resource) const;
+    // The mapped buffer of a buffer resource; throws std::out_of_range for any other index.
+    BufferView buffer(int resource) const;
     // Reads a resource back as float RGBA (rows top to bottom): colour values as stored
     // (8-bit formats exactly k/255, sRGB ones still encoded), depth as (d, d, d, 1).
     // Multisampled resources are resolved into a temporary texture first; `layer` picks one

@@ -32,6 +32,7 @@ const GlLimits& gl_limits() {
 }
 
 std::string check_gl_limits(const ResolvedDesc& d, const std::string& label, const GlLimits& l) {
+    if (d.buffer) return "";  // a buffer's bytes are bounded by the compiler (kMaxBufferBytes)
     const std::string name = "resource '" + label + "'";
     if (d.width > l.max_texture_size || d.height > l.max_texture_size)
         return name + " is " + std::to_string(d.width) + "x" + std::to_string(d.height) +

@@ -1,5 +1,7 @@
 #include "graph/runtime/resource_pool.h"
 
+#include <cstring>
+
 #include "core/gl/debug.h"
 #include "core/log.h"
 #include "graph/runtime/gl_format.h"
@@ -15,6 +17,18 @@ std::string physical_label(const CompiledGraph& plan, int physical) {
                      : "?";
     }
     return label.empty() ? "physical " + std::to_string(physical) : label;
+}
+
+void ResourcePool::create_buffer(Entry& e, const std::string& label) {
+    // Persistent and coherent: CPU writes are visible to the next reader (CPU or GPU) without a
+    // flush, and the mapping lives as long as the buffer (deleting it unmaps).
+    constexpr GLbitfield flags =
+        GL_MAP_READ_BIT | GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+    const auto bytes = GLsizeiptr(e.desc.buffer_bytes);
+    e.buffer = gl::Buffer(label, bytes, nullptr, flags | GL_DYNAMIC_STORAGE_BIT);
+    e.mapped = static_cast<std::byte*>(glMapNamedBufferRange(e.buffer.id(), 0, bytes, flags));
+    if (e.mapped) std::memset(e.mapped, 0, std::size_t(bytes));
+    log::debug("executor: buffer '{}' {}", label, describe(e.desc));
 }
 
 ResourcePool::Stats ResourcePool::realize(const CompiledGraph& plan) {
@@ -47,6 +61,18 @@ ResourcePool::Stats ResourcePool::realize(const CompiledGraph& plan) {
         e.desc = p.desc;
         e.persistent = p.persistent;
         e.label = label;
+        if (p.desc.buffer) {
+            if (found) {
+                e.buffer = std::move(found->buffer);
+                e.mapped = found->mapped;
+                if (found->label != label) gl::label(GL_BUFFER, e.buffer.id(), label);
+                ++stats.reused;
+            } else {
+                create_buffer(e, label);
+                ++stats.created;
+            }
+            continue;
+        }
         if (found) {
             e.texture = std::move(found->texture);
             if (found->label != label) gl::label(GL_TEXTURE, e.texture.id(), label);

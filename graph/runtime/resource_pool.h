@@ -1,7 +1,8 @@
 #pragma once
-// The GL textures behind a plan's PhysicalTextures. realize() keeps every texture whose
-// description survives a recompile or resize (persistent ones only for the same resources,
-// so their contents carry over) and creates only the rest.
+// The GL textures (and buffers) behind a plan's PhysicalTextures. realize() keeps every texture
+// whose description survives a recompile or resize (persistent ones only for the same resources, so
+// their contents carry over) and creates only the rest.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ public:
     Stats realize(const CompiledGraph& plan);
     GLuint texture(int physical) const { return entries_[std::size_t(physical)].texture.id(); }
     GLenum target(int physical) const { return entries_[std::size_t(physical)].texture.target(); }
+    // A buffer physical (desc.buffer): its GL buffer and persistent coherent CPU mapping.
+    GLuint buffer(int physical) const { return entries_[std::size_t(physical)].buffer.id(); }
+    std::byte* mapped(int physical) const { return entries_[std::size_t(physical)].mapped; }
     std::size_t size() const { return entries_.size(); }
     void clear() { entries_.clear(); }
 
@@ -28,7 +32,10 @@ private:
         bool persistent = false;
         std::string label;
         gl::Texture texture;
+        gl::Buffer buffer;  // desc.buffer: instead of the texture
+        std::byte* mapped = nullptr;
     };
+    static void create_buffer(Entry& e, const std::string& label);
     std::vector<Entry> entries_;
 };
 

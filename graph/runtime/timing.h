@@ -11,7 +11,7 @@
 
 namespace facet::graph {
 
-// Frames a query may stay in flight before its slot is reused (its result is then dropped).
+// Frames a query may stay pending before its slot is reused (its result is then dropped).
 inline constexpr int kQueryRing = 4;
 
 // The last `capacity` samples, each tagged with the frame it belongs to. No allocation after

@@ -12,10 +12,13 @@ layout(location = 10) uniform int u_operator;
 layout(location = 11) uniform int u_encoding;
 layout(location = 12) uniform float u_exposure;
 
-// Pixels with a NaN or Inf channel this frame (cleared by the pass before drawing).
+#ifdef FACET_TONEMAP_STATS
+// Pixels with a NaN or Inf channel this frame: the pass's `stats` buffer output (cleared by the
+// pass before drawing). Without that output nothing is counted.
 layout(std430, binding = 7) buffer TonemapStats {
     uint nonfinite_pixels;
 };
+#endif
 
 // NaN and −Inf → 0, +Inf → the largest half float (white after any operator), negatives → 0.
 // Bit tests, because comparisons with NaN may be folded away by an optimizer.
@@ -29,7 +32,9 @@ float sanitize(float x) {
 void main() {
     // Nearest texel (the HDR input may be a different size than the target).
     vec4 hdr = texelFetch(u_hdr, ivec2(v_uv * vec2(textureSize(u_hdr, 0))), 0);
+#ifdef FACET_TONEMAP_STATS
     if (tonemap_nonfinite(hdr.rgb)) atomicAdd(nonfinite_pixels, 1u);
+#endif
     vec3 c = vec3(sanitize(hdr.r), sanitize(hdr.g), sanitize(hdr.b));
     vec3 mapped = tonemap_apply(u_operator, c * u_exposure);
     o_color = vec4(tonemap_encode(u_encoding, mapped), 1.0);

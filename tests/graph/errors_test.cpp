@@ -48,7 +48,7 @@ TEST_CASE("E010 unknown pass type, with did-you-mean") {
                    kTail) == "test.json:2:19: /passes/0/type: error E010 unknown-pass-type: "
                              "unknown pass type 'Zzzzzz' (known types: "
                              "Blend, Blur, DebugView, Downsample, EnvBake, MSAAResolve, "
-                             "Overlay, PBRForward, Pyramid, Readback, ShadowDepth, Tonemap)");
+                             "Overlay, PBRForward, Pyramid, Readback, Record, ShadowDepth, ...)");
 }
 
 TEST_CASE("E011 duplicate pass name") {

@@ -249,6 +249,31 @@ inline PassRegistry make_test_registry() {
             SampleReq::Single));
         r.add(std::move(t));
     }
+    {
+        // Buffers: a per-instance record (its bytes follow `bytes`), read by UseRecord.
+        PassType t;
+        t.name = "Record";
+        t.help = "writes a record into a buffer";
+        SlotDecl rec =
+            out_slot("rec", SlotKind::Buffer, OutputInit::Overwrite, [](const ParamSet& p) {
+                return buffer_desc(std::uint64_t(p.get_int("bytes")));
+            });
+        rec.access = SlotAccess::Written;
+        t.slots.push_back(std::move(rec));
+        t.params.push_back(param("bytes", ParamType::Int, 64, 0, 1e9));
+        r.add(std::move(t));
+    }
+    {
+        PassType t;
+        t.name = "UseRecord";
+        t.help = "reads records (and optionally a texture)";
+        t.slots.push_back(in_slot("rec", SlotKind::Buffer, SampleReq::Any, false, "none"));
+        t.slots.push_back(in_slot("recs", SlotKind::Buffer, SampleReq::Any, false, "none", true));
+        t.slots.push_back(in_slot("tex", SlotKind::Color, SampleReq::Any, false, "black"));
+        t.slots.push_back(out_slot("out", SlotKind::Color, OutputInit::Clear,
+                                   [](const ParamSet&) { return desc_of(Format::RGBA8); }));
+        r.add(std::move(t));
+    }
     return r;
 }
 

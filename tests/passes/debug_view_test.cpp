@@ -52,11 +52,13 @@ struct DebugRun {
 };
 DebugRun run_debug(test::TestFrame& tf, const std::string& view, int light = 0,
                    std::vector<graph::TextureView> maps = {},
-                   const graph::TextureView* hdr = nullptr) {
+                   const graph::TextureView* hdr = nullptr,
+                   std::vector<graph::BufferView> views = {}) {
     test::PassHarness h("DebugView", "debug");
     h.set("view", view);
     h.set("light", light);
     h.input_array("shadow_maps", std::move(maps));
+    h.input_buffers("shadow_views", std::move(views));
     if (hdr) h.input("hdr", *hdr);
     const auto& ldr = h.output("ldr", {graph::Format::RGBA8, kSize, kSize, 1, 1});
     h.output("depth", {graph::Format::Depth32F, kSize, kSize, 1, 1});
@@ -196,7 +198,8 @@ TEST_CASE("DebugView: shadow map and shadow mask of light N") {
     for (int light = 0; light < 2; ++light) {
         CAPTURE(light);
         const auto depth = test::read_depth(maps[std::size_t(light)]);
-        const DebugRun view = run_debug(*tf, "shadow_map", light, maps);
+        const DebugRun view =
+            run_debug(*tf, "shadow_map", light, maps, nullptr, run.shadow_views());
         int compared = 0;
         for (int y = 0; y < kSize; y += 3)
             for (int x = 0; x < kSize; x += 3) {
@@ -215,8 +218,8 @@ TEST_CASE("DebugView: shadow map and shadow mask of light N") {
     REQUIRE(sa);
     REQUIRE(sb);
     REQUIRE(sl);
-    const DebugRun mask0 = run_debug(*tf, "shadow_mask", 0, hires),
-                   mask1 = run_debug(*tf, "shadow_mask", 1, hires);
+    const DebugRun mask0 = run_debug(*tf, "shadow_mask", 0, hires, nullptr, sharp.shadow_views()),
+                   mask1 = run_debug(*tf, "shadow_mask", 1, hires, nullptr, sharp.shadow_views());
     check_rgb(mask0.at(sa->x, sa->y), glm::vec3(0.0f));
     check_rgb(mask0.at(sb->x, sb->y), glm::vec3(1.0f));
     check_rgb(mask1.at(sa->x, sa->y), glm::vec3(1.0f));

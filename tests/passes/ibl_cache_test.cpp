@@ -66,8 +66,9 @@ TEST_CASE("IBL cache: the second precompute is a hit and identical; no_cache for
     CHECK(test::read_half_bits(second.prefiltered_view) ==
           test::read_half_bits(first.prefiltered_view));
     CHECK(test::read_half_bits(second.lut_view) == test::read_half_bits(first.lut_view));
-    CHECK(passes::content_key(second.prefiltered_view.texture) ==
-          passes::content_key(first.prefiltered_view.texture));
+    CHECK(test::PassHarness::tag_of(second.prefiltered_view.texture) ==
+          test::PassHarness::tag_of(first.prefiltered_view.texture));
+    CHECK_FALSE(test::PassHarness::tag_of(first.prefiltered_view.texture).empty());
 
     // A different environment param misses for the environment and everything built on it.
     mark = passes::ibl_bake_log().size();

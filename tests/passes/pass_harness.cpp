@@ -1,6 +1,7 @@
 #include "tests/passes/pass_harness.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include <stdexcept>
 
@@ -25,6 +26,20 @@ TestTexture make_float_texture(int width, int height, const std::vector<float>& 
     TestTexture t = make_texture(d, "test/input");
     glTextureSubImage2D(t.texture.id(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
     return t;
+}
+
+TestBuffer make_buffer(std::uint64_t bytes, const std::string& label) {
+    constexpr GLbitfield flags =
+        GL_MAP_READ_BIT | GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+    TestBuffer b;
+    b.buffer = gl::Buffer(label, GLsizeiptr(bytes), nullptr, flags);
+    b.view.buffer = b.buffer.id();
+    b.view.bytes = bytes;
+    b.view.data =
+        static_cast<std::byte*>(glMapNamedBufferRange(b.buffer.id(), 0, GLsizeiptr(bytes), flags));
+    if (!b.view.data) throw std::runtime_error("cannot map test buffer " + label);
+    std::memset(b.view.data, 0, std::size_t(bytes));
+    return b;
 }
 
 std::vector<float> read_rgba(const graph::TextureView& v) {
@@ -84,6 +99,60 @@ const graph::TextureView& PassHarness::output(const std::string& slot,
     auto& stored = outputs_[slot] = std::move(t);
     prepared_ = false;
     return stored.view;
+}
+
+void PassHarness::input_buffers(const std::string& slot, std::vector<graph::BufferView> views) {
+    const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Input);
+    if (!decl || decl->kind != graph::SlotKind::Buffer)
+        throw std::runtime_error("no buffer input slot " + slot);
+    buffer_inputs_[slot] = std::move(views);
+}
+
+const graph::BufferView& PassHarness::buffer_output(const std::string& slot) {
+    if (const auto it = buffer_outputs_.find(slot); it != buffer_outputs_.end())
+        return it->second.view;
+    const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
+    if (!decl || decl->kind != graph::SlotKind::Buffer || !decl->default_desc)
+        throw std::runtime_error("no buffer output slot " + slot);
+    const graph::ResourceDesc d = decl->default_desc(pass_.params);
+    auto& stored = buffer_outputs_[slot] =
+        make_buffer(d.buffer_bytes, "test/" + pass_.name + "/" + slot);
+    return stored.view;
+}
+
+namespace {
+std::map<GLuint, std::string>& harness_tags() {
+    static std::map<GLuint, std::string> m;
+    return m;
+}
+}  // namespace
+
+void PassHarness::set_content_tag(std::string_view output_slot, std::string tag) {
+    const graph::TextureView* out = output(output_slot);
+    if (!out) throw std::logic_error("set_content_tag: no output " + std::string(output_slot));
+    harness_tags()[out->texture] = std::move(tag);
+}
+std::string PassHarness::content_tag(std::string_view slot) const {
+    const graph::TextureView* v = input(slot);
+    if (!v) v = output(slot);
+    return v ? tag_of(v->texture) : std::string();
+}
+std::string PassHarness::tag_of(GLuint texture) {
+    const auto it = harness_tags().find(texture);
+    return it == harness_tags().end() ? std::string() : it->second;
+}
+
+const graph::BufferView* PassHarness::input_buffer(std::string_view slot) const {
+    const auto it = buffer_inputs_.find(slot);
+    return it == buffer_inputs_.end() || it->second.empty() ? nullptr : &it->second.front();
+}
+std::vector<graph::BufferView> PassHarness::input_buffers(std::string_view slot) const {
+    const auto it = buffer_inputs_.find(slot);
+    return it == buffer_inputs_.end() ? std::vector<graph::BufferView>{} : it->second;
+}
+const graph::BufferView* PassHarness::output_buffer(std::string_view slot) const {
+    const auto it = buffer_outputs_.find(slot);
+    return it == buffer_outputs_.end() ? nullptr : &it->second.view;
 }
 
 const graph::TextureView& PassHarness::output_layer(const std::string& slot,
@@ -180,8 +249,9 @@ GLuint PassHarness::target_level(const graph::TextureView& target, int level) {
 
 void PassHarness::run(graph::FrameData& frame) {
     frame_ = &frame;
-    if (frame.scene && frame.shadows.size() < frame.scene->lights.size())
-        frame.shadows.resize(frame.scene->lights.size());
+    for (const graph::SlotDecl& d : type_->slots)
+        if (d.dir == graph::SlotDir::Output && d.kind == graph::SlotKind::Buffer)
+            buffer_output(d.name);
     if (!pass_obj_) pass_obj_ = type_->create();
     rebuild_plan();
     bool has_color = false;

@@ -23,6 +23,12 @@ TestTexture make_texture(const graph::ResolvedDesc& desc, const std::string& lab
 // A single-sample float texture filled with `rgba` (width*height*4 floats, rows bottom-up as GL).
 TestTexture make_float_texture(int width, int height, const std::vector<float>& rgba,
                                graph::Format format = graph::Format::RGBA32F);
+// A buffer the test owns, mapped as the executor maps buffer resources (persistent, coherent).
+struct TestBuffer {
+    gl::Buffer buffer;
+    graph::BufferView view;
+};
+TestBuffer make_buffer(std::uint64_t bytes, const std::string& label);
 // Reads a single-sample colour texture as float RGBA (rows bottom-up, as GL stores them).
 std::vector<float> read_rgba(const graph::TextureView& v);
 // Reads a single-sample depth texture.
@@ -37,6 +43,11 @@ public:
     void set(const std::string& param, graph::ParamValue value);
     void input(const std::string& slot, const graph::TextureView& view);
     void input_array(const std::string& slot, std::vector<graph::TextureView> views);
+    // A buffer input slot (SlotKind::Buffer): the buffers of an array, in instance order.
+    void input_buffers(const std::string& slot, std::vector<graph::BufferView> views);
+    // The buffer of a buffer output slot, created (zero-filled, the size its slot declares) on
+    // first use; run() creates every declared buffer output the test did not ask for.
+    const graph::BufferView& buffer_output(const std::string& slot);
     // Creates (and owns) the output texture. Returns its view.
     const graph::TextureView& output(const std::string& slot, const graph::ResolvedDesc& desc);
     // Binds an output to layer `view.layer` of a texture the caller owns, as the executor binds
@@ -62,6 +73,9 @@ public:
     const graph::TextureView* input(std::string_view slot) const override;
     std::vector<graph::TextureView> input_array(std::string_view slot) const override;
     const graph::TextureView* output(std::string_view slot) const override;
+    const graph::BufferView* input_buffer(std::string_view slot) const override;
+    std::vector<graph::BufferView> input_buffers(std::string_view slot) const override;
+    const graph::BufferView* output_buffer(std::string_view slot) const override;
     const graph::TextureView* scratch(std::string_view name) const override;
     GLuint target_level(const graph::TextureView& target, int level) override;
     GLuint framebuffer() const override { return fbo_.id(); }
@@ -72,6 +86,11 @@ public:
     // sets it as the frame it stands for would have it). Default false: a first frame.
     void set_history_valid(bool valid) { history_valid_ = valid; }
     bool history_valid(std::string_view) const override { return history_valid_; }
+    // Content tags, as the executor keeps them per resource: here per texture (the test wires
+    // one harness's output texture into the next one's input), shared by every harness.
+    void set_content_tag(std::string_view output_slot, std::string tag) override;
+    std::string content_tag(std::string_view slot) const override;
+    static std::string tag_of(GLuint texture);
 
 private:
     struct Scratch {
@@ -89,6 +108,8 @@ private:
     std::map<std::string, graph::TextureView, std::less<>> inputs_;
     std::map<std::string, std::vector<graph::TextureView>, std::less<>> arrays_;
     std::map<std::string, TestTexture, std::less<>> outputs_;
+    std::map<std::string, std::vector<graph::BufferView>, std::less<>> buffer_inputs_;
+    std::map<std::string, TestBuffer, std::less<>> buffer_outputs_;
     std::map<std::string, Scratch, std::less<>> scratch_;
     gl::Framebuffer fbo_, level_fbo_;
     graph::FrameData* frame_ = nullptr;

@@ -378,6 +378,10 @@ TEST_CASE("every pipeline runs the shadow passes its file declares: ShadowDepth 
                 const auto* maps = p.input("shadow_maps");
                 REQUIRE(maps);
                 CHECK(int(maps->resources.size()) == lights);
+                // Each map with its record (passes/shadow_view.h): without them, no shadow.
+                const auto* views = p.input("shadow_views");
+                REQUIRE(views);
+                CHECK(int(views->resources.size()) == lights);
             }
         }
     }

@@ -20,11 +20,13 @@ TEST_CASE("shadows: the first light casts no shadow, the second does: its map is
 
     test::ForwardRun run(*tf, {});
     REQUIRE(run.shadow_maps().size() == 1);
-    // The one instance wrote the record of scene light 1, with B's direction; light 0 has none.
-    REQUIRE(tf->frame.shadows.size() == 2);
-    CHECK_FALSE(tf->frame.shadows[0].valid);
-    REQUIRE(tf->frame.shadows[1].valid);
-    CHECK(glm::dot(tf->frame.shadows[1].light_dir, glm::normalize(b.direction)) > 0.9999f);
+    // The one instance wrote into its `view` buffer the record of scene light 1, with B's
+    // direction; light 0 has none.
+    const auto records = run.shadow_records();
+    REQUIRE(records.size() == 1);
+    CHECK(records[0].valid == 1);
+    CHECK(records[0].light == 1);
+    CHECK(glm::dot(glm::vec3(records[0].light_dir), glm::normalize(b.direction)) > 0.9999f);
 
     // Ground behind the box as seen from B (towards -z) is in B's shadow: only A and the ambient
     // light it, so it is much darker than the same point with shadows off. Ground behind the

@@ -112,7 +112,6 @@ std::unique_ptr<TestFrame> make_frame(Scene scene, const Camera& camera, graph::
     f->frame.projection = camera.projection(float(size.width) / float(size.height));
     f->frame.screen = size;
     f->frame.unjittered_projection = f->frame.projection;
-    f->frame.shadows.assign(f->scene.lights.size(), graph::ShadowView{});
     return f;
 }
 
@@ -138,13 +137,15 @@ std::optional<glm::ivec2> project(const TestFrame& f, glm::vec3 world) {
 
 ForwardRun::ForwardRun(TestFrame& tf, const ForwardOptions& o) {
     graph::FrameData& frame = tf.frame;
-    frame.shadows.assign(tf.scene.lights.size(), graph::ShadowView{});
     std::vector<graph::TextureView> maps, cubes;
+    std::vector<graph::BufferView> map_views, cube_views;
     if (o.shadows) {
         // As the executor realizes `shadow_map[]` and `shadow_cube[]`: one layered texture each,
         // an instance per layer (a cube per point light).
+        // Each instance's record (`shadow_view[]`) goes with its map.
         const auto run_set = [&](const std::vector<int>& lights, const char* type, bool cube,
-                                 std::vector<graph::TextureView>& views) {
+                                 std::vector<graph::TextureView>& views,
+                                 std::vector<graph::BufferView>& records) {
             if (lights.empty()) return;
             std::vector<std::unique_ptr<PassHarness>> hs;
             for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -166,18 +167,21 @@ ForwardRun::ForwardRun(TestFrame& tf, const ForwardOptions& o) {
                 v.desc.array = false;
                 v.layer = int(i) * per;
                 views.push_back(hs[i]->output_layer("depth", v));
+                records.push_back(hs[i]->buffer_output("view"));
                 hs[i]->run(frame);
                 shadow_.push_back(std::move(hs[i]));
             }
         };
-        run_set(passes::map_shadow_lights(&tf.scene), "ShadowDepth", false, maps);
-        run_set(passes::cube_shadow_lights(&tf.scene), "PointShadowDepth", true, cubes);
+        run_set(passes::map_shadow_lights(&tf.scene), "ShadowDepth", false, maps, map_views);
+        run_set(passes::cube_shadow_lights(&tf.scene), "PointShadowDepth", true, cubes, cube_views);
     }
     auto fw = std::make_unique<PassHarness>("PBRForward", "forward");
     for (const auto& [k, v] : o.forward_params)
         fw->set(k, v);
     fw->input_array("shadow_maps", maps);
     fw->input_array("shadow_cubes", cubes);
+    fw->input_buffers("shadow_views", map_views);
+    fw->input_buffers("shadow_cube_views", cube_views);
     const int w = tf.size.width, h = tf.size.height;
     const auto& color = fw->output("color", {o.format, w, h, o.samples, 1});
     const auto& depth = fw->output("depth", {graph::Format::Depth32F, w, h, o.samples, 1});
@@ -210,6 +214,21 @@ std::vector<graph::TextureView> ForwardRun::shadow_maps() const {
     std::vector<graph::TextureView> v;
     for (const auto& s : shadow_)
         v.push_back(*s->output(std::string_view("depth")));
+    return v;
+}
+
+std::vector<graph::BufferView> ForwardRun::shadow_views() const {
+    std::vector<graph::BufferView> v;
+    for (const auto& s : shadow_)
+        if (const graph::BufferView* b = s->output_buffer("view")) v.push_back(*b);
+    return v;
+}
+
+std::vector<passes::ShadowViewRecord> ForwardRun::shadow_records() const {
+    std::vector<passes::ShadowViewRecord> v;
+    for (const auto& s : shadow_)
+        if (const graph::BufferView* b = s->output_buffer("view"))
+            if (const auto* r = b->as<passes::ShadowViewRecord>()) v.push_back(*r);
     return v;
 }
 

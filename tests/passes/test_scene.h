@@ -10,6 +10,7 @@
 #include "core/scene/gpu_scene.h"
 #include "core/scene/scene.h"
 #include "graph/pass.h"
+#include "passes/shadow_view.h"
 #include "tests/passes/pass_harness.h"
 
 namespace facet::test {
@@ -62,6 +63,10 @@ public:
     glm::vec4 pixel(int x, int y) const;
     const graph::TextureView& hdr() const;  // the single-sample colour texture
     std::vector<graph::TextureView> shadow_maps() const;
+    // What each shadow pass instance wrote into its `view` buffer, in run order.
+    std::vector<passes::ShadowViewRecord> shadow_records() const;
+    // Their `view` buffers, in the order of shadow_maps() (what a receiver's shadow_views gets).
+    std::vector<graph::BufferView> shadow_views() const;
 
 private:
     std::vector<TestTexture> arrays_;  // the layered shadow textures (2D array, cube array)

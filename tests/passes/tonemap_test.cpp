@@ -299,8 +299,9 @@ TEST_CASE("Tonemap: NaN and Inf are counted and do not spread") {
     CHECK(px[std::size_t((2 * w + 5) * 4 + 0)] >= 254.0f / 255.0f);
     CHECK(px[std::size_t((3 * w + 6) * 4 + 0)] == 0.0f);
     CHECK(px[std::size_t((3 * w + 6) * 4 + 2)] == 0.0f);
-    const auto count = passes::tonemap_nonfinite_pixels("tonemap_nan");
-    REQUIRE(count.has_value());
-    CHECK(*count == 3u);
-    CHECK_FALSE(passes::tonemap_nonfinite_pixels("no_such_pass").has_value());
+    // The count went into the `stats` buffer output; the GPU wrote it: wait for the frame.
+    glFinish();
+    const auto* stats = ht.buffer_output("stats").as<passes::TonemapStats>();
+    REQUIRE(stats);
+    CHECK(stats->nonfinite_pixels == 3u);
 }

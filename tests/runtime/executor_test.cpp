@@ -293,8 +293,7 @@ TEST_CASE(
     CHECK(px(ui, 2, 3)[2] == 1.0f);
 }
 
-TEST_CASE("repeated per-light passes see the scene light they render, FrameData::shadows is sized "
-          "to the lights") {
+TEST_CASE("repeated per-light passes see the scene light they render") {
     test::GlErrorGuard guard;
     Scene scene;
     scene.lights.resize(3);
@@ -312,19 +311,10 @@ TEST_CASE("repeated per-light passes see the scene light they render, FrameData:
     Executor ex;
     ex.set_plan(b.build(), &scene);
     counters().lights_seen.clear();
-    counters().shadow_sizes.clear();
     FrameData frame;
     frame.scene = &scene;
-    frame.shadows.resize(7);
-    frame.shadows[1].valid = true;  // stale: reset every frame
     ex.execute(frame);
     CHECK(counters().lights_seen == std::vector<int>{0, 2, -1});
-    CHECK(counters().shadow_sizes == std::vector<std::size_t>{3, 3, 3});
-    REQUIRE(frame.shadows.size() == 3);
-    CHECK(frame.shadows[0].valid);
-    CHECK_FALSE(frame.shadows[1].valid);
-    CHECK(frame.shadows[2].valid);
-    CHECK(frame.shadows[2].map.texture == ex.view(m1).texture);
 }
 
 TEST_CASE("a prepare() failure keeps the last good plan running and rethrows") {

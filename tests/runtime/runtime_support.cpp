@@ -379,12 +379,6 @@ public:
     void execute(PassContext& ctx) override {
         ++counters().executes;
         counters().lights_seen.push_back(ctx.element());
-        counters().shadow_sizes.push_back(ctx.frame().shadows.size());
-        if (ctx.element() >= 0) {
-            auto& sv = ctx.frame().shadows[std::size_t(ctx.element())];
-            sv.valid = true;
-            if (const TextureView* out = ctx.output("depth")) sv.map = *out;
-        }
     }
 };
 

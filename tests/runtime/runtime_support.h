@@ -67,7 +67,7 @@ const graph::PassType& nothing_type();
 const graph::PassType& bad_gl_type();
 // "FailPrepare": prepare() throws std::runtime_error("FailPrepare: refused").
 const graph::PassType& fail_prepare_type();
-// "Shadowish": repeated per light; records ctx.element() and marks frame().shadows[light].
+// "Shadowish": repeated per light; records ctx.element().
 const graph::PassType& shadowish_type();
 // "Once": needs_execute() is true only until it has executed once.
 const graph::PassType& once_type();
@@ -77,7 +77,6 @@ const graph::PassType& once_type();
 struct Counters {
     int prepares = 0, executes = 0, creates = 0;
     std::vector<int> lights_seen;
-    std::vector<std::size_t> shadow_sizes;
     std::vector<std::pair<int, int>> add_units;  // Add passes: (input_unit("a"), input_unit("b"))
 };
 Counters& counters();
