@@ -266,6 +266,8 @@ void add_scratch(CompiledGraph& g) {
             desc.width = d.width > 0 ? d.width : scaled(desc.width);
             desc.height = d.height > 0 ? d.height : scaled(desc.height);
             desc.mips = std::clamp(d.mips, 1, full_mip_count(desc.width, desc.height));
+            desc.cube = d.cube;
+            desc.layers = d.cube ? 6 : std::max(1, d.layers);
             CompiledResource r;
             r.name = cat(p.name, "/", d.name);
             r.desc = desc;

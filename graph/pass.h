@@ -35,6 +35,9 @@ struct TextureView {
     // is a GL texture view of exactly those, so level 0 of `texture` is the first level read.
     int level = 0;
     int levels = 1;
+    // Inputs declared `cube_view` (SlotDecl): a cube map (6 layers) or cube map array view of
+    // `texture` with the same levels, made by the executor with the plan (0 otherwise).
+    GLuint cube = 0;
 };
 
 // What a shadow pass leaves for the passes after it, per scene light.
@@ -126,6 +129,13 @@ public:
     // is not an output or scratch of this pass, or a level it does not have.
     virtual GLuint target_level(const TextureView& /*target*/, int /*level*/) {
         throw std::logic_error("target_level: not supported by this context");
+    }
+    // Reading an input as a framebuffer (the source of a blit): binds as GL_READ_FRAMEBUFFER a
+    // framebuffer of the executor's whose only attachment is level 0 of `input` (colour
+    // attachment 0 and read buffer, or the depth attachment for a depth format) and returns it.
+    // Throws std::logic_error for a texture that is not an input of this pass.
+    virtual GLuint read_framebuffer(const TextureView& /*input*/) {
+        throw std::logic_error("read_framebuffer: not supported by this context");
     }
     // Whether an input bound to a history's previous frame ("x.prev") holds what x was at the
     // end of the last frame. False on the first frame after a (re)allocation — the first frame,

@@ -67,6 +67,12 @@ struct SlotDecl {
     // Outputs written to persistent resources (precomputed data): never aliased, kept across
     // frames.
     bool persistent = false;
+    // Inputs: also give the pass a cube (array) view of the resource (TextureView::cube), made
+    // by the executor with the plan: a square 2D array of 6·n layers (the IBL products).
+    bool cube_view = false;
+    // Outputs with layers: each layer its own colour attachment (GL_COLOR_ATTACHMENT0 + layer),
+    // not one layered attachment, so one draw writes every layer (ShadowMask's two layers).
+    bool layer_attachments = false;
     std::string help;
 };
 
@@ -83,6 +89,9 @@ struct ScratchDecl {
     double scale = 1.0;
     int width = 0, height = 0;
     int mips = 1;
+    // Layers; with `cube`, a cube map (6 layers: Skybox's stand-in for a missing environment).
+    int layers = 1;
+    bool cube = false;
     // Allocated only when this output slot is unbound ("" = always): a private target that a
     // bound output replaces (DebugView's depth).
     std::string unless_bound;

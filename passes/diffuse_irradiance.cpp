@@ -17,7 +17,7 @@ private:
     }
     void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
         const graph::TextureView* env = ctx.input("environment");
-        if (!env || env->desc.layers != 6) return;
+        if (!env || env->desc.layers != 6 || !env->cube) return;
         bake_irradiance(program_.id(), *env, out);
     }
     gl::Program program_;

@@ -74,6 +74,9 @@ private:
         glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         glBindTextureUnit(0, 0);
         glUseProgram(0);
+        // The rest of the resource's chain (filtered importance sampling and the irradiance
+        // read it), face by face: the box filter of each layer.
+        if (out.levels > 1) glGenerateTextureMipmap(out.texture);
     }
 
     gl::Program program_;
@@ -90,7 +93,8 @@ graph::PassType declare_EnvironmentCubemap() {
              "computed once and cached on disk";
     SlotDecl out =
         color_output("environment", OutputInit::Overwrite,
-                     "radiance cube: rgba16f, size × size × 6 layers (+X −X +Y −Y +Z −Z)");
+                     "radiance cube: rgba16f, size × size × 6 layers (+X −X +Y −Y +Z −Z), "
+                     "full mip chain");
     out.persistent = true;
     out.samples = SampleReq::Single;
     out.default_desc = [](const ParamSet& p) {
@@ -98,6 +102,7 @@ graph::PassType declare_EnvironmentCubemap() {
         d.format = Format::RGBA16F;
         d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
         d.layers = 6;
+        d.mips = kFullMipChain;
         return d;
     };
     t.slots.push_back(std::move(out));

@@ -35,7 +35,6 @@ void dispatch_cube(int size) {
 }  // namespace
 
 void bake_irradiance(GLuint p, const graph::TextureView& env, const graph::TextureView& out) {
-    gl::Texture cube = make_mipped_cube(env, "DiffuseIrradiance/source");
     const int src = env.desc.width;
     int lod = 0;
     while ((src >> lod) > kIrradianceSourceSize)
@@ -44,7 +43,7 @@ void bake_irradiance(GLuint p, const graph::TextureView& env, const graph::Textu
     glProgramUniform1i(p, 0, out.desc.width);
     glProgramUniform1i(p, 1, std::max(1, src >> lod));
     glProgramUniform1f(p, 2, float(lod));
-    glBindTextureUnit(0, cube.id());
+    glBindTextureUnit(0, env.cube);
     glBindSampler(0, 0);
     glBindImageTexture(0, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     dispatch_cube(out.desc.width);
@@ -56,21 +55,22 @@ void bake_irradiance(GLuint p, const graph::TextureView& env, const graph::Textu
 
 void bake_prefilter(GLuint p, const graph::TextureView& env, const graph::TextureView& out,
                     int samples) {
-    gl::Texture cube = make_mipped_cube(env, "SpecularPrefilter/source");
     const int src = env.desc.width;
-    const int levels = out.desc.layers / 6;
+    const int levels = std::max(1, out.desc.mips);
     glUseProgram(p);
-    glProgramUniform1i(p, 0, out.desc.width);
     glProgramUniform1i(p, 3, samples);
     glProgramUniform1i(p, 4, src);
-    glProgramUniform1f(p, 5, float(mip_levels(src) - 1));
-    glBindTextureUnit(0, cube.id());
+    glProgramUniform1f(p, 5, float(std::max(1, env.levels) - 1));
+    glBindTextureUnit(0, env.cube);
     glBindSampler(0, 0);
-    glBindImageTexture(0, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     for (int level = 0; level < levels; ++level) {
-        glProgramUniform1i(p, 1, level);
+        // Mip level `level` of the output: its own size, its own roughness.
+        const int size = std::max(1, out.desc.width >> level);
+        glBindImageTexture(0, out.texture, out.level + level, GL_TRUE, 0, GL_WRITE_ONLY,
+                           GL_RGBA16F);
+        glProgramUniform1i(p, 0, size);
         glProgramUniform1f(p, 2, prefilter_roughness(level, levels));
-        dispatch_cube(out.desc.width);
+        dispatch_cube(size);
     }
     glMemoryBarrier(GL_ALL_BARRIER_BITS);
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
@@ -79,23 +79,42 @@ void bake_prefilter(GLuint p, const graph::TextureView& env, const graph::Textur
 }
 
 namespace {
-std::vector<float> read_layers(const graph::TextureView& v) {
-    std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height) *
-                          std::size_t(v.desc.layers) * 4);
-    glGetTextureImage(v.texture, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
-                      px.data());
-    return px;
+// Every level of `v`, level 0 first, as RGBA floats.
+std::vector<std::vector<float>> read_levels(const graph::TextureView& v) {
+    std::vector<std::vector<float>> levels;
+    for (int level = 0; level < std::max(1, v.desc.mips); ++level) {
+        const graph::ResolvedDesc l = graph::level_desc(v.desc, level);
+        std::vector<float> px(std::size_t(l.width) * std::size_t(l.height) *
+                              std::size_t(v.desc.layers) * 4);
+        glGetTextureImage(v.texture, level, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
+                          px.data());
+        levels.push_back(std::move(px));
+    }
+    return levels;
 }
 double luminance(const float* p) {
     return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
 }
 }  // namespace
 
-std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env, int size,
+std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env_in, int size,
                                                    int levels, const std::vector<int>& samples,
                                                    int reference) {
+    // The cube view bake_prefilter reads (an executor's view() of the resource has none).
+    graph::TextureView env = env_in;
+    gl::Texture cube;
+    if (!env.cube) {
+        cube = gl::Texture::levels_of(env.texture, GL_TEXTURE_CUBE_MAP,
+                                      graph::gl_format(env.desc.format).internal_format, env.level,
+                                      std::max(1, env.levels), 6, "convergence/env");
+        glTextureParameteri(cube.id(), GL_TEXTURE_MIN_FILTER,
+                            env.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTextureParameteri(cube.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        env.cube = cube.id();
+    }
     gl::Program program = gl::build_program(prefilter_program_desc());
-    graph::ResolvedDesc d{graph::Format::RGBA16F, size, size, 1, 6 * levels};
+    graph::ResolvedDesc d{graph::Format::RGBA16F, size, size, 1, 6};
+    d.mips = levels;
     auto make = [&](const char* label) {
         gl::Texture t = graph::create_texture(d, label);
         graph::TextureView v;
@@ -106,8 +125,7 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
     };
     auto [ref_tex, ref_view] = make("convergence/reference");
     bake_prefilter(program.id(), env, ref_view, reference);
-    const std::vector<float> ref = read_layers(ref_view);
-    const std::size_t per_level = std::size_t(size) * std::size_t(size) * 6;
+    const std::vector<std::vector<float>> ref = read_levels(ref_view);
 
     std::vector<ConvergencePoint> series;
     auto [tex, view] = make("convergence/test");
@@ -121,14 +139,17 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
         pt.bake_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
-        const std::vector<float> got = read_layers(view);
+        const std::vector<std::vector<float>> got = read_levels(view);
         double se_all = 0.0, mean_all = 0.0;
         std::size_t count = 0;
         for (int level = 1; level < levels; ++level) {
+            const auto& ref_level = ref[std::size_t(level)];
+            const auto& got_level = got[std::size_t(level)];
+            const std::size_t per_level = ref_level.size() / 4;
             double se = 0.0, mean = 0.0;
             for (std::size_t i = 0; i < per_level; ++i) {
-                const std::size_t k = (std::size_t(level) * per_level + i) * 4;
-                const double r = luminance(&ref[k]), g = luminance(&got[k]);
+                const std::size_t k = i * 4;
+                const double r = luminance(&ref_level[k]), g = luminance(&got_level[k]);
                 se += (g - r) * (g - r);
                 mean += r;
             }

@@ -66,54 +66,11 @@ std::string file_hash_hex(const std::filesystem::path& path) {
     return hex(h);
 }
 
-GLuint CubeView::get(const graph::TextureView& v) {
-    if (v.texture == 0 || v.target != GL_TEXTURE_2D_ARRAY || v.desc.width != v.desc.height ||
-        v.desc.layers < 6 || v.desc.layers % 6 != 0)
-        return 0;
-    if (v.texture == source_ && view_ && v.level == level_ && v.levels == levels_) return view_;
-    reset();
-    glGenTextures(1, &view_);  // a view needs a name that was never bound
-    const GLenum target = v.desc.layers == 6 ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_CUBE_MAP_ARRAY;
-    glTextureView(view_, target, v.texture, graph::gl_format(v.desc.format).internal_format,
-                  GLuint(v.level), GLuint(std::max(1, v.levels)), 0, GLuint(v.desc.layers));
-    // With levels (the prefiltered roughnesses), a whole-number lod reads exactly one level.
-    glTextureParameteri(view_, GL_TEXTURE_MIN_FILTER,
-                        v.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-    glTextureParameteri(view_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(view_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(view_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    source_ = v.texture;
-    level_ = v.level;
-    levels_ = v.levels;
-    return view_;
-}
-
-void CubeView::reset() {
-    if (view_) glDeleteTextures(1, &view_);
-    view_ = 0;
-    source_ = 0;
-}
-
 int mip_levels(int size) {
     int n = 1;
     while ((size >> n) > 0)
         ++n;
     return n;
-}
-
-gl::Texture make_mipped_cube(const graph::TextureView& env, std::string_view label) {
-    const int size = env.desc.width;
-    gl::Texture cube(GL_TEXTURE_CUBE_MAP, label);
-    glTextureStorage2D(cube.id(), mip_levels(size),
-                       graph::gl_format(env.desc.format).internal_format, size, size);
-    glCopyImageSubData(env.texture, GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, cube.id(), GL_TEXTURE_CUBE_MAP,
-                       0, 0, 0, 0, size, size, 6);
-    glGenerateTextureMipmap(cube.id());
-    glTextureParameteri(cube.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(cube.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    return cube;
 }
 
 std::vector<IblBakeRecord>& ibl_bake_log() {
@@ -127,13 +84,24 @@ void CubePrefilterPass::prepare_programs(const graph::PrepareContext& ctx) {
 
 void CubePrefilterPass::bake(graph::PassContext& ctx, const graph::TextureView& out) {
     const graph::TextureView* env = ctx.input("environment");
-    if (!env || env->desc.layers != 6) return;
+    if (!env || env->desc.layers != 6 || !env->cube) return;
     bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
 }
 
 graph::SlotDecl environment_cube_input() {
-    return sampled_input("environment", graph::SlotKind::Color, graph::SampleReq::Single, true, "",
-                         "the EnvironmentCubemap cube (6 layers)");
+    graph::SlotDecl in =
+        sampled_input("environment", graph::SlotKind::Color, graph::SampleReq::Single, true, "",
+                      "the EnvironmentCubemap cube (6 layers, full mip chain)");
+    in.cube_view = true;
+    return in;
+}
+
+graph::SlotDecl cube_input(std::string name, std::string fallback, std::string help) {
+    graph::SlotDecl in =
+        sampled_input(std::move(name), graph::SlotKind::Color, graph::SampleReq::Single, false,
+                      std::move(fallback), std::move(help));
+    in.cube_view = true;
+    return in;
 }
 
 graph::SlotDecl persistent_cube_output(std::string name, std::string help, bool per_level) {
@@ -145,7 +113,8 @@ graph::SlotDecl persistent_cube_output(std::string name, std::string help, bool 
         ResourceDesc d;
         d.format = Format::RGBA16F;
         d.size = SizeSpec{SizeSpec::Kind::Fixed, p.get_int("size"), p.get_int("size"), 1.0};
-        d.layers = 6 * (per_level ? p.get_int("levels") : 1);
+        d.layers = 6;
+        if (per_level) d.mips = p.get_int("levels");
         return d;
     };
     return out;
@@ -198,7 +167,7 @@ void IblBakePass::execute(graph::PassContext& ctx) {
     std::string shaders;
     for (const auto& file : watched_)
         shaders += file_hash_hex(file);
-    std::string key = "facet-ibl-v2|" + ctx.pass().type_name + "|" + graph::describe(out->desc) +
+    std::string key = "facet-ibl-v3|" + ctx.pass().type_name + "|" + graph::describe(out->desc) +
                       "|" + source_key(ctx) + "|shaders:" + hash_hex(shaders);
     for (const auto& [name, value] : ctx.params().values())
         // The file's path is not part of the recipe: its content hash (source_key) is, so a

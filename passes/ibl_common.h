@@ -3,13 +3,13 @@
 //
 // Design: each IBL product (environment cube, irradiance cube, prefiltered cube levels, BRDF LUT)
 // is a *persistent graph resource* that the executor allocates like any other (an immutable 2D
-// array: 6 layers per cube, 6 × levels for the prefiltered map; the compiler never aliases it
-// and `facet graph` lists it as persistent). The producers write it with compute shaders and
-// return false from needs_execute() once it is current; the consumers sample it through a cube
-// (array) texture view of that storage. The roughness levels of the prefiltered map are cube
-// array layers rather than mips because the executor's textures have one level; the mip chain
-// that filtered importance sampling needs is built inside the passes that read the
-// environment (a scratch copy, made once per bake).
+// array of 6 layers, one per cube face; the compiler never aliases it and `facet graph` lists it
+// as persistent). The producers write it with compute shaders and return false from
+// needs_execute() once it is current; the consumers sample it through the cube view the
+// executor makes of that storage for inputs declared `cube_view` (TextureView::cube). The
+// roughness levels of the prefiltered maps are the mip levels of their resource (level l at
+// size >> l), written level by level with image stores; the environment has a full mip chain
+// (generated after its bake) that filtered importance sampling and the irradiance read.
 //
 // Every product carries a *content key* (a recipe string: the HDR file's content hash or the
 // procedural sky, the params, the keys of its inputs). It names the on-disk cache entry and lets
@@ -41,27 +41,10 @@ std::string hash_hex(const std::string& s);
 // FNV-1a of a file's bytes (throws std::runtime_error naming the file when unreadable).
 std::string file_hash_hex(const std::filesystem::path& path);
 
-// A cube map (6 layers) or cube map array (6n layers) view of a 2D-array resource, with the mip
-// levels the TextureView covers, recreated when the resource's texture changes. Views keep the
-// storage alive, so drop them (reset()) whenever the plan changes: the pool may have reallocated
-// the texture under the same name.
-class CubeView {
-public:
-    CubeView() = default;
-    CubeView(const CubeView&) = delete;
-    CubeView& operator=(const CubeView&) = delete;
-    ~CubeView() { reset(); }
-    // The view of `v` (0 when `v` is not a square 2D array with a multiple of 6 layers).
-    GLuint get(const graph::TextureView& v);
-    void reset();
-
-private:
-    GLuint source_ = 0, view_ = 0;
-    int level_ = 0, levels_ = 0;
-};
-
-// A mipmapped cube map copy of a 6-layer environment resource (for filtered sampling).
-gl::Texture make_mipped_cube(const graph::TextureView& env, std::string_view label);
+// The cube view of an input declared with cube_view (0 when there is none).
+inline GLuint cube_of(const graph::TextureView* v) {
+    return v ? v->cube : 0;
+}
 int mip_levels(int size);
 
 // One record per bake (or cache load) of an IBL product, for tests, `facet bench` and logs.
@@ -118,8 +101,10 @@ graph::ParamDecl param_no_cache();
 
 // The `environment` input every IBL product reads: the EnvironmentCubemap cube.
 graph::SlotDecl environment_cube_input();
-// A persistent RGBA16F cube output of `size` (a param) × `levels_per_cube` cubes (1, or the
-// `levels` param when per_level): the shape of the irradiance and prefiltered products.
+// An input of an IBL product read as a cube (cube_view): `what` the fallback and help say.
+graph::SlotDecl cube_input(std::string name, std::string fallback, std::string help);
+// A persistent RGBA16F cube output (6 layers) of `size` (a param), with the `levels` param as
+// its mip levels when per_level: the shape of the irradiance and prefiltered products.
 graph::SlotDecl persistent_cube_output(std::string name, std::string help, bool per_level);
 
 }  // namespace facet::passes

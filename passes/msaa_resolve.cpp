@@ -25,8 +25,6 @@ public:
             for (int single = 0; single < 2; ++single)
                 programs_[depth][single] =
                     build_pass_program(ctx, resolve_program(depth, single), watched_);
-        if (!read_fbo_) read_fbo_ = gl::Framebuffer("MSAAResolve/read");
-        if (!draw_fbo_) draw_fbo_ = gl::Framebuffer("MSAAResolve/draw");
         if (!vao_) vao_ = make_empty_vao("MSAAResolve/vao");
     }
 
@@ -43,26 +41,15 @@ private:
     void resolve(graph::PassContext& ctx, const graph::TextureView* src,
                  const graph::TextureView* dst, bool depth) {
         if (!src || !dst) return;
-        const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
         const bool same_size =
             src->desc.width == dst->desc.width && src->desc.height == dst->desc.height;
         if (src->desc.format == dst->desc.format && same_size) {
-            glNamedFramebufferTexture(read_fbo_.id(), attachment, src->texture, 0);
-            if (!depth)
-                glNamedFramebufferReadBuffer(read_fbo_.id(), GL_COLOR_ATTACHMENT0);
-            else
-                glNamedFramebufferReadBuffer(read_fbo_.id(), GL_NONE);
-            // Into our own draw framebuffer holding only dst, so the blit touches nothing else.
-            glNamedFramebufferTexture(draw_fbo_.id(), attachment, dst->texture, 0);
-            if (!depth)
-                glNamedFramebufferDrawBuffer(draw_fbo_.id(), GL_COLOR_ATTACHMENT0);
-            else
-                glNamedFramebufferDrawBuffer(draw_fbo_.id(), GL_NONE);
-            glBlitNamedFramebuffer(read_fbo_.id(), draw_fbo_.id(), 0, 0, src->desc.width,
-                                   src->desc.height, 0, 0, dst->desc.width, dst->desc.height,
+            // Into the pass's own framebuffer: dst is its only colour attachment and depth_dst
+            // its depth, and a colour (depth) blit writes only the colour (depth) attachments.
+            const GLuint read = ctx.read_framebuffer(*src);
+            glBlitNamedFramebuffer(read, ctx.framebuffer(), 0, 0, src->desc.width, src->desc.height,
+                                   0, 0, dst->desc.width, dst->desc.height,
                                    depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT, GL_NEAREST);
-            glNamedFramebufferTexture(read_fbo_.id(), attachment, 0, 0);
-            glNamedFramebufferTexture(draw_fbo_.id(), attachment, 0, 0);
             glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
             return;
         }
@@ -89,7 +76,6 @@ private:
     }
 
     gl::Program programs_[2][2];
-    gl::Framebuffer read_fbo_, draw_fbo_;
     gl::VertexArray vao_;
     std::vector<std::filesystem::path> watched_;
 };

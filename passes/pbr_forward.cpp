@@ -63,9 +63,6 @@ public:
             glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         }
         lights_.create("PBRForward/lights", ctx.scene ? ctx.scene->lights.size() : 0);
-        irradiance_view_.reset();
-        prefiltered_view_.reset();
-        sheen_view_.reset();
         const graph::SlotBinding* sheen = ctx.pass.input("sheen_prefiltered");
         use_sheen_cube_ = sheen && !sheen->fallback && !sheen->resources.empty();
         // Build the variant the first frame most likely needs now, so that a shader error shows
@@ -97,13 +94,13 @@ public:
         const graph::TextureView* irradiance_in = ctx.input("irradiance");
         const graph::TextureView* prefiltered_in = ctx.input("prefiltered");
         const graph::TextureView* lut_in = ctx.input("brdf_lut");
-        const GLuint irradiance = irradiance_in ? irradiance_view_.get(*irradiance_in) : 0;
-        const GLuint prefiltered = prefiltered_in ? prefiltered_view_.get(*prefiltered_in) : 0;
+        const GLuint irradiance = cube_of(irradiance_in);
+        const GLuint prefiltered = cube_of(prefiltered_in);
         const bool ibl = irradiance && prefiltered && lut_in && lut_in->texture;
         // The sheen's own environment (SheenPrefilter), read by the sheen draws only.
         // (Decided here, from what is bound, not at prepare: prepare only guesses the variants.)
         const graph::TextureView* sheen_in = ctx.input("sheen_prefiltered");
-        const GLuint sheen_cube = ibl && sheen_in ? sheen_view_.get(*sheen_in) : 0;
+        const GLuint sheen_cube = ibl ? cube_of(sheen_in) : 0;
 
         ForwardVariant variant = forward_variant(lights_, shadows, ibl, use_visibility_);
         const graph::TextureView* ao = ctx.input("ao");
@@ -118,9 +115,10 @@ public:
                 const float angle = glm::radians(params.get_float("ibl_rotation"));
                 glProgramUniform1f(prog, 20, params.get_float("ibl_intensity"));
                 glProgramUniform2f(prog, 21, std::cos(angle), std::sin(angle));
-                glProgramUniform1f(prog, 22, float(prefiltered_in->desc.layers / 6));
+                glProgramUniform1f(prog, 22, float(std::max(1, prefiltered_in->desc.mips)));
                 if (v.sheen && v.sheen_cube)
-                    glProgramUniform1f(prog, kLocSheenLevels, float(sheen_in->desc.layers / 6));
+                    glProgramUniform1f(prog, kLocSheenLevels,
+                                       float(std::max(1, sheen_in->desc.mips)));
             }
             glProgramUniformMatrix4fv(prog, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
             glProgramUniform3fv(prog, kLocCameraPos, 1, &eye[0]);
@@ -222,7 +220,6 @@ private:
     bool opaque_only_ = false;
     gl::Sampler scene_sampler_;
     bool use_sheen_cube_ = false;
-    CubeView irradiance_view_, prefiltered_view_, sheen_view_;
     ForwardLayers layers_;
     std::vector<std::filesystem::path> watched_;
 };
@@ -268,18 +265,17 @@ graph::PassType declare_PBRForward() {
     depth.desc_overridable = true;
     t.slots.push_back(std::move(depth));
     // Image-based lighting (all three, or the constant `ambient` applies).
-    t.slots.push_back(sampled_input("irradiance", SlotKind::Color, SampleReq::Single, false,
-                                    "constant ambient", "DiffuseIrradiance cube (6 layers)"));
-    t.slots.push_back(sampled_input("prefiltered", SlotKind::Color, SampleReq::Single, false,
-                                    "constant ambient",
-                                    "SpecularPrefilter levels (6 layers a level)"));
+    t.slots.push_back(
+        cube_input("irradiance", "constant ambient", "DiffuseIrradiance cube (6 layers)"));
+    t.slots.push_back(cube_input("prefiltered", "constant ambient",
+                                 "SpecularPrefilter cube, one roughness per mip level"));
     t.slots.push_back(sampled_input("brdf_lut", SlotKind::Color, SampleReq::Single, false,
                                     "constant ambient", "BRDFLut split-sum table"));
     // KHR_materials_sheen's environment (SheenPrefilter): read by sheen draws with IBL only.
-    t.slots.push_back(sampled_input("sheen_prefiltered", SlotKind::Color, SampleReq::Single, false,
-                                    "the GGX prefiltered cube at the sheen roughness",
-                                    "SheenPrefilter levels (6 layers a level): the sheen's "
-                                    "Charlie-filtered environment"));
+    t.slots.push_back(cube_input("sheen_prefiltered",
+                                 "the GGX prefiltered cube at the sheen roughness",
+                                 "SheenPrefilter cube, one sheen roughness per mip level: the "
+                                 "sheen's Charlie-filtered environment"));
     // Screen-space AO (SSAO → AOBlur): multiplies the ambient / IBL term only, never direct light.
     t.slots.push_back(
         sampled_input("ao", SlotKind::Color, SampleReq::Single, false, "no AO",

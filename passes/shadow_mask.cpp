@@ -43,32 +43,12 @@ public:
         guess.shadows = mask_shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(mask_program(guess), where_, watched_);
         lights_.create("ShadowMask/lights", ctx.scene ? ctx.scene->lights.size() : 0);
-        int w = 1, h = 1;
-        if (const graph::SlotBinding* out = ctx.pass.output("mask");
-            out && !out->resources.empty()) {
-            const auto& d = ctx.graph.resources[std::size_t(out->resources[0])].desc;
-            w = std::max(d.width, 1);
-            h = std::max(d.height, 1);
-        }
-        depth_ = gl::Texture(GL_TEXTURE_2D, ctx.pass.name + "/depth");
-        glTextureStorage2D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, w, h);
-        fbo_ = gl::Framebuffer(ctx.pass.name + "/fbo");
-        glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
-        attached_ = 0;
     }
 
     void execute(graph::PassContext& ctx) override {
         graph::FrameData& frame = ctx.frame();
         const graph::TextureView* out = ctx.output("mask");
         if (!out || !frame.scene || !frame.gpu) return;
-        if (attached_ != out->texture) {  // aliasing may hand us another texture after a recompile
-            for (int layer = 0; layer < kVisibilityLayers; ++layer)
-                glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0 + GLenum(layer),
-                                               out->texture, 0, layer);
-            const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-            glNamedFramebufferDrawBuffers(fbo_.id(), 2, bufs);
-            attached_ = out->texture;
-        }
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         const ShadowSettings shadows = mask_shadow_settings(type, params);
@@ -77,20 +57,21 @@ public:
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
 
+        // The executor's framebuffer: the mask's layers as colour attachments 0 and 1
+        // (layer_attachments), the depth scratch (cleared to 1) as depth.
         reset_gl_state();
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.id());
+        const GLuint fbo = ctx.framebuffer();
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
         glViewport(0, 0, out->desc.width, out->desc.height);
-        const float lit[4] = {1, 1, 1, 1}, one = 1.0f;
-        glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 0, lit);
-        glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 1, lit);
-        glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
+        const float lit[4] = {1, 1, 1, 1};
+        for (int layer = 0; layer < kVisibilityLayers; ++layer)
+            glClearNamedFramebufferfv(fbo, GL_COLOR, layer, lit);
         const glm::mat4 view_proj = frame.projection * frame.view;
         glProgramUniformMatrix4fv(program, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
         lights_.bind();
         draw_opaque_scene(frame, program);
         lights_.unbind();
         reset_gl_state();
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
@@ -99,9 +80,6 @@ private:
     ProgramCache programs_;
     std::string where_;
     LightBlock lights_;
-    gl::Texture depth_;
-    gl::Framebuffer fbo_;
-    GLuint attached_ = 0;
     std::vector<std::filesystem::path> watched_;
 };
 
@@ -130,7 +108,15 @@ graph::PassType declare_ShadowMask() {
     mask.samples = SampleReq::Single;
     mask.desc_overridable = true;  // the file sizes it (e.g. {"scale": 4} for supersampling)
     mask.default_desc = [](const ParamSet&) { return visibility_desc(); };
+    mask.layer_attachments = true;  // one draw writes both layers
     t.slots.push_back(std::move(mask));
+    ScratchDecl depth;
+    depth.name = "depth";
+    depth.format = Format::Depth32F;
+    depth.relative_to = "mask";
+    depth.attach = true;
+    depth.help = "the depth test of the mask's draw (the size of mask)";
+    t.scratch.push_back(std::move(depth));
     t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
                                   "as PBRForward's shadow_filter"));
     t.params.push_back(param_int("pcf_radius", 1, 0, 8, "as PBRForward's pcf_radius"));

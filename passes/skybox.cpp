@@ -23,19 +23,6 @@ public:
         watched_.clear();
         program_ = build_pass_program(ctx, skybox_program(), watched_);
         if (!vao_) vao_ = make_empty_vao("Skybox/vao");
-        env_view_.reset();
-        prefiltered_view_.reset();
-        if (!dummy_cube_) {
-            // Bound when an input is missing: llvmpipe misbehaves on draws whose sampler units
-            // hold no complete texture of the sampler's type (see PBRForward's visibility).
-            dummy_cube_ = gl::Texture(GL_TEXTURE_CUBE_MAP, "Skybox/no_environment");
-            glTextureStorage2D(dummy_cube_.id(), 1, GL_RGBA16F, 1, 1);
-            dummy_array_ = gl::Texture(GL_TEXTURE_CUBE_MAP_ARRAY, "Skybox/no_prefiltered");
-            glTextureStorage3D(dummy_array_.id(), 1, GL_RGBA16F, 1, 1, 6);
-            const float zero[4 * 6] = {};
-            glTextureSubImage3D(dummy_cube_.id(), 0, 0, 0, 0, 1, 1, 6, GL_RGBA, GL_FLOAT, zero);
-            glTextureSubImage3D(dummy_array_.id(), 0, 0, 0, 0, 1, 1, 6, GL_RGBA, GL_FLOAT, zero);
-        }
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -43,9 +30,9 @@ public:
         const graph::PassType& type = *ctx.pass().type;
         const int background = enum_index(type, params, "background");  // environment, color, none
         if (background == 2) return;
-        const GLuint env = ctx.input("environment") ? env_view_.get(*ctx.input("environment")) : 0;
+        const GLuint env = cube_of(ctx.input("environment"));
         const graph::TextureView* pre_in = ctx.input("prefiltered");
-        const GLuint pre = pre_in ? prefiltered_view_.get(*pre_in) : 0;
+        const GLuint pre = cube_of(pre_in);
         const float blur = params.get_float("blur");
         int mode = 2;
         if (background == 0) {
@@ -69,7 +56,7 @@ public:
         glProgramUniform1f(p, 4, blur);
         glProgramUniform1f(p, 20, params.get_float("intensity"));
         glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
-        glProgramUniform1f(p, 22, pre_in ? float(pre_in->desc.layers / 6) : 1.0f);
+        glProgramUniform1f(p, 22, pre_in ? float(std::max(1, pre_in->desc.mips)) : 1.0f);
 
         reset_gl_state();
         glEnable(GL_DEPTH_TEST);
@@ -85,8 +72,13 @@ public:
             glEnable(GL_BLEND);
             glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
         }
-        glBindTextureUnit(kIblEnvironmentUnit, env ? env : dummy_cube_.id());
-        glBindTextureUnit(kIblPrefilteredUnit, pre ? pre : dummy_array_.id());
+        // A missing input's unit gets the 1x1 scratch cube (never sampled: the mode avoids it):
+        // llvmpipe misbehaves on draws whose sampler units hold no complete texture of the
+        // sampler's type (see PBRForward's visibility).
+        const graph::TextureView* none = ctx.scratch("no_cube");
+        const GLuint stand_in = none ? none->texture : 0;
+        glBindTextureUnit(kIblEnvironmentUnit, env ? env : stand_in);
+        glBindTextureUnit(kIblPrefilteredUnit, pre ? pre : stand_in);
         glBindSampler(kIblEnvironmentUnit, 0);
         glBindSampler(kIblPrefilteredUnit, 0);
         glUseProgram(p);
@@ -104,8 +96,6 @@ public:
 private:
     gl::Program program_;
     gl::VertexArray vao_;
-    CubeView env_view_, prefiltered_view_;
-    gl::Texture dummy_cube_, dummy_array_;
     std::vector<std::filesystem::path> watched_;
 };
 
@@ -117,11 +107,9 @@ graph::PassType declare_Skybox() {
     t.name = "Skybox";
     t.help = "background where the forward pass left the far plane: the environment (sharp or "
              "blurred) or a solid colour";
-    t.slots.push_back(sampled_input("environment", SlotKind::Color, SampleReq::Single, false,
-                                    "solid colour", "the EnvironmentCubemap cube"));
-    t.slots.push_back(sampled_input("prefiltered", SlotKind::Color, SampleReq::Single, false,
-                                    "sharp environment (no blur)",
-                                    "the SpecularPrefilter levels (for blur > 0)"));
+    t.slots.push_back(cube_input("environment", "solid colour", "the EnvironmentCubemap cube"));
+    t.slots.push_back(cube_input("prefiltered", "sharp environment (no blur)",
+                                 "the SpecularPrefilter levels (for blur > 0)"));
     t.slots.push_back(
         color_output("color", OutputInit::Preserve, "the forward pass's HDR colour (drawn onto)"));
     t.slots.push_back(depth_output("depth", OutputInit::Preserve,
@@ -142,6 +130,13 @@ graph::PassType declare_Skybox() {
                    "composite under the forward pass's colour by its alpha "
                    "(no depth test), so the sky shows through alpha-blended "
                    "surfaces; needs PBRForward's clear_color = 0 and clear_alpha = 0"));
+    ScratchDecl none;
+    none.name = "no_cube";
+    none.format = Format::RGBA16F;
+    none.width = none.height = 1;
+    none.cube = true;
+    none.help = "a 1x1 cube on the unit of a missing input (never sampled)";
+    t.scratch.push_back(std::move(none));
     t.create = [] { return std::make_unique<SkyboxPass>(); };
     return t;
 }

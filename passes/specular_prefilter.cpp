@@ -1,5 +1,5 @@
 // SpecularPrefilter: the environment convolved with the GGX lobe at `levels` roughnesses
-// (0, 1/(levels−1), …, 1) as a persistent cube array (6 layers a level), once per environment
+// (0, 1/(levels−1), …, 1) as the mip levels of a persistent cube, once per environment
 // (or from the disk cache). PBRForward reads it at the surface's roughness, mixing two levels.
 #include "passes/ibl_bake.h"
 #include "passes/ibl_common.h"
@@ -18,15 +18,16 @@ graph::PassType declare_SpecularPrefilter() {
     using namespace graph;
     PassType t;
     t.name = "SpecularPrefilter";
-    t.help = "GGX-prefiltered environment, one roughness per level (cube array, 6 layers a "
-             "level), importance-sampled once and cached on disk";
+    t.help = "GGX-prefiltered environment, one roughness per mip level of a cube, "
+             "importance-sampled once and cached on disk";
     t.slots.push_back(environment_cube_input());
     t.slots.push_back(
         persistent_cube_output("prefiltered",
-                               "prefiltered radiance: rgba16f, size × size × 6·levels layers; "
-                               "level l at roughness l/(levels−1)",
+                               "prefiltered radiance: rgba16f cube (6 layers), `levels` mip "
+                               "levels; level l (size >> l) at roughness l/(levels−1)",
                                /*per_level=*/true));
-    t.params.push_back(param_int("size", 128, 4, 1024, "cube face edge of every level"));
+    t.params.push_back(
+        param_int("size", 128, 4, 1024, "cube face edge of mip level 0 (level l: size >> l)"));
     t.params.push_back(param_int("levels", 6, 2, 16, "roughness levels (0 … 1, evenly spaced)"));
     t.params.push_back(
         param_int("samples", kDefaultPrefilterSamples, 1, 65536,

@@ -120,9 +120,12 @@ public:
     std::vector<GLenum> attached_points;  // currently attached to `fbo` (to detach on rebind)
     std::vector<GLenum> load_invalidate, store_invalidate;
     std::vector<Poison> poison;
-    std::vector<gl::Texture> level_views;  // inputs naming some levels of a chain
+    // Views made with the plan: inputs naming some levels of a chain, cube views (cube_view).
+    std::vector<gl::Texture> level_views;
     gl::Framebuffer fbo;
     gl::Framebuffer level_fbo;  // target_level(): one level of an owned chain, made on first use
+    gl::Framebuffer read_fbo;   // read_framebuffer(): an input as a blit source, on first use
+    GLenum read_point = 0;      // what read_fbo has attached
     GLuint fbo_id = 0;
     bool has_attachments = false, default_fb = false;
     std::string broken;  // why this pass cannot run ("" = fine)
@@ -203,6 +206,30 @@ public:
         const int full_h = owned->desc.height << std::max(0, owned->level);
         glViewport(0, 0, std::max(1, full_w >> level), std::max(1, full_h >> level));
         return level_fbo.id();
+    }
+
+    GLuint read_framebuffer(const TextureView& input) override {
+        const TextureView* mine = nullptr;
+        for (const SlotViews& s : inputs)
+            for (const TextureView& v : s.views)
+                if (v.texture != 0 && v.texture == input.texture) mine = &v;
+        const CompiledPass& cp = pass();
+        if (!mine)
+            throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name +
+                                   "): read_framebuffer: the texture is not an input of this pass");
+        if (!read_fbo) read_fbo = gl::Framebuffer(cp.name + "/read");
+        const bool depth = is_depth(mine->desc.format);
+        const GLenum point = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+        if (read_point != 0 && read_point != point)
+            glNamedFramebufferTexture(read_fbo.id(), read_point, 0, 0);
+        if (mine->layer >= 0)
+            glNamedFramebufferTextureLayer(read_fbo.id(), point, input.texture, 0, mine->layer);
+        else
+            glNamedFramebufferTexture(read_fbo.id(), point, input.texture, 0);
+        read_point = point;
+        glNamedFramebufferReadBuffer(read_fbo.id(), depth ? GL_NONE : GL_COLOR_ATTACHMENT0);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo.id());
+        return read_fbo.id();
     }
 
 private:
@@ -399,6 +426,28 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
             v.texture = id;
             v.level = 0;
         }
+        // Cube (array) views of square 6·n-layer arrays, for inputs that ask for them.
+        const SlotDecl* in_decl = cp.type ? cp.type->find_slot(in.name, SlotDir::Input) : nullptr;
+        if (in_decl && in_decl->cube_view)
+            for (TextureView& v : s.views) {
+                if (v.texture == 0 || v.target != GL_TEXTURE_2D_ARRAY || v.layer >= 0 ||
+                    v.desc.width != v.desc.height || v.desc.layers < 6 || v.desc.layers % 6 != 0)
+                    continue;
+                const GLenum cube_target =
+                    v.desc.layers == 6 ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_CUBE_MAP_ARRAY;
+                rt.level_views.push_back(gl::Texture::levels_of(
+                    v.texture, cube_target, gl_format(v.desc.format).internal_format, v.level,
+                    std::max(1, v.levels), v.desc.layers,
+                    cp.name + "/" + std::string(s.slot) + " (cube)"));
+                const GLuint id = rt.level_views.back().id();
+                // With levels (the prefiltered roughnesses), a whole-number lod reads one level.
+                glTextureParameteri(id, GL_TEXTURE_MIN_FILTER,
+                                    v.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+                glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+                glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+                glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+                v.cube = id;
+            }
         s.first_unit = unit;
         // The elements of a layered array share one texture: one unit for all of them.
         const bool one_texture =
@@ -426,10 +475,27 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         // A Written output is filled by the pass itself (upload, compute): never attached.
         const SlotDecl* decl = cp.type ? cp.type->find_slot(b.slot, SlotDir::Output) : nullptr;
         const bool attach = !decl || decl->access != SlotAccess::Written;
+        const bool per_layer = decl && decl->layer_attachments;
         for (std::size_t k = 0; k < s.views.size(); ++k) {
             const TextureView& v = s.views[k];
             rt.dump_list.push_back({&b, first_index[k], v});
             if (!attach) continue;
+            if (per_layer && v.texture != 0 && v.layer < 0 && !is_depth(v.desc.format)) {
+                // Each layer its own colour attachment (SlotDecl::layer_attachments).
+                has_textures = true;
+                for (int layer = 0; layer < std::max(1, v.desc.layers); ++layer) {
+                    Attachment a;
+                    a.binding = &b;
+                    a.view = v;
+                    a.view.layer = layer;
+                    a.draw_buffer = color;
+                    a.point = GLenum(GL_COLOR_ATTACHMENT0 + color++);
+                    rt.attachments.push_back(a);
+                    if (b.load == LoadOp::DontCare) rt.load_invalidate.push_back(a.point);
+                    if (b.store == StoreOp::DontCare) rt.store_invalidate.push_back(a.point);
+                }
+                continue;
+            }
             Attachment a;
             a.binding = &b;
             a.view = v;
@@ -782,6 +848,15 @@ bool Executor::has_plan() const {
 }
 RealizeStats Executor::realize_stats() const {
     return impl_->stats;
+}
+GlObjectAccount Executor::gl_objects() const {
+    GlObjectAccount a;
+    a.textures = int(impl_->pool.size());
+    for (const auto& rt : impl_->passes) {
+        a.views += int(rt->level_views.size());
+        a.framebuffers += (rt->fbo ? 1 : 0) + (rt->level_fbo ? 1 : 0) + (rt->read_fbo ? 1 : 0);
+    }
+    return a;
 }
 
 void Executor::import_texture(const std::string& resource, GLuint texture, GLenum target) {

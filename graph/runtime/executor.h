@@ -20,6 +20,10 @@
 //    (SlotBinding::fallback, nothing bound on its unit): implement the declared fallback.
 //    Textures have one level, linear filtering and clamp-to-edge; use a sampler object for
 //    anything else (never change an input's texture parameters: aliasing shares them).
+//  - Framebuffers and views are the executor's: an input declared cube_view comes with a cube
+//    (array) view (TextureView::cube); ctx.read_framebuffer(input) is a blit source,
+//    ctx.target_level() one level of an owned chain; an output declared layer_attachments has
+//    each layer as its own colour attachment. Private textures are scratch (PassType::scratch).
 //  - Repeated instances: ctx.element() is the instance's element of its set (the registry's
 //    RepeatSet::elements for the frame's scene; for "shadow_lights" a scene light index);
 //    CompiledPass::instance is the instance index. FrameData::shadows has one entry per scene
@@ -73,6 +77,15 @@ struct RealizeStats {
     int passes_created = 0, passes_kept = 0;
 };
 
+// The GL objects the executor holds for its current plan: one texture per physical texture of
+// the plan (its memory report), the views it made of them (levels of a chain, cube views) and
+// its framebuffers (one per pass with attachments, plus those target_level() and
+// read_framebuffer() made). A pass allocates none (tests/runtime/object_census_test.cpp counts
+// live GL objects against this).
+struct GlObjectAccount {
+    int textures = 0, views = 0, framebuffers = 0;
+};
+
 class Executor {
 public:
     Executor();
@@ -84,6 +97,7 @@ public:
     const CompiledGraph& plan() const;  // throws std::logic_error before the first set_plan
     bool has_plan() const;
     RealizeStats realize_stats() const;
+    GlObjectAccount gl_objects() const;
 
     // A host texture for an imported resource (e.g. a persistent history texture the host
     // owns). An imported resource without one is the default framebuffer: texture 0, FBO 0.

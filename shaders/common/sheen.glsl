@@ -64,15 +64,15 @@ vec3 sheen_apply_light(vec3 base, Layers ly, vec3 N, vec3 V, vec3 L) {
 // SheenPrefilter's Charlie-filtered environment (PBRForward's `sheen_prefiltered` input): level l
 // at sheen roughness l / (levels − 1), two levels mixed as ibl_prefiltered does (unit:
 // forward_layers.h).
-layout(binding = 34) uniform samplerCubeArray u_sheen_prefiltered;
+layout(binding = 34) uniform samplerCube u_sheen_prefiltered;  // sheen roughness at mip l
 layout(location = 23) uniform float u_sheen_levels;
 
 vec3 sheen_prefiltered(vec3 dir, float roughness) {
     float lod = clamp(roughness, 0.0, 1.0) * (u_sheen_levels - 1.0);
     float l0 = floor(lod);
     float l1 = min(l0 + 1.0, u_sheen_levels - 1.0);
-    vec3 a = textureLod(u_sheen_prefiltered, vec4(dir, l0), 0.0).rgb;
-    vec3 b = textureLod(u_sheen_prefiltered, vec4(dir, l1), 0.0).rgb;
+    vec3 a = textureLod(u_sheen_prefiltered, dir, l0).rgb;
+    vec3 b = textureLod(u_sheen_prefiltered, dir, l1).rgb;
     return mix(a, b, lod - l0);
 }
 #endif

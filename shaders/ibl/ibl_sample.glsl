@@ -1,11 +1,11 @@
 // Sampling the IBL products (views bound by the consumer passes at fixed units 16..19):
-// rotation of the environment about +Y, the prefiltered cube array at a roughness (two levels
-// mixed), and PBRForward's ambient term.
+// rotation of the environment about +Y, the prefiltered cube at a roughness (its mip levels,
+// two of them mixed), and PBRForward's ambient term.
 #ifndef FACET_IBL_SAMPLE_GLSL
 #define FACET_IBL_SAMPLE_GLSL
 
 layout(binding = 16) uniform samplerCube u_ibl_irradiance;
-layout(binding = 17) uniform samplerCubeArray u_ibl_prefiltered;
+layout(binding = 17) uniform samplerCube u_ibl_prefiltered;  // roughness l/(levels-1) at mip l
 layout(binding = 18) uniform sampler2D u_ibl_brdf_lut;
 layout(binding = 19) uniform samplerCube u_ibl_environment;
 
@@ -24,8 +24,8 @@ vec3 ibl_prefiltered(vec3 dir, float roughness) {
     float lod = clamp(roughness, 0.0, 1.0) * (u_ibl_levels - 1.0);
     float l0 = floor(lod);
     float l1 = min(l0 + 1.0, u_ibl_levels - 1.0);
-    vec3 a = textureLod(u_ibl_prefiltered, vec4(dir, l0), 0.0).rgb;
-    vec3 b = textureLod(u_ibl_prefiltered, vec4(dir, l1), 0.0).rgb;
+    vec3 a = textureLod(u_ibl_prefiltered, dir, l0).rgb;
+    vec3 b = textureLod(u_ibl_prefiltered, dir, l1).rgb;
     return mix(a, b, lod - l0);
 }
 

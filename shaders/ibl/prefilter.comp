@@ -1,5 +1,5 @@
 #version 450 core
-// SpecularPrefilter, one roughness level (layers 6·level .. 6·level+5 of the target): the
+// SpecularPrefilter, one roughness level (a mip level of the target, bound as its image): the
 // split-sum's first factor, ∫ L(l) D(h) (n·l) / ∫ D(h) (n·l) with n = v = r, by GGX importance
 // sampling (Hammersley) with filtered importance sampling (Křivánek & Colbert: each sample reads
 // the environment mip whose texel matches the sample's solid angle, which removes most noise).
@@ -10,10 +10,9 @@
 #include "ibl/cube.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform samplerCube u_env;  // mipmapped copy of the environment
-layout(binding = 0, rgba16f) uniform writeonly image2DArray u_out;
-layout(location = 0) uniform int u_size;
-layout(location = 1) uniform int u_level;
+layout(binding = 0) uniform samplerCube u_env;  // the environment and its mip chain
+layout(binding = 0, rgba16f) uniform writeonly image2DArray u_out;  // one level, 6 faces
+layout(location = 0) uniform int u_size;  // this level's face edge
 layout(location = 2) uniform float u_roughness;  // perceptual
 layout(location = 3) uniform int u_samples;
 layout(location = 4) uniform int u_src_size;     // environment base size
@@ -67,5 +66,5 @@ void main() {
         }
         c = sum / max(wsum, 1e-8);
     }
-    imageStore(u_out, ivec3(id.xy, id.z + 6 * u_level), vec4(c, 1.0));
+    imageStore(u_out, id, vec4(c, 1.0));
 }

@@ -26,7 +26,7 @@ Image render_ibl(int lights, const std::string& filter) {
     REQUIRE(desc);
     const auto& registry = passes::builtin_registry();
     const std::vector<std::string> sets = {"environment.size=16",
-                                           "prefilter.size=16",
+                                           "prefilter.size=32",
                                            "prefilter.samples=16",
                                            "brdf_lut.size=16",
                                            "brdf_lut.samples=16",

@@ -77,7 +77,7 @@ TEST_CASE("IBL: forward_ibl.json compiles, keeps the products persistent, precom
         graph::load_pipeline(std::string(FACET_SOURCE_ROOT) + "/pipelines/forward_ibl.json", diags);
     REQUIRE(desc);
     const auto& registry = passes::builtin_registry();
-    for (const char* set : {"environment.size=32", "prefilter.size=16", "prefilter.samples=32",
+    for (const char* set : {"environment.size=32", "prefilter.size=32", "prefilter.samples=32",
                             "brdf_lut.size=32", "brdf_lut.samples=64", "shadow.resolution=256"}) {
         const auto d = graph::apply_set(*desc, registry, set);
         CHECK_MESSAGE(d.empty(), set);
@@ -97,9 +97,20 @@ TEST_CASE("IBL: forward_ibl.json compiles, keeps the products persistent, precom
         const auto& res = plan.resources[std::size_t(r)];
         CHECK_MESSAGE(res.persistent, name);
         REQUIRE(res.physical >= 0);
-        CHECK(plan.physical[std::size_t(res.physical)].resources.size() == 1);  // never aliased
+        // Never aliased: the texture holds this resource (and its mip levels) only.
+        for (const int other : plan.physical[std::size_t(res.physical)].resources) {
+            const std::string& n = plan.resources[std::size_t(other)].name;
+            CHECK_MESSAGE((n == name || n.rfind(std::string(name) + ".mip[", 0) == 0), n);
+        }
     }
-    CHECK(plan.resources[std::size_t(plan.find_resource("prefiltered_cube"))].desc.layers == 36);
+    // The prefiltered roughnesses are the mip levels of one cube.
+    const auto& pre =
+        plan
+            .physical[std::size_t(
+                plan.resources[std::size_t(plan.find_resource("prefiltered_cube"))].physical)]
+            .desc;
+    CHECK(pre.layers == 6);
+    CHECK(pre.mips == 6);
     CHECK(plan.bytes_persistent > 0);
 
     const Camera cam = test::look_camera({0, 1.5f, 4}, {0, 0.5f, 0}, 0.1f, 50.0f, 45.0f);

@@ -21,9 +21,10 @@ TEST_CASE("IBL prefilter: the error falls with N and the default N is within 1 %
     chain.env->run(chain.frame);
 
     const std::vector<int> ns = {16, 32, 64, 128, 256, 512, 1024};
-    const auto series = passes::specular_convergence(chain.env_view, 16, 5, ns, 4096);
+    // 32² .. 4²: the levels of a chain (a 1² level's six texels would measure noise, not N).
+    const auto series = passes::specular_convergence(chain.env_view, 32, 4, ns, 4096);
     REQUIRE(series.size() == ns.size());
-    std::printf("prefilter convergence (env 64, target 16, 5 levels; vs 4096 samples)\n");
+    std::printf("prefilter convergence (env 64, target 32, 4 levels; vs 4096 samples)\n");
     std::printf("  %6s %12s %14s %10s\n", "N", "rms rel %", "worst level %", "bake ms");
     for (const auto& p : series)
         std::printf("  %6d %12.4f %14.4f %10.1f\n", p.samples, p.rms_relative * 100.0,

@@ -22,7 +22,7 @@ using namespace facet;
 
 namespace {
 
-constexpr int kSheenSize = 16, kSheenLevels = 6;
+constexpr int kSheenSize = 32, kSheenLevels = 6;  // 32² .. 1² (mips)
 
 struct SheenCube {
     std::unique_ptr<test::PassHarness> pass;
@@ -37,8 +37,9 @@ SheenCube sheen_cube(const test::IblChain& chain, int samples = 64) {
     c.pass->set("samples", samples);
     c.pass->set("no_cache", true);
     c.pass->input("environment", chain.env_view);
-    c.view = c.pass->output("prefiltered",
-                            {graph::Format::RGBA16F, kSheenSize, kSheenSize, 1, 6 * kSheenLevels});
+    graph::ResolvedDesc d{graph::Format::RGBA16F, kSheenSize, kSheenSize, 1, 6};
+    d.mips = kSheenLevels;  // a sheen roughness per mip level
+    c.view = c.pass->output("prefiltered", d);
     graph::FrameData frame;
     c.pass->run(frame);
     return c;
@@ -100,13 +101,12 @@ TEST_CASE("SheenPrefilter: a constant environment gives that constant at every s
     const float value = env[0];
     REQUIRE(value > 0.0f);
     const SheenCube cube = sheen_cube(chain);
-    const std::vector<float> px = test::read_layers(cube.view);
-    const std::size_t per_level = std::size_t(kSheenSize) * kSheenSize * 6;
     for (int level = 0; level < kSheenLevels; ++level) {
+        const std::vector<float> px = test::read_level(cube.view, level);
         float lo = 1e30f, hi = -1e30f;
-        for (std::size_t i = 0; i < per_level; ++i)
+        for (std::size_t i = 0; i < px.size() / 4; ++i)
             for (int c = 0; c < 3; ++c) {
-                const float v = px[(std::size_t(level) * per_level + i) * 4 + std::size_t(c)];
+                const float v = px[i * 4 + std::size_t(c)];
                 lo = std::min(lo, v);
                 hi = std::max(hi, v);
             }
@@ -212,7 +212,7 @@ TEST_CASE("The shipped IBL pipelines bake the Charlie cube only for a scene with
                         read = read || (in.slot == "sheen_prefiltered" && !in.resources.empty());
             }
             for (const auto& r : result.graph->resources)
-                cube = cube || r.name == "sheen_cube";
+                cube = cube || r.name == "sheen_cube" || r.name.rfind("sheen_cube.mip[", 0) == 0;
             CHECK(bakes == (sheen == 1));
             CHECK(cube == (sheen == 1));
             CHECK(read == (sheen == 1));

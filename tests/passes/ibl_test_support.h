@@ -13,7 +13,7 @@
 namespace facet::test {
 
 struct IblSizes {
-    int env = 16, irradiance = 8, prefiltered = 16, levels = 6, samples = 64, lut = 64,
+    int env = 16, irradiance = 8, prefiltered = 32, levels = 6, samples = 64, lut = 64,
         lut_samples = 512;
 };
 
@@ -30,7 +30,9 @@ struct IblChain {
         env->set("procedural", procedural);
         env->set("size", s.env);
         env->set("no_cache", no_cache);
-        env_view = env->output("environment", {graph::Format::RGBA16F, s.env, s.env, 1, 6});
+        graph::ResolvedDesc env_desc{graph::Format::RGBA16F, s.env, s.env, 1, 6};
+        env_desc.mips = graph::full_mip_count(s.env, s.env);  // as EnvironmentCubemap declares
+        env_view = env->output("environment", env_desc);
         irradiance = std::make_unique<PassHarness>("DiffuseIrradiance");
         irradiance->set("size", s.irradiance);
         irradiance->set("no_cache", no_cache);
@@ -43,8 +45,9 @@ struct IblChain {
         prefilter->set("samples", s.samples);
         prefilter->set("no_cache", no_cache);
         prefilter->input("environment", env_view);
-        prefiltered_view = prefilter->output(
-            "prefiltered", {graph::Format::RGBA16F, s.prefiltered, s.prefiltered, 1, 6 * s.levels});
+        graph::ResolvedDesc pre_desc{graph::Format::RGBA16F, s.prefiltered, s.prefiltered, 1, 6};
+        pre_desc.mips = s.levels;  // a roughness per mip level
+        prefiltered_view = prefilter->output("prefiltered", pre_desc);
         lut = std::make_unique<PassHarness>("BRDFLut");
         lut->set("size", s.lut);
         lut->set("samples", s.lut_samples);
@@ -59,21 +62,37 @@ struct IblChain {
     }
 };
 
-// Every layer of a (2D-array) colour texture as float RGBA.
-inline std::vector<float> read_layers(const graph::TextureView& v) {
-    std::vector<float> px(std::size_t(v.desc.width) * std::size_t(v.desc.height) *
+// Every layer of mip level `level` of a (2D-array) colour texture as float RGBA.
+inline std::vector<float> read_level(const graph::TextureView& v, int level) {
+    const graph::ResolvedDesc l = graph::level_desc(v.desc, level);
+    std::vector<float> px(std::size_t(l.width) * std::size_t(l.height) *
                           std::size_t(std::max(1, v.desc.layers)) * 4);
-    glGetTextureImage(v.texture, 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
+    glGetTextureImage(v.texture, level, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)),
                       px.data());
     return px;
 }
-// The raw half floats of an RGBA16F/RG16F texture (bit-exact comparisons).
+// Every layer of every mip level (level 0 first) as float RGBA.
+inline std::vector<float> read_layers(const graph::TextureView& v) {
+    std::vector<float> px;
+    for (int level = 0; level < std::max(1, v.desc.mips); ++level) {
+        const std::vector<float> l = read_level(v, level);
+        px.insert(px.end(), l.begin(), l.end());
+    }
+    return px;
+}
+// The raw half floats of every level of an RGBA16F/RG16F texture (bit-exact comparisons).
 inline std::vector<std::uint16_t> read_half_bits(const graph::TextureView& v) {
     const int channels = v.desc.format == graph::Format::RG16F ? 2 : 4;
-    std::vector<std::uint16_t> px(std::size_t(v.desc.width) * std::size_t(v.desc.height) *
-                                  std::size_t(std::max(1, v.desc.layers)) * std::size_t(channels));
-    glGetTextureImage(v.texture, 0, channels == 2 ? GL_RG : GL_RGBA, GL_HALF_FLOAT,
-                      GLsizei(px.size() * sizeof(std::uint16_t)), px.data());
+    std::vector<std::uint16_t> px;
+    for (int level = 0; level < std::max(1, v.desc.mips); ++level) {
+        const graph::ResolvedDesc l = graph::level_desc(v.desc, level);
+        std::vector<std::uint16_t> lp(std::size_t(l.width) * std::size_t(l.height) *
+                                      std::size_t(std::max(1, v.desc.layers)) *
+                                      std::size_t(channels));
+        glGetTextureImage(v.texture, level, channels == 2 ? GL_RG : GL_RGBA, GL_HALF_FLOAT,
+                          GLsizei(lp.size() * sizeof(std::uint16_t)), lp.data());
+        px.insert(px.end(), lp.begin(), lp.end());
+    }
     return px;
 }
 

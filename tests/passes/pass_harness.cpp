@@ -63,7 +63,41 @@ void PassHarness::set(const std::string& param, graph::ParamValue value) {
 }
 
 void PassHarness::input(const std::string& slot, const graph::TextureView& view) {
-    inputs_[slot] = view;
+    graph::TextureView v = view;
+    // As the executor: a cube (array) view for inputs declared cube_view.
+    const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Input);
+    cube_views_.erase(slot);
+    if (decl && decl->cube_view && v.texture && v.target == GL_TEXTURE_2D_ARRAY &&
+        v.desc.width == v.desc.height && v.desc.layers >= 6 && v.desc.layers % 6 == 0) {
+        gl::Texture cube = gl::Texture::levels_of(
+            v.texture, v.desc.layers == 6 ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_CUBE_MAP_ARRAY,
+            graph::gl_format(v.desc.format).internal_format, v.level, std::max(1, v.levels),
+            v.desc.layers, "test/" + pass_.name + "/" + slot + " (cube)");
+        glTextureParameteri(cube.id(), GL_TEXTURE_MIN_FILTER,
+                            v.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTextureParameteri(cube.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        v.cube = cube.id();
+        cube_views_[slot] = std::move(cube);
+    }
+    inputs_[slot] = v;
+}
+
+GLuint PassHarness::read_framebuffer(const graph::TextureView& in) {
+    bool mine = false;
+    for (const auto& [slot, v] : inputs_)
+        mine = mine || (v.texture != 0 && v.texture == in.texture);
+    if (!mine) throw std::logic_error("read_framebuffer: not an input of " + pass_.name);
+    if (!read_fbo_) read_fbo_ = gl::Framebuffer("test/" + pass_.name + "/read");
+    const bool depth = graph::is_depth(in.desc.format);
+    glNamedFramebufferTexture(read_fbo_.id(), depth ? GL_COLOR_ATTACHMENT0 : GL_DEPTH_ATTACHMENT, 0,
+                              0);
+    glNamedFramebufferTexture(read_fbo_.id(), depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0,
+                              in.texture, 0);
+    glNamedFramebufferReadBuffer(read_fbo_.id(), depth ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo_.id());
+    return read_fbo_.id();
 }
 
 void PassHarness::input_array(const std::string& slot, std::vector<graph::TextureView> views) {
@@ -76,7 +110,14 @@ const graph::TextureView& PassHarness::output(const std::string& slot,
     if (!decl) throw std::runtime_error("no output slot " + slot);
     TestTexture t = make_texture(desc, "test/" + pass_.name + "/" + slot);
     // As the executor: a Written output (the pass uploads it) is not attached.
-    if (decl->access != graph::SlotAccess::Written) {
+    if (decl->access != graph::SlotAccess::Written && decl->layer_attachments &&
+        !graph::is_depth(desc.format)) {
+        // Each layer its own colour attachment, from GL_COLOR_ATTACHMENT0.
+        for (int layer = 0; layer < std::max(1, desc.layers); ++layer)
+            glNamedFramebufferTextureLayer(fbo_.id(), GLenum(GL_COLOR_ATTACHMENT0 + layer),
+                                           t.texture.id(), 0, layer);
+        color_layers_ = std::max(1, desc.layers);
+    } else if (decl->access != graph::SlotAccess::Written) {
         const GLenum attachment =
             graph::is_depth(desc.format) ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
         glNamedFramebufferTexture(fbo_.id(), attachment, t.texture.id(), 0);
@@ -125,7 +166,7 @@ void PassHarness::allocate_scratch(int width, int height) {
         if (tex.attach_point != GL_NONE)
             glNamedFramebufferTexture(fbo_.id(), tex.attach_point, 0, 0);
     scratch_.clear();
-    GLenum next_color = GL_COLOR_ATTACHMENT1;
+    GLenum next_color = GLenum(GL_COLOR_ATTACHMENT0 + std::max(1, color_layers_));
     for (const graph::ScratchDecl& d : type_->scratch) {
         if (!d.unless_bound.empty() && outputs_.count(d.unless_bound)) continue;
         int w = width, h = height;
@@ -137,7 +178,9 @@ void PassHarness::allocate_scratch(int width, int height) {
         }
         auto scaled = [&](int v) { return std::max(1, int(double(v) * d.scale + 0.5)); };
         graph::ResolvedDesc desc{d.format, d.width > 0 ? d.width : scaled(w),
-                                 d.height > 0 ? d.height : scaled(h), 1, 1};
+                                 d.height > 0 ? d.height : scaled(h), 1,
+                                 d.cube ? 6 : std::max(1, d.layers)};
+        desc.cube = d.cube;
         int full = 1;  // the compiler's clamp: no more levels than the size has
         while ((std::max(desc.width, desc.height) >> full) > 0)
             ++full;
@@ -202,7 +245,9 @@ void PassHarness::run(graph::FrameData& frame) {
     // What the executor does before execute(): bind the framebuffer, set the viewport, apply
     // the outputs' load actions, clear the attached scratch.
     std::vector<GLenum> draw;
-    if (has_color) draw.push_back(GL_COLOR_ATTACHMENT0);
+    if (has_color)
+        for (int layer = 0; layer < std::max(1, color_layers_); ++layer)
+            draw.push_back(GLenum(GL_COLOR_ATTACHMENT0 + layer));
     for (const auto& [name, s] : scratch_)
         if (s.attach_point != GL_NONE && s.attach_point != GL_DEPTH_ATTACHMENT)
             draw.push_back(s.attach_point);

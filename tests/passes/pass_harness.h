@@ -64,6 +64,7 @@ public:
     const graph::TextureView* output(std::string_view slot) const override;
     const graph::TextureView* scratch(std::string_view name) const override;
     GLuint target_level(const graph::TextureView& target, int level) override;
+    GLuint read_framebuffer(const graph::TextureView& input) override;
     GLuint framebuffer() const override { return fbo_.id(); }
     graph::Extent viewport() const override { return viewport_; }
     graph::FrameData& frame() override { return *frame_; }
@@ -90,7 +91,9 @@ private:
     std::map<std::string, std::vector<graph::TextureView>, std::less<>> arrays_;
     std::map<std::string, TestTexture, std::less<>> outputs_;
     std::map<std::string, Scratch, std::less<>> scratch_;
-    gl::Framebuffer fbo_, level_fbo_;
+    std::map<std::string, gl::Texture, std::less<>> cube_views_;  // cube_view inputs
+    int color_layers_ = 0;  // a layer_attachments output: its layers (colour attachments)
+    gl::Framebuffer fbo_, level_fbo_, read_fbo_;
     graph::FrameData* frame_ = nullptr;
     int light_ = -1;
     graph::Extent viewport_;

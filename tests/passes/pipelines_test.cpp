@@ -105,16 +105,17 @@ std::optional<graph::CompiledGraph> compile_file(const fs::path& file, int light
     return compile_desc(*desc, lights, size);
 }
 
-// The one change the test makes to a shipped file: SpecularPrefilter bakes 32² faces instead of
-// its 128² (the cold bake on llvmpipe goes from ~14 s to under 1 s; a 96×72 frame shows the
-// prefiltered reflections over a few pixels at most). By pass type, not by file name: every
-// pipeline that prefilters gets it, the same way in the test and in the references.
+// The one change the test makes to a shipped file: SpecularPrefilter bakes a 64² chain (64² ..
+// 2², a roughness per mip level) instead of its 128² .. 4² (a quarter of the texels: the cold
+// bake on llvmpipe stays at about a second; a 96×72 frame shows the prefiltered reflections over
+// a few pixels at most). By pass type, not by file name: every pipeline that prefilters gets it,
+// the same way in the test and in the references.
 void use_test_bake_sizes(graph::PipelineDesc& desc) {
     std::vector<std::string> prefilters;
     for (const auto& p : desc.passes)
         if (p.type == "SpecularPrefilter") prefilters.push_back(p.name);
     for (const auto& name : prefilters) {
-        const auto diags = graph::apply_set(desc, passes::builtin_registry(), name + ".size=32");
+        const auto diags = graph::apply_set(desc, passes::builtin_registry(), name + ".size=64");
         if (!diags.empty()) FAIL_CHECK(graph::format_all(diags));
     }
 }

@@ -1,0 +1,102 @@
+// Every GL texture and framebuffer alive while a shipped pipeline runs is one the executor
+// accounts for (Executor::gl_objects(): the plan's physical textures, the views it made of them,
+// its framebuffers): no pass allocates its own. Counted by asking GL itself (glIs* over the name
+// space, tests/stability/gl_census.h), so a private allocation shows up whichever way it is
+// made. The scene's textures and meshes are the host's: uploaded before the first count.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "core/scene/default_scene.h"
+#include "graph/compiler.h"
+#include "graph/pipeline_desc.h"
+#include "graph/runtime/executor.h"
+#include "passes/registry.h"
+#include "tests/passes/ibl_test_support.h"
+#include "tests/passes/test_scene.h"
+#include "tests/stability/gl_census.h"
+#include "tests/support/gl_fixture.h"
+
+using namespace facet;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Buffers passes still own (uniform/storage blocks; the graph has no buffer resources yet): two
+// per LightBlock (its block and its light array), one for Tonemap's non-finite counter.
+const std::map<std::string, int, std::less<>> kPassBuffers = {
+    {"PBRForward", 2}, {"ShadowMask", 2}, {"DebugView", 2}, {"Tonemap", 1}};
+
+std::vector<fs::path> pipeline_files() {
+    std::vector<fs::path> out;
+    for (const auto& e : fs::directory_iterator(fs::path(FACET_SOURCE_ROOT) / "pipelines"))
+        if (e.path().extension() == ".json") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("Every shipped pipeline: the GL textures and framebuffers alive are the executor's "
+          "account of its plan, and none outlive it") {
+    test::GlErrorGuard guard;
+    test::use_temp_cache("object-census");
+    const graph::Extent size{48, 36};
+    for (const fs::path& file : pipeline_files()) {
+        CAPTURE(file.filename().string());
+        std::vector<graph::Diagnostic> diags;
+        auto desc = graph::load_pipeline(file.string(), diags);
+        REQUIRE_MESSAGE(desc, graph::format_all(diags));
+        // Small IBL bakes (as tests/passes/pipelines_test.cpp): the count does not depend on them.
+        std::vector<std::string> prefilters;
+        for (const auto& p : desc->passes)
+            if (p.type == "SpecularPrefilter") prefilters.push_back(p.name);
+        for (const auto& name : prefilters)
+            REQUIRE(graph::apply_set(*desc, passes::builtin_registry(), name + ".size=32").empty());
+        graph::CompileOptions opt;
+        opt.screen = size;
+        opt.with_set("shadow_lights", 2)
+            .with_set("point_shadow_lights", 0)
+            .with_set("transmissive_scene", 0)
+            .with_set("sheen_scene", 0);
+        auto compiled = graph::compile(*desc, passes::builtin_registry(), opt);
+        REQUIRE_MESSAGE(compiled.ok(), graph::format_all(compiled.diagnostics));
+        const graph::CompiledGraph& g = *compiled.graph;
+
+        Scene scene = make_default_scene();
+        const Camera cam = scene.cameras[0];
+        auto tf = test::make_frame(std::move(scene), cam, size);  // the host's uploads
+        glFinish();
+        const test::GlCensus before = test::gl_census();
+        {
+            graph::Executor ex;
+            ex.set_plan(g, &tf->scene);
+            for (int frame = 0; frame < 2; ++frame)
+                ex.execute(tf->frame);
+            glFinish();
+            const test::GlCensus during = test::gl_census();
+            const graph::GlObjectAccount account = ex.gl_objects();
+            int pass_buffers = 0;
+            for (const auto& p : g.passes)
+                if (auto it = kPassBuffers.find(p.type_name); it != kPassBuffers.end())
+                    pass_buffers += it->second;
+            INFO("before: " << before.text());
+            INFO("during: " << during.text());
+            INFO("executor: " << account.textures << " textures (" << g.physical.size()
+                              << " physical in the plan), " << account.views << " views, "
+                              << account.framebuffers << " framebuffers");
+            CHECK(account.textures == int(g.physical.size()));
+            CHECK(during.textures - before.textures == account.textures + account.views);
+            CHECK(during.framebuffers - before.framebuffers == account.framebuffers);
+            CHECK(during.renderbuffers == before.renderbuffers);
+            CHECK(during.buffers - before.buffers == pass_buffers);
+        }
+        const test::GlCensus after = test::gl_census();
+        CHECK(after.textures == before.textures);
+        CHECK(after.framebuffers == before.framebuffers);
+        CHECK(after.buffers == before.buffers);
+    }
+}
