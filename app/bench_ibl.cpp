@@ -142,7 +142,8 @@ void run_ibl(const BenchOptions& o, std::ostream& out) {
         precompute(env, false, sets, &host);
         const int r = host->plan().find_resource("env_cube");
         const graph::TextureView env_view = host->executor().view(r);
-        const int size = o.quick ? 16 : 128, levels = 6;  // 128 × 6 levels: the pass's defaults
+        // 128 × 6 levels: the pass's defaults (32: the smallest chain with 6 levels).
+        const int size = o.quick ? 32 : 128, levels = 6;
         const std::vector<int> ns = {16, 32, 64, 128, 256, 512, 1024};
         const auto series = passes::specular_convergence(env_view, size, levels, ns, 4096);
         const std::string name =

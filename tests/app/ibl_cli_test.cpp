@@ -184,17 +184,31 @@ TEST_CASE("facet graph pipelines/forward_ibl.json: the IBL products are persiste
     std::map<std::string, nlohmann::json> resources;
     for (const auto& res : plan["resources"])
         resources[res["name"].get<std::string>()] = res;
+    // A product with mip levels (the environment's chain, the prefiltered roughnesses) is listed
+    // level by level ("env_cube.mip[0]" ...), all in one texture.
+    auto parts_of = [&](const std::string& name) {
+        nlohmann::json parts = nlohmann::json::array();
+        for (const auto& [n, res] : resources)
+            if (n == name || n.rfind(name + ".mip[", 0) == 0) parts.push_back(n);
+        return parts;
+    };
     for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube", "brdf_lut"}) {
         INFO(name);
-        REQUIRE(resources.count(name) == 1);
-        const auto& res = resources[name];
-        CHECK(res["persistent"] == true);
-        const int physical = res["physical"].get<int>();
+        const nlohmann::json parts = parts_of(name);
+        REQUIRE(!parts.empty());
+        const int physical = resources[parts[0].get<std::string>()]["physical"].get<int>();
         REQUIRE(physical >= 0);
+        for (const auto& part : parts) {
+            const auto& res = resources[part.get<std::string>()];
+            CHECK(res["persistent"] == true);
+            CHECK(res["physical"].get<int>() == physical);
+        }
         const auto& texture = plan["physical"][std::size_t(physical)];
         CHECK(texture["persistent"] == true);
-        CHECK(texture["resources"] == nlohmann::json::array({name}));  // shared with nothing
+        CHECK(texture["resources"] == parts);  // shared with nothing else
     }
+    CHECK(parts_of("env_cube").size() > 1);           // the environment's mip chain
+    CHECK(parts_of("prefiltered_cube").size() == 6);  // a roughness per level
     CHECK(plan["memory"]["bytes_persistent"].get<long long>() > 0);
 
     // The text form says so on each product's line.
@@ -203,7 +217,9 @@ TEST_CASE("facet graph pipelines/forward_ibl.json: the IBL products are persiste
     const auto table = text.out.find("resources (");
     REQUIRE(table != std::string::npos);
     for (const char* name : {"env_cube", "irradiance_cube", "prefiltered_cube", "brdf_lut"}) {
-        const auto at = text.out.find("\n  " + std::string(name) + " ", table);
+        auto at = text.out.find("\n  " + std::string(name) + " ", table);
+        if (at == std::string::npos)
+            at = text.out.find("\n  " + std::string(name) + ".mip[0] ", table);
         REQUIRE_MESSAGE(at != std::string::npos, name);
         const auto line = text.out.substr(at + 1, text.out.find('\n', at + 1) - at - 1);
         CHECK_MESSAGE(line.find("(persistent)") != std::string::npos, line);
