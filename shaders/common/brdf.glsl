@@ -1,5 +1,5 @@
 // The glTF 2.0 metallic-roughness BRDF (specification, Appendix B), for one directional light.
-// passes/brdf_reference.h is the same code in C++ (the tests compare the two); change both.
+// tests/support/brdf_reference.h is the same code in C++ (the tests compare the two); change both.
 //
 // The specification's layered form, not the single lerped F0 (they differ where 0 < metallic < 1:
 // the diffuse is weighted by the dielectric's Fresnel, not by one mixed from the metal's):

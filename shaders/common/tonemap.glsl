@@ -1,4 +1,4 @@
-// Tone-mapping operators and output encodings. passes/tonemap_reference.h is the same code in
+// Tone-mapping operators and output encodings. tests/support/tonemap_reference.h is the same code in
 // C++ (the tests compare the two); change both.
 #ifndef FACET_TONEMAP_GLSL
 #define FACET_TONEMAP_GLSL

@@ -1,11 +1,11 @@
-// The CPU BRDF (passes/brdf_reference.h, the twin of shaders/common/brdf.glsl): known values,
-// finiteness over a roughness × angle sweep, and a white-furnace energy check.
+// The CPU BRDF (tests/support/brdf_reference.h, the twin of shaders/common/brdf.glsl): known
+// values, finiteness over a roughness × angle sweep, and a white-furnace energy check.
 #include <cmath>
 #include <vector>
 
 #include <doctest/doctest.h>
 
-#include "passes/brdf_reference.h"
+#include "tests/support/brdf_reference.h"
 #include "tests/support/tolerance.h"
 
 using namespace facet;

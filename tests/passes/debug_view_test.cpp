@@ -6,10 +6,10 @@
 
 #include <doctest/doctest.h>
 
-#include "passes/brdf_reference.h"
-#include "passes/tonemap_reference.h"
 #include "tests/passes/test_scene.h"
+#include "tests/support/brdf_reference.h"
 #include "tests/support/gl_fixture.h"
+#include "tests/support/tonemap_reference.h"
 
 using namespace facet;
 namespace ref = facet::passes::reference;

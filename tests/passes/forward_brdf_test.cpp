@@ -1,4 +1,4 @@
-// PBRForward against the CPU BRDF: a flat-lit sphere's pixels match passes/brdf_reference.h
+// PBRForward against the CPU BRDF: a flat-lit sphere's pixels match tests/support/brdf_reference.h
 // (itself pinned to published values in brdf_reference_test.cpp) within 1e-4 (relative above
 // 1), no NaN/Inf over a roughness × metallic × light sweep.
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <doctest/doctest.h>
 
 #include "core/scene/default_scene.h"
-#include "passes/brdf_reference.h"
 #include "tests/passes/test_scene.h"
+#include "tests/support/brdf_reference.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet;

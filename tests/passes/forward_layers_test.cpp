@@ -1,6 +1,6 @@
 // PBRForward with the layered glTF lobes (KHR_materials_ior / _specular, _clearcoat, _sheen),
-// against a CPU composition of passes/brdf_reference.h and passes/sheen_lut.h that follows the
-// Khronos Sample Renderer: a quad at z = 0 facing the camera (every normal +Z), and the effect
+// against a CPU composition of tests/support/brdf_reference.h and passes/sheen_lut.h that follows
+// the Khronos Sample Renderer: a quad at z = 0 facing the camera (every normal +Z), and the effect
 // each extension must have: ior 1 removes the reflection at normal incidence, specular factor 0
 // the dielectric highlight, a coat adds a sharp highlight over a rough base, a sheen brightens a
 // dark dielectric towards grazing view. Draws without lobes keep the plain program's pixels.
@@ -11,9 +11,9 @@
 
 #include <doctest/doctest.h>
 
-#include "passes/brdf_reference.h"
 #include "passes/sheen_lut.h"
 #include "tests/passes/test_scene.h"
+#include "tests/support/brdf_reference.h"
 #include "tests/support/gl_fixture.h"
 #include "tests/support/tolerance.h"
 

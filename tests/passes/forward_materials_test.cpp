@@ -1,4 +1,4 @@
-// PBRForward's shading models besides metallic-roughness, against passes/brdf_reference.h:
+// PBRForward's shading models besides metallic-roughness, against tests/support/brdf_reference.h:
 // KHR_materials_pbrSpecularGlossiness (a dielectric with F0 = specular, roughness = 1 −
 // glossiness, the diffuse colour as albedo), KHR_materials_unlit (base colour out, nothing lit),
 // and the layered metallic mix at metallic 0.5. A quad at z = 0 facing the camera: every pixel's
@@ -9,8 +9,8 @@
 
 #include <doctest/doctest.h>
 
-#include "passes/brdf_reference.h"
 #include "tests/passes/test_scene.h"
+#include "tests/support/brdf_reference.h"
 #include "tests/support/gl_fixture.h"
 #include "tests/support/tolerance.h"
 

@@ -4,7 +4,7 @@
 // multiple-scattering term Ems·FssEss·Favg/(1 − Favg·Ems), the dielectric mixing its diffuse
 // (the irradiance/π of a uniform white sky is 1) under that Fresnel. A and B are the exact
 // directional albedo of the GGX lobe, ∫ F·D·V·(n·l) dω, which the CPU integrates here in double
-// with passes/brdf_reference.h (a 256² stratified GGX quadrature, independent of the GPU's
+// with tests/support/brdf_reference.h (a 256² stratified GGX quadrature, independent of the GPU's
 // Hammersley LUT). Within 2 % for roughness 0.05 … 1 and n·v ≥ 0.2, on white and coloured bases;
 // white gives 1 at every roughness (the multi-scatter term conserves energy: without it a fully
 // rough white metal reflected about half of the sky).
@@ -15,9 +15,9 @@
 #include <doctest/doctest.h>
 
 #include "core/scene/default_scene.h"
-#include "passes/brdf_reference.h"
 #include "tests/passes/ibl_test_support.h"
 #include "tests/passes/test_scene.h"
+#include "tests/support/brdf_reference.h"
 
 using namespace facet;
 namespace ref = facet::passes::reference;

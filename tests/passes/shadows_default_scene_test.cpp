@@ -7,8 +7,8 @@
 #include <doctest/doctest.h>
 
 #include "core/scene/default_scene.h"
-#include "passes/brdf_reference.h"
 #include "tests/passes/test_scene.h"
+#include "tests/support/brdf_reference.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet;

@@ -5,8 +5,8 @@
 
 #include <doctest/doctest.h>
 
-#include "passes/brdf_reference.h"
 #include "tests/passes/test_scene.h"
+#include "tests/support/brdf_reference.h"
 #include "tests/support/gl_fixture.h"
 #include "tests/support/tolerance.h"
 

@@ -1,6 +1,6 @@
-// Tonemap: every operator × encoding against passes/tonemap_reference.h within 1/255, both the
-// CPU formulas and the GPU pass against values computed from the operators' publications, NaN/Inf
-// handling and counting, the sRGB curve itself.
+// Tonemap: every operator × encoding against tests/support/tonemap_reference.h within 1/255, both
+// the CPU formulas and the GPU pass against values computed from the operators' publications,
+// NaN/Inf handling and counting, the sRGB curve itself.
 #include <cmath>
 #include <limits>
 
@@ -9,10 +9,10 @@
 #include "core/gl/debug.h"
 #include "passes/registry.h"
 #include "passes/tonemap.h"
-#include "passes/tonemap_reference.h"
 #include "tests/passes/pass_harness.h"
 #include "tests/support/gl_fixture.h"
 #include "tests/support/tolerance.h"
+#include "tests/support/tonemap_reference.h"
 
 using namespace facet;
 namespace ref = facet::passes::reference;
