@@ -79,13 +79,14 @@ void establish_pass_state(unsigned vao) {
 std::vector<std::string> pass_state_differences() {
     std::vector<std::string> out;
     for (const Capability& c : kDisabled)
-        if (glIsEnabled(c.cap)) out.push_back(std::string(c.name) + " is enabled, the contract says disabled");
+        if (glIsEnabled(c.cap))
+            out.push_back(std::string(c.name) + " is enabled, the contract says disabled");
     for (const Enumerated& e : kEnumerated) {
         GLint v = 0;
         glGetIntegerv(e.query, &v);
         if (v != e.expected)
-            out.push_back(std::string(e.name) + " is " + hex(v) +
-                          ", the contract says " + e.expected_name);
+            out.push_back(std::string(e.name) + " is " + hex(v) + ", the contract says " +
+                          e.expected_name);
     }
     GLboolean depth_mask = GL_TRUE;
     glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
@@ -96,7 +97,8 @@ std::vector<std::string> pass_state_differences() {
         out.push_back("a colour channel is masked, the contract writes all four");
     GLint polygon[2] = {GL_FILL, GL_FILL};
     glGetIntegerv(GL_POLYGON_MODE, polygon);
-    if (polygon[0] != GL_FILL) out.push_back("polygon mode is " + hex(polygon[0]) + ", the contract says GL_FILL");
+    if (polygon[0] != GL_FILL)
+        out.push_back("polygon mode is " + hex(polygon[0]) + ", the contract says GL_FILL");
     GLfloat factor = 0.0f, units = 0.0f;
     glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
     glGetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
@@ -106,7 +108,8 @@ std::vector<std::string> pass_state_differences() {
 
 bool pass_state_check_enabled() {
     if (g_check_override) return *g_check_override;
-    if (const char* v = std::getenv("FACET_CHECK_GL_STATE"); v && *v) return std::strcmp(v, "0") != 0;
+    if (const char* v = std::getenv("FACET_CHECK_GL_STATE"); v && *v)
+        return std::strcmp(v, "0") != 0;
 #ifdef NDEBUG
     return false;
 #else

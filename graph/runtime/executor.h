@@ -30,6 +30,10 @@
 //  - Buffers: ctx.output_buffer(slot) / input_buffer(slot) / input_buffers(slot) are mapped
 //    GL buffers (BufferView) created zero-filled with the plan (poisoned with 0xff bytes on
 //    first use when poisoning is on); a writer stores its whole record every frame.
+//  - Framebuffers and views are the executor's: an input declared cube_view comes with a cube
+//    (array) view (TextureView::cube); ctx.read_framebuffer(input) is a blit source,
+//    ctx.target_level() one level of an owned chain; an output declared layer_attachments has
+//    each layer as its own colour attachment. Private textures are scratch (PassType::scratch).
 //  - Repeated instances: ctx.element() is the instance's element of its set (the registry's
 //    RepeatSet::elements for the frame's scene: what an element means is the host's);
 //    CompiledPass::instance is the instance index.
@@ -82,6 +86,16 @@ struct RealizeStats {
     int passes_created = 0, passes_kept = 0;
 };
 
+// The GL objects the executor holds for its current plan: one texture per physical texture of
+// the plan (its memory report), the views it made of them (levels of a chain, cube views) and
+// its framebuffers (one per pass with attachments, plus those target_level() and
+// read_framebuffer() made). A pass allocates none (tests/runtime/object_census_test.cpp counts
+// live GL objects against this).
+struct GlObjectAccount {
+    int textures = 0, views = 0, framebuffers = 0;
+    int buffers = 0;  // buffer resources (ResourceDesc::buffer), one GL buffer each
+};
+
 class Executor {
 public:
     Executor();
@@ -93,6 +107,7 @@ public:
     const CompiledGraph& plan() const;  // throws std::logic_error before the first set_plan
     bool has_plan() const;
     RealizeStats realize_stats() const;
+    GlObjectAccount gl_objects() const;
 
     // A host texture for an imported resource (e.g. a persistent history texture the host
     // owns). An imported resource without one is the default framebuffer: texture 0, FBO 0.

@@ -83,13 +83,13 @@ TEST_CASE("registration refuses a param default outside its type, range or choic
           "pass type Probe: param 'strength' (float): default 1 is outside its type, range or "
           "choices");
     CHECK(problem_after([](PassType& t) {
-              t.params.push_back(param("mode", ParamType::Enum, std::string("fast"), {}, {},
-                                       {"exact", "pcf"}));
+              t.params.push_back(
+                  param("mode", ParamType::Enum, std::string("fast"), {}, {}, {"exact", "pcf"}));
           }) == "pass type Probe: param 'mode' (enum): default fast is outside its type, range or "
                 "choices");
     CHECK(problem_after([](PassType& t) {
-              t.params.push_back(param("tint", ParamType::Color, glm::vec3(0.5f, 2.0f, 0.0f),
-                                       0.0, 1.0));
+              t.params.push_back(
+                  param("tint", ParamType::Color, glm::vec3(0.5f, 2.0f, 0.0f), 0.0, 1.0));
           }) != "");
     PassRegistry r;
     PassType t = base_type();

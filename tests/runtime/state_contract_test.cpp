@@ -141,8 +141,8 @@ TEST_CASE("a pass asking for a slot its type does not declare fails loudly, nami
     const int src = b.resource("src", Format::RGBA8);
     const int out = b.resource("out", Format::RGBA8);
     b.output(b.pass("fill", fill_type(), fill_params({1, 0, 0})), "out", {src});
-    const int p = b.pass("blur", type_of<MisspeltPass>("Misspelt", {color_in("src"),
-                                                                     color_out("dst")}));
+    const int p =
+        b.pass("blur", type_of<MisspeltPass>("Misspelt", {color_in("src"), color_out("dst")}));
     b.input(p, "src", {src});
     b.output(p, "dst", {out});
     b.set_output(out);
