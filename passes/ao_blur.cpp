@@ -52,6 +52,7 @@ graph::PassType declare_AOBlur() {
                                     "the depth SSAO read (DepthNormal's)"));
     SlotDecl dst = color_output("dst", OutputInit::Overwrite, "the blurred AO (R8)");
     dst.samples = SampleReq::Single;
+    dst.desc_overridable = true;  // the file may size it (e.g. {"scale": 4}: supersampling)
     dst.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::R8;

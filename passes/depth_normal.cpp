@@ -52,6 +52,7 @@ graph::PassType declare_DepthNormal() {
                      "world geometric normal in xyz, 1 in w where a surface was drawn "
                      "(0 background) (RGBA16F)");
     normal.samples = SampleReq::Single;
+    normal.desc_overridable = true;  // the file may size it (e.g. {"scale": 4}: supersampling)
     normal.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::RGBA16F;
@@ -60,6 +61,7 @@ graph::PassType declare_DepthNormal() {
     t.slots.push_back(std::move(normal));
     SlotDecl depth = depth_output("depth", OutputInit::Clear, "depth (Depth32F)");
     depth.samples = SampleReq::Single;
+    depth.desc_overridable = true;  // the file may size it (e.g. {"scale": 4}: supersampling)
     depth.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::Depth32F;

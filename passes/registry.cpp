@@ -35,7 +35,8 @@ namespace facet::passes {
     X(ReferenceAO) \
     X(Bloom) \
     X(GenerateMips) \
-    X(TAA)
+    X(TAA) \
+    X(GroundShadow)
 // clang-format on
 
 #define FACET_DECLARE(Name)                                                                        \

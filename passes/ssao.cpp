@@ -81,6 +81,7 @@ graph::PassType declare_SSAO() {
                                     "DepthNormal's world normal (w = 1 on surfaces)"));
     SlotDecl ao = color_output("ao", OutputInit::Overwrite, "ambient visibility (R8)");
     ao.samples = SampleReq::Single;
+    ao.desc_overridable = true;  // the file may size it (e.g. {"scale": 4}: supersampling)
     ao.default_desc = [](const ParamSet&) {
         ResourceDesc d;
         d.format = Format::R8;

@@ -234,7 +234,8 @@ void PassHarness::run(graph::FrameData& frame) {
     for (auto& [slot, tex] : outputs_) {
         const graph::SlotDecl* decl = type_->find_slot(slot, graph::SlotDir::Output);
         if (decl->init == graph::OutputInit::Overwrite ||
-            decl->access == graph::SlotAccess::Written)
+            decl->access == graph::SlotAccess::Written ||
+            (keep_preserved_ && decl->init == graph::OutputInit::Preserve))
             continue;
         if (graph::is_depth(tex.view.desc.format)) {
             const float one = 1.0f;

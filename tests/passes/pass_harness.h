@@ -50,6 +50,9 @@ public:
         pass_.repeat = "shadow_lights";
         pass_.instance = instance;
     }
+    // Preserve outputs keep what the test wrote into them, as the executor keeps a resource an
+    // earlier pass wrote (default: cleared, as for the first pass that writes it).
+    void keep_preserved_outputs() { keep_preserved_ = true; }
     // Clear colour for Clear outputs (what the executor takes from `clear_color`).
     void set_clear_color(glm::vec4 c) { clear_color_ = c; }
 
@@ -96,6 +99,7 @@ private:
     graph::Extent viewport_;
     glm::vec4 clear_color_{0.0f};
     bool history_valid_ = false;
+    bool keep_preserved_ = false;
 };
 
 }  // namespace facet::test

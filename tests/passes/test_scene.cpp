@@ -206,6 +206,10 @@ const graph::TextureView& ForwardRun::hdr() const {
                             : *resolve_[0]->output(std::string_view("dst"));
 }
 
+const graph::TextureView& ForwardRun::depth() const {
+    return *forward_[0]->output(std::string_view("depth"));
+}
+
 std::vector<graph::TextureView> ForwardRun::shadow_maps() const {
     std::vector<graph::TextureView> v;
     for (const auto& s : shadow_)

@@ -60,7 +60,8 @@ public:
     // Single-sample HDR result (resolved when samples > 1), RGBA float rows bottom-up.
     const std::vector<float>& pixels() const { return pixels_; }
     glm::vec4 pixel(int x, int y) const;
-    const graph::TextureView& hdr() const;  // the single-sample colour texture
+    const graph::TextureView& hdr() const;    // the single-sample colour texture
+    const graph::TextureView& depth() const;  // the forward pass's depth (samples as its colour)
     std::vector<graph::TextureView> shadow_maps() const;
 
 private:
