@@ -34,7 +34,8 @@ ibl_pair scifi "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci
 ibl_pair cat "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6
 
 # Post effects (README "Post effects"): the same views through pipelines/viewer.json (SSAO on the
-# ambient term, FXAA, PostGrade), next to the *_ibl.png above (forward_ibl.json).
+# ambient term, the ground shadow, TAA over 16 frames, bloom, PostGrade), next to the *_ibl.png
+# above (forward_ibl.json).
 viewer() {  # NAME ENV ARGS...
   local name=$1 env=$2
   shift 2
@@ -44,6 +45,9 @@ viewer default sky
 viewer helmet "$hdri/royal_esplanade_1k.hdr" --scene "$assets/damaged_helmet/glTF-Binary/DamagedHelmet.glb" --orbit 30,10,2.6
 viewer scifi "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20,2.6
 viewer cat "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6
+# Ground shadow (README "Ground shadow"): the two Sketchfab views without it.
+viewer cat_noground "$hdri/venice_sunset_1k.hdr" --scene "$assets/sketchfab_cat/scene.gltf" --orbit 30,10,2.6 --disable ground
+viewer scifi_noground "$hdri/pedestrian_overpass_1k.hdr" --scene "$assets/sketchfab_sci_fi_case/sci_fi_case.glb" --orbit 35,20,2.6 --disable ground
 # Bloom (README "Post effects"): the helmet's viewer view with bloom off and strong; the default
 # (threshold 1, intensity 0.05) is helmet_viewer.png above.
 "$facet" render --size $size --env "$hdri/royal_esplanade_1k.hdr" --pipeline pipelines/viewer.json \
