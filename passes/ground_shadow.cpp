@@ -68,7 +68,8 @@ public:
         height_program_ = build_pass_program(ctx, shadow_depth_program(false), watched_);
         lights_.create("GroundShadow/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         if (!vao_) vao_ = make_empty_vao("GroundShadow/vao");
-        if (!height_sampler_) height_sampler_ = make_clamp_sampler("GroundShadow/height", GL_LINEAR);
+        if (!height_sampler_)
+            height_sampler_ = make_clamp_sampler("GroundShadow/height", GL_LINEAR);
     }
 
     void execute(graph::PassContext& ctx) override {

@@ -85,10 +85,10 @@ GroundRun run_ground(test::TestFrame& tf,
     g.input_array("shadow_maps", fw.shadow_maps());
     const auto& color = g.output("color", {graph::Format::RGBA32F, w, h, 1, 1});
     const auto& depth = g.output("depth", {graph::Format::Depth32F, w, h, 1, 1});
-    glCopyImageSubData(fw.hdr().texture, GL_TEXTURE_2D, 0, 0, 0, 0, color.texture, GL_TEXTURE_2D,
+    glCopyImageSubData(fw.hdr().texture, GL_TEXTURE_2D, 0, 0, 0, 0, color.texture, GL_TEXTURE_2D, 0,
+                       0, 0, 0, w, h, 1);
+    glCopyImageSubData(fw.depth().texture, GL_TEXTURE_2D, 0, 0, 0, 0, depth.texture, GL_TEXTURE_2D,
                        0, 0, 0, 0, w, h, 1);
-    glCopyImageSubData(fw.depth().texture, GL_TEXTURE_2D, 0, 0, 0, 0, depth.texture,
-                       GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
     g.keep_preserved_outputs();
     g.run(tf.frame);
     return {fw.pixels(), test::read_rgba(color), w};
@@ -217,8 +217,8 @@ TEST_CASE("GroundShadow: the ground sits `offset` × the bounds' diagonal below 
     // finds that point lit; (0, -0.5, -2.3) is past the lowered shadow's far end.
     const glm::vec3 moved(0.0f, -0.5f, -1.75f), beyond(0.0f, -0.5f, -2.3f);
     REQUIRE(hits_box(moved, -light.direction, kBoxLo + 0.1f, kBoxHi - 0.1f));
-    REQUIRE(!hits_box(glm::vec3(0.0f, 0.0f, -1.75f), -light.direction, kBoxLo - 0.1f,
-                      kBoxHi + 0.1f));
+    REQUIRE(
+        !hits_box(glm::vec3(0.0f, 0.0f, -1.75f), -light.direction, kBoxLo - 0.1f, kBoxHi + 0.1f));
     REQUIRE(!hits_box(beyond, -light.direction, kBoxLo - 0.1f, kBoxHi + 0.1f));
     const auto pm = test::project(*tf, moved), pb = test::project(*tf, beyond);
     REQUIRE(pm);
@@ -248,11 +248,11 @@ namespace {
 // The first 16 points of common/shadow.glsl's SHADOW_POISSON_DISK and its per-pixel rotation
 // (interleaved gradient noise), which the ground's occlusion taps use.
 const glm::vec2 kDisk16[16] = {
-    {-0.352334f, -0.698302f}, {0.638560f, 0.727969f},   {-0.858554f, 0.481778f},
-    {0.840153f, -0.485968f},  {-0.159856f, 0.165249f},  {-0.179303f, 0.895945f},
-    {-0.875966f, -0.224226f}, {0.960433f, 0.127307f},   {0.313064f, -0.899889f},
-    {0.379040f, -0.110144f},  {0.279587f, 0.382416f},   {-0.034067f, -0.325222f},
-    {-0.587880f, 0.109687f},  {0.273145f, 0.936901f},   {-0.466959f, 0.582241f},
+    {-0.352334f, -0.698302f}, {0.638560f, 0.727969f},  {-0.858554f, 0.481778f},
+    {0.840153f, -0.485968f},  {-0.159856f, 0.165249f}, {-0.179303f, 0.895945f},
+    {-0.875966f, -0.224226f}, {0.960433f, 0.127307f},  {0.313064f, -0.899889f},
+    {0.379040f, -0.110144f},  {0.279587f, 0.382416f},  {-0.034067f, -0.325222f},
+    {-0.587880f, 0.109687f},  {0.273145f, 0.936901f},  {-0.466959f, 0.582241f},
     {-0.484865f, -0.289484f}};
 
 float ign(glm::vec2 pixel) {
@@ -269,11 +269,10 @@ TEST_CASE("GroundShadow ao: each tap under the box occludes 1 - h / R, taps beyo
     auto tf = test::make_frame(box_scene({light}), kCam, {96, 96});
     const float diagonal = std::sqrt(3.0f), radius = 0.5f, strength = 0.5f, offset = 0.01f;
     const int res = 512;
-    const GroundRun run =
-        run_ground(*tf, {{"ao", strength},
-                         {"ao_radius", radius / diagonal},
-                         {"ao_resolution", res},
-                         {"offset", offset}});
+    const GroundRun run = run_ground(*tf, {{"ao", strength},
+                                           {"ao_radius", radius / diagonal},
+                                           {"ao_resolution", res},
+                                           {"offset", offset}});
     // The box's bottom is offset × diagonal above the ground: a tap under it is occluded by
     // 1 - h / R. The height map's texels are 8 / 512 wide, filtered bilinearly: a tap within two
     // texels of the box's outline may read anything between.
