@@ -215,6 +215,16 @@ bool in_range(const ParamDecl& decl, double v) {
     return true;
 }
 
+// A float param's value against its bounds as floats: the value is a float, and a value at a
+// declared bound that float cannot hold (0.99f is 0.9900000095 as a double) is at the bound, not
+// beyond it (the panel's slider at its end, or a file's 0.99, once converted).
+bool in_float_range(const ParamDecl& decl, float v) {
+    if (!std::isfinite(v)) return false;
+    if (decl.min && v < float(*decl.min)) return false;
+    if (decl.max && v > float(*decl.max)) return false;
+    return true;
+}
+
 std::string range_or_finite(const ParamDecl& decl) {
     const std::string r = range_text(decl);
     return r.empty() ? "a finite number" : r;
@@ -253,13 +263,13 @@ bool value_in_range(const ParamDecl& decl, const ParamValue& value) {
         if (const int* i = std::get_if<int>(&value)) return in_range(decl, double(*i));
         return true;
     case ParamType::Float:
-        if (const float* f = std::get_if<float>(&value)) return in_range(decl, double(*f));
+        if (const float* f = std::get_if<float>(&value)) return in_float_range(decl, *f);
         return true;
     case ParamType::Vec3:
     case ParamType::Color:
         if (const glm::vec3* c = std::get_if<glm::vec3>(&value))
-            return in_range(decl, double(c->x)) && in_range(decl, double(c->y)) &&
-                   in_range(decl, double(c->z));
+            return in_float_range(decl, c->x) && in_float_range(decl, c->y) &&
+                   in_float_range(decl, c->z);
         return true;
     case ParamType::Enum:
         if (const std::string* s = std::get_if<std::string>(&value)) {

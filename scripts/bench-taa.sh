@@ -99,5 +99,11 @@ names = {"taa": "TAA", "msaa1": "no AA (MSAA 1x)", "msaa4": "MSAA 4x", "fxaa": "
 for r in rows:
     frames = r["frames"] if r["method"] == "taa" else "-"
     print(f"| {names[r['method']]} | {frames} | {r['rmse']} | {r['frame_ms']} | {r['time_to_point_ms']} |")
+print("\n![](taa.png)")
 PY
-echo "wrote docs/bench/taa.csv, docs/bench/taa.md"
+# The chart (error over the time to reach each point): Debian's python3 has matplotlib.
+py=python3
+[[ -x /usr/bin/python3 ]] && py=/usr/bin/python3
+"$py" scripts/plot_aa.py docs/bench/taa.csv docs/bench/taa.png \
+    "Temporal AA, forward_nomsaa.json (${SCENE:-built-in scene}, $size)" || echo "no chart (matplotlib missing)"
+echo "wrote docs/bench/taa.csv, docs/bench/taa.md, docs/bench/taa.png"

@@ -118,5 +118,11 @@ names = {"taa": "TAA", "noaa": "no AA", "fxaa": "FXAA 12"}
 for r in rows:
     frames = r["frames"] if r["method"] == "taa" else "-"
     print(f"| {names[r['method']]} | {frames} | {r['rmse']} | {r['frame_ms']} | {r['time_to_point_ms']} |")
+print("\n![](viewer_aa.png)")
 PY
-echo "wrote docs/bench/viewer_aa.csv, docs/bench/viewer_aa.md"
+# The chart (error over the time to reach each point): Debian's python3 has matplotlib.
+py=python3
+[[ -x /usr/bin/python3 ]] && py=/usr/bin/python3
+"$py" scripts/plot_aa.py docs/bench/viewer_aa.csv docs/bench/viewer_aa.png \
+    "viewer.json anti-aliasing (${SCENE:-built-in scene}, $size)" || echo "no chart (matplotlib missing)"
+echo "wrote docs/bench/viewer_aa.csv, docs/bench/viewer_aa.md, docs/bench/viewer_aa.png"
