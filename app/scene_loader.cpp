@@ -6,6 +6,7 @@
 #include "app/errors.h"
 #include "core/log.h"
 #include "core/scene/default_scene.h"
+#include "core/scene/extension_off.h"
 #include "core/scene/framing.h"
 #include "core/scene/import.h"
 
@@ -18,6 +19,9 @@ Scene load_scene(const SceneSetup& setup) {
         if (!setup.maps.empty() || setup.flip_v || !setup.color_spaces.empty())
             log::warn("--map, --flip-v and --color-space apply to imported models (--scene); the "
                       "built-in scene has no texture maps");
+        if (!setup.ignored_extensions.empty())
+            log::warn("--ignore-extension applies to glTF models (--scene); the built-in scene "
+                      "has no glTF extensions");
     } else {
         ImportOptions options;
         options.flip_v = setup.flip_v;
@@ -31,6 +35,9 @@ Scene load_scene(const SceneSetup& setup) {
         } catch (const SceneError& e) {
             throw input_error(std::string("cannot load scene: ") + e.what());
         }
+        // The names are checked (setup.cpp): every one can be turned off.
+        for (const auto& name : setup.ignored_extensions)
+            log::warn("{}", turn_off_extension(scene, name));
     }
     if (!setup.variant.empty()) {
         scene.variant = scene.find_variant(setup.variant);

@@ -6,6 +6,7 @@
 #include "app/errors.h"
 #include "app/paths.h"
 #include "core/log.h"
+#include "core/scene/extension_off.h"
 #include "core/scene/import.h"
 
 namespace facet::app {
@@ -55,6 +56,12 @@ void add_scene_options(std::vector<OptionSpec>& o) {
     o.push_back({"--allow-unsupported", "",
                  "load a glTF whose extensionsRequired names an extension Facet does not support "
                  "(exit 2 otherwise); it renders without it, with a warning"});
+    o.push_back(
+        {"--ignore-extension", "NAME",
+         "render as if the glTF did not use material extension NAME (its defaults on every "
+         "material; reported as ignored): KHR_materials_ior, _specular, _clearcoat, _sheen, "
+         "_transmission, _volume, _iridescence, _anisotropy, _emissive_strength",
+         true});
     o.push_back({"--variant", "NAME",
                  "draw the glTF's KHR_materials_variants variant NAME (`facet info` lists them); "
                  "default: the file's default materials"});
@@ -128,6 +135,19 @@ SceneSetup scene_setup_from(const ParsedArgs& args) {
     }
     s.flip_v = args.has("--flip-v");
     s.allow_unsupported = args.has("--allow-unsupported");
+    for (const auto& e : args.all("--ignore-extension")) {
+        if (!is_switchable_extension(e)) {
+            std::string msg =
+                "--ignore-extension " + e + ": not a material extension Facet can turn off";
+            if (auto c = closest(e, switchable_extensions()); !c.empty())
+                msg += " (did you mean '" + c + "'?)";
+            msg += "; names:";
+            for (const auto& n : switchable_extensions())
+                msg += " " + n;
+            throw input_error(msg);
+        }
+        s.ignored_extensions.push_back(e);
+    }
     s.variant = args.get_or("--variant", "");
     if (args.has("--variant") && s.variant.empty()) throw input_error("--variant: empty name");
     s.env = args.get_or("--env", "");

@@ -29,7 +29,8 @@ struct SceneSetup {
     std::vector<std::string> color_spaces;  // "SLOT=auto|linear|srgb"
     bool flip_v = false;
     bool allow_unsupported =
-        false;            // --allow-unsupported: load files requiring unsupported extensions
+        false;  // --allow-unsupported: load files requiring unsupported extensions
+    std::vector<std::string> ignored_extensions;  // --ignore-extension (checked names)
     std::string variant;  // --variant: a KHR_materials_variants name ("" = the defaults)
     std::string env;      // --env as given (the pipeline applies it: PipelineSetup)
 };

@@ -397,6 +397,15 @@ Conventions the harness had to match (found while building it):
   KHR_materials_pbrSpecularGlossiness's `diffuseTexture` and `specularGlossinessTexture` as linear,
   which the extension defines as sRGB (the renderer's later `source/gltf/material.js` sets
   `linear = false` on both; the patch is that line). SpecGlossVsMetalRough: 27.8 → 43.3 dB.
+- A second one fixed in the model copy (`prepare.split_shared_textures`, every mode): viewer 1.1.0
+  keeps one GL texture per glTF texture, uploaded in the colour space of the first slot that binds
+  it, so a texture that an sRGB slot and a linear slot share is read in one space by both.
+  SheenCloth's texture 3 is its sheenRoughnessTexture (alpha, linear, bound first) and its
+  sheenColorTexture (sRGB): the reference read the sheen colour undecoded, brighter and pinker.
+  The copy gives the linear slots a texture entry of their own (same image and sampler; Facet's
+  image is bit-identical either way). SheenCloth: punctual 34.1 → 40.9 dB, ibl 30.8 → 37.9 (the
+  only shared model, 2026-12-25). Found by emulating the bug in Facet's shader (a FACET_ROOT copy
+  reading the sheen colour texture undecoded: ibl 30.8 → 37.0 dB against the unfixed reference).
 - Texture filtering: the reference enables 16x anisotropy for LINEAR_MIPMAP_LINEAR and
   NEAREST_MIPMAP_LINEAR (a sampler's default is the first); Facet does for those and
   LINEAR_MIPMAP_NEAREST (`sampler_anisotropy`). What stays different on the texture test models

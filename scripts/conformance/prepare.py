@@ -115,6 +115,48 @@ def look_matrix(eye, forward, up_hint=(0.0, 1.0, 0.0)):
     return [float(v) for v in m.T.reshape(-1)]
 
 
+# The texture slots glTF defines as sRGB; every other slot is linear.
+SRGB_SLOTS = {"baseColorTexture", "emissiveTexture", "sheenColorTexture", "specularColorTexture",
+              "diffuseTexture", "specularGlossinessTexture"}
+
+
+def split_shared_textures(doc):
+    """Gives the linear slots of a texture that an sRGB slot also uses a texture of their own.
+
+    The Khronos renderer 1.1.0 keeps one GL texture per glTF texture, uploaded in the colour
+    space of the first slot that binds it: SheenCloth's texture 3 is its sheenRoughnessTexture
+    (alpha, linear) and its sheenColorTexture (rgb, sRGB), and the roughness binds first, so the
+    reference reads the sheen colour undecoded (brighter, pinker). A copy of the texture entry
+    (same image and sampler) for the linear slots lets it upload each once in its own space;
+    Facet reads the copy as the original (its texture set keys images by colour space).
+    Returns the indices split."""
+    slots = {}
+
+    def walk(o):
+        if isinstance(o, dict):
+            for k, v in o.items():
+                if k.endswith("Texture") and isinstance(v, dict) and isinstance(v.get("index"), int):
+                    slots.setdefault(v["index"], []).append((k, v))
+                walk(v)
+        elif isinstance(o, list):
+            for v in o:
+                walk(v)
+
+    walk(doc.get("materials", []))
+    textures = doc.get("textures", [])
+    split = []
+    for index, uses in sorted(slots.items()):
+        kinds = {k in SRGB_SLOTS for k, _ in uses}
+        if len(kinds) < 2 or not 0 <= index < len(textures):
+            continue
+        textures.append(json.loads(json.dumps(textures[index])))
+        for k, ref in uses:
+            if k not in SRGB_SLOTS:
+                ref["index"] = len(textures) - 1
+        split.append(index)
+    return split
+
+
 def prepare(src, outdir):
     """Writes outdir/model.gltf; returns a dict describing what the harness did."""
     doc, binchunk = load(src)
@@ -194,6 +236,7 @@ def prepare(src, outdir):
             used_ext.append("KHR_lights_punctual")
         info["lights"] = "harness key + fill"
 
+    info["split_textures"] = split_shared_textures(doc)
     info["extensions"] = sorted(set(doc.get("extensionsUsed", [])) - {"KHR_lights_punctual"})
     info["features"] = features(doc)
     with open(os.path.join(outdir, "model.gltf"), "w") as f:
