@@ -18,7 +18,8 @@ struct Switch {
 
 const std::vector<Switch>& switches() {
     static const std::vector<Switch> table = {
-        {"KHR_materials_ior", "its ior (1.5)", [](Material& m, const Material& d) { m.ior = d.ior; }},
+        {"KHR_materials_ior", "its ior (1.5)",
+         [](Material& m, const Material& d) { m.ior = d.ior; }},
         {"KHR_materials_specular", "its specular strength and colour",
          [](Material& m, const Material& d) {
              m.specular_strength = d.specular_strength;

@@ -21,8 +21,8 @@ inline constexpr const char* kTurnedOff = "turned off (--ignore-extension): ";
 
 // Resets `name`'s fields (factors and textures) on every material of `scene` to the extension's
 // defaults; its entry in scene.features becomes ignored, its effect "turned off
-// (--ignore-extension): rendered without …" (the summary lines of what is ignored name it). Returns the
-// warning for the caller to log, also added to scene.warnings: "<file>: extension
+// (--ignore-extension): rendered without …" (the summary lines of what is ignored name it). Returns
+// the warning for the caller to log, also added to scene.warnings: "<file>: extension
 // KHR_materials_sheen (2 materials) is turned off (--ignore-extension): rendered without sheen",
 // or "<file>: --ignore-extension NAME: the file does not use it". `name` must be switchable
 // (std::invalid_argument otherwise: callers check is_switchable_extension first).

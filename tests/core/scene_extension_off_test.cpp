@@ -28,8 +28,7 @@ test::GltfWriter velvet_coat() {
              {"sheenRoughnessFactor", 0.6},
              {"sheenColorTexture", tex},
              {"sheenRoughnessTexture", tex}}},
-           {"KHR_materials_clearcoat",
-            {{"clearcoatFactor", 0.7}, {"clearcoatTexture", tex}}}}}}};
+           {"KHR_materials_clearcoat", {{"clearcoatFactor", 0.7}, {"clearcoatTexture", tex}}}}}}};
     test::GltfWriter w = test::one_triangle_per_material(materials);
     w.doc["extensionsUsed"] = {"KHR_materials_sheen", "KHR_materials_clearcoat"};
     return w;
@@ -87,7 +86,8 @@ TEST_CASE("--ignore-extension: a name the file does not use warns and changes no
     const auto path = velvet_coat().write(test::temp_dir("extension_off_names"), "velvet.gltf");
     Scene s = import_scene(path);
     CHECK(turn_off_extension(s, "KHR_materials_iridescence") ==
-          path.string() + ": --ignore-extension KHR_materials_iridescence: the file does not use it");
+          path.string() +
+              ": --ignore-extension KHR_materials_iridescence: the file does not use it");
     CHECK(s.materials[0].uses_sheen());
     CHECK(s.materials[0].uses_clearcoat());
     CHECK(!feature(s, "KHR_materials_iridescence"));
