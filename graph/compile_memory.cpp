@@ -284,6 +284,8 @@ void add_scratch(CompiledGraph& g) {
             auto scaled = [&](int v) { return std::max(1, int(double(v) * d.scale + 0.5)); };
             desc.width = d.width > 0 ? d.width : scaled(desc.width);
             desc.height = d.height > 0 ? d.height : scaled(desc.height);
+            if (!d.size_param.empty())
+                desc.width = desc.height = std::max(1, p.params.get_int(d.size_param));
             desc.mips = std::clamp(d.mips, 1, full_mip_count(desc.width, desc.height));
             desc.cube = d.cube;
             desc.layers = d.cube ? 6 : std::max(1, d.layers);

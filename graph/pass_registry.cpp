@@ -113,6 +113,12 @@ std::string declaration_problem(const PassType& t) {
         if (!s.relative_to.empty() && !t.find_slot(s.relative_to))
             return bad("scratch '" + s.name + "' is sized relative to '" + s.relative_to +
                        "', which is not a slot");
+        if (!s.size_param.empty()) {
+            const ParamDecl* p = t.find_param(s.size_param);
+            if (!p || p->type != ParamType::Int)
+                return bad("scratch '" + s.name + "' is sized by '" + s.size_param +
+                           "', which is not an int param");
+        }
         if (!s.unless_bound.empty() && !t.find_slot(s.unless_bound, SlotDir::Output))
             return bad("scratch '" + s.name + "' names '" + s.unless_bound +
                        "' as its output, which is not an output slot");

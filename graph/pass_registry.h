@@ -74,7 +74,7 @@ struct SlotDecl {
     // by the executor with the plan: a square 2D array of 6·n layers (the IBL products).
     bool cube_view = false;
     // Outputs with layers: each layer its own colour attachment (GL_COLOR_ATTACHMENT0 + layer),
-    // not one layered attachment, so one draw writes every layer (ShadowMask's two layers).
+    // not one layered attachment, so one draw writes every layer (a mask with two layers).
     bool layer_attachments = false;
     std::string help;
 };
@@ -91,6 +91,9 @@ struct ScratchDecl {
     std::string relative_to;
     double scale = 1.0;
     int width = 0, height = 0;
+    // A square whose side is this int param's value (a height map's `ao_resolution`); overrides
+    // the sizes above.
+    std::string size_param;
     int mips = 1;
     // Layers; with `cube`, a cube map (6 layers: Skybox's stand-in for a missing environment).
     int layers = 1;

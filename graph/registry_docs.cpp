@@ -106,12 +106,14 @@ std::string registry_to_markdown(const PassRegistry& registry) {
             s += "| scratch | format | size | when | help |\n|---|---|---|---|---|\n";
             for (const auto& sc : t->scratch) {
                 const std::string size =
-                    sc.width > 0 ? cat(std::to_string(sc.width), "x", std::to_string(sc.height))
-                                 : cat(sc.scale == 1.0
-                                           ? std::string()
-                                           : cat(format_value(ParamValue(float(sc.scale))), " × "),
-                                       sc.relative_to.empty() ? "the screen"
-                                                              : cat("`", sc.relative_to, "`"));
+                    !sc.size_param.empty() ? cat("`", sc.size_param, "`² (param)")
+                    : sc.width > 0
+                        ? cat(std::to_string(sc.width), "x", std::to_string(sc.height))
+                        : cat(sc.scale == 1.0
+                                  ? std::string()
+                                  : cat(format_value(ParamValue(float(sc.scale))), " × "),
+                              sc.relative_to.empty() ? "the screen"
+                                                     : cat("`", sc.relative_to, "`"));
                 const std::string when =
                     cat(sc.unless_bound.empty() ? std::string("always")
                                                 : cat("`", sc.unless_bound, "` unbound"),

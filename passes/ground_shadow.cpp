@@ -13,6 +13,7 @@
 // ground) for a contact occlusion; at 0 neither the map nor the lookup runs (a variant).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -111,7 +112,7 @@ public:
         glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         lights_.bind();
         if (ao > 0.0f) {
-            glBindTextureUnit(kHeightUnit, height_.id());
+            glBindTextureUnit(kHeightUnit, height_);
             glBindSampler(kHeightUnit, height_sampler_.id());
         }
         glUseProgram(p);
@@ -136,24 +137,18 @@ private:
     // brings (facing up) does not darken the ground around its edges, a closed model's underside
     // does. Leaves the pass's framebuffer bound again. Returns world → map clip space.
     glm::mat4 render_height_map(graph::PassContext& ctx, const glm::vec4& ground, float range) {
-        const int res = ctx.params().get_int("ao_resolution");
-        if (res != height_size_) {
-            height_ = gl::Texture(GL_TEXTURE_2D, "GroundShadow/height_map");
-            glTextureStorage2D(height_.id(), 1, GL_DEPTH_COMPONENT32F, res, res);
-            height_fbo_ = gl::Framebuffer("GroundShadow/height_fbo");
-            glNamedFramebufferTexture(height_fbo_.id(), GL_DEPTH_ATTACHMENT, height_.id(), 0);
-            glNamedFramebufferDrawBuffer(height_fbo_.id(), GL_NONE);
-            height_size_ = res;
-        }
+        // The plan's scratch, `ao_resolution`² (ScratchDecl::size_param).
+        const graph::TextureView* height = ctx.scratch("height_map");
+        if (!height) throw std::logic_error("GroundShadow: no height_map scratch");
+        height_ = height->texture;
         const glm::vec3 eye(ground.x, ground.y, ground.z);
         const glm::mat4 view = glm::lookAt(eye, eye + glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
         const float w = ground.w;
         const glm::mat4 matrix = glm::ortho(-w, w, -w, w, 0.0f, range) * view;
         reset_gl_state();
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, height_fbo_.id());
-        glViewport(0, 0, res, res);
+        const GLuint fbo = ctx.target_level(*height, 0);  // binds it, viewport = its size
         const float one = 1.0f;
-        glClearNamedFramebufferfv(height_fbo_.id(), GL_DEPTH, 0, &one);
+        glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
         begin_shadow_depth(0.0f);
         glProgramUniformMatrix4fv(height_program_.id(), 0, 1, GL_FALSE, &matrix[0][0]);
         draw_shadow_casters(ctx.frame(), height_program_.id(), ShadowCull::Back);
@@ -169,10 +164,8 @@ private:
     LightBlock lights_;
     gl::VertexArray vao_;
     gl::Program height_program_;
-    gl::Texture height_;
-    gl::Framebuffer height_fbo_;
+    GLuint height_ = 0;  // this frame's height map (the plan's scratch)
     gl::Sampler height_sampler_;
-    int height_size_ = 0;
     std::vector<std::filesystem::path> watched_;
 };
 
@@ -222,6 +215,12 @@ graph::PassType declare_GroundShadow() {
                                    "occludes), as a fraction of the bounds' diagonal"));
     t.params.push_back(param_int("ao_resolution", 256, 16, 4096,
                                  "the height map's size in texels (it covers the ground square)"));
+    ScratchDecl height;
+    height.name = "height_map";
+    height.format = Format::Depth32F;
+    height.size_param = "ao_resolution";
+    height.help = "the scene's downward-facing surfaces seen from the ground, for `ao`";
+    t.scratch.push_back(std::move(height));
     t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
                                   "as PBRForward's shadow_filter"));
     t.params.push_back(param_int("pcf_radius", 1, 0, 8, "as PBRForward's pcf_radius"));

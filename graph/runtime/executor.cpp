@@ -118,6 +118,7 @@ public:
     std::vector<gl::Texture> level_views;
     gl::Framebuffer fbo;
     gl::Framebuffer level_fbo;  // target_level(): one level of an owned chain, made on first use
+    GLenum level_point = 0;     // what level_fbo has attached
     gl::Framebuffer read_fbo;   // read_framebuffer(): an input as a blit source, on first use
     GLenum read_point = 0;      // what read_fbo has attached
     GLuint fbo_id = 0;
@@ -225,12 +226,18 @@ public:
             throw std::logic_error(who + ": level " + std::to_string(level) +
                                    " is outside the chain");
         if (!level_fbo) level_fbo = gl::Framebuffer(cp.name + "/level");
+        // A depth target (a height map) is the depth attachment, with no colour drawn.
+        const bool depth = is_depth(owned->desc.format);
+        const GLenum point = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+        if (level_point != 0 && level_point != point)
+            glNamedFramebufferTexture(level_fbo.id(), level_point, 0, 0);
+        level_point = point;
         if (owned->layer >= 0)
-            glNamedFramebufferTextureLayer(level_fbo.id(), GL_COLOR_ATTACHMENT0, target.texture,
-                                           level, owned->layer);
+            glNamedFramebufferTextureLayer(level_fbo.id(), point, target.texture, level,
+                                           owned->layer);
         else
-            glNamedFramebufferTexture(level_fbo.id(), GL_COLOR_ATTACHMENT0, target.texture, level);
-        glNamedFramebufferDrawBuffer(level_fbo.id(), GL_COLOR_ATTACHMENT0);
+            glNamedFramebufferTexture(level_fbo.id(), point, target.texture, level);
+        glNamedFramebufferDrawBuffer(level_fbo.id(), depth ? GL_NONE : GL_COLOR_ATTACHMENT0);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, level_fbo.id());
         // Level sizes of the physical texture: its level-0 size halved per level, at least 1.
         const int full_w = owned->desc.width << std::max(0, owned->level);

@@ -64,6 +64,13 @@ TEST_CASE("registration refuses a declaration a pass could not look up unambiguo
               t.scratch.push_back(s);
           }) == "pass type Probe: scratch 'depth' names 'src' as its output, which is not an "
                 "output slot");
+    CHECK(problem_after([](PassType& t) {
+              ScratchDecl s;
+              s.name = "height";
+              s.size_param = "strength";  // a float
+              t.scratch.push_back(s);
+          }) == "pass type Probe: scratch 'height' is sized by 'strength', which is not an int "
+                "param");
     // An input and an output, or a scratch and the output it stands in for (DebugView's depth),
     // may share a name: the lookups (input, output, scratch) say which one they mean.
     CHECK(problem_after([](PassType& t) {

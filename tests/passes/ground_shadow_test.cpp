@@ -9,6 +9,9 @@
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "graph/compiler.h"
+#include "graph/pipeline_desc.h"
+#include "passes/registry.h"
 #include "tests/passes/test_scene.h"
 #include "tests/support/gl_fixture.h"
 #include "tests/support/tolerance.h"
@@ -315,4 +318,29 @@ TEST_CASE("GroundShadow ao: each tap under the box occludes 1 - h / R, taps beyo
     MESSAGE(near << " ground pixels with exactly known occlusion, " << far << " with none");
     CHECK(near > 50);
     CHECK(far > 1000);
+}
+
+TEST_CASE("GroundShadow's height map is plan scratch, sized by its ao_resolution param") {
+    std::vector<graph::Diagnostic> diags;
+    auto desc =
+        graph::load_pipeline(std::string(FACET_SOURCE_ROOT) + "/pipelines/viewer.json", diags);
+    REQUIRE_MESSAGE(desc, graph::format_all(diags));
+    REQUIRE(
+        graph::apply_set(*desc, passes::builtin_registry(), "ground.ao_resolution=128").empty());
+    graph::CompileOptions opt;
+    opt.screen = {64, 48};
+    opt.with_set("shadow_lights", 1)
+        .with_set("point_shadow_lights", 0)
+        .with_set("transmissive_scene", 0)
+        .with_set("sheen_scene", 0);
+    const auto compiled = graph::compile(*desc, passes::builtin_registry(), opt);
+    REQUIRE_MESSAGE(compiled.ok(), graph::format_all(compiled.diagnostics));
+    const graph::CompiledGraph& g = *compiled.graph;
+    const int r = g.find_resource("ground/height_map");
+    REQUIRE(r >= 0);
+    const graph::CompiledResource& h = g.resources[std::size_t(r)];
+    CHECK(h.scratch);
+    CHECK(h.desc.width == 128);
+    CHECK(h.desc.height == 128);
+    CHECK(h.desc.format == graph::Format::Depth32F);
 }

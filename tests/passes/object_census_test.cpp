@@ -28,7 +28,7 @@ namespace {
 // Buffers passes still own (uniform/storage blocks sized by the scene's lights): two per
 // LightBlock (its block and its light array). Every other buffer is a graph buffer resource.
 const std::map<std::string, int, std::less<>> kPassBuffers = {
-    {"PBRForward", 2}, {"ShadowMask", 2}, {"DebugView", 2}};
+    {"PBRForward", 2}, {"ShadowMask", 2}, {"DebugView", 2}, {"GroundShadow", 2}};
 
 std::vector<fs::path> pipeline_files() {
     std::vector<fs::path> out;

@@ -249,9 +249,16 @@ void PassHarness::allocate_scratch(int width, int height) {
             h = rel->desc.height;
         }
         auto scaled = [&](int v) { return std::max(1, int(double(v) * d.scale + 0.5)); };
-        graph::ResolvedDesc desc{d.format, d.width > 0 ? d.width : scaled(w),
-                                 d.height > 0 ? d.height : scaled(h), 1,
-                                 d.cube ? 6 : std::max(1, d.layers)};
+        if (!d.size_param.empty()) w = h = std::max(1, pass_.params.get_int(d.size_param));
+        const bool by_param = !d.size_param.empty();
+        graph::ResolvedDesc desc{d.format,
+                                 by_param      ? w
+                                 : d.width > 0 ? d.width
+                                               : scaled(w),
+                                 by_param       ? h
+                                 : d.height > 0 ? d.height
+                                                : scaled(h),
+                                 1, d.cube ? 6 : std::max(1, d.layers)};
         desc.cube = d.cube;
         int full = 1;  // the compiler's clamp: no more levels than the size has
         while ((std::max(desc.width, desc.height) >> full) > 0)
@@ -285,8 +292,13 @@ GLuint PassHarness::target_level(const graph::TextureView& target, int level) {
     if (level < 0 || level >= std::max(1, owned->levels))
         throw std::logic_error("target_level: no level " + std::to_string(level));
     if (!level_fbo_) level_fbo_ = gl::Framebuffer("test/" + pass_.name + "/level");
-    glNamedFramebufferTexture(level_fbo_.id(), GL_COLOR_ATTACHMENT0, target.texture, level);
-    glNamedFramebufferDrawBuffer(level_fbo_.id(), GL_COLOR_ATTACHMENT0);
+    // As the executor: a depth target is the depth attachment, with no colour drawn.
+    const bool depth = graph::is_depth(target.desc.format);
+    glNamedFramebufferTexture(level_fbo_.id(), depth ? GL_COLOR_ATTACHMENT0 : GL_DEPTH_ATTACHMENT,
+                              0, 0);
+    glNamedFramebufferTexture(level_fbo_.id(), depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0,
+                              target.texture, level);
+    glNamedFramebufferDrawBuffer(level_fbo_.id(), depth ? GL_NONE : GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, level_fbo_.id());
     glViewport(0, 0, std::max(1, owned->desc.width >> level),
                std::max(1, owned->desc.height >> level));
