@@ -225,18 +225,10 @@ graph::PassType declare_DebugView() {
     t.slots.push_back(sampled_input("hdr", SlotKind::Color, SampleReq::Single, false,
                                     "the NaN/Inf view shows black",
                                     "linear HDR colour (for the nonfinite view)"));
-    SlotDecl maps =
-        sampled_input("shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                      "the ShadowDepth maps (shadow_map and shadow_mask views)");
-    maps.array = true;
-    t.slots.push_back(std::move(maps));
-    SlotDecl cubes =
-        sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                      "the PointShadowDepth cubes (shadow_mask and lighting views)");
-    cubes.array = true;
-    t.slots.push_back(std::move(cubes));
-    for (SlotDecl& v : shadow_view_inputs())  // the records that go with the maps
-        t.slots.push_back(std::move(v));
+    for (SlotDecl& s :
+         shadow_receiver_inputs("the ShadowDepth maps (shadow_map and shadow_mask views)",
+                                "the PointShadowDepth cubes (shadow_mask and lighting views)"))
+        t.slots.push_back(std::move(s));
     SlotDecl ldr = color_output("ldr", OutputInit::Preserve,
                                 "the display image to replace or draw over (RGBA8)");
     ldr.samples = SampleReq::Single;

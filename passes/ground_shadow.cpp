@@ -177,18 +177,8 @@ graph::PassType declare_GroundShadow() {
     t.name = "GroundShadow";
     t.help = "a shadow catcher: a ground square under the scene's bounds that shows only the "
              "shadows it receives, darkening the background behind it (run after Skybox)";
-    SlotDecl maps = sampled_input(
-        "shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-        "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
-    maps.array = true;
-    t.slots.push_back(std::move(maps));
-    SlotDecl cubes =
-        sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                      "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
-    cubes.array = true;
-    t.slots.push_back(std::move(cubes));
-    for (SlotDecl& v : shadow_view_inputs())  // the records that go with the maps
-        t.slots.push_back(std::move(v));
+    for (SlotDecl& s : shadow_receiver_inputs())
+        t.slots.push_back(std::move(s));
     t.slots.push_back(color_output("color", OutputInit::Preserve,
                                    "the forward pass's HDR colour, after Skybox (darkened)"));
     t.slots.push_back(depth_output("depth", OutputInit::Preserve,

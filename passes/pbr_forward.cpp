@@ -232,18 +232,8 @@ graph::PassType declare_PBRForward() {
     t.name = "PBRForward";
     t.help = "glTF 2.0 metallic-roughness shading of the scene under every light (directional, "
              "point, spot), with shadow maps, alpha mask/blend and double-sided materials";
-    SlotDecl maps = sampled_input(
-        "shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-        "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
-    maps.array = true;
-    t.slots.push_back(std::move(maps));
-    SlotDecl cubes =
-        sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                      "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
-    cubes.array = true;
-    t.slots.push_back(std::move(cubes));
-    for (SlotDecl& v : shadow_view_inputs())  // the records that go with the maps
-        t.slots.push_back(std::move(v));
+    for (SlotDecl& s : shadow_receiver_inputs())
+        t.slots.push_back(std::move(s));
     // Exact visibility (ReferenceShadow, pipelines/reference.json) replaces the shadow maps.
     t.slots.push_back(sampled_input(
         "visibility", SlotKind::Color, SampleReq::Single, false, "the shadow maps",

@@ -91,18 +91,8 @@ graph::PassType declare_ShadowMask() {
     t.name = "ShadowMask";
     t.help = "The shadow-map visibility PBRForward applies, per light, as an image (for measuring "
              "it against ReferenceShadow); same filter params as PBRForward";
-    SlotDecl maps = sampled_input(
-        "shadow_maps", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-        "the ShadowDepth maps (a layer per shadow-casting directional or spot light)");
-    maps.array = true;
-    t.slots.push_back(std::move(maps));
-    SlotDecl cubes =
-        sampled_input("shadow_cubes", SlotKind::Depth, SampleReq::Single, false, "no shadow",
-                      "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
-    cubes.array = true;
-    t.slots.push_back(std::move(cubes));
-    for (SlotDecl& v : shadow_view_inputs())  // the records that go with the maps
-        t.slots.push_back(std::move(v));
+    for (SlotDecl& s : shadow_receiver_inputs())
+        t.slots.push_back(std::move(s));
     SlotDecl mask =
         color_output("mask", OutputInit::Overwrite,
                      "RGBA8 × 2 layers: light i in channel i % 4 of layer i / 4 (1 lit, 0 shadowed "

@@ -89,6 +89,20 @@ graph::SlotDecl shadow_view_output() {
     return s;
 }
 
+std::vector<graph::SlotDecl> shadow_receiver_inputs(std::string maps_help, std::string cubes_help) {
+    std::vector<graph::SlotDecl> v;
+    for (auto [name, help] : {std::pair{"shadow_maps", std::move(maps_help)},
+                              std::pair{"shadow_cubes", std::move(cubes_help)}}) {
+        graph::SlotDecl s = sampled_input(name, graph::SlotKind::Depth, graph::SampleReq::Single,
+                                          false, "no shadow", std::move(help));
+        s.array = true;
+        v.push_back(std::move(s));
+    }
+    for (graph::SlotDecl& s : shadow_view_inputs())  // the records that go with the maps
+        v.push_back(std::move(s));
+    return v;
+}
+
 std::vector<graph::SlotDecl> shadow_view_inputs() {
     std::vector<graph::SlotDecl> v;
     for (const auto& [name, help] :

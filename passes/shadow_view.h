@@ -7,6 +7,7 @@
 // mapping) and pairs element k with element k of its map array. ShadowView is the per-light
 // picture a receiver rebuilds from them (what LightBlock turns into shader records).
 #include <cstdint>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -79,6 +80,14 @@ void gather_shadow_views(const ShadowInputs& in, std::size_t lights, std::uint64
 // Slot declarations: the shadow passes' `view` output, the receivers' two buffer inputs.
 graph::SlotDecl shadow_view_output();
 std::vector<graph::SlotDecl> shadow_view_inputs();
+// What every shadow receiver declares: `shadow_maps` and `shadow_cubes` (optional arrays, "no
+// shadow" without them) and the two view inputs that go with them. The help texts default to a
+// receiver that shades with them.
+std::vector<graph::SlotDecl> shadow_receiver_inputs(
+    std::string maps_help =
+        "the ShadowDepth maps (a layer per shadow-casting directional or spot light)",
+    std::string cubes_help =
+        "the PointShadowDepth cube maps (a cube per shadow-casting point light)");
 // A receiver that binds shadow maps without their views (or the reverse) gets no shadows: a
 // warning naming the pass, at prepare.
 void warn_unpaired_shadow_inputs(const graph::CompiledPass& pass);
