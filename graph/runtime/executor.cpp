@@ -155,14 +155,17 @@ public:
         return s && !s->views.empty() ? &s->views[0] : nullptr;
     }
     const BufferView* input_buffer(std::string_view slot) const override {
+        require_declared(slot, SlotDir::Input);
         const SlotViews* s = find(inputs, slot);
         return s && !s->buffers.empty() ? &s->buffers[0] : nullptr;
     }
     std::vector<BufferView> input_buffers(std::string_view slot) const override {
+        require_declared(slot, SlotDir::Input);
         const SlotViews* s = find(inputs, slot);
         return s ? s->buffers : std::vector<BufferView>{};
     }
     const BufferView* output_buffer(std::string_view slot) const override {
+        require_declared(slot, SlotDir::Output);
         const SlotViews* s = find(outputs, slot);
         return s && !s->buffers.empty() ? &s->buffers[0] : nullptr;
     }

@@ -184,14 +184,17 @@ std::string PassHarness::tag_of(GLuint texture) {
 }
 
 const graph::BufferView* PassHarness::input_buffer(std::string_view slot) const {
+    (void)type_->declared_slot(slot, graph::SlotDir::Input, pass_.name);
     const auto it = buffer_inputs_.find(slot);
     return it == buffer_inputs_.end() || it->second.empty() ? nullptr : &it->second.front();
 }
 std::vector<graph::BufferView> PassHarness::input_buffers(std::string_view slot) const {
+    (void)type_->declared_slot(slot, graph::SlotDir::Input, pass_.name);
     const auto it = buffer_inputs_.find(slot);
     return it == buffer_inputs_.end() ? std::vector<graph::BufferView>{} : it->second;
 }
 const graph::BufferView* PassHarness::output_buffer(std::string_view slot) const {
+    (void)type_->declared_slot(slot, graph::SlotDir::Output, pass_.name);
     const auto it = buffer_outputs_.find(slot);
     return it == buffer_outputs_.end() ? nullptr : &it->second.view;
 }
