@@ -1,8 +1,10 @@
 #include "passes/pass_common.h"
 
 #include "core/gl/pass_state.h"
+#include "core/gl/program_reflect.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace facet::passes {
 
@@ -126,6 +128,16 @@ graph::SlotDecl sampled_input(std::string name, graph::SlotKind kind, graph::Sam
     s.fallback = std::move(fallback);
     s.help = std::move(help);
     return s;
+}
+
+void set_sampler_unit(GLuint program, std::string_view name, GLuint unit) {
+    for (const gl::SamplerUniform& s : gl::program_samplers(program))
+        if (s.name == name) {
+            glProgramUniform1i(program, s.location, GLint(unit));
+            return;
+        }
+    throw std::logic_error("program " + std::to_string(program) + " has no active sampler '" +
+                           std::string(name) + "'");
 }
 
 void reset_gl_state() {

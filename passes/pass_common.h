@@ -39,6 +39,11 @@ graph::SlotDecl depth_output(std::string name, graph::OutputInit init, std::stri
 graph::SlotDecl sampled_input(std::string name, graph::SlotKind kind, graph::SampleReq samples,
                               bool required, std::string fallback, std::string help);
 
+// Points the program's sampler uniform `name` at texture unit `unit` (binding by the name the
+// shader declares). Throws std::logic_error naming the sampler when the program has no active
+// sampler of that name: a misspelling is a bug, not an unbound texture.
+void set_sampler_unit(GLuint program, std::string_view name, GLuint unit);
+
 // The state every pass may assume on entry and restores on exit: the one contract of
 // core/gl/pass_state.h (gl::restore_pass_state), which the executor checks after each pass.
 void reset_gl_state();

@@ -40,11 +40,17 @@ public:
         const auto& params = ctx.params();
         reset_gl_state();
         glUseProgram(program);
-        glProgramUniform1i(program, 10, enum_index(type, params, "operator"));
-        glProgramUniform1i(program, 11, enum_index(type, params, "encoding"));
-        glProgramUniform1f(program, 12, params.get_float("exposure"));
-        glBindTextureUnit(graph::PassContext::kFirstInputUnit, hdr ? hdr->texture : 0);
-        glBindSampler(graph::PassContext::kFirstInputUnit, 0);
+        // By the names tonemap.frag declares: no locations or units mirrored in the shader.
+        glProgramUniform1i(program, glGetUniformLocation(program, "u_operator"),
+                           enum_index(type, params, "operator"));
+        glProgramUniform1i(program, glGetUniformLocation(program, "u_encoding"),
+                           enum_index(type, params, "encoding"));
+        glProgramUniform1f(program, glGetUniformLocation(program, "u_exposure"),
+                           params.get_float("exposure"));
+        const GLuint unit = GLuint(ctx.input_unit("hdr"));  // where the executor bound it
+        set_sampler_unit(program, "u_hdr", unit);
+        glBindTextureUnit(unit, hdr ? hdr->texture : 0);
+        glBindSampler(unit, 0);
         if (counts) {
             *counts = TonemapStats{};  // a coherent mapping: the draw below sees the zero
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStatsBinding, stats->buffer);

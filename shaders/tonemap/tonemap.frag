@@ -7,10 +7,10 @@
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 8) uniform sampler2D u_hdr;
-layout(location = 10) uniform int u_operator;
-layout(location = 11) uniform int u_encoding;
-layout(location = 12) uniform float u_exposure;
+uniform sampler2D u_hdr;
+uniform int u_operator;
+uniform int u_encoding;
+uniform float u_exposure;
 
 #ifdef FACET_TONEMAP_STATS
 // Pixels with a NaN or Inf channel this frame: the pass's `stats` buffer output (cleared by the

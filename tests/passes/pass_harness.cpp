@@ -402,4 +402,27 @@ const graph::TextureView* PassHarness::output(std::string_view slot) const {
     return it == outputs_.end() ? nullptr : &it->second.view;
 }
 
+int PassHarness::input_unit(std::string_view slot) const {
+    (void)type_->declared_slot(slot, graph::SlotDir::Input, pass_.name);
+    int unit = int(graph::PassContext::kFirstInputUnit);
+    for (const graph::SlotDecl& s : type_->slots) {
+        if (s.dir != graph::SlotDir::Input) continue;
+        if (s.kind == graph::SlotKind::Buffer) {
+            if (s.name == slot) return -1;
+            continue;
+        }
+        if (s.name == slot) return unit;
+        int units = 1;
+        if (const auto it = arrays_.find(s.name); it != arrays_.end() && !it->second.empty()) {
+            const auto& v = it->second;
+            const bool one_texture = std::all_of(v.begin(), v.end(), [&](const auto& e) {
+                return e.layer >= 0 && e.texture == v.front().texture;
+            });
+            units = one_texture ? 1 : int(v.size());
+        }
+        unit += units;
+    }
+    return -1;
+}
+
 }  // namespace facet::test

@@ -80,6 +80,9 @@ public:
     std::vector<graph::BufferView> input_buffers(std::string_view slot) const override;
     const graph::BufferView* output_buffer(std::string_view slot) const override;
     const graph::TextureView* scratch(std::string_view name) const override;
+    // As the executor: declared inputs take units from kFirstInputUnit in declaration order,
+    // an array one per texture (one for a layered array), a buffer none.
+    int input_unit(std::string_view slot) const override;
     GLuint target_level(const graph::TextureView& target, int level) override;
     GLuint read_framebuffer(const graph::TextureView& input) override;
     GLuint framebuffer() const override { return fbo_.id(); }
