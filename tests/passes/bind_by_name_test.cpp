@@ -12,9 +12,10 @@ using namespace facet;
 
 namespace {
 gl::ProgramDesc downsample_desc() {
-    return {"test/box", {{GL_VERTEX_SHADER, "common/fullscreen.vert"},
-                         {GL_FRAGMENT_SHADER, "downsample/box.frag"}},
-            {}};
+    return {
+        "test/box",
+        {{GL_VERTEX_SHADER, "common/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "downsample/box.frag"}},
+        {}};
 }
 }  // namespace
 
@@ -37,10 +38,10 @@ TEST_CASE("set_sampler_unit sets the named sampler and refuses a name the progra
     GLint unit = -1;
     glGetUniformiv(p.id(), gl::program_samplers(p.id())[0].location, &unit);
     CHECK(unit == 11);
-    CHECK_THROWS_WITH_AS(passes::set_sampler_unit(p.id(), "u_scr", 8),
-                         ("program " + std::to_string(p.id()) + " has no active sampler 'u_scr'")
-                             .c_str(),
-                         std::logic_error);
+    CHECK_THROWS_WITH_AS(
+        passes::set_sampler_unit(p.id(), "u_scr", 8),
+        ("program " + std::to_string(p.id()) + " has no active sampler 'u_scr'").c_str(),
+        std::logic_error);
 }
 
 TEST_CASE("a fullscreen draw refuses a misspelt input and an active sampler it does not feed") {
