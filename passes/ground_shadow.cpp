@@ -38,14 +38,6 @@ gl::ProgramDesc ground_program(const ForwardVariant& v, bool ao) {
     return d;
 }
 
-ShadowSettings ground_shadow_settings(const graph::PassType& type, const graph::ParamSet& params) {
-    ShadowSettings shadows;
-    shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
-    shadows.radius = params.get_int("pcf_radius");
-    shadows.poisson_samples = params.get_int("poisson_samples");
-    return shadows;
-}
-
 // The ground square: centre x, height, centre z, half-width (world units).
 glm::vec4 ground_square(const Bounds& b, const graph::ParamSet& params) {
     const glm::vec3 c = b.center(), e = b.extent();
@@ -64,7 +56,7 @@ public:
         programs_.clear();  // a reload: the shaders may have changed
         where_ = pass_label(ctx.pass);
         ForwardVariant guess = likely_variant(ctx);
-        guess.shadows = ground_shadow_settings(*ctx.pass.type, ctx.pass.params);
+        guess.shadows = filtered_shadow_settings(*ctx.pass.type, ctx.pass.params);
         const bool ao = ctx.pass.params.get_float("ao") > 0.0f;
         programs_.get(ground_program(guess, ao), where_, watched_);
         height_program_ = build_pass_program(ctx, shadow_depth_program(false), watched_);
@@ -82,7 +74,7 @@ public:
         // Seen from below (or edge on) the catcher has nothing to show.
         if (camera_position(frame.view).y <= ground.y) return;
 
-        const ShadowSettings shadows = ground_shadow_settings(*ctx.pass().type, params);
+        const ShadowSettings shadows = filtered_shadow_settings(*ctx.pass().type, params);
         lights_.update(frame, ShadowInputs::of(ctx), shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const float ao = params.get_float("ao");
@@ -211,10 +203,8 @@ graph::PassType declare_GroundShadow() {
     height.size_param = "ao_resolution";
     height.help = "the scene's downward-facing surfaces seen from the ground, for `ao`";
     t.scratch.push_back(std::move(height));
-    t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
-                                  "as PBRForward's shadow_filter"));
-    t.params.push_back(param_int("pcf_radius", 1, 0, 8, "as PBRForward's pcf_radius"));
-    t.params.push_back(param_int("poisson_samples", 16, 1, 64, "as PBRForward's poisson_samples"));
+    for (ParamDecl& p : shadow_filter_params())
+        t.params.push_back(std::move(p));
     t.create = [] { return std::make_unique<GroundShadowPass>(); };
     return t;
 }

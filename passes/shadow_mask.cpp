@@ -23,14 +23,6 @@ gl::ProgramDesc mask_program(const ForwardVariant& v) {
     return d;
 }
 
-ShadowSettings mask_shadow_settings(const graph::PassType& type, const graph::ParamSet& params) {
-    ShadowSettings shadows;
-    shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
-    shadows.radius = params.get_int("pcf_radius");
-    shadows.poisson_samples = params.get_int("poisson_samples");
-    return shadows;
-}
-
 class ShadowMaskPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
@@ -41,7 +33,7 @@ public:
         // The variant the first frame most likely needs (every light has a map while there are
         // maps), so that a shader error shows at prepare.
         ForwardVariant guess = likely_variant(ctx);
-        guess.shadows = mask_shadow_settings(*ctx.pass.type, ctx.pass.params);
+        guess.shadows = filtered_shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(mask_program(guess), where_, watched_);
         lights_.create("ShadowMask/lights", ctx.scene ? ctx.scene->lights.size() : 0);
     }
@@ -52,7 +44,7 @@ public:
         if (!out || !frame.scene || !frame.gpu) return;
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
-        const ShadowSettings shadows = mask_shadow_settings(type, params);
+        const ShadowSettings shadows = filtered_shadow_settings(type, params);
         lights_.update(frame, ShadowInputs::of(ctx), shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
@@ -109,10 +101,8 @@ graph::PassType declare_ShadowMask() {
     depth.attach = true;
     depth.help = "the depth test of the mask's draw (the size of mask)";
     t.scratch.push_back(std::move(depth));
-    t.params.push_back(param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
-                                  "as PBRForward's shadow_filter"));
-    t.params.push_back(param_int("pcf_radius", 1, 0, 8, "as PBRForward's pcf_radius"));
-    t.params.push_back(param_int("poisson_samples", 16, 1, 64, "as PBRForward's poisson_samples"));
+    for (ParamDecl& p : shadow_filter_params())
+        t.params.push_back(std::move(p));
     t.create = [] { return std::make_unique<ShadowMaskPass>(); };
     return t;
 }

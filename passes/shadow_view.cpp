@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/log.h"
+#include "passes/light_block.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
@@ -87,6 +88,22 @@ graph::SlotDecl shadow_view_output() {
              " bytes): bind `shadow_view[]` next to "
              "the map array";
     return s;
+}
+
+std::vector<graph::ParamDecl> shadow_filter_params() {
+    return {param_enum("shadow_filter", "pcf", {"hard", "pcf", "poisson"},
+                       "as PBRForward's shadow_filter"),
+            param_int("pcf_radius", 1, 0, 8, "as PBRForward's pcf_radius"),
+            param_int("poisson_samples", 16, 1, 64, "as PBRForward's poisson_samples")};
+}
+
+ShadowSettings filtered_shadow_settings(const graph::PassType& type,
+                                        const graph::ParamSet& params) {
+    ShadowSettings shadows;
+    shadows.filter = ShadowFilter(enum_index(type, params, "shadow_filter"));
+    shadows.radius = params.get_int("pcf_radius");
+    shadows.poisson_samples = params.get_int("poisson_samples");
+    return shadows;
 }
 
 std::vector<graph::SlotDecl> shadow_receiver_inputs(std::string maps_help, std::string cubes_help) {

@@ -80,6 +80,12 @@ void gather_shadow_views(const ShadowInputs& in, std::size_t lights, std::uint64
 // Slot declarations: the shadow passes' `view` output, the receivers' two buffer inputs.
 graph::SlotDecl shadow_view_output();
 std::vector<graph::SlotDecl> shadow_view_inputs();
+// The shadow filter params a receiver other than PBRForward repeats (ShadowMask, GroundShadow):
+// shadow_filter, pcf_radius, poisson_samples with PBRForward's defaults, and the settings they
+// describe.
+std::vector<graph::ParamDecl> shadow_filter_params();
+struct ShadowSettings filtered_shadow_settings(const graph::PassType& type,
+                                               const graph::ParamSet& params);
 // What every shadow receiver declares: `shadow_maps` and `shadow_cubes` (optional arrays, "no
 // shadow" without them) and the two view inputs that go with them. The help texts default to a
 // receiver that shades with them.
