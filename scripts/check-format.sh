@@ -7,7 +7,10 @@ cd "$(dirname "$0")/.."
 command -v clang-format >/dev/null ||
   { echo "check-format: clang-format missing (scripts/install-deps.sh installs it)" >&2; exit 1; }
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-  mapfile -t files < <(git ls-files '*.cpp' '*.h' | grep -v '^third_party/')
+  # Tracked and untracked-but-not-ignored files: a new file is checked (and fixed) before its
+  # `git add`; a deleted one that git still lists is skipped.
+  mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.h' |
+    grep -v '^third_party/' | sort -u | while read -r f; do [ -f "$f" ] && echo "$f"; done)
 else
   mapfile -t files < <(find app bench core fuzz graph passes tests -name '*.cpp' -o -name '*.h' | sort)
 fi
@@ -18,7 +21,6 @@ if [ "${1:-}" = --fix ]; then
 fi
 bad=()
 for f in "${files[@]}"; do
-  [ -f "$f" ] || continue
   if ! clang-format --dry-run --Werror "$f" >/dev/null 2>&1; then bad+=("$f"); fi
 done
 if [ ${#bad[@]} -gt 0 ]; then
