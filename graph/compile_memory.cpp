@@ -270,6 +270,10 @@ void add_scratch(CompiledGraph& g) {
                 const SlotBinding* b = p.output(d.unless_bound);
                 if (b && !b->resources.empty()) continue;
             }
+            if (!d.only_with_set.empty()) {
+                const auto set = g.options.repeat_sets.find(d.only_with_set);
+                if (set == g.options.repeat_sets.end() || set->second <= 0) continue;
+            }
             ResolvedDesc desc;
             desc.format = d.format;
             desc.width = g.options.screen.width;
@@ -293,6 +297,7 @@ void add_scratch(CompiledGraph& g) {
             r.name = cat(p.name, "/", d.name);
             r.desc = desc;
             r.scratch = true;
+            r.persistent = d.persistent;
             r.writers.push_back(k);
             SlotBinding b;
             b.slot = d.name;

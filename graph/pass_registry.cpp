@@ -122,6 +122,13 @@ std::string declaration_problem(const PassType& t) {
         if (!s.unless_bound.empty() && !t.find_slot(s.unless_bound, SlotDir::Output))
             return bad("scratch '" + s.name + "' names '" + s.unless_bound +
                        "' as its output, which is not an output slot");
+        if (s.persistent && s.attach)
+            return bad("scratch '" + s.name +
+                       "' is persistent and attached (an attached scratch is cleared before "
+                       "every execute)");
+        if (!s.only_with_set.empty() && !identifier(s.only_with_set))
+            return bad("scratch '" + s.name + "' names '" + s.only_with_set +
+                       "' as its set, which is not a lower-case identifier");
     }
     for (const auto& p : t.params) {
         if (std::string q = claim("param", p.name); !q.empty()) return q;

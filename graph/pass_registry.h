@@ -104,6 +104,12 @@ struct ScratchDecl {
     // Attached to the pass's framebuffer (a depth format as its depth attachment, a colour one
     // after the colour outputs) and cleared (depth 1, colour 0) before execute().
     bool attach = false;
+    // Kept for the plan's life, not aliased, counted as persistent: a table the pass fills once
+    // per plan (in its first execute() after prepare()) and reads every frame after.
+    bool persistent = false;
+    // Allocated only when this repeat set (RepeatSet, CompileOptions::repeat_sets) has elements
+    // for the scene ("" = always): memory only a scene of some kind needs.
+    std::string only_with_set;
     std::string help;
 };
 

@@ -114,10 +114,13 @@ std::string registry_to_markdown(const PassRegistry& registry) {
                                   : cat(format_value(ParamValue(float(sc.scale))), " × "),
                               sc.relative_to.empty() ? "the screen"
                                                      : cat("`", sc.relative_to, "`"));
-                const std::string when =
-                    cat(sc.unless_bound.empty() ? std::string("always")
-                                                : cat("`", sc.unless_bound, "` unbound"),
-                        sc.attach ? ", attached" : "");
+                std::string when = sc.unless_bound.empty() ? std::string("always")
+                                                           : cat("`", sc.unless_bound, "` unbound");
+                if (!sc.only_with_set.empty())
+                    when = cat(sc.unless_bound.empty() ? std::string() : cat(when, ", "), "set `",
+                               sc.only_with_set, "` not empty");
+                if (sc.attach) when += ", attached";
+                if (sc.persistent) when += ", persistent";
                 s += cat("| ", code(sc.name), " | ", format_name(sc.format), " | ", cell(size),
                          " | ", cell(when), " | ", cell(sc.help), " |\n");
             }
@@ -166,6 +169,9 @@ A pass type's `scratch` table (above, per type) lists the textures it uses only 
 pass. The plan allocates each as a transient resource `PASS/NAME` alive during that pass only,
 aliased with other transients and counted in the memory report; `facet graph` shows it under the
 pass (`scratch NAME: PASS/NAME`). An attached scratch joins the pass's framebuffer, cleared.
+A persistent scratch is kept for the plan's life instead (never aliased, counted as persistent:
+a table the pass fills once per plan); one with a set ("when": set `S` not empty) exists only
+when the scene gives that repeat set elements, so a scene that does not need it pays nothing.
 
 ### History resources
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/log.h"
 #include "passes/sheen_lut.h"
 
 namespace facet::passes {
@@ -24,7 +25,8 @@ ForwardVariant ForwardLayers::with_lobes(ForwardVariant v, std::uint8_t bits) {
     return v;
 }
 
-void ForwardLayers::begin_frame(const Scene& scene, bool transmission) {
+void ForwardLayers::begin_frame(const Scene& scene, bool transmission, GLuint sheen_lut) {
+    sheen_lut_ = sheen_lut;
     lobes_.resize(scene.materials.size());
     any_ = false;
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
@@ -36,28 +38,40 @@ void ForwardLayers::begin_frame(const Scene& scene, bool transmission) {
 }
 
 void ForwardLayers::end_frame() {
-    if (lut_bound_) glBindTextureUnit(kSheenLutUnit, 0);
+    if (lut_bound_) {
+        glBindTextureUnit(kSheenLutUnit, 0);
+        glBindSampler(kSheenLutUnit, 0);
+    }
     lut_bound_ = false;
     ready_.clear();
     current_ = 0;
 }
 
+void ForwardLayers::fill_sheen_lut(GLuint lut) {
+    // Integrated once per process (sheen::albedo_table), uploaded once per plan.
+    const std::vector<float>& table = sheen::albedo_table();
+    glTextureSubImage2D(lut, 0, 0, 0, sheen::kLutSize, sheen::kLutSize, GL_RED, GL_FLOAT,
+                        table.data());
+}
+
 void ForwardLayers::bind_sheen_lut() {
     if (lut_bound_) return;
-    if (!sheen_lut_) {
-        // Integrated once per process (sheen::albedo_table), uploaded once per pass instance.
-        const std::vector<float>& table = sheen::albedo_table();
-        sheen_lut_ = gl::Texture(GL_TEXTURE_2D, "PBRForward/sheen albedo LUT");
-        glTextureStorage2D(sheen_lut_.id(), 1, GL_R32F, sheen::kLutSize, sheen::kLutSize);
-        glTextureSubImage2D(sheen_lut_.id(), 0, 0, 0, sheen::kLutSize, sheen::kLutSize, GL_RED,
-                            GL_FLOAT, table.data());
-        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTextureParameteri(sheen_lut_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    if (!sheen_lut_ && !lut_missing_reported_) {
+        // Only when the plan was compiled for a scene without sheen (sheen_scene empty) and a
+        // sheen draw came anyway: the base under the sheen is then not attenuated.
+        log::warn("PBRForward: a sheen material draws without the sheen albedo table (the plan "
+                  "was compiled for a scene without sheen): the base layer is not attenuated");
+        lut_missing_reported_ = true;
     }
-    glBindTextureUnit(kSheenLutUnit, sheen_lut_.id());
-    glBindSampler(kSheenLutUnit, 0);
+    if (!lut_sampler_) {
+        lut_sampler_ = gl::Sampler("PBRForward/sheen albedo LUT");
+        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
+    glBindTextureUnit(kSheenLutUnit, sheen_lut_);
+    glBindSampler(kSheenLutUnit, lut_sampler_.id());
     lut_bound_ = true;
 }
 

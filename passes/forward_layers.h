@@ -29,7 +29,11 @@ public:
     // Which lobes each material needs (the panel may have changed a factor since last frame).
     // `transmission`: the pass has the opaque scene to refract (its scene_color input); without
     // it a transmissive material shades as opaque.
-    void begin_frame(const Scene& scene, bool transmission);
+    // `sheen_lut`: the pass's sheen albedo table (its `sheen_lut` scratch, filled by
+    // fill_sheen_lut), null when the plan has none (a scene without sheen).
+    void begin_frame(const Scene& scene, bool transmission, GLuint sheen_lut);
+    // Uploads the sheen albedo table (passes/sheen_lut.h) into `lut` (R32F, kLutSize²).
+    static void fill_sheen_lut(GLuint lut);
     // The program for a draw of `material`: `base` (the frame's variant `v`) without lobes, else
     // `build(v with the lobes)`, called once per frame and lobe set (it links and sets uniforms).
     // Makes the result current (glUseProgram) when it changes.
@@ -76,9 +80,11 @@ private:
     std::vector<std::uint8_t> lobes_;  // per scene material
     bool any_ = false;
     bool lut_bound_ = false;
+    bool lut_missing_reported_ = false;
     GLuint current_ = 0;
     std::vector<std::pair<std::uint8_t, GLuint>> ready_;  // this frame's layered programs
-    gl::Texture sheen_lut_;
+    GLuint sheen_lut_ = 0;     // the plan's texture (PBRForward's scratch), not owned
+    gl::Sampler lut_sampler_;  // bilinear, clamped: the table's ends are its grid's ends
 };
 
 }  // namespace facet::passes

@@ -10,6 +10,8 @@
 #include "passes/light_block.h"
 #include "passes/pass_common.h"
 #include "passes/scene_draw.h"
+#include "passes/sheen_lut.h"
+#include "passes/sheen_sets.h"
 
 namespace facet::passes {
 namespace {
@@ -64,6 +66,7 @@ public:
             glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         }
         lights_.create("PBRForward/lights", ctx.scene ? ctx.scene->lights.size() : 0);
+        sheen_lut_filled_ = false;  // a new plan: its scratch is a new texture
         const graph::SlotBinding* sheen = ctx.pass.input("sheen_prefiltered");
         use_sheen_cube_ = sheen && !sheen->fallback && !sheen->resources.empty();
         // Build the variant the first frame most likely needs now, so that a shader error shows
@@ -126,7 +129,15 @@ public:
         set_uniforms(p, variant);
         const graph::TextureView* scene_color =
             use_scene_color_ ? ctx.input("scene_color") : nullptr;
-        layers_.begin_frame(*frame.scene, scene_color != nullptr);
+        // The sheen albedo table: plan scratch that exists only for a scene with sheen, filled
+        // once per plan.
+        const graph::TextureView* sheen_lut = ctx.scratch("sheen_lut");
+        if (sheen_lut && !sheen_lut_filled_) {
+            ForwardLayers::fill_sheen_lut(sheen_lut->texture);
+            sheen_lut_filled_ = true;
+        }
+        layers_.begin_frame(*frame.scene, scene_color != nullptr,
+                            sheen_lut ? sheen_lut->texture : 0);
         if (scene_color) {
             glBindTextureUnit(kSceneColorUnit, scene_color->texture);
             glBindSampler(kSceneColorUnit, scene_sampler_.id());
@@ -220,6 +231,7 @@ private:
     bool opaque_only_ = false;
     gl::Sampler scene_sampler_;
     bool use_sheen_cube_ = false;
+    bool sheen_lut_filled_ = false;
     ForwardLayers layers_;
     std::vector<std::filesystem::path> watched_;
 };
@@ -278,6 +290,17 @@ graph::PassType declare_PBRForward() {
         "scene_color", SlotKind::Color, SampleReq::Single, false, "transmission shades as opaque",
         "the opaque scene with its mip chain (a PBRForward with draws = "
         "opaque, then GenerateMips), sampled by transmissive draws"));
+    // KHR_materials_sheen's directional albedo E(n·v, roughness) (passes/sheen_lut.h): the base
+    // layer's attenuation under a sheen, and the sheen's IBL factor.
+    ScratchDecl lut;
+    lut.name = "sheen_lut";
+    lut.format = Format::R32F;
+    lut.width = lut.height = sheen::kLutSize;
+    lut.persistent = true;
+    lut.only_with_set = kSheenSceneSet;
+    lut.help = "the sheen albedo table (r32f, n·v × sheen roughness), filled once per plan; "
+               "only for a scene with a sheen material";
+    t.scratch.push_back(std::move(lut));
     t.params.push_back(
         param_enum("draws", "all", {"all", "opaque"},
                    "all = every draw; opaque = all but the transmissive ones (the scene "

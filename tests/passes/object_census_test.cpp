@@ -104,3 +104,50 @@ TEST_CASE("Every shipped pipeline: the GL textures and framebuffers alive are th
         CHECK(after.buffers == before.buffers);
     }
 }
+
+// PBRForward's sheen albedo table is plan memory too (a persistent scratch of the sheen_scene
+// set): with a sheen material it is one more physical texture of the plan, not a private one.
+TEST_CASE("A scene with a sheen material: the sheen table is a texture of the plan") {
+    test::GlErrorGuard guard;
+    test::use_temp_cache("object-census-sheen");
+    const graph::Extent size{48, 36};
+    std::vector<graph::Diagnostic> diags;
+    auto desc = graph::load_pipeline(
+        (fs::path(FACET_SOURCE_ROOT) / "pipelines/forward.json").string(), diags);
+    REQUIRE_MESSAGE(desc, graph::format_all(diags));
+    Scene scene = make_default_scene();
+    REQUIRE(!scene.materials.empty());
+    scene.materials[0].sheen_color = glm::vec3(0.8f, 0.2f, 0.2f);
+    scene.materials[0].sheen_roughness = 0.5f;
+    graph::CompileOptions opt;
+    opt.screen = size;
+    opt.repeat_sets = passes::builtin_registry().set_sizes(&scene);
+    REQUIRE(opt.repeat_sets.at("sheen_scene") == 1);
+    auto compiled = graph::compile(*desc, passes::builtin_registry(), opt);
+    REQUIRE_MESSAGE(compiled.ok(), graph::format_all(compiled.diagnostics));
+    const graph::CompiledGraph& g = *compiled.graph;
+    const int lut = g.find_resource("forward/sheen_lut");
+    REQUIRE(lut >= 0);
+    CHECK(g.resources[std::size_t(lut)].persistent);
+
+    const Camera cam = scene.cameras[0];
+    auto tf = test::make_frame(std::move(scene), cam, size);
+    glFinish();
+    const test::GlCensus before = test::gl_census();
+    {
+        graph::Executor ex;
+        ex.set_plan(g, &tf->scene);
+        for (int frame = 0; frame < 2; ++frame)
+            ex.execute(tf->frame);
+        glFinish();
+        const test::GlCensus during = test::gl_census();
+        const graph::GlObjectAccount account = ex.gl_objects();
+        INFO("before: " << before.text());
+        INFO("during: " << during.text());
+        CHECK(account.textures + account.buffers == int(g.physical.size()));
+        CHECK(during.textures - before.textures == account.textures + account.views);
+        CHECK(during.framebuffers - before.framebuffers == account.framebuffers);
+    }
+    const test::GlCensus after = test::gl_census();
+    CHECK(after.textures == before.textures);
+}

@@ -233,7 +233,7 @@ void PassHarness::rebuild_plan() {
 // The type's scratch textures, sized as the compiler sizes them (relative to a bound slot, else
 // the outputs' size), attached after the outputs like the executor does (GL_COLOR_ATTACHMENT1
 // on: the harness's colour output, if any, is attachment 0).
-void PassHarness::allocate_scratch(int width, int height) {
+void PassHarness::allocate_scratch(int width, int height, const Scene* scene) {
     for (const auto& [name, tex] : scratch_)
         if (tex.attach_point != GL_NONE)
             glNamedFramebufferTexture(fbo_.id(), tex.attach_point, 0, 0);
@@ -241,6 +241,12 @@ void PassHarness::allocate_scratch(int width, int height) {
     GLenum next_color = GLenum(GL_COLOR_ATTACHMENT0 + std::max(1, color_layers_));
     for (const graph::ScratchDecl& d : type_->scratch) {
         if (!d.unless_bound.empty() && outputs_.count(d.unless_bound)) continue;
+        // As the compiler: a scratch of a set is allocated only when the scene has its elements.
+        if (!d.only_with_set.empty()) {
+            const auto sets = passes::builtin_registry().set_sizes(scene);
+            const auto it = sets.find(d.only_with_set);
+            if (it == sets.end() || it->second <= 0) continue;
+        }
         int w = width, h = height;
         // relative_to names an input or an output of the type (checked at registration).
         const graph::TextureView* rel = nullptr;
@@ -325,7 +331,7 @@ void PassHarness::run(graph::FrameData& frame) {
             has_color = true;
     }
     if (!prepared_) {
-        allocate_scratch(w, h);
+        allocate_scratch(w, h, frame.scene);
         graph::PrepareContext pc{pass_, graph_, frame.scene};
         pass_obj_->prepare(pc);
         prepared_ = true;

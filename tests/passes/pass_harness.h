@@ -105,7 +105,7 @@ private:
         GLenum attach_point = GL_NONE;
     };
     void rebuild_plan();
-    void allocate_scratch(int width, int height);
+    void allocate_scratch(int width, int height, const Scene* scene);
 
     graph::CompiledPass pass_;
     graph::CompiledGraph graph_;
