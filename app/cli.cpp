@@ -4,10 +4,10 @@
 #include <exception>
 #include <sstream>
 
-#include "app/bench.h"
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/options.h"
+#include "bench/lib/bench.h"
 
 namespace facet::app {
 

@@ -1,4 +1,5 @@
-# Benchmarks are separate targets, never timed tests.
+# Benchmarks are separate targets, never timed tests; their code is the facet_bench library
+# (bench/lib), each .cpp here is one executable.
 file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # Benchmarks of plain-C++ parts link only what they measure (no window, no GL call): bench_compile
 # takes the real pass declarations from facet_passes, which brings GL code along unused.
@@ -10,6 +11,6 @@ foreach(src ${_bench_srcs})
   if(name IN_LIST _compiler_only_benches)
     target_link_libraries(${name} PRIVATE facet_graph_compiler facet_passes)
   else()
-    target_link_libraries(${name} PRIVATE facet_app)
+    target_link_libraries(${name} PRIVATE facet_bench)
   endif()
 endforeach()

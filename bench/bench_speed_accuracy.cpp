@@ -1,11 +1,11 @@
-// The benchmark as its own executable: the same as `facet bench` (app/cmd_bench.cpp), for
+// The benchmark as its own executable: the same as `facet bench` (bench/lib/cmd_bench.cpp), for
 // builds or scripts that want it without the host's other commands.
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
 #include "app/errors.h"
+#include "bench/lib/bench.h"
 
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);

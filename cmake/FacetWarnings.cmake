@@ -6,7 +6,7 @@ function(facet_target_defaults target)
   # once per batch. Passes and tests keep one TU per file: their file-local names (uniform
   # locations, kSize, test helpers) repeat by design. In a batch, GCC's -Wsubobject-linkage sees
   # a file's own Impl holding a type of its anonymous namespace as if it came from a header.
-  if(FACET_UNITY AND target MATCHES "^facet_(core|graph_compiler|graph|app)$")
+  if(FACET_UNITY AND target MATCHES "^facet_(core|graph_compiler|graph|host|bench|app)$")
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       target_compile_options(${target} PRIVATE -Wno-subobject-linkage)

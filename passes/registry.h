@@ -17,8 +17,8 @@ struct PassProgram {
     gl::ProgramDesc desc;
 };
 std::vector<PassProgram> builtin_programs();
-// Programs that belong to no pass type: the bench's shading floor (app/bench_floor.cpp). Listed
-// so the offline GLSL checks and the every-shader-is-used test see them.
+// Programs that belong to no pass type: the bench's shading floor (bench/lib/bench_floor.cpp).
+// Listed so the offline GLSL checks and the every-shader-is-used test see them.
 gl::ProgramDesc shading_floor_program();
 
 }  // namespace facet::passes

@@ -47,6 +47,18 @@ add_test(NAME style/graph-domain-words
          COMMAND bash -c "cd '${CMAKE_SOURCE_DIR}' && ! grep -rniE 'shadow|light' graph/")
 set_tests_properties(style/graph-domain-words PROPERTIES LABELS style TIMEOUT 60)
 
+# Benchmark code lives in bench/lib (facet_bench), not in app/, and nothing below it links it
+# (issue 17, item 8).
+set(_below_bench_links)
+foreach(_lib facet_core facet_graph_compiler facet_graph facet_passes facet_host)
+  get_target_property(_links ${_lib} LINK_LIBRARIES)
+  list(JOIN _links "," _links)
+  list(APPEND _below_bench_links "${_lib}=${_links}")
+endforeach()
+add_test(NAME style/bench-layout COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-bench-layout.sh
+                                         ${_below_bench_links})
+set_tests_properties(style/bench-layout PROPERTIES LABELS style TIMEOUT 60)
+
 # The tree follows .clang-format (scripts/check-format.sh; --fix reformats).
 add_test(NAME style/clang-format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(style/clang-format PROPERTIES LABELS style TIMEOUT 300)

@@ -1,5 +1,5 @@
 #version 450 core
-// The shading floor (`facet bench`, app/bench_floor.cpp): the per-pixel work a forward pass must
+// The shading floor (`facet bench`, bench/lib/bench_floor.cpp): the per-pixel work a forward pass must
 // do for a textured PBR surface lit by two shadow-casting lights, with nothing else — five
 // trilinear lookups of 2048² maps (base colour, normal, metallic-roughness, occlusion,
 // emissive), a tangent-space normal, the GGX / Smith / Schlick BRDF for two directional lights,

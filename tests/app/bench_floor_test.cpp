@@ -3,7 +3,7 @@
 // timings are the bench's business, not a test's.
 #include <doctest/doctest.h>
 
-#include "app/bench_floor.h"
+#include "bench/lib/bench_floor.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet;

@@ -4,7 +4,7 @@
 
 #include <doctest/doctest.h>
 
-#include "app/bench.h"
+#include "bench/lib/bench.h"
 #include "tests/app/app_test_support.h"
 
 using namespace facet;

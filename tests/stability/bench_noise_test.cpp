@@ -1,7 +1,7 @@
 // The bench's timing-noise estimate from twins (bench_front.h) on hand-made points.
 #include <doctest/doctest.h>
 
-#include "app/bench_front.h"
+#include "bench/lib/bench_front.h"
 #include "tests/support/tolerance.h"
 
 using namespace facet::app::bench;

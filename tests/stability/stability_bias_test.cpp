@@ -1,10 +1,10 @@
-// Shadow acne and peter-panning against light elevation (app/bench_stability.h's set-up: a thin
-// wall on a plane, the light from +x): at the default bias a lit plane has no self-shadowed pixel
-// for elevations ≥ 5°, and the lit gap beside the contact edge stays within 2 shadow texels.
+// Shadow acne and peter-panning against light elevation (bench/lib/bench_stability.h's set-up: a
+// thin wall on a plane, the light from +x): at the default bias a lit plane has no self-shadowed
+// pixel for elevations ≥ 5°, and the lit gap beside the contact edge stays within 2 shadow texels.
 // Without any bias the plane is covered in acne: the measurement can see it.
 #include <doctest/doctest.h>
 
-#include "app/bench_stability.h"
+#include "bench/lib/bench_stability.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet::app::bench;

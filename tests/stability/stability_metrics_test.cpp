@@ -4,8 +4,8 @@
 
 #include <doctest/doctest.h>
 
-#include "app/bench.h"
-#include "app/bench_front.h"
+#include "bench/lib/bench.h"
+#include "bench/lib/bench_front.h"
 #include "core/metrics/image_metrics.h"
 #include "tests/app/app_test_support.h"
 #include "tests/support/tolerance.h"

@@ -6,7 +6,7 @@
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/bench_measure.h"
+#include "bench/lib/bench_measure.h"
 #include "core/raytrace/ray_scene.h"
 #include "core/raytrace/visibility.h"
 #include "core/scene/default_scene.h"

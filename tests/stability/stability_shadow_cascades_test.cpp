@@ -1,13 +1,13 @@
-// Cascaded shadow maps on the model on a large ground (app/bench_shadow_fit.h), rendered and
+// Cascaded shadow maps on the model on a large ground (bench/lib/bench_shadow_fit.h), rendered and
 // shaded end to end (ShadowDepth per cascade, PBRForward / ShadowMask picking the cascade by view
 // depth), measured as the shadow-mask mismatch against exact visibility (Embree). With
 // shadow_distance 0 (the camera's far plane, 30 units) one map covers far more than the model;
 // three cascades give the model's slice its own finer map.
 #include <doctest/doctest.h>
 
-#include "app/bench_light_kinds.h"
-#include "app/bench_measure.h"
-#include "app/bench_shadow_fit.h"
+#include "bench/lib/bench_light_kinds.h"
+#include "bench/lib/bench_measure.h"
+#include "bench/lib/bench_shadow_fit.h"
 #include "tests/support/gl_fixture.h"
 
 using namespace facet;
@@ -45,7 +45,7 @@ TEST_CASE("shadow cascades, model on a large ground: 3 cascades match the exact 
 
 TEST_CASE("shadow kinds: a spot and a point light's shadow masks match exact visibility towards "
           "their position") {
-    // app/bench_light_kinds.h: the built-in scene lit by one light of each kind, the default
+    // bench/lib/bench_light_kinds.h: the built-in scene lit by one light of each kind, the default
     // maps against ReferenceShadow's rays towards the light's position (spot, point) or along
     // its direction. Recorded at 640x360 (docs/bench/shadow_kinds.csv): directional 0.045 %,
     // spot 0.055 %, point 0.18 % (512² faces) and 0.039 % (2048²).

@@ -1,4 +1,4 @@
-// The model on a large ground (app/bench_shadow_fit.h): the built-in spheres on a ground 50×
+// The model on a large ground (bench/lib/bench_shadow_fit.h): the built-in spheres on a ground 50×
 // the built-in one. A shadow map fitted to the whole scene gives the spheres a few texels; one
 // fitted to the view (ShadowDepth fit=view) brings the shadow-mask mismatch against exact
 // visibility back to within 2× of the built-in scene's (issue 15's done-when).
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "app/bench_measure.h"
-#include "app/bench_shadow_fit.h"
+#include "bench/lib/bench_measure.h"
+#include "bench/lib/bench_shadow_fit.h"
 #include "passes/shadow_fit.h"
 #include "tests/support/gl_fixture.h"
 

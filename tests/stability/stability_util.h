@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
-#include "app/bench_measure.h"
-#include "app/bench_runner.h"
+#include "bench/lib/bench.h"
+#include "bench/lib/bench_measure.h"
+#include "bench/lib/bench_runner.h"
 #include "core/image/image.h"
 
 namespace facet::stability {

@@ -1,5 +1,5 @@
 // The scene set's front (bench_front.h).
-#include "app/bench_front.h"
+#include "bench/lib/bench_front.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,8 @@
 //  - the built-in scene lit by one light of each kind (its key light; a spot light aimed at the
 //    spheres; a point light above them): the shadow-mask mismatch of the default pipeline's maps
 //    (ShadowDepth 2048², PointShadowDepth 512² faces, pcf3), shadow_kinds.csv;
-//  - the model on a large ground (app/bench_shadow_fit.h) with 1..4 cascades over the camera's
+//  - the model on a large ground (bench/lib/bench_shadow_fit.h) with 1..4 cascades over the
+//  camera's
 //    whole depth (shadow_distance 0): mismatch and frame time (median, min, max),
 //    shadow_cascades.csv.
 // Used by `facet bench` (with the shadow-fit part) and tests/stability.
@@ -13,8 +14,8 @@
 #include <ostream>
 #include <string>
 
-#include "app/bench.h"
-#include "app/bench_runner.h"
+#include "bench/lib/bench.h"
+#include "bench/lib/bench_runner.h"
 #include "core/scene/scene.h"
 
 namespace facet::app::bench {

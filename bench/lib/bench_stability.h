@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_runner.h"
+#include "bench/lib/bench_runner.h"
 #include "core/scene/scene.h"
 
 namespace facet::app::bench {

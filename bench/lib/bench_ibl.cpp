@@ -9,10 +9,10 @@
 #include <fstream>
 #include <map>
 
-#include "app/bench.h"
 #include "app/environment_setup.h"
 #include "app/host.h"
 #include "app/paths.h"
+#include "bench/lib/bench.h"
 #include "core/log.h"
 #include "passes/ibl_bake.h"
 #include "passes/ibl_common.h"

@@ -1,4 +1,4 @@
-#include "app/bench_shadow_fit.h"
+#include "bench/lib/bench_shadow_fit.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "app/bench_measure.h"
+#include "bench/lib/bench_measure.h"
 #include "core/raytrace/ray_scene.h"
 #include "core/scene/default_scene.h"
 #include "passes/shadow_fit.h"

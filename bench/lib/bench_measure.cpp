@@ -1,4 +1,4 @@
-#include "app/bench_measure.h"
+#include "bench/lib/bench_measure.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,11 +1,11 @@
-#include "app/bench_light_kinds.h"
+#include "bench/lib/bench_light_kinds.h"
 
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
-#include "app/bench_measure.h"
-#include "app/bench_shadow_fit.h"
+#include "bench/lib/bench_measure.h"
+#include "bench/lib/bench_shadow_fit.h"
 #include "core/scene/default_scene.h"
 #include "passes/shadow_fit.h"
 

@@ -11,15 +11,15 @@
 #include <sstream>
 #include <tuple>
 
-#include "app/bench.h"
-#include "app/bench_floor.h"
-#include "app/bench_front.h"
-#include "app/bench_light_kinds.h"
-#include "app/bench_measure.h"
-#include "app/bench_progress.h"
-#include "app/bench_shadow_fit.h"
-#include "app/bench_stability.h"
 #include "app/paths.h"
+#include "bench/lib/bench.h"
+#include "bench/lib/bench_floor.h"
+#include "bench/lib/bench_front.h"
+#include "bench/lib/bench_light_kinds.h"
+#include "bench/lib/bench_measure.h"
+#include "bench/lib/bench_progress.h"
+#include "bench/lib/bench_shadow_fit.h"
+#include "bench/lib/bench_stability.h"
 #include "core/log.h"
 #include "passes/registry.h"
 

@@ -1,4 +1,4 @@
-#include "app/bench_runner.h"
+#include "bench/lib/bench_runner.h"
 
 #include <algorithm>
 #include <chrono>

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
+#include "bench/lib/bench.h"
 
 namespace facet::app::bench {
 

@@ -1,4 +1,4 @@
-#include "app/bench_progress.h"
+#include "bench/lib/bench_progress.h"
 
 #include <cmath>
 #include <cstdio>

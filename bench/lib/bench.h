@@ -29,14 +29,14 @@ struct BenchOptions {
         false;  // the 4 quick points (not all 48) on DamagedHelmet and the sci-fi case
     std::filesystem::path out_dir = "docs/bench";
     bool sweep = true, scaling = true, graph_cost = true, stability = true;
-    bool shadow_fit = true;  // the model-on-a-large-ground study (app/bench_shadow_fit.h)
+    bool shadow_fit = true;  // the model-on-a-large-ground study (bench/lib/bench_shadow_fit.h)
     bool floor =
-        true;  // the shading floor against PBRForward per covered pixel (app/bench_floor.h)
+        true;  // the shading floor against PBRForward per covered pixel (bench/lib/bench_floor.h)
     bool assets = true;  // DamagedHelmet and the sci-fi case when ../shared/assets has them
     std::vector<std::string>
-        scenes;                // only these (builtin, damaged_helmet, sci_fi_case); empty = all
-    bool ibl = true;           // the IBL precompute and prefilter convergence (app/bench_ibl.cpp)
-    bool plot = true;          // run scripts/plot_bench.py on the CSVs
+        scenes;        // only these (builtin, damaged_helmet, sci_fi_case); empty = all
+    bool ibl = true;   // the IBL precompute and prefilter convergence (bench/lib/bench_ibl.cpp)
+    bool plot = true;  // run scripts/plot_bench.py on the CSVs
     bool resummarize = false;  // rebuild the Pareto columns and summaries from the sweep CSVs only
     int retime_rounds =
         0;  // > 0: time every point of the sweep CSVs again, interleaved, in this many rounds
@@ -45,7 +45,7 @@ struct BenchOptions {
 };
 
 int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
-// IBL: precompute ms per 1k HDR (cold, cache hit), prefilter convergence (app/bench_ibl.cpp).
+// IBL: precompute ms per 1k HDR (cold, cache hit), prefilter convergence (bench/lib/bench_ibl.cpp).
 void run_ibl(const BenchOptions& options, std::ostream& out);
 
 // ---- pieces, also used by the stability tests ----

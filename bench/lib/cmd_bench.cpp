@@ -1,12 +1,12 @@
-// `facet bench`: speed against accuracy (app/bench.h). Headless, like `facet render`.
+// `facet bench`: speed against accuracy (bench/lib/bench.h). Headless, like `facet render`.
 #include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
 
-#include "app/bench.h"
 #include "app/errors.h"
 #include "app/options.h"
+#include "bench/lib/bench.h"
 #include "core/gl/context.h"
 
 namespace facet::app {
@@ -137,7 +137,7 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
     }
     try {
         const int rc = bench::run_bench(o, out, err);
-        if (rc == kExitOk && o.ibl) bench::run_ibl(o, out);  // app/bench_ibl.cpp
+        if (rc == kExitOk && o.ibl) bench::run_ibl(o, out);  // bench/lib/bench_ibl.cpp
         return rc;
     } catch (const CliError&) {
         throw;

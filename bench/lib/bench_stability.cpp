@@ -1,10 +1,10 @@
-#include "app/bench_stability.h"
+#include "bench/lib/bench_stability.h"
 
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/bench_measure.h"
+#include "bench/lib/bench_measure.h"
 #include "core/raytrace/ray_scene.h"
 #include "core/scene/default_scene.h"
 #include "passes/shadow_fit.h"

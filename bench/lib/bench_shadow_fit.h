@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
+#include "bench/lib/bench.h"
 #include "core/image/image.h"
 #include "core/scene/scene.h"
 

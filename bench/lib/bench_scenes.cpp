@@ -4,9 +4,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/bench.h"
 #include "app/paths.h"
 #include "app/scene_loader.h"
+#include "bench/lib/bench.h"
 #include "core/gl/gl.h"
 #include "core/log.h"
 #include "core/scene/default_scene.h"

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
-#include "app/bench_runner.h"
+#include "bench/lib/bench.h"
+#include "bench/lib/bench_runner.h"
 #include "core/metrics/image_metrics.h"
 
 namespace facet::app::bench {

@@ -1,4 +1,4 @@
-#include "app/bench_floor.h"
+#include "bench/lib/bench_floor.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "app/bench.h"
-#include "app/bench_measure.h"
-#include "app/bench_runner.h"
+#include "bench/lib/bench.h"
+#include "bench/lib/bench_measure.h"
+#include "bench/lib/bench_runner.h"
 #include "core/gl/objects.h"
 #include "core/gl/shader.h"
 #include "passes/registry.h"
@@ -168,7 +168,8 @@ void run_floor(const std::filesystem::path& out_dir, graph::Extent size, int war
     std::ofstream md(out_dir / "floor.md");
     md << "# The shading floor\n\n`facet bench --no-sweep --no-scaling --no-graph-cost "
           "--no-stability --no-ibl "
-          "--no-shadow-fit` writes this file and floor.csv (app/bench_floor.cpp). The floor is a "
+          "--no-shadow-fit` writes this file and floor.csv (bench/lib/bench_floor.cpp). The floor "
+          "is a "
           "fullscreen pass (shaders/bench/floor.frag) doing the per-pixel work of the default "
           "forward pass: five trilinear 2048² map lookups, a two-light GGX BRDF, 2 × 9 "
           "shadow-compare "
