@@ -12,8 +12,6 @@ gl::ProgramDesc blur_program() {
             {}};
 }
 
-constexpr GLint kLocDepthToDistance = 10, kLocRadius = 14, kLocSharpness = 15;
-
 class AoBlurPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override { draw_.build(ctx, blur_program()); }
@@ -26,10 +24,10 @@ public:
         const GLuint prog = draw_.id();
         const glm::mat4 inv_proj = glm::inverse(ctx.frame().projection);
         // View distance = -(z / w) of inv_proj × (0, 0, n, 1): two affine functions of n.
-        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2],
-                           inv_proj[2][3], inv_proj[3][3]);
-        glProgramUniform1i(prog, kLocRadius, p.get_int("radius"));
-        glProgramUniform1f(prog, kLocSharpness, p.get_float("sharpness"));
+        glProgramUniform4f(prog, draw_.uniform("u_depth_to_distance"), -inv_proj[2][2],
+                           -inv_proj[3][2], inv_proj[2][3], inv_proj[3][3]);
+        glProgramUniform1i(prog, draw_.uniform("u_radius"), p.get_int("radius"));
+        glProgramUniform1f(prog, draw_.uniform("u_sharpness"), p.get_float("sharpness"));
         draw_.draw({{"u_ao", ao->texture}, {"u_depth", depth->texture}});
     }
 

@@ -26,13 +26,6 @@ gl::ProgramDesc bloom_program(const char* name) {
             {}};
 }
 
-// Uniform locations in shaders/bloom/*.frag.
-constexpr GLint kLocTexel = 10, kLocPrefilter = 11, kLocThreshold = 12,
-                kLocKnee = 13;      // downsample
-constexpr GLint kLocUpRadius = 11;  // upsample
-constexpr GLint kLocRadius = 11, kLocCThreshold = 12, kLocCKnee = 13, kLocIntensity = 14,
-                kLocInvLevels = 15;  // composite
-
 class BloomPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
@@ -65,31 +58,31 @@ public:
 
         // 1. The image, thresholded, into level 0; 2. each level from the one above.
         const GLuint dp = down_.id();
-        glProgramUniform1f(dp, kLocThreshold, threshold);
-        glProgramUniform1f(dp, kLocKnee, knee);
+        glProgramUniform1f(dp, down_.uniform("u_threshold"), threshold);
+        glProgramUniform1f(dp, down_.uniform("u_knee"), knee);
         for (int level = 0; level < levels; ++level) {
             ctx.target_level(*chain, level);
             if (level == 0) {
                 const glm::vec2 t = texel_of(hdr->desc.width, hdr->desc.height);
-                glProgramUniform2f(dp, kLocTexel, t.x, t.y);
-                glProgramUniform1i(dp, kLocPrefilter, 1);
+                glProgramUniform2f(dp, down_.uniform("u_texel"), t.x, t.y);
+                glProgramUniform1i(dp, down_.uniform("u_prefilter"), 1);
                 down_.draw({{"u_src", hdr->texture, sampler_.id()}});
             } else {
                 read_level(level - 1);
                 const glm::vec2 t = level_texel(level - 1);
-                glProgramUniform2f(dp, kLocTexel, t.x, t.y);
-                glProgramUniform1i(dp, kLocPrefilter, 0);
+                glProgramUniform2f(dp, down_.uniform("u_texel"), t.x, t.y);
+                glProgramUniform1i(dp, down_.uniform("u_prefilter"), 0);
                 down_.draw({{"u_src", tex, sampler_.id()}});
             }
         }
         // 3. Each level's tent blur added onto the level above, smallest first.
         const GLuint upg = up_.id();
-        glProgramUniform1f(upg, kLocUpRadius, radius);
+        glProgramUniform1f(upg, up_.uniform("u_radius"), radius);
         for (int level = levels - 1; level >= 1; --level) {
             ctx.target_level(*chain, level - 1);
             read_level(level);
             const glm::vec2 t = level_texel(level);
-            glProgramUniform2f(upg, kLocTexel, t.x, t.y);
+            glProgramUniform2f(upg, up_.uniform("u_texel"), t.x, t.y);
             up_.draw({{"u_src", tex, sampler_.id()}}, FullscreenBlend::Add);
         }
         // 4. Composite into the output at full size.
@@ -99,12 +92,12 @@ public:
         glViewport(0, 0, vp.width, vp.height);
         const GLuint cp = composite_.id();
         const glm::vec2 t = level_texel(0);
-        glProgramUniform2f(cp, kLocTexel, t.x, t.y);
-        glProgramUniform1f(cp, kLocRadius, radius);
-        glProgramUniform1f(cp, kLocCThreshold, threshold);
-        glProgramUniform1f(cp, kLocCKnee, knee);
-        glProgramUniform1f(cp, kLocIntensity, p.get_float("intensity"));
-        glProgramUniform1f(cp, kLocInvLevels, 1.0f / float(levels));
+        glProgramUniform2f(cp, composite_.uniform("u_texel"), t.x, t.y);
+        glProgramUniform1f(cp, composite_.uniform("u_radius"), radius);
+        glProgramUniform1f(cp, composite_.uniform("u_threshold"), threshold);
+        glProgramUniform1f(cp, composite_.uniform("u_knee"), knee);
+        glProgramUniform1f(cp, composite_.uniform("u_intensity"), p.get_float("intensity"));
+        glProgramUniform1f(cp, composite_.uniform("u_inv_levels"), 1.0f / float(levels));
         composite_.draw({{"u_hdr", hdr->texture}, {"u_chain", tex, sampler_.id()}});
         glTextureParameteri(tex, GL_TEXTURE_BASE_LEVEL, 0);
         glTextureParameteri(tex, GL_TEXTURE_MAX_LEVEL, 1000);

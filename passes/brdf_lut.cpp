@@ -1,5 +1,6 @@
 // BRDFLut: the split-sum scale/bias table (A, B) with ∫ f·(n·l) dω = F0·A + B for the BRDF of
 // shaders/common/brdf.glsl, as a persistent RG16F texture (x = n·v, y = roughness), once.
+#include "core/gl/program_uniforms.h"
 #include "passes/ibl_common.h"
 #include "passes/pass_common.h"
 
@@ -16,20 +17,25 @@ public:
 
 private:
     void prepare_programs(const graph::PrepareContext& ctx) override {
-        program_ = build_pass_program(ctx, lut_program(), watched_);
+        const gl::ProgramDesc desc = lut_program();
+        program_ = build_pass_program(ctx, desc, watched_);
+        uniforms_ = gl::ProgramUniforms(program_.id(), desc.label);
+        uniforms_.bind_units({{"u_out", kOutImageUnit}});
     }
     void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
         const GLuint p = program_.id();
         glUseProgram(p);
-        glProgramUniform1i(p, 0, out.desc.width);
-        glProgramUniform1i(p, 1, ctx.params().get_int("samples"));
-        glBindImageTexture(0, out.texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
+        glProgramUniform1i(p, uniforms_.location("u_size"), out.desc.width);
+        glProgramUniform1i(p, uniforms_.location("u_samples"), ctx.params().get_int("samples"));
+        glBindImageTexture(kOutImageUnit, out.texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
         glDispatchCompute(GLuint((out.desc.width + 7) / 8), GLuint((out.desc.height + 7) / 8), 1);
         glMemoryBarrier(GL_ALL_BARRIER_BITS);
-        glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
+        glBindImageTexture(kOutImageUnit, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG16F);
         glUseProgram(0);
     }
+    static constexpr GLuint kOutImageUnit = 0;
     gl::Program program_;
+    gl::ProgramUniforms uniforms_;
 };
 
 }  // namespace

@@ -13,14 +13,17 @@ public:
 
 private:
     void prepare_programs(const graph::PrepareContext& ctx) override {
-        program_ = build_pass_program(ctx, irradiance_program_desc(), watched_);
+        const gl::ProgramDesc desc = irradiance_program_desc();
+        program_ = build_pass_program(ctx, desc, watched_);
+        uniforms_ = bake_program_uniforms(program_, desc);
     }
     void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
         const graph::TextureView* env = ctx.input("environment");
         if (!env || env->desc.layers != 6 || !env->cube) return;
-        bake_irradiance(program_.id(), *env, out);
+        bake_irradiance(uniforms_, *env, out);
     }
     gl::Program program_;
+    gl::ProgramUniforms uniforms_;
 };
 
 }  // namespace

@@ -14,8 +14,6 @@ gl::ProgramDesc box_program() {
         {}};
 }
 
-constexpr GLint kLocFactor = 10;
-
 class DownsamplePass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override { draw_.build(ctx, box_program()); }
@@ -23,7 +21,7 @@ public:
     void execute(graph::PassContext& ctx) override {
         const graph::TextureView* src = ctx.input("src");
         if (!src || !ctx.output("dst")) return;
-        glProgramUniform1i(draw_.id(), kLocFactor, ctx.params().get_int("factor"));
+        glProgramUniform1i(draw_.id(), draw_.uniform("u_factor"), ctx.params().get_int("factor"));
         draw_.draw({{"u_src", src->texture}});
     }
 

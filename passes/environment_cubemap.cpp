@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/gl/program_uniforms.h"
 #include "core/image/image.h"
 #include "passes/ibl_common.h"
 #include "passes/pass_common.h"
@@ -20,7 +21,10 @@ public:
 
 private:
     void prepare_programs(const graph::PrepareContext& ctx) override {
-        program_ = build_pass_program(ctx, environment_program(), watched_);
+        const gl::ProgramDesc desc = environment_program();
+        program_ = build_pass_program(ctx, desc, watched_);
+        uniforms_ = gl::ProgramUniforms(program_.id(), desc.label);
+        uniforms_.bind_units({{"u_equirect", kEquirectUnit}, {"u_out", kOutImageUnit}});
         // Hash the file here: a missing file fails the plan (last good pipeline stays), and a
         // cache hit never decodes the image.
         file_ = ctx.pass.params.get_string("file");
@@ -62,24 +66,27 @@ private:
             mode = 0;
         }
         glUseProgram(p);
-        glProgramUniform1i(p, 0, size);
-        glProgramUniform1i(p, 1, mode);
-        glProgramUniform1f(p, 2, params.get_float("intensity"));
-        glProgramUniform1f(p, 3, lod);
-        glBindTextureUnit(0, equirect.id());
-        glBindSampler(0, 0);
-        glBindImageTexture(0, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glProgramUniform1i(p, uniforms_.location("u_size"), size);
+        glProgramUniform1i(p, uniforms_.location("u_mode"), mode);
+        glProgramUniform1f(p, uniforms_.location("u_intensity"), params.get_float("intensity"));
+        glProgramUniform1f(p, uniforms_.location("u_lod"), lod);
+        glBindTextureUnit(kEquirectUnit, equirect.id());
+        glBindSampler(kEquirectUnit, 0);
+        glBindImageTexture(kOutImageUnit, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         glDispatchCompute(GLuint((size + 7) / 8), GLuint((size + 7) / 8), 6);
         glMemoryBarrier(GL_ALL_BARRIER_BITS);
-        glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-        glBindTextureUnit(0, 0);
+        glBindImageTexture(kOutImageUnit, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindTextureUnit(kEquirectUnit, 0);
         glUseProgram(0);
         // The rest of the resource's chain (filtered importance sampling and the irradiance
         // read it), face by face: the box filter of each layer.
         if (out.levels > 1) glGenerateTextureMipmap(out.texture);
     }
 
+    // The units the bake binds (the shader's sampler and image are set to them after link).
+    static constexpr GLuint kEquirectUnit = 0, kOutImageUnit = 0;
     gl::Program program_;
+    gl::ProgramUniforms uniforms_;
     std::string file_, file_hash_;
 };
 

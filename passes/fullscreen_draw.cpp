@@ -23,6 +23,7 @@ void FullscreenProgram::rebuild(const std::string& where, const gl::ProgramDesc&
 void FullscreenProgram::reflect(const std::string& label) {
     label_ = label;
     samplers_ = gl::program_samplers(program_.id());
+    uniforms_ = gl::ProgramUniforms(program_.id(), label);
 }
 
 void FullscreenProgram::draw(std::initializer_list<FullscreenInput> inputs,

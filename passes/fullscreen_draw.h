@@ -1,8 +1,9 @@
 #pragma once
 // The shared half of every fullscreen pass (FXAA, SSAO, AOBlur, PostGrade, Downsample, Bloom,
-// TAA): one program, an attribute-less VAO, and a draw that binds the pass's textures to the
-// samplers its shaders name, draws the fullscreen triangle (common/fullscreen.vert) and
-// unbinds everything it bound. The pass keeps only its uniforms and its declarations.
+// TAA): one program, an attribute-less VAO, its uniforms by name, and a draw that binds the
+// pass's textures to the samplers its shaders name, draws the fullscreen triangle
+// (common/fullscreen.vert) and unbinds everything it bound. The pass keeps only its uniform
+// values and its declarations.
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "core/gl/objects.h"
 #include "core/gl/program_reflect.h"
+#include "core/gl/program_uniforms.h"
 #include "core/gl/shader.h"
 #include "graph/pass.h"
 
@@ -37,6 +39,10 @@ public:
     void rebuild(const std::string& where, const gl::ProgramDesc& desc);
 
     GLuint id() const { return program_.id(); }
+    // The location of the shaders' uniform `name`, read once per link (no glGet* per frame):
+    // glProgramUniform*(id(), uniform("u_texel"), …). Throws std::logic_error for a name the
+    // program has no active uniform of (gl::ProgramUniforms::location).
+    GLint uniform(std::string_view name) const { return uniforms_.location(name); }
     const std::vector<std::filesystem::path>& watched() const { return watched_; }
 
     // The pass entry state (reset_gl_state), then bind → draw → unbind. Set the uniforms first
@@ -53,6 +59,7 @@ private:
     gl::VertexArray vao_;
     std::string label_;
     std::vector<gl::SamplerUniform> samplers_;  // the program's active samplers
+    gl::ProgramUniforms uniforms_;              // and all its uniforms, by name
     std::vector<std::filesystem::path> watched_;
 };
 

@@ -20,8 +20,6 @@ gl::ProgramDesc fxaa_program(const std::string& preset) {
             {"FXAA_PRESET " + preset}};
 }
 
-constexpr GLint kLocThreshold = 10, kLocThresholdMin = 11, kLocSubpix = 12;
-
 class FxaaPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
@@ -35,9 +33,10 @@ public:
         if (!src || !ctx.output("dst")) return;
         const auto& p = ctx.params();
         const GLuint prog = draw_.id();
-        glProgramUniform1f(prog, kLocThreshold, p.get_float("edge_threshold"));
-        glProgramUniform1f(prog, kLocThresholdMin, p.get_float("edge_threshold_min"));
-        glProgramUniform1f(prog, kLocSubpix, p.get_float("subpix"));
+        glProgramUniform1f(prog, draw_.uniform("u_edge_threshold"), p.get_float("edge_threshold"));
+        glProgramUniform1f(prog, draw_.uniform("u_edge_threshold_min"),
+                           p.get_float("edge_threshold_min"));
+        glProgramUniform1f(prog, draw_.uniform("u_subpix"), p.get_float("subpix"));
         draw_.draw({{"u_src", src->texture, sampler_.id()}});
     }
 

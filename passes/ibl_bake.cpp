@@ -29,52 +29,66 @@ namespace {
 // 6·16² = 1536 taps per output texel).
 constexpr int kIrradianceSourceSize = 16;
 
+// The units the bakes bind the environment and the output to.
+constexpr GLuint kEnvUnit = 0, kOutImageUnit = 0;
+
 void dispatch_cube(int size) {
     glDispatchCompute(GLuint((size + 7) / 8), GLuint((size + 7) / 8), 6);
 }
 }  // namespace
 
-void bake_irradiance(GLuint p, const graph::TextureView& env, const graph::TextureView& out) {
+gl::ProgramUniforms bake_program_uniforms(const gl::Program& program, const gl::ProgramDesc& desc) {
+    gl::ProgramUniforms u(program.id(), desc.label);
+    u.bind_units({{"u_env", kEnvUnit}, {"u_out", kOutImageUnit}});
+    return u;
+}
+
+void bake_irradiance(const gl::ProgramUniforms& u, const graph::TextureView& env,
+                     const graph::TextureView& out) {
+    const GLuint p = u.program();
     const int src = env.desc.width;
     int lod = 0;
     while ((src >> lod) > kIrradianceSourceSize)
         ++lod;
     glUseProgram(p);
-    glProgramUniform1i(p, 0, out.desc.width);
-    glProgramUniform1i(p, 1, std::max(1, src >> lod));
-    glProgramUniform1f(p, 2, float(lod));
-    glBindTextureUnit(0, env.cube);
-    glBindSampler(0, 0);
-    glBindImageTexture(0, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glProgramUniform1i(p, u.location("u_size"), out.desc.width);
+    glProgramUniform1i(p, u.location("u_src_size"), std::max(1, src >> lod));
+    glProgramUniform1f(p, u.location("u_src_lod"), float(lod));
+    glBindTextureUnit(kEnvUnit, env.cube);
+    glBindSampler(kEnvUnit, 0);
+    glBindImageTexture(kOutImageUnit, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     dispatch_cube(out.desc.width);
     glMemoryBarrier(GL_ALL_BARRIER_BITS);
-    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindTextureUnit(0, 0);
+    glBindImageTexture(kOutImageUnit, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindTextureUnit(kEnvUnit, 0);
     glUseProgram(0);
 }
 
-void bake_prefilter(GLuint p, const graph::TextureView& env, const graph::TextureView& out,
-                    int samples) {
+void bake_prefilter(const gl::ProgramUniforms& u, const graph::TextureView& env,
+                    const graph::TextureView& out, int samples) {
+    const GLuint p = u.program();
     const int src = env.desc.width;
     const int levels = std::max(1, out.desc.mips);
     glUseProgram(p);
-    glProgramUniform1i(p, 3, samples);
-    glProgramUniform1i(p, 4, src);
-    glProgramUniform1f(p, 5, float(std::max(1, env.levels) - 1));
-    glBindTextureUnit(0, env.cube);
-    glBindSampler(0, 0);
+    glProgramUniform1i(p, u.location("u_samples"), samples);
+    glProgramUniform1i(p, u.location("u_src_size"), src);
+    glProgramUniform1f(p, u.location("u_src_max_lod"), float(std::max(1, env.levels) - 1));
+    const GLint size_location = u.location("u_size"),
+                roughness_location = u.location("u_roughness");
+    glBindTextureUnit(kEnvUnit, env.cube);
+    glBindSampler(kEnvUnit, 0);
     for (int level = 0; level < levels; ++level) {
         // Mip level `level` of the output: its own size, its own roughness.
         const int size = std::max(1, out.desc.width >> level);
-        glBindImageTexture(0, out.texture, out.level + level, GL_TRUE, 0, GL_WRITE_ONLY,
+        glBindImageTexture(kOutImageUnit, out.texture, out.level + level, GL_TRUE, 0, GL_WRITE_ONLY,
                            GL_RGBA16F);
-        glProgramUniform1i(p, 0, size);
-        glProgramUniform1f(p, 2, prefilter_roughness(level, levels));
+        glProgramUniform1i(p, size_location, size);
+        glProgramUniform1f(p, roughness_location, prefilter_roughness(level, levels));
         dispatch_cube(size);
     }
     glMemoryBarrier(GL_ALL_BARRIER_BITS);
-    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindTextureUnit(0, 0);
+    glBindImageTexture(kOutImageUnit, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindTextureUnit(kEnvUnit, 0);
     glUseProgram(0);
 }
 
@@ -112,7 +126,9 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
         glTextureParameteri(cube.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         env.cube = cube.id();
     }
-    gl::Program program = gl::build_program(prefilter_program_desc());
+    const gl::ProgramDesc desc = prefilter_program_desc();
+    gl::Program program = gl::build_program(desc);
+    const gl::ProgramUniforms uniforms = bake_program_uniforms(program, desc);
     graph::ResolvedDesc d{graph::Format::RGBA16F, size, size, 1, 6};
     d.mips = levels;
     auto make = [&](const char* label) {
@@ -124,7 +140,7 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
         return std::pair{std::move(t), v};
     };
     auto [ref_tex, ref_view] = make("convergence/reference");
-    bake_prefilter(program.id(), env, ref_view, reference);
+    bake_prefilter(uniforms, env, ref_view, reference);
     const std::vector<std::vector<float>> ref = read_levels(ref_view);
 
     std::vector<ConvergencePoint> series;
@@ -132,7 +148,7 @@ std::vector<ConvergencePoint> specular_convergence(const graph::TextureView& env
     for (int n : samples) {
         glFinish();
         const auto t0 = std::chrono::steady_clock::now();
-        bake_prefilter(program.id(), env, view, n);
+        bake_prefilter(uniforms, env, view, n);
         glFinish();
         ConvergencePoint pt;
         pt.samples = n;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/gl/objects.h"
+#include "core/gl/program_uniforms.h"
 #include "core/gl/shader.h"
 #include "graph/pass.h"
 
@@ -15,11 +16,16 @@ gl::ProgramDesc prefilter_program_desc();
 // bake_prefilter's uniforms, so bake_prefilter runs it too.
 gl::ProgramDesc charlie_prefilter_program_desc();
 
+// A bake program (irradiance or prefilter) by name, once after link: its uniforms, and its
+// environment sampler (u_env) and output image (u_out) set to the units the bakes bind.
+gl::ProgramUniforms bake_program_uniforms(const gl::Program& program, const gl::ProgramDesc& desc);
+
 // Irradiance/π cube into `out` (a 6-layer rgba16f array) from the environment `env` (6 layers).
-void bake_irradiance(GLuint program, const graph::TextureView& env, const graph::TextureView& out);
+void bake_irradiance(const gl::ProgramUniforms& program, const graph::TextureView& env,
+                     const graph::TextureView& out);
 // Prefiltered levels into `out` (6 × levels layers, level l at roughness l / (levels − 1)).
-void bake_prefilter(GLuint program, const graph::TextureView& env, const graph::TextureView& out,
-                    int samples);
+void bake_prefilter(const gl::ProgramUniforms& program, const graph::TextureView& env,
+                    const graph::TextureView& out, int samples);
 // Roughness of level `level` of a `layers`-layer prefiltered resource.
 float prefilter_roughness(int level, int levels);
 

@@ -65,13 +65,15 @@ std::vector<IblBakeRecord>& ibl_bake_log() {
 }
 
 void CubePrefilterPass::prepare_programs(const graph::PrepareContext& ctx) {
-    program_ = build_pass_program(ctx, desc_(), watched_);
+    const gl::ProgramDesc desc = desc_();
+    program_ = build_pass_program(ctx, desc, watched_);
+    uniforms_ = bake_program_uniforms(program_, desc);
 }
 
 void CubePrefilterPass::bake(graph::PassContext& ctx, const graph::TextureView& out) {
     const graph::TextureView* env = ctx.input("environment");
     if (!env || env->desc.layers != 6 || !env->cube) return;
-    bake_prefilter(program_.id(), *env, out, ctx.params().get_int("samples"));
+    bake_prefilter(uniforms_, *env, out, ctx.params().get_int("samples"));
 }
 
 graph::SlotDecl environment_cube_input() {

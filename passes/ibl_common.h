@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/gl/objects.h"
+#include "core/gl/program_uniforms.h"
 #include "core/gl/shader.h"
 #include "graph/pass.h"
 #include "graph/pass_registry.h"
@@ -90,6 +91,7 @@ private:
     void bake(graph::PassContext& ctx, const graph::TextureView& out) override;
     gl::ProgramDesc (*desc_)();
     gl::Program program_;
+    gl::ProgramUniforms uniforms_;
 };
 
 // Declares the `no_cache` param every producer has.

@@ -1,6 +1,7 @@
 // MSAAResolve: multisampled colour (and optionally depth) → single-sample. A framebuffer blit
 // when source and target formats agree (the driver's resolve), else a shader that averages the
 // colour samples (and takes the nearest depth sample).
+#include "core/gl/program_uniforms.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
@@ -22,9 +23,14 @@ public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
         for (int depth = 0; depth < 2; ++depth)
-            for (int single = 0; single < 2; ++single)
-                programs_[depth][single] =
-                    build_pass_program(ctx, resolve_program(depth, single), watched_);
+            for (int single = 0; single < 2; ++single) {
+                const gl::ProgramDesc desc = resolve_program(depth, single);
+                gl::Program& p = programs_[depth][single];
+                p = build_pass_program(ctx, desc, watched_);
+                // resolve() binds the source to the first input unit.
+                gl::ProgramUniforms(p.id(), desc.label)
+                    .bind_units({{"u_src", graph::PassContext::kFirstInputUnit}});
+            }
         if (!vao_) vao_ = make_empty_vao("MSAAResolve/vao");
     }
 

@@ -56,23 +56,6 @@ gl::ProgramDesc grade_program(unsigned features) {
     return d;
 }
 
-// Uniform locations in shaders/post_grade/grade.frag.
-enum Loc : GLint {
-    kBrightness = 10,
-    kContrast,
-    kSaturation,
-    kLift,
-    kGamma,
-    kGain,
-    kSharpenAmount,
-    kAberrationAmount,
-    kVignetteAmount,
-    kVignetteRadius,
-    kVignetteSoftness,
-    kGrainAmount,
-    kFrame,
-};
-
 class PostGradePass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
@@ -93,22 +76,31 @@ public:
             draw_.rebuild(pass_label(ctx.pass()), grade_program(f));
         }
         const GLuint prog = draw_.id();
-        // Uniforms a variant compiled out are inactive: GL ignores location writes to them.
-        glProgramUniform1f(prog, kBrightness, p.get_float("brightness"));
-        glProgramUniform1f(prog, kContrast, p.get_float("contrast"));
-        glProgramUniform1f(prog, kSaturation, p.get_float("saturation"));
-        const glm::vec3 lift = p.get_vec3("lift"), gamma = p.get_vec3("gamma"),
-                        gain = p.get_vec3("gain");
-        glProgramUniform3f(prog, kLift, lift.x, lift.y, lift.z);
-        glProgramUniform3f(prog, kGamma, gamma.x, gamma.y, gamma.z);
-        glProgramUniform3f(prog, kGain, gain.x, gain.y, gain.z);
-        glProgramUniform1f(prog, kSharpenAmount, p.get_float("sharpen"));
-        glProgramUniform1f(prog, kAberrationAmount, p.get_float("chromatic_aberration"));
-        glProgramUniform1f(prog, kVignetteAmount, p.get_float("vignette"));
-        glProgramUniform1f(prog, kVignetteRadius, p.get_float("vignette_radius"));
-        glProgramUniform1f(prog, kVignetteSoftness, p.get_float("vignette_softness"));
-        glProgramUniform1f(prog, kGrainAmount, p.get_float("grain"));
-        glProgramUniform1ui(prog, kFrame, GLuint(ctx.frame().frame_index));
+        // Each feature's uniforms exist only in the variants that compile the feature in.
+        auto set1f = [&](const char* name, const char* param) {
+            glProgramUniform1f(prog, draw_.uniform(name), p.get_float(param));
+        };
+        if (features_ & kGrade) {
+            set1f("u_brightness", "brightness");
+            set1f("u_contrast", "contrast");
+            set1f("u_saturation", "saturation");
+            const glm::vec3 lift = p.get_vec3("lift"), gamma = p.get_vec3("gamma"),
+                            gain = p.get_vec3("gain");
+            glProgramUniform3f(prog, draw_.uniform("u_lift"), lift.x, lift.y, lift.z);
+            glProgramUniform3f(prog, draw_.uniform("u_gamma"), gamma.x, gamma.y, gamma.z);
+            glProgramUniform3f(prog, draw_.uniform("u_gain"), gain.x, gain.y, gain.z);
+        }
+        if (features_ & kSharpen) set1f("u_sharpen", "sharpen");
+        if (features_ & kAberration) set1f("u_aberration", "chromatic_aberration");
+        if (features_ & kVignette) {
+            set1f("u_vignette", "vignette");
+            set1f("u_vignette_radius", "vignette_radius");
+            set1f("u_vignette_softness", "vignette_softness");
+        }
+        if (features_ & kGrain) {
+            set1f("u_grain", "grain");
+            glProgramUniform1ui(prog, draw_.uniform("u_frame"), GLuint(ctx.frame().frame_index));
+        }
         draw_.draw({{"u_src", src->texture, sampler_.id()}});
     }
 

@@ -21,7 +21,12 @@ class SkyboxPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, skybox_program(), watched_);
+        const gl::ProgramDesc desc = skybox_program();
+        program_ = build_pass_program(ctx, desc, watched_);
+        // The two maps it reads, on the units PBRForward reads them from (ibl_common.h).
+        uniforms_ = gl::ProgramUniforms(program_.id(), desc.label);
+        uniforms_.bind_units({{"u_ibl_environment", kIblEnvironmentUnit},
+                              {"u_ibl_prefiltered", kIblPrefilteredUnit}});
         if (!vao_) vao_ = make_empty_vao("Skybox/vao");
     }
 
@@ -48,15 +53,18 @@ public:
         const glm::mat3 inv_view_rot = glm::transpose(glm::mat3(frame.view));
         const float angle = glm::radians(params.get_float("rotation"));
         const GLuint p = program_.id();
-        glProgramUniformMatrix4fv(p, 0, 1, GL_FALSE, &inv_proj[0][0]);
-        glProgramUniformMatrix3fv(p, 1, 1, GL_FALSE, &inv_view_rot[0][0]);
-        glProgramUniform1i(p, 2, mode);
+        const gl::ProgramUniforms& u = uniforms_;
+        glProgramUniformMatrix4fv(p, u.location("u_inv_proj"), 1, GL_FALSE, &inv_proj[0][0]);
+        glProgramUniformMatrix3fv(p, u.location("u_inv_view_rot"), 1, GL_FALSE,
+                                  &inv_view_rot[0][0]);
+        glProgramUniform1i(p, u.location("u_mode"), mode);
         const glm::vec3 color = params.get_vec3("color");
-        glProgramUniform3fv(p, 3, 1, &color[0]);
-        glProgramUniform1f(p, 4, blur);
-        glProgramUniform1f(p, 20, params.get_float("intensity"));
-        glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
-        glProgramUniform1f(p, 22, pre_in ? float(std::max(1, pre_in->desc.mips)) : 1.0f);
+        glProgramUniform3fv(p, u.location("u_color"), 1, &color[0]);
+        glProgramUniform1f(p, u.location("u_blur"), blur);
+        glProgramUniform1f(p, u.location("u_ibl_intensity"), params.get_float("intensity"));
+        glProgramUniform2f(p, u.location("u_ibl_rotation"), std::cos(angle), std::sin(angle));
+        glProgramUniform1f(p, u.location("u_ibl_levels"),
+                           pre_in ? float(std::max(1, pre_in->desc.mips)) : 1.0f);
 
         reset_gl_state();
         glEnable(GL_DEPTH_TEST);
@@ -95,6 +103,7 @@ public:
 
 private:
     gl::Program program_;
+    gl::ProgramUniforms uniforms_;
     gl::VertexArray vao_;
     std::vector<std::filesystem::path> watched_;
 };

@@ -19,11 +19,6 @@ gl::ProgramDesc gtao_program() {
             {}};
 }
 
-// Uniform locations in shaders/ssao/gtao.frag.
-constexpr GLint kLocInvProj = 10, kLocView = 14, kLocRadius = 20, kLocPxPerUnit = 21,
-                kLocDirections = 22, kLocSteps = 23, kLocIntensity = 24, kLocFalloff = 25,
-                kLocOrtho = 26, kLocDepthToDistance = 27;
-
 class SsaoPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
@@ -46,17 +41,17 @@ public:
         const bool ortho = frame.projection[3][3] == 1.0f;
         // Pixels per world unit at view distance 1 (perspective) or anywhere (orthographic).
         const float px_per_unit = frame.projection[1][1] * 0.5f * float(out->desc.height);
-        glProgramUniformMatrix4fv(prog, kLocInvProj, 1, GL_FALSE, &inv_proj[0][0]);
-        glProgramUniformMatrix4fv(prog, kLocView, 1, GL_FALSE, &frame.view[0][0]);
-        glProgramUniform1f(prog, kLocRadius, p.get_float("radius") * scale);
-        glProgramUniform1f(prog, kLocPxPerUnit, px_per_unit);
-        glProgramUniform1i(prog, kLocDirections, p.get_int("directions"));
-        glProgramUniform1i(prog, kLocSteps, p.get_int("steps"));
-        glProgramUniform1f(prog, kLocIntensity, p.get_float("intensity"));
-        glProgramUniform1f(prog, kLocFalloff, p.get_float("falloff"));
-        glProgramUniform1i(prog, kLocOrtho, ortho ? 1 : 0);
-        glProgramUniform4f(prog, kLocDepthToDistance, -inv_proj[2][2], -inv_proj[3][2],
-                           inv_proj[2][3], inv_proj[3][3]);
+        glProgramUniformMatrix4fv(prog, draw_.uniform("u_inv_proj"), 1, GL_FALSE, &inv_proj[0][0]);
+        glProgramUniformMatrix4fv(prog, draw_.uniform("u_view"), 1, GL_FALSE, &frame.view[0][0]);
+        glProgramUniform1f(prog, draw_.uniform("u_radius"), p.get_float("radius") * scale);
+        glProgramUniform1f(prog, draw_.uniform("u_px_per_unit"), px_per_unit);
+        glProgramUniform1i(prog, draw_.uniform("u_directions"), p.get_int("directions"));
+        glProgramUniform1i(prog, draw_.uniform("u_steps"), p.get_int("steps"));
+        glProgramUniform1f(prog, draw_.uniform("u_intensity"), p.get_float("intensity"));
+        glProgramUniform1f(prog, draw_.uniform("u_falloff"), p.get_float("falloff"));
+        glProgramUniform1i(prog, draw_.uniform("u_ortho"), ortho ? 1 : 0);
+        glProgramUniform4f(prog, draw_.uniform("u_depth_to_distance"), -inv_proj[2][2],
+                           -inv_proj[3][2], inv_proj[2][3], inv_proj[3][3]);
         draw_.draw({{"u_depth", depth->texture, sampler_.id()}, {"u_normal", normal->texture}});
     }
 

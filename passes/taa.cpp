@@ -25,7 +25,6 @@ gl::ProgramDesc taa_program() {
             {}};
 }
 
-constexpr GLint kLocReproject = 10, kLocAlpha = 11, kLocClamp = 12, kLocMode = 13;
 // u_mode: what the history is this frame.
 constexpr int kModeInvalid = 0, kModeStill = 1, kModeMoved = 2;
 
@@ -55,10 +54,11 @@ public:
         // Current pixel (NDC x, y, depth) → world → the previous frame's NDC.
         const glm::mat4 reproject = prev_view_proj_ * glm::inverse(view_proj);
         const GLuint prog = draw_.id();
-        glProgramUniformMatrix4fv(prog, kLocReproject, 1, GL_FALSE, &reproject[0][0]);
-        glProgramUniform1f(prog, kLocAlpha, mode == kModeInvalid ? 1.0f : alpha);
-        glProgramUniform1i(prog, kLocClamp, p.get_bool("clamp") ? 1 : 0);
-        glProgramUniform1i(prog, kLocMode, mode);
+        glProgramUniformMatrix4fv(prog, draw_.uniform("u_reproject"), 1, GL_FALSE,
+                                  &reproject[0][0]);
+        glProgramUniform1f(prog, draw_.uniform("u_alpha"), mode == kModeInvalid ? 1.0f : alpha);
+        glProgramUniform1i(prog, draw_.uniform("u_clamp"), p.get_bool("clamp") ? 1 : 0);
+        glProgramUniform1i(prog, draw_.uniform("u_mode"), mode);
         draw_.draw({{"u_color", color->texture, nearest_.id()},
                     {"u_depth", depth->texture, nearest_.id()},
                     {"u_history", history ? history->texture : 0, linear_.id()}});

@@ -59,6 +59,12 @@ add_test(NAME style/bench-layout COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-
                                          ${_below_bench_links})
 set_tests_properties(style/bench-layout PROPERTIES LABELS style TIMEOUT 60)
 
+# The IBL, skybox, post and bench shaders carry no binding or location numbers: their passes bind
+# samplers, images and uniforms by name (gl::ProgramUniforms, FullscreenProgram; issue 17 item 6).
+add_test(NAME style/shader-numbers
+         COMMAND bash -c "cd '${CMAKE_SOURCE_DIR}/shaders' && ! grep -nE 'binding *=|location *= *[0-9]+ *[)] *uniform' ibl/environment.comp ibl/irradiance.comp ibl/prefilter.comp ibl/brdf_lut.comp ibl/skybox.vert ibl/skybox.frag bloom/* ssao/* taa/* fxaa/* msaa_resolve/* post_grade/* downsample/* bench/*")
+set_tests_properties(style/shader-numbers PROPERTIES LABELS style TIMEOUT 60)
+
 # The tree follows .clang-format (scripts/check-format.sh; --fix reformats).
 add_test(NAME style/clang-format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(style/clang-format PROPERTIES LABELS style TIMEOUT 300)

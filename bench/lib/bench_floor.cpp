@@ -10,6 +10,7 @@
 #include "bench/lib/bench_measure.h"
 #include "bench/lib/bench_runner.h"
 #include "core/gl/objects.h"
+#include "core/gl/program_uniforms.h"
 #include "core/gl/shader.h"
 #include "passes/registry.h"
 
@@ -73,7 +74,16 @@ std::size_t covered_pixels(const Image& hdr) {
 }  // namespace
 
 FloorTiming time_floor(graph::Extent size, int samples, int warmup, int frames) {
-    gl::Program program = gl::build_program(passes::shading_floor_program());
+    const gl::ProgramDesc desc = passes::shading_floor_program();
+    gl::Program program = gl::build_program(desc);
+    // The five maps on units 0-4 and the shadow array on unit 5, as the draw binds them.
+    const gl::ProgramUniforms uniforms(program.id(), desc.label);
+    uniforms.bind_units({{"u_base", 0},
+                         {"u_normal", 1},
+                         {"u_mr", 2},
+                         {"u_occlusion", 3},
+                         {"u_emissive", 4},
+                         {"u_shadow", 5}});
     const gl::Texture maps[5] = {noise_map(1, "bench/floor/base"),
                                  noise_map(2, "bench/floor/normal"), noise_map(3, "bench/floor/mr"),
                                  noise_map(4, "bench/floor/occlusion"),
@@ -99,11 +109,12 @@ FloorTiming time_floor(graph::Extent size, int samples, int warmup, int frames) 
     const GLuint prog = program.id();
     // The maps repeat about once per 300 pixels: minified like a model's maps on a few hundred
     // pixels of screen, so trilinear reads two levels.
-    glProgramUniform2f(prog, 0, float(size.width) / 300.0f, float(size.height) / 300.0f);
+    glProgramUniform2f(prog, uniforms.location("u_uv_scale"), float(size.width) / 300.0f,
+                       float(size.height) / 300.0f);
     const float dirs[6] = {-0.4f, -0.8f, -0.45f, 0.6f, -0.5f, -0.6f};
     const float colors[6] = {3.0f, 3.0f, 3.0f, 1.0f, 1.0f, 1.2f};
-    glProgramUniform3fv(prog, 1, 2, dirs);
-    glProgramUniform3fv(prog, 3, 2, colors);
+    glProgramUniform3fv(prog, uniforms.location("u_light_dir"), 2, dirs);
+    glProgramUniform3fv(prog, uniforms.location("u_light_color"), 2, colors);
     std::vector<double> ms, wall_ms;
     for (int f = 0; f < warmup + frames; ++f) {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo.id());

@@ -8,15 +8,15 @@
 layout(location = 0) out vec4 o_color;
 layout(location = 0) in vec2 v_uv;
 
-layout(binding = 0) uniform sampler2D u_base;
-layout(binding = 1) uniform sampler2D u_normal;
-layout(binding = 2) uniform sampler2D u_mr;
-layout(binding = 3) uniform sampler2D u_occlusion;
-layout(binding = 4) uniform sampler2D u_emissive;
-layout(binding = 5) uniform sampler2DArrayShadow u_shadow;
-layout(location = 0) uniform vec2 u_uv_scale;  // texture repeats across the screen
-layout(location = 1) uniform vec3 u_light_dir[2];
-layout(location = 3) uniform vec3 u_light_color[2];
+uniform sampler2D u_base;
+uniform sampler2D u_normal;
+uniform sampler2D u_mr;
+uniform sampler2D u_occlusion;
+uniform sampler2D u_emissive;
+uniform sampler2DArrayShadow u_shadow;
+uniform vec2 u_uv_scale;  // texture repeats across the screen
+uniform vec3 u_light_dir[2];
+uniform vec3 u_light_color[2];
 
 const float PI = 3.14159265359;
 

@@ -12,12 +12,12 @@ layout(location = 0) in vec2 v_uv;
 
 uniform sampler2D u_hdr;    // the image, full size
 uniform sampler2D u_chain;  // level 0 of the chain (half size)
-layout(location = 10) uniform vec2 u_texel;     // 1 / chain level 0 size
-layout(location = 11) uniform float u_radius;
-layout(location = 12) uniform float u_threshold;
-layout(location = 13) uniform float u_knee;
-layout(location = 14) uniform float u_intensity;
-layout(location = 15) uniform float u_inv_levels;
+uniform vec2 u_texel;     // 1 / chain level 0 size
+uniform float u_radius;
+uniform float u_threshold;
+uniform float u_knee;
+uniform float u_intensity;
+uniform float u_inv_levels;
 
 void main() {
     vec4 c = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0);

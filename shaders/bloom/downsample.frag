@@ -11,10 +11,10 @@ layout(location = 0) out vec4 o_color;
 layout(location = 0) in vec2 v_uv;
 
 uniform sampler2D u_src;  // bilinear, clamped; its base level is the source
-layout(location = 10) uniform vec2 u_texel;   // 1 / source size
-layout(location = 11) uniform int u_prefilter;
-layout(location = 12) uniform float u_threshold;
-layout(location = 13) uniform float u_knee;
+uniform vec2 u_texel;   // 1 / source size
+uniform int u_prefilter;
+uniform float u_threshold;
+uniform float u_knee;
 
 vec3 tap(vec2 offset) {
     vec3 c = texture(u_src, v_uv + offset * u_texel).rgb;

@@ -7,7 +7,7 @@ layout(location = 0) out vec4 o_color;
 layout(location = 0) in vec2 v_uv;
 
 uniform sampler2D u_src;  // base level = the smaller level
-layout(location = 10) uniform vec2 u_texel;   // 1 / source size
-layout(location = 11) uniform float u_radius;
+uniform vec2 u_texel;   // 1 / source size
+uniform float u_radius;
 
 void main() { o_color = vec4(bloom_tent(u_src, v_uv, u_texel, u_radius), 1.0); }

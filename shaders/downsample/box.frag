@@ -5,7 +5,7 @@
 layout(location = 0) out vec4 o_color;
 
 uniform sampler2D u_src;
-layout(location = 10) uniform int u_factor;
+uniform int u_factor;
 
 void main() {
     ivec2 size = textureSize(u_src, 0);

@@ -8,9 +8,9 @@
 layout(location = 0) out vec4 o_color;
 
 uniform sampler2D u_src;
-layout(location = 10) uniform float u_edge_threshold;
-layout(location = 11) uniform float u_edge_threshold_min;
-layout(location = 12) uniform float u_subpix;
+uniform float u_edge_threshold;
+uniform float u_edge_threshold_min;
+uniform float u_subpix;
 
 // Search step lengths in pixels, Fxaa3_11.h FXAA_QUALITY__P0..P11.
 #if FXAA_PRESET == 39

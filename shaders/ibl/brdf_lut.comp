@@ -8,9 +8,9 @@
 #include "common/brdf.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rg16f) uniform writeonly image2D u_out;
-layout(location = 0) uniform int u_size;
-layout(location = 1) uniform int u_samples;
+layout(rg16f) uniform writeonly image2D u_out;
+uniform int u_size;
+uniform int u_samples;
 
 void main() {
     ivec2 id = ivec2(gl_GlobalInvocationID.xy);

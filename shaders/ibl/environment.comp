@@ -6,12 +6,12 @@
 #include "ibl/cube.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D u_equirect;
-layout(binding = 0, rgba16f) uniform writeonly image2DArray u_out;
-layout(location = 0) uniform int u_size;
-layout(location = 1) uniform int u_mode;  // 0 equirect, 1 sky, 2 uniform, 3 neutral
-layout(location = 2) uniform float u_intensity;
-layout(location = 3) uniform float u_lod;  // equirect mip matching the face resolution
+uniform sampler2D u_equirect;
+layout(rgba16f) uniform writeonly image2DArray u_out;
+uniform int u_size;
+uniform int u_mode;  // 0 equirect, 1 sky, 2 uniform, 3 neutral
+uniform float u_intensity;
+uniform float u_lod;  // equirect mip matching the face resolution
 
 vec3 sky(vec3 d) {
     const vec3 zenith = vec3(0.20, 0.40, 0.85), horizon = vec3(0.95, 0.92, 0.88);

@@ -5,11 +5,11 @@
 #include "ibl/cube.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform samplerCube u_env;  // the environment and its mip chain
-layout(binding = 0, rgba16f) uniform writeonly image2DArray u_out;
-layout(location = 0) uniform int u_size;
-layout(location = 1) uniform int u_src_size;  // size of the mip read
-layout(location = 2) uniform float u_src_lod;
+uniform samplerCube u_env;  // the environment and its mip chain
+layout(rgba16f) uniform writeonly image2DArray u_out;
+uniform int u_size;
+uniform int u_src_size;  // size of the mip read
+uniform float u_src_lod;
 
 void main() {
     ivec3 id = ivec3(gl_GlobalInvocationID);

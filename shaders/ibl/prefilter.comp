@@ -10,13 +10,13 @@
 #include "ibl/cube.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform samplerCube u_env;  // the environment and its mip chain
-layout(binding = 0, rgba16f) uniform writeonly image2DArray u_out;  // one level, 6 faces
-layout(location = 0) uniform int u_size;  // this level's face edge
-layout(location = 2) uniform float u_roughness;  // perceptual
-layout(location = 3) uniform int u_samples;
-layout(location = 4) uniform int u_src_size;     // environment base size
-layout(location = 5) uniform float u_src_max_lod;
+uniform samplerCube u_env;  // the environment and its mip chain
+layout(rgba16f) uniform writeonly image2DArray u_out;  // one level, 6 faces
+uniform int u_size;  // this level's face edge
+uniform float u_roughness;  // perceptual
+uniform int u_samples;
+uniform int u_src_size;     // environment base size
+uniform float u_src_max_lod;
 
 void main() {
     ivec3 id = ivec3(gl_GlobalInvocationID);

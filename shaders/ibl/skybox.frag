@@ -6,11 +6,11 @@
 layout(location = 0) in vec2 v_ndc;
 layout(location = 0) out vec4 o_color;
 
-layout(location = 0) uniform mat4 u_inv_proj;
-layout(location = 1) uniform mat3 u_inv_view_rot;  // view space → world (rotation only)
-layout(location = 2) uniform int u_mode;           // 0 sharp environment, 1 blurred, 2 colour
-layout(location = 3) uniform vec3 u_color;
-layout(location = 4) uniform float u_blur;
+uniform mat4 u_inv_proj;
+uniform mat3 u_inv_view_rot;  // view space → world (rotation only)
+uniform int u_mode;           // 0 sharp environment, 1 blurred, 2 colour
+uniform vec3 u_color;
+uniform float u_blur;
 
 void main() {
     vec4 p = u_inv_proj * vec4(v_ndc, 1.0, 1.0);

@@ -5,9 +5,9 @@
 layout(location = 0) in vec2 v_uv;
 
 #ifdef SINGLE_SAMPLE
-layout(binding = 8) uniform sampler2D u_src;
+uniform sampler2D u_src;
 #else
-layout(binding = 8) uniform sampler2DMS u_src;
+uniform sampler2DMS u_src;
 #endif
 
 #ifndef RESOLVE_DEPTH

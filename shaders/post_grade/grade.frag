@@ -7,19 +7,19 @@
 layout(location = 0) out vec4 o_color;
 
 uniform sampler2D u_src;
-layout(location = 10) uniform float u_brightness;
-layout(location = 11) uniform float u_contrast;
-layout(location = 12) uniform float u_saturation;
-layout(location = 13) uniform vec3 u_lift;
-layout(location = 14) uniform vec3 u_gamma;
-layout(location = 15) uniform vec3 u_gain;
-layout(location = 16) uniform float u_sharpen;
-layout(location = 17) uniform float u_aberration;
-layout(location = 18) uniform float u_vignette;
-layout(location = 19) uniform float u_vignette_radius;
-layout(location = 20) uniform float u_vignette_softness;
-layout(location = 21) uniform float u_grain;
-layout(location = 22) uniform uint u_frame;
+uniform float u_brightness;
+uniform float u_contrast;
+uniform float u_saturation;
+uniform vec3 u_lift;
+uniform vec3 u_gamma;
+uniform vec3 u_gain;
+uniform float u_sharpen;
+uniform float u_aberration;
+uniform float u_vignette;
+uniform float u_vignette_radius;
+uniform float u_vignette_softness;
+uniform float u_grain;
+uniform uint u_frame;
 
 const vec3 kRec709 = vec3(0.2126, 0.7152, 0.0722);
 

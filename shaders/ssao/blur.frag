@@ -9,9 +9,9 @@ uniform sampler2D u_ao;
 uniform sampler2D u_depth;
 // View distance from window depth d: -(z / w) of inverse(projection) × (0, 0, 2d − 1, 1),
 // i.e. (x·n + y) / (z·n + w) with n = 2d − 1 (AOBlur computes the four from the projection).
-layout(location = 10) uniform vec4 u_depth_to_distance;
-layout(location = 14) uniform int u_radius;
-layout(location = 15) uniform float u_sharpness;    // 1 / relative depth difference of weight e^-1
+uniform vec4 u_depth_to_distance;
+uniform int u_radius;
+uniform float u_sharpness;    // 1 / relative depth difference of weight e^-1
 
 float view_depth(ivec2 p) {
     float n = texelFetch(u_depth, p, 0).r * 2.0 - 1.0;

@@ -10,16 +10,16 @@ layout(location = 0) out vec4 o_ao;
 
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
-layout(location = 10) uniform mat4 u_inv_proj;
-layout(location = 14) uniform mat4 u_view;
-layout(location = 20) uniform float u_radius;       // world units
-layout(location = 21) uniform float u_px_per_unit;  // pixels per world unit at view distance 1
-layout(location = 22) uniform int u_directions;
-layout(location = 23) uniform int u_steps;
-layout(location = 24) uniform float u_intensity;
-layout(location = 25) uniform float u_falloff;      // fraction of the radius the weight fades over
-layout(location = 26) uniform int u_ortho;          // orthographic camera: the radius on screen is constant
-layout(location = 27) uniform vec4 u_depth_to_distance;  // as in blur.frag
+uniform mat4 u_inv_proj;
+uniform mat4 u_view;
+uniform float u_radius;       // world units
+uniform float u_px_per_unit;  // pixels per world unit at view distance 1
+uniform int u_directions;
+uniform int u_steps;
+uniform float u_intensity;
+uniform float u_falloff;      // fraction of the radius the weight fades over
+uniform int u_ortho;          // orthographic camera: the radius on screen is constant
+uniform vec4 u_depth_to_distance;  // as in blur.frag
 
 const float PI = 3.14159265358979;
 

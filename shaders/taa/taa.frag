@@ -6,10 +6,10 @@ layout(location = 0) out vec4 o_color;
 uniform sampler2D u_color;    // texelFetch
 uniform sampler2D u_depth;    // texelFetch
 uniform sampler2D u_history;  // bilinear, clamped
-layout(location = 10) uniform mat4 u_reproject;    // this frame's NDC → last frame's NDC
-layout(location = 11) uniform float u_alpha;       // weight of this frame
-layout(location = 12) uniform int u_clamp;
-layout(location = 13) uniform int u_mode;          // 0 history invalid, 1 still camera, 2 moved
+uniform mat4 u_reproject;    // this frame's NDC → last frame's NDC
+uniform float u_alpha;       // weight of this frame
+uniform int u_clamp;
+uniform int u_mode;          // 0 history invalid, 1 still camera, 2 moved
 
 vec3 rgb_to_ycocg(vec3 c) {
     return vec3(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b,
