@@ -1,7 +1,8 @@
 // History resources ("history": true in "resources"): the value the passes leave in x at the
 // end of a frame is readable in the next frame as "x.prev". The compiler gives "x.prev" a
 // logical of its own (compile_bind.cpp), with contents at the start of the frame and x's
-// description; the executor keeps it in a second texture and copies x into it after each frame.
+// description; the executor keeps it in a second texture (or buffer) and copies x into it after
+// each frame.
 // Here: the checks that need the whole file (nobody writes x, x of a kind history does not
 // support) and the description of "x.prev".
 #include "graph/compile_state.h"
@@ -42,9 +43,9 @@ void check_history(CompileState& s) {
 void describe_history(CompileState& s) {
     for (Logical& l : s.logicals) {
         if (l.history && l.described && l.decl) {
-            if (l.desc.buffer)  // a slot's buffer (a file's "bytes" with history is E026)
-                s.sink.add(Msg::HistoryShape, history_loc(*l.decl), {l.display, "a buffer"});
-            else if (l.desc.samples > 1)
+            if (l.desc.buffer)  // a buffer keeps its bytes: nothing to refuse
+                continue;
+            if (l.desc.samples > 1)
                 s.sink.add(Msg::HistoryMultisample, history_loc(*l.decl),
                            {l.display, std::to_string(l.desc.samples)},
                            "insert an MSAAResolve pass and make its output the history");

@@ -158,6 +158,7 @@ void allocate(CompiledGraph& g, bool alias, const std::vector<ResolvedDesc>& who
             PhysicalTexture t;
             t.desc = res.desc;
             t.persistent = res.persistent;
+            t.history = res.history >= 0;  // a history buffer or its previous frame: both here
             t.resources.push_back(r);
             res.physical = int(g.physical.size());
             g.physical.push_back(std::move(t));
@@ -259,8 +260,41 @@ void allocate(CompiledGraph& g, bool alias, const std::vector<ResolvedDesc>& who
     }
 }
 
+// Scratch resource "pass/name" of pass k, written (and read) only by it.
+void add_scratch_resource(CompiledGraph& g, int k, const ScratchDecl& d, const ResolvedDesc& desc) {
+    CompiledPass& p = g.passes[std::size_t(k)];
+    CompiledResource r;
+    r.name = cat(p.name, "/", d.name);
+    r.desc = desc;
+    r.scratch = true;
+    r.writers.push_back(k);
+    SlotBinding b;
+    b.slot = d.name;
+    b.resources.push_back(int(g.resources.size()));
+    b.load = d.attach && !d.buffer ? LoadOp::Clear : LoadOp::DontCare;
+    b.store = StoreOp::DontCare;
+    p.scratch.push_back(std::move(b));
+    g.resources.push_back(std::move(r));
+}
+
+// A scratch buffer's size: fixed bytes + bytes per element × the plan's count of its set (the
+// host's CompileOptions::repeat_sets; a set it does not give has none), at least min_elements.
+// Clamped to kMaxBufferBytes (what a GL buffer of the plan may be; a larger set is the host's
+// to refuse before).
+ResolvedDesc scratch_buffer_desc(const CompiledGraph& g, const ScratchDecl& d) {
+    int elements = 0;
+    if (!d.per_element_of.empty())
+        if (const auto it = g.options.repeat_sets.find(d.per_element_of);
+            it != g.options.repeat_sets.end())
+            elements = std::max(0, it->second);
+    elements = std::max(elements, d.min_elements);
+    const std::uint64_t bytes = d.bytes + d.bytes_per_element * std::uint64_t(elements);
+    return resolve(buffer_desc(std::min(bytes, kMaxBufferBytes)), g.options.screen);
+}
+
 // Each pass's scratch textures: a transient resource "pass/name" written (and read) only by it,
-// sized after the slot it names; allocate() aliases them like any transient.
+// sized after the slot it names; allocate() aliases them like any transient. Scratch buffers
+// are sized by a repeat set's count and get a buffer each (allocate()).
 void add_scratch(CompiledGraph& g) {
     for (int k = 0; k < int(g.passes.size()); ++k) {
         CompiledPass& p = g.passes[std::size_t(k)];
@@ -269,6 +303,10 @@ void add_scratch(CompiledGraph& g) {
             if (!d.unless_bound.empty()) {
                 const SlotBinding* b = p.output(d.unless_bound);
                 if (b && !b->resources.empty()) continue;
+            }
+            if (d.buffer) {
+                add_scratch_resource(g, k, d, scratch_buffer_desc(g, d));
+                continue;
             }
             ResolvedDesc desc;
             desc.format = d.format;
@@ -289,18 +327,7 @@ void add_scratch(CompiledGraph& g) {
             desc.mips = std::clamp(d.mips, 1, full_mip_count(desc.width, desc.height));
             desc.cube = d.cube;
             desc.layers = d.cube ? 6 : std::max(1, d.layers);
-            CompiledResource r;
-            r.name = cat(p.name, "/", d.name);
-            r.desc = desc;
-            r.scratch = true;
-            r.writers.push_back(k);
-            SlotBinding b;
-            b.slot = d.name;
-            b.resources.push_back(int(g.resources.size()));
-            b.load = d.attach ? LoadOp::Clear : LoadOp::DontCare;
-            b.store = StoreOp::DontCare;
-            p.scratch.push_back(std::move(b));
-            g.resources.push_back(std::move(r));
+            add_scratch_resource(g, k, d, desc);
         }
     }
 }

@@ -204,7 +204,7 @@ constexpr std::array kMessages = {
            "buffer '{0}' has {1} bytes, expected a whole number in 1..{2}"},
     MsgRow{Msg::BufferField, ErrorCode::BadResource,
            "resource '{0}' is a buffer (\"bytes\") and cannot have '{1}'; a buffer has only a "
-           "size in bytes"},
+           "size in bytes (and may be history)"},
 };
 
 const CodeRow& code_row(ErrorCode c) {

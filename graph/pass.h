@@ -120,6 +120,13 @@ public:
     // its `unless_bound` output is bound; throws std::logic_error for a name the type does not
     // declare (a misspelling is a bug, not a fallback).
     virtual const TextureView* scratch(std::string_view /*name*/) const { return nullptr; }
+    // A scratch buffer the type declares (ScratchDecl::buffer), mapped like a buffer output, of
+    // the size the plan gave it (BufferView::bytes: its set's count in the plan, which may be
+    // fewer elements than this frame's scene has: write no more than `bytes`). Contents are
+    // undefined at the start (zeros when created, 0xff bytes when poisoning is on): write before
+    // reading. Throws std::logic_error for a name the type does not declare as a scratch buffer
+    // (and scratch() for a scratch buffer's name).
+    virtual const BufferView* scratch_buffer(std::string_view /*name*/) const { return nullptr; }
     // Rendering into one mip level of a chain this pass owns (a downsample / upsample chain in
     // its scratch or outputs): binds as GL_DRAW_FRAMEBUFFER a framebuffer of the executor's
     // whose only attachment is level `level` of `target` (colour attachment 0), sets the

@@ -119,6 +119,22 @@ std::string declaration_problem(const PassType& t) {
                 return bad("scratch '" + s.name + "' is sized by '" + s.size_param +
                            "', which is not an int param");
         }
+        if (s.buffer) {
+            const std::uint64_t least =
+                s.bytes + s.bytes_per_element * std::uint64_t(std::max(0, s.min_elements));
+            if (least == 0)
+                return bad("scratch buffer '" + s.name +
+                           "' can be empty (bytes, and bytes_per_element × min_elements, are 0)");
+            if (least > kMaxBufferBytes)
+                return bad("scratch buffer '" + s.name + "' holds " + std::to_string(least) +
+                           " bytes at least, more than " + std::to_string(kMaxBufferBytes));
+            if (s.bytes_per_element > 0 && s.per_element_of.empty())
+                return bad("scratch buffer '" + s.name +
+                           "' has bytes_per_element but no per_element_of set");
+            if (s.bytes_per_element == 0 && !s.per_element_of.empty())
+                return bad("scratch buffer '" + s.name + "' is sized by the set '" +
+                           s.per_element_of + "' with bytes_per_element 0");
+        }
         if (!s.unless_bound.empty() && !t.find_slot(s.unless_bound, SlotDir::Output))
             return bad("scratch '" + s.name + "' names '" + s.unless_bound +
                        "' as its output, which is not an output slot");
@@ -136,6 +152,11 @@ std::string declaration_problem(const PassType& t) {
 void PassRegistry::add(PassType type) {
     if (find(type.name)) throw std::logic_error("pass type registered twice: " + type.name);
     if (std::string p = declaration_problem(type); !p.empty()) throw std::logic_error(p);
+    for (const ScratchDecl& s : type.scratch)
+        if (s.buffer && !s.per_element_of.empty() && !find_set(s.per_element_of))
+            throw std::logic_error("pass type " + type.name + ": scratch buffer '" + s.name +
+                                   "' is sized by the set '" + s.per_element_of +
+                                   "', which is not registered (add_set before add)");
     types_.push_back(std::move(type));
 }
 const PassType* PassRegistry::find(std::string_view name) const {

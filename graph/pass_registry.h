@@ -2,6 +2,7 @@
 // The pass-type registry: each pass type declares itself once — slots, parameters, how its
 // outputs are described, and a factory. The compiler, `--set`, the GUI and the generated docs
 // all read these declarations. Plain C++, no GL (the factory's product is opaque here).
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -83,8 +84,19 @@ struct SlotDecl {
 // ping-pong target): the plan allocates it as a transient that lives during that pass only,
 // aliased with other transients and counted in the memory report, so a pass allocates no
 // texture itself. PassContext::scratch(name) gives it to the pass.
+// With `buffer`, a GL buffer instead (a uniform block, a storage array sized by the scene):
+// PassContext::scratch_buffer(name) gives it mapped, like a buffer output; the plan gives it a
+// buffer of its own (never aliased: buffers are small) in bytes_buffers.
 struct ScratchDecl {
     std::string name;
+    // A buffer of `bytes` + `bytes_per_element` × the element count of the registered repeat
+    // set `per_element_of` in the plan (CompileOptions::repeat_sets), at least `min_elements`
+    // of them (a plan compiled for fewer elements than the frame's scene has still holds a
+    // few). The texture fields below are unused.
+    bool buffer = false;
+    std::uint64_t bytes = 0, bytes_per_element = 0;
+    std::string per_element_of;
+    int min_elements = 0;
     Format format = Format::RGBA8;
     // Size: `scale` × the resolved size of the slot `relative_to` (an input or output of the
     // pass; the screen when "" or unbound), or fixed when width and height are > 0.
@@ -133,13 +145,15 @@ struct PassType {
 
 // What is wrong with a declaration, "" when nothing: names that are not lower-case identifiers,
 // a slot (of one direction), scratch or param declared twice, a scratch sized relative to a slot
-// that does not exist, a param default of the wrong type or outside its range or choices.
+// that does not exist, a scratch buffer that can be empty or is larger than kMaxBufferBytes at
+// its minimum, a param default of the wrong type or outside its range or choices.
 std::string declaration_problem(const PassType& type);
 
 class PassRegistry {
 public:
     // Throws std::logic_error on a duplicate name or a declaration_problem() (a programming
     // error, not user input): a pass's slot and param names are checked once, at registration.
+    // A scratch buffer's `per_element_of` must name a set registered before (add_set first).
     void add(PassType type);
     const PassType* find(std::string_view name) const;
     std::vector<std::string> names() const;  // sorted

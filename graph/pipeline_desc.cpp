@@ -331,7 +331,7 @@ public:
                 r.bytes = std::uint64_t(*n);
             }
             // A buffer has no texture fields: each one the file gives is reported by name.
-            for (const char* field : {"format", "size", "samples", "layers", "mips", "history"})
+            for (const char* field : {"format", "size", "samples", "layers", "mips"})
                 if (v.contains(field))
                     sink_.add(Msg::BufferField, loc(pointer_append(pointer, field)), {name, field});
         }

@@ -176,8 +176,12 @@ std::string plan_to_text(const CompiledGraph& g) {
                 s += cat(names_of(g, b.resources), "  load=", load_text(p, b),
                          " store=", store_name(b.store), "\n");
         }
-        for (const auto& b : p.scratch)
-            s += cat("        scratch ", b.slot, ": ", names_of(g, b.resources), "\n");
+        for (const auto& b : p.scratch) {
+            const bool buffer =
+                !b.resources.empty() && g.resources[std::size_t(b.resources.front())].desc.buffer;
+            s += cat("        scratch ", b.slot, ": ", names_of(g, b.resources),
+                     buffer ? "  (buffer)" : "", "\n");
+        }
     }
 
     s += cat("\nculled (", std::to_string(g.culled.size()), "):\n");

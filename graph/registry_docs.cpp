@@ -105,6 +105,19 @@ std::string registry_to_markdown(const PassRegistry& registry) {
         if (!t->scratch.empty()) {
             s += "| scratch | format | size | when | help |\n|---|---|---|---|---|\n";
             for (const auto& sc : t->scratch) {
+                if (sc.buffer) {
+                    const std::string size =
+                        cat(sc.bytes || !sc.bytes_per_element ? cat(std::to_string(sc.bytes), " B")
+                                                              : std::string(),
+                            sc.bytes && sc.bytes_per_element ? " + " : "",
+                            sc.bytes_per_element ? cat(std::to_string(sc.bytes_per_element),
+                                                       " B × `", sc.per_element_of, "` (at least ",
+                                                       std::to_string(sc.min_elements), ")")
+                                                 : std::string());
+                    s += cat("| ", code(sc.name), " | buffer | ", cell(size), " | always | ",
+                             cell(sc.help), " |\n");
+                    continue;
+                }
                 const std::string size =
                     !sc.size_param.empty() ? cat("`", sc.size_param, "`² (param)")
                     : sc.width > 0
@@ -166,6 +179,11 @@ A pass type's `scratch` table (above, per type) lists the textures it uses only 
 pass. The plan allocates each as a transient resource `PASS/NAME` alive during that pass only,
 aliased with other transients and counted in the memory report; `facet graph` shows it under the
 pass (`scratch NAME: PASS/NAME`). An attached scratch joins the pass's framebuffer, cleared.
+A scratch `buffer` is a GL buffer instead, mapped like a buffer output (PassContext::
+scratch_buffer): fixed bytes plus bytes per element of a repeat set, counted for the plan's scene
+(at least a minimum), one buffer per pass instance, never aliased, in the memory report's
+buffers. A scene with more elements than the plan was compiled for needs a recompile (the host
+recompiles when the set counts change).
 
 ### History resources
 
@@ -175,7 +193,9 @@ of its own with x's description (both persistent, never aliased, counted as `his
 memory report); the executor copies x into it after each frame, and the last writer of x is kept
 while a kept pass reads `x.prev`. After every new plan (the first frame, a resize, a recompile)
 `x.prev` is black and `PassContext::history_valid(slot)` is false: the reading pass implements
-its slot's fallback. Errors (E033): a history no enabled pass writes, a multisampled, mip-chained,
+its slot's fallback. A buffer may be history too: `x.prev` is a second buffer of x's bytes (both
+in the memory report's buffers), filled with x's bytes after each frame and zeros after every new
+plan. Errors (E033): a history no enabled pass writes, a multisampled, mip-chained,
 layered or imported history, `.prev` of a resource that is not a history, of an array or of mip
 levels, and a pass writing `x.prev`.
 

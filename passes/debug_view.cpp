@@ -81,7 +81,7 @@ public:
         scene_ = build_pass_program(ctx, scene_program(), watched_);
         scene_layers_ = build_pass_program(ctx, scene_program(true), watched_);
         fullscreen_ = build_pass_program(ctx, fullscreen_program(), watched_);
-        lights_.create("DebugView/lights", ctx.scene ? ctx.scene->lights.size() : 0);
+        lights_.create("DebugView/lights");
         if (!vao_) vao_ = make_empty_vao("DebugView/vao");
         if (!raw_sampler_) {
             raw_sampler_ = gl::Sampler("DebugView/raw");
@@ -136,7 +136,7 @@ private:
         glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
         ShadowSettings
             shadows;  // the default filter: the mask shows what PBRForward sees by default
-        lights_.update(frame, ShadowInputs::of(ctx), shadows, view == Lighting ? 0.03f : 0.0f);
+        lights_.update(ctx, frame, ShadowInputs::of(ctx), shadows, view == Lighting ? 0.03f : 0.0f);
         const GLuint p = view >= Clearcoat ? scene_layers_.id() : scene_.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
@@ -274,6 +274,8 @@ graph::PassType declare_DebugView() {
     t.params.push_back(param_color("clear_color", glm::vec3(0.0f),
                                    "background of the replaced image (display values)"));
     t.create = [] { return std::make_unique<DebugViewPass>(); };
+    for (graph::ScratchDecl& d : light_block_scratch())
+        t.scratch.push_back(std::move(d));
     return t;
 }
 

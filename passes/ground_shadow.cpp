@@ -60,7 +60,7 @@ public:
         const bool ao = ctx.pass.params.get_float("ao") > 0.0f;
         programs_.get(ground_program(guess, ao), where_, watched_);
         height_program_ = build_pass_program(ctx, shadow_depth_program(false), watched_);
-        lights_.create("GroundShadow/lights", ctx.scene ? ctx.scene->lights.size() : 0);
+        lights_.create("GroundShadow/lights");
         if (!vao_) vao_ = make_empty_vao("GroundShadow/vao");
         if (!height_sampler_)
             height_sampler_ = make_clamp_sampler("GroundShadow/height", GL_LINEAR);
@@ -75,7 +75,7 @@ public:
         if (camera_position(frame.view).y <= ground.y) return;
 
         const ShadowSettings shadows = filtered_shadow_settings(*ctx.pass().type, params);
-        lights_.update(frame, ShadowInputs::of(ctx), shadows, 0.0f);
+        lights_.update(ctx, frame, ShadowInputs::of(ctx), shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const float ao = params.get_float("ao");
         const GLuint p = programs_.get(ground_program(variant, ao > 0.0f), where_, watched_).id();
@@ -206,6 +206,8 @@ graph::PassType declare_GroundShadow() {
     for (ParamDecl& p : shadow_filter_params())
         t.params.push_back(std::move(p));
     t.create = [] { return std::make_unique<GroundShadowPass>(); };
+    for (graph::ScratchDecl& d : light_block_scratch())
+        t.scratch.push_back(std::move(d));
     return t;
 }
 

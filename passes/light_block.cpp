@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/log.h"
+#include "passes/shadow_sets.h"
 
 namespace facet::passes {
 namespace {
@@ -40,17 +42,43 @@ LightDataStd430 light_record(const Light& l, int scene_index) {
     return d;
 }
 
-void LightBlock::create(std::string_view label, std::size_t lights) {
-    label_ = std::string(label);
-    if (!block_buffer_)
-        block_buffer_ = gl::Buffer(label_ + "/block", sizeof(LightBlockStd140), nullptr,
-                                   GL_DYNAMIC_STORAGE_BIT);
-    const std::size_t want = std::max<std::size_t>(lights, 8);
-    if (!light_buffer_ || capacity_ < want) {
-        capacity_ = want;
-        light_buffer_ = gl::Buffer(label_ + "/lights", capacity_ * sizeof(LightDataStd430), nullptr,
-                                   GL_DYNAMIC_STORAGE_BIT);
+std::vector<int> light_records(const Scene* scene) {
+    std::vector<int> out;
+    if (!scene) return out;
+    for (std::size_t i = 0; i < scene->lights.size(); ++i) {
+        const Light& l = scene->lights[i];
+        // update() adds cascade records only for a caster's cascaded 2D maps.
+        const int records = l.casts_shadow ? cascade_count(l) : 1;
+        out.insert(out.end(), std::size_t(records), int(i));
     }
+    return out;
+}
+
+graph::RepeatSet light_records_set() {
+    return {kLightRecordsSet,
+            "the records of the receivers' light buffers: one per scene light, a directional light "
+            "that casts shadows once per cascade (nothing repeats over it: it sizes the buffer)",
+            light_records};
+}
+
+std::vector<graph::ScratchDecl> light_block_scratch() {
+    graph::ScratchDecl block;
+    block.name = "light_block";
+    block.buffer = true;
+    block.bytes = sizeof(LightBlockStd140);
+    block.help = "the lights' std140 block (counts, shadow filter, ambient)";
+    graph::ScratchDecl lights;
+    lights.name = "lights";
+    lights.buffer = true;
+    lights.bytes_per_element = sizeof(LightDataStd430);
+    lights.per_element_of = kLightRecordsSet;
+    lights.min_elements = kMinLightRecords;
+    lights.help = "the std430 light records, one per element of \"light_records\"";
+    return {block, lights};
+}
+
+void LightBlock::create(std::string_view label) {
+    label_ = std::string(label);
     if (!compare_sampler_) {
         compare_sampler_ = gl::Sampler("shadow/compare");
         const GLuint s = compare_sampler_.id();
@@ -66,8 +94,43 @@ void LightBlock::create(std::string_view label, std::size_t lights) {
     }
 }
 
-void LightBlock::update(const graph::FrameData& frame, const ShadowInputs& in,
-                        const ShadowSettings& shadows, float ambient, bool shadows_enabled) {
+void LightBlock::fit(std::size_t capacity, int& with_map, int& with_cube, int& plain) {
+    const std::size_t wanted = lights_.size();
+    const std::size_t lights = std::size_t(with_map + with_cube + plain);
+    if (lights_.size() > lights) {
+        // Cascade records go first: their lights keep cascade 0's map.
+        lights_.resize(lights);
+        for (LightDataStd430& d : lights_)
+            d.cascade = glm::vec4(0.0f);
+    }
+    if (lights_.size() > capacity) {
+        // The groups lie in the order map, cube, plain: the first `capacity` records stay.
+        int left = int(capacity);
+        with_map = std::min(with_map, left);
+        left -= with_map;
+        with_cube = std::min(with_cube, left);
+        left -= with_cube;
+        plain = std::min(plain, left);
+        lights_.resize(capacity);
+    }
+    if (!warned_capacity_) {
+        warned_capacity_ = true;
+        log::error("{}: the plan's light buffer holds {} records, the scene needs {}: lights "
+                   "left out (the plan was compiled for a scene with fewer lights; recompile)",
+                   label_, capacity, wanted);
+    }
+}
+
+void LightBlock::update(const graph::PassContext& ctx, const graph::FrameData& frame,
+                        const ShadowInputs& in, const ShadowSettings& shadows, float ambient,
+                        bool shadows_enabled) {
+    const graph::BufferView* block = ctx.scratch_buffer("light_block");
+    const graph::BufferView* records = ctx.scratch_buffer("lights");
+    if (!block || !records || !block->buffer || !records->buffer ||
+        block->bytes < sizeof(LightBlockStd140))
+        throw std::logic_error(label_ + ": no light_block / lights scratch buffers");
+    block_buffer_ = block->buffer;
+    light_buffer_ = records->buffer;
     const std::vector<graph::TextureView>& maps = in.maps;
     const std::vector<graph::TextureView>& cubes = in.cubes;
     gather_shadow_views(in, frame.scene ? frame.scene->lights.size() : 0, frame.frame_index,
@@ -128,28 +191,30 @@ void LightBlock::update(const graph::FrameData& frame, const ShadowInputs& in,
     for (LightDataStd430& d : lights_)
         if (d.cascade.x > 1.0f) d.cascade.y += first_extra;
     lights_.insert(lights_.end(), cascade_records_.begin(), cascade_records_.end());
-    block_.config =
-        glm::ivec4(int(with_map.size()), int(with_cube.size()), int(plain.size()), int(count));
+    int n_map = int(with_map.size()), n_cube = int(with_cube.size()), n_plain = int(plain.size());
+    const std::size_t capacity = std::size_t(records->bytes / sizeof(LightDataStd430));
+    if (lights_.size() > capacity) fit(capacity, n_map, n_cube, n_plain);
+    if (most_cascades > 1 && lights_.size() == std::size_t(n_map + n_cube + n_plain))
+        most_cascades = 1;  // fit() dropped the cascades
+    block_.config = glm::ivec4(n_map, n_cube, n_plain, n_map + n_cube + n_plain);
     block_.shadow_config =
         glm::ivec4(int(shadows.filter), shadows.radius, shadows.poisson_samples, most_cascades);
     block_.ambient = glm::vec4(ambient, 0, 0, 0);
     // View depth = -(view · p).z: minus the view matrix's third row.
     const glm::mat4& v = frame.view;
     block_.view_depth = -glm::vec4(v[0][2], v[1][2], v[2][2], v[3][2]);
-    glNamedBufferSubData(block_buffer_.id(), 0, sizeof block_, &block_);
-    if (lights_.size() > capacity_) {
-        // More lights than at prepare (an edit in the panel): grow the buffer, once per growth.
-        log::debug("{}: light buffer grows to {} lights", label_, lights_.size());
-        create(label_, lights_.size() * 2);
-    }
+    // Through GL rather than the mapping: the last frame's draws may still read the buffers,
+    // and glNamedBufferSubData orders the update after them (allowed on a persistent mapping;
+    // the pool creates buffers with GL_DYNAMIC_STORAGE_BIT).
+    glNamedBufferSubData(block_buffer_, 0, sizeof block_, &block_);
     if (!lights_.empty())
-        glNamedBufferSubData(light_buffer_.id(), 0,
-                             GLsizeiptr(lights_.size() * sizeof(LightDataStd430)), lights_.data());
+        glNamedBufferSubData(light_buffer_, 0, GLsizeiptr(lights_.size() * sizeof(LightDataStd430)),
+                             lights_.data());
 }
 
 void LightBlock::bind() const {
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, block_buffer_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBufferBinding, light_buffer_.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, block_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBufferBinding, light_buffer_);
     glBindTextureUnit(kShadowMapUnit, map_texture_);
     glBindTextureUnit(kShadowCubeUnit, cube_texture_);
     glBindSampler(kShadowMapUnit, compare_sampler_.id());

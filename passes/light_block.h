@@ -3,11 +3,13 @@
 // (binding 3: group counts, shadow filter, ambient) and a std430 storage buffer (binding 4) with
 // every scene light, grouped by shadow kind, plus the two shadow textures (the 2D array of the
 // directional and spot maps on unit 8, the cube array of the point maps on unit 9) with a
-// comparison sampler. Shared by PBRForward, ShadowMask and DebugView; built once per frame.
-// No limit on the number of lights: the buffer grows with the scene. A directional light with
-// cascaded maps has one more record per cascade after the `total` lights: a copy of its own with
-// that cascade's matrix, texel size and layer, so a receiver reads the cascade's map exactly as
-// it reads a single map.
+// comparison sampler. Shared by PBRForward, ShadowMask, DebugView and GroundShadow; built once
+// per frame. Both buffers are the plan's (scratch buffers every receiver type declares:
+// light_block_scratch()), the light buffer sized by the scene's "light_records" set, so the plan
+// grows with the scene (the host recompiles when the light count changes). A directional light
+// with cascaded maps has one more record per cascade after the `total` lights: a copy of its own
+// with that cascade's matrix, texel size and layer, so a receiver reads the cascade's map exactly
+// as it reads a single map.
 #include <algorithm>
 #include <vector>
 
@@ -15,6 +17,7 @@
 
 #include "core/gl/objects.h"
 #include "graph/pass.h"
+#include "graph/pass_registry.h"
 #include "passes/shadow_view.h"
 
 namespace facet::passes {
@@ -54,15 +57,30 @@ struct ShadowSettings {
 // The light record of one scene light (no shadow: shadow fields zero).
 LightDataStd430 light_record(const Light& light, int scene_index);
 
+// The repeat set "light_records": one element per record the light buffer holds for a scene
+// (each light's index; a cascaded directional caster's once per cascade). Nothing repeats over
+// it: it sizes the receivers' light buffers (registered in passes/registry.cpp).
+inline constexpr const char* kLightRecordsSet = "light_records";
+std::vector<int> light_records(const Scene* scene);
+graph::RepeatSet light_records_set();
+// The records a plan compiled for fewer than this still holds (a test's hand-made set sizes).
+inline constexpr int kMinLightRecords = 8;
+// The scratch buffers of a receiver type: "light_block" (the std140 block) and "lights" (the
+// std430 records, per element of "light_records").
+std::vector<graph::ScratchDecl> light_block_scratch();
+
 class LightBlock {
 public:
-    // GL objects (block, buffer for `lights` lights, comparison sampler). Call from prepare().
-    void create(std::string_view label, std::size_t lights);
-    // Fills both from the scene's lights and the shadow views of the pass's inputs (this
-    // frame's records of `shadow_views` / `shadow_cube_views`, each with the element of
-    // `shadow_maps` / `shadow_cubes` it describes).
-    void update(const graph::FrameData& frame, const ShadowInputs& in,
-                const ShadowSettings& shadows, float ambient, bool shadows_enabled = true);
+    // The comparison sampler (not a plan resource: a sampler). Call from prepare().
+    void create(std::string_view label);
+    // Fills the pass's two scratch buffers (light_block_scratch) from the scene's lights and the
+    // shadow views of the pass's inputs (this frame's records of `shadow_views` /
+    // `shadow_cube_views`, each with the element of `shadow_maps` / `shadow_cubes` it
+    // describes). More records than the plan's buffer holds (a plan compiled for another scene)
+    // are left out, cascades first, and reported once.
+    void update(const graph::PassContext& ctx, const graph::FrameData& frame,
+                const ShadowInputs& in, const ShadowSettings& shadows, float ambient,
+                bool shadows_enabled = true);
     // Per scene light, what the last update() read (valid: the light has a map).
     const std::vector<ShadowView>& shadow_views() const { return shadows_; }
     // Binds the block, the buffer and the shadow textures (with the comparison sampler).
@@ -80,9 +98,13 @@ public:
     GLuint cube_texture() const { return cube_texture_; }
 
 private:
+    // Keeps the first `capacity` records: drops the cascade records (their lights fall back to
+    // one map), then lights from the end of the groups.
+    void fit(std::size_t capacity, int& with_map, int& with_cube, int& plain);
+
     std::string label_;
-    gl::Buffer block_buffer_, light_buffer_;
-    std::size_t capacity_ = 0;
+    GLuint block_buffer_ = 0, light_buffer_ = 0;  // the plan's scratch buffers (this frame)
+    bool warned_capacity_ = false;
     gl::Sampler compare_sampler_;
     LightBlockStd140 block_{};
     std::vector<LightDataStd430> lights_;

@@ -63,7 +63,7 @@ public:
             glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
             glSamplerParameteri(scene_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         }
-        lights_.create("PBRForward/lights", ctx.scene ? ctx.scene->lights.size() : 0);
+        lights_.create("PBRForward/lights");
         const graph::SlotBinding* sheen = ctx.pass.input("sheen_prefiltered");
         use_sheen_cube_ = sheen && !sheen->fallback && !sheen->resources.empty();
         // Build the variant the first frame most likely needs now, so that a shader error shows
@@ -87,7 +87,7 @@ public:
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         const ShadowSettings shadows = shadow_settings(type, params);
-        lights_.update(frame, ShadowInputs::of(ctx), shadows, params.get_float("ambient"));
+        lights_.update(ctx, frame, ShadowInputs::of(ctx), shadows, params.get_float("ambient"));
         const graph::TextureView* visibility = ctx.input("visibility");
 
         // Image-based lighting when all three IBL inputs are there (else the constant ambient).
@@ -305,6 +305,8 @@ graph::PassType declare_PBRForward() {
         param_float("ibl_rotation", 0.0f, -360.0, 360.0,
                     "environment rotation about +Y in degrees (match Skybox's rotation)"));
     t.create = [] { return std::make_unique<PbrForwardPass>(); };
+    for (graph::ScratchDecl& d : light_block_scratch())
+        t.scratch.push_back(std::move(d));
     return t;
 }
 

@@ -3,6 +3,7 @@
 // its shaders, and one entry below.
 #include "passes/registry.h"
 
+#include "passes/light_block.h"
 #include "passes/shadow_sets.h"
 #include "passes/sheen_sets.h"
 #include "passes/transmission_sets.h"
@@ -48,13 +49,15 @@ FACET_PASS_LIST(FACET_DECLARE)
 const graph::PassRegistry& builtin_registry() {
     static const graph::PassRegistry registry = [] {
         graph::PassRegistry r;
-#define FACET_ADD(Name) r.add(declare_##Name());
-        FACET_PASS_LIST(FACET_ADD)
-#undef FACET_ADD
+        // Sets first: a scratch buffer sized by a set needs it registered (PassRegistry::add).
         for (auto& set : shadow_repeat_sets())
             r.add_set(std::move(set));
         r.add_set(transmission_repeat_set());
         r.add_set(sheen_repeat_set());
+        r.add_set(light_records_set());
+#define FACET_ADD(Name) r.add(declare_##Name());
+        FACET_PASS_LIST(FACET_ADD)
+#undef FACET_ADD
         return r;
     }();
     return registry;

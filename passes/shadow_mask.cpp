@@ -35,7 +35,7 @@ public:
         ForwardVariant guess = likely_variant(ctx);
         guess.shadows = filtered_shadow_settings(*ctx.pass.type, ctx.pass.params);
         programs_.get(mask_program(guess), where_, watched_);
-        lights_.create("ShadowMask/lights", ctx.scene ? ctx.scene->lights.size() : 0);
+        lights_.create("ShadowMask/lights");
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -45,7 +45,7 @@ public:
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         const ShadowSettings shadows = filtered_shadow_settings(type, params);
-        lights_.update(frame, ShadowInputs::of(ctx), shadows, 0.0f);
+        lights_.update(ctx, frame, ShadowInputs::of(ctx), shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
 
@@ -104,6 +104,8 @@ graph::PassType declare_ShadowMask() {
     for (ParamDecl& p : shadow_filter_params())
         t.params.push_back(std::move(p));
     t.create = [] { return std::make_unique<ShadowMaskPass>(); };
+    for (graph::ScratchDecl& d : light_block_scratch())
+        t.scratch.push_back(std::move(d));
     return t;
 }
 

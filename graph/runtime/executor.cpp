@@ -179,13 +179,24 @@ public:
     }
     Extent viewport() const override { return size; }
     const TextureView* scratch(std::string_view slot) const override {
+        require_scratch(slot, false);
         if (const SlotViews* s = find(scratch_views, slot))
             return s->views.empty() ? nullptr : &s->views[0];
-        const CompiledPass& cp = pass();
-        if (!cp.type || !cp.type->find_scratch(slot))
-            throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name + "): no scratch '" +
-                                   std::string(slot) + "' declared");
         return nullptr;  // declared, not allocated (its `unless_bound` output is bound)
+    }
+    const BufferView* scratch_buffer(std::string_view slot) const override {
+        require_scratch(slot, true);
+        const SlotViews* s = find(scratch_views, slot);
+        return s && !s->buffers.empty() ? &s->buffers[0] : nullptr;
+    }
+    // A scratch texture (or buffer) of that name is declared, else std::logic_error.
+    void require_scratch(std::string_view slot, bool buffer) const {
+        const CompiledPass& cp = pass();
+        const ScratchDecl* d = cp.type ? cp.type->find_scratch(slot) : nullptr;
+        if (!d || d->buffer != buffer)
+            throw std::logic_error("pass '" + cp.name + "' (" + cp.type_name + "): no scratch " +
+                                   (buffer ? "buffer '" : "texture '") + std::string(slot) +
+                                   "' declared");
     }
 
     void set_content_tag(std::string_view slot, std::string tag) override {
@@ -388,7 +399,10 @@ struct Executor::Impl {
         history_valid.assign(plan.resources.size(), 0);
         const float black[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         for (const CompiledResource& res : plan.resources)
-            if (res.previous && res.physical >= 0)
+            if (res.previous && res.physical >= 0 && res.desc.buffer) {
+                if (std::byte* p = pool.mapped(res.physical))
+                    std::memset(p, 0, std::size_t(res.desc.buffer_bytes));  // the fallback: zeros
+            } else if (res.previous && res.physical >= 0)
                 glClearTexImage(pool.texture(res.physical), 0,
                                 is_depth(res.desc.format) ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT,
                                 black);
@@ -402,6 +416,18 @@ struct Executor::Impl {
             if (src.physical < 0 || std::none_of(src.writers.begin(), src.writers.end(),
                                                  [&](int k) { return ran[std::size_t(k)] != 0; }))
                 continue;
+            if (src.desc.buffer) {
+                // Buffers are records their writers store through the mapping (BufferView):
+                // copied the same way, so the next frame's readers see them without a wait.
+                std::byte* to = pool.mapped(prev.physical);
+                const std::byte* from = pool.mapped(src.physical);
+                if (to && from)
+                    std::memcpy(
+                        to, from,
+                        std::size_t(std::min(src.desc.buffer_bytes, prev.desc.buffer_bytes)));
+                history_valid[r] = 1;
+                continue;
+            }
             glCopyImageSubData(pool.texture(src.physical), pool.target(src.physical), 0, 0, 0, 0,
                                pool.texture(prev.physical), pool.target(prev.physical), 0, 0, 0, 0,
                                src.desc.width, src.desc.height, 1);
@@ -605,8 +631,12 @@ void Executor::Impl::bind_pass(PassRuntime& rt) {
         SlotViews s;
         s.slot = b.slot;
         s.binding = &b;
-        for (const int r : b.resources)
-            s.views.push_back(view(r));
+        for (const int r : b.resources) {
+            if (plan.resources[std::size_t(r)].desc.buffer)
+                s.buffers.push_back(buffer_view(r));
+            else
+                s.views.push_back(view(r));
+        }
         const ScratchDecl* decl = cp.type ? cp.type->find_scratch(b.slot) : nullptr;
         if (decl && decl->attach && !s.views.empty() && !rt.default_fb) {
             Attachment a;

@@ -33,7 +33,8 @@
 //  - Framebuffers and views are the executor's: an input declared cube_view comes with a cube
 //    (array) view (TextureView::cube); ctx.read_framebuffer(input) is a blit source,
 //    ctx.target_level() one level of an owned chain; an output declared layer_attachments has
-//    each layer as its own colour attachment. Private textures are scratch (PassType::scratch).
+//    each layer as its own colour attachment. Private textures are scratch (PassType::scratch),
+//    private buffers scratch buffers (ctx.scratch_buffer(): mapped, sized by the plan).
 //  - Repeated instances: ctx.element() is the instance's element of its set (the registry's
 //    RepeatSet::elements for the frame's scene: what an element means is the host's);
 //    CompiledPass::instance is the instance index.

@@ -1,11 +1,11 @@
-// Every GL texture and framebuffer alive while a shipped pipeline runs is one the executor
-// accounts for (Executor::gl_objects(): the plan's physical textures, the views it made of them,
-// its framebuffers): no pass allocates its own. Counted by asking GL itself (glIs* over the name
+// Every GL texture, buffer and framebuffer alive while a shipped pipeline runs is one the
+// executor accounts for (Executor::gl_objects(): the plan's physical textures and buffers, the
+// views it made of them, its framebuffers): no pass allocates its own (the light blocks are the
+// receivers' scratch buffers). Counted by asking GL itself (glIs* over the name
 // space, tests/stability/gl_census.h), so a private allocation shows up whichever way it is
 // made. The scene's textures and meshes are the host's: uploaded before the first count.
 #include <algorithm>
 #include <filesystem>
-#include <map>
 #include <string>
 
 #include <doctest/doctest.h>
@@ -14,6 +14,7 @@
 #include "graph/compiler.h"
 #include "graph/pipeline_desc.h"
 #include "graph/runtime/executor.h"
+#include "passes/light_block.h"
 #include "passes/registry.h"
 #include "tests/passes/ibl_test_support.h"
 #include "tests/passes/test_scene.h"
@@ -25,11 +26,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Buffers passes still own (uniform/storage blocks sized by the scene's lights): two per
-// LightBlock (its block and its light array). Every other buffer is a graph buffer resource.
-const std::map<std::string, int, std::less<>> kPassBuffers = {
-    {"PBRForward", 2}, {"ShadowMask", 2}, {"DebugView", 2}, {"GroundShadow", 2}};
-
 std::vector<fs::path> pipeline_files() {
     std::vector<fs::path> out;
     for (const auto& e : fs::directory_iterator(fs::path(FACET_SOURCE_ROOT) / "pipelines"))
@@ -40,8 +36,8 @@ std::vector<fs::path> pipeline_files() {
 
 }  // namespace
 
-TEST_CASE("Every shipped pipeline: the GL textures and framebuffers alive are the executor's "
-          "account of its plan, and none outlive it") {
+TEST_CASE("Every shipped pipeline: the GL textures, buffers and framebuffers alive are the "
+          "executor's account of its plan, and none outlive it") {
     test::GlErrorGuard guard;
     test::use_temp_cache("object-census");
     const graph::Extent size{48, 36};
@@ -62,6 +58,8 @@ TEST_CASE("Every shipped pipeline: the GL textures and framebuffers alive are th
             .with_set("point_shadow_lights", 0)
             .with_set("transmissive_scene", 0)
             .with_set("sheen_scene", 0);
+        const Scene lit = make_default_scene();
+        opt.with_set(passes::kLightRecordsSet, int(passes::light_records(&lit).size()));
         auto compiled = graph::compile(*desc, passes::builtin_registry(), opt);
         REQUIRE_MESSAGE(compiled.ok(), graph::format_all(compiled.diagnostics));
         const graph::CompiledGraph& g = *compiled.graph;
@@ -79,10 +77,6 @@ TEST_CASE("Every shipped pipeline: the GL textures and framebuffers alive are th
             glFinish();
             const test::GlCensus during = test::gl_census();
             const graph::GlObjectAccount account = ex.gl_objects();
-            int pass_buffers = 0;
-            for (const auto& p : g.passes)
-                if (auto it = kPassBuffers.find(p.type_name); it != kPassBuffers.end())
-                    pass_buffers += it->second;
             INFO("before: " << before.text());
             INFO("during: " << during.text());
             INFO("executor: " << account.textures << " textures (" << g.physical.size()
@@ -96,7 +90,7 @@ TEST_CASE("Every shipped pipeline: the GL textures and framebuffers alive are th
             CHECK(during.textures - before.textures == account.textures + account.views);
             CHECK(during.framebuffers - before.framebuffers == account.framebuffers);
             CHECK(during.renderbuffers == before.renderbuffers);
-            CHECK(during.buffers - before.buffers == account.buffers + pass_buffers);
+            CHECK(during.buffers - before.buffers == account.buffers);
         }
         const test::GlCensus after = test::gl_census();
         CHECK(after.textures == before.textures);

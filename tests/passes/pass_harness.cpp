@@ -32,7 +32,7 @@ TestBuffer make_buffer(std::uint64_t bytes, const std::string& label) {
     constexpr GLbitfield flags =
         GL_MAP_READ_BIT | GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
     TestBuffer b;
-    b.buffer = gl::Buffer(label, GLsizeiptr(bytes), nullptr, flags);
+    b.buffer = gl::Buffer(label, GLsizeiptr(bytes), nullptr, flags | GL_DYNAMIC_STORAGE_BIT);
     b.view.buffer = b.buffer.id();
     b.view.bytes = bytes;
     b.view.data =
@@ -240,6 +240,7 @@ void PassHarness::allocate_scratch(int width, int height) {
     scratch_.clear();
     GLenum next_color = GLenum(GL_COLOR_ATTACHMENT0 + std::max(1, color_layers_));
     for (const graph::ScratchDecl& d : type_->scratch) {
+        if (d.buffer) continue;  // allocate_scratch_buffers()
         if (!d.unless_bound.empty() && outputs_.count(d.unless_bound)) continue;
         int w = width, h = height;
         // relative_to names an input or an output of the type (checked at registration).
@@ -277,7 +278,33 @@ void PassHarness::allocate_scratch(int width, int height) {
     }
 }
 
+void PassHarness::allocate_scratch_buffers(const Scene* scene) {
+    const auto sizes = passes::builtin_registry().set_sizes(scene);
+    for (const graph::ScratchDecl& d : type_->scratch) {
+        if (!d.buffer) continue;
+        int elements = 0;
+        if (const auto it = sizes.find(d.per_element_of); it != sizes.end()) elements = it->second;
+        const std::uint64_t bytes =
+            d.bytes + d.bytes_per_element * std::uint64_t(std::max(elements, d.min_elements));
+        const auto it = scratch_buffers_.find(d.name);
+        if (it != scratch_buffers_.end() && it->second.view.bytes == bytes) continue;
+        scratch_buffers_[d.name] = make_buffer(bytes, "test/" + pass_.name + "/" + d.name);
+    }
+}
+
+const graph::BufferView* PassHarness::scratch_buffer(std::string_view name) const {
+    const graph::ScratchDecl* d = type_->find_scratch(name);
+    if (!d || !d->buffer)
+        throw std::logic_error("pass type " + type_->name + " declares no scratch buffer '" +
+                               std::string(name) + "'");
+    const auto it = scratch_buffers_.find(name);
+    return it == scratch_buffers_.end() ? nullptr : &it->second.view;
+}
+
 const graph::TextureView* PassHarness::scratch(std::string_view name) const {
+    if (const graph::ScratchDecl* d = type_->find_scratch(name); d && d->buffer)
+        throw std::logic_error("pass type " + type_->name + ": scratch '" + std::string(name) +
+                               "' is a buffer (scratch_buffer())");
     if (!type_->find_scratch(name))
         throw std::logic_error("pass type " + type_->name + " declares no scratch '" +
                                std::string(name) + "'");
@@ -324,6 +351,7 @@ void PassHarness::run(graph::FrameData& frame) {
         if (!graph::is_depth(tex.view.desc.format) && decl->access != graph::SlotAccess::Written)
             has_color = true;
     }
+    allocate_scratch_buffers(frame.scene);
     if (!prepared_) {
         allocate_scratch(w, h);
         graph::PrepareContext pc{pass_, graph_, frame.scene};

@@ -80,6 +80,9 @@ public:
     std::vector<graph::BufferView> input_buffers(std::string_view slot) const override;
     const graph::BufferView* output_buffer(std::string_view slot) const override;
     const graph::TextureView* scratch(std::string_view name) const override;
+    // Sized as the compiler sizes them for the frame's scene (the registry's set counts), on
+    // every run() whose scene needs another size.
+    const graph::BufferView* scratch_buffer(std::string_view name) const override;
     // As the executor: declared inputs take units from kFirstInputUnit in declaration order,
     // an array one per texture (one for a layered array), a buffer none.
     int input_unit(std::string_view slot) const override;
@@ -106,6 +109,7 @@ private:
     };
     void rebuild_plan();
     void allocate_scratch(int width, int height);
+    void allocate_scratch_buffers(const Scene* scene);
 
     graph::CompiledPass pass_;
     graph::CompiledGraph graph_;
@@ -118,6 +122,7 @@ private:
     std::map<std::string, std::vector<graph::BufferView>, std::less<>> buffer_inputs_;
     std::map<std::string, TestBuffer, std::less<>> buffer_outputs_;
     std::map<std::string, Scratch, std::less<>> scratch_;
+    std::map<std::string, TestBuffer, std::less<>> scratch_buffers_;
     std::map<std::string, gl::Texture, std::less<>> cube_views_;  // cube_view inputs
     int color_layers_ = 0;  // a layer_attachments output: its layers (colour attachments)
     gl::Framebuffer fbo_, level_fbo_, read_fbo_;
