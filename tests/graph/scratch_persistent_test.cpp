@@ -1,6 +1,9 @@
 // Persistent scratch of a repeat set: a table a pass fills once per plan (PBRForward's sheen
 // albedo table), kept for the plan's life, never aliased, counted as persistent, and allocated
 // only when the scene gives the set elements, so a scene without them pays nothing.
+#include <stdexcept>
+#include <string>
+
 #include <doctest/doctest.h>
 
 #include "tests/graph/test_util.h"
@@ -30,6 +33,7 @@ PassType tabled_type() {
 const PassRegistry& registry() {
     static const PassRegistry r = [] {
         PassRegistry reg = make_test_registry();
+        reg.add_set({"things", "elements of a test", nullptr});
         reg.add(tabled_type());
         return reg;
     }();
@@ -91,6 +95,18 @@ TEST_CASE("persistent scratch of a set: one kept texture per pass, counted as pe
     CHECK(transient == g.bytes_aliased);
     const std::string text = plan_to_text(g);
     CHECK(text.find("scratch table: t1/table") != std::string::npos);
+}
+
+TEST_CASE("persistent scratch: a set that is not registered is refused at registration") {
+    PassRegistry reg = make_test_registry();
+    try {
+        reg.add(tabled_type());
+        FAIL("registered");
+    } catch (const std::logic_error& e) {
+        CHECK(std::string(e.what()) ==
+              "pass type Tabled: scratch 'table' exists only with the set 'things', which is not "
+              "registered (add_set before add)");
+    }
 }
 
 TEST_CASE("persistent scratch: declared attached is refused at registration") {
