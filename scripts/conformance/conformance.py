@@ -428,6 +428,11 @@ Conventions the harness had to match (found while building it):
   reflected about half the environment the reference's does. Facet uses the same form since
   2026-12-22 (`ibl_ggx_fresnel`): BoxVertexColors 20.4 → 45.0 dB, SimpleSkin 18.5 → 45.5 in
   ibl mode.
+- The prefiltered environment: the reference's is a 256-texel cube at roughness 0 with 5 roughness
+  levels (textureSize 256, lowestMipLevel 4: level l at roughness l/4, read at lod roughness × 4),
+  Facet's default 128 / 6; the harness's pipeline (`forward_ibl_nomsaa.json`) prefilters at 256 / 5.
+  The face size is what counts (ToyCar's chrome and coat mirror it: 28.2 → 28.9 dB; 5 levels at
+  128 px give 28.25, 256 px at 6 levels 28.86).
 - Prefiltering runs in WebGL on SwiftShader for every model (about 2 minutes each in ibl mode,
   with the GGX / Charlie LUTs at 256 px instead of 1024 to keep it there), which is why the
   ibl mode's rows are added a few models at a time (`--merge`), and Facet-only reruns reuse the
