@@ -13,23 +13,65 @@ using namespace facet::graph::test;
 
 namespace {
 
-const char* kTwoGathers = R"({
+const char* kTwoTallies = R"({
   "passes": [
-    {"name": "g1", "type": "Gather", "outputs": {"out": "a"}},
-    {"name": "g2", "type": "Gather", "outputs": {"out": "b"}},
+    {"name": "g1", "type": "Tally", "outputs": {"out": "a"}},
+    {"name": "g2", "type": "Tally", "outputs": {"out": "b"}},
     {"name": "blend", "type": "Blend", "inputs": {"a": "a", "b": "b"}, "outputs": {"out": "ldr"}}
   ],
   "output": "ldr"
 })";
 
-CompileOptions with_items(int items) {
-    CompileOptions o = options_with(2);
-    o.with_set("items", items);
-    return o;
+// "Tally": a fixed block and records sized by the "items" set (at least 2). Its own registry
+// (with the test registry's Blend): the shared one's docs and type lists stay as they are.
+PassType tally_type() {
+    PassType t;
+    t.name = "Tally";
+    t.help = "fills a block and a record per item, then draws";
+    t.slots.push_back(out_slot("out", SlotKind::Color, OutputInit::Clear,
+                               [](const ParamSet&) { return desc_of(Format::RGBA8); }));
+    ScratchDecl block;
+    block.name = "block";
+    block.buffer = true;
+    block.bytes = 64;
+    t.scratch.push_back(block);
+    ScratchDecl records;
+    records.name = "records";
+    records.buffer = true;
+    records.bytes = 16;
+    records.bytes_per_element = 32;
+    records.per_element_of = "items";
+    records.min_elements = 2;
+    t.scratch.push_back(records);
+    return t;
 }
 
-PassType gather_with(void (*edit)(ScratchDecl&)) {
-    PassType t = *test_registry().find("Gather");
+const PassRegistry& tally_registry() {
+    static const PassRegistry r = [] {
+        PassRegistry reg;
+        reg.add_set({"items", "things a scratch buffer holds a record of", nullptr});
+        reg.add(tally_type());
+        reg.add(*test_registry().find("Blend"));
+        return reg;
+    }();
+    return r;
+}
+
+CompiledGraph compile_tally(const std::string& json, int items) {
+    std::vector<Diagnostic> d;
+    auto desc = parse_pipeline(json, "tally.json", d);
+    INFO(format_all(d));
+    REQUIRE(desc.has_value());
+    CompileOptions o = options_with(2);
+    if (items >= 0) o.with_set("items", items);
+    auto r = compile(*desc, tally_registry(), o);
+    INFO(format_all(r.diagnostics));
+    REQUIRE(r.graph.has_value());
+    return std::move(*r.graph);
+}
+
+PassType tally_with(void (*edit)(ScratchDecl&)) {
+    PassType t = tally_type();
     edit(t.scratch[1]);
     return t;
 }
@@ -38,7 +80,7 @@ PassType gather_with(void (*edit)(ScratchDecl&)) {
 
 TEST_CASE("scratch buffers: sized by the plan's count of their set, one buffer each, in "
           "bytes_buffers") {
-    const CompiledGraph g = compile_ok(kTwoGathers, with_items(5));
+    const CompiledGraph g = compile_tally(kTwoTallies, 5);
     const CompiledResource& block = res(g, "g1/block");
     const CompiledResource& records = res(g, "g1/records");
     CHECK(block.scratch);
@@ -67,14 +109,13 @@ TEST_CASE("scratch buffers: sized by the plan's count of their set, one buffer e
 }
 
 TEST_CASE("scratch buffers: a set the plan has fewer (or no) elements of gives min_elements") {
-    CHECK(res(compile_ok(kTwoGathers, with_items(1)), "g1/records").desc.bytes() == 16 + 32 * 2);
-    CHECK(res(compile_ok(kTwoGathers, options_with(2)), "g1/records").desc.bytes() == 16 + 32 * 2);
-    CHECK(res(compile_ok(kTwoGathers, with_items(100)), "g1/records").desc.bytes() ==
-          16 + 32 * 100);
+    CHECK(res(compile_tally(kTwoTallies, 1), "g1/records").desc.bytes() == 16 + 32 * 2);
+    CHECK(res(compile_tally(kTwoTallies, -1), "g1/records").desc.bytes() == 16 + 32 * 2);
+    CHECK(res(compile_tally(kTwoTallies, 100), "g1/records").desc.bytes() == 16 + 32 * 100);
 }
 
 TEST_CASE("scratch buffers in the exports: text, dot and JSON") {
-    const CompiledGraph g = compile_ok(kTwoGathers, with_items(3));
+    const CompiledGraph g = compile_tally(kTwoTallies, 3);
     const std::string text = plan_to_text(g);
     CHECK(text.find("scratch records: g1/records  (buffer)") != std::string::npos);
     CHECK(text.find("buffer 112 B") != std::string::npos);
@@ -90,30 +131,30 @@ TEST_CASE("scratch buffers in the exports: text, dot and JSON") {
 }
 
 TEST_CASE("scratch buffer declarations: an empty size or a missing set is refused") {
-    CHECK(declaration_problem(*test_registry().find("Gather")) == "");
-    CHECK(declaration_problem(gather_with([](ScratchDecl& s) {
+    CHECK(declaration_problem(tally_type()) == "");
+    CHECK(declaration_problem(tally_with([](ScratchDecl& s) {
               s.bytes = 0;
               s.min_elements = 0;
-          })) == "pass type Gather: scratch buffer 'records' can be empty (bytes, and "
+          })) == "pass type Tally: scratch buffer 'records' can be empty (bytes, and "
                  "bytes_per_element × min_elements, are 0)");
-    CHECK(declaration_problem(gather_with([](ScratchDecl& s) { s.per_element_of = ""; })) ==
-          "pass type Gather: scratch buffer 'records' has bytes_per_element but no "
+    CHECK(declaration_problem(tally_with([](ScratchDecl& s) { s.per_element_of = ""; })) ==
+          "pass type Tally: scratch buffer 'records' has bytes_per_element but no "
           "per_element_of set");
-    CHECK(declaration_problem(gather_with([](ScratchDecl& s) { s.bytes_per_element = 0; })) ==
-          "pass type Gather: scratch buffer 'records' is sized by the set 'items' with "
+    CHECK(declaration_problem(tally_with([](ScratchDecl& s) { s.bytes_per_element = 0; })) ==
+          "pass type Tally: scratch buffer 'records' is sized by the set 'items' with "
           "bytes_per_element 0");
-    CHECK(declaration_problem(gather_with([](ScratchDecl& s) { s.bytes = kMaxBufferBytes; })) ==
-          "pass type Gather: scratch buffer 'records' holds 67108928 bytes at least, more than "
+    CHECK(declaration_problem(tally_with([](ScratchDecl& s) { s.bytes = kMaxBufferBytes; })) ==
+          "pass type Tally: scratch buffer 'records' holds 67108928 bytes at least, more than "
           "67108864");
     // The set must be registered before the type that sizes by it.
     PassRegistry r;
-    PassType t = *test_registry().find("Gather");
+    const PassType t = tally_type();
     try {
         r.add(t);
         FAIL("registered a scratch buffer sized by an unknown set");
     } catch (const std::logic_error& e) {
         CHECK(std::string(e.what()) ==
-              "pass type Gather: scratch buffer 'records' is sized by the set 'items', which is "
+              "pass type Tally: scratch buffer 'records' is sized by the set 'items', which is "
               "not registered (add_set before add)");
     }
     r.add_set({"items", "things", nullptr});

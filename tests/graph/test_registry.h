@@ -274,29 +274,6 @@ inline PassRegistry make_test_registry() {
                                    [](const ParamSet&) { return desc_of(Format::RGBA8); }));
         r.add(std::move(t));
     }
-    {
-        // Scratch buffers: a fixed block, and records sized by the "items" set (at least 2).
-        r.add_set({"items", "things a scratch buffer holds a record of", nullptr});
-        PassType t;
-        t.name = "Gather";
-        t.help = "fills a block and a record per item, then draws";
-        t.slots.push_back(out_slot("out", SlotKind::Color, OutputInit::Clear,
-                                   [](const ParamSet&) { return desc_of(Format::RGBA8); }));
-        ScratchDecl block;
-        block.name = "block";
-        block.buffer = true;
-        block.bytes = 64;
-        t.scratch.push_back(block);
-        ScratchDecl records;
-        records.name = "records";
-        records.buffer = true;
-        records.bytes = 16;
-        records.bytes_per_element = 32;
-        records.per_element_of = "items";
-        records.min_elements = 2;
-        t.scratch.push_back(records);
-        r.add(std::move(t));
-    }
     return r;
 }
 
