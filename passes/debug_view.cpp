@@ -4,6 +4,7 @@
 // surface / BRDF / shadow code as PBRForward; texture views are fullscreen.
 #include "passes/light_block.h"
 #include "passes/pass_common.h"
+#include "passes/scene_bindings.h"
 #include "passes/scene_draw.h"
 
 namespace facet::passes {
@@ -68,19 +69,33 @@ gl::ProgramDesc fullscreen_program() {
             {}};
 }
 
-// Uniform locations (shaders/debug_view/*.frag).
-constexpr GLint kLocCameraPos = 10, kLocView = 11, kLocLight = 12, kLocNearFar = 13,
-                kLocViewMatrix = 14, kLocOpacity = 15, kLocWireColor = 16, kLocHasSource = 17,
-                kLocLayer = 18;
+// The texture views' units: u_source, u_shadow_source (debug_view/fullscreen.frag).
+constexpr GLuint kSourceUnit = graph::PassContext::kFirstInputUnit;
+constexpr GLuint kShadowSourceUnit = kSourceUnit + 1;
+
+// What the scene views' programs read: the material (with its layer maps) and the lights.
+ProgramInterface scene_interface() {
+    ProgramInterface i = material_interface();
+    i += light_interface();
+    return i;
+}
+ProgramInterface fullscreen_interface() {
+    ProgramInterface i;
+    i.samplers = {{"u_source", kSourceUnit}, {"u_shadow_source", kShadowSourceUnit}};
+    return i;
+}
 
 class DebugViewPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         warn_unpaired_shadow_inputs(ctx.pass);
         watched_.clear();
-        scene_ = build_pass_program(ctx, scene_program(), watched_);
-        scene_layers_ = build_pass_program(ctx, scene_program(true), watched_);
-        fullscreen_ = build_pass_program(ctx, fullscreen_program(), watched_);
+        const std::string where = pass_label(ctx.pass);
+        scene_ = build_bound_program(where, scene_program(), scene_interface(), watched_);
+        scene_layers_ =
+            build_bound_program(where, scene_program(true), scene_interface(), watched_);
+        fullscreen_ =
+            build_bound_program(where, fullscreen_program(), fullscreen_interface(), watched_);
         lights_.create("DebugView/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         if (!vao_) vao_ = make_empty_vao("DebugView/vao");
         if (!raw_sampler_) {
@@ -137,18 +152,20 @@ private:
         ShadowSettings
             shadows;  // the default filter: the mask shows what PBRForward sees by default
         lights_.update(frame, ShadowInputs::of(ctx), shadows, view == Lighting ? 0.03f : 0.0f);
-        const GLuint p = view >= Clearcoat ? scene_layers_.id() : scene_.id();
+        const BoundProgram& program = view >= Clearcoat ? scene_layers_ : scene_;
+        const GLuint p = program.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
-        glProgramUniformMatrix4fv(p, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
-        glProgramUniform3fv(p, kLocCameraPos, 1, &eye[0]);
-        glProgramUniform1i(p, kLocView, view);
-        glProgramUniform1i(p, kLocLight, light);
-        glProgramUniform2f(p, kLocNearFar, frame.camera.znear, frame.camera.zfar);
-        glProgramUniformMatrix4fv(p, kLocViewMatrix, 1, GL_FALSE, &frame.view[0][0]);
-        glProgramUniform1f(p, kLocOpacity, opacity);
+        glProgramUniformMatrix4fv(p, program.view_proj(), 1, GL_FALSE, &view_proj[0][0]);
+        glProgramUniform3fv(p, program.uniform("u_camera_pos"), 1, &eye[0]);
+        glProgramUniform1i(p, program.uniform("u_view"), view);
+        glProgramUniform1i(p, program.uniform("u_light"), light);
+        glProgramUniform2f(p, program.uniform("u_near_far"), frame.camera.znear, frame.camera.zfar);
+        glProgramUniformMatrix4fv(p, program.uniform("u_view_matrix"), 1, GL_FALSE,
+                                  &frame.view[0][0]);
+        glProgramUniform1f(p, program.uniform("u_opacity"), opacity);
         const glm::vec3 wire(0.9f, 0.9f, 0.9f);
-        glProgramUniform3fv(p, kLocWireColor, 1, &wire[0]);
+        glProgramUniform3fv(p, program.uniform("u_wire_color"), 1, &wire[0]);
 
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(view == Wireframe ? GL_LEQUAL : GL_LESS);
@@ -159,7 +176,7 @@ private:
         drawer_.sort(*frame.gpu, frame.view);
         const auto& draws = frame.gpu->draws();
         for (int index : drawer_.order())
-            SceneDrawer::draw(*frame.gpu, draws[std::size_t(index)], p, view != Wireframe);
+            SceneDrawer::draw(*frame.gpu, draws[std::size_t(index)], program, view != Wireframe);
         glBindVertexArray(0);
         lights_.unbind();
         glUseProgram(0);
@@ -185,27 +202,26 @@ private:
             }
         }
         const GLuint p = fullscreen_.id();
-        glProgramUniform1i(p, kLocView, view);
-        glProgramUniform1f(p, kLocOpacity, opacity);
-        glProgramUniform1i(p, kLocHasSource, texture || shadow_array ? 1 : 0);
-        glProgramUniform1i(p, kLocLayer, layer);
+        glProgramUniform1i(p, fullscreen_.uniform("u_view"), view);
+        glProgramUniform1f(p, fullscreen_.uniform("u_opacity"), opacity);
+        glProgramUniform1i(p, fullscreen_.uniform("u_has_source"), texture || shadow_array ? 1 : 0);
+        glProgramUniform1i(p, fullscreen_.uniform("u_layer"), layer);
         glUseProgram(p);
-        const GLuint unit = graph::PassContext::kFirstInputUnit;
-        glBindTextureUnit(unit, texture);
-        glBindTextureUnit(unit + 1, shadow_array);
-        for (GLuint u : {unit, unit + 1})
+        glBindTextureUnit(kSourceUnit, texture);
+        glBindTextureUnit(kShadowSourceUnit, shadow_array);
+        for (GLuint u : {kSourceUnit, kShadowSourceUnit})
             glBindSampler(u, raw_sampler_.id());
         glBindVertexArray(vao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glBindVertexArray(0);
-        for (GLuint u : {unit, unit + 1}) {
+        for (GLuint u : {kSourceUnit, kShadowSourceUnit}) {
             glBindSampler(u, 0);
             glBindTextureUnit(u, 0);
         }
         glUseProgram(0);
     }
 
-    gl::Program scene_, scene_layers_, fullscreen_;
+    BoundProgram scene_, scene_layers_, fullscreen_;
     LightBlock lights_;
     std::vector<ShadowView> shadow_views_;  // the shadow_map view's, rebuilt per frame
     SceneDrawer drawer_;

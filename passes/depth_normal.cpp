@@ -4,6 +4,7 @@
 // while AO wants one sample per pixel, and a prepass keeps PBRForward untouched.
 #include "passes/pass_common.h"
 #include "passes/reference_draw.h"
+#include "passes/scene_bindings.h"
 
 namespace facet::passes {
 namespace {
@@ -19,7 +20,8 @@ class DepthNormalPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, depth_normal_program(), watched_);
+        program_ = build_bound_program(pass_label(ctx.pass), depth_normal_program(),
+                                       material_interface(), watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -27,15 +29,16 @@ public:
         if (!frame.scene || !frame.gpu) return;
         reset_gl_state();
         const glm::mat4 view_proj = frame.projection * frame.view;
-        glProgramUniformMatrix4fv(program_.id(), kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
-        draw_opaque_scene(frame, program_.id());
+        glProgramUniformMatrix4fv(program_.id(), program_.view_proj(), 1, GL_FALSE,
+                                  &view_proj[0][0]);
+        draw_opaque_scene(frame, program_);
         reset_gl_state();
     }
 
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    BoundProgram program_;
     std::vector<std::filesystem::path> watched_;
 };
 

@@ -13,16 +13,16 @@
 
 namespace facet::passes {
 
-// The units after the layer maps (20-31) and PBRForward's ao (35); a binding may go up to
+// The units after the layer maps (20-31) and PBRForward's ao (35); a unit may go up to
 // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (≥ 80 in GL 4.5), and no variant samples more than
-// GL_MAX_TEXTURE_IMAGE_UNITS of them at once.
-// The sheen table (common/sheen.glsl).
+// GL_MAX_TEXTURE_IMAGE_UNITS of them at once. The shaders name the samplers only: PBRForward's
+// ProgramInterface points them here.
+// The sheen table (common/sheen.glsl u_sheen_lut).
 inline constexpr GLuint kSheenLutUnit = 32;
-// The scene colour refracting draws sample (common/transmission.glsl).
+// The scene colour refracting draws sample (common/transmission.glsl u_scene_color).
 inline constexpr GLuint kSceneColorUnit = 33;
-// SheenPrefilter's Charlie cube (common/sheen.glsl, FACET_SHEEN_CUBE).
+// SheenPrefilter's Charlie cube (common/sheen.glsl u_sheen_prefiltered, FACET_SHEEN_CUBE).
 inline constexpr GLuint kSheenCubeUnit = 34;
-inline constexpr GLint kLocSheenLevels = 23;
 
 class ForwardLayers {
 public:
@@ -34,27 +34,28 @@ public:
     // `build(v with the lobes)`, called once per frame and lobe set (it links and sets uniforms).
     // Makes the result current (glUseProgram) when it changes.
     template <class Build>
-    GLuint program(int material, const ForwardVariant& v, GLuint base, Build&& build) {
+    const BoundProgram& program(int material, const ForwardVariant& v, const BoundProgram& base,
+                                Build&& build) {
         if (!any_) return base;  // the pass made it current: no state change at all
         const std::uint8_t bits = material >= 0 && std::size_t(material) < lobes_.size()
                                       ? lobes_[std::size_t(material)]
                                       : 0;
-        GLuint id = base;
+        const BoundProgram* chosen = &base;
         if (bits) {
-            id = 0;
+            chosen = nullptr;
             for (const auto& [b, prog] : ready_)
-                if (b == bits) id = prog;
-            if (!id) {
-                id = build(with_lobes(v, bits));
-                ready_.emplace_back(bits, id);
+                if (b == bits) chosen = prog;
+            if (!chosen) {
+                chosen = &build(with_lobes(v, bits));
+                ready_.emplace_back(bits, chosen);
             }
             if (bits & kSheen) bind_sheen_lut();
         }
-        if (id != current_) {
-            glUseProgram(id);
-            current_ = id;
+        if (chosen->id() != current_) {
+            glUseProgram(chosen->id());
+            current_ = chosen->id();
         }
-        return id;
+        return *chosen;
     }
     // Unbinds what begin_frame / program bound.
     void end_frame();
@@ -77,7 +78,7 @@ private:
     bool any_ = false;
     bool lut_bound_ = false;
     GLuint current_ = 0;
-    std::vector<std::pair<std::uint8_t, GLuint>> ready_;  // this frame's layered programs
+    std::vector<std::pair<std::uint8_t, const BoundProgram*>> ready_;  // this frame's layered ones
     gl::Texture sheen_lut_;
 };
 

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
+#include "passes/forward_layers.h"
+#include "passes/ibl_common.h"
 #include "passes/pass_common.h"
+#include "passes/scene_bindings.h"
 #include "passes/shadow_sets.h"
 
 namespace facet::passes {
@@ -112,6 +115,25 @@ gl::ProgramDesc forward_program_desc(const ForwardVariant& variant) {
     return d;
 }
 
+const ProgramInterface& forward_interface() {
+    static const ProgramInterface iface = [] {
+        ProgramInterface i = material_interface();
+        i += light_interface();
+        i.samplers.insert(i.samplers.end(), {
+                                                {"u_ibl_irradiance", kIblIrradianceUnit},
+                                                {"u_ibl_prefiltered", kIblPrefilteredUnit},
+                                                {"u_ibl_brdf_lut", kIblBrdfLutUnit},
+                                                {"u_sheen_lut", kSheenLutUnit},
+                                                {"u_scene_color", kSceneColorUnit},
+                                                {"u_sheen_prefiltered", kSheenCubeUnit},
+                                                {"u_visibility", kVisibilityUnit},
+                                                {"u_ao", kAoUnit},
+                                            });
+        return i;
+    }();
+    return iface;
+}
+
 void add_shadow_defines(const ForwardVariant& variant, gl::ProgramDesc& d) {
     const ForwardVariant v = normalized(variant);
     if (v.map_lights) d.defines.push_back("FACET_MAP_LIGHTS");
@@ -123,15 +145,16 @@ void add_shadow_defines(const ForwardVariant& variant, gl::ProgramDesc& d) {
     d.defines.push_back("FACET_SHADOW_SAMPLES " + std::to_string(v.shadows.poisson_samples));
 }
 
-const gl::Program& ProgramCache::get(const gl::ProgramDesc& desc, const std::string& where,
-                                     std::vector<std::filesystem::path>& watched) {
+const BoundProgram& ProgramCache::get(const gl::ProgramDesc& desc, const std::string& where,
+                                      std::vector<std::filesystem::path>& watched,
+                                      const ProgramInterface& iface) {
     std::string key = desc.label;
     for (const auto& stage : desc.stages)
         key.append("\n").append(stage.path.string());
     for (const auto& d : desc.defines)
         key.append("\n").append(d);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
-    gl::Program p = build_named_program(where, desc, watched);
+    BoundProgram p = build_bound_program(where, desc, iface, watched);
     return programs_.emplace(std::move(key), std::move(p)).first->second;
 }
 

@@ -12,6 +12,7 @@
 
 #include "core/gl/shader.h"
 #include "graph/pass.h"
+#include "passes/bound_program.h"
 #include "passes/light_block.h"
 
 namespace facet::passes {
@@ -52,22 +53,38 @@ ForwardVariant likely_variant(const graph::PrepareContext& ctx);
 
 gl::ProgramDesc forward_program_desc(const ForwardVariant& v);
 
+// PBRForward's own inputs' units: the `visibility` input (forward.frag u_visibility), free
+// between the material units (0-6) and the shadow maps (8, 9); the `ao` input (u_ao), clear of
+// the IBL units (16-19), the layer maps (20-31) and the sheen and transmission units (32-34).
+inline constexpr GLuint kVisibilityUnit = 7;
+inline constexpr GLuint kAoUnit = 35;
+
+// Everything a forward variant may read, by its GLSL name, with the unit or binding point that
+// GpuScene::bind_material, LightBlock::bind, ForwardLayers and PBRForward bind it to. A variant
+// that compiles a feature out lacks its names (skipped); a sampler or block active in a variant
+// and missing here is refused when that variant is linked (bind_program_interface).
+const ProgramInterface& forward_interface();
+
 // The light-group and FACET_SHADOW_* defines of `v` (normalized), for any program that loops
 // over the light groups of common/lights.glsl (PBRForward, ShadowMask).
 void add_shadow_defines(const ForwardVariant& v, gl::ProgramDesc& desc);
 
-// Linked programs by their desc (label and defines). Cleared by the pass's prepare() (a shader
-// reload); a GL program belongs to the context, so the cache lives in the pass, not in a static.
+// Linked programs by their desc (label and defines), each bound by name once, after its link
+// (build_bound_program: a variant compiles features out, so each one is bound on its own).
+// Cleared by the pass's prepare() (a shader reload); a GL program belongs to the context, so the
+// cache lives in the pass, not in a static. The references stay valid until clear().
 class ProgramCache {
 public:
-    // `where` names the pass in a ShaderError ("pass 'forward' (PBRForward)").
-    const gl::Program& get(const gl::ProgramDesc& desc, const std::string& where,
-                           std::vector<std::filesystem::path>& watched);
+    // `where` names the pass in a ShaderError ("pass 'forward' (PBRForward)"); `iface` is what
+    // the pass binds (used at the first get of a desc only).
+    const BoundProgram& get(const gl::ProgramDesc& desc, const std::string& where,
+                            std::vector<std::filesystem::path>& watched,
+                            const ProgramInterface& iface);
     void clear() { programs_.clear(); }
     std::size_t size() const { return programs_.size(); }
 
 private:
-    std::map<std::string, gl::Program> programs_;
+    std::map<std::string, BoundProgram> programs_;
 };
 
 }  // namespace facet::passes

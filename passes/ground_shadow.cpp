@@ -21,12 +21,20 @@
 #include "passes/fullscreen_draw.h"
 #include "passes/light_block.h"
 #include "passes/pass_common.h"
+#include "passes/scene_bindings.h"
 #include "passes/shadow_draw.h"
 
 namespace facet::passes {
 namespace {
 
 constexpr GLuint kHeightUnit = kShadowCubeUnit + 1;  // u_height (ground.frag)
+
+// What the ground's programs read: the lights (LightBlock::bind) and the height map.
+ProgramInterface ground_interface() {
+    ProgramInterface i = light_interface();
+    i.samplers.push_back({"u_height", kHeightUnit});
+    return i;
+}
 
 gl::ProgramDesc ground_program(const ForwardVariant& v, bool ao) {
     gl::ProgramDesc d{
@@ -58,8 +66,8 @@ public:
         ForwardVariant guess = likely_variant(ctx);
         guess.shadows = filtered_shadow_settings(*ctx.pass.type, ctx.pass.params);
         const bool ao = ctx.pass.params.get_float("ao") > 0.0f;
-        programs_.get(ground_program(guess, ao), where_, watched_);
-        height_program_ = build_pass_program(ctx, shadow_depth_program(false), watched_);
+        programs_.get(ground_program(guess, ao), where_, watched_, ground_interface());
+        height_program_ = build_shadow_depth_program(where_, false, watched_);
         lights_.create("GroundShadow/lights", ctx.scene ? ctx.scene->lights.size() : 0);
         if (!vao_) vao_ = make_empty_vao("GroundShadow/vao");
         if (!height_sampler_)
@@ -78,19 +86,23 @@ public:
         lights_.update(frame, ShadowInputs::of(ctx), shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
         const float ao = params.get_float("ao");
-        const GLuint p = programs_.get(ground_program(variant, ao > 0.0f), where_, watched_).id();
+        const BoundProgram& program =
+            programs_.get(ground_program(variant, ao > 0.0f), where_, watched_, ground_interface());
+        const GLuint p = program.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
-        glProgramUniformMatrix4fv(p, 0, 1, GL_FALSE, &view_proj[0][0]);
-        glProgramUniform4fv(p, 1, 1, &ground[0]);
-        glProgramUniform1f(p, 2, params.get_float("opacity"));
-        glProgramUniform1f(p, 3, params.get_float("fade"));
+        glProgramUniformMatrix4fv(p, program.view_proj(), 1, GL_FALSE, &view_proj[0][0]);
+        glProgramUniform4fv(p, program.uniform("u_ground"), 1, &ground[0]);
+        glProgramUniform1f(p, program.uniform("u_opacity"), params.get_float("opacity"));
+        glProgramUniform1f(p, program.uniform("u_fade"), params.get_float("fade"));
         if (ao > 0.0f) {
             const Bounds& b = frame.scene->bounds;
             const float range = std::max(b.max.y - ground.y, 1e-6f);
             const glm::mat4 height_matrix = render_height_map(ctx, ground, range);
             const float radius = params.get_float("ao_radius") * glm::length(b.extent());
-            glProgramUniformMatrix4fv(p, 4, 1, GL_FALSE, &height_matrix[0][0]);
-            glProgramUniform4f(p, 5, std::max(radius, 1e-6f), ao, range, 0.0f);
+            glProgramUniformMatrix4fv(p, program.uniform("u_height_matrix"), 1, GL_FALSE,
+                                      &height_matrix[0][0]);
+            glProgramUniform4f(p, program.uniform("u_ao"), std::max(radius, 1e-6f), ao, range,
+                               0.0f);
         }
 
         reset_gl_state();
@@ -142,8 +154,10 @@ private:
         const float one = 1.0f;
         glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
         begin_shadow_depth(0.0f);
-        glProgramUniformMatrix4fv(height_program_.id(), 0, 1, GL_FALSE, &matrix[0][0]);
-        draw_shadow_casters(ctx.frame(), height_program_.id(), ShadowCull::Back);
+        glProgramUniformMatrix4fv(height_program_.id(),
+                                  height_program_.uniform("u_light_view_proj"), 1, GL_FALSE,
+                                  &matrix[0][0]);
+        draw_shadow_casters(ctx.frame(), height_program_, ShadowCull::Back);
         reset_gl_state();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer());
         if (const graph::TextureView* color = ctx.output("color"))
@@ -155,7 +169,7 @@ private:
     std::string where_;
     LightBlock lights_;
     gl::VertexArray vao_;
-    gl::Program height_program_;
+    BoundProgram height_program_;
     GLuint height_ = 0;  // this frame's height map (the plan's scratch)
     gl::Sampler height_sampler_;
     std::vector<std::filesystem::path> watched_;

@@ -1,13 +1,15 @@
 #pragma once
 // The lights of a frame as shaders/common/lights.glsl declares them: a small std140 block
-// (binding 3: group counts, shadow filter, ambient) and a std430 storage buffer (binding 4) with
-// every scene light, grouped by shadow kind, plus the two shadow textures (the 2D array of the
-// directional and spot maps on unit 8, the cube array of the point maps on unit 9) with a
-// comparison sampler. Shared by PBRForward, ShadowMask and DebugView; built once per frame.
-// No limit on the number of lights: the buffer grows with the scene. A directional light with
-// cascaded maps has one more record per cascade after the `total` lights: a copy of its own with
-// that cascade's matrix, texel size and layer, so a receiver reads the cascade's map exactly as
-// it reads a single map.
+// (LightBlock: group counts, shadow filter, ambient) and a std430 storage buffer (LightBuffer)
+// with every scene light, grouped by shadow kind, plus the two shadow textures (u_shadow_maps,
+// the 2D array of the directional and spot maps; u_shadow_cubes, the cube array of the point
+// maps) with a comparison sampler. The shaders carry no numbers: the binding points and units
+// below are given to each program by those names (passes/scene_bindings.h light_interface), and
+// tests/passes/block_layout_test.cpp checks the structs against the layout GL reports. Shared by
+// PBRForward, ShadowMask and DebugView; built once per frame. No limit on the number of lights: the
+// buffer grows with the scene. A directional light with cascaded maps has one more record per
+// cascade after the `total` lights: a copy of its own with that cascade's matrix, texel size and
+// layer, so a receiver reads the cascade's map exactly as it reads a single map.
 #include <algorithm>
 #include <vector>
 
@@ -19,8 +21,8 @@
 
 namespace facet::passes {
 
-inline constexpr GLuint kLightBlockBinding = 3;
-inline constexpr GLuint kLightBufferBinding = 4;
+inline constexpr GLuint kLightBlockBinding = 3;                                // LightBlock
+inline constexpr GLuint kLightBufferBinding = 4;                               // LightBuffer
 inline constexpr GLuint kShadowMapUnit = graph::PassContext::kFirstInputUnit;  // u_shadow_maps
 inline constexpr GLuint kShadowCubeUnit = kShadowMapUnit + 1;                  // u_shadow_cubes
 

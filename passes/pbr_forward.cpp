@@ -30,15 +30,6 @@ bool binds_ibl(const graph::CompiledPass& pass) {
     return bound == 3;
 }
 
-constexpr GLint kLocCameraPos = 10;
-// The `visibility` input's unit: 7 is free between the material units (0-6) and the shadow
-// maps (8, 9).
-constexpr GLuint kVisibilityUnit = 7;
-// The `ao` input's unit: above the IBL units (16-19).
-// shaders/pbr_forward/forward.frag u_ao: clear of the layer maps (20-31) and of the sheen and
-// transmission units (32-34).
-constexpr GLuint kAoUnit = 35;
-
 class PbrForwardPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
@@ -74,11 +65,11 @@ public:
         guess.visibility = use_visibility_;
         guess.ao = use_ao_;
         guess.shadows = shadow_settings(*ctx.pass.type, ctx.pass.params);
-        programs_.get(forward_program_desc(guess), where_, watched_);
+        programs_.get(forward_program_desc(guess), where_, watched_, forward_interface());
         if (ctx.scene)
             for (const ForwardVariant& v :
                  ForwardLayers::scene_variants(*ctx.scene, guess, use_scene_color_))
-                programs_.get(forward_program_desc(v), where_, watched_);
+                programs_.get(forward_program_desc(v), where_, watched_, forward_interface());
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -106,24 +97,31 @@ public:
         const graph::TextureView* ao = ctx.input("ao");
         variant.ao = ao != nullptr;
         variant.sheen_cube = sheen_cube != 0;
-        const GLuint p = programs_.get(forward_program_desc(variant), where_, watched_).id();
+        const BoundProgram& frame_program =
+            programs_.get(forward_program_desc(variant), where_, watched_, forward_interface());
+        const GLuint p = frame_program.id();
         const glm::mat4 view_proj = frame.projection * frame.view;
         const glm::vec3 eye = camera_position(frame.view);
-        // The per-program uniforms, for the frame's variant and each layered one a draw picks.
-        auto set_uniforms = [&](GLuint prog, const ForwardVariant& v) {
+        // The per-program uniforms, for the frame's variant and each layered one a draw picks
+        // (locations the program looked up after link: no GL query here).
+        auto set_uniforms = [&](const BoundProgram& prog, const ForwardVariant& v) {
+            const GLuint id = prog.id();
             if (ibl) {
                 const float angle = glm::radians(params.get_float("ibl_rotation"));
-                glProgramUniform1f(prog, 20, params.get_float("ibl_intensity"));
-                glProgramUniform2f(prog, 21, std::cos(angle), std::sin(angle));
-                glProgramUniform1f(prog, 22, float(std::max(1, prefiltered_in->desc.mips)));
+                glProgramUniform1f(id, prog.uniform("u_ibl_intensity"),
+                                   params.get_float("ibl_intensity"));
+                glProgramUniform2f(id, prog.uniform("u_ibl_rotation"), std::cos(angle),
+                                   std::sin(angle));
+                glProgramUniform1f(id, prog.uniform("u_ibl_levels"),
+                                   float(std::max(1, prefiltered_in->desc.mips)));
                 if (v.sheen && v.sheen_cube)
-                    glProgramUniform1f(prog, kLocSheenLevels,
+                    glProgramUniform1f(id, prog.uniform("u_sheen_levels"),
                                        float(std::max(1, sheen_in->desc.mips)));
             }
-            glProgramUniformMatrix4fv(prog, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
-            glProgramUniform3fv(prog, kLocCameraPos, 1, &eye[0]);
+            glProgramUniformMatrix4fv(id, prog.view_proj(), 1, GL_FALSE, &view_proj[0][0]);
+            glProgramUniform3fv(id, prog.uniform("u_camera_pos"), 1, &eye[0]);
         };
-        set_uniforms(p, variant);
+        set_uniforms(frame_program, variant);
         const graph::TextureView* scene_color =
             use_scene_color_ ? ctx.input("scene_color") : nullptr;
         layers_.begin_frame(*frame.scene, scene_color != nullptr);
@@ -182,12 +180,15 @@ public:
                 blending = true;
             }
             // A material with layered lobes draws with its variant (ForwardLayers); others with p.
-            const GLuint prog =
-                layers_.program(item.material, variant, p, [&](const ForwardVariant& v) {
-                    const GLuint id = programs_.get(forward_program_desc(v), where_, watched_).id();
-                    set_uniforms(id, v);
-                    return id;
-                });
+            const BoundProgram& prog =
+                layers_.program(item.material, variant, frame_program,
+                                [&](const ForwardVariant& v) -> const BoundProgram& {
+                                    const BoundProgram& layered =
+                                        programs_.get(forward_program_desc(v), where_, watched_,
+                                                      forward_interface());
+                                    set_uniforms(layered, v);
+                                    return layered;
+                                });
             SceneDrawer::draw(*frame.gpu, item, prog);
         }
         layers_.end_frame();

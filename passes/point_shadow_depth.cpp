@@ -18,7 +18,7 @@ class PointShadowDepthPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, shadow_depth_program(true), watched_);
+        program_ = build_shadow_depth_program(pass_label(ctx.pass), true, watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -48,9 +48,11 @@ public:
         if (!frame.gpu || !out->texture || out->layer < 0) return;
 
         const GLuint p = program_.id();
+        const GLint light_view_proj = program_.uniform("u_light_view_proj");
         begin_shadow_depth(0.0f);
-        glProgramUniform4f(p, 2, 2.0f, 0.0f, 1.0f / fit.far, rec.bias_slope);
-        glProgramUniform3fv(p, 3, 1, &l.position[0]);
+        glProgramUniform4f(p, program_.uniform("u_depth_mode"), 2.0f, 0.0f, 1.0f / fit.far,
+                           rec.bias_slope);
+        glProgramUniform3fv(p, program_.uniform("u_light_pos"), 1, &l.position[0]);
         const ShadowCull cull = ShadowCull(enum_index(*ctx.pass().type, params, "cull"));
         const GLuint fbo = ctx.framebuffer();
         const float one = 1.0f;
@@ -60,8 +62,8 @@ public:
                                            out->layer + face);
             glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
             const glm::mat4 vp = cube_face_view_proj(l.position, face, fit.near, fit.far);
-            glProgramUniformMatrix4fv(p, 0, 1, GL_FALSE, &vp[0][0]);
-            draw_shadow_casters(frame, p, cull);
+            glProgramUniformMatrix4fv(p, light_view_proj, 1, GL_FALSE, &vp[0][0]);
+            draw_shadow_casters(frame, program_, cull);
         }
         glNamedFramebufferTextureLayer(fbo, GL_DEPTH_ATTACHMENT, out->texture, 0, out->layer);
         reset_gl_state();
@@ -70,7 +72,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    BoundProgram program_;
     std::vector<std::filesystem::path> watched_;
 };
 

@@ -20,7 +20,7 @@ class ReferenceAoPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, gbuffer_program("ReferenceAO"), watched_);
+        program_ = build_gbuffer_program(ctx, "ReferenceAO", watched_);
         rays_.reset();
         if (ctx.scene) {
             rt::RaySceneOptions o;
@@ -37,7 +37,7 @@ public:
 
         // The G-buffer (scratch attached to this pass's framebuffer), read back bottom-up as
         // the AO texture is addressed.
-        if (!render_gbuffer(ctx, program_.id(), positions_, normals_)) return;
+        if (!render_gbuffer(ctx, program_, positions_, normals_)) return;
         reset_gl_state();
         const int width = out->desc.width, height = out->desc.height;
         if (positions_.size() != std::size_t(width) * std::size_t(height))
@@ -57,7 +57,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    BoundProgram program_;
     std::vector<glm::vec4> positions_, normals_;
     std::vector<float> ao_;
     rt::OcclusionScratch scratch_;

@@ -1,6 +1,8 @@
 #include "passes/reference_draw.h"
 
 #include "core/scene/gpu_scene.h"
+#include "passes/pass_common.h"
+#include "passes/scene_bindings.h"
 
 namespace facet::passes {
 
@@ -11,10 +13,10 @@ graph::ResourceDesc visibility_desc() {
     return d;
 }
 
-void draw_opaque_scene(const graph::FrameData& frame, GLuint program) {
+void draw_opaque_scene(const graph::FrameData& frame, const BoundProgram& program) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glUseProgram(program);
+    glUseProgram(program.id());
     glBindVertexArray(frame.gpu->vertex_array());
     for (const DrawItem& item : frame.gpu->draws()) {
         if (item.alpha_mode == AlphaMode::Blend) continue;
@@ -47,14 +49,20 @@ gl::ProgramDesc gbuffer_program(const std::string& pass_type) {
             {}};
 }
 
-bool render_gbuffer(graph::PassContext& ctx, GLuint program, std::vector<glm::vec4>& positions,
-                    std::vector<glm::vec4>& normals) {
+BoundProgram build_gbuffer_program(const graph::PrepareContext& ctx, const std::string& pass_type,
+                                   std::vector<std::filesystem::path>& watched) {
+    return build_bound_program(pass_label(ctx.pass), gbuffer_program(pass_type),
+                               material_interface(), watched);
+}
+
+bool render_gbuffer(graph::PassContext& ctx, const BoundProgram& program,
+                    std::vector<glm::vec4>& positions, std::vector<glm::vec4>& normals) {
     const graph::FrameData& frame = ctx.frame();
     const graph::TextureView* position = ctx.scratch("position");
     const graph::TextureView* normal = ctx.scratch("normal");
     if (!frame.scene || !frame.gpu || !position || !normal) return false;
     const glm::mat4 view_proj = frame.projection * frame.view;
-    glProgramUniformMatrix4fv(program, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
+    glProgramUniformMatrix4fv(program.id(), program.view_proj(), 1, GL_FALSE, &view_proj[0][0]);
     draw_opaque_scene(frame, program);
     const std::size_t n = std::size_t(position->desc.width) * std::size_t(position->desc.height);
     positions.resize(n);

@@ -20,7 +20,7 @@ graph::ResourceDesc visibility_desc();
 
 // Draws every non-blended draw with `program` (view-projection and camera set by the caller),
 // depth-tested, with the same culling rules as PBRForward.
-void draw_opaque_scene(const graph::FrameData& frame, GLuint program);
+void draw_opaque_scene(const graph::FrameData& frame, const BoundProgram& program);
 
 // The reference passes' G-buffer: world position (RGBA32F, w = 1 where a surface is) and
 // geometric normal (RGBA16F) of the nearest opaque surface per pixel, from PBRForward's own
@@ -30,10 +30,13 @@ void draw_opaque_scene(const graph::FrameData& frame, GLuint program);
 // output must be SlotAccess::Written (the pass uploads it) so the framebuffer holds only these.
 void declare_gbuffer_scratch(graph::PassType& type, const std::string& relative_to);
 gl::ProgramDesc gbuffer_program(const std::string& pass_type);
+// gbuffer_program(pass_type), linked and bound by name (the material's block and maps).
+BoundProgram build_gbuffer_program(const graph::PrepareContext& ctx, const std::string& pass_type,
+                                   std::vector<std::filesystem::path>& watched);
 // Draws the G-buffer into the pass's framebuffer (cleared by the executor) and reads it back,
 // rows bottom-up; the vectors are resized to the G-buffer's pixel count. False without a scene
 // or G-buffer.
-bool render_gbuffer(graph::PassContext& ctx, GLuint program, std::vector<glm::vec4>& positions,
-                    std::vector<glm::vec4>& normals);
+bool render_gbuffer(graph::PassContext& ctx, const BoundProgram& program,
+                    std::vector<glm::vec4>& positions, std::vector<glm::vec4>& normals);
 
 }  // namespace facet::passes

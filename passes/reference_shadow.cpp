@@ -30,7 +30,7 @@ class ReferenceShadowPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, gbuffer_program("ReferenceShadow"), watched_);
+        program_ = build_gbuffer_program(ctx, "ReferenceShadow", watched_);
         // The BVH follows the scene: rebuilt at every prepare (a new plan or a new scene), never
         // per frame. Embree builds the helmet's 46k triangles in tens of milliseconds.
         rays_.reset();
@@ -53,7 +53,7 @@ public:
 
         // 1. The G-buffer (scratch attached to this pass's framebuffer), read back bottom-up as
         // the visibility texture is addressed: no flip needed.
-        if (!render_gbuffer(ctx, program_.id(), positions_, normals_)) return;
+        if (!render_gbuffer(ctx, program_, positions_, normals_)) return;
         reset_gl_state();
         const int width = out->desc.width, height = out->desc.height;
         const std::size_t n = positions_.size();
@@ -92,7 +92,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    BoundProgram program_;
     std::vector<glm::vec4> positions_, normals_;
     std::vector<std::uint8_t> light_vis_, packed_;
     rt::VisibilityScratch scratch_;

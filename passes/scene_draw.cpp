@@ -26,10 +26,11 @@ void SceneDrawer::sort(const GpuScene& gpu, const glm::mat4& view) {
         order_.push_back(i);
 }
 
-void SceneDrawer::draw(const GpuScene& gpu, const DrawItem& item, GLuint program,
+void SceneDrawer::draw(const GpuScene& gpu, const DrawItem& item, const BoundProgram& program,
                        bool cull_backfaces) {
-    glProgramUniformMatrix4fv(program, kLocModel, 1, GL_FALSE, &item.model[0][0]);
-    glProgramUniformMatrix3fv(program, kLocNormalMatrix, 1, GL_FALSE, &item.normal_matrix[0][0]);
+    glProgramUniformMatrix4fv(program.id(), program.model(), 1, GL_FALSE, &item.model[0][0]);
+    glProgramUniformMatrix3fv(program.id(), program.normal_matrix(), 1, GL_FALSE,
+                              &item.normal_matrix[0][0]);
     gpu.bind_material(item.material);
     if (cull_backfaces && !item.double_sided)
         glEnable(GL_CULL_FACE);

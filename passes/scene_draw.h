@@ -9,11 +9,9 @@
 
 #include "core/scene/gpu_scene.h"
 #include "graph/pass.h"
+#include "passes/bound_program.h"
 
 namespace facet::passes {
-
-// scene.vert uniform locations.
-inline constexpr GLint kLocViewProj = 0, kLocModel = 1, kLocNormalMatrix = 2;
 
 class SceneDrawer {
 public:
@@ -24,9 +22,10 @@ public:
     void sort(const GpuScene& gpu, const glm::mat4& view);
     const std::vector<int>& order() const { return order_; }
 
-    // Per-draw: model and normal matrices, material binding, face culling. `cull_backfaces`
-    // false disables culling for everything (wireframe views).
-    static void draw(const GpuScene& gpu, const DrawItem& item, GLuint program,
+    // Per-draw: model and normal matrices (scene.vert's, at the locations `program` looked up
+    // after link), material binding, face culling. `cull_backfaces` false disables culling for
+    // everything (wireframe views).
+    static void draw(const GpuScene& gpu, const DrawItem& item, const BoundProgram& program,
                      bool cull_backfaces = true);
 
 private:

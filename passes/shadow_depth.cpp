@@ -45,8 +45,8 @@ class ShadowDepthPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        ortho_ = build_pass_program(ctx, shadow_depth_program(false), watched_);
-        linear_ = build_pass_program(ctx, shadow_depth_program(true), watched_);
+        ortho_ = build_shadow_depth_program(pass_label(ctx.pass), false, watched_);
+        linear_ = build_shadow_depth_program(pass_label(ctx.pass), true, watched_);
     }
 
     void execute(graph::PassContext& ctx) override {
@@ -112,15 +112,18 @@ public:
         if (record) *record = rec;
         if (!frame.gpu) return;
 
-        const GLuint program = spot ? linear_.id() : ortho_.id();
+        const BoundProgram& program = spot ? linear_ : ortho_;
+        const GLuint id = program.id();
         // Spot maps write linear depth from the shader: their slope bias is added there.
         begin_shadow_depth(spot ? 0.0f : rec.bias_slope);
-        glProgramUniformMatrix4fv(program, 0, 1, GL_FALSE, &rec.light_view_proj[0][0]);
+        glProgramUniformMatrix4fv(id, program.uniform("u_light_view_proj"), 1, GL_FALSE,
+                                  &rec.light_view_proj[0][0]);
         if (spot) {
             const glm::vec3 dir(rec.light_dir);
-            glProgramUniform4f(program, 2, 1.0f, rec.near, 1.0f / rec.depth_range, rec.bias_slope);
-            glProgramUniform3fv(program, 3, 1, &l.position[0]);
-            glProgramUniform3fv(program, 4, 1, &dir[0]);
+            glProgramUniform4f(id, program.uniform("u_depth_mode"), 1.0f, rec.near,
+                               1.0f / rec.depth_range, rec.bias_slope);
+            glProgramUniform3fv(id, program.uniform("u_light_pos"), 1, &l.position[0]);
+            glProgramUniform3fv(id, program.uniform("u_light_axis"), 1, &dir[0]);
         }
         draw_shadow_casters(frame, program,
                             ShadowCull(enum_index(*ctx.pass().type, params, "cull")));
@@ -130,7 +133,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program ortho_, linear_;
+    BoundProgram ortho_, linear_;
     std::vector<std::filesystem::path> watched_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/scene/gpu_scene.h"
 #include "passes/pass_common.h"
+#include "passes/scene_bindings.h"
 
 namespace facet::passes {
 
@@ -12,6 +13,12 @@ gl::ProgramDesc shadow_depth_program(bool linear_depth) {
                       {}};
     if (linear_depth) d.defines.push_back("FACET_LINEAR_DEPTH");
     return d;
+}
+
+BoundProgram build_shadow_depth_program(const std::string& where, bool linear_depth,
+                                        std::vector<std::filesystem::path>& watched) {
+    return build_bound_program(where, shadow_depth_program(linear_depth), material_interface(),
+                               watched);
 }
 
 void begin_shadow_depth(float polygon_offset) {
@@ -26,10 +33,11 @@ void begin_shadow_depth(float polygon_offset) {
     }
 }
 
-void draw_shadow_casters(const graph::FrameData& frame, GLuint program, ShadowCull cull) {
+void draw_shadow_casters(const graph::FrameData& frame, const BoundProgram& program,
+                         ShadowCull cull) {
     if (!frame.gpu) return;
     glCullFace(cull == ShadowCull::Front ? GL_FRONT : GL_BACK);
-    glUseProgram(program);
+    glUseProgram(program.id());
     glBindVertexArray(frame.gpu->vertex_array());
     for (const DrawItem& item : frame.gpu->draws()) {
         // Blended surfaces (glass, decals) do not cast: a full shadow would be wrong and a
@@ -39,7 +47,7 @@ void draw_shadow_casters(const graph::FrameData& frame, GLuint program, ShadowCu
             glDisable(GL_CULL_FACE);
         else
             glEnable(GL_CULL_FACE);
-        glProgramUniformMatrix4fv(program, 1, 1, GL_FALSE, &item.model[0][0]);
+        glProgramUniformMatrix4fv(program.id(), program.model(), 1, GL_FALSE, &item.model[0][0]);
         frame.gpu->bind_material(item.material);  // the shader reads the alpha mode
         frame.gpu->draw(item);
     }

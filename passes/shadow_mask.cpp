@@ -8,6 +8,7 @@
 #include "passes/light_block.h"
 #include "passes/pass_common.h"
 #include "passes/reference_draw.h"
+#include "passes/scene_bindings.h"
 
 namespace facet::passes {
 namespace {
@@ -23,6 +24,13 @@ gl::ProgramDesc mask_program(const ForwardVariant& v) {
     return d;
 }
 
+// The mask's programs read the material (alpha MASK coverage) and the lights.
+ProgramInterface mask_interface() {
+    ProgramInterface i = material_interface();
+    i += light_interface();
+    return i;
+}
+
 class ShadowMaskPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
@@ -34,7 +42,7 @@ public:
         // maps), so that a shader error shows at prepare.
         ForwardVariant guess = likely_variant(ctx);
         guess.shadows = filtered_shadow_settings(*ctx.pass.type, ctx.pass.params);
-        programs_.get(mask_program(guess), where_, watched_);
+        programs_.get(mask_program(guess), where_, watched_, mask_interface());
         lights_.create("ShadowMask/lights", ctx.scene ? ctx.scene->lights.size() : 0);
     }
 
@@ -47,7 +55,8 @@ public:
         const ShadowSettings shadows = filtered_shadow_settings(type, params);
         lights_.update(frame, ShadowInputs::of(ctx), shadows, 0.0f);
         const ForwardVariant variant = forward_variant(lights_, shadows, false, false);
-        const GLuint program = programs_.get(mask_program(variant), where_, watched_).id();
+        const BoundProgram& program =
+            programs_.get(mask_program(variant), where_, watched_, mask_interface());
 
         // The executor's framebuffer: the mask's layers as colour attachments 0 and 1
         // (layer_attachments), the depth scratch (cleared to 1) as depth.
@@ -59,7 +68,7 @@ public:
         for (int layer = 0; layer < kVisibilityLayers; ++layer)
             glClearNamedFramebufferfv(fbo, GL_COLOR, layer, lit);
         const glm::mat4 view_proj = frame.projection * frame.view;
-        glProgramUniformMatrix4fv(program, kLocViewProj, 1, GL_FALSE, &view_proj[0][0]);
+        glProgramUniformMatrix4fv(program.id(), program.view_proj(), 1, GL_FALSE, &view_proj[0][0]);
         lights_.bind();
         draw_opaque_scene(frame, program);
         lights_.unbind();

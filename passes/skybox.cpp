@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "passes/bound_program.h"
 #include "passes/ibl_common.h"
 #include "passes/pass_common.h"
 
@@ -21,7 +22,11 @@ class SkyboxPass final : public graph::Pass {
 public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
-        program_ = build_pass_program(ctx, skybox_program(), watched_);
+        // ibl/ibl_sample.glsl's samplers and uniforms by name (the skybox's own keep locations).
+        ProgramInterface iface;
+        iface.samplers = {{"u_ibl_environment", kIblEnvironmentUnit},
+                          {"u_ibl_prefiltered", kIblPrefilteredUnit}};
+        program_ = build_bound_program(pass_label(ctx.pass), skybox_program(), iface, watched_);
         if (!vao_) vao_ = make_empty_vao("Skybox/vao");
     }
 
@@ -54,9 +59,10 @@ public:
         const glm::vec3 color = params.get_vec3("color");
         glProgramUniform3fv(p, 3, 1, &color[0]);
         glProgramUniform1f(p, 4, blur);
-        glProgramUniform1f(p, 20, params.get_float("intensity"));
-        glProgramUniform2f(p, 21, std::cos(angle), std::sin(angle));
-        glProgramUniform1f(p, 22, pre_in ? float(std::max(1, pre_in->desc.mips)) : 1.0f);
+        glProgramUniform1f(p, program_.uniform("u_ibl_intensity"), params.get_float("intensity"));
+        glProgramUniform2f(p, program_.uniform("u_ibl_rotation"), std::cos(angle), std::sin(angle));
+        glProgramUniform1f(p, program_.uniform("u_ibl_levels"),
+                           pre_in ? float(std::max(1, pre_in->desc.mips)) : 1.0f);
 
         reset_gl_state();
         glEnable(GL_DEPTH_TEST);
@@ -94,7 +100,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_;
+    BoundProgram program_;
     gl::VertexArray vao_;
     std::vector<std::filesystem::path> watched_;
 };

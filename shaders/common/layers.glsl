@@ -21,18 +21,18 @@
     defined(FACET_IRIDESCENCE) || defined(FACET_ANISOTROPY)
 #define FACET_LAYERS
 
-layout(binding = 20) uniform sampler2D u_layer_specular_map;        // A: specular strength
-layout(binding = 21) uniform sampler2D u_layer_specular_color_map;  // rgb (sRGB): F0 tint
-layout(binding = 22) uniform sampler2D u_layer_clearcoat_map;       // R: clearcoat
-layout(binding = 23) uniform sampler2D u_layer_clearcoat_roughness_map;  // G
-layout(binding = 24) uniform sampler2D u_layer_clearcoat_normal_map;     // tangent space
-layout(binding = 25) uniform sampler2D u_layer_sheen_color_map;     // rgb (sRGB)
-layout(binding = 26) uniform sampler2D u_layer_sheen_roughness_map; // A
-layout(binding = 27) uniform sampler2D u_layer_transmission_map;    // R
-layout(binding = 28) uniform sampler2D u_layer_thickness_map;       // G
-layout(binding = 29) uniform sampler2D u_layer_iridescence_map;     // R
-layout(binding = 30) uniform sampler2D u_layer_iridescence_thickness_map;  // G
-layout(binding = 31) uniform sampler2D u_layer_anisotropy_map;      // rg direction, b strength
+uniform sampler2D u_layer_specular_map;        // A: specular strength
+uniform sampler2D u_layer_specular_color_map;  // rgb (sRGB): F0 tint
+uniform sampler2D u_layer_clearcoat_map;       // R: clearcoat
+uniform sampler2D u_layer_clearcoat_roughness_map;  // G
+uniform sampler2D u_layer_clearcoat_normal_map;     // tangent space
+uniform sampler2D u_layer_sheen_color_map;     // rgb (sRGB)
+uniform sampler2D u_layer_sheen_roughness_map; // A
+uniform sampler2D u_layer_transmission_map;    // R
+uniform sampler2D u_layer_thickness_map;       // G
+uniform sampler2D u_layer_iridescence_map;     // R
+uniform sampler2D u_layer_iridescence_thickness_map;  // G
+uniform sampler2D u_layer_anisotropy_map;      // rg direction, b strength
 
 // uv of layer slot s (0 specular, 1 specular colour, 2 clearcoat, 3 clearcoat roughness,
 // 4 clearcoat normal, 5 sheen colour, 6 sheen roughness, 7 transmission, 8 thickness,

@@ -29,7 +29,7 @@ struct LightData {
     vec4 cascade_far;     // the view depth where cascade k's slice ends
 };
 
-layout(std140, binding = 3) uniform LightBlock {
+layout(std140) uniform LightBlock {
     ivec4 u_light_config;   // x: n_map, y: n_cube, z: n_plain, w: total
     ivec4 u_shadow_config;  // x: filter (0 hard, 1 pcf, 2 poisson), y: radius (texels), z: Poisson taps,
                             // w: the most cascades of a light
@@ -37,12 +37,12 @@ layout(std140, binding = 3) uniform LightBlock {
     vec4 u_view_depth;      // view depth of p = dot(xyz, p) + w
 };
 
-layout(std430, binding = 4) readonly buffer LightBuffer {
+layout(std430) readonly buffer LightBuffer {
     LightData u_lights[];
 };
 
-layout(binding = 8) uniform sampler2DArrayShadow u_shadow_maps;
-layout(binding = 9) uniform samplerCubeArrayShadow u_shadow_cubes;
+uniform sampler2DArrayShadow u_shadow_maps;
+uniform samplerCubeArrayShadow u_shadow_cubes;
 
 // KHR_lights_punctual's falloff: inverse square, windowed to reach 0 at `range` (the
 // extension's recommended max(min(1 - (d / range)^4, 1), 0) / d²), as the Khronos renderer does.

@@ -11,11 +11,12 @@
 // vec4(mat3(model) * a_tangent.xyz, a_tangent.w). A vertex shader that only wants the locations
 // may `#define FACET_MATERIAL_ATTRIBUTES_ONLY` before including this file.
 //
-// Material data: uniform block FacetMaterial at binding 1 (GpuScene::bind_material binds one
-// material's range), textures on units 0-6 (units 8+ are free for passes):
-//   0 base colour (sRGB, rgba)   1 metallic-roughness (G rough, B metal)   2 metallic   3 roughness
-//     (a specular-glossiness material: 0 its diffuse map, 1 its specular-glossiness map)
-//   4 normal (tangent space)     5 occlusion (R)                            6 emissive (sRGB)
+// Material data: uniform block FacetMaterial (GpuScene::bind_material binds one material's
+// range) and the maps below. No binding numbers here: the passes bind the block and the samplers
+// by these names to GpuScene's units (passes/scene_bindings.cpp, once per program):
+//   base colour (sRGB, rgba), metallic-roughness (G rough, B metal), metallic, roughness
+//     (a specular-glossiness material: its diffuse map, its specular-glossiness map),
+//   normal (tangent space), occlusion (R), emissive (sRGB)
 // sRGB textures use sRGB internal formats, so every sample here is linear already.
 //
 // Use (fragment shader):
@@ -29,21 +30,14 @@
 #ifndef FACET_MATERIAL_GLSL
 #define FACET_MATERIAL_GLSL
 
+// The vertex-format contract (GpuScene's attribute locations): fixed numbers on purpose, as
+// the attachment outputs are; everything else a pass binds by name.
 #define FACET_ATTR_POSITION 0
 #define FACET_ATTR_NORMAL 1
 #define FACET_ATTR_UV0 2
 #define FACET_ATTR_UV1 3
 #define FACET_ATTR_TANGENT 4
 #define FACET_ATTR_COLOR 5
-
-#define FACET_MATERIAL_BINDING 1
-#define FACET_UNIT_BASE_COLOR 0
-#define FACET_UNIT_METALLIC_ROUGHNESS 1
-#define FACET_UNIT_METALLIC 2
-#define FACET_UNIT_ROUGHNESS 3
-#define FACET_UNIT_NORMAL 4
-#define FACET_UNIT_OCCLUSION 5
-#define FACET_UNIT_EMISSIVE 6
 
 #define FACET_ALPHA_OPAQUE 0
 #define FACET_ALPHA_MASK 1
@@ -56,7 +50,7 @@
 
 #ifndef FACET_MATERIAL_ATTRIBUTES_ONLY
 
-layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
+layout(std140) uniform FacetMaterial {
     vec4 base_color_factor;  // linear rgba
     vec4 emissive;           // rgb = emissive factor * strength (linear), w = strength
     vec4 params;             // x metallic, y roughness, z normal scale, w occlusion strength
@@ -90,13 +84,13 @@ layout(std140, binding = FACET_MATERIAL_BINDING) uniform FacetMaterial {
     vec4 layer_anisotropy;
 } u_material;
 
-layout(binding = FACET_UNIT_BASE_COLOR) uniform sampler2D u_base_color_map;
-layout(binding = FACET_UNIT_METALLIC_ROUGHNESS) uniform sampler2D u_metallic_roughness_map;
-layout(binding = FACET_UNIT_METALLIC) uniform sampler2D u_metallic_map;
-layout(binding = FACET_UNIT_ROUGHNESS) uniform sampler2D u_roughness_map;
-layout(binding = FACET_UNIT_NORMAL) uniform sampler2D u_normal_map;
-layout(binding = FACET_UNIT_OCCLUSION) uniform sampler2D u_occlusion_map;
-layout(binding = FACET_UNIT_EMISSIVE) uniform sampler2D u_emissive_map;
+uniform sampler2D u_base_color_map;
+uniform sampler2D u_metallic_roughness_map;
+uniform sampler2D u_metallic_map;
+uniform sampler2D u_roughness_map;
+uniform sampler2D u_normal_map;
+uniform sampler2D u_occlusion_map;
+uniform sampler2D u_emissive_map;
 
 struct MaterialSample {
     vec3 base_color;  // linear

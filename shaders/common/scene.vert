@@ -1,7 +1,9 @@
 #version 450 core
 // The vertex shader of every pass that draws the scene with materials (PBRForward, DebugView).
 // Attribute locations follow core/scene/gpu_scene.h: 0 position, 1 normal, 2 uv0, 3 uv1,
-// 4 tangent (xyz + handedness in w), 5 vertex colour (constant white for meshes without).
+// 4 tangent (xyz + handedness in w), 5 vertex colour (constant white for meshes without): the
+// vertex-format contract, the one place numbers stay (with the outputs, the varyings' contract).
+// The uniforms are looked up by name (passes/bound_program.h).
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv0;
@@ -9,9 +11,9 @@ layout(location = 3) in vec2 a_uv1;
 layout(location = 4) in vec4 a_tangent;
 layout(location = 5) in vec4 a_color;
 
-layout(location = 0) uniform mat4 u_view_proj;
-layout(location = 1) uniform mat4 u_model;
-layout(location = 2) uniform mat3 u_normal_matrix;
+uniform mat4 u_view_proj;
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
 
 layout(location = 0) out vec3 v_world_pos;
 layout(location = 1) out vec3 v_normal;

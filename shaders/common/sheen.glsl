@@ -6,7 +6,7 @@
 #ifndef FACET_SHEEN_GLSL
 #define FACET_SHEEN_GLSL
 
-layout(binding = 32) uniform sampler2D u_sheen_lut;  // r: E(n·v, sheen roughness)
+uniform sampler2D u_sheen_lut;  // r: E(n·v, sheen roughness)
 
 float sheen_D_charlie(float roughness, float NdotH) {
     float alpha = max(roughness, 1e-6);
@@ -62,10 +62,10 @@ vec3 sheen_apply_light(vec3 base, Layers ly, vec3 N, vec3 V, vec3 L) {
 #if defined(FACET_IBL) && defined(FACET_IBL_SAMPLE_GLSL)
 #ifdef FACET_SHEEN_CUBE
 // SheenPrefilter's Charlie-filtered environment (PBRForward's `sheen_prefiltered` input): level l
-// at sheen roughness l / (levels − 1), two levels mixed as ibl_prefiltered does (unit:
-// forward_layers.h).
-layout(binding = 34) uniform samplerCube u_sheen_prefiltered;  // sheen roughness at mip l
-layout(location = 23) uniform float u_sheen_levels;
+// at sheen roughness l / (levels − 1), two levels mixed as ibl_prefiltered does (bound by
+// name to forward_layers.h's unit).
+uniform samplerCube u_sheen_prefiltered;  // sheen roughness at mip l
+uniform float u_sheen_levels;
 
 vec3 sheen_prefiltered(vec3 dir, float roughness) {
     float lod = clamp(roughness, 0.0, 1.0) * (u_sheen_levels - 1.0);

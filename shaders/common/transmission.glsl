@@ -16,10 +16,10 @@
 #define FACET_TRANSMISSION_GLSL
 
 // The opaque scene (PBRForward's scene_color input: every level of the chain, trilinear).
-layout(binding = 33) uniform sampler2D u_scene_color;
-// scene.vert's uniforms (one program: the fragment stage reads the same locations).
-layout(location = 0) uniform mat4 u_view_proj;
-layout(location = 1) uniform mat4 u_model;
+uniform sampler2D u_scene_color;
+// scene.vert's uniforms (one program: the fragment stage reads the same uniforms, by name).
+uniform mat4 u_view_proj;
+uniform mat4 u_model;
 
 // The roughness the ior leaves to transmission (1 at ior ≥ 1.5, 0 at ior 1).
 float transmission_ior_roughness(float roughness, float ior) {

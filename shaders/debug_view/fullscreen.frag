@@ -7,12 +7,12 @@
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;
 
-layout(binding = 8) uniform sampler2D u_source;            // HDR colour
-layout(binding = 9) uniform sampler2DArray u_shadow_source;  // the 2D shadow maps (no comparison)
-layout(location = 11) uniform int u_view;
-layout(location = 15) uniform float u_opacity;
-layout(location = 17) uniform int u_has_source;
-layout(location = 18) uniform int u_layer;  // the light's layer in u_shadow_source
+uniform sampler2D u_source;            // HDR colour
+uniform sampler2DArray u_shadow_source;  // the 2D shadow maps (no comparison)
+uniform int u_view;
+uniform float u_opacity;
+uniform int u_has_source;
+uniform int u_layer;  // the light's layer in u_shadow_source
 
 void main() {
     vec3 c = vec3(0.0);

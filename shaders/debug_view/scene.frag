@@ -17,13 +17,13 @@ layout(location = 5) in vec4 v_color;  // vertex colour (white without)
 
 layout(location = 0) out vec4 o_color;
 
-layout(location = 10) uniform vec3 u_camera_pos;
-layout(location = 11) uniform int u_view;
-layout(location = 12) uniform int u_light;
-layout(location = 13) uniform vec2 u_near_far;  // camera znear, zfar
-layout(location = 14) uniform mat4 u_view_matrix;
-layout(location = 15) uniform float u_opacity;
-layout(location = 16) uniform vec3 u_wire_color;
+uniform vec3 u_camera_pos;
+uniform int u_view;
+uniform int u_light;
+uniform vec2 u_near_far;  // camera znear, zfar
+uniform mat4 u_view_matrix;
+uniform float u_opacity;
+uniform vec3 u_wire_color;
 
 void main() {
     Surface s = surface_evaluate(v_world_pos, v_normal, v_tangent, v_uv0, v_uv1, gl_FrontFacing, v_color);

@@ -13,15 +13,15 @@
 layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec2 v_local;
 
-layout(location = 2) uniform float u_opacity;
-layout(location = 3) uniform float u_fade;  // outer fraction of the radius where shadows fade out
+uniform float u_opacity;
+uniform float u_fade;  // outer fraction of the radius where shadows fade out
 
 layout(location = 0) out vec4 o_color;
 
 #ifdef FACET_GROUND_AO
-layout(binding = 10) uniform sampler2D u_height;  // depth 0 at the ground, 1 at u_ao.z above it
-layout(location = 4) uniform mat4 u_height_matrix;  // world → the height map's clip space
-layout(location = 5) uniform vec4 u_ao;  // x: radius R (world), y: strength, z: height range
+uniform sampler2D u_height;  // depth 0 at the ground, 1 at u_ao.z above it
+uniform mat4 u_height_matrix;  // world → the height map's clip space
+uniform vec4 u_ao;  // x: radius R (world), y: strength, z: height range
 
 float ground_occlusion(vec3 p, vec2 pixel) {
     mat2 rot = shadow_poisson_rotation(pixel);

@@ -2,8 +2,8 @@
 // GroundShadow: the ground quad from gl_VertexID alone (a 4-vertex triangle strip), a square in
 // the plane y = u_ground.y centred on (u_ground.x, u_ground.z) with half-width u_ground.w,
 // counter-clockwise seen from above (+Y), so culling hides it from below.
-layout(location = 0) uniform mat4 u_view_proj;
-layout(location = 1) uniform vec4 u_ground;  // centre x, height y, centre z, half-width
+uniform mat4 u_view_proj;
+uniform vec4 u_ground;  // centre x, height y, centre z, half-width
 
 layout(location = 0) out vec3 v_world_pos;
 layout(location = 1) out vec2 v_local;  // -1..1 across the square

@@ -1,17 +1,18 @@
-// Sampling the IBL products (views bound by the consumer passes at fixed units 16..19):
+// Sampling the IBL products (views the consumer passes bind, by these
+// names, to passes/ibl_common.h's units):
 // rotation of the environment about +Y, the prefiltered cube at a roughness (its mip levels,
 // two of them mixed), and PBRForward's ambient term.
 #ifndef FACET_IBL_SAMPLE_GLSL
 #define FACET_IBL_SAMPLE_GLSL
 
-layout(binding = 16) uniform samplerCube u_ibl_irradiance;
-layout(binding = 17) uniform samplerCube u_ibl_prefiltered;  // roughness l/(levels-1) at mip l
-layout(binding = 18) uniform sampler2D u_ibl_brdf_lut;
-layout(binding = 19) uniform samplerCube u_ibl_environment;
+uniform samplerCube u_ibl_irradiance;
+uniform samplerCube u_ibl_prefiltered;  // roughness l/(levels-1) at mip l
+uniform sampler2D u_ibl_brdf_lut;
+uniform samplerCube u_ibl_environment;
 
-layout(location = 20) uniform float u_ibl_intensity;
-layout(location = 21) uniform vec2 u_ibl_rotation;  // cos, sin of the rotation about +Y
-layout(location = 22) uniform float u_ibl_levels;   // prefiltered levels
+uniform float u_ibl_intensity;
+uniform vec2 u_ibl_rotation;  // cos, sin of the rotation about +Y
+uniform float u_ibl_levels;   // prefiltered levels
 
 // World direction → environment direction: the environment is turned by +angle about +Y, so a
 // lookup turns the direction by −angle.

@@ -22,17 +22,17 @@ layout(location = 5) in vec4 v_color;  // vertex colour (white without)
 
 layout(location = 0) out vec4 o_color;
 
-layout(location = 10) uniform vec3 u_camera_pos;
+uniform vec3 u_camera_pos;
 #ifdef USE_VISIBILITY
 // Exact visibility (ReferenceShadow) instead of the shadow maps: light i in channel i % 4 of
 // layer i / 4, one texel per pixel of this target. A separate program variant: Mesa's
 // llvmpipe (LLVM 15) aborts compiling any draw of a shader that fetches from a sampler2DArray
 // here, so the default program must not contain one.
-layout(binding = 7) uniform sampler2DArray u_visibility;
+uniform sampler2DArray u_visibility;
 #endif
 #ifdef FACET_AO
 // Screen-space ambient occlusion (SSAO → AOBlur), one texel per pixel of this target.
-layout(binding = 35) uniform sampler2D u_ao;  // after the layer maps (20-31) and the units 32-34
+uniform sampler2D u_ao;
 #endif
 
 #ifdef USE_VISIBILITY

@@ -14,9 +14,9 @@ layout(location = 3) in vec3 v_world;
 
 #ifdef FACET_LINEAR_DEPTH
 // x: 1 along the axis (spot), 2 distance (point); y: near; z: 1 / range; w: slope-scaled bias.
-layout(location = 2) uniform vec4 u_depth_mode;
-layout(location = 3) uniform vec3 u_light_pos;
-layout(location = 4) uniform vec3 u_light_axis;
+uniform vec4 u_depth_mode;
+uniform vec3 u_light_pos;
+uniform vec3 u_light_axis;
 #endif
 
 void main() {

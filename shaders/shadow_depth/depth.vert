@@ -6,8 +6,8 @@ layout(location = 2) in vec2 a_uv0;
 layout(location = 3) in vec2 a_uv1;
 layout(location = 5) in vec4 a_color;  // vertex colour: its alpha multiplies the MASK coverage
 
-layout(location = 0) uniform mat4 u_light_view_proj;
-layout(location = 1) uniform mat4 u_model;
+uniform mat4 u_light_view_proj;
+uniform mat4 u_model;
 
 layout(location = 0) out vec2 v_uv0;
 layout(location = 1) out vec2 v_uv1;

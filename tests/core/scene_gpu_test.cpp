@@ -79,6 +79,16 @@ void main() {
     GLint ok = 0;
     glGetProgramiv(p, GL_LINK_STATUS, &ok);
     REQUIRE(ok);
+    // material.glsl names its block and maps only: point them at GpuScene's binding and units
+    // (what passes::material_interface() does for the scene passes).
+    glUniformBlockBinding(p, glGetUniformBlockIndex(p, "FacetMaterial"), kMaterialUboBinding);
+    const std::pair<const char*, GLuint> maps[] = {
+        {"u_base_color_map", kUnitBaseColor}, {"u_metallic_roughness_map", kUnitMetallicRoughness},
+        {"u_metallic_map", kUnitMetallic},    {"u_roughness_map", kUnitRoughness},
+        {"u_normal_map", kUnitNormal},        {"u_occlusion_map", kUnitOcclusion},
+        {"u_emissive_map", kUnitEmissive}};
+    for (const auto& [name, unit] : maps)
+        glProgramUniform1i(p, glGetUniformLocation(p, name), GLint(unit));
     return gl::Program::adopt(p);
 }
 

@@ -17,6 +17,7 @@
 
 #include "core/gl/gl.h"
 #include "core/gl/shader.h"
+#include "passes/bound_program.h"
 #include "passes/forward_layers.h"
 #include "passes/sheen_lut.h"
 #include "tests/support/gl_fixture.h"
@@ -93,6 +94,10 @@ std::vector<glm::vec4> run(const std::vector<Case>& cases, bool furnace) {
                          {{GL_COMPUTE_SHADER, file}},
                          {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN"}};
     const gl::Program prog = gl::build_program(desc);
+    // The shaders name their samplers only (as PBRForward, the sheen table by name).
+    passes::ProgramInterface iface;
+    iface.samplers = {{"u_sheen_lut", passes::kSheenLutUnit}};
+    passes::bind_program_interface(prog.id(), desc.label, iface);
 
     std::vector<glm::vec4> data;
     for (const Case& c : cases) {
