@@ -10,19 +10,25 @@ ProgramInterface material_interface() {
     ProgramInterface m;
     m.uniform_blocks = {{"FacetMaterial", kMaterialUboBinding}};
     m.samplers = {
-        {"u_base_color_map", kUnitBaseColor},   {"u_metallic_roughness_map", kUnitMetallicRoughness},
-        {"u_metallic_map", kUnitMetallic},      {"u_roughness_map", kUnitRoughness},
-        {"u_normal_map", kUnitNormal},          {"u_occlusion_map", kUnitOcclusion},
+        {"u_base_color_map", kUnitBaseColor}, {"u_metallic_roughness_map", kUnitMetallicRoughness},
+        {"u_metallic_map", kUnitMetallic},    {"u_roughness_map", kUnitRoughness},
+        {"u_normal_map", kUnitNormal},        {"u_occlusion_map", kUnitOcclusion},
         {"u_emissive_map", kUnitEmissive},
     };
     // GpuScene's layer slots, in their order (bind_material binds slot i to kFirstLayerUnit + i).
     static constexpr const char* kLayerMaps[kLayerUnitCount] = {
-        "u_layer_specular_map",     "u_layer_specular_color_map",
-        "u_layer_clearcoat_map",    "u_layer_clearcoat_roughness_map",
-        "u_layer_clearcoat_normal_map", "u_layer_sheen_color_map",
-        "u_layer_sheen_roughness_map",  "u_layer_transmission_map",
-        "u_layer_thickness_map",    "u_layer_iridescence_map",
-        "u_layer_iridescence_thickness_map", "u_layer_anisotropy_map",
+        "u_layer_specular_map",
+        "u_layer_specular_color_map",
+        "u_layer_clearcoat_map",
+        "u_layer_clearcoat_roughness_map",
+        "u_layer_clearcoat_normal_map",
+        "u_layer_sheen_color_map",
+        "u_layer_sheen_roughness_map",
+        "u_layer_transmission_map",
+        "u_layer_thickness_map",
+        "u_layer_iridescence_map",
+        "u_layer_iridescence_thickness_map",
+        "u_layer_anisotropy_map",
     };
     for (GLuint i = 0; i < kLayerUnitCount; ++i)
         m.samplers.push_back({kLayerMaps[i], kFirstLayerUnit + i});

@@ -50,8 +50,10 @@ void check_offsets(GLuint program, GLenum interface, const std::vector<Member>& 
 
 }  // namespace
 
-#define FACET_MEMBER(Struct, glsl, field) \
-    Member { glsl, offsetof(Struct, field) }
+#define FACET_MEMBER(Struct, glsl, field)                                                          \
+    Member {                                                                                       \
+        glsl, offsetof(Struct, field)                                                              \
+    }
 
 TEST_CASE("LightBlockStd140 matches the std140 LightBlock of common/lights.glsl") {
     test::GlErrorGuard guard;
