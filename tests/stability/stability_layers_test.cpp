@@ -17,6 +17,7 @@
 
 #include "core/gl/gl.h"
 #include "core/gl/shader.h"
+#include "core/scene/gpu_scene.h"
 #include "passes/bound_program.h"
 #include "passes/forward_layers.h"
 #include "passes/sheen_lut.h"
@@ -94,9 +95,13 @@ std::vector<glm::vec4> run(const std::vector<Case>& cases, bool furnace) {
                          {{GL_COMPUTE_SHADER, file}},
                          {"FACET_SPECULAR_EXT", "FACET_CLEARCOAT", "FACET_SHEEN"}};
     const gl::Program prog = gl::build_program(desc);
-    // The shaders name their samplers only (as PBRForward, the sheen table by name).
+    // The shaders name their samplers and blocks only (as PBRForward: the sheen table by name).
+    // FacetMaterial is active (surface.glsl) but the probe binds no material buffer: it stays
+    // on GpuScene's binding point, with nothing there, as before by-name binding.
     passes::ProgramInterface iface;
     iface.samplers = {{"u_sheen_lut", passes::kSheenLutUnit}};
+    iface.uniform_blocks = {{"FacetMaterial", kMaterialUboBinding}};
+    iface.storage_blocks = {{"Cases", 0}, {"Out", 2}};  // the probe's own explicit bindings
     passes::bind_program_interface(prog.id(), desc.label, iface);
 
     std::vector<glm::vec4> data;
