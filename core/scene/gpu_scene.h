@@ -58,7 +58,8 @@ struct GpuMaterial {
 };
 static_assert(sizeof(GpuMaterial) == 61 * 16, "GpuMaterial must match std140 FacetMaterial");
 
-// Binding point of the FacetMaterial uniform block (bind_material() binds one material's range).
+// Binding point of the FacetMaterial uniform block (bind_material() binds one material's range;
+// the scene programs are given it by the block's name, passes/scene_bindings.cpp).
 inline constexpr GLuint kMaterialUboBinding = 1;
 GpuMaterial make_gpu_material(const Material& material);
 
@@ -106,7 +107,8 @@ float anisotropy_limit();
 // pipeline's shadow rays sample the base colour alpha of MASK materials on the CPU).
 std::vector<bool> cpu_textures(const Scene& scene);
 
-// Texture units used by material bindings (shaders/common/material.glsl agrees).
+// Texture units used by material bindings. The shaders (common/material.glsl, layers.glsl) only
+// name the samplers; passes/scene_bindings.cpp points each name at its unit here.
 enum MaterialTextureUnit : GLuint {
     kUnitBaseColor = 0,
     kUnitMetallicRoughness = 1,
