@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "passes/bound_program.h"
 #include "passes/ibl_common.h"
 #include "passes/pass_common.h"
 

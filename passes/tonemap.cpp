@@ -2,12 +2,26 @@
 // optionally the count of non-finite input pixels into its `stats` buffer output.
 #include "passes/tonemap.h"
 
+#include <stdexcept>
+#include <string>
+
+#include "passes/bound_program.h"
 #include "passes/pass_common.h"
 
 namespace facet::passes {
 namespace {
 
-constexpr GLuint kStatsBinding = 7;  // TonemapStats in shaders/tonemap/tonemap.frag
+// The storage binding Tonemap gives the shader's TonemapStats block (by that name).
+constexpr GLuint kStatsBinding = 7;
+// The executor binds inputs to units in declaration order from kFirstInputUnit: hdr is the first.
+constexpr GLuint kHdrUnit = graph::PassContext::kFirstInputUnit;
+
+ProgramInterface tonemap_interface() {
+    ProgramInterface iface;
+    iface.samplers = {{"u_hdr", kHdrUnit}};
+    iface.storage_blocks = {{"TonemapStats", kStatsBinding}};
+    return iface;
+}
 
 // With `stats` bound the shader counts non-finite pixels into it (FACET_TONEMAP_STATS).
 gl::ProgramDesc tonemap_program(bool stats) {
@@ -24,8 +38,12 @@ public:
     void prepare(const graph::PrepareContext& ctx) override {
         watched_.clear();
         // Both variants: whether `stats` has a buffer is known per frame (ctx.output_buffer).
-        gl::Program plain = build_pass_program(ctx, tonemap_program(false), watched_);
-        gl::Program stats = build_pass_program(ctx, tonemap_program(true), watched_);
+        // Bound by the names tonemap.frag declares, uniform locations read once here.
+        const std::string where = pass_label(ctx.pass);
+        BoundProgram plain =
+            build_bound_program(where, tonemap_program(false), tonemap_interface(), watched_);
+        BoundProgram stats =
+            build_bound_program(where, tonemap_program(true), tonemap_interface(), watched_);
         program_ = std::move(plain);
         stats_program_ = std::move(stats);
         if (!vao_) vao_ = make_empty_vao("Tonemap/vao");
@@ -35,22 +53,23 @@ public:
         const graph::TextureView* hdr = ctx.input("hdr");
         const graph::BufferView* stats = ctx.output_buffer("stats");
         TonemapStats* counts = stats ? stats->as<TonemapStats>() : nullptr;
-        const GLuint program = counts ? stats_program_.id() : program_.id();
+        const BoundProgram& bound = counts ? stats_program_ : program_;
+        const GLuint program = bound.id();
         const graph::PassType& type = *ctx.pass().type;
         const auto& params = ctx.params();
         reset_gl_state();
         glUseProgram(program);
-        // By the names tonemap.frag declares: no locations or units mirrored in the shader.
-        glProgramUniform1i(program, glGetUniformLocation(program, "u_operator"),
+        glProgramUniform1i(program, bound.uniform("u_operator"),
                            enum_index(type, params, "operator"));
-        glProgramUniform1i(program, glGetUniformLocation(program, "u_encoding"),
+        glProgramUniform1i(program, bound.uniform("u_encoding"),
                            enum_index(type, params, "encoding"));
-        glProgramUniform1f(program, glGetUniformLocation(program, "u_exposure"),
-                           params.get_float("exposure"));
-        const GLuint unit = GLuint(ctx.input_unit("hdr"));  // where the executor bound it
-        set_sampler_unit(program, "u_hdr", unit);
-        glBindTextureUnit(unit, hdr ? hdr->texture : 0);
-        glBindSampler(unit, 0);
+        glProgramUniform1f(program, bound.uniform("u_exposure"), params.get_float("exposure"));
+        if (GLuint(ctx.input_unit("hdr")) != kHdrUnit)
+            throw std::logic_error(pass_label(ctx.pass()) + ": hdr is on unit " +
+                                   std::to_string(ctx.input_unit("hdr")) + ", the program reads " +
+                                   std::to_string(kHdrUnit));
+        glBindTextureUnit(kHdrUnit, hdr ? hdr->texture : 0);
+        glBindSampler(kHdrUnit, 0);
         if (counts) {
             *counts = TonemapStats{};  // a coherent mapping: the draw below sees the zero
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kStatsBinding, stats->buffer);
@@ -65,7 +84,7 @@ public:
     std::vector<std::filesystem::path> watched_files() const override { return watched_; }
 
 private:
-    gl::Program program_, stats_program_;
+    BoundProgram program_, stats_program_;
     gl::VertexArray vao_;
     std::vector<std::filesystem::path> watched_;
 };

@@ -15,7 +15,7 @@ uniform float u_exposure;
 #ifdef FACET_TONEMAP_STATS
 // Pixels with a NaN or Inf channel this frame: the pass's `stats` buffer output (cleared by the
 // pass before drawing). Without that output nothing is counted.
-layout(std430, binding = 7) buffer TonemapStats {
+layout(std430) buffer TonemapStats {
     uint nonfinite_pixels;
 };
 #endif
