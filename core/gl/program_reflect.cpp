@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/gl/gl.h"
+#include "core/gl/program_uniforms.h"
 
 namespace facet::gl {
 
@@ -40,22 +41,10 @@ bool is_sampler_type(unsigned type) {
 }
 
 std::vector<SamplerUniform> program_samplers(unsigned program) {
+    // The samplers among the active uniforms (one interface query, core/gl/program_uniforms.h).
     std::vector<SamplerUniform> out;
-    if (program == 0) return out;
-    GLint count = 0;
-    glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
-    const GLenum props[] = {GL_TYPE, GL_LOCATION, GL_NAME_LENGTH};
-    for (GLint i = 0; i < count; ++i) {
-        GLint values[3] = {0, -1, 0};
-        glGetProgramResourceiv(program, GL_UNIFORM, GLuint(i), 3, props, 3, nullptr, values);
-        if (!is_sampler_type(unsigned(values[0])) || values[1] < 0) continue;
-        std::string name(std::size_t(std::max(values[2], 1)), '\0');
-        GLsizei length = 0;
-        glGetProgramResourceName(program, GL_UNIFORM, GLuint(i), GLsizei(name.size()), &length,
-                                 name.data());
-        name.resize(std::size_t(length));
-        out.push_back({std::move(name), values[1], unsigned(values[0])});
-    }
+    for (ActiveUniform& u : program_uniforms(program))
+        if (is_sampler_type(u.type)) out.push_back({std::move(u.name), u.location, u.type});
     return out;
 }
 

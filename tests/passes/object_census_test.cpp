@@ -34,6 +34,42 @@ std::vector<fs::path> pipeline_files() {
     return out;
 }
 
+// Runs `g` for two frames over `scene` and checks GL's own count of live objects against the
+// executor's account: equal while it runs, back to the start once it is gone.
+void check_census(const graph::CompiledGraph& g, Scene scene, graph::Extent size) {
+    const Camera cam = scene.cameras[0];
+    auto tf = test::make_frame(std::move(scene), cam, size);  // the host's uploads
+    glFinish();
+    const test::GlCensus before = test::gl_census();
+    {
+        graph::Executor ex;
+        ex.set_plan(g, &tf->scene);
+        for (int frame = 0; frame < 2; ++frame)
+            ex.execute(tf->frame);
+        glFinish();
+        const test::GlCensus during = test::gl_census();
+        const graph::GlObjectAccount account = ex.gl_objects();
+        INFO("before: " << before.text());
+        INFO("during: " << during.text());
+        INFO("executor: " << account.textures << " textures (" << g.physical.size()
+                          << " physical in the plan), " << account.views << " views, "
+                          << account.framebuffers << " framebuffers");
+        int physical_buffers = 0;
+        for (const auto& ph : g.physical)
+            physical_buffers += ph.desc.buffer ? 1 : 0;
+        CHECK(account.textures + account.buffers == int(g.physical.size()));
+        CHECK(account.buffers == physical_buffers);
+        CHECK(during.textures - before.textures == account.textures + account.views);
+        CHECK(during.framebuffers - before.framebuffers == account.framebuffers);
+        CHECK(during.renderbuffers == before.renderbuffers);
+        CHECK(during.buffers - before.buffers == account.buffers);
+    }
+    const test::GlCensus after = test::gl_census();
+    CHECK(after.textures == before.textures);
+    CHECK(after.framebuffers == before.framebuffers);
+    CHECK(after.buffers == before.buffers);
+}
+
 }  // namespace
 
 TEST_CASE("Every shipped pipeline: the GL textures, buffers and framebuffers alive are the "
@@ -64,38 +100,7 @@ TEST_CASE("Every shipped pipeline: the GL textures, buffers and framebuffers ali
         REQUIRE_MESSAGE(compiled.ok(), graph::format_all(compiled.diagnostics));
         const graph::CompiledGraph& g = *compiled.graph;
 
-        Scene scene = make_default_scene();
-        const Camera cam = scene.cameras[0];
-        auto tf = test::make_frame(std::move(scene), cam, size);  // the host's uploads
-        glFinish();
-        const test::GlCensus before = test::gl_census();
-        {
-            graph::Executor ex;
-            ex.set_plan(g, &tf->scene);
-            for (int frame = 0; frame < 2; ++frame)
-                ex.execute(tf->frame);
-            glFinish();
-            const test::GlCensus during = test::gl_census();
-            const graph::GlObjectAccount account = ex.gl_objects();
-            INFO("before: " << before.text());
-            INFO("during: " << during.text());
-            INFO("executor: " << account.textures << " textures (" << g.physical.size()
-                              << " physical in the plan), " << account.views << " views, "
-                              << account.framebuffers << " framebuffers");
-            int physical_buffers = 0;
-            for (const auto& ph : g.physical)
-                physical_buffers += ph.desc.buffer ? 1 : 0;
-            CHECK(account.textures + account.buffers == int(g.physical.size()));
-            CHECK(account.buffers == physical_buffers);
-            CHECK(during.textures - before.textures == account.textures + account.views);
-            CHECK(during.framebuffers - before.framebuffers == account.framebuffers);
-            CHECK(during.renderbuffers == before.renderbuffers);
-            CHECK(during.buffers - before.buffers == account.buffers);
-        }
-        const test::GlCensus after = test::gl_census();
-        CHECK(after.textures == before.textures);
-        CHECK(after.framebuffers == before.framebuffers);
-        CHECK(after.buffers == before.buffers);
+        check_census(g, make_default_scene(), size);
     }
 }
 
@@ -124,26 +129,5 @@ TEST_CASE("A scene with a sheen material: the sheen table is a texture of the pl
     REQUIRE(lut >= 0);
     CHECK(g.resources[std::size_t(lut)].persistent);
 
-    const Camera cam = scene.cameras[0];
-    auto tf = test::make_frame(std::move(scene), cam, size);
-    glFinish();
-    const test::GlCensus before = test::gl_census();
-    {
-        graph::Executor ex;
-        ex.set_plan(g, &tf->scene);
-        for (int frame = 0; frame < 2; ++frame)
-            ex.execute(tf->frame);
-        glFinish();
-        const test::GlCensus during = test::gl_census();
-        const graph::GlObjectAccount account = ex.gl_objects();
-        INFO("before: " << before.text());
-        INFO("during: " << during.text());
-        CHECK(account.textures + account.buffers == int(g.physical.size()));
-        CHECK(during.textures - before.textures == account.textures + account.views);
-        CHECK(during.framebuffers - before.framebuffers == account.framebuffers);
-        CHECK(during.buffers - before.buffers == account.buffers);
-    }
-    const test::GlCensus after = test::gl_census();
-    CHECK(after.textures == before.textures);
-    CHECK(after.buffers == before.buffers);
+    check_census(g, std::move(scene), size);
 }
