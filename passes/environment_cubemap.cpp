@@ -1,10 +1,14 @@
 // EnvironmentCubemap: an equirectangular Radiance .hdr (or, with `file` = "", a procedural one)
-// → a persistent 6-layer cube resource, once (or loaded from the disk cache).
+// → a persistent 6-layer cube resource, once (or loaded from the disk cache). A file is resampled
+// into the faces on the CPU (passes/equirect_cube.h) and uploaded into the output: the decoded
+// image never becomes a GL texture outside the plan. The procedural ones are computed by
+// ibl/environment.comp.
 #include <cmath>
 #include <stdexcept>
 
 #include "core/gl/program_uniforms.h"
 #include "core/image/image.h"
+#include "passes/equirect_cube.h"
 #include "passes/ibl_common.h"
 #include "passes/pass_common.h"
 
@@ -24,7 +28,7 @@ private:
         const gl::ProgramDesc desc = environment_program();
         program_ = build_pass_program(ctx, desc, watched_);
         uniforms_ = gl::ProgramUniforms(program_.id(), desc.label);
-        uniforms_.bind_units({{"u_equirect", kEquirectUnit}, {"u_out", kOutImageUnit}});
+        uniforms_.bind_units({{"u_out", kOutImageUnit}});
         // Hash the file here: a missing file fails the plan (last good pipeline stays), and a
         // cache hit never decodes the image.
         file_ = ctx.pass.params.get_string("file");
@@ -40,51 +44,41 @@ private:
 
     void bake(graph::PassContext& ctx, const graph::TextureView& out) override {
         const auto& params = ctx.params();
-        const GLuint p = program_.id();
         const int size = out.desc.width;
-        gl::Texture equirect;
-        // The shader's modes: 0 equirect, then the procedural enum in its order (sky, uniform,
-        // neutral).
-        int mode = 1 + enum_index(*ctx.pass().type, params, "procedural");
-        float lod = 0.0f;
+        const float intensity = params.get_float("intensity");
         if (!file_.empty()) {
             const Image img = load_image(file_, 4);
             if (!img.is_float)
                 throw std::runtime_error(file_ + ": not a float (Radiance .hdr) image");
-            equirect = gl::Texture(GL_TEXTURE_2D, "EnvironmentCubemap/equirect");
-            const int levels = mip_levels(std::max(img.width, img.height));
-            glTextureStorage2D(equirect.id(), levels, GL_RGBA32F, img.width, img.height);
-            glTextureSubImage2D(equirect.id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT,
-                                img.f32.data());
-            glGenerateTextureMipmap(equirect.id());
-            glTextureParameteri(equirect.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-            glTextureParameteri(equirect.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            glTextureParameteri(equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-            glTextureParameteri(equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-            // Four faces span the equirect's width: pick the mip with about one texel per texel.
-            lod = std::max(0.0f, std::log2(float(img.width) / (4.0f * float(size))));
-            mode = 0;
+            // Four faces span the equirect's width: the mip with about one texel per texel.
+            const EquirectSampler sampler(img, equirect_lod(img.width, size));
+            for (int face = 0; face < 6; ++face) {
+                const std::vector<float> texels = equirect_face(sampler, face, size, intensity);
+                glTextureSubImage3D(out.texture, 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT,
+                                    texels.data());
+            }
+        } else {
+            const GLuint p = program_.id();
+            // The shader's modes, the procedural enum in its order (sky, uniform, neutral).
+            const int mode = enum_index(*ctx.pass().type, params, "procedural");
+            glUseProgram(p);
+            glProgramUniform1i(p, uniforms_.location("u_size"), size);
+            glProgramUniform1i(p, uniforms_.location("u_mode"), mode);
+            glProgramUniform1f(p, uniforms_.location("u_intensity"), intensity);
+            glBindImageTexture(kOutImageUnit, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY,
+                               GL_RGBA16F);
+            glDispatchCompute(GLuint((size + 7) / 8), GLuint((size + 7) / 8), 6);
+            glMemoryBarrier(GL_ALL_BARRIER_BITS);
+            glBindImageTexture(kOutImageUnit, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+            glUseProgram(0);
         }
-        glUseProgram(p);
-        glProgramUniform1i(p, uniforms_.location("u_size"), size);
-        glProgramUniform1i(p, uniforms_.location("u_mode"), mode);
-        glProgramUniform1f(p, uniforms_.location("u_intensity"), params.get_float("intensity"));
-        glProgramUniform1f(p, uniforms_.location("u_lod"), lod);
-        glBindTextureUnit(kEquirectUnit, equirect.id());
-        glBindSampler(kEquirectUnit, 0);
-        glBindImageTexture(kOutImageUnit, out.texture, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-        glDispatchCompute(GLuint((size + 7) / 8), GLuint((size + 7) / 8), 6);
-        glMemoryBarrier(GL_ALL_BARRIER_BITS);
-        glBindImageTexture(kOutImageUnit, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-        glBindTextureUnit(kEquirectUnit, 0);
-        glUseProgram(0);
         // The rest of the resource's chain (filtered importance sampling and the irradiance
         // read it), face by face: the box filter of each layer.
         if (out.levels > 1) glGenerateTextureMipmap(out.texture);
     }
 
-    // The units the bake binds (the shader's sampler and image are set to them after link).
-    static constexpr GLuint kEquirectUnit = 0, kOutImageUnit = 0;
+    // The unit the bake binds its output image to (the shader's image is set to it after link).
+    static constexpr GLuint kOutImageUnit = 0;
     gl::Program program_;
     gl::ProgramUniforms uniforms_;
     std::string file_, file_hash_;

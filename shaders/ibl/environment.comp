@@ -1,17 +1,15 @@
 #version 450 core
-// EnvironmentCubemap: each texel of the 6-layer target gets the environment's radiance in its
-// direction: from an equirectangular map (u = longitude, v = 0 at +Y), a procedural sky
-// gradient, a neutral studio (the default for models without lights) or a uniform white (the
-// furnace test), times u_intensity.
+// EnvironmentCubemap's procedural environments: each texel of the 6-layer target gets the
+// radiance in its direction: a sky gradient, a neutral studio (the default for models without
+// lights) or a uniform white (the furnace test), times u_intensity. (An .hdr file is resampled
+// into the faces on the CPU: passes/equirect_cube.h.)
 #include "ibl/cube.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-uniform sampler2D u_equirect;
 layout(rgba16f) uniform writeonly image2DArray u_out;
 uniform int u_size;
-uniform int u_mode;  // 0 equirect, 1 sky, 2 uniform, 3 neutral
+uniform int u_mode;  // 0 sky, 1 uniform, 2 neutral
 uniform float u_intensity;
-uniform float u_lod;  // equirect mip matching the face resolution
 
 vec3 sky(vec3 d) {
     const vec3 zenith = vec3(0.20, 0.40, 0.85), horizon = vec3(0.95, 0.92, 0.88);
@@ -56,11 +54,8 @@ void main() {
     vec3 d = ibl_cube_dir(id.z, vec2(id.xy), u_size);
     vec3 c;
     if (u_mode == 0) {
-        vec2 uv = vec2(atan(d.x, -d.z) / (2.0 * IBL_PI) + 0.5, acos(clamp(d.y, -1.0, 1.0)) / IBL_PI);
-        c = textureLod(u_equirect, uv, u_lod).rgb;
-    } else if (u_mode == 1) {
         c = sky(d);
-    } else if (u_mode == 2) {
+    } else if (u_mode == 1) {
         c = vec3(1.0);
     } else {
         c = neutral(d);
