@@ -201,6 +201,13 @@ def main():
     models = [(n, p) for n, p in discover(args.assets) if any(fnmatch.fnmatch(n.lower(), q) for q in pats)]
     if not models:
         sys.exit(f"conformance: no model matches {args.models!r} under {args.assets}")
+    # A run of some models without --merge would write docs/ as if they were all of them (the
+    # others' rows and contact sheets gone): refuse rather than lose them.
+    if not args.merge and len(models) < len(discover(args.assets)):
+        print(f"conformance: --models {args.models!r} picks {len(models)} of "
+              f"{len(discover(args.assets))} models; add --merge to replace only their rows",
+              file=sys.stderr)
+        sys.exit(2)
 
     work = os.path.join(args.work, mode)
     models_dir = os.path.join(work, "models")
