@@ -282,13 +282,14 @@ void add_scratch_resource(CompiledGraph& g, int k, const ScratchDecl& d, const R
 // host's CompileOptions::repeat_sets; a set it does not give has none), at least min_elements.
 // Clamped to kMaxBufferBytes (what a GL buffer of the plan may be; a larger set is the host's
 // to refuse before).
+// The plan's element count of repeat set `name` (0 for "" or a set the host does not give).
+int set_count(const CompiledGraph& g, const std::string& name) {
+    const auto it = g.options.repeat_sets.find(name);
+    return it == g.options.repeat_sets.end() ? 0 : std::max(0, it->second);
+}
+
 ResolvedDesc scratch_buffer_desc(const CompiledGraph& g, const ScratchDecl& d) {
-    int elements = 0;
-    if (!d.per_element_of.empty())
-        if (const auto it = g.options.repeat_sets.find(d.per_element_of);
-            it != g.options.repeat_sets.end())
-            elements = std::max(0, it->second);
-    elements = std::max(elements, d.min_elements);
+    const int elements = std::max(set_count(g, d.per_element_of), d.min_elements);
     const std::uint64_t bytes = d.bytes + d.bytes_per_element * std::uint64_t(elements);
     return resolve(buffer_desc(std::min(bytes, kMaxBufferBytes)), g.options.screen);
 }
@@ -305,10 +306,7 @@ void add_scratch(CompiledGraph& g) {
                 const SlotBinding* b = p.output(d.unless_bound);
                 if (b && !b->resources.empty()) continue;
             }
-            if (!d.only_with_set.empty()) {
-                const auto set = g.options.repeat_sets.find(d.only_with_set);
-                if (set == g.options.repeat_sets.end() || set->second <= 0) continue;
-            }
+            if (!d.only_with_set.empty() && set_count(g, d.only_with_set) == 0) continue;
             if (d.buffer) {
                 add_scratch_resource(g, k, d, scratch_buffer_desc(g, d));
                 continue;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/log.h"
+#include "passes/fullscreen_draw.h"
 #include "passes/sheen_lut.h"
 
 namespace facet::passes {
@@ -63,13 +64,7 @@ void ForwardLayers::bind_sheen_lut() {
                   "was compiled for a scene without sheen): the base layer is not attenuated");
         lut_missing_reported_ = true;
     }
-    if (!lut_sampler_) {
-        lut_sampler_ = gl::Sampler("PBRForward/sheen albedo LUT");
-        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glSamplerParameteri(lut_sampler_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    }
+    if (!lut_sampler_) lut_sampler_ = make_clamp_sampler("PBRForward/sheen albedo LUT", GL_LINEAR);
     glBindTextureUnit(kSheenLutUnit, sheen_lut_);
     glBindSampler(kSheenLutUnit, lut_sampler_.id());
     lut_bound_ = true;
